@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark of the core mesh model (thesis D1-D3): time to build the face-neighbour table,
+// vertex->cell table, outward normals, exact orientations and linear functions, for generated
+// meshes of growing size. One CSV row per (mesh, cells, stage): median of `repeats` runs.
+//   usage: gumBenchMeshModel [repeats=5] [maxCells=1000000]
+#include "gum/Generators.h"
+#include "gum/TetMesh.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double TimeIt(int repeats, const std::function<void()>& f)
+{
+  std::vector<double> t;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    const auto b = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double>(b - a).count());
+  }
+  return Median(t);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
+  const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
+  std::printf("mesh,cells,points,stage,seconds,bytes_per_tet\n");
+  for (const char* name : { "SphereDistance", "TrefoilTube" })
+  {
+    for (long long target : { 10000LL, 100000LL, 1000000LL, 5000000LL })
+    {
+      if (target > maxCells)
+      {
+        continue;
+      }
+      gum::GeneratorOptions options;
+      options.targetCells = target;
+      gum::TetMeshData data;
+      if (!gum::GenerateByName(name, options, data).HasResult())
+      {
+        std::fprintf(stderr, "generation of %s failed\n", name);
+        return 1;
+      }
+      const gum::ScalarView scalars(data.scalars.data(), data.NumberOfPoints());
+      auto row = [&](const char* stage, double s, double bytes) {
+        std::printf("%s,%lld,%lld,%s,%.6f,%.1f\n", name, (long long)data.NumberOfCells(),
+          (long long)data.NumberOfPoints(), stage, s, bytes);
+        std::fflush(stdout);
+      };
+      gum::TetMesh m = data.View();
+      double s = TimeIt(repeats, [&]() { m = data.View(); m.BuildAdjacency(); });
+      row("adjacency", s, double(m.MemoryInBytes()) / double(data.NumberOfCells()));
+      s = TimeIt(repeats, [&]() { m.BuildVertexCells(); });
+      row("vertex_cells", s, 0.0);
+      s = TimeIt(repeats, [&]() { m.BuildFaceNormals(); });
+      row("face_normals", s, 0.0);
+      s = TimeIt(repeats, [&]() { volatile auto o = m.ComputeOrientations(); (void)o; });
+      row("orientations_exact", s, 1.0);
+      s = TimeIt(repeats, [&]() { m.BuildLinearFunctions(scalars); });
+      row("linear_functions", s, 0.0);
+      row("all_tables", 0.0, double(m.MemoryInBytes()) / double(data.NumberOfCells()));
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,43 @@
+# gumCore: the VTK-free C++17 algorithms. Never includes VTK (CI greps for it).
+# Builds inside the gum project, or alone (cmake -S Filters/Core) for quick core-only work.
+cmake_minimum_required(VERSION 3.16)
+if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(gumCore LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if (NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif ()
+  option(BUILD_TESTING "Build the tests" ON)
+  include(CTest)
+  find_package(glm REQUIRED)
+  find_package(CGAL REQUIRED)
+  find_package(Threads REQUIRED)
+  if (BUILD_TESTING)
+    find_package(GTest REQUIRED)
+  endif ()
+endif ()
+
+set(gum_core_sources
+  gum/CleanTetrahedra.cxx
+  gum/Generators.cxx
+  gum/MeshProperties.cxx
+  gum/Predicates.cxx
+  gum/Tetrahedralize.cxx
+  gum/TetMesh.cxx)
+add_library(gumCore STATIC ${gum_core_sources})
+add_library(gum::Core ALIAS gumCore)
+target_include_directories(gumCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(gumCore PUBLIC glm::glm Threads::Threads PRIVATE CGAL::CGAL)
+target_compile_features(gumCore PUBLIC cxx_std_17)
+# the core is linked into shared VTK modules
+set_target_properties(gumCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(gumCore PRIVATE -Wall -Wextra)
+endif ()
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

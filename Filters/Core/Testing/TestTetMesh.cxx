@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TestMeshes.h"
+
+#include "gum/TetMesh.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace gum;
+
+TEST(TetMesh, FaceConventionVertexInFace)
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    bool has = false;
+    for (int j = 0; j < 3; ++j)
+    {
+      has = has || TetMesh::FaceVertex[i][j] == i;
+      EXPECT_NE(TetMesh::FaceVertex[i][j], TetMesh::OppositeVertex[i]);
+    }
+    EXPECT_TRUE(has) << "thesis §3.3: vertex v_{t,i} lies in face i (face " << i << ")";
+    EXPECT_EQ(TetMesh::FaceOppositeVertex[TetMesh::OppositeVertex[i]], i);
+  }
+}
+
+TEST(TetMesh, TwoTetsAdjacency)
+{
+  TetMeshData d = test::TwoTets();
+  TetMesh m = d.View();
+  ASSERT_TRUE(m.Validate().IsOk());
+  ASSERT_TRUE(m.BuildAdjacency().IsOk());
+  // the shared face (1,2,3) is face 1 in both cells
+  EXPECT_EQ(m.Neighbor(0, 1), 1);
+  EXPECT_EQ(m.NeighborFace(0, 1), 1);
+  EXPECT_EQ(m.Neighbor(1, 1), 0);
+  EXPECT_EQ(m.NeighborFace(1, 1), 1);
+  EXPECT_EQ(m.BoundaryFaces().size(), 6u) << "8 faces, 2 of them shared";
+  for (int i : { 0, 2, 3 })
+  {
+    EXPECT_EQ(m.Neighbor(0, i), TetMesh::NoNeighbor);
+  }
+}
+
+TEST(TetMesh, AdjacencyInvariantsOnBlock)
+{
+  TetMeshData d = test::Block(5, 4, 3);
+  TetMesh m = d.View();
+  ASSERT_TRUE(m.BuildAdjacency().IsOk());
+  const Index n = m.NumberOfCells();
+  ASSERT_EQ(n, 4 * 3 * 2 * 5);
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = m.Neighbor(t, i);
+      if (u == TetMesh::NoNeighbor)
+        continue;
+      const int j = m.NeighborFace(t, i);
+      ASSERT_EQ(m.Neighbor(u, j), t) << "a[a[t][i]][f[t][i]] must be t";
+      ASSERT_EQ(m.NeighborFace(u, j), i) << "f[a[t][i]][f[t][i]] must be i";
+      std::set<Index> f1, f2;
+      for (int k = 0; k < 3; ++k)
+      {
+        f1.insert(m.FacePoint(t, i, k));
+        f2.insert(m.FacePoint(u, j, k));
+      }
+      ASSERT_EQ(f1, f2) << "neighbours across a face share its three points";
+    }
+  }
+  // boundary of a 4x3x2 block: 2 triangles per unit square of its surface
+  EXPECT_EQ(Index(m.BoundaryFaces().size()), 2 * 2 * (4 * 3 + 4 * 2 + 3 * 2));
+}
+
+TEST(TetMesh, NonManifoldFaceIsCountedNotPaired)
+{
+  TetMeshData d = test::TwoTets();
+  d.points.insert(d.points.end(), { -1, -1, -1 });
+  d.tets.insert(d.tets.end(), { 5, 1, 2, 3 }); // a third cell on face (1,2,3)
+  TetMesh m = d.View();
+  Status st = m.BuildAdjacency();
+  EXPECT_EQ(st.code, Status::Code::Warning);
+  EXPECT_EQ(m.NumberOfNonManifoldFaces(), 1);
+  EXPECT_EQ(m.Neighbor(0, 1), TetMesh::NoNeighbor);
+}
+
+TEST(TetMesh, ValidateRejectsBadIds)
+{
+  TetMeshData d = test::UnitTet();
+  d.tets[2] = 7;
+  EXPECT_EQ(d.View().Validate().code, Status::Code::Error);
+  d.tets[2] = -1;
+  EXPECT_EQ(d.View().Validate().code, Status::Code::Error);
+}
+
+TEST(TetMesh, VertexCells)
+{
+  TetMeshData d = test::TwoTets();
+  TetMesh m = d.View();
+  m.BuildVertexCells();
+  EXPECT_EQ(m.NumberOfVertexCells(0), 1);
+  EXPECT_EQ(m.NumberOfVertexCells(1), 2);
+  EXPECT_EQ(m.NumberOfVertexCells(4), 1);
+  EXPECT_EQ(*m.VertexCellsBegin(4), 1);
+}
+
+TEST(TetMesh, OutwardNormals)
+{
+  TetMeshData d = test::UnitTet();
+  TetMesh m = d.View();
+  m.BuildFaceNormals();
+  const glm::dvec3 centroid(0.25);
+  for (int i = 0; i < 4; ++i)
+  {
+    const glm::dvec3 n = m.FaceNormal(0, i);
+    EXPECT_NEAR(glm::length(n), 1.0, 1e-12);
+    const glm::dvec3 onFace = m.Point(m.FacePoint(0, i, 0));
+    EXPECT_GT(glm::dot(n, onFace - centroid), 0.0) << "normal of face " << i << " points outward";
+  }
+  // an inverted copy still gets outward normals
+  std::swap(d.tets[1], d.tets[2]);
+  TetMesh inv = d.View();
+  inv.BuildFaceNormals();
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_GT(glm::dot(inv.FaceNormal(0, i), inv.Point(inv.FacePoint(0, i, 0)) - centroid), 0.0);
+  }
+}
+
+TEST(TetMesh, LinearFunctionsReproduceLinearField)
+{
+  TetMeshData d = test::Block(3, 3, 3);
+  TetMesh m = d.View();
+  ASSERT_TRUE(m.BuildLinearFunctions(ScalarView(d.scalars.data(), m.NumberOfPoints())).IsOk());
+  for (Index t = 0; t < m.NumberOfCells(); ++t)
+  {
+    const glm::dvec3 g = m.CellGradient(t);
+    EXPECT_NEAR(g.x, 1.0, 1e-12);
+    EXPECT_NEAR(g.y, 2.0, 1e-12);
+    EXPECT_NEAR(g.z, 3.0, 1e-12);
+    EXPECT_NEAR(m.CellOffset(t), 0.0, 1e-12) << "s = g.x + ghat with ghat = 0";
+  }
+}
+
+TEST(TetMesh, LinearFunctionsFlagNonFinite)
+{
+  TetMeshData d = test::TwoTets();
+  d.scalars[4] = std::nan("");
+  TetMesh m = d.View();
+  Status st = m.BuildLinearFunctions(ScalarView(d.scalars.data(), m.NumberOfPoints()));
+  EXPECT_EQ(st.code, Status::Code::Warning);
+  EXPECT_TRUE(std::isfinite(m.CellOffset(0)));
+  EXPECT_TRUE(std::isnan(m.CellOffset(1)));
+  EXPECT_EQ(m.CellGradient(1), glm::dvec3(0.0));
+}
+
+TEST(TetMesh, ViewsOverFloatAndInt32)
+{
+  const float pts[] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  const std::int32_t ids[] = { 0, 1, 2, 3 };
+  TetMesh m(PointView(pts, 4), TetView(ids, 1));
+  EXPECT_NEAR(m.SignedVolume(0), 1.0 / 6.0, 1e-7);
+  ASSERT_TRUE(m.BuildAdjacency().IsOk());
+  EXPECT_EQ(m.BoundaryFaces().size(), 4u);
+}

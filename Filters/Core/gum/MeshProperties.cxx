@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gum/MeshProperties.h"
+
+#include "gum/Predicates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace gum
+{
+namespace
+{
+/// Union-find with path halving.
+struct DisjointSets
+{
+  explicit DisjointSets(Index n)
+    : Parent(std::size_t(n))
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), Index(0));
+  }
+  Index Find(Index x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  void Union(Index a, Index b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  /// Relabels roots as 0..k-1 in order of first appearance; returns k.
+  Index Label(std::vector<Index>& label)
+  {
+    const Index n = Index(this->Parent.size());
+    label.assign(std::size_t(n), -1);
+    std::vector<Index> rootLabel(std::size_t(n), -1);
+    Index k = 0;
+    for (Index x = 0; x < n; ++x)
+    {
+      const Index r = this->Find(x);
+      if (rootLabel[r] < 0)
+      {
+        rootLabel[r] = k++;
+      }
+      label[x] = rootLabel[r];
+    }
+    return k;
+  }
+  std::vector<Index> Parent;
+};
+
+struct BoundaryEdge
+{
+  Index a, b;  // point ids, a < b
+  Index face;  // index into the boundary-face list
+};
+} // namespace
+
+Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
+  const MeshPropertiesOptions& options, MeshPropertiesResult& out, ProgressVisitor* progress)
+{
+  out = MeshPropertiesResult();
+  Status st = mesh.Validate();
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  if (!scalars.Empty() && scalars.Size() != np)
+  {
+    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
+      " values but the mesh has " + std::to_string(np) + " points");
+  }
+  Status result;
+  Status adjacency = mesh.BuildAdjacency();
+  if (!adjacency.HasResult())
+  {
+    return adjacency;
+  }
+  if (!adjacency.IsOk())
+  {
+    result.AddWarning(adjacency.message);
+  }
+  out.numberOfNonManifoldFaces = mesh.NumberOfNonManifoldFaces();
+  if (progress && !progress->Progress(0.2))
+  {
+    out = MeshPropertiesResult();
+    return Status::Aborted();
+  }
+
+  // orientation of every cell (exact), needed for convexity and folds
+  const std::vector<std::int8_t> orientation = mesh.ComputeOrientations();
+  for (std::int8_t o : orientation)
+  {
+    out.numberOfDegenerateCells += o == 0;
+    out.numberOfInvertedCells += o < 0;
+  }
+
+  // gradients
+  if (options.gradients && !scalars.Empty())
+  {
+    Status lf = mesh.BuildLinearFunctions(scalars);
+    if (!lf.IsOk())
+    {
+      result.AddWarning(lf.message);
+    }
+    out.cellGradients.resize(std::size_t(n));
+    out.vertexGradients.assign(std::size_t(np), glm::dvec3(0.0));
+    std::vector<Index> count(std::size_t(np), 0);
+    for (Index t = 0; t < n; ++t)
+    {
+      out.cellGradients[t] = mesh.CellGradient(t);
+      const bool finite = std::isfinite(mesh.CellOffset(t));
+      out.numberOfNonFiniteCells += !finite;
+      if (!finite || orientation[t] == 0)
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index v = mesh.Tets().Vertex(t, k);
+        out.vertexGradients[v] += mesh.CellGradient(t);
+        ++count[v];
+      }
+    }
+    for (Index p = 0; p < np; ++p)
+    {
+      if (count[p] > 0)
+      {
+        out.vertexGradients[p] /= double(count[p]);
+      }
+    }
+  }
+  else if (options.gradients)
+  {
+    result.AddWarning("no point scalars: gradients were not computed");
+  }
+  if (progress && !progress->Progress(0.4))
+  {
+    out = MeshPropertiesResult();
+    return Status::Aborted();
+  }
+
+  // boundary faces per cell, folded interior faces
+  out.boundaryFacesPerCell.assign(std::size_t(n), 0);
+  const std::vector<FaceRef>& boundary = mesh.BoundaryFaces();
+  out.numberOfBoundaryFaces = Index(boundary.size());
+  for (const FaceRef& f : boundary)
+  {
+    ++out.boundaryFacesPerCell[f.cell];
+  }
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = mesh.Neighbor(t, i);
+      if (u <= t) // each interior face once (and skip the boundary: NoNeighbor < 0)
+      {
+        continue;
+      }
+      const int j = mesh.NeighborFace(t, i);
+      const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
+      const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
+      const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
+      const int s1 = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
+      const int s2 = Orient3D(a, b, c, mesh.CellPoint(u, TetMesh::OppositeVertex[j]));
+      if (s1 != 0 && s1 == s2)
+      {
+        ++out.numberOfFoldedFaces;
+      }
+    }
+  }
+  if (out.numberOfFoldedFaces > 0)
+  {
+    result.AddWarning(std::to_string(out.numberOfFoldedFaces) +
+      " interior faces are folded (both cells on the same side): the mesh overlaps itself");
+  }
+  if (progress && !progress->Progress(0.6))
+  {
+    out = MeshPropertiesResult();
+    return Status::Aborted();
+  }
+
+  // components over shared faces
+  if (options.components || options.convexity)
+  {
+    DisjointSets cells(n);
+    for (Index t = 0; t < n; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Index u = mesh.Neighbor(t, i);
+        if (u > t)
+        {
+          cells.Union(t, u);
+        }
+      }
+    }
+    out.numberOfComponents = cells.Label(out.component);
+  }
+
+  // boundary edges and convexity
+  if (options.convexity)
+  {
+    const Index nb = Index(boundary.size());
+    std::vector<BoundaryEdge> edges;
+    edges.reserve(std::size_t(3 * nb));
+    for (Index f = 0; f < nb; ++f)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        Index a = mesh.FacePoint(boundary[f].cell, boundary[f].face, e);
+        Index b = mesh.FacePoint(boundary[f].cell, boundary[f].face, (e + 1) % 3);
+        if (a > b)
+        {
+          std::swap(a, b);
+        }
+        edges.push_back({ a, b, f });
+      }
+    }
+    std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& x, const BoundaryEdge& y) {
+      return x.a < y.a || (x.a == y.a && (x.b < y.b || (x.b == y.b && x.face < y.face)));
+    });
+    DisjointSets surfaces(nb);
+    // the vertex of boundary face f that is not on edge (a, b)
+    auto farVertex = [&](Index f, Index a, Index b) {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Index v = mesh.FacePoint(boundary[f].cell, boundary[f].face, k);
+        if (v != a && v != b)
+        {
+          return v;
+        }
+      }
+      return Index(-1);
+    };
+    // +1 when point w is strictly outside the plane of boundary face f, 0 on it, -1 inside;
+    // 2 when the face's cell is degenerate (no outside defined)
+    auto outside = [&](Index f, Index w) {
+      const Index t = boundary[f].cell;
+      const int i = boundary[f].face;
+      const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
+      const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
+      const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
+      const int inner = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
+      if (inner == 0)
+      {
+        return 2;
+      }
+      return -inner * Orient3D(a, b, c, mesh.Point(w));
+    };
+    for (std::size_t k = 0; k < edges.size();)
+    {
+      std::size_t e = k + 1;
+      while (e < edges.size() && edges[e].a == edges[k].a && edges[e].b == edges[k].b)
+      {
+        ++e;
+      }
+      ++out.numberOfBoundaryEdges;
+      for (std::size_t q = k + 1; q < e; ++q)
+      {
+        surfaces.Union(edges[k].face, edges[q].face);
+      }
+      if (e - k != 2)
+      {
+        ++out.numberOfNonManifoldBoundaryEdges;
+      }
+      else
+      {
+        const Index f1 = edges[k].face, f2 = edges[k + 1].face;
+        const int o1 = outside(f1, farVertex(f2, edges[k].a, edges[k].b));
+        const int o2 = outside(f2, farVertex(f1, edges[k].a, edges[k].b));
+        if (o1 == 1 || o2 == 1)
+        {
+          out.nonConvexEdges.push_back({ edges[k].a, edges[k].b });
+        }
+      }
+      k = e;
+    }
+    std::vector<Index> surfaceLabel;
+    out.numberOfBoundarySurfaces = nb > 0 ? surfaces.Label(surfaceLabel) : 0;
+    out.isConvex = n > 0 && out.numberOfComponents == 1 && out.numberOfBoundarySurfaces == 1 &&
+      out.nonConvexEdges.empty() && out.numberOfNonManifoldBoundaryEdges == 0 &&
+      out.numberOfNonManifoldFaces == 0 && out.numberOfFoldedFaces == 0 &&
+      out.numberOfInvertedCells == 0;
+    if (out.numberOfNonManifoldBoundaryEdges > 0)
+    {
+      result.AddWarning(std::to_string(out.numberOfNonManifoldBoundaryEdges) +
+        " boundary edges are not shared by exactly two boundary faces (non-manifold boundary)");
+    }
+  }
+  if (progress && !progress->Progress(1.0))
+  {
+    out = MeshPropertiesResult();
+    return Status::Aborted();
+  }
+  return result;
+}
+
+} // namespace gum

@@ -1,0 +1,3 @@
+vtk_module_add_module(gum::FiltersSources
+  CLASSES gumMeshSource)
+vtk_module_link(gum::FiltersSources PRIVATE gumCore)

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file gumTetMeshAdapter.h
+ * @brief Glue between VTK data and the VTK-free gum core (not wrapped, not installed API).
+ *
+ * Builds gum::PointView / TetView / ScalarView over a vtkUnstructuredGrid's own arrays without
+ * copying when their types allow it (float or double points, 64-bit cell storage, float or
+ * double scalars), and converts into owned buffers otherwise. Also maps the core's progress
+ * visitor onto vtkAlgorithm::UpdateProgress and the abort flag.
+ */
+#ifndef gumTetMeshAdapter_h
+#define gumTetMeshAdapter_h
+
+#include "gumFiltersTetrahedraModule.h"
+
+#include "gum/Status.h"
+#include "gum/TetMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkCellArray;
+class vtkDataArray;
+class vtkFieldData;
+class vtkPoints;
+class vtkUnstructuredGrid;
+
+/// Progress visitor forwarding to a vtkAlgorithm (UpdateProgress; abort via AbortExecute).
+class GUMFILTERSTETRAHEDRA_EXPORT gumProgressAdapter : public gum::ProgressVisitor
+{
+public:
+  explicit gumProgressAdapter(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0)
+    : Algorithm(algorithm)
+    , Begin(begin)
+    , End(end)
+  {
+  }
+  bool Progress(double fraction) override;
+
+private:
+  vtkAlgorithm* Algorithm;
+  double Begin;
+  double End;
+};
+
+/// Views of a tetrahedral vtkUnstructuredGrid for the core; keeps any converted copies alive.
+class GUMFILTERSTETRAHEDRA_EXPORT gumTetMeshAdapter
+{
+public:
+  /**
+   * Builds the views. Fails (with a message) when the grid has non-tetrahedral cells or
+   * NaN/Inf coordinates are found by a later core call (the core reports those).
+   */
+  bool SetInput(vtkUnstructuredGrid* grid, std::string& error);
+  const gum::TetMesh& Mesh() const { return this->TheMesh; }
+  gum::TetMesh& Mesh() { return this->TheMesh; }
+
+  /// A scalar view over a 1-component array (converted to double when needed).
+  gum::ScalarView Scalars(vtkDataArray* array);
+
+  /// Views of any vtkPoints (float and double zero-copy).
+  static gum::PointView ViewPoints(vtkPoints* points, vtkSmartPointer<vtkDataArray>& keep);
+
+  /// Number of cells of the grid that are not VTK_TETRA.
+  static vtkIdType CountNonTetrahedra(vtkUnstructuredGrid* grid);
+
+private:
+  gum::TetMesh TheMesh;
+  vtkSmartPointer<vtkDataArray> PointsKeep;
+  vtkSmartPointer<vtkDataArray> ScalarsKeep;
+  std::vector<std::int64_t> Connectivity;
+};
+
+/// A vtkCellArray of tetrahedra from 4 point ids per cell.
+GUMFILTERSTETRAHEDRA_EXPORT vtkSmartPointer<vtkCellArray> gumMakeTetCells(const std::vector<gum::Index>& tets);
+
+/// Adds (or replaces) a one-value vtkIdTypeArray named `name` in field data.
+GUMFILTERSTETRAHEDRA_EXPORT void gumSetFieldValue(vtkFieldData* fd, const char* name, long long value);
+
+#endif

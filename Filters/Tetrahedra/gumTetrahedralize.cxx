@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumTetrahedralize.h"
+
+#include "gumTetMeshAdapter.h"
+
+#include "gum/Tetrahedralize.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkStructuredGrid.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <vector>
+
+vtkStandardNewMacro(gumTetrahedralize);
+
+gumTetrahedralize::gumTetrahedralize() = default;
+gumTetrahedralize::~gumTetrahedralize() = default;
+
+void gumTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HexSplit: " << (this->HexSplit == FIVE_TETS ? "FIVE_TETS" : "SIX_TETS") << "\n";
+  os << indent << "NumberOfReorientedCells: " << this->NumberOfReorientedCells << "\n";
+  os << indent << "NumberOfDroppedCells: " << this->NumberOfDroppedCells << "\n";
+}
+
+int gumTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int gumTetrahedralize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  this->NumberOfReorientedCells = 0;
+  this->NumberOfDroppedCells = 0;
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningMacro("The input has no cells; the output is empty.");
+    return 1;
+  }
+
+  // points shared by input and output (structured inputs get explicit points)
+  vtkSmartPointer<vtkPoints> points;
+  int dims[3] = { 0, 0, 0 };
+  vtkUnstructuredGrid* ugInput = vtkUnstructuredGrid::SafeDownCast(input);
+  if (auto* sg = vtkStructuredGrid::SafeDownCast(input))
+  {
+    sg->GetDimensions(dims);
+    points = sg->GetPoints();
+  }
+  else if (auto* img = vtkImageData::SafeDownCast(input))
+  {
+    img->GetDimensions(dims);
+  }
+  else if (auto* rg = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rg->GetDimensions(dims);
+  }
+  else if (ugInput)
+  {
+    points = ugInput->GetPoints();
+  }
+  else
+  {
+    vtkErrorMacro("Unsupported input type " << input->GetClassName()
+                                            << ": expected a vtkUnstructuredGrid, vtkImageData, "
+                                               "vtkRectilinearGrid or vtkStructuredGrid.");
+    return 0;
+  }
+  if (!points)
+  {
+    vtkNew<vtkPoints> explicitPoints;
+    explicitPoints->SetDataTypeToDouble();
+    explicitPoints->SetNumberOfPoints(input->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+    {
+      explicitPoints->SetPoint(p, input->GetPoint(p));
+    }
+    points = explicitPoints;
+  }
+
+  vtkSmartPointer<vtkDataArray> keep;
+  const gum::PointView pointView = gumTetMeshAdapter::ViewPoints(points, keep);
+  gum::TetrahedralizeResult result;
+  gumProgressAdapter progress(this, 0.0, 0.8);
+  gum::Status st;
+  if (ugInput)
+  {
+    vtkCellArray* cells = ugInput->GetCells();
+    vtkNew<vtkTypeInt64Array> offsets64, conn64;
+    const std::int64_t* offsets;
+    const std::int64_t* conn;
+    if (cells->IsStorage64Bit())
+    {
+      offsets = reinterpret_cast<const std::int64_t*>(cells->GetOffsetsArray64()->GetPointer(0));
+      conn = reinterpret_cast<const std::int64_t*>(cells->GetConnectivityArray64()->GetPointer(0));
+    }
+    else
+    {
+      offsets64->DeepCopy(cells->GetOffsetsArray());
+      conn64->DeepCopy(cells->GetConnectivityArray());
+      offsets = reinterpret_cast<const std::int64_t*>(offsets64->GetPointer(0));
+      conn = reinterpret_cast<const std::int64_t*>(conn64->GetPointer(0));
+    }
+    gum::CellArrayView view{ offsets, conn, ugInput->GetCellTypesArray()->GetPointer(0),
+      ugInput->GetNumberOfCells() };
+    st = gum::TetrahedralizeCells(pointView, view, result, &progress);
+  }
+  else
+  {
+    st = gum::TetrahedralizeStructured(pointView, dims,
+      this->HexSplit == FIVE_TETS ? gum::HexSplit::Five : gum::HexSplit::Six, result, &progress);
+  }
+  if (st.code == gum::Status::Code::Aborted)
+  {
+    return 1; // empty output; the pipeline knows it was aborted
+  }
+  if (!st.HasResult())
+  {
+    vtkErrorMacro("Tetrahedralization failed: " << st.message);
+    return 0;
+  }
+  if (!st.IsOk())
+  {
+    vtkWarningMacro(<< st.message);
+  }
+  this->NumberOfReorientedCells = result.reorientedCells;
+  this->NumberOfDroppedCells = result.skippedCells + result.unsupportedCells;
+
+  // cells
+  const vtkIdType nt = result.NumberOfTets();
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, gumMakeTetCells(result.tets));
+  output->GetPointData()->PassData(input->GetPointData());
+  this->UpdateProgress(0.9);
+
+  // cell data: each tet inherits its parent cell's values
+  vtkNew<vtkIdList> from, to;
+  from->SetNumberOfIds(nt);
+  to->SetNumberOfIds(nt);
+  vtkNew<vtkIdTypeArray> parent;
+  parent->SetName("gumOriginalCellId");
+  parent->SetNumberOfValues(nt);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    from->SetId(t, result.parentCell[t]);
+    to->SetId(t, t);
+    parent->SetValue(t, result.parentCell[t]);
+  }
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(input->GetCellData(), nt);
+  outCD->CopyData(input->GetCellData(), from, to);
+  outCD->AddArray(parent);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  gumSetFieldValue(output->GetFieldData(), "gumReorientedCells", result.reorientedCells);
+  gumSetFieldValue(output->GetFieldData(), "gumDroppedCells", this->NumberOfDroppedCells);
+  this->UpdateProgress(1.0);
+  return 1;
+}

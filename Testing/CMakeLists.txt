@@ -1,0 +1,20 @@
+# Cross-module tests: plain-python import, bad input, the demo's image regression.
+set(gum_test_env
+  "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages"
+  "GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(gum_fail_regex "(\n|^)ERROR: |Segmentation fault|Traceback")
+
+function (gum_add_python_test name script)
+  add_test(NAME ${name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    LABELS "gum;Python"
+    ENVIRONMENT "${gum_test_env}"
+    SKIP_RETURN_CODE 125
+    TIMEOUT 300)
+endfunction ()
+
+gum_add_python_test(Python.Import TestImport.py)
+gum_add_python_test(Python.BadInput TestBadInput.py)
+gum_add_python_test(Python.DemoImage TestDemoImage.py)
