@@ -3,7 +3,9 @@ set(gum_test_env
   "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages"
   "GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
-set(gum_fail_regex "(\n|^)ERROR: |Segmentation fault|Traceback")
+# VTK's logger prints "ERR|" for errors: unexpected in every test but the bad-input one, which
+# catches its expected errors through observers and checks them itself.
+set(gum_fail_regex "(\n|^)ERROR: |ERR\\||Segmentation fault")
 
 function (gum_add_python_test name script)
   add_test(NAME ${name}
@@ -13,6 +15,9 @@ function (gum_add_python_test name script)
     ENVIRONMENT "${gum_test_env}"
     SKIP_RETURN_CODE 125
     TIMEOUT 300)
+  if (NOT name STREQUAL "Python.BadInput")
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${gum_fail_regex}")
+  endif ()
 endfunction ()
 
 gum_add_python_test(Python.Import TestImport.py)

@@ -51,8 +51,9 @@ def build_pipeline(cells=40000, seed=1):
     return props, summary
 
 
-def render(path, cells=40000, size=(512, 512), azimuth=30.0, elevation=20.0):
-    """Renders the demo scene into `path`; returns the summary dict."""
+def render(path, cells=40000, size=(512, 512), azimuth=30.0, elevation=20.0, unit_distance=0.4):
+    """Renders the demo scene into `path`; returns the summary dict. `unit_distance` is the
+    transfer function's scalar-opacity unit distance (its opacity scale)."""
     props, summary = build_pipeline(cells)
     mesh = props.GetOutput()
     lo, hi = mesh.GetPointData().GetScalars().GetRange()
@@ -68,7 +69,7 @@ def render(path, cells=40000, size=(512, 512), azimuth=30.0, elevation=20.0):
     vprop = vtkVolumeProperty()
     vprop.SetColor(ctf)
     vprop.SetScalarOpacity(otf)
-    vprop.SetScalarOpacityUnitDistance(0.4)
+    vprop.SetScalarOpacityUnitDistance(unit_distance)
     vprop.SetInterpolationTypeToLinear()
 
     mapper = vtkProjectedTetrahedraMapper()

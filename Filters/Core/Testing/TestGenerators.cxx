@@ -515,8 +515,8 @@ TEST(Generators, HeatSink)
       // 1.6), cavity 2 * 1 + 4 * 0.5
       EXPECT_NEAR(b.area, 16 + 8 + 16 + 96 + 4, 1e-9)
         << what << ": the surface area of plate, fins and cavity";
-      EXPECT_NEAR(TotalVolume(m), 16 - 0.25 + 5 * 0.4 * 4 * 2, 1e-9)
-        << what << ": plate 16 - cavity 0.25 + fins 16";
+      EXPECT_NEAR(TotalVolume(m), 16 - 0.5 + 5 * 0.4 * 4 * 2, 1e-9)
+        << what << ": plate 16 - cavity 1 * 1 * 0.5 + fins 5 * 0.4 * 4 * 2";
       EXPECT_EQ(DuplicatePoints(m), 0) << what << ": unused grid points are compacted away";
       EXPECT_EQ(m.scalarName, "Temperature") << "documented scalar name";
       for (Index p = 0; p < m.NumberOfPoints(); ++p)
@@ -531,10 +531,13 @@ TEST(Generators, HeatSink)
     }
   }
   const TetMeshData m = Make(GenerateHeatSink, 1000);
-  EXPECT_EQ(CellsContaining(m, { 2.05, 1.95, 0.5 }), 0) << "the cavity's centre is empty";
-  EXPECT_EQ(CellsContaining(m, { 2.05, 1.95, 0.1 }), 1) << "the plate below the cavity is solid";
-  EXPECT_EQ(CellsContaining(m, { 0.65, 1.95, 2.0 }), 0) << "the gap between two fins is empty";
-  EXPECT_EQ(CellsContaining(m, { 1.1, 1.95, 2.0 }), 1) << "the second fin is solid";
+  // (generic coordinates: on no grid plane, so strictly inside exactly one cell when solid)
+  EXPECT_EQ(CellsContaining(m, { 2.0137, 1.9731, 0.5123 }), 0) << "the cavity's centre is empty";
+  EXPECT_EQ(CellsContaining(m, { 2.0137, 1.9731, 0.1123 }), 1) << "the plate under it is solid";
+  EXPECT_EQ(CellsContaining(m, { 2.0137, 1.9731, 0.8723 }), 1) << "the plate over it is solid";
+  EXPECT_EQ(CellsContaining(m, { 0.6537, 1.9731, 2.0123 }), 0) << "the gap between fins is empty";
+  EXPECT_EQ(CellsContaining(m, { 1.1137, 1.9731, 2.0123 }), 1) << "the second fin is solid";
+  EXPECT_EQ(CellsContaining(m, { 1.1137, 1.9731, 3.0123 }), 0) << "nothing above the fins";
 }
 
 TEST(Generators, ThreeTetCycle)

@@ -156,9 +156,12 @@ void EmitFiveTets(const Index ids[8], bool odd, bool leftHanded, std::vector<std
 // ---- jitter -----------------------------------------------------------------------------------
 
 /**
- * Moves every point with movable[p] != 0 by a random vector of length at most
- * jitter * (shortest edge at p), from its own random stream (seed, p), so the result does not
- * depend on the order of work. Then, as a guarantee rather than a hope, any cell that is no longer
+ * Moves every point with movable[p] != 0 by a random vector of length at most jitter * spacing(p),
+ * from its own random stream (seed, p), so the result does not depend on the order of work. The
+ * local spacing is the shortest edge at p, but at most twice the smallest altitude of a cell at p:
+ * with jitter <= 0.25 a vertex and the opposite face then close in by at most about one altitude
+ * even in thin cells (the trefoil's O-grid corners); in the cube-shaped voxels the shortest edge
+ * is the smaller of the two. Then, as a guarantee rather than a hope, any cell that is no longer
  * strictly positive (exact Orient3D) gets its four points put back; this repeats until no such
  * cell is left (it ends: with every point back the mesh is the valid unjittered one).
  */
@@ -179,11 +182,21 @@ void JitterPoints(TetMeshData& mesh, const std::vector<char>& movable, std::uint
   for (Index t = 0; t < nc; ++t)
   {
     const std::int64_t* v = tets.data() + 4 * t;
+    const glm::dvec3 p[4] = { point(v[0]), point(v[1]), point(v[2]), point(v[3]) };
+    const double volume6 = glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[3] - p[0]);
+    double altitude = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k)
+    {
+      const glm::dvec3& a = p[(k + 1) % 4];
+      const double area2 = glm::length(glm::cross(p[(k + 2) % 4] - a, p[(k + 3) % 4] - a));
+      altitude = std::min(altitude, std::abs(volume6) / area2); // 3 V / area
+    }
     for (int a = 0; a < 4; ++a)
     {
+      spacing[v[a]] = std::min(spacing[v[a]], 2.0 * altitude);
       for (int b = a + 1; b < 4; ++b)
       {
-        const double length = glm::length(point(v[a]) - point(v[b]));
+        const double length = glm::length(p[a] - p[b]);
         spacing[v[a]] = std::min(spacing[v[a]], length);
         spacing[v[b]] = std::min(spacing[v[b]], length);
       }
@@ -346,6 +359,9 @@ Status GenerateSphereDistance(const GeneratorOptions& options, TetMeshData& out)
  *    0 *is* the core's boundary walked counter-clockwise from the corner (0, 0), ring L lies on
  *    the circle of radius R at the angles 5pi/4 + 2 pi a / M (so corners match corners), and the
  *    rings in between blend linearly from the square to the circle.
+ *  - below ~2.9 k tets the cross-section is just q = 2 with no annulus (L = 0): the core's eight
+ *    boundary points go onto the circle, four kites around the centre line (the same octagon
+ *    as q = 2, L = 1, with a third of the cells, so that the knot gets more slices).
  * Along the knot, N slices at t = 2 pi i / N, periodic in i. Every hexahedron (core: (i, u, v),
  * annulus: (i, a, r)) gets the alternating five-tet split by the parity of its index sum; all
  * face diagonals then join points of even index sum, which is consistent everywhere because
@@ -365,14 +381,19 @@ Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out)
   // Sizes: 5 N (q^2 + 4 q L) tets with L = q / 2 layers (cross-section spacing ~0.9 R / q in
   // the core and ~0.55 R / L radially). The cells are about 3 times longer along the knot than
   // across (curve length 28.83, N ~ 30 q), which keeps the cross-section round at small sizes
-  // (q = 4, a 16-gon, from 20 k tets on): 5 * 3 q^2 * 30 q = 450 q^3 tets.
+  // (q = 4, a 16-gon, from 20 k tets on): 5 * 3 q^2 * 30 q = 450 q^3 tets. At least 48 slices
+  // (24 for the smallest targets), so that consecutive cross-sections turn by < 30 degrees.
   const Index q = std::max<Index>(2, std::llround(std::cbrt(double(s.targetCells) / 450.0)));
-  const Index layers = std::max<Index>(1, std::llround(0.5 * double(q)));
+  const Index fewSlices = 48;
+  Index layers = std::max<Index>(1, std::llround(0.5 * double(q)));
+  if (q == 2 && s.targetCells < 5 * (4 + 8) * fewSlices)
+  {
+    layers = 0;
+  }
   const Index around = 4 * q;
   const Index crossCells = q * q + around * layers;
-  const Index minimumSlices = 16; // keeps the coarsest tube a tube (and its cells positive)
-  const Index slices = std::max<Index>(
-    minimumSlices, 2 * std::llround(double(s.targetCells) / double(10 * crossCells)));
+  const Index slices =
+    std::max<Index>(24, 2 * std::llround(double(s.targetCells) / double(10 * crossCells)));
   const Index corePoints = (q + 1) * (q + 1);
   const Index slicePoints = corePoints + layers * around;
   const double coreHalfWidth = 0.45 * TubeRadius;
@@ -412,6 +433,22 @@ Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out)
       section[2 * p + 1] = coreHalfWidth * (-1.0 + 2.0 * double(v) / double(q));
     }
   }
+  // the surface: ring L, or the core's boundary when there is no annulus
+  std::vector<char> onSurface(static_cast<std::size_t>(slicePoints), 0);
+  if (layers == 0)
+  {
+    for (Index a = 0; a < around; ++a)
+    {
+      const double angle = 1.25 * Pi + 2.0 * Pi * double(a) / double(around);
+      section[2 * walk[a]] = TubeRadius * std::cos(angle);
+      section[2 * walk[a] + 1] = TubeRadius * std::sin(angle);
+      onSurface[walk[a]] = 1;
+    }
+  }
+  else
+  {
+    std::fill(onSurface.begin() + corePoints + (layers - 1) * around, onSurface.end(), 1);
+  }
   for (Index r = 1; r <= layers; ++r)
   {
     const double w = double(r) / double(layers);
@@ -440,7 +477,7 @@ Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out)
       out.points[3 * g] = x.x;
       out.points[3 * g + 1] = x.y;
       out.points[3 * g + 2] = x.z;
-      movable[g] = p >= corePoints + (layers - 1) * around ? 0 : 1; // surface ring stays
+      movable[g] = onSurface[p] ? 0 : 1;
     }
   }
 

@@ -4,4 +4,5 @@ add_test(NAME FiltersTetrahedra.Python
 set_tests_properties(FiltersTetrahedra.Python PROPERTIES
   LABELS "gum;Python"
   ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages"
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault"
   TIMEOUT 300)

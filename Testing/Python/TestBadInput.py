@@ -1,0 +1,198 @@
+#!/usr/bin/env python3
+"""Bad input: each case gets a clear error or warning, a defined (empty or passed-through)
+output, and no crash. Messages are caught through VTK's ErrorEvent/WarningEvent observers."""
+import math
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, VTK_TRIANGLE,
+                                           vtkImageData, vtkPolyData, vtkUnstructuredGrid)
+
+import gum
+
+
+class Messages:
+    """Collects the errors and warnings an algorithm emits."""
+
+    def __repr__(self):
+        return "errors=%r warnings=%r" % (self.errors, self.warnings)
+
+
+def make_observer(alg):
+    """Returns a Messages whose callbacks receive the message text."""
+    m = Messages.__new__(Messages)
+    m.errors, m.warnings = [], []
+
+    def on_error(obj, event, data):
+        m.errors.append(data)
+
+    def on_warning(obj, event, data):
+        m.warnings.append(data)
+    on_error.CallDataType = 'string0'
+    on_warning.CallDataType = 'string0'
+    alg.AddObserver(vtkCommand.ErrorEvent, on_error)
+    alg.AddObserver(vtkCommand.WarningEvent, on_warning)
+    return m
+
+
+def tets(points, cells, scalars=None):
+    ug = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for p in points:
+        pts.InsertNextPoint(p)
+    ug.SetPoints(pts)
+    for c in cells:
+        ug.InsertNextCell(VTK_TETRA, 4, c)
+    if scalars is not None:
+        a = vtkDoubleArray()
+        a.SetName("s")
+        for v in scalars:
+            a.InsertNextValue(v)
+        ug.GetPointData().SetScalars(a)
+    return ug
+
+
+UNIT = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+TWO = [[0, 1, 2, 3], [4, 1, 3, 2]]
+
+
+def run(alg, data):
+    alg.SetInputData(data)
+    msgs = make_observer(alg)
+    alg.Update()
+    return msgs, alg.GetOutputDataObject(0)
+
+
+ALL_FILTERS = (gum.gumTetrahedralize, gum.gumCleanTetrahedra, gum.gumMeshProperties)
+
+
+class TestBadInput(unittest.TestCase):
+    def test_empty_grid(self):
+        for cls in ALL_FILTERS:
+            msgs, out = run(cls(), vtkUnstructuredGrid())
+            self.assertEqual(msgs.errors, [], cls.__name__)
+            self.assertTrue(any("no cells" in w for w in msgs.warnings), (cls.__name__, msgs.warnings))
+            self.assertEqual(out.GetNumberOfCells(), 0)
+
+    def test_points_without_cells(self):
+        ug = vtkUnstructuredGrid()
+        pts = vtkPoints()
+        for p in UNIT:
+            pts.InsertNextPoint(p)
+        ug.SetPoints(pts)
+        for cls in ALL_FILTERS:
+            msgs, out = run(cls(), ug)
+            self.assertTrue(any("no cells" in w for w in msgs.warnings), cls.__name__)
+            self.assertEqual(out.GetNumberOfCells(), 0)
+            self.assertEqual(out.GetNumberOfPoints(), 0, "an empty output, not a half-filled one")
+
+    def test_non_tetrahedral_cells(self):
+        ug = tets(UNIT, TWO)
+        ug.InsertNextCell(VTK_TRIANGLE, 3, [0, 1, 2])
+        for cls in (gum.gumCleanTetrahedra, gum.gumMeshProperties):
+            msgs, out = run(cls(), ug)
+            self.assertEqual(len(msgs.errors), 1, cls.__name__)
+            self.assertIn("not tetrahedra", msgs.errors[0])
+            self.assertIn("gumTetrahedralize", msgs.errors[0], "the message says what to do")
+            self.assertEqual(out.GetNumberOfCells(), 0)
+        # gumTetrahedralize drops the triangle with a warning and keeps the tets
+        msgs, out = run(gum.gumTetrahedralize(), ug)
+        self.assertEqual(msgs.errors, [])
+        self.assertTrue(any("dimension < 3" in w for w in msgs.warnings), msgs.warnings)
+        self.assertEqual(out.GetNumberOfCells(), 2)
+
+    def test_unsupported_inputs(self):
+        img = vtkImageData()
+        img.SetDimensions(4, 4, 1)  # a 2D image: no 3D cells
+        msgs, out = run(gum.gumTetrahedralize(), img)
+        self.assertEqual(len(msgs.errors), 1)
+        self.assertIn("at least 2 points in every direction", msgs.errors[0])
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        pd = vtkPolyData()
+        pts = vtkPoints()
+        pts.InsertNextPoint(0, 0, 0)
+        pd.SetPoints(pts)
+        pd.Allocate()
+        pd.InsertNextCell(1, 1, [0])
+        msgs, out = run(gum.gumTetrahedralize(), pd)
+        self.assertEqual(len(msgs.errors), 1)
+        self.assertIn("Unsupported input type vtkPolyData", msgs.errors[0])
+
+    def test_nan_and_inf_scalars(self):
+        ug = tets(UNIT, TWO, [0.0, 1.0, 2.0, math.nan, math.inf])
+        msgs, out = run(gum.gumMeshProperties(), ug)
+        self.assertEqual(msgs.errors, [])
+        self.assertTrue(any("NaN or infinite" in w for w in msgs.warnings), msgs.warnings)
+        g = out.GetPointData().GetArray("gumGradient")
+        for i in range(g.GetNumberOfTuples()):
+            self.assertTrue(all(math.isfinite(x) for x in g.GetTuple3(i)),
+                            "no NaN leaks into the gradients")
+        self.assertEqual(out.GetNumberOfCells(), 2, "the mesh passes through")
+
+    def test_missing_scalars(self):
+        ug = tets(UNIT, TWO)
+        msgs, out = run(gum.gumMeshProperties(), ug)
+        self.assertTrue(any("No point scalars" in w for w in msgs.warnings), msgs.warnings)
+        self.assertIsNone(out.GetPointData().GetArray("gumGradient"))
+        self.assertIsNotNone(out.GetCellData().GetArray("gumComponent"), "the rest is computed")
+        p = gum.gumMeshProperties()
+        p.SetInputArrayToProcess(0, 0, 0, 0, "doesNotExist")
+        msgs, out = run(p, tets(UNIT, TWO, [0, 1, 2, 3, 4]))
+        self.assertTrue(any("No point scalars" in w for w in msgs.warnings), msgs.warnings)
+
+    def test_nan_coordinates(self):
+        ug = tets([(0, 0, 0), (1, 0, 0), (0, math.nan, 0), (0, 0, 1)], [[0, 1, 2, 3]])
+        msgs, out = run(gum.gumCleanTetrahedra(), ug)
+        self.assertEqual(len(msgs.errors), 1)
+        self.assertIn("NaN or infinite coordinate", msgs.errors[0])
+        self.assertEqual(out.GetNumberOfCells(), 0)
+
+    def test_self_overlapping_cells(self):
+        # the second tet's apex is moved onto the first tet's side of the shared face: overlap
+        pts = list(UNIT)
+        pts[4] = (0.1, 0.1, 0.1)
+        ug = tets(pts, TWO, [0, 1, 2, 3, 4])
+        msgs, out = run(gum.gumMeshProperties(), ug)
+        self.assertTrue(any("overlaps itself" in w for w in msgs.warnings), msgs.warnings)
+        self.assertEqual(out.GetFieldData().GetArray("gumNumberOfFoldedFaces").GetValue(0), 1)
+        self.assertEqual(out.GetFieldData().GetArray("gumIsConvex").GetValue(0), 0)
+        msgs, out = run(gum.gumCleanTetrahedra(), ug)
+        self.assertEqual(out.GetFieldData().GetArray("gumInvertedCells").GetValue(0), 1)
+        self.assertEqual(out.GetNumberOfCells(), 1, "the overlapping (inverted) cell is removed")
+
+    def test_degenerate_and_out_of_range(self):
+        # all cells flat: the output is empty, counted, no crash
+        flat = tets([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)], [[0, 1, 2, 3]])
+        msgs, out = run(gum.gumCleanTetrahedra(), flat)
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        self.assertEqual(out.GetFieldData().GetArray("gumDegenerateCells").GetValue(0), 1)
+        # a cell referring to a point that does not exist
+        bad = tets(UNIT[:4], [[0, 1, 2, 7]])
+        for cls in (gum.gumCleanTetrahedra, gum.gumMeshProperties, gum.gumTetrahedralize):
+            msgs, out = run(cls(), bad)
+            self.assertEqual(len(msgs.errors), 1, cls.__name__)
+            self.assertIn("refers to point 7", msgs.errors[0])
+            self.assertEqual(out.GetNumberOfCells(), 0)
+
+    def test_inverted_hexahedron(self):
+        # a hexahedron given in mirrored order is reoriented, not lost
+        pts = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+        ug = vtkUnstructuredGrid()
+        p = vtkPoints()
+        for q in pts:
+            p.InsertNextPoint(q)
+        ug.SetPoints(p)
+        ug.InsertNextCell(VTK_HEXAHEDRON, 8, [4, 5, 6, 7, 0, 1, 2, 3])
+        f = gum.gumTetrahedralize()
+        msgs, out = run(f, ug)
+        self.assertEqual(f.GetNumberOfReorientedCells(), 1)
+        self.assertEqual(out.GetNumberOfCells(), 6)
+        c = gum.gumCleanTetrahedra()
+        c.SetInputData(out)
+        c.Update()
+        self.assertEqual(c.GetOutput().GetNumberOfCells(), 6, "all six tets are positive")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

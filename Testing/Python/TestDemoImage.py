@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Image regression of the demo render (the README's main job), with a baseline, and proof that
+the threshold rejects wrong images: a slightly rotated camera, a small painted square, and a
+different transfer-function scale must all fail the same comparison.
+
+Set GUM_UPDATE_BASELINE=1 to (re)write the baseline from this machine's render."""
+import os
+import sys
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SRC = os.environ.get("GUM_SOURCE_DIR", os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(SRC, "scripts"))
+sys.path.insert(0, HERE)
+
+import gum_demo  # noqa: E402
+import gum_image_metrics as metrics  # noqa: E402
+
+BASELINE = os.path.join(SRC, "Testing", "Data", "Baseline", "gumDemo.png")
+OUT = os.environ.get("GUM_TEST_OUTPUT", "/tmp")
+SIZE = (400, 400)
+CELLS = 20000
+
+
+def render(name, **kw):
+    path = os.path.join(OUT, name)
+    os.makedirs(OUT, exist_ok=True)
+    gum_demo.render(path, cells=kw.pop("cells", CELLS), size=SIZE, **kw)
+    return path, metrics.read_png(path)
+
+
+class TestDemoImage(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.path, cls.image = render("gumDemo.png")
+        if os.environ.get("GUM_UPDATE_BASELINE") == "1":
+            import shutil
+            shutil.copyfile(cls.path, BASELINE)
+        cls.baseline = metrics.read_png(BASELINE)
+
+    def test_matches_baseline(self):
+        ok, report = metrics.compare(self.image, self.baseline)
+        print("demo vs baseline:", report)
+        self.assertTrue(ok, report + " (result: %s)" % self.path)
+        self.assertGreater(self.image.std(), 10.0, "the image is not blank")
+
+    def test_rotated_camera_fails(self):
+        _, wrong = render("gumDemo-rotated.png", azimuth=32.0)
+        ok, report = metrics.compare(wrong, self.baseline)
+        print("2 degrees rotated vs baseline:", report)
+        self.assertFalse(ok, "a camera rotated by 2 degrees must fail: " + report)
+
+    def test_painted_square_fails(self):
+        wrong = self.image.copy()
+        wrong[190:210, 190:210, :] = 255.0  # 400 of 160,000 pixels
+        ok, report = metrics.compare(wrong, self.baseline)
+        print("20x20 white square vs baseline:", report)
+        self.assertFalse(ok, "a 20x20 white square must fail: " + report)
+
+    def test_opacity_ten_percent_off_fails(self):
+        _, wrong = render("gumDemo-opacity.png", unit_distance=0.44)
+        ok, report = metrics.compare(wrong, self.baseline)
+        print("opacity unit distance +10% vs baseline:", report)
+        self.assertFalse(ok, "a transfer function 10% less opaque must fail: " + report)
+
+    def test_other_mesh_resolution_fails(self):
+        _, wrong = render("gumDemo-coarse.png", cells=10000)
+        ok, report = metrics.compare(wrong, self.baseline)
+        print("half the cells vs baseline:", report)
+        self.assertFalse(ok, "a mesh of half the resolution must fail: " + report)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
