@@ -36,6 +36,8 @@ target_compile_features(gumCore PUBLIC cxx_std_17)
 set_target_properties(gumCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(gumCore PRIVATE -Wall -Wextra)
+  # generated meshes must not depend on whether the compiler fuses multiply-adds
+  set_source_files_properties(gum/Generators.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
 if (BUILD_TESTING)

@@ -84,7 +84,7 @@ struct BoundarySurface
   Index faces = 0;
   Index vertices = 0;
   Index edges = 0;
-  Index edgesNotShardByTwo = 0; ///< a closed 2-manifold surface has none
+  Index edgesNotSharedByTwo = 0; ///< a closed 2-manifold surface has none
   Index components = 0;         ///< connected through shared edges
   double area = 0.0;
   std::vector<char> onBoundary; ///< per point
@@ -166,8 +166,8 @@ BoundarySurface CheckMesh(const TetMeshData& m, const std::string& what)
       const Index a = v[j], c = v[(j + 1) % 3];
       edgeFaces[{ std::min(a, c), std::max(a, c) }].push_back(f);
     }
-    b.area += 0.5 *
-      glm::length(glm::cross(mesh.Point(v[1]) - mesh.Point(v[0]), mesh.Point(v[2]) - mesh.Point(v[0])));
+    const glm::dvec3 p0 = mesh.Point(v[0]);
+    b.area += 0.5 * glm::length(glm::cross(mesh.Point(v[1]) - p0, mesh.Point(v[2]) - p0));
   }
   b.vertices = Index(std::count(b.onBoundary.begin(), b.onBoundary.end(), 1));
   b.edges = Index(edgeFaces.size());
@@ -177,7 +177,7 @@ BoundarySurface CheckMesh(const TetMeshData& m, const std::string& what)
   {
     if (e.second.size() != 2)
     {
-      ++b.edgesNotShardByTwo;
+      ++b.edgesNotSharedByTwo;
     }
     for (std::size_t k = 1; k < e.second.size(); ++k)
     {
@@ -188,7 +188,7 @@ BoundarySurface CheckMesh(const TetMeshData& m, const std::string& what)
   {
     b.components += FindRoot(parent, f) == f ? 1 : 0;
   }
-  EXPECT_EQ(b.edgesNotShardByTwo, 0)
+  EXPECT_EQ(b.edgesNotSharedByTwo, 0)
     << "the boundary must be a closed 2-manifold surface (each boundary edge in two faces)";
   return b;
 }
@@ -445,11 +445,13 @@ TEST(Generators, TrefoilTube)
           const double d = DistanceToTrefoil(Point(m, p));
           if (b.onBoundary[p])
           {
-            ASSERT_NEAR(d, TubeRadius, 1e-6) << what << ": surface vertex " << p << " is on the tube";
+            ASSERT_NEAR(d, TubeRadius, 1e-6)
+              << what << ": surface vertex " << p << " is on the tube";
           }
           else
           {
-            ASSERT_LT(d, TubeRadius * (1 - 1e-3)) << what << ": vertex " << p << " is inside the tube";
+            ASSERT_LT(d, TubeRadius * (1 - 1e-3))
+              << what << ": vertex " << p << " is inside the tube";
           }
         }
       }

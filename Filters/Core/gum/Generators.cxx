@@ -162,8 +162,8 @@ void EmitFiveTets(const Index ids[8], bool odd, bool leftHanded, std::vector<std
  * with jitter <= 0.25 a vertex and the opposite face then close in by at most about one altitude
  * even in thin cells (the trefoil's O-grid corners); in the cube-shaped voxels the shortest edge
  * is the smaller of the two. Then, as a guarantee rather than a hope, any cell that is no longer
- * strictly positive (exact Orient3D) gets its four points put back; this repeats until no such
- * cell is left (it ends: with every point back the mesh is the valid unjittered one).
+ * strictly positive (exact Orient3D) gets its four points put back; this repeats until no point
+ * moves back any more (so with a valid unjittered mesh no non-positive cell is left).
  */
 void JitterPoints(TetMeshData& mesh, const std::vector<char>& movable, std::uint64_t seed,
   double jitter)
@@ -228,21 +228,24 @@ void JitterPoints(TetMeshData& mesh, const std::vector<char>& movable, std::uint
         bad[t] = Orient3D(point(v[0]), point(v[1]), point(v[2]), point(v[3])) <= 0 ? 1 : 0;
       }
     });
-    bool any = false;
+    bool restored = false; // stop once nothing changes (even if a cell was bad to begin with)
     for (Index t = 0; t < nc; ++t)
     {
       if (!bad[t])
       {
         continue;
       }
-      any = true;
       for (int k = 0; k < 4; ++k)
       {
         const std::int64_t p = tets[4 * t + k];
-        std::copy(original.begin() + 3 * p, original.begin() + 3 * p + 3, xyz.begin() + 3 * p);
+        for (int c = 0; c < 3; ++c)
+        {
+          restored = restored || xyz[3 * p + c] != original[3 * p + c];
+          xyz[3 * p + c] = original[3 * p + c];
+        }
       }
     }
-    if (!any)
+    if (!restored)
     {
       return;
     }
@@ -714,7 +717,8 @@ Status GenerateHeatSink(const GeneratorOptions& options, TetMeshData& out)
         }
         for (int c = 0; c < 8; ++c)
         {
-          ids[c] = id[(i + HexCorner[c][0]) + nx * ((j + HexCorner[c][1]) + ny * (k + HexCorner[c][2]))];
+          const Index gi = i + HexCorner[c][0], gj = j + HexCorner[c][1], gk = k + HexCorner[c][2];
+          ids[c] = id[gi + nx * (gj + ny * gk)];
         }
         EmitFiveTets(ids, ((i + j + k) & 1) != 0, false, out.tets);
       }

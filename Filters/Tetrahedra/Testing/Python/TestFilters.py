@@ -137,6 +137,26 @@ class TestTetrahedralize(unittest.TestCase):
         self.assertEqual(p.GetNumberOfBoundaryFaces(), 2 * 2 * (4 * 3 + 4 * 3 + 3 * 3))
         self.assertTrue(p.GetIsConvex())
 
+    def test_real_hexahedral_mesh(self):
+        # Data/hexbeam.vtk (from PyVista's examples): 2 x 2 x 10 hexahedra, a 1 x 1 x 5 beam
+        import os
+        from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
+        here = os.path.dirname(os.path.abspath(__file__))
+        r = vtkUnstructuredGridReader()
+        r.SetFileName(os.path.join(here, "..", "..", "..", "..", "Data", "hexbeam.vtk"))
+        r.Update()
+        beam = r.GetOutput()
+        self.assertEqual(beam.GetNumberOfCells(), 40)
+        f, out = self.run_filter(beam)
+        self.assertEqual(out.GetNumberOfCells(), 6 * 40)
+        self.assertAlmostEqual(total_volume(out), total_volume(beam), places=9)
+        self.assertAlmostEqual(total_volume(out), 5.0, places=9)
+        p = properties(out)
+        self.assertEqual(p.GetNumberOfBoundaryFaces(), 2 * (2 * 4 + 4 * 20), "no cracks")
+        self.assertTrue(p.GetIsConvex())
+        self.assertEqual(out.GetCellData().GetNumberOfArrays(), beam.GetCellData().GetNumberOfArrays() + 1,
+                         "cell data copied, plus gumOriginalCellId")
+
     def test_mixed_zoo(self):
         # a hexahedron with a pyramid on top and a wedge on its +x side
         coords = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1),

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Plots the benchmark CSVs of Documentation/benchmarks/ into PNGs next to them.
+
+    usage: plot_benchmarks.py DIR   (reads mesh_model.csv and filters_vs_vtk.csv)
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def plot_mesh_model(rows, out):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for mesh in sorted({r["mesh"] for r in rows}):
+        for stage in ("adjacency", "vertex_cells", "face_normals", "orientations_exact",
+                      "linear_functions"):
+            pts = sorted((int(r["cells"]), float(r["seconds"])) for r in rows
+                         if r["mesh"] == mesh and r["stage"] == stage)
+            if pts:
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o",
+                          linestyle="-" if mesh == "TrefoilTube" else "--",
+                          label="%s (%s)" % (stage, mesh))
+    ax.axhline(1.0, color="grey", linewidth=0.8)
+    ax.set_xlabel("tetrahedra")
+    ax.set_ylabel("seconds (median)")
+    ax.set_title("gum core mesh model: build time per table")
+    ax.legend(fontsize=6, ncol=2)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
+def plot_filters(rows, out):
+    tasks = ["adjacency", "tetrahedralize", "clean"]
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6))
+    for ax, task in zip(axes, tasks):
+        for method in sorted({r["method"] for r in rows if r["task"] == task}):
+            sel = [r for r in rows if r["task"] == task and r["method"] == method]
+            pts = sorted((int(r["cells"]), float(r["seconds"])) for r in sel)
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o", label=method)
+        ax.set_title(task)
+        ax.set_xlabel("output tetrahedra")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("seconds (median)")
+    fig.suptitle("gum filters vs. what a VTK user picks instead (same run, same data)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+
+
+def main(d):
+    mm = os.path.join(d, "mesh_model.csv")
+    fv = os.path.join(d, "filters_vs_vtk.csv")
+    if os.path.exists(mm):
+        plot_mesh_model(read(mm), os.path.join(d, "mesh_model.png"))
+    if os.path.exists(fv):
+        plot_filters(read(fv), os.path.join(d, "filters_vs_vtk.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "Documentation/benchmarks"))
