@@ -23,3 +23,9 @@ endfunction ()
 gum_add_python_test(Python.Import TestImport.py)
 gum_add_python_test(Python.BadInput TestBadInput.py)
 gum_add_python_test(Python.DemoImage TestDemoImage.py)
+
+# The core stays VTK-free (TTK's rule): any '#include <vtk...' under Filters/Core fails.
+add_test(NAME Core.NoVTKIncludes
+  COMMAND "${CMAKE_COMMAND}" "-DCORE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsVTKFree.cmake")
+set_tests_properties(Core.NoVTKIncludes PROPERTIES LABELS "Core")

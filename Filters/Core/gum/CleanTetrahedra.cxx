@@ -209,24 +209,56 @@ Status CleanTetrahedra(const TetMesh& mesh, const CleanOptions& options, CleanRe
     keptFrom.push_back(t);
   }
 
-  // duplicate cells: same sorted point set as an earlier cell
+  // duplicate cells: same sorted point set as an earlier cell. Bucket the cells by their
+  // smallest point id (counting sort, O(n + np)), then sort each small bucket by the other three.
   std::vector<char> drop(kept.size(), 0);
   if (options.removeDuplicateCells && kept.size() > 1)
   {
-    std::vector<std::pair<std::array<Index, 4>, Index>> keys(kept.size());
+    struct Key
+    {
+      std::array<Index, 3> rest;
+      Index cell;
+      bool operator<(const Key& o) const
+      {
+        return rest < o.rest || (rest == o.rest && cell < o.cell);
+      }
+    };
+    std::vector<Index> start(np + 1, 0);
+    std::vector<std::array<Index, 4>> sorted(kept.size());
     for (std::size_t c = 0; c < kept.size(); ++c)
     {
-      keys[c].first = kept[c];
-      std::sort(keys[c].first.begin(), keys[c].first.end());
-      keys[c].second = Index(c);
+      sorted[c] = kept[c];
+      std::sort(sorted[c].begin(), sorted[c].end());
+      ++start[sorted[c][0] + 1];
     }
-    std::sort(keys.begin(), keys.end());
-    for (std::size_t k = 1; k < keys.size(); ++k)
+    for (Index p = 0; p < np; ++p)
     {
-      if (keys[k].first == keys[k - 1].first)
+      start[p + 1] += start[p];
+    }
+    std::vector<Key> keys(kept.size());
+    {
+      std::vector<Index> cursor(start.begin(), start.end() - 1);
+      for (std::size_t c = 0; c < kept.size(); ++c)
       {
-        drop[std::size_t(keys[k].second)] = 1; // the later cell of an equal run
-        ++out.duplicateCells;
+        keys[cursor[sorted[c][0]]++] = { { sorted[c][1], sorted[c][2], sorted[c][3] }, Index(c) };
+      }
+    }
+    for (Index p = 0; p < np; ++p)
+    {
+      Key* b = keys.data() + start[p];
+      Key* e = keys.data() + start[p + 1];
+      if (e - b < 2)
+      {
+        continue;
+      }
+      std::sort(b, e);
+      for (Key* k = b + 1; k < e; ++k)
+      {
+        if (k->rest == (k - 1)->rest)
+        {
+          drop[std::size_t(k->cell)] = 1; // the later cell of an equal run
+          ++out.duplicateCells;
+        }
       }
     }
   }

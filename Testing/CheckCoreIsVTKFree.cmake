@@ -1,0 +1,15 @@
+# ctest -P script: fails when a file of the VTK-free core includes a VTK header.
+#   cmake -DCORE_DIR=<Filters/Core> -P CheckCoreIsVTKFree.cmake
+file(GLOB_RECURSE files "${CORE_DIR}/*.h" "${CORE_DIR}/*.cxx" "${CORE_DIR}/*.hxx")
+set(bad "")
+foreach (f IN LISTS files)
+  file(STRINGS "${f}" hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]vtk")
+  if (hits)
+    list(APPEND bad "${f}: ${hits}")
+  endif ()
+endforeach ()
+list(LENGTH files n)
+if (bad)
+  message(FATAL_ERROR "the core must not include VTK:\n${bad}")
+endif ()
+message(STATUS "checked ${n} core files: no VTK include")
