@@ -9,6 +9,7 @@
 //   clean           gumCleanTetrahedra            vs  vtkStaticCleanUnstructuredGrid on a mesh
 //                   with every point duplicated ("points" left; "degenerate" cells left)
 //   usage: gumBenchFiltersVsVTK [repeats=3] [maxCells=1000000]
+#include "BenchUtilities.h"
 #include "gumCleanTetrahedra.h"
 #include "gumMeshSource.h"
 #include "gumTetMeshAdapter.h"
@@ -37,26 +38,10 @@
 #include <string>
 #include <vector>
 
+using gumbench::TimeIt;
+
 namespace
 {
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double TimeIt(int repeats, const std::function<void()>& f)
-{
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r)
-  {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  return Median(t);
-}
-
 /// Boundary faces and inverted cells of a tet grid, by gum's exact tables (the referee).
 void Quality(vtkUnstructuredGrid* ug, long long& boundary, long long& inverted, long long& flat,
   long long& nonManifold)

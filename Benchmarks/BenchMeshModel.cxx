@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of the core mesh model (thesis D1-D3): time to build the face-neighbour table,
 // vertex->cell table, outward normals, exact orientations and linear functions, for generated
-// meshes of growing size. One CSV row per (mesh, cells, stage): median of `repeats` runs.
+// meshes of growing size (and the time to generate them). One CSV row per (mesh, cells, stage): median of `repeats` runs.
 //   usage: gumBenchMeshModel [repeats=5] [maxCells=1000000]
+#include "BenchUtilities.h"
 #include "gum/Generators.h"
 #include "gum/TetMesh.h"
 
@@ -14,34 +15,14 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double TimeIt(int repeats, const std::function<void()>& f)
-{
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r)
-  {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    const auto b = std::chrono::steady_clock::now();
-    t.push_back(std::chrono::duration<double>(b - a).count());
-  }
-  return Median(t);
-}
-} // namespace
+using gumbench::TimeIt;
 
 int main(int argc, char** argv)
 {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   std::printf("mesh,cells,points,stage,seconds,bytes_per_tet\n");
-  for (const char* name : { "SphereDistance", "TrefoilTube" })
+  for (const char* name : { "SphereDistance", "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL, 5000000LL })
     {
@@ -52,7 +33,12 @@ int main(int argc, char** argv)
       gum::GeneratorOptions options;
       options.targetCells = target;
       gum::TetMeshData data;
-      if (!gum::GenerateByName(name, options, data).HasResult())
+      bool generated = true;
+      const double generate = TimeIt(repeats, [&]() {
+        data = gum::TetMeshData();
+        generated = gum::GenerateByName(name, options, data).HasResult();
+      });
+      if (!generated)
       {
         std::fprintf(stderr, "generation of %s failed\n", name);
         return 1;
@@ -63,6 +49,7 @@ int main(int argc, char** argv)
           (long long)data.NumberOfPoints(), stage, s, bytes);
         std::fflush(stdout);
       };
+      row("generate", generate, 0.0);
       gum::TetMesh m = data.View();
       double s = TimeIt(repeats, [&]() { m = data.View(); m.BuildAdjacency(); });
       row("adjacency", s, double(m.MemoryInBytes()) / double(data.NumberOfCells()));

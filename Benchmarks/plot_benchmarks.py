@@ -20,13 +20,13 @@ def read(path):
 def plot_mesh_model(rows, out):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for mesh in sorted({r["mesh"] for r in rows}):
-        for stage in ("adjacency", "vertex_cells", "face_normals", "orientations_exact",
+        for stage in ("generate", "adjacency", "vertex_cells", "face_normals", "orientations_exact",
                       "linear_functions"):
             pts = sorted((int(r["cells"]), float(r["seconds"])) for r in rows
                          if r["mesh"] == mesh and r["stage"] == stage)
             if pts:
                 ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o",
-                          linestyle="-" if mesh == "TrefoilTube" else "--",
+                          linestyle={"TrefoilTube": "-", "SphereDistance": "--"}.get(mesh, ":"),
                           label="%s (%s)" % (stage, mesh))
     ax.axhline(1.0, color="grey", linewidth=0.8)
     ax.set_xlabel("tetrahedra")

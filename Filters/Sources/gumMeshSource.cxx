@@ -51,14 +51,10 @@ int gumMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   options.jitter = this->Jitter;
   gum::TetMeshData mesh;
   const gum::Status st = gum::GenerateByName(MeshNames[this->MeshType], options, mesh);
-  if (!st.HasResult())
+  const gumOutcome checked = gumCheckStatus(this, st, "Mesh generation");
+  if (checked != gumOutcome::Continue)
   {
-    vtkErrorMacro("Mesh generation failed: " << st.message);
-    return 0;
-  }
-  if (!st.IsOk())
-  {
-    vtkWarningMacro(<< st.message);
+    return gumRequestDataResult(checked);
   }
   this->UpdateProgress(0.7);
 

@@ -38,17 +38,11 @@ int gumCleanTetrahedra::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkWarningMacro("The input has no cells; the output is empty.");
-    return 1;
-  }
   gumTetMeshAdapter adapter;
-  std::string error;
-  if (!adapter.SetInput(input, error))
+  const gumOutcome prepared = gumPrepareTetrahedra(this, input, adapter);
+  if (prepared != gumOutcome::Continue)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return gumRequestDataResult(prepared);
   }
   gum::CleanOptions options;
   options.mergeTolerance = this->MergeTolerance;
@@ -61,18 +55,10 @@ int gumCleanTetrahedra::RequestData(
   gum::CleanResult result;
   gumProgressAdapter progress(this, 0.0, 0.8);
   const gum::Status st = gum::CleanTetrahedra(adapter.Mesh(), options, result, &progress);
-  if (st.code == gum::Status::Code::Aborted)
+  const gumOutcome checked = gumCheckStatus(this, st, "Cleaning");
+  if (checked != gumOutcome::Continue)
   {
-    return 1;
-  }
-  if (!st.HasResult())
-  {
-    vtkErrorMacro("Cleaning failed: " << st.message);
-    return 0;
-  }
-  if (!st.IsOk())
-  {
-    vtkWarningMacro(<< st.message);
+    return gumRequestDataResult(checked);
   }
 
   // points and point data

@@ -81,17 +81,11 @@ int gumMeshProperties::RequestData(
   this->IsConvex = false;
   this->NumberOfNonConvexEdges = this->NumberOfBoundaryFaces = 0;
   this->NumberOfComponents = this->NumberOfFoldedFaces = 0;
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkWarningMacro("The input has no cells; the output is empty.");
-    return 1;
-  }
   gumTetMeshAdapter adapter;
-  std::string error;
-  if (!adapter.SetInput(input, error))
+  const gumOutcome prepared = gumPrepareTetrahedra(this, input, adapter);
+  if (prepared != gumOutcome::Continue)
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    return gumRequestDataResult(prepared);
   }
   gum::ScalarView scalars;
   if (this->ComputeGradients)
@@ -111,18 +105,10 @@ int gumMeshProperties::RequestData(
   gum::MeshPropertiesResult r;
   gumProgressAdapter progress(this, 0.0, 0.8);
   const gum::Status st = gum::ComputeMeshProperties(adapter.Mesh(), scalars, options, r, &progress);
-  if (st.code == gum::Status::Code::Aborted)
+  const gumOutcome checked = gumCheckStatus(this, st, "Mesh analysis");
+  if (checked != gumOutcome::Continue)
   {
-    return 1;
-  }
-  if (!st.HasResult())
-  {
-    vtkErrorMacro("Mesh analysis failed: " << st.message);
-    return 0;
-  }
-  if (!st.IsOk())
-  {
-    vtkWarningMacro(<< st.message);
+    return gumRequestDataResult(checked);
   }
 
   output->ShallowCopy(input);

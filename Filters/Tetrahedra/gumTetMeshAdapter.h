@@ -75,6 +75,36 @@ private:
   std::vector<std::int64_t> Connectivity;
 };
 
+/// What RequestData does after a check: go on, stop with an empty output (return 1), or fail
+/// (return 0, after vtkErrorMacro).
+enum class gumOutcome
+{
+  Continue,
+  Empty,
+  Fail
+};
+
+/// The value RequestData returns for an outcome other than Continue.
+inline int gumRequestDataResult(gumOutcome outcome)
+{
+  return outcome == gumOutcome::Fail ? 0 : 1;
+}
+
+/**
+ * The common start of every filter that needs tetrahedra: an input without cells gives a warning
+ * and Empty; non-tetrahedral cells or point ids out of range give an error and Fail; otherwise the
+ * adapter's views are set and the result is Continue.
+ */
+GUMFILTERSTETRAHEDRA_EXPORT gumOutcome gumPrepareTetrahedra(
+  vtkAlgorithm* algorithm, vtkUnstructuredGrid* input, gumTetMeshAdapter& adapter);
+
+/**
+ * Reports a core status on `algorithm`: Error -> vtkErrorMacro "<what> failed: <message>" and
+ * Fail; Warning -> vtkWarningMacro and Continue; Aborted -> Empty; Ok -> Continue.
+ */
+GUMFILTERSTETRAHEDRA_EXPORT gumOutcome gumCheckStatus(
+  vtkAlgorithm* algorithm, const gum::Status& status, const char* what);
+
 /// A vtkCellArray of tetrahedra from 4 point ids per cell.
 GUMFILTERSTETRAHEDRA_EXPORT vtkSmartPointer<vtkCellArray> gumMakeTetCells(const std::vector<gum::Index>& tets);
 

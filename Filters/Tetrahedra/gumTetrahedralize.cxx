@@ -130,18 +130,10 @@ int gumTetrahedralize::RequestData(
     st = gum::TetrahedralizeStructured(pointView, dims,
       this->HexSplit == FIVE_TETS ? gum::HexSplit::Five : gum::HexSplit::Six, result, &progress);
   }
-  if (st.code == gum::Status::Code::Aborted)
+  const gumOutcome checked = gumCheckStatus(this, st, "Tetrahedralization");
+  if (checked != gumOutcome::Continue)
   {
-    return 1; // empty output; the pipeline knows it was aborted
-  }
-  if (!st.HasResult())
-  {
-    vtkErrorMacro("Tetrahedralization failed: " << st.message);
-    return 0;
-  }
-  if (!st.IsOk())
-  {
-    vtkWarningMacro(<< st.message);
+    return gumRequestDataResult(checked);
   }
   this->NumberOfReorientedCells = result.reorientedCells;
   this->NumberOfDroppedCells = result.skippedCells + result.unsupportedCells;

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -772,20 +771,3 @@ TEST(Generators, ByName)
 
 // Not run by default (seconds in Release, much longer in Debug): the 5 M-cell meshes.
 // Run with --gtest_also_run_disabled_tests --gtest_filter='Generators.DISABLED_*'.
-TEST(Generators, DISABLED_FiveMillionCells)
-{
-  for (const NamedGenerator& g : SizedGenerators())
-  {
-    for (const double jitter : { 0.0, 0.25 })
-    {
-      const auto start = std::chrono::steady_clock::now();
-      const TetMeshData m = Make(g.generate, 5000000, jitter, 1);
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cout << g.name << " jitter " << jitter << ": " << m.NumberOfCells() << " cells, "
-                << m.NumberOfPoints() << " points in " << seconds << " s" << std::endl;
-      EXPECT_GT(m.NumberOfCells(), 5000000 / 1.5) << g.name << ": within a factor 1.5";
-      EXPECT_LT(m.NumberOfCells(), 5000000 * 1.5) << g.name << ": within a factor 1.5";
-    }
-  }
-}

@@ -279,5 +279,43 @@ class TestMeshProperties(unittest.TestCase):
         self.assertNotEqual(pa, [c.GetPoint(i) for i in range(c.GetNumberOfPoints())])
 
 
+class TestProgressAndAbort(unittest.TestCase):
+    """ParaView's progress bar and abort button: UpdateProgress events and AbortExecute."""
+
+    def make(self):
+        src = gum.gumMeshSource()
+        src.SetMeshType(gum.gumMeshSource.SPHERE_DISTANCE)
+        src.SetTargetNumberOfCells(200000)
+        src.Update()
+        return src.GetOutput()
+
+    def test_progress_moves(self):
+        mesh = self.make()
+        for cls in (gum.gumCleanTetrahedra, gum.gumMeshProperties, gum.gumTetrahedralize):
+            f = cls()
+            f.SetInputData(mesh)
+            seen = []
+            f.AddObserver("ProgressEvent", lambda o, e: seen.append(o.GetProgress()))
+            f.Update()
+            inner = sorted({p for p in seen if 0.0 < p < 1.0})
+            self.assertGreaterEqual(len(inner), 2, "%s reports progress: %r" % (cls.__name__, seen))
+            self.assertEqual(seen, sorted(seen), "progress never goes back")
+            self.assertEqual(seen[-1], 1.0)
+
+    def test_abort_stops_with_empty_output(self):
+        mesh = self.make()
+        for cls in (gum.gumCleanTetrahedra, gum.gumMeshProperties, gum.gumTetrahedralize):
+            f = cls()
+            f.SetInputData(mesh)
+
+            def stop(o, e):
+                if 0.0 < o.GetProgress() < 1.0:
+                    o.SetAbortExecute(1)
+            f.AddObserver("ProgressEvent", stop)
+            f.Update()
+            self.assertEqual(f.GetOutput().GetNumberOfCells(), 0,
+                             "%s stops when asked and leaves an empty output" % cls.__name__)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
