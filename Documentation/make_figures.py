@@ -417,7 +417,7 @@ def fig_tetrahedralize():
         panels.append((ren, label, tets.GetNumberOfCells(), props.GetNumberOfBoundaryFaces(),
                        props.GetIsConvex(), field(tets, "gumReorientedCells")))
     for ren, label, nt, nbf, convex, reoriented in panels:
-        set_camera(ren, (3.0, -6.0, 6.0), (1.2, 0.3, 1.0), zoom=1.3)
+        set_camera(ren, (3.0, -6.0, 6.0), (1.2, 0.3, 1.0), zoom=1.2)
         add_text_top(ren, win, "%s: %d hexahedra -> %d tets" % (label, nhex, nt))
         add_text(ren, "alternating 5-tet split (structured only)" if label == "FIVE_TETS" else
                  "global-id rule (as for unstructured hexahedra)", y=380, size=13)
@@ -455,88 +455,99 @@ def clean(data, **kw):
     return c.GetOutput()
 
 
+def hole_triangles(boundary, box=1.0):
+    """The triangles of a boundary surface (port 1 of gumMeshProperties) that are not on the
+    faces of the cube [-box, box]^3: the surfaces of holes inside the mesh."""
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    pts = numpy_support.vtk_to_numpy(boundary.GetPoints().GetData())
+    tris = numpy_support.vtk_to_numpy(boundary.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    on_face = np.zeros(len(tris), bool)
+    for axis in range(3):
+        for side in (-box, box):
+            on_face |= np.all(pts[tris][:, :, axis] == side, axis=1)
+    inner = tris[~on_face]
+    cells = vtkCellArray()
+    for t in inner:
+        cells.InsertNextCell(3, [int(v) for v in t])
+    poly = vtkPolyData()
+    poly.SetPoints(boundary.GetPoints())
+    poly.SetPolys(cells)
+    return poly, len(inner)
+
+
 def fig_clean():
     src = mesh_source(gum.gumMeshSource.SPHERE_DISTANCE, 6000, jitter=0.25, seed=3)
     mesh = src.GetOutput()
     n = mesh.GetNumberOfCells()
     q = normalised_volume(mesh)
-    qa = numpy_support.numpy_to_vtk(q, deep=1)
-    qa.SetName("q")
-    mesh.GetCellData().AddArray(qa)
-    tol = 0.15
+    tol = 0.2
     removed = int(np.count_nonzero(q <= tol))
     out_default = clean(mesh)
     out_tol = clean(mesh, DegenerateTolerance=tol)
     assert out_default.GetNumberOfCells() == n, "a jittered generator mesh must be clean"
     assert field(out_tol, "gumDegenerateCells") == removed, (field(out_tol, "gumDegenerateCells"),
                                                              removed)
-    props = gum.gumMeshProperties()
-    props.SetInputData(out_tol)
-    props.ComputeGradientsOff()
-    props.Update()
-    holes_faces = props.GetNumberOfBoundaryFaces()
-    props0 = gum.gumMeshProperties()
-    props0.SetInputData(mesh)
-    props0.ComputeGradientsOff()
-    props0.Update()
+    stats = []
+    for data in (out_default, out_tol):
+        props = gum.gumMeshProperties()
+        props.SetInputData(data)
+        props.ComputeGradientsOff()
+        props.Update()
+        stats.append((props.GetNumberOfBoundaryFaces(),
+                      field(props.GetOutput(), "gumNumberOfBoundarySurfaces"),
+                      int(props.GetIsConvex()), props))
+    holes, nholes = hole_triangles(stats[1][3].GetBoundaryOutput())
 
-    # left: a half of the cube, cells coloured by q; right: what DegenerateTolerance removes
-    win = make_window(480, 430)
+    # left: the cleaned mesh's boundary: the cube (translucent) and the holes (cyan)
+    win = make_window(420, 400)
+    win.SetAlphaBitPlanes(1)
+    win.SetMultiSamples(0)
     ren = add_renderer(win, (0, 0, 1, 1))
-    plane = vtkPlane()
-    plane.SetOrigin(0, 0.05, 0)
-    plane.SetNormal(0, 1, 0)
-    half = vtkExtractGeometry()
-    half.SetInputData(mesh)
-    half.SetImplicitFunction(plane)
-    half.ExtractInsideOn()
-    half.ExtractBoundaryCellsOff()
-    half.Update()
-    lut = colormap_lut("magma", 0.0, 1.0)
-    ren.AddActor(surface_actor(half.GetOutput(), scalars="q", lut=lut, cell_scalars=True,
-                               edges=True, edge_color=(0.3, 0.3, 0.3)))
-    bad = vtkThreshold()
-    bad.SetInputData(mesh)
-    bad.SetInputArrayToProcess(0, 0, 0, 1, "q")  # cell data
-    bad.SetLowerThreshold(-1.0)
-    bad.SetUpperThreshold(tol)
-    bad.SetThresholdFunction(vtkThreshold.THRESHOLD_BETWEEN)
-    bad.Update()
-    ba = surface_actor(bad.GetOutput(), color=(0.1, 0.85, 1.0))
-    ren.AddActor(ba)
-    set_camera(ren, (3.2, -5.0, 2.6), (0, 0, 0), zoom=1.35)
+    ren.SetUseDepthPeeling(1)
+    ren.SetMaximumNumberOfPeels(16)
+    cube = vtkGeometryFilter()
+    cube.SetInputData(out_tol)
+    cube.Update()
+    ren.AddActor(poly_actor(cube.GetOutput(), (0.6, 0.6, 0.65), opacity=0.12))
+    ren.AddActor(poly_actor(holes, (0.05, 0.75, 0.95)))
+    set_camera(ren, (3.2, -5.0, 2.6), (0, 0, 0), zoom=1.15)
     left = window_to_array(win)
 
     fig = plt.figure(figsize=(8.0, 4.3))
-    ax0 = fig.add_axes([0.0, 0.0, 0.53, 0.88])
+    ax0 = fig.add_axes([0.0, 0.0, 0.5, 0.86])
     ax0.imshow(left)
     ax0.set_axis_off()
-    ax0.set_title("jittered SphereDistance (%d tets), y < 0.05 half:\n"
-                  "cells coloured by q; cyan = the %d cells with q <= %.2f" % (n, removed, tol),
-                  fontsize=9.5)
-    ax1 = fig.add_axes([0.61, 0.15, 0.36, 0.68])
+    fig.text(0.25, 0.975, "after DegenerateTolerance = %.2f" % tol, ha="center", va="top",
+             fontsize=11, weight="bold")
+    fig.text(0.25, 0.915, "boundary of the output (gumMeshProperties port 1):\n"
+             "cube translucent, cyan = %d triangles of internal holes" % nholes,
+             ha="center", va="top", fontsize=9)
+    ax1 = fig.add_axes([0.6, 0.4, 0.37, 0.47])
     bins = np.linspace(0, 1, 41)
     src0 = mesh_source(gum.gumMeshSource.SPHERE_DISTANCE, 6000, jitter=0.0)
     q0 = normalised_volume(src0.GetOutput())
-    ax1.hist(q0, bins=bins, color="#999999", alpha=0.6, label="no jitter")
+    ax1.hist(q0, bins=bins, color="#999999", alpha=0.6, label="jitter 0")
     ax1.hist(q, bins=bins, color="#b5446e", alpha=0.75, label="jitter 0.25")
     ax1.axvline(tol, color="#1aa7c9", linewidth=2, label="tolerance %.2f" % tol)
-    ax1.set_xlabel("normalised volume q = 6$\\sqrt{2}$|V| / L$_{max}^3$")
-    ax1.set_ylabel("cells")
+    ax1.set_xlabel("q = 6$\\sqrt{2}$ |V| / L$_{max}^3$", fontsize=9)
+    ax1.set_ylabel("cells", fontsize=9)
+    ax1.tick_params(labelsize=8)
     ax1.legend(fontsize=8, loc="upper left")
-    ax1.set_title("gumCleanTetrahedra, same mesh:", fontsize=9.5)
-    fig.text(0.61, 0.012,
-             "default (1e-12): %d -> %d cells, %d boundary faces\n"
-             "tolerance %.2f: %d -> %d cells (gumDegenerateCells = %d),\n"
-             "%d boundary faces: removed slivers leave holes" %
-             (n, out_default.GetNumberOfCells(), props0.GetNumberOfBoundaryFaces(), tol, n,
-              out_tol.GetNumberOfCells(), field(out_tol, "gumDegenerateCells"), holes_faces),
+    fig.text(0.75, 0.975, "normalised volume of %d tets" % n, ha="center", va="top",
+             fontsize=11, weight="bold")
+    fig.text(0.75, 0.915, "SphereDistance, jitter 0.25 (seed 3); q computed in numpy",
+             ha="center", va="top", fontsize=9)
+    (bf0, bs0, cv0, _), (bf1, bs1, cv1, _) = stats
+    fig.text(0.56, 0.03,
+             "gumCleanTetrahedra on this mesh:\n"
+             "  DegenerateTolerance 1e-12 (default): %d -> %d cells\n"
+             "  DegenerateTolerance %.2f: %d -> %d cells\n"
+             "  (gumDegenerateCells = %d); boundary faces\n"
+             "  %d -> %d, boundary surfaces %d -> %d,\n"
+             "  gumIsConvex %d -> %d: the removed cells leave holes" %
+             (n, out_default.GetNumberOfCells(), tol, n, out_tol.GetNumberOfCells(),
+              field(out_tol, "gumDegenerateCells"), bf0, bf1, bs0, bs1, cv0, cv1),
              fontsize=8.5, va="bottom")
-    fig.text(0.53, 0.06, "q", fontsize=9)
-    cax = fig.add_axes([0.535, 0.12, 0.012, 0.6])
-    cb = matplotlib.colorbar.ColorbarBase(cax, cmap=plt.get_cmap("magma"),
-                                          norm=matplotlib.colors.Normalize(0, 1))
-    cb.ax.tick_params(labelsize=7)
     return save_figure(fig, "clean.png")
 
 
@@ -645,7 +656,7 @@ def fig_mesh_properties():
         else:
             ren2.AddActor(poly_actor(g, (0.95, 0.6, 0.1), opacity=1.0))
     ren2.AddActor(line_actor(lines2, (0.85, 0.1, 0.1), 0.018))
-    set_camera(ren2, (9.0, -7.5, 7.0), (2.0, 2.0, 1.2), zoom=1.35)
+    set_camera(ren2, (10.0, -8.0, 8.0), (2.0, 2.0, 1.2), zoom=1.05)
     surfaces = field(props2.GetOutput(), "gumNumberOfBoundarySurfaces")
     add_text_top(ren2, win, "HeatSink: outer surface + internal cavity")
     add_text(ren2, "%d tets, %d boundary surfaces (cavity: orange),\n%d reflex edges (red), "
@@ -660,18 +671,21 @@ def fig_mesh_properties():
 
 def fig_generators():
     win = make_window(800, 500)
+    # (type, title, target cells, cut (plane normal, origin) or None, camera position, focal
+    #  point, view up, zoom, colour map, log scale)
     specs = [
-        (gum.gumMeshSource.SPHERE_DISTANCE, "SphereDistance (0)", 3000,
-         ((0, -1, 0), (0, 0.0, 0)), (3.0, -5.0, 3.0), (0, 0, 0), (0, 0, 1), 1.3, "viridis"),
+        (gum.gumMeshSource.SPHERE_DISTANCE, "SphereDistance (0)", 10000,
+         ((0, -1, 0), (0, 0.0, 0)), (2.2, -5.0, 2.2), (0, 0, 0), (0, 0, 1), 1.05, "viridis",
+         False),
         (gum.gumMeshSource.TREFOIL_TUBE, "TrefoilTube (1)", 6000, None,
-         (0.0, -2.0, 10.0), (0, -0.4, 0), (0, 1, 0), 1.25, "viridis"),
-        (gum.gumMeshSource.HEAT_SINK, "HeatSink (2)", 3000, ((0, 1, 0), (0, 2.0, 0)),
-         (9.0, -7.5, 6.0), (2, 2, 1.2), (0, 0, 1), 1.3, "inferno"),
+         (0.0, -2.0, 10.0), (0, -0.4, 0), (0, 1, 0), 1.2, "viridis", False),
+        (gum.gumMeshSource.HEAT_SINK, "HeatSink (2)", 6000, ((0, 1, 0), (0, 2.0, 0)),
+         (7.5, 10.5, 5.5), (2, 2, 1.3), (0, 0, 1), 0.95, "inferno", True),
         (gum.gumMeshSource.THREE_TET_CYCLE, "ThreeTetCycle (3)", 1, None,
-         (0.4, -1.2, 5.0), (0, 0.2, 0.5), (0, 1, 0), 1.2, "viridis"),
+         (0.4, -1.2, 5.0), (0, 0.2, 0.5), (0, 1, 0), 1.1, "viridis", False),
     ]
     viewports = [(0, 0.5, 0.5, 1), (0.5, 0.5, 1, 1), (0, 0, 0.5, 0.5), (0.5, 0, 1, 0.5)]
-    for (kind, title, cells, cut, pos, focal, up, zoom, cmap), vp in zip(specs, viewports):
+    for (kind, title, cells, cut, pos, focal, up, zoom, cmap, log), vp in zip(specs, viewports):
         src = mesh_source(kind, cells)
         mesh = src.GetOutput()
         scalars = mesh.GetPointData().GetScalars()
@@ -693,14 +707,15 @@ def fig_generators():
             # vtkPlane's inside is its negative side: normal (0, -1, 0) keeps y > origin
             note = ", cells with y %s %g" % (">" if cut[0][1] < 0 else "<", cut[1][1])
         lut = colormap_lut(cmap, lo, hi)
+        if log:
+            lut.SetScaleToLog10()
         ren.AddActor(surface_actor(shown, scalars=scalars.GetName(), lut=lut,
                                    edges=kind != gum.gumMeshSource.TREFOIL_TUBE,
-                                   edge_color=(0.2, 0.2, 0.2)))
-        if kind == gum.gumMeshSource.TREFOIL_TUBE:
-            ren.AddActor(surface_actor(shown, scalars=scalars.GetName(), lut=lut))
+                                   edge_color=(0.25, 0.25, 0.25)))
         set_camera(ren, pos, focal, up=up, zoom=zoom)
         add_text_top(ren, win, "%s: %d tets%s" % (title, mesh.GetNumberOfCells(), note), size=13)
-        add_text(ren, "%s  %.3g .. %.3g" % (scalars.GetName(), lo, hi), size=12)
+        add_text(ren, "%s %.3g .. %.3g%s" % (scalars.GetName(), lo, hi,
+                                            " (log colour scale)" if log else ""), size=12)
     return save_window(win, "generators.png")
 
 

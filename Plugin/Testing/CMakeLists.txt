@@ -15,3 +15,17 @@ foreach (exe IN ITEMS pvbatch pvpython)
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback"
     TIMEOUT 300)
 endforeach ()
+
+# client/server: pvpython drives a pvserver that loads the plugin (private network namespace)
+find_program(GUM_PVSERVER NAMES pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
+if (GUM_PVPYTHON AND GUM_PVSERVER)
+  add_test(NAME Plugin.ClientServer
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh"
+            "${GUM_PVPYTHON}" "${GUM_PVSERVER}" "$<TARGET_FILE:gumPlugin>")
+  set_tests_properties(Plugin.ClientServer PROPERTIES
+    LABELS "gum;ParaView"
+    PASS_REGULAR_EXPRESSION "(\n|^)OK"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback"
+    SKIP_RETURN_CODE 125
+    TIMEOUT 180)
+endif ()
