@@ -8,6 +8,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
@@ -127,8 +128,19 @@ int gumTetrahedralize::RequestData(
   }
   else
   {
+    // blanked cells (the HIDDENCELL bit of the ghost array, e.g. PLOT3D iblank) are skipped
+    std::vector<std::uint8_t> mask;
+    if (vtkUnsignedCharArray* ghosts = input->GetCellData()->GetGhostArray())
+    {
+      mask.resize(std::size_t(input->GetNumberOfCells()));
+      for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+      {
+        mask[std::size_t(c)] = (ghosts->GetValue(c) & vtkDataSetAttributes::HIDDENCELL) ? 0 : 1;
+      }
+    }
     st = gum::TetrahedralizeStructured(pointView, dims,
-      this->HexSplit == FIVE_TETS ? gum::HexSplit::Five : gum::HexSplit::Six, result, &progress);
+      this->HexSplit == FIVE_TETS ? gum::HexSplit::Five : gum::HexSplit::Six, result, &progress,
+      mask.empty() ? nullptr : mask.data());
   }
   const gumOutcome checked = gumCheckStatus(this, st, "Tetrahedralization");
   if (checked != gumOutcome::Continue)

@@ -13,7 +13,8 @@
  * through its smallest point id: 6 tets per hexahedron, 3 per wedge, 2 per pyramid); structured
  * grids use the alternating five-tet split of the thesis (HexSplit = FIVE_TETS, default) or the
  * global-id rule (SIX_TETS). Either way neighbouring cells agree on every shared face, so the
- * result has no cracks. Left-handed cells are reoriented (counted in field data
+ * result has no cracks. Blanked cells of structured inputs (HIDDENCELL in the ghost array) are
+ * skipped. Left-handed cells are reoriented (counted in field data
  * "gumReorientedCells"); see Documentation/algorithms/tetrahedralize.md.
  *
  * Kraus 2003, §2.6 and §4.1 (Blunt Fin: 39x31x31 hexahedra x 5 = 187,395 tets).
@@ -49,7 +50,8 @@ public:
   vtkGetMacro(HexSplit, int);
   ///@}
 
-  /// Statistics of the last execution.
+  /// Statistics of the last execution: left-handed cells flipped; cells dropped (lower
+  /// dimension, unsupported type, or blanked).
   vtkGetMacro(NumberOfReorientedCells, vtkIdType);
   vtkGetMacro(NumberOfDroppedCells, vtkIdType);
 

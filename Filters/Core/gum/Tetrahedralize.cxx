@@ -247,7 +247,7 @@ Status TetrahedralizeCells(const PointView& points, const CellArrayView& cells,
 }
 
 Status TetrahedralizeStructured(const PointView& points, const int dims[3], HexSplit split,
-  TetrahedralizeResult& out, ProgressVisitor* progress)
+  TetrahedralizeResult& out, ProgressVisitor* progress, const std::uint8_t* cellMask)
 {
   out = TetrahedralizeResult();
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
@@ -279,6 +279,11 @@ Status TetrahedralizeStructured(const PointView& points, const int dims[3], HexS
     {
       for (Index i = 0; i + 1 < nx; ++i, ++c)
       {
+        if (cellMask && !cellMask[c])
+        {
+          ++out.skippedCells;
+          continue;
+        }
         const Index p0 = i + nx * (j + ny * k);
         const Index ids[8] = { p0, p0 + 1, p0 + 1 + nx, p0 + nx, p0 + nx * ny, p0 + 1 + nx * ny,
           p0 + 1 + nx + nx * ny, p0 + nx + nx * ny };

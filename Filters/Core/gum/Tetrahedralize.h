@@ -82,10 +82,13 @@ Status TetrahedralizeCells(const PointView& points, const CellArrayView& cells,
 
 /**
  * Tetrahedralizes a structured grid of nx * ny * nz points (point id i + nx * (j + ny * k)).
- * Every dimension must be at least 2.
+ * Every dimension must be at least 2. `cellMask`, when given, has one entry per cell (cell id
+ * i + (nx-1) * (j + (ny-1) * k)); cells whose entry is 0 (blanked) are skipped and counted in
+ * `skippedCells`.
  */
 Status TetrahedralizeStructured(const PointView& points, const int dims[3], HexSplit split,
-  TetrahedralizeResult& out, ProgressVisitor* progress = nullptr);
+  TetrahedralizeResult& out, ProgressVisitor* progress = nullptr,
+  const std::uint8_t* cellMask = nullptr);
 
 } // namespace gum
 

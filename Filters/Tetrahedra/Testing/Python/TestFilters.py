@@ -109,6 +109,40 @@ class TestTetrahedralize(unittest.TestCase):
         ref.Update()
         self.assertAlmostEqual(total_volume(out), total_volume(ref.GetOutput()), delta=0.05)
 
+    def test_blanked_cells_are_skipped(self):
+        sg = curvilinear()
+        sg.BlankCell(0)
+        sg.BlankCell(5)
+        f, out = self.run_filter(sg)
+        self.assertEqual(out.GetNumberOfCells(), 5 * (3 * 8 * 2 - 2))
+        self.assertEqual(f.GetNumberOfDroppedCells(), 2)
+        ids = out.GetCellData().GetArray("gumOriginalCellId")
+        kept = {int(ids.GetValue(i)) for i in range(ids.GetNumberOfTuples())}
+        self.assertNotIn(0, kept)
+        self.assertNotIn(5, kept)
+
+    def test_32bit_cell_storage(self):
+        # a grid whose vtkCellArray stores 32-bit ids goes through the adapter's copy path
+        from vtkmodules.vtkCommonDataModel import vtkCellArray
+        src = gum.gumMeshSource()
+        src.SetMeshType(gum.gumMeshSource.TREFOIL_TUBE)
+        src.SetTargetNumberOfCells(3000)
+        src.Update()
+        mesh = src.GetOutput()
+        cells32 = vtkCellArray()
+        cells32.Use32BitStorage()
+        for c in range(mesh.GetNumberOfCells()):
+            cells32.InsertNextCell(4, [mesh.GetCell(c).GetPointId(k) for k in range(4)])
+        self.assertFalse(cells32.IsStorage64Bit())
+        ug = vtkUnstructuredGrid()
+        ug.SetPoints(mesh.GetPoints())
+        ug.SetCells(VTK_TETRA, cells32)
+        ug.GetPointData().SetScalars(mesh.GetPointData().GetScalars())
+        a, b = properties(mesh), properties(ug)
+        self.assertEqual(a.GetNumberOfBoundaryFaces(), b.GetNumberOfBoundaryFaces())
+        self.assertEqual(a.GetNumberOfNonConvexEdges(), b.GetNumberOfNonConvexEdges())
+        self.assertFalse(b.GetIsConvex())
+
     def test_unstructured_shuffled_hexahedra(self):
         # hexahedra with randomly relabelled points: diagonals must still agree
         nx, ny, nz = 5, 4, 4
