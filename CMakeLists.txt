@@ -63,14 +63,16 @@ endif ()
 add_subdirectory(Filters/Core)
 
 # ---- VTK modules -----------------------------------------------------------------------------
-set(gum_module_files
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Tetrahedra/vtk.module"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Sources/vtk.module")
+# every Filters/<Topic>/vtk.module and Rendering/<Topic>/vtk.module is a gum module
+file(GLOB gum_module_files CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/*/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/*/vtk.module")
 vtk_module_scan(
   MODULE_FILES     ${gum_module_files}
-  REQUEST_MODULES  gum::FiltersTetrahedra gum::FiltersSources
+  WANT_BY_DEFAULT  ON
   PROVIDES_MODULES gum_modules
   ENABLE_TESTS     "${BUILD_TESTING}")
+message(STATUS "gum: modules ${gum_modules}")
 vtk_module_build(
   MODULES             ${gum_modules}
   INSTALL_EXPORT      gum

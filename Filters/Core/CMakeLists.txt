@@ -19,13 +19,9 @@ if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   endif ()
 endif ()
 
-set(gum_core_sources
-  gum/CleanTetrahedra.cxx
-  gum/Generators.cxx
-  gum/MeshProperties.cxx
-  gum/Predicates.cxx
-  gum/Tetrahedralize.cxx
-  gum/TetMesh.cxx)
+# every gum/*.cxx is part of the core (one algorithm per file pair); CONFIGURE_DEPENDS re-globs
+# when files are added
+file(GLOB gum_core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gum/*.cxx")
 add_library(gumCore STATIC ${gum_core_sources})
 add_library(gum::Core ALIAS gumCore)
 target_include_directories(gumCore PUBLIC

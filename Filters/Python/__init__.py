@@ -4,9 +4,16 @@
     src = gum.gumMeshSource(MeshType=gum.gumMeshSource.TREFOIL_TUBE)
     clean = gum.gumCleanTetrahedra(); clean.SetInputConnection(src.GetOutputPort())
 
-Every class works with the VTK of ParaView 5.11 (``vtkmodules`` from python3-paraview).
+Every class works with the VTK of ParaView 5.11 (``vtkmodules`` from python3-paraview). All gum
+modules of this package (gumFilters*, gumRendering*) are imported into its namespace.
 """
-from .gumFiltersSources import *  # noqa: F401,F403
-from .gumFiltersTetrahedra import *  # noqa: F401,F403
+import importlib as _importlib
+import pkgutil as _pkgutil
+
+for _info in sorted(_pkgutil.iter_modules(__path__), key=lambda m: m.name):
+    if _info.name.startswith("gum"):
+        _module = _importlib.import_module("." + _info.name, __name__)
+        globals().update({k: v for k, v in vars(_module).items() if k.startswith("gum")})
+del _importlib, _pkgutil, _info, _module
 
 __version__ = "0.1.0"
