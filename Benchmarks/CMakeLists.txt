@@ -1,10 +1,7 @@
-# Benchmark programs (not tests): run with scripts/benchmark.sh; results (CSV + plots) go to
-# Documentation/benchmarks/.
-add_executable(gumBenchMeshModel BenchMeshModel.cxx)
-target_link_libraries(gumBenchMeshModel PRIVATE gumCore)
-
-if (TARGET VTK::FiltersGeneral AND TARGET VTK::FiltersCore)
-  add_executable(gumBenchFiltersVsVTK BenchFiltersVsVTK.cxx)
-  target_link_libraries(gumBenchFiltersVsVTK PRIVATE gumCore gum::FiltersTetrahedra
-    gum::FiltersSources VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral)
-endif ()
+# Benchmark programs (not tests): scripts/benchmark.sh runs every gumBench* program and writes
+# its CSV (and plot, if Benchmarks/plot_<program>.py exists) to Documentation/benchmarks/.
+# One <Name>.cmake file per benchmark program defines its target.
+file(GLOB gum_benchmark_definitions CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
+foreach (definition IN LISTS gum_benchmark_definitions)
+  include("${definition}")
+endforeach ()

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Plots the benchmark CSVs of Documentation/benchmarks/ into PNGs next to them.
+"""Plots the foundation's benchmark CSVs (gumBenchMeshModel.csv, gumBenchFiltersVsVTK.csv) of
+Documentation/benchmarks/ into PNGs next to them.
 
-    usage: plot_benchmarks.py DIR   (reads mesh_model.csv and filters_vs_vtk.csv)
+    usage: plot_benchmarks.py DIR
 """
 import csv
 import os
@@ -57,12 +58,12 @@ def plot_filters(rows, out):
 
 
 def main(d):
-    mm = os.path.join(d, "mesh_model.csv")
-    fv = os.path.join(d, "filters_vs_vtk.csv")
+    mm = os.path.join(d, "gumBenchMeshModel.csv")
+    fv = os.path.join(d, "gumBenchFiltersVsVTK.csv")
     if os.path.exists(mm):
-        plot_mesh_model(read(mm), os.path.join(d, "mesh_model.png"))
+        plot_mesh_model(read(mm), os.path.join(d, "gumBenchMeshModel.png"))
     if os.path.exists(fv):
-        plot_filters(read(fv), os.path.join(d, "filters_vs_vtk.png"))
+        plot_filters(read(fv), os.path.join(d, "gumBenchFiltersVsVTK.png"))
     return 0
 
 
