@@ -21,6 +21,8 @@ int main(int argc, char** argv)
 {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
+  // bytes_per_tet: generate = the owned mesh (points, cells, scalars); adjacency..linear_functions =
+  // what the stage adds to the derived tables; all_tables = everything the TetMesh holds
   std::printf("mesh,cells,points,stage,seconds,bytes_per_tet\n");
   for (const char* name : { "SphereDistance", "TrefoilTube", "HeatSink" })
   {
@@ -49,18 +51,26 @@ int main(int argc, char** argv)
           (long long)data.NumberOfPoints(), stage, s, bytes);
         std::fflush(stdout);
       };
-      row("generate", generate, 0.0);
+      row("generate", generate, double(sizeof(double) * data.points.size() +
+                                    sizeof(std::int64_t) * data.tets.size() +
+                                    sizeof(double) * data.scalars.size()) /
+          double(data.NumberOfCells()));
+      // bytes_per_tet: what each stage adds to the tables held by the TetMesh
       gum::TetMesh m = data.View();
       double s = TimeIt(repeats, [&]() { m = data.View(); m.BuildAdjacency(); });
-      row("adjacency", s, double(m.MemoryInBytes()) / double(data.NumberOfCells()));
+      std::size_t held = m.MemoryInBytes();
+      const double n = double(data.NumberOfCells());
+      row("adjacency", s, double(held) / n);
       s = TimeIt(repeats, [&]() { m.BuildVertexCells(); });
-      row("vertex_cells", s, 0.0);
+      row("vertex_cells", s, double(m.MemoryInBytes() - held) / n);
+      held = m.MemoryInBytes();
       s = TimeIt(repeats, [&]() { m.BuildFaceNormals(); });
-      row("face_normals", s, 0.0);
+      row("face_normals", s, double(m.MemoryInBytes() - held) / n);
+      held = m.MemoryInBytes();
       s = TimeIt(repeats, [&]() { volatile auto o = m.ComputeOrientations(); (void)o; });
-      row("orientations_exact", s, 1.0);
+      row("orientations_exact", s, 1.0); // a temporary int8 per cell, not held
       s = TimeIt(repeats, [&]() { m.BuildLinearFunctions(scalars); });
-      row("linear_functions", s, 0.0);
+      row("linear_functions", s, double(m.MemoryInBytes() - held) / n);
       row("all_tables", 0.0, double(m.MemoryInBytes()) / double(data.NumberOfCells()));
     }
   }

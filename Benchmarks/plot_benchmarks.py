@@ -19,21 +19,30 @@ def read(path):
 
 
 def plot_mesh_model(rows, out):
+    """Colour = table (stage), line style = mesh; the grey line marks one second."""
+    stages = ("generate", "adjacency", "vertex_cells", "face_normals", "orientations_exact",
+              "linear_functions")
+    styles = {"TrefoilTube": ("-", "o"), "SphereDistance": ("--", "s"), "HeatSink": (":", "^")}
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for mesh in sorted({r["mesh"] for r in rows}):
-        for stage in ("generate", "adjacency", "vertex_cells", "face_normals", "orientations_exact",
-                      "linear_functions"):
+    meshes = sorted({r["mesh"] for r in rows})
+    for si, stage in enumerate(stages):
+        for mesh in meshes:
             pts = sorted((int(r["cells"]), float(r["seconds"])) for r in rows
                          if r["mesh"] == mesh and r["stage"] == stage)
             if pts:
-                ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o",
-                          linestyle={"TrefoilTube": "-", "SphereDistance": "--"}.get(mesh, ":"),
-                          label="%s (%s)" % (stage, mesh))
+                ls, mk = styles.get(mesh, ("-.", "x"))
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], color=colours[si % len(colours)],
+                          linestyle=ls, marker=mk, markersize=4,
+                          label=stage if mesh == meshes[0] else None)
+    for mesh in meshes:
+        ls, mk = styles.get(mesh, ("-.", "x"))
+        ax.plot([], [], color="black", linestyle=ls, marker=mk, markersize=4, label=mesh)
     ax.axhline(1.0, color="grey", linewidth=0.8)
     ax.set_xlabel("tetrahedra")
     ax.set_ylabel("seconds (median)")
     ax.set_title("gum core mesh model: build time per table")
-    ax.legend(fontsize=6, ncol=2)
+    ax.legend(fontsize=7, ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(out, dpi=120)

@@ -25,12 +25,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkLookupTable, vtkPoints  # noqa: E402
-from vtkmodules.vtkCommonDataModel import (vtkPlane, vtkStructuredGrid,  # noqa: E402
-                                           vtkUnstructuredGrid)
-from vtkmodules.vtkFiltersCore import (vtkPolyDataConnectivityFilter, vtkThreshold,  # noqa: E402
-                                       vtkTubeFilter)
-from vtkmodules.vtkFiltersCore import vtkExtractEdges  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkLogger, vtkLookupTable, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import (vtkCellArray, vtkPlane, vtkPolyData,  # noqa: E402
+                                           vtkStructuredGrid)
+from vtkmodules.vtkFiltersCore import (vtkExtractEdges, vtkPolyDataConnectivityFilter,  # noqa: E402
+                                       vtkThreshold, vtkTubeFilter)
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry  # noqa: E402
 from vtkmodules.vtkFiltersGeneral import vtkShrinkFilter  # noqa: E402
 from vtkmodules.vtkFiltersGeometry import (vtkDataSetSurfaceFilter,  # noqa: E402
@@ -44,7 +43,6 @@ import vtkmodules.vtkRenderingFreeType  # noqa: E402,F401  (text actors)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401  (OpenGL factory overrides)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: E402,F401
 
-from vtkmodules.vtkCommonCore import vtkLogger  # noqa: E402
 import gum  # noqa: E402
 
 vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_WARNING)
@@ -246,7 +244,7 @@ def set_camera(ren, position, focal, up=(0, 0, 1), zoom=1.0):
 # ---- mesh-model-convention.png ------------------------------------------------------------------
 
 def fig_mesh_model_convention():
-    """One tetrahedron with gum's local numbering, plus a face neighbour showing a_{t,i}, f_{t,i}."""
+    """One tetrahedron with gum's local numbering, and a face neighbour for a_{t,i}, f_{t,i}."""
     p = [np.array(v, float) for v in ((0, 0, 0), (1, 0, 0), (0.3, 1, 0), (0.4, 0.35, 0.9))]
     assert orient3d(*p) > 0, "t must be positively oriented (gum/VTK orientation)"
     p4 = np.array((0.5, 0.4, -0.8))
@@ -458,7 +456,6 @@ def clean(data, **kw):
 def hole_triangles(boundary, box=1.0):
     """The triangles of a boundary surface (port 1 of gumMeshProperties) that are not on the
     faces of the cube [-box, box]^3: the surfaces of holes inside the mesh."""
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     pts = numpy_support.vtk_to_numpy(boundary.GetPoints().GetData())
     tris = numpy_support.vtk_to_numpy(boundary.GetPolys().GetConnectivityArray()).reshape(-1, 3)
     on_face = np.zeros(len(tris), bool)

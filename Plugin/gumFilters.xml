@@ -7,8 +7,10 @@
         tetrahedra pass through) or a structured, rectilinear or image grid into tetrahedra.
         Every quadrilateral shared by two cells is split the same way in both, so the result has
         no cracks. Point data is kept; cell data is copied to each tetrahedron of a cell, and
-        gumOriginalCellId names the source cell. Cells of lower dimension are dropped with a
-        warning.
+        gumOriginalCellId names the source cell. Cells of lower dimension and 3D cells of other
+        types (polyhedra, quadratic cells) are dropped with a warning, blanked cells of structured
+        grids silently; field data gumDroppedCells counts them and gumReorientedCells counts
+        left-handed cells whose tetrahedra were flipped.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -28,9 +30,10 @@
           <Entry value="0" text="Five tetrahedra (alternating)"/>
           <Entry value="1" text="Six tetrahedra (global-id rule)"/>
         </EnumerationDomain>
-        <Documentation>How structured-grid cells are split: five tetrahedra with alternating
-        orientation (the thesis's choice, fewer cells) or six by the global-id rule.
-        Unstructured hexahedra always use the global-id rule.</Documentation>
+        <Documentation>How structured-grid cells are split: five tetrahedra in a pattern that
+        alternates with the parity of the cell index (the thesis's choice, fewer cells) or six by
+        the global-id rule. Unstructured hexahedra always use the global-id rule. All output
+        tetrahedra are positively oriented.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="gum"/>

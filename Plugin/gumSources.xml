@@ -23,8 +23,9 @@
       <IdTypeVectorProperty name="TargetNumberOfCells" command="SetTargetNumberOfCells"
                             number_of_elements="1" default_values="20000">
         <IntRangeDomain name="range" min="1" max="5000000"/>
-        <Documentation>Approximate number of tetrahedra (1 to 5,000,000; the result is within
-        a factor of about 1.5). Ignored by the three-tetrahedron cycle.</Documentation>
+        <Documentation>Approximate number of tetrahedra (1 to 5,000,000; from 1,000 on the result
+        is within a factor of about 1.5, below that each mesh has a minimum size of a few hundred
+        cells). Ignored by the three-tetrahedron cycle.</Documentation>
       </IdTypeVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
         <Documentation>Seed of the interior-point jitter; the same seed gives the same mesh.</Documentation>

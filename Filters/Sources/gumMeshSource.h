@@ -7,10 +7,10 @@
  * MeshType:
  *  - SPHERE_DISTANCE (Fig. 3.3): the cube [-1, 1]^3, scalar = distance to a sphere (convex);
  *  - TREFOIL_TUBE (Fig. 4.2): a tube around a trefoil knot (non-convex, genus 1);
- *  - HEAT_SINK (HeatSink of Figs. 4.3c, Tables 4.1/4.2): a block with fins and a closed cubic
- *    cavity (non-convex, two boundary surfaces);
- *  - THREE_TET_CYCLE (Fig. 4.21): Williams' three interlocked tetrahedra whose visibility order
- *    is cyclic.
+ *  - HEAT_SINK: gum's look-alike of the (unpublished) HeatSink of Fig. 4.3c and Tables 4.1/4.2,
+ *    a block with fins and a closed cubic cavity (non-convex, two boundary surfaces);
+ *  - THREE_TET_CYCLE: three interlocked tetrahedra whose visibility order is cyclic, after the
+ *    configuration of Williams shown in Fig. 4.21 (gum's own coordinates).
  * Output: a vtkUnstructuredGrid of positively oriented, face-conforming tetrahedra with one point
  * scalar (active). The same (MeshType, TargetNumberOfCells, Seed, Jitter) gives the same mesh.
  * @sa gum::GenerateByName and Data/README.md

@@ -52,8 +52,9 @@ class GUMFILTERSTETRAHEDRA_EXPORT gumTetMeshAdapter
 {
 public:
   /**
-   * Builds the views. Fails (with a message) when the grid has non-tetrahedral cells or
-   * NaN/Inf coordinates are found by a later core call (the core reports those).
+   * Builds the views. Fails (with a message) when the grid has non-tetrahedral cells or a point
+   * id out of range. NaN/Inf coordinates are not checked here; the core calls that need finite
+   * coordinates report them.
    */
   bool SetInput(vtkUnstructuredGrid* grid, std::string& error);
   const gum::TetMesh& Mesh() const { return this->TheMesh; }

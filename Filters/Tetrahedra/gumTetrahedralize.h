@@ -15,7 +15,8 @@
  * global-id rule (SIX_TETS). Either way neighbouring cells agree on every shared face, so the
  * result has no cracks. Blanked cells of structured inputs (HIDDENCELL in the ghost array) are
  * skipped. Left-handed cells are reoriented (counted in field data
- * "gumReorientedCells"); see Documentation/algorithms/tetrahedralize.md.
+ * "gumReorientedCells"); dropped cells (lower dimension, unsupported type, blanked) are counted in
+ * "gumDroppedCells". See Documentation/algorithms/tetrahedralize.md.
  *
  * Kraus 2003, §2.6 and §4.1 (Blunt Fin: 39x31x31 hexahedra x 5 = 187,395 tets).
  * @sa gum::TetrahedralizeCells, gum::TetrahedralizeStructured, gumCleanTetrahedra

@@ -150,3 +150,14 @@ TEST(MeshProperties, EmptyMesh)
   EXPECT_FALSE(r.isConvex);
   EXPECT_EQ(r.numberOfComponents, 0);
 }
+
+TEST(MeshProperties, FlatCellIsNotConvex)
+{
+  TetMeshData d = test::UnitTet();
+  d.points[11] = 0.0; // apex into the base plane
+  TetMesh m = d.View();
+  MeshPropertiesResult r;
+  ComputeMeshProperties(m, ScalarView(), {}, r);
+  EXPECT_EQ(r.numberOfDegenerateCells, 1);
+  EXPECT_FALSE(r.isConvex) << "a flat cell bounds no solid";
+}

@@ -164,3 +164,16 @@ TEST(TetMesh, ViewsOverFloatAndInt32)
   ASSERT_TRUE(m.BuildAdjacency().IsOk());
   EXPECT_EQ(m.BoundaryFaces().size(), 4u);
 }
+
+TEST(TetMesh, CellRepeatingAPointIsNeverItsOwnNeighbour)
+{
+  TetMeshData d = test::UnitTet();
+  d.tets = { 0, 1, 2, 1 }; // faces (1,2,1)... two of its faces have the same point set
+  TetMesh m = d.View();
+  EXPECT_EQ(m.BuildAdjacency().code, Status::Code::Warning);
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_NE(m.Neighbor(0, i), 0) << "face " << i << " must not be paired with its own cell";
+  }
+  EXPECT_GT(m.NumberOfNonManifoldFaces(), 0);
+}

@@ -6,7 +6,10 @@
  *
  * Order of the steps, each counted in CleanResult:
  *  1. merge points closer than `mergeTolerance * diagonal of the bounding box` (0: only points
- *     with bit-identical coordinates; ids are remapped to the first point of each cluster);
+ *     whose coordinates compare equal, so 0.0 and -0.0 merge; ids are remapped to the smallest
+ *     id of each group). With a tolerance the merge is greedy in point order: a point joins the
+ *     first earlier kept point within the tolerance, so chains (0, 0.6 tol, 1.2 tol) merge only
+ *     their first pair;
  *  2. drop cells that repeat a point id after merging (collapsed);
  *  3. classify the rest with the exact predicate gum::Orient3D: 0 -> degenerate (removed);
  *     negative -> inverted (removed, flipped or kept, see InvertedPolicy);

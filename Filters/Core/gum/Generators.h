@@ -5,8 +5,9 @@
  *
  * Each generator is sized by a target number of tets (from 1 k to 5 M; the result is within a
  * factor of about 1.5 of the target) and reproducible from a seed: the same (target, seed,
- * jitter) always gives the same mesh, bit for bit, on every platform (the generators use their
- * own integer random generator, never std:: distributions). The seed drives an optional jitter of
+ * jitter) always gives the same mesh, bit for bit, with the same compiler and maths library (the
+ * generators use their own integer random generator, never std:: distributions, and are compiled
+ * without fused multiply-adds; std::sin/cos/exp may differ between maths libraries). The seed drives an optional jitter of
  * interior points (a fraction of the local cell size, 0 = regular) that makes the meshes
  * "unpleasant" without inverting cells.
  *

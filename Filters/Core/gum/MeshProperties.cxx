@@ -293,7 +293,7 @@ Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
     out.isConvex = n > 0 && out.numberOfComponents == 1 && out.numberOfBoundarySurfaces == 1 &&
       out.nonConvexEdges.empty() && out.numberOfNonManifoldBoundaryEdges == 0 &&
       out.numberOfNonManifoldFaces == 0 && out.numberOfFoldedFaces == 0 &&
-      out.numberOfInvertedCells == 0;
+      out.numberOfInvertedCells == 0 && out.numberOfDegenerateCells == 0;
     if (out.numberOfNonManifoldBoundaryEdges > 0)
     {
       result.AddWarning(std::to_string(out.numberOfNonManifoldBoundaryEdges) +

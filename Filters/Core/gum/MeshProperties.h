@@ -10,9 +10,11 @@
  *  - boundary faces (faces without a neighbour) and boundary edges;
  *  - convexity: a boundary edge is *non-convex* (reflex) when the far vertex of one of its two
  *    boundary faces lies strictly outside the plane of the other (exact gum::Orient3D). The mesh
- *    is convex iff it is one face-connected component whose boundary is one closed 2-manifold
- *    surface with no non-convex edge and no folded face; a locally convex closed connected
- *    boundary bounds a convex solid;
+ *    is reported convex iff it has cells, all positively oriented (no inverted or degenerate
+ *    cell), forms one face-connected component without non-manifold or folded faces, and its
+ *    boundary is one closed 2-manifold surface with no non-convex edge; a locally convex closed
+ *    connected boundary bounds a convex solid. Boundary faces of degenerate cells have no
+ *    defined outside and are never counted as reflex;
  *  - connected components over shared faces (two cells touching only at an edge or a point are
  *    in different components);
  *  - folded faces: interior faces whose two cells lie on the same side of the face, i.e. cells

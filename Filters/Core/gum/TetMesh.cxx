@@ -145,7 +145,14 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
             ++s;
           }
           const Index run = s - r;
-          if (run == 2)
+          if (run == 2 && r[0].face / 4 == r[1].face / 4)
+          {
+            // a cell repeating a point id has two identical faces: never pair a cell with itself
+            ++nonManifold;
+            nbrFace[r[0].face] = -2;
+            nbrFace[r[1].face] = -2;
+          }
+          else if (run == 2)
           {
             nbr[r[0].face] = r[1].face / 4;
             nbrFace[r[0].face] = std::int8_t(r[1].face % 4);

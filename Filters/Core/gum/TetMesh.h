@@ -16,8 +16,8 @@
  * The points, cells and scalars are *views* (no copy) over arrays owned by the caller, e.g. a
  * vtkUnstructuredGrid's vtkPoints and vtkCellArray; float or double coordinates and 32- or
  * 64-bit ids are accepted as they are. Derived tables are owned by the TetMesh and built on
- * demand; each Build* call is O(n) (adjacency: O(n) bucketing by smallest vertex id plus tiny
- * per-bucket sorts).
+ * demand; each Build* call is O(n + number of points) (adjacency: bucketing by smallest vertex
+ * id plus tiny per-bucket sorts).
  *
  * @sa gum::Orient3D (exact signs), gum::MeshProperties (analysis on top of this model)
  */
@@ -169,7 +169,8 @@ public:
   // ---- face adjacency (D1) -------------------------------------------------------------------
   /**
    * Builds a_{t,i}, f_{t,i}, the boundary-face list and the count of non-manifold faces (a
-   * triangle shared by more than two cells: those faces are left unpaired and counted).
+   * triangle shared by more than two cells, or twice by one cell that repeats a point id: those
+   * faces are left unpaired, are not boundary faces, and are counted).
    * Requires Validate() to pass; returns Aborted if the visitor stops it.
    */
   Status BuildAdjacency(ProgressVisitor* progress = nullptr);

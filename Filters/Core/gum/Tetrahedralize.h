@@ -67,7 +67,7 @@ struct TetrahedralizeResult
   std::vector<Index> tets;       ///< 4 point ids per output tet
   std::vector<Index> parentCell; ///< input cell of each output tet
   Index reorientedCells = 0;     ///< left-handed cells whose tets were all flipped
-  Index skippedCells = 0;        ///< cells that are not 3D (vertices, lines, polygons, ...)
+  Index skippedCells = 0;        ///< cells not 3D (vertices, lines, polygons) or blanked (mask 0)
   Index unsupportedCells = 0;    ///< 3D cells of a type this splitter does not know
   Index collapsedTets = 0;       ///< tets dropped because a cell repeated a point id
   Index NumberOfTets() const { return Index(this->tets.size() / 4); }
