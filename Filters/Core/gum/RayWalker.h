@@ -25,8 +25,10 @@
  * B = origin + k direction, B rounded to double and chosen outside the mesh's bounding box. The
  * side of L relative to a directed mesh edge p->q is the sign of Orient3D(A, B, p, q)
  * (= direction . ((p - A) x (q - A)), the permuted inner product of their Plücker coordinates),
- * computed exactly by gum::Orient3D. L passes through the interior of a triangle iff its three
- * directed edges all have the same nonzero side; the common side says in which direction. A zero
+ * computed exactly: in floating point with an error bound (which also covers the rounding of B),
+ * and with gum::Orient3D where the bound cannot decide. L passes through the interior of a
+ * triangle iff its three directed edges all have the same nonzero side; the common side says in
+ * which direction. A zero
  * side (a ray through an edge or a vertex, or along the plane of a face) is resolved by
  * *simulation of simplicity*: A and B are perturbed symbolically, A by (e, e^2, e^4), B by
  * (e^8, e^16, e^32) along the axes, and the sign of the first nonzero coefficient of the
@@ -74,7 +76,6 @@
 #include <glm/vec3.hpp>
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -152,7 +153,7 @@ private:
   struct Node
   {
     glm::dvec3 lo, hi;
-    std::int32_t first; ///< leaves: first face; inner: index of the right child (left = this + 1)
+    std::int32_t first; ///< leaves: first face; inner: left child (the right one is first + 1)
     std::int32_t count; ///< leaves: number of faces (> 0); inner: 0
   };
   struct Crossing
@@ -162,10 +163,18 @@ private:
     int face;
   };
   struct RayContext; // per-ray line data, defined in the .cxx
+  struct CellSides;  // the sides of one cell's edges, defined in the .cxx
 
   void CollectEntries(const RayContext& ray, double tMax, std::vector<Crossing>& entries) const;
+  /// Side of the line relative to the directed edge between global points p -> q.
   int EdgeSide(const RayContext& ray, Index p, Index q) const;
-  int FaceCrossing(const RayContext& ray, Index cell, int face, std::array<int, 3>& sides) const;
+  /// +1: the line leaves `cell` through `face`, -1: enters it, 0: does not cross it.
+  int FaceCrossing(const RayContext& ray, Index cell, int face) const;
+  int LocalSide(
+    const RayContext& ray, CellSides& cell, const CellSides* previous, int j, int k) const;
+  /// The face other than `in` through which the line leaves cell t, or -1.
+  int ExitFace(
+    const RayContext& ray, Index t, int in, CellSides& cell, const CellSides* previous) const;
   double CrossingParameter(const RayContext& ray, Index cell, int face) const;
   int OutwardSign(Index cell, int face) const;
 

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""Plots gumBenchPreIntegration.csv (table build time against table error) of a benchmark
+directory into gumBenchPreIntegration.png next to it. Does nothing when the CSV is missing.
+
+    usage: plot_gumBenchPreIntegration.py DIR
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {
+    "exact3d": ("tab:blue", "o", "gum exact 3D"),
+    "vtk_incremental": ("tab:red", "s", "VTK incremental (default)"),
+    "vtk_direct": ("tab:orange", "D", "VTK direct"),
+    "exact2d": ("tab:green", "^", "gum exact 2D (l = lMax/2)"),
+    "linear_length2d": ("tab:olive", "v", "gum 2D linear-in-l (Eq. 3.2)"),
+    "integral": ("tab:purple", "P", "gum integral functions (Eq. 2.10-2.12)"),
+    "integral_attenuated": ("tab:pink", "X", "gum integral functions, attenuated"),
+    "local_update_mid5pct": ("tab:cyan", "<", "gum local update, middle 5 %"),
+    "local_update_end5pct": ("tab:gray", ">", "gum local update, last 5 %"),
+}
+
+
+def main(directory):
+    path = os.path.join(directory, "gumBenchPreIntegration.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    tfs = sorted({r["tf"] for r in rows}, key=lambda t: (t != "smooth", t))
+    fig, axes = plt.subplots(1, len(tfs) + 1, figsize=(6.0 * (len(tfs) + 1), 5.0))
+    for ax, tf in zip(axes, tfs):
+        for method, (color, marker, label) in STYLE.items():
+            sel = [r for r in rows if r["tf"] == tf and r["method"] == method and
+                   r["lookup"] == "linear"]
+            if not sel:
+                continue
+            sel.sort(key=lambda r: int(r["entries"]))
+            x = [max(float(r["seconds"]), 1e-6) for r in sel]
+            y = [max(float(r["max_err_255"]), 1e-3) for r in sel]
+            ax.loglog(x, y, marker=marker, color=color, label=label, linewidth=1)
+            for r, xi, yi in zip(sel, x, y):
+                size = r["resolution"] if r["length_resolution"] == "1" else \
+                    "%s²×%s" % (r["resolution"], r["length_resolution"])
+                ax.annotate(size, (xi, yi), fontsize=5, xytext=(2, 2),
+                            textcoords="offset points", color=color)
+        ax.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
+        ax.text(ax.get_xlim()[0], 1.05, " 1/255", fontsize=7)
+        ax.set_xlabel("build seconds (median; gum on all cores, VTK on one)")
+        ax.set_ylabel("max |table - exact| over RGBA, in 1/255 (trilinear lookup)")
+        ax.set_title("transfer function '%s'" % tf)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=6, loc="lower left")
+    # build time against table size: gum exact vs VTK
+    ax = axes[-1]
+    for method in ("exact3d", "vtk_incremental", "vtk_direct"):
+        color, marker, label = STYLE[method]
+        sel = sorted((r for r in rows if r["tf"] == "smooth" and r["method"] == method and
+                      r["lookup"] == "linear"), key=lambda r: int(r["entries"]))
+        if sel:
+            ax.loglog([int(r["entries"]) for r in sel], [float(r["seconds"]) for r in sel],
+                      marker=marker, color=color, label=label)
+    ax.axhline(1.0, color="grey", linewidth=0.8)
+    ax.set_xlabel("table entries (N² × Nl)")
+    ax.set_ylabel("build seconds (median)")
+    ax.set_title("3D tables, 'smooth': build time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "gumBenchPreIntegration.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")

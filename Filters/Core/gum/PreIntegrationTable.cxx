@@ -1,0 +1,703 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gum/PreIntegrationTable.h"
+
+#include "gum/Parallel.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <string>
+
+namespace gum
+{
+
+namespace
+{
+constexpr double ScalarLimit = 1e300;
+constexpr std::int64_t MaximumBytes = std::int64_t(4) << 30;
+constexpr int MaximumResolution = 4096;
+
+bool IsTabulatedByIntegration(PreIntegrationMethod m)
+{
+  return m == PreIntegrationMethod::Exact3D || m == PreIntegrationMethod::Exact2D ||
+    m == PreIntegrationMethod::LinearLength2D || m == PreIntegrationMethod::IsoStoppedVolume;
+}
+
+bool IsIntegralFunctions(PreIntegrationMethod m)
+{
+  return m == PreIntegrationMethod::IntegralFunctions ||
+    m == PreIntegrationMethod::IntegralFunctionsAttenuated;
+}
+
+bool HasLengthAxis(PreIntegrationMethod m)
+{
+  return m == PreIntegrationMethod::Exact3D || m == PreIntegrationMethod::IsoStoppedVolume;
+}
+
+float ToFloat(double v)
+{
+  const double big = double(std::numeric_limits<float>::max());
+  return float(std::clamp(v, 0.0, big));
+}
+
+/**
+ * Runs row(r) for r in [0, rows) on all threads (one when `parallel` is false: for work of a
+ * few milliseconds, starting threads on a busy machine costs more than it saves), rows handed
+ * out one at a time (dynamic: rows differ in cost). Progress is reported from the calling
+ * thread only.
+ * @return false when the visitor asked to stop.
+ */
+template <typename Row>
+bool ForEachRow(int rows, ProgressVisitor* progress, Row&& row, bool parallel = true)
+{
+  std::atomic<int> next{ 0 };
+  std::atomic<int> done{ 0 };
+  std::atomic<bool> stop{ false };
+  const std::int64_t threads =
+    parallel ? std::min<std::int64_t>(NumberOfThreads(), std::max(rows, 1)) : 1;
+  ParallelFor(
+    threads,
+    [&](std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t slot = begin; slot < end; ++slot)
+      {
+        const bool caller = slot == 0;
+        for (;;)
+        {
+          if (stop.load(std::memory_order_relaxed))
+          {
+            break;
+          }
+          const int r = next.fetch_add(1);
+          if (r >= rows)
+          {
+            break;
+          }
+          row(r);
+          const int finished = done.fetch_add(1) + 1;
+          if (caller && progress && !progress->Progress(double(finished) / double(rows)))
+          {
+            stop = true;
+          }
+        }
+      }
+    },
+    1);
+  return !stop.load();
+}
+
+/// The first isovalue a segment sf -> sb crosses ((sf, sb] or [sb, sf)); false when none.
+bool FirstCrossing(const std::vector<Isosurface>& sorted, double sf, double sb, double& value)
+{
+  if (sf < sb)
+  {
+    for (const Isosurface& iso : sorted)
+    {
+      if (sf < iso.value && iso.value <= sb)
+      {
+        value = iso.value;
+        return true;
+      }
+    }
+  }
+  else if (sf > sb)
+  {
+    for (auto it = sorted.rbegin(); it != sorted.rend(); ++it)
+    {
+      if (sb <= it->value && it->value < sf)
+      {
+        value = it->value;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Front-to-back composite of every isosurface the segment crosses.
+SegmentRGBA IsosurfaceEntry(const std::vector<Isosurface>& sorted, double sf, double sb)
+{
+  SegmentRGBA out;
+  const auto add = [&out](const glm::dvec3& color, double opacity)
+  {
+    SegmentRGBA layer;
+    layer.color = opacity * color;
+    layer.alpha = opacity;
+    out.Under(layer);
+  };
+  if (sf < sb)
+  {
+    for (const Isosurface& iso : sorted)
+    {
+      if (sf < iso.value && iso.value <= sb)
+      {
+        add(iso.colorIncreasing, iso.opacity);
+      }
+    }
+  }
+  else if (sf > sb)
+  {
+    for (auto it = sorted.rbegin(); it != sorted.rend(); ++it)
+    {
+      if (sb <= it->value && it->value < sf)
+      {
+        add(it->colorDecreasing, it->opacity);
+      }
+    }
+  }
+  return out;
+}
+
+Status ValidateOptions(const PreIntegrationTableOptions& o)
+{
+  if (o.scalarResolution < 1 || o.scalarResolution > MaximumResolution)
+  {
+    return Status::Error("scalarResolution must be in [1, 4096]");
+  }
+  if (HasLengthAxis(o.method) &&
+    (o.lengthResolution < 1 || o.lengthResolution > MaximumResolution))
+  {
+    return Status::Error("lengthResolution must be in [1, 4096]");
+  }
+  if (!std::isfinite(o.scalarMin) || !std::isfinite(o.scalarMax))
+  {
+    return Status::Error("the table's scalar range is NaN or Inf");
+  }
+  if (std::abs(o.scalarMin) > ScalarLimit || std::abs(o.scalarMax) > ScalarLimit)
+  {
+    return Status::Error("the table's scalar range exceeds 1e300");
+  }
+  if (!(o.scalarMin < o.scalarMax))
+  {
+    return Status::Error("the table's scalar range is empty (scalarMin >= scalarMax)");
+  }
+  if (IsTabulatedByIntegration(o.method) && !(std::isfinite(o.length) && o.length > 0.0))
+  {
+    return Status::Error("the table length must be finite and > 0");
+  }
+  for (std::size_t i = 0; i < o.isosurfaces.size(); ++i)
+  {
+    const Isosurface& iso = o.isosurfaces[i];
+    const glm::dvec3 a = iso.colorIncreasing;
+    const glm::dvec3 b = iso.colorDecreasing;
+    const bool finite = std::isfinite(iso.value) && std::isfinite(iso.opacity) &&
+      std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z) && std::isfinite(b.x) &&
+      std::isfinite(b.y) && std::isfinite(b.z);
+    if (!finite)
+    {
+      return Status::Error("isosurface " + std::to_string(i) + " is not finite (NaN or Inf)");
+    }
+    if (iso.opacity < 0.0 || iso.opacity > 1.0)
+    {
+      return Status::Error("isosurface " + std::to_string(i) + ": opacity outside [0, 1]");
+    }
+    if (glm::min(a, b).x < 0.0 || glm::min(a, b).y < 0.0 || glm::min(a, b).z < 0.0)
+    {
+      return Status::Error("isosurface " + std::to_string(i) + ": negative colour");
+    }
+  }
+  return ValidateIntegrationOptions(o.integration);
+}
+
+/**
+ * All lengths l_k = k lMax / (nl - 1) of one segment at once. The quadrature nodes of the
+ * equal-depth panels do not move with l (the optical depth scales with l), so
+ *   C~(l) = l sum_i W_i exp(-l g_i),  alpha(l) = 1 - exp(-l U)
+ * with W_i the Gauss weight times emission times piece fraction and g_i the optical depth per
+ * unit length from the front to node i; exp(-l_k g_i) = q_i^k with q_i = exp(-h g_i), one
+ * exponential per node instead of one per node and length. Used when the whole segment stays
+ * below the truncation depth at lMax (then no node underflows and panels laid out for lMax
+ * are at most `panelDepth` deep at every l); otherwise returns false.
+ */
+template <typename Store>
+bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax, int nl,
+  const SegmentIntegrationOptions& options, Store&& store)
+{
+  double total = 0.0; // optical depth per unit length
+  for (const SegmentPiece& p : pieces)
+  {
+    total += (p.omega1 - p.omega0) * 0.5 * (p.extinction0 + p.extinction1);
+  }
+  if (!(total * lMax <= options.truncationDepth))
+  {
+    return false;
+  }
+  // Gauss-Legendre 7 on [-1, 1]
+  static constexpr double node[4] = { 0.949107912342758524526189684047851,
+    0.741531185599394439863864773280788, 0.405845151377397166906606412076961, 0.0 };
+  static constexpr double weight[4] = { 0.129484966168869693270611432679082,
+    0.279705391489276667901467771423780, 0.381830050505118944950369775488975,
+    0.417959183673469387755102040816327 };
+  thread_local std::vector<glm::dvec3> w;
+  thread_local std::vector<double> q;
+  thread_local std::vector<double> z;
+  w.clear();
+  q.clear();
+  const double h = lMax / double(nl - 1);
+  double front = 0.0; // depth per unit length in front of the current piece
+  for (const SegmentPiece& p : pieces)
+  {
+    const double fraction = p.omega1 - p.omega0;
+    if (!(fraction > 0.0))
+    {
+      continue;
+    }
+    const double tau0 = p.extinction0;
+    const double tauDelta = p.extinction1 - p.extinction0;
+    const glm::dvec3 colorDelta = p.color1 - p.color0;
+    const double depth = fraction * 0.5 * (p.extinction0 + p.extinction1);
+    const int panels = int(std::clamp(std::ceil(depth * lMax / options.panelDepth), 1.0, 4096.0));
+    const double m = std::max(p.extinction0, p.extinction1);
+    // r at which the depth inside the piece reaches the fraction f of the piece's depth
+    const auto invert = [&](double f)
+    {
+      const double qm = 0.5 * (p.extinction0 + p.extinction1) * f / m;
+      const double a = tau0 / m;
+      const double root = std::sqrt(std::max(0.0, a * a + 2.0 * (tauDelta / m) * qm));
+      const double r = 2.0 * qm / (a + root);
+      return std::isfinite(r) ? std::clamp(r, 0.0, 1.0) : 1.0;
+    };
+    double r0 = 0.0;
+    for (int k = 1; k <= panels; ++k)
+    {
+      const double r1 = k == panels ? 1.0 : std::max(r0, invert(double(k) / panels));
+      const double half = 0.5 * (r1 - r0);
+      const double mid = r0 + half;
+      for (int g = 0; g < 7; ++g)
+      {
+        const double x = g < 3 ? -node[g] : (g == 3 ? 0.0 : node[6 - g]);
+        const double wg = weight[g < 4 ? g : 6 - g];
+        const double r = mid + half * x;
+        const glm::dvec3 c = p.color0 + r * colorDelta;
+        const glm::dvec3 emission =
+          kind == ColorKind::Associated ? c : c * (tau0 + r * tauDelta);
+        w.push_back((fraction * half * wg) * emission);
+        q.push_back(std::exp(-h * (front + fraction * r * (tau0 + 0.5 * tauDelta * r))));
+      }
+      r0 = r1;
+    }
+    front += depth;
+  }
+  const std::size_t count = w.size();
+  z.assign(count, 1.0);
+  store(0, SegmentRGBA());
+  for (int k = 1; k < nl; ++k)
+  {
+    glm::dvec3 sum[2] = { glm::dvec3(0.0), glm::dvec3(0.0) };
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      z[i] *= q[i];
+      sum[i & 1] += w[i] * z[i];
+    }
+    const double l = h * k;
+    SegmentRGBA v;
+    v.color = l * (sum[0] + sum[1]);
+    v.alpha = -std::expm1(-l * total);
+    store(k, v);
+  }
+  return true;
+}
+
+/// Computes the entries of row `back` (all fronts, all lengths) whose segment meets
+/// [low, high]; every entry when `all`. Returns the number of entries written.
+std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction& tf,
+  float* data, int back, bool all, double low, double high)
+{
+  const PreIntegrationTableOptions& o = table.GetOptions();
+  const int n = table.ScalarResolution();
+  const int nl = table.LengthResolution();
+  const double sb = table.ScalarAt(back);
+  thread_local std::vector<SegmentPiece> pieces;
+  std::int64_t written = 0;
+  for (int front = 0; front < n; ++front)
+  {
+    const double sf = table.ScalarAt(front);
+    if (!all && (std::max(sf, sb) < low || std::min(sf, sb) > high))
+    {
+      continue;
+    }
+    const auto store = [&](int k, const SegmentRGBA& v)
+    {
+      float* e = data + 4 * table.EntryIndex(front, back, k);
+      e[0] = ToFloat(v.color.x);
+      e[1] = ToFloat(v.color.y);
+      e[2] = ToFloat(v.color.z);
+      e[3] = ToFloat(v.alpha);
+    };
+    written += nl;
+    if (o.method == PreIntegrationMethod::Isosurfaces)
+    {
+      store(0, IsosurfaceEntry(o.isosurfaces, sf, sb));
+      continue;
+    }
+    double end = sb;
+    double fraction = 1.0;
+    if (o.method == PreIntegrationMethod::IsoStoppedVolume &&
+      FirstCrossing(o.isosurfaces, sf, sb, end))
+    {
+      fraction = (end - sf) / (sb - sf);
+    }
+    SplitSegment(tf, sf, end, pieces);
+    if (nl >= 3 && AllLengths(pieces, tf.GetColorKind(), table.LengthAt(nl - 1) * fraction, nl,
+                     o.integration, store))
+    {
+      continue;
+    }
+    for (int k = 0; k < nl; ++k)
+    {
+      SegmentIntegrationResult r;
+      IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(),
+        table.LengthAt(k) * fraction, tf.MaximumColor(), o.integration, r);
+      store(k, r.rgba);
+    }
+  }
+  return written;
+}
+
+/// Mean extinction and emission of every node pair from the integral functions (Eqs. 2.10-2.12).
+bool BuildIntegralFunctionTable(const PreIntegrationTable& table, const TransferFunction& tf,
+  std::vector<float>& data, ProgressVisitor* progress)
+{
+  const int n = table.ScalarResolution();
+  std::vector<double> s(n), t(n);
+  std::vector<glm::dvec3> k(n);
+  for (int i = 0; i < n; ++i)
+  {
+    s[i] = table.ScalarAt(i);
+    t[i] = tf.ExtinctionIntegral(s[i]);
+    k[i] = tf.EmissionIntegral(s[i]);
+  }
+  return ForEachRow(n, progress,
+    [&](int back)
+    {
+      for (int front = 0; front < n; ++front)
+      {
+        double tau;
+        glm::dvec3 emission;
+        if (front == back)
+        {
+          // the s_f = s_b limit of the difference quotients
+          tau = tf.Extinction(s[front]);
+          emission = tf.Emission(s[front]);
+        }
+        else
+        {
+          const double ds = s[back] - s[front];
+          tau = (t[back] - t[front]) / ds;
+          emission = (k[back] - k[front]) / ds;
+        }
+        float* e = data.data() + 4 * table.EntryIndex(front, back, 0);
+        e[0] = ToFloat(emission.x);
+        e[1] = ToFloat(emission.y);
+        e[2] = ToFloat(emission.z);
+        e[3] = ToFloat(tau);
+      }
+    },
+    std::int64_t(n) * n >= (std::int64_t(1) << 20));
+}
+} // namespace
+
+SegmentIntegrationOptions TableIntegrationOptions()
+{
+  SegmentIntegrationOptions o;
+  o.adaptive = false;
+  o.panelDepth = 1.0;
+  return o;
+}
+
+double PreIntegrationTable::ScalarAt(int i) const
+{
+  const double a = this->Options.scalarMin;
+  const double b = this->Options.scalarMax;
+  if (this->Ns <= 1)
+  {
+    return 0.5 * a + 0.5 * b;
+  }
+  const double r = double(i) / double(this->Ns - 1);
+  return (1.0 - r) * a + r * b;
+}
+
+double PreIntegrationTable::LengthAt(int k) const
+{
+  if (this->Nl <= 1)
+  {
+    return this->Options.length;
+  }
+  return this->Options.length * (double(k) / double(this->Nl - 1));
+}
+
+double PreIntegrationTable::ScalarCoordinate(double s) const
+{
+  if (this->Ns <= 1)
+  {
+    return 0.0;
+  }
+  const double a = this->Options.scalarMin;
+  const double b = this->Options.scalarMax;
+  const double x = (s - a) / (b - a) * double(this->Ns - 1);
+  return std::clamp(x, 0.0, double(this->Ns - 1));
+}
+
+void PreIntegrationTable::Fetch(
+  double x, double y, double z, TableInterpolation interpolation, double out[4]) const
+{
+  if (interpolation == TableInterpolation::Nearest)
+  {
+    const float* e = this->Entry(int(x + 0.5), int(y + 0.5), int(z + 0.5));
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c] = e[c];
+    }
+    return;
+  }
+  const int x0 = std::min(int(x), this->Ns - 1);
+  const int y0 = std::min(int(y), this->Ns - 1);
+  const int z0 = std::min(int(z), this->Nl - 1);
+  const int x1 = std::min(x0 + 1, this->Ns - 1);
+  const int y1 = std::min(y0 + 1, this->Ns - 1);
+  const int z1 = std::min(z0 + 1, this->Nl - 1);
+  const double fx = x - x0;
+  const double fy = y - y0;
+  const double fz = z - z0;
+  for (int c = 0; c < 4; ++c)
+  {
+    out[c] = 0.0;
+  }
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const bool bx = corner & 1;
+    const bool by = corner & 2;
+    const bool bz = corner & 4;
+    const double w = (bx ? fx : 1.0 - fx) * (by ? fy : 1.0 - fy) * (bz ? fz : 1.0 - fz);
+    if (w == 0.0)
+    {
+      continue;
+    }
+    const float* e = this->Entry(bx ? x1 : x0, by ? y1 : y0, bz ? z1 : z0);
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c] += w * double(e[c]);
+    }
+  }
+}
+
+SegmentRGBA PreIntegrationTable::Lookup(
+  double sf, double sb, double length, TableInterpolation interpolation) const
+{
+  SegmentRGBA out;
+  if (this->Data.empty() || !std::isfinite(sf) || !std::isfinite(sb) ||
+    !std::isfinite(length) || length < 0.0)
+  {
+    return out;
+  }
+  const double x = this->ScalarCoordinate(sf);
+  const double y = this->ScalarCoordinate(sb);
+  double z = 0.0;
+  if (HasLengthAxis(this->Options.method) && this->Nl > 1)
+  {
+    z = std::clamp(length / this->Options.length * double(this->Nl - 1), 0.0,
+      double(this->Nl - 1));
+  }
+  double v[4];
+  this->Fetch(x, y, z, interpolation, v);
+  glm::dvec3 color(v[0], v[1], v[2]);
+  double alpha = v[3];
+  switch (this->Options.method)
+  {
+    case PreIntegrationMethod::LinearLength2D:
+    {
+      // Eq. 3.2 (corrected blend, digest App. B 5): linear in l / l_bar, clamped so alpha <= 1
+      double factor = length / this->Options.length;
+      if (alpha > 0.0 && factor * alpha > 1.0)
+      {
+        factor = 1.0 / alpha;
+      }
+      color *= factor;
+      alpha *= factor;
+      break;
+    }
+    case PreIntegrationMethod::IntegralFunctions:
+    case PreIntegrationMethod::IntegralFunctionsAttenuated:
+    {
+      const double tau = alpha;
+      const double depth = length * tau;
+      alpha = -std::expm1(-depth);
+      if (this->Options.method == PreIntegrationMethod::IntegralFunctions)
+      {
+        color *= length; // Eqs. 2.11 / 2.12: no attenuation inside the segment
+      }
+      else
+      {
+        color *= depth > 0.0 ? alpha / tau : length;
+      }
+      if (this->Function.GetColorKind() == ColorKind::NonAssociated)
+      {
+        color = glm::min(color, alpha * this->ColorClamp);
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  const double big = std::numeric_limits<double>::max();
+  out.color = glm::clamp(color, glm::dvec3(0.0), glm::dvec3(big));
+  out.alpha = std::clamp(alpha, 0.0, 1.0);
+  return out;
+}
+
+Status BuildPreIntegrationTable(const TransferFunction& tf,
+  const PreIntegrationTableOptions& options, PreIntegrationTable& table, ProgressVisitor* progress)
+{
+  table = PreIntegrationTable();
+  if (!tf.IsValid())
+  {
+    return Status::Error("the transfer function is not valid");
+  }
+  Status status = ValidateOptions(options);
+  if (!status.IsOk())
+  {
+    return status;
+  }
+  const int n = options.scalarResolution;
+  const int nl = HasLengthAxis(options.method) ? options.lengthResolution : 1;
+  const std::int64_t entries = std::int64_t(n) * n * nl;
+  if (entries * 4 * std::int64_t(sizeof(float)) > MaximumBytes)
+  {
+    return Status::Error("the table would exceed 4 GiB");
+  }
+  try
+  {
+    table.Data.assign(std::size_t(entries) * 4, 0.0f);
+  }
+  catch (const std::bad_alloc&)
+  {
+    table = PreIntegrationTable();
+    return Status::Error("out of memory for the table");
+  }
+  table.Options = options;
+  std::sort(table.Options.isosurfaces.begin(), table.Options.isosurfaces.end(),
+    [](const Isosurface& a, const Isosurface& b) { return a.value < b.value; });
+  table.Function = tf;
+  table.Ns = n;
+  table.Nl = nl;
+  table.ColorClamp = tf.MaximumColor();
+
+  bool completed = true;
+  if (IsIntegralFunctions(options.method))
+  {
+    completed = BuildIntegralFunctionTable(table, tf, table.Data, progress);
+  }
+  else
+  {
+    float* data = table.Data.data();
+    completed = ForEachRow(n, progress,
+      [&](int back) { ComputeRow(table, tf, data, back, true, 0.0, 0.0); });
+  }
+  if (!completed)
+  {
+    table = PreIntegrationTable();
+    return Status::Aborted();
+  }
+  return Status::Ok();
+}
+
+Status UpdatePreIntegrationTable(const TransferFunction& tf, PreIntegrationTable& table,
+  ProgressVisitor* progress, TableUpdateReport* report)
+{
+  TableUpdateReport local;
+  TableUpdateReport& r = report ? *report : local;
+  r = TableUpdateReport();
+  if (!tf.IsValid())
+  {
+    return Status::Error("the transfer function is not valid");
+  }
+  if (table.IsEmpty())
+  {
+    return Status::Error("the table is empty: build it first");
+  }
+  r.totalEntries = table.NumberOfEntries();
+  bool differ = false;
+  double low = 0.0;
+  double high = 0.0;
+  ChangedScalarRange(table.Function, tf, differ, low, high);
+  r.changed = differ;
+  r.changedLow = low;
+  r.changedHigh = high;
+  if (!differ)
+  {
+    return Status::Ok();
+  }
+  const PreIntegrationMethod method = table.Options.method;
+  table.Function = tf;
+  table.ColorClamp = tf.MaximumColor();
+  if (method == PreIntegrationMethod::Isosurfaces)
+  {
+    return Status::Ok(); // independent of the transfer function
+  }
+  bool completed = true;
+  if (IsIntegralFunctions(method))
+  {
+    r.full = true;
+    r.updatedEntries = r.totalEntries;
+    completed = BuildIntegralFunctionTable(table, tf, table.Data, progress);
+  }
+  else
+  {
+    const int n = table.Ns;
+    std::atomic<std::int64_t> updated{ 0 };
+    float* data = table.Data.data();
+    completed = ForEachRow(n, progress,
+      [&](int back) { updated += ComputeRow(table, tf, data, back, false, low, high); });
+    r.updatedEntries = updated.load();
+    r.full = r.updatedEntries == r.totalEntries;
+  }
+  return completed ? Status::Ok() : Status::Aborted();
+}
+
+Status AverageCellThickness(const TetMesh& mesh, double& thickness)
+{
+  thickness = 0.0;
+  if (mesh.NumberOfCells() == 0)
+  {
+    return Status::Error("the mesh has no cells");
+  }
+  double volume = 0.0;
+  double area = 0.0;
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    glm::dvec3 p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const Index id = mesh.Tets().Vertex(t, k);
+      if (id < 0 || id >= mesh.NumberOfPoints())
+      {
+        return Status::Error("cell " + std::to_string(t) + " has a point id out of range");
+      }
+      p[k] = mesh.Point(id);
+    }
+    volume += std::abs(glm::dot(p[1] - p[0], glm::cross(p[2] - p[0], p[3] - p[0]))) / 6.0;
+    for (int f = 0; f < 4; ++f)
+    {
+      const glm::dvec3& a = p[TetMesh::FaceVertex[f][0]];
+      const glm::dvec3& b = p[TetMesh::FaceVertex[f][1]];
+      const glm::dvec3& c = p[TetMesh::FaceVertex[f][2]];
+      area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+  }
+  if (!std::isfinite(volume) || !std::isfinite(area))
+  {
+    return Status::Error("NaN or Inf coordinates");
+  }
+  if (!(area > 0.0))
+  {
+    return Status::Error("the cells have no surface area");
+  }
+  thickness = 4.0 * volume / area;
+  return Status::Ok();
+}
+
+} // namespace gum

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SegmentIntegrator.h
+ * @brief High-accuracy integration of the volume rendering integral along one ray segment with a
+ * linearly varying scalar (thesis §2.4, §2.5.1, Eqs. 2.7-2.9, 3.1): the ground truth that every
+ * pre-integration table and renderer of gum is measured against.
+ *
+ * A segment of length l (world units) has scalar s(t) = s_f + (t / l)(s_b - s_f), t in [0, l].
+ * With u(t) = int_0^t tau(s(t')) dt' (the optical depth):
+ *
+ *   alpha = 1 - exp(-u(l))                                     (Eq. 2.7)
+ *   C~    = int_0^l c~(s(t)) exp(-u(t)) dt                     (Eq. 2.8 / 2.9, RGB_3D of Eq. 3.1)
+ *
+ * with c~ = c tau for a non-associated transfer function.
+ *
+ * Method (exact up to rounding, not an approximation of the transfer function):
+ *  1. the segment is cut where s(t) crosses a breakpoint of the transfer function; on each piece
+ *     tau and the colour are linear in t, so u(t) is an exact quadratic and the integrand is a
+ *     polynomial of degree <= 2 times exp(-quadratic), an entire function;
+ *  2. each piece is cut into panels of equal optical depth (at most `panelDepth`) by inverting
+ *     the quadratic u(t) in closed form, so exp(-u) varies by at most a factor e^panelDepth
+ *     inside a panel;
+ *  3. each panel is integrated by 7/15-point Gauss-Kronrod; |K15 - G7| is the panel's error
+ *     estimate and a panel whose estimate exceeds the tolerance is bisected (adaptive);
+ *  4. alpha comes from the exact total optical depth as -expm1(-u(l)) (full precision for thin
+ *     segments, exactly 1 only when the depth is beyond double precision);
+ *  5. colour integration stops once the optical depth exceeds `truncationDepth` (default 64:
+ *     what is left is below e^-64 = 1.6e-28 times the emission bound); that bound is part of the
+ *     error estimate.
+ * The parametrisation works with the relative position inside each piece, so huge lengths (1e300),
+ * huge extinction (1e100), denormal lengths and extinctions produce neither overflow nor NaN.
+ *
+ * Closed forms used to verify this (tests): constant tau and colour; constant tau and linear
+ * colour; linear tau and linear colour (Williams & Max 1992, via erf / erfi).
+ *
+ * Inputs: NaN/Inf scalars or length, a negative length or an invalid transfer function are an
+ * Error and give a zero (transparent) result; l = 0 gives exactly zero.
+ *
+ * @sa gum::TransferFunction, gum::BuildPreIntegrationTable
+ */
+#ifndef gum_SegmentIntegrator_h
+#define gum_SegmentIntegrator_h
+
+#include "gum/Segment.h"
+#include "gum/Status.h"
+#include "gum/TransferFunction.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gum
+{
+
+struct SegmentIntegrationOptions
+{
+  /// Panel error target, relative to the panel's integral; (0, 1e-3], default 1e-12.
+  double relativeTolerance = 1e-12;
+  /// Largest optical depth (dimensionless) of one panel; (0, 16], default 2.
+  double panelDepth = 2.0;
+  /// Optical depth after which colour integration stops; [30, 700], default 64.
+  double truncationDepth = 64.0;
+  /// true: Gauss-Kronrod 15 with error estimate and bisection (default); false: Gauss 7 only,
+  /// no estimate and no bisection (what the tables use, with panelDepth 1: relative error
+  /// < 1e-10; panelDepth 2: 2e-8; 4: 3e-6, measured on random linear pieces).
+  bool adaptive = true;
+  /// Deepest bisection of one panel; [0, 60], default 30.
+  int maxBisections = 30;
+  /// Integrand evaluations after which no panel is bisected any more (bounds the work when the
+  /// tolerance cannot be met, e.g. below rounding); [15, 1e8], default 100000.
+  std::int64_t maxEvaluations = 100000;
+};
+
+struct SegmentIntegrationResult
+{
+  SegmentRGBA rgba;           ///< associated colour C~ (>= 0) and alpha in [0, 1]
+  double opticalDepth = 0.0;  ///< u(l) = int_0^l tau dt (dimensionless, >= 0)
+  double colorError = 0.0;    ///< estimated absolute error of rgba.color (largest channel)
+  std::int64_t evaluations = 0; ///< integrand evaluations
+  /// false when a panel was accepted above the tolerance (bisection or evaluation limit hit);
+  /// colorError still bounds the error then
+  bool converged = true;
+};
+
+/// The part of a segment between two breakpoints: tau and colour linear in omega = t / l.
+struct SegmentPiece
+{
+  double omega0 = 0.0; ///< start, as a fraction of the segment length
+  double omega1 = 0.0; ///< end, as a fraction of the segment length
+  double extinction0 = 0.0;
+  double extinction1 = 0.0;
+  glm::dvec3 color0{ 0.0 }; ///< the colour as given (c or c~) at omega0
+  glm::dvec3 color1{ 0.0 }; ///< the colour as given at omega1
+};
+
+/**
+ * Cuts the segment from sf to sb at the breakpoints of `tf` (front to back; independent of the
+ * length). sf == sb gives one constant piece with the values at sf (right-continuous).
+ * @return Error for NaN/Inf or |s| > 1e300, or an invalid `tf`; `pieces` is then empty.
+ */
+Status SplitSegment(
+  const TransferFunction& tf, double sf, double sb, std::vector<SegmentPiece>& pieces);
+
+/**
+ * Integrates pieces from SplitSegment over a segment of `length` (finite, >= 0; not checked).
+ * Low-level entry for table builders that reuse one split for many lengths. `colorBound` is the
+ * largest colour of the transfer function (TransferFunction::MaximumColor), used only for the
+ * truncation term of the error estimate.
+ */
+void IntegratePieces(const SegmentPiece* pieces, std::size_t count, ColorKind kind, double length,
+  const glm::dvec3& colorBound, const SegmentIntegrationOptions& options,
+  SegmentIntegrationResult& result);
+
+/// Error when an option is outside its documented range.
+Status ValidateIntegrationOptions(const SegmentIntegrationOptions& options);
+
+/**
+ * Colour and opacity of the segment (sf -> sb, length) for `tf`, with an error estimate.
+ * @param sf front scalar, @param sb back scalar (any finite values; the transfer function is
+ * constant beyond its nodes), @param length segment length >= 0 in the unit of tau.
+ */
+Status IntegrateSegment(const TransferFunction& tf, double sf, double sb, double length,
+  const SegmentIntegrationOptions& options, SegmentIntegrationResult& result);
+
+/// A SegmentShader that integrates every segment with IntegrateSegment (the reference).
+class ExactSegmentShader : public SegmentShader
+{
+public:
+  explicit ExactSegmentShader(
+    const TransferFunction& tf, const SegmentIntegrationOptions& options = {})
+    : Function(tf)
+    , Options(options)
+  {
+  }
+  /// Transparent black for invalid input (NaN/Inf, negative length); never NaN.
+  SegmentRGBA Shade(double sf, double sb, double length) const override;
+  const TransferFunction& GetTransferFunction() const { return this->Function; }
+
+private:
+  TransferFunction Function;
+  SegmentIntegrationOptions Options;
+};
+
+} // namespace gum
+
+#endif

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumReferenceRenderer
+ * @brief Ground-truth volume rendering of a tetrahedral vtkUnstructuredGrid into a vtkImageData:
+ * one ray per pixel, walked cell by cell through the mesh (also non-convex meshes, cavities,
+ * several components) and integrated exactly segment by segment.
+ *
+ * Input: a vtkUnstructuredGrid of tetrahedra (anything else is an error) with the point scalar
+ * selected by SetInputArrayToProcess(0, 0, 0, POINTS, name) (default: the active point scalars).
+ * Parameters: a vtkVolumeProperty (its colour transfer function, scalar opacity function and
+ * scalar opacity unit distance of component 0, converted by gumTransferFunctionAdapter over the
+ * scalar range of the data, with the chosen OpacityMapping), a vtkCamera (position, focal point,
+ * view up, parallel projection, view angle, parallel scale) and an image size.
+ *
+ * Output: a vtkImageData of Size[0] x Size[1] x 1 pixels (spacing 1, origin 0; row 0 at the
+ * bottom, like a render window) with the point array "gumRGBA": float RGBA with associated
+ * (premultiplied) colour, over a transparent black background, i.e. exactly what compositing
+ * the mesh over black gives. Field data: gumNumberOfRays, gumNumberOfHitRays,
+ * gumNumberOfSegments, gumNumberOfStuckWalks.
+ *
+ * Rays pass through pixel centres (gum::Camera; see PixelOffset). vtkCamera's conventions
+ * apply (a horizontal view angle is converted), except that window centre, view shear, off-axis
+ * and stereo projection are ignored and there are no clipping planes: everything in front of the
+ * eye (of the camera plane, for parallel projection) is rendered.
+ *
+ * Each segment is integrated by gum::ExactSegmentShader (adaptive Gauss-Kronrod of Eq. 3.1 on the
+ * pieces where the transfer function is linear, thesis §2.4, §3.1): the result is the reference
+ * every gum renderer's error is measured against (gumImageMetrics).
+ *
+ * Kraus 2003 §2.4 (ray integration), §2.8 question 1 (non-convex boundaries), §3.3 (walking
+ * from cell to cell). @sa gum::ReferenceRenderer, gum::RayWalker, gumImageMetrics
+ */
+#ifndef gumReferenceRenderer_h
+#define gumReferenceRenderer_h
+
+#include "gumRenderingReferenceModule.h"
+
+#include <vtkImageAlgorithm.h>
+
+#include <memory>
+
+class vtkCamera;
+class vtkIdList;
+class vtkVolumeProperty;
+
+class GUMRENDERINGREFERENCE_EXPORT gumReferenceRenderer : public vtkImageAlgorithm
+{
+public:
+  static gumReferenceRenderer* New();
+  vtkTypeMacro(gumReferenceRenderer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The view (required). Only its parameters are read; it is not modified.
+  void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /// Colour, scalar opacity and unit distance of component 0 (required).
+  void SetVolumeProperty(vtkVolumeProperty* property);
+  vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  /// How the scalar opacity o(s) with unit distance u becomes the extinction tau(s).
+  enum OpacityMappings
+  {
+    /// tau = -ln(1 - o) / u: o is the opacity of a slab of thickness u, as in VTK's ray
+    /// casters (vtkGPUVolumeRayCastMapper, vtkFixedPointVolumeRayCastMapper). Default.
+    TRANSMITTANCE = 0,
+    /// tau = o / u: o is an attenuation coefficient, as in VTK's unstructured-grid ray
+    /// integrators (vtkUnstructuredGridLinearRayIntegrator and its relatives).
+    LINEAR_ATTENUATION = 1
+  };
+
+  ///@{
+  /// One of OpacityMappings (default TRANSMITTANCE); see gumTransferFunctionAdapter.
+  vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
+  vtkGetMacro(OpacityMapping, int);
+  void SetOpacityMappingToTransmittance() { this->SetOpacityMapping(TRANSMITTANCE); }
+  void SetOpacityMappingToLinearAttenuation() { this->SetOpacityMapping(LINEAR_ATTENUATION); }
+  ///@}
+
+  ///@{
+  /// Image width and height in pixels (default 256 x 256; each at least 1).
+  vtkSetVector2Macro(Size, int);
+  vtkGetVector2Macro(Size, int);
+  ///@}
+
+  ///@{
+  /// Where in its pixel each ray passes, in pixels from the pixel's lower-left corner (default
+  /// 0.5, 0.5: the centre). 0, 0 casts through the lower-left corners, like VTK's
+  /// vtkUnstructuredGridVolumeRayCastMapper (to compare with it).
+  vtkSetVector2Macro(PixelOffset, double);
+  vtkGetVector2Macro(PixelOffset, double);
+  ///@}
+
+  ///@{
+  /// Results of the last execution.
+  vtkGetMacro(NumberOfSegments, vtkIdType);
+  vtkGetMacro(NumberOfHitRays, vtkIdType);
+  vtkGetMacro(NumberOfStuckWalks, vtkIdType);
+  vtkGetMacro(RenderTime, double);
+  ///@}
+
+  /**
+   * The cells that the ray of pixel (i, j) meets, front to back, each once per crossing (the
+   * visibility-sorting oracle), for the input, camera and size of the last Update. Returns the
+   * number of cells, or -1 (and an empty list) before a successful Update.
+   */
+  vtkIdType GetPixelCells(int i, int j, vtkIdList* cells);
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  gumReferenceRenderer();
+  ~gumReferenceRenderer() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  gumReferenceRenderer(const gumReferenceRenderer&) = delete;
+  void operator=(const gumReferenceRenderer&) = delete;
+
+  vtkCamera* Camera = nullptr;
+  vtkVolumeProperty* VolumeProperty = nullptr;
+  int Size[2] = { 256, 256 };
+  int OpacityMapping = TRANSMITTANCE;
+  double PixelOffset[2] = { 0.5, 0.5 };
+  vtkIdType NumberOfSegments = 0;
+  vtkIdType NumberOfHitRays = 0;
+  vtkIdType NumberOfStuckWalks = 0;
+  double RenderTime = 0.0;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

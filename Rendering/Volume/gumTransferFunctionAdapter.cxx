@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumTransferFunctionAdapter.h"
+
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkVolumeProperty.h>
+
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace
+{
+using Value = std::array<double, 3>;
+using Curve = std::function<Value(double)>;
+
+struct Sample
+{
+  double scalar;
+  Value value;
+};
+
+bool FiniteValue(const Value& v)
+{
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+/**
+ * Appends samples in (a, b] so that the chords between them follow `curve` to `tolerance`
+ * (checked at the quarter points of every chord), b last.
+ */
+void Refine(const Curve& curve, int channels, double a, double b, const Value& fa,
+  const Value& fb, double tolerance, int depth, std::vector<Sample>& out)
+{
+  bool straight = true;
+  if (depth > 0)
+  {
+    for (double t : { 0.25, 0.5, 0.75 })
+    {
+      const Value v = curve(a + t * (b - a));
+      for (int c = 0; c < channels && straight; ++c)
+      {
+        straight = std::abs(v[c] - ((1.0 - t) * fa[c] + t * fb[c])) <= tolerance;
+      }
+      if (!straight)
+      {
+        break;
+      }
+    }
+  }
+  if (straight)
+  {
+    out.push_back({ b, fb });
+    return;
+  }
+  const double m = 0.5 * (a + b);
+  const Value fm = curve(m);
+  Refine(curve, channels, a, m, fa, fm, tolerance, depth - 1, out);
+  Refine(curve, channels, m, b, fm, fb, tolerance, depth - 1, out);
+}
+
+/**
+ * Samples a VTK function given by its node scalars and node values (`nodes`) and its curve:
+ * nodes as they are (equal scalars: a step), the intervals between them refined. Clamping off:
+ * zero-width steps to `zero` at both ends.
+ */
+std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes, const Curve& curve,
+  int channels, bool clamping, const Value& zero, double tolerance, int depth)
+{
+  std::vector<Sample> out;
+  if (!clamping)
+  {
+    out.push_back({ nodes.front().scalar, zero });
+  }
+  out.push_back(nodes.front());
+  for (std::size_t i = 1; i < nodes.size(); ++i)
+  {
+    const Sample& a = nodes[i - 1];
+    const Sample& b = nodes[i];
+    if (b.scalar == a.scalar)
+    {
+      out.push_back(b);
+      continue;
+    }
+    Refine(curve, channels, a.scalar, b.scalar, a.value, b.value, tolerance, depth, out);
+  }
+  if (!clamping)
+  {
+    out.push_back({ nodes.back().scalar, zero });
+  }
+  return out;
+}
+} // namespace
+
+bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
+  gum::TransferFunction& tf, std::string& error)
+{
+  return Convert(property, range, Options(), tf, error, nullptr);
+}
+
+bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
+  const Options& options, gum::TransferFunction& tf, std::string& error, std::string* warning)
+{
+  tf = gum::TransferFunction();
+  std::string notes;
+  const auto note = [&notes](const std::string& m) { notes += notes.empty() ? m : "; " + m; };
+  if (!property)
+  {
+    error = "no volume property";
+    return false;
+  }
+  if (!range || !std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] > range[1])
+  {
+    error = "the scalar range must be finite with range[0] <= range[1]";
+    return false;
+  }
+  const int component = options.component;
+  if (component < 0 || component > 3)
+  {
+    error = "the component must be in [0, 3]";
+    return false;
+  }
+  if (!(options.maximumOpacity > 0.0 && options.maximumOpacity < 1.0))
+  {
+    error = "maximumOpacity must be in (0, 1)";
+    return false;
+  }
+  if (!(options.tolerance > 0.0) || options.maximumDepth < 0 || options.maximumDepth > 16)
+  {
+    error = "tolerance must be > 0 and maximumDepth in [0, 16]";
+    return false;
+  }
+  const double unit = property->GetScalarOpacityUnitDistance(component);
+  if (!std::isfinite(unit) || !(unit > 0.0))
+  {
+    error = "the scalar opacity unit distance must be finite and > 0";
+    return false;
+  }
+  if (!property->GetIndependentComponents())
+  {
+    note("dependent components are not supported: component " + std::to_string(component) +
+      " is used as an independent scalar");
+  }
+  if (property->GetShade(component))
+  {
+    note("shading is ignored");
+  }
+  if (!property->GetDisableGradientOpacity(component) && property->HasGradientOpacity(component))
+  {
+    note("gradient opacity is ignored");
+  }
+
+  // ---- extinction from the scalar opacity ----------------------------------------------------
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(component);
+  const bool transmittance = options.mapping == OpacityMapping::Transmittance;
+  const double maximumOpacity = options.maximumOpacity;
+  const auto toTau = [&](double o)
+  {
+    if (!std::isfinite(o))
+    {
+      return o;
+    }
+    o = std::max(o, 0.0);
+    return transmittance ? -std::log1p(-std::min(o, maximumOpacity)) / unit : o / unit;
+  };
+  std::vector<Sample> opacityNodes;
+  const int opacitySize = opacity ? opacity->GetSize() : 0;
+  for (int i = 0; i < opacitySize; ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    opacityNodes.push_back({ node[0], { toTau(node[1]), 0.0, 0.0 } });
+  }
+  if (opacityNodes.empty())
+  {
+    opacityNodes.push_back(
+      { range[0], { toTau(opacity ? opacity->GetValue(range[0]) : 0.0), 0.0, 0.0 } });
+  }
+  const Curve opacityCurve = [&](double s) -> Value
+  { return { toTau(opacity ? opacity->GetValue(s) : 0.0), 0.0, 0.0 }; };
+  // the tolerance is in opacity over one unit distance: tau error <= tolerance / u
+  const std::vector<Sample> tauSamples =
+    SampleFunction(opacityNodes, opacityCurve, 1, !opacity || opacity->GetClamping(),
+      { 0.0, 0.0, 0.0 }, options.tolerance / unit, options.maximumDepth);
+
+  // ---- colour ----------------------------------------------------------------------------------
+  std::vector<Sample> colorNodes;
+  Curve colorCurve;
+  bool clamping = true;
+  if (property->GetColorChannels(component) == 3)
+  {
+    vtkColorTransferFunction* color = property->GetRGBTransferFunction(component);
+    clamping = !color || color->GetClamping();
+    for (int i = 0; color && i < color->GetSize(); ++i)
+    {
+      double node[6];
+      color->GetNodeValue(i, node);
+      colorNodes.push_back({ node[0], { node[1], node[2], node[3] } });
+    }
+    colorCurve = [color](double s) -> Value
+    {
+      Value v{ 0.0, 0.0, 0.0 };
+      if (color)
+      {
+        color->GetColor(s, v.data());
+      }
+      return v;
+    };
+    if (color && color->GetColorSpace() != VTK_CTF_RGB)
+    {
+      note("the colour space is not RGB: colours sampled to the tolerance");
+    }
+  }
+  else
+  {
+    vtkPiecewiseFunction* gray = property->GetGrayTransferFunction(component);
+    clamping = !gray || gray->GetClamping();
+    for (int i = 0; gray && i < gray->GetSize(); ++i)
+    {
+      double node[4];
+      gray->GetNodeValue(i, node);
+      colorNodes.push_back({ node[0], { node[1], node[1], node[1] } });
+    }
+    colorCurve = [gray](double s) -> Value
+    {
+      const double g = gray ? gray->GetValue(s) : 0.0;
+      return { g, g, g };
+    };
+  }
+  if (colorNodes.empty())
+  {
+    colorNodes.push_back({ range[0], colorCurve(range[0]) });
+  }
+  const std::vector<Sample> colorSamples = SampleFunction(colorNodes, colorCurve, 3, clamping,
+    { 0.0, 0.0, 0.0 }, options.tolerance, options.maximumDepth);
+
+  // ---- gum nodes -------------------------------------------------------------------------------
+  std::vector<gum::ColorNode> gumColors;
+  std::vector<gum::ExtinctionNode> gumExtinctions;
+  bool negative = false;
+  for (const Sample& s : colorSamples)
+  {
+    if (!std::isfinite(s.scalar) || !FiniteValue(s.value))
+    {
+      error = "the colour transfer function has NaN or Inf values";
+      return false;
+    }
+    const glm::dvec3 c(s.value[0], s.value[1], s.value[2]);
+    negative = negative || c.x < 0.0 || c.y < 0.0 || c.z < 0.0;
+    gumColors.push_back({ s.scalar, glm::max(c, glm::dvec3(0.0)) });
+  }
+  for (const Sample& s : tauSamples)
+  {
+    if (!std::isfinite(s.scalar) || !std::isfinite(s.value[0]))
+    {
+      error = "the scalar opacity function has NaN or Inf values";
+      return false;
+    }
+    gumExtinctions.push_back({ s.scalar, s.value[0] });
+  }
+  if (negative)
+  {
+    note("negative colours clamped to 0");
+  }
+  const gum::Status status =
+    tf.Set(gumColors, gumExtinctions, gum::ColorKind::NonAssociated);
+  if (!status.IsOk())
+  {
+    error = status.message;
+    return false;
+  }
+  if (warning)
+  {
+    *warning = notes;
+  }
+  return true;
+}
