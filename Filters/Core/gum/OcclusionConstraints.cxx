@@ -1,0 +1,557 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gum/OcclusionConstraints.h"
+
+#include "gum/Parallel.h"
+#include "gum/VisibilityPredicates.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace gum
+{
+namespace
+{
+struct Vec2
+{
+  double x, y;
+};
+
+/// One boundary face projected onto the screen (camera coordinates: x right, y up, z forward).
+struct ScreenFace
+{
+  std::uint32_t cell = 0;
+  bool front = false;
+  int count = 0; ///< vertices of the projected (clipped) polygon, 3 or 4; 0 = not on screen
+  Vec2 p[4];
+  double minX = 0, minY = 0, maxX = 0, maxY = 0;
+  double area = 0;
+  glm::dvec3 q0{ 0.0 };     ///< a vertex, camera coordinates
+  glm::dvec3 normal{ 0.0 }; ///< plane normal, camera coordinates (not unit)
+  double z[3] = { 0, 0, 0 }; ///< camera-space depths of the triangle (before clipping)
+  double zMin = 0, zMax = 0; ///< their range
+  glm::dvec3 w[3];           ///< world coordinates of the triangle
+  int eyeSide = 0;           ///< exact side of the eye: gum::Orient3D(w0, w1, w2, eye) sign
+};
+
+/**
+ * Exact depth order of faces p and q whose projections overlap, from the sides of one face's
+ * vertices against the other's plane: +1 when all of q's vertices lie on p's eye side (or on
+ * its plane), so q is in front of p inside the overlap; -1 when they all lie on the far side;
+ * 0 when q straddles p's plane or lies in it.
+ */
+int SideOrder(const ScreenFace& p, const ScreenFace& q, std::int64_t& fallbacks)
+{
+  bool eyeSide = false, farSide = false;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int s = visibility::Orient3DFiltered(p.w[0], p.w[1], p.w[2], q.w[k], fallbacks);
+    eyeSide = eyeSide || s == p.eyeSide;
+    farSide = farSide || s == -p.eyeSide;
+  }
+  return eyeSide == farSide ? 0 : (eyeSide ? 1 : -1);
+}
+
+inline double Cross(const Vec2& o, const Vec2& a, const Vec2& b)
+{
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+double SignedArea(const Vec2* p, int n)
+{
+  double s = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % n];
+    s += a.x * b.y - a.y * b.x;
+  }
+  return 0.5 * s;
+}
+
+/// Sutherland-Hodgman: the part of convex polygon `subject` inside convex CCW polygon `clip`.
+int ClipConvex(const Vec2* subject, int ns, const Vec2* clip, int nc, Vec2* out)
+{
+  Vec2 bufferA[16], bufferB[16];
+  Vec2* input = bufferA;
+  Vec2* output = bufferB;
+  int n = ns;
+  std::copy(subject, subject + ns, input);
+  for (int e = 0; e < nc && n > 0; ++e)
+  {
+    const Vec2& c0 = clip[e];
+    const Vec2& c1 = clip[(e + 1) % nc];
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const Vec2& p = input[i];
+      const Vec2& q = input[(i + 1) % n];
+      const double sp = Cross(c0, c1, p);
+      const double sq = Cross(c0, c1, q);
+      if (sp >= 0.0)
+      {
+        output[m++] = p;
+      }
+      if ((sp >= 0.0) != (sq >= 0.0) && m < 15)
+      {
+        const double t = sp / (sp - sq);
+        output[m++] = { p.x + t * (q.x - p.x), p.y + t * (q.y - p.y) };
+      }
+      if (m >= 15)
+      {
+        break;
+      }
+    }
+    std::swap(input, output);
+    n = m;
+  }
+  std::copy(input, input + n, out);
+  return n;
+}
+
+Vec2 Centroid(const Vec2* p, int n, double area)
+{
+  double cx = 0.0, cy = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % n];
+    const double w = a.x * b.y - b.x * a.y;
+    cx += (a.x + b.x) * w;
+    cy += (a.y + b.y) * w;
+  }
+  return { cx / (6.0 * area), cy / (6.0 * area) };
+}
+
+/// Depth of the face's plane on the ray through screen point s; false when the ray is parallel.
+bool Depth(const ScreenFace& f, const Vec2& s, bool parallel, double& z)
+{
+  const glm::dvec3& n = f.normal;
+  const double d = glm::dot(n, f.q0);
+  if (parallel)
+  {
+    if (n.z == 0.0)
+    {
+      return false;
+    }
+    z = (d - n.x * s.x - n.y * s.y) / n.z;
+    return std::isfinite(z);
+  }
+  const double denominator = n.x * s.x + n.y * s.y + n.z;
+  if (denominator == 0.0)
+  {
+    return false;
+  }
+  z = d / denominator;
+  return std::isfinite(z);
+}
+
+struct Grid
+{
+  double x0 = 0, y0 = 0, cellX = 1, cellY = 1;
+  int nx = 1, ny = 1;
+  int BinX(double x) const
+  {
+    const double v = std::floor((x - this->x0) / this->cellX);
+    return v < 0 ? 0 : (v >= this->nx ? this->nx - 1 : int(v));
+  }
+  int BinY(double y) const
+  {
+    const double v = std::floor((y - this->y0) / this->cellY);
+    return v < 0 ? 0 : (v >= this->ny ? this->ny - 1 : int(v));
+  }
+};
+
+constexpr int MaximumGrid = 1024;
+constexpr Index MaximumBinsPerFace = 1024;
+/// overlaps below this fraction of the smaller face's projected area count as touching
+constexpr double RelativeAreaTolerance = 1e-10;
+/// depths closer than this fraction of their magnitude count as equal (touching faces)
+constexpr double RelativeDepthTolerance = 1e-12;
+} // namespace
+
+Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
+  const std::vector<std::int8_t>& faceSides, bool parallel, std::vector<OcclusionEdge>& edges,
+  OcclusionStatistics& statistics)
+{
+  edges.clear();
+  statistics = OcclusionStatistics();
+  const Index n = mesh.NumberOfCells();
+  if (Index(faceSides.size()) != 4 * n)
+  {
+    return Status::Error("occlusion constraints need one side per cell face");
+  }
+  if (!mesh.HasAdjacency())
+  {
+    return Status::Error("occlusion constraints need the mesh's adjacency");
+  }
+
+  // camera frame
+  const glm::dvec3 forward = camera.Direction();
+  glm::dvec3 right = glm::cross(forward, camera.viewUp);
+  if (!(glm::length(right) > 1e-12))
+  {
+    const glm::dvec3 axis = std::fabs(forward.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    right = glm::cross(forward, axis);
+  }
+  right = glm::normalize(right);
+  const glm::dvec3 up = glm::cross(right, forward);
+  const glm::dvec3 origin = camera.position;
+  const bool ortho = camera.parallel;
+  auto toCamera = [&](const glm::dvec3& p) {
+    const glm::dvec3 d = p - origin;
+    return glm::dvec3(glm::dot(d, right), glm::dot(d, up), glm::dot(d, forward));
+  };
+
+  // 1. project the boundary faces that face the viewer or away from it
+  std::vector<ScreenFace> faces;
+  double depthScale = 0.0;
+  for (const FaceRef& b : mesh.BoundaryFaces())
+  {
+    const std::int8_t side = faceSides[4 * b.cell + b.face];
+    if (side != 2 && side != -2)
+    {
+      continue;
+    }
+    ScreenFace f;
+    f.cell = std::uint32_t(b.cell);
+    f.front = side == 2;
+    glm::dvec3 q[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      f.w[k] = mesh.Point(mesh.FacePoint(b.cell, b.face, k));
+      q[k] = toCamera(f.w[k]);
+      depthScale = std::max(depthScale, std::fabs(q[k].z));
+    }
+    std::int64_t unused = 0;
+    f.eyeSide = ortho
+      ? -visibility::OrientDirectionFiltered(f.w[0], f.w[1], f.w[2], forward, unused)
+      : visibility::Orient3DFiltered(f.w[0], f.w[1], f.w[2], origin, unused);
+    if (f.eyeSide == 0)
+    {
+      continue; // seen exactly edge-on: no ray crosses it
+    }
+    f.q0 = q[0];
+    f.normal = glm::cross(q[1] - q[0], q[2] - q[0]);
+    // the camera-space triangle: (x, y) in p, depths in z, projected below
+    f.count = 3;
+    for (int k = 0; k < 3; ++k)
+    {
+      f.p[k] = { q[k].x, q[k].y };
+      f.z[k] = q[k].z;
+    }
+    f.zMin = std::min({ q[0].z, q[1].z, q[2].z });
+    f.zMax = std::max({ q[0].z, q[1].z, q[2].z });
+    faces.push_back(f);
+    statistics.frontFaces += f.front;
+    statistics.backFaces += !f.front;
+  }
+  const double zNear = 1e-7 * depthScale;
+  const double depthMargin = 1e-9 * depthScale; // far above the rounding of the depths
+  const double limit = 1e3; // perspective: screen coordinates beyond ~89.94 degrees are clamped
+  for (ScreenFace& f : faces)
+  {
+    const double* z = f.z;
+    Vec2 polygon[4];
+    int count = 0;
+    if (ortho)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        polygon[count++] = f.p[k];
+      }
+    }
+    else
+    {
+      // clip the triangle to z >= zNear, then divide by depth
+      for (int k = 0; k < 3; ++k)
+      {
+        const int l = (k + 1) % 3;
+        const bool inK = z[k] >= zNear;
+        const bool inL = z[l] >= zNear;
+        if (inK)
+        {
+          polygon[count++] = { f.p[k].x / z[k], f.p[k].y / z[k] };
+        }
+        if (inK != inL)
+        {
+          const double t = (zNear - z[k]) / (z[l] - z[k]);
+          const double x = f.p[k].x + t * (f.p[l].x - f.p[k].x);
+          const double y = f.p[k].y + t * (f.p[l].y - f.p[k].y);
+          polygon[count++] = { x / zNear, y / zNear };
+        }
+      }
+    }
+    f.count = 0;
+    if (count < 3)
+    {
+      continue;
+    }
+    double area = SignedArea(polygon, count);
+    if (!(std::fabs(area) > 0.0) || !std::isfinite(area))
+    {
+      continue; // projects to a segment: no ray crosses it
+    }
+    if (area < 0.0)
+    {
+      std::reverse(polygon, polygon + count);
+      area = -area;
+    }
+    f.count = count;
+    f.area = area;
+    std::copy(polygon, polygon + count, f.p);
+    f.minX = f.maxX = polygon[0].x;
+    f.minY = f.maxY = polygon[0].y;
+    for (int k = 1; k < count; ++k)
+    {
+      f.minX = std::min(f.minX, polygon[k].x);
+      f.maxX = std::max(f.maxX, polygon[k].x);
+      f.minY = std::min(f.minY, polygon[k].y);
+      f.maxY = std::max(f.maxY, polygon[k].y);
+    }
+  }
+  faces.erase(std::remove_if(faces.begin(), faces.end(),
+                [](const ScreenFace& f) { return f.count == 0; }),
+    faces.end());
+  const Index nf = Index(faces.size());
+  if (nf < 2)
+  {
+    return Status::Ok();
+  }
+
+  // 2. a screen grid over the faces' bounding boxes
+  Grid grid;
+  double x0 = faces[0].minX, x1 = faces[0].maxX, y0 = faces[0].minY, y1 = faces[0].maxY;
+  for (const ScreenFace& f : faces)
+  {
+    x0 = std::min(x0, f.minX);
+    x1 = std::max(x1, f.maxX);
+    y0 = std::min(y0, f.minY);
+    y1 = std::max(y1, f.maxY);
+  }
+  if (!ortho)
+  {
+    x0 = std::max(x0, -limit);
+    y0 = std::max(y0, -limit);
+    x1 = std::min(x1, limit);
+    y1 = std::min(y1, limit);
+  }
+  const double width = std::max(x1 - x0, 1e-300);
+  const double height = std::max(y1 - y0, 1e-300);
+  // bins about the size of a typical face (the median of the boxes' larger sides), so that a
+  // face covers a few bins and a bin holds about as many faces as the boundary's depth
+  // complexity
+  std::vector<double> extent(static_cast<std::size_t>(nf));
+  for (Index i = 0; i < nf; ++i)
+  {
+    extent[i] = std::max(faces[i].maxX - faces[i].minX, faces[i].maxY - faces[i].minY);
+  }
+  std::nth_element(extent.begin(), extent.begin() + nf / 2, extent.end());
+  const double side = std::max(extent[nf / 2], std::sqrt(width * height) / MaximumGrid);
+  grid.nx = int(std::clamp(std::ceil(width / side), 1.0, double(MaximumGrid)));
+  grid.ny = int(std::clamp(std::ceil(height / side), 1.0, double(MaximumGrid)));
+  grid.x0 = x0;
+  grid.y0 = y0;
+  grid.cellX = width / grid.nx;
+  grid.cellY = height / grid.ny;
+  const Index bins = Index(grid.nx) * grid.ny;
+
+  std::vector<std::uint8_t> big(std::size_t(nf), 0);
+  // per bin: its back-facing faces, then its front-facing ones (backCount of them are back)
+  std::vector<Index> offsets(std::size_t(bins + 1), 0);
+  std::vector<Index> backCount(std::size_t(bins), 0);
+  for (Index i = 0; i < nf; ++i)
+  {
+    const ScreenFace& f = faces[i];
+    const int bx0 = grid.BinX(f.minX), bx1 = grid.BinX(f.maxX);
+    const int by0 = grid.BinY(f.minY), by1 = grid.BinY(f.maxY);
+    if (Index(bx1 - bx0 + 1) * (by1 - by0 + 1) > MaximumBinsPerFace)
+    {
+      big[i] = 1;
+      continue;
+    }
+    for (int by = by0; by <= by1; ++by)
+    {
+      for (int bx = bx0; bx <= bx1; ++bx)
+      {
+        const Index b = Index(by) * grid.nx + bx;
+        ++offsets[b + 1];
+        backCount[b] += !f.front;
+      }
+    }
+  }
+  for (Index b = 0; b < bins; ++b)
+  {
+    offsets[b + 1] += offsets[b];
+  }
+  std::vector<std::uint32_t> binFaces(std::size_t(offsets[bins]));
+  {
+    std::vector<Index> backCursor(offsets.begin(), offsets.end() - 1);
+    std::vector<Index> frontCursor(static_cast<std::size_t>(bins));
+    for (Index b = 0; b < bins; ++b)
+    {
+      frontCursor[b] = offsets[b] + backCount[b];
+    }
+    for (Index i = 0; i < nf; ++i)
+    {
+      if (big[i])
+      {
+        continue;
+      }
+      const ScreenFace& f = faces[i];
+      const int bx0 = grid.BinX(f.minX), bx1 = grid.BinX(f.maxX);
+      const int by0 = grid.BinY(f.minY), by1 = grid.BinY(f.maxY);
+      for (int by = by0; by <= by1; ++by)
+      {
+        for (int bx = bx0; bx <= bx1; ++bx)
+        {
+          const Index b = Index(by) * grid.nx + bx;
+          binFaces[f.front ? frontCursor[b]++ : backCursor[b]++] = std::uint32_t(i);
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> bigFaces;
+  for (Index i = 0; i < nf; ++i)
+  {
+    if (big[i])
+    {
+      bigFaces.push_back(std::uint32_t(i));
+    }
+  }
+
+  // 3. test the candidate pairs
+  std::mutex merge;
+  Index totalPairs = 0, totalTies = 0;
+  // tests faces i and j; appends an edge when they overlap at different depths
+  auto test = [&](std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out, Index& pairs,
+                Index& ties) {
+    const ScreenFace& f = faces[i];
+    const ScreenFace& g = faces[j];
+    if (f.front == g.front || f.cell == g.cell)
+    {
+      return;
+    }
+    // exact order first (cheap): one face entirely on one side of the other's plane decides.
+    // Only "the back-facing face is nearer" is kept: that is a ray leaving one cell through a
+    // gap and entering the other; the opposite relation follows along the ray from the
+    // consecutive ones, so it is not needed (and not tested further)
+    const ScreenFace& back = f.front ? g : f;
+    const ScreenFace& front = f.front ? f : g;
+    if (back.zMin > front.zMax + depthMargin)
+    {
+      return; // the front-facing face is nearer everywhere (camera depth along the view axis)
+    }
+    std::int64_t fallbacks = 0;
+    int order = SideOrder(back, front, fallbacks); // +1: the front-facing face is nearer
+    if (order == 0)
+    {
+      order = -SideOrder(front, back, fallbacks);
+    }
+    if (order > 0)
+    {
+      return;
+    }
+    ++pairs;
+    Vec2 overlap[16];
+    const int m = ClipConvex(f.p, f.count, g.p, g.count, overlap);
+    if (m < 3)
+    {
+      return;
+    }
+    const double area = SignedArea(overlap, m);
+    if (!(area > RelativeAreaTolerance * std::min(f.area, g.area)))
+    {
+      return;
+    }
+    if (order == 0)
+    {
+      // the faces straddle each other's planes (or are coplanar): compare the depths of both
+      // planes on the ray through the overlap's centroid
+      const Vec2 c = Centroid(overlap, m, area);
+      double zBack, zFront;
+      if (!Depth(back, c, ortho, zBack) || !Depth(front, c, ortho, zFront) ||
+        std::fabs(zBack - zFront) <=
+          RelativeDepthTolerance * (std::fabs(zBack) + std::fabs(zFront)))
+      {
+        ++ties;
+        return;
+      }
+      if (zFront < zBack)
+      {
+        return;
+      }
+    }
+    out.push_back({ back.cell, front.cell });
+  };
+  auto overlapBoxes = [&](const ScreenFace& f, const ScreenFace& g) {
+    return f.minX <= g.maxX && g.minX <= f.maxX && f.minY <= g.maxY && g.minY <= f.maxY;
+  };
+  ParallelFor(
+    bins,
+    [&](Index begin, Index end) {
+      std::vector<OcclusionEdge> local;
+      Index pairs = 0, ties = 0;
+      for (Index b = begin; b < end; ++b)
+      {
+        const int bx = int(b % grid.nx), by = int(b / grid.nx);
+        const Index split = offsets[b] + backCount[b];
+        for (Index u = offsets[b]; u < split; ++u)
+        {
+          const ScreenFace& f = faces[binFaces[u]];
+          for (Index v = split; v < offsets[b + 1]; ++v)
+          {
+            const ScreenFace& g = faces[binFaces[v]];
+            if (f.cell == g.cell || !overlapBoxes(f, g))
+            {
+              continue;
+            }
+            // each pair once: in the bin of the lower-left corner of the boxes' intersection
+            if (grid.BinX(std::max(f.minX, g.minX)) != bx ||
+              grid.BinY(std::max(f.minY, g.minY)) != by)
+            {
+              continue;
+            }
+            test(binFaces[u], binFaces[v], local, pairs, ties);
+          }
+        }
+      }
+      std::lock_guard<std::mutex> lock(merge);
+      edges.insert(edges.end(), local.begin(), local.end());
+      totalPairs += pairs;
+      totalTies += ties;
+    },
+    parallel ? 64 : bins + 1);
+  // big faces against everything else
+  {
+    std::vector<OcclusionEdge> local;
+    Index pairs = 0, ties = 0;
+    for (std::uint32_t i : bigFaces)
+    {
+      for (Index j = 0; j < nf; ++j)
+      {
+        if (big[j] && std::uint32_t(j) <= i)
+        {
+          continue; // big-big pairs once
+        }
+        if (overlapBoxes(faces[i], faces[j]))
+        {
+          test(i, std::uint32_t(j), local, pairs, ties);
+        }
+      }
+    }
+    edges.insert(edges.end(), local.begin(), local.end());
+    totalPairs += pairs;
+    totalTies += ties;
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  statistics.pairs = totalPairs;
+  statistics.ties = totalTies;
+  statistics.edges = Index(edges.size());
+  return Status::Ok();
+}
+
+} // namespace gum
