@@ -27,6 +27,13 @@ add_library(gum::Core ALIAS gumCore)
 target_include_directories(gumCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(gumCore PUBLIC glm::glm Threads::Threads PRIVATE CGAL::CGAL)
+# TetGen 1.5 (Debian libtet1.5-dev: tetgen.h + libtet, no CMake config) for gum/Convexify.cxx;
+# TETLIBRARY makes TetGen throw an int on errors instead of calling exit()
+find_path(GUM_TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(GUM_TETGEN_LIBRARY NAMES tet tetgen REQUIRED)
+target_include_directories(gumCore PRIVATE "${GUM_TETGEN_INCLUDE_DIR}")
+target_compile_definitions(gumCore PRIVATE TETLIBRARY)
+target_link_libraries(gumCore PRIVATE "${GUM_TETGEN_LIBRARY}")
 target_compile_features(gumCore PUBLIC cxx_std_17)
 # the core is linked into shared VTK modules
 set_target_properties(gumCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

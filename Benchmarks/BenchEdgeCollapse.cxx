@@ -1,0 +1,399 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark of edge-collapse simplification (thesis §4.2, F5-F11): reduction against error and
+// time, gum's collapses in the convexified mesh next to VTK's vtkUnstructuredGridQuadricDecimation
+// on the original mesh, in the same run, on the same data. One CSV row per (mesh, cells, method,
+// target reduction):
+//   real_cells       real cells left (VTK: all its cells)
+//   seconds          the simplification alone (gum: not the convexification, reported apart)
+//   collapses_per_s  gum's accepted collapses per second
+//   inverted, flat   cells with a negative / zero exact orientation in the result
+//   self_intersections  pairs of intersecting boundary triangles (exact, only up to 3000
+//                    boundary triangles; -1 when skipped)
+//   hausdorff, boundary_rms   distance between the original boundary surface and the result's
+//                    (symmetric, vertex to surface), relative to the bounding-box diagonal
+//   scalar_max, scalar_rms   |s_result(x) - s(x)| at the original points x, relative to the
+//                    scalar range (points outside the result are counted in `outside`)
+//   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000]
+#include "gum/ConvexHull.h"
+#include "gum/Convexify.h"
+#include "gum/EdgeCollapse.h"
+#include "gum/Generators.h"
+#include "gum/Predicates.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellLocator.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericCell.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProbeFilter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridQuadricDecimation.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// A tetrahedral mesh (points, cells, scalars, imaginary flags) in plain arrays.
+struct Mesh
+{
+  std::vector<double> points;
+  std::vector<std::int64_t> tets;
+  std::vector<double> scalars;
+  std::vector<std::uint8_t> imaginary;
+  gum::Index Cells() const { return gum::Index(this->tets.size() / 4); }
+  gum::Index Points() const { return gum::Index(this->points.size() / 3); }
+  gum::TetMesh View() const
+  {
+    return gum::TetMesh(gum::PointView(this->points.data(), this->Points()),
+      gum::TetView(this->tets.data(), this->Cells()));
+  }
+};
+
+vtkSmartPointer<vtkUnstructuredGrid> ToVTK(const Mesh& m, bool realOnly)
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(m.Points());
+  for (gum::Index p = 0; p < m.Points(); ++p)
+  {
+    points->SetPoint(p, &m.points[std::size_t(3 * p)]);
+  }
+  ug->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  for (gum::Index t = 0; t < m.Cells(); ++t)
+  {
+    if (realOnly && !m.imaginary.empty() && m.imaginary[std::size_t(t)])
+    {
+      continue;
+    }
+    const vtkIdType ids[4] = { m.tets[std::size_t(4 * t)], m.tets[std::size_t(4 * t + 1)],
+      m.tets[std::size_t(4 * t + 2)], m.tets[std::size_t(4 * t + 3)] };
+    cells->InsertNextCell(4, ids);
+  }
+  ug->SetCells(VTK_TETRA, cells);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  s->SetNumberOfValues(m.Points());
+  for (gum::Index p = 0; p < m.Points(); ++p)
+  {
+    s->SetValue(p, m.scalars.empty() ? 0.0 : m.scalars[std::size_t(p)]);
+  }
+  ug->GetPointData()->SetScalars(s);
+  return ug;
+}
+
+Mesh FromVTK(vtkUnstructuredGrid* ug)
+{
+  Mesh m;
+  for (vtkIdType p = 0; p < ug->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    ug->GetPoint(p, x);
+    m.points.insert(m.points.end(), { x[0], x[1], x[2] });
+  }
+  vtkDataArray* s = ug->GetPointData()->GetScalars();
+  for (vtkIdType p = 0; p < ug->GetNumberOfPoints(); ++p)
+  {
+    m.scalars.push_back(s ? s->GetComponent(p, 0) : 0.0);
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType t = 0; t < ug->GetNumberOfCells(); ++t)
+  {
+    ug->GetCellPoints(t, ids);
+    if (ids->GetNumberOfIds() != 4)
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      m.tets.push_back(ids->GetId(k));
+    }
+  }
+  m.imaginary.assign(std::size_t(m.Cells()), 0);
+  return m;
+}
+
+/// The faces between real cells and imaginary cells or the outside.
+std::vector<std::array<gum::Index, 3>> RealBoundary(const Mesh& m)
+{
+  gum::TetMesh view = m.View();
+  view.BuildAdjacency();
+  std::vector<std::array<gum::Index, 3>> faces;
+  for (gum::Index t = 0; t < m.Cells(); ++t)
+  {
+    if (m.imaginary[std::size_t(t)])
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const gum::Index u = view.Neighbor(t, i);
+      if (u < 0 || m.imaginary[std::size_t(u)])
+      {
+        faces.push_back(
+          { view.FacePoint(t, i, 0), view.FacePoint(t, i, 1), view.FacePoint(t, i, 2) });
+      }
+    }
+  }
+  return faces;
+}
+
+vtkSmartPointer<vtkPolyData> Surface(const Mesh& m, const std::vector<std::array<gum::Index, 3>>& f)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(m.Points());
+  for (gum::Index p = 0; p < m.Points(); ++p)
+  {
+    points->SetPoint(p, &m.points[std::size_t(3 * p)]);
+  }
+  pd->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : f)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
+/// Largest and RMS distance from the vertices of surface `from` to surface `to`.
+void OneSided(vtkPolyData* from, const std::vector<std::array<gum::Index, 3>>& faces,
+  vtkPolyData* to, double& worst, double& sumSquares, double& count)
+{
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  std::vector<char> used(std::size_t(from->GetNumberOfPoints()), 0);
+  for (const auto& t : faces)
+  {
+    used[std::size_t(t[0])] = used[std::size_t(t[1])] = used[std::size_t(t[2])] = 1;
+  }
+  vtkNew<vtkGenericCell> cell;
+  for (vtkIdType p = 0; p < from->GetNumberOfPoints(); ++p)
+  {
+    if (!used[std::size_t(p)])
+    {
+      continue;
+    }
+    double x[3], closest[3], d2;
+    vtkIdType cellId;
+    int subId;
+    from->GetPoint(p, x);
+    locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+    worst = std::max(worst, std::sqrt(d2));
+    sumSquares += d2;
+    count += 1.0;
+  }
+}
+
+struct Quality
+{
+  long long inverted = 0, flat = 0, selfIntersections = -1, outside = 0;
+  double hausdorff = 0, boundaryRms = 0, scalarMax = 0, scalarRms = 0;
+};
+
+Quality Measure(const Mesh& original, const Mesh& result, double diagonal, double range)
+{
+  Quality q;
+  gum::TetMesh view = result.View();
+  for (std::int8_t o : view.ComputeOrientations())
+  {
+    q.inverted += o < 0;
+    q.flat += o == 0;
+  }
+  const auto fo = RealBoundary(original);
+  const auto fr = RealBoundary(result);
+  if (fr.size() <= 3000 && q.inverted == 0 && q.flat == 0)
+  {
+    q.selfIntersections =
+      gum::CountIntersectingTrianglePairs(gum::PointView(result.points.data(), result.Points()), fr);
+  }
+  vtkSmartPointer<vtkPolyData> so = Surface(original, fo), sr = Surface(result, fr);
+  double worst = 0.0, sum = 0.0, count = 0.0;
+  OneSided(so, fo, sr, worst, sum, count);
+  OneSided(sr, fr, so, worst, sum, count);
+  q.hausdorff = worst / diagonal;
+  q.boundaryRms = std::sqrt(sum / std::max(count, 1.0)) / diagonal;
+  // scalars of the result at the original real points
+  vtkSmartPointer<vtkUnstructuredGrid> target = ToVTK(result, false);
+  vtkNew<vtkPolyData> probes;
+  vtkNew<vtkPoints> pts;
+  std::vector<double> expected;
+  std::vector<char> real(std::size_t(original.Points()), 0);
+  for (gum::Index t = 0; t < original.Cells(); ++t)
+  {
+    if (!original.imaginary[std::size_t(t)])
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        real[std::size_t(original.tets[std::size_t(4 * t + k)])] = 1;
+      }
+    }
+  }
+  for (gum::Index p = 0; p < original.Points(); ++p)
+  {
+    if (real[std::size_t(p)])
+    {
+      pts->InsertNextPoint(&original.points[std::size_t(3 * p)]);
+      expected.push_back(original.scalars[std::size_t(p)]);
+    }
+  }
+  probes->SetPoints(pts);
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(probes);
+  probe->SetSourceData(target);
+  probe->SetTolerance(1e-9 * diagonal);
+  probe->Update();
+  vtkDataArray* values = probe->GetOutput()->GetPointData()->GetArray("s");
+  vtkDataArray* valid = probe->GetOutput()->GetPointData()->GetArray(probe->GetValidPointMaskArrayName());
+  double sumScalar = 0.0;
+  long long inside = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k)
+  {
+    if (!valid || valid->GetComponent(vtkIdType(k), 0) == 0.0)
+    {
+      ++q.outside;
+      continue;
+    }
+    const double e = std::abs(values->GetComponent(vtkIdType(k), 0) - expected[k]) / range;
+    q.scalarMax = std::max(q.scalarMax, e);
+    sumScalar += e * e;
+    ++inside;
+  }
+  q.scalarRms = std::sqrt(sumScalar / double(std::max<long long>(inside, 1)));
+  return q;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
+  const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
+  std::printf("mesh,cells,method,target_reduction,real_cells,reduction,seconds,convexify_seconds,"
+              "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
+              "scalar_max,scalar_rms,outside\n");
+  for (const char* name : { "TrefoilTube", "HeatSink" })
+  {
+    for (long long target : { 10000LL, 100000LL, 1000000LL })
+    {
+      if (target > maxCells)
+      {
+        continue;
+      }
+      gum::GeneratorOptions g;
+      g.targetCells = target;
+      gum::TetMeshData data;
+      gum::GenerateByName(name, g, data);
+      Mesh original;
+      original.points = data.points;
+      original.tets = data.tets;
+      original.scalars = data.scalars;
+      original.imaginary.assign(std::size_t(original.Cells()), 0);
+      double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+      for (gum::Index p = 0; p < original.Points(); ++p)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          lo[k] = std::min(lo[k], original.points[std::size_t(3 * p + k)]);
+          hi[k] = std::max(hi[k], original.points[std::size_t(3 * p + k)]);
+        }
+      }
+      const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+        (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      const auto range = std::minmax_element(original.scalars.begin(), original.scalars.end());
+      const double scalarRange = *range.second - *range.first;
+
+      // convexify once
+      gum::TetMesh view = data.View();
+      gum::ConvexifyResult convex;
+      const auto startConvex = std::chrono::steady_clock::now();
+      if (!gum::Convexify(view, gum::ConvexifyOptions(), convex).HasResult())
+      {
+        std::fprintf(stderr, "convexification of %s failed\n", name);
+        return 1;
+      }
+      const double convexSeconds = Seconds(startConvex);
+      gum::ConvexifiedMesh assembled;
+      gum::AssembleConvexified(
+        view, gum::ScalarView(data.scalars.data(), data.NumberOfPoints()), convex, assembled);
+
+      for (double reduction : { 0.5, 0.75, 0.9 })
+      {
+        for (int method = 0; method < 3; ++method)
+        {
+          Mesh result;
+          double seconds = HUGE_VAL;
+          long long collapses = 0;
+          std::string label;
+          for (int r = 0; r < repeats; ++r)
+          {
+            if (method < 2)
+            {
+              label = method == 0 ? "gum_midpoint" : "gum_best";
+              gum::EdgeCollapseOptions o;
+              o.targetFraction = 1.0 - reduction;
+              o.placement = method == 0 ? gum::VertexPlacement::Midpoint : gum::VertexPlacement::Best;
+              gum::TetMesh m = assembled.View();
+              gum::EdgeCollapseResult er;
+              const auto start = std::chrono::steady_clock::now();
+              gum::SimplifyByEdgeCollapse(m, assembled.imaginary.data(),
+                gum::ScalarView(assembled.scalars.data(), assembled.NumberOfPoints()), o, true, er);
+              seconds = std::min(seconds, Seconds(start));
+              collapses = er.collapses;
+              result.points = er.points;
+              result.tets = er.tets;
+              result.scalars = er.scalars;
+              result.imaginary = er.imaginary;
+            }
+            else
+            {
+              label = "vtk_quadric_decimation";
+              vtkSmartPointer<vtkUnstructuredGrid> ug = ToVTK(original, true);
+              vtkNew<vtkUnstructuredGridQuadricDecimation> decimate;
+              decimate->SetInputData(ug);
+              decimate->SetTargetReduction(reduction);
+              const auto start = std::chrono::steady_clock::now();
+              decimate->Update();
+              seconds = std::min(seconds, Seconds(start));
+              result = FromVTK(decimate->GetOutput());
+            }
+          }
+          gum::Index real = 0;
+          for (std::uint8_t f : result.imaginary)
+          {
+            real += f == 0;
+          }
+          const Quality q = Measure(original, result, diagonal, scalarRange);
+          std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
+                      "%.6f,%.6f,%lld\n",
+            name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
+            1.0 - double(real) / double(original.Cells()), seconds, method < 2 ? convexSeconds : 0.0,
+            collapses, method < 2 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
+            q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside);
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  return 0;
+}

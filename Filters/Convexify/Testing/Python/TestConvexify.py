@@ -1,0 +1,366 @@
+#!/usr/bin/env python3
+"""gumConvexify from Python: numbers, not pictures (counts, volumes, convexity, messages)."""
+import time
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+
+import gum
+
+
+def volumes(grid):
+    f = vtkCellSizeFilter()
+    f.SetInputData(grid)
+    f.ComputeVertexCountOff()
+    f.ComputeLengthOff()
+    f.ComputeAreaOff()
+    f.Update()
+    a = f.GetOutput().GetCellData().GetArray("Volume")
+    return [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
+
+
+def field(ds, name):
+    a = ds.GetFieldData().GetArray(name)
+    assert a is not None, "field data %s missing" % name
+    return a.GetValue(0)
+
+
+def source(mesh_type, cells):
+    src = gum.gumMeshSource()
+    src.SetMeshType(mesh_type)
+    src.SetTargetNumberOfCells(cells)
+    src.Update()
+    return src.GetOutput()
+
+
+def block(n=2, spacing=1.0):
+    """(n x n x n) unit cubes as tetrahedra (gumTetrahedralize), with a point and a cell array."""
+    ug = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for k in range(n + 1):
+        for j in range(n + 1):
+            for i in range(n + 1):
+                pts.InsertNextPoint(i * spacing, j * spacing, k * spacing)
+    ug.SetPoints(pts)
+    ids = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                ug.InsertNextCell(VTK_HEXAHEDRON, 8, [
+                    ids(i, j, k), ids(i + 1, j, k), ids(i + 1, j + 1, k), ids(i, j + 1, k),
+                    ids(i, j, k + 1), ids(i + 1, j, k + 1), ids(i + 1, j + 1, k + 1),
+                    ids(i, j + 1, k + 1)])
+    s = vtkDoubleArray()
+    s.SetName("s")
+    for p in range(ug.GetNumberOfPoints()):
+        x, y, z = ug.GetPoint(p)
+        s.InsertNextValue(x + 2 * y + 3 * z)
+    ug.GetPointData().SetScalars(s)
+    c = vtkDoubleArray()
+    c.SetName("cellValue")
+    for t in range(ug.GetNumberOfCells()):
+        c.InsertNextValue(t + 1.0)
+    ug.GetCellData().AddArray(c)
+    tet = gum.gumTetrahedralize()
+    tet.SetInputData(ug)
+    tet.Update()
+    return tet.GetOutput()
+
+
+def l_shape():
+    """A 2x2x2 block of cubes minus one corner cube: non-convex (one reflex corner)."""
+    g = block(2)
+    keep = vtkUnstructuredGrid()
+    keep.SetPoints(g.GetPoints())
+    keep.GetPointData().ShallowCopy(g.GetPointData())
+    cv = vtkDoubleArray()
+    cv.SetName("cellValue")
+    src = g.GetCellData().GetArray("cellValue")
+    for t in range(g.GetNumberOfCells()):
+        cell = g.GetCell(t)
+        cx = sum(g.GetPoint(cell.GetPointId(k))[0] for k in range(4)) / 4
+        cy = sum(g.GetPoint(cell.GetPointId(k))[1] for k in range(4)) / 4
+        if cx > 1 and cy > 1:
+            continue
+        keep.InsertNextCell(VTK_TETRA, 4, [cell.GetPointId(k) for k in range(4)])
+        cv.InsertNextValue(src.GetValue(t))
+    keep.GetCellData().AddArray(cv)
+    return keep
+
+
+def run(grid, **settings):
+    return run_filter(gum.gumConvexify, grid, **settings)
+
+
+def run_filter(cls, grid, **settings):
+    f = cls()
+    for name, value in settings.items():
+        getattr(f, "Set" + name)(value)
+    f.SetInputData(grid)
+    errors, warnings = [], []
+
+    def on_error(obj, event, data):
+        errors.append(data)
+
+    def on_warning(obj, event, data):
+        warnings.append(data)
+    on_error.CallDataType = 'string0'
+    on_warning.CallDataType = 'string0'
+    f.AddObserver(vtkCommand.ErrorEvent, on_error)
+    f.AddObserver(vtkCommand.WarningEvent, on_warning)
+    start = time.time()
+    f.Update()
+    return f, f.GetOutput(), errors, warnings, time.time() - start
+
+
+class TestConvexify(unittest.TestCase):
+    def check_convexified(self, grid, f, out):
+        n, ni = grid.GetNumberOfCells(), f.GetNumberOfImaginaryCells()
+        self.assertTrue(f.GetConvexified())
+        self.assertEqual(out.GetNumberOfCells(), n + ni)
+        self.assertEqual(out.GetNumberOfPoints(),
+                         grid.GetNumberOfPoints() + f.GetNumberOfNewPoints())
+        imaginary = out.GetCellData().GetArray("Imaginary")
+        self.assertIsNotNone(imaginary)
+        wrong = [t for t in range(out.GetNumberOfCells()) if imaginary.GetValue(t) != (t >= n)]
+        self.assertEqual(wrong[:5], [], "Imaginary is 0 on the input cells, 1 on the added ones")
+        # the real cells are the input's, unchanged, and keep their volume
+        for t in range(0, n, max(1, n // 97)):
+            self.assertEqual([out.GetCell(t).GetPointId(k) for k in range(4)],
+                             [grid.GetCell(t).GetPointId(k) for k in range(4)])
+        vin, vout = volumes(grid), volumes(out)
+        self.assertAlmostEqual(sum(vout[:n]), sum(vin), delta=1e-12 * sum(vin))
+        self.assertTrue(all(v > 0 for v in vout[n:]), "imaginary cells positively oriented")
+        self.assertAlmostEqual(sum(vout[n:]), f.GetImaginaryVolume(), delta=1e-9 * sum(vout))
+        # convex and conforming (gumMeshProperties: closed, locally convex, one component)
+        p = gum.gumMeshProperties()
+        p.SetInputData(out)
+        p.ComputeGradientsOff()
+        p.Update()
+        self.assertTrue(p.GetIsConvex())
+        self.assertEqual(p.GetNumberOfComponents(), 1)
+        self.assertEqual(field(p.GetOutput(), "gumNumberOfNonManifoldFaces"), 0)
+        self.assertEqual(field(p.GetOutput(), "gumNumberOfFoldedFaces"), 0)
+        self.assertEqual(field(out, "gumNumberOfImaginaryCells"), ni)
+        # point data for every point
+        for k in range(grid.GetPointData().GetNumberOfArrays()):
+            name = grid.GetPointData().GetArrayName(k)
+            self.assertEqual(out.GetPointData().GetArray(name).GetNumberOfTuples(),
+                             out.GetNumberOfPoints(), name)
+
+    def test_heat_sink(self):
+        grid = source(gum.gumMeshSource.HEAT_SINK, 3000)
+        f, out, errors, warnings, seconds = run(grid)
+        self.assertEqual(errors, [])
+        self.assertGreater(f.GetNumberOfImaginaryCells(), 0)
+        self.assertGreaterEqual(f.GetNumberOfGapRegions(), 5, "the cavity and the fin slots")
+        self.assertFalse(f.GetAlreadyConvex())
+        self.check_convexified(grid, f, out)
+        self.assertLess(seconds, 20)
+
+    def test_trefoil(self):
+        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 3000)
+        f, out, errors, warnings, _ = run(grid)
+        self.assertEqual(errors, [])
+        self.check_convexified(grid, f, out)
+
+    def test_already_convex(self):
+        grid = source(gum.gumMeshSource.SPHERE_DISTANCE, 2000)
+        f, out, errors, warnings, _ = run(grid)
+        self.assertEqual(errors + warnings, [])
+        self.assertTrue(f.GetAlreadyConvex())
+        self.assertEqual(f.GetNumberOfImaginaryCells(), 0)
+        self.assertEqual(out.GetNumberOfCells(), grid.GetNumberOfCells())
+        self.assertEqual(field(out, "gumAlreadyConvex"), 1)
+        self.check_convexified(grid, f, out)
+
+    def test_cell_data_and_point_data(self):
+        grid = l_shape()
+        f, out, errors, warnings, _ = run(grid)
+        self.assertEqual(errors, [])
+        self.check_convexified(grid, f, out)
+        n = grid.GetNumberOfCells()
+        values = out.GetCellData().GetArray("cellValue")
+        self.assertEqual([values.GetValue(t) for t in range(n)],
+                         [grid.GetCellData().GetArray("cellValue").GetValue(t) for t in range(n)])
+        self.assertEqual(set(values.GetValue(t) for t in range(n, out.GetNumberOfCells())), {0.0})
+        s = out.GetPointData().GetArray("s")
+        for p in range(grid.GetNumberOfPoints()):
+            self.assertEqual(s.GetValue(p), grid.GetPointData().GetArray("s").GetValue(p))
+        # the missing corner cube is filled: imaginary volume 1, total 8
+        self.assertAlmostEqual(f.GetImaginaryVolume(), 1.0, places=12)
+
+    def test_progress_and_abort(self):
+        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 3000)
+        f = gum.gumConvexify()
+        f.SetInputData(grid)
+        seen = []
+        f.AddObserver(vtkCommand.ProgressEvent, lambda o, e: seen.append(o.GetProgress()))
+        f.Update()
+        self.assertGreater(len(seen), 3)
+        self.assertEqual(seen[-1], 1.0)
+        self.assertEqual(seen, sorted(seen))
+
+        g = gum.gumConvexify()
+        g.SetInputData(grid)
+
+        def stop(o, e):
+            if o.GetProgress() > 0.25:
+                o.SetAbortExecute(1)
+        g.AddObserver(vtkCommand.ProgressEvent, stop)
+        start = time.time()
+        g.Update()
+        self.assertLess(time.time() - start, 10)
+        self.assertEqual(g.GetOutput().GetNumberOfCells(), 0)
+        self.assertFalse(g.GetConvexified())
+
+
+class TestConvexifyBadInput(unittest.TestCase):
+    def test_inverted_cells_pass_input_through(self):
+        grid = block(2)
+        ids = [grid.GetCell(3).GetPointId(k) for k in range(4)]
+        ids[1], ids[2] = ids[2], ids[1]
+        grid.ReplaceCell(3, 4, ids)
+        f, out, errors, warnings, seconds = run(grid)
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("inverted (negative volume; first: cell 3)", errors[0])
+        self.assertIn("gumCleanTetrahedra", errors[0])
+        self.assertFalse(f.GetConvexified())
+        self.assertEqual(out.GetNumberOfCells(), grid.GetNumberOfCells())
+        self.assertIsNone(out.GetCellData().GetArray("Imaginary"), "the input, unchanged")
+        self.assertLess(seconds, 5)
+
+    def test_duplicate_points(self):
+        a = block(1)
+        b = block(1)
+        pts = b.GetPoints()
+        for p in range(pts.GetNumberOfPoints()):
+            x, y, z = pts.GetPoint(p)
+            pts.SetPoint(p, x + 1, y, z)
+        from vtkmodules.vtkFiltersCore import vtkAppendFilter
+        app = vtkAppendFilter()
+        app.AddInputData(a)
+        app.AddInputData(b)
+        app.Update()
+        f, out, errors, warnings, _ = run(app.GetOutput())
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("same position", errors[0])
+
+    def test_not_tetrahedra(self):
+        ug = vtkUnstructuredGrid()
+        pts = vtkPoints()
+        for p in [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1),
+                  (0, 1, 1)]:
+            pts.InsertNextPoint(p)
+        ug.SetPoints(pts)
+        ug.InsertNextCell(VTK_HEXAHEDRON, 8, list(range(8)))
+        f, out, errors, warnings, _ = run(ug)
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("not tetrahedra", errors[0])
+        self.assertEqual(out.GetNumberOfCells(), 1, "the input, unchanged")
+
+    def test_empty(self):
+        f, out, errors, warnings, _ = run(vtkUnstructuredGrid())
+        self.assertEqual(errors, [])
+        self.assertTrue(any("no cells" in w for w in warnings), warnings)
+        self.assertEqual(out.GetNumberOfCells(), 0)
+
+    def test_time_limit(self):
+        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 20000)
+        f, out, errors, warnings, seconds = run(grid, TimeLimit=0.01)
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("time limit of 0.01 s", errors[0])
+        self.assertIn("boundary surface 1 of 1", errors[0])
+        self.assertEqual(out.GetNumberOfCells(), grid.GetNumberOfCells())
+        self.assertLess(seconds, 5)
+
+    def test_touching_parts_warn(self):
+        a = block(1)
+        b = block(1)
+        pts = b.GetPoints()
+        for p in range(pts.GetNumberOfPoints()):
+            x, y, z = pts.GetPoint(p)
+            pts.SetPoint(p, x + 1, y + 1, z)
+        from vtkmodules.vtkFiltersCore import vtkAppendFilter
+        app = vtkAppendFilter()
+        app.AddInputData(a)
+        app.AddInputData(b)
+        app.MergePointsOn()
+        app.Update()
+        grid = app.GetOutput()
+        f, out, errors, warnings, _ = run(grid)
+        self.assertEqual(errors, [])
+        self.assertEqual(len(warnings), 1, warnings)
+        self.assertIn("not a 2-manifold", warnings[0])
+        self.assertTrue(f.GetConvexified())
+
+
+class TestEdgeCollapse(unittest.TestCase):
+    def convexified(self, mesh_type=gum.gumMeshSource.HEAT_SINK, cells=3000):
+        src = gum.gumMeshSource()
+        src.SetMeshType(mesh_type)
+        src.SetTargetNumberOfCells(cells)
+        conv = gum.gumConvexify()
+        conv.SetInputConnection(src.GetOutputPort())
+        conv.Update()
+        return conv.GetOutput()
+
+    def test_halves_the_real_cells_and_stays_convex(self):
+        grid = self.convexified()
+        real_in = sum(1 for t in range(grid.GetNumberOfCells())
+                      if not grid.GetCellData().GetArray("Imaginary").GetValue(t))
+        f, out, errors, warnings, seconds = run_filter(gum.gumEdgeCollapse, grid)
+        self.assertEqual(errors, [])
+        self.assertGreater(f.GetNumberOfCollapses(), 100)
+        self.assertLessEqual(f.GetNumberOfRealCells(), real_in // 2 + 1)
+        flags = out.GetCellData().GetArray("Imaginary")
+        self.assertEqual(sum(1 for t in range(out.GetNumberOfCells()) if not flags.GetValue(t)),
+                         f.GetNumberOfRealCells())
+        self.assertTrue(all(v > 0 for v in volumes(out)), "no inverted cell")
+        self.assertAlmostEqual(sum(volumes(out)), sum(volumes(grid)), delta=1e-9 * sum(volumes(grid)))
+        p = gum.gumMeshProperties()
+        p.SetInputData(out)
+        p.ComputeGradientsOff()
+        p.Update()
+        self.assertTrue(p.GetIsConvex(), "the hull is kept")
+        self.assertEqual(field(p.GetOutput(), "gumNumberOfNonManifoldFaces"), 0)
+        # point data: every array of the input, for every point, within the input's range
+        t = grid.GetPointData().GetArray("Temperature")
+        s = out.GetPointData().GetArray("Temperature")
+        self.assertEqual(s.GetNumberOfTuples(), out.GetNumberOfPoints())
+        self.assertGreaterEqual(s.GetRange()[0], t.GetRange()[0] - 1e-12)
+        self.assertLessEqual(s.GetRange()[1], t.GetRange()[1] + 1e-12)
+        steps = f.GetStepsOutput()
+        self.assertEqual(steps.GetNumberOfRows(), f.GetNumberOfCollapses())
+        self.assertEqual(steps.GetColumnByName("RealCells").GetValue(steps.GetNumberOfRows() - 1),
+                         f.GetNumberOfRealCells())
+        self.assertEqual(field(out, "gumNumberOfCollapses"), f.GetNumberOfCollapses())
+        self.assertLess(seconds, 20)
+
+    def test_scalar_error_bound_and_real_cells_only(self):
+        grid = self.convexified(gum.gumMeshSource.TREFOIL_TUBE)
+        f, out, errors, _, _ = run_filter(gum.gumEdgeCollapse, grid, TargetReduction=0.9,
+                                          MaximumScalarError=0.05, KeepImaginaryCells=False,
+                                          VertexPlacement=gum.gumEdgeCollapse.BEST)
+        self.assertEqual(errors, [])
+        self.assertGreater(f.GetNumberOfCollapses(), 50)
+        self.assertGreaterEqual(f.GetMeasuredScalarError(), 0.0)
+        self.assertLessEqual(f.GetMeasuredScalarError(), 0.05)
+        flags = out.GetCellData().GetArray("Imaginary")
+        self.assertEqual(flags.GetRange(), (0.0, 0.0), "real cells only")
+        self.assertEqual(out.GetNumberOfCells(), f.GetNumberOfRealCells())
+
+    def test_non_convex_input_is_an_error(self):
+        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 2000)
+        f, out, errors, _, seconds = run_filter(gum.gumEdgeCollapse, grid)
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("run gumConvexify first", errors[0])
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        self.assertLess(seconds, 5)
+
+
+if __name__ == "__main__":
+    unittest.main()

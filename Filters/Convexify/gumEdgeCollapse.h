@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumEdgeCollapse
+ * @brief Simplifies a convexified tetrahedral mesh by edge collapses whose validity is decided
+ * locally, with imaginary cells taking part in the tests (Kraus 2003 §4.2, F5-F11).
+ *
+ * Input: the output of gumConvexify (a convex tetrahedral vtkUnstructuredGrid with the cell
+ * array "Imaginary"; without it every cell counts as real, and the mesh must then be convex
+ * itself), and the point scalar selected with SetInputArrayToProcess(0, 0, 0, POINTS, name)
+ * (default: the active point scalars; optional). Output port 0: the simplified mesh, every cell
+ * positively oriented, convex, with the same convex hull; cell array "Imaginary"; every input
+ * point array carried over (moved points: the weighted average of the input points merged into
+ * them); field data gumNumberOfCollapses, gumNumberOfRealCells, gumNumberOfInsertedHullCells,
+ * gumMaximumScalarError (double, -1 when not tracked) and the rejection counts. Output port 1: a
+ * vtkTable with one row per collapse (Step, RealCells, Cost).
+ *
+ * A collapse is accepted when no vertex neighbour of the edge, imaginary ones included, inverts
+ * (exact predicate: in a convexified mesh this excludes every self-intersection), the convex
+ * hull is kept (hull vertices never move; with InsertHullCells, real cells may leave a hull
+ * vertex, which keeps its hull faces through new imaginary cells), the F7 loop guard and the
+ * selected topology tests pass, and the error bounds hold. Edges are taken cheapest first
+ * (quadric distance to the original boundary planes + ScalarWeight x scalar change).
+ * @sa gum::SimplifyByEdgeCollapse, gumConvexify
+ */
+#ifndef gumEdgeCollapse_h
+#define gumEdgeCollapse_h
+
+#include "gumFiltersConvexifyModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class vtkTable;
+
+class GUMFILTERSCONVEXIFY_EXPORT gumEdgeCollapse : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static gumEdgeCollapse* New();
+  vtkTypeMacro(gumEdgeCollapse, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum VertexPlacements
+  {
+    MIDPOINT = 0, ///< the edge's midpoint (thesis default)
+    ENDPOINT = 1, ///< the cheaper valid endpoint: points keep their positions
+    BEST = 2      ///< the cheapest valid of both endpoints and the midpoint
+  };
+
+  ///@{
+  /// Fraction of the real cells to remove, [0, 1). Default 0.5.
+  vtkSetClampMacro(TargetReduction, double, 0.0, 0.999);
+  vtkGetMacro(TargetReduction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest change of the interpolated scalar at any original point, in the scalar's unit;
+   * negative (default -1) means no bound.
+   */
+  vtkSetMacro(MaximumScalarError, double);
+  vtkGetMacro(MaximumScalarError, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest quadric distance of a moved boundary vertex to the original boundary planes around
+   * it, as a fraction of the bounding-box diagonal; negative (default -1) means no bound.
+   */
+  vtkSetMacro(MaximumBoundaryError, double);
+  vtkGetMacro(MaximumBoundaryError, double);
+  ///@}
+
+  ///@{
+  /// Weight of the scalar change against the geometric error in the cost, >= 0. Default 1.
+  vtkSetClampMacro(ScalarWeight, double, 0.0, 1e12);
+  vtkGetMacro(ScalarWeight, double);
+  ///@}
+
+  ///@{
+  /// Where the merged vertex goes (F11); default MIDPOINT.
+  vtkSetClampMacro(VertexPlacement, int, MIDPOINT, BEST);
+  vtkGetMacro(VertexPlacement, int);
+  ///@}
+
+  ///@{
+  /// F6: let real cells leave a hull vertex, adding imaginary cells to keep the hull (default on).
+  vtkSetMacro(InsertHullCells, bool);
+  vtkGetMacro(InsertHullCells, bool);
+  vtkBooleanMacro(InsertHullCells, bool);
+  ///@}
+
+  ///@{
+  /// F7 endless-loop guard (default on).
+  vtkSetMacro(LoopGuard, bool);
+  vtkGetMacro(LoopGuard, bool);
+  vtkBooleanMacro(LoopGuard, bool);
+  ///@}
+
+  ///@{
+  /// Topology tests of §4.2.4: F8 (default on), F9 (default on), F10 (default off).
+  vtkSetMacro(NoNewConnections, bool);
+  vtkGetMacro(NoNewConnections, bool);
+  vtkBooleanMacro(NoNewConnections, bool);
+  vtkSetMacro(NoDisconnections, bool);
+  vtkGetMacro(NoDisconnections, bool);
+  vtkBooleanMacro(NoDisconnections, bool);
+  vtkSetMacro(NoNewFaceConnections, bool);
+  vtkGetMacro(NoNewFaceConnections, bool);
+  vtkBooleanMacro(NoNewFaceConnections, bool);
+  ///@}
+
+  ///@{
+  /// Keep the imaginary cells in the output (default on); off outputs the real cells only.
+  vtkSetMacro(KeepImaginaryCells, bool);
+  vtkGetMacro(KeepImaginaryCells, bool);
+  vtkBooleanMacro(KeepImaginaryCells, bool);
+  ///@}
+
+  ///@{
+  /// Results of the last execution.
+  vtkGetMacro(NumberOfCollapses, vtkIdType);
+  vtkGetMacro(NumberOfRealCells, vtkIdType);
+  vtkGetMacro(MeasuredScalarError, double);
+  ///@}
+
+  /// The per-collapse statistics (output port 1).
+  vtkTable* GetStepsOutput();
+
+protected:
+  gumEdgeCollapse();
+  ~gumEdgeCollapse() override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  gumEdgeCollapse(const gumEdgeCollapse&) = delete;
+  void operator=(const gumEdgeCollapse&) = delete;
+
+  double TargetReduction = 0.5;
+  double MaximumScalarError = -1.0;
+  double MaximumBoundaryError = -1.0;
+  double ScalarWeight = 1.0;
+  int VertexPlacement = MIDPOINT;
+  bool InsertHullCells = true;
+  bool LoopGuard = true;
+  bool NoNewConnections = true;
+  bool NoDisconnections = true;
+  bool NoNewFaceConnections = false;
+  bool KeepImaginaryCells = true;
+
+  vtkIdType NumberOfCollapses = 0;
+  vtkIdType NumberOfRealCells = 0;
+  double MeasuredScalarError = -1.0;
+};
+
+#endif

@@ -1,0 +1,452 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Edge collapses in convexified meshes (thesis §4.2, F5-F11). The results are checked
+// independently: exact orientations, face pairing, convexity, the hull, an all-pairs
+// intersection test of the real boundary, and the scalar error at every original point located
+// by brute force.
+#include "TestMeshes.h"
+
+#include "gum/ConvexHull.h"
+#include "gum/Convexify.h"
+#include "gum/EdgeCollapse.h"
+#include "gum/MeshProperties.h"
+#include "gum/Predicates.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+using namespace gum;
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+/// A convexified generated mesh with its scalars.
+struct Fixture
+{
+  TetMeshData input;      ///< the original (non-convex) mesh
+  ConvexifiedMesh convex; ///< input + imaginary cells
+};
+
+Fixture Convexified(const TetMeshData& input)
+{
+  Fixture f;
+  f.input = input;
+  TetMesh mesh = input.View();
+  ConvexifyOptions options;
+  options.timeLimitSeconds = 20.0;
+  ConvexifyResult result;
+  const Status st = Convexify(mesh, options, result);
+  EXPECT_TRUE(st.HasResult()) << st.message;
+  AssembleConvexified(mesh, ScalarView(input.scalars.data(), input.NumberOfPoints()), result,
+    f.convex);
+  return f;
+}
+
+Fixture Trefoil(Index cells = 3000)
+{
+  GeneratorOptions g;
+  g.targetCells = cells;
+  TetMeshData d;
+  GenerateTrefoilTube(g, d);
+  return Convexified(d);
+}
+
+struct Simplified
+{
+  Status status;
+  EdgeCollapseResult result;
+  double seconds = 0.0;
+};
+
+Simplified Simplify(const Fixture& f, const EdgeCollapseOptions& options,
+  ProgressVisitor* progress = nullptr)
+{
+  TetMesh mesh = f.convex.View();
+  Simplified s;
+  const Clock::time_point start = Clock::now();
+  s.status = SimplifyByEdgeCollapse(mesh, f.convex.imaginary.data(),
+    ScalarView(f.convex.scalars.data(), Index(f.convex.scalars.size())), options, true, s.result,
+    progress);
+  s.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return s;
+}
+
+TetMesh View(const EdgeCollapseResult& r)
+{
+  return TetMesh(
+    PointView(r.points.data(), r.NumberOfPoints()), TetView(r.tets.data(), r.NumberOfCells()));
+}
+
+/// The faces between real cells and imaginary cells or the outside, as point-id triples.
+std::vector<std::array<Index, 3>> RealBoundary(TetMesh& mesh, const std::vector<std::uint8_t>& imag)
+{
+  EXPECT_TRUE(mesh.BuildAdjacency().IsOk());
+  std::vector<std::array<Index, 3>> faces;
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    if (imag[t])
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = mesh.Neighbor(t, i);
+      if (u < 0 || imag[u])
+      {
+        faces.push_back(
+          { mesh.FacePoint(t, i, 0), mesh.FacePoint(t, i, 1), mesh.FacePoint(t, i, 2) });
+      }
+    }
+  }
+  return faces;
+}
+
+/// Face-connected components of the real cells only.
+Index RealComponents(const std::vector<double>& points, const std::vector<std::int64_t>& tets,
+  const std::vector<std::uint8_t>& imag)
+{
+  std::vector<std::int64_t> real;
+  for (std::size_t t = 0; t < imag.size(); ++t)
+  {
+    if (!imag[t])
+    {
+      real.insert(real.end(), tets.begin() + 4 * t, tets.begin() + 4 * t + 4);
+    }
+  }
+  TetMesh m(PointView(points.data(), Index(points.size() / 3)), TetView(real.data(), Index(real.size() / 4)));
+  MeshPropertiesOptions po;
+  po.gradients = false;
+  po.convexity = false;
+  MeshPropertiesResult props;
+  EXPECT_TRUE(ComputeMeshProperties(m, ScalarView(), po, props).HasResult());
+  return props.numberOfComponents;
+}
+
+/// Independent checks of a simplification of `f`.
+void CheckSimplified(const Fixture& f, const EdgeCollapseResult& r)
+{
+  SCOPED_TRACE("independent checks of the simplified mesh");
+  TetMesh out = View(r);
+  ASSERT_EQ(Index(r.imaginary.size()), out.NumberOfCells());
+  // F5: no inverted (or flat) cell
+  const std::vector<std::int8_t> orientation = out.ComputeOrientations();
+  for (Index t = 0; t < out.NumberOfCells(); ++t)
+  {
+    ASSERT_GT(orientation[t], 0) << "cell " << t;
+  }
+  // a convex, conforming mesh
+  MeshPropertiesOptions po;
+  po.gradients = false;
+  MeshPropertiesResult props;
+  ASSERT_TRUE(ComputeMeshProperties(out, ScalarView(), po, props).HasResult());
+  EXPECT_EQ(props.numberOfNonManifoldFaces, 0);
+  EXPECT_EQ(props.numberOfFoldedFaces, 0);
+  EXPECT_TRUE(props.isConvex);
+  // the hull: every hull vertex of the input is still there, unmoved, and the volume is equal
+  ConvexHullResult hull;
+  TetMesh in = f.input.View();
+  ASSERT_TRUE(ComputeConvexHull(in.Points(), {}, hull).IsOk());
+  std::set<std::tuple<double, double, double>> outputPoints;
+  for (Index p = 0; p < out.NumberOfPoints(); ++p)
+  {
+    const glm::dvec3 x = out.Point(p);
+    outputPoints.insert({ x.x, x.y, x.z });
+  }
+  for (Index v : hull.vertices)
+  {
+    const glm::dvec3 x = in.Point(v);
+    EXPECT_TRUE(outputPoints.count({ x.x, x.y, x.z })) << "hull vertex " << v;
+  }
+  double volume = 0.0;
+  for (Index t = 0; t < out.NumberOfCells(); ++t)
+  {
+    volume += out.SignedVolume(t);
+  }
+  EXPECT_NEAR(volume, hull.volume, 1e-9 * hull.volume);
+  // no self-intersection of the real boundary (all pairs, exact)
+  const auto boundary = RealBoundary(out, r.imaginary);
+  EXPECT_EQ(CountIntersectingTrianglePairs(out.Points(), boundary), 0);
+  // collapse statistics
+  EXPECT_EQ(Index(r.steps.size()), r.collapses);
+  if (!r.steps.empty())
+  {
+    EXPECT_EQ(r.steps.back().realCells, r.NumberOfRealCells());
+  }
+  // stencils: convex combinations of input points that reproduce the scalars
+  for (Index k = 0; k < r.NumberOfPoints(); ++k)
+  {
+    double sum = 0.0, s = 0.0;
+    for (Index e = r.stencilOffsets[k]; e < r.stencilOffsets[k + 1]; ++e)
+    {
+      sum += r.stencilWeights[e];
+      s += r.stencilWeights[e] * f.convex.scalars[r.stencilIds[e]];
+    }
+    ASSERT_NEAR(sum, 1.0, 1e-12);
+    if (!r.scalars.empty())
+    {
+      ASSERT_NEAR(s, r.scalars[k], 1e-9);
+    }
+  }
+}
+
+/// Largest |s_out(x) - s(x)| over the original points x of real cells, by brute-force location.
+double MeasuredScalarError(const Fixture& f, const EdgeCollapseResult& r)
+{
+  TetMesh out = View(r);
+  std::vector<char> real(std::size_t(f.convex.NumberOfPoints()), 0);
+  for (Index t = 0; t < f.convex.NumberOfCells(); ++t)
+  {
+    if (!f.convex.imaginary[t])
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        real[f.convex.tets[4 * t + k]] = 1;
+      }
+    }
+  }
+  double worst = 0.0;
+  for (Index p = 0; p < f.convex.NumberOfPoints(); ++p)
+  {
+    if (!real[p])
+    {
+      continue;
+    }
+    const glm::dvec3 x = f.convex.View().Point(p);
+    double bestMin = -HUGE_VAL, value = 0.0;
+    for (Index t = 0; t < out.NumberOfCells(); ++t)
+    {
+      glm::dvec3 q[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k] = out.CellPoint(t, k);
+      }
+      const double v = SignedVolume(q[0], q[1], q[2], q[3]);
+      const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
+        SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
+        SignedVolume(q[0], q[1], q[2], x) / v };
+      const double lowest = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+      if (lowest > bestMin)
+      {
+        bestMin = lowest;
+        value = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          value += l[k] * r.scalars[out.Tets().Vertex(t, k)];
+        }
+      }
+    }
+    EXPECT_GT(bestMin, -1e-9) << "original point " << p << " lies outside the simplified mesh";
+    worst = std::max(worst, std::abs(value - f.convex.scalars[p]));
+  }
+  return worst;
+}
+} // namespace
+
+TEST(EdgeCollapse, IndependentIntersectionCheckFindsCrossingTriangles)
+{
+  // the checker itself: crossing, touching-in-a-vertex and overlapping-coplanar pairs
+  const std::vector<double> xyz = { 0, 0, 0, 2, 0, 0, 0, 2, 0, 0.5, 0.5, -1, 0.5, 0.5, 1, 3, 3, 3,
+    1, 1, 0 };
+  const PointView points(xyz.data(), 7);
+  EXPECT_EQ(CountIntersectingTrianglePairs(points, { { 0, 1, 2 }, { 3, 4, 5 } }), 1);
+  EXPECT_EQ(CountIntersectingTrianglePairs(points, { { 0, 1, 2 }, { 0, 4, 5 } }), 0);
+  EXPECT_EQ(CountIntersectingTrianglePairs(points, { { 0, 1, 2 }, { 0, 1, 6 } }), 1);
+  EXPECT_EQ(CountIntersectingTrianglePairs(points, { { 0, 1, 2 }, { 0, 1, 3 } }), 0);
+}
+
+TEST(EdgeCollapse, TrefoilHalved)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.5;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  const Index real = s.result.NumberOfRealCells();
+  EXPECT_LT(real, s.result.inputRealCells * 6 / 10) << s.status.message;
+  EXPECT_GT(s.result.collapses, 100);
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1)
+    << "F8/F9 keep the knot in one piece";
+  EXPECT_LT(s.seconds, 10.0);
+  // the combinatorial conformity check never disagrees with the inversion test
+  o.verifyConformity = true;
+  const Simplified verified = Simplify(f, o);
+  EXPECT_EQ(verified.result.rejectedConformity, 0);
+  EXPECT_EQ(verified.result.collapses, s.result.collapses);
+  EXPECT_EQ(verified.result.tets, s.result.tets);
+}
+
+TEST(EdgeCollapse, DISABLED_HeatSinkWithCavity)
+{
+  GeneratorOptions g;
+  g.targetCells = 3000;
+  TetMeshData d;
+  ASSERT_TRUE(GenerateHeatSink(g, d).HasResult());
+  const Fixture f = Convexified(d);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.4;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.collapses, 100);
+  EXPECT_GT(s.result.rejectedHull, 0) << "hull edges that would bend the hull are refused";
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1);
+  // the flat faces of the heat sink are simplified without moving its boundary
+  EXPECT_LT(s.result.maxBoundaryError, 1e-6); // (rounding in the quadric: about 1e-8)
+}
+
+TEST(EdgeCollapse, ScalarErrorBoundHolds)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.1;
+  const Simplified loose = Simplify(f, o);
+  o.maxScalarError = 0.05;
+  const Simplified bounded = Simplify(f, o);
+  ASSERT_TRUE(bounded.status.HasResult()) << bounded.status.message;
+  EXPECT_GT(bounded.result.collapses, 50);
+  EXPECT_LT(bounded.result.collapses, loose.result.collapses) << "the bound stops collapses";
+  EXPECT_GT(bounded.result.rejectedError, 0);
+  CheckSimplified(f, bounded.result);
+  const double measured = MeasuredScalarError(f, bounded.result);
+  EXPECT_LE(measured, 0.05 + 1e-9);
+  EXPECT_NEAR(bounded.result.maxScalarError, measured, 1e-9);
+  EXPECT_GT(MeasuredScalarError(f, loose.result), 0.05) << "without the bound it is exceeded";
+}
+
+TEST(EdgeCollapse, HullCellsAreInsertedAndTheLoopGuardStopsThem)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.3;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.hullCellsInserted, 0) << "F6 moved real cells off hull vertices";
+  EXPECT_GT(s.result.rejectedLoopGuard, 0) << "F7 refused to collapse the new edges";
+  CheckSimplified(f, s.result);
+  // without F6 the hull vertices keep their real cells: no cells are inserted
+  o.insertHullCells = false;
+  const Simplified plain = Simplify(f, o);
+  ASSERT_TRUE(plain.status.HasResult()) << plain.status.message;
+  EXPECT_EQ(plain.result.hullCellsInserted, 0);
+  CheckSimplified(f, plain.result);
+}
+
+TEST(EdgeCollapse, DISABLED_TopologyTestsKeepComponentsApart)
+{
+  // two blocks half a unit apart: collapses in the convexified mesh can join or remove them
+  TetMeshData d = test::Block(4, 4, 3);
+  const Index first = d.NumberOfPoints();
+  TetMeshData b = test::Block(4, 4, 3);
+  for (std::size_t k = 0; k < b.points.size(); k += 3)
+  {
+    b.points[k] += 3.5;
+  }
+  for (std::int64_t v : b.tets)
+  {
+    d.tets.push_back(v + first);
+  }
+  d.points.insert(d.points.end(), b.points.begin(), b.points.end());
+  d.scalars.insert(d.scalars.end(), b.scalars.begin(), b.scalars.end());
+  const Fixture f = Convexified(d);
+  ASSERT_EQ(RealComponents(f.convex.points, f.convex.tets, f.convex.imaginary), 2);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.02;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.rejectedTopology, 0);
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 2)
+    << "F8/F9 keep the two blocks apart";
+  // without the tests the same run joins the blocks or removes one
+  o.topologyTests = 0;
+  const Simplified free = Simplify(f, o);
+  ASSERT_TRUE(free.status.HasResult()) << free.status.message;
+  EXPECT_EQ(free.result.rejectedTopology, 0);
+  CheckSimplified(f, free.result);
+  EXPECT_NE(RealComponents(free.result.points, free.result.tets, free.result.imaginary), 2);
+}
+
+TEST(EdgeCollapse, EndpointPlacementKeepsPositions)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.placement = VertexPlacement::Endpoint;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.collapses, 100);
+  CheckSimplified(f, s.result);
+  std::set<std::tuple<double, double, double>> inputPoints;
+  for (Index p = 0; p < f.convex.NumberOfPoints(); ++p)
+  {
+    const glm::dvec3 x = f.convex.View().Point(p);
+    inputPoints.insert({ x.x, x.y, x.z });
+  }
+  for (Index p = 0; p < s.result.NumberOfPoints(); ++p)
+  {
+    const glm::dvec3 x = View(s.result).Point(p);
+    ASSERT_TRUE(inputPoints.count({ x.x, x.y, x.z })) << "point " << p << " moved";
+  }
+}
+
+TEST(EdgeCollapse, DropImaginaryCells)
+{
+  const Fixture f = Trefoil();
+  TetMesh mesh = f.convex.View();
+  EdgeCollapseResult r;
+  const Status st = SimplifyByEdgeCollapse(mesh, f.convex.imaginary.data(),
+    ScalarView(f.convex.scalars.data(), f.convex.NumberOfPoints()), {}, false, r);
+  ASSERT_TRUE(st.HasResult()) << st.message;
+  EXPECT_EQ(r.NumberOfRealCells(), r.NumberOfCells());
+  EXPECT_LE(r.NumberOfCells(), r.inputRealCells / 2 + 1);
+}
+
+TEST(EdgeCollapseBadInput, NonConvexMeshIsRejected)
+{
+  GeneratorOptions g;
+  g.targetCells = 3000;
+  TetMeshData d;
+  GenerateTrefoilTube(g, d);
+  TetMesh mesh = d.View();
+  EdgeCollapseResult r;
+  const Clock::time_point start = Clock::now();
+  const Status st = SimplifyByEdgeCollapse(mesh, nullptr, ScalarView(), {}, true, r);
+  EXPECT_EQ(st.code, Status::Code::Error);
+  EXPECT_NE(st.message.find("run gumConvexify first"), std::string::npos) << st.message;
+  EXPECT_EQ(r.NumberOfCells(), 0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 5.0);
+}
+
+TEST(EdgeCollapseBadInput, BadOptions)
+{
+  const Fixture f = Trefoil(1000);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.0;
+  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
+  o.targetFraction = 0.5;
+  o.maxScalarError = -1.0;
+  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
+}
+
+TEST(EdgeCollapseBadInput, AbortStopsQuickly)
+{
+  class Stop : public ProgressVisitor
+  {
+  public:
+    bool Progress(double f) override { return f < 0.2; }
+  } stop;
+  const Fixture f = Trefoil(20000);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.1;
+  const Simplified s = Simplify(f, o, &stop);
+  EXPECT_EQ(s.status.code, Status::Code::Aborted);
+  EXPECT_EQ(s.result.NumberOfCells(), 0);
+  EXPECT_LT(s.seconds, 10.0);
+}

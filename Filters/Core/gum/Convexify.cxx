@@ -1,0 +1,1398 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gum/Convexify.h"
+
+#include "gum/ConvexHull.h"
+#include "gum/MeshProperties.h"
+#include "gum/Predicates.h"
+
+#include <tetgen.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <new>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+#if defined(__unix__) || defined(__APPLE__)
+#define GUM_CONVEXIFY_FORK 1
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cerrno>
+#endif
+
+namespace gum
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+/// Maps a sub-range [begin, end] of the overall progress onto a child computation.
+class ScaledProgress : public ProgressVisitor
+{
+public:
+  ScaledProgress(ProgressVisitor* parent, double begin, double end)
+    : Parent(parent)
+    , Begin(begin)
+    , End(end)
+  {
+  }
+  bool Progress(double fraction) override
+  {
+    return !this->Parent ||
+      this->Parent->Progress(this->Begin + (this->End - this->Begin) * fraction);
+  }
+
+private:
+  ProgressVisitor* Parent;
+  double Begin;
+  double End;
+};
+
+bool Report(ProgressVisitor* progress, double fraction)
+{
+  return !progress || progress->Progress(fraction);
+}
+
+// ---- TetGen ------------------------------------------------------------------------------------
+
+/// The PLC handed to TetGen: points and triangles in a compact numbering.
+struct Plc
+{
+  std::vector<double> points;    ///< xyz
+  std::vector<int> triangles;    ///< 3 local ids per triangle
+  int NumberOfPoints() const { return int(this->points.size() / 3); }
+  int NumberOfTriangles() const { return int(this->triangles.size() / 3); }
+};
+
+struct TetGenOutput
+{
+  std::vector<double> points;
+  std::vector<std::int64_t> tets;
+  std::vector<std::int64_t> faces; ///< only in diagnosis mode: the intersecting triangles
+};
+
+/// Outcome codes of one TetGen run (>0: TetGen's own error code).
+enum RunCode : int
+{
+  RunOk = 0,
+  RunBadAlloc = -1,
+  RunException = -2,
+  RunUnknown = -3,
+  RunTimeout = -4,
+  RunCrashed = -5,
+  RunSystem = -6,
+  RunAborted = -7,
+  RunCorrupt = -8
+};
+
+std::string DescribeTetGenCode(int code, const ConvexifyOptions& options)
+{
+  std::ostringstream s;
+  switch (code)
+  {
+    case 1:
+    case RunBadAlloc:
+      s << "TetGen ran out of memory (limit " << options.memoryLimitMiB << " MiB)";
+      break;
+    case 2:
+      s << "TetGen hit an internal error";
+      break;
+    case 3:
+      s << "TetGen found boundary faces that intersect each other (self-intersecting or "
+           "non-conforming boundary)";
+      break;
+    case 4:
+      s << "TetGen found a very small input feature (nearly coincident points or faces)";
+      break;
+    case 5:
+      s << "TetGen found two boundary faces that are very close (nearly overlapping)";
+      break;
+    case 10:
+      s << "TetGen rejected the input as invalid";
+      break;
+    case RunTimeout:
+      s << "TetGen exceeded the time limit of " << options.timeLimitSeconds << " s";
+      break;
+    case RunCrashed:
+      s << "TetGen crashed";
+      break;
+    case RunSystem:
+      s << "TetGen could not be started (fork or pipe failed)";
+      break;
+    case RunCorrupt:
+      s << "TetGen's result could not be read back";
+      break;
+    case RunException:
+    case RunUnknown:
+      s << "TetGen threw an exception";
+      break;
+    default:
+      s << "TetGen failed with code " << code;
+      break;
+  }
+  return s.str();
+}
+
+std::string TetGenSwitches(const ConvexifyOptions& options)
+{
+  // p: PLC; Y: keep the input surface mesh (no Steiner point on a boundary triangle); c: keep
+  // the convex hull; M: no merging of coplanar facets or close vertices; J: keep every input
+  // point (output point i = input point i); z: zero-based; Q: quiet
+  // (TetGen's -S bounds only the points of quality refinement, not those that recovering the
+  // constraints needs, so ConvexifyOptions::maxSteinerPoints is checked on the result instead)
+  (void)options;
+  return "pYcMJzQ";
+}
+
+/// The switches of TetGen's self-intersection check (-d): reports intersecting facets.
+const char* const DiagnosisSwitches = "pdzQ";
+
+/// Runs TetGen in this process; returns a RunCode.
+int TetrahedralizeInProcess(const Plc& plc, const std::string& switches, TetGenOutput& out)
+{
+  out = TetGenOutput();
+  try
+  {
+    tetgenio in, result;
+    in.firstnumber = 0;
+    in.numberofpoints = plc.NumberOfPoints();
+    in.pointlist = new REAL[plc.points.size()];
+    std::copy(plc.points.begin(), plc.points.end(), in.pointlist);
+    in.numberoffacets = plc.NumberOfTriangles();
+    in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
+    for (int f = 0; f < in.numberoffacets; ++f)
+    {
+      tetgenio::facet& facet = in.facetlist[f];
+      tetgenio::init(&facet);
+      facet.numberofpolygons = 1;
+      facet.polygonlist = new tetgenio::polygon[1];
+      tetgenio::init(&facet.polygonlist[0]);
+      facet.polygonlist[0].numberofvertices = 3;
+      facet.polygonlist[0].vertexlist = new int[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        facet.polygonlist[0].vertexlist[k] = plc.triangles[std::size_t(3 * f + k)];
+      }
+    }
+    tetgenbehavior behavior;
+    std::vector<char> sw(switches.begin(), switches.end());
+    sw.push_back('\0');
+    if (!behavior.parse_commandline(sw.data()))
+    {
+      return 10;
+    }
+    tetrahedralize(&behavior, &in, &result);
+    if (result.numberofcorners != 4 || result.numberofpoints < plc.NumberOfPoints() ||
+      (result.numberoftetrahedra > 0 && !result.tetrahedronlist))
+    {
+      return RunCorrupt;
+    }
+    out.points.assign(result.pointlist, result.pointlist + 3 * std::size_t(result.numberofpoints));
+    out.tets.assign(
+      result.tetrahedronlist, result.tetrahedronlist + 4 * std::size_t(result.numberoftetrahedra));
+    if (switches == DiagnosisSwitches && result.trifacelist)
+    {
+      out.faces.assign(
+        result.trifacelist, result.trifacelist + 3 * std::size_t(result.numberoftrifaces));
+    }
+    return RunOk;
+  }
+  catch (int code)
+  {
+    return code > 0 ? code : RunUnknown;
+  }
+  catch (const std::bad_alloc&)
+  {
+    return RunBadAlloc;
+  }
+  catch (const std::exception&)
+  {
+    return RunException;
+  }
+  catch (...)
+  {
+    return RunUnknown;
+  }
+}
+
+#ifdef GUM_CONVEXIFY_FORK
+/// Bytes of address space this process maps now (0 when unknown).
+double MappedBytes()
+{
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f)
+  {
+    return 0.0;
+  }
+  unsigned long pages = 0;
+  const int read = std::fscanf(f, "%lu", &pages);
+  std::fclose(f);
+  return read == 1 ? double(pages) * double(sysconf(_SC_PAGESIZE)) : 0.0;
+}
+
+bool WriteAll(int fd, const void* data, std::size_t bytes)
+{
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0)
+  {
+    const ssize_t w = write(fd, p, bytes);
+    if (w < 0)
+    {
+      if (errno == EINTR)
+      {
+        continue;
+      }
+      return false;
+    }
+    p += w;
+    bytes -= std::size_t(w);
+  }
+  return true;
+}
+
+struct ChildHeader
+{
+  std::int64_t magic;
+  std::int64_t code;
+  std::int64_t points;
+  std::int64_t tets;
+  std::int64_t faces;
+};
+constexpr std::int64_t HeaderMagic = 0x67756d54657447LL; // "gumTetG"
+
+/// Runs TetGen in a forked child under the options' limits; returns a RunCode.
+int TetrahedralizeInChild(const Plc& plc, const std::string& switches,
+  const ConvexifyOptions& options, TetGenOutput& out, ProgressVisitor* progress, double begin,
+  double end)
+{
+  out = TetGenOutput();
+  int fds[2];
+#ifdef __linux__
+  // close-on-exec: a process another thread starts meanwhile must not inherit the pipe
+  if (pipe2(fds, O_CLOEXEC) != 0)
+#else
+  if (pipe(fds) != 0)
+#endif
+  {
+    return RunSystem;
+  }
+  // limit what TetGen may add to what is mapped now (the child shares the parent's mappings)
+  const double limitBytes = MappedBytes() + std::max(1.0, options.memoryLimitMiB) * 1048576.0;
+  const pid_t pid = fork();
+  if (pid < 0)
+  {
+    close(fds[0]);
+    close(fds[1]);
+    return RunSystem;
+  }
+  if (pid == 0)
+  {
+    // child: silence TetGen, bound it, run it, send the result, leave without cleanup
+    close(fds[0]);
+    const int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0)
+    {
+      dup2(devnull, 1);
+      dup2(devnull, 2);
+    }
+    struct rlimit memory;
+    memory.rlim_cur = memory.rlim_max = rlim_t(limitBytes);
+    setrlimit(RLIMIT_AS, &memory);
+    struct rlimit core;
+    core.rlim_cur = core.rlim_max = 0;
+    setrlimit(RLIMIT_CORE, &core);
+    struct rlimit cpu;
+    cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(options.timeLimitSeconds) + 2.0);
+    setrlimit(RLIMIT_CPU, &cpu);
+    TetGenOutput result;
+    const int code = TetrahedralizeInProcess(plc, switches, result);
+    ChildHeader header{ HeaderMagic, code, std::int64_t(result.points.size() / 3),
+      std::int64_t(result.tets.size() / 4), std::int64_t(result.faces.size() / 3) };
+    bool ok = WriteAll(fds[1], &header, sizeof(header));
+    ok = ok && WriteAll(fds[1], result.points.data(), result.points.size() * sizeof(double));
+    ok = ok && WriteAll(fds[1], result.tets.data(), result.tets.size() * sizeof(std::int64_t));
+    ok = ok && WriteAll(fds[1], result.faces.data(), result.faces.size() * sizeof(std::int64_t));
+    close(fds[1]);
+    _exit(ok ? 0 : 3);
+  }
+
+  // parent: read everything the child sends, watching the clock and the abort flag
+  close(fds[1]);
+  const Clock::time_point start = Clock::now();
+  std::vector<char> buffer;
+  std::size_t expected = 0; // total bytes, known once the header has arrived
+  int code = RunOk;
+  bool finished = false;
+  char chunk[1 << 16];
+  while (!finished)
+  {
+    struct pollfd fd;
+    fd.fd = fds[0];
+    fd.events = POLLIN;
+    fd.revents = 0;
+    const int ready = poll(&fd, 1, 50);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    if (ready > 0)
+    {
+      const ssize_t r = read(fds[0], chunk, sizeof(chunk));
+      if (r > 0)
+      {
+        buffer.insert(buffer.end(), chunk, chunk + r);
+        if (expected == 0 && buffer.size() >= sizeof(ChildHeader))
+        {
+          ChildHeader header;
+          std::memcpy(&header, buffer.data(), sizeof(header));
+          if (header.magic != HeaderMagic || header.points < 0 || header.tets < 0 ||
+            header.faces < 0)
+          {
+            code = RunCorrupt;
+            break;
+          }
+          expected = sizeof(header) + std::size_t(header.points) * 3 * sizeof(double) +
+            std::size_t(header.tets) * 4 * sizeof(std::int64_t) +
+            std::size_t(header.faces) * 3 * sizeof(std::int64_t);
+        }
+        finished = expected > 0 && buffer.size() >= expected;
+        continue;
+      }
+      if (r == 0)
+      {
+        finished = true; // end of file: the child closed its end
+        continue;
+      }
+      if (errno != EINTR && errno != EAGAIN)
+      {
+        code = RunSystem;
+        break;
+      }
+    }
+    else if (ready < 0 && errno != EINTR)
+    {
+      code = RunSystem;
+      break;
+    }
+    if (elapsed > options.timeLimitSeconds)
+    {
+      code = RunTimeout;
+      break;
+    }
+    // TetGen reports no progress: move the bar towards `end` as time passes
+    const double fraction = begin + (end - begin) * (elapsed / (elapsed + 2.0));
+    if (!Report(progress, fraction))
+    {
+      code = RunAborted;
+      break;
+    }
+  }
+  close(fds[0]);
+  if (!finished)
+  {
+    kill(pid, SIGKILL);
+  }
+  // the child exits right after writing; reap it (it can not block: it is killed otherwise)
+  int status = 0;
+  pid_t waited;
+  do
+  {
+    waited = waitpid(pid, &status, 0);
+  } while (waited < 0 && errno == EINTR);
+  if (code != RunOk)
+  {
+    return code;
+  }
+  if (buffer.size() < sizeof(ChildHeader) || buffer.size() != expected)
+  {
+    // no complete message: the child died (a signal: segfault, CPU limit, out of memory)
+    if (waited == pid && WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+    {
+      return RunTimeout;
+    }
+    return RunCrashed;
+  }
+  ChildHeader header;
+  std::memcpy(&header, buffer.data(), sizeof(header));
+  if (header.code != RunOk)
+  {
+    return int(header.code);
+  }
+  const char* p = buffer.data() + sizeof(header);
+  out.points.resize(std::size_t(header.points) * 3);
+  std::memcpy(out.points.data(), p, out.points.size() * sizeof(double));
+  p += out.points.size() * sizeof(double);
+  out.tets.resize(std::size_t(header.tets) * 4);
+  std::memcpy(out.tets.data(), p, out.tets.size() * sizeof(std::int64_t));
+  p += out.tets.size() * sizeof(std::int64_t);
+  out.faces.resize(std::size_t(header.faces) * 3);
+  std::memcpy(out.faces.data(), p, out.faces.size() * sizeof(std::int64_t));
+  return RunOk;
+}
+#endif
+
+/// One bounded TetGen run: returns a RunCode and adds its wall-clock time to `seconds`.
+/// `diagnose`: run TetGen's self-intersection check instead of the tetrahedralization.
+int RunTetGen(const Plc& plc, const ConvexifyOptions& options, TetGenOutput& out,
+  ProgressVisitor* progress, double begin, double end, double& seconds, bool diagnose = false)
+{
+  const Clock::time_point start = Clock::now();
+  const std::string switches = diagnose ? DiagnosisSwitches : TetGenSwitches(options);
+  int code;
+#ifdef GUM_CONVEXIFY_FORK
+  if (options.isolate)
+  {
+    code = TetrahedralizeInChild(plc, switches, options, out, progress, begin, end);
+  }
+  else
+#endif
+  {
+    (void)begin;
+    code = TetrahedralizeInProcess(plc, switches, out);
+    if (code == RunOk && !Report(progress, end))
+    {
+      code = RunAborted;
+    }
+  }
+  seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  return code;
+}
+
+// ---- boundary --------------------------------------------------------------------------------
+
+struct BoundaryModel
+{
+  std::vector<Index> points;                 ///< global ids of boundary points (local -> global)
+  std::vector<std::array<Index, 3>> faces;   ///< global point ids per boundary face
+  std::vector<Index> opposite;               ///< global id of the real cell's vertex off the face
+  std::vector<Index> surface;                ///< edge-connected component of each face
+  Index numberOfSurfaces = 0;
+};
+
+Index FindRoot(std::vector<Index>& parent, Index x)
+{
+  while (parent[std::size_t(x)] != x)
+  {
+    parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+    x = parent[std::size_t(x)];
+  }
+  return x;
+}
+
+void BuildBoundaryModel(const TetMesh& mesh, BoundaryModel& model)
+{
+  const auto& boundary = mesh.BoundaryFaces();
+  const Index nb = Index(boundary.size());
+  model.faces.resize(std::size_t(nb));
+  model.opposite.resize(std::size_t(nb));
+  std::vector<Index> used;
+  used.reserve(std::size_t(3 * nb));
+  for (Index f = 0; f < nb; ++f)
+  {
+    const FaceRef& ref = boundary[std::size_t(f)];
+    for (int k = 0; k < 3; ++k)
+    {
+      model.faces[std::size_t(f)][std::size_t(k)] = mesh.FacePoint(ref.cell, ref.face, k);
+      used.push_back(model.faces[std::size_t(f)][std::size_t(k)]);
+    }
+    model.opposite[std::size_t(f)] =
+      mesh.Tets().Vertex(ref.cell, TetMesh::OppositeVertex[ref.face]);
+  }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  model.points = used;
+
+  // surfaces: faces sharing an edge
+  struct Edge
+  {
+    Index a, b, face;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(std::size_t(3 * nb));
+  for (Index f = 0; f < nb; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      Index a = model.faces[std::size_t(f)][std::size_t(k)];
+      Index b = model.faces[std::size_t(f)][std::size_t((k + 1) % 3)];
+      edges.push_back({ std::min(a, b), std::max(a, b), f });
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+    [](const Edge& x, const Edge& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  std::vector<Index> parent(static_cast<std::size_t>(nb));
+  std::iota(parent.begin(), parent.end(), Index(0));
+  for (std::size_t k = 1; k < edges.size(); ++k)
+  {
+    if (edges[k].a == edges[k - 1].a && edges[k].b == edges[k - 1].b)
+    {
+      const Index r1 = FindRoot(parent, edges[k].face);
+      const Index r2 = FindRoot(parent, edges[k - 1].face);
+      parent[std::size_t(std::max(r1, r2))] = std::min(r1, r2);
+    }
+  }
+  model.surface.assign(std::size_t(nb), -1);
+  std::vector<Index> label(std::size_t(nb), -1);
+  model.numberOfSurfaces = 0;
+  for (Index f = 0; f < nb; ++f)
+  {
+    const Index r = FindRoot(parent, f);
+    if (label[std::size_t(r)] < 0)
+    {
+      label[std::size_t(r)] = model.numberOfSurfaces++;
+    }
+    model.surface[std::size_t(f)] = label[std::size_t(r)];
+  }
+}
+
+/// The PLC of the faces on the surfaces `surfaces` (all faces when it is empty).
+void MakePlc(const TetMesh& mesh, const BoundaryModel& model, const std::vector<Index>& surfaces,
+  Plc& plc, std::vector<Index>& localToGlobal)
+{
+  plc = Plc();
+  localToGlobal.clear();
+  auto selected = [&](std::size_t f) {
+    return surfaces.empty() ||
+      std::find(surfaces.begin(), surfaces.end(), model.surface[f]) != surfaces.end();
+  };
+  if (surfaces.empty())
+  {
+    localToGlobal = model.points;
+  }
+  else
+  {
+    for (std::size_t f = 0; f < model.faces.size(); ++f)
+    {
+      if (selected(f))
+      {
+        localToGlobal.insert(localToGlobal.end(), model.faces[f].begin(), model.faces[f].end());
+      }
+    }
+    std::sort(localToGlobal.begin(), localToGlobal.end());
+    localToGlobal.erase(std::unique(localToGlobal.begin(), localToGlobal.end()),
+      localToGlobal.end());
+  }
+  plc.points.reserve(3 * localToGlobal.size());
+  for (Index g : localToGlobal)
+  {
+    const glm::dvec3 p = mesh.Point(g);
+    plc.points.insert(plc.points.end(), { p.x, p.y, p.z });
+  }
+  for (std::size_t f = 0; f < model.faces.size(); ++f)
+  {
+    if (!selected(f))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto it = std::lower_bound(localToGlobal.begin(), localToGlobal.end(),
+        model.faces[f][std::size_t(k)]);
+      plc.triangles.push_back(int(it - localToGlobal.begin()));
+    }
+  }
+}
+
+struct Box
+{
+  glm::dvec3 lo{ HUGE_VAL };
+  glm::dvec3 hi{ -HUGE_VAL };
+  Index faces = 0;
+  bool Touches(const Box& other) const
+  {
+    return this->lo.x <= other.hi.x && other.lo.x <= this->hi.x && this->lo.y <= other.hi.y &&
+      other.lo.y <= this->hi.y && this->lo.z <= other.hi.z && other.lo.z <= this->hi.z;
+  }
+};
+
+std::vector<Box> SurfaceBoxes(const TetMesh& mesh, const BoundaryModel& model)
+{
+  std::vector<Box> boxes(std::size_t(model.numberOfSurfaces));
+  for (std::size_t f = 0; f < model.faces.size(); ++f)
+  {
+    Box& box = boxes[std::size_t(model.surface[f])];
+    ++box.faces;
+    for (Index v : model.faces[f])
+    {
+      const glm::dvec3 p = mesh.Point(v);
+      box.lo = glm::dvec3(
+        std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z));
+      box.hi = glm::dvec3(
+        std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z));
+    }
+  }
+  return boxes;
+}
+
+std::string DescribeBox(const Box& box)
+{
+  std::ostringstream s;
+  s << box.faces << " triangles, bounding box [" << box.lo.x << ", " << box.hi.x << "] x ["
+    << box.lo.y << ", " << box.hi.y << "] x [" << box.lo.z << ", " << box.hi.z << "]";
+  return s.str();
+}
+
+std::string DescribeSurface(const BoundaryModel& model, const std::vector<Box>& boxes, Index s)
+{
+  return "boundary surface " + std::to_string(s + 1) + " of " +
+    std::to_string(model.numberOfSurfaces) + " (" + DescribeBox(boxes[std::size_t(s)]) + ")";
+}
+
+// ---- classification of TetGen's cells -----------------------------------------------------------
+
+/// Builds the error for a failed whole-hull run: tries the surfaces one by one, then the pairs
+/// of surfaces whose bounding boxes touch, to name the region that fails.
+Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
+  const ConvexifyOptions& options, int code, ProgressVisitor* progress, double& seconds)
+{
+  const std::vector<Box> boxes = SurfaceBoxes(mesh, model);
+  const std::string message = DescribeTetGenCode(code, options) +
+    " while tetrahedralizing the gaps between the convex hull and the " +
+    std::to_string(model.faces.size()) + " boundary triangles";
+  // at most one more time budget in total, and at most 64 more runs
+  ConvexifyOptions trial = options;
+  const Clock::time_point start = Clock::now();
+  int runs = 0;
+  const bool resources = code == 1 || code == RunBadAlloc || code == RunTimeout;
+  // TetGen's own self-intersection check of a failing region, as a sentence ("" if none found)
+  auto diagnose = [&](const std::vector<Index>& surfaces) -> std::string {
+    const double used = std::chrono::duration<double>(Clock::now() - start).count();
+    trial.timeLimitSeconds = options.timeLimitSeconds - used;
+    if (trial.timeLimitSeconds <= 0.05)
+    {
+      return "";
+    }
+    Plc plc;
+    std::vector<Index> localToGlobal;
+    MakePlc(mesh, model, surfaces, plc, localToGlobal);
+    TetGenOutput found;
+    if (RunTetGen(plc, trial, found, nullptr, 0.0, 0.0, seconds, true) != RunOk ||
+      found.faces.empty())
+    {
+      return "";
+    }
+    glm::dvec3 at(0.0);
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t v = found.faces[std::size_t(k)];
+      if (v >= 0 && v < plc.NumberOfPoints())
+      {
+        at += glm::dvec3(plc.points[std::size_t(3 * v)], plc.points[std::size_t(3 * v + 1)],
+                plc.points[std::size_t(3 * v + 2)]) / 3.0;
+      }
+    }
+    std::ostringstream s;
+    s << "; TetGen's self-intersection check finds " << found.faces.size() / 3
+      << " boundary triangles that intersect others (the first near (" << at.x << ", " << at.y
+      << ", " << at.z << "))";
+    return s.str();
+  };
+  auto attempt = [&](const std::vector<Index>& surfaces, int& result) {
+    const double used = std::chrono::duration<double>(Clock::now() - start).count();
+    trial.timeLimitSeconds = options.timeLimitSeconds - used;
+    if (trial.timeLimitSeconds <= 0.05 || runs >= 64)
+    {
+      return false;
+    }
+    ++runs;
+    Plc plc;
+    std::vector<Index> localToGlobal;
+    MakePlc(mesh, model, surfaces, plc, localToGlobal);
+    TetGenOutput ignored;
+    result = RunTetGen(plc, trial, ignored, nullptr, 0.0, 0.0, seconds);
+    return true;
+  };
+  if (model.numberOfSurfaces <= 1)
+  {
+    return Status::Error(message + "; the failing region is the gap around " +
+      DescribeSurface(model, boxes, 0) + (resources ? "" : diagnose({})));
+  }
+  if (!options.localizeFailures)
+  {
+    return Status::Error(message + " (" + std::to_string(model.numberOfSurfaces) +
+      " boundary surfaces)" + (resources ? "" : diagnose({})));
+  }
+  const std::string ranOut = message + "; the time or run budget ran out while locating the "
+                                       "failing one of " +
+    std::to_string(model.numberOfSurfaces) + " boundary surfaces";
+  for (Index s = 0; s < model.numberOfSurfaces; ++s)
+  {
+    int alone = RunOk;
+    if (!attempt({ s }, alone))
+    {
+      return Status::Error(ranOut);
+    }
+    if (!Report(progress, 0.72))
+    {
+      return Status::Aborted();
+    }
+    if (alone != RunOk)
+    {
+      return Status::Error(message + "; the failing region is the gap around " +
+        DescribeSurface(model, boxes, s) + ", which fails on its own: " +
+        DescribeTetGenCode(alone, trial) + (resources ? "" : diagnose({ s })));
+    }
+  }
+  for (Index a = 0; a < model.numberOfSurfaces; ++a)
+  {
+    for (Index b = a + 1; b < model.numberOfSurfaces; ++b)
+    {
+      if (!boxes[std::size_t(a)].Touches(boxes[std::size_t(b)]))
+      {
+        continue;
+      }
+      int together = RunOk;
+      if (!attempt({ a, b }, together))
+      {
+        return Status::Error(ranOut);
+      }
+      if (!Report(progress, 0.72))
+      {
+        return Status::Aborted();
+      }
+      if (together != RunOk)
+      {
+        return Status::Error(message + "; the failing region lies between boundary surfaces " +
+          std::to_string(a + 1) + " and " + std::to_string(b + 1) + " of " +
+          std::to_string(model.numberOfSurfaces) + " (" + DescribeBox(boxes[std::size_t(a)]) +
+          "; " + DescribeBox(boxes[std::size_t(b)]) + "), which fail together: " +
+          DescribeTetGenCode(together, trial) + (resources ? "" : diagnose({ a, b })));
+      }
+    }
+  }
+  return Status::Error(message + "; each of the " + std::to_string(model.numberOfSurfaces) +
+    " boundary surfaces, and each pair of them, succeeds on its own");
+}
+
+} // namespace
+
+Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult& out,
+  ProgressVisitor* progress)
+{
+  out = ConvexifyResult();
+  if (!(options.timeLimitSeconds > 0.0))
+  {
+    return Status::Error("the time limit must be positive");
+  }
+  Status st = mesh.Validate();
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  out.numberOfInputPoints = np;
+  out.numberOfRealCells = n;
+  if (n == 0)
+  {
+    return Status::Error("the mesh has no cells");
+  }
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const glm::dvec3 p = mesh.CellPoint(t, k);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      {
+        return Status::Error("point " + std::to_string(mesh.Tets().Vertex(t, k)) +
+          " (of cell " + std::to_string(t) + ") has a non-finite coordinate");
+      }
+    }
+  }
+
+  // ---- 1. checks -----------------------------------------------------------------------------
+  MeshPropertiesOptions propertyOptions;
+  propertyOptions.gradients = false;
+  MeshPropertiesResult properties;
+  {
+    ScaledProgress sub(progress, 0.0, 0.12);
+    st = ComputeMeshProperties(mesh, ScalarView(), propertyOptions, properties, &sub);
+    if (st.code == Status::Code::Aborted)
+    {
+      return st;
+    }
+    if (!st.HasResult())
+    {
+      return st;
+    }
+  }
+  auto firstCell = [&](int sign) {
+    const std::vector<std::int8_t> orientation = mesh.ComputeOrientations();
+    for (Index t = 0; t < n; ++t)
+    {
+      if ((sign < 0 && orientation[std::size_t(t)] < 0) ||
+        (sign == 0 && orientation[std::size_t(t)] == 0))
+      {
+        return t;
+      }
+    }
+    return Index(-1);
+  };
+  if (properties.numberOfInvertedCells > 0)
+  {
+    return Status::Error(std::to_string(properties.numberOfInvertedCells) + " of " +
+      std::to_string(n) + " cells are inverted (negative volume; first: cell " +
+      std::to_string(firstCell(-1)) +
+      "); flip or remove them first (gumCleanTetrahedra, InvertedCells = Flip or Remove)");
+  }
+  if (properties.numberOfDegenerateCells > 0)
+  {
+    return Status::Error(std::to_string(properties.numberOfDegenerateCells) + " of " +
+      std::to_string(n) + " cells are degenerate (zero volume; first: cell " +
+      std::to_string(firstCell(0)) + "); remove them first (gumCleanTetrahedra)");
+  }
+  if (properties.numberOfNonManifoldFaces > 0)
+  {
+    return Status::Error(std::to_string(properties.numberOfNonManifoldFaces) +
+      " faces are shared by more than two cells (non-manifold mesh); the boundary between the "
+      "mesh and the gaps is not defined");
+  }
+  if (properties.numberOfFoldedFaces > 0)
+  {
+    return Status::Error(std::to_string(properties.numberOfFoldedFaces) +
+      " interior faces are folded (both cells on the same side): the mesh overlaps itself");
+  }
+  Status result;
+  if (properties.numberOfNonManifoldBoundaryEdges > 0)
+  {
+    result.AddWarning("the boundary is not a 2-manifold: " +
+      std::to_string(properties.numberOfNonManifoldBoundaryEdges) +
+      " boundary edges are shared by more than two boundary faces (parts of the mesh touch "
+      "along an edge); convexified anyway");
+  }
+  out.numberOfBoundaryFaces = properties.numberOfBoundaryFaces;
+  out.numberOfBoundarySurfaces = properties.numberOfBoundarySurfaces;
+  for (Index t = 0; t < n; ++t)
+  {
+    out.realVolume += mesh.SignedVolume(t);
+  }
+
+  BoundaryModel model;
+  BuildBoundaryModel(mesh, model);
+  out.numberOfBoundaryPoints = Index(model.points.size());
+  // two boundary points at one position: a crack (unmerged duplicate points)
+  {
+    std::vector<Index> order = model.points;
+    auto less = [&](Index a, Index b) {
+      const glm::dvec3 p = mesh.Point(a), q = mesh.Point(b);
+      return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+    };
+    std::sort(order.begin(), order.end(), less);
+    Index duplicates = 0, firstA = -1, firstB = -1;
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      if (!less(order[k - 1], order[k]))
+      {
+        if (duplicates++ == 0)
+        {
+          firstA = std::min(order[k - 1], order[k]);
+          firstB = std::max(order[k - 1], order[k]);
+        }
+      }
+    }
+    if (duplicates > 0)
+    {
+      return Status::Error(std::to_string(duplicates) +
+        " boundary points lie at the same position as another boundary point (first: points " +
+        std::to_string(firstA) + " and " + std::to_string(firstB) +
+        "): the mesh has cracks or duplicate points; merge them first (gumCleanTetrahedra)");
+    }
+  }
+  if (!Report(progress, 0.14))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 2. convex hull --------------------------------------------------------------------------
+  ConvexHullResult hull;
+  st = ComputeConvexHull(mesh.Points(), model.points, hull);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  out.numberOfHullVertices = Index(hull.vertices.size());
+  out.numberOfHullTriangles = Index(hull.triangles.size());
+  out.hullVolume = hull.volume;
+  if (properties.isConvex)
+  {
+    out.alreadyConvex = true;
+    out.imaginaryVolume = 0.0;
+    out.validated = options.validate;
+    Report(progress, 1.0);
+    return result;
+  }
+  if (!Report(progress, 0.2))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 3. TetGen -------------------------------------------------------------------------------
+  Plc plc;
+  std::vector<Index> localToGlobal;
+  MakePlc(mesh, model, {}, plc, localToGlobal);
+  const int nLocal = plc.NumberOfPoints();
+  TetGenOutput tg;
+  const int code = RunTetGen(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
+  if (code == RunAborted)
+  {
+    return Status::Aborted();
+  }
+  if (code != RunOk)
+  {
+    Status failure = DescribeFailure(mesh, model, options, code, progress, out.tetgenSeconds);
+    const double seconds = out.tetgenSeconds;
+    out = ConvexifyResult();
+    out.numberOfInputPoints = np;
+    out.numberOfRealCells = n;
+    out.tetgenSeconds = seconds;
+    return failure;
+  }
+  auto fail = [&](const std::string& message) {
+    const double seconds = out.tetgenSeconds;
+    out = ConvexifyResult();
+    out.numberOfInputPoints = np;
+    out.numberOfRealCells = n;
+    out.tetgenSeconds = seconds;
+    return Status::Error(message);
+  };
+  const Index ntg = Index(tg.tets.size() / 4);
+  const Index ntgPoints = Index(tg.points.size() / 3);
+  out.numberOfTetGenCells = ntg;
+  for (int k = 0; k < 3 * nLocal; ++k)
+  {
+    if (tg.points[std::size_t(k)] != plc.points[std::size_t(k)])
+    {
+      return fail("TetGen moved input point " + std::to_string(localToGlobal[std::size_t(k / 3)]) +
+        " (internal error)");
+    }
+  }
+  for (std::int64_t v : tg.tets)
+  {
+    if (v < 0 || v >= ntgPoints)
+    {
+      return fail("TetGen returned a point id out of range (internal error)");
+    }
+  }
+  // orient every TetGen cell positively (exactly)
+  TetMesh tgMesh(PointView(tg.points.data(), ntgPoints), TetView(tg.tets.data(), ntg));
+  for (Index t = 0; t < ntg; ++t)
+  {
+    const int o = Orient3D(tgMesh.CellPoint(t, 0), tgMesh.CellPoint(t, 1), tgMesh.CellPoint(t, 2),
+      tgMesh.CellPoint(t, 3));
+    if (o == 0)
+    {
+      return fail("TetGen produced a flat cell (internal error)");
+    }
+    if (o < 0)
+    {
+      std::swap(tg.tets[std::size_t(4 * t + 2)], tg.tets[std::size_t(4 * t + 3)]);
+    }
+  }
+  if (!Report(progress, 0.72))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 4. classification -----------------------------------------------------------------------
+  st = tgMesh.BuildAdjacency();
+  if (!st.HasResult() || tgMesh.NumberOfNonManifoldFaces() > 0)
+  {
+    return fail("TetGen's tetrahedralization is not conforming (internal error)");
+  }
+  tgMesh.BuildVertexCells();
+  // constraint[4 t + i]: the boundary face on face i of TetGen cell t, or -1
+  std::vector<Index> constraint(std::size_t(4 * ntg), -1);
+  // per TetGen cell: 0 unknown, 1 inside the real mesh, 2 outside (imaginary)
+  std::vector<std::int8_t> label(std::size_t(ntg), 0);
+  const Index nb = Index(model.faces.size());
+  std::vector<std::int8_t> insideMatches(std::size_t(nb), 0), outsideMatches(std::size_t(nb), 0);
+  for (Index f = 0; f < nb; ++f)
+  {
+    std::array<Index, 3> local;
+    for (int k = 0; k < 3; ++k)
+    {
+      local[std::size_t(k)] = plc.triangles[std::size_t(3 * f + k)];
+    }
+    const glm::dvec3 a = mesh.Point(model.faces[std::size_t(f)][0]);
+    const glm::dvec3 b = mesh.Point(model.faces[std::size_t(f)][1]);
+    const glm::dvec3 c = mesh.Point(model.faces[std::size_t(f)][2]);
+    const int realSide = Orient3D(a, b, c, mesh.Point(model.opposite[std::size_t(f)]));
+    for (const Index* it = tgMesh.VertexCellsBegin(local[0]); it != tgMesh.VertexCellsEnd(local[0]);
+         ++it)
+    {
+      const Index t = *it;
+      int found = 0, other = -1;
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index v = tg.tets[std::size_t(4 * t + k)];
+        if (v == local[0] || v == local[1] || v == local[2])
+        {
+          ++found;
+        }
+        else
+        {
+          other = k;
+        }
+      }
+      if (found != 3)
+      {
+        continue;
+      }
+      const int face = TetMesh::FaceOppositeVertex[other];
+      constraint[std::size_t(4 * t + face)] = f;
+      const int side = Orient3D(a, b, c, tgMesh.CellPoint(t, other));
+      const std::int8_t vote = side == realSide ? 1 : 2;
+      if (label[std::size_t(t)] != 0 && label[std::size_t(t)] != vote)
+      {
+        return fail("a TetGen cell lies both inside and outside the mesh (boundary face " +
+          std::to_string(f) + "): the boundary intersects itself");
+      }
+      label[std::size_t(t)] = vote;
+      (vote == 1 ? insideMatches : outsideMatches)[std::size_t(f)]++;
+    }
+  }
+  for (Index f = 0; f < nb; ++f)
+  {
+    if (insideMatches[std::size_t(f)] != 1 || outsideMatches[std::size_t(f)] > 1)
+    {
+      const FaceRef& ref = mesh.BoundaryFaces()[std::size_t(f)];
+      return fail("TetGen did not keep boundary face " + std::to_string(ref.face) + " of cell " +
+        std::to_string(ref.cell) + " as one face between the mesh and a gap (the boundary "
+        "probably intersects itself there)");
+    }
+  }
+  // spread the labels across faces that are not boundary faces; count the gap regions
+  std::vector<Index> region(std::size_t(ntg), -1);
+  std::vector<Index> stack;
+  Index regions = 0;
+  for (Index seed = 0; seed < ntg; ++seed)
+  {
+    if (region[std::size_t(seed)] >= 0)
+    {
+      continue;
+    }
+    // collect the region, then check that its votes agree
+    std::vector<Index> members;
+    stack.push_back(seed);
+    region[std::size_t(seed)] = regions;
+    std::int8_t regionLabel = 0;
+    while (!stack.empty())
+    {
+      const Index t = stack.back();
+      stack.pop_back();
+      members.push_back(t);
+      if (label[std::size_t(t)] != 0)
+      {
+        if (regionLabel != 0 && regionLabel != label[std::size_t(t)])
+        {
+          return fail("a region between boundary faces is both inside and outside the mesh: the "
+                      "boundary intersects itself or is not closed");
+        }
+        regionLabel = label[std::size_t(t)];
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const Index u = tgMesh.Neighbor(t, i);
+        if (u >= 0 && constraint[std::size_t(4 * t + i)] < 0 && region[std::size_t(u)] < 0)
+        {
+          region[std::size_t(u)] = regions;
+          stack.push_back(u);
+        }
+      }
+    }
+    if (regionLabel == 0)
+    {
+      return fail("a region of TetGen cells touches no boundary face (internal error)");
+    }
+    for (Index t : members)
+    {
+      label[std::size_t(t)] = regionLabel;
+    }
+    out.numberOfGapRegions += regionLabel == 2;
+    ++regions;
+  }
+  if (!Report(progress, 0.8))
+  {
+    return Status::Aborted();
+  }
+  // the cells inside must fill exactly the real mesh
+  double insideVolume = 0.0;
+  for (Index t = 0; t < ntg; ++t)
+  {
+    if (label[std::size_t(t)] == 1)
+    {
+      insideVolume += tgMesh.SignedVolume(t);
+    }
+  }
+  const double volumeTolerance = 1e-9 * out.hullVolume;
+  if (std::abs(insideVolume - out.realVolume) > volumeTolerance)
+  {
+    std::ostringstream s;
+    s << "the TetGen cells inside the mesh have volume " << insideVolume
+      << " but the mesh has volume " << out.realVolume
+      << ": the boundary is not closed or intersects itself";
+    return fail(s.str());
+  }
+
+  // ---- imaginary cells and new points --------------------------------------------------------
+  std::vector<Index> newId(std::size_t(ntgPoints - nLocal), -1);
+  for (Index t = 0; t < ntg; ++t)
+  {
+    if (label[std::size_t(t)] != 2)
+    {
+      continue;
+    }
+    std::array<Index, 4> ids;
+    for (int k = 0; k < 4; ++k)
+    {
+      const Index v = tg.tets[std::size_t(4 * t + k)];
+      if (v < nLocal)
+      {
+        ids[std::size_t(k)] = localToGlobal[std::size_t(v)];
+      }
+      else
+      {
+        Index& id = newId[std::size_t(v - nLocal)];
+        if (id < 0)
+        {
+          id = np + out.NumberOfNewPoints();
+          const glm::dvec3 p = tgMesh.Point(v);
+          out.newPoints.insert(out.newPoints.end(), { p.x, p.y, p.z });
+        }
+        ids[std::size_t(k)] = id;
+      }
+    }
+    out.imaginaryTets.insert(out.imaginaryTets.end(), ids.begin(), ids.end());
+    out.imaginaryVolume += tgMesh.SignedVolume(t);
+  }
+
+  const Index nNew = out.NumberOfNewPoints();
+  if (options.maxSteinerPoints >= 0 && nNew > options.maxSteinerPoints)
+  {
+    std::ostringstream s;
+    s << "the gaps need " << nNew << " Steiner points inside them (allowed: "
+      << options.maxSteinerPoints << "); the first is at (" << out.newPoints[0] << ", "
+      << out.newPoints[1] << ", " << out.newPoints[2]
+      << "), in a gap that cannot be tetrahedralized without one (e.g. a Schoenhardt polyhedron)";
+    return fail(s.str());
+  }
+
+  // stencils of the new points: inverse squared distance over edge neighbours
+  if (nNew > 0)
+  {
+    std::vector<std::vector<Index>> neighbours(static_cast<std::size_t>(nNew));
+    const Index ni = out.NumberOfImaginaryCells();
+    for (Index t = 0; t < ni; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index v = out.imaginaryTets[std::size_t(4 * t + k)];
+        if (v < np)
+        {
+          continue;
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          if (j != k)
+          {
+            neighbours[std::size_t(v - np)].push_back(out.imaginaryTets[std::size_t(4 * t + j)]);
+          }
+        }
+      }
+    }
+    auto position = [&](Index id) {
+      return id < np ? mesh.Point(id)
+                     : glm::dvec3(out.newPoints[std::size_t(3 * (id - np))],
+                         out.newPoints[std::size_t(3 * (id - np) + 1)],
+                         out.newPoints[std::size_t(3 * (id - np) + 2)]);
+    };
+    std::vector<std::vector<std::pair<Index, double>>> stencil(static_cast<std::size_t>(nNew));
+    bool progressMade = true;
+    Index resolved = 0;
+    while (resolved < nNew && progressMade)
+    {
+      progressMade = false;
+      for (Index k = 0; k < nNew; ++k)
+      {
+        auto& list = neighbours[std::size_t(k)];
+        if (!stencil[std::size_t(k)].empty())
+        {
+          continue;
+        }
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+        // original neighbours first; otherwise neighbours already resolved
+        bool anyOriginal = false;
+        for (Index v : list)
+        {
+          anyOriginal = anyOriginal || v < np;
+        }
+        std::vector<std::pair<Index, double>> combined;
+        double total = 0.0;
+        const glm::dvec3 p = position(np + k);
+        for (Index v : list)
+        {
+          if (anyOriginal ? v >= np : (v >= np && stencil[std::size_t(v - np)].empty()))
+          {
+            continue;
+          }
+          const glm::dvec3 d = position(v) - p;
+          const double w = 1.0 / std::max(d.x * d.x + d.y * d.y + d.z * d.z, 1e-300);
+          total += w;
+          if (v < np)
+          {
+            combined.emplace_back(v, w);
+          }
+          else
+          {
+            for (const auto& entry : stencil[std::size_t(v - np)])
+            {
+              combined.emplace_back(entry.first, w * entry.second);
+            }
+          }
+        }
+        if (combined.empty())
+        {
+          continue;
+        }
+        std::sort(combined.begin(), combined.end());
+        std::vector<std::pair<Index, double>> merged;
+        for (const auto& entry : combined)
+        {
+          if (!merged.empty() && merged.back().first == entry.first)
+          {
+            merged.back().second += entry.second / total;
+          }
+          else
+          {
+            merged.emplace_back(entry.first, entry.second / total);
+          }
+        }
+        stencil[std::size_t(k)] = merged;
+        ++resolved;
+        progressMade = true;
+      }
+    }
+    if (resolved < nNew)
+    {
+      return fail("a group of new points is not connected to any original point (internal error)");
+    }
+    out.newPointOffsets.assign(1, 0);
+    for (Index k = 0; k < nNew; ++k)
+    {
+      for (const auto& entry : stencil[std::size_t(k)])
+      {
+        out.newPointIds.push_back(entry.first);
+        out.newPointWeights.push_back(entry.second);
+      }
+      out.newPointOffsets.push_back(Index(out.newPointIds.size()));
+    }
+  }
+  if (!Report(progress, 0.85))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 5. validation ---------------------------------------------------------------------------
+  if (options.validate)
+  {
+    for (Index k = 0; k < nNew; ++k)
+    {
+      const glm::dvec3 p(out.newPoints[std::size_t(3 * k)], out.newPoints[std::size_t(3 * k + 1)],
+        out.newPoints[std::size_t(3 * k + 2)]);
+      if (ClassifyAgainstHull(mesh.Points(), hull, p) > 0)
+      {
+        return fail("TetGen added a point outside the convex hull (internal error)");
+      }
+    }
+    ConvexifiedMesh combined;
+    AssembleConvexified(mesh, ScalarView(), out, combined);
+    TetMesh check = combined.View();
+    MeshPropertiesResult checked;
+    ScaledProgress sub(progress, 0.85, 0.99);
+    st = ComputeMeshProperties(check, ScalarView(), propertyOptions, checked, &sub);
+    if (st.code == Status::Code::Aborted)
+    {
+      return Status::Aborted();
+    }
+    if (!st.HasResult())
+    {
+      return fail("validation failed: " + st.message);
+    }
+    if (!checked.isConvex)
+    {
+      std::ostringstream s;
+      s << "validation failed: the convexified mesh is not convex (" << checked.numberOfComponents
+        << " components, " << checked.numberOfBoundarySurfaces << " boundary surfaces, "
+        << checked.NumberOfNonConvexEdges() << " non-convex edges, "
+        << checked.numberOfNonManifoldFaces << " non-manifold faces, "
+        << checked.numberOfFoldedFaces << " folded faces, " << checked.numberOfInvertedCells
+        << " inverted and " << checked.numberOfDegenerateCells << " degenerate cells)";
+      return fail(s.str());
+    }
+    const double total = out.realVolume + out.imaginaryVolume;
+    if (std::abs(total - out.hullVolume) > volumeTolerance)
+    {
+      std::ostringstream s;
+      s << "validation failed: the convexified mesh has volume " << total
+        << " but the convex hull has volume " << out.hullVolume;
+      return fail(s.str());
+    }
+    out.validated = true;
+  }
+  Report(progress, 1.0);
+  return result;
+}
+
+void AssembleConvexified(const TetMesh& mesh, const ScalarView& scalars,
+  const ConvexifyResult& result, ConvexifiedMesh& out)
+{
+  out = ConvexifiedMesh();
+  const Index np = mesh.NumberOfPoints();
+  const Index n = mesh.NumberOfCells();
+  out.points.reserve(std::size_t(3 * np) + result.newPoints.size());
+  for (Index p = 0; p < np; ++p)
+  {
+    const glm::dvec3 x = mesh.Point(p);
+    out.points.insert(out.points.end(), { x.x, x.y, x.z });
+  }
+  out.points.insert(out.points.end(), result.newPoints.begin(), result.newPoints.end());
+  out.tets.reserve(std::size_t(4 * n) + result.imaginaryTets.size());
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      out.tets.push_back(mesh.Tets().Vertex(t, k));
+    }
+  }
+  out.tets.insert(out.tets.end(), result.imaginaryTets.begin(), result.imaginaryTets.end());
+  out.imaginary.assign(std::size_t(n), 0);
+  out.imaginary.resize(std::size_t(n + result.NumberOfImaginaryCells()), 1);
+  if (!scalars.Empty() && scalars.Size() == np)
+  {
+    out.scalars.resize(std::size_t(np + result.NumberOfNewPoints()));
+    for (Index p = 0; p < np; ++p)
+    {
+      out.scalars[std::size_t(p)] = scalars[p];
+    }
+    for (Index k = 0; k < result.NumberOfNewPoints(); ++k)
+    {
+      double s = 0.0;
+      for (Index e = result.newPointOffsets[std::size_t(k)];
+           e < result.newPointOffsets[std::size_t(k + 1)]; ++e)
+      {
+        s += result.newPointWeights[std::size_t(e)] * scalars[result.newPointIds[std::size_t(e)]];
+      }
+      out.scalars[std::size_t(np + k)] = s;
+    }
+  }
+}
+
+} // namespace gum

@@ -1,0 +1,1277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gum/EdgeCollapse.h"
+
+#include "gum/MeshProperties.h"
+#include "gum/Predicates.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <utility>
+
+namespace gum
+{
+namespace
+{
+bool Report(ProgressVisitor* progress, double fraction)
+{
+  return !progress || progress->Progress(fraction);
+}
+
+/// Garland-Heckbert quadric of hyperplanes n . x + d = 0 in D dimensions (symmetric, upper
+/// triangle of the (D + 1) x (D + 1) matrix): the sum of squared distances to them.
+template <int D>
+struct QuadricN
+{
+  static constexpr int Size = (D + 1) * (D + 2) / 2;
+  double q[Size] = {};
+  void AddPlane(const double* n, double d)
+  {
+    double v[D + 1];
+    for (int i = 0; i < D; ++i)
+    {
+      v[i] = n[i];
+    }
+    v[D] = d;
+    int k = 0;
+    for (int i = 0; i <= D; ++i)
+    {
+      for (int j = i; j <= D; ++j)
+      {
+        this->q[k++] += v[i] * v[j];
+      }
+    }
+  }
+  void Add(const QuadricN& other)
+  {
+    for (int k = 0; k < Size; ++k)
+    {
+      this->q[k] += other.q[k];
+    }
+  }
+  double Evaluate(const double* x) const
+  {
+    double v[D + 1];
+    for (int i = 0; i < D; ++i)
+    {
+      v[i] = x[i];
+    }
+    v[D] = 1.0;
+    double s = 0.0;
+    int k = 0;
+    for (int i = 0; i <= D; ++i)
+    {
+      for (int j = i; j <= D; ++j)
+      {
+        s += (i == j ? 1.0 : 2.0) * this->q[k++] * v[i] * v[j];
+      }
+    }
+    return std::max(0.0, s);
+  }
+};
+/// Planes of the real boundary faces, in (x, y, z).
+using Quadric = QuadricN<3>;
+/// Hyperplanes of the cells' linear scalar functions, in (x / diagonal, y, z, s / range).
+using FieldQuadric = QuadricN<4>;
+
+/// A face as its sorted point ids plus the parity of its outward orientation.
+struct OrientedFace
+{
+  std::array<Index, 3> ids;
+  int parity;
+  bool operator<(const OrientedFace& o) const
+  {
+    return std::tie(this->ids, this->parity) < std::tie(o.ids, o.parity);
+  }
+  bool operator==(const OrientedFace& o) const
+  {
+    return this->ids == o.ids && this->parity == o.parity;
+  }
+};
+
+/// Outward faces of a positive tet (v0, v1, v2, v3): opposite v0, v1, v2, v3.
+constexpr int OutwardFace[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
+OrientedFace MakeFace(Index a, Index b, Index c)
+{
+  OrientedFace f{ { a, b, c }, 0 };
+  // bubble sort of three, counting swaps
+  if (f.ids[0] > f.ids[1])
+  {
+    std::swap(f.ids[0], f.ids[1]);
+    f.parity ^= 1;
+  }
+  if (f.ids[1] > f.ids[2])
+  {
+    std::swap(f.ids[1], f.ids[2]);
+    f.parity ^= 1;
+  }
+  if (f.ids[0] > f.ids[1])
+  {
+    std::swap(f.ids[0], f.ids[1]);
+    f.parity ^= 1;
+  }
+  return f;
+}
+
+using Cell = std::array<Index, 4>;
+using Stencil = std::vector<std::pair<Index, double>>;
+
+Stencil Blend(const Stencil& a, double wa, const Stencil& b, double wb)
+{
+  Stencil all;
+  all.reserve(a.size() + b.size());
+  for (const auto& e : a)
+  {
+    all.emplace_back(e.first, wa * e.second);
+  }
+  for (const auto& e : b)
+  {
+    all.emplace_back(e.first, wb * e.second);
+  }
+  std::sort(all.begin(), all.end());
+  Stencil merged;
+  for (const auto& e : all)
+  {
+    if (!merged.empty() && merged.back().first == e.first)
+    {
+      merged.back().second += e.second;
+    }
+    else
+    {
+      merged.push_back(e);
+    }
+  }
+  return merged;
+}
+
+struct QueueEntry
+{
+  double cost;
+  Index a, b;
+  std::uint32_t stampA, stampB;
+  bool operator<(const QueueEntry& o) const { return this->cost > o.cost; } // min-heap
+};
+
+/// One way to collapse an edge: which vertex is kept, where it goes, and whether the hull vertex
+/// stays behind with new imaginary cells (F6).
+struct Candidate
+{
+  Index kept;
+  Index removed; ///< the vertex that disappears (F6: the hull vertex, which stays in place)
+  glm::dvec3 position;
+  bool coneHull;  ///< F6: `removed` is a hull vertex that keeps its hull faces
+  bool hullSlide; ///< both on the hull: `removed` slides onto `kept` within the hull's planes
+  double cost;
+  double geometric;
+};
+
+class Simplifier
+{
+public:
+  Simplifier(const EdgeCollapseOptions& options, EdgeCollapseResult& out)
+    : Options(options)
+    , Out(out)
+  {
+  }
+
+  Status Run(TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars,
+    bool keepImaginary, ProgressVisitor* progress);
+
+private:
+  // ---- queries --------------------------------------------------------------------------------
+  bool Contains(const Cell& c, Index v) const
+  {
+    return c[0] == v || c[1] == v || c[2] == v || c[3] == v;
+  }
+  /// The alive cell other than `self` that has the face (x, y, z), or -1.
+  Index FaceNeighbor(Index self, Index x, Index y, Index z) const
+  {
+    for (Index c : this->VertexCells[std::size_t(x)])
+    {
+      if (c != self && this->Contains(this->Cells[std::size_t(c)], y) &&
+        this->Contains(this->Cells[std::size_t(c)], z))
+      {
+        return c;
+      }
+    }
+    return -1;
+  }
+  glm::dvec3 Position(Index v, const Candidate& cand) const
+  {
+    return v == cand.kept ? cand.position : this->Positions[std::size_t(v)];
+  }
+  double ScalarAfter(const Candidate& cand, Index a, Index b) const;
+  void Candidates(Index a, Index b, std::vector<Candidate>& list) const;
+  bool TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells);
+  /// Tries the candidates of edge (a, b) no dearer than `queuedCost`; a dearer valid one is
+  /// queued again at its own cost instead of being taken out of order.
+  bool Try(Index a, Index b, double queuedCost);
+  bool Build(const Candidate& cand, Index a, Index b);
+  bool ScalarErrorAllows(const Candidate& cand, Index a, Index b);
+  void Commit(const Candidate& cand, Index a, Index b);
+  /// Queues the edges of v (only those to higher ids when `higherOnly`).
+  void PushEdges(Index v, bool higherOnly = false);
+
+  const EdgeCollapseOptions& Options;
+  EdgeCollapseResult& Out;
+
+  std::vector<glm::dvec3> Positions;
+  std::vector<double> Scalars;
+  bool HasScalars = false;
+  std::vector<Cell> Cells;
+  std::vector<char> CellAlive;
+  std::vector<std::uint8_t> CellImaginary;
+  std::vector<std::vector<Index>> VertexCells;
+  std::vector<char> OnHull;
+  std::vector<char> VertexAlive;
+  std::vector<Quadric> Quadrics;
+  std::vector<FieldQuadric> FieldQuadrics;
+  std::vector<std::uint32_t> Stamps;
+  std::vector<Stencil> Stencils;
+  // original points (tracked only with a scalar error bound)
+  bool TrackScalarError = false;
+  std::vector<glm::dvec3> OriginalPositions;
+  std::vector<double> OriginalScalars;
+  std::vector<std::vector<Index>> Contained; ///< per cell: original points inside it
+  std::vector<std::pair<Index, Index>> Placement; ///< scratch: original point -> new cell slot
+
+  std::priority_queue<QueueEntry> Queue;
+  Index RealCells = 0;
+  double Diagonal = 1.0;
+  double ScalarRange = 1.0;
+
+  // scratch of the candidate being built
+  std::vector<Index> Star;         ///< old cells around a or b
+  std::vector<Index> EdgeCells;    ///< old cells with both a and b
+  std::vector<Cell> NewCells;      ///< replacements of the kept cells, then the cones
+  std::vector<Index> NewCellIds;   ///< id of each replacement (-1: a new cone cell)
+  std::vector<OrientedFace> FacesOld, FacesNew;
+  std::vector<Cell> OldCells;
+  std::vector<Candidate> CandidateList;
+};
+
+double Simplifier::ScalarAfter(const Candidate& cand, Index a, Index b) const
+{
+  if (!this->HasScalars)
+  {
+    return 0.0;
+  }
+  const double sa = this->Scalars[std::size_t(a)], sb = this->Scalars[std::size_t(b)];
+  const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
+  if (cand.position == pa)
+  {
+    return sa;
+  }
+  if (cand.position == pb)
+  {
+    return sb;
+  }
+  return 0.5 * (sa + sb);
+}
+
+void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) const
+{
+  list.clear();
+  const bool ha = this->OnHull[std::size_t(a)] != 0, hb = this->OnHull[std::size_t(b)] != 0;
+  const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
+  const glm::dvec3 mid = 0.5 * (pa + pb);
+  Quadric q = this->Quadrics[std::size_t(a)];
+  q.Add(this->Quadrics[std::size_t(b)]);
+  FieldQuadric field = this->FieldQuadrics[std::size_t(a)];
+  field.Add(this->FieldQuadrics[std::size_t(b)]);
+  auto add = [&](Index kept, Index removed, const glm::dvec3& p, bool cone, bool slide = false) {
+    Candidate c{ kept, removed, p, cone, slide, 0.0, 0.0 };
+    const double x[3] = { p.x, p.y, p.z };
+    c.geometric = std::sqrt(q.Evaluate(x)) / this->Diagonal;
+    double scalar = 0.0;
+    if (this->HasScalars)
+    {
+      // distance of (p, s) to the original cells' linear functions around both vertices
+      const double y[4] = { p.x / this->Diagonal, p.y / this->Diagonal, p.z / this->Diagonal,
+        this->ScalarAfter(c, a, b) / this->ScalarRange };
+      scalar = std::sqrt(field.Evaluate(y));
+    }
+    c.cost = c.geometric + this->Options.scalarWeight * scalar;
+    list.push_back(c);
+  };
+  const VertexPlacement placement = this->Options.placement;
+  const bool wantMid = placement != VertexPlacement::Endpoint;
+  const bool wantEnd = placement != VertexPlacement::Midpoint;
+  if (ha && hb)
+  {
+    // a hull edge: only onto an endpoint, and only where the hull stays flat (checked in Build)
+    add(a, b, pa, false, true);
+    add(b, a, pb, false, true);
+  }
+  else if (!ha && !hb)
+  {
+    if (wantMid)
+    {
+      add(a, b, mid, false);
+    }
+    if (wantEnd)
+    {
+      add(a, b, pa, false);
+      add(b, a, pb, false);
+    }
+  }
+  else
+  {
+    // one hull vertex h (never moves) and one other vertex o
+    const Index h = ha ? a : b, o = ha ? b : a;
+    const glm::dvec3 ph = ha ? pa : pb, po = ha ? pb : pa;
+    if (wantEnd || !this->Options.insertHullCells)
+    {
+      add(h, o, ph, false); // o merges into h: the hull is untouched
+    }
+    if (this->Options.insertHullCells)
+    {
+      // F6: the real cells move to o at the new position, h keeps its hull faces
+      if (wantMid)
+      {
+        add(o, h, mid, true);
+      }
+      if (wantEnd)
+      {
+        add(o, h, po, true);
+      }
+    }
+  }
+  std::sort(list.begin(), list.end(),
+    [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+}
+
+bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells)
+{
+  const auto type = [&](Index c) { return this->CellImaginary[std::size_t(c)]; };
+  // F7: all edge neighbours imaginary, a hull vertex whose neighbours are all imaginary
+  if (this->Options.loopGuard)
+  {
+    bool allImaginary = true;
+    for (Index c : edgeCells)
+    {
+      allImaginary = allImaginary && type(c) != 0;
+    }
+    if (allImaginary)
+    {
+      for (Index v : { a, b })
+      {
+        if (!this->OnHull[std::size_t(v)])
+        {
+          continue;
+        }
+        bool vertexAllImaginary = true;
+        for (Index c : this->VertexCells[std::size_t(v)])
+        {
+          vertexAllImaginary = vertexAllImaginary && type(c) != 0;
+        }
+        if (vertexAllImaginary)
+        {
+          ++this->Out.rejectedLoopGuard;
+          return false;
+        }
+      }
+    }
+  }
+  const unsigned tests = this->Options.topologyTests;
+  if (tests & NoNewConnections)
+  {
+    // F8: all edge neighbours of one type t, and both vertices have a neighbour of another type
+    const std::uint8_t t = type(edgeCells.front());
+    bool same = true;
+    for (Index c : edgeCells)
+    {
+      same = same && type(c) == t;
+    }
+    if (same)
+    {
+      auto hasOther = [&](Index v) {
+        for (Index c : this->VertexCells[std::size_t(v)])
+        {
+          if (type(c) != t)
+          {
+            return true;
+          }
+        }
+        return false;
+      };
+      if (hasOther(a) && hasOther(b))
+      {
+        ++this->Out.rejectedTopology;
+        return false;
+      }
+    }
+  }
+  if (tests & (NoDisconnections | NoNewFaceConnections))
+  {
+    for (Index c : edgeCells)
+    {
+      const Cell& cell = this->Cells[std::size_t(c)];
+      const std::uint8_t t = type(c);
+      int sameType = 0, otherType = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        // the faces not containing the edge are the ones opposite a or b
+        if (cell[std::size_t(k)] != a && cell[std::size_t(k)] != b)
+        {
+          continue;
+        }
+        const Index x = cell[std::size_t((k + 1) % 4)], y = cell[std::size_t((k + 2) % 4)],
+                    z = cell[std::size_t((k + 3) % 4)];
+        const Index n = this->FaceNeighbor(c, x, y, z);
+        if (n >= 0)
+        {
+          (type(n) == t ? sameType : otherType)++;
+        }
+      }
+      // F9: isolated (no face neighbour of its type across its two other faces)
+      // F10: actively isolated (both other faces shared with cells of the other type)
+      if (((tests & NoDisconnections) && sameType == 0) ||
+        ((tests & NoNewFaceConnections) && otherType == 2))
+      {
+        ++this->Out.rejectedTopology;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool Simplifier::Build(const Candidate& cand, Index a, Index b)
+{
+  // replacements: every star cell without both a and b, with `removed` renamed to `kept`
+  this->NewCells.clear();
+  this->NewCellIds.clear();
+  for (Index c : this->Star)
+  {
+    const Cell& old = this->Cells[std::size_t(c)];
+    if (this->Contains(old, a) && this->Contains(old, b))
+    {
+      continue;
+    }
+    Cell cell = old;
+    for (Index& v : cell)
+    {
+      if (v == cand.removed)
+      {
+        v = cand.kept;
+      }
+    }
+    this->NewCells.push_back(cell);
+    this->NewCellIds.push_back(c);
+  }
+  if (cand.coneHull)
+  {
+    // F6: the hull faces around the hull vertex, coned to the kept vertex
+    const Index h = cand.removed;
+    for (Index c : this->VertexCells[std::size_t(h)])
+    {
+      const Cell& cell = this->Cells[std::size_t(c)];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (cell[std::size_t(k)] == h)
+        {
+          continue; // the face opposite h does not contain it
+        }
+        const Index x = cell[std::size_t(OutwardFace[k][0])];
+        const Index y = cell[std::size_t(OutwardFace[k][1])];
+        const Index z = cell[std::size_t(OutwardFace[k][2])];
+        if (this->FaceNeighbor(c, x, y, z) >= 0)
+        {
+          continue;
+        }
+        // outward hull face (x, y, z): the kept vertex must lie strictly inside its plane
+        this->NewCells.push_back({ x, z, y, cand.kept });
+        this->NewCellIds.push_back(-1);
+      }
+    }
+  }
+  if (cand.hullSlide)
+  {
+    // both vertices on the hull: every hull face around the removed vertex must stay in its
+    // plane when the vertex moves onto the kept one (the hull is then unchanged)
+    const Index r = cand.removed;
+    const glm::dvec3 to = this->Positions[std::size_t(cand.kept)];
+    for (Index c : this->VertexCells[std::size_t(r)])
+    {
+      const Cell& cell = this->Cells[std::size_t(c)];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (cell[std::size_t(k)] == r)
+        {
+          continue;
+        }
+        const Index x = cell[std::size_t(OutwardFace[k][0])];
+        const Index y = cell[std::size_t(OutwardFace[k][1])];
+        const Index z = cell[std::size_t(OutwardFace[k][2])];
+        if (x == cand.kept || y == cand.kept || z == cand.kept ||
+          this->FaceNeighbor(c, x, y, z) >= 0)
+        {
+          continue;
+        }
+        if (Orient3D(this->Positions[std::size_t(x)], this->Positions[std::size_t(y)],
+              this->Positions[std::size_t(z)], to) != 0)
+        {
+          ++this->Out.rejectedHull;
+          return false;
+        }
+      }
+    }
+  }
+  // F5: every new cell positive (exact)
+  for (const Cell& cell : this->NewCells)
+  {
+    if (Orient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
+          this->Position(cell[2], cand), this->Position(cell[3], cand)) <= 0)
+    {
+      ++this->Out.rejectedInversion;
+      return false;
+    }
+  }
+  if (!this->Options.verifyConformity)
+  {
+    return true;
+  }
+  // local conformity: the same oriented boundary, inner faces shared by exactly two cells
+  auto boundaryOf = [&](const std::vector<Cell>& cells, std::vector<OrientedFace>& faces) {
+    faces.clear();
+    for (const Cell& cell : cells)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        faces.push_back(MakeFace(cell[std::size_t(OutwardFace[k][0])],
+          cell[std::size_t(OutwardFace[k][1])], cell[std::size_t(OutwardFace[k][2])]));
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    std::size_t w = 0;
+    for (std::size_t r = 0; r < faces.size();)
+    {
+      std::size_t e = r + 1;
+      while (e < faces.size() && faces[e].ids == faces[r].ids)
+      {
+        ++e;
+      }
+      if (e - r == 1)
+      {
+        faces[w++] = faces[r];
+      }
+      else if (e - r != 2 || faces[r].parity == faces[r + 1].parity)
+      {
+        return false; // shared by more than two cells, or by two on the same side
+      }
+      r = e;
+    }
+    faces.resize(w);
+    return true;
+  };
+  std::vector<Cell>& oldCells = this->OldCells;
+  oldCells.clear();
+  for (Index c : this->Star)
+  {
+    oldCells.push_back(this->Cells[std::size_t(c)]);
+  }
+  // (with F6 the hull faces around h are boundary faces of both: the cones keep them)
+  if (!boundaryOf(oldCells, this->FacesOld) || !boundaryOf(this->NewCells, this->FacesNew) ||
+    this->FacesOld != this->FacesNew)
+  {
+    ++this->Out.rejectedConformity;
+    return false;
+  }
+  return true;
+}
+
+bool Simplifier::ScalarErrorAllows(const Candidate& cand, Index a, Index b)
+{
+  if (!this->TrackScalarError)
+  {
+    return true;
+  }
+  const double sNew = this->ScalarAfter(cand, a, b);
+  auto scalarOf = [&](Index v) { return v == cand.kept ? sNew : this->Scalars[std::size_t(v)]; };
+  this->Placement.clear();
+  for (Index c : this->Star)
+  {
+    for (Index p : this->Contained[std::size_t(c)])
+    {
+      const glm::dvec3 x = this->OriginalPositions[std::size_t(p)];
+      // the new cell with the largest smallest barycentric coordinate contains x
+      Index best = -1;
+      double bestMin = -HUGE_VAL, bestValue = 0.0;
+      for (std::size_t k = 0; k < this->NewCells.size(); ++k)
+      {
+        const Cell& cell = this->NewCells[k];
+        glm::dvec3 q[4];
+        for (int j = 0; j < 4; ++j)
+        {
+          q[j] = this->Position(cell[std::size_t(j)], cand);
+        }
+        const double v = SignedVolume(q[0], q[1], q[2], q[3]);
+        if (!(v > 0.0))
+        {
+          continue;
+        }
+        const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
+          SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
+          SignedVolume(q[0], q[1], q[2], x) / v };
+        const double lowest = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+        if (lowest > bestMin)
+        {
+          bestMin = lowest;
+          best = Index(k);
+          bestValue = 0.0;
+          for (int j = 0; j < 4; ++j)
+          {
+            bestValue += l[j] * scalarOf(cell[std::size_t(j)]);
+          }
+        }
+      }
+      if (best < 0)
+      {
+        ++this->Out.rejectedError;
+        return false;
+      }
+      const double error = std::abs(bestValue - this->OriginalScalars[std::size_t(p)]);
+      if (error > this->Options.maxScalarError)
+      {
+        ++this->Out.rejectedError;
+        return false;
+      }
+      this->Placement.emplace_back(p, best);
+    }
+  }
+  return true;
+}
+
+bool Simplifier::Try(Index a, Index b, double queuedCost)
+{
+  // the star: cells around a or b
+  this->Star.clear();
+  this->EdgeCells.clear();
+  for (Index c : this->VertexCells[std::size_t(a)])
+  {
+    this->Star.push_back(c);
+    if (this->Contains(this->Cells[std::size_t(c)], b))
+    {
+      this->EdgeCells.push_back(c);
+    }
+  }
+  if (this->EdgeCells.empty())
+  {
+    return false; // no longer an edge
+  }
+  for (Index c : this->VertexCells[std::size_t(b)])
+  {
+    if (!this->Contains(this->Cells[std::size_t(c)], a))
+    {
+      this->Star.push_back(c);
+    }
+  }
+  std::vector<Candidate>& candidates = this->CandidateList;
+  this->Candidates(a, b, candidates);
+  if (candidates.empty())
+  {
+    ++this->Out.rejectedHull;
+    return false;
+  }
+  // the geometric tests reject most edges, so they come first; the topology tests once per edge
+  bool topologyChecked = false;
+  const double tolerance = 1e-12 + 1e-9 * std::abs(queuedCost);
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+  {
+    const Candidate cand = candidates[k];
+    if (cand.geometric > this->Options.maxBoundaryError)
+    {
+      ++this->Out.rejectedError;
+      continue;
+    }
+    if (!this->Build(cand, a, b))
+    {
+      continue;
+    }
+    if (false)
+    {
+      // valid, but dearer than its queue position: let it wait for its turn
+      this->Queue.push({ cand.cost, std::min(a, b), std::max(a, b),
+        this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
+      return false;
+    }
+    if (!topologyChecked)
+    {
+      if (!this->TopologyAllows(a, b, this->EdgeCells))
+      {
+        return false;
+      }
+      topologyChecked = true;
+    }
+    if (!this->ScalarErrorAllows(cand, a, b))
+    {
+      continue;
+    }
+    this->Commit(cand, a, b);
+    return true;
+  }
+  return false;
+}
+
+void Simplifier::Commit(const Candidate& cand, Index a, Index b)
+{
+  const Index kept = cand.kept, removed = cand.removed;
+  // scalars, stencils, quadrics of the kept vertex
+  if (this->HasScalars)
+  {
+    this->Scalars[std::size_t(kept)] = this->ScalarAfter(cand, a, b);
+  }
+  const glm::dvec3 pk = this->Positions[std::size_t(kept)];
+  if (cand.position != pk)
+  {
+    if (cand.position == this->Positions[std::size_t(removed)])
+    {
+      this->Stencils[std::size_t(kept)] = this->Stencils[std::size_t(removed)];
+    }
+    else
+    {
+      this->Stencils[std::size_t(kept)] =
+        Blend(this->Stencils[std::size_t(kept)], 0.5, this->Stencils[std::size_t(removed)], 0.5);
+    }
+  }
+  this->Quadrics[std::size_t(kept)].Add(this->Quadrics[std::size_t(removed)]);
+  this->FieldQuadrics[std::size_t(kept)].Add(this->FieldQuadrics[std::size_t(removed)]);
+  this->Positions[std::size_t(kept)] = cand.position;
+  this->Out.maxBoundaryError = std::max(this->Out.maxBoundaryError, cand.geometric);
+
+  // cells: edge neighbours die, the others are renamed in place, cones are appended
+  std::vector<Index> touched; // vertices whose incidence lists change
+  for (Index c : this->Star)
+  {
+    for (Index v : this->Cells[std::size_t(c)])
+    {
+      touched.push_back(v);
+    }
+  }
+  std::vector<Index> orphans; // original points of the dying cells
+  for (Index c : this->EdgeCells)
+  {
+    this->CellAlive[std::size_t(c)] = 0;
+    if (!this->CellImaginary[std::size_t(c)])
+    {
+      --this->RealCells;
+    }
+    if (this->TrackScalarError)
+    {
+      this->Contained[std::size_t(c)].clear();
+    }
+  }
+  std::vector<Index> newIds(this->NewCells.size(), -1);
+  for (std::size_t k = 0; k < this->NewCells.size(); ++k)
+  {
+    Index id = this->NewCellIds[k];
+    if (id < 0)
+    {
+      id = Index(this->Cells.size());
+      this->Cells.push_back(this->NewCells[k]);
+      this->CellAlive.push_back(1);
+      this->CellImaginary.push_back(1);
+      if (this->TrackScalarError)
+      {
+        this->Contained.emplace_back();
+      }
+      ++this->Out.hullCellsInserted;
+    }
+    else
+    {
+      this->Cells[std::size_t(id)] = this->NewCells[k];
+      if (this->TrackScalarError)
+      {
+        this->Contained[std::size_t(id)].clear();
+      }
+    }
+    newIds[k] = id;
+  }
+  if (this->TrackScalarError)
+  {
+    for (const auto& placed : this->Placement)
+    {
+      this->Contained[std::size_t(newIds[std::size_t(placed.second)])].push_back(placed.first);
+    }
+  }
+  // incidence lists
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (Index v : touched)
+  {
+    auto& list = this->VertexCells[std::size_t(v)];
+    list.erase(std::remove_if(list.begin(), list.end(),
+                 [&](Index c) {
+                   return !this->CellAlive[std::size_t(c)] ||
+                     !this->Contains(this->Cells[std::size_t(c)], v);
+                 }),
+      list.end());
+  }
+  for (std::size_t k = 0; k < this->NewCells.size(); ++k)
+  {
+    for (Index v : this->NewCells[k])
+    {
+      auto& list = this->VertexCells[std::size_t(v)];
+      if (std::find(list.begin(), list.end(), newIds[k]) == list.end())
+      {
+        list.push_back(newIds[k]);
+      }
+    }
+  }
+  if (!cand.coneHull)
+  {
+    this->VertexAlive[std::size_t(removed)] = 0;
+    this->VertexCells[std::size_t(removed)].clear();
+  }
+  ++this->Stamps[std::size_t(kept)];
+  ++this->Stamps[std::size_t(removed)];
+  ++this->Out.collapses;
+  this->Out.steps.push_back({ this->RealCells, cand.cost });
+  this->PushEdges(kept);
+  if (cand.coneHull)
+  {
+    this->PushEdges(removed);
+  }
+}
+
+void Simplifier::PushEdges(Index v, bool higherOnly)
+{
+  std::vector<Index> neighbours;
+  for (Index c : this->VertexCells[std::size_t(v)])
+  {
+    for (Index w : this->Cells[std::size_t(c)])
+    {
+      if (w != v)
+      {
+        neighbours.push_back(w);
+      }
+    }
+  }
+  std::sort(neighbours.begin(), neighbours.end());
+  neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  std::vector<Candidate> candidates;
+  for (Index w : neighbours)
+  {
+    if (higherOnly && w < v)
+    {
+      continue;
+    }
+    this->Candidates(v, w, candidates);
+    if (candidates.empty())
+    {
+      this->Out.rejectedHull += higherOnly ? 1 : 0; // counted once, in the first pass
+      continue;
+    }
+    const Index a = std::min(v, w), b = std::max(v, w);
+    this->Queue.push({ candidates.front().cost, a, b, this->Stamps[std::size_t(a)],
+      this->Stamps[std::size_t(b)] });
+  }
+}
+
+Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars,
+  bool keepImaginary, ProgressVisitor* progress)
+{
+  Status st = mesh.Validate();
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  if (n == 0)
+  {
+    return Status::Error("the mesh has no cells");
+  }
+  if (!scalars.Empty() && scalars.Size() != np)
+  {
+    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
+      " values but the mesh has " + std::to_string(np) + " points");
+  }
+  if (!(this->Options.targetFraction > 0.0 && this->Options.targetFraction <= 1.0))
+  {
+    return Status::Error("the target fraction must lie in (0, 1]");
+  }
+  if (!(this->Options.maxScalarError >= 0.0) || !(this->Options.maxBoundaryError >= 0.0) ||
+    !(this->Options.scalarWeight >= 0.0))
+  {
+    return Status::Error("error bounds and weights must be >= 0");
+  }
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const glm::dvec3 p = mesh.CellPoint(t, k);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      {
+        return Status::Error("point " + std::to_string(mesh.Tets().Vertex(t, k)) +
+          " has a non-finite coordinate");
+      }
+    }
+  }
+  MeshPropertiesOptions po;
+  po.gradients = false;
+  MeshPropertiesResult props;
+  st = ComputeMeshProperties(mesh, ScalarView(), po, props);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  if (!props.isConvex)
+  {
+    return Status::Error("the mesh is not convex (" + std::to_string(props.numberOfComponents) +
+      " components, " + std::to_string(props.NumberOfNonConvexEdges()) +
+      " non-convex boundary edges, " + std::to_string(props.numberOfInvertedCells) +
+      " inverted and " + std::to_string(props.numberOfDegenerateCells) +
+      " degenerate cells): edge collapses need a convexified mesh; run gumConvexify first");
+  }
+  if (!Report(progress, 0.05))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- state ---------------------------------------------------------------------------------
+  this->HasScalars = !scalars.Empty();
+  this->TrackScalarError = this->HasScalars && std::isfinite(this->Options.maxScalarError);
+  this->Positions.resize(std::size_t(np));
+  this->Scalars.assign(std::size_t(np), 0.0);
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  double smin = HUGE_VAL, smax = -HUGE_VAL;
+  for (Index p = 0; p < np; ++p)
+  {
+    this->Positions[std::size_t(p)] = mesh.Point(p);
+    if (this->HasScalars)
+    {
+      this->Scalars[std::size_t(p)] = scalars[p];
+    }
+  }
+  this->Cells.resize(std::size_t(n));
+  this->CellAlive.assign(std::size_t(n), 1);
+  this->CellImaginary.assign(std::size_t(n), 0);
+  this->VertexCells.assign(std::size_t(np), {});
+  this->VertexAlive.assign(std::size_t(np), 0);
+  for (Index t = 0; t < n; ++t)
+  {
+    this->Cells[std::size_t(t)] = mesh.Tets()[t];
+    this->CellImaginary[std::size_t(t)] = imaginary && imaginary[t] ? 1 : 0;
+    this->RealCells += this->CellImaginary[std::size_t(t)] == 0;
+    for (Index v : this->Cells[std::size_t(t)])
+    {
+      this->VertexCells[std::size_t(v)].push_back(t);
+      this->VertexAlive[std::size_t(v)] = 1;
+    }
+  }
+  for (Index p = 0; p < np; ++p)
+  {
+    if (!this->VertexAlive[std::size_t(p)])
+    {
+      continue;
+    }
+    const glm::dvec3 x = this->Positions[std::size_t(p)];
+    lo = glm::min(lo, x);
+    hi = glm::max(hi, x);
+    if (this->HasScalars)
+    {
+      smin = std::min(smin, this->Scalars[std::size_t(p)]);
+      smax = std::max(smax, this->Scalars[std::size_t(p)]);
+      if (!std::isfinite(this->Scalars[std::size_t(p)]))
+      {
+        return Status::Error("the scalar of point " + std::to_string(p) + " is not finite");
+      }
+    }
+  }
+  this->Diagonal = glm::length(hi - lo) > 0.0 ? glm::length(hi - lo) : 1.0;
+  this->ScalarRange = this->HasScalars && smax > smin ? smax - smin : 1.0;
+  this->Out.inputRealCells = this->RealCells;
+
+  // hull vertices (boundary of the convex mesh) and quadrics of the real boundary
+  this->OnHull.assign(std::size_t(np), 0);
+  this->Quadrics.assign(std::size_t(np), Quadric());
+  for (const FaceRef& f : mesh.BoundaryFaces())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->OnHull[std::size_t(mesh.FacePoint(f.cell, f.face, k))] = 1;
+    }
+  }
+  for (Index t = 0; t < n; ++t)
+  {
+    if (this->CellImaginary[std::size_t(t)])
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = mesh.Neighbor(t, i);
+      if (u >= 0 && !this->CellImaginary[std::size_t(u)])
+      {
+        continue;
+      }
+      const glm::dvec3 p0 = mesh.Point(mesh.FacePoint(t, i, 0));
+      const glm::dvec3 p1 = mesh.Point(mesh.FacePoint(t, i, 1));
+      const glm::dvec3 p2 = mesh.Point(mesh.FacePoint(t, i, 2));
+      const glm::dvec3 normal = glm::cross(p1 - p0, p2 - p0);
+      const double length = glm::length(normal);
+      if (!(length > 0.0))
+      {
+        continue;
+      }
+      const glm::dvec3 unit = normal / length;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double n3[3] = { unit.x, unit.y, unit.z };
+        this->Quadrics[std::size_t(mesh.FacePoint(t, i, k))].AddPlane(n3, -glm::dot(unit, p0));
+      }
+    }
+  }
+  // field quadrics: each real cell's linear function s = g . x + c as a hyperplane of
+  // (x, s), in the normalised coordinates x / diagonal, s / range
+  this->FieldQuadrics.assign(std::size_t(np), FieldQuadric());
+  if (this->HasScalars)
+  {
+    for (Index t = 0; t < n; ++t)
+    {
+      if (this->CellImaginary[std::size_t(t)])
+      {
+        continue;
+      }
+      glm::dvec3 p[4];
+      double v[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        p[k] = mesh.CellPoint(t, k) / this->Diagonal;
+        v[k] = this->Scalars[std::size_t(mesh.Tets().Vertex(t, k))] / this->ScalarRange;
+      }
+      glm::dvec3 g;
+      if (!LinearGradient(p, v, g))
+      {
+        continue;
+      }
+      const double c = v[0] - glm::dot(g, p[0]);
+      // g . x - s + c = 0, normalised
+      const double length = std::sqrt(glm::dot(g, g) + 1.0);
+      const double n4[4] = { g.x / length, g.y / length, g.z / length, -1.0 / length };
+      for (int k = 0; k < 4; ++k)
+      {
+        this->FieldQuadrics[std::size_t(mesh.Tets().Vertex(t, k))].AddPlane(n4, c / length);
+      }
+    }
+  }
+  this->Stamps.assign(std::size_t(np), 0);
+  this->Stencils.resize(std::size_t(np));
+  for (Index p = 0; p < np; ++p)
+  {
+    this->Stencils[std::size_t(p)] = { { p, 1.0 } };
+  }
+  if (this->TrackScalarError)
+  {
+    // every point of a real cell is tracked, placed in one of its cells
+    this->OriginalPositions = this->Positions;
+    this->OriginalScalars = this->Scalars;
+    this->Contained.assign(std::size_t(n), {});
+    for (Index p = 0; p < np; ++p)
+    {
+      for (Index c : this->VertexCells[std::size_t(p)])
+      {
+        if (!this->CellImaginary[std::size_t(c)])
+        {
+          this->Contained[std::size_t(c)].push_back(p);
+          break;
+        }
+      }
+    }
+  }
+  if (!Report(progress, 0.1))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- collapses -------------------------------------------------------------------------------
+  const Index target = std::max<Index>(
+    0, Index(std::ceil(this->Options.targetFraction * double(this->Out.inputRealCells))));
+  const Index toRemove = std::max<Index>(1, this->Out.inputRealCells - target);
+  // F6 collapses keep the hull vertex: without the F7 guard they can repeat forever; this bound
+  // (far above what a run with the guard needs) ends such a loop
+  const Index maxCollapses = 4 * (np + n);
+  bool looping = false;
+  for (int pass = 0; pass < 4 && this->RealCells > target && !looping; ++pass)
+  {
+    const Index before = this->Out.collapses;
+    this->Queue = std::priority_queue<QueueEntry>();
+    for (Index p = 0; p < np; ++p)
+    {
+      if (this->VertexAlive[std::size_t(p)])
+      {
+        this->PushEdges(p, true);
+      }
+    }
+    while (!this->Queue.empty() && this->RealCells > target)
+    {
+      if (this->Out.collapses >= maxCollapses)
+      {
+        looping = true;
+        break;
+      }
+      const QueueEntry e = this->Queue.top();
+      this->Queue.pop();
+      if (!this->VertexAlive[std::size_t(e.a)] || !this->VertexAlive[std::size_t(e.b)] ||
+        this->Stamps[std::size_t(e.a)] != e.stampA || this->Stamps[std::size_t(e.b)] != e.stampB)
+      {
+        continue;
+      }
+      if (this->Try(e.a, e.b, e.cost) && (this->Out.collapses % 1024) == 0)
+      {
+        const double done = double(this->Out.inputRealCells - this->RealCells) / double(toRemove);
+        if (!Report(progress, 0.1 + 0.8 * std::min(1.0, done)))
+        {
+          return Status::Aborted();
+        }
+      }
+    }
+    if (this->Out.collapses == before)
+    {
+      break;
+    }
+  }
+  if (!Report(progress, 0.9))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- output ----------------------------------------------------------------------------------
+  std::vector<Index> id(std::size_t(np), -1);
+  Index next = 0;
+  for (std::size_t c = 0; c < this->Cells.size(); ++c)
+  {
+    if (!this->CellAlive[c] || (!keepImaginary && this->CellImaginary[c]))
+    {
+      continue;
+    }
+    for (Index v : this->Cells[c])
+    {
+      if (id[std::size_t(v)] < 0)
+      {
+        id[std::size_t(v)] = next++;
+      }
+      this->Out.tets.push_back(id[std::size_t(v)]);
+    }
+    this->Out.imaginary.push_back(this->CellImaginary[c]);
+  }
+  this->Out.points.resize(std::size_t(3 * next));
+  if (this->HasScalars)
+  {
+    this->Out.scalars.resize(std::size_t(next));
+  }
+  std::vector<Index> order(static_cast<std::size_t>(next));
+  for (Index p = 0; p < np; ++p)
+  {
+    if (id[std::size_t(p)] >= 0)
+    {
+      order[std::size_t(id[std::size_t(p)])] = p;
+    }
+  }
+  this->Out.stencilOffsets.assign(1, 0);
+  for (Index k = 0; k < next; ++k)
+  {
+    const Index p = order[std::size_t(k)];
+    const glm::dvec3 x = this->Positions[std::size_t(p)];
+    this->Out.points[std::size_t(3 * k)] = x.x;
+    this->Out.points[std::size_t(3 * k + 1)] = x.y;
+    this->Out.points[std::size_t(3 * k + 2)] = x.z;
+    if (this->HasScalars)
+    {
+      this->Out.scalars[std::size_t(k)] = this->Scalars[std::size_t(p)];
+    }
+    for (const auto& e : this->Stencils[std::size_t(p)])
+    {
+      this->Out.stencilIds.push_back(e.first);
+      this->Out.stencilWeights.push_back(e.second);
+    }
+    this->Out.stencilOffsets.push_back(Index(this->Out.stencilIds.size()));
+  }
+  if (this->TrackScalarError)
+  {
+    // the largest error at the tracked original points, in their final cells
+    double worst = 0.0;
+    for (std::size_t c = 0; c < this->Cells.size(); ++c)
+    {
+      if (!this->CellAlive[c])
+      {
+        continue;
+      }
+      const Cell& cell = this->Cells[c];
+      glm::dvec3 q[4];
+      for (int j = 0; j < 4; ++j)
+      {
+        q[j] = this->Positions[std::size_t(cell[std::size_t(j)])];
+      }
+      const double v = SignedVolume(q[0], q[1], q[2], q[3]);
+      for (Index p : this->Contained[c])
+      {
+        const glm::dvec3 x = this->OriginalPositions[std::size_t(p)];
+        const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
+          SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
+          SignedVolume(q[0], q[1], q[2], x) / v };
+        double s = 0.0;
+        for (int j = 0; j < 4; ++j)
+        {
+          s += l[j] * this->Scalars[std::size_t(cell[std::size_t(j)])];
+        }
+        worst = std::max(worst, std::abs(s - this->OriginalScalars[std::size_t(p)]));
+      }
+    }
+    this->Out.maxScalarError = worst;
+  }
+  else
+  {
+    this->Out.maxScalarError = -1.0;
+  }
+  Report(progress, 1.0);
+  Status result;
+  if (looping)
+  {
+    result.AddWarning("stopped after " + std::to_string(this->Out.collapses) +
+      " collapses: collapses next to the hull keep re-creating edges (enable the F7 loop guard)");
+  }
+  else if (this->RealCells > target)
+  {
+    result.AddWarning("stopped at " + std::to_string(this->RealCells) + " real cells, above the "
+      "target of " + std::to_string(target) + ": no further collapse passes the tests");
+  }
+  return result;
+}
+
+} // namespace
+
+Index EdgeCollapseResult::NumberOfRealCells() const
+{
+  Index real = 0;
+  for (std::uint8_t f : this->imaginary)
+  {
+    real += f == 0;
+  }
+  return real;
+}
+
+Status SimplifyByEdgeCollapse(TetMesh& mesh, const std::uint8_t* imaginary,
+  const ScalarView& scalars, const EdgeCollapseOptions& options, bool keepImaginary,
+  EdgeCollapseResult& out, ProgressVisitor* progress)
+{
+  out = EdgeCollapseResult();
+  Simplifier simplifier(options, out);
+  Status st = simplifier.Run(mesh, imaginary, scalars, keepImaginary, progress);
+  if (!st.HasResult())
+  {
+    out = EdgeCollapseResult();
+  }
+  return st;
+}
+
+} // namespace gum

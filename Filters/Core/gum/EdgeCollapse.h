@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file EdgeCollapse.h
+ * @brief Edge-collapse simplification of a convexified tetrahedral mesh (Kraus 2003 §4.2,
+ * digest §1.12, features F5-F11).
+ *
+ * In a non-convex mesh an edge collapse can make cells intersect without inverting any of them;
+ * in a convexified mesh (gum::Convexify) every such self-intersection inverts at least one
+ * imaginary cell, so a local test suffices (§4.2.3). Each collapse of an edge (a, b) removes the
+ * cells that contain both vertices, merges the vertices into one at the placed position, and is
+ * accepted only when
+ *  1. F5, inversion: every vertex neighbour of the edge, imaginary cells included, stays
+ *     positively oriented (exact gum::Orient3D, sign only);
+ *  2. local conformity: the new cells around the merged vertex tile exactly the region the old
+ *     ones covered. Renaming a vertex keeps the boundary of the region as a chain, and positive
+ *     cells with that boundary cover the region exactly once, so test 1 implies it: the result
+ *     is a valid tetrahedralization of the same domain (no duplicate, overlapping or non-manifold
+ *     cells), which Dey et al.'s link condition [16] guarantees combinatorially. An explicit
+ *     check (same oriented boundary faces, inner faces shared by two cells) is available as a
+ *     safeguard (verifyConformity);
+ *  3. F6, convex-hull preservation: a vertex on the convex hull never moves off it. An edge with
+ *     one hull vertex h either collapses onto h (endpoint placement) or, as in the thesis (Fig.
+ *     4.10), its real cells move to the new vertex while h stays: new imaginary cells join the
+ *     new vertex to every hull face around h. An edge with two hull vertices collapses only onto
+ *     one of them, and only when every hull face around the other stays in its plane (exact),
+ *     so flat hull patches and straight hull edges can be simplified and the hull is unchanged;
+ *  4. F7, the endless-loop guard: no collapse when all edge neighbours are imaginary, a vertex
+ *     is on the hull and all of that vertex's neighbours are imaginary;
+ *  5. optional type-based topology tests of the real / imaginary cells: F8 no new connection,
+ *     F9 no disconnection (no isolated edge neighbour), F10 no new face connection (no actively
+ *     isolated edge neighbour); a face without neighbour counts as "not of the same type" for F9
+ *     and as "no neighbour" (so not actively isolating) for F10;
+ *  6. optional error bounds: the interpolated scalar at every original point, evaluated in the
+ *     simplified mesh, stays within maxScalarError of its original value (checked exactly for
+ *     the points inside the changed region at every collapse), and the quadric distance of the
+ *     moved real-boundary vertex to the original boundary planes stays within maxBoundaryError.
+ *
+ * Order: a priority queue of edges by cost = geometric error + scalarWeight x field error.
+ * Geometric error: square root of the Garland-Heckbert quadric of the original real-boundary face
+ * planes around the merged vertices (their distance sum), relative to the bounding-box diagonal.
+ * Field error: the same for the hyperplanes (x, s(x)) of the original real cells' linear
+ * functions, in coordinates divided by the diagonal and scalars divided by the scalar range
+ * (Garland-Heckbert with the scalar as a fourth coordinate), so it grows with the deviation from
+ * the original field accumulated by earlier collapses. Both quadrics add up as vertices merge.
+ * An edge is collapsed at its cheapest valid placement; a valid placement dearer than the edge's
+ * queue position goes back into the queue at its own cost. Placement (F11): the edge midpoint
+ * (the thesis's choice), an endpoint, or the cheapest valid of both endpoints and the midpoint.
+ *
+ * Point data of a moved vertex is an average of original points (midpoint: the mean of the two
+ * merged vertices' averages); the result lists those weights.
+ */
+#ifndef gum_EdgeCollapse_h
+#define gum_EdgeCollapse_h
+
+#include "gum/Status.h"
+#include "gum/TetMesh.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace gum
+{
+
+enum class VertexPlacement
+{
+  Midpoint, ///< the edge's midpoint (thesis default)
+  Endpoint, ///< one of the two vertices (the cheaper valid one): vertices keep their positions
+  Best      ///< the cheapest valid of midpoint and both endpoints
+};
+
+/// Type-based topology tests of §4.2.4 (bit flags).
+enum TopologyTest : unsigned
+{
+  NoNewConnections = 1u,     ///< F8
+  NoDisconnections = 2u,     ///< F9
+  NoNewFaceConnections = 4u  ///< F10
+};
+
+struct EdgeCollapseOptions
+{
+  /// Stop when at most this fraction of the real cells is left, in (0, 1]. Default 0.5.
+  double targetFraction = 0.5;
+  /// Largest change of the interpolated scalar at any original point, in the scalar's unit,
+  /// >= 0. Default: unbounded. Needs scalars.
+  double maxScalarError = std::numeric_limits<double>::infinity();
+  /// Largest quadric distance of a moved real-boundary vertex to the original boundary planes
+  /// around it, relative to the bounding-box diagonal, >= 0. Default: unbounded.
+  double maxBoundaryError = std::numeric_limits<double>::infinity();
+  /// Weight of the scalar term of the cost against the geometric term, >= 0. Default 1.
+  double scalarWeight = 1.0;
+  VertexPlacement placement = VertexPlacement::Midpoint;
+  /// F6 for edges with one hull vertex off the hull vertex: insert imaginary cells (default).
+  /// When false such edges may only collapse onto the hull vertex.
+  bool insertHullCells = true;
+  /// F7 endless-loop guard (default on).
+  bool loopGuard = true;
+  /// Bit set of TopologyTest; default F8 | F9 (keeps the real part's edge connectivity).
+  unsigned topologyTests = NoNewConnections | NoDisconnections;
+  /// Also check combinatorially that each collapse re-tetrahedralizes its region (test 2 above).
+  /// The renaming leaves the boundary of the region unchanged, so with test 1 this holds anyway;
+  /// the check is a safeguard for debugging. Default off (it costs about a quarter of the time).
+  bool verifyConformity = false;
+};
+
+struct EdgeCollapseStep
+{
+  Index realCells; ///< real cells after this collapse
+  double cost;     ///< cost of the collapsed edge
+};
+
+struct EdgeCollapseResult
+{
+  std::vector<double> points;        ///< xyz of the output points
+  std::vector<std::int64_t> tets;    ///< 4 output point ids per cell, positively oriented
+  std::vector<std::uint8_t> imaginary; ///< per output cell: 1 imaginary, 0 real
+  std::vector<double> scalars;       ///< per output point (when scalars were given)
+  /// Output point k is the average of input points stencilIds[o[k] .. o[k+1]) with weights
+  /// stencilWeights (summing to 1), o = stencilOffsets; an unmoved point has itself, weight 1.
+  std::vector<Index> stencilOffsets;
+  std::vector<Index> stencilIds;
+  std::vector<double> stencilWeights;
+  std::vector<EdgeCollapseStep> steps; ///< one entry per collapse, in order
+
+  Index inputRealCells = 0;
+  Index collapses = 0;
+  Index hullCellsInserted = 0;      ///< F6 imaginary cells added
+  Index rejectedInversion = 0;      ///< F5
+  Index rejectedConformity = 0;     ///< not a valid local re-tetrahedralization
+  Index rejectedHull = 0;           ///< hull edges whose collapse would bend the hull
+  Index rejectedLoopGuard = 0;      ///< F7
+  Index rejectedTopology = 0;       ///< F8-F10
+  Index rejectedError = 0;          ///< error bounds
+  double maxScalarError = 0.0;      ///< largest scalar change at an original point (tracked)
+  double maxBoundaryError = 0.0;    ///< largest accepted quadric distance (relative)
+  Index NumberOfPoints() const { return Index(this->points.size() / 3); }
+  Index NumberOfCells() const { return Index(this->tets.size() / 4); }
+  Index NumberOfRealCells() const;
+};
+
+/**
+ * Simplifies a convexified mesh: `imaginary` has one flag per cell (null: all real), `scalars`
+ * may be empty. The mesh must be convex, face-conforming and positively oriented (the output of
+ * gum::Convexify); anything else is an Error ("convexify first"). `keepImaginary` false drops
+ * the imaginary cells from the output (points used only by them too).
+ */
+Status SimplifyByEdgeCollapse(TetMesh& mesh, const std::uint8_t* imaginary,
+  const ScalarView& scalars, const EdgeCollapseOptions& options, bool keepImaginary,
+  EdgeCollapseResult& out, ProgressVisitor* progress = nullptr);
+
+} // namespace gum
+
+#endif

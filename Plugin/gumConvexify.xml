@@ -1,0 +1,183 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="gumConvexify" class="gumConvexify" label="gum Convexify">
+      <Documentation short_help="Fill the gaps between a tetrahedral mesh and its convex hull with imaginary cells."
+                     long_help="Tetrahedralizes the space between a non-convex tetrahedral mesh and its convex hull, and every internal void, with imaginary tetrahedra (Kraus 2003, section 4.1).">
+        Convexification after Williams (M. Kraus 2003, section 4.1): the region between the
+        mesh boundary and its convex hull, and every internal void, is tetrahedralized without
+        splitting any boundary triangle of the mesh (TetGen's constrained tetrahedralization of
+        the hull, with the exact hull from CGAL as the check). The result is a convex,
+        face-conforming mesh: the input points and cells first, unchanged, then the imaginary
+        cells. The cell array Imaginary is 1 on imaginary and 0 on real cells; the input's cell
+        arrays are 0 on imaginary cells. Points are added only where TetGen needs a Steiner
+        point strictly inside a gap; their point data is interpolated from the original points
+        they are connected to (inverse squared distance). Field data: gumNumberOfImaginaryCells,
+        gumNumberOfNewPoints, gumNumberOfGapRegions, gumAlreadyConvex. A mesh that is already
+        convex passes through with no imaginary cell. On an error (inverted, degenerate or
+        non-tetrahedral cells, duplicate points, a self-intersecting boundary, TetGen out of time
+        or memory) the message names the boundary surface that failed and the output is the
+        input, unchanged. Run gum Clean Tetrahedra first.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1"
+                            default_values="300">
+        <DoubleRangeDomain name="range" min="0.01" max="1000000"/>
+        <Documentation>Wall-clock limit of one TetGen run, in seconds (default 300). TetGen is
+        stopped when it runs longer, and the filter reports an error.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1"
+                            default_values="8192">
+        <DoubleRangeDomain name="range" min="1" max="10000000"/>
+        <Documentation>Memory TetGen may allocate, in MiB (default 8192). TetGen runs in a child
+        process whose address space is limited to what the server already maps plus this
+        amount.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MaximumNumberOfSteinerPoints"
+                            command="SetMaximumNumberOfSteinerPoints" number_of_elements="1"
+                            default_values="-1">
+        <IntRangeDomain name="range" min="-1"/>
+        <Documentation>Largest number of points TetGen may add strictly inside the gaps (never
+        on a boundary face of the mesh); -1 (default) means no limit, 0 forbids them.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="Validate" command="SetValidate" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Check the result: every cell positively oriented, every interior face
+        shared by exactly two cells, one convex boundary equal to the convex hull (about the
+        cost of one mesh analysis).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RunInChildProcess" command="SetRunInChildProcess"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Run TetGen in a child process, where the time and memory limits apply
+        and a TetGen crash cannot take the server down (default on). Off runs it in the server
+        process without limits.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="gum"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="gumEdgeCollapse" class="gumEdgeCollapse" label="gum Edge Collapse">
+      <Documentation short_help="Simplify a convexified tetrahedral mesh by edge collapses with local validity tests."
+                     long_help="Edge-collapse simplification of a convexified tetrahedral mesh (Kraus 2003, section 4.2): inversion test over all vertex neighbours including imaginary cells, convex-hull preservation, loop guard, topology tests, error bounds.">
+        Simplifies the output of gum Convexify by edge collapses (M. Kraus 2003, section 4.2).
+        In a convexified mesh every self-intersection an edge collapse could cause inverts an
+        imaginary cell, so a collapse is accepted when no vertex neighbour of the edge, imaginary
+        cells included, inverts (exact predicate). Hull vertices never move: with Insert Hull
+        Cells the real cells may leave a hull vertex, which keeps its hull faces through new
+        imaginary cells (F6); the loop guard (F7) stops the collapses those cells would invite.
+        The topology tests keep the real part's connectivity (F8, F9) and face connectivity
+        (F10). Edges go cheapest first: quadric distance to the original boundary planes plus
+        Scalar Weight times the scalar change. Output: the simplified mesh with its Imaginary
+        array and the input's point arrays (moved points: the average of the merged ones); field
+        data gumNumberOfCollapses, gumNumberOfRealCells, gumNumberOfInsertedHullCells,
+        gumMaximumScalarError; second output: one table row per collapse (Step, RealCells, Cost).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"
+                          optional="1"/>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" label="Scalars">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point scalar whose change enters the cost and the error bound.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TargetReduction" command="SetTargetReduction"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.999"/>
+        <Documentation>Fraction of the real cells to remove (0 to 0.999, default 0.5). The
+        filter stops earlier when no edge passes the tests.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumScalarError" command="SetMaximumScalarError"
+                            number_of_elements="1" default_values="-1">
+        <Documentation>Largest change of the interpolated scalar at any original point, in the
+        scalar's unit; negative (default) means no bound. Checked at every collapse.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumBoundaryError" command="SetMaximumBoundaryError"
+                            number_of_elements="1" default_values="-1">
+        <Documentation>Largest quadric distance of a moved boundary vertex to the original
+        boundary planes around it, as a fraction of the bounding-box diagonal; negative (default)
+        means no bound.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ScalarWeight" command="SetScalarWeight" number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight of the scalar change (relative to the scalar range) against the
+        geometric error (relative to the diagonal) in the cost. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="VertexPlacement" command="SetVertexPlacement"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Midpoint"/>
+          <Entry value="1" text="Endpoint"/>
+          <Entry value="2" text="Best of both"/>
+        </EnumerationDomain>
+        <Documentation>Where the merged vertex goes (F11): the edge midpoint (the thesis's
+        choice), the cheaper valid endpoint (points keep their positions), or the cheapest valid
+        of the three.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InsertHullCells" command="SetInsertHullCells"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>F6: let real cells leave a hull vertex, which keeps its hull faces through
+        new imaginary cells. Off: edges at the hull may only collapse onto the hull vertex.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LoopGuard" command="SetLoopGuard" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>F7: do not collapse an edge whose neighbours are all imaginary when one of
+        its vertices is on the hull with only imaginary neighbours. Without it the simplification
+        can cycle (it is then stopped after a bounded number of collapses, with a warning).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoNewConnections" command="SetNoNewConnections"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>F8: reject collapses that could connect cells of one type (real or
+        imaginary) that were not connected.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoDisconnections" command="SetNoDisconnections"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>F9: reject collapses that could disconnect cells of one type (an isolated
+        edge neighbour).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoNewFaceConnections" command="SetNoNewFaceConnections"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>F10: reject collapses that could face-connect cells of one type (an
+        actively isolated edge neighbour). Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KeepImaginaryCells" command="SetKeepImaginaryCells"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the imaginary cells in the output (a convex mesh for exact sorting);
+        off outputs the real cells only.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Collapses" index="1"/>
+      <Hints>
+        <ShowInMenu category="gum"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
