@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -83,6 +85,20 @@ bool ForEachRow(int rows, ProgressVisitor* progress, Row&& row, bool parallel = 
           {
             stop = true;
           }
+        }
+        // The calling thread may get no row at all (the others took them first): it still
+        // reports, and can still abort, while they finish.
+        while (caller && progress && !stop.load() && done.load() < rows)
+        {
+          if (!progress->Progress(double(done.load()) / double(rows)))
+          {
+            stop = true;
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        if (caller && progress && !stop.load() && !progress->Progress(1.0))
+        {
+          stop = true;
         }
       }
     },
