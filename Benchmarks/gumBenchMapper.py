@@ -1,0 +1,353 @@
+#!/usr/bin/env python3
+"""Unstructured-grid volume mappers: frame time against error (issue 5's benchmark).
+
+Renders the same scenes with gum's pre-integrated projected tetrahedra mapper in its three modes
+(exact per-fragment, thesis PT, fast 2D) and with VTK's three unstructured-grid mappers
+(projected tetrahedra, Bunyk ray cast, Z sweep), in one run, and measures for each
+
+* the first frame (a fresh mapper: data upload, tables, first sort, first draw), separately;
+* the median of `repeats` further frames while the camera turns by 0.5 degrees per frame (every
+  frame needs a new visibility order, as in interaction);
+* the error of the first frame's image against gum's exact reference renderer
+  (gumReferenceRenderer, same camera, same transfer function; metrics of gumImageMetrics, in
+  1/255): RMS, max, 99.9th percentile, SSIM.
+
+Scenes: mesh (default TrefoilTube: non-convex, genus 1) x number of tetrahedra x image size x
+projection (orthographic, perspective) x transfer function (smooth ramp, sharp peak).
+
+Opacity model. VTK's scalar opacity o with unit distance u means two different things to VTK's
+own mappers: the projected tetrahedra mapper (and gum's mapper, and VTK's ray casters of image
+data) use the transmittance 1 - (1 - o)^(l / u), the Bunyk and Z-sweep integrators use o / u as
+an attenuation coefficient. Each renderer is measured against the exact image of its own model
+(column `opacity_model`), so that a convention is not counted as an error.
+
+The image is the framebuffer (8 bits, black background) against the reference composited over
+black; an exact renderer still shows up to 0.5/255 from rounding (RMS about 0.3/255).
+
+Output: CSV on stdout (one row per scene and renderer), progress and the OpenGL renderer string
+(GL_RENDERER, also in the `gl_renderer` column) on stderr. The same command runs on a machine
+with a GPU. scripts/benchmark.sh runs it as
+`gumBenchMapper.py REPEATS [MAXCELLS] $GUM_BENCH_PYTHON_ARGS` (MAXCELLS only where given).
+
+    usage: gumBenchMapper.py [repeats=5] [maxCells=100000] [--cells N ...] [--images S ...]
+                             [--cpu-images S ...] [--projections ortho persp]
+                             [--tfs smooth sharp] [--mesh NAME] [--renderers NAME ...]
+                             [--large] [--short]
+
+Default (sized for about 10 minutes on 2 idle CPU cores, estimated from the frame times): 100k
+tetrahedra, 512² and 1024², both projections, both transfer functions; the CPU-only mappers
+(Bunyk, Z sweep: 3 s and 15 s per frame at 100k tets and 512² on a loaded 2-core machine) only
+at the `--cpu-images` sizes (default 512).
+--large: the issue's full ladder 100k, 250k, 500k, 1M, 2M tetrahedra and every renderer at
+every image size (hours on 2 CPU cores; Bunyk and Z sweep are CPU-only on any machine).
+--short: 512² and the sharp-peak transfer function only (the run
+committed in Documentation/benchmarks).
+"""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction, vtkRenderer,
+                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+                                         vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingVolume import (vtkProjectedTetrahedraMapper,
+                                           vtkUnstructuredGridVolumeRayCastMapper,
+                                           vtkUnstructuredGridVolumeZSweepMapper)
+from vtkmodules.util.numpy_support import vtk_to_numpy
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+import gum
+
+LADDER = [100000, 250000, 500000, 1000000, 2000000]
+MESHES = {"TrefoilTube": gum.gumMeshSource.TREFOIL_TUBE,
+          "SphereDistance": gum.gumMeshSource.SPHERE_DISTANCE,
+          "HeatSink": gum.gumMeshSource.HEAT_SINK}
+GUM_MODES = [("gum-exact", 0), ("gum-thesis-pt", 1), ("gum-fast-2d", 2)]
+VTK_RENDERERS = ["vtk-projected-tetra", "vtk-bunyk", "vtk-zsweep"]
+ALL_RENDERERS = [n for n, _ in GUM_MODES] + VTK_RENDERERS
+TRANSMITTANCE, ATTENUATION = "transmittance", "attenuation"
+COLUMNS = ["mesh", "cells", "width", "height", "projection", "tf", "renderer", "mode",
+           "opacity_model", "first_frame_s", "frame_median_s", "frames", "rms_err_255",
+           "max_err_255", "p999_err_255", "ssim", "sort_s", "draw_s", "reference_s", "lit_pixels",
+           "gl_renderer"]
+
+
+def log(*a):
+    print(*a, file=sys.stderr, flush=True)
+
+
+def gum_mapper_class():
+    """gum's mapper class, or None where this build has none (rows are then left out)."""
+    return getattr(gum, "gumPreIntegratedProjectedTetrahedraMapper", None)
+
+
+def make_mesh(name, cells):
+    src = gum.gumMeshSource()
+    src.SetMeshType(MESHES[name])
+    src.SetTargetNumberOfCells(cells)
+    src.SetSeed(1)
+    src.Update()
+    mesh = src.GetOutput()
+    if mesh.GetPointData().GetScalars() is None:
+        raise RuntimeError("the generated mesh has no point scalars")
+    return mesh
+
+
+def make_property(kind, scalar_range, diagonal):
+    """smooth: a blue-white-red ramp with an opacity ramp; sharp: a thin, nearly opaque shell
+    (2 % of the range wide) that vertex-colour interpolation misses between vertex values."""
+    lo, hi = scalar_range
+    d = hi - lo
+    ctf = vtkColorTransferFunction()
+    otf = vtkPiecewiseFunction()
+    if kind == "smooth":
+        ctf.AddRGBPoint(lo, 0.23, 0.30, 0.75)
+        ctf.AddRGBPoint(lo + 0.5 * d, 0.87, 0.87, 0.87)
+        ctf.AddRGBPoint(hi, 0.71, 0.02, 0.15)
+        otf.AddPoint(lo, 0.0)
+        otf.AddPoint(hi, 0.6)
+        unit = diagonal / 10.0
+    elif kind == "sharp":
+        c = lo + 0.55 * d
+        w = 0.01 * d
+        ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
+        ctf.AddRGBPoint(c - w, 0.2, 0.4, 1.0)
+        ctf.AddRGBPoint(c, 1.0, 0.85, 0.3)
+        ctf.AddRGBPoint(c + w, 1.0, 0.3, 0.1)
+        ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+        otf.AddPoint(lo, 0.0)
+        otf.AddPoint(c - w, 0.02)
+        otf.AddPoint(c, 0.95)
+        otf.AddPoint(c + w, 0.02)
+        otf.AddPoint(hi, 0.02)
+        unit = diagonal / 100.0
+    else:
+        raise ValueError(kind)
+    prop = vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetScalarOpacityUnitDistance(unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOff()
+    return prop
+
+
+def make_mapper(name):
+    """(mapper, mode string, opacity model) for a renderer name; None where unavailable."""
+    for gname, mode in GUM_MODES:
+        if name == gname:
+            cls = gum_mapper_class()
+            if cls is None:
+                return None
+            m = cls()
+            m.SetMode(mode)
+            return m, m.GetModeAsString(), TRANSMITTANCE
+    if name == "vtk-projected-tetra":
+        return vtkProjectedTetrahedraMapper(), "-", TRANSMITTANCE
+    if name == "vtk-bunyk":
+        return vtkUnstructuredGridVolumeRayCastMapper(), "-", ATTENUATION
+    if name == "vtk-zsweep":
+        return vtkUnstructuredGridVolumeZSweepMapper(), "-", ATTENUATION
+    raise ValueError("unknown renderer " + name)
+
+
+def gl_renderer_string(win):
+    caps = win.ReportCapabilities() or ""
+    for line in caps.splitlines():
+        if "renderer string" in line.lower():
+            return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def set_camera(ren, mesh, projection, azimuth):
+    """A fresh camera: the same view for every renderer of a scene."""
+    cam = vtkCamera()
+    ren.SetActiveCamera(cam)
+    ren.ResetCamera(mesh.GetBounds())
+    cam.SetParallelProjection(1 if projection == "ortho" else 0)
+    cam.Azimuth(azimuth)
+    cam.Elevation(25.0)
+    cam.OrthogonalizeViewUp()
+    # off the bounding-box centre: rays exactly through the symmetric meshes' vertices are
+    # a separate question (see Documentation/algorithms/reference-renderer.md)
+    fp = np.array(cam.GetFocalPoint()) + 0.0123 * np.array([1.0, 0.7, 0.3])
+    cam.SetFocalPoint(*fp)
+    cam.Zoom(1.25)
+    ren.ResetCameraClippingRange(mesh.GetBounds())
+
+
+def grab(win):
+    w2i = vtkWindowToImageFilter()
+    w2i.SetInput(win)
+    w2i.SetInputBufferTypeToRGB()
+    w2i.ReadFrontBufferOff()
+    w2i.Update()
+    img = w2i.GetOutput()
+    w, h, _ = img.GetDimensions()
+    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(np.float64)
+
+
+def reference(mesh, prop, cam, size, model):
+    ref = gum.gumReferenceRenderer()
+    ref.SetInputData(mesh)
+    ref.SetCamera(cam)
+    ref.SetVolumeProperty(prop)
+    ref.SetSize(size, size)
+    if model == ATTENUATION:
+        ref.SetOpacityMappingToLinearAttenuation()
+    else:
+        ref.SetOpacityMappingToTransmittance()
+    t = time.perf_counter()
+    ref.Update()
+    dt = time.perf_counter() - t
+    out = ref.GetOutput()
+    rgba = vtk_to_numpy(out.GetPointData().GetArray("gumRGBA")).reshape(size, size, 4)
+    # premultiplied colour over black = the RGB channels, in 1/255
+    return np.clip(rgba[:, :, :3].astype(np.float64), 0.0, 1.0) * 255.0, dt
+
+
+def metrics_of(image, ref):
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
+                                    "Testing", "Python"))
+    import gum_image_metrics as gm
+    return (gm.rms_error(image, ref), gm.max_error(image, ref),
+            gm.percentile_error(image, ref, 99.9), gm.ssim(image, ref))
+
+
+def run_case(win, ren, mesh, prop, name, projection, repeats, size):
+    made = make_mapper(name)
+    if made is None:
+        return None
+    mapper, mode, model = made
+    mapper.SetInputData(mesh)
+    vol = vtkVolume()
+    vol.SetMapper(mapper)
+    vol.SetProperty(prop)
+    ren.RemoveAllViewProps()
+    ren.AddVolume(vol)
+    set_camera(ren, mesh, projection, 30.0)
+    cam = ren.GetActiveCamera()
+    t = time.perf_counter()
+    win.Render()
+    win.WaitForCompletion()
+    first = time.perf_counter() - t
+    image = grab(win)
+    # camera of the first frame, for the reference
+    cam0 = vtkCamera()
+    cam0.DeepCopy(cam)
+    times, sorts, draws = [], [], []
+    stats = hasattr(mapper, "GetLastSortTime") and hasattr(mapper, "GetLastDrawTime")
+    for _ in range(repeats):
+        cam.Azimuth(0.5)
+        ren.ResetCameraClippingRange(mesh.GetBounds())
+        t = time.perf_counter()
+        win.Render()
+        win.WaitForCompletion()
+        times.append(time.perf_counter() - t)
+        if stats:
+            sorts.append(mapper.GetLastSortTime())
+            draws.append(mapper.GetLastDrawTime())
+    ren.RemoveAllViewProps()
+    mapper.ReleaseGraphicsResources(win)
+    return {"mode": mode, "model": model, "first": first,
+            "median": statistics.median(times) if times else float("nan"),
+            "frames": len(times), "image": image, "camera": cam0,
+            "sort": statistics.median(sorts) if sorts else float("nan"),
+            "draw": statistics.median(draws) if draws else float("nan")}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("repeats", nargs="?", type=int, default=5)
+    ap.add_argument("max_cells", nargs="?", type=int, default=100000)
+    ap.add_argument("--cells", type=int, nargs="+")
+    ap.add_argument("--images", type=int, nargs="+", default=[512, 1024])
+    ap.add_argument("--cpu-images", type=int, nargs="+", default=[512],
+                    help="image sizes at which Bunyk and Z sweep run (all with --large)")
+    ap.add_argument("--projections", nargs="+", default=["ortho", "persp"],
+                    choices=["ortho", "persp"])
+    ap.add_argument("--tfs", nargs="+", default=["smooth", "sharp"], choices=["smooth", "sharp"])
+    ap.add_argument("--mesh", default="TrefoilTube", choices=sorted(MESHES))
+    ap.add_argument("--renderers", nargs="+", default=ALL_RENDERERS, choices=ALL_RENDERERS)
+    ap.add_argument("--large", action="store_true",
+                    help="cells 100k .. 2M (ignores maxCells), every renderer at every size")
+    ap.add_argument("--short", action="store_true", help="512x512 and the sharp TF only")
+    args = ap.parse_args(argv)
+    repeats = max(5, args.repeats)  # the issue asks for the median of at least 5 frames
+    if args.cells:
+        cells = args.cells
+    elif args.large:
+        cells = LADDER
+    else:
+        cells = [c for c in LADDER if c <= args.max_cells] or [args.max_cells]
+    images = [512] if args.short else args.images
+    tfs = ["sharp"] if args.short else args.tfs
+    cpu_images = images if args.large else args.cpu_images
+    if gum_mapper_class() is None:
+        log("note: this build has no gumPreIntegratedProjectedTetrahedraMapper; gum rows are "
+            "left out")
+
+    win = vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetMultiSamples(0)
+    ren = vtkRenderer()
+    ren.SetBackground(0.0, 0.0, 0.0)
+    win.AddRenderer(ren)
+    win.SetSize(64, 64)
+    win.Render()
+    gl = gl_renderer_string(win)
+    log("GL_RENDERER: " + gl)
+    out = csv.writer(sys.stdout, lineterminator="\n")
+    out.writerow(COLUMNS)
+    sys.stdout.flush()
+
+    for n in cells:
+        t = time.perf_counter()
+        mesh = make_mesh(args.mesh, n)
+        b = mesh.GetBounds()
+        diagonal = math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3)))
+        rng = mesh.GetPointData().GetScalars().GetRange()
+        log("%s: %d tets (%.1f s)" % (args.mesh, mesh.GetNumberOfCells(),
+                                      time.perf_counter() - t))
+        for size in images:
+            win.SetSize(size, size)
+            for projection in args.projections:
+                for tf in tfs:
+                    prop = make_property(tf, rng, diagonal)
+                    refs = {}
+                    for name in args.renderers:
+                        if name in ("vtk-bunyk", "vtk-zsweep") and size not in cpu_images:
+                            continue
+                        r = run_case(win, ren, mesh, prop, name, projection, repeats, size)
+                        if r is None:
+                            continue
+                        key = r["model"]
+                        if key not in refs:
+                            refs[key] = reference(mesh, prop, r["camera"], size, key)
+                        ref, ref_s = refs[key]
+                        rms, mx, p999, ssim = metrics_of(r["image"], ref)
+                        lit = int(np.count_nonzero(r["image"].max(axis=2) > 2))
+                        row = [args.mesh, mesh.GetNumberOfCells(), size, size, projection, tf,
+                               name, r["mode"], key, "%.4f" % r["first"],
+                               "%.4f" % r["median"], r["frames"], "%.3f" % rms, "%.1f" % mx,
+                               "%.2f" % p999, "%.4f" % ssim, "%.4f" % r["sort"], "%.4f" % r["draw"],
+                               "%.3f" % ref_s, lit, gl]
+                        out.writerow(row)
+                        sys.stdout.flush()
+                        log("  %4d² %-5s %-6s %-20s first %7.3f s  median %7.3f s  RMS %6.2f"
+                            "  max %5.1f" % (size, projection, tf, name, r["first"],
+                                             r["median"], rms, mx))
+    win.Finalize()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

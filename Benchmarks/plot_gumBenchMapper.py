@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""Plots gumBenchMapper.csv (of DIR) into gumBenchMapper.png next to it: the Pareto plot of
+median frame time against RMS error (1/255, against gum's exact reference renderer), one panel
+per transfer function, one colour per renderer, one marker per image size and projection; the
+non-dominated points of each panel (nothing both faster and more accurate) are joined by a line.
+
+    usage: plot_gumBenchMapper.py DIR
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLOURS = {"gum-exact": "#d62728", "gum-thesis-pt": "#ff7f0e", "gum-fast-2d": "#bcbd22",
+           "vtk-projected-tetra": "#1f77b4", "vtk-bunyk": "#2ca02c", "vtk-zsweep": "#9467bd"}
+MARKERS = {("ortho", 512): "o", ("persp", 512): "s", ("ortho", 1024): "^",
+           ("persp", 1024): "D"}
+
+
+def pareto(points):
+    """Points (time, error) not dominated by another one, by increasing time."""
+    front, best = [], float("inf")
+    for t, e in sorted(points):
+        if e < best:
+            front.append((t, e))
+            best = e
+    return front
+
+
+def main(directory):
+    path = os.path.join(directory, "gumBenchMapper.csv")
+    if not os.path.exists(path):
+        print("no %s: nothing to plot" % path, file=sys.stderr)
+        return 0
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        print("%s has no rows: nothing to plot" % path, file=sys.stderr)
+        return 0
+    tfs = [t for t in ("smooth", "sharp") if any(r["tf"] == t for r in rows)]
+    fig, axes = plt.subplots(1, len(tfs), figsize=(max(7.5, 6.0 * len(tfs)), 5.0), squeeze=False)
+    for ax, tf in zip(axes[0], tfs):
+        sel = [r for r in rows if r["tf"] == tf]
+        for r in sel:
+            t, e = float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-2)
+            ax.loglog(t, e, linestyle="none", color=COLOURS.get(r["renderer"], "black"),
+                      marker=MARKERS.get((r["projection"], int(r["width"])), "x"),
+                      markersize=6, alpha=0.85)
+        front = pareto([(float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-2))
+                        for r in sel])
+        ax.loglog([p[0] for p in front], [p[1] for p in front], color="grey", linewidth=0.8,
+                  linestyle="--", zorder=0, label="Pareto front")
+        cells = sorted({int(r["cells"]) for r in sel})
+        ax.set_title("%s transfer function (%s, %s tets)"
+                     % (tf, sel[0]["mesh"], ", ".join("%d k" % (c // 1000) for c in cells)))
+        ax.set_xlabel("frame time, s (median, camera turning)")
+        ax.set_ylabel("RMS error vs exact reference, 1/255")
+        ax.grid(True, which="both", alpha=0.3)
+    handles = [plt.Line2D([], [], color=c, marker="o", linestyle="none", label=n)
+               for n, c in COLOURS.items() if any(r["renderer"] == n for r in rows)]
+    handles += [plt.Line2D([], [], color="black", marker=m, linestyle="none",
+                           label="%d² %s" % (s, p)) for (p, s), m in MARKERS.items()
+                if any(r["projection"] == p and int(r["width"]) == s for r in rows)]
+    handles.append(plt.Line2D([], [], color="grey", linestyle="--", label="Pareto front"))
+    axes[0][-1].legend(handles=handles, fontsize=7, loc="best")
+    gl = rows[0].get("gl_renderer", "")
+    fig.suptitle("Unstructured-grid volume mappers: time against error\nGL_RENDERER: %s" % gl,
+                 fontsize=9)
+    fig.tight_layout()
+    out = os.path.join(directory, "gumBenchMapper.png")
+    fig.savefig(out, dpi=110)
+    print("wrote %s" % out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "."))
