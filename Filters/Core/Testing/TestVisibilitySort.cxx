@@ -670,78 +670,104 @@ TEST(VisibilitySort, EdgeOnToleranceDropsNearlyEdgeOnFaces)
   EXPECT_EQ(SortCells(mesh, camera, o, bad).code, Status::Code::Error);
 }
 
-TEST(VisibilitySort, DegenerateCellsGiveAValidOrderAndAWarning)
+namespace
 {
-  const Camera camera = LookFrom(glm::dvec3(3, 2, 4), glm::dvec3(0.3, 0.3, 0.3), false);
-  // 1. a flat cell (four coplanar points, coplanar faces) glued to face (1, 2, 3) of TwoTets
+/// Sorts `mesh` with every method; each must give a valid order (a permutation of all cells)
+/// and a warning whose message contains `expected`.
+void ExpectValidOrderAndWarning(TetMesh& mesh, const Camera& camera, const char* expected,
+  const SortMethod* methods, int count)
+{
+  for (int k = 0; k < count; ++k)
   {
-    TetMeshData m = test::TwoTets();
-    m.points.insert(m.points.end(), { 0.2, 0.2, 0.6 }); // on the plane x + y + z = 1
-    m.tets.insert(m.tets.end(), { 1, 2, 3, 5 });
-    TetMesh mesh = m.View();
-    for (SortMethod method : AllMethods)
-    {
-      Status st;
-      const VisibilitySortResult r = SortWith(mesh, camera, method, &st);
-      EXPECT_TRUE(IsPartialPermutation(r.order, 3, 3)) << SortMethodName(method);
-      EXPECT_EQ(st.code, Status::Code::Warning) << SortMethodName(method);
-    }
+    Status st;
+    const VisibilitySortResult r = SortWith(mesh, camera, methods[k], &st);
+    EXPECT_TRUE(IsPartialPermutation(r.order, mesh.NumberOfCells(), mesh.NumberOfCells()))
+      << SortMethodName(methods[k]);
+    EXPECT_EQ(st.code, Status::Code::Warning) << SortMethodName(methods[k]);
+    EXPECT_NE(st.message.find(expected), std::string::npos)
+      << SortMethodName(methods[k]) << ": " << st.message;
   }
-  // 2. a collapsed cell (a repeated point id: zero-area faces) and a duplicate cell
+}
+
+const Camera DegenerateCamera = LookFrom(glm::dvec3(3, 2, 4), glm::dvec3(0.3, 0.3, 0.3), false);
+} // namespace
+
+TEST(VisibilitySortDegenerate, CoplanarFaces)
+{
+  // a flat cell (four coplanar points: its four faces lie in one plane) glued to face (1, 2, 3)
+  TetMeshData m = test::TwoTets();
+  m.points.insert(m.points.end(), { 0.2, 0.2, 0.6 }); // on the plane x + y + z = 1
+  m.tets.insert(m.tets.end(), { 1, 2, 3, 5 });
+  TetMesh mesh = m.View();
+  ExpectValidOrderAndWarning(mesh, DegenerateCamera, "flat (zero-volume) cells", AllMethods, 6);
+}
+
+TEST(VisibilitySortDegenerate, ZeroAreaFaces)
+{
+  // a collapsed cell: a repeated point id gives faces of zero area
+  TetMeshData m = test::TwoTets();
+  m.tets.insert(m.tets.end(), { 0, 1, 2, 2 });
+  TetMesh mesh = m.View();
+  ExpectValidOrderAndWarning(mesh, DegenerateCamera, "flat (zero-volume) cells", AllMethods, 6);
+}
+
+TEST(VisibilitySortDegenerate, DuplicateCells)
+{
+  // cell 1 twice: its faces are shared by three cells (non-manifold, no constraint)
+  TetMeshData m = test::TwoTets();
+  m.tets.insert(m.tets.end(), { 4, 1, 3, 2 });
+  TetMesh mesh = m.View();
+  ExpectValidOrderAndWarning(mesh, DegenerateCamera, "non-manifold", GraphMethods, 5);
+}
+
+TEST(VisibilitySortDegenerate, NaNCoordinate)
+{
+  TetMeshData m = test::TwoTets();
+  m.points[3 * 4] = std::numeric_limits<double>::quiet_NaN();
+  TetMesh mesh = m.View();
+  ExpectValidOrderAndWarning(mesh, DegenerateCamera, "NaN", GraphMethods, 5);
+}
+
+TEST(VisibilitySortDegenerate, DisconnectedComponents)
+{
+  // two blocks sharing no face: occlusion constraints order them; the oracle agrees
+  TetMeshData a = AxisBlock(3), b = AxisBlock(3);
+  TetMeshData m = a;
+  const Index offset = a.NumberOfPoints();
+  for (Index p = 0; p < b.NumberOfPoints(); ++p)
   {
-    TetMeshData m = test::TwoTets();
-    m.tets.insert(m.tets.end(), { 0, 1, 2, 2 });
-    m.tets.insert(m.tets.end(), { 4, 1, 3, 2 });
-    TetMesh mesh = m.View();
-    for (SortMethod method : AllMethods)
-    {
-      Status st;
-      const VisibilitySortResult r = SortWith(mesh, camera, method, &st);
-      EXPECT_TRUE(IsPartialPermutation(r.order, 4, 4)) << SortMethodName(method);
-      EXPECT_EQ(st.code, Status::Code::Warning) << SortMethodName(method);
-    }
+    m.points.insert(m.points.end(),
+      { b.points[3 * p] + 3.0, b.points[3 * p + 1] + 0.5, b.points[3 * p + 2] + 0.7 });
   }
-  // 3. a NaN coordinate
+  for (std::int64_t v : b.tets)
   {
-    TetMeshData m = test::TwoTets();
-    m.points[3 * 4] = std::numeric_limits<double>::quiet_NaN();
-    TetMesh mesh = m.View();
-    for (SortMethod method : GraphMethods)
-    {
-      Status st;
-      const VisibilitySortResult r = SortWith(mesh, camera, method, &st);
-      EXPECT_TRUE(IsPartialPermutation(r.order, 2, 2));
-      EXPECT_NE(st.message.find("NaN"), std::string::npos) << st.message;
-    }
+    m.tets.push_back(v + offset);
   }
-  // 4. two disconnected blocks: occlusion constraints order them; the oracle agrees
-  {
-    TetMeshData a = AxisBlock(3), b = AxisBlock(3);
-    TetMeshData m = a;
-    const Index offset = a.NumberOfPoints();
-    for (Index p = 0; p < b.NumberOfPoints(); ++p)
-    {
-      m.points.insert(m.points.end(),
-        { b.points[3 * p] + 3.0, b.points[3 * p + 1] + 0.5, b.points[3 * p + 2] + 0.7 });
-    }
-    for (std::int64_t v : b.tets)
-    {
-      m.tets.push_back(v + offset);
-    }
-    TetMesh mesh = m.View();
-    Camera view = LookFrom(glm::dvec3(12, 2.2, 1.9), glm::dvec3(2.5, 1.2, 1.3), false);
-    view.width = view.height = 48;
-    view.viewAngle = 35.0;
-    const VisibilitySortResult r = SortWith(mesh, view, SortMethod::Mpvoc);
-    EXPECT_TRUE(r.statistics.occlusionUsed);
-    EXPECT_GT(r.statistics.occlusionEdges, 0);
-    SortOracle oracle(mesh);
-    ASSERT_TRUE(oracle.Prepare().HasResult());
-    SortOracleReport report;
-    ASSERT_TRUE(oracle.Check(view, r, false, SortOracleOptions(), report).IsOk());
-    EXPECT_GT(report.pixelsOrdered, 100);
-    EXPECT_EQ(report.violatedPixels, 0);
-  }
+  TetMesh mesh = m.View();
+  Camera view = LookFrom(glm::dvec3(12, 2.2, 1.9), glm::dvec3(2.5, 1.2, 1.3), false);
+  view.width = view.height = 48;
+  view.viewAngle = 35.0;
+  ExpectValidOrderAndWarning(mesh, view, "2 face-connected components", GraphMethods, 5);
+  Status st;
+  const VisibilitySortResult r = SortWith(mesh, view, SortMethod::Mpvoc, &st);
+  EXPECT_NE(st.message.find("ordered against each other by occlusion"), std::string::npos);
+  EXPECT_EQ(r.statistics.components, 2);
+  EXPECT_TRUE(r.statistics.occlusionUsed);
+  EXPECT_GT(r.statistics.occlusionEdges, 0);
+  SortOracle oracle(mesh);
+  ASSERT_TRUE(oracle.Prepare().HasResult());
+  SortOracleReport report;
+  ASSERT_TRUE(oracle.Check(view, r, false, SortOracleOptions(), report).IsOk());
+  EXPECT_GT(report.pixelsOrdered, 100);
+  EXPECT_EQ(report.violatedPixels, 0);
+  // without the constraints the warning says the pieces' order may be wrong
+  const VisibilitySortResult nc =
+    SortWith(mesh, view, SortMethod::Mpvonc, &st, OcclusionConstraints::Off);
+  EXPECT_NE(st.message.find("MPVONC heuristic (may be wrong)"), std::string::npos) << st.message;
+  // one connected block: no such warning
+  TetMesh single = a.View();
+  SortWith(single, view, SortMethod::Mpvoc, &st);
+  EXPECT_EQ(st.message.find("components"), std::string::npos) << st.message;
 }
 
 TEST(VisibilitySort, ErrorsAndEmptyInput)

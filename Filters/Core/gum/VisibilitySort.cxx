@@ -122,6 +122,7 @@ struct VisibilitySorter::Internal
   Status preparedStatus;
   Index degenerateCells = 0;
   Index nonFiniteCells = 0;
+  Index components = 0; ///< face-connected components
   int convex = -1; ///< -1 unknown, 0 / 1
   double phase1Seconds = 0.0;
   // phase II
@@ -295,6 +296,38 @@ Status VisibilitySorter::Prepare(ProgressVisitor* progress)
   {
     result.AddWarning(std::to_string(d.nonFiniteCells) +
       " cells with a NaN or infinite coordinate: their faces give no constraint");
+  }
+  // face-connected components: shared faces relate cells of one component only; separate
+  // pieces are ordered against each other by occlusion constraints (or by a heuristic)
+  {
+    std::vector<std::uint8_t> seen(std::size_t(n), 0);
+    std::vector<std::uint32_t> queue;
+    Index components = 0;
+    for (Index s = 0; s < n; ++s)
+    {
+      if (seen[s])
+      {
+        continue;
+      }
+      ++components;
+      seen[s] = 1;
+      queue.assign(1, std::uint32_t(s));
+      while (!queue.empty())
+      {
+        const Index t = queue.back();
+        queue.pop_back();
+        for (int i = 0; i < 4; ++i)
+        {
+          const Index u = mesh.Neighbor(t, i);
+          if (u >= 0 && !seen[u])
+          {
+            seen[u] = 1;
+            queue.push_back(std::uint32_t(u));
+          }
+        }
+      }
+    }
+    d.components = components;
   }
   d.phase1Seconds = Seconds(start);
   d.preparedStatus = result;
@@ -504,6 +537,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   stats.method = method;
   stats.cells = n;
   stats.phase1Seconds = wasPrepared ? 0.0 : d.phase1Seconds;
+  stats.components = d.components;
   const std::uint8_t* imaginary = this->Cells.imaginary;
   const std::uint8_t* visible = this->Cells.visible;
   auto emits = [&](Index t) {
@@ -961,6 +995,17 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     {
       status.AddWarning(std::to_string(stats.forcedCells) +
         " cells were emitted to break stalls of the breadth-first sort (visibility cycles)");
+    }
+    if (stats.components > 1)
+    {
+      status.AddWarning("the mesh has " + std::to_string(stats.components) +
+        " face-connected components: " +
+        (stats.occlusionUsed
+            ? std::string("they are ordered against each other by occlusion constraints")
+            : std::string("without occlusion constraints their relative order is ") +
+              (method == SortMethod::Mpvonc || method == SortMethod::Mpvoncc
+                  ? "the MPVONC heuristic (may be wrong)"
+                  : "arbitrary (may be wrong)")));
     }
     if (stats.occlusionTies > 0)
     {

@@ -131,6 +131,7 @@ struct VisibilitySortStatistics
   SortMethod method = SortMethod::Mpvoc;
   Index cells = 0;             ///< cells in the mesh
   Index emittedCells = 0;      ///< cells in the output (not imaginary, visible)
+  Index components = 0;        ///< face-connected components of the mesh (phase I)
   Index sharedFaces = 0;       ///< faces shared by two cells
   Index edgeOnFaces = 0;       ///< shared faces seen edge-on (exactly or within the tolerance)
   Index degenerateFaces = 0;   ///< shared faces next to a flat or non-finite cell (no constraint)
