@@ -13,12 +13,21 @@
 //                    (symmetric, vertex to surface), relative to the bounding-box diagonal
 //   scalar_max, scalar_rms   |s_result(x) - s(x)| at the original points x, relative to the
 //                    scalar range (points outside the result are counted in `outside`)
+//   image_rms, image_max     error of an exactly pre-integrated rendering (gum::ReferenceRenderer
+//                    with gum::ExactSegmentShader, 160 x 160, real cells only) of the result
+//                    against the same rendering of the unsimplified mesh, in 1/255
+// Sizes: 10 k and 100 k cells; 1 M only when maxCells > 1 M (the default run stays short).
 //   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000]
+#include "gum/Camera.h"
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
 #include "gum/EdgeCollapse.h"
 #include "gum/Generators.h"
+#include "gum/ImageMetrics.h"
 #include "gum/Predicates.h"
+#include "gum/ReferenceRenderer.h"
+#include "gum/SegmentIntegrator.h"
+#include "gum/TransferFunction.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellLocator.h>
@@ -210,11 +219,84 @@ struct Quality
 {
   long long inverted = 0, flat = 0, selfIntersections = -1, outside = 0;
   double hausdorff = 0, boundaryRms = 0, scalarMax = 0, scalarRms = 0;
+  double imageRms = -1, imageMax = -1;
 };
 
-Quality Measure(const Mesh& original, const Mesh& result, double diagonal, double range)
+/// A camera that frames the points from a fixed oblique direction.
+gum::Camera Frame(const Mesh& m, int size)
+{
+  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+  for (gum::Index p = 0; p < m.Points(); ++p)
+  {
+    const glm::dvec3 x(m.points[std::size_t(3 * p)], m.points[std::size_t(3 * p + 1)],
+      m.points[std::size_t(3 * p + 2)]);
+    lo = glm::min(lo, x);
+    hi = glm::max(hi, x);
+  }
+  const glm::dvec3 centre = 0.5 * (lo + hi);
+  const double radius = 0.5 * glm::length(hi - lo);
+  gum::Camera c;
+  c.focalPoint = centre;
+  c.viewUp = { 0.0, 0.0, 1.0 };
+  c.parallel = true;
+  c.parallelScale = 1.02 * radius;
+  c.position = centre + 3.0 * radius * glm::normalize(glm::dvec3(0.6, -0.7, 0.4));
+  c.width = size;
+  c.height = size;
+  return c;
+}
+
+/// Colour ramp and two extinction peaks over [a, b]; extinction scaled to the mesh size.
+gum::TransferFunction MakeTransferFunction(double a, double b, double diagonal)
+{
+  const double w = b - a, k = 8.0 / diagonal;
+  gum::TransferFunction tf;
+  tf.Set({ { a, { 0.1, 0.2, 1.0 } }, { a + 0.5 * w, { 0.2, 1.0, 0.3 } }, { b, { 1.0, 0.3, 0.1 } } },
+    { { a, 0.2 * k }, { a + 0.3 * w, 1.5 * k }, { a + 0.5 * w, 0.2 * k }, { a + 0.75 * w, 2.0 * k },
+      { b, 0.3 * k } },
+    gum::ColorKind::NonAssociated);
+  return tf;
+}
+
+/// Exactly pre-integrated rendering of the real cells of `m`.
+std::vector<float> Render(const Mesh& m, const gum::Camera& camera, const gum::SegmentShader& shader)
+{
+  Mesh real;
+  real.points = m.points;
+  real.scalars = m.scalars;
+  for (gum::Index t = 0; t < m.Cells(); ++t)
+  {
+    if (m.imaginary.empty() || !m.imaginary[std::size_t(t)])
+    {
+      real.tets.insert(real.tets.end(), m.tets.begin() + 4 * t, m.tets.begin() + 4 * t + 4);
+    }
+  }
+  gum::TetMesh view = real.View();
+  gum::ReferenceRenderer renderer(view, gum::ScalarView(real.scalars.data(), real.Points()));
+  gum::ReferenceImage image;
+  if (!renderer.Prepare().HasResult() || !renderer.Render(camera, shader, image).HasResult())
+  {
+    return {};
+  }
+  return image.rgba;
+}
+
+Quality Measure(const Mesh& original, const Mesh& result, double diagonal, double range,
+  const gum::Camera& camera, const gum::SegmentShader& shader, const std::vector<float>& reference)
 {
   Quality q;
+  const std::vector<float> image = Render(result, camera, shader);
+  if (!image.empty() && image.size() == reference.size())
+  {
+    gum::ImageErrors errors;
+    if (gum::CompareImages(gum::ImageView(image.data(), camera.width, camera.height, 4),
+          gum::ImageView(reference.data(), camera.width, camera.height, 4), errors)
+          .HasResult())
+    {
+      q.imageRms = errors.rmsError;
+      q.imageMax = errors.maxError;
+    }
+  }
   gum::TetMesh view = result.View();
   for (std::int8_t o : view.ComputeOrientations())
   {
@@ -291,12 +373,12 @@ int main(int argc, char** argv)
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   std::printf("mesh,cells,method,target_reduction,real_cells,reduction,seconds,convexify_seconds,"
               "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
-              "scalar_max,scalar_rms,outside\n");
+              "scalar_max,scalar_rms,outside,image_rms,image_max\n");
   for (const char* name : { "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
     {
-      if (target > maxCells)
+      if (target > maxCells || (target >= 1000000LL && maxCells <= 1000000LL))
       {
         continue;
       }
@@ -336,10 +418,15 @@ int main(int argc, char** argv)
       gum::ConvexifiedMesh assembled;
       gum::AssembleConvexified(
         view, gum::ScalarView(data.scalars.data(), data.NumberOfPoints()), convex, assembled);
+      const gum::Camera camera = Frame(original, 160);
+      const gum::TransferFunction tf =
+        MakeTransferFunction(*range.first, *range.second, diagonal);
+      const gum::ExactSegmentShader shader(tf);
+      const std::vector<float> reference = Render(original, camera, shader);
 
       for (double reduction : { 0.5, 0.75, 0.9 })
       {
-        for (int method = 0; method < 3; ++method)
+        for (int method = 0; method < 4; ++method)
         {
           Mesh result;
           double seconds = HUGE_VAL;
@@ -347,12 +434,15 @@ int main(int argc, char** argv)
           std::string label;
           for (int r = 0; r < repeats; ++r)
           {
-            if (method < 2)
+            if (method < 3)
             {
-              label = method == 0 ? "gum_midpoint" : "gum_best";
+              const gum::VertexPlacement placements[3] = { gum::VertexPlacement::Midpoint,
+                gum::VertexPlacement::Best, gum::VertexPlacement::Optimal };
+              const char* labels[3] = { "gum_midpoint", "gum_best", "gum_optimal" };
+              label = labels[method];
               gum::EdgeCollapseOptions o;
               o.targetFraction = 1.0 - reduction;
-              o.placement = method == 0 ? gum::VertexPlacement::Midpoint : gum::VertexPlacement::Best;
+              o.placement = placements[method];
               gum::TetMesh m = assembled.View();
               gum::EdgeCollapseResult er;
               const auto start = std::chrono::steady_clock::now();
@@ -383,13 +473,15 @@ int main(int argc, char** argv)
           {
             real += f == 0;
           }
-          const Quality q = Measure(original, result, diagonal, scalarRange);
+          const Quality q =
+            Measure(original, result, diagonal, scalarRange, camera, shader, reference);
           std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
-                      "%.6f,%.6f,%lld\n",
+                      "%.6f,%.6f,%lld,%.3f,%.3f\n",
             name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
-            1.0 - double(real) / double(original.Cells()), seconds, method < 2 ? convexSeconds : 0.0,
-            collapses, method < 2 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
-            q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside);
+            1.0 - double(real) / double(original.Cells()), seconds, method < 3 ? convexSeconds : 0.0,
+            collapses, method < 3 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
+            q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside,
+            q.imageRms, q.imageMax);
           std::fflush(stdout);
         }
       }

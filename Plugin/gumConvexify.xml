@@ -108,6 +108,11 @@
         <Documentation>Fraction of the real cells to remove (0 to 0.999, default 0.5). The
         filter stops earlier when no edge passes the tests.</Documentation>
       </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetNumberOfCells" command="SetTargetNumberOfCells"
+                            number_of_elements="1" default_values="-1">
+        <Documentation>Number of real cells to simplify to; -1 (default) uses Target Reduction
+        instead. 0 with an error bound: simplify until the bound stops it.</Documentation>
+      </IdTypeVectorProperty>
       <DoubleVectorProperty name="MaximumScalarError" command="SetMaximumScalarError"
                             number_of_elements="1" default_values="-1">
         <Documentation>Largest change of the interpolated scalar at any original point, in the
@@ -131,11 +136,27 @@
           <Entry value="0" text="Midpoint"/>
           <Entry value="1" text="Endpoint"/>
           <Entry value="2" text="Best of both"/>
+          <Entry value="3" text="Optimal (quadric)"/>
         </EnumerationDomain>
         <Documentation>Where the merged vertex goes (F11): the edge midpoint (the thesis's
-        choice), the cheaper valid endpoint (points keep their positions), or the cheapest valid
-        of the three.</Documentation>
+        choice), the cheaper valid endpoint (points keep their positions), the cheapest valid
+        of the three, or the minimum of the edge's quadric of boundary planes and scalar error
+        (falling back to the other three). Hull vertices never move.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle"
+                            number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Edges of the real boundary whose dihedral angle exceeds this (degrees) are
+        feature edges and are kept: their vertices only slide along them, corners never move.
+        180 turns the test off. Default 60.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FoldOverAngle" command="SetFoldOverAngle"
+                            number_of_elements="1" default_values="90"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="180"/>
+        <Documentation>No real boundary face around a collapsed edge may turn its normal by more
+        than this (degrees). 180 turns the test off. Default 90.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="InsertHullCells" command="SetInsertHullCells"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -40,6 +40,9 @@ void gumEdgeCollapse::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TargetReduction: " << this->TargetReduction << "\n";
+  os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "FoldOverAngle: " << this->FoldOverAngle << "\n";
   os << indent << "MaximumScalarError: " << this->MaximumScalarError << "\n";
   os << indent << "MaximumBoundaryError: " << this->MaximumBoundaryError << "\n";
   os << indent << "ScalarWeight: " << this->ScalarWeight << "\n";
@@ -102,14 +105,17 @@ int gumEdgeCollapse::RequestData(
 
   gum::EdgeCollapseOptions options;
   options.targetFraction = 1.0 - this->TargetReduction;
+  options.targetCells = this->TargetNumberOfCells < 0 ? -1 : gum::Index(this->TargetNumberOfCells);
+  options.featureAngleDegrees = this->FeatureAngle;
+  options.foldOverAngleDegrees = this->FoldOverAngle;
   const double unbounded = std::numeric_limits<double>::infinity();
   options.maxScalarError = this->MaximumScalarError < 0.0 ? unbounded : this->MaximumScalarError;
   options.maxBoundaryError =
     this->MaximumBoundaryError < 0.0 ? unbounded : this->MaximumBoundaryError;
   options.scalarWeight = this->ScalarWeight;
-  options.placement = this->VertexPlacement == ENDPOINT
-    ? gum::VertexPlacement::Endpoint
-    : (this->VertexPlacement == BEST ? gum::VertexPlacement::Best : gum::VertexPlacement::Midpoint);
+  const gum::VertexPlacement placements[4] = { gum::VertexPlacement::Midpoint,
+    gum::VertexPlacement::Endpoint, gum::VertexPlacement::Best, gum::VertexPlacement::Optimal };
+  options.placement = placements[this->VertexPlacement];
   options.insertHullCells = this->InsertHullCells;
   options.loopGuard = this->LoopGuard;
   options.topologyTests = (this->NoNewConnections ? gum::NoNewConnections : 0u) |
@@ -182,6 +188,14 @@ int gumEdgeCollapse::RequestData(
   gumSetFieldValue(fd, "gumRejectedLoopGuard", result.rejectedLoopGuard);
   gumSetFieldValue(fd, "gumRejectedTopology", result.rejectedTopology);
   gumSetFieldValue(fd, "gumRejectedErrorBound", result.rejectedError);
+  gumSetFieldValue(fd, "gumRejectedFeature", result.rejectedFeature);
+  gumSetFieldValue(fd, "gumRejectedFoldOver", result.rejectedFoldOver);
+  gumSetFieldValue(fd, "gumNumberOfFeatureEdges", result.featureEdges);
+  if (!result.boundaryDefects.empty())
+  {
+    vtkWarningMacro("the real boundary is not a 2-manifold (" << result.boundaryDefects
+                                                              << "); those places are kept");
+  }
   vtkNew<vtkDoubleArray> measured;
   measured->SetName("gumMaximumScalarError");
   measured->SetNumberOfTuples(1);
@@ -191,23 +205,27 @@ int gumEdgeCollapse::RequestData(
 
   // per-step statistics
   vtkNew<vtkIdTypeArray> step, real;
-  vtkNew<vtkDoubleArray> cost;
+  vtkNew<vtkDoubleArray> cost, boundary;
   step->SetName("Step");
   real->SetName("RealCells");
   cost->SetName("Cost");
+  boundary->SetName("BoundaryError");
   const vtkIdType ns = vtkIdType(result.steps.size());
   step->SetNumberOfValues(ns);
   real->SetNumberOfValues(ns);
   cost->SetNumberOfValues(ns);
+  boundary->SetNumberOfValues(ns);
   for (vtkIdType k = 0; k < ns; ++k)
   {
     step->SetValue(k, k + 1);
     real->SetValue(k, result.steps[std::size_t(k)].realCells);
     cost->SetValue(k, result.steps[std::size_t(k)].cost);
+    boundary->SetValue(k, result.steps[std::size_t(k)].boundaryError);
   }
   steps->AddColumn(step);
   steps->AddColumn(real);
   steps->AddColumn(cost);
+  steps->AddColumn(boundary);
 
   this->NumberOfCollapses = result.collapses;
   this->NumberOfRealCells = result.NumberOfRealCells();

@@ -12,13 +12,14 @@
  * point array carried over (moved points: the weighted average of the input points merged into
  * them); field data gumNumberOfCollapses, gumNumberOfRealCells, gumNumberOfInsertedHullCells,
  * gumMaximumScalarError (double, -1 when not tracked) and the rejection counts. Output port 1: a
- * vtkTable with one row per collapse (Step, RealCells, Cost).
+ * vtkTable with one row per collapse (Step, RealCells, Cost, BoundaryError).
  *
  * A collapse is accepted when no vertex neighbour of the edge, imaginary ones included, inverts
  * (exact predicate: in a convexified mesh this excludes every self-intersection), the convex
  * hull is kept (hull vertices never move; with InsertHullCells, real cells may leave a hull
  * vertex, which keeps its hull faces through new imaginary cells), the F7 loop guard and the
- * selected topology tests pass, and the error bounds hold. Edges are taken cheapest first
+ * selected topology tests pass, feature edges of the real boundary are kept and no boundary face
+ * folds over (FeatureAngle, FoldOverAngle), and the error bounds hold. Edges are taken cheapest first
  * (quadric distance to the original boundary planes + ScalarWeight x scalar change).
  * @sa gum::SimplifyByEdgeCollapse, gumConvexify
  */
@@ -42,13 +43,23 @@ public:
   {
     MIDPOINT = 0, ///< the edge's midpoint (thesis default)
     ENDPOINT = 1, ///< the cheaper valid endpoint: points keep their positions
-    BEST = 2      ///< the cheapest valid of both endpoints and the midpoint
+    BEST = 2,     ///< the cheapest valid of both endpoints and the midpoint
+    OPTIMAL = 3   ///< the minimum of the edge's quadric (boundary + scalar), else as BEST
   };
 
   ///@{
   /// Fraction of the real cells to remove, [0, 1). Default 0.5.
   vtkSetClampMacro(TargetReduction, double, 0.0, 0.999);
   vtkGetMacro(TargetReduction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of real cells to simplify to, >= 0; -1 (default) uses TargetReduction instead. With
+   * 0 and an error bound the simplification goes on until the bound stops it.
+   */
+  vtkSetClampMacro(TargetNumberOfCells, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(TargetNumberOfCells, vtkIdType);
   ///@}
 
   ///@{
@@ -77,7 +88,7 @@ public:
 
   ///@{
   /// Where the merged vertex goes (F11); default MIDPOINT.
-  vtkSetClampMacro(VertexPlacement, int, MIDPOINT, BEST);
+  vtkSetClampMacro(VertexPlacement, int, MIDPOINT, OPTIMAL);
   vtkGetMacro(VertexPlacement, int);
   ///@}
 
@@ -109,6 +120,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Boundary-side tests on the real boundary (an OpenMesh half-edge mesh): edges whose dihedral
+   * angle exceeds FeatureAngle (degrees, default 60; 180 turns the test off) are kept — their
+   * vertices only slide along them — and no real boundary face may turn by more than
+   * FoldOverAngle (degrees, default 90; 180 off).
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  vtkSetClampMacro(FoldOverAngle, double, 1.0, 180.0);
+  vtkGetMacro(FoldOverAngle, double);
+  ///@}
+
+  ///@{
   /// Keep the imaginary cells in the output (default on); off outputs the real cells only.
   vtkSetMacro(KeepImaginaryCells, bool);
   vtkGetMacro(KeepImaginaryCells, bool);
@@ -136,6 +160,9 @@ private:
   void operator=(const gumEdgeCollapse&) = delete;
 
   double TargetReduction = 0.5;
+  vtkIdType TargetNumberOfCells = -1;
+  double FeatureAngle = 60.0;
+  double FoldOverAngle = 90.0;
   double MaximumScalarError = -1.0;
   double MaximumBoundaryError = -1.0;
   double ScalarWeight = 1.0;

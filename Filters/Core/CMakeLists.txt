@@ -34,6 +34,10 @@ find_library(GUM_TETGEN_LIBRARY NAMES tet tetgen REQUIRED)
 target_include_directories(gumCore PRIVATE "${GUM_TETGEN_INCLUDE_DIR}")
 target_compile_definitions(gumCore PRIVATE TETLIBRARY)
 target_link_libraries(gumCore PRIVATE "${GUM_TETGEN_LIBRARY}")
+# OpenMesh 9 for gum/BoundarySurface.cxx (the boundary as a half-edge mesh). CONFIG: CGAL ships a
+# FindOpenMesh.cmake that does not work with Debian's OpenMesh
+find_package(OpenMesh CONFIG REQUIRED)
+target_link_libraries(gumCore PRIVATE OpenMeshCore)
 target_compile_features(gumCore PUBLIC cxx_std_17)
 # the core is linked into shared VTK modules
 set_target_properties(gumCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

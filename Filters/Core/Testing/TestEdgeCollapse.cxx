@@ -5,16 +5,19 @@
 // by brute force.
 #include "TestMeshes.h"
 
+#include "gum/BoundarySurface.h"
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
 #include "gum/EdgeCollapse.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -101,6 +104,33 @@ std::vector<std::array<Index, 3>> RealBoundary(TetMesh& mesh, const std::vector<
         faces.push_back(
           { mesh.FacePoint(t, i, 0), mesh.FacePoint(t, i, 1), mesh.FacePoint(t, i, 2) });
       }
+    }
+  }
+  return faces;
+}
+
+/// RealBoundary, each face oriented outward from its real cell.
+std::vector<std::array<Index, 3>> OutwardRealBoundary(TetMesh& mesh, const std::vector<std::uint8_t>& imag)
+{
+  EXPECT_TRUE(mesh.BuildAdjacency().IsOk());
+  std::vector<std::array<Index, 3>> faces;
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    for (int i = 0; i < 4 && !imag[std::size_t(t)]; ++i)
+    {
+      const Index u = mesh.Neighbor(t, i);
+      if (u >= 0 && !imag[std::size_t(u)])
+      {
+        continue;
+      }
+      std::array<Index, 3> f = { mesh.FacePoint(t, i, 0), mesh.FacePoint(t, i, 1),
+        mesh.FacePoint(t, i, 2) };
+      const Index opposite = mesh.Tets().Vertex(t, TetMesh::OppositeVertex[i]);
+      if (Orient3D(mesh.Point(f[0]), mesh.Point(f[1]), mesh.Point(f[2]), mesh.Point(opposite)) > 0)
+      {
+        std::swap(f[1], f[2]);
+      }
+      faces.push_back(f);
     }
   }
   return faces;
@@ -281,24 +311,97 @@ TEST(EdgeCollapse, TrefoilHalved)
   EXPECT_EQ(verified.result.tets, s.result.tets);
 }
 
-TEST(EdgeCollapse, DISABLED_HeatSinkWithCavity)
+Fixture HeatSink()
 {
   GeneratorOptions g;
   g.targetCells = 3000;
   TetMeshData d;
-  ASSERT_TRUE(GenerateHeatSink(g, d).HasResult());
-  const Fixture f = Convexified(d);
+  EXPECT_TRUE(GenerateHeatSink(g, d).HasResult());
+  return Convexified(d);
+}
+
+double RealVolume(const std::vector<double>& points, const std::vector<std::int64_t>& tets,
+  const std::vector<std::uint8_t>& imag)
+{
+  const TetMesh m(PointView(points.data(), Index(points.size() / 3)),
+    TetView(tets.data(), Index(tets.size() / 4)));
+  double v = 0.0;
+  for (Index t = 0; t < m.NumberOfCells(); ++t)
+  {
+    v += imag[std::size_t(t)] ? 0.0 : m.SignedVolume(t);
+  }
+  return v;
+}
+
+TEST(EdgeCollapse, HeatSinkWithCavity)
+{
+  // 2870 real cells; 40 % of them are reached by collapses inside the flat sides and the
+  // interior alone, which cost nothing but rounding (about 4e-8). The queue takes them first:
+  // an edge whose cheap placement is invalid waits, at the cost of its cheapest valid one, until
+  // its turn. (Taking that dearer placement at once, out of order, moved the boundary by 0.139.)
+  const Fixture f = HeatSink();
   EdgeCollapseOptions o;
   o.targetFraction = 0.4;
   o.placement = VertexPlacement::Best;
   const Simplified s = Simplify(f, o);
-  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
-  EXPECT_GT(s.result.collapses, 100);
-  EXPECT_GT(s.result.rejectedHull, 0) << "hull edges that would bend the hull are refused";
+  ASSERT_TRUE(s.status.IsOk()) << s.status.message;
+  EXPECT_GT(s.result.collapses, 600);
+  EXPECT_LE(s.result.NumberOfRealCells(), Index(std::ceil(0.4 * 2870)));
+  EXPECT_GT(s.result.requeued, 0) << "valid but dear placements waited for their turn";
+  EXPECT_GT(s.result.featureEdges, 0) << "the fins' edges are feature edges";
   CheckSimplified(f, s.result);
   EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1);
-  // the flat faces of the heat sink are simplified without moving its boundary
-  EXPECT_LT(s.result.maxBoundaryError, 1e-6); // (rounding in the quadric: about 1e-8)
+  EXPECT_LT(s.result.maxBoundaryError, 1e-6);
+  for (const EdgeCollapseStep& step : s.result.steps)
+  {
+    ASSERT_LT(step.boundaryError, 1e-6);
+  }
+  // the bound above is not met by any run: simplifying on to 2 % has to move the boundary
+  o.targetFraction = 0.02;
+  const Simplified deep = Simplify(f, o);
+  ASSERT_TRUE(deep.status.HasResult()) << deep.status.message;
+  EXPECT_GT(deep.result.maxBoundaryError, 1e-3);
+  CheckSimplified(f, deep.result);
+  // the hull test itself refuses hull slides that would bend the hull (with the feature test
+  // off, which would otherwise refuse them first: the hull's edges are feature edges)
+  o.targetFraction = 0.4;
+  o.featureAngleDegrees = 180.0;
+  const Simplified plain = Simplify(f, o);
+  ASSERT_TRUE(plain.status.IsOk()) << plain.status.message;
+  EXPECT_EQ(plain.result.featureEdges, 0);
+  EXPECT_GT(plain.result.rejectedHull, 0) << "hull edges that would bend the hull are refused";
+  EXPECT_LT(plain.result.maxBoundaryError, 1e-6);
+  CheckSimplified(f, plain.result);
+}
+
+TEST(EdgeCollapse, ZeroBoundaryErrorKeepsTheRealRegion)
+{
+  // with a boundary error bound of 0 only collapses that keep every moved boundary vertex in all
+  // of its original planes pass: the heat sink's real region stays exactly where it was (its
+  // volume to rounding), while most of its cells go
+  const Fixture f = HeatSink();
+  const double before = RealVolume(f.convex.points, f.convex.tets, f.convex.imaginary);
+  EXPECT_NEAR(before, 31.5, 1e-12) << "the generator's heat sink at this size";
+  EdgeCollapseOptions o;
+  o.targetCells = 0;
+  o.maxBoundaryError = 0.0;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_EQ(s.status.code, Status::Code::Warning) << "the bound, not the target, stopped it";
+  EXPECT_GT(s.result.rejectedError, 0);
+  EXPECT_LT(s.result.NumberOfRealCells(), s.result.inputRealCells / 4);
+  EXPECT_EQ(s.result.maxBoundaryError, 0.0);
+  const double after = RealVolume(s.result.points, s.result.tets, s.result.imaginary);
+  EXPECT_NEAR(after, before, 1e-12 * before);
+  CheckSimplified(f, s.result);
+  // without the bound the same target changes the region
+  o.maxBoundaryError = std::numeric_limits<double>::infinity();
+  o.targetCells = 58;
+  const Simplified free = Simplify(f, o);
+  ASSERT_TRUE(free.status.HasResult()) << free.status.message;
+  EXPECT_GT(std::abs(RealVolume(free.result.points, free.result.tets, free.result.imaginary) -
+              before), 0.01 * before);
 }
 
 TEST(EdgeCollapse, ScalarErrorBoundHolds)
@@ -338,9 +441,50 @@ TEST(EdgeCollapse, HullCellsAreInsertedAndTheLoopGuardStopsThem)
   CheckSimplified(f, plain.result);
 }
 
-TEST(EdgeCollapse, DISABLED_TopologyTestsKeepComponentsApart)
+/// Vertex-connected components of the real cells (the thesis's "connected", §4.2.4: cells of one
+/// type that share a vertex, directly or through other cells of that type).
+Index RealVertexComponents(const EdgeCollapseResult& r)
 {
-  // two blocks half a unit apart: collapses in the convexified mesh can join or remove them
+  std::vector<Index> parent(std::size_t(r.NumberOfPoints()));
+  std::vector<char> used(parent.size(), 0);
+  for (std::size_t p = 0; p < parent.size(); ++p)
+  {
+    parent[p] = Index(p);
+  }
+  auto root = [&](Index x) {
+    while (parent[std::size_t(x)] != x)
+    {
+      x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+    }
+    return x;
+  };
+  for (Index t = 0; t < r.NumberOfCells(); ++t)
+  {
+    if (r.imaginary[std::size_t(t)])
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      used[std::size_t(r.tets[std::size_t(4 * t + k)])] = 1;
+      parent[std::size_t(root(r.tets[std::size_t(4 * t + k)]))] = root(r.tets[std::size_t(4 * t)]);
+    }
+  }
+  Index n = 0;
+  for (std::size_t p = 0; p < parent.size(); ++p)
+  {
+    n += used[p] && root(Index(p)) == Index(p);
+  }
+  return n;
+}
+
+TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
+{
+  // two blocks half a unit apart: collapses in the convexified mesh can join them. F8 and F9
+  // keep edge (vertex) connectivity, the thesis's notion, so the components are counted by shared
+  // vertices (blocks joined at a vertex still count two face-connected components). The
+  // feature test is off: every edge of a block's boundary is a feature edge, so it alone would
+  // stop the run long before the blocks could meet.
   TetMeshData d = test::Block(4, 4, 3);
   const Index first = d.NumberOfPoints();
   TetMeshData b = test::Block(4, 4, 3);
@@ -359,19 +503,26 @@ TEST(EdgeCollapse, DISABLED_TopologyTestsKeepComponentsApart)
   EdgeCollapseOptions o;
   o.targetFraction = 0.02;
   o.placement = VertexPlacement::Best;
+  o.featureAngleDegrees = 180.0;
   const Simplified s = Simplify(f, o);
   ASSERT_TRUE(s.status.HasResult()) << s.status.message;
   EXPECT_GT(s.result.rejectedTopology, 0);
   CheckSimplified(f, s.result);
-  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 2)
-    << "F8/F9 keep the two blocks apart";
-  // without the tests the same run joins the blocks or removes one
+  EXPECT_EQ(RealVertexComponents(s.result), 2) << "F8/F9 keep the two blocks apart";
+  // without the tests the same run joins the blocks (both reach the target of 4 real cells)
   o.topologyTests = 0;
   const Simplified free = Simplify(f, o);
   ASSERT_TRUE(free.status.HasResult()) << free.status.message;
   EXPECT_EQ(free.result.rejectedTopology, 0);
   CheckSimplified(f, free.result);
-  EXPECT_NE(RealComponents(free.result.points, free.result.tets, free.result.imaginary), 2);
+  EXPECT_EQ(RealVertexComponents(free.result), 1) << "collapses across the gap joined them";
+  // with the feature test on (the default) the blocks keep their shape and stay apart anyway
+  o.featureAngleDegrees = 60.0;
+  const Simplified features = Simplify(f, o);
+  ASSERT_TRUE(features.status.HasResult()) << features.status.message;
+  EXPECT_GT(features.result.rejectedFeature, 0);
+  EXPECT_EQ(features.result.maxBoundaryError, 0.0) << "only in-plane collapses";
+  EXPECT_EQ(RealVertexComponents(features.result), 2);
 }
 
 TEST(EdgeCollapse, EndpointPlacementKeepsPositions)
@@ -393,6 +544,130 @@ TEST(EdgeCollapse, EndpointPlacementKeepsPositions)
   {
     const glm::dvec3 x = View(s.result).Point(p);
     ASSERT_TRUE(inputPoints.count({ x.x, x.y, x.z })) << "point " << p << " moved";
+  }
+}
+
+TEST(EdgeCollapse, TargetCountAndOptimalPlacement)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.targetCells = 1000;
+  o.placement = VertexPlacement::Optimal;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.IsOk()) << s.status.message;
+  EXPECT_LE(s.result.NumberOfRealCells(), 1000);
+  EXPECT_GT(s.result.NumberOfRealCells(), 990) << "collapses remove a few cells each";
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1);
+  // the quadric optimum is neither an input point nor an edge midpoint for some vertices (on the
+  // curved tube the planes around a boundary vertex meet off the edge)
+  std::set<std::tuple<double, double, double>> inputPoints;
+  for (Index p = 0; p < f.convex.NumberOfPoints(); ++p)
+  {
+    const glm::dvec3 x = f.convex.View().Point(p);
+    inputPoints.insert({ x.x, x.y, x.z });
+  }
+  Index moved = 0;
+  for (Index k = 0; k < s.result.NumberOfPoints(); ++k)
+  {
+    const glm::dvec3 x = View(s.result).Point(k);
+    const Index n = s.result.stencilOffsets[std::size_t(k + 1)] - s.result.stencilOffsets[std::size_t(k)];
+    const bool midpointOfTwo = n == 2 &&
+      s.result.stencilWeights[std::size_t(s.result.stencilOffsets[std::size_t(k)])] == 0.5;
+    moved += !inputPoints.count({ x.x, x.y, x.z }) && !midpointOfTwo;
+  }
+  EXPECT_GT(moved, 0);
+  // the same target with the midpoint reaches the same count through other collapses
+  o.placement = VertexPlacement::Midpoint;
+  const Simplified mid = Simplify(f, o);
+  ASSERT_TRUE(mid.status.IsOk()) << mid.status.message;
+  EXPECT_LE(mid.result.NumberOfRealCells(), 1000);
+  EXPECT_NE(mid.result.points, s.result.points);
+}
+
+TEST(EdgeCollapse, FoldOverTestRefusesTurningFaces)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.2;
+  o.foldOverAngleDegrees = 180.0;
+  const Simplified off = Simplify(f, o);
+  ASSERT_TRUE(off.status.HasResult()) << off.status.message;
+  EXPECT_EQ(off.result.rejectedFoldOver, 0);
+  o.foldOverAngleDegrees = 20.0;
+  const Simplified strict = Simplify(f, o);
+  ASSERT_TRUE(strict.status.HasResult()) << strict.status.message;
+  EXPECT_GT(strict.result.rejectedFoldOver, 0);
+  CheckSimplified(f, strict.result);
+  // independently: every real boundary face of the result that also was a real boundary face
+  // of the input (same three points, unmoved) is unchanged; faces at moved vertices turned by
+  // at most 20 degrees each step, so the boundary's total area changes little
+  auto area = [](const std::vector<double>& xyz, const std::vector<std::array<Index, 3>>& faces) {
+    const PointView p(xyz.data(), Index(xyz.size() / 3));
+    double a = 0.0;
+    for (const auto& t : faces)
+    {
+      a += 0.5 * glm::length(glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]));
+    }
+    return a;
+  };
+  TetMesh in = f.convex.View();
+  TetMesh outStrict = View(strict.result), outOff = View(off.result);
+  const double a0 = area(f.convex.points, RealBoundary(in, f.convex.imaginary));
+  const double aStrict = area(strict.result.points, RealBoundary(outStrict, strict.result.imaginary));
+  const double aOff = area(off.result.points, RealBoundary(outOff, off.result.imaginary));
+  EXPECT_LT(std::abs(aStrict - a0), std::abs(aOff - a0))
+    << "the strict test keeps the boundary closer to the original";
+}
+
+TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
+{
+  // the heat sink simplified to 15 %: recompute the feature edges of the result's real boundary
+  // (independently, from its geometry) and compare with the input's
+  const Fixture f = HeatSink();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.15;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.rejectedFeature, 0);
+  CheckSimplified(f, s.result);
+  auto corners = [](const std::vector<double>& xyz, const std::vector<std::array<Index, 3>>& faces,
+                   std::set<std::tuple<double, double, double>>& featurePoints) {
+    // outward orientation is not needed for dihedral angles of a closed surface: orient each
+    // face as RealBoundary gives it (FacePoint order) made outward by the test below
+    BoundarySurfaceOptions bo;
+    bo.featureAngleDegrees = 60.0;
+    BoundarySurfaceResult r;
+    EXPECT_TRUE(AnalyzeBoundarySurface(PointView(xyz.data(), Index(xyz.size() / 3)), faces, bo, r).IsOk());
+    std::map<Index, int> degree;
+    for (const auto& e : r.featureEdges)
+    {
+      ++degree[e[0]];
+      ++degree[e[1]];
+    }
+    std::set<std::tuple<double, double, double>> result;
+    for (const auto& d : degree)
+    {
+      const double* x = &xyz[std::size_t(3 * d.first)];
+      featurePoints.insert({ x[0], x[1], x[2] });
+      if (d.second != 2)
+      {
+        result.insert({ x[0], x[1], x[2] });
+      }
+    }
+    return result;
+  };
+  TetMesh in = f.convex.View(), out = View(s.result);
+  std::set<std::tuple<double, double, double>> featureIn, featureOut;
+  const auto cornersIn = corners(f.convex.points, OutwardRealBoundary(in, f.convex.imaginary), featureIn);
+  const auto cornersOut =
+    corners(s.result.points, OutwardRealBoundary(out, s.result.imaginary), featureOut);
+  EXPECT_GT(cornersIn.size(), 8u);
+  EXPECT_EQ(cornersOut, cornersIn) << "no corner moved, none appeared";
+  for (const auto& x : featureOut)
+  {
+    EXPECT_TRUE(featureIn.count(x)) << "a feature vertex of the result that was none before";
   }
 }
 

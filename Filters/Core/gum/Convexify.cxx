@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gum/Convexify.h"
 
+#include "gum/BoundarySurface.h"
 #include "gum/ConvexHull.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
@@ -877,6 +878,39 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
   BoundaryModel model;
   BuildBoundaryModel(mesh, model);
   out.numberOfBoundaryPoints = Index(model.points.size());
+  // the boundary as a half-edge mesh (OpenMesh): a closed, consistently oriented surface except
+  // where parts of the mesh touch along an edge or at a point
+  {
+    std::vector<std::array<Index, 3>> oriented = model.faces;
+    for (std::size_t f = 0; f < oriented.size(); ++f)
+    {
+      auto& t = oriented[f];
+      if (Orient3D(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]),
+            mesh.Point(model.opposite[f])) > 0)
+      {
+        std::swap(t[1], t[2]); // outward: the cell lies behind the face
+      }
+    }
+    BoundarySurfaceResult surface;
+    st = AnalyzeBoundarySurface(mesh.Points(), oriented, BoundarySurfaceOptions(), surface);
+    if (!st.HasResult())
+    {
+      return st;
+    }
+    out.numberOfNonManifoldBoundaryEdges = surface.numberOfNonManifoldEdges;
+    out.numberOfNonManifoldBoundaryVertices = surface.numberOfNonManifoldVertices;
+    if (surface.numberOfMisorientedEdges > 0 || surface.numberOfOpenEdges > 0 ||
+      surface.numberOfRejectedTriangles > 0 || surface.numberOfDegenerateTriangles > 0)
+    {
+      return Status::Error("the boundary surface is not closed and consistently oriented (" +
+        surface.Describe() + "): the mesh is not a valid tetrahedral mesh");
+    }
+    if (surface.numberOfNonManifoldVertices > 0 && surface.numberOfNonManifoldEdges == 0)
+    {
+      result.AddWarning("the boundary is not a 2-manifold: parts of the mesh touch at " +
+        std::to_string(surface.numberOfNonManifoldVertices) + " points; convexified anyway");
+    }
+  }
   // two boundary points at one position: a crack (unmerged duplicate points)
   {
     std::vector<Index> order = model.points;

@@ -11,6 +11,9 @@
  *     more than two cells, no folded (self-overlapping) face, no two boundary points at the same
  *     position. A mesh that is already convex (gum::ComputeMeshProperties) is returned with no
  *     imaginary cell and TetGen is not called;
+ *     The boundary triangles are loaded into an OpenMesh half-edge mesh
+ *     (gum::AnalyzeBoundarySurface): it must be closed and consistently oriented; edges and points
+ *     where parts of the mesh touch (non-manifold places) are counted and reported as a warning;
  *  2. the exact convex hull of the boundary points (gum::ComputeConvexHull, CGAL), used to
  *     check the result (the interior points of a valid mesh lie inside it);
  *  3. TetGen 1.5 tetrahedralizes the convex hull of the boundary points with every boundary
@@ -107,6 +110,10 @@ struct ConvexifyResult
   Index numberOfBoundaryFaces = 0; ///< boundary triangles of the input (TetGen constraints)
   Index numberOfBoundaryPoints = 0;
   Index numberOfBoundarySurfaces = 0; ///< edge-connected components of the input boundary
+  /// Places where the boundary is not a 2-manifold (gum::AnalyzeBoundarySurface, OpenMesh):
+  /// edges with more than two boundary faces, points with more than one fan of them.
+  Index numberOfNonManifoldBoundaryEdges = 0;
+  Index numberOfNonManifoldBoundaryVertices = 0;
   Index numberOfHullVertices = 0;
   Index numberOfHullTriangles = 0;
   Index numberOfGapRegions = 0;    ///< face-connected groups of imaginary cells (pockets, voids)

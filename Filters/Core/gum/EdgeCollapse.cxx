@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gum/EdgeCollapse.h"
 
+#include "gum/BoundarySurface.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <array>
@@ -54,6 +57,16 @@ struct QuadricN
     {
       this->q[k] += other.q[k];
     }
+  }
+  /// Entry (i, j) of the symmetric (D + 1) x (D + 1) matrix.
+  double At(int i, int j) const
+  {
+    if (i > j)
+    {
+      std::swap(i, j);
+    }
+    // row i starts after the rows 0..i-1 of lengths D + 1, D, ..., D + 2 - i
+    return this->q[i * (D + 1) - i * (i - 1) / 2 + (j - i)];
   }
   double Evaluate(const double* x) const
   {
@@ -168,6 +181,7 @@ struct Candidate
   glm::dvec3 position;
   bool coneHull;  ///< F6: `removed` is a hull vertex that keeps its hull faces
   bool hullSlide; ///< both on the hull: `removed` slides onto `kept` within the hull's planes
+  double weight;  ///< share of `removed` in the new vertex's scalar and stencil, in [0, 1]
   double cost;
   double geometric;
 };
@@ -207,15 +221,21 @@ private:
   {
     return v == cand.kept ? cand.position : this->Positions[std::size_t(v)];
   }
-  double ScalarAfter(const Candidate& cand, Index a, Index b) const;
+  double ScalarAfter(const Candidate& cand) const;
   void Candidates(Index a, Index b, std::vector<Candidate>& list) const;
+  /// The minimum of the edge's combined quadric (kept vertex `k`, other vertex `r`), or false
+  /// when it is not well defined or lies farther than the edge's length from its midpoint.
+  bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
+    glm::dvec3& x, double& weight) const;
+  bool FeatureAllows(const Candidate& cand) const;
+  bool FoldOverAllows(const Candidate& cand);
   bool TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells);
   /// Tries the candidates of edge (a, b) no dearer than `queuedCost`; a dearer valid one is
   /// queued again at its own cost instead of being taken out of order.
   bool Try(Index a, Index b, double queuedCost);
   bool Build(const Candidate& cand, Index a, Index b);
-  bool ScalarErrorAllows(const Candidate& cand, Index a, Index b);
-  void Commit(const Candidate& cand, Index a, Index b);
+  bool ScalarErrorAllows(const Candidate& cand);
+  void Commit(const Candidate& cand);
   /// Queues the edges of v (only those to higher ids when `higherOnly`).
   void PushEdges(Index v, bool higherOnly = false);
 
@@ -242,6 +262,13 @@ private:
   std::vector<std::vector<Index>> Contained; ///< per cell: original points inside it
   std::vector<std::pair<Index, Index>> Placement; ///< scratch: original point -> new cell slot
 
+  // boundary-side tests (feature lines of the real boundary)
+  bool UseFeatures = false;
+  std::vector<std::vector<Index>> FeatureNeighbours; ///< per vertex: ends of its feature edges
+  std::vector<char> Irregular; ///< non-manifold places of the real boundary: never move
+  double FoldCosine = -1.0;
+  std::vector<std::tuple<std::array<Index, 3>, std::size_t, int>> FoldFaces;
+
   std::priority_queue<QueueEntry> Queue;
   Index RealCells = 0;
   double Diagonal = 1.0;
@@ -257,23 +284,103 @@ private:
   std::vector<Candidate> CandidateList;
 };
 
-double Simplifier::ScalarAfter(const Candidate& cand, Index a, Index b) const
+double Simplifier::ScalarAfter(const Candidate& cand) const
 {
   if (!this->HasScalars)
   {
     return 0.0;
   }
-  const double sa = this->Scalars[std::size_t(a)], sb = this->Scalars[std::size_t(b)];
-  const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
-  if (cand.position == pa)
+  const double sk = this->Scalars[std::size_t(cand.kept)];
+  const double sr = this->Scalars[std::size_t(cand.removed)];
+  return cand.weight == 0.0 ? sk : cand.weight == 1.0 ? sr : (1.0 - cand.weight) * sk + cand.weight * sr;
+}
+
+bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
+  glm::dvec3& x, double& weight) const
+{
+  const glm::dvec3 pk = this->Positions[std::size_t(k)], pr = this->Positions[std::size_t(r)];
+  const glm::dvec3 e = pr - pk, mid = 0.5 * (pk + pr);
+  const double e2 = glm::dot(e, e);
+  if (!(e2 > 0.0))
   {
-    return sa;
+    return false;
   }
-  if (cand.position == pb)
+  // H: the 4 x 4 matrix of the objective over (x, 1): Q_geometric / D^2 + w^2 Q_field(B (x, 1)),
+  // where B maps (x, 1) to (x / D, s(x) / R, 1) and s(x) interpolates the scalars along the edge
+  double H[4][4];
+  const double d2 = this->Diagonal * this->Diagonal;
+  for (int i = 0; i < 4; ++i)
   {
-    return sb;
+    for (int j = 0; j < 4; ++j)
+    {
+      H[i][j] = q.At(i, j) / d2;
+    }
   }
-  return 0.5 * (sa + sb);
+  if (this->HasScalars && this->Options.scalarWeight > 0.0)
+  {
+    const double sk = this->Scalars[std::size_t(k)], sr = this->Scalars[std::size_t(r)];
+    const glm::dvec3 g = (sr - sk) / (e2 * this->ScalarRange) * e;
+    double B[5][4] = {};
+    for (int i = 0; i < 3; ++i)
+    {
+      B[i][i] = 1.0 / this->Diagonal;
+    }
+    B[3][0] = g.x;
+    B[3][1] = g.y;
+    B[3][2] = g.z;
+    B[3][3] = (sk - (sr - sk) * glm::dot(pk, e) / e2) / this->ScalarRange;
+    B[4][3] = 1.0;
+    const double w2 = this->Options.scalarWeight * this->Options.scalarWeight;
+    double MB[5][4] = {};
+    for (int i = 0; i < 5; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        for (int l = 0; l < 5; ++l)
+        {
+          MB[i][j] += field.At(i, l) * B[l][j];
+        }
+      }
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        double v = 0.0;
+        for (int l = 0; l < 5; ++l)
+        {
+          v += B[l][i] * MB[l][j];
+        }
+        H[i][j] += w2 * v;
+      }
+    }
+  }
+  // a tiny pull towards the midpoint keeps flat and empty quadrics well posed
+  const double trace = H[0][0] + H[1][1] + H[2][2];
+  const double mu = 1e-6 * trace / 3.0 + 1e-12 / d2;
+  glm::dmat3 A;
+  glm::dvec3 rhs;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      A[j][i] = H[i][j] + (i == j ? mu : 0.0); // glm is column-major
+    }
+    rhs[i] = -H[i][3] + mu * mid[i];
+  }
+  const double det = glm::determinant(A);
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+  {
+    return false;
+  }
+  x = glm::inverse(A) * rhs;
+  if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z) ||
+    glm::dot(x - mid, x - mid) > e2)
+  {
+    return false;
+  }
+  weight = std::min(1.0, std::max(0.0, glm::dot(x - pk, e) / e2));
+  return true;
 }
 
 void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) const
@@ -286,8 +393,14 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
   q.Add(this->Quadrics[std::size_t(b)]);
   FieldQuadric field = this->FieldQuadrics[std::size_t(a)];
   field.Add(this->FieldQuadrics[std::size_t(b)]);
-  auto add = [&](Index kept, Index removed, const glm::dvec3& p, bool cone, bool slide = false) {
-    Candidate c{ kept, removed, p, cone, slide, 0.0, 0.0 };
+  auto add = [&](Index kept, Index removed, const glm::dvec3& p, bool cone, bool slide = false,
+               double weight = -1.0) {
+    const glm::dvec3 pk = this->Positions[std::size_t(kept)];
+    if (weight < 0.0)
+    {
+      weight = p == pk ? 0.0 : p == this->Positions[std::size_t(removed)] ? 1.0 : 0.5;
+    }
+    Candidate c{ kept, removed, p, cone, slide, weight, 0.0, 0.0 };
     const double x[3] = { p.x, p.y, p.z };
     c.geometric = std::sqrt(q.Evaluate(x)) / this->Diagonal;
     double scalar = 0.0;
@@ -295,7 +408,7 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
     {
       // distance of (p, s) to the original cells' linear functions around both vertices
       const double y[4] = { p.x / this->Diagonal, p.y / this->Diagonal, p.z / this->Diagonal,
-        this->ScalarAfter(c, a, b) / this->ScalarRange };
+        this->ScalarAfter(c) / this->ScalarRange };
       scalar = std::sqrt(field.Evaluate(y));
     }
     c.cost = c.geometric + this->Options.scalarWeight * scalar;
@@ -304,6 +417,9 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
   const VertexPlacement placement = this->Options.placement;
   const bool wantMid = placement != VertexPlacement::Endpoint;
   const bool wantEnd = placement != VertexPlacement::Midpoint;
+  const bool wantOptimal = placement == VertexPlacement::Optimal;
+  glm::dvec3 optimum;
+  double weight = 0.5;
   if (ha && hb)
   {
     // a hull edge: only onto an endpoint, and only where the hull stays flat (checked in Build)
@@ -312,6 +428,10 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
   }
   else if (!ha && !hb)
   {
+    if (wantOptimal && this->OptimalPosition(a, b, q, field, optimum, weight))
+    {
+      add(a, b, optimum, false, false, weight);
+    }
     if (wantMid)
     {
       add(a, b, mid, false);
@@ -334,6 +454,10 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
     if (this->Options.insertHullCells)
     {
       // F6: the real cells move to o at the new position, h keeps its hull faces
+      if (wantOptimal && this->OptimalPosition(o, h, q, field, optimum, weight))
+      {
+        add(o, h, optimum, true, false, weight);
+      }
       if (wantMid)
       {
         add(o, h, mid, true);
@@ -440,6 +564,99 @@ bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edge
         return false;
       }
     }
+  }
+  return true;
+}
+
+bool Simplifier::FeatureAllows(const Candidate& cand) const
+{
+  if (!this->UseFeatures)
+  {
+    return true;
+  }
+  const Index k = cand.kept, r = cand.removed;
+  const auto& fk = this->FeatureNeighbours[std::size_t(k)];
+  const auto& fr = this->FeatureNeighbours[std::size_t(r)];
+  const bool kMoves = cand.position != this->Positions[std::size_t(k)];
+  // a vertex on a feature line or at an irregular place never moves off it
+  if (kMoves && (!fk.empty() || this->Irregular[std::size_t(k)]))
+  {
+    return false;
+  }
+  const bool rPlain = fr.empty() && !this->Irregular[std::size_t(r)];
+  if (cand.coneHull)
+  {
+    // F6 takes the real cells away from the hull vertex r: only where r is no feature vertex
+    return rPlain;
+  }
+  if (rPlain)
+  {
+    return true;
+  }
+  // r lies inside a feature line (exactly two feature edges): it may slide along one onto k
+  return !this->Irregular[std::size_t(r)] && fr.size() == 2 && !kMoves &&
+    std::find(fr.begin(), fr.end(), k) != fr.end();
+}
+
+bool Simplifier::FoldOverAllows(const Candidate& cand)
+{
+  if (this->FoldCosine <= -1.0)
+  {
+    return true;
+  }
+  // the real cells' faces at the merged vertex not shared with another real cell are the real
+  // boundary there (every cell across such a face contains the vertex, so is in NewCells)
+  auto& faces = this->FoldFaces;
+  faces.clear();
+  for (std::size_t k = 0; k < this->NewCells.size(); ++k)
+  {
+    const Index id = this->NewCellIds[k];
+    if (id < 0 || this->CellImaginary[std::size_t(id)])
+    {
+      continue;
+    }
+    const Cell& cell = this->NewCells[k];
+    for (int j = 0; j < 4; ++j)
+    {
+      if (cell[std::size_t(j)] == cand.kept)
+      {
+        continue;
+      }
+      std::array<Index, 3> ids = { cell[std::size_t(OutwardFace[j][0])],
+        cell[std::size_t(OutwardFace[j][1])], cell[std::size_t(OutwardFace[j][2])] };
+      std::sort(ids.begin(), ids.end());
+      faces.emplace_back(ids, k, j);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  for (std::size_t r = 0; r < faces.size();)
+  {
+    std::size_t e = r + 1;
+    while (e < faces.size() && std::get<0>(faces[e]) == std::get<0>(faces[r]))
+    {
+      ++e;
+    }
+    if (e - r == 1)
+    {
+      const std::size_t k = std::get<1>(faces[r]);
+      const int j = std::get<2>(faces[r]);
+      const Cell& now = this->NewCells[k];
+      const Cell& before = this->Cells[std::size_t(this->NewCellIds[k])];
+      glm::dvec3 pn[3], pb[3];
+      for (int m = 0; m < 3; ++m)
+      {
+        pn[m] = this->Position(now[std::size_t(OutwardFace[j][m])], cand);
+        pb[m] = this->Positions[std::size_t(before[std::size_t(OutwardFace[j][m])])];
+      }
+      const glm::dvec3 nn = glm::cross(pn[1] - pn[0], pn[2] - pn[0]);
+      const glm::dvec3 nb = glm::cross(pb[1] - pb[0], pb[2] - pb[0]);
+      if (glm::dot(nn, nb) < this->FoldCosine * glm::length(nn) * glm::length(nb))
+      {
+        ++this->Out.rejectedFoldOver;
+        return false;
+      }
+    }
+    r = e;
   }
   return true;
 }
@@ -588,13 +805,13 @@ bool Simplifier::Build(const Candidate& cand, Index a, Index b)
   return true;
 }
 
-bool Simplifier::ScalarErrorAllows(const Candidate& cand, Index a, Index b)
+bool Simplifier::ScalarErrorAllows(const Candidate& cand)
 {
   if (!this->TrackScalarError)
   {
     return true;
   }
-  const double sNew = this->ScalarAfter(cand, a, b);
+  const double sNew = this->ScalarAfter(cand);
   auto scalarOf = [&](Index v) { return v == cand.kept ? sNew : this->Scalars[std::size_t(v)]; };
   this->Placement.clear();
   for (Index c : this->Star)
@@ -692,13 +909,19 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
       ++this->Out.rejectedError;
       continue;
     }
-    if (!this->Build(cand, a, b))
+    if (!this->FeatureAllows(cand))
+    {
+      ++this->Out.rejectedFeature;
+      continue;
+    }
+    if (!this->Build(cand, a, b) || !this->FoldOverAllows(cand))
     {
       continue;
     }
-    if (false)
+    if (cand.cost > queuedCost + tolerance)
     {
       // valid, but dearer than its queue position: let it wait for its turn
+      ++this->Out.requeued;
       this->Queue.push({ cand.cost, std::min(a, b), std::max(a, b),
         this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
       return false;
@@ -711,36 +934,48 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
       }
       topologyChecked = true;
     }
-    if (!this->ScalarErrorAllows(cand, a, b))
+    if (!this->ScalarErrorAllows(cand))
     {
       continue;
     }
-    this->Commit(cand, a, b);
+    this->Commit(cand);
     return true;
   }
   return false;
 }
 
-void Simplifier::Commit(const Candidate& cand, Index a, Index b)
+void Simplifier::Commit(const Candidate& cand)
 {
   const Index kept = cand.kept, removed = cand.removed;
   // scalars, stencils, quadrics of the kept vertex
   if (this->HasScalars)
   {
-    this->Scalars[std::size_t(kept)] = this->ScalarAfter(cand, a, b);
+    this->Scalars[std::size_t(kept)] = this->ScalarAfter(cand);
   }
-  const glm::dvec3 pk = this->Positions[std::size_t(kept)];
-  if (cand.position != pk)
+  if (cand.weight == 1.0)
   {
-    if (cand.position == this->Positions[std::size_t(removed)])
+    this->Stencils[std::size_t(kept)] = this->Stencils[std::size_t(removed)];
+  }
+  else if (cand.weight > 0.0)
+  {
+    this->Stencils[std::size_t(kept)] = Blend(this->Stencils[std::size_t(kept)],
+      1.0 - cand.weight, this->Stencils[std::size_t(removed)], cand.weight);
+  }
+  if (this->UseFeatures && !this->FeatureNeighbours[std::size_t(removed)].empty())
+  {
+    // `removed` slid along its feature line onto `kept`: its feature edges now end at `kept`
+    auto& fk = this->FeatureNeighbours[std::size_t(kept)];
+    for (Index x : this->FeatureNeighbours[std::size_t(removed)])
     {
-      this->Stencils[std::size_t(kept)] = this->Stencils[std::size_t(removed)];
+      auto& fx = this->FeatureNeighbours[std::size_t(x)];
+      fx.erase(std::remove(fx.begin(), fx.end(), removed), fx.end());
+      if (x != kept && std::find(fx.begin(), fx.end(), kept) == fx.end())
+      {
+        fx.push_back(kept);
+        fk.push_back(x);
+      }
     }
-    else
-    {
-      this->Stencils[std::size_t(kept)] =
-        Blend(this->Stencils[std::size_t(kept)], 0.5, this->Stencils[std::size_t(removed)], 0.5);
-    }
+    this->FeatureNeighbours[std::size_t(removed)].clear();
   }
   this->Quadrics[std::size_t(kept)].Add(this->Quadrics[std::size_t(removed)]);
   this->FieldQuadrics[std::size_t(kept)].Add(this->FieldQuadrics[std::size_t(removed)]);
@@ -834,7 +1069,7 @@ void Simplifier::Commit(const Candidate& cand, Index a, Index b)
   ++this->Stamps[std::size_t(kept)];
   ++this->Stamps[std::size_t(removed)];
   ++this->Out.collapses;
-  this->Out.steps.push_back({ this->RealCells, cand.cost });
+  this->Out.steps.push_back({ this->RealCells, cand.cost, cand.geometric, kept, removed });
   this->PushEdges(kept);
   if (cand.coneHull)
   {
@@ -903,6 +1138,16 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     !(this->Options.scalarWeight >= 0.0))
   {
     return Status::Error("error bounds and weights must be >= 0");
+  }
+  if (this->Options.targetCells < -1)
+  {
+    return Status::Error("the target number of cells must be >= 0 (or -1: use the fraction)");
+  }
+  if (!(this->Options.featureAngleDegrees >= 0.0 && this->Options.featureAngleDegrees <= 180.0) ||
+    !(this->Options.foldOverAngleDegrees > 0.0 && this->Options.foldOverAngleDegrees <= 180.0))
+  {
+    return Status::Error("the feature angle must lie in [0, 180] and the fold-over angle in "
+                         "(0, 180] degrees");
   }
   for (Index t = 0; t < n; ++t)
   {
@@ -994,6 +1239,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   // hull vertices (boundary of the convex mesh) and quadrics of the real boundary
   this->OnHull.assign(std::size_t(np), 0);
   this->Quadrics.assign(std::size_t(np), Quadric());
+  std::vector<std::array<Index, 3>> realBoundary;
   for (const FaceRef& f : mesh.BoundaryFaces())
   {
     for (int k = 0; k < 3; ++k)
@@ -1029,7 +1275,43 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         const double n3[3] = { unit.x, unit.y, unit.z };
         this->Quadrics[std::size_t(mesh.FacePoint(t, i, k))].AddPlane(n3, -glm::dot(unit, p0));
       }
+      // outward: face i lies opposite local vertex (i + 3) mod 4 of the (positive) cell
+      const int* f = OutwardFace[(i + 3) % 4];
+      realBoundary.push_back({ mesh.Tets().Vertex(t, f[0]), mesh.Tets().Vertex(t, f[1]),
+        mesh.Tets().Vertex(t, f[2]) });
     }
+  }
+  // the real boundary as a half-edge mesh (OpenMesh): feature lines and non-manifold places
+  {
+    BoundarySurfaceOptions bo;
+    bo.featureAngleDegrees = this->Options.featureAngleDegrees;
+    BoundarySurfaceResult surface;
+    st = AnalyzeBoundarySurface(mesh.Points(), realBoundary, bo, surface);
+    if (!st.HasResult())
+    {
+      return st;
+    }
+    this->Out.boundaryFaces = surface.numberOfTriangles;
+    this->Out.boundaryDefects = surface.Describe();
+    this->UseFeatures = this->Options.featureAngleDegrees < 180.0;
+    this->FeatureNeighbours.assign(std::size_t(np), {});
+    this->Irregular.assign(std::size_t(np), 0);
+    if (this->UseFeatures)
+    {
+      this->Out.featureEdges = Index(surface.featureEdges.size());
+      for (const auto& e : surface.featureEdges)
+      {
+        this->FeatureNeighbours[std::size_t(e[0])].push_back(e[1]);
+        this->FeatureNeighbours[std::size_t(e[1])].push_back(e[0]);
+      }
+      for (Index p : surface.irregularPoints)
+      {
+        this->Irregular[std::size_t(p)] = 1;
+      }
+    }
+    this->FoldCosine = this->Options.foldOverAngleDegrees >= 180.0
+      ? -1.0
+      : std::cos(this->Options.foldOverAngleDegrees * M_PI / 180.0);
   }
   // field quadrics: each real cell's linear function s = g . x + c as a hyperplane of
   // (x, s), in the normalised coordinates x / diagonal, s / range
@@ -1094,8 +1376,10 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   }
 
   // ---- collapses -------------------------------------------------------------------------------
-  const Index target = std::max<Index>(
-    0, Index(std::ceil(this->Options.targetFraction * double(this->Out.inputRealCells))));
+  const Index target = this->Options.targetCells >= 0
+    ? this->Options.targetCells
+    : std::max<Index>(
+        0, Index(std::ceil(this->Options.targetFraction * double(this->Out.inputRealCells))));
   const Index toRemove = std::max<Index>(1, this->Out.inputRealCells - target);
   // F6 collapses keep the hull vertex: without the F7 guard they can repeat forever; this bound
   // (far above what a run with the guard needs) ends such a loop

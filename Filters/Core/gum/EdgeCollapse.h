@@ -30,10 +30,23 @@
  *     F9 no disconnection (no isolated edge neighbour), F10 no new face connection (no actively
  *     isolated edge neighbour); a face without neighbour counts as "not of the same type" for F9
  *     and as "no neighbour" (so not actively isolating) for F10;
- *  6. optional error bounds: the interpolated scalar at every original point, evaluated in the
+ *  6. boundary-side tests on the real boundary surface (the faces between real and imaginary
+ *     cells or the outside), which is loaded into an OpenMesh half-edge mesh once at the start
+ *     (gum::AnalyzeBoundarySurface): its feature edges (dihedral angle above
+ *     featureAngleDegrees, and every non-manifold edge) are kept — a vertex on a feature line
+ *     only slides along a feature edge onto its neighbour, a feature corner or a non-manifold
+ *     point never moves, F6 never takes the real cells away from a feature vertex — and no real
+ *     boundary face around the merged vertex may turn its normal by more than
+ *     foldOverAngleDegrees (no fold-over). The hull is kept by test 3;
+ *  7. optional error bounds: the interpolated scalar at every original point, evaluated in the
  *     simplified mesh, stays within maxScalarError of its original value (checked exactly for
  *     the points inside the changed region at every collapse), and the quadric distance of the
  *     moved real-boundary vertex to the original boundary planes stays within maxBoundaryError.
+ *     The quadric distance (square root of the sum of squared distances to the planes of the
+ *     original real boundary faces merged into the vertex) bounds the distance of the vertex to
+ *     each of those planes; it is not a bound on the Hausdorff distance between the surfaces,
+ *     which the benchmark measures separately. A bound of 0 allows only collapses that keep the
+ *     real boundary in its planes (flat patches, straight feature lines).
  *
  * Order: a priority queue of edges by cost = geometric error + scalarWeight x field error.
  * Geometric error: square root of the Garland-Heckbert quadric of the original real-boundary face
@@ -44,10 +57,18 @@
  * the original field accumulated by earlier collapses. Both quadrics add up as vertices merge.
  * An edge is collapsed at its cheapest valid placement; a valid placement dearer than the edge's
  * queue position goes back into the queue at its own cost. Placement (F11): the edge midpoint
- * (the thesis's choice), an endpoint, or the cheapest valid of both endpoints and the midpoint.
+ * (the thesis's choice), an endpoint, the cheapest valid of both endpoints and the midpoint, or
+ * (Optimal) first the minimum of the summed quadrics (boundary planes / diagonal^2 + scalarWeight^2
+ * x field hyperplanes, with the scalar interpolated linearly along the edge; a tiny pull to the
+ * midpoint keeps empty quadrics well posed; discarded when farther than the edge's length from
+ * the midpoint), then the other three. Hull vertices never move, whatever the placement.
+ * The target is a number of real cells (targetCells) or a fraction of them (targetFraction);
+ * the error bounds stop the simplification earlier when they are reached first.
  *
  * Point data of a moved vertex is an average of original points (midpoint: the mean of the two
- * merged vertices' averages); the result lists those weights.
+ * merged vertices' averages; optimal: weighted by the projection of the new position onto the
+ * edge); the result lists those weights, and `steps` records every collapse (real cells left,
+ * cost, boundary error, the two vertices).
  */
 #ifndef gum_EdgeCollapse_h
 #define gum_EdgeCollapse_h
@@ -57,6 +78,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace gum
@@ -66,7 +88,8 @@ enum class VertexPlacement
 {
   Midpoint, ///< the edge's midpoint (thesis default)
   Endpoint, ///< one of the two vertices (the cheaper valid one): vertices keep their positions
-  Best      ///< the cheapest valid of midpoint and both endpoints
+  Best,     ///< the cheapest valid of midpoint and both endpoints
+  Optimal   ///< the minimum of the edge's quadric (boundary planes + scalar field), else Best
 };
 
 /// Type-based topology tests of §4.2.4 (bit flags).
@@ -81,6 +104,9 @@ struct EdgeCollapseOptions
 {
   /// Stop when at most this fraction of the real cells is left, in (0, 1]. Default 0.5.
   double targetFraction = 0.5;
+  /// Stop when at most this many real cells are left, >= 0; -1 (default): use targetFraction.
+  /// With an error bound and a target of 0 the simplification runs until the bound stops it.
+  Index targetCells = -1;
   /// Largest change of the interpolated scalar at any original point, in the scalar's unit,
   /// >= 0. Default: unbounded. Needs scalars.
   double maxScalarError = std::numeric_limits<double>::infinity();
@@ -97,6 +123,15 @@ struct EdgeCollapseOptions
   bool loopGuard = true;
   /// Bit set of TopologyTest; default F8 | F9 (keeps the real part's edge connectivity).
   unsigned topologyTests = NoNewConnections | NoDisconnections;
+  /// Boundary-side tests on the real boundary surface (gum::AnalyzeBoundarySurface, OpenMesh):
+  /// edges of the real boundary whose dihedral angle exceeds this (degrees, [0, 180]) are
+  /// feature edges, as are non-manifold ones. A feature vertex only slides along a feature edge
+  /// onto its neighbour; a corner (1 or 3+ feature edges) never moves. 180 turns it off.
+  /// Default 60.
+  double featureAngleDegrees = 60.0;
+  /// No fold-over: no real boundary face around the merged vertex may turn its normal by more
+  /// than this (degrees, (0, 180]); 180 turns it off. Default 90.
+  double foldOverAngleDegrees = 90.0;
   /// Also check combinatorially that each collapse re-tetrahedralizes its region (test 2 above).
   /// The renaming leaves the boundary of the region unchanged, so with test 1 this holds anyway;
   /// the check is a safeguard for debugging. Default off (it costs about a quarter of the time).
@@ -105,8 +140,11 @@ struct EdgeCollapseOptions
 
 struct EdgeCollapseStep
 {
-  Index realCells; ///< real cells after this collapse
-  double cost;     ///< cost of the collapsed edge
+  Index realCells;      ///< real cells after this collapse
+  double cost;          ///< cost of the collapsed edge
+  double boundaryError; ///< its quadric distance to the original boundary (relative)
+  Index kept;           ///< input point id of the vertex that stays (at its new position)
+  Index removed;        ///< input point id of the other (with F6: the hull vertex left behind)
 };
 
 struct EdgeCollapseResult
@@ -130,6 +168,12 @@ struct EdgeCollapseResult
   Index rejectedHull = 0;           ///< hull edges whose collapse would bend the hull
   Index rejectedLoopGuard = 0;      ///< F7
   Index rejectedTopology = 0;       ///< F8-F10
+  Index rejectedFeature = 0;        ///< would move a feature vertex off its feature line
+  Index rejectedFoldOver = 0;       ///< a real boundary face would turn too far
+  Index requeued = 0;               ///< valid, but dearer than queued: re-queued at its cost
+  Index featureEdges = 0;           ///< feature edges of the input's real boundary
+  Index boundaryFaces = 0;          ///< real boundary faces of the input
+  std::string boundaryDefects;      ///< non-manifold places of the real boundary (empty: none)
   Index rejectedError = 0;          ///< error bounds
   double maxScalarError = 0.0;      ///< largest scalar change at an original point (tracked)
   double maxBoundaryError = 0.0;    ///< largest accepted quadric distance (relative)

@@ -353,6 +353,52 @@ class TestEdgeCollapse(unittest.TestCase):
         self.assertEqual(flags.GetRange(), (0.0, 0.0), "real cells only")
         self.assertEqual(out.GetNumberOfCells(), f.GetNumberOfRealCells())
 
+    def test_target_count_optimal_placement_features_and_steps(self):
+        grid = self.convexified()
+        f, out, errors, _, _ = run_filter(gum.gumEdgeCollapse, grid, TargetNumberOfCells=1000,
+                                          VertexPlacement=gum.gumEdgeCollapse.OPTIMAL)
+        self.assertEqual(errors, [])
+        self.assertLessEqual(f.GetNumberOfRealCells(), 1000)
+        # the heat sink's fins and base have sharp edges: the OpenMesh boundary finds them
+        self.assertGreater(field(out, "gumNumberOfFeatureEdges"), 100)
+        self.assertGreater(field(out, "gumRejectedFeature"), 0)
+        steps = f.GetStepsOutput()
+        boundary = steps.GetColumnByName("BoundaryError")
+        self.assertIsNotNone(boundary)
+        self.assertEqual(boundary.GetNumberOfTuples(), f.GetNumberOfCollapses())
+        self.assertTrue(all(v > 0 for v in volumes(out)), "no inverted cell")
+        # the feature test off: the fins may be cut down, more collapses pass at the same target
+        g, _, errors, _, _ = run_filter(gum.gumEdgeCollapse, grid, TargetNumberOfCells=1000,
+                                        VertexPlacement=gum.gumEdgeCollapse.OPTIMAL,
+                                        FeatureAngle=180.0)
+        self.assertEqual(errors, [])
+        self.assertEqual(field(g.GetOutput(), "gumNumberOfFeatureEdges"), 0)
+        self.assertEqual(field(g.GetOutput(), "gumRejectedFeature"), 0)
+
+    def test_progress_and_abort(self):
+        grid = self.convexified(gum.gumMeshSource.TREFOIL_TUBE, 20000)
+        f = gum.gumEdgeCollapse()
+        f.SetInputData(grid)
+        f.SetTargetReduction(0.9)
+        seen = []
+        f.AddObserver(vtkCommand.ProgressEvent, lambda o, e: seen.append(o.GetProgress()))
+        f.Update()
+        self.assertGreater(len(seen), 3)
+        self.assertEqual(seen[-1], 1.0)
+        self.assertEqual(seen, sorted(seen))
+        g = gum.gumEdgeCollapse()
+        g.SetInputData(grid)
+        g.SetTargetReduction(0.9)
+
+        def stop(o, e):
+            if o.GetProgress() > 0.2:
+                o.SetAbortExecute(1)
+        g.AddObserver(vtkCommand.ProgressEvent, stop)
+        start = time.time()
+        g.Update()
+        self.assertLess(time.time() - start, 10)
+        self.assertEqual(g.GetOutput().GetNumberOfCells(), 0)
+
     def test_non_convex_input_is_an_error(self):
         grid = source(gum.gumMeshSource.TREFOIL_TUBE, 2000)
         f, out, errors, _, seconds = run_filter(gum.gumEdgeCollapse, grid)

@@ -45,4 +45,12 @@ props2 = gumMeshProperties(Input=collapse)
 props2.UpdatePipeline()
 assert field(props2, "gumIsConvex") == 1, "the simplified mesh keeps the hull"
 print("simplified: %d collapses, %d real cells left" % (collapses, real))
+# the documented defaults and the new properties reach the server
+assert collapse.FeatureAngle == 60.0 and collapse.FoldOverAngle == 90.0
+assert collapse.TargetNumberOfCells == -1
+optimal = gumEdgeCollapse(Input=conv, TargetNumberOfCells=800, VertexPlacement="Optimal (quadric)")
+optimal.UpdatePipeline()
+assert field(optimal, "gumNumberOfRealCells") <= 800, field(optimal, "gumNumberOfRealCells")
+assert field(optimal, "gumNumberOfFeatureEdges") > 100
+print("optimal placement: %d real cells" % field(optimal, "gumNumberOfRealCells"))
 print("OK")
