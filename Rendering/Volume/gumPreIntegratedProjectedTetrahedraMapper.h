@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumPreIntegratedProjectedTetrahedraMapper
+ * @brief Pre-integrated projected tetrahedra for tetrahedral vtkUnstructuredGrids: as fast as
+ * cell projection, as accurate as ray integration (Kraus 2003 §3.1, §3.3, §4.4; digest §1.7,
+ * §1.10, §1.14).
+ *
+ * Every visible tetrahedron is drawn as its front faces, back to front in the order of gum's
+ * visibility sort (gum::VisibilitySorter: MPVOC on convex or convexified meshes, MPVONCC
+ * otherwise); the pre-integrated colour and opacity of the segment each pixel's ray cuts out of
+ * the cell are composited (premultiplied, Eq. 2.6 / 3.1) in a float framebuffer, which is then
+ * blended over the scene.
+ *
+ * Modes:
+ *  - EXACT (default): each fragment computes its own ray (orthographic or perspective), its exit
+ *    from the cell by ray-plane intersection with the cell's face planes (thesis §3.3), and s_f,
+ *    s_b and l exactly from the cell's linear scalar function; the colour comes from the 3D
+ *    table C~, alpha(s_f, s_b, l) (Eq. 3.1, trilinear lookup);
+ *  - THESIS_PT: Shirley-Tuchman classification and decomposition of each projected cell
+ *    (computed on the CPU each frame) with (s_f, s_b, l) at the thick vertex, interpolated
+ *    linearly in screen space, and the same 3D table (thesis §3.1, Fig. 3.2);
+ *  - FAST_2D: exact s_f, s_b, l per fragment, but the 2D table at the average cell thickness
+ *    l_bar, linear in l (Eq. 3.2 in the corrected form of digest Appendix B, with clamping).
+ *
+ * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost,
+ * from a pre-integrated isosurface table (thesis §3.1.4, Fig. 3.6) with two-sided colours
+ * (SetIsoColor / SetIsoBackColor) and opacities; mixed with the volume exactly through an
+ * iso-stopped volume table (§3.1.5) unless IsoSurfacesOnly.
+ *
+ * Cyclic clusters of the sort (MPVOC / MPVONCC) are composited with Eq. 4.1 (attenuate, then
+ * add each cell attenuated by the cells in front of it; thesis §4.4) in an extra float buffer,
+ * so visibility cycles render correctly. Cells flagged in the cell array ImaginaryArrayName
+ * (convexified meshes, gumConvexify) are sorted but never drawn.
+ *
+ * What the scene does not need is skipped: cells whose scalar range is fully transparent (and
+ * contains no isovalue) are culled before sorting and drawing; the tables are rebuilt only when
+ * the transfer function (the volume property's MTime), the table sizes, the isovalues or the
+ * scalar range change; the sort is reused while the viewpoint and the data are unchanged; the
+ * geometry is uploaded once per data change and only the order (4 bytes per cell) when it
+ * changed. With LODBudget > 0 (ms) a frame predicted to take longer than the budget is drawn at
+ * a reduced resolution while the camera moves and refined to full resolution when it stops.
+ *
+ * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only. Bad
+ * input gets a vtkErrorMacro (no scalars, cell scalars only, non-tetrahedral cells) or a warning
+ * (empty mesh, NaN scalars: those cells are not drawn, zero-size viewport) and draws nothing.
+ *
+ * Lengths are world lengths: the volume's matrix (any affine one) is taken into account; the
+ * scalar opacity unit distance of the property is in world units (gumTransferFunctionAdapter,
+ * opacity o -> extinction -ln(1 - o) / unit distance).
+ *
+ * New() gives the OpenGL implementation (gumOpenGLPreIntegratedProjectedTetrahedraMapper,
+ * module gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot
+ * draw.
+ */
+#ifndef gumPreIntegratedProjectedTetrahedraMapper_h
+#define gumPreIntegratedProjectedTetrahedraMapper_h
+
+#include "gumRenderingVolumeModule.h"
+
+#include <vtkUnstructuredGridVolumeMapper.h>
+
+#include <memory>
+#include <string>
+
+class vtkFloatArray;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+struct gumPTFrame;
+
+class GUMRENDERINGVOLUME_EXPORT gumPreIntegratedProjectedTetrahedraMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static gumPreIntegratedProjectedTetrahedraMapper* New();
+  vtkTypeMacro(gumPreIntegratedProjectedTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Modes
+  {
+    EXACT = 0,
+    THESIS_PT = 1,
+    FAST_2D = 2
+  };
+
+  ///@{
+  /// EXACT (default), THESIS_PT or FAST_2D (see the class documentation).
+  vtkSetClampMacro(Mode, int, EXACT, FAST_2D);
+  vtkGetMacro(Mode, int);
+  void SetModeToExact() { this->SetMode(EXACT); }
+  void SetModeToThesisPT() { this->SetMode(THESIS_PT); }
+  void SetModeToFast2D() { this->SetMode(FAST_2D); }
+  /// "Exact", "ThesisPT" or "Fast2D".
+  const char* GetModeAsString();
+  ///@}
+
+  ///@{
+  /// Table nodes per scalar axis (s_f, s_b); [2, 1024], default 128.
+  vtkSetClampMacro(TableSize, int, 2, 1024);
+  vtkGetMacro(TableSize, int);
+  /// Table nodes along l (3D tables); [2, 1024], default 64.
+  vtkSetClampMacro(LengthTableSize, int, 2, 1024);
+  vtkGetMacro(LengthTableSize, int);
+  ///@}
+
+  ///@{
+  /// Isovalues (scalar units). Colours default to the colour transfer function at the
+  /// isovalue on both sides, opacity 1 (opaque).
+  void SetNumberOfIsoValues(int n);
+  int GetNumberOfIsoValues();
+  void SetIsoValue(int i, double value);
+  double GetIsoValue(int i);
+  /// Colour seen by rays running up the scalar (s_f < s_b), resp. down (the back side).
+  void SetIsoColor(int i, double r, double g, double b);
+  void SetIsoBackColor(int i, double r, double g, double b);
+  /// Opacity of isosurface i in [0, 1] (default 1).
+  void SetIsoOpacity(int i, double opacity);
+  /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  enum SortMethods
+  {
+    SORT_AUTO = -1,
+    SORT_MPVO_BFS = 0,
+    SORT_MPVO_DFS = 1,
+    SORT_MPVOC = 2,
+    SORT_MPVONC = 3,
+    SORT_MPVONCC = 4,
+    SORT_CENTROID = 5
+  };
+  ///@{
+  /// gum::SortMethod values, or SORT_AUTO (default): MPVOC on convex and convexified meshes,
+  /// MPVONCC otherwise.
+  vtkSetClampMacro(SortMethod, int, SORT_AUTO, SORT_CENTROID);
+  vtkGetMacro(SortMethod, int);
+  ///@}
+
+  ///@{
+  /// Level-of-detail budget in ms while the camera moves; 0 (default) = off.
+  vtkSetClampMacro(LODBudget, double, 0.0, 1e6);
+  vtkGetMacro(LODBudget, double);
+  ///@}
+
+  ///@{
+  /// Cell array flagging imaginary cells (nonzero), default "Imaginary": never drawn.
+  vtkSetStringMacro(ImaginaryArrayName);
+  vtkGetStringMacro(ImaginaryArrayName);
+  ///@}
+
+  ///@{
+  /// Statistics of the last frame.
+  vtkGetMacro(LastSortTime, double);  ///< seconds of the sort (0 when the order was reused)
+  vtkGetMacro(LastDrawTime, double);  ///< seconds of the GPU part (uploads, draw, composite)
+  vtkGetMacro(NumberOfSorts, int);    ///< sorts actually computed since creation
+  vtkGetMacro(NumberOfTableBuilds, int); ///< table builds since creation
+  vtkGetMacro(LastDrawnCells, vtkIdType);
+  vtkGetMacro(LastCulledCells, vtkIdType); ///< fully transparent cells skipped
+  vtkGetMacro(LastClusters, vtkIdType);    ///< cyclic clusters composited by Eq. 4.1
+  vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
+  vtkGetMacro(LastLODFactor, int);   ///< 1: full resolution; k: 1/k of it in x and y
+  ///@}
+
+  ///@{
+  /// Keep a float copy of the volume's own image (premultiplied RGBA over transparent black,
+  /// width * height tuples, row 0 at the bottom) after each render; default off. For tests.
+  vtkSetMacro(CaptureImage, bool);
+  vtkGetMacro(CaptureImage, bool);
+  vtkBooleanMacro(CaptureImage, bool);
+  vtkFloatArray* GetCapturedImage();
+  vtkGetVector2Macro(CapturedImageSize, int);
+  ///@}
+
+  /// The GL_RENDERER string of the last render ("" before the first).
+  const char* GetRendererString() { return this->RendererString.c_str(); }
+
+  ///@{
+  /// The table's scalar range and longest tabulated length (world units) of the last render
+  /// (for tests that rebuild the same table).
+  vtkGetVector2Macro(TableRange, double);
+  vtkGetMacro(TableLength, double);
+  ///@}
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  gumPreIntegratedProjectedTetrahedraMapper();
+  ~gumPreIntegratedProjectedTetrahedraMapper() override;
+
+  /**
+   * The device-free part of a frame: checks the input, rebuilds what changed (per-cell data,
+   * tables, cull, sort) and fills this->Frame. Returns false when there is nothing to draw
+   * (after reporting why).
+   */
+  bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
+
+  int Mode = EXACT;
+  int TableSize = 128;
+  int LengthTableSize = 64;
+  bool IsoSurfacesOnly = false;
+  int SortMethod = SORT_AUTO;
+  double LODBudget = 0.0;
+  char* ImaginaryArrayName = nullptr;
+
+  double LastSortTime = 0.0;
+  double LastDrawTime = 0.0;
+  int NumberOfSorts = 0;
+  int NumberOfTableBuilds = 0;
+  vtkIdType LastDrawnCells = 0;
+  vtkIdType LastCulledCells = 0;
+  vtkIdType LastClusters = 0;
+  int NumberOfGeometryUploads = 0;
+  int LastLODFactor = 1;
+  bool CaptureImage = false;
+  vtkFloatArray* CapturedImage = nullptr;
+  int CapturedImageSize[2] = { 0, 0 };
+  std::string RendererString;
+  double TableRange[2] = { 0.0, 1.0 };
+  double TableLength = 1.0;
+
+  std::unique_ptr<gumPTFrame> Frame;
+
+private:
+  gumPreIntegratedProjectedTetrahedraMapper(
+    const gumPreIntegratedProjectedTetrahedraMapper&) = delete;
+  void operator=(const gumPreIntegratedProjectedTetrahedraMapper&) = delete;
+};
+
+#endif

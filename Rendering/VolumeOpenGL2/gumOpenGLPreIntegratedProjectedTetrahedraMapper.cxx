@@ -1,0 +1,837 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumOpenGLPreIntegratedProjectedTetrahedraMapper.h"
+
+#include "gumPreIntegratedProjectedTetrahedraFrame.h"
+
+#include "gumPreIntegratedPTCompositeFS.h"
+#include "gumPreIntegratedPTFS.h"
+#include "gumPreIntegratedPTVS.h"
+#include "gumThesisPTFS.h"
+#include "gumThesisPTVS.h"
+
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureUnitManager.h>
+#include <vtkVolume.h>
+#include <vtk_glew.h>
+
+#include "gum/Parallel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(gumOpenGLPreIntegratedProjectedTetrahedraMapper);
+
+namespace
+{
+/// A buffer texture (TBO): a GL buffer viewed as a 1D texel array of one format.
+struct BufferTexture
+{
+  GLuint Buffer = 0;
+  GLuint Texture = 0;
+  void Upload(const void* data, std::size_t bytes, GLenum format)
+  {
+    if (!this->Buffer)
+    {
+      glGenBuffers(1, &this->Buffer);
+      glGenTextures(1, &this->Texture);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, this->Buffer);
+    // at least one texel so that the texture is complete
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<std::size_t>(bytes, 16)), nullptr,
+      GL_STATIC_DRAW);
+    if (bytes)
+    {
+      glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(bytes), data);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, this->Buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+  }
+  void Release()
+  {
+    if (this->Buffer)
+    {
+      glDeleteTextures(1, &this->Texture);
+      glDeleteBuffers(1, &this->Buffer);
+    }
+    this->Buffer = this->Texture = 0;
+  }
+};
+
+/// A colour (RGBA32F) target with an optional depth attachment.
+struct Target
+{
+  GLuint Framebuffer = 0;
+  GLuint Color = 0;
+  GLuint Depth = 0; ///< texture (scene depth copy) or renderbuffer (cluster pass)
+  bool DepthIsTexture = false;
+  int Width = 0;
+  int Height = 0;
+  GLenum DepthFormat = 0;
+  void Release()
+  {
+    if (this->Framebuffer)
+    {
+      glDeleteFramebuffers(1, &this->Framebuffer);
+    }
+    if (this->Color)
+    {
+      glDeleteTextures(1, &this->Color);
+    }
+    if (this->Depth)
+    {
+      if (this->DepthIsTexture)
+      {
+        glDeleteTextures(1, &this->Depth);
+      }
+      else
+      {
+        glDeleteRenderbuffers(1, &this->Depth);
+      }
+    }
+    *this = Target();
+  }
+};
+
+GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, GLenum filter)
+{
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+/// The depth format of the read framebuffer's depth buffer (to blit into a matching one).
+bool QueryDepthFormat(GLint readFramebuffer, GLenum& internal, GLenum& format, GLenum& type,
+  GLenum& attachment)
+{
+  const GLenum which = readFramebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  GLint objectType = GL_NONE;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
+  if (objectType == GL_NONE)
+  {
+    return false;
+  }
+  GLint bits = 0, stencil = 0, component = GL_UNSIGNED_NORMALIZED;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &component);
+  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER,
+    readFramebuffer == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT,
+    GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+  glGetError(); // the stencil query fails harmlessly where there is no stencil attachment
+  if (stencil > 0 && bits == 32)
+  {
+    internal = GL_DEPTH32F_STENCIL8;
+    format = GL_DEPTH_STENCIL;
+    type = GL_FLOAT_32_UNSIGNED_INT_24_8_REV;
+    attachment = GL_DEPTH_STENCIL_ATTACHMENT;
+  }
+  else if (stencil > 0)
+  {
+    internal = GL_DEPTH24_STENCIL8;
+    format = GL_DEPTH_STENCIL;
+    type = GL_UNSIGNED_INT_24_8;
+    attachment = GL_DEPTH_STENCIL_ATTACHMENT;
+  }
+  else
+  {
+    format = GL_DEPTH_COMPONENT;
+    attachment = GL_DEPTH_ATTACHMENT;
+    if (component == GL_FLOAT)
+    {
+      internal = GL_DEPTH_COMPONENT32F;
+      type = GL_FLOAT;
+    }
+    else if (bits >= 32)
+    {
+      internal = GL_DEPTH_COMPONENT32;
+      type = GL_UNSIGNED_INT;
+    }
+    else if (bits >= 24)
+    {
+      internal = GL_DEPTH_COMPONENT24;
+      type = GL_UNSIGNED_INT;
+    }
+    else
+    {
+      internal = GL_DEPTH_COMPONENT16;
+      type = GL_UNSIGNED_SHORT;
+    }
+  }
+  return true;
+}
+
+void Transpose(const double m[16], float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[4 * c + r] = float(m[4 * r + c]);
+    }
+  }
+}
+} // namespace
+
+struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
+{
+  vtkOpenGLRenderWindow* Context = nullptr;
+  BufferTexture Order, Triangles, Points, Planes, Functions;
+  GLuint VolumeTable = 0, IsoTable = 0;
+  Target Scene;   ///< depth copy of the scene (texture)
+  Target Accum;   ///< the volume's float image
+  Target Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
+  vtkOpenGLVertexArrayObject* VAO = nullptr;
+  vtkOpenGLQuadHelper* Quad = nullptr;
+  // THESIS_PT: per-frame vertices (position xyz, s_f, s_b, l)
+  GLuint ThesisBuffer = 0;
+  vtkOpenGLVertexArrayObject* ThesisVAO = nullptr;
+  std::vector<float> ThesisVertices;
+  std::uint64_t GeometryVersion = ~std::uint64_t(0);
+  std::uint64_t TableVersion = ~std::uint64_t(0);
+  std::uint64_t OrderVersion = ~std::uint64_t(0);
+  double LastFullDrawSeconds = 0.0;
+  bool WarnedBlit = false;
+  bool WarnedCluster = false;
+
+  void Release()
+  {
+    if (!this->Context)
+    {
+      return;
+    }
+    this->Context->MakeCurrent();
+    this->Order.Release();
+    this->Triangles.Release();
+    this->Points.Release();
+    this->Planes.Release();
+    this->Functions.Release();
+    if (this->VolumeTable)
+    {
+      glDeleteTextures(1, &this->VolumeTable);
+    }
+    if (this->IsoTable)
+    {
+      glDeleteTextures(1, &this->IsoTable);
+    }
+    this->VolumeTable = this->IsoTable = 0;
+    this->Scene.Release();
+    this->Accum.Release();
+    this->Cluster.Release();
+    if (this->ThesisBuffer)
+    {
+      glDeleteBuffers(1, &this->ThesisBuffer);
+      this->ThesisBuffer = 0;
+    }
+    if (this->VAO)
+    {
+      this->VAO->ReleaseGraphicsResources();
+      this->VAO->Delete();
+      this->VAO = nullptr;
+    }
+    if (this->ThesisVAO)
+    {
+      this->ThesisVAO->ReleaseGraphicsResources();
+      this->ThesisVAO->Delete();
+      this->ThesisVAO = nullptr;
+    }
+    delete this->Quad;
+    this->Quad = nullptr;
+    this->GeometryVersion = this->TableVersion = this->OrderVersion = ~std::uint64_t(0);
+    this->Context = nullptr;
+  }
+};
+
+gumOpenGLPreIntegratedProjectedTetrahedraMapper::gumOpenGLPreIntegratedProjectedTetrahedraMapper()
+  : GL(new GLResources)
+{
+}
+
+gumOpenGLPreIntegratedProjectedTetrahedraMapper::~gumOpenGLPreIntegratedProjectedTetrahedraMapper()
+{
+  this->GL->Release();
+}
+
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->GL->Context && (!window || window == this->GL->Context))
+  {
+    this->GL->Release();
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+namespace
+{
+GLuint UploadTable(GLuint texture, const gum::PreIntegrationTable& table)
+{
+  if (!texture)
+  {
+    glGenTextures(1, &texture);
+  }
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const int n = std::max(1, table.ScalarResolution());
+  const int nl = std::max(1, table.LengthResolution());
+  const float zero[4] = { 0, 0, 0, 0 };
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, table.IsEmpty() ? 1 : n, table.IsEmpty() ? 1 : n,
+    table.IsEmpty() ? 1 : nl, 0, GL_RGBA, GL_FLOAT,
+    table.IsEmpty() ? zero : table.GetData().data());
+  glBindTexture(GL_TEXTURE_3D, 0);
+  return texture;
+}
+
+/// (Re)creates a colour target of w x h; with depth: a renderbuffer DEPTH_COMPONENT32F.
+void EnsureColorTarget(Target& t, int w, int h, bool depth)
+{
+  if (t.Framebuffer && t.Width == w && t.Height == h)
+  {
+    return;
+  }
+  t.Release();
+  glGenFramebuffers(1, &t.Framebuffer);
+  t.Color = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_LINEAR);
+  if (depth)
+  {
+    glGenRenderbuffers(1, &t.Depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.Depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  }
+  t.Width = w;
+  t.Height = h;
+}
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  using Clock = std::chrono::steady_clock;
+  if (!this->PrepareFrame(ren, vol))
+  {
+    this->CapturedImageSize[0] = this->CapturedImageSize[1] = 0;
+    return;
+  }
+  const auto start = Clock::now();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("an OpenGL render window is required");
+    return;
+  }
+  GLResources& G = *this->GL;
+  gumPTFrame& F = *this->Frame;
+  if (G.Context && G.Context != renWin)
+  {
+    G.Release();
+  }
+  G.Context = renWin;
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLClearErrorMacro();
+  if (this->RendererString.empty())
+  {
+    const GLubyte* r = glGetString(GL_RENDERER);
+    const GLubyte* v = glGetString(GL_VERSION);
+    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
+      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+  }
+
+  int w = 0, h = 0, lx = 0, ly = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
+  if (w <= 0 || h <= 0)
+  {
+    vtkWarningMacro("the viewport has zero size: nothing to draw");
+    return;
+  }
+
+  // ---- uploads of what changed ------------------------------------------------------------
+  if (G.GeometryVersion != F.GeometryVersion)
+  {
+    const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
+    G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
+    G.Triangles.Upload(g.triangles.data(), g.triangles.size() * sizeof(std::int32_t), GL_RGBA32I);
+    G.Planes.Upload(g.planes.data(), g.planes.size() * sizeof(float), GL_RGBA32F);
+    G.Functions.Upload(g.functions.data(), g.functions.size() * sizeof(float), GL_RGBA32F);
+    G.GeometryVersion = F.GeometryVersion;
+    ++this->NumberOfGeometryUploads;
+  }
+  if (G.TableVersion != F.TableVersion)
+  {
+    G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
+    G.IsoTable = UploadTable(G.IsoTable, F.Iso);
+    G.TableVersion = F.TableVersion;
+  }
+  if (G.OrderVersion != F.OrderVersion)
+  {
+    G.Order.Upload(F.Order.data(), F.Order.size() * sizeof(std::int32_t), GL_R32I);
+    G.OrderVersion = F.OrderVersion;
+  }
+  if (!G.VAO)
+  {
+    G.VAO = vtkOpenGLVertexArrayObject::New();
+  }
+
+  // ---- level of detail --------------------------------------------------------------------
+  GLint sourceFramebuffer = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sourceFramebuffer);
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples); // of the draw framebuffer: the source
+  int lod = 1;
+  if (this->LODBudget > 0.0 && F.CameraMoved && samples <= 1 &&
+    G.LastFullDrawSeconds * 1000.0 > this->LODBudget)
+  {
+    lod = int(std::ceil(std::sqrt(G.LastFullDrawSeconds * 1000.0 / this->LODBudget)));
+    lod = std::max(1, std::min(lod, 8));
+  }
+  this->LastLODFactor = lod;
+  const int W = std::max(1, (w + lod - 1) / lod);
+  const int H = std::max(1, (h + lod - 1) / lod);
+
+  // ---- state we change, restored at the end -----------------------------------------------
+  vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable sDepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable sScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate sBlendFunc(ostate);
+  vtkOpenGLState::ScopedglViewport sViewport(ostate);
+  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+  vtkOpenGLState::ScopedglDepthFunc sDepthFunc(ostate);
+  vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
+  vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
+  ostate->PushFramebufferBindings();
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+
+  // ---- 1. the scene's depth ---------------------------------------------------------------
+  bool sceneDepth = false;
+  {
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(sourceFramebuffer));
+    GLenum internal = 0, format = 0, type = 0, attachment = 0;
+    if (QueryDepthFormat(sourceFramebuffer, internal, format, type, attachment))
+    {
+      if (!G.Scene.Framebuffer || G.Scene.Width != W || G.Scene.Height != H ||
+        G.Scene.DepthFormat != internal)
+      {
+        G.Scene.Release();
+        glGenFramebuffers(1, &G.Scene.Framebuffer);
+        G.Scene.Depth = MakeTexture2D(internal, W, H, format, type, GL_NEAREST);
+        G.Scene.DepthIsTexture = true;
+        G.Scene.DepthFormat = internal;
+        G.Scene.Width = W;
+        G.Scene.Height = H;
+        ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Scene.Framebuffer);
+        glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, G.Scene.Depth, 0);
+        ostate->vtkglDrawBuffer(GL_NONE);
+      }
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Scene.Framebuffer);
+      while (glGetError() != GL_NO_ERROR)
+      {
+      }
+      glBlitFramebuffer(lx, ly, lx + w, ly + h, 0, 0, W, H,
+        GL_DEPTH_BUFFER_BIT | (format == GL_DEPTH_STENCIL ? GL_STENCIL_BUFFER_BIT : 0),
+        GL_NEAREST);
+      sceneDepth = glGetError() == GL_NO_ERROR &&
+        glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    if (!sceneDepth && !G.WarnedBlit)
+    {
+      vtkWarningMacro("cannot copy the scene's depth buffer: the volume is not clipped by "
+                      "opaque geometry");
+      G.WarnedBlit = true;
+    }
+  }
+
+  // ---- 2. the float image -----------------------------------------------------------------
+  EnsureColorTarget(G.Accum, W, H, false);
+  bool hasSmallCluster = false;
+  for (const auto& cluster : F.Clusters)
+  {
+    hasSmallCluster = hasSmallCluster || cluster[1] <= this->MaximumClusterSize;
+  }
+  if (hasSmallCluster && this->Mode != THESIS_PT)
+  {
+    EnsureColorTarget(G.Cluster, W, H, true);
+  }
+  if (!G.Quad)
+  {
+    G.Quad = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
+  }
+  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.Framebuffer);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.Color, 0);
+  ostate->vtkglViewport(0, 0, W, H);
+  ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglEnable(GL_CULL_FACE);
+  ostate->vtkglCullFace(GL_BACK);
+
+  // matrices: shifted data coordinates -> clip, and back
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* worldToClip =
+    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  double shift[16] = { 1, 0, 0, F.Geometry.origin.x, 0, 1, 0, F.Geometry.origin.y, 0, 0, 1,
+    F.Geometry.origin.z, 0, 0, 0, 1 };
+  double modelShift[16], mcdc[16], dcmc[16];
+  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, modelShift);
+  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
+  vtkMatrix4x4::Invert(mcdc, dcmc);
+  float mcdcF[16], dcmcF[16];
+  Transpose(mcdc, mcdcF);
+  Transpose(dcmc, dcmcF);
+  float linear[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear[3 * c + r] = float(F.ModelToWorld[4 * r + c]); // column-major
+    }
+  }
+  const double det3 = F.ModelToWorld[0] * (F.ModelToWorld[5] * F.ModelToWorld[10] -
+                                            F.ModelToWorld[6] * F.ModelToWorld[9]) -
+    F.ModelToWorld[1] * (F.ModelToWorld[4] * F.ModelToWorld[10] -
+                          F.ModelToWorld[6] * F.ModelToWorld[8]) +
+    F.ModelToWorld[2] * (F.ModelToWorld[4] * F.ModelToWorld[9] -
+                          F.ModelToWorld[5] * F.ModelToWorld[8]);
+  glFrontFace(det3 < 0.0 ? GL_CW : GL_CCW);
+
+  // texture units: every sampler gets its own unit
+  vtkTextureUnitManager* units = renWin->GetTextureUnitManager();
+  std::vector<int> allocated;
+  auto bind = [&](GLenum target, GLuint texture) {
+    const int u = units->Allocate();
+    allocated.push_back(u);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(target, texture);
+    return u;
+  };
+  const bool thesis = this->Mode == THESIS_PT;
+  vtkShaderProgram* program = thesis
+    ? renWin->GetShaderCache()->ReadyShaderProgram(gumThesisPTVS, gumThesisPTFS, "")
+    : renWin->GetShaderCache()->ReadyShaderProgram(gumPreIntegratedPTVS, gumPreIntegratedPTFS, "");
+  if (!program)
+  {
+    vtkErrorMacro("cannot compile the projected-tetrahedra shaders");
+    ostate->PopFramebufferBindings();
+    return;
+  }
+  const int uOrder = bind(GL_TEXTURE_BUFFER, G.Order.Texture);
+  const int uTriangles = bind(GL_TEXTURE_BUFFER, G.Triangles.Texture);
+  const int uPoints = bind(GL_TEXTURE_BUFFER, G.Points.Texture);
+  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.Texture);
+  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.Texture);
+  const int uVolume = bind(GL_TEXTURE_3D, G.VolumeTable);
+  const int uIso = bind(GL_TEXTURE_3D, G.IsoTable);
+  const int uDepth = bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.Depth : 0);
+  const int uCluster = bind(GL_TEXTURE_2D, G.Cluster.Color);
+  if (!thesis)
+  {
+    program->SetUniformi("order", uOrder);
+    program->SetUniformi("triangles", uTriangles);
+    program->SetUniformi("points", uPoints);
+    program->SetUniformi("planes", uPlanes);
+    program->SetUniformi("functions", uFunctions);
+  }
+  program->SetUniformi("volumeTable", uVolume);
+  program->SetUniformi("isoTable", uIso);
+  program->SetUniformi("sceneDepth", uDepth);
+  program->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
+  program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
+  program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
+  program->SetUniformMatrix3x3("modelToWorld", linear);
+  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
+  program->SetUniform4f("fragToNDC", fragToNDC);
+  program->SetUniformi("perspective", F.Parallel ? 0 : 1);
+  const float eye[3] = { float(F.Eye[0]), float(F.Eye[1]), float(F.Eye[2]) };
+  const float dir[3] = { float(F.Direction[0]), float(F.Direction[1]), float(F.Direction[2]) };
+  program->SetUniform3f("eyeMC", eye);
+  program->SetUniform3f("directionMC", dir);
+  const int n = std::max(1, F.HasVolume ? F.Volume.ScalarResolution() : F.Iso.ScalarResolution());
+  const double smin = this->TableRange[0], smax = this->TableRange[1];
+  const double su = double(n - 1) / ((smax - smin) * double(n));
+  const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
+  program->SetUniform2f("scalarToTexture", s2t);
+  const int nl = std::max(1, F.Volume.LengthResolution());
+  const double lu = double(nl - 1) / (std::max(this->TableLength, 1e-30) * double(nl));
+  const float l2t[2] = { float(lu), float(0.5 / nl) };
+  program->SetUniform2f("lengthToTexture", l2t);
+  program->SetUniformf("inverseMeanLength", float(1.0 / std::max(this->TableLength, 1e-30)));
+  program->SetUniformi("volumeMode", !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1));
+  program->SetUniformi("useIso", F.Iso.IsEmpty() ? 0 : 1);
+
+  // ---- draw, cluster by cluster -----------------------------------------------------------
+  const std::int64_t cells = std::int64_t(F.Order.size());
+  auto drawSlots = [&](std::int64_t begin, std::int64_t end) {
+    if (end > begin)
+    {
+      glDrawArrays(GL_TRIANGLES, GLint(12 * begin), GLsizei(12 * (end - begin)));
+    }
+  };
+  if (thesis)
+  {
+    // THESIS_PT: the decomposition is computed on the CPU for this view (slots in order)
+    const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
+    double wc[16];
+    vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, wc);
+    std::vector<std::int64_t> offsets(std::size_t(cells) + 1, 0);
+    G.ThesisVertices.resize(std::size_t(cells) * 12 * 6);
+    std::vector<std::uint8_t> count(std::size_t(cells), 0);
+    const double lscale = F.LengthScale;
+    gum::ParallelFor(cells, [&](std::int64_t b, std::int64_t e) {
+      for (std::int64_t k = b; k < e; ++k)
+      {
+        const std::int32_t cell = F.Order[std::size_t(k)];
+        std::array<gum::ProjectedVertex, 4> v;
+        double clipW[4];
+        // face 0's three points, and the one of face 1 not in face 0
+        std::int32_t ids4[4] = { g.triangles[12 * cell], g.triangles[12 * cell + 1],
+          g.triangles[12 * cell + 2], g.triangles[12 * cell + 3] };
+        for (int j = 0; j < 3; ++j)
+        {
+          const std::int32_t q = g.triangles[12 * cell + 3 + j];
+          if (q != ids4[0] && q != ids4[1] && q != ids4[2])
+          {
+            ids4[3] = q;
+          }
+        }
+        for (int i = 0; i < 4; ++i)
+        {
+          const float* p = g.points.data() + 4 * ids4[i];
+          const double x[4] = { p[0], p[1], p[2], 1.0 };
+          double c[4] = { 0, 0, 0, 0 };
+          for (int r = 0; r < 4; ++r)
+          {
+            c[r] = wc[4 * r] * x[0] + wc[4 * r + 1] * x[1] + wc[4 * r + 2] * x[2] + wc[4 * r + 3];
+          }
+          clipW[i] = c[3];
+          v[i].screen = { c[0] / c[3], c[1] / c[3] };
+          v[i].world = { x[0], x[1], x[2] };
+          v[i].depth = c[2] / c[3];
+          v[i].scalar = p[3];
+        }
+        gum::ShirleyTuchmanDecomposition d = gum::ClassifyProjectedTetrahedron(v);
+        float* out = G.ThesisVertices.data() + std::size_t(k) * 72;
+        int emitted = 0;
+        if (d.profileClass != 0 && clipW[0] > 0 && clipW[1] > 0 && clipW[2] > 0 && clipW[3] > 0)
+        {
+          for (int t = 0; t < d.silhouetteSize; ++t)
+          {
+            const int a = d.silhouette[std::size_t(t)];
+            const int bIdx = d.silhouette[std::size_t((t + 1) % d.silhouetteSize)];
+            const double pts[3][6] = {
+              { d.thickScreen.x, d.thickScreen.y, d.thickDepth, d.thickFront, d.thickBack,
+                d.thickLength * lscale },
+              { v[a].screen.x, v[a].screen.y, v[a].depth, v[a].scalar, v[a].scalar, 0.0 },
+              { v[bIdx].screen.x, v[bIdx].screen.y, v[bIdx].depth, v[bIdx].scalar,
+                v[bIdx].scalar, 0.0 }
+            };
+            // wind every triangle counter-clockwise (culling is off for this mode)
+            for (int j = 0; j < 3; ++j)
+            {
+              for (int q = 0; q < 6; ++q)
+              {
+                out[18 * t + 6 * j + q] = float(pts[j][q]);
+              }
+            }
+            ++emitted;
+          }
+        }
+        count[std::size_t(k)] = std::uint8_t(emitted);
+      }
+    });
+    // compact: triangles of slot k stay at 12 k vertices; unused ones are degenerate
+    for (std::int64_t k = 0; k < cells; ++k)
+    {
+      for (int t = count[std::size_t(k)]; t < 4; ++t)
+      {
+        std::fill_n(G.ThesisVertices.data() + std::size_t(k) * 72 + 18 * t, 18, 0.0f);
+      }
+    }
+    if (!G.ThesisBuffer)
+    {
+      glGenBuffers(1, &G.ThesisBuffer);
+    }
+    if (!G.ThesisVAO)
+    {
+      G.ThesisVAO = vtkOpenGLVertexArrayObject::New();
+    }
+    G.ThesisVAO->Bind();
+    glBindBuffer(GL_ARRAY_BUFFER, G.ThesisBuffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(G.ThesisVertices.size() * sizeof(float)),
+      G.ThesisVertices.data(), GL_STREAM_DRAW);
+    const GLint aPos = glGetAttribLocation(program->GetHandle(), "vertexNDC");
+    const GLint aVal = glGetAttribLocation(program->GetHandle(), "segmentIn");
+    if (aPos >= 0)
+    {
+      glEnableVertexAttribArray(GLuint(aPos));
+      glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+    }
+    if (aVal >= 0)
+    {
+      glEnableVertexAttribArray(GLuint(aVal));
+      glVertexAttribPointer(GLuint(aVal), 3, GL_FLOAT, GL_FALSE, 24,
+        reinterpret_cast<const void*>(12));
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    ostate->vtkglDisable(GL_CULL_FACE);
+  }
+  else
+  {
+    G.VAO->Bind();
+  }
+  std::int64_t done = 0;
+  for (const auto& cluster : F.Clusters)
+  {
+    const std::int64_t begin = cluster[0], size = cluster[1];
+    if (size > this->MaximumClusterSize || thesis)
+    {
+      if (!G.WarnedCluster && !thesis)
+      {
+        vtkWarningMacro("a visibility cycle of " << size << " cells is larger than "
+          << this->MaximumClusterSize << " (MaximumClusterSize): drawn in the sort's order");
+        G.WarnedCluster = true;
+      }
+      continue;
+    }
+    drawSlots(done, begin);
+    // Eq. 4.1, first term: attenuate what is behind by every cell of the cluster
+    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+    drawSlots(begin, begin + size);
+    // second term: each cell, attenuated by the cells in front of it, added
+    for (std::int64_t i = 0; i < size; ++i)
+    {
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Cluster.Framebuffer);
+      glFramebufferTexture2D(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Cluster.Color, 0);
+      glFramebufferRenderbuffer(
+        GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.Cluster.Depth);
+      ostate->vtkglDepthMask(GL_TRUE);
+      ostate->vtkglClearDepth(1.0);
+      ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      ostate->vtkglEnable(GL_DEPTH_TEST);
+      ostate->vtkglDepthFunc(GL_LESS);
+      ostate->vtkglDisable(GL_BLEND);
+      drawSlots(begin + i, begin + i + 1);
+      ostate->vtkglDepthMask(GL_FALSE);
+      ostate->vtkglEnable(GL_BLEND);
+      ostate->vtkglBlendFuncSeparate(
+        GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+      drawSlots(begin, begin + i);
+      drawSlots(begin + i + 1, begin + size);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      // add into the image
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.Framebuffer);
+      ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
+      G.Quad->Program->SetUniformi("image", uCluster);
+      ostate->vtkglDisable(GL_CULL_FACE);
+      G.Quad->Render();
+      ostate->vtkglEnable(GL_CULL_FACE);
+      renWin->GetShaderCache()->ReadyShaderProgram(program);
+      G.VAO->Bind();
+    }
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    done = begin + size;
+  }
+  drawSlots(done, cells);
+  if (thesis)
+  {
+    G.ThesisVAO->Release();
+  }
+  else
+  {
+    G.VAO->Release();
+  }
+  glFrontFace(GL_CCW);
+
+  // ---- capture (tests) --------------------------------------------------------------------
+  if (this->CaptureImage)
+  {
+    if (!this->CapturedImage)
+    {
+      this->CapturedImage = vtkFloatArray::New();
+      this->CapturedImage->SetName("gumRGBA");
+    }
+    this->CapturedImage->SetNumberOfComponents(4);
+    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.Framebuffer);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+    ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
+    this->CapturedImageSize[0] = W;
+    this->CapturedImageSize[1] = H;
+  }
+
+  // ---- 4. over the scene ------------------------------------------------------------------
+  ostate->PopFramebufferBindings();
+  ostate->vtkglViewport(lx, ly, w, h);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
+  const int uImage = bind(GL_TEXTURE_2D, G.Accum.Color);
+  G.Quad->Program->SetUniformi("image", uImage);
+  G.Quad->Render();
+
+  for (int u : allocated)
+  {
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_3D, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    units->Free(u);
+  }
+  ostate->vtkglActiveTexture(GL_TEXTURE0);
+  if (this->LODBudget > 0.0 || this->GetDebug())
+  {
+    glFinish();
+  }
+  vtkOpenGLCheckErrorMacro("failed after rendering the pre-integrated tetrahedra");
+  this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  if (lod == 1)
+  {
+    G.LastFullDrawSeconds = this->LastDrawTime;
+  }
+  vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << this->LastDrawnCells
+                << " cells, " << this->LastCulledCells << " culled, " << this->LastClusters
+                << " clusters, sort " << this->LastSortTime << " s, draw " << this->LastDrawTime
+                << " s, LOD " << lod);
+}
+
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumClusterSize: " << this->MaximumClusterSize << "\n";
+}

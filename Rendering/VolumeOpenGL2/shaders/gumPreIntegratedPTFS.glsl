@@ -1,0 +1,99 @@
+//VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
+// gum pre-integrated projected tetrahedra, exact per-fragment mode: fragment shader.
+// The fragment lies on the face its ray enters through (back faces are culled). The exit is the
+// nearest of the other faces' planes along the ray (thesis §3.3, Fig. 3.14); s_f, s_b come from
+// the cell's linear function, l is converted to world length, the ray is clipped at the depth of
+// the opaque geometry already drawn, and the segment's premultiplied colour and opacity are
+// looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
+// isosurface table when isovalues are set (§3.1.4-3.1.5).
+in vec3 positionMC;
+flat in vec4 plane0;
+flat in vec4 plane1;
+flat in vec4 plane2;
+flat in vec4 plane3;
+flat in vec4 linearFunction;
+flat in vec2 scalarRange;
+flat in int entryFace;
+
+uniform int perspective;       // 1: rays from eyeMC; 0: parallel rays along directionMC
+uniform vec3 eyeMC;
+uniform vec3 directionMC;
+uniform mat3 modelToWorld;     // linear part of the volume's matrix (world lengths)
+uniform sampler3D volumeTable; // RGBA: premultiplied colour, opacity
+uniform sampler3D isoTable;    // RGBA of the isosurfaces crossed (depth 1)
+uniform int volumeMode;        // 0: none, 1: 3D table (Eq. 3.1), 2: 2D linear in l (Eq. 3.2)
+uniform int useIso;
+uniform vec2 scalarToTexture;  // u = s * x + y (node-centred)
+uniform vec2 lengthToTexture;  // w = l * x + y (3D tables)
+uniform float inverseMeanLength; // 1 / l_bar (2D table)
+uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this framebuffer
+uniform int useSceneDepth;
+uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
+uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
+
+//VTK::Output::Dec
+
+float exitDistance(vec4 plane, vec3 p, vec3 r, float best)
+{
+  float den = dot(plane.xyz, r);
+  return den > 0.0 ? min(best, (plane.w - dot(plane.xyz, p)) / den) : best;
+}
+
+void main()
+{
+  vec3 p = positionMC;
+  vec3 r = perspective != 0 ? normalize(p - eyeMC) : directionMC;
+  vec4 face = entryFace == 0 ? plane0 : (entryFace == 1 ? plane1 : (entryFace == 2 ? plane2 : plane3));
+  if (dot(face.xyz, r) >= 0.0)
+  {
+    discard; // not an entry face (culling disagreed with the ray: edge-on)
+  }
+  float t = 3.0e38;
+  t = exitDistance(plane0, p, r, t);
+  t = exitDistance(plane1, p, r, t);
+  t = exitDistance(plane2, p, r, t);
+  t = exitDistance(plane3, p, r, t);
+  float l = t < 1.0e38 ? max(t, 0.0) : 0.0;
+  if (useSceneDepth != 0)
+  {
+    float z = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+    if (z < 1.0)
+    {
+      vec4 q = DCMCMatrix * vec4(gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw, 2.0 * z - 1.0, 1.0);
+      float tq = dot(q.xyz / q.w - p, r);
+      if (tq <= 0.0)
+      {
+        discard; // the cell is behind the opaque surface here
+      }
+      l = min(l, tq);
+    }
+  }
+  float sf = clamp(dot(linearFunction.xyz, p) + linearFunction.w, scalarRange.x, scalarRange.y);
+  float sb = clamp(dot(linearFunction.xyz, p + l * r) + linearFunction.w, scalarRange.x,
+    scalarRange.y);
+  float lw = l * length(modelToWorld * r);
+  vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
+  vec4 color = vec4(0.0);
+  if (volumeMode == 1)
+  {
+    color = texture(volumeTable, vec3(uv, lw * lengthToTexture.x + lengthToTexture.y));
+  }
+  else if (volumeMode == 2)
+  {
+    vec4 c2 = texture(volumeTable, vec3(uv, 0.5));
+    float f = lw * inverseMeanLength;
+    if (f * c2.a > 1.0)
+    {
+      f = 1.0 / c2.a; // clamp: keeps colour / opacity, opacity 1
+    }
+    color = f * c2;
+  }
+  if (useIso != 0)
+  {
+    // the volume in front of the first isosurface (iso-stopped table), then the isosurfaces
+    vec4 iso = texture(isoTable, vec3(uv, 0.5));
+    color = color + (1.0 - color.a) * iso;
+  }
+  gl_FragData[0] = color;
+}
