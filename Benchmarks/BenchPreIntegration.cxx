@@ -8,6 +8,11 @@
 //                  l uniform in the method's length range); the exact value is
 //                  gum::IntegrateSegment (adaptive Gauss-Kronrod, error < 1e-12)
 //   updated        fraction of the entries a local update recomputed (1 for builds)
+//   threads        threads used
+//   edit_width     local updates: width of the edited sub-range (fraction of the scalar range)
+//   rebuild_seconds local updates: median full build of the edited table, timed alongside
+//   cpu_seconds    median process CPU time of the build or update (all threads)
+//   rebuild_cpu_seconds  local updates: the same for the full build
 // Transfer functions (a vtkVolumeProperty converted by gumTransferFunctionAdapter with VTK's
 // unstructured-grid convention tau = o / u, so both libraries integrate the same function):
 //   smooth  six opacity nodes, five colours, optical depth up to 4 over the longest segment
@@ -44,6 +49,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <random>
 #include <string>
@@ -69,22 +75,29 @@ struct Error
   double rms = 0.0;
 };
 
-/// Median seconds of `repeats` runs, or of one when a run takes more than a second.
+/// Process CPU seconds (all threads) of the last Time() call: the median over its runs. Less
+/// sensitive than wall-clock time to other work on a shared machine; printed with each row.
+double LastCpuSeconds = 0.0;
+
+/// Median wall-clock seconds of `repeats` runs, or of one when a run takes more than a second;
+/// sets LastCpuSeconds.
 double Time(int repeats, const std::function<void()>& f)
 {
-  const auto a = std::chrono::steady_clock::now();
-  f();
-  const double first = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-  if (first > 1.0 || repeats <= 1)
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < std::max(repeats, 1); ++r)
   {
-    return first;
+    const std::clock_t c = std::clock();
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+    cpu.push_back(double(std::clock() - c) / CLOCKS_PER_SEC);
+    if (wall.front() > 1.0)
+    {
+      break;
+    }
   }
-  std::vector<double> t{ first };
-  for (int r = 1; r < repeats; ++r)
-  {
-    t.push_back(gumbench::TimeIt(1, f));
-  }
-  return gumbench::Median(t);
+  LastCpuSeconds = gumbench::Median(cpu);
+  return gumbench::Median(wall);
 }
 
 std::vector<Segment> Segments(const gum::TransferFunction& tf, double l0, double l1)
@@ -235,15 +248,18 @@ int main(int argc, char** argv)
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   const bool quick = maxCells < 1000000;
   std::printf("tf,method,lookup,resolution,length_resolution,entries,bytes,seconds,max_err_255,"
-              "rms_err_255,updated,threads\n");
+              "rms_err_255,updated,threads,edit_width,rebuild_seconds,cpu_seconds,"
+              "rebuild_cpu_seconds\n");
   const unsigned threads = gum::NumberOfThreads();
   const auto row = [threads](const std::string& tf, const char* method, const char* lookup,
                      int n, int nl, double seconds, const Error& e, double updated,
-                     bool singleThread)
+                     bool singleThread, double editWidth = 0.0, double rebuild = 0.0,
+                     double rebuildCpu = 0.0)
   {
     const long long entries = (long long)n * n * nl;
-    std::printf("%s,%s,%s,%d,%d,%lld,%lld,%.6f,%.4f,%.4f,%.4f,%u\n", tf.c_str(), method, lookup,
-      n, nl, entries, entries * 16, seconds, e.max, e.rms, updated, singleThread ? 1u : threads);
+    std::printf("%s,%s,%s,%d,%d,%lld,%lld,%.6f,%.4f,%.4f,%.4f,%u,%.4f,%.6f,%.6f,%.6f\n",
+      tf.c_str(), method, lookup, n, nl, entries, entries * 16, seconds, e.max, e.rms, updated,
+      singleThread ? 1u : threads, editWidth, rebuild, LastCpuSeconds, rebuildCpu);
     std::fflush(stdout);
   };
 
@@ -357,67 +373,90 @@ int main(int argc, char** argv)
         Measure(all, lookup(table, gum::TableInterpolation::Linear)), 1.0, false);
     }
 
-    // ---- local update of a 5 % sub-range (exact 3D) --------------------------------------------
-    // the edited function gets nodes at both ends of the sub-range and a changed node inside,
-    // so gum::ChangedScalarRange is exactly the 5 % interval
-    for (const double low : { 0.475, 0.90 })
+    // ---- local updates (exact 3D): an edit of width w at the top end [1 - w, 1] and in the
+    // middle [0.5 - w/2, 0.5 + w/2]. The edited function gets nodes at both ends of the
+    // sub-range and a changed node inside, so gum::ChangedScalarRange is exactly the interval.
+    // Every entry whose [min(s_f, s_b), max(s_f, s_b)] meets [a, b] changes value (it integrates
+    // over the edit), a fraction 1 - a^2 - (1 - b)^2 of the table: 2w - w^2 at the end
+    // (proportional to w), 2 a (1 - a) + ... in the middle (half the table even for w -> 0).
+    // rebuild_seconds: a full build of the same table, timed next to the update.
+    const std::vector<double> widths =
+      quick ? std::vector<double>{ 0.05 } : std::vector<double>{ 0.01, 0.02, 0.05, 0.1, 0.2 };
+    for (const bool middle : { true, false })
     {
-      std::vector<gum::ColorNode> colors = tf.GetColorNodes();
-      std::vector<gum::ExtinctionNode> base = tf.GetExtinctionNodes();
-      const double high = low + 0.05;
-      for (double x : { low, low + 0.025, high })
+      for (const double w : widths)
       {
-        base.push_back({ x, tf.Extinction(x) });
-      }
-      std::sort(base.begin(), base.end(),
-        [](const gum::ExtinctionNode& a, const gum::ExtinctionNode& b)
-        { return a.scalar < b.scalar; });
-      std::vector<gum::ExtinctionNode> edited = base;
-      for (gum::ExtinctionNode& e : edited)
-      {
-        if (e.scalar == low + 0.025)
+        const double low = middle ? 0.5 - 0.5 * w : 1.0 - w;
+        const double high = middle ? 0.5 + 0.5 * w : 1.0;
+        const double centre = 0.5 * (low + high);
+        std::vector<gum::ExtinctionNode> base = tf.GetExtinctionNodes();
+        for (double x : { low, centre, high })
         {
-          e.extinction = 3.0 * e.extinction + 1.0;
+          const bool present = std::any_of(base.begin(), base.end(),
+            [x](const gum::ExtinctionNode& e) { return e.scalar == x; });
+          if (!present)
+          {
+            base.push_back({ x, tf.Extinction(x) });
+          }
         }
-      }
-      gum::TransferFunction before, after;
-      before.Set(colors, base, tf.GetColorKind());
-      after.Set(colors, edited, tf.GetColorKind());
-      for (const auto& [n, nl] : sizes)
-      {
-        if ((quick && n > 64) || n < 128)
+        std::sort(base.begin(), base.end(),
+          [](const gum::ExtinctionNode& a, const gum::ExtinctionNode& b)
+          { return a.scalar < b.scalar; });
+        std::vector<gum::ExtinctionNode> edited = base;
+        for (gum::ExtinctionNode& e : edited)
         {
-          continue;
+          if (e.scalar == centre)
+          {
+            e.extinction = 3.0 * e.extinction + 1.0;
+          }
         }
-        gum::PreIntegrationTableOptions o;
-        o.scalarResolution = n;
-        o.lengthResolution = nl;
-        o.length = MaxLength;
-        gum::PreIntegrationTable original, table, rebuilt;
-        gum::BuildPreIntegrationTable(before, o, original);
-        gum::TableUpdateReport report;
-        std::vector<double> times;
-        for (int r = 0; r < std::min(repeats, 3); ++r)
+        gum::TransferFunction before, after;
+        before.Set(tf.GetColorNodes(), base, tf.GetColorKind());
+        after.Set(tf.GetColorNodes(), edited, tf.GetColorKind());
+        for (const auto& [n, nl] : sizes)
         {
-          table = original;
-          const auto a = std::chrono::steady_clock::now();
-          gum::UpdatePreIntegrationTable(after, table, nullptr, &report);
-          times.push_back(
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+          // the sweep at 128^2 x 64 (the target size); w = 5 % also at the larger tables
+          if ((quick && n > 64) || (!quick && n < 128) || (w != 0.05 && (n != 128 || nl != 64)))
+          {
+            continue;
+          }
+          gum::PreIntegrationTableOptions o;
+          o.scalarResolution = n;
+          o.lengthResolution = nl;
+          o.length = MaxLength;
+          gum::PreIntegrationTable original, table, rebuilt;
+          gum::BuildPreIntegrationTable(before, o, original);
+          gum::TableUpdateReport report;
+          const int r = std::min(repeats, 3);
+          const double rebuildSeconds =
+            Time(r, [&]() { gum::BuildPreIntegrationTable(after, o, rebuilt); });
+          const double rebuildCpu = LastCpuSeconds;
+          std::vector<double> wall, cpu; // the copy of the original table is not timed
+          for (int k = 0; k < r; ++k)
+          {
+            table = original;
+            const std::clock_t c = std::clock();
+            const auto a = std::chrono::steady_clock::now();
+            gum::UpdatePreIntegrationTable(after, table, nullptr, &report);
+            wall.push_back(
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+            cpu.push_back(double(std::clock() - c) / CLOCKS_PER_SEC);
+          }
+          const double updateSeconds = gumbench::Median(wall);
+          LastCpuSeconds = gumbench::Median(cpu);
+          const bool equal = std::memcmp(table.GetData().data(), rebuilt.GetData().data(),
+                               table.MemoryInBytes()) == 0;
+          if (!equal || report.changedLow < low || report.changedHigh > high)
+          {
+            std::fprintf(stderr, "local update differs from the rebuild or the range\n");
+            return 1;
+          }
+          const std::vector<Segment> edits = Segments(after, 0.0, MaxLength);
+          row(name, middle ? "local_update_mid" : "local_update_end", "linear", n, nl,
+            updateSeconds, Measure(edits, lookup(table, gum::TableInterpolation::Linear)),
+            double(report.updatedEntries) / double(report.totalEntries), false, w,
+            rebuildSeconds, rebuildCpu);
         }
-        gum::BuildPreIntegrationTable(after, o, rebuilt);
-        const bool equal = std::memcmp(table.GetData().data(), rebuilt.GetData().data(),
-                             table.MemoryInBytes()) == 0;
-        if (!equal)
-        {
-          std::fprintf(stderr, "local update differs from the rebuild\n");
-          return 1;
-        }
-        const std::vector<Segment> edits = Segments(after, 0.0, MaxLength);
-        const std::string method = low < 0.5 ? "local_update_mid5pct" : "local_update_end5pct";
-        row(name, method.c_str(), "linear", n, nl, gumbench::Median(times),
-          Measure(edits, lookup(table, gum::TableInterpolation::Linear)),
-          double(report.updatedEntries) / double(report.totalEntries), false);
       }
     }
   }

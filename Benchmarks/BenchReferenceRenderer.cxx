@@ -5,7 +5,8 @@
 // "constant" (constant extinction: measures the walk and compositing) and, at 256^2, "exact"
 // (gum::ExactSegmentShader with a piecewise-linear transfer function: the ground-truth cost).
 // One CSV row per (mesh, cells, size, projection, shader): median of `repeats` renders, wall
-// clock and process CPU time (all threads; less sensitive to other work on the machine).
+// clock and process CPU time (all threads; less sensitive to other work on the machine), and
+// the bytes the walker holds (BVH, orientations, private adjacency: RayWalker::MemoryInBytes).
 //   usage: gumBenchReferenceRenderer [repeats=3] [maxCells=1000000]
 #include "BenchUtilities.h"
 #include "gum/Camera.h"
@@ -97,7 +98,7 @@ int main(int argc, char** argv)
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   std::printf("mesh,cells,width,height,projection,shader,threads,prepare_seconds,render_seconds,"
               "render_cpu_seconds,rays,hit_rays,segments,segments_per_hit_ray,rays_per_second,"
-              "segments_per_second,segments_per_cpu_second\n");
+              "segments_per_second,segments_per_cpu_second,walker_bytes\n");
   for (const char* name : { "SphereDistance", "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
@@ -161,13 +162,14 @@ int main(int argc, char** argv)
             }
             const gum::RenderStatistics& s = image.statistics;
             std::printf(
-              "%s,%lld,%d,%d,%s,%s,%u,%.6f,%.6f,%.6f,%lld,%lld,%lld,%.2f,%.0f,%.0f,%.0f\n", name,
-              (long long)data.NumberOfCells(), size, size,
+              "%s,%lld,%d,%d,%s,%s,%u,%.6f,%.6f,%.6f,%lld,%lld,%lld,%.2f,%.0f,%.0f,%.0f,%zu\n",
+              name, (long long)data.NumberOfCells(), size, size,
               parallel ? "ortho" : "perspective", which == 0 ? "constant" : "exact",
               gum::NumberOfThreads(), prepare, seconds, cpuSeconds, (long long)s.rays,
               (long long)s.hitRays, (long long)s.segments,
               s.hitRays ? double(s.segments) / double(s.hitRays) : 0.0, double(s.rays) / seconds,
-              double(s.segments) / seconds, double(s.segments) / cpuSeconds);
+              double(s.segments) / seconds, double(s.segments) / cpuSeconds,
+              renderer.Walker().MemoryInBytes());
             std::fflush(stdout);
           }
         }

@@ -20,9 +20,14 @@ STYLE = {
     "linear_length2d": ("tab:olive", "v", "gum 2D linear-in-l (Eq. 3.2)"),
     "integral": ("tab:purple", "P", "gum integral functions (Eq. 2.10-2.12)"),
     "integral_attenuated": ("tab:pink", "X", "gum integral functions, attenuated"),
-    "local_update_mid5pct": ("tab:cyan", "<", "gum local update, middle 5 %"),
-    "local_update_end5pct": ("tab:gray", ">", "gum local update, last 5 %"),
+    "local_update_mid": ("tab:cyan", "<", "gum local update, middle 5 %"),
+    "local_update_end": ("tab:gray", ">", "gum local update, last 5 %"),
 }
+
+
+def is_5pct(r):
+    return not r["method"].startswith("local_update") or \
+        abs(float(r.get("edit_width") or 0.05) - 0.05) < 1e-9
 
 
 def main(directory):
@@ -32,11 +37,11 @@ def main(directory):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     tfs = sorted({r["tf"] for r in rows}, key=lambda t: (t != "smooth", t))
-    fig, axes = plt.subplots(1, len(tfs) + 1, figsize=(6.0 * (len(tfs) + 1), 5.0))
+    fig, axes = plt.subplots(1, len(tfs) + 2, figsize=(5.5 * (len(tfs) + 2), 5.0))
     for ax, tf in zip(axes, tfs):
         for method, (color, marker, label) in STYLE.items():
             sel = [r for r in rows if r["tf"] == tf and r["method"] == method and
-                   r["lookup"] == "linear"]
+                   r["lookup"] == "linear" and is_5pct(r)]
             if not sel:
                 continue
             sel.sort(key=lambda r: int(r["entries"]))
@@ -56,7 +61,7 @@ def main(directory):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6, loc="lower left")
     # build time against table size: gum exact vs VTK
-    ax = axes[-1]
+    ax = axes[-2]
     for method in ("exact3d", "vtk_incremental", "vtk_direct"):
         color, marker, label = STYLE[method]
         sel = sorted((r for r in rows if r["tf"] == "smooth" and r["method"] == method and
@@ -70,6 +75,28 @@ def main(directory):
     ax.set_title("3D tables, 'smooth': build time")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
+    # local updates: time relative to a rebuild against the edit's width
+    ax = axes[-1]
+    for method, where in (("local_update_end", "top end [1 - w, 1]"),
+                          ("local_update_mid", "middle [0.5 - w/2, 0.5 + w/2]")):
+        color = STYLE[method][0]
+        sel = sorted((r for r in rows if r["tf"] == "smooth" and r["method"] == method and
+                      r["resolution"] == "128" and r["length_resolution"] == "64" and
+                      float(r.get("rebuild_cpu_seconds") or 0) > 0),
+                     key=lambda r: float(r["edit_width"]))
+        if not sel:
+            continue
+        w = [100 * float(r["edit_width"]) for r in sel]
+        ax.plot(w, [float(r["cpu_seconds"]) / float(r["rebuild_cpu_seconds"]) for r in sel],
+                marker="o", color=color, label="update CPU time / rebuild CPU time, " + where)
+        ax.plot(w, [float(r["updated"]) for r in sel], marker="x", linestyle="--",
+                color=color, label="entries updated / all, " + where)
+    ax.set_xlabel("width of the edited sub-range, % of the scalar range")
+    ax.set_ylabel("fraction of a full rebuild")
+    ax.set_title("local update, exact 128² × 64, 'smooth'")
+    ax.set_ylim(bottom=0)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "gumBenchPreIntegration.png"), dpi=110)
 

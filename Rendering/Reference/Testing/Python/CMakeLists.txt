@@ -1,10 +1,22 @@
 # Reference renderer and image metrics from Python: numbers against closed forms, and the
-# comparison with VTK's unstructured-grid ray caster.
-add_test(NAME RenderingReference.Python
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceRenderer.py")
-set_tests_properties(RenderingReference.Python PROPERTIES
-  LABELS "gum;Python"
-  ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages;GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR};GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
-  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault"
-  SKIP_RETURN_CODE 125
-  TIMEOUT 300)
+# comparison with VTK's unstructured-grid ray caster. One file, three ctest entries (each under
+# ~10 s): the closed forms and metrics; VTK on the convex mesh (with the wrong gum images that
+# must be rejected, and VTK's opacity trap); VTK on the non-convex meshes and the centred view.
+function (gum_reference_python_test name)
+  add_test(NAME RenderingReference.${name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceRenderer.py"
+      ${ARGN})
+  set_tests_properties(RenderingReference.${name} PROPERTIES
+    LABELS "gum;Python"
+    ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages;GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR};GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault"
+    SKIP_RETURN_CODE 125
+    TIMEOUT 300)
+endfunction ()
+
+set(_vtk TestAgainstVTKRayCaster)
+gum_reference_python_test(Python TestImageMetrics TestReferenceRenderer)
+gum_reference_python_test(PythonVTKConvex
+  ${_vtk}.test_convex_mesh_within_one_255th ${_vtk}.test_vtk_opacity_trap_is_visible)
+gum_reference_python_test(PythonVTKNonConvex
+  ${_vtk}.test_non_convex_meshes ${_vtk}.test_rays_through_vertices)

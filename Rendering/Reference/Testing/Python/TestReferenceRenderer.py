@@ -273,22 +273,45 @@ def piecewise_property(lo, hi, fix_vtk_trap):
     return prop
 
 
-def compare_with_vtk(kind, parallel, fix_vtk_trap=True, size=96, cells=8000, shift=0.0123457):
-    grid = mesh(kind, cells)
-    lo, hi = grid.GetPointData().GetScalars().GetRange()
-    prop = piecewise_property(lo, hi, fix_vtk_trap)
-    shown, cam = vtk_render(grid, prop, parallel, size, shift)
+def gum_display(grid, prop, cam, size, offset=(0.0, 0.0), attenuation=True):
+    """gum's image as VTK would display it, and its largest alpha."""
     r = gum.gumReferenceRenderer()
     r.SetInputData(grid)
     r.SetVolumeProperty(prop)
     r.SetCamera(cam)
     r.SetSize(size, size)
-    r.SetOpacityMappingToLinearAttenuation()  # VTK's integrators read opacity as attenuation
-    r.SetPixelOffset(0.0, 0.0)                # VTK casts through pixel corners
+    if attenuation:
+        r.SetOpacityMappingToLinearAttenuation()  # VTK's integrators read opacity so
+    else:
+        r.SetOpacityMappingToTransmittance()
+    r.SetPixelOffset(*offset)                     # VTK casts through pixel corners: (0, 0)
     r.Update()
-    mine = vtk_display(rgba(r)[:, :, :3])
+    return vtk_display(rgba(r)[:, :, :3]), float(rgba(r)[:, :, 3].max())
+
+
+def compare_with_vtk(kind, parallel, fix_vtk_trap=True, size=96, cells=8000, shift=0.0123457,
+                     variants=()):
+    """Per-pixel max |gum - VTK| over RGB in 1/255 (displayed images), gum's largest alpha, and
+    the same difference for each wrong gum rendering in `variants` (keyword dicts of
+    gum_display, plus 'unit_distance' to render gum with another opacity unit distance)."""
+    grid = mesh(kind, cells)
+    lo, hi = grid.GetPointData().GetScalars().GetRange()
+    prop = piecewise_property(lo, hi, fix_vtk_trap)
+    shown, cam = vtk_render(grid, prop, parallel, size, shift)
+    mine, alpha = gum_display(grid, prop, cam, size)
+    wrong = []
+    for v in variants:
+        v = dict(v)
+        unit = v.pop("unit_distance", None)
+        p = prop
+        if unit is not None:
+            p = vtkVolumeProperty()
+            p.DeepCopy(prop)
+            p.SetScalarOpacityUnitDistance(unit)
+        w, _ = gum_display(grid, p, cam, size, **v)
+        wrong.append(np.abs(w - shown).max(axis=2))
     diff = np.abs(mine - shown).max(axis=2)
-    return diff, float(rgba(r)[:, :, 3].max())
+    return (diff, alpha, wrong) if variants else (diff, alpha)
 
 
 def can_render():
@@ -311,14 +334,25 @@ class TestAgainstVTKRayCaster(unittest.TestCase):
             self.assertLessEqual(diff.max(), 2.0, name)
             self.assertLessEqual((diff > 1).sum(), diff.size // 1000, name)
 
+    # gum renderings that are wrong by a little, each of which the thresholds must reject:
+    # rays through pixel centres instead of corners (half a pixel off), opacity as
+    # transmittance instead of attenuation (tau = -ln(1 - o) / u: up to 2.4x at o = 0.9), and
+    # 5 % less extinction (unit distance 2.1 instead of 2)
+    WRONG = ({"offset": (0.5, 0.5)}, {"attenuation": False}, {"unit_distance": 2.1})
+
     def test_convex_mesh_within_one_255th(self):
         for parallel in (True, False):
-            diff, alpha = compare_with_vtk(gum.gumMeshSource.SPHERE_DISTANCE, parallel)
+            diff, alpha, wrong = compare_with_vtk(gum.gumMeshSource.SPHERE_DISTANCE, parallel,
+                                                  variants=self.WRONG)
             name = "SphereDistance (convex) %s" % ("ortho" if parallel else "perspective")
             self.report(name, diff)
             self.assertLess(alpha, 0.99, "VTK stops compositing at alpha 0.99: stay below it")
             self.assertGreater(alpha, 0.3, "the image is not nearly empty")
             self.assert_close(name, diff, parallel)
+            for variant, d in zip(self.WRONG, wrong):
+                self.report("%s, wrong gum image %s" % (name, variant), d)
+                with self.assertRaises(AssertionError, msg="%s %s" % (name, variant)):
+                    self.assert_close(name, d, parallel)
 
     def test_vtk_opacity_trap_is_visible(self):
         diff, _ = compare_with_vtk(gum.gumMeshSource.SPHERE_DISTANCE, True, fix_vtk_trap=False)
