@@ -13,8 +13,11 @@
 //              three-tetrahedron cycle, and convexified trefoil / heat sink (gum::Convexify;
 //              MPVOC on all cells, emitting only real ones) plus a convex block with imaginary
 //              cells carving out a cavity and a notch.
-//   usage: gumBenchVisibilitySort [repeats=5] [maxCells=1000000] [views=100] [pixels=96]
+//   usage: gumBenchVisibilitySort [repeats=5] [maxCells=1000000] [views=100] [pixels=64]
 //          gumBenchVisibilitySort 1 0 0 PIXELS MAPS.ppm   (violation maps for the docs only)
+//          gumBenchVisibilitySort 3 5000000 0   (the long run, about 10 min: timing rows of the
+//                                                convex mesh from 2 M tets up to maxCells and of
+//                                                the 1 M-tet trefoil and heat sink; no violations)
 #include "BenchUtilities.h"
 #include "gumVisibilitySort.h"
 
@@ -595,8 +598,8 @@ int main(int argc, char** argv)
 {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
-  const int views = argc > 3 ? std::max(1, std::atoi(argv[3])) : 100;
-  const int pixels = argc > 4 ? std::max(8, std::atoi(argv[4])) : 96;
+  const int views = argc > 3 ? std::max(0, std::atoi(argv[3])) : 100;
+  const int pixels = argc > 4 ? std::max(8, std::atoi(argv[4])) : 64;
   if (argc > 5)
   {
     // documentation picture only: gumBenchVisibilitySort 1 0 0 256 maps.ppm
@@ -604,6 +607,22 @@ int main(int argc, char** argv)
     return 0;
   }
   Header();
+  if (views == 0)
+  {
+    // the long run (minutes per size above 2 M tets): timing only
+    for (long long s : { 2000000LL, 5000000LL })
+    {
+      if (s <= maxCells)
+      {
+        Timing(Generated("SphereDistance", s, 0.15), repeats);
+      }
+    }
+    for (const char* generator : { "TrefoilTube", "HeatSink" })
+    {
+      Timing(Generated(generator, 1000000), repeats);
+    }
+    return 0;
+  }
 
   // ---- timing: 100 k tets up to maxCells ----------------------------------------------------
   std::vector<long long> sizes;
@@ -624,11 +643,7 @@ int main(int argc, char** argv)
   }
   for (const char* generator : { "TrefoilTube", "HeatSink" })
   {
-    Timing(Generated(generator, 100000), repeats);
-    if (maxCells >= 1000000)
-    {
-      Timing(Generated(generator, 1000000), repeats);
-    }
+    Timing(Generated(generator, 100000), repeats); // 1 M: in the long run (views = 0)
   }
 
   // ---- violations -----------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 # Sorting tests: gum's order is used by VTK's projected-tetrahedra mapper, the filter's output
-# and arrays, and the plugin proxy (pvbatch).
+# and arrays, and the plugin's filter proxy and volume representation (pvbatch).
 add_test(NAME RenderingSorting.Python
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVisibilitySort.py")
 set_tests_properties(RenderingSorting.Python PROPERTIES
@@ -17,8 +17,10 @@ if (GUM_BUILD_PLUGIN)
               "${CMAKE_CURRENT_SOURCE_DIR}/TestSortingPlugin.py" "$<TARGET_FILE:gumPlugin>")
     set_tests_properties(RenderingSorting.Plugin PROPERTIES
       LABELS "gum;ParaView"
+      ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages"
       PASS_REGULAR_EXPRESSION "(\n|^)OK"
       FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback"
       TIMEOUT 300)
   endif ()
 endif ()
+
