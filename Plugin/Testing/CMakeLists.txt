@@ -29,3 +29,36 @@ if (GUM_PVPYTHON AND GUM_PVSERVER)
     SKIP_RETURN_CODE 125
     TIMEOUT 180)
 endif ()
+
+# "gum Volume": gum's mapper as a representation of unstructured grids, in pvbatch and in
+# client/server (pvpython + pvserver in a private network namespace); the test also computes
+# gum's reference image, so it needs the gum Python package.
+if (TARGET gum::RenderingVolumeOpenGL2)
+  set(_gum_volume_test "${CMAKE_CURRENT_SOURCE_DIR}/TestVolumeRepresentation.py")
+  set(_gum_volume_out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  if (GUM_PVBATCH)
+    add_test(NAME Plugin.VolumeRepresentation.pvbatch
+      COMMAND "${GUM_PVBATCH}" --force-offscreen-rendering "${_gum_volume_test}"
+              "$<TARGET_FILE:gumPlugin>" "${_gum_volume_out}")
+  endif ()
+  if (GUM_PVPYTHON AND GUM_PVSERVER)
+    add_test(NAME Plugin.VolumeRepresentation.ClientServer
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_netns.sh"
+              "${GUM_PVPYTHON}" --force-offscreen-rendering "${_gum_volume_test}"
+              "$<TARGET_FILE:gumPlugin>" "${_gum_volume_out}"
+              --pvserver "${GUM_PVSERVER}" --port 11113)
+    set_tests_properties(Plugin.VolumeRepresentation.ClientServer PROPERTIES
+      SKIP_RETURN_CODE 125
+      RESOURCE_LOCK gum_pvserver)
+  endif ()
+  foreach (_t IN ITEMS pvbatch ClientServer)
+    if (TEST Plugin.VolumeRepresentation.${_t})
+      set_tests_properties(Plugin.VolumeRepresentation.${_t} PROPERTIES
+        LABELS "gum;ParaView"
+        ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}"
+        PASS_REGULAR_EXPRESSION "(\n|^)OK"
+        FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback|ERR\\|"
+        TIMEOUT 180)
+    endif ()
+  endforeach ()
+endif ()

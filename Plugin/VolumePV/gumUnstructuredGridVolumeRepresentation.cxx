@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumUnstructuredGridVolumeRepresentation.h"
+
+#include "gumPreIntegratedProjectedTetrahedraMapper.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(gumUnstructuredGridVolumeRepresentation);
+
+gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation()
+  : GumMapper(vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper>::New())
+{
+  // VTK's own mappers are registered after construction by the proxy's si_class
+  // (vtkSIUnstructuredGridVolumeRepresentationProxy); gum's is the default.
+  this->AddVolumeMapper(GetGumMapperName(), this->GumMapper);
+  this->SetActiveVolumeMapper(GetGumMapperName());
+}
+
+gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentation() = default;
+
+gumPreIntegratedProjectedTetrahedraMapper* gumUnstructuredGridVolumeRepresentation::GetGumMapper()
+{
+  return this->GumMapper;
+}
+
+// The mapper's own MTime makes the next render use a changed option; the representation's
+// data need not be re-delivered, so it is not marked modified.
+void gumUnstructuredGridVolumeRepresentation::SetMode(int mode)
+{
+  this->GumMapper->SetMode(mode);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetMode()
+{
+  return this->GumMapper->GetMode();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetTableSize(int size)
+{
+  this->GumMapper->SetTableSize(size);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetTableSize()
+{
+  return this->GumMapper->GetTableSize();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetLengthTableSize(int size)
+{
+  this->GumMapper->SetLengthTableSize(size);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetLengthTableSize()
+{
+  return this->GumMapper->GetLengthTableSize();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetNumberOfIsoValues(int n)
+{
+  this->GumMapper->SetNumberOfIsoValues(n);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetNumberOfIsoValues()
+{
+  return this->GumMapper->GetNumberOfIsoValues();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetIsoValue(int i, double value)
+{
+  // ParaView sets a repeated property as SetNumberOfIsoValues(n), then SetIsoValue(i, v) for
+  // i < n; an index past the end grows the list (as vtkContourValues does).
+  if (i >= this->GumMapper->GetNumberOfIsoValues())
+  {
+    this->GumMapper->SetNumberOfIsoValues(i + 1);
+  }
+  this->GumMapper->SetIsoValue(i, value);
+}
+
+double gumUnstructuredGridVolumeRepresentation::GetIsoValue(int i)
+{
+  return this->GumMapper->GetIsoValue(i);
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetIsoSurfacesOnly(bool only)
+{
+  this->GumMapper->SetIsoSurfacesOnly(only);
+}
+
+bool gumUnstructuredGridVolumeRepresentation::GetIsoSurfacesOnly()
+{
+  return this->GumMapper->GetIsoSurfacesOnly();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetSortMethod(int method)
+{
+  this->GumMapper->SetSortMethod(method);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetSortMethod()
+{
+  return this->GumMapper->GetSortMethod();
+}
+
+void gumUnstructuredGridVolumeRepresentation::SetLODBudget(double milliseconds)
+{
+  this->GumMapper->SetLODBudget(milliseconds);
+}
+
+double gumUnstructuredGridVolumeRepresentation::GetLODBudget()
+{
+  return this->GumMapper->GetLODBudget();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumLastDrawnCells()
+{
+  return static_cast<int>(this->GumMapper->GetLastDrawnCells());
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfTableBuilds()
+{
+  return this->GumMapper->GetNumberOfTableBuilds();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfSorts()
+{
+  return this->GumMapper->GetNumberOfSorts();
+}
+
+void gumUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GumMapper: " << this->GumMapper.Get() << "\n";
+}
