@@ -2,6 +2,8 @@
 """Plots gumBenchVisibilitySort.csv (Documentation/benchmarks/) into PNGs next to it:
   gumBenchVisibilitySort_time.png        sort time against mesh size, per method (convex mesh),
                                          with VTK's vtkCellCenterDepthSort, and phase split
+                                         (timing rows of gumBenchVisibilitySort_long.csv, the
+                                         long run, are added when that file exists)
   gumBenchVisibilitySort_violations.png  share of pixels composited in a wrong order, per mesh
                                          and method (100 viewpoints, perspective and parallel)
 
@@ -121,7 +123,10 @@ def main(directory):
         print("no %s: nothing to plot" % path)
         return
     rows = read(path)
-    plot_time(rows, os.path.join(directory, NAME + "_time.png"))
+    # the long run (gumBenchVisibilitySort 3 5000000 0: 2-5 M tets, 1 M non-convex), when there
+    long_path = os.path.join(directory, NAME + "_long.csv")
+    timing_rows = rows + (read(long_path) if os.path.exists(long_path) else [])
+    plot_time(timing_rows, os.path.join(directory, NAME + "_time.png"))
     plot_violations(rows, os.path.join(directory, NAME + "_violations.png"))
 
 
