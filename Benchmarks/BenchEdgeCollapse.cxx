@@ -5,7 +5,9 @@
 // target reduction):
 //   real_cells       real cells left (VTK: all its cells)
 //   seconds          the simplification alone (gum: not the convexification, reported apart)
-//   collapses_per_s  gum's accepted collapses per second
+//   collapses_per_s  gum's accepted collapses per second (wall clock)
+//   cpu_seconds      processor time of the simplification (the machine may be shared: wall
+//                    time then exceeds it)
 //   inverted, flat   cells with a negative / zero exact orientation in the result
 //   self_intersections  pairs of intersecting boundary triangles (exact, only up to 3000
 //                    boundary triangles; -1 when skipped)
@@ -16,7 +18,8 @@
 //   image_rms, image_max     error of an exactly pre-integrated rendering (gum::ReferenceRenderer
 //                    with gum::ExactSegmentShader, 160 x 160, real cells only) of the result
 //                    against the same rendering of the unsimplified mesh, in 1/255
-// Sizes: 10 k and 100 k cells; 1 M only when maxCells > 1 M (the default run stays short).
+// Sizes: 10 k and 100 k cells; 1 M only when maxCells > 1 M (the default run stays short:
+// about 3 minutes on the shared 2-core machine).
 //   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000]
 #include "gum/Camera.h"
 #include "gum/ConvexHull.h"
@@ -47,6 +50,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -373,7 +377,7 @@ int main(int argc, char** argv)
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   std::printf("mesh,cells,method,target_reduction,real_cells,reduction,seconds,convexify_seconds,"
               "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
-              "scalar_max,scalar_rms,outside,image_rms,image_max\n");
+              "scalar_max,scalar_rms,outside,image_rms,image_max,cpu_seconds\n");
   for (const char* name : { "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
@@ -429,7 +433,7 @@ int main(int argc, char** argv)
         for (int method = 0; method < 4; ++method)
         {
           Mesh result;
-          double seconds = HUGE_VAL;
+          double seconds = HUGE_VAL, cpuSeconds = HUGE_VAL;
           long long collapses = 0;
           std::string label;
           for (int r = 0; r < repeats; ++r)
@@ -446,9 +450,11 @@ int main(int argc, char** argv)
               gum::TetMesh m = assembled.View();
               gum::EdgeCollapseResult er;
               const auto start = std::chrono::steady_clock::now();
+              const std::clock_t cpuStart = std::clock();
               gum::SimplifyByEdgeCollapse(m, assembled.imaginary.data(),
                 gum::ScalarView(assembled.scalars.data(), assembled.NumberOfPoints()), o, true, er);
               seconds = std::min(seconds, Seconds(start));
+              cpuSeconds = std::min(cpuSeconds, double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
               collapses = er.collapses;
               result.points = er.points;
               result.tets = er.tets;
@@ -463,8 +469,10 @@ int main(int argc, char** argv)
               decimate->SetInputData(ug);
               decimate->SetTargetReduction(reduction);
               const auto start = std::chrono::steady_clock::now();
+              const std::clock_t cpuStart = std::clock();
               decimate->Update();
               seconds = std::min(seconds, Seconds(start));
+              cpuSeconds = std::min(cpuSeconds, double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
               result = FromVTK(decimate->GetOutput());
             }
           }
@@ -476,12 +484,12 @@ int main(int argc, char** argv)
           const Quality q =
             Measure(original, result, diagonal, scalarRange, camera, shader, reference);
           std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
-                      "%.6f,%.6f,%lld,%.3f,%.3f\n",
+                      "%.6f,%.6f,%lld,%.3f,%.3f,%.4f\n",
             name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
             1.0 - double(real) / double(original.Cells()), seconds, method < 3 ? convexSeconds : 0.0,
             collapses, method < 3 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
             q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside,
-            q.imageRms, q.imageMax);
+            q.imageRms, q.imageMax, cpuSeconds);
           std::fflush(stdout);
         }
       }

@@ -441,6 +441,25 @@ TEST(Convexify, TouchingAtAnEdgeWarnsButWorks)
   CheckConvexified(d, run.result);
 }
 
+TEST(Convexify, TouchingAtAPointWarnsButWorks)
+{
+  // two unit cubes sharing only the corner (1, 1, 1): the half-edge boundary (OpenMesh) has one
+  // point with two fans of faces, which the edge-based check cannot see
+  TetMeshData d = Append(test::Block(2, 2, 2), test::Block(2, 2, 2), { 1.0, 1.0, 1.0 }, true);
+  ASSERT_EQ(d.NumberOfPoints(), 15);
+  const ConvexifyRun run = RunConvexify(d);
+  ASSERT_EQ(run.status.code, Status::Code::Warning) << run.status.message;
+  EXPECT_NE(run.status.message.find("touch at 1 point;"), std::string::npos) << run.status.message;
+  EXPECT_EQ(run.result.numberOfNonManifoldBoundaryVertices, 1);
+  EXPECT_EQ(run.result.numberOfNonManifoldBoundaryEdges, 0);
+  CheckConvexified(d, run.result);
+  // the edge case above counts its edge and its two end points
+  const TetMeshData e = Append(test::Block(2, 2, 2), test::Block(2, 2, 2), { 1.0, 1.0, 0.0 }, true);
+  const ConvexifyRun edge = RunConvexify(e);
+  EXPECT_EQ(edge.result.numberOfNonManifoldBoundaryEdges, 1);
+  EXPECT_EQ(edge.result.numberOfNonManifoldBoundaryVertices, 2);
+}
+
 namespace
 {
 /// Schönhardt's twisted prism (bottom triangle at z = 0, top at z = 1 turned by 30 degrees, each

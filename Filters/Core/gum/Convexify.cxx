@@ -907,8 +907,9 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
     }
     if (surface.numberOfNonManifoldVertices > 0 && surface.numberOfNonManifoldEdges == 0)
     {
+      const Index k = surface.numberOfNonManifoldVertices;
       result.AddWarning("the boundary is not a 2-manifold: parts of the mesh touch at " +
-        std::to_string(surface.numberOfNonManifoldVertices) + " points; convexified anyway");
+        std::to_string(k) + (k == 1 ? " point" : " points") + "; convexified anyway");
     }
   }
   // two boundary points at one position: a crack (unmerged duplicate points)

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Plots gumBenchEdgeCollapse.csv (Benchmarks/BenchEdgeCollapse.cxx) of DIR into
+DIR/gumBenchEdgeCollapse.png: boundary Hausdorff distance, largest scalar error at the original
+points, image error of a pre-integrated rendering, and time, against the reduction reached, for
+gum's placements and vtkUnstructuredGridQuadricDecimation. Does nothing when the CSV is missing.
+
+    usage: plot_edge_collapse.py DIR
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {
+    "gum_midpoint": ("tab:blue", "o"),
+    "gum_best": ("tab:green", "s"),
+    "gum_optimal": ("tab:purple", "D"),
+    "vtk_quadric_decimation": ("tab:red", "^"),
+}
+PANELS = [
+    ("hausdorff", "boundary Hausdorff distance / diagonal", True),
+    ("scalar_max", "max scalar error at original points / range", True),
+    ("image_rms", "image RMS error (1/255), pre-integrated", False),
+    ("seconds", "simplification time (s)", True),
+]
+
+
+def main(directory):
+    path = os.path.join(directory, "gumBenchEdgeCollapse.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    meshes = sorted({(r["mesh"], int(r["cells"])) for r in rows}, key=lambda m: (m[0], m[1]))
+    fig, axes = plt.subplots(len(PANELS), len(meshes), figsize=(3.6 * len(meshes), 11),
+                             squeeze=False)
+    for col, (mesh, cells) in enumerate(meshes):
+        for row, (key, label, log) in enumerate(PANELS):
+            ax = axes[row][col]
+            for method, (colour, marker) in STYLE.items():
+                pts = [(float(r["reduction"]), float(r[key])) for r in rows
+                       if r["mesh"] == mesh and int(r["cells"]) == cells and r["method"] == method
+                       and float(r[key]) >= 0]
+                if not pts:
+                    continue
+                pts.sort()
+                xs, ys = zip(*pts)
+                if log:
+                    ys = [max(y, 1e-7) for y in ys]
+                ax.plot(xs, ys, marker=marker, color=colour, label=method)
+            if log:
+                ax.set_yscale("log")
+            ax.grid(True, alpha=0.3)
+            if row == 0:
+                ax.set_title(f"{mesh}, {cells:,} cells", fontsize=9)
+            if col == 0:
+                ax.set_ylabel(label, fontsize=8)
+            if row == len(PANELS) - 1:
+                ax.set_xlabel("reduction of real cells")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Edge collapse: error and time against reduction (one run, same machine)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "gumBenchEdgeCollapse.png"), dpi=90)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")
