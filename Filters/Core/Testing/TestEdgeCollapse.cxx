@@ -11,6 +11,7 @@
 #include "gum/EdgeCollapse.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
+#include "gum/Tetrahedralize.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -668,6 +669,145 @@ TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
   for (const auto& x : featureOut)
   {
     EXPECT_TRUE(featureIn.count(x)) << "a feature vertex of the result that was none before";
+  }
+}
+
+TEST(EdgeCollapse, TetrahedralizedCurvilinearGrid)
+{
+  // a quarter annulus, r in [1, 2], 8 x 24 x 4 points, as tetrahedra: curved inner and outer
+  // walls, the inner one non-convex (its gap to the hull is filled with imaginary cells)
+  TetMeshData d;
+  const int nr = 8, nt = 24, nz = 4;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < nt; ++j)
+      for (int i = 0; i < nr; ++i)
+      {
+        const double r = 1.0 + double(i) / (nr - 1);
+        const double t = 0.5 * M_PI * double(j) / (nt - 1);
+        d.points.insert(d.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
+        d.scalars.push_back(r * r);
+      }
+  const int dims[3] = { nr, nt, nz };
+  TetrahedralizeResult tr;
+  TetrahedralizeStructured(PointView(d.points.data(), d.NumberOfPoints()), dims, HexSplit::Five, tr);
+  d.tets.assign(tr.tets.begin(), tr.tets.end());
+  const Fixture f = Convexified(d);
+  ASSERT_GT(f.convex.NumberOfCells(), d.NumberOfCells()) << "the inner wall's gap is filled";
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.3;
+  o.placement = VertexPlacement::Optimal;
+  o.maxScalarError = 0.05;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.collapses, 300);
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1);
+  const double measured = MeasuredScalarError(f, s.result);
+  EXPECT_LE(measured, 0.05 + 1e-9);
+  EXPECT_NEAR(s.result.maxScalarError, measured, 1e-9);
+  EXPECT_LT(s.seconds, 10.0);
+}
+
+TEST(EdgeCollapse, AlreadyConvexMeshNeedsNoImaginaryCells)
+{
+  // a block is convex: no Imaginary flags needed, every cell real; the block's 8 corners and
+  // its 12 edges (feature lines) stay, its flat sides are simplified in their planes
+  TetMeshData d = test::Block(6, 6, 6);
+  Fixture f;
+  f.input = d;
+  f.convex.points = d.points;
+  f.convex.tets = d.tets;
+  f.convex.scalars = d.scalars;
+  f.convex.imaginary.assign(std::size_t(d.NumberOfCells()), 0);
+  TetMesh mesh = d.View();
+  EdgeCollapseResult r;
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.2;
+  o.placement = VertexPlacement::Best;
+  const Status st = SimplifyByEdgeCollapse(mesh, nullptr,
+    ScalarView(d.scalars.data(), d.NumberOfPoints()), o, true, r);
+  ASSERT_TRUE(st.HasResult()) << st.message;
+  EXPECT_GT(r.collapses, 100);
+  EXPECT_EQ(r.hullCellsInserted, 0) << "the boundary is the hull: F6 cones need a real cell off it";
+  EXPECT_EQ(r.NumberOfRealCells(), r.NumberOfCells());
+  EXPECT_EQ(r.maxBoundaryError, 0.0) << "a block's boundary is its hull, which never bends";
+  CheckSimplified(f, r);
+}
+
+TEST(EdgeCollapse, NonManifoldRealBoundaryIsKept)
+{
+  // two blocks sharing only an edge: the real boundary is not a 2-manifold there; the shared
+  // edge's points never move and the blocks stay joined along it
+  TetMeshData d = test::Block(3, 3, 3);
+  const TetMeshData b = test::Block(3, 3, 3);
+  std::vector<std::int64_t> map;
+  for (Index p = 0; p < b.NumberOfPoints(); ++p)
+  {
+    const double x = b.points[std::size_t(3 * p)] + 2.0, y = b.points[std::size_t(3 * p + 1)] + 2.0,
+                 z = b.points[std::size_t(3 * p + 2)];
+    Index same = -1;
+    for (Index q = 0; q < 27; ++q)
+    {
+      if (d.points[std::size_t(3 * q)] == x && d.points[std::size_t(3 * q + 1)] == y &&
+        d.points[std::size_t(3 * q + 2)] == z)
+      {
+        same = q;
+      }
+    }
+    if (same < 0)
+    {
+      same = d.NumberOfPoints();
+      d.points.insert(d.points.end(), { x, y, z });
+      d.scalars.push_back(b.scalars[std::size_t(p)]);
+    }
+    map.push_back(same);
+  }
+  for (std::int64_t v : b.tets)
+  {
+    d.tets.push_back(map[std::size_t(v)]);
+  }
+  ASSERT_EQ(d.NumberOfPoints(), 51);
+  const Fixture f = Convexified(d);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.1;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_NE(s.result.boundaryDefects.find("2 edges shared by more than two faces"),
+    std::string::npos)
+    << s.result.boundaryDefects;
+  EXPECT_GT(s.result.collapses, 10) << "the rest of the blocks is simplified";
+  CheckSimplified(f, s.result);
+  // the points (2, 2, z) of the shared edge are still there, used by real cells of both blocks
+  for (double z : { 0.0, 1.0, 2.0 })
+  {
+    Index found = -1;
+    for (Index p = 0; p < s.result.NumberOfPoints(); ++p)
+    {
+      const double* x = &s.result.points[std::size_t(3 * p)];
+      found = x[0] == 2.0 && x[1] == 2.0 && x[2] == z ? p : found;
+    }
+    ASSERT_GE(found, 0) << "z = " << z;
+    int left = 0, right = 0;
+    for (Index t = 0; t < s.result.NumberOfCells(); ++t)
+    {
+      if (s.result.imaginary[std::size_t(t)])
+      {
+        continue;
+      }
+      double cx = 0.0;
+      bool uses = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        const Index v = s.result.tets[std::size_t(4 * t + k)];
+        cx += 0.25 * s.result.points[std::size_t(3 * v)];
+        uses = uses || v == found;
+      }
+      left += uses && cx < 2.0;
+      right += uses && cx > 2.0;
+    }
+    EXPECT_GT(left, 0) << "z = " << z;
+    EXPECT_GT(right, 0) << "z = " << z;
   }
 }
 
