@@ -505,10 +505,10 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   gum::VisibilitySortOptions so = F.Sorter.GetOptions();
   if (this->SortMethod == SORT_AUTO)
   {
-    const bool convexified =
-      std::any_of(F.Imaginary.begin(), F.Imaginary.end(), [](std::uint8_t v) { return v != 0; });
-    so.method = (convexified || F.Sorter.MeshIsConvex()) ? gum::SortMethod::Mpvoc
-                                                         : gum::SortMethod::Mpvoncc;
+    // MPVOC everywhere: exact on convex and convexified meshes, and - with gum's occlusion
+    // constraints, which the sorter adds on non-convex meshes - on non-convex and disconnected
+    // ones too; visibility cycles come out as clusters for Eq. 4.1
+    so.method = gum::SortMethod::Mpvoc;
   }
   else
   {

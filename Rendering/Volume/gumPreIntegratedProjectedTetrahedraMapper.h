@@ -6,8 +6,8 @@
  * §1.10, §1.14).
  *
  * Every visible tetrahedron is drawn as its front faces, back to front in the order of gum's
- * visibility sort (gum::VisibilitySorter: MPVOC on convex or convexified meshes, MPVONCC
- * otherwise); the pre-integrated colour and opacity of the segment each pixel's ray cuts out of
+ * visibility sort (gum::VisibilitySorter: MPVOC, with occlusion constraints on non-convex
+ * meshes); the pre-integrated colour and opacity of the segment each pixel's ray cuts out of
  * the cell are composited (premultiplied, Eq. 2.6 / 3.1) in a float framebuffer, which is then
  * blended over the scene.
  *
@@ -132,8 +132,8 @@ public:
     SORT_CENTROID = 5
   };
   ///@{
-  /// gum::SortMethod values, or SORT_AUTO (default): MPVOC on convex and convexified meshes,
-  /// MPVONCC otherwise.
+  /// gum::SortMethod values, or SORT_AUTO (default): MPVOC, with gum's occlusion constraints
+  /// on non-convex meshes (exact there too; see gum::VisibilitySorter).
   vtkSetClampMacro(SortMethod, int, SORT_AUTO, SORT_CENTROID);
   vtkGetMacro(SortMethod, int);
   ///@}

@@ -11,7 +11,7 @@ target_link_libraries(gumTestPreIntegratedPTAccuracy PRIVATE
   gumCore VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS gumTestPreIntegratedPTAccuracy
   MODULES VTK::RenderingOpenGL2 gum::RenderingVolumeOpenGL2)
-foreach (part IN ITEMS sphere meshes modes)
+foreach (part IN ITEMS sphere sphere256 meshes modes)
   add_test(NAME RenderingVolumeOpenGL2.Accuracy.${part}
     COMMAND gumTestPreIntegratedPTAccuracy ${part})
   set_tests_properties(RenderingVolumeOpenGL2.Accuracy.${part} PROPERTIES
@@ -20,18 +20,32 @@ foreach (part IN ITEMS sphere meshes modes)
     TIMEOUT 120)
 endforeach ()
 
-if (VTK_WRAP_PYTHON)
-  foreach (test IN ITEMS PreIntegratedPT PreIntegratedPTBadInput PreIntegratedPTImage)
-    add_test(NAME RenderingVolumeOpenGL2.${test}
-      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${test}.py")
-    set_tests_properties(RenderingVolumeOpenGL2.${test} PROPERTIES
+# Python tests: one ctest per test method (each a few seconds)
+function (gum_pt_python_test script class)
+  foreach (method IN LISTS ARGN)
+    set(name RenderingVolumeOpenGL2.${script}.${method})
+    add_test(NAME ${name}
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${script}.py"
+              ${class}.test_${method})
+    set_tests_properties(${name} PROPERTIES
       LABELS "gum;Python"
       ENVIRONMENT "${gum_pt_env}"
       SKIP_RETURN_CODE 125
       TIMEOUT 120)
-    if (NOT test STREQUAL "PreIntegratedPTBadInput")
-      set_tests_properties(RenderingVolumeOpenGL2.${test} PROPERTIES
+    if (NOT script STREQUAL "PreIntegratedPTBadInput")
+      set_tests_properties(${name} PROPERTIES
         FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault")
     endif ()
   endforeach ()
+endfunction ()
+
+if (VTK_WRAP_PYTHON)
+  gum_pt_python_test(PreIntegratedPT TestPreIntegratedPT
+    factory_gives_opengl_mapper caches culling_counts_transparent_cells opaque_geometry
+    imaginary_cells_never_drawn lod_budget modes_differ)
+  gum_pt_python_test(PreIntegratedPTBadInput TestBadInput
+    good_input_is_silent no_scalars cell_scalars_only non_tetrahedral_cells nan_scalars
+    empty_mesh zero_size_window flat_cell)
+  gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
+    two_rings two_rings_perspective isosurfaces iso_mixed three_tet_cycle trefoil)
 endif ()

@@ -352,18 +352,26 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     Compare("sphere ortho (table 128) vs exact reference", g[0].rgba, exactOrtho, 8.0, 0.5, true);
     Compare("sphere perspective (table 128) vs exact reference", g[1].rgba, exactPersp, 8.0, 0.5,
       true);
+  }
+  else if (part == "sphere256")
+  {
+    // ---- the same with a 256 x 256 x 64 table, and wrong images --------------------------
+    auto sphere = Mesh(0, 12000);
+    auto rings = TwoRings();
     std::vector<Rendered> g256 = RenderGum(sphere, rings, { ortho, persp }, exact, 256);
+    const std::vector<float> exactOrtho = Reference(sphere, rings, ortho, g256[0], 0, M3, true);
+    const std::vector<float> exactPersp = Reference(sphere, rings, persp, g256[1], 0, M3, true);
     Compare("sphere ortho (table 256) vs exact reference", g256[0].rgba, exactOrtho, 2.0, 0.5,
       true);
     Compare("sphere perspective (table 256) vs exact reference", g256[1].rgba, exactPersp, 2.0,
       0.5, true);
     // the same thresholds reject wrong images
     Compare("opacity +10% vs exact reference", g256[0].rgba,
-      Reference(sphere, TwoRings(1.1), ortho, g[0], 0, M3, true), 2.0, 0.5, false);
+      Reference(sphere, TwoRings(1.1), ortho, g256[0], 0, M3, true), 2.0, 0.5, false);
     View turned = ortho;
     turned.azimuth += 2.0;
     Compare("camera turned 2 degrees vs exact reference", g256[0].rgba,
-      Reference(sphere, rings, turned, g[0], 0, M3, true), 2.0, 0.5, false);
+      Reference(sphere, rings, turned, g256[0], 0, M3, true), 2.0, 0.5, false);
     Compare("orthographic image vs perspective reference", g256[0].rgba, exactPersp, 2.0, 0.5,
       false);
   }
@@ -437,7 +445,7 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
   }
   else
   {
-    std::printf("unknown part %s (sphere, meshes, modes)\n", part.c_str());
+    std::printf("unknown part %s (sphere, sphere256, meshes, modes)\n", part.c_str());
     return 1;
   }
   std::printf("%d failure(s)\n", failures);

@@ -153,6 +153,27 @@ class TestPreIntegratedPT(unittest.TestCase):
         sc.render()
         self.assertGreater(sc.mapper.GetLastDrawnCells(), 0)
 
+    def test_lod_budget(self):
+        sc = S.Scene(self.sphere, self.rings, S.camera(), SIZE)
+        m = sc.mapper
+        full = sc.render()
+        self.assertEqual(m.GetLastLODFactor(), 1)
+        self.assertEqual(full.shape[:2], (SIZE[1], SIZE[0]))
+        # a budget far below the frame time: while the camera moves, a coarser image
+        m.SetLODBudget(0.01)
+        sc.render()  # measures the full-resolution frame
+        sc.renderer.GetActiveCamera().Azimuth(5.0)
+        coarse = sc.render()
+        k = m.GetLastLODFactor()
+        print("LOD factor while moving:", k, "image", coarse.shape)
+        self.assertGreater(k, 1)
+        self.assertEqual(coarse.shape[:2], ((SIZE[1] + k - 1) // k, (SIZE[0] + k - 1) // k))
+        # the camera stops: refined to full resolution, equal to a render without LOD
+        still = sc.render()
+        self.assertEqual(m.GetLastLODFactor(), 1)
+        ref = S.Scene(self.sphere, self.rings, sc.renderer.GetActiveCamera(), SIZE).render()
+        self.assertEqual(S.errors(still, ref)[0], 0.0)
+
     def test_modes_differ(self):
         # perspective: THESIS_PT interpolates s_f, s_b, l linearly in screen space, exact only
         # for orthographic views; FAST_2D is linear in l

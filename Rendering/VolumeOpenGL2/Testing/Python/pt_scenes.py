@@ -84,8 +84,9 @@ class Scene:
         self.window.AddRenderer(self.renderer)
         self.mapper = mapper or gum.gumPreIntegratedProjectedTetrahedraMapper()
         self.mapper.SetInputData(grid)
-        self.mapper.SetMode(mode)
-        self.mapper.CaptureImageOn()
+        if hasattr(self.mapper, "SetMode"):  # gum's mapper (VTK's for comparisons otherwise)
+            self.mapper.SetMode(mode)
+            self.mapper.CaptureImageOn()
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)
         self.volume.SetProperty(prop)
@@ -100,6 +101,8 @@ class Scene:
         return self.captured()
 
     def captured(self):
+        if not hasattr(self.mapper, "GetCapturedImage"):
+            return None
         a = self.mapper.GetCapturedImage()
         w, h = self.mapper.GetCapturedImageSize()
         if a is None or w == 0:
