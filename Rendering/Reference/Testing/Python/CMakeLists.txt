@@ -1,7 +1,8 @@
 # Reference renderer and image metrics from Python: numbers against closed forms, and the
-# comparison with VTK's unstructured-grid ray caster. One file, three ctest entries (each under
+# comparison with VTK's unstructured-grid ray caster. One file, five ctest entries (each under
 # ~10 s): the closed forms and metrics; VTK on the convex mesh (with the wrong gum images that
-# must be rejected, and VTK's opacity trap); VTK on the non-convex meshes and the centred view.
+# must be rejected); VTK in perspective on a finer convex mesh, and VTK's opacity trap; VTK on
+# the non-convex meshes; the centred view (rays through vertices, reported).
 function (gum_reference_python_test name)
   add_test(NAME RenderingReference.${name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceRenderer.py"
@@ -16,7 +17,9 @@ endfunction ()
 
 set(_vtk TestAgainstVTKRayCaster)
 gum_reference_python_test(Python TestImageMetrics TestReferenceRenderer)
-gum_reference_python_test(PythonVTKConvex
-  ${_vtk}.test_convex_mesh_within_one_255th ${_vtk}.test_vtk_opacity_trap_is_visible)
-gum_reference_python_test(PythonVTKNonConvex
-  ${_vtk}.test_non_convex_meshes ${_vtk}.test_rays_through_vertices)
+gum_reference_python_test(PythonVTKConvex ${_vtk}.test_convex_mesh_within_one_255th)
+gum_reference_python_test(PythonVTKConvexFine
+  ${_vtk}.test_convex_perspective_fine_mesh_within_one_255th
+  ${_vtk}.test_vtk_opacity_trap_is_visible)
+gum_reference_python_test(PythonVTKNonConvex ${_vtk}.test_non_convex_meshes)
+gum_reference_python_test(PythonVTKCentredView ${_vtk}.test_rays_through_vertices)

@@ -354,6 +354,19 @@ class TestAgainstVTKRayCaster(unittest.TestCase):
                 with self.assertRaises(AssertionError, msg="%s %s" % (name, variant)):
                     self.assert_close(name, d, parallel)
 
+    def test_convex_perspective_fine_mesh_within_one_255th(self):
+        """In perspective VTK's scalar interpolation at face crossings (in normalised device
+        coordinates) errs by up to 2/255 on the 8 k-tet mesh; on 30 k tets (smaller cells) the
+        two agree within 1/255 there too (measured: max 1/255 at 30 k and 100 k tets)."""
+        diff, alpha, wrong = compare_with_vtk(gum.gumMeshSource.SPHERE_DISTANCE, False,
+                                              cells=30000, variants=({"unit_distance": 2.1},))
+        name = "SphereDistance (convex, 30 k tets) perspective"
+        self.report(name, diff)
+        self.assertLess(alpha, 0.99)
+        self.assertLessEqual(diff.max(), 1.0, name)
+        self.report(name + ", wrong gum image (5 % less extinction)", wrong[0])
+        self.assertGreater(wrong[0].max(), 1.0, "the 1/255 criterion rejects a wrong image")
+
     def test_vtk_opacity_trap_is_visible(self):
         diff, _ = compare_with_vtk(gum.gumMeshSource.SPHERE_DISTANCE, True, fix_vtk_trap=False)
         self.report("SphereDistance, opacity nodes not in the colour function", diff)
