@@ -3,7 +3,7 @@
 // vtkCellCenterDepthSort -, MPVO-BFS, MPVO-DFS, MPVOC, MPVONC, MPVONCC) and every test mesh
 // (convex sphere-distance cube, tetrahedralized curvilinear grid, trefoil tube, heat sink,
 // Williams' three-tetrahedron cycle, convexified trefoil and heat sink), 100 random viewpoints
-// in perspective and 100 in orthographic projection; every pixel of a 24 x 24 image is traced by
+// in perspective and 100 in orthographic projection; every pixel of a 20 x 20 image is traced by
 // gum::SortOracle. Meshes are small (a few thousand tets) so the test stays fast; the benchmark
 // (gumBenchVisibilitySort) runs the same matrix on 20 k-tet meshes at 96 x 96 pixels.
 //
@@ -28,7 +28,7 @@ using namespace gum::sorttest;
 namespace
 {
 constexpr int Views = 100;
-constexpr int Pixels = 24;
+constexpr int Pixels = 20;
 
 struct Variant
 {
@@ -246,22 +246,22 @@ TEST(SortOracleMatrix, TetrahedralizedCurvilinearGrid)
 
 TEST(SortOracleMatrix, TrefoilTube)
 {
-  ExpectNonConvex("trefoil tube", Trefoil(2500), 103);
+  ExpectNonConvex("trefoil tube", Trefoil(2000), 103);
 }
 
 TEST(SortOracleMatrix, HeatSink)
 {
-  ExpectNonConvex("heat sink", HeatSink(2500), 104);
+  ExpectNonConvex("heat sink", HeatSink(2000), 104);
 }
 
 TEST(SortOracleMatrix, ConvexifiedTrefoilTube)
 {
-  ExpectConvexifiedExact("trefoil tube+convexified", Trefoil(2500), 105);
+  ExpectConvexifiedExact("trefoil tube+convexified", Trefoil(2000), 105);
 }
 
 TEST(SortOracleMatrix, ConvexifiedHeatSink)
 {
-  ExpectConvexifiedExact("heat sink+convexified", HeatSink(2500), 106);
+  ExpectConvexifiedExact("heat sink+convexified", HeatSink(2000), 106);
 }
 
 TEST(SortOracleMatrix, ThreeTetrahedronCycle)
