@@ -109,19 +109,25 @@ class TestPreIntegratedPT(unittest.TestCase):
         self.assertEqual(sc.mapper.GetLastDrawnCells(), len(conn) - expected)
 
     def test_opaque_geometry(self):
-        cam = S.camera(azimuth=0.0, elevation=0.0)
-        free = S.Scene(self.sphere, self.rings, cam, SIZE).render()
+        # one window, one wall actor moved between renders (a new window per case would
+        # compile the shaders again)
+        w = wall(0.0)
+        sc = S.Scene(self.sphere, self.rings, S.camera(azimuth=0.0, elevation=0.0), SIZE,
+                     props=[w])
+        w.VisibilityOff()
+        free = sc.render()
         self.assertGreater(free[..., 3].max(), 0.3)
-        front = S.Scene(self.sphere, self.rings, S.camera(azimuth=0.0, elevation=0.0), SIZE,
-                        props=[wall(2.0)]).render()
+        w.VisibilityOn()
+        w.SetPosition(0.0, 0.0, 2.0)
+        front = sc.render()
         self.assertEqual(front.max(), 0.0, "a wall in front hides the whole volume")
-        behind = S.Scene(self.sphere, self.rings, S.camera(azimuth=0.0, elevation=0.0), SIZE,
-                         props=[wall(-2.0)]).render()
+        w.SetPosition(0.0, 0.0, -2.0)
+        behind = sc.render()
         mx, rms = S.errors(behind, free)
         print("wall behind vs no wall: max %.4f/255" % mx)
         self.assertLess(mx, 0.01, "a wall behind the volume changes nothing")
-        middle = S.Scene(self.sphere, self.rings, S.camera(azimuth=0.0, elevation=0.0), SIZE,
-                         props=[wall(0.0)]).render()
+        w.SetPosition(0.0, 0.0, 0.0)
+        middle = sc.render()
         # the volume in front of z = 0 only: the reference of the mesh's front half
         half = front_half(self.sphere)
         ref = S.reference(half, self.rings, S.camera(azimuth=0.0, elevation=0.0), SIZE)
@@ -171,7 +177,9 @@ class TestPreIntegratedPT(unittest.TestCase):
         # the camera stops: refined to full resolution, equal to a render without LOD
         still = sc.render()
         self.assertEqual(m.GetLastLODFactor(), 1)
-        ref = S.Scene(self.sphere, self.rings, sc.renderer.GetActiveCamera(), SIZE).render()
+        m.SetLODBudget(0.0)
+        ref = sc.render()
+        self.assertEqual(m.GetLastLODFactor(), 1)
         self.assertEqual(S.errors(still, ref)[0], 0.0)
 
     def test_modes_differ(self):
@@ -179,9 +187,11 @@ class TestPreIntegratedPT(unittest.TestCase):
         # for orthographic views; FAST_2D is linear in l
         persp = dict(parallel=False, distance=3.5, angle=45.0)
         imgs = []
+        sc = S.Scene(self.sphere, self.rings, S.camera(**persp), SIZE)
         for mode in (0, 1, 2):
-            imgs.append(S.Scene(self.sphere, self.rings, S.camera(**persp), SIZE,
-                                mode=mode).render())
+            sc.mapper.SetMode(mode)
+            imgs.append(sc.render())
+            self.assertEqual(sc.mapper.GetModeAsString(), ("Exact", "ThesisPT", "Fast2D")[mode])
         for i in range(3):
             self.assertGreater(imgs[i][..., 3].max(), 0.3)
         ref = S.reference(self.sphere, self.rings, S.camera(**persp), SIZE)

@@ -24,18 +24,11 @@ def sphere():
     return S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 8000)
 
 
-def render(name, grid, prop, cam, setup=None, azimuth=0.0):
-    cam.Azimuth(azimuth)
-    sc = S.Scene(grid, prop, cam, SIZE)
-    sc.renderer.SetBackground(0.3, 0.3, 0.3)
-    if setup:
-        setup(sc.mapper)
-    sc.render()
-    img = sc.screenshot()
-    path = os.path.join(S.OUT, name + ".png")
-    os.makedirs(S.OUT, exist_ok=True)
+def save(sc, name):
     from vtkmodules.vtkIOImage import vtkPNGWriter
     from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    path = os.path.join(S.OUT, name + ".png")
+    os.makedirs(S.OUT, exist_ok=True)
     w2i = vtkWindowToImageFilter()
     w2i.SetInput(sc.window)
     w2i.ReadFrontBufferOff()
@@ -44,7 +37,20 @@ def render(name, grid, prop, cam, setup=None, azimuth=0.0):
     wr.SetFileName(path)
     wr.SetInputConnection(w2i.GetOutputPort())
     wr.Write()
-    return path, img
+    return path
+
+
+def scene(grid, prop, cam, setup=None):
+    sc = S.Scene(grid, prop, cam, SIZE)
+    sc.renderer.SetBackground(0.3, 0.3, 0.3)
+    if setup:
+        setup(sc.mapper)
+    return sc
+
+
+def render(sc, name):
+    sc.render()
+    return save(sc, name), sc.screenshot()
 
 
 def isos(values, only):
@@ -106,7 +112,8 @@ SCENES = {
 class TestPreIntegratedPTImage(unittest.TestCase):
     def check(self, name):
         grid, prop, cam, setup = SCENES[name]()
-        path, image = render(name, grid, prop, cam, setup)
+        sc = scene(grid, prop, cam, setup)
+        path, image = render(sc, name)
         baseline = os.path.join(BASELINES, name + ".png")
         if os.environ.get("GUM_UPDATE_BASELINE") == "1":
             shutil.copyfile(path, baseline)
@@ -115,18 +122,22 @@ class TestPreIntegratedPTImage(unittest.TestCase):
         print("%s vs baseline: %s" % (name, report))
         self.assertTrue(ok, report + " (result: %s)" % path)
         self.assertGreater(image.std(), 5.0, "the image is not blank")
-        # the same criterion rejects this scene turned by 2 degrees
-        grid, prop, cam, setup = SCENES[name]()
-        _, turned = render(name + "-turned", grid, prop, cam, setup, azimuth=2.0)
+        # the same criterion rejects this scene turned by 2 degrees (same window, new camera)
+        sc.renderer.GetActiveCamera().Azimuth(2.0)
+        _, turned = render(sc, name + "-turned")
         ok, report = S.metrics.compare(turned, ref)
         print("%s turned 2 degrees vs baseline: %s" % (name, report))
         self.assertFalse(ok, "a camera turned by 2 degrees must fail: " + report)
-        return ref
+        sc.renderer.GetActiveCamera().Azimuth(-2.0)
+        return ref, sc, prop
 
     def test_two_rings(self):
-        ref = self.check("gumPT_TwoRings")
-        _, wrong = render("gumPT_TwoRings-opacity", sphere(), S.two_rings(scale=1.1),
-                          S.camera(focal=OFF, scale=1.4))
+        ref, sc, prop = self.check("gumPT_TwoRings")
+        # the same window with a transfer function 10 % more opaque
+        more = S.two_rings(scale=1.1).GetScalarOpacity()
+        prop.GetScalarOpacity().DeepCopy(more)
+        _, wrong = render(sc, "gumPT_TwoRings-opacity")
+        self.assertEqual(sc.mapper.GetNumberOfTableBuilds(), 2)
         ok, report = S.metrics.compare(wrong, ref)
         print("opacity +10% vs baseline:", report)
         self.assertFalse(ok, "a transfer function 10% more opaque must fail: " + report)
