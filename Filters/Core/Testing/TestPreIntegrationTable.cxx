@@ -169,6 +169,55 @@ TEST(PreIntegrationTable, Exact128CubedWithin1Over255ForSmoothFunction)
   EXPECT_GT(MaxTableError(t, tf, 0.0, 1.0, 5000, TableInterpolation::Nearest), 2.5 / 255.0);
 }
 
+TEST(PreIntegrationTable, LinearLookupIsTrilinearInterpolationOfTheEntries)
+{
+  // The accuracy tests cannot see a small error in the interpolation weights (a 3 % error in one
+  // weight moves a 128^3 lookup by < 0.1 / 255), so the lookup is checked against trilinear
+  // interpolation of the stored entries computed here independently: equal to rounding (1e-12;
+  // the entries are floats, both sums are in double). Also at the nodes (the entry itself) and
+  // for a 2D table (bilinear, l ignored), with s and l clamped to the table.
+  const TransferFunction tf = Smooth();
+  const PreIntegrationTable t = Build(tf, Options(PreIntegrationMethod::Exact3D, 17, 9, 2.0));
+  const auto expected = [&](double sf, double sb, double l, int c)
+  {
+    const double x = std::clamp(sf, 0.0, 1.0) * 16.0, y = std::clamp(sb, 0.0, 1.0) * 16.0;
+    const double z = std::clamp(l / 2.0, 0.0, 1.0) * 8.0;
+    const int i = std::min(int(x), 15), j = std::min(int(y), 15), k = std::min(int(z), 7);
+    const double u = x - i, v = y - j, w = z - k;
+    double sum = 0.0;
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di)
+          sum += (di ? u : 1 - u) * (dj ? v : 1 - v) * (dk ? w : 1 - w) *
+            t.Entry(i + di, j + dj, k + dk)[c];
+    return sum;
+  };
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> s(-0.1, 1.1), l(-0.1, 2.3);
+  for (int n = 0; n < 2000; ++n)
+  {
+    const double sf = s(rng), sb = s(rng), length = std::max(0.0, l(rng));
+    const SegmentRGBA v = t.Lookup(sf, sb, length, TableInterpolation::Linear);
+    ASSERT_NEAR(v.color.x, expected(sf, sb, length, 0), 1e-12) << sf << ", " << sb;
+    ASSERT_NEAR(v.color.y, expected(sf, sb, length, 1), 1e-12);
+    ASSERT_NEAR(v.color.z, expected(sf, sb, length, 2), 1e-12);
+    ASSERT_NEAR(v.alpha, expected(sf, sb, length, 3), 1e-12);
+  }
+  const SegmentRGBA node =
+    t.Lookup(t.ScalarAt(5), t.ScalarAt(11), t.LengthAt(3), TableInterpolation::Linear);
+  EXPECT_EQ(node.alpha, double(t.Entry(5, 11, 3)[3]));
+  EXPECT_EQ(node.color.y, double(t.Entry(5, 11, 3)[1]));
+  // 2D: bilinear in (s_f, s_b), the same for every l
+  const PreIntegrationTable f = Build(tf, Options(PreIntegrationMethod::Exact2D, 9, 1, 0.5));
+  const double sf = 0.3, sb = 0.71; // x = 2.4, y = 5.68
+  const double want = 0.6 * 0.32 * f.Entry(2, 5, 0)[3] + 0.4 * 0.32 * f.Entry(3, 5, 0)[3] +
+    0.6 * 0.68 * f.Entry(2, 6, 0)[3] + 0.4 * 0.68 * f.Entry(3, 6, 0)[3];
+  for (double length : { 0.0, 0.5, 7.0 })
+  {
+    EXPECT_NEAR(f.Lookup(sf, sb, length, TableInterpolation::Linear).alpha, want, 1e-12);
+  }
+}
+
 TEST(PreIntegrationTable, NodesMatchTheAdaptiveIntegrator)
 {
   // every node of a table of a hard function (tau from 0 to 60, steps, kinks) equals the
