@@ -30,6 +30,33 @@ def pareto(points):
     return front
 
 
+def ratios(rows):
+    """Per scene, the issue's targets as ratios: gum exact's frame time over VTK projected
+    tetra's, VTK projected tetra's RMS error over gum exact's, and the faster of Bunyk / Z
+    sweep over gum exact (time), with both errors."""
+    scenes = sorted({(r["mesh"], int(r["cells"]), int(r["width"]), r["projection"], r["tf"])
+                     for r in rows})
+    lines = []
+    for sc in scenes:
+        by = {r["renderer"]: r for r in rows
+              if (r["mesh"], int(r["cells"]), int(r["width"]), r["projection"], r["tf"]) == sc}
+        g, pt = by.get("gum-exact"), by.get("vtk-projected-tetra")
+        if g is None or pt is None:
+            continue
+        gt, ge = float(g["frame_median_s"]), float(g["rms_err_255"])
+        text = ("%s %d tets %d² %s %s: gum exact %.3f s RMS %.2f; time / PT %.2f, PT RMS / "
+                "gum RMS %.1f" % (sc[0], sc[1], sc[2], sc[3], sc[4], gt, ge,
+                                  gt / float(pt["frame_median_s"]),
+                                  float(pt["rms_err_255"]) / max(ge, 1e-9)))
+        for name in ("vtk-bunyk", "vtk-zsweep"):
+            if name in by:
+                text += "; %s / gum time %.1f (RMS %.2f)" % (
+                    name[4:], float(by[name]["frame_median_s"]) / gt,
+                    float(by[name]["rms_err_255"]))
+        lines.append(text)
+    return lines
+
+
 def main(directory):
     path = os.path.join(directory, "gumBenchMapper.csv")
     if not os.path.exists(path):
@@ -73,6 +100,8 @@ def main(directory):
     out = os.path.join(directory, "gumBenchMapper.png")
     fig.savefig(out, dpi=110)
     print("wrote %s" % out)
+    for line in ratios(rows):
+        print(line)
     return 0
 
 

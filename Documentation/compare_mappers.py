@@ -215,7 +215,7 @@ def main(argv=None):
                                                   100 * args.peak, "perspective" if
                                                   args.perspective else "orthographic"),
                  fontsize=8)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
     fig.savefig(args.output, dpi=120)
     print("wrote " + args.output)

@@ -110,9 +110,11 @@
           <Entry value="4" text="MPVONCC (non-convex, cycles as clusters)" />
           <Entry value="5" text="Centroid depth (approximate)" />
         </EnumerationDomain>
-        <Documentation>The visibility sort of the cells. Automatic: MPVOC (exact; visibility
-        cycles are composited as clusters) on convex and convexified meshes, MPVONCC (the
-        thesis's heuristic for non-convex meshes) otherwise.</Documentation>
+        <Documentation>The visibility sort of the cells. Automatic (default): MPVOC, which is
+        exact on convex and convexified meshes and, with the occlusion constraints gum adds on
+        non-convex ones, there too; visibility cycles are composited as clusters (thesis
+        Eq. 4.1). MPVONC / MPVONCC are the thesis's faster heuristics for non-convex meshes;
+        centroid depth is VTK's approximate order.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="gumLODBudget"
                             label="gum LOD Budget (ms)"

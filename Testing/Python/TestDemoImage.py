@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Image regression of the demo render (the README's main job), with a baseline, and proof that
-the threshold rejects wrong images: a slightly rotated camera, a small painted square, and a
-different transfer-function scale must all fail the same comparison.
+"""Image regression of the demo render (the README's main job: gum's pre-integrated projected
+tetrahedra mapper, exact mode), with a baseline, and proof that the threshold rejects wrong
+images: a slightly rotated camera, a small painted square, a different transfer-function scale,
+a coarser mesh and the same scene drawn by VTK's projected tetrahedra mapper must all fail the
+same comparison.
 
 Set GUM_UPDATE_BASELINE=1 to (re)write the baseline from this machine's render."""
 import os
@@ -64,6 +66,12 @@ class TestDemoImage(unittest.TestCase):
         ok, report = metrics.compare(wrong, self.baseline)
         print("opacity unit distance +10% vs baseline:", report)
         self.assertFalse(ok, "a transfer function 10% less opaque must fail: " + report)
+
+    def test_vtk_projected_tetra_fails(self):
+        _, wrong = render("gumDemo-vtk.png", renderer="vtk")
+        ok, report = metrics.compare(wrong, self.baseline)
+        print("VTK's projected tetra vs baseline:", report)
+        self.assertFalse(ok, "the baseline is gum's renderer: VTK's image must fail: " + report)
 
     def test_other_mesh_resolution_fails(self):
         _, wrong = render("gumDemo-coarse.png", cells=10000)
