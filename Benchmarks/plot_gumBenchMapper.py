@@ -2,7 +2,8 @@
 """Plots gumBenchMapper.csv (of DIR) into gumBenchMapper.png next to it: the Pareto plot of
 median frame time against RMS error (1/255, against gum's exact reference renderer), one panel
 per transfer function, one colour per renderer, one marker per image size and projection; the
-non-dominated points of each panel (nothing both faster and more accurate) are joined by a line.
+non-dominated points of each scene (nothing of the same scene both faster and more accurate)
+are joined by a dashed line.
 
     usage: plot_gumBenchMapper.py DIR
 """
@@ -76,10 +77,13 @@ def main(directory):
             ax.loglog(t, e, linestyle="none", color=COLOURS.get(r["renderer"], "black"),
                       marker=MARKERS.get((r["projection"], int(r["width"])), "x"),
                       markersize=6, alpha=0.85)
-        front = pareto([(float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-2))
-                        for r in sel])
-        ax.loglog([p[0] for p in front], [p[1] for p in front], color="grey", linewidth=0.8,
-                  linestyle="--", zorder=0, label="Pareto front")
+        # one front per scene (image size and projection): points of different scenes do
+        # not compete
+        for scene in sorted({(r["projection"], int(r["width"])) for r in sel}):
+            front = pareto([(float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-2))
+                            for r in sel if (r["projection"], int(r["width"])) == scene])
+            ax.loglog([p[0] for p in front], [p[1] for p in front], color="grey",
+                      linewidth=0.8, linestyle="--", zorder=0)
         cells = sorted({int(r["cells"]) for r in sel})
         ax.set_title("%s transfer function (%s, %s tets)"
                      % (tf, sel[0]["mesh"], ", ".join("%d k" % (c // 1000) for c in cells)))
@@ -91,7 +95,7 @@ def main(directory):
     handles += [plt.Line2D([], [], color="black", marker=m, linestyle="none",
                            label="%d² %s" % (s, p)) for (p, s), m in MARKERS.items()
                 if any(r["projection"] == p and int(r["width"]) == s for r in rows)]
-    handles.append(plt.Line2D([], [], color="grey", linestyle="--", label="Pareto front"))
+    handles.append(plt.Line2D([], [], color="grey", linestyle="--", label="Pareto front (scene)"))
     axes[0][-1].legend(handles=handles, fontsize=7, loc="best")
     gl = rows[0].get("gl_renderer", "")
     fig.suptitle("Unstructured-grid volume mappers: time against error\nGL_RENDERER: %s" % gl,
