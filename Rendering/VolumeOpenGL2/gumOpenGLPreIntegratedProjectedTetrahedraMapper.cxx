@@ -486,7 +486,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.Quad = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
   }
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.Framebuffer);
-  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.Color, 0);
+  glFramebufferTexture2D(
+    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.Color, 0);
   ostate->vtkglViewport(0, 0, W, H);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
@@ -726,7 +727,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     }
     drawSlots(done, begin);
     // Eq. 4.1, first term: attenuate what is behind by every cell of the cluster
-    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+    ostate->vtkglBlendFuncSeparate(
+      GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
     drawSlots(begin, begin + size);
     // second term: each cell, attenuated by the cells in front of it, added
     for (std::int64_t i = 0; i < size; ++i)

@@ -44,7 +44,8 @@ void main()
 {
   vec3 p = positionMC;
   vec3 r = perspective != 0 ? normalize(p - eyeMC) : directionMC;
-  vec4 face = entryFace == 0 ? plane0 : (entryFace == 1 ? plane1 : (entryFace == 2 ? plane2 : plane3));
+  vec4 face =
+    entryFace == 0 ? plane0 : (entryFace == 1 ? plane1 : (entryFace == 2 ? plane2 : plane3));
   if (dot(face.xyz, r) >= 0.0)
   {
     discard; // not an entry face (culling disagreed with the ray: edge-on)
