@@ -346,7 +346,7 @@ TEST(ReferenceRenderer, AbortAndBadInput)
   c.height = 64;
   EXPECT_EQ(r.Render(c, shader, image).code, Status::Code::Error) << "not prepared";
   ASSERT_TRUE(r.Prepare().IsOk());
-  StopAfter stop(3);
+  StopAfter stop(2); // the renderer reports at least at the start and at the end
   EXPECT_EQ(r.Render(c, shader, image, {}, &stop).code, Status::Code::Aborted);
   EXPECT_TRUE(image.rgba.empty());
   Camera bad = c;

@@ -61,6 +61,12 @@ bool ForEachRow(int rows, ProgressVisitor* progress, Row&& row, bool parallel = 
   std::atomic<bool> stop{ false };
   const std::int64_t threads =
     parallel ? std::min<std::int64_t>(NumberOfThreads(), std::max(rows, 1)) : 1;
+  // Reported at the start (and below at the end) whatever the threads' timing, so a visitor
+  // always gets the chance to abort.
+  if (progress && !progress->Progress(0.0))
+  {
+    return false;
+  }
   ParallelFor(
     threads,
     [&](std::int64_t begin, std::int64_t end)

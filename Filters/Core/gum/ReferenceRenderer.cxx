@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -168,8 +169,14 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
   const std::thread::id caller = std::this_thread::get_id();
   const int threads = int(std::min<unsigned>(NumberOfThreads(), unsigned(height)));
 
+  // The calling thread reports at the start and at the end whatever the threads' timing, so a
+  // visitor always gets the chance to abort.
+  if (progress && !progress->Progress(0.0))
+  {
+    stop = true;
+  }
   ParallelFor(
-    threads,
+    stop ? 0 : threads,
     [&](std::int64_t, std::int64_t) {
       RenderStatistics local;
       std::vector<RaySegment> segments;
@@ -206,6 +213,16 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
           stop = true;
         }
       }
+      // The calling thread may run out of rows first (or get none): it goes on reporting, and
+      // can still abort, until the other threads have finished theirs.
+      while (reports && progress && !stop.load() && rowsDone.load() < height)
+      {
+        if (!progress->Progress(double(rowsDone.load()) / double(height)))
+        {
+          stop = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
       std::lock_guard<std::mutex> lock(merge);
       total.rays += local.rays;
       total.hitRays += local.hitRays;
@@ -213,6 +230,10 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
       total.walk.Add(local.walk);
     },
     1);
+  if (!stop && progress && !progress->Progress(1.0))
+  {
+    stop = true;
+  }
 
   if (stop)
   {
