@@ -381,9 +381,9 @@ TEST(VisibilitySort, IterativeSearchOnADeepGraph)
     const VisibilitySortResult r = SortWith(mesh, camera, method);
     EXPECT_TRUE(IsPartialPermutation(r.order, mesh.NumberOfCells(), mesh.NumberOfCells()));
     EXPECT_EQ(r.statistics.cycles, 0);
-    // stated memory bound (worst case: a search path through every cell): 33 B/tet of tables
+    // stated memory bound (worst case: a search path through every cell): 34 B/tet of tables
     // plus at most 16 B/tet of search stacks, on top of the mesh's adjacency
-    EXPECT_LE(double(r.statistics.memoryBytes) / mesh.NumberOfCells(), 49.5);
+    EXPECT_LE(double(r.statistics.memoryBytes) / mesh.NumberOfCells(), 50.5);
   }
 }
 
@@ -613,8 +613,8 @@ TEST(VisibilitySort, SerialAndParallelPhaseTwoAgree)
   ASSERT_TRUE(SortCells(mesh, camera, o, parallel).HasResult());
   EXPECT_EQ(serial.order, parallel.order);
   EXPECT_EQ(serial.statistics.sharedFaces, parallel.statistics.sharedFaces);
-  // stated memory, typical case: 33 B/tet (+ shallow search stacks)
-  EXPECT_LT(double(parallel.statistics.memoryBytes) / mesh.NumberOfCells(), 35.0);
+  // stated memory, typical case: 34 B/tet (+ shallow search stacks)
+  EXPECT_LT(double(parallel.statistics.memoryBytes) / mesh.NumberOfCells(), 36.0);
 }
 
 // ---- degenerate input -----------------------------------------------------------------------

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -119,6 +120,10 @@ struct VisibilitySorter::Internal
 {
   // phase I
   std::vector<std::int8_t> orientation; ///< exact sign per cell; 0 for flat or non-finite cells
+  /// 1 for a cell whose own and neighbours' orientations are nonzero and whose faces are all
+  /// manifold: phase II classifies its faces without any special case (2: it has boundary faces)
+  std::vector<std::uint8_t> plain;
+  Index sharedFaces = 0; ///< faces shared by two cells
   Status preparedStatus;
   Index degenerateCells = 0;
   Index nonFiniteCells = 0;
@@ -142,10 +147,9 @@ struct VisibilitySorter::Internal
   // cache
   SortKey key;
 
+  /// Drops the occlusion lists; side and records stay allocated (phase II overwrites them).
   void ClearView()
   {
-    this->side.clear();
-    this->records.clear();
     this->occlusion.clear();
     this->behindOffsets.clear();
     this->behindCells.clear();
@@ -190,7 +194,7 @@ void VisibilitySorter::SetCells(const VisibilitySortCells& cells)
 std::size_t VisibilitySorter::MemoryInBytes() const
 {
   const Internal& d = *this->Impl;
-  return d.orientation.capacity() + d.side.capacity() +
+  return d.orientation.capacity() + d.plain.capacity() + d.side.capacity() +
     d.records.capacity() * sizeof(CellRecord) +
     d.occlusion.capacity() * sizeof(OcclusionEdge) +
     (d.behindOffsets.capacity() + d.behindCells.capacity() + d.frontOffsets.capacity() +
@@ -285,6 +289,26 @@ Status VisibilitySorter::Prepare(ProgressVisitor* progress)
     flat += localFlat;
     nonFinite += localNonFinite;
   });
+  d.plain.assign(std::size_t(n), 0);
+  std::atomic<Index> sharedFaces{ 0 };
+  ParallelFor(n, [&](Index begin, Index end) {
+    Index localShared = 0;
+    for (Index t = begin; t < end; ++t)
+    {
+      bool plain = d.orientation[t] != 0, boundary = false;
+      for (int i = 0; i < 4; ++i)
+      {
+        const Index u = mesh.Neighbor(t, i);
+        localShared += u > t;
+        boundary = boundary || u == TetMesh::NoNeighbor;
+        plain = plain &&
+          (u == TetMesh::NoNeighbor ? mesh.NeighborFace(t, i) == -1 : d.orientation[u] != 0);
+      }
+      d.plain[t] = plain ? (boundary ? 2 : 1) : 0;
+    }
+    sharedFaces += localShared;
+  });
+  d.sharedFaces = sharedFaces.load();
   d.degenerateCells = flat.load();
   d.nonFiniteCells = nonFinite.load();
   if (d.degenerateCells > 0)
@@ -359,68 +383,186 @@ bool VisibilitySorter::MeshIsConvex()
 
 namespace
 {
-/// Phase II over cells [begin, end): both slots of each shared face, the boundary faces' sides.
+/**
+ * The eye's side of the four face planes of one cell, perspective (Orient3D sign convention:
+ * +1 when the eye is on the side the right-handed normal of face i points to). Each face's
+ * determinant is Shewchuk's det(a - e, b - e, c - e) with his static error bound, exactly as
+ * visibility::Orient3DFiltered evaluates it, but the four faces share the translated vertices
+ * and the six 2x2 minors (fl(x - y) = -fl(y - x), so a shared minor is bit-identical to the one
+ * the single test computes). Undecided faces go to the exact predicate; `fallback` marks them.
+ */
+void EyeSides4(const glm::dvec3 p[4], const glm::dvec3& e, int sides[4], bool fallback[4])
+{
+  double x[4], y[4], z[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    x[k] = p[k].x - e.x;
+    y[k] = p[k].y - e.y;
+    z[k] = p[k].z - e.z;
+  }
+  // M(u, v) = x_u y_v - x_v y_u and its permanent |x_u y_v| + |x_v y_u|
+  auto minor = [&](int u, int v, double& m, double& a) {
+    const double l = x[u] * y[v], r = x[v] * y[u];
+    m = l - r;
+    a = std::fabs(l) + std::fabs(r);
+  };
+  double m01, m12, m23, m30, m02, m13, a01, a12, a23, a30, a02, a13;
+  minor(0, 1, m01, a01);
+  minor(1, 2, m12, a12);
+  minor(2, 3, m23, a23);
+  minor(3, 0, m30, a30);
+  minor(0, 2, m02, a02);
+  minor(1, 3, m13, a13);
+  // det(a, b, c) = a_z M(b, c) + b_z M(c, a) + c_z M(a, b); faces (0,1,2) (1,2,3) (2,3,0) (3,0,1)
+  const double det[4] = { z[0] * m12 + z[1] * -m02 + z[2] * m01,
+    z[1] * m23 + z[2] * -m13 + z[3] * m12, z[2] * m30 + z[3] * m02 + z[0] * m23,
+    z[3] * m01 + z[0] * m13 + z[1] * m30 };
+  const double zx[4] = { std::fabs(z[0]), std::fabs(z[1]), std::fabs(z[2]), std::fabs(z[3]) };
+  const double permanent[4] = { a12 * zx[0] + a02 * zx[1] + a01 * zx[2],
+    a23 * zx[1] + a13 * zx[2] + a12 * zx[3], a30 * zx[2] + a02 * zx[3] + a23 * zx[0],
+    a01 * zx[3] + a13 * zx[0] + a30 * zx[1] };
+  for (int i = 0; i < 4; ++i)
+  {
+    const double bound = visibility::OrientErrorBound * permanent[i];
+    sides[i] = det[i] > bound ? -1 : (-det[i] > bound ? 1 : 0);
+    fallback[i] = false;
+    if (sides[i] == 0 && std::isfinite(permanent[i]))
+    {
+      fallback[i] = true;
+      sides[i] = Orient3D(p[TetMesh::FaceVertex[i][0]], p[TetMesh::FaceVertex[i][1]],
+        p[TetMesh::FaceVertex[i][2]], e);
+    }
+  }
+}
+
+/**
+ * Phase II over cells [begin, end). Every cell classifies its own four faces and writes only
+ * its own slots (side codes, the neighbours behind it, a cleared search number): no scattered
+ * writes, no clearing pass, no races between threads. A shared face is tested from both cells;
+ * the tests are exact, so both agree. Statistics count a shared face once (at its lower id).
+ */
 void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orientation,
-  const Viewpoint& view, double tolerance, Index begin, Index end, std::int8_t* side,
+  const std::vector<std::uint8_t>& plainCells, const Viewpoint& view, double tolerance, Index begin, Index end, std::int8_t* side,
   CellRecord* records, Index counts[5])
 {
-  Index shared = 0, edgeOn = 0, degenerate = 0, front = 0;
-  std::int64_t fallbacks = 0;
+  Index edgeOn = 0, degenerate = 0, front = 0, fallbacks = 0;
   const double tolerance2 = tolerance * tolerance;
+  const Index* neighbors = mesh.NeighborTableData().data();
+  const std::int8_t* neighborFaces = mesh.NeighborFaceTableData().data();
+  const std::int8_t* orient = orientation.data();
   for (Index t = begin; t < end; ++t)
   {
-    const int o = orientation[t];
-    glm::dvec3 p[4];
-    bool loaded = false;
+    const int o = orient[t];
+    CellRecord& record = records[t];
+    record.number = 0;
+    Index nb[4];
     for (int i = 0; i < 4; ++i)
     {
-      const Index nb = mesh.Neighbor(t, i);
-      const bool boundary = nb == TetMesh::NoNeighbor;
-      if (boundary && mesh.NeighborFace(t, i) != -1)
-      {
-        side[4 * t + i] = NoConstraint; // non-manifold: unpaired, not boundary
-        continue;
-      }
-      if (!boundary && nb < t)
-      {
-        continue; // written by the neighbour (the lower id owns the face)
-      }
-      const int j = boundary ? -1 : mesh.NeighborFace(t, i);
-      if (o == 0 || (!boundary && orientation[nb] == 0))
+      nb[i] = neighbors[4 * t + i];
+    }
+    if (o == 0)
+    {
+      for (int i = 0; i < 4; ++i)
       {
         side[4 * t + i] = NoConstraint;
-        if (!boundary)
-        {
-          side[4 * nb + j] = NoConstraint;
-          ++degenerate;
-          ++shared;
-        }
-        continue;
+        record.behind[i] = Done;
+        degenerate += nb[i] > t;
       }
-      if (!loaded)
+      continue;
+    }
+    glm::dvec3 p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = mesh.CellPoint(t, k);
+    }
+    int eye[4]; // Orient3D sign of the eye (perspective) / of the eye at infinity (parallel)
+    bool fallback[4];
+    if (view.parallel)
+    {
+      for (int i = 0; i < 4; ++i)
       {
-        for (int k = 0; k < 4; ++k)
-        {
-          p[k] = mesh.CellPoint(t, k);
-        }
-        loaded = true;
+        std::int64_t f = 0;
+        eye[i] = -visibility::OrientDirectionFiltered(p[TetMesh::FaceVertex[i][0]],
+          p[TetMesh::FaceVertex[i][1]], p[TetMesh::FaceVertex[i][2]], view.direction, f);
+        fallback[i] = f != 0;
       }
-      const glm::dvec3& a = p[TetMesh::FaceVertex[i][0]];
-      const glm::dvec3& b = p[TetMesh::FaceVertex[i][1]];
-      const glm::dvec3& c = p[TetMesh::FaceVertex[i][2]];
-      // sigma: sign of Orient3D(a, b, c, opposite vertex), i.e. the cell's own side
-      const int sigma = o * FaceParity[i];
-      int eyeSide; // Orient3D sign of the eye (perspective) / of the eye at infinity (parallel)
-      if (view.parallel)
+    }
+    else
+    {
+      EyeSides4(p, view.eye, eye, fallback);
+    }
+    if (plainCells[t] != 0 && tolerance2 == 0.0)
+    {
+      // the common case without special cases: s = +1 when the eye is on the cell's own side
+      // of face i (the neighbour is behind / the boundary face is back-facing), -1 on the other
+      // side, 0 edge-on; the rare edge-on faces and exact fallbacks are counted afterwards
+      int s[4];
+      bool rare = false;
+      for (int i = 0; i < 4; ++i)
       {
-        eyeSide = -visibility::OrientDirectionFiltered(a, b, c, view.direction, fallbacks);
+        s[i] = eye[i] * o * FaceParity[i];
+        rare = rare || s[i] == 0 || fallback[i];
+      }
+      if (plainCells[t] == 1) // interior cell
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          side[4 * t + i] = std::int8_t(s[i]); // NeighborInFront, NoConstraint, NeighborBehind
+          record.behind[i] = s[i] == 1 ? std::uint32_t(nb[i]) : Done;
+        }
       }
       else
       {
-        eyeSide = visibility::Orient3DFiltered(a, b, c, view.eye, fallbacks);
+        for (int i = 0; i < 4; ++i)
+        {
+          const bool boundary = nb[i] == TetMesh::NoNeighbor;
+          side[4 * t + i] = std::int8_t(boundary ? -2 * s[i] : s[i]); // +-2: Back/FrontFacing
+          record.behind[i] = (!boundary && s[i] == 1) ? std::uint32_t(nb[i]) : Done;
+          front += boundary && s[i] == -1;
+        }
       }
+      if (rare)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          const bool boundary = nb[i] == TetMesh::NoNeighbor;
+          fallbacks += (boundary || nb[i] > t) && fallback[i];
+          edgeOn += nb[i] > t && s[i] == 0;
+        }
+      }
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = nb[i];
+      const bool boundary = u == TetMesh::NoNeighbor;
+      const bool owned = boundary || u > t;
+      std::int8_t code;
+      std::uint32_t behind = Done;
+      if (boundary && neighborFaces[4 * t + i] != -1)
+      {
+        side[4 * t + i] = NoConstraint; // non-manifold: unpaired, not boundary
+        record.behind[i] = Done;
+        continue;
+      }
+      if (!boundary && orient[u] == 0)
+      {
+        side[4 * t + i] = NoConstraint;
+        record.behind[i] = Done;
+        degenerate += owned;
+        continue;
+      }
+      fallbacks += owned && fallback[i];
+      int eyeSide = eye[i];
       if (eyeSide != 0 && tolerance2 > 0.0)
       {
+        // canonical vertex order (by point id): both cells of a face get the same answer
+        Index ids[3] = { mesh.Tets().Vertex(t, TetMesh::FaceVertex[i][0]),
+          mesh.Tets().Vertex(t, TetMesh::FaceVertex[i][1]),
+          mesh.Tets().Vertex(t, TetMesh::FaceVertex[i][2]) };
+        std::sort(ids, ids + 3);
+        const glm::dvec3 a = mesh.Points()[ids[0]], b = mesh.Points()[ids[1]],
+                         c = mesh.Points()[ids[2]];
         const glm::dvec3 normal = glm::cross(b - a, c - a);
         const glm::dvec3 ray = view.parallel ? view.direction : view.eye - a;
         const double dot = glm::dot(normal, ray);
@@ -429,39 +571,38 @@ void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orient
           eyeSide = 0;
         }
       }
+      // sigma: sign of Orient3D(face i, opposite vertex), i.e. the cell's own side
+      const int sigma = o * FaceParity[i];
       if (boundary)
       {
-        side[4 * t + i] =
-          eyeSide == 0 ? NoConstraint : (eyeSide == -sigma ? FrontFacing : BackFacing);
+        code = eyeSide == 0 ? NoConstraint : (eyeSide == -sigma ? FrontFacing : BackFacing);
         front += eyeSide == -sigma;
-        continue;
-      }
-      ++shared;
-      if (eyeSide == 0)
-      {
-        side[4 * t + i] = NoConstraint;
-        side[4 * nb + j] = NoConstraint;
-        ++edgeOn;
-      }
-      else if (eyeSide == -sigma)
-      {
-        // the eye is outside t across face i, on nb's side: t is behind nb
-        side[4 * t + i] = NeighborInFront;
-        side[4 * nb + j] = NeighborBehind;
-        records[nb].behind[j] = std::uint32_t(t);
       }
       else
       {
-        side[4 * t + i] = NeighborBehind;
-        side[4 * nb + j] = NeighborInFront;
-        records[t].behind[i] = std::uint32_t(nb);
+        if (eyeSide == 0)
+        {
+          code = NoConstraint;
+          edgeOn += owned;
+        }
+        else if (eyeSide == -sigma)
+        {
+          code = NeighborInFront; // the eye is on u's side of the face: t is behind u
+        }
+        else
+        {
+          code = NeighborBehind;
+          behind = std::uint32_t(u);
+        }
       }
+      side[4 * t + i] = code;
+      record.behind[i] = behind;
     }
   }
-  counts[0] = shared;
+  counts[0] = 0; // shared faces: counted once in phase I
   counts[1] = edgeOn;
   counts[2] = degenerate;
-  counts[3] = Index(fallbacks);
+  counts[3] = fallbacks;
   counts[4] = front;
 }
 
@@ -530,8 +671,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   const TetMesh& mesh = *this->Mesh;
   const Index n = mesh.NumberOfCells();
   VisibilitySortResult& out = this->LastResult;
-  out.order.clear();
-  out.clusters.clear();
+  out.clusters.clear(); // out.order keeps its buffer: the graph sorts write it in place
   out.statistics = VisibilitySortStatistics();
   VisibilitySortStatistics& stats = out.statistics;
   stats.method = method;
@@ -543,13 +683,14 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   auto emits = [&](Index t) {
     return !(imaginary && imaginary[t]) && !(visible && !visible[t]);
   };
-  out.order.reserve(std::size_t(n));
   ProgressReporter reporter(progress, std::size_t(n), 0.5, 1.0, 65536);
 
   if (method == SortMethod::Centroid)
   {
     // ---- baseline: centroid depth along the view direction (vtkCellCenterDepthSort) ----------
     d.ClearView();
+    out.order.clear();
+    out.order.reserve(std::size_t(n));
     const auto t3 = Clock::now();
     const glm::dvec3 towardsEye = camera.position - camera.focalPoint;
     d.keyed.resize(std::size_t(n));
@@ -574,12 +715,13 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     // ---- phase II -------------------------------------------------------------------------
     const auto t2 = Clock::now();
     d.ClearView();
-    d.side.assign(std::size_t(4 * n), NoConstraint);
-    d.records.assign(std::size_t(n), CellRecord{ { Done, Done, Done, Done }, 0 });
+    // phase II writes every slot: resizing keeps the tables of the last sort (no clearing)
+    d.side.resize(std::size_t(4 * n));
+    d.records.resize(std::size_t(n));
     std::atomic<Index> shared{ 0 }, edgeOn{ 0 }, degenerate{ 0 }, fallbacks{ 0 }, front{ 0 };
     auto body = [&](Index begin, Index end) {
       Index counts[5];
-      BehindRelations(mesh, d.orientation, view, this->Options.edgeOnTolerance, begin, end,
+      BehindRelations(mesh, d.orientation, d.plain, view, this->Options.edgeOnTolerance, begin, end,
         d.side.data(), d.records.data(), counts);
       shared += counts[0];
       edgeOn += counts[1];
@@ -595,7 +737,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     {
       body(0, n);
     }
-    stats.sharedFaces = shared.load();
+    stats.sharedFaces = d.sharedFaces;
     stats.edgeOnFaces = edgeOn.load();
     stats.degenerateFaces = degenerate.load();
     stats.exactFallbacks = fallbacks.load();
@@ -603,6 +745,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     stats.phase2Seconds = Seconds(t2);
     if (progress && !progress->Progress(0.3))
     {
+      out.order.clear();
       return this->LastSortStatus = Status::Aborted();
     }
 
@@ -625,6 +768,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         mesh, camera, d.side, this->Options.parallel, d.occlusion, os);
       if (!oc.HasResult())
       {
+        out.order.clear();
         return this->LastSortStatus = oc;
       }
       stats.occlusionUsed = true;
@@ -661,41 +805,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     const auto t3 = Clock::now();
     const std::int8_t* side = d.side.data();
     const bool extras = d.extras;
-    // successor k of cell t in the reversed graph (cells behind t); false when exhausted
     CellRecord* records = d.records.data();
-    auto successor = [&](std::uint32_t t, std::uint32_t& next, std::uint32_t& p) {
-      while (next < 4)
-      {
-        p = records[t].behind[next++];
-        if (p != Done)
-        {
-          return true;
-        }
-      }
-      if (extras)
-      {
-        const std::uint32_t k = d.behindOffsets[t] + (next - 4);
-        if (k < d.behindOffsets[t + 1])
-        {
-          ++next;
-          p = d.behindCells[k];
-          return true;
-        }
-      }
-      return false;
-    };
-    auto frontCount = [&](Index t) {
-      Index c = 0;
-      for (int i = 0; i < 4; ++i)
-      {
-        c += side[4 * t + i] == NeighborInFront;
-      }
-      if (extras)
-      {
-        c += d.frontOffsets[t + 1] - d.frontOffsets[t];
-      }
-      return c;
-    };
 
     // root list
     d.roots.clear();
@@ -726,10 +836,17 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     }
     else if (method != SortMethod::MpvoBfs)
     {
-      // unobstructed cells: nothing in front of them
+      // unobstructed cells: nothing in front of them. Without extra constraints a cell is one
+      // when none of its four side bytes is NeighborInFront (0xff): a word-wide zero-byte test
+      // of the complement instead of four compares
+      static_assert(NeighborInFront == -1, "the word test looks for 0xff bytes");
       for (Index t = 0; t < n; ++t)
       {
-        if (frontCount(t) == 0)
+        std::uint32_t word;
+        std::memcpy(&word, side + 4 * t, 4);
+        const std::uint32_t v = ~word;
+        const bool inFront = ((v - 0x01010101u) & ~v & 0x80808080u) != 0;
+        if (!inFront && (!extras || d.frontOffsets[t + 1] == d.frontOffsets[t]))
         {
           d.roots.push_back(std::uint32_t(t));
         }
@@ -738,12 +855,32 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     stats.roots = Index(d.roots.size());
 
     bool aborted = false;
+    // the output is written in place: sized once (kept across sorts), trimmed at the end
+    if (out.order.size() != std::size_t(n))
+    {
+      out.order.resize(std::size_t(n));
+    }
+    Index* orderData = out.order.data();
+    Index emitted = 0;
+    const bool emitAll = !imaginary && !visible;
     auto emit = [&](std::uint32_t t) {
-      if (emits(t))
+      if (emitAll || emits(t))
       {
-        out.order.push_back(Index(t));
+        orderData[emitted++] = Index(t);
       }
     };
+    // the search stacks grow by doubling up to n entries (no path or stack is longer) and are
+    // kept across sorts
+    const std::size_t initialDepth = std::size_t(std::min<Index>(1024, std::max<Index>(n, 1)));
+    if (d.frames.size() < initialDepth)
+    {
+      d.frames.resize(initialDepth);
+    }
+    if (d.stack.size() < initialDepth)
+    {
+      d.stack.resize(initialDepth);
+    }
+    const std::size_t maxDepth = std::max<std::size_t>(std::size_t(n), 1);
     auto number = [records](std::uint32_t t) -> std::uint32_t& { return records[t].number; };
     Index visited = 0;
 
@@ -822,111 +959,116 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         }
       }
     }
-    else if (method == SortMethod::MpvoDfs || method == SortMethod::Mpvonc)
-    {
-      // depth-first post-order of the reversed graph; 0 white, 1 on the path, Done finished
-      d.frames.clear();
-      auto search = [&](std::uint32_t root) {
-        if (number(root) != 0)
-        {
-          return Index(0);
-        }
-        Index reached = 0;
-        number(root) = 1;
-        d.frames.push_back({ root, 0, 0 });
-        while (!d.frames.empty())
-        {
-          Frame& f = d.frames.back();
-          std::uint32_t p;
-          bool descended = false;
-          while (successor(f.cell, f.next, p))
-          {
-            if (number(p) == 0)
-            {
-              number(p) = 1;
-              d.frames.push_back({ p, 0, 0 });
-              descended = true;
-              break;
-            }
-            stats.backEdges += number(p) == 1;
-          }
-          if (descended)
-          {
-            continue;
-          }
-          const std::uint32_t t = f.cell;
-          d.frames.pop_back();
-          number(t) = Done;
-          ++reached;
-          emit(t);
-        }
-        return reached;
-      };
-      for (std::uint32_t r : d.roots)
-      {
-        visited += search(r);
-      }
-      for (Index t = 0; t < n && visited < n; ++t)
-      {
-        const Index reached = search(std::uint32_t(t));
-        visited += reached;
-        stats.unreachedCells += reached;
-      }
-    }
     else
     {
-      // MPVOC / MPVONCC: Tarjan's strongly connected components (Sedgewick's variant), iterative
-      d.frames.clear();
-      d.stack.clear();
+      // MPVO-DFS / MPVONC: depth-first post-order of the reversed graph; numbers 0 white,
+      // 1 on the path, Done finished. MPVOC / MPVONCC: Tarjan's strongly connected components
+      // (Sedgewick's variant), search numbers from 1; Done marks emitted cells (it never
+      // lowers a front). Both iterative, with raw stacks that grow by doubling.
+      const bool tarjan = method == SortMethod::Mpvoc || method == SortMethod::Mpvoncc;
+      const std::uint32_t* behindOffsets = extras ? d.behindOffsets.data() : nullptr;
+      const std::uint32_t* behindCells = extras ? d.behindCells.data() : nullptr;
       std::uint32_t counter = 0;
-      auto search = [&](std::uint32_t root) {
-        if (number(root) != 0)
+      Index backEdges = 0;
+      auto search = [&](std::uint32_t root) -> Index {
+        if (records[root].number != 0)
         {
-          return Index(0);
+          return 0;
         }
+        Frame* frames = d.frames.data();
+        std::size_t frameCapacity = d.frames.size(), top = 0;
+        std::uint32_t* stack = d.stack.data();
+        std::size_t stackCapacity = d.stack.size(), sp = 0;
         Index reached = 0;
-        number(root) = ++counter;
-        d.stack.push_back(root);
-        d.frames.push_back({ root, 0, counter });
-        while (!d.frames.empty())
-        {
-          Frame& f = d.frames.back();
-          std::uint32_t p;
-          bool descended = false;
-          while (successor(f.cell, f.next, p))
+        auto open = [&](std::uint32_t c) {
+          if (top == frameCapacity)
           {
-            if (number(p) == 0)
+            d.frames.resize(std::min(2 * frameCapacity, maxDepth));
+            frames = d.frames.data();
+            frameCapacity = d.frames.size();
+          }
+          const std::uint32_t k = tarjan ? ++counter : 1;
+          records[c].number = k;
+          frames[top++] = { c, 0, k };
+          if (tarjan)
+          {
+            if (sp == stackCapacity)
             {
-              number(p) = ++counter;
-              d.stack.push_back(p);
-              d.frames.push_back({ p, 0, counter });
-              descended = true;
+              d.stack.resize(std::min(2 * stackCapacity, maxDepth));
+              stack = d.stack.data();
+              stackCapacity = d.stack.size();
+            }
+            stack[sp++] = c;
+          }
+        };
+        open(root);
+        while (top > 0)
+        {
+          Frame& f = frames[top - 1];
+          const std::uint32_t t = f.cell;
+          const CellRecord& r = records[t];
+          std::uint32_t next = f.next, front = f.front, p = Done;
+          while (next < 4)
+          {
+            const std::uint32_t q = r.behind[next++];
+            if (q == Done)
+            {
+              continue;
+            }
+            const std::uint32_t k = records[q].number;
+            if (k == 0)
+            {
+              p = q;
               break;
             }
-            f.front = std::min(f.front, number(p)); // Done (finished) never lowers it
+            front = std::min(front, k);
+            backEdges += !tarjan && k == 1;
           }
-          if (descended)
+          if (p == Done && extras)
           {
+            for (std::uint32_t e = behindOffsets[t] + (next - 4); e < behindOffsets[t + 1];)
+            {
+              const std::uint32_t q = behindCells[e++];
+              ++next;
+              const std::uint32_t k = records[q].number;
+              if (k == 0)
+              {
+                p = q;
+                break;
+              }
+              front = std::min(front, k);
+              backEdges += !tarjan && k == 1;
+            }
+          }
+          if (p != Done)
+          {
+            f.next = next;
+            f.front = front;
+            open(p); // may move the frames: f is not used after this
             continue;
           }
-          const std::uint32_t t = f.cell;
-          const std::uint32_t front = f.front;
-          d.frames.pop_back();
-          if (!d.frames.empty())
+          --top;
+          if (!tarjan)
           {
-            d.frames.back().front = std::min(d.frames.back().front, front);
+            records[t].number = Done;
+            ++reached;
+            emit(t);
+            continue;
           }
-          if (number(t) == front)
+          if (top > 0)
+          {
+            frames[top - 1].front = std::min(frames[top - 1].front, front);
+          }
+          if (r.number == front)
           {
             // t is the root of a strongly connected component: pop it and emit it
-            const Index begin = Index(out.order.size());
+            const Index begin = emitted;
             Index size = 0;
             std::uint32_t c;
             do
             {
-              c = d.stack.back();
-              d.stack.pop_back();
-              number(c) = Done;
+              c = stack[--sp];
+              records[c].number = Done;
               emit(c);
               ++size;
             } while (c != t);
@@ -937,19 +1079,19 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
               stats.cellsInCycles += size;
               stats.largestCycle = std::max(stats.largestCycle, size);
               stats.cycleSizes.push_back(size);
-              const Index emitted = Index(out.order.size()) - begin;
-              if (emitted > 1)
+              const Index emittedInCycle = emitted - begin;
+              if (emittedInCycle > 1)
               {
-                out.clusters.push_back({ begin, emitted });
+                out.clusters.push_back({ begin, emittedInCycle });
               }
             }
           }
         }
         return reached;
       };
-      for (std::uint32_t r : d.roots)
+      for (std::uint32_t root : d.roots)
       {
-        visited += search(r);
+        visited += search(root);
         if (!reporter.Tick(std::size_t(visited)))
         {
           aborted = true;
@@ -962,6 +1104,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         visited += reached;
         stats.unreachedCells += reached;
       }
+      stats.backEdges = backEdges;
     }
     if (aborted)
     {
@@ -969,6 +1112,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
       out.clusters.clear();
       return this->LastSortStatus = Status::Aborted();
     }
+    out.order.resize(std::size_t(emitted));
     stats.phase3Seconds = Seconds(t3);
 
     // ---- warnings -------------------------------------------------------------------------

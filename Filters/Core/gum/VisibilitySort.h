@@ -10,8 +10,9 @@
  *
  *  - **Phase I** (per mesh, cached): face adjacency (gum::TetMesh::BuildAdjacency), the exact
  *    orientation of every cell, and - only when asked for - the mesh's convexity.
- *  - **Phase II** (per view, parallel): for every face shared by cells a and b the *behind
- *    relation*: a is behind b when the eye lies on b's side of the face's plane (perspective),
+ *  - **Phase II** (per view, parallel; every cell classifies its own four faces and writes
+ *    only its own slots, so a shared face is tested from both sides - exactly, so both agree):
+ *    for every face shared by cells a and b the *behind relation*: a is behind b when the eye lies on b's side of the face's plane (perspective),
  *    or when the view direction points from b into a (orthographic). The sign is exact: a
  *    floating-point determinant with Shewchuk's static error bound, and an exact fallback
  *    (gum::Orient3D, or exact rational arithmetic for a direction) when the bound cannot decide.
@@ -50,10 +51,12 @@
  * about its eye, zooming or changing the view angle does not change the order). A Sort() that
  * finds the key unchanged returns at once (statistics.reused = true).
  *
- * **Memory** (MemoryInBytes; O(n)): 1 B exact orientation (phase I) + 4 B face sides +
- * 20 B search record (the up to four neighbours behind the cell and its search number) + 8 B
- * output = 33 B per tet; the search stacks add at most 16 B per tet (a search path through
- * every cell; usually far less); occlusion constraints add 8 B per tet of list offsets and
+ * **Memory** (MemoryInBytes; O(n)): 1 B exact orientation + 1 B "plain cell" flag (phase I) +
+ * 4 B face sides + 20 B search record (the up to four neighbours behind the cell and its search
+ * number) + 8 B output = 34 B per tet; the search stacks add at most 16 B per tet (a search path
+ * through every cell; usually far less); all are kept across sorts (no per-sort allocation
+ * once grown; ReleaseWorkMemory frees them); occlusion constraints add 8 B per tet of list
+ * offsets and
  * 16 B per constraint; the centroid sort needs 25 B per tet. All of it is on top of the mesh's
  * adjacency (36 B per tet, owned by gum::TetMesh).
  *
