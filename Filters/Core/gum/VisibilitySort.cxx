@@ -442,7 +442,8 @@ void EyeSides4(const glm::dvec3 p[4], const glm::dvec3& e, int sides[4], bool fa
  * the tests are exact, so both agree. Statistics count a shared face once (at its lower id).
  */
 void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orientation,
-  const std::vector<std::uint8_t>& plainCells, const Viewpoint& view, double tolerance, Index begin, Index end, std::int8_t* side,
+  const std::vector<std::uint8_t>& plainCells, const Viewpoint& view, double tolerance,
+  Index begin, Index end, std::int8_t* side,
   CellRecord* records, Index counts[5])
 {
   Index edgeOn = 0, degenerate = 0, front = 0, fallbacks = 0;

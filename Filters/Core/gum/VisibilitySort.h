@@ -12,7 +12,8 @@
  *    orientation of every cell, and - only when asked for - the mesh's convexity.
  *  - **Phase II** (per view, parallel; every cell classifies its own four faces and writes
  *    only its own slots, so a shared face is tested from both sides - exactly, so both agree):
- *    for every face shared by cells a and b the *behind relation*: a is behind b when the eye lies on b's side of the face's plane (perspective),
+ *    for every face shared by cells a and b the *behind relation*: a is behind b when the eye
+ *    lies on b's side of the face's plane (perspective),
  *    or when the view direction points from b into a (orthographic). The sign is exact: a
  *    floating-point determinant with Shewchuk's static error bound, and an exact fallback
  *    (gum::Orient3D, or exact rational arithmetic for a direction) when the bound cannot decide.
