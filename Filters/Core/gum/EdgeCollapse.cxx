@@ -136,32 +136,31 @@ OrientedFace MakeFace(Index a, Index b, Index c)
 using Cell = std::array<Index, 4>;
 using Stencil = std::vector<std::pair<Index, double>>;
 
-Stencil Blend(const Stencil& a, double wa, const Stencil& b, double wb)
+/// out = wa a + wb b; stencils are sorted by point id (each id once), so this is a merge.
+void Blend(const Stencil& a, double wa, const Stencil& b, double wb, Stencil& out)
 {
-  Stencil all;
-  all.reserve(a.size() + b.size());
-  for (const auto& e : a)
+  out.clear();
+  out.reserve(a.size() + b.size());
+  std::size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size())
   {
-    all.emplace_back(e.first, wa * e.second);
-  }
-  for (const auto& e : b)
-  {
-    all.emplace_back(e.first, wb * e.second);
-  }
-  std::sort(all.begin(), all.end());
-  Stencil merged;
-  for (const auto& e : all)
-  {
-    if (!merged.empty() && merged.back().first == e.first)
+    if (j == b.size() || (i < a.size() && a[i].first < b[j].first))
     {
-      merged.back().second += e.second;
+      out.emplace_back(a[i].first, wa * a[i].second);
+      ++i;
+    }
+    else if (i == a.size() || b[j].first < a[i].first)
+    {
+      out.emplace_back(b[j].first, wb * b[j].second);
+      ++j;
     }
     else
     {
-      merged.push_back(e);
+      out.emplace_back(a[i].first, wa * a[i].second + wb * b[j].second);
+      ++i;
+      ++j;
     }
   }
-  return merged;
 }
 
 struct QueueEntry
@@ -267,7 +266,14 @@ private:
   std::vector<std::vector<Index>> FeatureNeighbours; ///< per vertex: ends of its feature edges
   std::vector<char> Irregular; ///< non-manifold places of the real boundary: never move
   double FoldCosine = -1.0;
-  std::vector<std::tuple<std::array<Index, 3>, std::size_t, int>> FoldFaces;
+  /// a face (kept, x, y), x < y, of new cell k opposite its local vertex j
+  struct FoldFace
+  {
+    Index x, y;
+    std::size_t k;
+    int j;
+  };
+  std::vector<FoldFace> FoldFaces;
 
   std::priority_queue<QueueEntry> Queue;
   Index RealCells = 0;
@@ -282,6 +288,12 @@ private:
   std::vector<OrientedFace> FacesOld, FacesNew;
   std::vector<Cell> OldCells;
   std::vector<Candidate> CandidateList;
+  // scratch of Commit and PushEdges (reused: no allocation per collapse)
+  std::vector<Index> Touched, NewIds, Neighbours;
+  std::vector<Candidate> PushCandidates;
+  Stencil BlendScratch;
+  std::vector<std::uint32_t> Mark; ///< per vertex: MarkStamp when already listed
+  std::uint32_t MarkStamp = 0;
 };
 
 double Simplifier::ScalarAfter(const Candidate& cand) const
@@ -292,7 +304,9 @@ double Simplifier::ScalarAfter(const Candidate& cand) const
   }
   const double sk = this->Scalars[std::size_t(cand.kept)];
   const double sr = this->Scalars[std::size_t(cand.removed)];
-  return cand.weight == 0.0 ? sk : cand.weight == 1.0 ? sr : (1.0 - cand.weight) * sk + cand.weight * sr;
+  return cand.weight == 0.0 ? sk
+    : cand.weight == 1.0    ? sr
+                            : (1.0 - cand.weight) * sk + cand.weight * sr;
 }
 
 bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
@@ -622,24 +636,33 @@ bool Simplifier::FoldOverAllows(const Candidate& cand)
       {
         continue;
       }
-      std::array<Index, 3> ids = { cell[std::size_t(OutwardFace[j][0])],
-        cell[std::size_t(OutwardFace[j][1])], cell[std::size_t(OutwardFace[j][2])] };
-      std::sort(ids.begin(), ids.end());
-      faces.emplace_back(ids, k, j);
+      // every new cell contains `kept`, so do its faces here: the other two ids name the face
+      Index x = -1, y = -1;
+      for (int m = 0; m < 3; ++m)
+      {
+        const Index v = cell[std::size_t(OutwardFace[j][m])];
+        if (v != cand.kept)
+        {
+          (x < 0 ? x : y) = v;
+        }
+      }
+      faces.push_back({ std::min(x, y), std::max(x, y), k, j });
     }
   }
-  std::sort(faces.begin(), faces.end());
+  std::sort(faces.begin(), faces.end(), [](const FoldFace& f, const FoldFace& g) {
+    return f.x < g.x || (f.x == g.x && f.y < g.y);
+  });
   for (std::size_t r = 0; r < faces.size();)
   {
     std::size_t e = r + 1;
-    while (e < faces.size() && std::get<0>(faces[e]) == std::get<0>(faces[r]))
+    while (e < faces.size() && faces[e].x == faces[r].x && faces[e].y == faces[r].y)
     {
       ++e;
     }
     if (e - r == 1)
     {
-      const std::size_t k = std::get<1>(faces[r]);
-      const int j = std::get<2>(faces[r]);
+      const std::size_t k = faces[r].k;
+      const int j = faces[r].j;
       const Cell& now = this->NewCells[k];
       const Cell& before = this->Cells[std::size_t(this->NewCellIds[k])];
       glm::dvec3 pn[3], pb[3];
@@ -958,8 +981,9 @@ void Simplifier::Commit(const Candidate& cand)
   }
   else if (cand.weight > 0.0)
   {
-    this->Stencils[std::size_t(kept)] = Blend(this->Stencils[std::size_t(kept)],
-      1.0 - cand.weight, this->Stencils[std::size_t(removed)], cand.weight);
+    Blend(this->Stencils[std::size_t(kept)], 1.0 - cand.weight,
+      this->Stencils[std::size_t(removed)], cand.weight, this->BlendScratch);
+    this->Stencils[std::size_t(kept)].swap(this->BlendScratch);
   }
   if (this->UseFeatures && !this->FeatureNeighbours[std::size_t(removed)].empty())
   {
@@ -983,15 +1007,18 @@ void Simplifier::Commit(const Candidate& cand)
   this->Out.maxBoundaryError = std::max(this->Out.maxBoundaryError, cand.geometric);
 
   // cells: edge neighbours die, the others are renamed in place, cones are appended
-  std::vector<Index> touched; // vertices whose incidence lists change
-  for (Index c : this->Star)
+  // vertices whose incidence lists lose cells: those of the dying edge cells, and `removed`
+  // (its renamed cells). A renamed cell keeps its other vertices, so their lists stay.
+  std::vector<Index>& touched = this->Touched;
+  touched.clear();
+  touched.push_back(removed);
+  for (Index c : this->EdgeCells)
   {
     for (Index v : this->Cells[std::size_t(c)])
     {
       touched.push_back(v);
     }
   }
-  std::vector<Index> orphans; // original points of the dying cells
   for (Index c : this->EdgeCells)
   {
     this->CellAlive[std::size_t(c)] = 0;
@@ -1004,7 +1031,8 @@ void Simplifier::Commit(const Candidate& cand)
       this->Contained[std::size_t(c)].clear();
     }
   }
-  std::vector<Index> newIds(this->NewCells.size(), -1);
+  std::vector<Index>& newIds = this->NewIds;
+  newIds.assign(this->NewCells.size(), -1);
   for (std::size_t k = 0; k < this->NewCells.size(); ++k)
   {
     Index id = this->NewCellIds[k];
@@ -1050,12 +1078,19 @@ void Simplifier::Commit(const Candidate& cand)
                  }),
       list.end());
   }
+  // gains: a new cone cell joins all its vertices' lists; a renamed cell joins `kept`'s list
+  // (its other vertices already list it)
   for (std::size_t k = 0; k < this->NewCells.size(); ++k)
   {
+    const bool cone = this->NewCellIds[k] < 0;
     for (Index v : this->NewCells[k])
     {
+      if (!cone && v != kept)
+      {
+        continue;
+      }
       auto& list = this->VertexCells[std::size_t(v)];
-      if (std::find(list.begin(), list.end(), newIds[k]) == list.end())
+      if (cone || std::find(list.begin(), list.end(), newIds[k]) == list.end())
       {
         list.push_back(newIds[k]);
       }
@@ -1079,20 +1114,27 @@ void Simplifier::Commit(const Candidate& cand)
 
 void Simplifier::PushEdges(Index v, bool higherOnly)
 {
-  std::vector<Index> neighbours;
+  // the distinct vertex neighbours (marked with a fresh stamp), in ascending order
+  std::vector<Index>& neighbours = this->Neighbours;
+  neighbours.clear();
+  if (++this->MarkStamp == 0)
+  {
+    std::fill(this->Mark.begin(), this->Mark.end(), 0u);
+    this->MarkStamp = 1;
+  }
   for (Index c : this->VertexCells[std::size_t(v)])
   {
     for (Index w : this->Cells[std::size_t(c)])
     {
-      if (w != v)
+      if (w != v && this->Mark[std::size_t(w)] != this->MarkStamp)
       {
+        this->Mark[std::size_t(w)] = this->MarkStamp;
         neighbours.push_back(w);
       }
     }
   }
   std::sort(neighbours.begin(), neighbours.end());
-  neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-  std::vector<Candidate> candidates;
+  std::vector<Candidate>& candidates = this->PushCandidates;
   for (Index w : neighbours)
   {
     if (higherOnly && w < v)
@@ -1347,6 +1389,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     }
   }
   this->Stamps.assign(std::size_t(np), 0);
+  this->Mark.assign(std::size_t(np), 0u);
   this->Stencils.resize(std::size_t(np));
   for (Index p = 0; p < np; ++p)
   {
