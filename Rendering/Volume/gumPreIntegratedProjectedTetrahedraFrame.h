@@ -55,9 +55,19 @@ struct gumPTFrame
   gum::PreIntegrationTable Iso;      ///< Isosurfaces (empty without isovalues)
   bool VolumeIs2D = false;           ///< LinearLength2D
   bool HasVolume = true;             ///< false: isosurfaces only
-  std::string TableKey;
+  std::string TableKey;               ///< the tables' options (all but the function)
+  vtkMTimeType PropertyTime = 0;      ///< the volume property's MTime at the last check
+  std::vector<gum::Isosurface> TableIsos; ///< the isosurfaces the tables were built with
   std::uint64_t TableVersion = 0;
   std::vector<gumPTIso> IsoValues;
+
+  // ---- smooth isosurface shading ------------------------------------------------------------
+  bool ShadeIsos = false;                ///< SMOOTH in effect this frame
+  std::vector<gum::Isosurface> ShadedIsos; ///< TableIsos, ascending
+  double Lighting[4] = { 0, 1, 0, 1 };   ///< ambient, diffuse, specular, specular power
+  std::vector<float> GradientField;      ///< gum::BuildVertexGradientFields (12 per cell)
+  std::uint64_t GradientGeometry = ~std::uint64_t(0); ///< GeometryVersion it was built for
+  std::uint64_t GradientVersion = 0;
 
   // ---- cull, imaginary flags and the sort (OrderVersion) ------------------------------------
   std::vector<std::uint8_t> Visible;

@@ -4,6 +4,8 @@
 #include "gumPreIntegratedProjectedTetrahedraFrame.h"
 #include "gumTransferFunctionAdapter.h"
 
+#include "gum/MeshProperties.h"
+
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -52,6 +54,40 @@ double SpectralNorm(const double m[16])
     s = std::sqrt(n);
   }
   return s;
+}
+/// The isosurfaces of the tables: colours resolved against `function` where unset.
+std::vector<gum::Isosurface> ResolveIsosurfaces(
+  const std::vector<gumPTIso>& values, const gum::TransferFunction& function)
+{
+  std::vector<gum::Isosurface> isos;
+  for (const gumPTIso& iso : values)
+  {
+    gum::Isosurface s;
+    s.value = iso.value;
+    const glm::dvec3 tfColor = function.Color(iso.value);
+    s.colorIncreasing =
+      iso.color[0] >= 0.0 ? glm::dvec3(iso.color[0], iso.color[1], iso.color[2]) : tfColor;
+    s.colorDecreasing = iso.backColor[0] >= 0.0
+      ? glm::dvec3(iso.backColor[0], iso.backColor[1], iso.backColor[2])
+      : s.colorIncreasing;
+    s.opacity = iso.opacity;
+    if (std::isfinite(s.value))
+    {
+      isos.push_back(s);
+    }
+  }
+  return isos;
+}
+
+/// Same isovalues, colours and opacities (the isosurface tables depend on them, not only on
+/// the transfer function, so a change needs a rebuild).
+bool SameIsosurfaces(const std::vector<gum::Isosurface>& a, const std::vector<gum::Isosurface>& b)
+{
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+    [](const gum::Isosurface& x, const gum::Isosurface& y) {
+      return x.value == y.value && x.colorIncreasing == y.colorIncreasing &&
+        x.colorDecreasing == y.colorDecreasing && x.opacity == y.opacity;
+    });
 }
 } // namespace
 
@@ -353,8 +389,10 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   const double lbar = std::max(F.AverageThickness * F.LengthScale, 1e-30);
   std::ostringstream tk;
   tk.precision(17);
-  tk << property->GetMTime() << ' ' << range[0] << ' ' << range[1] << ' ' << this->Mode << ' '
-     << this->TableSize << ' ' << this->LengthTableSize << ' ' << this->IsoSurfacesOnly << ' '
+  // everything but the transfer function itself: while this part stays the same, an edit of
+  // the transfer function can be applied to the tables by a local update
+  tk << range[0] << ' ' << range[1] << ' ' << this->Mode << ' ' << this->TableSize << ' '
+     << this->LengthTableSize << ' ' << this->IsoSurfacesOnly << ' '
      << maxLength << ' ' << lbar;
   for (const gumPTIso& iso : F.IsoValues)
   {
@@ -364,12 +402,15 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
       tk << ' ' << iso.color[k] << ' ' << iso.backColor[k];
     }
   }
-  if (tk.str() != F.TableKey)
+  if (tk.str() != F.TableKey || property->GetMTime() != F.PropertyTime)
   {
+    const bool sameOptions = tk.str() == F.TableKey && !F.TableKey.empty();
     F.TableKey.clear();
+    F.PropertyTime = property->GetMTime();
     std::string error, warning;
+    gum::TransferFunction function;
     if (!gumTransferFunctionAdapter::Convert(property, range, gumTransferFunctionAdapter::Options(),
-          F.Function, error, &warning))
+          function, error, &warning))
     {
       vtkErrorMacro("cannot use the volume property: " << error);
       return false;
@@ -378,28 +419,56 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     {
       vtkWarningMacro(<< warning);
     }
+    std::vector<gum::Isosurface> isosNew = ResolveIsosurfaces(F.IsoValues, function);
+    // same options and the same isosurfaces: compare the functions; an unchanged one keeps the
+    // tables, a sub-range edit updates the entries it reaches (thesis §2.5.2 item 2,
+    // gum::UpdatePreIntegrationTable, bit for bit a rebuild), anything else rebuilds
+    bool differ = true;
+    double low = 0.0, high = 0.0;
+    if (sameOptions && SameIsosurfaces(isosNew, F.TableIsos))
+    {
+      gum::ChangedScalarRange(F.Function, function, differ, low, high);
+    }
+    F.Function = function;
+    if (sameOptions && !differ)
+    {
+      F.TableKey = tk.str(); // e.g. a volume-property edit that leaves the function alone
+    }
+    else if (sameOptions && SameIsosurfaces(isosNew, F.TableIsos) &&
+      (low > range[0] || high < range[1]))
+    {
+      std::int64_t updated = 0, total = 0;
+      for (gum::PreIntegrationTable* table : { &F.Volume, &F.Iso })
+      {
+        if (table->IsEmpty())
+        {
+          continue;
+        }
+        gum::TableUpdateReport report;
+        gum::Status st = gum::UpdatePreIntegrationTable(F.Function, *table, nullptr, &report);
+        if (!st.HasResult())
+        {
+          vtkErrorMacro("cannot update the pre-integration table: " << st.message);
+          *table = gum::PreIntegrationTable();
+          return false;
+        }
+        updated += report.updatedEntries;
+        total += report.totalEntries;
+      }
+      this->LastTableUpdateFraction = total > 0 ? double(updated) / double(total) : 0.0;
+      ++this->NumberOfTableUpdates;
+      ++F.TableVersion;
+      F.TableKey = tk.str();
+    }
+  }
+  if (tk.str() != F.TableKey)
+  {
     gum::PreIntegrationTableOptions vo;
     vo.scalarMin = range[0];
     vo.scalarMax = range[1];
     vo.scalarResolution = this->TableSize;
-    std::vector<gum::Isosurface> isos;
-    for (const gumPTIso& iso : F.IsoValues)
-    {
-      gum::Isosurface s;
-      s.value = iso.value;
-      const glm::dvec3 tfColor = F.Function.Color(iso.value);
-      s.colorIncreasing = iso.color[0] >= 0.0
-        ? glm::dvec3(iso.color[0], iso.color[1], iso.color[2])
-        : tfColor;
-      s.colorDecreasing = iso.backColor[0] >= 0.0
-        ? glm::dvec3(iso.backColor[0], iso.backColor[1], iso.backColor[2])
-        : s.colorIncreasing;
-      s.opacity = iso.opacity;
-      if (std::isfinite(s.value))
-      {
-        isos.push_back(s);
-      }
-    }
+    const std::vector<gum::Isosurface> isos = ResolveIsosurfaces(F.IsoValues, F.Function);
+    F.TableIsos = isos;
     F.HasVolume = !(hasIso && this->IsoSurfacesOnly);
     F.VolumeIs2D = false;
     if (hasIso)
@@ -449,8 +518,63 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     this->TableRange[1] = range[1];
     this->TableLength = F.VolumeIs2D ? lbar : maxLength;
     ++this->NumberOfTableBuilds;
+    this->LastTableUpdateFraction = 1.0;
     ++F.TableVersion;
     F.TableKey = tk.str();
+  }
+
+  // ---- smooth isosurface shading: per-vertex gradient fields -------------------------------
+  F.ShadeIsos = false;
+  if (this->IsoSurfaceShading == SMOOTH && !F.TableIsos.empty())
+  {
+    if (this->Mode == THESIS_PT)
+    {
+      if (once("smooth-thesis"))
+      {
+        vtkWarningMacro("smooth isosurface shading needs the EXACT or FAST_2D mode: the "
+                        "THESIS_PT mode draws the isosurfaces flat");
+      }
+    }
+    else if (F.TableIsos.size() > 16)
+    {
+      if (once("smooth-many"))
+      {
+        vtkWarningMacro("smooth isosurface shading supports up to 16 isovalues, not "
+          << F.TableIsos.size() << ": drawn flat");
+      }
+    }
+    else
+    {
+      if (F.GradientGeometry != F.GeometryVersion)
+      {
+        gum::MeshPropertiesOptions po;
+        po.convexity = false;
+        po.components = false;
+        gum::MeshPropertiesResult pr;
+        gum::Status gs = gum::ComputeMeshProperties(
+          F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
+        if (gs.HasResult())
+        {
+          gs = gum::BuildVertexGradientFields(
+            F.Adapter.Mesh(), F.Geometry, pr.vertexGradients, F.GradientField);
+        }
+        if (!gs.HasResult())
+        {
+          vtkErrorMacro("cannot compute the vertex gradients: " << gs.message);
+          return false;
+        }
+        F.GradientGeometry = F.GeometryVersion;
+        ++F.GradientVersion;
+      }
+      F.ShadedIsos = F.TableIsos;
+      std::sort(F.ShadedIsos.begin(), F.ShadedIsos.end(),
+        [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
+      F.Lighting[0] = property->GetAmbient();
+      F.Lighting[1] = property->GetDiffuse();
+      F.Lighting[2] = property->GetSpecular();
+      F.Lighting[3] = property->GetSpecularPower();
+      F.ShadeIsos = true;
+    }
   }
 
   // ---- cull fully transparent cells, flags for the sort -----------------------------------
@@ -560,6 +684,8 @@ void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "IsoSurfaceShading: " << (this->IsoSurfaceShading == SMOOTH ? "Smooth" : "Flat")
+     << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "LODBudget: " << this->LODBudget << "\n";
   os << indent << "ImaginaryArrayName: "

@@ -22,7 +22,8 @@
  *  - FAST_2D: exact s_f, s_b, l per fragment, but the 2D table at the average cell thickness
  *    l_bar, linear in l (Eq. 3.2 in the corrected form of digest Appendix B, with clamping).
  *
- * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost,
+ * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost
+ * (or smoothly shaded with vertex gradients, SetIsoSurfaceShading),
  * from a pre-integrated isosurface table (thesis §3.1.4, Fig. 3.6) with two-sided colours
  * (SetIsoColor / SetIsoBackColor) and opacities; mixed with the volume exactly through an
  * iso-stopped volume table (§3.1.5) unless IsoSurfacesOnly.
@@ -115,6 +116,24 @@ public:
   void SetIsoBackColor(int i, double r, double g, double b);
   /// Opacity of isosurface i in [0, 1] (default 1).
   void SetIsoOpacity(int i, double opacity);
+  enum IsoSurfaceShadings
+  {
+    FLAT = 0,
+    SMOOTH = 1
+  };
+  /**
+   * FLAT (default): each isosurface in its colour, unlit (the pre-integrated isosurface table,
+   * thesis §3.1.4). SMOOTH (EXACT and FAST_2D modes, up to 16 isovalues): every fragment finds
+   * the isovalues its segment crosses, interpolates the per-vertex gradients (average of the
+   * incident cells' gradients, thesis F3) linearly to each crossing and lights it with a
+   * headlight: colour (ambient + diffuse |n.v|) + white specular |n.v|^power, the coefficients
+   * from the volume property (Ambient, Diffuse, Specular, SpecularPower). THESIS_PT, or more
+   * than 16 isovalues: flat, with a warning.
+   */
+  vtkSetClampMacro(IsoSurfaceShading, int, FLAT, SMOOTH);
+  vtkGetMacro(IsoSurfaceShading, int);
+  void SetIsoSurfaceShadingToFlat() { this->SetIsoSurfaceShading(FLAT); }
+  void SetIsoSurfaceShadingToSmooth() { this->SetIsoSurfaceShading(SMOOTH); }
   /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
   vtkSetMacro(IsoSurfacesOnly, bool);
   vtkGetMacro(IsoSurfacesOnly, bool);
@@ -155,7 +174,12 @@ public:
   vtkGetMacro(LastSortTime, double);  ///< seconds of the sort (0 when the order was reused)
   vtkGetMacro(LastDrawTime, double);  ///< seconds of the GPU part (uploads, draw, composite)
   vtkGetMacro(NumberOfSorts, int);    ///< sorts actually computed since creation
-  vtkGetMacro(NumberOfTableBuilds, int); ///< table builds since creation
+  vtkGetMacro(NumberOfTableBuilds, int); ///< full table builds since creation
+  /// Local table updates since creation: transfer-function edits confined to a sub-range of
+  /// the scalars, applied by gum::UpdatePreIntegrationTable (bit for bit a rebuild).
+  vtkGetMacro(NumberOfTableUpdates, int);
+  /// Entries recomputed by the last table change over all entries (1 after a build).
+  vtkGetMacro(LastTableUpdateFraction, double);
   vtkGetMacro(LastDrawnCells, vtkIdType);
   vtkGetMacro(LastCulledCells, vtkIdType); ///< fully transparent cells skipped
   vtkGetMacro(LastClusters, vtkIdType);    ///< cyclic clusters composited by Eq. 4.1
@@ -201,6 +225,7 @@ protected:
   int TableSize = 128;
   int LengthTableSize = 64;
   bool IsoSurfacesOnly = false;
+  int IsoSurfaceShading = FLAT;
   int SortMethod = SORT_AUTO;
   double LODBudget = 0.0;
   char* ImaginaryArrayName = nullptr;
@@ -209,6 +234,8 @@ protected:
   double LastDrawTime = 0.0;
   int NumberOfSorts = 0;
   int NumberOfTableBuilds = 0;
+  int NumberOfTableUpdates = 0;
+  double LastTableUpdateFraction = 0.0;
   vtkIdType LastDrawnCells = 0;
   vtkIdType LastCulledCells = 0;
   vtkIdType LastClusters = 0;

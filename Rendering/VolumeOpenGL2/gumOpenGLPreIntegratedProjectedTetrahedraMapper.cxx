@@ -200,7 +200,7 @@ void Transpose(const double m[16], float out[16])
 struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 {
   vtkOpenGLRenderWindow* Context = nullptr;
-  BufferTexture Order, Triangles, Points, Planes, Functions;
+  BufferTexture Order, Triangles, Points, Planes, Functions, Gradients;
   GLuint VolumeTable = 0, IsoTable = 0;
   Target Scene;   ///< depth copy of the scene (texture)
   Target Accum;   ///< the volume's float image
@@ -214,6 +214,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   std::uint64_t GeometryVersion = ~std::uint64_t(0);
   std::uint64_t TableVersion = ~std::uint64_t(0);
   std::uint64_t OrderVersion = ~std::uint64_t(0);
+  std::uint64_t GradientVersion = ~std::uint64_t(0);
   double LastFullDrawSeconds = 0.0;
   bool WarnedBlit = false;
   bool WarnedCluster = false;
@@ -230,6 +231,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->Points.Release();
     this->Planes.Release();
     this->Functions.Release();
+    this->Gradients.Release();
     if (this->VolumeTable)
     {
       glDeleteTextures(1, &this->VolumeTable);
@@ -262,6 +264,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     delete this->Quad;
     this->Quad = nullptr;
     this->GeometryVersion = this->TableVersion = this->OrderVersion = ~std::uint64_t(0);
+    this->GradientVersion = ~std::uint64_t(0);
     this->Context = nullptr;
   }
 };
@@ -390,6 +393,12 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.IsoTable = UploadTable(G.IsoTable, F.Iso);
     G.TableVersion = F.TableVersion;
   }
+  if (F.ShadeIsos && G.GradientVersion != F.GradientVersion)
+  {
+    G.Gradients.Upload(
+      F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
+    G.GradientVersion = F.GradientVersion;
+  }
   if (G.OrderVersion != F.OrderVersion)
   {
     G.Order.Upload(F.Order.data(), F.Order.size() * sizeof(std::int32_t), GL_R32I);
@@ -477,7 +486,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   {
     hasSmallCluster = hasSmallCluster || cluster[1] <= this->MaximumClusterSize;
   }
-  if (hasSmallCluster && this->Mode != THESIS_PT)
+  if (hasSmallCluster)
   {
     EnsureColorTarget(G.Cluster, W, H, true);
   }
@@ -556,6 +565,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   const int uIso = bind(GL_TEXTURE_3D, G.IsoTable);
   const int uDepth = bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.Depth : 0);
   const int uCluster = bind(GL_TEXTURE_2D, G.Cluster.Color);
+  const int uGradients = bind(GL_TEXTURE_BUFFER, G.Gradients.Texture);
   if (!thesis)
   {
     program->SetUniformi("order", uOrder);
@@ -563,6 +573,56 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     program->SetUniformi("points", uPoints);
     program->SetUniformi("planes", uPlanes);
     program->SetUniformi("functions", uFunctions);
+    program->SetUniformi("gradients", uGradients);
+    // smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting
+    const int ni = F.ShadeIsos ? int(F.ShadedIsos.size()) : 0;
+    float values[16] = {}, front[64] = {}, back[64] = {};
+    for (int i = 0; i < ni; ++i)
+    {
+      const gum::Isosurface& iso = F.ShadedIsos[std::size_t(i)];
+      values[i] = float(iso.value);
+      for (int k = 0; k < 3; ++k)
+      {
+        front[4 * i + k] = float(iso.colorIncreasing[k]);
+        back[4 * i + k] = float(iso.colorDecreasing[k]);
+      }
+      front[4 * i + 3] = back[4 * i + 3] = float(iso.opacity);
+    }
+    program->SetUniformi("numberOfShadedIsos", ni);
+    program->SetUniform1fv("shadedIsoValues", 16, values);
+    program->SetUniform4fv("shadedIsoFront", 16, reinterpret_cast<const float(*)[4]>(front));
+    program->SetUniform4fv("shadedIsoBack", 16, reinterpret_cast<const float(*)[4]>(back));
+    const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]),
+      float(F.Lighting[2]), float(F.Lighting[3]) };
+    program->SetUniform4f("lighting", lighting);
+    // normals to world: the inverse transpose of the volume matrix's linear part
+    double lin[9], inv[9];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        lin[3 * r + c] = F.ModelToWorld[4 * r + c];
+      }
+    }
+    const double d = lin[0] * (lin[4] * lin[8] - lin[5] * lin[7]) -
+      lin[1] * (lin[3] * lin[8] - lin[5] * lin[6]) + lin[2] * (lin[3] * lin[7] - lin[4] * lin[6]);
+    const double id = d != 0.0 ? 1.0 / d : 0.0;
+    inv[0] = (lin[4] * lin[8] - lin[5] * lin[7]) * id; // inverse, row-major
+    inv[1] = (lin[2] * lin[7] - lin[1] * lin[8]) * id;
+    inv[2] = (lin[1] * lin[5] - lin[2] * lin[4]) * id;
+    inv[3] = (lin[5] * lin[6] - lin[3] * lin[8]) * id;
+    inv[4] = (lin[0] * lin[8] - lin[2] * lin[6]) * id;
+    inv[5] = (lin[2] * lin[3] - lin[0] * lin[5]) * id;
+    inv[6] = (lin[3] * lin[7] - lin[4] * lin[6]) * id;
+    inv[7] = (lin[1] * lin[6] - lin[0] * lin[7]) * id;
+    inv[8] = (lin[0] * lin[4] - lin[1] * lin[3]) * id;
+    // (M^-1)^T as column-major = M^-1 row-major read as columns
+    float normalMatrix[9];
+    for (int k = 0; k < 9; ++k)
+    {
+      normalMatrix[k] = float(inv[k]);
+    }
+    program->SetUniformMatrix3x3("normalToWorld", normalMatrix);
   }
   program->SetUniformi("volumeTable", uVolume);
   program->SetUniformi("isoTable", uIso);
@@ -715,9 +775,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   for (const auto& cluster : F.Clusters)
   {
     const std::int64_t begin = cluster[0], size = cluster[1];
-    if (size > this->MaximumClusterSize || thesis)
+    if (size > this->MaximumClusterSize)
     {
-      if (!G.WarnedCluster && !thesis)
+      if (!G.WarnedCluster)
       {
         vtkWarningMacro("a visibility cycle of " << size << " cells is larger than "
           << this->MaximumClusterSize << " (MaximumClusterSize): drawn in the sort's order");
@@ -759,9 +819,16 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
       G.Quad->Program->SetUniformi("image", uCluster);
       ostate->vtkglDisable(GL_CULL_FACE);
       G.Quad->Render();
-      ostate->vtkglEnable(GL_CULL_FACE);
       renWin->GetShaderCache()->ReadyShaderProgram(program);
-      G.VAO->Bind();
+      if (thesis)
+      {
+        G.ThesisVAO->Bind(); // the decomposition's triangles: culling stays off
+      }
+      else
+      {
+        ostate->vtkglEnable(GL_CULL_FACE);
+        G.VAO->Bind();
+      }
     }
     ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     done = begin + size;

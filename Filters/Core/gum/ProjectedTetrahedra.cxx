@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -255,6 +256,70 @@ std::vector<std::array<double, 2>> ZeroExtinctionIntervals(const TransferFunctio
     }
   }
   return out;
+}
+
+Status BuildVertexGradientFields(const TetMesh& mesh, const ProjectedTetrahedraGeometry& geometry,
+  const std::vector<glm::dvec3>& vertexGradients, std::vector<float>& out)
+{
+  const Index cells = mesh.NumberOfCells();
+  out.clear();
+  if (Index(vertexGradients.size()) != mesh.NumberOfPoints())
+  {
+    return Status::Error("vertex gradients: " + std::to_string(vertexGradients.size()) +
+      " for " + std::to_string(mesh.NumberOfPoints()) + " points");
+  }
+  if (Index(geometry.valid.size()) != cells || Index(geometry.functions.size()) != 8 * cells)
+  {
+    return Status::Error("vertex gradients: the geometry is not the mesh's");
+  }
+  out.assign(std::size_t(12 * cells), 0.0f);
+  ParallelFor(cells, [&](std::int64_t b, std::int64_t e) {
+    for (Index t = b; t < e; ++t)
+    {
+      float* o = out.data() + 12 * t;
+      glm::dvec3 g[4], x[4];
+      bool ok = geometry.valid[std::size_t(t)] != 0;
+      for (int k = 0; k < 4 && ok; ++k)
+      {
+        g[k] = vertexGradients[std::size_t(mesh.Tets().Vertex(t, k))];
+        x[k] = mesh.CellPoint(t, k) - geometry.origin;
+        ok = Finite(g[k]);
+      }
+      glm::dmat3 a(0.0);
+      glm::dvec3 c(0.0);
+      if (ok)
+      {
+        // A (x_k - x_0) = g_k - g_0 for k = 1..3: A = D E^-1 (columns: edges / differences)
+        const glm::dmat3 edges(x[1] - x[0], x[2] - x[0], x[3] - x[0]);
+        const glm::dmat3 diffs(g[1] - g[0], g[2] - g[0], g[3] - g[0]);
+        a = diffs * glm::inverse(edges);
+        c = g[0] - a * x[0];
+        for (int r = 0; r < 3 && ok; ++r)
+        {
+          ok = Finite(glm::dvec3(a[0][r], a[1][r], a[2][r])) && std::isfinite(c[r]);
+        }
+      }
+      if (!ok)
+      {
+        // the cell's own gradient, constant (flat or NaN cells: zero, never drawn anyway)
+        a = glm::dmat3(0.0);
+        const float* f = geometry.functions.data() + 8 * t;
+        c = glm::dvec3(f[0], f[1], f[2]);
+        if (!Finite(c))
+        {
+          c = glm::dvec3(0.0);
+        }
+      }
+      for (int r = 0; r < 3; ++r)
+      {
+        o[4 * r] = float(a[0][r]); // glm is column-major: a[column][row]
+        o[4 * r + 1] = float(a[1][r]);
+        o[4 * r + 2] = float(a[2][r]);
+        o[4 * r + 3] = float(c[r]);
+      }
+    }
+  });
+  return Status::Ok();
 }
 
 Status ComputeTransparentCells(const ProjectedTetrahedraGeometry& geometry,

@@ -69,6 +69,19 @@ struct ProjectedTetrahedraGeometry
 };
 
 /**
+ * Smooth isosurface shading (thesis §3.1.4 with vertex gradients, digest §1.7.6, F3): the
+ * per-vertex gradients (gum::ComputeMeshProperties: average of the incident cells' gradients)
+ * interpolated linearly in each cell are an affine field G(x) = A x + b per cell; `out` gets
+ * 12 floats per cell, the rows (A_r, b_r), r = 0..2, in the shifted coordinates of `geometry`
+ * (so G at a fragment's iso crossing is three dot products). Invalid cells get their own
+ * constant gradient (zeros when flat or not finite).
+ * @return Error when `vertexGradients` does not have one entry per mesh point or the geometry
+ * does not belong to the mesh.
+ */
+Status BuildVertexGradientFields(const TetMesh& mesh, const ProjectedTetrahedraGeometry& geometry,
+  const std::vector<glm::dvec3>& vertexGradients, std::vector<float>& out);
+
+/**
  * Builds the per-cell data of `mesh` with point scalars `scalars`.
  * @return Error for a scalar array of the wrong size, bad point ids, more than 2^31 - 1 points;
  * Warning (result valid) when some cells are invalid (counted, and named in the message);

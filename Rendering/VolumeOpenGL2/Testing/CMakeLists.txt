@@ -11,7 +11,7 @@ target_link_libraries(gumTestPreIntegratedPTAccuracy PRIVATE
   gumCore VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS gumTestPreIntegratedPTAccuracy
   MODULES VTK::RenderingOpenGL2 gum::RenderingVolumeOpenGL2)
-foreach (part IN ITEMS sphere sphere256 meshes modes)
+foreach (part IN ITEMS sphere sphere256 meshes cycle modes)
   add_test(NAME RenderingVolumeOpenGL2.Accuracy.${part}
     COMMAND gumTestPreIntegratedPTAccuracy ${part})
   set_tests_properties(RenderingVolumeOpenGL2.Accuracy.${part} PROPERTIES
@@ -41,7 +41,8 @@ endfunction ()
 
 if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPT TestPreIntegratedPT
-    factory_gives_opengl_mapper caches culling_counts_transparent_cells opaque_geometry
+    factory_gives_opengl_mapper caches table_local_update smooth_isosurface
+    semi_transparent_isosurface culling_counts_transparent_cells opaque_geometry
     imaginary_cells_never_drawn lod_budget modes_differ)
   gum_pt_python_test(PreIntegratedPTBadInput TestBadInput
     good_input_is_silent no_scalars cell_scalars_only non_tetrahedral_cells nan_scalars

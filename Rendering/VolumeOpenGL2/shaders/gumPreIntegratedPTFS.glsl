@@ -6,7 +6,9 @@
 // the cell's linear function, l is converted to world length, the ray is clipped at the depth of
 // the opaque geometry already drawn, and the segment's premultiplied colour and opacity are
 // looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
-// isosurface table when isovalues are set (§3.1.4-3.1.5).
+// isosurface table when isovalues are set (§3.1.4-3.1.5). Smooth isosurfaces: the isovalues the
+// segment crosses are found here, each lit at its crossing with the per-vertex gradients
+// interpolated there (a per-cell affine field) and a headlight.
 in vec3 positionMC;
 flat in vec4 plane0;
 flat in vec4 plane1;
@@ -15,6 +17,7 @@ flat in vec4 plane3;
 flat in vec4 linearFunction;
 flat in vec2 scalarRange;
 flat in int entryFace;
+flat in int cellId;
 
 uniform int perspective;       // 1: rays from eyeMC; 0: parallel rays along directionMC
 uniform vec3 eyeMC;
@@ -31,6 +34,13 @@ uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this
 uniform int useSceneDepth;
 uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
 uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
+uniform int numberOfShadedIsos;  // 0: flat isosurfaces from isoTable
+uniform float shadedIsoValues[16]; // ascending
+uniform vec4 shadedIsoFront[16]; // colour for rays running up the scalar, opacity
+uniform vec4 shadedIsoBack[16];  // running down
+uniform vec4 lighting;           // ambient, diffuse, specular, specular power
+uniform samplerBuffer gradients; // 3 texels per cell: rows (A_r, b_r) of G(x) = A x + b
+uniform mat3 normalToWorld;      // inverse transpose of modelToWorld
 
 //VTK::Output::Dec
 
@@ -90,7 +100,37 @@ void main()
     }
     color = f * c2;
   }
-  if (useIso != 0)
+  if (useIso != 0 && numberOfShadedIsos > 0)
+  {
+    // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
+    // counts them: consecutive segments of a ray count each crossing once (no double blending)
+    vec4 iso = vec4(0.0);
+    float ds = sb - sf;
+    vec4 a0 = texelFetch(gradients, 3 * cellId);
+    vec4 a1 = texelFetch(gradients, 3 * cellId + 1);
+    vec4 a2 = texelFetch(gradients, 3 * cellId + 2);
+    vec3 view = normalize(modelToWorld * r);
+    for (int k = 0; k < numberOfShadedIsos; ++k)
+    {
+      int i = ds > 0.0 ? k : numberOfShadedIsos - 1 - k;
+      float v = shadedIsoValues[i];
+      bool crossed = ds > 0.0 ? (v > sf && v <= sb) : (ds < 0.0 && v >= sb && v < sf);
+      if (crossed)
+      {
+        vec3 q = p + ((v - sf) / ds) * l * r;
+        vec3 g = normalToWorld * vec3(dot(a0.xyz, q) + a0.w, dot(a1.xyz, q) + a1.w,
+          dot(a2.xyz, q) + a2.w);
+        float glen = length(g);
+        float c = glen > 0.0 ? abs(dot(g / glen, view)) : 1.0; // headlight: light = view
+        vec4 surface = ds > 0.0 ? shadedIsoFront[i] : shadedIsoBack[i];
+        vec3 rgb = surface.rgb * (lighting.x + lighting.y * c) +
+          vec3(lighting.z * pow(c, lighting.w));
+        iso += (1.0 - iso.a) * surface.a * vec4(rgb, 1.0);
+      }
+    }
+    color = color + (1.0 - color.a) * iso;
+  }
+  else if (useIso != 0)
   {
     // the volume in front of the first isosurface (iso-stopped table), then the isosurfaces
     vec4 iso = texture(isoTable, vec3(uv, 0.5));

@@ -23,6 +23,7 @@ flat out vec4 plane3;
 flat out vec4 linearFunction;
 flat out vec2 scalarRange;
 flat out int entryFace;
+flat out int cellId;
 
 void main()
 {
@@ -41,5 +42,6 @@ void main()
   linearFunction = texelFetch(functions, 2 * cell);
   scalarRange = texelFetch(functions, 2 * cell + 1).xy;
   entryFace = corner / 3;
+  cellId = cell;
   gl_Position = MCDCMatrix * vec4(p.xyz, 1.0);
 }

@@ -10,8 +10,9 @@
 //  - a wrong image (transfer function 10 % more opaque, camera turned by 2 degrees) fails both.
 // Scenes: sphere-distance cube with the two-ring transfer function of thesis Fig. 3.3
 // (orthographic and perspective), trefoil-knot tube (non-convex), three-tetrahedron cycle
-// (cyclic cluster, Eq. 4.1). Also FAST_2D against the reference with its own 2D table (Eq. 3.2)
-// and isosurfaces against the isosurface / iso-stopped tables.
+// (cyclic cluster, Eq. 4.1, in the EXACT and THESIS_PT modes). Also FAST_2D against the
+// reference with its own 2D table (Eq. 3.2) and isosurfaces against the isosurface /
+// iso-stopped tables.
 #include "gumMeshSource.h"
 #include "gumOpenGLPreIntegratedProjectedTetrahedraMapper.h"
 #include "gumPreIntegratedProjectedTetrahedraMapper.h"
@@ -322,6 +323,24 @@ double Coverage(const std::vector<float>& a)
   }
   return s / double(a.size() / 4);
 }
+/// The three-tetrahedron cycle (cyclic cluster, Eq. 4.1), a smooth function, a front view.
+void CycleScene(vtkSmartPointer<vtkUnstructuredGrid>& cycle,
+  vtkSmartPointer<vtkVolumeProperty>& cprop, View& cv)
+{
+  cycle = Mesh(3, 3);
+  double cr[2];
+  cycle->GetPointData()->GetScalars()->GetRange(cr);
+  double cb[6];
+  cycle->GetBounds(cb);
+  cprop = Smooth(cr[0], cr[1], 0.3 * (cb[1] - cb[0]));
+  cv.focal[0] = 0.5 * (cb[0] + cb[1]);
+  cv.focal[1] = 0.5 * (cb[2] + cb[3]);
+  cv.focal[2] = 0.5 * (cb[4] + cb[5]);
+  cv.azimuth = 0.0;
+  cv.elevation = 0.0;
+  cv.distance = 10.0 * (cb[1] - cb[0]);
+  cv.scale = 0.7 * std::max(cb[1] - cb[0], cb[3] - cb[2]);
+}
 } // namespace
 
 int TestPreIntegratedPTAccuracy(const std::string& part)
@@ -398,20 +417,10 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
       Reference(trefoil, smooth, tp, gt[1], 0, M3, true), 2.0, 0.5, true);
 
     // ---- cyclic cluster: three-tetrahedron cycle (Eq. 4.1) ----------------------------------
-    auto cycle = Mesh(3, 3);
-    double cr[2];
-    cycle->GetPointData()->GetScalars()->GetRange(cr);
-    double cb[6];
-    cycle->GetBounds(cb);
-    auto cprop = Smooth(cr[0], cr[1], 0.3 * (cb[1] - cb[0]));
+    vtkSmartPointer<vtkUnstructuredGrid> cycle;
+    vtkSmartPointer<vtkVolumeProperty> cprop;
     View cv;
-    cv.focal[0] = 0.5 * (cb[0] + cb[1]);
-    cv.focal[1] = 0.5 * (cb[2] + cb[3]);
-    cv.focal[2] = 0.5 * (cb[4] + cb[5]);
-    cv.azimuth = 0.0;
-    cv.elevation = 0.0;
-    cv.distance = 10.0 * (cb[1] - cb[0]);
-    cv.scale = 0.7 * std::max(cb[1] - cb[0], cb[3] - cb[2]);
+    CycleScene(cycle, cprop, cv);
     std::vector<Rendered> gc = RenderGum(cycle, cprop, { cv }, exact, 128);
     std::printf("  three-tet cycle: %lld cluster(s)\n", (long long)gc[0].clusters);
     Check(gc[0].clusters >= 1, "the three-tet cycle is sorted into a cyclic cluster");
@@ -420,6 +429,24 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     // without Eq. 4.1 (the cluster drawn in the sort's order) the image is wrong
     std::vector<Rendered> plain = RenderGum(cycle, cprop, { cv }, exact, 128, {}, false, 2);
     Compare("three-tet cycle without Eq. 4.1 (must fail)", plain[0].rgba, cref, 2.0, 0.5, false);
+  }
+  else if (part == "cycle")
+  {
+    // THESIS_PT composites the three-tet cycle's cluster with Eq. 4.1 as EXACT does
+    // (orthographic: its screen-space interpolated s_f, s_b, l are exact, same bounds)
+    vtkSmartPointer<vtkUnstructuredGrid> cycle;
+    vtkSmartPointer<vtkVolumeProperty> cprop;
+    View cv;
+    CycleScene(cycle, cprop, cv);
+    const int thesisMode = gumPreIntegratedProjectedTetrahedraMapper::THESIS_PT;
+    std::vector<Rendered> tc = RenderGum(cycle, cprop, { cv }, thesisMode, 128);
+    std::printf("  three-tet cycle, THESIS_PT: %lld cluster(s)\n", (long long)tc[0].clusters);
+    Check(tc[0].clusters >= 1, "THESIS_PT: the three-tet cycle is sorted into a cyclic cluster");
+    const std::vector<float> cref = Reference(cycle, cprop, cv, tc[0], 128, M3, false);
+    Compare("three-tet cycle THESIS_PT vs same-table reference", tc[0].rgba, cref, 2.0, 0.5, true);
+    std::vector<Rendered> tplain = RenderGum(cycle, cprop, { cv }, thesisMode, 128, {}, false, 2);
+    Compare("three-tet cycle THESIS_PT without Eq. 4.1 (must fail)", tplain[0].rgba, cref, 2.0,
+      0.5, false);
   }
   else if (part == "modes")
   {
@@ -445,7 +472,7 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
   }
   else
   {
-    std::printf("unknown part %s (sphere, sphere256, meshes, modes)\n", part.c_str());
+    std::printf("unknown part %s (sphere, sphere256, meshes, cycle, modes)\n", part.c_str());
     return 1;
   }
   std::printf("%d failure(s)\n", failures);

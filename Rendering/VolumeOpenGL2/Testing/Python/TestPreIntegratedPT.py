@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """gumPreIntegratedProjectedTetrahedraMapper from Python: the object factory gives the OpenGL
 class; caching (no new sort, table build or geometry upload when nothing changed; each comes back
-when its input changes); the transparent-cell cull against a count computed here from the vertex
-scalars; depth interaction with opaque geometry (a wall in front hides the volume, a wall behind
-changes nothing, a wall through the middle clips it as the reference renderer clipped at the
-same depth would); imaginary cells are never drawn; the three modes differ from each other."""
+when its input changes; a sub-range edit of the transfer function updates the tables locally);
+smooth and semi-transparent isosurfaces; the transparent-cell cull against a count computed here
+from the vertex scalars; depth interaction with opaque geometry (a wall in front hides the
+volume, a wall behind changes nothing, a wall through the middle clips it as the reference
+renderer clipped at the same depth would); imaginary cells are never drawn; the three modes
+differ from each other."""
 import math
 import unittest
 
@@ -41,6 +43,7 @@ class TestPreIntegratedPT(unittest.TestCase):
     def setUpClass(cls):
         cls.sphere = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 4000)
         cls.rings = S.two_rings()
+        cls.fine = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 12000)
 
     def test_factory_gives_opengl_mapper(self):
         m = gum.gumPreIntegratedProjectedTetrahedraMapper()
@@ -74,22 +77,173 @@ class TestPreIntegratedPT(unittest.TestCase):
         sc.render()
         self.assertEqual((m.GetNumberOfSorts(), m.GetNumberOfTableBuilds(),
                           m.GetNumberOfGeometryUploads()), (2, 1, 1))
-        # a transfer-function edit: one table build
+        # a transfer-function edit of one ring: one local table update, no build
         self.rings.GetScalarOpacity().AddPoint(0.2, 0.5)
         try:
             sc.render()
             self.assertEqual((m.GetNumberOfSorts(), m.GetNumberOfTableBuilds(),
-                              m.GetNumberOfGeometryUploads()), (2, 2, 1))
+                              m.GetNumberOfTableUpdates(), m.GetNumberOfGeometryUploads()),
+                             (2, 1, 1, 1))
         finally:
             self.rings.GetScalarOpacity().AddPoint(0.2, 0.8)
-        # a table size change: one table build
+        # a table size change: one table build (the restore above and the size: one)
         m.SetTableSize(64)
         sc.render()
-        self.assertEqual(m.GetNumberOfTableBuilds(), 3)  # the restore above and the size: one
+        self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (2, 1))
         # new data: one geometry upload
         self.sphere.GetPointData().GetScalars().Modified()
         sc.render()
         self.assertEqual(m.GetNumberOfGeometryUploads(), 2)
+
+    def test_table_local_update(self):
+        """An edit of one ring of the transfer function updates the tables locally
+        (gum::UpdatePreIntegrationTable) instead of rebuilding them, and the image is the one a
+        fresh mapper renders with the edited function, exactly; an edit at both ends of the
+        range (the first and last colour nodes) rebuilds. Small tables keep it fast."""
+        # with an isovalue: both tables (the iso-stopped volume table and the isosurface one)
+        for isos in ((0.3,),):
+            prop = S.two_rings()
+            sc = S.Scene(self.sphere, prop, S.camera(), SIZE)
+            m = sc.mapper
+            m.SetTableSize(48)
+            m.SetLengthTableSize(16)
+            for i, v in enumerate(isos):
+                m.SetIsoValue(i, v)
+                m.SetIsoColor(i, 0.9, 0.9, 0.9)
+            before = sc.render()
+            self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (1, 0))
+            # the outer ring (0.45 +- 0.035) twice as opaque, a new colour node inside it
+            prop.GetScalarOpacity().AddPoint(0.45, 1.0)
+            prop.GetRGBTransferFunction().AddRGBPoint(0.46, 0.1, 1.0, 0.1)
+            edited = sc.render()
+            fraction = m.GetLastTableUpdateFraction()
+            print("isovalues %s: local update recomputed %.3f of the entries" % (isos, fraction))
+            self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (1, 1))
+            # entries with an end below the changed interval's low edge stay: a sub-range
+            self.assertGreater(fraction, 0.0)
+            self.assertLess(fraction, 1.0)
+            fresh = S.Scene(self.sphere, prop, S.camera(), SIZE)
+            fresh.mapper.SetTableSize(48)
+            fresh.mapper.SetLengthTableSize(16)
+            for i, v in enumerate(isos):
+                fresh.mapper.SetIsoValue(i, v)
+                fresh.mapper.SetIsoColor(i, 0.9, 0.9, 0.9)
+            expected = fresh.render()
+            self.assertEqual(fresh.mapper.GetNumberOfTableBuilds(), 1)
+            # the update is bit for bit a rebuild: the same image
+            self.assertEqual(S.errors(edited, expected)[0], 0.0)
+            # the check can fail: the image before the edit is not the edited one
+            self.assertGreater(S.errors(before, expected)[0], 1.0)
+            # a property edit that leaves the function alone: neither update nor build
+            prop.Modified()
+            sc.render()
+            self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (1, 1))
+            # the whole range changed (colour nodes at both ends): a rebuild. (Scaling the
+            # opacity unit distance would not do: the extinction stays 0 outside the rings, so
+            # that edit is a sub-range one too.)
+            prop.GetRGBTransferFunction().AddRGBPoint(0.0, 0.5, 0.5, 0.5)
+            prop.GetRGBTransferFunction().AddRGBPoint(1.2, 0.5, 0.5, 0.5)
+            sc.render()
+            self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (2, 1))
+            self.assertEqual(m.GetLastTableUpdateFraction(), 1.0)
+
+    def iso_scene(self, opacity, shading, lighting=(0.0, 1.0, 0.0, 1.0)):
+        """The isosurface 0.3 of the sphere distance |r - 0.6| alone (IsoSurfacesOnly): spheres
+        of radius 0.9 and 0.3, white on both sides; lighting = ambient, diffuse, specular,
+        power of the volume property."""
+        prop = S.two_rings()
+        prop.SetAmbient(lighting[0])
+        prop.SetDiffuse(lighting[1])
+        prop.SetSpecular(lighting[2])
+        prop.SetSpecularPower(lighting[3])
+        sc = S.Scene(self.fine, prop, S.camera(), SIZE)
+        m = sc.mapper
+        m.SetIsoValue(0, 0.3)
+        m.SetIsoColor(0, 1.0, 1.0, 1.0)
+        m.SetIsoBackColor(0, 1.0, 1.0, 1.0)
+        m.SetIsoOpacity(0, opacity)
+        m.IsoSurfacesOnlyOn()
+        m.SetIsoSurfaceShading(shading)
+        img = sc.render()
+        # rho: distance of each pixel centre from the sphere centre (the focal point, at the
+        # image centre) over the outer radius 0.9; orthographic, half height 1.25 world units
+        h, w = img.shape[:2]
+        y, x = np.mgrid[0:h, 0:w] + 0.5
+        rho = np.hypot(x - 0.5 * w, y - 0.5 * h) * (2.0 * 1.25 / h) / 0.9
+        return img, rho
+
+    def test_smooth_isosurface(self):
+        """SMOOTH lights each isosurface crossing with the interpolated vertex gradient and a
+        headlight: a Lambertian sphere's brightness is cos(angle to the view) =
+        sqrt(1 - rho^2), falling off to the silhouette; FLAT is constant. The same surface
+        with ambient 1 (no diffuse, no specular) is the flat image."""
+        M = gum.gumPreIntegratedProjectedTetrahedraMapper
+        smooth, rho = self.iso_scene(1.0, M.SMOOTH)
+        flat, _ = self.iso_scene(1.0, M.FLAT)
+        inside = rho < 0.9
+        expected = np.sqrt(np.clip(1.0 - rho ** 2, 0.0, 1.0))
+        dev_smooth = np.abs(smooth[..., 0] - expected)[inside].max()
+        dev_flat = np.abs(flat[..., 0] - expected)[inside].max()
+        rings = [smooth[..., 0][(rho >= a) & (rho < b)].mean()
+                 for a, b in ((0.0, 0.3), (0.3, 0.6), (0.6, 0.8), (0.8, 0.95))]
+        print("Lambert sphere: max |I - sqrt(1 - rho^2)| for rho < 0.9: SMOOTH %.4f, FLAT %.4f;"
+              " ring means %s" % (dev_smooth, dev_flat, " ".join("%.3f" % r for r in rings)))
+        # opaque inside the silhouette in both
+        self.assertGreater(smooth[..., 3][inside].min(), 0.999)
+        # the falloff: ring means strictly decrease; within 0.05 of the Lambert law (vertex
+        # gradients of a 12 k-cell mesh: the normal error is of the order of the cell size /
+        # the radius of curvature; measured 0.018); the flat image (constant 1) is rejected
+        self.assertTrue(all(a > b for a, b in zip(rings, rings[1:])))
+        self.assertLess(dev_smooth, 0.05)
+        self.assertGreater(dev_flat, 0.05)
+        # ambient 1, nothing else: shading factor 1, so SMOOTH equals FLAT up to the flat
+        # table's bilinear smoothing near the isovalue (thesis §3.1.4 thickening)
+        unlit, _ = self.iso_scene(1.0, M.SMOOTH, (1.0, 0.0, 0.0, 1.0))
+        diff = np.abs(unlit - flat)[inside]
+        print("SMOOTH(ambient 1) vs FLAT: mean |d| %.5f, max %.4f" % (diff.mean(), diff.max()))
+        self.assertLess(diff.mean(), 0.01)
+        self.assertGreater(np.abs(smooth - flat)[inside].mean(), 0.1)  # the bound can fail
+        # a Lambertian surface lit with ambient + diffuse <= 1 is never brighter than flat
+        self.assertLessEqual((smooth[..., :3] - flat[..., :3]).max(), 1e-3)
+        # specular: a highlight at the centre (|n.v| = 1 there)
+        shiny, _ = self.iso_scene(1.0, M.SMOOTH, (0.0, 0.5, 0.5, 20.0))
+        centre, edge = shiny[..., 0][rho < 0.1].mean(), shiny[..., 0][(rho > 0.7) &
+                                                                     (rho < 0.9)].mean()
+        print("specular: centre %.3f, rho 0.7-0.9 %.3f" % (centre, edge))
+        # diffuse alone is <= 0.5 everywhere: the highlight adds > 0.4 at the centre
+        # (0.5 cos + 0.5 cos^20 >= 0.95 for rho < 0.1 with exact normals)
+        self.assertGreater(centre, 0.9)
+        self.assertLess(edge, 0.5 * 0.75)  # 0.5 cos: cos < 0.72 there, specular ~0
+
+    def test_semi_transparent_isosurface(self):
+        """A semi-transparent isosurface without double blending (digest R7): every ray
+        composites each crossing once, opacity 0.5: rays through the shell between the two
+        spheres cross twice (alpha 1 - 0.5^2 = 0.75), rays through the inner sphere four times
+        (1 - 0.5^4 = 0.9375). Tetrahedron faces that a crossing lies on would show as lines of
+        higher or lower alpha if a crossing were counted twice or missed."""
+        M = gum.gumPreIntegratedProjectedTetrahedraMapper
+        for shading in (M.SMOOTH, M.FLAT):
+            img, rho = self.iso_scene(0.5, shading, (1.0, 0.0, 0.0, 1.0))
+            a = img[..., 3]
+            shell = (rho > 0.38) & (rho < 0.95)       # 0.3 / 0.9 = 0.33 is the inner sphere
+            core = rho < 0.28
+            ds, dc = np.abs(a[shell] - 0.75), np.abs(a[core] - 0.9375)
+            print("%s: alpha in the shell 0.75 +- max %.4f (%.1f %% of pixels off by > 0.01),"
+                  " core 0.9375 +- %.4f" % ("SMOOTH" if shading else "FLAT", ds.max(),
+                                           100.0 * (ds > 0.01).mean(), dc.max()))
+            if shading == M.SMOOTH:
+                # exact crossings per fragment: every pixel exact to float precision
+                self.assertLess(ds.max(), 1e-3)
+                self.assertLess(dc.max(), 1e-3)
+            else:
+                # the flat table is interpolated bilinearly: near a face the crossing lies on,
+                # each of the two segments gets part of it; the sum stays close
+                self.assertLess(np.median(ds), 1e-3)
+                self.assertLess(ds.max(), 0.1)
+        # the bounds can fail: opacity 0.55 (shell alpha 0.7975) is rejected by them
+        wrong, rho = self.iso_scene(0.55, M.SMOOTH, (1.0, 0.0, 0.0, 1.0))
+        shell = (rho > 0.38) & (rho < 0.95)
+        self.assertGreater(np.median(np.abs(wrong[..., 3][shell] - 0.75)), 0.04)
 
     def test_culling_counts_transparent_cells(self):
         sc = S.Scene(self.sphere, self.rings, S.camera(), SIZE)

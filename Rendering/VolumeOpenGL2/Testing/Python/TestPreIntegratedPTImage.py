@@ -137,7 +137,9 @@ class TestPreIntegratedPTImage(unittest.TestCase):
         more = S.two_rings(scale=1.1).GetScalarOpacity()
         prop.GetScalarOpacity().DeepCopy(more)
         _, wrong = render(sc, "gumPT_TwoRings-opacity")
-        self.assertEqual(sc.mapper.GetNumberOfTableBuilds(), 2)
+        # the edit reached the tables (a local update: it leaves the range outside the rings)
+        self.assertEqual((sc.mapper.GetNumberOfTableBuilds(),
+                          sc.mapper.GetNumberOfTableUpdates()), (1, 1))
         ok, report = S.metrics.compare(wrong, ref)
         print("opacity +10% vs baseline:", report)
         self.assertFalse(ok, "a transfer function 10% more opaque must fail: " + report)
