@@ -189,13 +189,18 @@ try:
         check(client_drawn == 0, "the client's copy drew nothing: the image is the server's (%s)"
               % client_drawn)
     # an option change from paraview.simple reaches the rendering mapper
+    check(call_on(RS, "GetIsoSurfaceShading") == 0, "isosurface shading is flat by default")
     disp.gumMode = "Fast 2D"
     disp.gumIsoValues = [lo + 0.7 * (hi - lo)]
+    disp.gumIsoSurfaceShading = "Smooth"
     Render(view)
     check(call_on(RS, "GetMode") == 2, "gumMode = 'Fast 2D' reached the server mapper")
     check(call_on(RS, "GetNumberOfIsoValues") == 1, "one isovalue reached the server mapper")
+    check(call_on(RS, "GetIsoSurfaceShading") == 1,
+          "gumIsoSurfaceShading = 'Smooth' reached the server mapper")
     disp.gumMode = "Exact per-fragment"
     disp.gumIsoValues = []
+    disp.gumIsoSurfaceShading = "Flat"
     # a wrong expectation must fail: the server mapper's table size is not 65
     check(call_on(RS, "GetTableSize") != 65, "(negative control) table size is not 65")
 

@@ -91,6 +91,16 @@ bool gumUnstructuredGridVolumeRepresentation::GetIsoSurfacesOnly()
   return this->GumMapper->GetIsoSurfacesOnly();
 }
 
+void gumUnstructuredGridVolumeRepresentation::SetIsoSurfaceShading(int shading)
+{
+  this->GumMapper->SetIsoSurfaceShading(shading);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetIsoSurfaceShading()
+{
+  return this->GumMapper->GetIsoSurfaceShading();
+}
+
 void gumUnstructuredGridVolumeRepresentation::SetSortMethod(int method)
 {
   this->GumMapper->SetSortMethod(method);

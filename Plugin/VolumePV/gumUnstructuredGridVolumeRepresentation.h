@@ -56,6 +56,8 @@ public:
   double GetIsoValue(int i);
   void SetIsoSurfacesOnly(bool only);
   bool GetIsoSurfacesOnly();
+  void SetIsoSurfaceShading(int shading);
+  int GetIsoSurfaceShading();
   void SetSortMethod(int method);
   int GetSortMethod();
   void SetLODBudget(double milliseconds);

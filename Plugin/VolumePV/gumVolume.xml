@@ -96,6 +96,21 @@
         <Documentation>Draw only the isosurfaces, without the volume between
         them.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="gumIsoSurfaceShading"
+                         label="gum Isosurface Shading"
+                         command="SetIsoSurfaceShading"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Flat" />
+          <Entry value="1" text="Smooth" />
+        </EnumerationDomain>
+        <Documentation>Flat: each isosurface in its colour, unlit (pre-integrated isosurface
+        table). Smooth: lit with a headlight at the exact ray-isosurface crossing, normals from
+        per-vertex gradients, coefficients from the volume property's Ambient, Diffuse,
+        Specular and Specular Power (Exact and Fast 2D modes, up to 16 isovalues; otherwise
+        flat with a warning).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="gumSortMethod"
                          label="gum Sort Method"
                          command="SetSortMethod"
@@ -165,6 +180,7 @@
             <Property name="gumLengthTableSize" panel_visibility="advanced" />
             <Property name="gumIsoValues" />
             <Property name="gumIsoSurfacesOnly" />
+            <Property name="gumIsoSurfaceShading" />
             <Property name="gumSortMethod" panel_visibility="advanced" />
             <Property name="gumLODBudget" panel_visibility="advanced" />
             <Property name="gumLastDrawnCells" panel_visibility="never" />
