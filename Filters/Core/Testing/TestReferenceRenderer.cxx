@@ -2,6 +2,7 @@
 // Tests of gum::ReferenceRenderer with shaders whose ray integral is known in closed form:
 // constant extinction (alpha = 1 - exp(-tau L) per pixel, L the ray's length in the mesh) and
 // pure emission of the scalar (colour = integral of s along the ray).
+#include "RayTestSupport.h"
 #include "TestMeshes.h"
 
 #include "gum/Camera.h"
@@ -53,65 +54,6 @@ public:
     return r;
   }
 };
-
-double BoxLength(const glm::dvec3& a, const glm::dvec3& d, const glm::dvec3& lo,
-  const glm::dvec3& hi, double& t0, double& t1)
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    if (d[k] == 0.0)
-    {
-      if (a[k] < lo[k] || a[k] > hi[k])
-      {
-        return 0.0;
-      }
-      continue;
-    }
-    double u = (lo[k] - a[k]) / d[k];
-    double v = (hi[k] - a[k]) / d[k];
-    if (u > v)
-    {
-      std::swap(u, v);
-    }
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-  }
-  return std::max(0.0, t1 - t0);
-}
-
-/// Length of the line a + t d, t >= 0, inside the closed boundary of `mesh`, from its
-/// crossings with every boundary triangle (independent of the walker; general position).
-double LengthInside(const TetMesh& mesh, const glm::dvec3& a, const glm::dvec3& d)
-{
-  std::vector<double> ts;
-  for (const FaceRef& f : mesh.BoundaryFaces())
-  {
-    const glm::dvec3 p0 = mesh.Point(mesh.FacePoint(f.cell, f.face, 0));
-    const glm::dvec3 e1 = mesh.Point(mesh.FacePoint(f.cell, f.face, 1)) - p0;
-    const glm::dvec3 e2 = mesh.Point(mesh.FacePoint(f.cell, f.face, 2)) - p0;
-    const glm::dvec3 h = glm::cross(d, e2);
-    const double det = glm::dot(e1, h);
-    if (std::abs(det) < 1e-300)
-    {
-      continue;
-    }
-    const glm::dvec3 s = a - p0;
-    const double u = glm::dot(s, h) / det;
-    const glm::dvec3 q = glm::cross(s, e1);
-    const double v = glm::dot(d, q) / det;
-    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0)
-    {
-      ts.push_back(glm::dot(e2, q) / det);
-    }
-  }
-  std::sort(ts.begin(), ts.end());
-  double l = 0.0;
-  for (std::size_t k = 0; k + 1 < ts.size(); k += 2)
-  {
-    l += std::max(0.0, ts[k + 1] - std::max(ts[k], 0.0));
-  }
-  return l;
-}
 
 class StopAfter : public ProgressVisitor
 {
@@ -165,7 +107,8 @@ TEST(ReferenceRenderer, ConstantExtinctionIsExactPerPixelOnHeatSink)
       {
         glm::dvec3 origin, direction;
         camera.Ray(i, j, origin, direction);
-        const double length = LengthInside(m, origin, direction);
+        const double length = test::LengthFromCrossings(
+          test::BoundaryCrossings(m, origin, direction), 0.0, Inf);
         const double alpha = -std::expm1(-0.8 * length);
         const float* px = &image.rgba[4 * (i + camera.width * j)];
         worst = std::max(worst, std::abs(px[3] - alpha));
@@ -217,7 +160,7 @@ TEST(ReferenceRenderer, EmissionOfLinearScalarOnBlock)
         glm::dvec3 origin, direction;
         c.Ray(i, j, origin, direction);
         double t0 = 0.0, t1 = Inf;
-        const double l = BoxLength(origin, direction, { 0, 0, 0 }, { 4, 3, 2 }, t0, t1);
+        const double l = test::BoxClip(origin, direction, { 0, 0, 0 }, { 4, 3, 2 }, t0, t1);
         const glm::dvec3 mid = origin + 0.5 * (t0 + t1) * direction;
         const double integral = l > 0.0 ? l * (mid.x + 2.0 * mid.y + 3.0 * mid.z) : 0.0;
         const SegmentRGBA exact = r.IntegrateRay(origin, direction, 0.0, Inf, shader);
@@ -283,7 +226,7 @@ TEST(ReferenceRenderer, RowZeroIsAtTheBottomAndCameraCanBeInside)
       glm::dvec3 origin, direction;
       inside.Ray(i, j, origin, direction);
       double t0 = 0.0, t1 = Inf;
-      const double l = BoxLength(origin, direction, { 0, 0, 0 }, { 2, 2, 2 }, t0, t1);
+      const double l = test::BoxClip(origin, direction, { 0, 0, 0 }, { 2, 2, 2 }, t0, t1);
       EXPECT_NEAR(image.rgba[4 * (i + inside.width * j) + 3], -std::expm1(-l), 2e-7);
     }
   }
