@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <thread>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -56,60 +54,8 @@ float ToFloat(double v)
 template <typename Row>
 bool ForEachRow(int rows, ProgressVisitor* progress, Row&& row, bool parallel = true)
 {
-  std::atomic<int> next{ 0 };
-  std::atomic<int> done{ 0 };
-  std::atomic<bool> stop{ false };
-  const std::int64_t threads =
-    parallel ? std::min<std::int64_t>(NumberOfThreads(), std::max(rows, 1)) : 1;
-  // Reported at the start (and below at the end) whatever the threads' timing, so a visitor
-  // always gets the chance to abort.
-  if (progress && !progress->Progress(0.0))
-  {
-    return false;
-  }
-  ParallelFor(
-    threads,
-    [&](std::int64_t begin, std::int64_t end)
-    {
-      for (std::int64_t slot = begin; slot < end; ++slot)
-      {
-        const bool caller = slot == 0;
-        for (;;)
-        {
-          if (stop.load(std::memory_order_relaxed))
-          {
-            break;
-          }
-          const int r = next.fetch_add(1);
-          if (r >= rows)
-          {
-            break;
-          }
-          row(r);
-          const int finished = done.fetch_add(1) + 1;
-          if (caller && progress && !progress->Progress(double(finished) / double(rows)))
-          {
-            stop = true;
-          }
-        }
-        // The calling thread may get no row at all (the others took them first): it still
-        // reports, and can still abort, while they finish.
-        while (caller && progress && !stop.load() && done.load() < rows)
-        {
-          if (!progress->Progress(double(done.load()) / double(rows)))
-          {
-            stop = true;
-          }
-          std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        }
-        if (caller && progress && !stop.load() && !progress->Progress(1.0))
-        {
-          stop = true;
-        }
-      }
-    },
-    1);
-  return !stop.load();
+  return ParallelDynamic(rows, parallel ? std::int64_t(NumberOfThreads()) : 1, progress,
+    [&](std::int64_t r, std::int64_t) { row(int(r)); });
 }
 
 /// The first isovalue a segment sf -> sb crosses ((sf, sb] or [sb, sf)); false when none.

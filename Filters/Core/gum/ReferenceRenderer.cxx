@@ -6,12 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <mutex>
 #include <string>
-#include <thread>
 
 namespace gum
 {
@@ -161,81 +157,50 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
   std::vector<std::vector<Index>> rowCells(options.recordCells ? height : 0);
   std::vector<std::int64_t> counts(options.recordCells ? std::size_t(width) * height : 0);
 
-  std::atomic<int> nextRow{ 0 };
-  std::atomic<int> rowsDone{ 0 };
-  std::atomic<bool> stop{ false };
-  std::mutex merge;
-  RenderStatistics total;
-  const std::thread::id caller = std::this_thread::get_id();
   const int threads = int(std::min<unsigned>(NumberOfThreads(), unsigned(height)));
-
-  // The calling thread reports at the start and at the end whatever the threads' timing, so a
-  // visitor always gets the chance to abort.
-  if (progress && !progress->Progress(0.0))
-  {
-    stop = true;
-  }
-  ParallelFor(
-    stop ? 0 : threads,
-    [&](std::int64_t, std::int64_t) {
-      RenderStatistics local;
-      std::vector<RaySegment> segments;
-      const bool reports = std::this_thread::get_id() == caller;
-      for (int j = nextRow++; j < height && !stop.load(std::memory_order_relaxed); j = nextRow++)
+  std::vector<RenderStatistics> locals(std::size_t(std::max(threads, 1)));
+  std::vector<std::vector<RaySegment>> scratch(locals.size());
+  const bool completed = ParallelDynamic(height, threads, progress,
+    [&](std::int64_t row, std::int64_t slot)
+    {
+      const int j = int(row);
+      RenderStatistics& local = locals[std::size_t(slot)];
+      std::vector<RaySegment>& segments = scratch[std::size_t(slot)];
+      for (int i = 0; i < width; ++i)
       {
-        for (int i = 0; i < width; ++i)
+        glm::dvec3 origin, direction;
+        PixelRay(
+          camera, i + options.pixelOffset[0], j + options.pixelOffset[1], origin, direction);
+        const SegmentRGBA c = this->IntegrateRay(
+          origin, direction, options.tMin, options.tMax, shader, &segments, &local.walk);
+        float* px = image.rgba.data() + 4 * (std::size_t(i) + std::size_t(width) * j);
+        px[0] = float(c.color.r);
+        px[1] = float(c.color.g);
+        px[2] = float(c.color.b);
+        px[3] = float(c.alpha);
+        ++local.rays;
+        local.hitRays += segments.empty() ? 0 : 1;
+        local.segments += std::int64_t(segments.size());
+        if (options.recordCells)
         {
-          glm::dvec3 origin, direction;
-          PixelRay(camera, i + options.pixelOffset[0], j + options.pixelOffset[1], origin,
-            direction);
-          const SegmentRGBA c = this->IntegrateRay(
-            origin, direction, options.tMin, options.tMax, shader, &segments, &local.walk);
-          float* px = image.rgba.data() + 4 * (std::size_t(i) + std::size_t(width) * j);
-          px[0] = float(c.color.r);
-          px[1] = float(c.color.g);
-          px[2] = float(c.color.b);
-          px[3] = float(c.alpha);
-          ++local.rays;
-          local.hitRays += segments.empty() ? 0 : 1;
-          local.segments += std::int64_t(segments.size());
-          if (options.recordCells)
+          counts[std::size_t(i) + std::size_t(width) * j] = std::int64_t(segments.size());
+          for (const RaySegment& s : segments)
           {
-            counts[std::size_t(i) + std::size_t(width) * j] = std::int64_t(segments.size());
-            for (const RaySegment& s : segments)
-            {
-              rowCells[j].push_back(s.cell);
-            }
+            rowCells[j].push_back(s.cell);
           }
         }
-        const int done = ++rowsDone;
-        if (reports && progress && !progress->Progress(double(done) / double(height)))
-        {
-          stop = true;
-        }
       }
-      // The calling thread may run out of rows first (or get none): it goes on reporting, and
-      // can still abort, until the other threads have finished theirs.
-      while (reports && progress && !stop.load() && rowsDone.load() < height)
-      {
-        if (!progress->Progress(double(rowsDone.load()) / double(height)))
-        {
-          stop = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
-      std::lock_guard<std::mutex> lock(merge);
-      total.rays += local.rays;
-      total.hitRays += local.hitRays;
-      total.segments += local.segments;
-      total.walk.Add(local.walk);
-    },
-    1);
-  if (!stop && progress && !progress->Progress(1.0))
+    });
+  RenderStatistics total;
+  for (const RenderStatistics& local : locals)
   {
-    stop = true;
+    total.rays += local.rays;
+    total.hitRays += local.hitRays;
+    total.segments += local.segments;
+    total.walk.Add(local.walk);
   }
 
-  if (stop)
+  if (!completed)
   {
     image = ReferenceImage();
     return Status::Aborted();
