@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <queue>
 #include <string>
 #include <tuple>
@@ -26,6 +28,142 @@ bool Report(ProgressVisitor* progress, double fraction)
 {
   return !progress || progress->Progress(fraction);
 }
+
+/// Wall clock and processor time of the calling thread since construction (or Restart).
+class PhaseClock
+{
+public:
+  PhaseClock() { this->Restart(); }
+  void Restart()
+  {
+    this->Wall = std::chrono::steady_clock::now();
+    this->Cpu = CpuNow();
+  }
+  double WallSeconds() const
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Wall).count();
+  }
+  double CpuSeconds() const { return CpuNow() - this->Cpu; }
+
+private:
+  static double CpuNow()
+  {
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+    timespec t;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0)
+    {
+      return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+    }
+#endif
+    return double(std::clock()) / CLOCKS_PER_SEC;
+  }
+  std::chrono::steady_clock::time_point Wall;
+  double Cpu = 0.0;
+};
+
+/// Sign of det(b - a, c - a, d - a). The floating-point value decides when it exceeds
+/// Shewchuk's a-priori error bound for this evaluation (orient3d stage A, errbound
+/// (7 + 56 eps) eps times the permanent; Shewchuk 1997, "Adaptive precision floating-point
+/// arithmetic and fast robust geometric predicates"); otherwise, and whenever the bound is so
+/// small that underflow could spoil it, the exact gum::Orient3D decides.
+inline int FastOrient3D(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d)
+{
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
+  const double m1 = vy * wz, m2 = vz * wy, m3 = vz * wx, m4 = vx * wz, m5 = vx * wy,
+               m6 = vy * wx;
+  const double det = ux * (m1 - m2) + uy * (m3 - m4) + uz * (m5 - m6);
+  const double permanent = std::abs(ux) * (std::abs(m1) + std::abs(m2)) +
+    std::abs(uy) * (std::abs(m3) + std::abs(m4)) + std::abs(uz) * (std::abs(m5) + std::abs(m6));
+  const double bound = 7.7715611723761027e-16 * permanent;
+  if (bound > 1e-280)
+  {
+    if (det > bound)
+    {
+      return 1;
+    }
+    if (-det > bound)
+    {
+      return -1;
+    }
+  }
+  return Orient3D(a, b, c, d);
+}
+
+/// Per-vertex lists of incident cells in one array, edited in place: list v occupies
+/// [Start[v], Start[v] + Size[v]) with room for Room[v] entries; a full list moves to the end of
+/// the array with twice the room (the space it leaves is not reused; lists grow only by the
+/// cells a collapse adds to its kept vertex, so the array stays within a small multiple).
+class IncidenceLists
+{
+public:
+  struct Range
+  {
+    const Index* first;
+    const Index* last;
+    const Index* begin() const { return this->first; }
+    const Index* end() const { return this->last; }
+    std::size_t size() const { return std::size_t(this->last - this->first); }
+  };
+  /// counts[v]: the number of cells of vertex v (each list gets some spare room)
+  void Init(const std::vector<Index>& counts)
+  {
+    const std::size_t n = counts.size();
+    this->Start.resize(n);
+    this->Size.assign(n, 0);
+    this->Room.resize(n);
+    std::size_t total = 0;
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      this->Start[v] = total;
+      this->Room[v] = std::uint32_t(counts[v] + counts[v] / 2 + 4);
+      total += this->Room[v];
+    }
+    this->Data.assign(total, -1);
+  }
+  Range operator[](std::size_t v) const
+  {
+    const Index* p = this->Data.data() + this->Start[v];
+    return { p, p + this->Size[v] };
+  }
+  void Push(std::size_t v, Index c)
+  {
+    if (this->Size[v] == this->Room[v])
+    {
+      const std::size_t from = this->Start[v];
+      this->Start[v] = this->Data.size();
+      this->Room[v] *= 2;
+      this->Data.resize(this->Data.size() + this->Room[v], -1);
+      std::copy(this->Data.begin() + std::ptrdiff_t(from),
+        this->Data.begin() + std::ptrdiff_t(from + this->Size[v]),
+        this->Data.begin() + std::ptrdiff_t(this->Start[v]));
+    }
+    this->Data[this->Start[v] + this->Size[v]++] = c;
+  }
+  /// Removes c from list v (the last entry takes its place).
+  void Erase(std::size_t v, Index c)
+  {
+    Index* p = this->Data.data() + this->Start[v];
+    const std::uint32_t n = this->Size[v];
+    for (std::uint32_t k = 0; k < n; ++k)
+    {
+      if (p[k] == c)
+      {
+        p[k] = p[n - 1];
+        this->Size[v] = n - 1;
+        return;
+      }
+    }
+  }
+  void Clear(std::size_t v) { this->Size[v] = 0; }
+
+private:
+  std::vector<Index> Data;
+  std::vector<std::size_t> Start;
+  std::vector<std::uint32_t> Size, Room;
+};
 
 /// Garland-Heckbert quadric of hyperplanes n . x + d = 0 in D dimensions (symmetric, upper
 /// triangle of the (D + 1) x (D + 1) matrix): the sum of squared distances to them.
@@ -43,8 +181,10 @@ struct QuadricN
     }
     v[D] = d;
     int k = 0;
+#pragma GCC unroll 8
     for (int i = 0; i <= D; ++i)
     {
+#pragma GCC unroll 8
       for (int j = i; j <= D; ++j)
       {
         this->q[k++] += v[i] * v[j];
@@ -53,6 +193,7 @@ struct QuadricN
   }
   void Add(const QuadricN& other)
   {
+#pragma GCC unroll 16
     for (int k = 0; k < Size; ++k)
     {
       this->q[k] += other.q[k];
@@ -78,8 +219,10 @@ struct QuadricN
     v[D] = 1.0;
     double s = 0.0;
     int k = 0;
+#pragma GCC unroll 8
     for (int i = 0; i <= D; ++i)
     {
+#pragma GCC unroll 8
       for (int j = i; j <= D; ++j)
       {
         s += (i == j ? 1.0 : 2.0) * this->q[k++] * v[i] * v[j];
@@ -221,7 +364,13 @@ private:
     return v == cand.kept ? cand.position : this->Positions[std::size_t(v)];
   }
   double ScalarAfter(const Candidate& cand) const;
+  /// Calls sink(candidate) for each way to collapse (a, b) that the placement allows.
+  template <class Sink>
+  void ForEachCandidate(Index a, Index b, Sink&& sink) const;
+  /// The candidates of (a, b), cheapest first.
   void Candidates(Index a, Index b, std::vector<Candidate>& list) const;
+  /// The cost of the cheapest candidate of (a, b); false when there is none.
+  bool CheapestCost(Index a, Index b, double& cost) const;
   /// The minimum of the edge's combined quadric (kept vertex `k`, other vertex `r`), or false
   /// when it is not well defined or lies farther than the edge's length from its midpoint.
   bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
@@ -247,7 +396,7 @@ private:
   std::vector<Cell> Cells;
   std::vector<char> CellAlive;
   std::vector<std::uint8_t> CellImaginary;
-  std::vector<std::vector<Index>> VertexCells;
+  IncidenceLists VertexCells;
   std::vector<char> OnHull;
   std::vector<char> VertexAlive;
   std::vector<Quadric> Quadrics;
@@ -283,14 +432,20 @@ private:
   // scratch of the candidate being built
   std::vector<Index> Star;         ///< old cells around a or b
   std::vector<Index> EdgeCells;    ///< old cells with both a and b
+  std::vector<Index> Ring;         ///< old cells around a or b without the other one
+  std::size_t RingOfA = 0;         ///< Ring[0, RingOfA) contain a, the rest b
+  /// NewCells[RenamedFirst, RenamedLast): the ring cells of the removed vertex (set by Build)
+  std::size_t RenamedFirst = 0, RenamedLast = 0;
+  /// the star's cells are all of one type and neither end is on the hull: the topology tests
+  /// and the fold-over test pass without looking (see Try)
+  bool PlainStar = false;
   std::vector<Cell> NewCells;      ///< replacements of the kept cells, then the cones
   std::vector<Index> NewCellIds;   ///< id of each replacement (-1: a new cone cell)
   std::vector<OrientedFace> FacesOld, FacesNew;
   std::vector<Cell> OldCells;
   std::vector<Candidate> CandidateList;
   // scratch of Commit and PushEdges (reused: no allocation per collapse)
-  std::vector<Index> Touched, NewIds, Neighbours;
-  std::vector<Candidate> PushCandidates;
+  std::vector<Index> NewIds, Neighbours;
   Stencil BlendScratch;
   std::vector<std::uint32_t> Mark; ///< per vertex: MarkStamp when already listed
   std::uint32_t MarkStamp = 0;
@@ -397,9 +552,9 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
   return true;
 }
 
-void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) const
+template <class Sink>
+void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
 {
-  list.clear();
   const bool ha = this->OnHull[std::size_t(a)] != 0, hb = this->OnHull[std::size_t(b)] != 0;
   const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
   const glm::dvec3 mid = 0.5 * (pa + pb);
@@ -426,7 +581,7 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
       scalar = std::sqrt(field.Evaluate(y));
     }
     c.cost = c.geometric + this->Options.scalarWeight * scalar;
-    list.push_back(c);
+    sink(c);
   };
   const VertexPlacement placement = this->Options.placement;
   const bool wantMid = placement != VertexPlacement::Endpoint;
@@ -482,8 +637,31 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
       }
     }
   }
-  std::sort(list.begin(), list.end(),
-    [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+}
+
+void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) const
+{
+  list.clear();
+  this->ForEachCandidate(a, b, [&](const Candidate& c) { list.push_back(c); });
+  // (at most four: an insertion sort, stable)
+  for (std::size_t i = 1; i < list.size(); ++i)
+  {
+    for (std::size_t j = i; j > 0 && list[j].cost < list[j - 1].cost; --j)
+    {
+      std::swap(list[j], list[j - 1]);
+    }
+  }
+}
+
+bool Simplifier::CheapestCost(Index a, Index b, double& cost) const
+{
+  bool any = false;
+  cost = HUGE_VAL;
+  this->ForEachCandidate(a, b, [&](const Candidate& c) {
+    cost = any ? std::min(cost, c.cost) : c.cost;
+    any = true;
+  });
+  return any;
 }
 
 bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells)
@@ -689,14 +867,9 @@ bool Simplifier::Build(const Candidate& cand, Index a, Index b)
   // replacements: every star cell without both a and b, with `removed` renamed to `kept`
   this->NewCells.clear();
   this->NewCellIds.clear();
-  for (Index c : this->Star)
+  for (Index c : this->Ring)
   {
-    const Cell& old = this->Cells[std::size_t(c)];
-    if (this->Contains(old, a) && this->Contains(old, b))
-    {
-      continue;
-    }
-    Cell cell = old;
+    Cell cell = this->Cells[std::size_t(c)];
     for (Index& v : cell)
     {
       if (v == cand.removed)
@@ -765,15 +938,42 @@ bool Simplifier::Build(const Candidate& cand, Index a, Index b)
       }
     }
   }
-  // F5: every new cell positive (exact)
-  for (const Cell& cell : this->NewCells)
+  // F5: every new cell positive (exact). The removed vertex's cells first (they change most);
+  // a cell of the kept vertex only when that vertex moves (else it is the old, positive cell);
+  // then the F6 cones
+  const bool keptMoves = cand.position != this->Positions[std::size_t(cand.kept)];
+  const std::size_t ring = this->Ring.size();
+  const bool keptIsA = cand.kept == a;
+  const std::size_t removedFirst = keptIsA ? this->RingOfA : 0;
+  const std::size_t removedLast = keptIsA ? ring : this->RingOfA;
+  this->RenamedFirst = removedFirst;
+  this->RenamedLast = removedLast;
+  auto positive = [&](std::size_t k) {
+    const Cell& cell = this->NewCells[k];
+    return FastOrient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
+             this->Position(cell[2], cand), this->Position(cell[3], cand)) > 0;
+  };
+  bool valid = true;
+  for (std::size_t k = removedFirst; valid && k < removedLast; ++k)
   {
-    if (Orient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
-          this->Position(cell[2], cand), this->Position(cell[3], cand)) <= 0)
+    valid = positive(k);
+  }
+  if (keptMoves)
+  {
+    for (std::size_t k = keptIsA ? 0 : this->RingOfA; valid && k < (keptIsA ? this->RingOfA : ring);
+         ++k)
     {
-      ++this->Out.rejectedInversion;
-      return false;
+      valid = positive(k);
     }
+  }
+  for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
+  {
+    valid = positive(k);
+  }
+  if (!valid)
+  {
+    ++this->Out.rejectedInversion;
+    return false;
   }
   if (!this->Options.verifyConformity)
   {
@@ -892,28 +1092,45 @@ bool Simplifier::ScalarErrorAllows(const Candidate& cand)
 
 bool Simplifier::Try(Index a, Index b, double queuedCost)
 {
-  // the star: cells around a or b
+  // the star: cells around a or b; the ring: those without the other vertex
   this->Star.clear();
   this->EdgeCells.clear();
+  this->Ring.clear();
+  const std::uint8_t* imaginary = this->CellImaginary.data();
+  unsigned types = 0; // bit 0: a real cell, bit 1: an imaginary one
   for (Index c : this->VertexCells[std::size_t(a)])
   {
     this->Star.push_back(c);
+    types |= imaginary[c] ? 2u : 1u;
     if (this->Contains(this->Cells[std::size_t(c)], b))
     {
       this->EdgeCells.push_back(c);
+    }
+    else
+    {
+      this->Ring.push_back(c);
     }
   }
   if (this->EdgeCells.empty())
   {
     return false; // no longer an edge
   }
+  this->RingOfA = this->Ring.size();
   for (Index c : this->VertexCells[std::size_t(b)])
   {
     if (!this->Contains(this->Cells[std::size_t(c)], a))
     {
       this->Star.push_back(c);
+      this->Ring.push_back(c);
+      types |= imaginary[c] ? 2u : 1u;
     }
   }
+  // One type and no hull vertex: no face at a or b lies on the hull, so every face at a, b or
+  // the merged vertex is shared by two cells of that type. Then F7 (needs a hull vertex), F8
+  // (no vertex has a neighbour of another type), F9 and F10 (every edge cell's faces at a or b
+  // have a neighbour of its own type) pass, and no real boundary face touches the merged
+  // vertex, so the fold-over test has nothing to check.
+  this->PlainStar = types != 3u && !this->OnHull[std::size_t(a)] && !this->OnHull[std::size_t(b)];
   std::vector<Candidate>& candidates = this->CandidateList;
   this->Candidates(a, b, candidates);
   if (candidates.empty())
@@ -937,7 +1154,7 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
       ++this->Out.rejectedFeature;
       continue;
     }
-    if (!this->Build(cand, a, b) || !this->FoldOverAllows(cand))
+    if (!this->Build(cand, a, b) || (!this->PlainStar && !this->FoldOverAllows(cand)))
     {
       continue;
     }
@@ -949,7 +1166,7 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
         this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
       return false;
     }
-    if (!topologyChecked)
+    if (!topologyChecked && !this->PlainStar)
     {
       if (!this->TopologyAllows(a, b, this->EdgeCells))
       {
@@ -1006,19 +1223,21 @@ void Simplifier::Commit(const Candidate& cand)
   this->Positions[std::size_t(kept)] = cand.position;
   this->Out.maxBoundaryError = std::max(this->Out.maxBoundaryError, cand.geometric);
 
-  // cells: edge neighbours die, the others are renamed in place, cones are appended
-  // vertices whose incidence lists lose cells: those of the dying edge cells, and `removed`
-  // (its renamed cells). A renamed cell keeps its other vertices, so their lists stay.
-  std::vector<Index>& touched = this->Touched;
-  touched.clear();
-  touched.push_back(removed);
+  // cells: edge neighbours die, the others are renamed in place, cones are appended.
+  // Incidence lists: a dying cell leaves its vertices' lists; every cell of `removed` dies or
+  // is renamed, so its list empties, and the renamed ones join `kept`'s (their other vertices
+  // already list them); a cone joins all four lists.
   for (Index c : this->EdgeCells)
   {
     for (Index v : this->Cells[std::size_t(c)])
     {
-      touched.push_back(v);
+      if (v != removed)
+      {
+        this->VertexCells.Erase(std::size_t(v), c);
+      }
     }
   }
+  this->VertexCells.Clear(std::size_t(removed));
   for (Index c : this->EdgeCells)
   {
     this->CellAlive[std::size_t(c)] = 0;
@@ -1065,41 +1284,20 @@ void Simplifier::Commit(const Candidate& cand)
       this->Contained[std::size_t(newIds[std::size_t(placed.second)])].push_back(placed.first);
     }
   }
-  // incidence lists
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  for (Index v : touched)
+  for (std::size_t k = this->RenamedFirst; k < this->RenamedLast; ++k)
   {
-    auto& list = this->VertexCells[std::size_t(v)];
-    list.erase(std::remove_if(list.begin(), list.end(),
-                 [&](Index c) {
-                   return !this->CellAlive[std::size_t(c)] ||
-                     !this->Contains(this->Cells[std::size_t(c)], v);
-                 }),
-      list.end());
+    this->VertexCells.Push(std::size_t(kept), newIds[k]);
   }
-  // gains: a new cone cell joins all its vertices' lists; a renamed cell joins `kept`'s list
-  // (its other vertices already list it)
-  for (std::size_t k = 0; k < this->NewCells.size(); ++k)
+  for (std::size_t k = this->Ring.size(); k < this->NewCells.size(); ++k)
   {
-    const bool cone = this->NewCellIds[k] < 0;
     for (Index v : this->NewCells[k])
     {
-      if (!cone && v != kept)
-      {
-        continue;
-      }
-      auto& list = this->VertexCells[std::size_t(v)];
-      if (cone || std::find(list.begin(), list.end(), newIds[k]) == list.end())
-      {
-        list.push_back(newIds[k]);
-      }
+      this->VertexCells.Push(std::size_t(v), newIds[k]);
     }
   }
   if (!cand.coneHull)
   {
     this->VertexAlive[std::size_t(removed)] = 0;
-    this->VertexCells[std::size_t(removed)].clear();
   }
   ++this->Stamps[std::size_t(kept)];
   ++this->Stamps[std::size_t(removed)];
@@ -1134,28 +1332,27 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
     }
   }
   std::sort(neighbours.begin(), neighbours.end());
-  std::vector<Candidate>& candidates = this->PushCandidates;
   for (Index w : neighbours)
   {
     if (higherOnly && w < v)
     {
       continue;
     }
-    this->Candidates(v, w, candidates);
-    if (candidates.empty())
+    double cost;
+    if (!this->CheapestCost(v, w, cost))
     {
       this->Out.rejectedHull += higherOnly ? 1 : 0; // counted once, in the first pass
       continue;
     }
     const Index a = std::min(v, w), b = std::max(v, w);
-    this->Queue.push({ candidates.front().cost, a, b, this->Stamps[std::size_t(a)],
-      this->Stamps[std::size_t(b)] });
+    this->Queue.push({ cost, a, b, this->Stamps[std::size_t(a)], this->Stamps[std::size_t(b)] });
   }
 }
 
 Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars,
   bool keepImaginary, ProgressVisitor* progress)
 {
+  PhaseClock clock;
   Status st = mesh.Validate();
   if (!st.HasResult())
   {
@@ -1242,17 +1439,27 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   this->Cells.resize(std::size_t(n));
   this->CellAlive.assign(std::size_t(n), 1);
   this->CellImaginary.assign(std::size_t(n), 0);
-  this->VertexCells.assign(std::size_t(np), {});
   this->VertexAlive.assign(std::size_t(np), 0);
-  for (Index t = 0; t < n; ++t)
   {
-    this->Cells[std::size_t(t)] = mesh.Tets()[t];
-    this->CellImaginary[std::size_t(t)] = imaginary && imaginary[t] ? 1 : 0;
-    this->RealCells += this->CellImaginary[std::size_t(t)] == 0;
-    for (Index v : this->Cells[std::size_t(t)])
+    std::vector<Index> counts(std::size_t(np), 0);
+    for (Index t = 0; t < n; ++t)
     {
-      this->VertexCells[std::size_t(v)].push_back(t);
-      this->VertexAlive[std::size_t(v)] = 1;
+      this->Cells[std::size_t(t)] = mesh.Tets()[t];
+      this->CellImaginary[std::size_t(t)] = imaginary && imaginary[t] ? 1 : 0;
+      this->RealCells += this->CellImaginary[std::size_t(t)] == 0;
+      for (Index v : this->Cells[std::size_t(t)])
+      {
+        ++counts[std::size_t(v)];
+        this->VertexAlive[std::size_t(v)] = 1;
+      }
+    }
+    this->VertexCells.Init(counts);
+    for (Index t = 0; t < n; ++t)
+    {
+      for (Index v : this->Cells[std::size_t(t)])
+      {
+        this->VertexCells.Push(std::size_t(v), t);
+      }
     }
   }
   for (Index p = 0; p < np; ++p)
@@ -1419,6 +1626,9 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   }
 
   // ---- collapses -------------------------------------------------------------------------------
+  this->Out.setupSeconds = clock.WallSeconds();
+  this->Out.setupCpuSeconds = clock.CpuSeconds();
+  clock.Restart();
   const Index target = this->Options.targetCells >= 0
     ? this->Options.targetCells
     : std::max<Index>(
@@ -1467,6 +1677,9 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       break;
     }
   }
+  this->Out.loopSeconds = clock.WallSeconds();
+  this->Out.loopCpuSeconds = clock.CpuSeconds();
+  clock.Restart();
   if (!Report(progress, 0.9))
   {
     return Status::Aborted();
@@ -1560,6 +1773,8 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   {
     this->Out.maxScalarError = -1.0;
   }
+  this->Out.outputSeconds = clock.WallSeconds();
+  this->Out.outputCpuSeconds = clock.CpuSeconds();
   Report(progress, 1.0);
   Status result;
   if (looping)

@@ -177,6 +177,14 @@ struct EdgeCollapseResult
   Index rejectedError = 0;          ///< error bounds
   double maxScalarError = 0.0;      ///< largest scalar change at an original point (tracked)
   double maxBoundaryError = 0.0;    ///< largest accepted quadric distance (relative)
+  /// Time of the three phases, wall clock and processor time of the calling thread (seconds):
+  /// setup = validation (mesh, convexity), incidence lists, the OpenMesh boundary surface and
+  /// the quadrics; loop = the simplification loop: filling the priority queue at the start of
+  /// each pass, popping it, testing candidates, committing collapses and re-queueing their
+  /// edges; output = assembling the result. Collapses per second are collapses / loop time.
+  double setupSeconds = 0.0, setupCpuSeconds = 0.0;
+  double loopSeconds = 0.0, loopCpuSeconds = 0.0;
+  double outputSeconds = 0.0, outputCpuSeconds = 0.0;
   Index NumberOfPoints() const { return Index(this->points.size() / 3); }
   Index NumberOfCells() const { return Index(this->tets.size() / 4); }
   Index NumberOfRealCells() const;
