@@ -30,7 +30,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(gumOpenGLPreIntegratedProjectedTetrahedraMapper);
@@ -120,6 +123,25 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
   glBindTexture(GL_TEXTURE_2D, 0);
   return t;
+}
+
+/// A shader text with `#define NAME VALUE` lines inserted after its first line (VTK's
+/// `//VTK::System::Dec`, which becomes the `#version` line): one compiled variant per scene kind.
+std::string SpecializeShader(
+  const char* source, std::initializer_list<std::pair<const char*, int>> defines)
+{
+  const std::string text(source);
+  const std::size_t eol = text.find('\n');
+  std::string out = text.substr(0, eol == std::string::npos ? text.size() : eol + 1);
+  for (const auto& d : defines)
+  {
+    out += "#define " + std::string(d.first) + " " + std::to_string(d.second) + "\n";
+  }
+  if (eol != std::string::npos)
+  {
+    out += text.substr(eol + 1);
+  }
+  return out;
 }
 
 /// The depth format of the read framebuffer's depth buffer (to blit into a matching one).
@@ -547,9 +569,16 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return u;
   };
   const bool thesis = this->Mode == THESIS_PT;
-  vtkShaderProgram* program = thesis
-    ? renWin->GetShaderCache()->ReadyShaderProgram(gumThesisPTVS, gumThesisPTFS, "")
-    : renWin->GetShaderCache()->ReadyShaderProgram(gumPreIntegratedPTVS, gumPreIntegratedPTFS, "");
+  // one fragment-shader variant per scene kind: no branch on a uniform, so a software
+  // rasteriser does not pay for the lookups a scene does not use (see the shader's header)
+  const int shadedIsos = F.ShadeIsos ? int(F.ShadedIsos.size()) : 0;
+  const int isoKind = F.Iso.IsEmpty() ? 0 : (!thesis && shadedIsos > 0 ? 2 : 1);
+  const std::string fragmentSource = SpecializeShader(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
+    { { "GUM_PERSPECTIVE", F.Parallel ? 0 : 1 },
+      { "GUM_VOLUME_MODE", !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1) }, { "GUM_ISO", isoKind },
+      { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } });
+  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
+    thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
   if (!program)
   {
     vtkErrorMacro("cannot compile the projected-tetrahedra shaders");
@@ -575,7 +604,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     program->SetUniformi("functions", uFunctions);
     program->SetUniformi("gradients", uGradients);
     // smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting
-    const int ni = F.ShadeIsos ? int(F.ShadedIsos.size()) : 0;
+    const int ni = shadedIsos;
     float values[16] = {}, front[64] = {}, back[64] = {};
     for (int i = 0; i < ni; ++i)
     {
@@ -627,13 +656,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   program->SetUniformi("volumeTable", uVolume);
   program->SetUniformi("isoTable", uIso);
   program->SetUniformi("sceneDepth", uDepth);
-  program->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
   program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
   program->SetUniformMatrix3x3("modelToWorld", linear);
   const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
   program->SetUniform4f("fragToNDC", fragToNDC);
-  program->SetUniformi("perspective", F.Parallel ? 0 : 1);
   const float eye[3] = { float(F.Eye[0]), float(F.Eye[1]), float(F.Eye[2]) };
   const float dir[3] = { float(F.Direction[0]), float(F.Direction[1]), float(F.Direction[2]) };
   program->SetUniform3f("eyeMC", eye);
@@ -648,8 +675,6 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   const float l2t[2] = { float(lu), float(0.5 / nl) };
   program->SetUniform2f("lengthToTexture", l2t);
   program->SetUniformf("inverseMeanLength", float(1.0 / std::max(this->TableLength, 1e-30)));
-  program->SetUniformi("volumeMode", !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1));
-  program->SetUniformi("useIso", F.Iso.IsEmpty() ? 0 : 1);
 
   // ---- draw, cluster by cluster -----------------------------------------------------------
   const std::int64_t cells = std::int64_t(F.Order.size());

@@ -9,6 +9,21 @@
 // isosurface table when isovalues are set (§3.1.4-3.1.5). Smooth isosurfaces: the isovalues the
 // segment crosses are found here, each lit at its crossing with the per-vertex gradients
 // interpolated there (a per-cell affine field) and a headlight.
+// The mapper compiles one variant per scene kind (GUM_PERSPECTIVE, GUM_VOLUME_MODE, GUM_ISO,
+// GUM_SCENE_DEPTH, defined before this text): a software rasteriser such as llvmpipe executes
+// both sides of every branch under a mask, so unused table lookups would cost every fragment.
+#ifndef GUM_PERSPECTIVE
+#define GUM_PERSPECTIVE 1
+#endif
+#ifndef GUM_VOLUME_MODE
+#define GUM_VOLUME_MODE 1 // 0: none, 1: 3D table (Eq. 3.1), 2: 2D linear in l (Eq. 3.2)
+#endif
+#ifndef GUM_ISO
+#define GUM_ISO 0 // 0: none, 1: flat isosurfaces (iso table), 2: shaded isosurfaces
+#endif
+#ifndef GUM_SCENE_DEPTH
+#define GUM_SCENE_DEPTH 1
+#endif
 in vec3 positionMC;
 flat in vec4 plane0;
 flat in vec4 plane1;
@@ -19,22 +34,18 @@ flat in vec2 scalarRange;
 flat in int entryFace;
 flat in int cellId;
 
-uniform int perspective;       // 1: rays from eyeMC; 0: parallel rays along directionMC
-uniform vec3 eyeMC;
+uniform vec3 eyeMC;            // perspective: rays from eyeMC; else parallel along directionMC
 uniform vec3 directionMC;
 uniform mat3 modelToWorld;     // linear part of the volume's matrix (world lengths)
 uniform sampler3D volumeTable; // RGBA: premultiplied colour, opacity
 uniform sampler3D isoTable;    // RGBA of the isosurfaces crossed (depth 1)
-uniform int volumeMode;        // 0: none, 1: 3D table (Eq. 3.1), 2: 2D linear in l (Eq. 3.2)
-uniform int useIso;
 uniform vec2 scalarToTexture;  // u = s * x + y (node-centred)
 uniform vec2 lengthToTexture;  // w = l * x + y (3D tables)
 uniform float inverseMeanLength; // 1 / l_bar (2D table)
 uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this framebuffer
-uniform int useSceneDepth;
 uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
 uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
-uniform int numberOfShadedIsos;  // 0: flat isosurfaces from isoTable
+uniform int numberOfShadedIsos;  // GUM_ISO 2: how many (at least 1)
 uniform float shadedIsoValues[16]; // ascending
 uniform vec4 shadedIsoFront[16]; // colour for rays running up the scalar, opacity
 uniform vec4 shadedIsoBack[16];  // running down
@@ -53,7 +64,11 @@ float exitDistance(vec4 plane, vec3 p, vec3 r, float best)
 void main()
 {
   vec3 p = positionMC;
-  vec3 r = perspective != 0 ? normalize(p - eyeMC) : directionMC;
+#if GUM_PERSPECTIVE
+  vec3 r = normalize(p - eyeMC);
+#else
+  vec3 r = directionMC;
+#endif
   vec4 face =
     entryFace == 0 ? plane0 : (entryFace == 1 ? plane1 : (entryFace == 2 ? plane2 : plane3));
   if (dot(face.xyz, r) >= 0.0)
@@ -66,7 +81,7 @@ void main()
   t = exitDistance(plane2, p, r, t);
   t = exitDistance(plane3, p, r, t);
   float l = t < 1.0e38 ? max(t, 0.0) : 0.0;
-  if (useSceneDepth != 0)
+#if GUM_SCENE_DEPTH
   {
     float z = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
     if (z < 1.0)
@@ -80,17 +95,16 @@ void main()
       l = min(l, tq);
     }
   }
+#endif
   float sf = clamp(dot(linearFunction.xyz, p) + linearFunction.w, scalarRange.x, scalarRange.y);
   float sb = clamp(dot(linearFunction.xyz, p + l * r) + linearFunction.w, scalarRange.x,
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
   vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
   vec4 color = vec4(0.0);
-  if (volumeMode == 1)
-  {
-    color = texture(volumeTable, vec3(uv, lw * lengthToTexture.x + lengthToTexture.y));
-  }
-  else if (volumeMode == 2)
+#if GUM_VOLUME_MODE == 1
+  color = texture(volumeTable, vec3(uv, lw * lengthToTexture.x + lengthToTexture.y));
+#elif GUM_VOLUME_MODE == 2
   {
     vec4 c2 = texture(volumeTable, vec3(uv, 0.5));
     float f = lw * inverseMeanLength;
@@ -100,7 +114,8 @@ void main()
     }
     color = f * c2;
   }
-  if (useIso != 0 && numberOfShadedIsos > 0)
+#endif
+#if GUM_ISO == 2
   {
     // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
     // counts them: consecutive segments of a ray count each crossing once (no double blending)
@@ -130,11 +145,12 @@ void main()
     }
     color = color + (1.0 - color.a) * iso;
   }
-  else if (useIso != 0)
+#elif GUM_ISO == 1
   {
     // the volume in front of the first isosurface (iso-stopped table), then the isosurfaces
     vec4 iso = texture(isoTable, vec3(uv, 0.5));
     color = color + (1.0 - color.a) * iso;
   }
+#endif
   gl_FragData[0] = color;
 }
