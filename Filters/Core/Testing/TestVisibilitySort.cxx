@@ -613,8 +613,158 @@ TEST(VisibilitySort, SerialAndParallelPhaseTwoAgree)
   ASSERT_TRUE(SortCells(mesh, camera, o, parallel).HasResult());
   EXPECT_EQ(serial.order, parallel.order);
   EXPECT_EQ(serial.statistics.sharedFaces, parallel.statistics.sharedFaces);
-  // stated memory, typical case: 34 B/tet (+ shallow search stacks)
-  EXPECT_LT(double(parallel.statistics.memoryBytes) / mesh.NumberOfCells(), 36.0);
+  // stated memory, typical case: 31 B/tet (+ shallow search stacks)
+  EXPECT_LT(double(parallel.statistics.memoryBytes) / mesh.NumberOfCells(), 32.0);
+}
+
+TEST(VisibilitySort, VectorAndScalarPhaseTwoAgree)
+{
+  // phase II's AVX2 kernel must reproduce the scalar kernel bit for bit: same side codes (hence
+  // the same order for every method), same exact fallbacks, edge-on and front-facing counts;
+  // on jittered meshes from random viewpoints and on an axis-aligned block seen along an axis
+  // or from inside grid planes (exactly edge-on faces: the exact fallback runs)
+  if (!detail::VectorPhaseTwoActive())
+  {
+    GTEST_SKIP() << "this CPU has no AVX2: only the scalar kernel runs";
+  }
+  TetMeshData sphere = SphereMesh(20000, 0.2), block = AxisBlock(6);
+  struct Case
+  {
+    TetMeshData* data;
+    Camera camera;
+  };
+  std::vector<Case> cases;
+  Random random(99);
+  for (int k = 0; k < 12; ++k)
+  {
+    const glm::dvec3 d = glm::normalize(glm::dvec3(
+      2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
+    cases.push_back({ &sphere, LookFrom(4.0 * d, glm::dvec3(0.0), k % 2 == 0) });
+  }
+  const glm::dvec3 centre(2.5, 2.5, 2.5);
+  for (bool parallel : { false, true })
+  {
+    cases.push_back({ &block, LookFrom(glm::dvec3(2.5, 2.5, 40), centre, parallel) });
+    cases.push_back({ &block, LookFrom(glm::dvec3(2, 30, 3), centre, parallel) });
+    cases.push_back({ &block, LookFrom(glm::dvec3(3, 3, 3), centre + 1.0, parallel) });
+  }
+  Index fallbacks = 0, edgeOn = 0, front = 0;
+  for (const Case& c : cases)
+  {
+    TetMesh mesh = c.data->View();
+    for (SortMethod method : GraphMethods)
+    {
+      VisibilitySortOptions o;
+      o.method = method;
+      VisibilitySortResult vector, scalar;
+      ASSERT_TRUE(SortCells(mesh, c.camera, o, vector).HasResult());
+      const bool before = detail::SetVectorPhaseTwo(false);
+      EXPECT_TRUE(before);
+      EXPECT_FALSE(detail::VectorPhaseTwoActive());
+      const Status st = SortCells(mesh, c.camera, o, scalar);
+      detail::SetVectorPhaseTwo(true);
+      ASSERT_TRUE(st.HasResult());
+      EXPECT_EQ(vector.order, scalar.order) << SortMethodName(method);
+      EXPECT_EQ(vector.statistics.exactFallbacks, scalar.statistics.exactFallbacks);
+      EXPECT_EQ(vector.statistics.edgeOnFaces, scalar.statistics.edgeOnFaces);
+      EXPECT_EQ(vector.statistics.frontBoundaryFaces, scalar.statistics.frontBoundaryFaces);
+      EXPECT_EQ(vector.statistics.roots, scalar.statistics.roots);
+      fallbacks += vector.statistics.exactFallbacks;
+      edgeOn += vector.statistics.edgeOnFaces;
+      front += vector.statistics.frontBoundaryFaces;
+    }
+  }
+  // the cases reach the exact fallback, edge-on faces and boundary faces of both kinds
+  EXPECT_GT(fallbacks, 0);
+  EXPECT_GT(edgeOn, 0);
+  EXPECT_GT(front, 0);
+}
+
+TEST(VisibilitySort, CycleAfterManyCellsRestartsWithTarjan)
+{
+  // MPVOC runs a plain depth-first search until it meets a cycle, then Tarjan's search from
+  // scratch. Here the cells of a convex block come first: the search emits all of them before
+  // it reaches the three-tetrahedron cycle. The result must still be a permutation of all
+  // cells with exactly one cluster - the three cycle cells - and no wrong pixel.
+  TetMeshData cycle;
+  ASSERT_TRUE(GenerateThreeTetCycle(cycle).IsOk());
+  TetMeshData data = SphereMesh(400, 0.1);
+  const Index blockCells = data.NumberOfCells(), offset = data.NumberOfPoints();
+  for (std::size_t k = 0; k < data.points.size(); k += 3)
+  {
+    // a small cube beside the cycle (no overlap on screen: the searches from its cells, the
+    // first roots, emit it completely before any of them reaches the cycle)
+    data.points[k] = 0.3 * data.points[k] + 2.5;
+    data.points[k + 1] = 0.3 * data.points[k + 1];
+    data.points[k + 2] = 0.3 * data.points[k + 2] + 0.5;
+  }
+  data.points.insert(data.points.end(), cycle.points.begin(), cycle.points.end());
+  for (std::int64_t id : cycle.tets)
+  {
+    data.tets.push_back(id + offset);
+  }
+  TetMesh mesh = data.View();
+  const Index n = mesh.NumberOfCells();
+  for (bool parallel : { true, false })
+  {
+    Camera camera = LookFrom(glm::dvec3(0, 0, 8), glm::dvec3(0, 0, 0.5), parallel);
+    camera.viewUp = glm::dvec3(0, 1, 0);
+    camera.parallelScale = 1.6;
+    camera.viewAngle = 25.0;
+    camera.width = camera.height = 64;
+    const VisibilitySortResult r = SortWith(mesh, camera, SortMethod::Mpvoc);
+    ASSERT_TRUE(IsPartialPermutation(r.order, n, n));
+    EXPECT_EQ(r.statistics.cycles, 1);
+    ASSERT_EQ(r.clusters.size(), 1u);
+    ASSERT_EQ(r.clusters[0].size, 3);
+    std::vector<Index> members(r.order.begin() + r.clusters[0].begin,
+      r.order.begin() + r.clusters[0].begin + 3);
+    std::sort(members.begin(), members.end());
+    EXPECT_EQ(members, (std::vector<Index>{ blockCells, blockCells + 1, blockCells + 2 }));
+    SortOracle oracle(mesh);
+    ASSERT_TRUE(oracle.Prepare().HasResult());
+    SortOracleReport report;
+    ASSERT_TRUE(oracle.Check(camera, r, false, SortOracleOptions(), report).HasResult());
+    EXPECT_GT(report.pixelsHit, 0);
+    EXPECT_EQ(report.violatedPixels, 0);
+    // without the cluster the order is wrong somewhere (the cycle is real)
+    VisibilitySortResult flat = r;
+    flat.clusters.clear();
+    ASSERT_TRUE(oracle.Check(camera, flat, false, SortOracleOptions(), report).HasResult());
+    EXPECT_GT(report.violatedPixels, 0);
+  }
+}
+
+TEST(VisibilitySort, TarjanMethodsEqualTheDepthFirstOrderWithoutCycles)
+{
+  // without cycles every strongly connected component is one cell and Tarjan's search emits
+  // the depth-first post-order: MPVOC = MPVO-DFS and MPVONCC = MPVONC, cell for cell (the
+  // property MPVOC's implementation relies on); no clusters, no back edges
+  TetMeshData data = SphereMesh(5000, 0.2);
+  TetMesh mesh = data.View();
+  Random random(5);
+  for (int k = 0; k < 8; ++k)
+  {
+    const glm::dvec3 d = glm::normalize(glm::dvec3(
+      2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
+    const Camera camera = LookFrom(4.0 * d, glm::dvec3(0.0), k % 2 == 1);
+    const VisibilitySortResult c = SortWith(mesh, camera, SortMethod::Mpvoc);
+    const VisibilitySortResult dfs = SortWith(mesh, camera, SortMethod::MpvoDfs);
+    EXPECT_EQ(c.order, dfs.order);
+    EXPECT_EQ(c.statistics.cycles, 0);
+    EXPECT_EQ(dfs.statistics.backEdges, 0);
+    EXPECT_TRUE(c.clusters.empty());
+    const VisibilitySortResult ncc = SortWith(mesh, camera, SortMethod::Mpvoncc);
+    const VisibilitySortResult nc = SortWith(mesh, camera, SortMethod::Mpvonc);
+    EXPECT_EQ(ncc.order, nc.order);
+    // and the order is not trivial: it differs between two viewpoints
+    if (k == 1)
+    {
+      const VisibilitySortResult other =
+        SortWith(mesh, LookFrom(-4.0 * d, glm::dvec3(0.0), true), SortMethod::Mpvoc);
+      EXPECT_NE(other.order, c.order);
+    }
+  }
 }
 
 // ---- degenerate input -----------------------------------------------------------------------

@@ -15,6 +15,23 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define GUM_VISIBILITY_AVX2 1
+#include <immintrin.h>
+#else
+#define GUM_VISIBILITY_AVX2 0
+#endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define GUM_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define GUM_ALWAYS_INLINE
+#endif
 
 namespace gum
 {
@@ -76,19 +93,102 @@ bool Finite(const glm::dvec3& v)
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-/// Per cell, what the searches read: the cells behind it across its faces, its search number.
-struct CellRecord
+/// Phase I's "plain cell" byte: set for a cell whose own and neighbours' orientations are
+/// nonzero and whose faces are all manifold; its low four bits mark the boundary faces.
+constexpr std::uint8_t PlainCell = 0x10;
+
+/// A frame of the depth-first search: the cell, its behind faces not yet followed, and the
+/// position in its list of extra successors (occlusion constraints).
+struct DfsFrame
 {
-  std::uint32_t behind[4]; ///< neighbour across face i when it is behind the cell, else Done
-  std::uint32_t number;    ///< search number (DFS / Tarjan) or pending count (BFS)
+  std::uint32_t cell;
+  std::uint32_t faces;
+  std::uint32_t extra;
 };
 
+/// A frame of Tarjan's search.
 struct Frame
 {
   std::uint32_t cell;
   std::uint32_t next;  ///< 0-3: faces; 4 + k: k-th extra successor
   std::uint32_t front; ///< Tarjan: smallest search number reachable
 };
+
+/// Bit i set where entry i of the four at `cells` is not Done.
+inline unsigned LiveMask(const std::uint32_t* cells)
+{
+#if defined(__SSE2__)
+  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells));
+  const __m128i none = _mm_cmpeq_epi32(v, _mm_set1_epi32(-1));
+  return unsigned(_mm_movemask_ps(_mm_castsi128_ps(none))) ^ 0xfu;
+#else
+  return unsigned(cells[0] != Done) | unsigned(cells[1] != Done) << 1 |
+    unsigned(cells[2] != Done) << 2 | unsigned(cells[3] != Done) << 3;
+#endif
+}
+
+inline void Prefetch(const void* address)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
+/// Byte i of the result is 1 where bit i of the 4-bit mask m is set.
+inline std::uint32_t SpreadBits(unsigned m)
+{
+  return (std::uint32_t(m) * 0x00204081u) & 0x01010101u;
+}
+
+/// Stores four side codes given as one little-endian word (byte i = face i).
+inline void StoreCodes(std::int8_t* codes, std::uint32_t word)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  std::memcpy(codes, &word, 4);
+#else
+  for (int i = 0; i < 4; ++i)
+  {
+    codes[i] = std::int8_t(std::uint8_t(word >> (8 * i)));
+  }
+#endif
+}
+
+inline unsigned LowestBit(unsigned mask)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return unsigned(__builtin_ctz(mask));
+#else
+  unsigned i = 0;
+  while (!(mask & (1u << i)))
+  {
+    ++i;
+  }
+  return i;
+#endif
+}
+
+/// Number of bits set in a 4-bit mask (nibble m of the constant is the count for m).
+inline int PopCount4(unsigned mask)
+{
+  return int((0x4332322132212110ull >> (4 * (mask & 0xfu))) & 0xfu);
+}
+
+/// Side codes of an interior cell as one word, indexed by plus | minus << 4 (bit i of plus:
+/// NeighborBehind on face i, of minus: NeighborInFront; neither: NoConstraint).
+struct InteriorCodes
+{
+  std::uint32_t word[256];
+  InteriorCodes()
+  {
+    for (unsigned k = 0; k < 256; ++k)
+    {
+      this->word[k] = SpreadBits(k & 0xfu) + SpreadBits(k >> 4) * 0xffu;
+    }
+  }
+};
+const InteriorCodes InteriorCodeTable;
 } // namespace
 
 /// The cache key: what the order depends on.
@@ -120,8 +220,9 @@ struct VisibilitySorter::Internal
 {
   // phase I
   std::vector<std::int8_t> orientation; ///< exact sign per cell; 0 for flat or non-finite cells
-  /// 1 for a cell whose own and neighbours' orientations are nonzero and whose faces are all
-  /// manifold: phase II classifies its faces without any special case (2: it has boundary faces)
+  /// PlainCell | boundary-face bits for a cell whose own and neighbours' orientations are
+  /// nonzero and whose faces are all manifold (phase II classifies its faces without any
+  /// special case); 0 otherwise
   std::vector<std::uint8_t> plain;
   Index sharedFaces = 0; ///< faces shared by two cells
   Status preparedStatus;
@@ -132,22 +233,26 @@ struct VisibilitySorter::Internal
   double phase1Seconds = 0.0;
   // phase II
   std::vector<std::int8_t> side; ///< 4 per cell, the codes above
-  /// per cell: the neighbours behind it and the search number, together (20 B per cell) so
-  /// that the searches touch one record per visited cell
-  std::vector<CellRecord> records;
+  /// 4 per cell: the neighbour across face i when it is behind the cell, else Done - what the
+  /// searches read per visited cell (16 B; their per-cell state is a separate byte array, so
+  /// that the lookups of a cell's neighbours touch 1 B each)
+  std::vector<std::uint32_t> behind;
   // occlusion constraints, as CSR lists of extra successors (behind) and predecessors (front)
   std::vector<OcclusionEdge> occlusion;
   std::vector<std::uint32_t> behindOffsets, behindCells, frontOffsets, frontCells;
   bool extras = false;
   // phase III
-  std::vector<Frame> frames;
-  std::vector<std::uint32_t> stack;
+  std::vector<std::uint8_t> state;    ///< depth-first search: 0 new, 1 on the path, 2 done
+  std::vector<std::uint32_t> numbers; ///< Tarjan's search numbers, BFS pending counts
+  std::vector<DfsFrame> path;         ///< the depth-first search's path
+  std::vector<Frame> frames;          ///< Tarjan's path
+  std::vector<std::uint32_t> stack;   ///< Tarjan's component stack, the BFS queue
   std::vector<std::uint32_t> roots;
   std::vector<std::pair<double, std::uint32_t>> keyed;
   // cache
   SortKey key;
 
-  /// Drops the occlusion lists; side and records stay allocated (phase II overwrites them).
+  /// Drops the occlusion lists; the per-cell tables stay allocated (phase II overwrites them).
   void ClearView()
   {
     this->occlusion.clear();
@@ -195,12 +300,12 @@ std::size_t VisibilitySorter::MemoryInBytes() const
 {
   const Internal& d = *this->Impl;
   return d.orientation.capacity() + d.plain.capacity() + d.side.capacity() +
-    d.records.capacity() * sizeof(CellRecord) +
-    d.occlusion.capacity() * sizeof(OcclusionEdge) +
-    (d.behindOffsets.capacity() + d.behindCells.capacity() + d.frontOffsets.capacity() +
-      d.frontCells.capacity() + d.stack.capacity() + d.roots.capacity()) *
+    d.state.capacity() + d.occlusion.capacity() * sizeof(OcclusionEdge) +
+    (d.behind.capacity() + d.numbers.capacity() + d.behindOffsets.capacity() +
+      d.behindCells.capacity() + d.frontOffsets.capacity() + d.frontCells.capacity() +
+      d.stack.capacity() + d.roots.capacity()) *
     sizeof(std::uint32_t) +
-    d.frames.capacity() * sizeof(Frame) +
+    d.path.capacity() * sizeof(DfsFrame) + d.frames.capacity() * sizeof(Frame) +
     d.keyed.capacity() * sizeof(std::pair<double, std::uint32_t>) +
     this->LastResult.order.capacity() * sizeof(Index) +
     this->LastResult.clusters.capacity() * sizeof(SortCluster);
@@ -210,14 +315,15 @@ void VisibilitySorter::ReleaseWorkMemory()
 {
   Internal& d = *this->Impl;
   d.ClearView();
-  for (auto* v : { &d.behindOffsets, &d.behindCells, &d.frontOffsets, &d.frontCells, &d.stack,
-         &d.roots })
+  for (auto* v : { &d.behind, &d.numbers, &d.behindOffsets, &d.behindCells, &d.frontOffsets,
+         &d.frontCells, &d.stack, &d.roots })
   {
     std::vector<std::uint32_t>().swap(*v);
   }
   std::vector<std::int8_t>().swap(d.side);
-  std::vector<CellRecord>().swap(d.records);
+  std::vector<std::uint8_t>().swap(d.state);
   std::vector<OcclusionEdge>().swap(d.occlusion);
+  std::vector<DfsFrame>().swap(d.path);
   std::vector<Frame>().swap(d.frames);
   std::vector<std::pair<double, std::uint32_t>>().swap(d.keyed);
 }
@@ -295,16 +401,17 @@ Status VisibilitySorter::Prepare(ProgressVisitor* progress)
     Index localShared = 0;
     for (Index t = begin; t < end; ++t)
     {
-      bool plain = d.orientation[t] != 0, boundary = false;
+      bool plain = d.orientation[t] != 0;
+      unsigned boundary = 0;
       for (int i = 0; i < 4; ++i)
       {
         const Index u = mesh.Neighbor(t, i);
         localShared += u > t;
-        boundary = boundary || u == TetMesh::NoNeighbor;
+        boundary |= unsigned(u == TetMesh::NoNeighbor) << i;
         plain = plain &&
           (u == TetMesh::NoNeighbor ? mesh.NeighborFace(t, i) == -1 : d.orientation[u] != 0);
       }
-      d.plain[t] = plain ? (boundary ? 2 : 1) : 0;
+      d.plain[t] = plain ? std::uint8_t(PlainCell | boundary) : 0;
     }
     sharedFaces += localShared;
   });
@@ -435,48 +542,23 @@ void EyeSides4(const glm::dvec3 p[4], const glm::dvec3& e, int sides[4], bool fa
   }
 }
 
-/**
- * Phase II over cells [begin, end). Every cell classifies its own four faces and writes only
- * its own slots (side codes, the neighbours behind it, a cleared search number): no scattered
- * writes, no clearing pass, no races between threads. A shared face is tested from both cells;
- * the tests are exact, so both agree. Statistics count a shared face once (at its lower id).
- */
-void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orientation,
-  const std::vector<std::uint8_t>& plainCells, const Viewpoint& view, double tolerance,
-  Index begin, Index end, std::int8_t* side,
-  CellRecord* records, Index counts[5])
+/// The eye's side of a cell's four face planes as bit masks (bit i: face i): `pos` / `neg`
+/// where the Orient3D sign of the eye (perspective) or of the eye at infinity (orthographic)
+/// is +1 / -1, neither where it is 0; `exact` marks the faces the floating-point filter left
+/// to exact arithmetic.
+struct FaceSigns
 {
-  Index edgeOn = 0, degenerate = 0, front = 0, fallbacks = 0;
-  const double tolerance2 = tolerance * tolerance;
-  const Index* neighbors = mesh.NeighborTableData().data();
-  const std::int8_t* neighborFaces = mesh.NeighborFaceTableData().data();
-  const std::int8_t* orient = orientation.data();
-  for (Index t = begin; t < end; ++t)
+  unsigned pos;
+  unsigned neg;
+  unsigned exact;
+};
+
+/// Scalar kernel: EyeSides4 (perspective) or four direction tests (orthographic).
+struct ScalarKernel
+{
+  static FaceSigns Classify(const glm::dvec3 p[4], const Viewpoint& view)
   {
-    const int o = orient[t];
-    CellRecord& record = records[t];
-    record.number = 0;
-    Index nb[4];
-    for (int i = 0; i < 4; ++i)
-    {
-      nb[i] = neighbors[4 * t + i];
-    }
-    if (o == 0)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        side[4 * t + i] = NoConstraint;
-        record.behind[i] = Done;
-        degenerate += nb[i] > t;
-      }
-      continue;
-    }
-    glm::dvec3 p[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      p[k] = mesh.CellPoint(t, k);
-    }
-    int eye[4]; // Orient3D sign of the eye (perspective) / of the eye at infinity (parallel)
+    int eye[4];
     bool fallback[4];
     if (view.parallel)
     {
@@ -492,43 +574,190 @@ void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orient
     {
       EyeSides4(p, view.eye, eye, fallback);
     }
-    if (plainCells[t] != 0 && tolerance2 == 0.0)
+    FaceSigns r{ 0u, 0u, 0u };
+    for (int i = 0; i < 4; ++i)
     {
-      // the common case without special cases: s = +1 when the eye is on the cell's own side
-      // of face i (the neighbour is behind / the boundary face is back-facing), -1 on the other
-      // side, 0 edge-on; the rare edge-on faces and exact fallbacks are counted afterwards
-      int s[4];
-      bool rare = false;
+      r.pos |= unsigned(eye[i] > 0) << i;
+      r.neg |= unsigned(eye[i] < 0) << i;
+      r.exact |= unsigned(fallback[i]) << i;
+    }
+    return r;
+  }
+};
+
+#if GUM_VISIBILITY_AVX2
+/**
+ * AVX2 kernel: the four faces of a cell in the four lanes of a 256-bit vector (face i has the
+ * vertices i, i+1, i+2 mod 4, so b and c are lane rotations of a). Every lane performs exactly
+ * the operations of the scalar kernel in the same order (no fused multiply-add: the target is
+ * AVX2 without FMA), so determinants, permanents, bounds and hence every decision and every
+ * exact fallback are bit-for-bit the scalar kernel's.
+ */
+struct Avx2Kernel
+{
+  __attribute__((target("avx2"))) static inline FaceSigns Classify(
+    const glm::dvec3 p[4], const Viewpoint& view)
+  {
+    const __m256d signBit = _mm256_set1_pd(-0.0);
+#define GUM_ROT1(v) _mm256_permute4x64_pd(v, 0x39) /* lane i: v[i+1] */
+#define GUM_ROT2(v) _mm256_permute4x64_pd(v, 0x4e) /* lane i: v[i+2] */
+#define GUM_ABS(v) _mm256_andnot_pd(signBit, v)
+    __m256d x = _mm256_set_pd(p[3].x, p[2].x, p[1].x, p[0].x);
+    __m256d y = _mm256_set_pd(p[3].y, p[2].y, p[1].y, p[0].y);
+    __m256d z = _mm256_set_pd(p[3].z, p[2].z, p[1].z, p[0].z);
+    __m256d det, bound, permanent;
+    if (!view.parallel)
+    {
+      // EyeSides4: det(a - e, b - e, c - e) = a_z M(b, c) + b_z M(c, a) + c_z M(a, b)
+      x = _mm256_sub_pd(x, _mm256_set1_pd(view.eye.x));
+      y = _mm256_sub_pd(y, _mm256_set1_pd(view.eye.y));
+      z = _mm256_sub_pd(z, _mm256_set1_pd(view.eye.z));
+      const __m256d xb = GUM_ROT1(x), yb = GUM_ROT1(y), xc = GUM_ROT2(x), yc = GUM_ROT2(y);
+      const __m256d l = _mm256_mul_pd(x, yb), r = _mm256_mul_pd(xb, y);
+      const __m256d mab = _mm256_sub_pd(l, r), aab = _mm256_add_pd(GUM_ABS(l), GUM_ABS(r));
+      const __m256d l2 = _mm256_mul_pd(xc, y), r2 = _mm256_mul_pd(x, yc);
+      const __m256d mca = _mm256_sub_pd(l2, r2), aca = _mm256_add_pd(GUM_ABS(l2), GUM_ABS(r2));
+      const __m256d mbc = GUM_ROT1(mab), abc = GUM_ROT1(aab);
+      det = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(z, mbc), _mm256_mul_pd(GUM_ROT1(z), mca)),
+        _mm256_mul_pd(GUM_ROT2(z), mab));
+      const __m256d za = GUM_ABS(z);
+      permanent = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(abc, za), _mm256_mul_pd(aca, GUM_ROT1(za))),
+        _mm256_mul_pd(aab, GUM_ROT2(za)));
+      bound = _mm256_mul_pd(_mm256_set1_pd(visibility::OrientErrorBound), permanent);
+    }
+    else
+    {
+      // OrientDirectionFiltered: det(b - a, c - a, d); its +1 is the eye's -1
+      const __m256d ux = _mm256_sub_pd(GUM_ROT1(x), x), uy = _mm256_sub_pd(GUM_ROT1(y), y),
+                    uz = _mm256_sub_pd(GUM_ROT1(z), z);
+      const __m256d vx = _mm256_sub_pd(GUM_ROT2(x), x), vy = _mm256_sub_pd(GUM_ROT2(y), y),
+                    vz = _mm256_sub_pd(GUM_ROT2(z), z);
+      const __m256d uxvy = _mm256_mul_pd(ux, vy), vxuy = _mm256_mul_pd(vx, uy);
+      const __m256d vxuz = _mm256_mul_pd(vx, uz), uxvz = _mm256_mul_pd(ux, vz);
+      const __m256d uyvz = _mm256_mul_pd(uy, vz), vyuz = _mm256_mul_pd(vy, uz);
+      const __m256d dx = _mm256_set1_pd(view.direction.x), dy = _mm256_set1_pd(view.direction.y),
+                    dz = _mm256_set1_pd(view.direction.z);
+      det = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dz, _mm256_sub_pd(uxvy, vxuy)),
+                            _mm256_mul_pd(dy, _mm256_sub_pd(vxuz, uxvz))),
+        _mm256_mul_pd(dx, _mm256_sub_pd(uyvz, vyuz)));
+      permanent = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(GUM_ABS(uxvy), GUM_ABS(vxuy)), GUM_ABS(dz)),
+          _mm256_mul_pd(_mm256_add_pd(GUM_ABS(vxuz), GUM_ABS(uxvz)), GUM_ABS(dy))),
+        _mm256_mul_pd(_mm256_add_pd(GUM_ABS(uyvz), GUM_ABS(vyuz)), GUM_ABS(dx)));
+      bound = _mm256_mul_pd(_mm256_set1_pd(2.0 * visibility::OrientErrorBound), permanent);
+    }
+#undef GUM_ROT1
+#undef GUM_ROT2
+#undef GUM_ABS
+    FaceSigns r;
+    r.neg = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(det, bound, _CMP_GT_OQ)));
+    r.pos = unsigned(_mm256_movemask_pd(
+              _mm256_cmp_pd(_mm256_xor_pd(det, signBit), bound, _CMP_GT_OQ))) &
+      ~r.neg;
+    r.exact = 0;
+    unsigned undecided = ~(r.pos | r.neg) & 0xfu;
+    if (undecided)
+    {
+      alignas(32) double perm[4];
+      _mm256_store_pd(perm, permanent);
+      for (; undecided; undecided &= undecided - 1)
+      {
+        const unsigned i = LowestBit(undecided);
+        if (!std::isfinite(perm[i]))
+        {
+          continue;
+        }
+        const glm::dvec3& a = p[TetMesh::FaceVertex[i][0]];
+        const glm::dvec3& b = p[TetMesh::FaceVertex[i][1]];
+        const glm::dvec3& c = p[TetMesh::FaceVertex[i][2]];
+        const int eye = view.parallel ? -OrientDirection3DExact(a, b, c, view.direction)
+                                      : Orient3D(a, b, c, view.eye);
+        r.exact |= 1u << i;
+        r.pos |= unsigned(eye > 0) << i;
+        r.neg |= unsigned(eye < 0) << i;
+      }
+    }
+    return r;
+  }
+};
+#endif
+
+/**
+ * Phase II over cells [begin, end). Every cell classifies its own four faces and writes only
+ * its own four side codes: no scattered writes, no clearing pass, no races between threads. A
+ * shared face is tested from both cells; the tests are exact, so both agree. Statistics count
+ * a shared face once (at its lower id).
+ */
+template <class Kernel>
+GUM_ALWAYS_INLINE inline void BehindRelationsLoop(const TetMesh& mesh,
+  const std::int8_t* orient, const std::uint8_t* plainCells, const Viewpoint& view,
+  double tolerance, Index begin, Index end, std::int8_t* side, std::uint32_t* behind,
+  Index counts[5])
+{
+  Index edgeOn = 0, degenerate = 0, front = 0, fallbacks = 0;
+  const double tolerance2 = tolerance * tolerance;
+  const Index* neighbors = mesh.NeighborTableData().data();
+  const std::int8_t* neighborFaces = mesh.NeighborFaceTableData().data();
+  // local copies: the side stores (char) may alias anything, a local view they cannot
+  const TetView tets = mesh.Tets();
+  const PointView points = mesh.Points();
+  for (Index t = begin; t < end; ++t)
+  {
+    const int o = orient[t];
+    const Index* nb = neighbors + 4 * t;
+    if (o == 0)
+    {
       for (int i = 0; i < 4; ++i)
       {
-        s[i] = eye[i] * o * FaceParity[i];
-        rare = rare || s[i] == 0 || fallback[i];
+        side[4 * t + i] = NoConstraint;
+        behind[4 * t + i] = Done;
+        degenerate += nb[i] > t;
       }
-      if (plainCells[t] == 1) // interior cell
+      continue;
+    }
+    glm::dvec3 p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = points[tets.Vertex(t, k)];
+    }
+    const FaceSigns eye = Kernel::Classify(p, view);
+    const unsigned plain = plainCells[t];
+    if (plain != 0 && tolerance2 == 0.0)
+    {
+      // the common case without special cases: with s = (eye's sign) * o * FaceParity[i],
+      // s = +1 when the eye is on the cell's own side of face i (the neighbour is behind / the
+      // boundary face is back-facing), -1 on the other side, 0 edge-on. `flip`: the faces
+      // where o * FaceParity[i] = -1. The rare edge-on faces and exact fallbacks are counted
+      // afterwards.
+      const unsigned flip = o > 0 ? 0xau : 0x5u;
+      const unsigned plus = (eye.pos & ~flip) | (eye.neg & flip);
+      const unsigned minus = (eye.neg & ~flip) | (eye.pos & flip);
+      const unsigned boundary = plain & 0xfu;
+      // interior: +1 NeighborBehind, -1 NeighborInFront; boundary: -2 s (Back/FrontFacing)
+      const unsigned back = plus & ~boundary;
+      for (int i = 0; i < 4; ++i)
       {
-        for (int i = 0; i < 4; ++i)
-        {
-          side[4 * t + i] = std::int8_t(s[i]); // NeighborInFront, NoConstraint, NeighborBehind
-          record.behind[i] = s[i] == 1 ? std::uint32_t(nb[i]) : Done;
-        }
+        behind[4 * t + i] = ((back >> i) & 1u) ? std::uint32_t(nb[i]) : Done;
+      }
+      if (boundary == 0)
+      {
+        StoreCodes(side + 4 * t, InteriorCodeTable.word[plus | (minus << 4)]);
       }
       else
       {
-        for (int i = 0; i < 4; ++i)
-        {
-          const bool boundary = nb[i] == TetMesh::NoNeighbor;
-          side[4 * t + i] = std::int8_t(boundary ? -2 * s[i] : s[i]); // +-2: Back/FrontFacing
-          record.behind[i] = (!boundary && s[i] == 1) ? std::uint32_t(nb[i]) : Done;
-          front += boundary && s[i] == -1;
-        }
+        StoreCodes(side + 4 * t,
+          SpreadBits(plus & ~boundary) * 0x01u + SpreadBits(minus & ~boundary) * 0xffu +
+            SpreadBits(plus & boundary) * 0xfeu + SpreadBits(minus & boundary) * 0x02u);
+        front += PopCount4(minus & boundary);
       }
-      if (rare)
+      if ((plus | minus) != 0xfu || eye.exact != 0)
       {
         for (int i = 0; i < 4; ++i)
         {
-          const bool boundary = nb[i] == TetMesh::NoNeighbor;
-          fallbacks += (boundary || nb[i] > t) && fallback[i];
-          edgeOn += nb[i] > t && s[i] == 0;
+          const bool onBoundary = (boundary >> i) & 1u;
+          fallbacks += (onBoundary || nb[i] > t) && ((eye.exact >> i) & 1u);
+          edgeOn += nb[i] > t && !(((plus | minus) >> i) & 1u);
         }
       }
       continue;
@@ -539,22 +768,20 @@ void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orient
       const bool boundary = u == TetMesh::NoNeighbor;
       const bool owned = boundary || u > t;
       std::int8_t code;
-      std::uint32_t behind = Done;
+      behind[4 * t + i] = Done;
       if (boundary && neighborFaces[4 * t + i] != -1)
       {
         side[4 * t + i] = NoConstraint; // non-manifold: unpaired, not boundary
-        record.behind[i] = Done;
         continue;
       }
       if (!boundary && orient[u] == 0)
       {
         side[4 * t + i] = NoConstraint;
-        record.behind[i] = Done;
         degenerate += owned;
         continue;
       }
-      fallbacks += owned && fallback[i];
-      int eyeSide = eye[i];
+      fallbacks += owned && ((eye.exact >> i) & 1u);
+      int eyeSide = ((eye.pos >> i) & 1u) ? 1 : (((eye.neg >> i) & 1u) ? -1 : 0);
       if (eyeSide != 0 && tolerance2 > 0.0)
       {
         // canonical vertex order (by point id): both cells of a face get the same answer
@@ -579,25 +806,18 @@ void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orient
         code = eyeSide == 0 ? NoConstraint : (eyeSide == -sigma ? FrontFacing : BackFacing);
         front += eyeSide == -sigma;
       }
+      else if (eyeSide == 0)
+      {
+        code = NoConstraint;
+        edgeOn += owned;
+      }
       else
       {
-        if (eyeSide == 0)
-        {
-          code = NoConstraint;
-          edgeOn += owned;
-        }
-        else if (eyeSide == -sigma)
-        {
-          code = NeighborInFront; // the eye is on u's side of the face: t is behind u
-        }
-        else
-        {
-          code = NeighborBehind;
-          behind = std::uint32_t(u);
-        }
+        // the eye on u's side of the face: t is behind u (u in front); else u is behind t
+        code = eyeSide == -sigma ? NeighborInFront : NeighborBehind;
+        behind[4 * t + i] = code == NeighborBehind ? std::uint32_t(u) : Done;
       }
       side[4 * t + i] = code;
-      record.behind[i] = behind;
     }
   }
   counts[0] = 0; // shared faces: counted once in phase I
@@ -605,6 +825,50 @@ void BehindRelations(const TetMesh& mesh, const std::vector<std::int8_t>& orient
   counts[2] = degenerate;
   counts[3] = fallbacks;
   counts[4] = front;
+}
+
+using BehindRelationsFunction = void (*)(const TetMesh&, const std::int8_t*,
+  const std::uint8_t*, const Viewpoint&, double, Index, Index, std::int8_t*, std::uint32_t*,
+  Index*);
+
+void BehindRelationsScalar(const TetMesh& mesh, const std::int8_t* orient,
+  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin,
+  Index end, std::int8_t* side, std::uint32_t* behind, Index* counts)
+{
+  BehindRelationsLoop<ScalarKernel>(
+    mesh, orient, plainCells, view, tolerance, begin, end, side, behind, counts);
+}
+
+#if GUM_VISIBILITY_AVX2
+__attribute__((target("avx2"), flatten)) void BehindRelationsAvx2(const TetMesh& mesh,
+  const std::int8_t* orient, const std::uint8_t* plainCells, const Viewpoint& view,
+  double tolerance, Index begin, Index end, std::int8_t* side, std::uint32_t* behind,
+  Index* counts)
+{
+  BehindRelationsLoop<Avx2Kernel>(
+    mesh, orient, plainCells, view, tolerance, begin, end, side, behind, counts);
+}
+
+bool CpuHasAvx2()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") != 0;
+}
+#endif
+
+/// Whether phase II may use a vector kernel (detail::SetVectorPhaseTwo, for tests).
+std::atomic<bool> VectorPhaseTwoAllowed{ true };
+
+BehindRelationsFunction SelectBehindRelations()
+{
+#if GUM_VISIBILITY_AVX2
+  static const bool avx2 = CpuHasAvx2();
+  if (avx2 && VectorPhaseTwoAllowed.load(std::memory_order_relaxed))
+  {
+    return &BehindRelationsAvx2;
+  }
+#endif
+  return &BehindRelationsScalar;
 }
 
 glm::dvec3 Centroid(const TetMesh& mesh, Index t)
@@ -718,12 +982,13 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     d.ClearView();
     // phase II writes every slot: resizing keeps the tables of the last sort (no clearing)
     d.side.resize(std::size_t(4 * n));
-    d.records.resize(std::size_t(n));
+    d.behind.resize(std::size_t(4 * n));
     std::atomic<Index> shared{ 0 }, edgeOn{ 0 }, degenerate{ 0 }, fallbacks{ 0 }, front{ 0 };
+    const BehindRelationsFunction behindRelations = SelectBehindRelations();
     auto body = [&](Index begin, Index end) {
       Index counts[5];
-      BehindRelations(mesh, d.orientation, d.plain, view, this->Options.edgeOnTolerance, begin, end,
-        d.side.data(), d.records.data(), counts);
+      behindRelations(mesh, d.orientation.data(), d.plain.data(), view,
+        this->Options.edgeOnTolerance, begin, end, d.side.data(), d.behind.data(), counts);
       shared += counts[0];
       edgeOn += counts[1];
       degenerate += counts[2];
@@ -806,7 +1071,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     const auto t3 = Clock::now();
     const std::int8_t* side = d.side.data();
     const bool extras = d.extras;
-    CellRecord* records = d.records.data();
+    const std::uint32_t* behind = d.behind.data();
 
     // root list
     d.roots.clear();
@@ -873,39 +1138,28 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     // the search stacks grow by doubling up to n entries (no path or stack is longer) and are
     // kept across sorts
     const std::size_t initialDepth = std::size_t(std::min<Index>(1024, std::max<Index>(n, 1)));
-    if (d.frames.size() < initialDepth)
-    {
-      d.frames.resize(initialDepth);
-    }
-    if (d.stack.size() < initialDepth)
-    {
-      d.stack.resize(initialDepth);
-    }
     const std::size_t maxDepth = std::max<std::size_t>(std::size_t(n), 1);
-    auto number = [records](std::uint32_t t) -> std::uint32_t& { return records[t].number; };
     Index visited = 0;
 
     if (method == SortMethod::MpvoBfs)
     {
       // Kahn's algorithm on the behind graph: a cell leaves when nothing behind it is left
+      d.numbers.resize(std::size_t(n));
+      std::uint32_t* number = d.numbers.data();
       for (Index t = 0; t < n; ++t)
       {
-        Index behind = 0;
-        for (int i = 0; i < 4; ++i)
-        {
-          behind += side[4 * t + i] == NeighborBehind;
-        }
+        std::uint32_t count = std::uint32_t(PopCount4(LiveMask(behind + 4 * t)));
         if (extras)
         {
-          behind += d.behindOffsets[t + 1] - d.behindOffsets[t];
+          count += d.behindOffsets[t + 1] - d.behindOffsets[t];
         }
-        number(t) = std::uint32_t(behind);
+        number[t] = count;
       }
       std::vector<std::uint32_t>& queue = d.stack; // used as a FIFO
       queue.clear();
       for (Index t = 0; t < n; ++t)
       {
-        if (number(t) == 0)
+        if (number[t] == 0)
         {
           queue.push_back(std::uint32_t(t));
         }
@@ -918,7 +1172,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         if (head == queue.size())
         {
           // stalled: a cycle (or cells in front of one); emit the next waiting cell anyway
-          while (cursor < n && number(cursor) == Done)
+          while (cursor < n && number[cursor] == Done)
           {
             ++cursor;
           }
@@ -926,15 +1180,15 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
           ++stats.forcedCells;
         }
         const std::uint32_t t = queue[head++];
-        if (number(t) == Done)
+        if (number[t] == Done)
         {
           continue;
         }
-        number(t) = Done;
+        number[t] = Done;
         ++visited;
         emit(t);
         auto release = [&](std::uint32_t f) {
-          if (number(f) != Done && number(f) > 0 && --number(f) == 0)
+          if (number[f] != Done && number[f] > 0 && --number[f] == 0)
           {
             queue.push_back(f);
           }
@@ -962,37 +1216,180 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
     }
     else
     {
-      // MPVO-DFS / MPVONC: depth-first post-order of the reversed graph; numbers 0 white,
-      // 1 on the path, Done finished. MPVOC / MPVONCC: Tarjan's strongly connected components
-      // (Sedgewick's variant), search numbers from 1; Done marks emitted cells (it never
-      // lowers a front). Both iterative, with raw stacks that grow by doubling.
       const bool tarjan = method == SortMethod::Mpvoc || method == SortMethod::Mpvoncc;
       const std::uint32_t* behindOffsets = extras ? d.behindOffsets.data() : nullptr;
       const std::uint32_t* behindCells = extras ? d.behindCells.data() : nullptr;
-      std::uint32_t counter = 0;
       Index backEdges = 0;
-      auto search = [&](std::uint32_t root) -> Index {
-        if (records[root].number != 0)
+      // Depth-first post-order of the reversed graph (MPVO-DFS / MPVONC). MPVOC / MPVONCC run
+      // the same search first: as long as it meets no cell on its own path the graph is
+      // acyclic, every strongly connected component is one cell, and Tarjan's search (same
+      // roots, same successor order) would emit exactly this post-order. The first cycle
+      // stops it, and Tarjan's search below sorts from scratch. States: 0 new, 1 on the
+      // path, 2 done (one byte per cell); a cell's successors are the faces whose code is
+      // NeighborBehind (a 4-bit mask), then its extra successors.
+      d.state.assign(std::size_t(n), 0);
+      std::uint8_t* state = d.state.data();
+      if (d.path.size() < initialDepth)
+      {
+        d.path.resize(initialDepth);
+      }
+      bool cyclic = false;
+      // one search from `root` (nothing when it was reached before); the successor lists of
+      // the occlusion constraints are a compile-time option
+      auto depthFirst = [&](std::uint32_t root, auto withExtras) -> Index {
+        constexpr bool Extras = decltype(withExtras)::value;
+        if (state[root] != 0)
         {
           return 0;
         }
-        Frame* frames = d.frames.data();
-        std::size_t frameCapacity = d.frames.size(), top = 0;
-        std::uint32_t* stack = d.stack.data();
-        std::size_t stackCapacity = d.stack.size(), sp = 0;
+        DfsFrame* path = d.path.data();
+        std::size_t capacity = d.path.size(), top = 0;
         Index reached = 0;
-        auto open = [&](std::uint32_t c) {
-          if (top == frameCapacity)
+        std::uint32_t t = root;
+        unsigned faces = LiveMask(behind + 4 * std::size_t(t));
+        std::uint32_t extra = Extras ? behindOffsets[t] : 0;
+        state[t] = 1;
+        for (;;)
+        {
+          std::uint32_t next = Done;
+          while (faces != 0)
           {
-            d.frames.resize(std::min(2 * frameCapacity, maxDepth));
-            frames = d.frames.data();
-            frameCapacity = d.frames.size();
+            const std::uint32_t q = behind[4 * std::size_t(t) + LowestBit(faces)];
+            faces &= faces - 1;
+            const std::uint8_t s = state[q];
+            if (s == 0)
+            {
+              next = q;
+              break;
+            }
+            if (s == 1)
+            {
+              if (tarjan)
+              {
+                cyclic = true;
+                return reached;
+              }
+              ++backEdges;
+            }
           }
-          const std::uint32_t k = tarjan ? ++counter : 1;
-          records[c].number = k;
-          frames[top++] = { c, 0, k };
-          if (tarjan)
+          if (Extras && next == Done)
           {
+            while (extra < behindOffsets[t + 1])
+            {
+              const std::uint32_t q = behindCells[extra++];
+              const std::uint8_t s = state[q];
+              if (s == 0)
+              {
+                next = q;
+                break;
+              }
+              if (s == 1)
+              {
+                if (tarjan)
+                {
+                  cyclic = true;
+                  return reached;
+                }
+                ++backEdges;
+              }
+            }
+          }
+          if (next != Done)
+          {
+            if (top == capacity)
+            {
+              d.path.resize(std::min(2 * capacity, maxDepth));
+              path = d.path.data();
+              capacity = d.path.size();
+            }
+            path[top++] = { t, faces, extra };
+            t = next;
+            faces = LiveMask(behind + 4 * std::size_t(t));
+            // the search reads the records of t's successors next (the first at once, the
+            // others when it comes back): ask for them now
+            for (unsigned m = faces; m != 0; m &= m - 1)
+            {
+              Prefetch(behind + 4 * std::size_t(behind[4 * std::size_t(t) + LowestBit(m)]));
+            }
+            extra = Extras ? behindOffsets[t] : 0;
+            state[t] = 1;
+            continue;
+          }
+          state[t] = 2;
+          emit(t);
+          ++reached;
+          if (top == 0)
+          {
+            return reached;
+          }
+          const DfsFrame& f = path[--top];
+          t = f.cell;
+          faces = f.faces;
+          extra = f.extra;
+        }
+      };
+      auto search = [&](std::uint32_t root) -> Index {
+        return extras ? depthFirst(root, std::true_type())
+                      : depthFirst(root, std::false_type());
+      };
+      for (std::uint32_t root : d.roots)
+      {
+        visited += search(root);
+        if (cyclic)
+        {
+          break;
+        }
+        if (!reporter.Tick(std::size_t(visited)))
+        {
+          aborted = true;
+          break;
+        }
+      }
+      for (Index t = 0; t < n && visited < n && !aborted && !cyclic; ++t)
+      {
+        const Index reached = search(std::uint32_t(t));
+        visited += reached;
+        stats.unreachedCells += reached;
+      }
+
+      if (cyclic && !aborted)
+      {
+        // Tarjan's strongly connected components (Sedgewick's variant), iterative, search
+        // numbers from 1; Done marks emitted cells (it never lowers a front)
+        emitted = 0;
+        visited = 0;
+        stats.unreachedCells = 0;
+        d.numbers.assign(std::size_t(n), 0);
+        std::uint32_t* number = d.numbers.data();
+        if (d.frames.size() < initialDepth)
+        {
+          d.frames.resize(initialDepth);
+        }
+        if (d.stack.size() < initialDepth)
+        {
+          d.stack.resize(initialDepth);
+        }
+        std::uint32_t counter = 0;
+        auto tarjanSearch = [&](std::uint32_t root) -> Index {
+          if (number[root] != 0)
+          {
+            return 0;
+          }
+          Frame* frames = d.frames.data();
+          std::size_t frameCapacity = d.frames.size(), top = 0;
+          std::uint32_t* stack = d.stack.data();
+          std::size_t stackCapacity = d.stack.size(), sp = 0;
+          Index reached = 0;
+          auto open = [&](std::uint32_t c) {
+            if (top == frameCapacity)
+            {
+              d.frames.resize(std::min(2 * frameCapacity, maxDepth));
+              frames = d.frames.data();
+              frameCapacity = d.frames.size();
+            }
+            const std::uint32_t k = ++counter;
+            number[c] = k;
+            frames[top++] = { c, 0, k };
             if (sp == stackCapacity)
             {
               d.stack.resize(std::min(2 * stackCapacity, maxDepth));
@@ -1000,110 +1397,100 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
               stackCapacity = d.stack.size();
             }
             stack[sp++] = c;
-          }
-        };
-        open(root);
-        while (top > 0)
-        {
-          Frame& f = frames[top - 1];
-          const std::uint32_t t = f.cell;
-          const CellRecord& r = records[t];
-          std::uint32_t next = f.next, front = f.front, p = Done;
-          while (next < 4)
+          };
+          open(root);
+          while (top > 0)
           {
-            const std::uint32_t q = r.behind[next++];
-            if (q == Done)
+            Frame& f = frames[top - 1];
+            const std::uint32_t t = f.cell;
+            std::uint32_t next = f.next, front = f.front, p = Done;
+            while (next < 4)
             {
-              continue;
-            }
-            const std::uint32_t k = records[q].number;
-            if (k == 0)
-            {
-              p = q;
-              break;
-            }
-            front = std::min(front, k);
-            backEdges += !tarjan && k == 1;
-          }
-          if (p == Done && extras)
-          {
-            for (std::uint32_t e = behindOffsets[t] + (next - 4); e < behindOffsets[t + 1];)
-            {
-              const std::uint32_t q = behindCells[e++];
-              ++next;
-              const std::uint32_t k = records[q].number;
+              const std::uint32_t q = behind[4 * std::size_t(t) + next++];
+              if (q == Done)
+              {
+                continue;
+              }
+              const std::uint32_t k = number[q];
               if (k == 0)
               {
                 p = q;
                 break;
               }
               front = std::min(front, k);
-              backEdges += !tarjan && k == 1;
             }
-          }
-          if (p != Done)
-          {
-            f.next = next;
-            f.front = front;
-            open(p); // may move the frames: f is not used after this
-            continue;
-          }
-          --top;
-          if (!tarjan)
-          {
-            records[t].number = Done;
-            ++reached;
-            emit(t);
-            continue;
-          }
-          if (top > 0)
-          {
-            frames[top - 1].front = std::min(frames[top - 1].front, front);
-          }
-          if (r.number == front)
-          {
-            // t is the root of a strongly connected component: pop it and emit it
-            const Index begin = emitted;
-            Index size = 0;
-            std::uint32_t c;
-            do
+            if (p == Done && extras)
             {
-              c = stack[--sp];
-              records[c].number = Done;
-              emit(c);
-              ++size;
-            } while (c != t);
-            reached += size;
-            if (size > 1)
-            {
-              ++stats.cycles;
-              stats.cellsInCycles += size;
-              stats.largestCycle = std::max(stats.largestCycle, size);
-              stats.cycleSizes.push_back(size);
-              const Index emittedInCycle = emitted - begin;
-              if (emittedInCycle > 1)
+              for (std::uint32_t e = behindOffsets[t] + (next - 4); e < behindOffsets[t + 1];)
               {
-                out.clusters.push_back({ begin, emittedInCycle });
+                const std::uint32_t q = behindCells[e++];
+                ++next;
+                const std::uint32_t k = number[q];
+                if (k == 0)
+                {
+                  p = q;
+                  break;
+                }
+                front = std::min(front, k);
+              }
+            }
+            if (p != Done)
+            {
+              f.next = next;
+              f.front = front;
+              open(p); // may move the frames: f is not used after this
+              continue;
+            }
+            --top;
+            if (top > 0)
+            {
+              frames[top - 1].front = std::min(frames[top - 1].front, front);
+            }
+            if (number[t] == front)
+            {
+              // t is the root of a strongly connected component: pop it and emit it
+              const Index begin = emitted;
+              Index size = 0;
+              std::uint32_t c;
+              do
+              {
+                c = stack[--sp];
+                number[c] = Done;
+                emit(c);
+                ++size;
+              } while (c != t);
+              reached += size;
+              if (size > 1)
+              {
+                ++stats.cycles;
+                stats.cellsInCycles += size;
+                stats.largestCycle = std::max(stats.largestCycle, size);
+                stats.cycleSizes.push_back(size);
+                const Index emittedInCycle = emitted - begin;
+                if (emittedInCycle > 1)
+                {
+                  out.clusters.push_back({ begin, emittedInCycle });
+                }
               }
             }
           }
-        }
-        return reached;
-      };
-      for (std::uint32_t root : d.roots)
-      {
-        visited += search(root);
-        if (!reporter.Tick(std::size_t(visited)))
+          return reached;
+        };
+        for (std::uint32_t root : d.roots)
         {
-          aborted = true;
-          break;
+          visited += tarjanSearch(root);
+          if (!reporter.Tick(std::size_t(visited)))
+          {
+            aborted = true;
+            break;
+          }
         }
-      }
-      for (Index t = 0; t < n && visited < n && !aborted; ++t)
-      {
-        const Index reached = search(std::uint32_t(t));
-        visited += reached;
-        stats.unreachedCells += reached;
+        for (Index t = 0; t < n && visited < n && !aborted; ++t)
+        {
+          const Index reached = tarjanSearch(std::uint32_t(t));
+          visited += reached;
+          stats.unreachedCells += reached;
+        }
       }
       stats.backEdges = backEdges;
     }
@@ -1180,6 +1567,19 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   }
   return this->LastSortStatus = status;
 }
+
+namespace detail
+{
+bool SetVectorPhaseTwo(bool allowed)
+{
+  return VectorPhaseTwoAllowed.exchange(allowed);
+}
+
+bool VectorPhaseTwoActive()
+{
+  return SelectBehindRelations() != &BehindRelationsScalar;
+}
+} // namespace detail
 
 Status SortCells(TetMesh& mesh, const Camera& camera, const VisibilitySortOptions& options,
   VisibilitySortResult& out, const VisibilitySortCells& cells, ProgressVisitor* progress)

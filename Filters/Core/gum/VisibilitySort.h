@@ -259,6 +259,19 @@ Status ComputeVisibleCells(const TetMesh& mesh, const ScalarView& scalars,
   const std::vector<double>& opacityNodes, std::vector<std::uint8_t>& visible,
   Index* invisibleCount = nullptr);
 
+namespace detail
+{
+/**
+ * Testing hook: allow (true, the default) or forbid phase II's vector kernel (AVX2, chosen at
+ * run time where the CPU has it; elsewhere the scalar kernel always runs). Both kernels give
+ * bit-identical side codes and statistics. Returns the previous setting. Not thread-safe with
+ * respect to sorts running at the same time.
+ */
+bool SetVectorPhaseTwo(bool allowed);
+/// Whether phase II uses the vector kernel now (the CPU has AVX2 and it is allowed).
+bool VectorPhaseTwoActive();
+} // namespace detail
+
 } // namespace gum
 
 #endif
