@@ -19,6 +19,8 @@
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
+#include <vtkPropCollection.h>
+#include <vtkProp3D.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 #include <vtkTextureUnitManager.h>
@@ -144,6 +146,11 @@ std::string SpecializeShader(
   return out;
 }
 
+/// The 4 faces of a cell's corners 0-3 (face 0 = corners 0 1 2, CCW from outside; corner 3 the
+/// fourth), each CCW from outside and rotated so that the last (provoking) vertices are
+/// 2, 1, 3, 0: the fragment shader's flat per-face data come from four different corners.
+constexpr int SlotPattern[12] = { 0, 1, 2, 0, 3, 1, 2, 1, 3, 2, 3, 0 };
+
 /// The depth format of the read framebuffer's depth buffer (to blit into a matching one).
 bool QueryDepthFormat(GLint readFramebuffer, GLenum& internal, GLenum& format, GLenum& type,
   GLenum& attachment)
@@ -222,7 +229,9 @@ void Transpose(const double m[16], float out[16])
 struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 {
   vtkOpenGLRenderWindow* Context = nullptr;
-  BufferTexture Order, Triangles, Points, Planes, Functions, Gradients;
+  BufferTexture Order, Corners, Points, Planes, Functions, Gradients;
+  GLuint SlotIndices = 0;        ///< element buffer: the 4 faces of IndexedSlots slots
+  std::int64_t IndexedSlots = 0;
   GLuint VolumeTable = 0, IsoTable = 0;
   Target Scene;   ///< depth copy of the scene (texture)
   Target Accum;   ///< the volume's float image
@@ -249,7 +258,13 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     }
     this->Context->MakeCurrent();
     this->Order.Release();
-    this->Triangles.Release();
+    this->Corners.Release();
+    if (this->SlotIndices)
+    {
+      glDeleteBuffers(1, &this->SlotIndices);
+      this->SlotIndices = 0;
+    }
+    this->IndexedSlots = 0;
     this->Points.Release();
     this->Planes.Release();
     this->Functions.Release();
@@ -403,8 +418,43 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   {
     const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
     G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
-    G.Triangles.Upload(g.triangles.data(), g.triangles.size() * sizeof(std::int32_t), GL_RGBA32I);
-    G.Planes.Upload(g.planes.data(), g.planes.size() * sizeof(float), GL_RGBA32F);
+    // each cell as 4 corners (face 0's three, then the fourth) and its planes in the order of
+    // the static face pattern of SlotPattern: plane k belongs to the face whose provoking
+    // (last) vertex is corner k, so that a vertex shader run per corner serves all its faces
+    const std::size_t n = g.triangles.size() / 12;
+    std::vector<std::int32_t> corners(4 * n);
+    std::vector<float> planes(16 * n);
+    gum::ParallelFor(std::int64_t(n), [&](std::int64_t b, std::int64_t e) {
+      for (std::int64_t c = b; c < e; ++c)
+      {
+        const std::int32_t* t = g.triangles.data() + 12 * c;
+        std::int32_t v[4] = { t[0], t[1], t[2], t[3] };
+        for (int j = 3; j < 6; ++j)
+        {
+          if (t[j] != t[0] && t[j] != t[1] && t[j] != t[2])
+          {
+            v[3] = t[j];
+          }
+        }
+        for (int f = 0; f < 4; ++f)
+        {
+          // the corner face f lacks; its plane goes to slot (opposite + 3) % 4
+          int opposite = 0;
+          for (int k = 0; k < 4; ++k)
+          {
+            if (v[k] != t[3 * f] && v[k] != t[3 * f + 1] && v[k] != t[3 * f + 2])
+            {
+              opposite = k;
+            }
+          }
+          std::copy_n(g.planes.data() + 16 * c + 4 * f, 4,
+            planes.data() + 16 * c + 4 * ((opposite + 3) % 4));
+        }
+        std::copy_n(v, 4, corners.data() + 4 * c);
+      }
+    });
+    G.Corners.Upload(corners.data(), corners.size() * sizeof(std::int32_t), GL_RGBA32I);
+    G.Planes.Upload(planes.data(), planes.size() * sizeof(float), GL_RGBA32F);
     G.Functions.Upload(g.functions.data(), g.functions.size() * sizeof(float), GL_RGBA32F);
     G.GeometryVersion = F.GeometryVersion;
     ++this->NumberOfGeometryUploads;
@@ -463,7 +513,23 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   ostate->vtkglDisable(GL_SCISSOR_TEST);
 
   // ---- 1. the scene's depth ---------------------------------------------------------------
+  // only where the renderer has visible opaque 3D geometry besides volumes: otherwise the depth
+  // buffer holds nothing the volume could be clipped by, and every fragment would pay for it
+  bool opaqueScene = false;
+  {
+    vtkPropCollection* props = ren->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      opaqueScene = opaqueScene ||
+        (prop != vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
+          !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
+    }
+  }
+  this->LastFrameUsedSceneDepth = false;
   bool sceneDepth = false;
+  if (opaqueScene)
   {
     ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(sourceFramebuffer));
     GLenum internal = 0, format = 0, type = 0, attachment = 0;
@@ -493,6 +559,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
       sceneDepth = glGetError() == GL_NO_ERROR &&
         glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     }
+    this->LastFrameUsedSceneDepth = sceneDepth;
     if (!sceneDepth && !G.WarnedBlit)
     {
       vtkWarningMacro("cannot copy the scene's depth buffer: the volume is not clipped by "
@@ -586,7 +653,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   const int uOrder = bind(GL_TEXTURE_BUFFER, G.Order.Texture);
-  const int uTriangles = bind(GL_TEXTURE_BUFFER, G.Triangles.Texture);
+  const int uCorners = bind(GL_TEXTURE_BUFFER, G.Corners.Texture);
   const int uPoints = bind(GL_TEXTURE_BUFFER, G.Points.Texture);
   const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.Texture);
   const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.Texture);
@@ -598,7 +665,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   if (!thesis)
   {
     program->SetUniformi("order", uOrder);
-    program->SetUniformi("triangles", uTriangles);
+    program->SetUniformi("corners", uCorners);
     program->SetUniformi("points", uPoints);
     program->SetUniformi("planes", uPlanes);
     program->SetUniformi("functions", uFunctions);
@@ -679,9 +746,21 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   // ---- draw, cluster by cluster -----------------------------------------------------------
   const std::int64_t cells = std::int64_t(F.Order.size());
   auto drawSlots = [&](std::int64_t begin, std::int64_t end) {
-    if (end > begin)
+    if (end <= begin)
+    {
+      return;
+    }
+    if (thesis)
     {
       glDrawArrays(GL_TRIANGLES, GLint(12 * begin), GLsizei(12 * (end - begin)));
+      return;
+    }
+    // indexed: 4 vertex shader runs per cell instead of 12, in batches of IndexedSlots
+    for (std::int64_t b = begin; b < end; b += G.IndexedSlots)
+    {
+      const std::int64_t count = std::min(end - b, G.IndexedSlots);
+      glDrawElementsBaseVertex(
+        GL_TRIANGLES, GLsizei(12 * count), GL_UNSIGNED_INT, nullptr, GLint(4 * b));
     }
   };
   if (thesis)
@@ -795,6 +874,28 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   else
   {
     G.VAO->Bind();
+    const std::int64_t batch = std::max<std::int64_t>(1, std::min<std::int64_t>(cells, 1 << 16));
+    if (!G.SlotIndices || G.IndexedSlots < batch)
+    {
+      std::vector<std::uint32_t> indices(std::size_t(12 * batch));
+      for (std::int64_t k = 0; k < batch; ++k)
+      {
+        for (int j = 0; j < 12; ++j)
+        {
+          indices[std::size_t(12 * k + j)] = std::uint32_t(4 * k + SlotPattern[j]);
+        }
+      }
+      if (!G.SlotIndices)
+      {
+        glGenBuffers(1, &G.SlotIndices);
+      }
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+        indices.data(), GL_STATIC_DRAW);
+      G.IndexedSlots = batch;
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices); // VAO state
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);         // the default, which the pattern needs
   }
   std::int64_t done = 0;
   for (const auto& cluster : F.Clusters)

@@ -49,11 +49,16 @@ public:
   vtkGetMacro(MaximumClusterSize, int);
   ///@}
 
+  /// Whether the last frame clipped the volume by the scene's depth: only where the renderer
+  /// holds visible opaque 3D props besides volumes (otherwise the fragments skip that work).
+  vtkGetMacro(LastFrameUsedSceneDepth, bool);
+
 protected:
   gumOpenGLPreIntegratedProjectedTetrahedraMapper();
   ~gumOpenGLPreIntegratedProjectedTetrahedraMapper() override;
 
   int MaximumClusterSize = 64;
+  bool LastFrameUsedSceneDepth = false;
 
 private:
   gumOpenGLPreIntegratedProjectedTetrahedraMapper(

@@ -1,15 +1,17 @@
 //VTK::System::Dec
 // SPDX-License-Identifier: BSD-3-Clause
 // gum pre-integrated projected tetrahedra, exact per-fragment mode: vertex shader.
-// Draws 12 vertices (4 face triangles) per sorted slot; everything comes from buffer textures
-// indexed by gl_VertexID, so a new order costs only the upload of the order itself.
+// Draws 4 indexed vertices per sorted slot (gl_VertexID = 4 slot + corner; the element buffer
+// holds each slot's 4 faces); everything comes from buffer textures, so a new order costs only
+// the upload of the order itself.
 //  order:     R32I, the cell of each slot, back to front
-//  triangles: RGBA32I, 3 texels per cell: the 12 point ids of its faces (CCW from outside)
+//  corners:   RGBA32I, 1 texel per cell: its 4 point ids (face 0's three, then the fourth)
 //  points:    RGBA32F, xyz (shifted data coordinates) and scalar
-//  planes:    RGBA32F, 4 texels per cell: (outward unit normal, offset) of each face
+//  planes:    RGBA32F, 4 texels per cell: (outward unit normal, offset) of the face whose last
+//             (provoking) vertex is corner k, k = 0..3
 //  functions: RGBA32F, 2 texels per cell: (gradient, constant), (min, max, 0, 0)
 uniform isamplerBuffer order;
-uniform isamplerBuffer triangles;
+uniform isamplerBuffer corners;
 uniform samplerBuffer points;
 uniform samplerBuffer planes;
 uniform samplerBuffer functions;
@@ -27,12 +29,11 @@ flat out int cellId;
 
 void main()
 {
-  int slot = gl_VertexID / 12;
-  int corner = gl_VertexID - 12 * slot;
+  int slot = gl_VertexID / 4;
+  int corner = gl_VertexID - 4 * slot;
   int cell = texelFetch(order, slot).r;
-  ivec4 ids = texelFetch(triangles, 3 * cell + corner / 4);
-  int k = corner - 4 * (corner / 4);
-  int pid = k == 0 ? ids.x : (k == 1 ? ids.y : (k == 2 ? ids.z : ids.w));
+  ivec4 ids = texelFetch(corners, cell);
+  int pid = corner == 0 ? ids.x : (corner == 1 ? ids.y : (corner == 2 ? ids.z : ids.w));
   vec4 p = texelFetch(points, pid);
   positionMC = p.xyz;
   plane0 = texelFetch(planes, 4 * cell);
@@ -41,7 +42,7 @@ void main()
   plane3 = texelFetch(planes, 4 * cell + 3);
   linearFunction = texelFetch(functions, 2 * cell);
   scalarRange = texelFetch(functions, 2 * cell + 1).xy;
-  entryFace = corner / 3;
+  entryFace = corner; // read from the provoking vertex: the face drawn
   cellId = cell;
   gl_Position = MCDCMatrix * vec4(p.xyz, 1.0);
 }

@@ -271,9 +271,12 @@ class TestPreIntegratedPT(unittest.TestCase):
         w.VisibilityOff()
         free = sc.render()
         self.assertGreater(free[..., 3].max(), 0.3)
+        # no visible opaque prop: the fragments skip the scene's depth
+        self.assertFalse(sc.mapper.GetLastFrameUsedSceneDepth())
         w.VisibilityOn()
         w.SetPosition(0.0, 0.0, 2.0)
         front = sc.render()
+        self.assertTrue(sc.mapper.GetLastFrameUsedSceneDepth())
         self.assertEqual(front.max(), 0.0, "a wall in front hides the whole volume")
         w.SetPosition(0.0, 0.0, -2.0)
         behind = sc.render()
