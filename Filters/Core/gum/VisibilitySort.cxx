@@ -583,6 +583,14 @@ struct ScalarKernel
     }
     return r;
   }
+  /// out[i] = neighbour i where bit i of `mask` is set, else Done.
+  static void StoreBehind(std::uint32_t* out, const Index* neighbors, unsigned mask)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      out[i] = ((mask >> i) & 1u) ? std::uint32_t(neighbors[i]) : Done;
+    }
+  }
 };
 
 #if GUM_VISIBILITY_AVX2
@@ -680,6 +688,18 @@ struct Avx2Kernel
     }
     return r;
   }
+  /// ScalarKernel::StoreBehind: the low halves of the four 64-bit ids, blended with Done.
+  __attribute__((target("avx2"))) static inline void StoreBehind(
+    std::uint32_t* out, const Index* neighbors, unsigned mask)
+  {
+    const __m256i ids = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(neighbors));
+    const __m128i low = _mm256_castsi256_si128(
+      _mm256_permutevar8x32_epi32(ids, _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+    const __m128i bit = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128i take = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int(mask)), bit), bit);
+    _mm_storeu_si128(
+      reinterpret_cast<__m128i*>(out), _mm_blendv_epi8(_mm_set1_epi32(-1), low, take));
+  }
 };
 #endif
 
@@ -735,11 +755,7 @@ GUM_ALWAYS_INLINE inline void BehindRelationsLoop(const TetMesh& mesh,
       const unsigned minus = (eye.neg & ~flip) | (eye.pos & flip);
       const unsigned boundary = plain & 0xfu;
       // interior: +1 NeighborBehind, -1 NeighborInFront; boundary: -2 s (Back/FrontFacing)
-      const unsigned back = plus & ~boundary;
-      for (int i = 0; i < 4; ++i)
-      {
-        behind[4 * t + i] = ((back >> i) & 1u) ? std::uint32_t(nb[i]) : Done;
-      }
+      Kernel::StoreBehind(behind + 4 * t, nb, plus & ~boundary);
       if (boundary == 0)
       {
         StoreCodes(side + 4 * t, InteriorCodeTable.word[plus | (minus << 4)]);
