@@ -4,10 +4,21 @@
 // on the original mesh, in the same run, on the same data. One CSV row per (mesh, cells, method,
 // target reduction):
 //   real_cells       real cells left (VTK: all its cells)
-//   seconds          the simplification alone (gum: not the convexification, reported apart)
-//   collapses_per_s  gum's accepted collapses per second (wall clock)
-//   cpu_seconds      processor time of the simplification (the machine may be shared: wall
-//                    time then exceeds it)
+//   seconds          the whole simplification call (gum: validation, boundary analysis,
+//                    quadrics, the loop and the output; not the convexification, reported apart
+//                    as convexify_seconds), wall clock
+//   collapses_per_s  gum's accepted collapses per wall-clock second of that whole call
+//   cpu_seconds      processor time of the whole call (the machine may be shared: wall time
+//                    then exceeds it)
+//   setup_cpu_seconds   gum: processor time of the set-up (validation, incidence, OpenMesh
+//                    boundary surface, quadrics)
+//   loop_seconds, loop_cpu_seconds   gum: wall and processor time of the simplification loop
+//                    alone (filling the queue, popping it, testing, committing, re-queueing)
+//   queue_cpu_seconds   gum: the part of loop_cpu_seconds spent filling the queue with every
+//                    edge at the start of each pass
+//   loop_collapses_per_s, loop_collapses_per_cpu_s   gum: collapses / loop_seconds and
+//                    collapses / loop_cpu_seconds (the rate of the target)
+// With repeats > 1 every time is the median of the runs.
 //   inverted, flat   cells with a negative / zero exact orientation in the result
 //   self_intersections  pairs of intersecting boundary triangles (exact, only up to 3000
 //                    boundary triangles; -1 when skipped)
@@ -60,6 +71,18 @@ namespace
 double Seconds(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// The median of the values (the mean of the middle two for an even count); 0 when empty.
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /// A tetrahedral mesh (points, cells, scalars, imaginary flags) in plain arrays.
@@ -377,7 +400,9 @@ int main(int argc, char** argv)
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
   std::printf("mesh,cells,method,target_reduction,real_cells,reduction,seconds,convexify_seconds,"
               "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
-              "scalar_max,scalar_rms,outside,image_rms,image_max,cpu_seconds\n");
+              "scalar_max,scalar_rms,outside,image_rms,image_max,cpu_seconds,setup_cpu_seconds,"
+              "loop_seconds,loop_cpu_seconds,queue_cpu_seconds,loop_collapses_per_s,"
+              "loop_collapses_per_cpu_s\n");
   for (const char* name : { "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
@@ -433,7 +458,8 @@ int main(int argc, char** argv)
         for (int method = 0; method < 4; ++method)
         {
           Mesh result;
-          double seconds = HUGE_VAL, cpuSeconds = HUGE_VAL;
+          // whole call wall, cpu; gum: setup cpu, loop wall, loop cpu, queue cpu
+          std::vector<double> times[6];
           long long collapses = 0;
           std::string label;
           for (int r = 0; r < repeats; ++r)
@@ -453,8 +479,12 @@ int main(int argc, char** argv)
               const std::clock_t cpuStart = std::clock();
               gum::SimplifyByEdgeCollapse(m, assembled.imaginary.data(),
                 gum::ScalarView(assembled.scalars.data(), assembled.NumberOfPoints()), o, true, er);
-              seconds = std::min(seconds, Seconds(start));
-              cpuSeconds = std::min(cpuSeconds, double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+              times[0].push_back(Seconds(start));
+              times[1].push_back(double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+              times[2].push_back(er.setupCpuSeconds);
+              times[3].push_back(er.loopSeconds);
+              times[4].push_back(er.loopCpuSeconds);
+              times[5].push_back(er.queueCpuSeconds);
               collapses = er.collapses;
               result.points = er.points;
               result.tets = er.tets;
@@ -471,11 +501,15 @@ int main(int argc, char** argv)
               const auto start = std::chrono::steady_clock::now();
               const std::clock_t cpuStart = std::clock();
               decimate->Update();
-              seconds = std::min(seconds, Seconds(start));
-              cpuSeconds = std::min(cpuSeconds, double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+              times[0].push_back(Seconds(start));
+              times[1].push_back(double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
               result = FromVTK(decimate->GetOutput());
             }
           }
+          const double seconds = Median(times[0]), cpuSeconds = Median(times[1]);
+          const double setupCpu = Median(times[2]), loopWall = Median(times[3]),
+                       loopCpu = Median(times[4]), queueCpu = Median(times[5]);
+          const bool isGum = method < 3;
           gum::Index real = 0;
           for (std::uint8_t f : result.imaginary)
           {
@@ -484,12 +518,15 @@ int main(int argc, char** argv)
           const Quality q =
             Measure(original, result, diagonal, scalarRange, camera, shader, reference);
           std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
-                      "%.6f,%.6f,%lld,%.3f,%.3f,%.4f\n",
+                      "%.6f,%.6f,%lld,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f\n",
             name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
             1.0 - double(real) / double(original.Cells()), seconds, method < 3 ? convexSeconds : 0.0,
             collapses, method < 3 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
             q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside,
-            q.imageRms, q.imageMax, cpuSeconds);
+            q.imageRms, q.imageMax, cpuSeconds, isGum ? setupCpu : 0.0, isGum ? loopWall : 0.0,
+            isGum ? loopCpu : 0.0, isGum ? queueCpu : 0.0,
+            isGum && loopWall > 0.0 ? double(collapses) / loopWall : 0.0,
+            isGum && loopCpu > 0.0 ? double(collapses) / loopCpu : 0.0);
           std::fflush(stdout);
         }
       }

@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <queue>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -311,7 +310,35 @@ struct QueueEntry
   double cost;
   Index a, b;
   std::uint32_t stampA, stampB;
-  bool operator<(const QueueEntry& o) const { return this->cost > o.cost; } // min-heap
+};
+
+/// A binary min-heap of queue entries by cost (std::priority_queue's algorithm, with its order
+/// among equal costs). Entries go stale instead of being removed (their stamps no longer match
+/// the vertices').
+class EdgeQueue
+{
+public:
+  bool Empty() const { return this->Heap.empty(); }
+  void Clear() { this->Heap.clear(); }
+  const QueueEntry& Top() const { return this->Heap.front(); }
+  void Push(const QueueEntry& e)
+  {
+    this->Heap.push_back(e);
+    std::push_heap(this->Heap.begin(), this->Heap.end(), After());
+  }
+  void Pop()
+  {
+    std::pop_heap(this->Heap.begin(), this->Heap.end(), After());
+    this->Heap.pop_back();
+  }
+
+private:
+  /// std heaps put the largest first: "less" is "costs more" here (a functor: inlined)
+  struct After
+  {
+    bool operator()(const QueueEntry& x, const QueueEntry& y) const { return x.cost > y.cost; }
+  };
+  std::vector<QueueEntry> Heap;
 };
 
 /// One way to collapse an edge: which vertex is kept, where it goes, and whether the hull vertex
@@ -359,6 +386,12 @@ private:
     }
     return -1;
   }
+  /// Whether all three vertices are on the hull (a hull face needs this).
+  bool OnHullFace(Index x, Index y, Index z) const
+  {
+    return this->OnHull[std::size_t(x)] && this->OnHull[std::size_t(y)] &&
+      this->OnHull[std::size_t(z)];
+  }
   glm::dvec3 Position(Index v, const Candidate& cand) const
   {
     return v == cand.kept ? cand.position : this->Positions[std::size_t(v)];
@@ -381,7 +414,8 @@ private:
   /// Tries the candidates of edge (a, b) no dearer than `queuedCost`; a dearer valid one is
   /// queued again at its own cost instead of being taken out of order.
   bool Try(Index a, Index b, double queuedCost);
-  bool Build(const Candidate& cand, Index a, Index b);
+  /// Tests candidate `cand` of edge (a, b) (F6 hull, F5 inversion) and fills NewCells.
+  bool Build(const Candidate& cand, Index a);
   bool ScalarErrorAllows(const Candidate& cand);
   void Commit(const Candidate& cand);
   /// Queues the edges of v (only those to higher ids when `higherOnly`).
@@ -424,7 +458,7 @@ private:
   };
   std::vector<FoldFace> FoldFaces;
 
-  std::priority_queue<QueueEntry> Queue;
+  EdgeQueue Queue;
   Index RealCells = 0;
   double Diagonal = 1.0;
   double ScalarRange = 1.0;
@@ -500,27 +534,24 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
     B[3][3] = (sk - (sr - sk) * glm::dot(pk, e) / e2) / this->ScalarRange;
     B[4][3] = 1.0;
     const double w2 = this->Options.scalarWeight * this->Options.scalarWeight;
-    double MB[5][4] = {};
+    // B^T F B with B's zeros skipped (column j < 3 of B holds B[j][j] and B[3][j], column 3
+    // holds B[3][3] and B[4][3]); the non-zero terms add up in the same order as in the full
+    // product, so the values are the same
+    double MB[5][4];
     for (int i = 0; i < 5; ++i)
     {
-      for (int j = 0; j < 4; ++j)
+      for (int j = 0; j < 3; ++j)
       {
-        for (int l = 0; l < 5; ++l)
-        {
-          MB[i][j] += field.At(i, l) * B[l][j];
-        }
+        MB[i][j] = field.At(i, j) * B[j][j] + field.At(i, 3) * B[3][j];
       }
+      MB[i][3] = field.At(i, 3) * B[3][3] + field.At(i, 4) * B[4][3];
     }
     for (int i = 0; i < 4; ++i)
     {
+      const int l0 = i < 3 ? i : 3, l1 = i < 3 ? 3 : 4;
       for (int j = 0; j < 4; ++j)
       {
-        double v = 0.0;
-        for (int l = 0; l < 5; ++l)
-        {
-          v += B[l][i] * MB[l][j];
-        }
-        H[i][j] += w2 * v;
+        H[i][j] += w2 * (B[l0][i] * MB[l0][j] + B[l1][i] * MB[l1][j]);
       }
     }
   }
@@ -862,52 +893,11 @@ bool Simplifier::FoldOverAllows(const Candidate& cand)
   return true;
 }
 
-bool Simplifier::Build(const Candidate& cand, Index a, Index b)
+bool Simplifier::Build(const Candidate& cand, Index a)
 {
-  // replacements: every star cell without both a and b, with `removed` renamed to `kept`
-  this->NewCells.clear();
-  this->NewCellIds.clear();
-  for (Index c : this->Ring)
-  {
-    Cell cell = this->Cells[std::size_t(c)];
-    for (Index& v : cell)
-    {
-      if (v == cand.removed)
-      {
-        v = cand.kept;
-      }
-    }
-    this->NewCells.push_back(cell);
-    this->NewCellIds.push_back(c);
-  }
-  if (cand.coneHull)
-  {
-    // F6: the hull faces around the hull vertex, coned to the kept vertex
-    const Index h = cand.removed;
-    for (Index c : this->VertexCells[std::size_t(h)])
-    {
-      const Cell& cell = this->Cells[std::size_t(c)];
-      for (int k = 0; k < 4; ++k)
-      {
-        if (cell[std::size_t(k)] == h)
-        {
-          continue; // the face opposite h does not contain it
-        }
-        const Index x = cell[std::size_t(OutwardFace[k][0])];
-        const Index y = cell[std::size_t(OutwardFace[k][1])];
-        const Index z = cell[std::size_t(OutwardFace[k][2])];
-        if (this->FaceNeighbor(c, x, y, z) >= 0)
-        {
-          continue;
-        }
-        // outward hull face (x, y, z): the kept vertex must lie strictly inside its plane
-        this->NewCells.push_back({ x, z, y, cand.kept });
-        this->NewCellIds.push_back(-1);
-      }
-    }
-  }
   if (cand.hullSlide)
   {
+    // (first: it needs no new cells, and it rejects most hull edges)
     // both vertices on the hull: every hull face around the removed vertex must stay in its
     // plane when the vertex moves onto the kept one (the hull is then unchanged)
     const Index r = cand.removed;
@@ -924,12 +914,13 @@ bool Simplifier::Build(const Candidate& cand, Index a, Index b)
         const Index x = cell[std::size_t(OutwardFace[k][0])];
         const Index y = cell[std::size_t(OutwardFace[k][1])];
         const Index z = cell[std::size_t(OutwardFace[k][2])];
-        if (x == cand.kept || y == cand.kept || z == cand.kept ||
+        // (a hull face has three hull vertices: the cheap test first)
+        if (x == cand.kept || y == cand.kept || z == cand.kept || !this->OnHullFace(x, y, z) ||
           this->FaceNeighbor(c, x, y, z) >= 0)
         {
           continue;
         }
-        if (Orient3D(this->Positions[std::size_t(x)], this->Positions[std::size_t(y)],
+        if (FastOrient3D(this->Positions[std::size_t(x)], this->Positions[std::size_t(y)],
               this->Positions[std::size_t(z)], to) != 0)
         {
           ++this->Out.rejectedHull;
@@ -938,42 +929,91 @@ bool Simplifier::Build(const Candidate& cand, Index a, Index b)
       }
     }
   }
-  // F5: every new cell positive (exact). The removed vertex's cells first (they change most);
-  // a cell of the kept vertex only when that vertex moves (else it is the old, positive cell);
-  // then the F6 cones
-  const bool keptMoves = cand.position != this->Positions[std::size_t(cand.kept)];
+  // F5: every new cell positive (exact). First the ring, straight from the old cells with the
+  // two vertices at the new position (no copies for the many candidates that fail here): the
+  // removed vertex's cells first (they change most), a cell of the kept vertex only when that
+  // vertex moves (else it is the old, positive cell); then the F6 cones
+  const Index kept = cand.kept, removed = cand.removed;
+  const bool keptMoves = cand.position != this->Positions[std::size_t(kept)];
   const std::size_t ring = this->Ring.size();
-  const bool keptIsA = cand.kept == a;
+  const bool keptIsA = kept == a;
   const std::size_t removedFirst = keptIsA ? this->RingOfA : 0;
   const std::size_t removedLast = keptIsA ? ring : this->RingOfA;
+  const std::size_t keptFirst = keptIsA ? 0 : this->RingOfA;
+  const std::size_t keptLast = keptIsA ? this->RingOfA : ring;
   this->RenamedFirst = removedFirst;
   this->RenamedLast = removedLast;
-  auto positive = [&](std::size_t k) {
-    const Cell& cell = this->NewCells[k];
-    return FastOrient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
-             this->Position(cell[2], cand), this->Position(cell[3], cand)) > 0;
+  const glm::dvec3* positions = this->Positions.data();
+  auto at = [&](Index v) {
+    return v == removed || v == kept ? cand.position : positions[std::size_t(v)];
+  };
+  auto positiveOld = [&](std::size_t k) {
+    const Cell& cell = this->Cells[std::size_t(this->Ring[k])];
+    return FastOrient3D(at(cell[0]), at(cell[1]), at(cell[2]), at(cell[3])) > 0;
   };
   bool valid = true;
   for (std::size_t k = removedFirst; valid && k < removedLast; ++k)
   {
-    valid = positive(k);
+    valid = positiveOld(k);
   }
-  if (keptMoves)
+  for (std::size_t k = keptFirst; valid && keptMoves && k < keptLast; ++k)
   {
-    for (std::size_t k = keptIsA ? 0 : this->RingOfA; valid && k < (keptIsA ? this->RingOfA : ring);
-         ++k)
-    {
-      valid = positive(k);
-    }
-  }
-  for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
-  {
-    valid = positive(k);
+    valid = positiveOld(k);
   }
   if (!valid)
   {
     ++this->Out.rejectedInversion;
     return false;
+  }
+  // replacements: every ring cell with `removed` renamed to `kept`
+  this->NewCells.clear();
+  this->NewCellIds.clear();
+  for (Index c : this->Ring)
+  {
+    Cell cell = this->Cells[std::size_t(c)];
+    for (Index& v : cell)
+    {
+      v = v == removed ? kept : v;
+    }
+    this->NewCells.push_back(cell);
+    this->NewCellIds.push_back(c);
+  }
+  if (cand.coneHull)
+  {
+    // F6: the hull faces around the hull vertex, coned to the kept vertex
+    const Index h = removed;
+    for (Index c : this->VertexCells[std::size_t(h)])
+    {
+      const Cell& cell = this->Cells[std::size_t(c)];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (cell[std::size_t(k)] == h)
+        {
+          continue; // the face opposite h does not contain it
+        }
+        const Index x = cell[std::size_t(OutwardFace[k][0])];
+        const Index y = cell[std::size_t(OutwardFace[k][1])];
+        const Index z = cell[std::size_t(OutwardFace[k][2])];
+        if (!this->OnHullFace(x, y, z) || this->FaceNeighbor(c, x, y, z) >= 0)
+        {
+          continue;
+        }
+        // outward hull face (x, y, z): the kept vertex must lie strictly inside its plane
+        this->NewCells.push_back({ x, z, y, kept });
+        this->NewCellIds.push_back(-1);
+      }
+    }
+    for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
+    {
+      const Cell& cell = this->NewCells[k];
+      valid = FastOrient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
+                this->Position(cell[2], cand), this->Position(cell[3], cand)) > 0;
+    }
+    if (!valid)
+    {
+      ++this->Out.rejectedInversion;
+      return false;
+    }
   }
   if (!this->Options.verifyConformity)
   {
@@ -1154,7 +1194,7 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
       ++this->Out.rejectedFeature;
       continue;
     }
-    if (!this->Build(cand, a, b) || (!this->PlainStar && !this->FoldOverAllows(cand)))
+    if (!this->Build(cand, a) || (!this->PlainStar && !this->FoldOverAllows(cand)))
     {
       continue;
     }
@@ -1162,7 +1202,7 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
     {
       // valid, but dearer than its queue position: let it wait for its turn
       ++this->Out.requeued;
-      this->Queue.push({ cand.cost, std::min(a, b), std::max(a, b),
+      this->Queue.Push({ cand.cost, std::min(a, b), std::max(a, b),
         this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
       return false;
     }
@@ -1345,7 +1385,7 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
       continue;
     }
     const Index a = std::min(v, w), b = std::max(v, w);
-    this->Queue.push({ cost, a, b, this->Stamps[std::size_t(a)], this->Stamps[std::size_t(b)] });
+    this->Queue.Push({ cost, a, b, this->Stamps[std::size_t(a)], this->Stamps[std::size_t(b)] });
   }
 }
 
@@ -1641,7 +1681,8 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   for (int pass = 0; pass < 4 && this->RealCells > target && !looping; ++pass)
   {
     const Index before = this->Out.collapses;
-    this->Queue = std::priority_queue<QueueEntry>();
+    const PhaseClock fill;
+    this->Queue.Clear();
     for (Index p = 0; p < np; ++p)
     {
       if (this->VertexAlive[std::size_t(p)])
@@ -1649,15 +1690,17 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         this->PushEdges(p, true);
       }
     }
-    while (!this->Queue.empty() && this->RealCells > target)
+    this->Out.queueSeconds += fill.WallSeconds();
+    this->Out.queueCpuSeconds += fill.CpuSeconds();
+    while (!this->Queue.Empty() && this->RealCells > target)
     {
       if (this->Out.collapses >= maxCollapses)
       {
         looping = true;
         break;
       }
-      const QueueEntry e = this->Queue.top();
-      this->Queue.pop();
+      const QueueEntry e = this->Queue.Top();
+      this->Queue.Pop();
       if (!this->VertexAlive[std::size_t(e.a)] || !this->VertexAlive[std::size_t(e.b)] ||
         this->Stamps[std::size_t(e.a)] != e.stampA || this->Stamps[std::size_t(e.b)] != e.stampB)
       {

@@ -184,6 +184,8 @@ struct EdgeCollapseResult
   /// edges; output = assembling the result. Collapses per second are collapses / loop time.
   double setupSeconds = 0.0, setupCpuSeconds = 0.0;
   double loopSeconds = 0.0, loopCpuSeconds = 0.0;
+  /// the part of the loop spent filling the queue with every edge at the start of a pass
+  double queueSeconds = 0.0, queueCpuSeconds = 0.0;
   double outputSeconds = 0.0, outputCpuSeconds = 0.0;
   Index NumberOfPoints() const { return Index(this->points.size() / 3); }
   Index NumberOfCells() const { return Index(this->tets.size() / 4); }
