@@ -40,6 +40,8 @@ if (TARGET gum::RenderingVolumeOpenGL2)
     add_test(NAME Plugin.VolumeRepresentation.pvbatch
       COMMAND "${GUM_PVBATCH}" --force-offscreen-rendering "${_gum_volume_test}"
               "$<TARGET_FILE:gumPlugin>" "${_gum_volume_out}")
+    set_tests_properties(Plugin.VolumeRepresentation.pvbatch PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}")
   endif ()
   if (GUM_PVPYTHON AND GUM_PVSERVER)
     add_test(NAME Plugin.VolumeRepresentation.ClientServer
@@ -48,14 +50,27 @@ if (TARGET gum::RenderingVolumeOpenGL2)
               "$<TARGET_FILE:gumPlugin>" "${_gum_volume_out}"
               --pvserver "${GUM_PVSERVER}" --port 11113)
     set_tests_properties(Plugin.VolumeRepresentation.ClientServer PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}"
       SKIP_RETURN_CODE 125
       RESOURCE_LOCK gum_pvserver)
   endif ()
-  foreach (_t IN ITEMS pvbatch ClientServer)
+  # the same checks inside the ParaView GUI (the Qt client; needs an X display, as every
+  # rendering test here: the README's test command runs ctest under Xvfb)
+  find_program(GUM_PARAVIEW NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin")
+  if (GUM_PARAVIEW)
+    add_test(NAME Plugin.VolumeRepresentation.GUI
+      COMMAND "${GUM_PARAVIEW}" --dr
+              "--script=${CMAKE_CURRENT_SOURCE_DIR}/RunInParaViewGUI.py" --exit)
+    set(_gum_gui_env "PYTHONPATH=${GUM_PYTHONPATH}"
+      "GUM_TEST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+      "GUM_TEST_PLUGIN=$<TARGET_FILE:gumPlugin>" "GUM_TEST_OUTDIR=${_gum_volume_out}")
+    set_tests_properties(Plugin.VolumeRepresentation.GUI PROPERTIES
+      ENVIRONMENT "${_gum_gui_env}")
+  endif ()
+  foreach (_t IN ITEMS pvbatch ClientServer GUI)
     if (TEST Plugin.VolumeRepresentation.${_t})
       set_tests_properties(Plugin.VolumeRepresentation.${_t} PROPERTIES
         LABELS "gum;ParaView"
-        ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}"
         PASS_REGULAR_EXPRESSION "(\n|^)OK"
         FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback|ERR\\|"
         TIMEOUT 180)

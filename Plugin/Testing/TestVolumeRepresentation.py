@@ -4,6 +4,7 @@ pvserver (client/server; run in a private network namespace, see run_netns.sh).
 
     pvbatch  TestVolumeRepresentation.py PLUGIN.so OUTDIR
     pvpython TestVolumeRepresentation.py PLUGIN.so OUTDIR --pvserver PVSERVER --port N
+    paraview --script=RunInParaViewGUI.py  (inside the GUI, with --gui; see that file)
 
 Checks (each shown able to fail, on a wrong input, inside this test):
  1. "gum Volume" is offered for an unstructured grid, and the server's object of that
@@ -28,10 +29,12 @@ ap.add_argument("plugin")
 ap.add_argument("outdir")
 ap.add_argument("--pvserver")
 ap.add_argument("--port", type=int, default=11112)
+ap.add_argument("--gui", action="store_true",
+                help="run inside the ParaView GUI (builtin session; see RunInParaViewGUI.py)")
 args = ap.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 remote = args.pvserver is not None
-tag = "cs" if remote else "builtin"
+tag = "cs" if remote else ("gui" if args.gui else "builtin")
 
 failures = []
 
@@ -92,6 +95,9 @@ try:
     SIZE = 200
     src = gumMeshSource(MeshType=0, TargetNumberOfCells=6000)  # sphere distance, [-1, 1]^3
     view = CreateView("RenderView")
+    if args.gui:
+        # the GUI renders a view only once it has a place in a layout (a widget on screen)
+        AssignViewToLayout(view)
     view.ViewSize = [SIZE, SIZE]
     view.OrientationAxesVisibility = 0
     try:
