@@ -7,7 +7,9 @@ Renders the same scenes with gum's pre-integrated projected tetrahedra mapper in
 
 * the first frame (a fresh mapper: data upload, tables, first sort, first draw), separately;
 * the median of `repeats` further frames while the camera turns by 0.5 degrees per frame (every
-  frame needs a new visibility order, as in interaction);
+  frame needs a new visibility order, as in interaction); every renderer of a scene has its own
+  window and the timed frames are interleaved, one frame of each renderer per round, so that
+  the load of a shared machine falls on all of them alike;
 * the error of the first frame's image against gum's exact reference renderer
   (gumReferenceRenderer, same camera, same transfer function; metrics of gumImageMetrics, in
   1/255): RMS, max, 99.9th percentile, SSIM.
@@ -222,46 +224,71 @@ def metrics_of(image, ref):
             gm.percentile_error(image, ref, 99.9), gm.ssim(image, ref))
 
 
-def run_case(win, ren, mesh, prop, name, projection, repeats, size):
-    made = make_mapper(name)
-    if made is None:
-        return None
-    mapper, mode, model = made
-    mapper.SetInputData(mesh)
-    vol = vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
-    ren.RemoveAllViewProps()
-    ren.AddVolume(vol)
-    set_camera(ren, mesh, projection, 30.0)
-    cam = ren.GetActiveCamera()
+def make_window(size):
+    win = vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetMultiSamples(0)
+    ren = vtkRenderer()
+    ren.SetBackground(0.0, 0.0, 0.0)
+    win.AddRenderer(ren)
+    win.SetSize(size, size)
+    return win, ren
+
+
+def render_timed(win):
     t = time.perf_counter()
     win.Render()
     win.WaitForCompletion()
-    first = time.perf_counter() - t
-    image = grab(win)
-    # camera of the first frame, for the reference
-    cam0 = vtkCamera()
-    cam0.DeepCopy(cam)
-    times, sorts, draws = [], [], []
-    stats = hasattr(mapper, "GetLastSortTime") and hasattr(mapper, "GetLastDrawTime")
+    return time.perf_counter() - t
+
+
+def run_scene(mesh, prop, names, projection, repeats, size):
+    """Every renderer of one scene, each in its own window; the timed frames interleaved (one
+    frame of each renderer per round), so that the load of a shared machine falls on all of
+    them alike and their ratios hold. Returns {name: result} for the renderers this build
+    has."""
+    cases = []
+    for name in names:
+        made = make_mapper(name)
+        if made is None:
+            continue
+        mapper, mode, model = made
+        mapper.SetInputData(mesh)
+        win, ren = make_window(size)
+        vol = vtkVolume()
+        vol.SetMapper(mapper)
+        vol.SetProperty(prop)
+        ren.AddVolume(vol)
+        set_camera(ren, mesh, projection, 30.0)
+        cam = ren.GetActiveCamera()
+        first = render_timed(win)
+        cam0 = vtkCamera()  # camera of the first frame, for the reference
+        cam0.DeepCopy(cam)
+        cases.append({"name": name, "mapper": mapper, "win": win, "ren": ren, "mode": mode,
+                      "model": model, "first": first, "image": grab(win), "camera": cam0,
+                      "times": [], "sorts": [], "draws": []})
     for _ in range(repeats):
-        cam.Azimuth(0.5)
-        ren.ResetCameraClippingRange(mesh.GetBounds())
-        t = time.perf_counter()
-        win.Render()
-        win.WaitForCompletion()
-        times.append(time.perf_counter() - t)
-        if stats:
-            sorts.append(mapper.GetLastSortTime())
-            draws.append(mapper.GetLastDrawTime())
-    ren.RemoveAllViewProps()
-    mapper.ReleaseGraphicsResources(win)
-    return {"mode": mode, "model": model, "first": first,
-            "median": statistics.median(times) if times else float("nan"),
-            "frames": len(times), "image": image, "camera": cam0,
-            "sort": statistics.median(sorts) if sorts else float("nan"),
-            "draw": statistics.median(draws) if draws else float("nan")}
+        for c in cases:
+            c["ren"].GetActiveCamera().Azimuth(0.5)
+            c["ren"].ResetCameraClippingRange(mesh.GetBounds())
+            c["times"].append(render_timed(c["win"]))
+            m = c["mapper"]
+            if hasattr(m, "GetLastSortTime") and hasattr(m, "GetLastDrawTime"):
+                c["sorts"].append(m.GetLastSortTime())
+                c["draws"].append(m.GetLastDrawTime())
+    results = {}
+    med = statistics.median
+    for c in cases:
+        c["ren"].RemoveAllViewProps()
+        c["mapper"].ReleaseGraphicsResources(c["win"])
+        c["win"].Finalize()
+        results[c["name"]] = {
+            "mode": c["mode"], "model": c["model"], "first": c["first"],
+            "median": med(c["times"]) if c["times"] else float("nan"),
+            "frames": len(c["times"]), "image": c["image"], "camera": c["camera"],
+            "sort": med(c["sorts"]) if c["sorts"] else float("nan"),
+            "draw": med(c["draws"]) if c["draws"] else float("nan")}
+    return results
 
 
 def main(argv=None):
@@ -295,13 +322,7 @@ def main(argv=None):
         log("note: this build has no gumPreIntegratedProjectedTetrahedraMapper; gum rows are "
             "left out")
 
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(0)
-    ren = vtkRenderer()
-    ren.SetBackground(0.0, 0.0, 0.0)
-    win.AddRenderer(ren)
-    win.SetSize(64, 64)
+    win, _ = make_window(64)
     win.Render()
     gl = gl_renderer_string(win)
     log("GL_RENDERER: " + gl)
@@ -318,15 +339,15 @@ def main(argv=None):
         log("%s: %d tets (%.1f s)" % (args.mesh, mesh.GetNumberOfCells(),
                                       time.perf_counter() - t))
         for size in images:
-            win.SetSize(size, size)
             for projection in args.projections:
                 for tf in tfs:
                     prop = make_property(tf, rng, diagonal)
+                    names = [nm for nm in args.renderers
+                             if size in cpu_images or nm not in ("vtk-bunyk", "vtk-zsweep")]
+                    results = run_scene(mesh, prop, names, projection, repeats, size)
                     refs = {}
-                    for name in args.renderers:
-                        if name in ("vtk-bunyk", "vtk-zsweep") and size not in cpu_images:
-                            continue
-                        r = run_case(win, ren, mesh, prop, name, projection, repeats, size)
+                    for name in names:
+                        r = results.get(name)
                         if r is None:
                             continue
                         key = r["model"]
