@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Plots gumBenchEdgeCollapse.csv (Benchmarks/BenchEdgeCollapse.cxx) of DIR into
 DIR/gumBenchEdgeCollapse.png: boundary Hausdorff distance, largest scalar error at the original
-points, image error of a pre-integrated rendering, and time, against the reduction reached, for
-gum's placements and vtkUnstructuredGridQuadricDecimation. Does nothing when the CSV is missing.
+points, image error of a pre-integrated rendering, processor time of the whole call, and gum's
+collapses per processor second of the simplification loop alone (with the issue's target of
+200 k/s), against the reduction reached, for gum's placements and
+vtkUnstructuredGridQuadricDecimation. Does nothing when the CSV is missing.
 
     usage: plot_edge_collapse.py DIR
 """
@@ -24,8 +26,10 @@ PANELS = [
     ("hausdorff", "boundary Hausdorff distance / diagonal", True),
     ("scalar_max", "max scalar error at original points / range", True),
     ("image_rms", "image RMS error (1/255), pre-integrated", False),
-    ("seconds", "simplification time (s)", True),
+    ("cpu_seconds", "processor time, whole call (s)", True),
+    ("loop_collapses_per_cpu_s", "collapses / loop processor second", True),
 ]
+TARGET = 200000.0  # the issue's target, collapses per second
 
 
 def main(directory):
@@ -35,7 +39,7 @@ def main(directory):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     meshes = sorted({(r["mesh"], int(r["cells"])) for r in rows}, key=lambda m: (m[0], m[1]))
-    fig, axes = plt.subplots(len(PANELS), len(meshes), figsize=(3.6 * len(meshes), 11),
+    fig, axes = plt.subplots(len(PANELS), len(meshes), figsize=(3.6 * len(meshes), 13.5),
                              squeeze=False)
     for col, (mesh, cells) in enumerate(meshes):
         for row, (key, label, log) in enumerate(PANELS):
@@ -43,7 +47,8 @@ def main(directory):
             for method, (colour, marker) in STYLE.items():
                 pts = [(float(r["reduction"]), float(r[key])) for r in rows
                        if r["mesh"] == mesh and int(r["cells"]) == cells and r["method"] == method
-                       and float(r[key]) >= 0]
+                       and key in r and float(r[key]) >= 0
+                       and not (key == "loop_collapses_per_cpu_s" and float(r[key]) == 0)]
                 if not pts:
                     continue
                 pts.sort()
@@ -51,6 +56,10 @@ def main(directory):
                 if log:
                     ys = [max(y, 1e-7) for y in ys]
                 ax.plot(xs, ys, marker=marker, color=colour, label=method)
+            if key == "loop_collapses_per_cpu_s":
+                ax.axhline(TARGET, color="black", linestyle="--", linewidth=0.8,
+                           label="target 200 k/s")
+                ax.set_ylim(1e4, 4e5)
             if log:
                 ax.set_yscale("log")
             ax.grid(True, alpha=0.3)
@@ -61,7 +70,8 @@ def main(directory):
             if row == len(PANELS) - 1:
                 ax.set_xlabel("reduction of real cells")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle("Edge collapse: error and time against reduction (one run, same machine)")
+    fig.suptitle("Edge collapse: error and time against reduction (all methods in one run, "
+                 "same machine; dashed: the 200 k/s target)")
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "gumBenchEdgeCollapse.png"), dpi=90)
 
