@@ -381,9 +381,12 @@ TEST(VisibilitySort, IterativeSearchOnADeepGraph)
     const VisibilitySortResult r = SortWith(mesh, camera, method);
     EXPECT_TRUE(IsPartialPermutation(r.order, mesh.NumberOfCells(), mesh.NumberOfCells()));
     EXPECT_EQ(r.statistics.cycles, 0);
-    // stated memory bound (worst case: a search path through every cell): 34 B/tet of tables
-    // plus at most 16 B/tet of search stacks, on top of the mesh's adjacency
-    EXPECT_LE(double(r.statistics.memoryBytes) / mesh.NumberOfCells(), 50.5);
+    // stated memory bound (worst case: a search path through every cell): 31 B/tet of tables
+    // plus at most 12 B/tet of search path, on top of the mesh's adjacency; MPVONCC's root list
+    // (distance keys, grown by doubling: at most 2 x 16 B, and 4 B ids per root) on top
+    const double roots = method == SortMethod::Mpvoncc ? 36.0 * r.statistics.roots : 0.0;
+    EXPECT_LE(double(r.statistics.memoryBytes), (43.5 * mesh.NumberOfCells() + roots))
+      << SortMethodName(method);
   }
 }
 

@@ -1011,9 +1011,16 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
       fallbacks += counts[3];
       front += counts[4];
     };
-    if (this->Options.parallel)
+    // chunks handed out one at a time: on a loaded machine a thread that gets no core for a
+    // while leaves its share to the others instead of holding up the whole phase
+    const Index chunk = 16384;
+    const Index chunks = (n + chunk - 1) / chunk;
+    if (this->Options.parallel && chunks > 1)
     {
-      ParallelFor(n, body, 16384);
+      ParallelDynamic(chunks, std::int64_t(NumberOfThreads()), nullptr,
+        [&](std::int64_t item, std::int64_t) {
+          body(item * chunk, std::min(n, (item + 1) * chunk));
+        });
     }
     else if (n > 0)
     {

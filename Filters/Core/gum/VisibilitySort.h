@@ -17,6 +17,8 @@
  *    or when the view direction points from b into a (orthographic). The sign is exact: a
  *    floating-point determinant with Shewchuk's static error bound, and an exact fallback
  *    (gum::Orient3D, or exact rational arithmetic for a direction) when the bound cannot decide.
+ *    On CPUs with AVX2 (detected at run time) a cell's four faces are filtered in the four lanes
+ *    of one vector, with exactly the scalar filter's operations (bit-identical decisions).
  *    A face seen exactly edge-on gives no constraint (no ray crosses it); so does a face whose
  *    plane makes an angle below `edgeOnTolerance` with the view ray, when that tolerance is set.
  *    Boundary faces are classified as front- or back-facing by the same test.
@@ -24,8 +26,11 @@
  *    algorithm from the cells with nothing behind them), MPVO-DFS (post-order of a depth-first
  *    search over the reversed graph from the unobstructed cells), MPVOC (Tarjan's strongly
  *    connected components, Sedgewick's variant as in the thesis: every visibility cycle is
- *    emitted as one cluster, back to front with the rest). All searches are iterative (explicit
- *    stacks): no recursion depth limit, O(n) time and memory. MPVONC / MPVONCC replace the root
+ *    emitted as one cluster, back to front with the rest). Without a cycle every component is
+ *    one cell and Tarjan's order is the depth-first post-order, so MPVOC / MPVONCC run the
+ *    cheaper depth-first search and switch to Tarjan's search (from scratch) only when a cycle
+ *    shows up. All searches are iterative (explicit stacks): no recursion depth limit, O(n)
+ *    time and memory. MPVONC / MPVONCC replace the root
  *    list by the cells with a front-facing boundary face, farthest centroid first (Williams'
  *    heuristic for non-convex meshes, inexact by design).
  *
@@ -53,13 +58,14 @@
  * finds the key unchanged returns at once (statistics.reused = true).
  *
  * **Memory** (MemoryInBytes; O(n)): 1 B exact orientation + 1 B "plain cell" flag (phase I) +
- * 4 B face sides + 20 B search record (the up to four neighbours behind the cell and its search
- * number) + 8 B output = 34 B per tet; the search stacks add at most 16 B per tet (a search path
- * through every cell; usually far less); all are kept across sorts (no per-sort allocation
- * once grown; ReleaseWorkMemory frees them); occlusion constraints add 8 B per tet of list
- * offsets and
- * 16 B per constraint; the centroid sort needs 25 B per tet. All of it is on top of the mesh's
- * adjacency (36 B per tet, owned by gum::TetMesh).
+ * 4 B face sides + 16 B behind record (the up to four neighbours behind the cell) + 1 B search
+ * state + 8 B output = 31 B per tet; the search path adds at most 12 B per tet (a path through
+ * every cell; usually far less); a cycle (Tarjan's search) adds 4 B per tet of search numbers
+ * and at most 16 B per tet of stacks, MPVO-BFS 4 B per tet of counts and its queue; all are kept
+ * across sorts (no per-sort allocation once grown; ReleaseWorkMemory frees them); occlusion
+ * constraints add 8 B per tet of list offsets and 16 B per constraint; the centroid sort needs
+ * 25 B per tet. All of it is on top of the mesh's adjacency (36 B per tet, owned by
+ * gum::TetMesh).
  *
  * @sa gum::SortOracle (SortOracle.h) counts the pixels whose order a sort gets wrong.
  */
