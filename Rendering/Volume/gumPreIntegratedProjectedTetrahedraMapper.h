@@ -21,6 +21,8 @@
  *    linearly in screen space, and the same 3D table (thesis §3.1, Fig. 3.2);
  *  - FAST_2D: exact s_f, s_b, l per fragment, but the 2D table at the average cell thickness
  *    l_bar, linear in l (Eq. 3.2 in the corrected form of digest Appendix B, with clamping).
+ *    With isovalues set, the volume uses the iso-stopped 3D table as in EXACT (the exact mix of
+ *    §3.1.5 has no 2D form), so FAST_2D then renders as EXACT does.
  *
  * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost
  * (or smoothly shaded with vertex gradients, SetIsoSurfaceShading),

@@ -147,10 +147,12 @@ class TestPreIntegratedPT(unittest.TestCase):
             self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (2, 1))
             self.assertEqual(m.GetLastTableUpdateFraction(), 1.0)
 
-    def iso_scene(self, opacity, shading, lighting=(0.0, 1.0, 0.0, 1.0)):
+    def iso_scene(self, opacity, shading, lighting=(0.0, 1.0, 0.0, 1.0), mode=None,
+                  iso_only=True):
         """The isosurface 0.3 of the sphere distance |r - 0.6| alone (IsoSurfacesOnly): spheres
         of radius 0.9 and 0.3, white on both sides; lighting = ambient, diffuse, specular,
-        power of the volume property."""
+        power of the volume property; mode: the mapper's (default EXACT); iso_only False: with
+        the two-ring volume in front of the isosurface."""
         prop = S.two_rings()
         prop.SetAmbient(lighting[0])
         prop.SetDiffuse(lighting[1])
@@ -162,8 +164,10 @@ class TestPreIntegratedPT(unittest.TestCase):
         m.SetIsoColor(0, 1.0, 1.0, 1.0)
         m.SetIsoBackColor(0, 1.0, 1.0, 1.0)
         m.SetIsoOpacity(0, opacity)
-        m.IsoSurfacesOnlyOn()
+        m.SetIsoSurfacesOnly(iso_only)
         m.SetIsoSurfaceShading(shading)
+        if mode is not None:
+            m.SetMode(mode)
         img = sc.render()
         # rho: distance of each pixel centre from the sphere centre (the focal point, at the
         # image centre) over the outer radius 0.9; orthographic, half height 1.25 world units
@@ -214,6 +218,33 @@ class TestPreIntegratedPT(unittest.TestCase):
         # (0.5 cos + 0.5 cos^20 >= 0.95 for rho < 0.1 with exact normals)
         self.assertGreater(centre, 0.9)
         self.assertLess(edge, 0.5 * 0.75)  # 0.5 cos: cos < 0.72 there, specular ~0
+
+    def test_smooth_isosurface_fast_2d(self):
+        """SMOOTH shading in every per-fragment mode. With isovalues set, FAST_2D mixes the
+        volume with the isosurfaces through the iso-stopped 3D table, as EXACT does (the exact
+        mix has no 2D form), and finds the crossings per fragment as EXACT does: the two images
+        are the same, with the shading (the FLAT image differs) and with the volume (rays
+        outside the isosurface see the two rings)."""
+        M = gum.gumPreIntegratedProjectedTetrahedraMapper
+        exact, rho = self.iso_scene(1.0, M.SMOOTH, mode=M.EXACT, iso_only=False)
+        fast, _ = self.iso_scene(1.0, M.SMOOTH, mode=M.FAST_2D, iso_only=False)
+        flat, _ = self.iso_scene(1.0, M.FLAT, mode=M.FAST_2D, iso_only=False)
+        inside, outside = rho < 0.9, rho > 1.0
+        d_modes = np.abs(fast - exact).max()
+        d_shading = np.abs(fast - flat)[inside].mean()
+        print("FAST_2D vs EXACT, SMOOTH isosurface with volume: max |d| %.2e; SMOOTH vs FLAT "
+              "on the isosurface: mean |d| %.4f; volume alpha outside %.3f"
+              % (d_modes, d_shading, fast[..., 3][outside].max()))
+        self.assertGreater(fast[..., 3][inside].min(), 0.999)  # the opaque isosurface
+        self.assertGreater(fast[..., 3][outside].max(), 0.3)   # the volume is drawn
+        self.assertLess(d_modes, 1e-6)
+        self.assertGreater(d_shading, 0.05)  # the shading is there (and the bound can fail)
+        # without isovalues FAST_2D has its own table: the same volume alone differs
+        sc = S.Scene(self.fine, S.two_rings(), S.camera(), SIZE)
+        vol_exact = sc.render()
+        sc.mapper.SetMode(M.FAST_2D)
+        vol_fast = sc.render()
+        self.assertGreater(np.abs(vol_fast - vol_exact).max(), 1e-3)
 
     def test_semi_transparent_isosurface(self):
         """A semi-transparent isosurface without double blending (digest R7): every ray
