@@ -5,6 +5,10 @@ per transfer function, one colour per renderer, one marker per image size and pr
 non-dominated points of each scene (nothing of the same scene both faster and more accurate)
 are joined by a dashed line.
 
+Where DIR also holds gumBenchMapper_scaling.csv (the same benchmark over a ladder of mesh sizes,
+see Documentation/benchmarks/README.md), gumBenchMapper_scaling.png shows frame time, sort and
+draw time against the number of tetrahedra (log-log, with a line of slope 1 for linear scaling).
+
     usage: plot_gumBenchMapper.py DIR
 """
 import csv
@@ -51,9 +55,12 @@ def ratios(rows):
                                   float(pt["rms_err_255"]) / max(ge, 1e-9)))
         for name in ("vtk-bunyk", "vtk-zsweep"):
             if name in by:
-                text += "; %s / gum time %.1f (RMS %.2f)" % (
-                    name[4:], float(by[name]["frame_median_s"]) / gt,
-                    float(by[name]["rms_err_255"]))
+                ct, ce = float(by[name]["frame_median_s"]), float(by[name]["rms_err_255"])
+                text += "; %s / gum time %.1f (RMS %.2f)" % (name[4:], ct / gt, ce)
+                # the issue's target: the fastest gum mode at equal or lower error
+                best = min((float(r["frame_median_s"]), n) for n, r in by.items()
+                           if n.startswith("gum") and float(r["rms_err_255"]) <= ce)
+                text += ", fastest gum at <= its RMS: %s, %.1fx" % (best[1], ct / best[0])
         lines.append(text)
     return lines
 
@@ -109,5 +116,56 @@ def main(directory):
     return 0
 
 
+def plot_scaling(directory):
+    """Frame time (and gum's sort and draw times) against tetrahedra, one line per renderer and
+    scene; slopes from the first to the last size printed (1: linear)."""
+    path = os.path.join(directory, "gumBenchMapper_scaling.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    import math
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    scenes = sorted({(r["renderer"], r["projection"], int(r["width"]), r["tf"]) for r in rows})
+    for renderer, projection, width, tf in scenes:
+        sel = sorted((r for r in rows if (r["renderer"], r["projection"], int(r["width"]),
+                                          r["tf"]) == (renderer, projection, width, tf)),
+                     key=lambda r: int(r["cells"]))
+        cells = [int(r["cells"]) for r in sel]
+        series = [("frame_median_s", "-", "frame")]
+        if renderer.startswith("gum"):
+            series += [("sort_s", ":", "sort"), ("draw_s", "--", "draw")]
+        for column, style, what in series:
+            values = [float(r[column]) for r in sel]
+            if any(v != v for v in values) or len(values) < 2:
+                continue
+            ax.loglog(cells, values, linestyle=style, marker="o", markersize=4,
+                      color=COLOURS.get(renderer, "black"),
+                      label="%s %s (%s %d² %s)" % (renderer, what, projection, width, tf))
+            slope = (math.log(values[-1]) - math.log(values[0])) / (
+                math.log(cells[-1]) - math.log(cells[0]))
+            print("scaling %s %s %s %d² %s: %.3f s at %d -> %.3f s at %d tets, slope %.2f"
+                  % (renderer, what, projection, width, tf, values[0], cells[0], values[-1],
+                     cells[-1], slope))
+    c0 = min(int(r["cells"]) for r in rows)
+    c1 = max(int(r["cells"]) for r in rows)
+    t0 = min(float(r["frame_median_s"]) for r in rows if int(r["cells"]) == c0)
+    ax.loglog([c0, c1], [t0, t0 * c1 / c0], color="grey", linewidth=0.8, label="slope 1")
+    ax.set_xlabel("tetrahedra")
+    ax.set_ylabel("seconds (median of the interleaved frames)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6, loc="best")
+    ax.set_title("Scaling in tetrahedra (%s); GL_RENDERER: %s"
+                 % (rows[0]["mesh"], rows[0].get("gl_renderer", "")), fontsize=8)
+    fig.tight_layout()
+    out = os.path.join(directory, "gumBenchMapper_scaling.png")
+    fig.savefig(out, dpi=110)
+    print("wrote %s" % out)
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "."))
+    code = main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    plot_scaling(sys.argv[1] if len(sys.argv) > 1 else ".")
+    sys.exit(code)
