@@ -1,6 +1,7 @@
 """Figure of Documentation/algorithms/projected-tetrahedra.md: gum mapper isosurfaces, iso 0.3 of
-the sphere distance (12 k cells): flat, smooth (ambient 0.1, diffuse 0.7, specular 0.3, power 20),
-semi-transparent (opacity 0.5) flat and smooth-unlit. Usage (with the gum package on the path,
+the sphere distance (12 k cells): TABLE (the thesis's isosurface table, with its cracks), FLAT
+(crossings per fragment), SMOOTH (ambient 0.1, diffuse 0.7, specular 0.3, power 20),
+semi-transparent (opacity 0.5) TABLE and FLAT. Usage (with the gum package on the path,
 under scripts/with-xvfb.sh):
   python3 make_iso_shading_figure.py images/projected-tetrahedra-iso.png"""
 import os
@@ -17,8 +18,9 @@ from vtkmodules.util.numpy_support import numpy_to_vtk
 grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 12000)
 M = gum.gumPreIntegratedProjectedTetrahedraMapper
 panels = []
-for shading, opacity, light in ((M.FLAT, 1.0, (0, 1, 0, 1)), (M.SMOOTH, 1.0, (0.1, 0.7, 0.3, 20)),
-                                (M.FLAT, 0.5, (1, 0, 0, 1)), (M.SMOOTH, 0.5, (1, 0, 0, 1))):
+for shading, opacity, light in ((M.TABLE, 1.0, (0, 1, 0, 1)), (M.FLAT, 1.0, (0, 1, 0, 1)),
+                                (M.SMOOTH, 1.0, (0.1, 0.7, 0.3, 20)),
+                                (M.TABLE, 0.5, (1, 0, 0, 1)), (M.FLAT, 0.5, (1, 0, 0, 1))):
     prop = S.two_rings()
     prop.SetAmbient(light[0]); prop.SetDiffuse(light[1])
     prop.SetSpecular(light[2]); prop.SetSpecularPower(light[3])

@@ -104,12 +104,15 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Flat" />
           <Entry value="1" text="Smooth" />
+          <Entry value="2" text="Table" />
         </EnumerationDomain>
-        <Documentation>Flat: each isosurface in its colour, unlit (pre-integrated isosurface
-        table). Smooth: lit with a headlight at the exact ray-isosurface crossing, normals from
-        per-vertex gradients, coefficients from the volume property's Ambient, Diffuse,
-        Specular and Specular Power (Exact and Fast 2D modes, up to 16 isovalues; otherwise
-        flat with a warning).</Documentation>
+        <Documentation>Flat: each isosurface in its colour, unlit, at the exact ray-isosurface
+        crossing (Exact and Fast 2D modes, up to 16 isovalues; otherwise as Table). Smooth: the
+        same crossings lit with a headlight, normals from per-vertex gradients, coefficients
+        from the volume property's Ambient, Diffuse, Specular and Specular Power (otherwise
+        flat from the table, with a warning). Table: unlit, from the pre-integrated isosurface
+        table: one lookup for any number of isosurfaces, faint cracks at cell
+        faces.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="gumSortMethod"
                          label="gum Sort Method"

@@ -62,8 +62,9 @@ struct gumPTFrame
   std::vector<gumPTIso> IsoValues;
 
   // ---- smooth isosurface shading ------------------------------------------------------------
-  bool ShadeIsos = false;                ///< SMOOTH in effect this frame
-  std::vector<gum::Isosurface> ShadedIsos; ///< TableIsos, ascending
+  bool ShadeIsos = false;                ///< per-fragment crossings this frame (FLAT or SMOOTH)
+  bool LightIsos = false;                ///< ... and lit (SMOOTH; gradient fields needed)
+  std::vector<gum::Isosurface> ShadedIsos; ///< TableIsos, ascending (with ShadeIsos)
   double Lighting[4] = { 0, 1, 0, 1 };   ///< ambient, diffuse, specular, specular power
   std::vector<float> GradientField;      ///< gum::BuildVertexGradientFields (12 per cell)
   std::uint64_t GradientGeometry = ~std::uint64_t(0); ///< GeometryVersion it was built for

@@ -523,13 +523,15 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     F.TableKey = tk.str();
   }
 
-  // ---- smooth isosurface shading: per-vertex gradient fields -------------------------------
+  // ---- isosurfaces crossed per fragment (FLAT, SMOOTH); gradient fields for SMOOTH -------
   F.ShadeIsos = false;
-  if (this->IsoSurfaceShading == SMOOTH && !F.TableIsos.empty())
+  F.LightIsos = false;
+  const bool smooth = this->IsoSurfaceShading == SMOOTH;
+  if (this->IsoSurfaceShading != TABLE && !F.TableIsos.empty())
   {
     if (this->Mode == THESIS_PT)
     {
-      if (once("smooth-thesis"))
+      if (smooth && once("smooth-thesis"))
       {
         vtkWarningMacro("smooth isosurface shading needs the EXACT or FAST_2D mode: the "
                         "THESIS_PT mode draws the isosurfaces flat");
@@ -537,7 +539,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     }
     else if (F.TableIsos.size() > 16)
     {
-      if (once("smooth-many"))
+      if (smooth && once("smooth-many"))
       {
         vtkWarningMacro("smooth isosurface shading supports up to 16 isovalues, not "
           << F.TableIsos.size() << ": drawn flat");
@@ -545,7 +547,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     }
     else
     {
-      if (F.GradientGeometry != F.GeometryVersion)
+      if (smooth && F.GradientGeometry != F.GeometryVersion)
       {
         gum::MeshPropertiesOptions po;
         po.convexity = false;
@@ -574,6 +576,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
       F.Lighting[2] = property->GetSpecular();
       F.Lighting[3] = property->GetSpecularPower();
       F.ShadeIsos = true;
+      F.LightIsos = smooth;
     }
   }
 
@@ -684,7 +687,9 @@ void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
-  os << indent << "IsoSurfaceShading: " << (this->IsoSurfaceShading == SMOOTH ? "Smooth" : "Flat")
+  os << indent << "IsoSurfaceShading: "
+     << (this->IsoSurfaceShading == SMOOTH ? "Smooth"
+                                           : (this->IsoSurfaceShading == TABLE ? "Table" : "Flat"))
      << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "LODBudget: " << this->LODBudget << "\n";

@@ -121,21 +121,27 @@ public:
   enum IsoSurfaceShadings
   {
     FLAT = 0,
-    SMOOTH = 1
+    SMOOTH = 1,
+    TABLE = 2
   };
   /**
-   * FLAT (default): each isosurface in its colour, unlit (the pre-integrated isosurface table,
-   * thesis §3.1.4). SMOOTH (EXACT and FAST_2D modes, up to 16 isovalues): every fragment finds
-   * the isovalues its segment crosses, interpolates the per-vertex gradients (average of the
-   * incident cells' gradients, thesis F3) linearly to each crossing and lights it with a
-   * headlight: colour (ambient + diffuse |n.v|) + white specular |n.v|^power, the coefficients
-   * from the volume property (Ambient, Diffuse, Specular, SpecularPower). THESIS_PT, or more
-   * than 16 isovalues: flat, with a warning.
+   * FLAT (default): each isosurface in its colour, unlit. In the EXACT and FAST_2D modes with
+   * up to 16 isovalues every fragment finds the isovalues its segment crosses (exactly, so the
+   * surfaces have no cracks at cell faces); otherwise as TABLE.
+   * SMOOTH (EXACT and FAST_2D modes, up to 16 isovalues): the same crossings, each lit: the
+   * per-vertex gradients (average of the incident cells' gradients, thesis F3) interpolated
+   * linearly to the crossing, a headlight, colour (ambient + diffuse |n.v|) + white specular
+   * |n.v|^power with the coefficients of the volume property (Ambient, Diffuse, Specular,
+   * SpecularPower). THESIS_PT, or more than 16 isovalues: flat from the table, with a warning.
+   * TABLE: unlit, from the pre-integrated isosurface table (thesis §3.1.4): one lookup per
+   * fragment for any number of isosurfaces, with faint cracks where a crossing lies near a cell
+   * face (the table's linear interpolation).
    */
-  vtkSetClampMacro(IsoSurfaceShading, int, FLAT, SMOOTH);
+  vtkSetClampMacro(IsoSurfaceShading, int, FLAT, TABLE);
   vtkGetMacro(IsoSurfaceShading, int);
   void SetIsoSurfaceShadingToFlat() { this->SetIsoSurfaceShading(FLAT); }
   void SetIsoSurfaceShadingToSmooth() { this->SetIsoSurfaceShading(SMOOTH); }
+  void SetIsoSurfaceShadingToTable() { this->SetIsoSurfaceShading(TABLE); }
   /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
   vtkSetMacro(IsoSurfacesOnly, bool);
   vtkGetMacro(IsoSurfacesOnly, bool);

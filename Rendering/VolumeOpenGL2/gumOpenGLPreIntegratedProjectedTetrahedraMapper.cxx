@@ -465,7 +465,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.IsoTable = UploadTable(G.IsoTable, F.Iso);
     G.TableVersion = F.TableVersion;
   }
-  if (F.ShadeIsos && G.GradientVersion != F.GradientVersion)
+  if (F.LightIsos && G.GradientVersion != F.GradientVersion)
   {
     G.Gradients.Upload(
       F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
@@ -639,7 +639,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   // one fragment-shader variant per scene kind: no branch on a uniform, so a software
   // rasteriser does not pay for the lookups a scene does not use (see the shader's header)
   const int shadedIsos = F.ShadeIsos ? int(F.ShadedIsos.size()) : 0;
-  const int isoKind = F.Iso.IsEmpty() ? 0 : (!thesis && shadedIsos > 0 ? 2 : 1);
+  // 0: none, 1: flat from the isosurface table, 2: crossings per fragment, lit, 3: unlit
+  const int isoKind =
+    F.Iso.IsEmpty() ? 0 : (!thesis && shadedIsos > 0 ? (F.LightIsos ? 2 : 3) : 1);
   const std::string fragmentSource = SpecializeShader(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
     { { "GUM_PERSPECTIVE", F.Parallel ? 0 : 1 },
       { "GUM_VOLUME_MODE", !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1) }, { "GUM_ISO", isoKind },

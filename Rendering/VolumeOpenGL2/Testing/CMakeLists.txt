@@ -41,7 +41,8 @@ endfunction ()
 
 if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPT TestPreIntegratedPT
-    factory_gives_opengl_mapper caches table_local_update smooth_isosurface smooth_isosurface_fast_2d
+    factory_gives_opengl_mapper caches table_local_update smooth_isosurface
+    smooth_isosurface_fast_2d flat_isosurface_without_cracks
     semi_transparent_isosurface culling_counts_transparent_cells opaque_geometry
     imaginary_cells_never_drawn lod_budget modes_differ)
   gum_pt_python_test(PreIntegratedPTBadInput TestBadInput

@@ -6,9 +6,9 @@
 // the cell's linear function, l is converted to world length, the ray is clipped at the depth of
 // the opaque geometry already drawn, and the segment's premultiplied colour and opacity are
 // looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
-// isosurface table when isovalues are set (§3.1.4-3.1.5). Smooth isosurfaces: the isovalues the
-// segment crosses are found here, each lit at its crossing with the per-vertex gradients
-// interpolated there (a per-cell affine field) and a headlight.
+// isosurfaces when isovalues are set (§3.1.4-3.1.5): from the isosurface table (TABLE), or the
+// isovalues the segment crosses are found here (FLAT: unlit; SMOOTH: each lit at its crossing
+// with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight).
 // The mapper compiles one variant per scene kind (GUM_PERSPECTIVE, GUM_VOLUME_MODE, GUM_ISO,
 // GUM_SCENE_DEPTH, defined before this text): a software rasteriser such as llvmpipe executes
 // both sides of every branch under a mask, so unused table lookups would cost every fragment.
@@ -19,7 +19,7 @@
 #define GUM_VOLUME_MODE 1 // 0: none, 1: 3D table (Eq. 3.1), 2: 2D linear in l (Eq. 3.2)
 #endif
 #ifndef GUM_ISO
-#define GUM_ISO 0 // 0: none, 1: flat isosurfaces (iso table), 2: shaded isosurfaces
+#define GUM_ISO 0 // 0: none, 1: iso table, 2: crossings per fragment, lit, 3: ... unlit
 #endif
 #ifndef GUM_SCENE_DEPTH
 #define GUM_SCENE_DEPTH 1
@@ -45,7 +45,7 @@ uniform float inverseMeanLength; // 1 / l_bar (2D table)
 uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this framebuffer
 uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
 uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
-uniform int numberOfShadedIsos;  // GUM_ISO 2: how many (at least 1)
+uniform int numberOfShadedIsos;  // GUM_ISO 2, 3: how many (at least 1)
 uniform float shadedIsoValues[16]; // ascending
 uniform vec4 shadedIsoFront[16]; // colour for rays running up the scalar, opacity
 uniform vec4 shadedIsoBack[16];  // running down
@@ -115,16 +115,18 @@ void main()
     color = f * c2;
   }
 #endif
-#if GUM_ISO == 2
+#if GUM_ISO == 2 || GUM_ISO == 3
   {
     // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
     // counts them: consecutive segments of a ray count each crossing once (no double blending)
     vec4 iso = vec4(0.0);
     float ds = sb - sf;
+#if GUM_ISO == 2
     vec4 a0 = texelFetch(gradients, 3 * cellId);
     vec4 a1 = texelFetch(gradients, 3 * cellId + 1);
     vec4 a2 = texelFetch(gradients, 3 * cellId + 2);
     vec3 view = normalize(modelToWorld * r);
+#endif
     for (int k = 0; k < numberOfShadedIsos; ++k)
     {
       int i = ds > 0.0 ? k : numberOfShadedIsos - 1 - k;
@@ -132,14 +134,18 @@ void main()
       bool crossed = ds > 0.0 ? (v > sf && v <= sb) : (ds < 0.0 && v >= sb && v < sf);
       if (crossed)
       {
+        vec4 surface = ds > 0.0 ? shadedIsoFront[i] : shadedIsoBack[i];
+#if GUM_ISO == 2
         vec3 q = p + ((v - sf) / ds) * l * r;
         vec3 g = normalToWorld * vec3(dot(a0.xyz, q) + a0.w, dot(a1.xyz, q) + a1.w,
           dot(a2.xyz, q) + a2.w);
         float glen = length(g);
         float c = glen > 0.0 ? abs(dot(g / glen, view)) : 1.0; // headlight: light = view
-        vec4 surface = ds > 0.0 ? shadedIsoFront[i] : shadedIsoBack[i];
         vec3 rgb = surface.rgb * (lighting.x + lighting.y * c) +
           vec3(lighting.z * pow(c, lighting.w));
+#else
+        vec3 rgb = surface.rgb; // flat: unlit
+#endif
         iso += (1.0 - iso.a) * surface.a * vec4(rgb, 1.0);
       }
     }

@@ -165,7 +165,8 @@ const int Size = 128;
 
 std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* prop,
   const std::vector<View>& views, int mode, int tableSize,
-  const std::vector<double>& isovalues = {}, bool isoOnly = false, int maximumCluster = 64)
+  const std::vector<double>& isovalues = {}, bool isoOnly = false, int maximumCluster = 64,
+  int isoShading = gumPreIntegratedProjectedTetrahedraMapper::FLAT)
 {
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
@@ -185,6 +186,7 @@ std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* pr
     mapper->SetIsoValue(int(i), isovalues[i]);
   }
   mapper->SetIsoSurfacesOnly(isoOnly);
+  mapper->SetIsoSurfaceShading(isoShading);
   mapper->CaptureImageOn();
   if (auto* gl = gumOpenGLPreIntegratedProjectedTetrahedraMapper::SafeDownCast(mapper))
   {
@@ -463,12 +465,18 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
       Reference(sphere, rings, ortho, gf[0], 0, M3, true), 2.0, 0.5, false);
     // ---- isosurfaces only -------------------------------------------------------------------
     const std::vector<double> isos = { 0.15, 0.3, 0.5 };
-    std::vector<Rendered> gi = RenderGum(sphere, rings, { ortho }, exact, 128, isos, true);
+    // TABLE: the thesis's isosurface table, against the reference with the same table
+    std::vector<Rendered> gi = RenderGum(sphere, rings, { ortho }, exact, 128, isos, true, 64,
+      gumPreIntegratedProjectedTetrahedraMapper::TABLE);
     Check(Coverage(gi[0].rgba) > 0.3, "isosurface image is not empty");
-    Compare("isosurfaces vs reference with the same isosurface table", gi[0].rgba,
-      Reference(sphere, rings, ortho, gi[0], 128, gum::PreIntegrationMethod::Isosurfaces, false,
-        isos),
-      2.0, 0.5, true);
+    const std::vector<float> isoRef = Reference(sphere, rings, ortho, gi[0], 128,
+      gum::PreIntegrationMethod::Isosurfaces, false, isos);
+    Compare("isosurfaces (TABLE) vs reference with the same isosurface table", gi[0].rgba,
+      isoRef, 2.0, 0.5, true);
+    // FLAT finds the crossings per fragment: not the table's image (no cracks, no smoothing)
+    std::vector<Rendered> gx = RenderGum(sphere, rings, { ortho }, exact, 128, isos, true);
+    Compare("isosurfaces (FLAT, per-fragment crossings) vs the table reference (must differ)",
+      gx[0].rgba, isoRef, 2.0, 0.5, false);
   }
   else
   {

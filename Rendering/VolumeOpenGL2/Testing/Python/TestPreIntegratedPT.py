@@ -200,12 +200,11 @@ class TestPreIntegratedPT(unittest.TestCase):
         self.assertTrue(all(a > b for a, b in zip(rings, rings[1:])))
         self.assertLess(dev_smooth, 0.05)
         self.assertGreater(dev_flat, 0.05)
-        # ambient 1, nothing else: shading factor 1, so SMOOTH equals FLAT up to the flat
-        # table's bilinear smoothing near the isovalue (thesis §3.1.4 thickening)
+        # ambient 1, nothing else: shading factor 1, so SMOOTH equals FLAT (the same crossings)
         unlit, _ = self.iso_scene(1.0, M.SMOOTH, (1.0, 0.0, 0.0, 1.0))
         diff = np.abs(unlit - flat)[inside]
         print("SMOOTH(ambient 1) vs FLAT: mean |d| %.5f, max %.4f" % (diff.mean(), diff.max()))
-        self.assertLess(diff.mean(), 0.01)
+        self.assertLess(diff.max(), 1e-6)
         self.assertGreater(np.abs(smooth - flat)[inside].mean(), 0.1)  # the bound can fail
         # a Lambertian surface lit with ambient + diffuse <= 1 is never brighter than flat
         self.assertLessEqual((smooth[..., :3] - flat[..., :3]).max(), 1e-3)
@@ -218,6 +217,26 @@ class TestPreIntegratedPT(unittest.TestCase):
         # (0.5 cos + 0.5 cos^20 >= 0.95 for rho < 0.1 with exact normals)
         self.assertGreater(centre, 0.9)
         self.assertLess(edge, 0.5 * 0.75)  # 0.5 cos: cos < 0.72 there, specular ~0
+
+    def test_flat_isosurface_without_cracks(self):
+        """FLAT finds each crossing per fragment, so an opaque white isosurface is opaque white
+        on every pixel inside its silhouette; TABLE (the thesis's pre-integrated isosurface
+        table, linear interpolation in (s_f, s_b)) shows faint cracks where a crossing lies
+        near a cell face: the same check fails on it."""
+        M = gum.gumPreIntegratedProjectedTetrahedraMapper
+        flat, rho = self.iso_scene(1.0, M.FLAT)
+        table, _ = self.iso_scene(1.0, M.TABLE)
+        inside = rho < 0.9
+        dev_flat = np.abs(flat[inside] - 1.0).max()
+        dev_table = np.abs(table[inside] - 1.0).max()
+        cracked = int((np.abs(table[inside] - 1.0).max(axis=1) > 1e-3).sum())
+        print("opaque white isosurface, max |RGBA - 1| inside: FLAT %.2e, TABLE %.4f "
+              "(%d of %d pixels off by > 1e-3)" % (dev_flat, dev_table, cracked,
+                                                  int(inside.sum())))
+        self.assertLess(dev_flat, 1e-6)
+        self.assertGreater(dev_table, 0.01)
+        self.assertEqual(table[..., 3][rho > 1.05].max(), 0.0)  # nothing outside the sphere
+        self.assertEqual(flat[..., 3][rho > 1.05].max(), 0.0)
 
     def test_smooth_isosurface_fast_2d(self):
         """SMOOTH shading in every per-fragment mode. With isovalues set, FAST_2D mixes the
