@@ -59,6 +59,13 @@ struct gumPTFrame
   vtkMTimeType PropertyTime = 0;      ///< the volume property's MTime at the last check
   std::vector<gum::Isosurface> TableIsos; ///< the isosurfaces the tables were built with
   std::uint64_t TableVersion = 0;
+  /// The last TableVersion step was a local update of the volume table (the isosurface table
+  /// unchanged) that rewrote only the entries (front f, back b) with f <= UpdatedHigh and
+  /// b >= UpdatedLow, or b <= UpdatedHigh and f >= UpdatedLow (node indices): a device may
+  /// upload those two boxes instead of the whole table.
+  bool TableUpdateIsLocal = false;
+  int UpdatedLow = 0;
+  int UpdatedHigh = -1;
   std::vector<gumPTIso> IsoValues;
 
   // ---- smooth isosurface shading ------------------------------------------------------------

@@ -438,6 +438,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
       (low > range[0] || high < range[1]))
     {
       std::int64_t updated = 0, total = 0;
+      bool isoTableChanged = false;
       for (gum::PreIntegrationTable* table : { &F.Volume, &F.Iso })
       {
         if (table->IsEmpty())
@@ -454,10 +455,28 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
         }
         updated += report.updatedEntries;
         total += report.totalEntries;
+        isoTableChanged = isoTableChanged || (table == &F.Iso && report.updatedEntries > 0);
       }
       this->LastTableUpdateFraction = total > 0 ? double(updated) / double(total) : 0.0;
       ++this->NumberOfTableUpdates;
       ++F.TableVersion;
+      // the nodes the update reached (gum::UpdatePreIntegrationTable rewrites an entry when
+      // max(s_f, s_b) >= low and min(s_f, s_b) <= high): for a partial upload
+      F.TableUpdateIsLocal = !isoTableChanged && !F.Volume.IsEmpty();
+      F.UpdatedLow = F.Volume.ScalarResolution();
+      F.UpdatedHigh = -1;
+      for (int i = 0; i < F.Volume.ScalarResolution(); ++i)
+      {
+        const double s = F.Volume.ScalarAt(i);
+        if (s >= low && i < F.UpdatedLow)
+        {
+          F.UpdatedLow = i;
+        }
+        if (s <= high)
+        {
+          F.UpdatedHigh = i;
+        }
+      }
       F.TableKey = tk.str();
     }
   }
@@ -520,6 +539,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     ++this->NumberOfTableBuilds;
     this->LastTableUpdateFraction = 1.0;
     ++F.TableVersion;
+    F.TableUpdateIsLocal = false;
     F.TableKey = tk.str();
   }
 

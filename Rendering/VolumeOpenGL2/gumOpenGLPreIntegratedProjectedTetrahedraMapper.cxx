@@ -233,6 +233,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   GLuint SlotIndices = 0;        ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   GLuint VolumeTable = 0, IsoTable = 0;
+  int VolumeTableSize[2] = { 0, 0 }; ///< scalar and length resolution of VolumeTable
   Target Scene;   ///< depth copy of the scene (texture)
   Target Accum;   ///< the volume's float image
   Target Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
@@ -350,6 +351,38 @@ GLuint UploadTable(GLuint texture, const gum::PreIntegrationTable& table)
   return texture;
 }
 
+/// Uploads the entries of a local table update (see gumPTFrame::TableUpdateIsLocal): the boxes
+/// front <= high, back >= low and front >= low, back <= high, every length.
+void UploadTableRegion(GLuint texture, const gum::PreIntegrationTable& table, int low, int high)
+{
+  const int n = table.ScalarResolution();
+  const int nl = table.LengthResolution();
+  low = std::max(low, 0);
+  high = std::min(high, n - 1);
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, n);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, n);
+  // box (x: fronts [x0, x1], y: backs [y0, y1], all lengths)
+  const auto box = [&](int x0, int x1, int y0, int y1) {
+    if (x1 < x0 || y1 < y0)
+    {
+      return;
+    }
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, x0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, y0);
+    glTexSubImage3D(GL_TEXTURE_3D, 0, x0, y0, 0, x1 - x0 + 1, y1 - y0 + 1, nl, GL_RGBA,
+      GL_FLOAT, table.GetData().data());
+  };
+  box(0, high, low, n - 1);
+  box(low, n - 1, 0, high);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  glBindTexture(GL_TEXTURE_3D, 0);
+}
+
 /// (Re)creates a colour target of w x h; with depth: a renderbuffer DEPTH_COMPONENT32F.
 void EnsureColorTarget(Target& t, int w, int h, bool depth)
 {
@@ -461,8 +494,21 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   if (G.TableVersion != F.TableVersion)
   {
-    G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
-    G.IsoTable = UploadTable(G.IsoTable, F.Iso);
+    if (F.TableUpdateIsLocal && G.VolumeTable && G.TableVersion + 1 == F.TableVersion &&
+      G.VolumeTableSize[0] == F.Volume.ScalarResolution() &&
+      G.VolumeTableSize[1] == F.Volume.LengthResolution())
+    {
+      UploadTableRegion(G.VolumeTable, F.Volume, F.UpdatedLow, F.UpdatedHigh);
+      this->LastTableUploadWasPartial = true;
+    }
+    else
+    {
+      G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
+      G.IsoTable = UploadTable(G.IsoTable, F.Iso);
+      G.VolumeTableSize[0] = F.Volume.ScalarResolution();
+      G.VolumeTableSize[1] = F.Volume.LengthResolution();
+      this->LastTableUploadWasPartial = false;
+    }
     G.TableVersion = F.TableVersion;
   }
   if (F.LightIsos && G.GradientVersion != F.GradientVersion)

@@ -53,12 +53,17 @@ public:
   /// holds visible opaque 3D props besides volumes (otherwise the fragments skip that work).
   vtkGetMacro(LastFrameUsedSceneDepth, bool);
 
+  /// Whether the last table upload sent only the entries of a local update (two boxes of the
+  /// 3D texture) rather than the whole table.
+  vtkGetMacro(LastTableUploadWasPartial, bool);
+
 protected:
   gumOpenGLPreIntegratedProjectedTetrahedraMapper();
   ~gumOpenGLPreIntegratedProjectedTetrahedraMapper() override;
 
   int MaximumClusterSize = 64;
   bool LastFrameUsedSceneDepth = false;
+  bool LastTableUploadWasPartial = false;
 
 private:
   gumOpenGLPreIntegratedProjectedTetrahedraMapper(

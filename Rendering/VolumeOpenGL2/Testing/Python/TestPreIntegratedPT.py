@@ -112,6 +112,7 @@ class TestPreIntegratedPT(unittest.TestCase):
                 m.SetIsoColor(i, 0.9, 0.9, 0.9)
             before = sc.render()
             self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (1, 0))
+            self.assertFalse(m.GetLastTableUploadWasPartial())
             # the outer ring (0.45 +- 0.035) twice as opaque, a new colour node inside it
             prop.GetScalarOpacity().AddPoint(0.45, 1.0)
             prop.GetRGBTransferFunction().AddRGBPoint(0.46, 0.1, 1.0, 0.1)
@@ -119,6 +120,9 @@ class TestPreIntegratedPT(unittest.TestCase):
             fraction = m.GetLastTableUpdateFraction()
             print("isovalues %s: local update recomputed %.3f of the entries" % (isos, fraction))
             self.assertEqual((m.GetNumberOfTableBuilds(), m.GetNumberOfTableUpdates()), (1, 1))
+            # only the updated entries went to the texture (two boxes); the image check below
+            # compares the result with a fresh mapper's, bit for bit
+            self.assertTrue(m.GetLastTableUploadWasPartial())
             # entries with an end below the changed interval's low edge stay: a sub-range
             self.assertGreater(fraction, 0.0)
             self.assertLess(fraction, 1.0)
