@@ -312,6 +312,51 @@ TEST(VisibilitySort, CentroidSortIsNotExactOnACurvilinearGrid)
 
 // ---- cycles ---------------------------------------------------------------------------------
 
+namespace
+{
+// the view of the three-tetrahedron cycle (GenerateThreeTetCycle, around z = 0.5) from +z
+Camera CycleCamera(bool parallel)
+{
+  Camera camera = LookFrom(glm::dvec3(0, 0, 8), glm::dvec3(0, 0, 0.5), parallel);
+  camera.viewUp = glm::dvec3(0, 1, 0);
+  camera.parallelScale = 1.6;
+  camera.viewAngle = 25.0;
+  camera.width = camera.height = 64;
+  return camera;
+}
+
+// the oracle's reports on `r` and on `r` without its clusters: the cycle tests show that the
+// cluster makes the order right and that without it the order is wrong somewhere
+struct ClusterReports
+{
+  SortOracleReport with, without;
+};
+
+// `requireOk`: each check must return Ok; otherwise a result (a warning too) is enough
+ClusterReports CheckWithAndWithoutClusters(
+  const TetMesh& mesh, const Camera& camera, const VisibilitySortResult& r, bool requireOk)
+{
+  ClusterReports reports;
+  SortOracle oracle(mesh);
+  const Status prepared = oracle.Prepare();
+  EXPECT_TRUE(prepared.HasResult()) << prepared.message;
+  if (!prepared.HasResult())
+  {
+    return reports; // no violated pixel without the clusters: the callers fail
+  }
+  auto check = [&](const VisibilitySortResult& result, SortOracleReport& report) {
+    const Status st = oracle.Check(camera, result, false, SortOracleOptions(), report);
+    EXPECT_TRUE(requireOk ? st.IsOk() : st.HasResult()) << st.message;
+  };
+  check(r, reports.with);
+  VisibilitySortResult flat = r;
+  flat.clusters.clear();
+  check(flat, reports.without);
+  return reports;
+}
+}
+
+
 TEST(VisibilitySort, ThreeTetCycleIsOneClusterOfThree)
 {
   TetMeshData data;
@@ -319,11 +364,7 @@ TEST(VisibilitySort, ThreeTetCycleIsOneClusterOfThree)
   TetMesh mesh = data.View();
   for (bool parallel : { true, false })
   {
-    Camera camera = LookFrom(glm::dvec3(0, 0, 8), glm::dvec3(0, 0, 0.5), parallel);
-    camera.viewUp = glm::dvec3(0, 1, 0);
-    camera.parallelScale = 1.6;
-    camera.viewAngle = 25.0;
-    camera.width = camera.height = 64;
+    const Camera camera = CycleCamera(parallel);
     Status st;
     const VisibilitySortResult r = SortWith(mesh, camera, SortMethod::Mpvoc, &st);
     EXPECT_EQ(st.code, Status::Code::Warning) << "a cycle is reported";
@@ -335,16 +376,10 @@ TEST(VisibilitySort, ThreeTetCycleIsOneClusterOfThree)
     EXPECT_EQ(r.clusters[0].size, 3);
     EXPECT_EQ(r.statistics.occlusionEdges, 3);
     // the oracle exempts the cluster: no violation; without the cluster every order is wrong
-    SortOracle oracle(mesh);
-    ASSERT_TRUE(oracle.Prepare().HasResult());
-    SortOracleReport report;
-    ASSERT_TRUE(oracle.Check(camera, r, false, SortOracleOptions(), report).IsOk());
-    EXPECT_EQ(report.violatedPixels, 0);
-    EXPECT_GT(report.exemptPairs, 0);
-    VisibilitySortResult flat = r;
-    flat.clusters.clear();
-    ASSERT_TRUE(oracle.Check(camera, flat, false, SortOracleOptions(), report).IsOk());
-    EXPECT_GT(report.violatedPixels, 0);
+    const ClusterReports reports = CheckWithAndWithoutClusters(mesh, camera, r, true);
+    EXPECT_EQ(reports.with.violatedPixels, 0);
+    EXPECT_GT(reports.with.exemptPairs, 0);
+    EXPECT_GT(reports.without.violatedPixels, 0);
 
     // MPVONCC finds it too when asked for the constraints; MPVO-DFS and MPVO-BFS report it
     const VisibilitySortResult ncc =
@@ -710,11 +745,7 @@ TEST(VisibilitySort, CycleAfterManyCellsRestartsWithTarjan)
   const Index n = mesh.NumberOfCells();
   for (bool parallel : { true, false })
   {
-    Camera camera = LookFrom(glm::dvec3(0, 0, 8), glm::dvec3(0, 0, 0.5), parallel);
-    camera.viewUp = glm::dvec3(0, 1, 0);
-    camera.parallelScale = 1.6;
-    camera.viewAngle = 25.0;
-    camera.width = camera.height = 64;
+    const Camera camera = CycleCamera(parallel);
     const VisibilitySortResult r = SortWith(mesh, camera, SortMethod::Mpvoc);
     ASSERT_TRUE(IsPartialPermutation(r.order, n, n));
     EXPECT_EQ(r.statistics.cycles, 1);
@@ -724,17 +755,11 @@ TEST(VisibilitySort, CycleAfterManyCellsRestartsWithTarjan)
       r.order.begin() + r.clusters[0].begin + 3);
     std::sort(members.begin(), members.end());
     EXPECT_EQ(members, (std::vector<Index>{ blockCells, blockCells + 1, blockCells + 2 }));
-    SortOracle oracle(mesh);
-    ASSERT_TRUE(oracle.Prepare().HasResult());
-    SortOracleReport report;
-    ASSERT_TRUE(oracle.Check(camera, r, false, SortOracleOptions(), report).HasResult());
-    EXPECT_GT(report.pixelsHit, 0);
-    EXPECT_EQ(report.violatedPixels, 0);
     // without the cluster the order is wrong somewhere (the cycle is real)
-    VisibilitySortResult flat = r;
-    flat.clusters.clear();
-    ASSERT_TRUE(oracle.Check(camera, flat, false, SortOracleOptions(), report).HasResult());
-    EXPECT_GT(report.violatedPixels, 0);
+    const ClusterReports reports = CheckWithAndWithoutClusters(mesh, camera, r, false);
+    EXPECT_GT(reports.with.pixelsHit, 0);
+    EXPECT_EQ(reports.with.violatedPixels, 0);
+    EXPECT_GT(reports.without.violatedPixels, 0);
   }
 }
 

@@ -1272,6 +1272,23 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         unsigned faces = LiveMask(behind + 4 * std::size_t(t));
         std::uint32_t extra = Extras ? behindOffsets[t] : 0;
         state[t] = 1;
+        // a successor: true when it is new (the search goes there); one on the path is a back
+        // edge, counted, or for Tarjan's methods a cycle (`cyclic`: the search stops)
+        auto isNew = [&](std::uint32_t q) -> bool {
+          const std::uint8_t s = state[q];
+          if (s == 1)
+          {
+            if (tarjan)
+            {
+              cyclic = true;
+            }
+            else
+            {
+              ++backEdges;
+            }
+          }
+          return s == 0;
+        };
         for (;;)
         {
           std::uint32_t next = Done;
@@ -1279,20 +1296,14 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
           {
             const std::uint32_t q = behind[4 * std::size_t(t) + LowestBit(faces)];
             faces &= faces - 1;
-            const std::uint8_t s = state[q];
-            if (s == 0)
+            if (isNew(q))
             {
               next = q;
               break;
             }
-            if (s == 1)
+            if (cyclic)
             {
-              if (tarjan)
-              {
-                cyclic = true;
-                return reached;
-              }
-              ++backEdges;
+              return reached;
             }
           }
           if (Extras && next == Done)
@@ -1300,20 +1311,14 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
             while (extra < behindOffsets[t + 1])
             {
               const std::uint32_t q = behindCells[extra++];
-              const std::uint8_t s = state[q];
-              if (s == 0)
+              if (isNew(q))
               {
                 next = q;
                 break;
               }
-              if (s == 1)
+              if (cyclic)
               {
-                if (tarjan)
-                {
-                  cyclic = true;
-                  return reached;
-                }
-                ++backEdges;
+                return reached;
               }
             }
           }
