@@ -240,6 +240,96 @@ TEST(PreIntegrationTable, NodesMatchTheAdaptiveIntegrator)
   EXPECT_LT(worst, 1.2e-7) << "float rounding of values <= 1 is 6e-8";
 }
 
+/// The mapper benchmark's "sharp" function (Benchmarks/gumBenchMapper.py) as the VTK adapter
+/// hands it over, on [0, 1] with unit distance 1: opacity 0.02 with a peak of `peak` over 2 %
+/// of the range, tau = -ln(1 - o) sampled at 64 nodes per side, colour ramps.
+TransferFunction Sharp(double peak)
+{
+  const double c = 0.55, w = 0.01;
+  const auto opacity = [&](double s)
+  {
+    if (s < c - w)
+    {
+      return 0.02 * s / (c - w);
+    }
+    return s < c + w ? 0.02 + (peak - 0.02) * (1.0 - std::abs(s - c) / w) : 0.02;
+  };
+  std::vector<ExtinctionNode> e = { { 0.0, 0.0 } };
+  for (int i = 0; i <= 128; ++i)
+  {
+    const double s = c - w + 2.0 * w * i / 128.0;
+    e.push_back({ s, -std::log(1.0 - opacity(s)) });
+  }
+  e.push_back({ 1.0, -std::log(0.98) });
+  return Make({ { 0.0, { 0.2, 0.4, 1.0 } }, { c - w, { 0.2, 0.4, 1.0 } }, { c, { 1, 0.85, 0.3 } },
+                { c + w, { 1, 0.3, 0.1 } }, { 1.0, { 1, 0.3, 0.1 } } },
+    e);
+}
+
+/// Largest |entry - per-length integration| / max(1, |reference|) over the whole table (float
+/// rounding is relative: associated colours reach l = 5 here), the reference integrated
+/// length by length with `options` (TableIntegrationOptions: what the builder did for every
+/// length before the all-lengths sums; default: the adaptive Gauss-Kronrod reference).
+double MaxEntryDifference(const PreIntegrationTable& t, const TransferFunction& reference,
+  const SegmentIntegrationOptions& options)
+{
+  double worst = 0.0;
+  for (int k = 0; k < t.LengthResolution(); ++k)
+    for (int j = 0; j < t.ScalarResolution(); ++j)
+      for (int i = 0; i < t.ScalarResolution(); ++i)
+      {
+        SegmentIntegrationResult r;
+        EXPECT_TRUE(
+          IntegrateSegment(reference, t.ScalarAt(i), t.ScalarAt(j), t.LengthAt(k), options, r)
+            .IsOk());
+        const float* v = t.Entry(i, j, k);
+        const double want[4] = { r.rgba.color.x, r.rgba.color.y, r.rgba.color.z, r.rgba.alpha };
+        for (int c = 0; c < 4; ++c)
+        {
+          worst = std::max(worst, std::abs(v[c] - want[c]) / std::max(1.0, want[c]));
+        }
+      }
+  return worst;
+}
+
+TEST(PreIntegrationTable, SharpPeakAllLengthsEqualsPerLengthIntegration)
+{
+  // The all-lengths sums (one Taylor-grouped sum over the quadrature nodes for every length)
+  // against integrating every length on its own, for a sharp, nearly opaque peak made of 128
+  // pieces (segments through it from far away: many thin pieces in one group; segments inside
+  // it: depth up to 5 * 3.0 = 15 at l = 5), both non-associated and associated colour. The
+  // bound is the one of NodesMatchTheAdaptiveIntegrator, relative above 1: float rounding
+  // (6e-8 relative) plus the quadrature's 1e-10.
+  const double bound = 1.2e-7;
+  for (ColorKind kind : { ColorKind::NonAssociated, ColorKind::Associated })
+  {
+    const TransferFunction sharp = Sharp(0.95);
+    const TransferFunction tf =
+      Make(sharp.GetColorNodes(), sharp.GetExtinctionNodes(), kind);
+    const PreIntegrationTable t = Build(tf, Options(PreIntegrationMethod::Exact3D, 40, 12, 5.0));
+    ExpectSane(t);
+    EXPECT_LT(MaxEntryDifference(t, tf, TableIntegrationOptions()), bound);
+    EXPECT_LT(MaxEntryDifference(t, tf, SegmentIntegrationOptions()), bound);
+    // the comparison sees a peak opacity wrong by 1e-6 (0.950001): the same check fails
+    const TransferFunction off = Sharp(0.950001);
+    const TransferFunction wrong = Make(off.GetColorNodes(), off.GetExtinctionNodes(), kind);
+    EXPECT_GT(MaxEntryDifference(t, wrong, TableIntegrationOptions()), 2.0 * bound);
+  }
+  // deeper than the truncation depth 64: peak opacity 0.9999 (tau 9.2) over l up to 20 reaches
+  // depth 184, so the longer lengths stop at their own truncation depth
+  const TransferFunction deep = Sharp(0.9999);
+  const PreIntegrationTable t = Build(deep, Options(PreIntegrationMethod::Exact3D, 40, 12, 20.0));
+  ExpectSane(t);
+  EXPECT_LT(MaxEntryDifference(t, deep, TableIntegrationOptions()), bound);
+  EXPECT_LT(MaxEntryDifference(t, deep, SegmentIntegrationOptions()), bound);
+  EXPECT_GT(MaxEntryDifference(t, Sharp(0.99991), TableIntegrationOptions()), 2.0 * bound);
+  // 80 lengths up to 1000: nodes to depth 64 * 79 would take more than 4096 panels, so segments
+  // through the peak (depth up to 9200) are integrated length by length: checked the same way
+  const PreIntegrationTable f = Build(deep, Options(PreIntegrationMethod::Exact3D, 12, 80, 1e3));
+  ExpectSane(f);
+  EXPECT_LT(MaxEntryDifference(f, deep, SegmentIntegrationOptions()), bound);
+}
+
 TEST(PreIntegrationTable, DeltaPeakErrorIsStated)
 {
   // A peak of width 1/512 of the range (extinction up to 200) is narrower than the node spacing

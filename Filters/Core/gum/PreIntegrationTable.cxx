@@ -174,12 +174,23 @@ Status ValidateOptions(const PreIntegrationTableOptions& o)
 /**
  * All lengths l_k = k lMax / (nl - 1) of one segment at once. The quadrature nodes of the
  * equal-depth panels do not move with l (the optical depth scales with l), so
- *   C~(l) = l sum_i W_i exp(-l g_i),  alpha(l) = 1 - exp(-l U)
- * with W_i the Gauss weight times emission times piece fraction and g_i the optical depth per
- * unit length from the front to node i; exp(-l_k g_i) = q_i^k with q_i = exp(-h g_i), one
- * exponential per node instead of one per node and length. Used when the whole segment stays
- * below the truncation depth at lMax (then no node underflows and panels laid out for lMax
- * are at most `panelDepth` deep at every l); otherwise returns false.
+ *   C~(l) = l sum_i W_i exp(-t x_i),  alpha(l) = 1 - exp(-l U),  t = l / lMax,
+ * with W_i >= 0 the Gauss weight times emission times piece fraction and x_i the optical depth
+ * at lMax from the front to node i (non-decreasing in i). Panels laid out for lMax are at most
+ * `panelDepth` deep at every l.
+ *
+ * The sum over nodes is not evaluated node by node for every length. Consecutive nodes whose
+ * depths lie within GroupSpan of the group's first node x_0 form a group, and
+ *   sum_group W_i exp(-t x_i) = exp(-t x_0) sum_{m <= M} (-t)^m A_m,
+ *   A_m = sum_group W_i (x_i - x_0)^m / m!,
+ * the Taylor series of exp(-t (x_i - x_0)) cut after degree M. Since t (x_i - x_0) is in
+ * [0, X] (X: the group's span, <= GroupSpan) the remainder is below X^(M+1) / (M+1)! times
+ * the group's weight (Lagrange form: every derivative of exp(-y) is at most 1 for y >= 0), and M
+ * is the smallest degree that makes this <= 1e-16, so the result is the Gauss sum to rounding
+ * (relative 1e-15; the series' terms add up to at most e^X times the sum, no cancellation). A
+ * group of fewer nodes than M + 1 keeps its nodes (degree 0 each). A smooth segment of depth
+ * <= 1 at lMax becomes one group of <= 19 terms instead of 7 nodes per transfer-function piece,
+ * and the exponentials are one per group, not one per node.
  */
 template <typename Store>
 bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax, int nl,
@@ -190,7 +201,16 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
   {
     total += (p.omega1 - p.omega0) * 0.5 * (p.extinction0 + p.extinction1);
   }
-  if (!(total * lMax <= options.truncationDepth))
+  // Deeper than the truncation depth at lMax: length l_k needs the nodes up to depth
+  // truncationDepth at l_k, i.e. truncationDepth (nl - 1) / k at lMax, so nodes are laid out up
+  // to `limit` (what l_1 needs) and every length stops at the first group beyond its own
+  // truncation depth (what lies behind is below e^-truncationDepth of the emission, the per-length
+  // integrator's truncation). Refused (false: integrate length by length) when that takes more
+  // than 4096 panels.
+  const double deepest = total * lMax;
+  const double limit = options.truncationDepth * double(nl - 1);
+  const bool deep = !(deepest <= options.truncationDepth);
+  if (deep && !(std::min(deepest, limit) <= 4096.0 * options.panelDepth))
   {
     return false;
   }
@@ -200,12 +220,13 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
   static constexpr double weight[4] = { 0.129484966168869693270611432679082,
     0.279705391489276667901467771423780, 0.381830050505118944950369775488975,
     0.417959183673469387755102040816327 };
+  // a group of span 1 needs degree 18: 1 / 19! = 8e-18
+  static constexpr int MaximumDegree = 18;
+  static constexpr double GroupSpan = 1.0;
   thread_local std::vector<glm::dvec3> w;
-  thread_local std::vector<double> q;
-  thread_local std::vector<double> z;
+  thread_local std::vector<double> x;
   w.clear();
-  q.clear();
-  const double h = lMax / double(nl - 1);
+  x.clear();
   double front = 0.0; // depth per unit length in front of the current piece
   for (const SegmentPiece& p : pieces)
   {
@@ -218,7 +239,19 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
     const double tauDelta = p.extinction1 - p.extinction0;
     const glm::dvec3 colorDelta = p.color1 - p.color0;
     const double depth = fraction * 0.5 * (p.extinction0 + p.extinction1);
-    const int panels = int(std::clamp(std::ceil(depth * lMax / options.panelDepth), 1.0, 4096.0));
+    if (deep && lMax * front >= limit)
+    {
+      break;
+    }
+    // the fraction of the piece's depth that gets nodes (< 1: the piece reaches `limit`)
+    double reach = 1.0;
+    double laid = depth * lMax;
+    if (deep && lMax * front + laid > limit)
+    {
+      laid = limit - lMax * front;
+      reach = laid / (depth * lMax);
+    }
+    const int panels = int(std::clamp(std::ceil(laid / options.panelDepth), 1.0, 4096.0));
     const double m = std::max(p.extinction0, p.extinction1);
     // r at which the depth inside the piece reaches the fraction f of the piece's depth
     const auto invert = [&](double f)
@@ -232,38 +265,149 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
     double r0 = 0.0;
     for (int k = 1; k <= panels; ++k)
     {
-      const double r1 = k == panels ? 1.0 : std::max(r0, invert(double(k) / panels));
+      const double r1 = k == panels && reach == 1.0
+        ? 1.0
+        : std::max(r0, invert(reach * double(k) / panels));
       const double half = 0.5 * (r1 - r0);
       const double mid = r0 + half;
       for (int g = 0; g < 7; ++g)
       {
-        const double x = g < 3 ? -node[g] : (g == 3 ? 0.0 : node[6 - g]);
+        const double xg = g < 3 ? -node[g] : (g == 3 ? 0.0 : node[6 - g]);
         const double wg = weight[g < 4 ? g : 6 - g];
-        const double r = mid + half * x;
+        const double r = mid + half * xg;
         const glm::dvec3 c = p.color0 + r * colorDelta;
         const glm::dvec3 emission =
           kind == ColorKind::Associated ? c : c * (tau0 + r * tauDelta);
         w.push_back((fraction * half * wg) * emission);
-        q.push_back(std::exp(-h * (front + fraction * r * (tau0 + 0.5 * tauDelta * r))));
+        x.push_back(lMax * (front + fraction * r * (tau0 + 0.5 * tauDelta * r)));
       }
       r0 = r1;
     }
     front += depth;
   }
+  // groups: attenuation factor per length step q = exp(-x_0 / (nl - 1)), running power z,
+  // coefficients a[offset .. offset + degree]
+  thread_local std::vector<double> q;
+  thread_local std::vector<double> first; // x_0
+  thread_local std::vector<double> z;
+  thread_local std::vector<int> offset;
+  thread_local std::vector<int> degree;
+  thread_local std::vector<glm::dvec3> a;
+  thread_local std::vector<double> power;
+  thread_local std::vector<double> delta;
+  q.clear();
+  first.clear();
+  offset.clear();
+  degree.clear();
+  a.clear();
+  const double step = 1.0 / double(nl - 1);
+  const auto single = [&](std::size_t i)
+  {
+    q.push_back(std::exp(-step * x[i]));
+    first.push_back(x[i]);
+    offset.push_back(int(a.size()));
+    degree.push_back(0);
+    a.push_back(w[i]);
+  };
   const std::size_t count = w.size();
-  z.assign(count, 1.0);
+  std::size_t i = 0;
+  while (i < count)
+  {
+    std::size_t e = i + 1;
+    while (e < count && x[e] - x[i] <= GroupSpan)
+    {
+      ++e;
+    }
+    const double span = x[e - 1] - x[i];
+    // smallest M with span^(M+1) / (M+1)! <= 1e-16
+    int order = 0;
+    for (double bound = span; order < MaximumDegree && bound > 1e-16;)
+    {
+      ++order;
+      bound *= span / double(order + 1);
+    }
+    if (e - i <= std::size_t(order) + 1)
+    {
+      for (; i < e; ++i)
+      {
+        single(i);
+      }
+      continue;
+    }
+    q.push_back(std::exp(-step * x[i]));
+    first.push_back(x[i]);
+    offset.push_back(int(a.size()));
+    degree.push_back(order);
+    a.resize(a.size() + std::size_t(order) + 1, glm::dvec3(0.0));
+    glm::dvec3* coefficient = a.data() + offset.back();
+    // degree outside, nodes inside: independent products (no dependency chain per node), two
+    // sets of scalar sums (kept in registers)
+    const std::size_t size = e - i;
+    power.assign(size, 1.0); // (x_j - x_0)^m
+    delta.resize(size);
+    for (std::size_t j = 0; j < size; ++j)
+    {
+      delta[j] = x[i + j] - x[i];
+    }
+    const glm::dvec3* wi = w.data() + i;
+    double inverseFactorial = 1.0; // 1 / m!
+    for (int mm = 0; mm <= order; ++mm)
+    {
+      double r0 = 0.0, g0 = 0.0, b0 = 0.0, r1 = 0.0, g1 = 0.0, b1 = 0.0;
+      std::size_t j = 0;
+      for (; j + 1 < size; j += 2)
+      {
+        const double p0 = power[j];
+        const double p1 = power[j + 1];
+        r0 += p0 * wi[j].x;
+        g0 += p0 * wi[j].y;
+        b0 += p0 * wi[j].z;
+        r1 += p1 * wi[j + 1].x;
+        g1 += p1 * wi[j + 1].y;
+        b1 += p1 * wi[j + 1].z;
+        power[j] = p0 * delta[j];
+        power[j + 1] = p1 * delta[j + 1];
+      }
+      if (j < size)
+      {
+        r0 += power[j] * wi[j].x;
+        g0 += power[j] * wi[j].y;
+        b0 += power[j] * wi[j].z;
+        power[j] *= delta[j];
+      }
+      coefficient[mm] = inverseFactorial * glm::dvec3(r0 + r1, g0 + g1, b0 + b1);
+      inverseFactorial /= double(mm + 1);
+    }
+    i = e;
+  }
+  std::size_t groups = q.size();
+  z.assign(groups, 1.0);
   store(0, SegmentRGBA());
   for (int k = 1; k < nl; ++k)
   {
-    glm::dvec3 sum[2] = { glm::dvec3(0.0), glm::dvec3(0.0) };
-    for (std::size_t i = 0; i < count; ++i)
+    const double t = -step * k;
+    // groups that start beyond this length's truncation depth are left out (x_0 grows)
+    while (deep && groups > 0 && first[groups - 1] * (step * k) > options.truncationDepth)
     {
-      z[i] *= q[i];
-      sum[i & 1] += w[i] * z[i];
+      --groups;
     }
-    const double l = h * k;
+    double r = 0.0, gg = 0.0, b = 0.0;
+    for (std::size_t g = 0; g < groups; ++g)
+    {
+      z[g] *= q[g];
+      const glm::dvec3* coefficient = a.data() + offset[g];
+      glm::dvec3 v = coefficient[degree[g]];
+      for (int mm = degree[g] - 1; mm >= 0; --mm)
+      {
+        v = v * t + coefficient[mm];
+      }
+      r += v.x * z[g];
+      gg += v.y * z[g];
+      b += v.z * z[g];
+    }
+    const double l = lMax * step * k;
     SegmentRGBA v;
-    v.color = l * (sum[0] + sum[1]);
+    v.color = l * glm::dvec3(r, gg, b);
     v.alpha = -std::expm1(-l * total);
     store(k, v);
   }

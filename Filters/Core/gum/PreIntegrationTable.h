@@ -8,7 +8,9 @@
  * Methods (PreIntegrationMethod):
  *  - Exact3D: C~, alpha (s_f, s_b, l) of Eq. 3.1 integrated with Gauss 7 on panels of optical
  *    depth <= 1 (error < 1e-10 relative, far below float precision), all lengths of one
- *    (s_f, s_b) at once (see the .cxx: one exponential per quadrature node, not per length);
+ *    (s_f, s_b) at once (see the .cxx: the quadrature nodes' sums over all lengths in groups of
+ *    depth <= 1 expanded in Taylor series, one exponential per group, not per node and length;
+ *    beyond the truncation depth every length stops at its own);
  *  - Exact2D: the same for one constant length (ray casting with equal steps, §2.5.2 item 1);
  *    the lookup ignores l;
  *  - LinearLength2D: Eq. 3.2: the exact table at l_bar = `length` (the average cell thickness)
