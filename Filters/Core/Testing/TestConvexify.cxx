@@ -96,27 +96,6 @@ TetMeshData Scaled(TetMeshData d, double s)
   return d;
 }
 
-/// A quarter of a thick annulus (radii 1 to 2, height 1): a curvilinear grid, non-convex at its
-/// inner cylindrical face, tetrahedralized by gum::TetrahedralizeStructured.
-TetMeshData QuarterAnnulus(int nr, int nt, int nz)
-{
-  TetMeshData m;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < nt; ++j)
-      for (int i = 0; i < nr; ++i)
-      {
-        const double r = 1.0 + double(i) / (nr - 1);
-        const double t = 0.5 * M_PI * double(j) / (nt - 1);
-        m.points.insert(m.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
-        m.scalars.push_back(r);
-      }
-  const int dims[3] = { nr, nt, nz };
-  TetrahedralizeResult r;
-  TetrahedralizeStructured(PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
-  m.tets.assign(r.tets.begin(), r.tets.end());
-  return m;
-}
-
 double TotalVolumeOf(const TetMeshData& d)
 {
   return test::TotalVolume(d.View());
@@ -273,10 +252,7 @@ void ExpectError(const ConvexifyRun& run, const std::string& phrase, double maxS
 
 TEST(Convexify, TrefoilTube)
 {
-  GeneratorOptions g;
-  g.targetCells = 3000;
-  TetMeshData d;
-  ASSERT_TRUE(GenerateTrefoilTube(g, d).HasResult());
+  const TetMeshData d = test::Generated(GenerateTrefoilTube, 3000);
   Visitor progress;
   const ConvexifyRun run = RunConvexify(d, TestOptions(), &progress);
   ASSERT_TRUE(run.status.IsOk()) << run.status.message;
@@ -292,10 +268,7 @@ TEST(Convexify, TrefoilTube)
 
 TEST(Convexify, HeatSinkWithCavity)
 {
-  GeneratorOptions g;
-  g.targetCells = 3000;
-  TetMeshData d;
-  ASSERT_TRUE(GenerateHeatSink(g, d).HasResult());
+  const TetMeshData d = test::Generated(GenerateHeatSink, 3000);
   const ConvexifyRun run = RunConvexify(d);
   ASSERT_TRUE(run.status.IsOk()) << run.status.message;
   EXPECT_EQ(run.result.numberOfBoundarySurfaces, 2) << "outer boundary and the cavity";
@@ -324,7 +297,7 @@ TEST(Convexify, HeatSinkWithCavity)
 
 TEST(Convexify, CurvilinearQuarterAnnulus)
 {
-  const TetMeshData d = QuarterAnnulus(4, 10, 3);
+  const TetMeshData d = test::QuarterAnnulus(4, 10, 3);
   const ConvexifyRun run = RunConvexify(d);
   ASSERT_TRUE(run.status.IsOk()) << run.status.message;
   EXPECT_GT(run.result.NumberOfImaginaryCells(), 0);
@@ -419,7 +392,7 @@ TEST(Convexify, AlreadyConvexGetsNoImaginaryCells)
 
 TEST(Convexify, InProcessGivesTheSameResult)
 {
-  const TetMeshData d = QuarterAnnulus(3, 6, 2);
+  const TetMeshData d = test::QuarterAnnulus(3, 6, 2);
   ConvexifyOptions o = TestOptions();
   const ConvexifyRun forked = RunConvexify(d, o);
   o.isolate = false;
@@ -657,10 +630,7 @@ TEST(ConvexifyBadInput, NonFiniteCoordinates)
 
 TEST(ConvexifyBadInput, TimeLimitStopsTetGen)
 {
-  GeneratorOptions g;
-  g.targetCells = 20000;
-  TetMeshData d;
-  ASSERT_TRUE(GenerateTrefoilTube(g, d).HasResult());
+  const TetMeshData d = test::Generated(GenerateTrefoilTube, 20000);
   ConvexifyOptions o = TestOptions();
   o.timeLimitSeconds = 0.02;
   const ConvexifyRun run = RunConvexify(d, o);
@@ -669,10 +639,7 @@ TEST(ConvexifyBadInput, TimeLimitStopsTetGen)
 
 TEST(ConvexifyBadInput, MemoryLimitStopsTetGen)
 {
-  GeneratorOptions g;
-  g.targetCells = 20000;
-  TetMeshData d;
-  ASSERT_TRUE(GenerateTrefoilTube(g, d).HasResult());
+  const TetMeshData d = test::Generated(GenerateTrefoilTube, 20000);
   ConvexifyOptions o = TestOptions();
   o.memoryLimitMiB = 1.0;
   const ConvexifyRun run = RunConvexify(d, o);
@@ -681,10 +648,7 @@ TEST(ConvexifyBadInput, MemoryLimitStopsTetGen)
 
 TEST(ConvexifyBadInput, AbortStopsQuickly)
 {
-  GeneratorOptions g;
-  g.targetCells = 3000;
-  TetMeshData d;
-  ASSERT_TRUE(GenerateTrefoilTube(g, d).HasResult());
+  const TetMeshData d = test::Generated(GenerateTrefoilTube, 3000);
   Visitor stop(0.3);
   const ConvexifyRun run = RunConvexify(d, TestOptions(), &stop);
   EXPECT_EQ(run.status.code, Status::Code::Aborted) << run.status.message;

@@ -53,11 +53,7 @@ Fixture Convexified(const TetMeshData& input)
 
 Fixture Trefoil(Index cells = 3000)
 {
-  GeneratorOptions g;
-  g.targetCells = cells;
-  TetMeshData d;
-  GenerateTrefoilTube(g, d);
-  return Convexified(d);
+  return Convexified(test::Generated(GenerateTrefoilTube, cells));
 }
 
 struct Simplified
@@ -314,11 +310,7 @@ TEST(EdgeCollapse, TrefoilHalved)
 
 Fixture HeatSink()
 {
-  GeneratorOptions g;
-  g.targetCells = 3000;
-  TetMeshData d;
-  EXPECT_TRUE(GenerateHeatSink(g, d).HasResult());
-  return Convexified(d);
+  return Convexified(test::Generated(GenerateHeatSink, 3000));
 }
 
 double RealVolume(const std::vector<double>& points, const std::vector<std::int64_t>& tets,
@@ -675,22 +667,13 @@ TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
 TEST(EdgeCollapse, TetrahedralizedCurvilinearGrid)
 {
   // a quarter annulus, r in [1, 2], 8 x 24 x 4 points, as tetrahedra: curved inner and outer
-  // walls, the inner one non-convex (its gap to the hull is filled with imaginary cells)
-  TetMeshData d;
-  const int nr = 8, nt = 24, nz = 4;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < nt; ++j)
-      for (int i = 0; i < nr; ++i)
-      {
-        const double r = 1.0 + double(i) / (nr - 1);
-        const double t = 0.5 * M_PI * double(j) / (nt - 1);
-        d.points.insert(d.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
-        d.scalars.push_back(r * r);
-      }
-  const int dims[3] = { nr, nt, nz };
-  TetrahedralizeResult tr;
-  TetrahedralizeStructured(PointView(d.points.data(), d.NumberOfPoints()), dims, HexSplit::Five, tr);
-  d.tets.assign(tr.tets.begin(), tr.tets.end());
+  // walls, the inner one non-convex (its gap to the hull is filled with imaginary cells);
+  // scalar = r^2
+  TetMeshData d = test::QuarterAnnulus(8, 24, 4);
+  for (double& value : d.scalars)
+  {
+    value *= value;
+  }
   const Fixture f = Convexified(d);
   ASSERT_GT(f.convex.NumberOfCells(), d.NumberOfCells()) << "the inner wall's gap is filled";
   EdgeCollapseOptions o;
@@ -825,10 +808,7 @@ TEST(EdgeCollapse, DropImaginaryCells)
 
 TEST(EdgeCollapseBadInput, NonConvexMeshIsRejected)
 {
-  GeneratorOptions g;
-  g.targetCells = 3000;
-  TetMeshData d;
-  GenerateTrefoilTube(g, d);
+  const TetMeshData d = test::Generated(GenerateTrefoilTube, 3000);
   TetMesh mesh = d.View();
   EdgeCollapseResult r;
   const Clock::time_point start = Clock::now();

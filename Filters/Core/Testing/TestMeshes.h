@@ -6,6 +6,10 @@
 #include "gum/Generators.h"
 #include "gum/Tetrahedralize.h"
 
+#include <gtest/gtest.h>
+
+#include <cmath>
+
 namespace gum
 {
 namespace test
@@ -45,6 +49,43 @@ inline TetMeshData Block(int nx, int ny, int nz, HexSplit split = HexSplit::Five
   const int dims[3] = { nx, ny, nz };
   TetrahedralizeResult r;
   TetrahedralizeStructured(PointView(m.points.data(), Index(m.points.size() / 3)), dims, split, r);
+  m.tets.assign(r.tets.begin(), r.tets.end());
+  return m;
+}
+
+/// A generated mesh of about `cells` tets (GenerateTrefoilTube, GenerateHeatSink, ...); a
+/// generator that gives no result fails the test.
+inline TetMeshData Generated(
+  Status (*generate)(const GeneratorOptions&, TetMeshData&), Index cells)
+{
+  GeneratorOptions g;
+  g.targetCells = cells;
+  TetMeshData m;
+  const Status st = generate(g, m);
+  EXPECT_TRUE(st.HasResult()) << st.message;
+  return m;
+}
+
+/// A quarter of a thick annulus (radii 1 to 2, angle 0 to 90 degrees, height 1) as a
+/// curvilinear grid of nr x nt x nz points split into tets (five per hexahedron): curved inner
+/// and outer walls, non-convex at the inner one; scalar = radius.
+inline TetMeshData QuarterAnnulus(int nr, int nt, int nz)
+{
+  TetMeshData m;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < nt; ++j)
+      for (int i = 0; i < nr; ++i)
+      {
+        const double r = 1.0 + double(i) / (nr - 1);
+        const double t = 0.5 * M_PI * double(j) / (nt - 1);
+        m.points.insert(
+          m.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
+        m.scalars.push_back(r);
+      }
+  const int dims[3] = { nr, nt, nz };
+  TetrahedralizeResult r;
+  TetrahedralizeStructured(
+    PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
   m.tets.assign(r.tets.begin(), r.tets.end());
   return m;
 }
