@@ -1272,22 +1272,16 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
         unsigned faces = LiveMask(behind + 4 * std::size_t(t));
         std::uint32_t extra = Extras ? behindOffsets[t] : 0;
         state[t] = 1;
-        // a successor: true when it is new (the search goes there); one on the path is a back
-        // edge, counted, or for Tarjan's methods a cycle (`cyclic`: the search stops)
-        auto isNew = [&](std::uint32_t q) -> bool {
-          const std::uint8_t s = state[q];
-          if (s == 1)
+        // a successor on the path: a back edge, counted, or for Tarjan's methods a cycle
+        // (`cyclic`, true: the search stops)
+        auto backEdge = [&]() -> bool {
+          if (tarjan)
           {
-            if (tarjan)
-            {
-              cyclic = true;
-            }
-            else
-            {
-              ++backEdges;
-            }
+            cyclic = true;
+            return true;
           }
-          return s == 0;
+          ++backEdges;
+          return false;
         };
         for (;;)
         {
@@ -1296,12 +1290,13 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
           {
             const std::uint32_t q = behind[4 * std::size_t(t) + LowestBit(faces)];
             faces &= faces - 1;
-            if (isNew(q))
+            const std::uint8_t s = state[q];
+            if (s == 0)
             {
               next = q;
               break;
             }
-            if (cyclic)
+            if (s == 1 && backEdge())
             {
               return reached;
             }
@@ -1311,12 +1306,13 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
             while (extra < behindOffsets[t + 1])
             {
               const std::uint32_t q = behindCells[extra++];
-              if (isNew(q))
+              const std::uint8_t s = state[q];
+              if (s == 0)
               {
                 next = q;
                 break;
               }
-              if (cyclic)
+              if (s == 1 && backEdge())
               {
                 return reached;
               }
