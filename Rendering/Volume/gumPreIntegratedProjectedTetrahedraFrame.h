@@ -68,10 +68,10 @@ struct gumPTFrame
   int UpdatedHigh = -1;
   std::vector<gumPTIso> IsoValues;
 
-  // ---- smooth isosurface shading ------------------------------------------------------------
-  bool ShadeIsos = false;                ///< per-fragment crossings this frame (FLAT or SMOOTH)
+  // ---- isosurfaces crossed per fragment (FLAT, SMOOTH) ---------------------------------------
+  bool PerFragmentIsos = false;          ///< crossings found per fragment (FLAT or SMOOTH)
   bool LightIsos = false;                ///< ... and lit (SMOOTH; gradient fields needed)
-  std::vector<gum::Isosurface> ShadedIsos; ///< TableIsos, ascending (with ShadeIsos)
+  std::vector<gum::Isosurface> SortedIsos; ///< TableIsos ascending (with PerFragmentIsos)
   double Lighting[4] = { 0, 1, 0, 1 };   ///< ambient, diffuse, specular, specular power
   std::vector<float> GradientField;      ///< gum::BuildVertexGradientFields (12 per cell)
   std::uint64_t GradientGeometry = ~std::uint64_t(0); ///< GeometryVersion it was built for

@@ -544,7 +544,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   }
 
   // ---- isosurfaces crossed per fragment (FLAT, SMOOTH); gradient fields for SMOOTH -------
-  F.ShadeIsos = false;
+  F.PerFragmentIsos = false;
   F.LightIsos = false;
   const bool smooth = this->IsoSurfaceShading == SMOOTH;
   if (this->IsoSurfaceShading != TABLE && !F.TableIsos.empty())
@@ -588,14 +588,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
         F.GradientGeometry = F.GeometryVersion;
         ++F.GradientVersion;
       }
-      F.ShadedIsos = F.TableIsos;
-      std::sort(F.ShadedIsos.begin(), F.ShadedIsos.end(),
+      F.SortedIsos = F.TableIsos;
+      std::sort(F.SortedIsos.begin(), F.SortedIsos.end(),
         [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
       F.Lighting[0] = property->GetAmbient();
       F.Lighting[1] = property->GetDiffuse();
       F.Lighting[2] = property->GetSpecular();
       F.Lighting[3] = property->GetSpecularPower();
-      F.ShadeIsos = true;
+      F.PerFragmentIsos = true;
       F.LightIsos = smooth;
     }
   }

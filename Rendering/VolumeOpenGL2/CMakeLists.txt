@@ -14,6 +14,7 @@ vtk_object_factory_configure(
 set(shader_files
   shaders/gumPreIntegratedPTVS.glsl
   shaders/gumPreIntegratedPTFS.glsl
+  shaders/gumPTTablesFS.glsl
   shaders/gumPreIntegratedPTCompositeFS.glsl
   shaders/gumThesisPTVS.glsl
   shaders/gumThesisPTFS.glsl)

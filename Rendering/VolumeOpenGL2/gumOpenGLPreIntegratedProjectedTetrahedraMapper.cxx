@@ -6,6 +6,7 @@
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumPreIntegratedPTFS.h"
 #include "gumPreIntegratedPTVS.h"
+#include "gumPTTablesFS.h"
 #include "gumThesisPTFS.h"
 #include "gumThesisPTVS.h"
 
@@ -33,6 +34,7 @@
 #include <chrono>
 #include <cmath>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -127,8 +129,9 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, 
   return t;
 }
 
-/// A shader text with `#define NAME VALUE` lines inserted after its first line (VTK's
-/// `//VTK::System::Dec`, which becomes the `#version` line): one compiled variant per scene kind.
+/// A fragment shader text with `#define NAME VALUE` lines and the shared table lookups
+/// (gumPTTablesFS.glsl) inserted after its first line (VTK's `//VTK::System::Dec`, which becomes
+/// the `#version` line): one compiled variant per scene kind.
 std::string SpecializeShader(
   const char* source, std::initializer_list<std::pair<const char*, int>> defines)
 {
@@ -139,6 +142,7 @@ std::string SpecializeShader(
   {
     out += "#define " + std::string(d.first) + " " + std::to_string(d.second) + "\n";
   }
+  out += gumPTTablesFS;
   if (eol != std::string::npos)
   {
     out += text.substr(eol + 1);
@@ -234,6 +238,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   std::int64_t IndexedSlots = 0;
   GLuint VolumeTable = 0, IsoTable = 0;
   int VolumeTableSize[2] = { 0, 0 }; ///< scalar and length resolution of VolumeTable
+  std::map<int, std::string> FragmentSources; ///< specialised fragment shaders by variant
   Target Scene;   ///< depth copy of the scene (texture)
   Target Accum;   ///< the volume's float image
   Target Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
@@ -684,14 +689,20 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   const bool thesis = this->Mode == THESIS_PT;
   // one fragment-shader variant per scene kind: no branch on a uniform, so a software
   // rasteriser does not pay for the lookups a scene does not use (see the shader's header)
-  const int shadedIsos = F.ShadeIsos ? int(F.ShadedIsos.size()) : 0;
   // 0: none, 1: flat from the isosurface table, 2: crossings per fragment, lit, 3: unlit
-  const int isoKind =
-    F.Iso.IsEmpty() ? 0 : (!thesis && shadedIsos > 0 ? (F.LightIsos ? 2 : 3) : 1);
-  const std::string fragmentSource = SpecializeShader(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
-    { { "GUM_PERSPECTIVE", F.Parallel ? 0 : 1 },
-      { "GUM_VOLUME_MODE", !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1) }, { "GUM_ISO", isoKind },
-      { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } });
+  // (PerFragmentIsos is never set in THESIS_PT)
+  const int isoKind = F.Iso.IsEmpty() ? 0 : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
+  const int perspective = F.Parallel ? 0 : 1;
+  const int volumeMode = !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1);
+  const int variant = (((thesis ? 1 : 0) * 2 + perspective) * 3 + volumeMode) * 8 +
+    isoKind * 2 + (sceneDepth ? 1 : 0);
+  std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
+  if (fragmentSource.empty())
+  {
+    fragmentSource = SpecializeShader(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
+      { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
+        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } });
+  }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
     thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
   if (!program)
@@ -719,11 +730,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     program->SetUniformi("functions", uFunctions);
     program->SetUniformi("gradients", uGradients);
     // smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting
-    const int ni = shadedIsos;
+    const int ni = F.PerFragmentIsos ? int(F.SortedIsos.size()) : 0;
     float values[16] = {}, front[64] = {}, back[64] = {};
     for (int i = 0; i < ni; ++i)
     {
-      const gum::Isosurface& iso = F.ShadedIsos[std::size_t(i)];
+      const gum::Isosurface& iso = F.SortedIsos[std::size_t(i)];
       values[i] = float(iso.value);
       for (int k = 0; k < 3; ++k)
       {
@@ -732,10 +743,10 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
       }
       front[4 * i + 3] = back[4 * i + 3] = float(iso.opacity);
     }
-    program->SetUniformi("numberOfShadedIsos", ni);
-    program->SetUniform1fv("shadedIsoValues", 16, values);
-    program->SetUniform4fv("shadedIsoFront", 16, reinterpret_cast<const float(*)[4]>(front));
-    program->SetUniform4fv("shadedIsoBack", 16, reinterpret_cast<const float(*)[4]>(back));
+    program->SetUniformi("numberOfIsos", ni);
+    program->SetUniform1fv("isoValues", 16, values);
+    program->SetUniform4fv("isoFront", 16, reinterpret_cast<const float(*)[4]>(front));
+    program->SetUniform4fv("isoBack", 16, reinterpret_cast<const float(*)[4]>(back));
     const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]),
       float(F.Lighting[2]), float(F.Lighting[3]) };
     program->SetUniform4f("lighting", lighting);

@@ -9,21 +9,11 @@
 // isosurfaces when isovalues are set (§3.1.4-3.1.5): from the isosurface table (TABLE), or the
 // isovalues the segment crosses are found here (FLAT: unlit; SMOOTH: each lit at its crossing
 // with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight).
-// The mapper compiles one variant per scene kind (GUM_PERSPECTIVE, GUM_VOLUME_MODE, GUM_ISO,
-// GUM_SCENE_DEPTH, defined before this text): a software rasteriser such as llvmpipe executes
-// both sides of every branch under a mask, so unused table lookups would cost every fragment.
-#ifndef GUM_PERSPECTIVE
-#define GUM_PERSPECTIVE 1
-#endif
-#ifndef GUM_VOLUME_MODE
-#define GUM_VOLUME_MODE 1 // 0: none, 1: 3D table (Eq. 3.1), 2: 2D linear in l (Eq. 3.2)
-#endif
-#ifndef GUM_ISO
-#define GUM_ISO 0 // 0: none, 1: iso table, 2: crossings per fragment, lit, 3: ... unlit
-#endif
-#ifndef GUM_SCENE_DEPTH
-#define GUM_SCENE_DEPTH 1
-#endif
+// The mapper compiles one variant per scene kind, defining before this text GUM_PERSPECTIVE
+// (0/1), GUM_VOLUME_MODE (see gumPTTablesFS.glsl, inserted with them), GUM_ISO (0 none, 1 the
+// isosurface table, 2 crossings per fragment and lit, 3 the same unlit) and GUM_SCENE_DEPTH
+// (0/1): a software rasteriser such as llvmpipe executes both sides of every branch under a
+// mask, so unused table lookups would cost every fragment.
 in vec3 positionMC;
 flat in vec4 plane0;
 flat in vec4 plane1;
@@ -37,18 +27,13 @@ flat in int cellId;
 uniform vec3 eyeMC;            // perspective: rays from eyeMC; else parallel along directionMC
 uniform vec3 directionMC;
 uniform mat3 modelToWorld;     // linear part of the volume's matrix (world lengths)
-uniform sampler3D volumeTable; // RGBA: premultiplied colour, opacity
-uniform sampler3D isoTable;    // RGBA of the isosurfaces crossed (depth 1)
-uniform vec2 scalarToTexture;  // u = s * x + y (node-centred)
-uniform vec2 lengthToTexture;  // w = l * x + y (3D tables)
-uniform float inverseMeanLength; // 1 / l_bar (2D table)
 uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this framebuffer
 uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
 uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
-uniform int numberOfShadedIsos;  // GUM_ISO 2, 3: how many (at least 1)
-uniform float shadedIsoValues[16]; // ascending
-uniform vec4 shadedIsoFront[16]; // colour for rays running up the scalar, opacity
-uniform vec4 shadedIsoBack[16];  // running down
+uniform int numberOfIsos;  // GUM_ISO 2, 3: how many (at least 1)
+uniform float isoValues[16]; // ascending
+uniform vec4 isoFront[16]; // colour for rays running up the scalar, opacity
+uniform vec4 isoBack[16];  // running down
 uniform vec4 lighting;           // ambient, diffuse, specular, specular power
 uniform samplerBuffer gradients; // 3 texels per cell: rows (A_r, b_r) of G(x) = A x + b
 uniform mat3 normalToWorld;      // inverse transpose of modelToWorld
@@ -101,20 +86,7 @@ void main()
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
   vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
-  vec4 color = vec4(0.0);
-#if GUM_VOLUME_MODE == 1
-  color = texture(volumeTable, vec3(uv, lw * lengthToTexture.x + lengthToTexture.y));
-#elif GUM_VOLUME_MODE == 2
-  {
-    vec4 c2 = texture(volumeTable, vec3(uv, 0.5));
-    float f = lw * inverseMeanLength;
-    if (f * c2.a > 1.0)
-    {
-      f = 1.0 / c2.a; // clamp: keeps colour / opacity, opacity 1
-    }
-    color = f * c2;
-  }
-#endif
+  vec4 color = gumVolumeSegment(uv, lw);
 #if GUM_ISO == 2 || GUM_ISO == 3
   {
     // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
@@ -127,14 +99,14 @@ void main()
     vec4 a2 = texelFetch(gradients, 3 * cellId + 2);
     vec3 view = normalize(modelToWorld * r);
 #endif
-    for (int k = 0; k < numberOfShadedIsos; ++k)
+    for (int k = 0; k < numberOfIsos; ++k)
     {
-      int i = ds > 0.0 ? k : numberOfShadedIsos - 1 - k;
-      float v = shadedIsoValues[i];
+      int i = ds > 0.0 ? k : numberOfIsos - 1 - k;
+      float v = isoValues[i];
       bool crossed = ds > 0.0 ? (v > sf && v <= sb) : (ds < 0.0 && v >= sb && v < sf);
       if (crossed)
       {
-        vec4 surface = ds > 0.0 ? shadedIsoFront[i] : shadedIsoBack[i];
+        vec4 surface = ds > 0.0 ? isoFront[i] : isoBack[i];
 #if GUM_ISO == 2
         vec3 q = p + ((v - sf) / ds) * l * r;
         vec3 g = normalToWorld * vec3(dot(a0.xyz, q) + a0.w, dot(a1.xyz, q) + a1.w,
@@ -154,8 +126,7 @@ void main()
 #elif GUM_ISO == 1
   {
     // the volume in front of the first isosurface (iso-stopped table), then the isosurfaces
-    vec4 iso = texture(isoTable, vec3(uv, 0.5));
-    color = color + (1.0 - color.a) * iso;
+    color = color + (1.0 - color.a) * gumIsoTableSegment(uv);
   }
 #endif
   gl_FragData[0] = color;
