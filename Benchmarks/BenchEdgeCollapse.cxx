@@ -29,9 +29,15 @@
 //   image_rms, image_max     error of an exactly pre-integrated rendering (gum::ReferenceRenderer
 //                    with gum::ExactSegmentShader, 160 x 160, real cells only) of the result
 //                    against the same rendering of the unsimplified mesh, in 1/255
-// Sizes: 10 k and 100 k cells; 1 M only when maxCells > 1 M (the default run stays short:
-// about 3 minutes on the shared 2-core machine).
-//   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000]
+// Methods: gum's greedy (exact priority-queue) order with the midpoint, best and optimal
+// placements, gum's multiple-choice selection (EdgeSelection::MultipleChoice, 8 candidates per
+// step, seed 1: "_mc") with the midpoint and optimal placements, and VTK's decimation.
+// Sizes: 10 k and 100 k cells, every method and reduction; with maxCells >= 1 M also the 1 M
+// trefoil, gum's midpoint and optimal placements in both selection modes at reductions 0.5 and
+// 0.9, one run each (the default run stays short: about 3-4 minutes on the shared machine).
+// A third argument runs only the methods whose label contains it (and the sizes of at least
+// 100 k cells when it is given), for quick comparisons.
+//   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000] [method-filter]
 #include "gum/Camera.h"
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
@@ -398,6 +404,7 @@ int main(int argc, char** argv)
 {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 1;
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
+  const std::string filter = argc > 3 ? argv[3] : "";
   std::printf("mesh,cells,method,target_reduction,real_cells,reduction,seconds,convexify_seconds,"
               "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
               "scalar_max,scalar_rms,outside,image_rms,image_max,cpu_seconds,setup_cpu_seconds,"
@@ -407,7 +414,9 @@ int main(int argc, char** argv)
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
     {
-      if (target > maxCells || (target >= 1000000LL && maxCells <= 1000000LL))
+      const bool large = target >= 1000000LL;
+      if (target > maxCells || (large && std::string(name) != "TrefoilTube") ||
+        (!filter.empty() && target < 100000LL))
       {
         continue;
       }
@@ -453,26 +462,53 @@ int main(int argc, char** argv)
       const gum::ExactSegmentShader shader(tf);
       const std::vector<float> reference = Render(original, camera, shader);
 
+      // gum's methods (placement, selection), then VTK's decimation (method kMethods - 1)
+      struct GumMethod
+      {
+        const char* label;
+        gum::VertexPlacement placement;
+        gum::EdgeSelection selection;
+        bool large; ///< also run on the 1 M mesh
+      };
+      const GumMethod gumMethods[] = {
+        { "gum_midpoint", gum::VertexPlacement::Midpoint, gum::EdgeSelection::Greedy, true },
+        { "gum_best", gum::VertexPlacement::Best, gum::EdgeSelection::Greedy, false },
+        { "gum_optimal", gum::VertexPlacement::Optimal, gum::EdgeSelection::Greedy, true },
+        { "gum_midpoint_mc", gum::VertexPlacement::Midpoint, gum::EdgeSelection::MultipleChoice,
+          true },
+        { "gum_optimal_mc", gum::VertexPlacement::Optimal, gum::EdgeSelection::MultipleChoice,
+          true },
+      };
+      const int kGum = int(sizeof(gumMethods) / sizeof(gumMethods[0]));
       for (double reduction : { 0.5, 0.75, 0.9 })
       {
-        for (int method = 0; method < 4; ++method)
+        if (large && reduction == 0.75)
         {
+          continue;
+        }
+        for (int method = 0; method <= kGum; ++method)
+        {
+          if ((large && (method == kGum || !gumMethods[method].large)) ||
+            (!filter.empty() &&
+              std::string(method < kGum ? gumMethods[method].label : "vtk_quadric_decimation")
+                  .find(filter) == std::string::npos))
+          {
+            continue;
+          }
           Mesh result;
           // whole call wall, cpu; gum: setup cpu, loop wall, loop cpu, queue cpu
           std::vector<double> times[6];
           long long collapses = 0;
           std::string label;
-          for (int r = 0; r < repeats; ++r)
+          for (int r = 0; r < (large ? 1 : repeats); ++r)
           {
-            if (method < 3)
+            if (method < kGum)
             {
-              const gum::VertexPlacement placements[3] = { gum::VertexPlacement::Midpoint,
-                gum::VertexPlacement::Best, gum::VertexPlacement::Optimal };
-              const char* labels[3] = { "gum_midpoint", "gum_best", "gum_optimal" };
-              label = labels[method];
+              label = gumMethods[method].label;
               gum::EdgeCollapseOptions o;
               o.targetFraction = 1.0 - reduction;
-              o.placement = placements[method];
+              o.placement = gumMethods[method].placement;
+              o.selection = gumMethods[method].selection;
               gum::TetMesh m = assembled.View();
               gum::EdgeCollapseResult er;
               const auto start = std::chrono::steady_clock::now();
@@ -509,7 +545,7 @@ int main(int argc, char** argv)
           const double seconds = Median(times[0]), cpuSeconds = Median(times[1]);
           const double setupCpu = Median(times[2]), loopWall = Median(times[3]),
                        loopCpu = Median(times[4]), queueCpu = Median(times[5]);
-          const bool isGum = method < 3;
+          const bool isGum = method < kGum;
           gum::Index real = 0;
           for (std::uint8_t f : result.imaginary)
           {
@@ -520,8 +556,8 @@ int main(int argc, char** argv)
           std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
                       "%.6f,%.6f,%lld,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f\n",
             name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
-            1.0 - double(real) / double(original.Cells()), seconds, method < 3 ? convexSeconds : 0.0,
-            collapses, method < 3 ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
+            1.0 - double(real) / double(original.Cells()), seconds, isGum ? convexSeconds : 0.0,
+            collapses, isGum ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
             q.selfIntersections, q.hausdorff, q.boundaryRms, q.scalarMax, q.scalarRms, q.outside,
             q.imageRms, q.imageMax, cpuSeconds, isGum ? setupCpu : 0.0, isGum ? loopWall : 0.0,
             isGum ? loopCpu : 0.0, isGum ? queueCpu : 0.0,

@@ -143,6 +143,38 @@
         of the three, or the minimum of the edge's quadric of boundary planes and scalar error
         (falling back to the other three). Hull vertices never move.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EdgeSelection" command="SetEdgeSelection"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Greedy (exact order)"/>
+          <Entry value="1" text="Multiple choice (fast)"/>
+        </EnumerationDomain>
+        <Documentation>How the next edge is chosen. Greedy: always the cheapest edge of the
+        whole mesh (a priority queue). Multiple choice (Wu and Kobbelt 2002): each step draws a
+        few random edges and collapses the cheapest valid one below a rising cost threshold;
+        faster per collapse, at some extra error; the same seed always gives the same mesh.
+        Every validity test and error bound applies in both.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CandidatesPerStep" command="SetCandidatesPerStep"
+                         number_of_elements="1" default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="EdgeSelection" value="1"/>
+        </Hints>
+        <Documentation>Multiple choice: random edges drawn per step (default 8).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed" command="SetRandomSeed"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="EdgeSelection" value="1"/>
+        </Hints>
+        <Documentation>Multiple choice: seed of the random draws (default 1).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle"
                             number_of_elements="1" default_values="60">
         <DoubleRangeDomain name="range" min="0" max="180"/>

@@ -47,6 +47,9 @@ void gumEdgeCollapse::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumBoundaryError: " << this->MaximumBoundaryError << "\n";
   os << indent << "ScalarWeight: " << this->ScalarWeight << "\n";
   os << indent << "VertexPlacement: " << this->VertexPlacement << "\n";
+  os << indent << "EdgeSelection: " << this->EdgeSelection << "\n";
+  os << indent << "CandidatesPerStep: " << this->CandidatesPerStep << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "InsertHullCells: " << this->InsertHullCells << "\n";
   os << indent << "LoopGuard: " << this->LoopGuard << "\n";
   os << indent << "NoNewConnections: " << this->NoNewConnections << "\n";
@@ -116,6 +119,10 @@ int gumEdgeCollapse::RequestData(
   const gum::VertexPlacement placements[4] = { gum::VertexPlacement::Midpoint,
     gum::VertexPlacement::Endpoint, gum::VertexPlacement::Best, gum::VertexPlacement::Optimal };
   options.placement = placements[this->VertexPlacement];
+  options.selection = this->EdgeSelection == MULTIPLE_CHOICE ? gum::EdgeSelection::MultipleChoice
+                                                            : gum::EdgeSelection::Greedy;
+  options.candidatesPerStep = this->CandidatesPerStep;
+  options.seed = std::uint64_t(this->RandomSeed);
   options.insertHullCells = this->InsertHullCells;
   options.loopGuard = this->LoopGuard;
   options.topologyTests = (this->NoNewConnections ? gum::NoNewConnections : 0u) |
@@ -191,6 +198,7 @@ int gumEdgeCollapse::RequestData(
   gumSetFieldValue(fd, "gumRejectedFeature", result.rejectedFeature);
   gumSetFieldValue(fd, "gumRejectedFoldOver", result.rejectedFoldOver);
   gumSetFieldValue(fd, "gumNumberOfFeatureEdges", result.featureEdges);
+  gumSetFieldValue(fd, "gumNumberOfMultipleChoiceCollapses", result.multipleChoiceCollapses);
   if (!result.boundaryDefects.empty())
   {
     vtkWarningMacro("the real boundary is not a 2-manifold (" << result.boundaryDefects

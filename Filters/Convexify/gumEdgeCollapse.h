@@ -20,7 +20,8 @@
  * vertex, which keeps its hull faces through new imaginary cells), the F7 loop guard and the
  * selected topology tests pass, feature edges of the real boundary are kept and no boundary face
  * folds over (FeatureAngle, FoldOverAngle), and the error bounds hold. Edges are taken cheapest first
- * (quadric distance to the original boundary planes + ScalarWeight x scalar change).
+ * (quadric distance to the original boundary planes + ScalarWeight x scalar change), exactly
+ * (EdgeSelection GREEDY) or by multiple-choice sampling (MULTIPLE_CHOICE, faster).
  * @sa gum::SimplifyByEdgeCollapse, gumConvexify
  */
 #ifndef gumEdgeCollapse_h
@@ -90,6 +91,33 @@ public:
   /// Where the merged vertex goes (F11); default MIDPOINT.
   vtkSetClampMacro(VertexPlacement, int, MIDPOINT, OPTIMAL);
   vtkGetMacro(VertexPlacement, int);
+  ///@}
+
+  /// How the next edge to collapse is chosen (EdgeSelection).
+  enum EdgeSelections
+  {
+    GREEDY = 0,         ///< every edge in a priority queue by cost: the exact greedy order
+    MULTIPLE_CHOICE = 1 ///< best of a few random edges per step below a rising cost threshold
+  };
+
+  ///@{
+  /**
+   * Edge selection: GREEDY (default) takes the globally cheapest edge every time (a priority
+   * queue, re-costed after every collapse); MULTIPLE_CHOICE (Wu & Kobbelt 2002) draws
+   * CandidatesPerStep random edges per step from a generator seeded with RandomSeed and
+   * collapses the cheapest valid one that is no dearer than a cost threshold, which starts at 0
+   * and rises when the draws find nothing below it. Every validity test and bound is the same;
+   * the fast mode is quicker per collapse at some extra error (see the edge-collapse
+   * documentation), and the same seed always gives the same mesh.
+   */
+  vtkSetClampMacro(EdgeSelection, int, GREEDY, MULTIPLE_CHOICE);
+  vtkGetMacro(EdgeSelection, int);
+  /// MULTIPLE_CHOICE: random edges drawn per step, [1, 64]. Default 8.
+  vtkSetClampMacro(CandidatesPerStep, int, 1, 64);
+  vtkGetMacro(CandidatesPerStep, int);
+  /// MULTIPLE_CHOICE: seed of the random generator, >= 0. Default 1.
+  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(RandomSeed, int);
   ///@}
 
   ///@{
@@ -167,6 +195,9 @@ private:
   double MaximumBoundaryError = -1.0;
   double ScalarWeight = 1.0;
   int VertexPlacement = MIDPOINT;
+  int EdgeSelection = GREEDY;
+  int CandidatesPerStep = 8;
+  int RandomSeed = 1;
   bool InsertHullCells = true;
   bool LoopGuard = true;
   bool NoNewConnections = true;

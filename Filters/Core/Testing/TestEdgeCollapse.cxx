@@ -613,18 +613,14 @@ TEST(EdgeCollapse, FoldOverTestRefusesTurningFaces)
     << "the strict test keeps the boundary closer to the original";
 }
 
-TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
+/// Recomputes the feature edges of the result's real boundary (independently, from its
+/// geometry) and compares them with the input's: no corner moved (the guarantee) and, unless
+/// `allowNew`, none appeared and every feature vertex of the result was one before. (New ones
+/// are not excluded by the tests: the fold-over angle bounds how far a face turns, not the
+/// dihedral angles it makes; in the greedy order the heat sink gets none.)
+void CheckFeatureCorners(const Fixture& f, const EdgeCollapseResult& r, bool allowNew = false)
 {
-  // the heat sink simplified to 15 %: recompute the feature edges of the result's real boundary
-  // (independently, from its geometry) and compare with the input's
-  const Fixture f = HeatSink();
-  EdgeCollapseOptions o;
-  o.targetFraction = 0.15;
-  o.placement = VertexPlacement::Best;
-  const Simplified s = Simplify(f, o);
-  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
-  EXPECT_GT(s.result.rejectedFeature, 0);
-  CheckSimplified(f, s.result);
+  SCOPED_TRACE("feature corners and lines");
   auto corners = [](const std::vector<double>& xyz, const std::vector<std::array<Index, 3>>& faces,
                    std::set<std::tuple<double, double, double>>& featurePoints) {
     // outward orientation is not needed for dihedral angles of a closed surface: orient each
@@ -651,17 +647,49 @@ TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
     }
     return result;
   };
-  TetMesh in = f.convex.View(), out = View(s.result);
+  TetMesh in = f.convex.View(), out = View(r);
   std::set<std::tuple<double, double, double>> featureIn, featureOut;
   const auto cornersIn = corners(f.convex.points, OutwardRealBoundary(in, f.convex.imaginary), featureIn);
-  const auto cornersOut =
-    corners(s.result.points, OutwardRealBoundary(out, s.result.imaginary), featureOut);
+  const auto cornersOut = corners(r.points, OutwardRealBoundary(out, r.imaginary), featureOut);
   EXPECT_GT(cornersIn.size(), 8u);
-  EXPECT_EQ(cornersOut, cornersIn) << "no corner moved, none appeared";
+  for (const auto& x : cornersIn)
+  {
+    EXPECT_TRUE(cornersOut.count(x)) << "corner (" << std::get<0>(x) << ", " << std::get<1>(x)
+                                     << ", " << std::get<2>(x) << ") moved or is no corner";
+  }
+  for (const auto& x : cornersOut)
+  {
+    if (allowNew)
+    {
+      break;
+    }
+    EXPECT_TRUE(cornersIn.count(x)) << "a new corner at (" << std::get<0>(x) << ", "
+                                    << std::get<1>(x) << ", " << std::get<2>(x) << ")";
+  }
   for (const auto& x : featureOut)
   {
-    EXPECT_TRUE(featureIn.count(x)) << "a feature vertex of the result that was none before";
+    if (allowNew)
+    {
+      break;
+    }
+    EXPECT_TRUE(featureIn.count(x)) << "a feature vertex of the result that was none before: ("
+                                    << std::get<0>(x) << ", " << std::get<1>(x) << ", "
+                                    << std::get<2>(x) << ")";
   }
+}
+
+TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
+{
+  // the heat sink simplified to 15 %
+  const Fixture f = HeatSink();
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.15;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.rejectedFeature, 0);
+  CheckSimplified(f, s.result);
+  CheckFeatureCorners(f, s.result);
 }
 
 TEST(EdgeCollapse, TetrahedralizedCurvilinearGrid)
@@ -841,6 +869,230 @@ TEST(EdgeCollapseBadInput, AbortStopsQuickly)
   EdgeCollapseOptions o;
   o.targetFraction = 0.1;
   const Simplified s = Simplify(f, o, &stop);
+  EXPECT_EQ(s.status.code, Status::Code::Aborted);
+  EXPECT_EQ(s.result.NumberOfCells(), 0);
+  EXPECT_LT(s.seconds, 10.0);
+}
+
+// ---- multiple-choice selection (EdgeSelection::MultipleChoice) ------------------------------
+// The fast mode changes only which edge is tried next; every test of a collapse is the same.
+// So its results go through the same independent checks as the greedy mode's, on the same
+// meshes, and it must be reproducible: a seed always gives the same mesh.
+
+EdgeCollapseOptions MultipleChoice(std::uint64_t seed = 1)
+{
+  EdgeCollapseOptions o;
+  o.selection = EdgeSelection::MultipleChoice;
+  o.seed = seed;
+  return o;
+}
+
+TEST(EdgeCollapseMultipleChoice, TrefoilHalvedValidAndReproducible)
+{
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o = MultipleChoice();
+  o.targetFraction = 0.5;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.IsOk()) << s.status.message;
+  EXPECT_LE(s.result.NumberOfRealCells(), Index(std::ceil(0.5 * double(s.result.inputRealCells))))
+    << "the target is reached";
+  // the random steps did the work (a greedy finish only follows a stall)
+  EXPECT_EQ(s.result.multipleChoiceCollapses, s.result.collapses);
+  EXPECT_GE(s.result.multipleChoiceSteps, s.result.collapses);
+  EXPECT_GT(s.result.thresholdRaises, 0) << "the cost threshold rose from 0";
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1)
+    << "F8/F9 keep the knot in one piece";
+  // the threshold orders the collapses by cost bands: the first tenth's dearest collapse is
+  // cheaper than the last tenth's
+  double early = 0.0, late = 0.0;
+  const std::size_t tenth = s.result.steps.size() / 10;
+  for (std::size_t k = 0; k < tenth; ++k)
+  {
+    early = std::max(early, s.result.steps[k].cost);
+    late = std::max(late, s.result.steps[s.result.steps.size() - 1 - k].cost);
+  }
+  EXPECT_LT(early, late) << "cheap collapses first";
+  // reproducible: the same seed gives the same mesh and steps; another seed another mesh
+  const Simplified again = Simplify(f, o);
+  EXPECT_EQ(again.result.points, s.result.points);
+  EXPECT_EQ(again.result.tets, s.result.tets);
+  ASSERT_EQ(again.result.steps.size(), s.result.steps.size());
+  for (std::size_t k = 0; k < s.result.steps.size(); ++k)
+  {
+    ASSERT_EQ(again.result.steps[k].kept, s.result.steps[k].kept) << "step " << k;
+    ASSERT_EQ(again.result.steps[k].removed, s.result.steps[k].removed) << "step " << k;
+  }
+  o.seed = 2;
+  const Simplified other = Simplify(f, o);
+  ASSERT_TRUE(other.status.IsOk()) << other.status.message;
+  EXPECT_NE(other.result.tets, s.result.tets) << "the seed decides the draws";
+  CheckSimplified(f, other.result);
+  // the combinatorial conformity check never disagrees with the inversion test here either
+  o.seed = 1;
+  o.verifyConformity = true;
+  const Simplified verified = Simplify(f, o);
+  EXPECT_EQ(verified.result.rejectedConformity, 0);
+  EXPECT_EQ(verified.result.tets, s.result.tets);
+}
+
+TEST(EdgeCollapseMultipleChoice, HeatSinkKeepsFeaturesAndTheFlatSidesFirst)
+{
+  // as HeatSinkWithCavity: 40 % of the heat sink's cells go by collapses that cost only rounding.
+  // The threshold starts at 0 and rises only when the draws find nothing below it, so the fast
+  // mode also takes them first and the boundary stays put
+  const Fixture f = HeatSink();
+  EdgeCollapseOptions o = MultipleChoice();
+  o.targetFraction = 0.4;
+  o.placement = VertexPlacement::Best;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.IsOk()) << s.status.message;
+  EXPECT_LE(s.result.NumberOfRealCells(), Index(std::ceil(0.4 * 2870)));
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealComponents(s.result.points, s.result.tets, s.result.imaginary), 1);
+  EXPECT_LT(s.result.maxBoundaryError, 1e-6);
+  CheckFeatureCorners(f, s.result);
+  // on to 15 % (as FeatureCornersStayAndFeatureEdgesStayOnTheirLines): every corner stays; in
+  // this order a few collapses fold faces of the sides by more than the feature angle (within
+  // the fold-over angle), so new feature vertices appear, which the greedy order avoids here
+  o.targetFraction = 0.15;
+  const Simplified deep = Simplify(f, o);
+  ASSERT_TRUE(deep.status.HasResult()) << deep.status.message;
+  EXPECT_GT(deep.result.rejectedFeature, 0);
+  CheckSimplified(f, deep.result);
+  CheckFeatureCorners(f, deep.result, true);
+}
+
+TEST(EdgeCollapseMultipleChoice, BoundsHoldAndTheGreedyFinishReachesThem)
+{
+  // a scalar bound: the random steps stall when most draws break it; the greedy passes finish
+  // the run, so it stops where no collapse passes any more, as in the greedy mode
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o = MultipleChoice();
+  o.targetFraction = 0.1;
+  o.maxScalarError = 0.05;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_EQ(s.status.code, Status::Code::Warning) << "the bound, not the target, stopped it";
+  EXPECT_GT(s.result.rejectedError, 0);
+  EXPECT_GT(s.result.multipleChoiceCollapses, 50);
+  EXPECT_LT(s.result.multipleChoiceCollapses, s.result.collapses) << "greedy passes finished";
+  CheckSimplified(f, s.result);
+  const double measured = MeasuredScalarError(f, s.result);
+  EXPECT_LE(measured, 0.05 + 1e-9);
+  EXPECT_NEAR(s.result.maxScalarError, measured, 1e-9);
+  // a boundary bound of 0 on the heat sink: the real region stays exactly, and the run gets as
+  // far as the greedy one (below a quarter of the cells)
+  const Fixture h = HeatSink();
+  const double before = RealVolume(h.convex.points, h.convex.tets, h.convex.imaginary);
+  EdgeCollapseOptions z = MultipleChoice();
+  z.targetCells = 0;
+  z.maxBoundaryError = 0.0;
+  z.placement = VertexPlacement::Best;
+  const Simplified zero = Simplify(h, z);
+  ASSERT_TRUE(zero.status.HasResult()) << zero.status.message;
+  EXPECT_EQ(zero.status.code, Status::Code::Warning);
+  EXPECT_LT(zero.result.NumberOfRealCells(), zero.result.inputRealCells / 4);
+  EXPECT_EQ(zero.result.maxBoundaryError, 0.0);
+  EXPECT_NEAR(RealVolume(zero.result.points, zero.result.tets, zero.result.imaginary), before,
+    1e-12 * before);
+  CheckSimplified(h, zero.result);
+}
+
+TEST(EdgeCollapseMultipleChoice, HullTopologyAndTargetCount)
+{
+  // F6 cones and the F7 guard
+  const Fixture f = Trefoil();
+  EdgeCollapseOptions o = MultipleChoice();
+  o.targetFraction = 0.3;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.IsOk()) << s.status.message;
+  EXPECT_GT(s.result.hullCellsInserted, 0);
+  EXPECT_GT(s.result.rejectedLoopGuard, 0);
+  CheckSimplified(f, s.result);
+  // a target count with the optimal placement
+  o.targetFraction = 0.5;
+  o.targetCells = 1000;
+  o.placement = VertexPlacement::Optimal;
+  const Simplified count = Simplify(f, o);
+  ASSERT_TRUE(count.status.IsOk()) << count.status.message;
+  EXPECT_LE(count.result.NumberOfRealCells(), 1000);
+  EXPECT_GT(count.result.NumberOfRealCells(), 990) << "collapses remove a few cells each";
+  CheckSimplified(f, count.result);
+  // F8/F9 keep two blocks apart (as TopologyTestsKeepComponentsApart)
+  TetMeshData d = test::Block(4, 4, 3);
+  const Index first = d.NumberOfPoints();
+  TetMeshData b = test::Block(4, 4, 3);
+  for (std::size_t k = 0; k < b.points.size(); k += 3)
+  {
+    b.points[k] += 3.5;
+  }
+  for (std::int64_t v : b.tets)
+  {
+    d.tets.push_back(v + first);
+  }
+  d.points.insert(d.points.end(), b.points.begin(), b.points.end());
+  d.scalars.insert(d.scalars.end(), b.scalars.begin(), b.scalars.end());
+  const Fixture blocks = Convexified(d);
+  EdgeCollapseOptions t = MultipleChoice();
+  t.targetFraction = 0.02;
+  t.placement = VertexPlacement::Best;
+  t.featureAngleDegrees = 180.0;
+  const Simplified apart = Simplify(blocks, t);
+  ASSERT_TRUE(apart.status.HasResult()) << apart.status.message;
+  EXPECT_GT(apart.result.rejectedTopology, 0);
+  CheckSimplified(blocks, apart.result);
+  EXPECT_EQ(RealVertexComponents(apart.result), 2) << "F8/F9 keep the two blocks apart";
+  t.topologyTests = 0;
+  const Simplified joined = Simplify(blocks, t);
+  ASSERT_TRUE(joined.status.HasResult()) << joined.status.message;
+  CheckSimplified(blocks, joined.result);
+  EXPECT_EQ(RealVertexComponents(joined.result), 1) << "without them the blocks are joined";
+}
+
+TEST(EdgeCollapseMultipleChoice, CurvilinearGridWithScalarBound)
+{
+  TetMeshData d = test::QuarterAnnulus(8, 24, 4);
+  for (double& value : d.scalars)
+  {
+    value *= value;
+  }
+  const Fixture f = Convexified(d);
+  EdgeCollapseOptions o = MultipleChoice(7);
+  o.targetFraction = 0.3;
+  o.placement = VertexPlacement::Optimal;
+  o.maxScalarError = 0.05;
+  const Simplified s = Simplify(f, o);
+  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.collapses, 300);
+  CheckSimplified(f, s.result);
+  const double measured = MeasuredScalarError(f, s.result);
+  EXPECT_LE(measured, 0.05 + 1e-9);
+  EXPECT_NEAR(s.result.maxScalarError, measured, 1e-9);
+}
+
+TEST(EdgeCollapseMultipleChoiceBadInput, OptionsAndAbort)
+{
+  const Fixture f = Trefoil(1000);
+  EdgeCollapseOptions o = MultipleChoice();
+  o.candidatesPerStep = 0;
+  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
+  o.candidatesPerStep = 65;
+  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
+  o.candidatesPerStep = 64;
+  EXPECT_TRUE(Simplify(f, o).status.HasResult()) << "64 is allowed";
+  o.candidatesPerStep = 8;
+  o.stallSteps = 0;
+  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
+  class Stop : public ProgressVisitor
+  {
+  public:
+    bool Progress(double fraction) override { return fraction < 0.2; }
+  } stop;
+  const Fixture big = Trefoil(20000);
+  EdgeCollapseOptions a = MultipleChoice();
+  a.targetFraction = 0.1;
+  const Simplified s = Simplify(big, a, &stop);
   EXPECT_EQ(s.status.code, Status::Code::Aborted);
   EXPECT_EQ(s.result.NumberOfCells(), 0);
   EXPECT_LT(s.seconds, 10.0);

@@ -19,6 +19,14 @@
 #include <tuple>
 #include <utility>
 
+// (the candidate loop is hot in both the re-queueing and the multiple-choice draws: inlined
+// into each, as it was into the one caller it once had)
+#if defined(__GNUC__)
+#define GUM_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define GUM_ALWAYS_INLINE inline
+#endif
+
 namespace gum
 {
 namespace
@@ -399,11 +407,11 @@ private:
   double ScalarAfter(const Candidate& cand) const;
   /// Calls sink(candidate) for each way to collapse (a, b) that the placement allows.
   template <class Sink>
-  void ForEachCandidate(Index a, Index b, Sink&& sink) const;
+  GUM_ALWAYS_INLINE void ForEachCandidate(Index a, Index b, Sink&& sink) const;
   /// The candidates of (a, b), cheapest first.
   void Candidates(Index a, Index b, std::vector<Candidate>& list) const;
   /// The cost of the cheapest candidate of (a, b); false when there is none.
-  bool CheapestCost(Index a, Index b, double& cost) const;
+  GUM_ALWAYS_INLINE bool CheapestCost(Index a, Index b, double& cost) const;
   /// The minimum of the edge's combined quadric (kept vertex `k`, other vertex `r`), or false
   /// when it is not well defined or lies farther than the edge's length from its midpoint.
   bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
@@ -420,6 +428,32 @@ private:
   void Commit(const Candidate& cand);
   /// Queues the edges of v (only those to higher ids when `higherOnly`).
   void PushEdges(Index v, bool higherOnly = false);
+  /// MultipleChoice: random steps until the target, a stall or the collapse bound; false when
+  /// the progress visitor asked to stop.
+  bool RunMultipleChoice(Index target, Index toRemove, Index maxCollapses, bool& looping,
+    ProgressVisitor* progress);
+  /// The next number of the seeded generator (splitmix64).
+  std::uint64_t Random()
+  {
+    std::uint64_t z = (this->RandomState += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  void AliveAdd(Index c)
+  {
+    this->AlivePosition[std::size_t(c)] = Index(this->AliveCells.size());
+    this->AliveCells.push_back(c);
+  }
+  void AliveRemove(Index c)
+  {
+    const Index at = this->AlivePosition[std::size_t(c)];
+    const Index last = this->AliveCells.back();
+    this->AliveCells[std::size_t(at)] = last;
+    this->AlivePosition[std::size_t(last)] = at;
+    this->AliveCells.pop_back();
+    this->AlivePosition[std::size_t(c)] = -1;
+  }
 
   const EdgeCollapseOptions& Options;
   EdgeCollapseResult& Out;
@@ -459,6 +493,12 @@ private:
   std::vector<FoldFace> FoldFaces;
 
   EdgeQueue Queue;
+  /// false in the random phase of MultipleChoice: no queue, nothing re-queued
+  bool Greedy = true;
+  /// MultipleChoice: the live cells (for drawing) and each cell's place among them (-1: dead)
+  bool TrackAlive = false;
+  std::vector<Index> AliveCells, AlivePosition;
+  std::uint64_t RandomState = 0;
   Index RealCells = 0;
   double Diagonal = 1.0;
   double ScalarRange = 1.0;
@@ -584,7 +624,7 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
 }
 
 template <class Sink>
-void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
+GUM_ALWAYS_INLINE void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
 {
   const bool ha = this->OnHull[std::size_t(a)] != 0, hb = this->OnHull[std::size_t(b)] != 0;
   const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
@@ -684,7 +724,7 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
   }
 }
 
-bool Simplifier::CheapestCost(Index a, Index b, double& cost) const
+GUM_ALWAYS_INLINE bool Simplifier::CheapestCost(Index a, Index b, double& cost) const
 {
   bool any = false;
   cost = HUGE_VAL;
@@ -1200,10 +1240,14 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
     }
     if (cand.cost > queuedCost + tolerance)
     {
-      // valid, but dearer than its queue position: let it wait for its turn
+      // valid, but dearer than its queue position: let it wait for its turn (multiple
+      // choice: the next candidate drawn is cheaper, it goes first)
       ++this->Out.requeued;
-      this->Queue.Push({ cand.cost, std::min(a, b), std::max(a, b),
-        this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
+      if (this->Greedy)
+      {
+        this->Queue.Push({ cand.cost, std::min(a, b), std::max(a, b),
+          this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
+      }
       return false;
     }
     if (!topologyChecked && !this->PlainStar)
@@ -1281,6 +1325,10 @@ void Simplifier::Commit(const Candidate& cand)
   for (Index c : this->EdgeCells)
   {
     this->CellAlive[std::size_t(c)] = 0;
+    if (this->TrackAlive)
+    {
+      this->AliveRemove(c);
+    }
     if (!this->CellImaginary[std::size_t(c)])
     {
       --this->RealCells;
@@ -1304,6 +1352,11 @@ void Simplifier::Commit(const Candidate& cand)
       if (this->TrackScalarError)
       {
         this->Contained.emplace_back();
+      }
+      if (this->TrackAlive)
+      {
+        this->AlivePosition.push_back(-1);
+        this->AliveAdd(id);
       }
       ++this->Out.hullCellsInserted;
     }
@@ -1343,11 +1396,130 @@ void Simplifier::Commit(const Candidate& cand)
   ++this->Stamps[std::size_t(removed)];
   ++this->Out.collapses;
   this->Out.steps.push_back({ this->RealCells, cand.cost, cand.geometric, kept, removed });
+  if (!this->Greedy)
+  {
+    return; // no queue to update
+  }
   this->PushEdges(kept);
   if (cand.coneHull)
   {
     this->PushEdges(removed);
   }
+}
+
+bool Simplifier::RunMultipleChoice(
+  Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress)
+{
+  // the six edges of a cell, as local vertex pairs
+  static constexpr int EdgeEnds[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 },
+    { 2, 3 } };
+  struct Pick
+  {
+    double cost;
+    Index a, b;
+  };
+  const int k = this->Options.candidatesPerStep;
+  std::vector<Pick> picks;
+  picks.reserve(std::size_t(k));
+  this->Greedy = false;
+  this->TrackAlive = true;
+  this->RandomState = this->Options.seed;
+  this->AliveCells.clear();
+  this->AlivePosition.assign(this->Cells.size(), -1);
+  for (std::size_t c = 0; c < this->Cells.size(); ++c)
+  {
+    if (this->CellAlive[c])
+    {
+      this->AliveAdd(Index(c));
+    }
+  }
+  // the threshold: only edges no dearer than it are taken; it rises (at least doubling) when
+  // kRaiseAfter steps in a row collapse nothing and a dearer edge was drawn, so the collapses
+  // follow the greedy order in coarse cost bands
+  constexpr int kRaiseAfter = 8;
+  double threshold = 0.0, dearest = HUGE_VAL; // dearest: the cheapest drawn above the threshold
+  int failed = 0, sinceRaise = 0;
+  bool go = true;
+  while (this->RealCells > target && failed < this->Options.stallSteps && !this->AliveCells.empty())
+  {
+    if (this->Out.collapses >= maxCollapses)
+    {
+      looping = true;
+      break;
+    }
+    ++this->Out.multipleChoiceSteps;
+    // draw k edges (a random live cell, a random edge of it), cost them, cheapest first
+    picks.clear();
+    const std::uint64_t alive = this->AliveCells.size();
+    for (int d = 0; d < k; ++d)
+    {
+      const std::uint64_t r = this->Random();
+      const Cell& cell = this->Cells[std::size_t(this->AliveCells[std::size_t(r % alive)])];
+      const int* ends = EdgeEnds[(r >> 40) % 6];
+      const Index u = cell[std::size_t(ends[0])], v = cell[std::size_t(ends[1])];
+      const Index a = std::min(u, v), b = std::max(u, v);
+      bool seen = false;
+      for (const Pick& p : picks)
+      {
+        seen = seen || (p.a == a && p.b == b);
+      }
+      double cost;
+      if (seen || !this->CheapestCost(a, b, cost))
+      {
+        continue;
+      }
+      // (an insertion into the sorted list: stable, k is small)
+      std::size_t at = picks.size();
+      picks.push_back({ cost, a, b });
+      for (; at > 0 && picks[at - 1].cost > cost; --at)
+      {
+        picks[at] = picks[at - 1];
+      }
+      picks[at] = { cost, a, b };
+    }
+    // the cheapest valid below the threshold: each edge is taken at a placement no dearer than
+    // the next edge drawn
+    bool collapsed = false;
+    for (std::size_t i = 0; i < picks.size() && !collapsed; ++i)
+    {
+      if (picks[i].cost > threshold)
+      {
+        dearest = std::min(dearest, picks[i].cost);
+        break;
+      }
+      const double limit =
+        std::min(threshold, i + 1 < picks.size() ? picks[i + 1].cost : HUGE_VAL);
+      collapsed = this->Try(picks[i].a, picks[i].b, limit);
+    }
+    if (!collapsed)
+    {
+      ++failed;
+      if (++sinceRaise >= kRaiseAfter && dearest < HUGE_VAL)
+      {
+        threshold = std::max(2.0 * threshold, dearest);
+        dearest = HUGE_VAL;
+        sinceRaise = 0;
+        failed = 0;
+        ++this->Out.thresholdRaises;
+      }
+      continue;
+    }
+    failed = 0;
+    sinceRaise = 0;
+    ++this->Out.multipleChoiceCollapses;
+    if ((this->Out.collapses % 1024) == 0)
+    {
+      const double done = double(this->Out.inputRealCells - this->RealCells) / double(toRemove);
+      if (!Report(progress, 0.1 + 0.8 * std::min(1.0, done)))
+      {
+        go = false;
+        break;
+      }
+    }
+  }
+  this->Greedy = true;
+  this->TrackAlive = false;
+  return go;
 }
 
 void Simplifier::PushEdges(Index v, bool higherOnly)
@@ -1417,6 +1589,11 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     !(this->Options.scalarWeight >= 0.0))
   {
     return Status::Error("error bounds and weights must be >= 0");
+  }
+  if (this->Options.candidatesPerStep < 1 || this->Options.candidatesPerStep > 64 ||
+    this->Options.stallSteps < 1)
+  {
+    return Status::Error("the candidates per step must lie in [1, 64] and the stall steps be >= 1");
   }
   if (this->Options.targetCells < -1)
   {
@@ -1678,6 +1855,12 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   // (far above what a run with the guard needs) ends such a loop
   const Index maxCollapses = 4 * (np + n);
   bool looping = false;
+  if (this->Options.selection == EdgeSelection::MultipleChoice &&
+    !this->RunMultipleChoice(target, toRemove, maxCollapses, looping, progress))
+  {
+    return Status::Aborted();
+  }
+  // (multiple choice: greedy passes finish what the random steps left)
   for (int pass = 0; pass < 4 && this->RealCells > target && !looping; ++pass)
   {
     const Index before = this->Out.collapses;

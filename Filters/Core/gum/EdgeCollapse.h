@@ -92,6 +92,21 @@ enum class VertexPlacement
   Optimal   ///< the minimum of the edge's quadric (boundary planes + scalar field), else Best
 };
 
+/// How the next edge to collapse is chosen.
+enum class EdgeSelection
+{
+  /// A priority queue of every edge by cost (exact greedy order; the default). Every collapse
+  /// re-costs and re-queues the merged vertex's edges.
+  Greedy,
+  /// Multiple-choice selection (Wu & Kobbelt 2002): each step draws candidatesPerStep random
+  /// edges (a random live cell, a random edge of it; a seeded generator, so a seed always gives
+  /// the same mesh), costs them and collapses the cheapest valid one. No queue, no re-queueing;
+  /// every validity test and bound of the greedy mode applies unchanged. When steps keep
+  /// failing (stallSteps in a row) the run finishes with greedy passes, so the target is
+  /// reached wherever the greedy mode reaches it from that mesh.
+  MultipleChoice
+};
+
 /// Type-based topology tests of §4.2.4 (bit flags).
 enum TopologyTest : unsigned
 {
@@ -136,6 +151,16 @@ struct EdgeCollapseOptions
   /// The renaming leaves the boundary of the region unchanged, so with test 1 this holds anyway;
   /// the check is a safeguard for debugging. Default off (it costs about a quarter of the time).
   bool verifyConformity = false;
+  /// Edge selection (default Greedy: the exact priority-queue order).
+  EdgeSelection selection = EdgeSelection::Greedy;
+  /// MultipleChoice: random edges drawn per step, in [1, 64]. Default 8.
+  int candidatesPerStep = 8;
+  /// MultipleChoice: seed of the random generator (splitmix64; the same seed gives the same
+  /// result on every platform). Default 1.
+  std::uint64_t seed = 1;
+  /// MultipleChoice: this many steps in a row without a collapse end the random phase and the
+  /// rest runs greedily, >= 1. Default 64.
+  int stallSteps = 64;
 };
 
 struct EdgeCollapseStep
@@ -170,7 +195,13 @@ struct EdgeCollapseResult
   Index rejectedTopology = 0;       ///< F8-F10
   Index rejectedFeature = 0;        ///< would move a feature vertex off its feature line
   Index rejectedFoldOver = 0;       ///< a real boundary face would turn too far
-  Index requeued = 0;               ///< valid, but dearer than queued: re-queued at its cost
+  /// valid, but dearer than its queue position (greedy: re-queued at its cost) or than the
+  /// next candidate drawn (multiple choice: passed over)
+  Index requeued = 0;
+  /// MultipleChoice: steps drawn, and the collapses they made (the rest: greedy finish)
+  Index multipleChoiceSteps = 0;
+  Index multipleChoiceCollapses = 0;
+  Index thresholdRaises = 0; ///< MultipleChoice: how often the cost threshold rose
   Index featureEdges = 0;           ///< feature edges of the input's real boundary
   Index boundaryFaces = 0;          ///< real boundary faces of the input
   std::string boundaryDefects;      ///< non-manifold places of the real boundary (empty: none)

@@ -399,6 +399,34 @@ class TestEdgeCollapse(unittest.TestCase):
         self.assertLess(time.time() - start, 10)
         self.assertEqual(g.GetOutput().GetNumberOfCells(), 0)
 
+    def test_multiple_choice_selection(self):
+        # the fast mode: same validity (convex, no inverted cell, the hull's volume), the target
+        # reached, reproducible with its seed, and a different mesh from the greedy order
+        grid = self.convexified(gum.gumMeshSource.TREFOIL_TUBE)
+        real_in = sum(1 for t in range(grid.GetNumberOfCells())
+                      if not grid.GetCellData().GetArray("Imaginary").GetValue(t))
+        self.assertEqual(gum.gumEdgeCollapse().GetEdgeSelection(), gum.gumEdgeCollapse.GREEDY)
+        runs = []
+        for seed in (1, 1, 2):
+            f, out, errors, _, _ = run_filter(
+                gum.gumEdgeCollapse, grid, EdgeSelection=gum.gumEdgeCollapse.MULTIPLE_CHOICE,
+                RandomSeed=seed, CandidatesPerStep=8)
+            self.assertEqual(errors, [])
+            self.assertLessEqual(f.GetNumberOfRealCells(), (real_in + 1) // 2)
+            self.assertEqual(field(out, "gumNumberOfMultipleChoiceCollapses"),
+                             f.GetNumberOfCollapses(), "the random steps did all the work")
+            self.assertTrue(all(v > 0 for v in volumes(out)), "no inverted cell")
+            self.assertAlmostEqual(sum(volumes(out)), sum(volumes(grid)),
+                                   delta=1e-9 * sum(volumes(grid)))
+            pts = out.GetPoints()
+            runs.append([pts.GetPoint(k) for k in range(pts.GetNumberOfPoints())])
+        self.assertEqual(runs[0], runs[1], "the same seed gives the same mesh")
+        self.assertNotEqual(runs[0], runs[2], "another seed another mesh")
+        g, greedy, _, _, _ = run_filter(gum.gumEdgeCollapse, grid)
+        self.assertEqual(field(greedy, "gumNumberOfMultipleChoiceCollapses"), 0)
+        gp = greedy.GetPoints()
+        self.assertNotEqual(runs[0], [gp.GetPoint(k) for k in range(gp.GetNumberOfPoints())])
+
     def test_non_convex_input_is_an_error(self):
         grid = source(gum.gumMeshSource.TREFOIL_TUBE, 2000)
         f, out, errors, _, seconds = run_filter(gum.gumEdgeCollapse, grid)

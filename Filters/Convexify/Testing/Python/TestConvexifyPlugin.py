@@ -53,4 +53,15 @@ optimal.UpdatePipeline()
 assert field(optimal, "gumNumberOfRealCells") <= 800, field(optimal, "gumNumberOfRealCells")
 assert field(optimal, "gumNumberOfFeatureEdges") > 100
 print("optimal placement: %d real cells" % field(optimal, "gumNumberOfRealCells"))
+assert collapse.EdgeSelection == "Greedy (exact order)"
+assert collapse.CandidatesPerStep == 8 and collapse.RandomSeed == 1
+fast = gumEdgeCollapse(Input=conv, TargetReduction=0.5, EdgeSelection="Multiple choice (fast)",
+                       RandomSeed=3)
+fast.UpdatePipeline()
+assert field(fast, "gumNumberOfRealCells") <= n // 2 + 1, field(fast, "gumNumberOfRealCells")
+assert field(fast, "gumNumberOfMultipleChoiceCollapses") > 0
+props3 = gumMeshProperties(Input=fast)
+props3.UpdatePipeline()
+assert field(props3, "gumIsConvex") == 1, "the fast mode keeps the hull too"
+print("multiple choice: %d real cells" % field(fast, "gumNumberOfRealCells"))
 print("OK")
