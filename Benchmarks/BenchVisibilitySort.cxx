@@ -19,6 +19,7 @@
 //                                                convex mesh from 2 M tets up to maxCells and of
 //                                                the 1 M-tet trefoil and heat sink; no violations)
 #include "BenchUtilities.h"
+#include "SortTestSupport.h" // Random, Bounds, RandomCamera: the tests' viewpoints
 #include "gumVisibilitySort.h"
 
 #include "gum/Convexify.h"
@@ -50,65 +51,16 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using gum::sorttest::Bounds;
+using gum::sorttest::BoundsOf;
+using gum::sorttest::Pi;
+using gum::sorttest::Random;
+using gum::sorttest::RandomCamera;
 using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t)
 {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-class Random
-{
-public:
-  explicit Random(std::uint64_t seed)
-    : State(seed * 6364136223846793005ULL + 1442695040888963407ULL)
-  {
-  }
-  double Next()
-  {
-    this->State = this->State * 6364136223846793005ULL + 1442695040888963407ULL;
-    return double(this->State >> 11) * (1.0 / 9007199254740992.0);
-  }
-
-private:
-  std::uint64_t State;
-};
-
-struct Bounds
-{
-  glm::dvec3 center{ 0.0 };
-  double radius = 1.0;
-};
-
-Bounds BoundsOf(const std::vector<double>& points)
-{
-  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (std::size_t p = 0; p + 2 < points.size(); p += 3)
-  {
-    const glm::dvec3 x(points[p], points[p + 1], points[p + 2]);
-    lo = glm::min(lo, x);
-    hi = glm::max(hi, x);
-  }
-  return { 0.5 * (lo + hi), 0.5 * glm::length(hi - lo) };
-}
-
-gum::Camera RandomCamera(Random& random, const Bounds& b, bool parallel, int pixels)
-{
-  const double z = 2.0 * random.Next() - 1.0;
-  const double phi = 2.0 * Pi * random.Next();
-  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-  const glm::dvec3 d(r * std::cos(phi), r * std::sin(phi), z);
-  const double distance = 3.0;
-  gum::Camera c;
-  c.focalPoint = b.center;
-  c.position = b.center + distance * b.radius * d;
-  c.viewUp = std::fabs(d.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
-  c.parallel = parallel;
-  c.parallelScale = 1.05 * b.radius;
-  c.viewAngle = 2.0 * std::asin(1.05 / distance) * 180.0 / Pi;
-  c.width = c.height = pixels;
-  return c;
 }
 
 /// A mesh with owned arrays (and optional imaginary flags).

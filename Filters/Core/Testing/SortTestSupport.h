@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Meshes and cameras shared by the visibility-sorting and sort-oracle tests.
+// Meshes and cameras shared by the visibility-sorting and sort-oracle tests (Random, Bounds and
+// RandomCamera also by Benchmarks/BenchVisibilitySort.cxx).
 #ifndef gum_SortTestSupport_h
 #define gum_SortTestSupport_h
 
@@ -10,7 +11,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -45,16 +48,22 @@ struct Bounds
   double radius = 1.0;
 };
 
-inline Bounds BoundsOf(const TetMeshData& m)
+/// Centre and half diagonal of the bounding box of interleaved xyz coordinates.
+inline Bounds BoundsOf(const std::vector<double>& points)
 {
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (Index p = 0; p < m.NumberOfPoints(); ++p)
+  for (std::size_t p = 0; p + 2 < points.size(); p += 3)
   {
-    const glm::dvec3 x(m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]);
+    const glm::dvec3 x(points[p], points[p + 1], points[p + 2]);
     lo = glm::min(lo, x);
     hi = glm::max(hi, x);
   }
   return { 0.5 * (lo + hi), 0.5 * glm::length(hi - lo) };
+}
+
+inline Bounds BoundsOf(const TetMeshData& m)
+{
+  return BoundsOf(m.points);
 }
 
 /// A camera on a random direction at `distance` radii from the centre, looking at it.
