@@ -4,62 +4,17 @@ output, and no crash. Messages are caught through VTK's ErrorEvent/WarningEvent 
 import math
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, VTK_TRIANGLE,
-                                           vtkImageData, vtkPolyData, vtkUnstructuredGrid)
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TRIANGLE, vtkImageData,
+                                           vtkPolyData, vtkUnstructuredGrid)
 
 import gum
-
-
-class Messages:
-    """Collects the errors and warnings an algorithm emits."""
-
-    def __repr__(self):
-        return "errors=%r warnings=%r" % (self.errors, self.warnings)
-
-
-def make_observer(alg):
-    """Returns a Messages whose callbacks receive the message text."""
-    m = Messages.__new__(Messages)
-    m.errors, m.warnings = [], []
-
-    def on_error(obj, event, data):
-        m.errors.append(data)
-
-    def on_warning(obj, event, data):
-        m.warnings.append(data)
-    on_error.CallDataType = 'string0'
-    on_warning.CallDataType = 'string0'
-    alg.AddObserver(vtkCommand.ErrorEvent, on_error)
-    alg.AddObserver(vtkCommand.WarningEvent, on_warning)
-    return m
-
-
-def tets(points, cells, scalars=None):
-    ug = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    for p in points:
-        pts.InsertNextPoint(p)
-    ug.SetPoints(pts)
-    for c in cells:
-        ug.InsertNextCell(VTK_TETRA, 4, c)
-    if scalars is not None:
-        a = vtkDoubleArray()
-        a.SetName("s")
-        for v in scalars:
-            a.InsertNextValue(v)
-        ug.GetPointData().SetScalars(a)
-    return ug
-
-
-UNIT = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
-TWO = [[0, 1, 2, 3], [4, 1, 3, 2]]
+from gum_test_grids import TWO, UNIT, observe, tets
 
 
 def run(alg, data):
     alg.SetInputData(data)
-    msgs = make_observer(alg)
+    msgs = observe(alg)
     alg.Update()
     return msgs, alg.GetOutputDataObject(0)
 

@@ -3,12 +3,12 @@
 known, the three-tetrahedron cycle as one cluster, and VTK's own vtkProjectedTetrahedraMapper
 rendering with gumVisibilitySort - using gum's order, and sorting only when the viewpoint
 changes. Rendering needs a display (ctest has one; by hand: scripts/with-xvfb.sh)."""
+import os
+import sys
 import unittest
 
-from vtkmodules.vtkCommonCore import (vtkDoubleArray, vtkIdTypeArray, vtkPoints,
-                                      vtkUnsignedCharArray)
-from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, vtkPiecewiseFunction,
-                                           vtkUnstructuredGrid)
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkCamera, vtkCellCenterDepthSort,
                                          vtkColorTransferFunction, vtkRenderer,
                                          vtkRenderWindow, vtkVolume, vtkVolumeProperty,
@@ -19,17 +19,13 @@ from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper
 
 import gum
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "..", "Testing", "Python"))
+from gum_test_grids import tets  # noqa: E402
+
 
 def grid(points, cells, cell_type=VTK_TETRA):
-    ug = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    for p in points:
-        pts.InsertNextPoint(p)
-    ug.SetPoints(pts)
-    for c in cells:
-        ug.InsertNextCell(cell_type, len(c), c)
-    return ug
+    return tets(points, cells, kind=cell_type)
 
 
 def two_tets():

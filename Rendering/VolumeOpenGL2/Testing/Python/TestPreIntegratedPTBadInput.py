@@ -5,56 +5,18 @@ mapper's ErrorEvent / WarningEvent observers and checked by its text."""
 import math
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkUnstructuredGrid
 
-import gum
-import pt_scenes as S
-
-
-def tets(points, cells, scalars=None, cell_scalars=None, kind=VTK_TETRA):
-    ug = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    for p in points:
-        pts.InsertNextPoint(p)
-    ug.SetPoints(pts)
-    for c in cells:
-        ug.InsertNextCell(kind, len(c), c)
-    if scalars is not None:
-        a = vtkDoubleArray()
-        a.SetName("s")
-        for v in scalars:
-            a.InsertNextValue(v)
-        ug.GetPointData().SetScalars(a)
-    if cell_scalars is not None:
-        a = vtkDoubleArray()
-        a.SetName("c")
-        for v in cell_scalars:
-            a.InsertNextValue(v)
-        ug.GetCellData().SetScalars(a)
-    return ug
-
-
-UNIT = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
-TWO = [[0, 1, 2, 3], [4, 1, 3, 2]]
+import pt_scenes as S  # also puts Testing/Python on the path
+from gum_test_grids import TWO, UNIT, observe, tets
 
 
 def render(grid, size=(64, 64)):
     """Renders grid with a plain transfer function; returns (messages, scene)."""
     prop = S.two_rings(rings=((0.5, 0.5, 0.5),))
     sc = S.Scene(grid, prop, S.camera(focal=(0.4, 0.4, 0.4), scale=1.0), size)
-    msgs = {"errors": [], "warnings": []}
-
-    def on_error(obj, event, data):
-        msgs["errors"].append(data)
-
-    def on_warning(obj, event, data):
-        msgs["warnings"].append(data)
-    on_error.CallDataType = 'string0'
-    on_warning.CallDataType = 'string0'
-    sc.mapper.AddObserver(vtkCommand.ErrorEvent, on_error)
-    sc.mapper.AddObserver(vtkCommand.WarningEvent, on_warning)
+    msgs = observe(sc.mapper)
     sc.render()
     return msgs, sc
 
@@ -65,20 +27,20 @@ class TestBadInput(unittest.TestCase):
 
     def test_good_input_is_silent(self):
         msgs, sc = render(tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2]))
-        self.assertEqual(msgs, {"errors": [], "warnings": []})
+        self.assertEqual((msgs.errors, msgs.warnings), ([], []))
         self.assertEqual(sc.mapper.GetLastDrawnCells(), 2)
 
     def test_no_scalars(self):
         msgs, sc = render(tets(UNIT, TWO))
-        self.assertMessage(msgs["errors"], "no point scalars")
+        self.assertMessage(msgs.errors, "no point scalars")
         self.assertEqual(sc.mapper.GetLastDrawnCells(), 0)
         self.assertIsNone(sc.captured())
 
     def test_cell_scalars_only(self):
         grid = tets(UNIT, TWO, cell_scalars=[0.2, 0.7])
         msgs, sc = render(grid)
-        self.assertMessage(msgs["errors"], "cell scalars are not supported")
-        self.assertMessage(msgs["errors"], "vtkCellDataToPointData")
+        self.assertMessage(msgs.errors, "cell scalars are not supported")
+        self.assertMessage(msgs.errors, "vtkCellDataToPointData")
         self.assertIsNone(sc.captured())
 
     def test_non_tetrahedral_cells(self):
@@ -86,13 +48,13 @@ class TestBadInput(unittest.TestCase):
                 (0, 1, 1)]
         grid = tets(cube, [list(range(8))], [0, 1, 0, 1, 0, 1, 0, 1], kind=VTK_HEXAHEDRON)
         msgs, sc = render(grid)
-        self.assertMessage(msgs["errors"], "cells are not tetrahedra; run gumTetrahedralize first")
+        self.assertMessage(msgs.errors, "cells are not tetrahedra; run gumTetrahedralize first")
         self.assertIsNone(sc.captured())
 
     def test_nan_scalars(self):
         # the second cell has a NaN vertex: not drawn, the first one is
         msgs, sc = render(tets(UNIT, TWO, [0, 0.5, 1, 0.5, math.nan]))
-        self.assertMessage(msgs["warnings"], "NaN or infinite")
+        self.assertMessage(msgs.warnings, "NaN or infinite")
         self.assertEqual(sc.mapper.GetLastDrawnCells(), 1)
         img = sc.captured()
         self.assertIsNotNone(img)
@@ -100,17 +62,17 @@ class TestBadInput(unittest.TestCase):
         self.assertGreater(img[..., 3].max(), 0.0)
         # all NaN: nothing drawable
         msgs, sc = render(tets(UNIT, TWO, [math.nan] * 5))
-        self.assertMessage(msgs["warnings"], "no cell can be drawn")
+        self.assertMessage(msgs.warnings, "no cell can be drawn")
         self.assertIsNone(sc.captured())
 
     def test_empty_mesh(self):
         msgs, sc = render(vtkUnstructuredGrid())
-        self.assertMessage(msgs["warnings"], "empty")
+        self.assertMessage(msgs.warnings, "empty")
         self.assertIsNone(sc.captured())
         # points but no cells
         grid = tets(UNIT, [], [0, 1, 2, 3, 4])
         msgs, sc = render(grid)
-        self.assertMessage(msgs["warnings"], "empty")
+        self.assertMessage(msgs.warnings, "empty")
 
     def test_zero_size_window(self):
         grid = tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2])
@@ -130,7 +92,7 @@ class TestBadInput(unittest.TestCase):
     def test_flat_cell(self):
         flat = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0.3, 0.3, 0.0), (1, 1, 1)]
         msgs, sc = render(tets(flat, TWO, [0, 0.5, 1, 0.5, 0.2]))
-        self.assertMessage(msgs["warnings"], "flat cells are not drawn")
+        self.assertMessage(msgs.warnings, "flat cells are not drawn")
         self.assertEqual(sc.mapper.GetLastDrawnCells(), 1)
 
 

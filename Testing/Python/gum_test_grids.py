@@ -1,0 +1,62 @@
+"""Small hand-made unstructured grids and a message catcher, shared by the Python bad-input
+tests (Testing/Python/TestBadInput.py, the pre-integrated mapper's TestPreIntegratedPTBadInput.py)
+and the visibility-sort test."""
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
+
+# five points and two tetrahedra sharing the face (1, 2, 3): cell 0 has its apex at the origin,
+# cell 1 at (1, 1, 1)
+UNIT = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]
+TWO = [[0, 1, 2, 3], [4, 1, 3, 2]]
+
+
+def _doubles(name, values):
+    a = vtkDoubleArray()
+    a.SetName(name)
+    for v in values:
+        a.InsertNextValue(v)
+    return a
+
+
+def tets(points, cells, scalars=None, cell_scalars=None, kind=VTK_TETRA):
+    """An unstructured grid of `points` (double precision) and `cells` of type `kind`, with
+    point scalars "s" and cell scalars "c" where given."""
+    ug = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for p in points:
+        pts.InsertNextPoint(p)
+    ug.SetPoints(pts)
+    for c in cells:
+        ug.InsertNextCell(kind, len(c), c)
+    if scalars is not None:
+        ug.GetPointData().SetScalars(_doubles("s", scalars))
+    if cell_scalars is not None:
+        ug.GetCellData().SetScalars(_doubles("c", cell_scalars))
+    return ug
+
+
+class Messages:
+    """The error and warning texts an object emitted (through its ErrorEvent / WarningEvent)."""
+
+    def __init__(self):
+        self.errors, self.warnings = [], []
+
+    def __repr__(self):
+        return "errors=%r warnings=%r" % (self.errors, self.warnings)
+
+
+def observe(obj):
+    """Returns a Messages that collects the texts of obj's errors and warnings from now on."""
+    m = Messages()
+
+    def on_error(caller, event, data):
+        m.errors.append(data)
+
+    def on_warning(caller, event, data):
+        m.warnings.append(data)
+    on_error.CallDataType = 'string0'
+    on_warning.CallDataType = 'string0'
+    obj.AddObserver(vtkCommand.ErrorEvent, on_error)
+    obj.AddObserver(vtkCommand.WarningEvent, on_warning)
+    return m
