@@ -23,24 +23,31 @@ their own opacity model. Needs an X display (scripts/with-xvfb.sh).
 import argparse
 import os
 import sys
-import time
 
 import numpy as np
 
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction, vtkRenderer,
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
-                                         vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction, vtkVolume,
+                                         vtkVolumeProperty)
 from vtkmodules.vtkRenderingVolume import (vtkProjectedTetrahedraMapper,
                                            vtkUnstructuredGridVolumeRayCastMapper,
                                            vtkUnstructuredGridVolumeZSweepMapper)
-from vtkmodules.util.numpy_support import vtk_to_numpy
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
 import gum
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# the mapper benchmark's window, frame timing, framebuffer grab and exact reference image
+sys.path.insert(0, os.path.join(HERE, "..", "Benchmarks"))
+import gumBenchMapper as bench  # noqa: E402
+
+
+def reference(mesh, prop, cam, size, attenuation):
+    model = bench.ATTENUATION if attenuation else bench.TRANSMITTANCE
+    return bench.reference(mesh, prop, cam, size, model)
+
+
 
 
 def load_mesh(path, scalars, cells):
@@ -96,32 +103,6 @@ def peak_property(scalar_range, peak, width, diagonal):
     return prop
 
 
-def grab(win):
-    w2i = vtkWindowToImageFilter()
-    w2i.SetInput(win)
-    w2i.SetInputBufferTypeToRGB()
-    w2i.ReadFrontBufferOff()
-    w2i.Update()
-    img = w2i.GetOutput()
-    w, h, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(np.float64)
-
-
-def reference(mesh, prop, cam, size, attenuation):
-    ref = gum.gumReferenceRenderer()
-    ref.SetInputData(mesh)
-    ref.SetCamera(cam)
-    ref.SetVolumeProperty(prop)
-    ref.SetSize(size, size)
-    if attenuation:
-        ref.SetOpacityMappingToLinearAttenuation()
-    t = time.perf_counter()
-    ref.Update()
-    dt = time.perf_counter() - t
-    rgba = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA"))
-    return np.clip(rgba.reshape(size, size, 4)[:, :, :3], 0, 1).astype(np.float64) * 255, dt
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mesh", help=".vtu or .vtk file (default: gum's sphere-distance cube)")
@@ -149,13 +130,7 @@ def main(argv=None):
                ("VTK Bunyk ray cast", vtkUnstructuredGridVolumeRayCastMapper, True),
                ("VTK Z sweep", vtkUnstructuredGridVolumeZSweepMapper, True)]
 
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(0)
-    win.SetSize(args.size, args.size)
-    ren = vtkRenderer()
-    ren.SetBackground(0, 0, 0)
-    win.AddRenderer(ren)
+    win, ren = bench.make_window(args.size)
     ren.ResetCamera(b)
     cam = ren.GetActiveCamera()
     cam.SetParallelProjection(0 if args.perspective else 1)
@@ -179,11 +154,8 @@ def main(argv=None):
         ren.AddVolume(vol)
         cam.DeepCopy(fixed)
         win.Render()  # first frame: uploads, tables
-        t = time.perf_counter()
-        win.Render()
-        win.WaitForCompletion()
-        dt = time.perf_counter() - t
-        image = grab(win)
+        dt = bench.render_timed(win)
+        image = bench.grab(win)
         if attenuation not in refs:
             refs[attenuation] = reference(mesh, prop, fixed, args.size, attenuation)
         ref = refs[attenuation][0]
