@@ -33,8 +33,9 @@
 // placements, gum's multiple-choice selection (EdgeSelection::MultipleChoice, 8 candidates per
 // step, seed 1: "_mc") with the midpoint and optimal placements, and VTK's decimation.
 // Sizes: 10 k and 100 k cells, every method and reduction; with maxCells >= 1 M also the 1 M
-// trefoil, gum's midpoint and optimal placements in both selection modes at reductions 0.5 and
-// 0.9, one run each (the default run stays short: about 3-4 minutes on the shared machine).
+// trefoil: gum's midpoint placement in both selection modes at reductions 0.5 and 0.9 and its
+// optimal placement in both at 0.9, one run each (the default run stays short: about 4
+// minutes on the shared machine).
 // A third argument runs only the methods whose label contains it (and the sizes of at least
 // 100 k cells when it is given), for quick comparisons.
 //   usage: gumBenchEdgeCollapse [repeats=1] [maxCells=1000000] [method-filter]
@@ -468,16 +469,16 @@ int main(int argc, char** argv)
         const char* label;
         gum::VertexPlacement placement;
         gum::EdgeSelection selection;
-        bool large; ///< also run on the 1 M mesh
+        double largeFrom; ///< on the 1 M mesh: the reductions from this one up (> 1: none)
       };
       const GumMethod gumMethods[] = {
-        { "gum_midpoint", gum::VertexPlacement::Midpoint, gum::EdgeSelection::Greedy, true },
-        { "gum_best", gum::VertexPlacement::Best, gum::EdgeSelection::Greedy, false },
-        { "gum_optimal", gum::VertexPlacement::Optimal, gum::EdgeSelection::Greedy, true },
+        { "gum_midpoint", gum::VertexPlacement::Midpoint, gum::EdgeSelection::Greedy, 0.5 },
+        { "gum_best", gum::VertexPlacement::Best, gum::EdgeSelection::Greedy, 2.0 },
+        { "gum_optimal", gum::VertexPlacement::Optimal, gum::EdgeSelection::Greedy, 0.9 },
         { "gum_midpoint_mc", gum::VertexPlacement::Midpoint, gum::EdgeSelection::MultipleChoice,
-          true },
+          0.5 },
         { "gum_optimal_mc", gum::VertexPlacement::Optimal, gum::EdgeSelection::MultipleChoice,
-          true },
+          0.9 },
       };
       const int kGum = int(sizeof(gumMethods) / sizeof(gumMethods[0]));
       for (double reduction : { 0.5, 0.75, 0.9 })
@@ -488,7 +489,7 @@ int main(int argc, char** argv)
         }
         for (int method = 0; method <= kGum; ++method)
         {
-          if ((large && (method == kGum || !gumMethods[method].large)) ||
+          if ((large && (method == kGum || reduction < gumMethods[method].largeFrom)) ||
             (!filter.empty() &&
               std::string(method < kGum ? gumMethods[method].label : "vtk_quadric_decimation")
                   .find(filter) == std::string::npos))

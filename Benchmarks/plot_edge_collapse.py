@@ -3,8 +3,9 @@
 DIR/gumBenchEdgeCollapse.png: boundary Hausdorff distance, largest scalar error at the original
 points, image error of a pre-integrated rendering, processor time of the whole call, and gum's
 collapses per processor second of the simplification loop alone (with the issue's target of
-200 k/s), against the reduction reached, for gum's placements and
-vtkUnstructuredGridQuadricDecimation. Does nothing when the CSV is missing.
+200 k/s), against the reduction reached, for gum's placements in the greedy order (solid) and
+with multiple-choice selection ("_mc", dotted) and vtkUnstructuredGridQuadricDecimation. Does
+nothing when the CSV is missing.
 
     usage: plot_edge_collapse.py DIR
 """
@@ -17,10 +18,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {
-    "gum_midpoint": ("tab:blue", "o"),
-    "gum_best": ("tab:green", "s"),
-    "gum_optimal": ("tab:purple", "D"),
-    "vtk_quadric_decimation": ("tab:red", "^"),
+    "gum_midpoint": ("tab:blue", "o", "-"),
+    "gum_best": ("tab:green", "s", "-"),
+    "gum_optimal": ("tab:purple", "D", "-"),
+    "gum_midpoint_mc": ("tab:cyan", "o", ":"),
+    "gum_optimal_mc": ("tab:pink", "D", ":"),
+    "vtk_quadric_decimation": ("tab:red", "^", "-"),
 }
 PANELS = [
     ("hausdorff", "boundary Hausdorff distance / diagonal", True),
@@ -44,7 +47,7 @@ def main(directory):
     for col, (mesh, cells) in enumerate(meshes):
         for row, (key, label, log) in enumerate(PANELS):
             ax = axes[row][col]
-            for method, (colour, marker) in STYLE.items():
+            for method, (colour, marker, line) in STYLE.items():
                 pts = [(float(r["reduction"]), float(r[key])) for r in rows
                        if r["mesh"] == mesh and int(r["cells"]) == cells and r["method"] == method
                        and key in r and float(r[key]) >= 0
@@ -55,11 +58,11 @@ def main(directory):
                 xs, ys = zip(*pts)
                 if log:
                     ys = [max(y, 1e-7) for y in ys]
-                ax.plot(xs, ys, marker=marker, color=colour, label=method)
+                ax.plot(xs, ys, marker=marker, color=colour, linestyle=line, label=method)
             if key == "loop_collapses_per_cpu_s":
                 ax.axhline(TARGET, color="black", linestyle="--", linewidth=0.8,
                            label="target 200 k/s")
-                ax.set_ylim(1e4, 4e5)
+                ax.set_ylim(5e3, 4e5)
             if log:
                 ax.set_yscale("log")
             ax.grid(True, alpha=0.3)
@@ -71,7 +74,7 @@ def main(directory):
                 ax.set_xlabel("reduction of real cells")
     axes[0][0].legend(fontsize=7)
     fig.suptitle("Edge collapse: error and time against reduction (all methods in one run, "
-                 "same machine; dashed: the 200 k/s target)")
+                 "same machine; dotted: multiple-choice selection; dashed: the 200 k/s target)")
     fig.tight_layout()
     fig.savefig(os.path.join(directory, "gumBenchEdgeCollapse.png"), dpi=90)
 

@@ -1433,10 +1433,12 @@ bool Simplifier::RunMultipleChoice(
       this->AliveAdd(Index(c));
     }
   }
-  // the threshold: only edges no dearer than it are taken; it rises (at least doubling) when
+  // the threshold: only edges no dearer than it are taken; it rises (by at least kGrowth) when
   // kRaiseAfter steps in a row collapse nothing and a dearer edge was drawn, so the collapses
-  // follow the greedy order in coarse cost bands
+  // follow the greedy order in cost bands. (A factor 2 cost the 100 k trefoil 1.8 x the
+  // boundary error at 90 % for 10 % fewer instructions per collapse.)
   constexpr int kRaiseAfter = 8;
+  constexpr double kGrowth = 1.25;
   double threshold = 0.0, dearest = HUGE_VAL; // dearest: the cheapest drawn above the threshold
   int failed = 0, sinceRaise = 0;
   bool go = true;
@@ -1496,7 +1498,7 @@ bool Simplifier::RunMultipleChoice(
       ++failed;
       if (++sinceRaise >= kRaiseAfter && dearest < HUGE_VAL)
       {
-        threshold = std::max(2.0 * threshold, dearest);
+        threshold = std::max(kGrowth * threshold, dearest);
         dearest = HUGE_VAL;
         sinceRaise = 0;
         failed = 0;

@@ -48,7 +48,8 @@
  *     which the benchmark measures separately. A bound of 0 allows only collapses that keep the
  *     real boundary in its planes (flat patches, straight feature lines).
  *
- * Order: a priority queue of edges by cost = geometric error + scalarWeight x field error.
+ * Order (EdgeSelection::Greedy, the default): a priority queue of edges by cost = geometric
+ * error + scalarWeight x field error.
  * Geometric error: square root of the Garland-Heckbert quadric of the original real-boundary face
  * planes around the merged vertices (their distance sum), relative to the bounding-box diagonal.
  * Field error: the same for the hyperplanes (x, s(x)) of the original real cells' linear
@@ -62,6 +63,9 @@
  * x field hyperplanes, with the scalar interpolated linearly along the edge; a tiny pull to the
  * midpoint keeps empty quadrics well posed; discarded when farther than the edge's length from
  * the midpoint), then the other three. Hull vertices never move, whatever the placement.
+ * EdgeSelection::MultipleChoice replaces the queue by random draws below a rising cost
+ * threshold (see there): fewer instructions and memory accesses per collapse, a different
+ * order (so a different mesh and somewhat larger errors), the same tests.
  * The target is a number of real cells (targetCells) or a fraction of them (targetFraction);
  * the error bounds stop the simplification earlier when they are reached first.
  *
@@ -98,12 +102,15 @@ enum class EdgeSelection
   /// A priority queue of every edge by cost (exact greedy order; the default). Every collapse
   /// re-costs and re-queues the merged vertex's edges.
   Greedy,
-  /// Multiple-choice selection (Wu & Kobbelt 2002): each step draws candidatesPerStep random
-  /// edges (a random live cell, a random edge of it; a seeded generator, so a seed always gives
-  /// the same mesh), costs them and collapses the cheapest valid one. No queue, no re-queueing;
-  /// every validity test and bound of the greedy mode applies unchanged. When steps keep
-  /// failing (stallSteps in a row) the run finishes with greedy passes, so the target is
-  /// reached wherever the greedy mode reaches it from that mesh.
+  /// Multiple-choice selection (after Wu & Kobbelt 2002): each step draws candidatesPerStep
+  /// random edges (a random live cell, a random edge of it; a seeded generator, so a seed
+  /// always gives the same mesh), costs them and collapses the cheapest valid one that is no
+  /// dearer than a cost threshold. The threshold starts at 0 and rises (to the cheapest edge
+  /// drawn above it, by a factor 1.25 at least) after 8 steps in a row without a collapse, so
+  /// the collapses follow the greedy order in cost bands. No queue, no re-queueing; every
+  /// validity test and bound of the greedy mode applies unchanged. When steps keep failing
+  /// with nothing dearer drawn (stallSteps in a row) the run finishes with greedy passes, so
+  /// it stops only where no collapse passes any more, as the greedy mode does.
   MultipleChoice
 };
 
@@ -158,8 +165,8 @@ struct EdgeCollapseOptions
   /// MultipleChoice: seed of the random generator (splitmix64; the same seed gives the same
   /// result on every platform). Default 1.
   std::uint64_t seed = 1;
-  /// MultipleChoice: this many steps in a row without a collapse end the random phase and the
-  /// rest runs greedily, >= 1. Default 64.
+  /// MultipleChoice: this many steps in a row without a collapse (and without a threshold
+  /// raise) end the random phase and the rest runs greedily, >= 1. Default 64.
   int stallSteps = 64;
 };
 
