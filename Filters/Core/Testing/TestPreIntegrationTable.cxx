@@ -6,6 +6,7 @@
 #include "gum/PreIntegrationTable.h"
 
 #include "TestMeshes.h"
+#include "TransferFunctionTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -19,16 +20,9 @@ using namespace gum;
 
 namespace
 {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-const double Inf = std::numeric_limits<double>::infinity();
-
-TransferFunction Make(const std::vector<ColorNode>& c, const std::vector<ExtinctionNode>& e,
-  ColorKind kind = ColorKind::NonAssociated)
-{
-  TransferFunction tf;
-  EXPECT_TRUE(tf.Set(c, e, kind).IsOk());
-  return tf;
-}
+using test::Inf;
+using test::Make;
+using test::NaN;
 
 /// A smooth transfer function on [0, 1]: 33 extinction nodes of 2 + 2 sin(3 pi s)^2 (max 4),
 /// colour through five hues.

@@ -5,6 +5,8 @@
 // NaN/Inf inputs, alpha in [0, 1], colour >= 0, alpha monotone in l, two halves == the whole.
 #include "gum/SegmentIntegrator.h"
 
+#include "TransferFunctionTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,17 +17,10 @@ using namespace gum;
 
 namespace
 {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-const double Inf = std::numeric_limits<double>::infinity();
+using test::Inf;
+using test::Make;
+using test::NaN;
 const long double Pi = 3.141592653589793238462643383279502884L;
-
-TransferFunction Make(const std::vector<ColorNode>& c, const std::vector<ExtinctionNode>& e,
-  ColorKind kind = ColorKind::NonAssociated)
-{
-  TransferFunction tf;
-  EXPECT_TRUE(tf.Set(c, e, kind).IsOk());
-  return tf;
-}
 
 SegmentIntegrationResult Integrate(const TransferFunction& tf, double sf, double sb, double l,
   const SegmentIntegrationOptions& o = {})

@@ -3,6 +3,8 @@
 // exact integral functions T, K, K^tau (Eqs. 2.10-2.12) and the changed range of an edit.
 #include "gum/TransferFunction.h"
 
+#include "TransferFunctionTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,16 +14,9 @@ using namespace gum;
 
 namespace
 {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-const double Inf = std::numeric_limits<double>::infinity();
-
-TransferFunction Make(const std::vector<ColorNode>& c, const std::vector<ExtinctionNode>& e,
-  ColorKind kind = ColorKind::NonAssociated)
-{
-  TransferFunction tf;
-  EXPECT_TRUE(tf.Set(c, e, kind).IsOk());
-  return tf;
-}
+using test::Inf;
+using test::Make;
+using test::NaN;
 
 /// colour ramp black -> (1, 0.5, 0.25) on [0, 1]; extinction 0 at 0, 4 at 0.5, 1 at 1
 TransferFunction Ramp(ColorKind kind = ColorKind::NonAssociated)
