@@ -26,16 +26,17 @@ import numpy as np  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
 from vtkmodules.vtkRenderingCore import (vtkCellCenterDepthSort,  # noqa: E402
-                                         vtkColorTransferFunction, vtkRenderer,
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+                                         vtkColorTransferFunction, vtkVolumeProperty,
                                          vtkWindowToImageFilter)
-from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper  # noqa: E402
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: E402,F401
 
 import gum  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# the sorting test's window: VTK's projected tetrahedra mapper in the order of a given sort
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Rendering", "Sorting", "Testing", "Python"))
+from sorting_scenes import sorted_pt_window  # noqa: E402
 OUT = os.path.join(HERE, "..", "images", "visibility-sorting.png")
 SIZE = 320
 
@@ -73,20 +74,7 @@ def render(data, sort):
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colors)
     prop.SetScalarOpacityUnitDistance(0.1)
-    mapper = vtkProjectedTetrahedraMapper()
-    mapper.SetInputData(data)
-    mapper.SetVisibilitySort(sort)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    ren = vtkRenderer()
-    ren.SetBackground(1, 1, 1)
-    ren.AddVolume(volume)
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(SIZE, SIZE)
-    win.AddRenderer(ren)
-    ren.ResetCamera()
+    win, ren, _ = sorted_pt_window(data, sort, prop, SIZE)
     cam = ren.GetActiveCamera()
     cam.Elevation(35)
     cam.Azimuth(20)

@@ -10,14 +10,11 @@ import unittest
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkCamera, vtkCellCenterDepthSort,
-                                         vtkColorTransferFunction, vtkRenderer,
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+                                         vtkColorTransferFunction, vtkVolumeProperty,
                                          vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factories)
-import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper
 
 import gum
+from sorting_scenes import sorted_pt_window  # also loads VTK's OpenGL factories
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                                 "..", "Testing", "Python"))
@@ -161,20 +158,7 @@ def render_window(data, sort, size=160):
     prop = vtkVolumeProperty()
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colors)
-    mapper = vtkProjectedTetrahedraMapper()
-    mapper.SetInputData(data)
-    mapper.SetVisibilitySort(sort)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    ren = vtkRenderer()
-    ren.SetBackground(1, 1, 1)
-    ren.AddVolume(volume)
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(size, size)
-    win.AddRenderer(ren)
-    ren.ResetCamera()
+    win, ren, volume = sorted_pt_window(data, sort, prop, size)
     ren.GetActiveCamera().Azimuth(30)
     ren.GetActiveCamera().Elevation(20)
     ren.ResetCameraClippingRange()
