@@ -9,6 +9,26 @@
 
 using namespace gum;
 
+namespace
+{
+/// Removes the cells of `d` whose centroid c satisfies drop(c).
+template <typename Predicate>
+void DropCells(TetMeshData& d, Predicate drop)
+{
+  std::vector<std::int64_t> kept;
+  for (std::size_t t = 0; t < d.tets.size(); t += 4)
+  {
+    glm::dvec3 c(0.0);
+    for (int k = 0; k < 4; ++k)
+      c += glm::dvec3(d.points[3 * d.tets[t + k]], d.points[3 * d.tets[t + k] + 1],
+             d.points[3 * d.tets[t + k] + 2]) / 4.0;
+    if (!drop(c))
+      kept.insert(kept.end(), d.tets.begin() + t, d.tets.begin() + t + 4);
+  }
+  d.tets = kept;
+}
+} // namespace
+
 TEST(MeshProperties, ConvexBlock)
 {
   TetMeshData d = test::Block(4, 4, 3);
@@ -51,19 +71,7 @@ TEST(MeshProperties, LShapeIsNonConvex)
 {
   // a 2x2x1 block minus one unit cube: an L-shaped prism with one reflex vertical edge
   TetMeshData d = test::Block(3, 3, 2);
-  std::vector<std::int64_t> kept;
-  for (std::size_t t = 0; t < d.tets.size(); t += 4)
-  {
-    double cx = 0, cy = 0;
-    for (int k = 0; k < 4; ++k)
-    {
-      cx += d.points[3 * d.tets[t + k]] / 4;
-      cy += d.points[3 * d.tets[t + k] + 1] / 4;
-    }
-    if (!(cx > 1 && cy > 1))
-      kept.insert(kept.end(), d.tets.begin() + t, d.tets.begin() + t + 4);
-  }
-  d.tets = kept;
+  DropCells(d, [](const glm::dvec3& c) { return c.x > 1 && c.y > 1; });
   TetMesh m = d.View();
   MeshPropertiesResult r;
   ComputeMeshProperties(m, ScalarView(), {}, r);
@@ -94,17 +102,9 @@ TEST(MeshProperties, InternalCavityIsNonConvex)
 {
   // 3x3x3 cubes with the middle one removed: the cavity's edges are reflex seen from the mesh
   TetMeshData d = test::Block(4, 4, 4);
-  std::vector<std::int64_t> kept;
-  for (std::size_t t = 0; t < d.tets.size(); t += 4)
-  {
-    glm::dvec3 c(0.0);
-    for (int k = 0; k < 4; ++k)
-      c += glm::dvec3(d.points[3 * d.tets[t + k]], d.points[3 * d.tets[t + k] + 1],
-             d.points[3 * d.tets[t + k] + 2]) / 4.0;
-    if (!(c.x > 1 && c.x < 2 && c.y > 1 && c.y < 2 && c.z > 1 && c.z < 2))
-      kept.insert(kept.end(), d.tets.begin() + t, d.tets.begin() + t + 4);
-  }
-  d.tets = kept;
+  DropCells(d, [](const glm::dvec3& c) {
+    return c.x > 1 && c.x < 2 && c.y > 1 && c.y < 2 && c.z > 1 && c.z < 2;
+  });
   TetMesh m = d.View();
   MeshPropertiesResult r;
   ComputeMeshProperties(m, ScalarView(), {}, r);
