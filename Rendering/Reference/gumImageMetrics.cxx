@@ -109,6 +109,21 @@ double Scale(vtkImageData* image, double requested)
 {
   return requested > 0.0 ? requested : gumImageMetrics::DefaultValueScale(image);
 }
+
+using View = const gum::ImageView&;
+
+/// metric(view of a, view of b) at the given value scale (0: each image's default), or -1 where
+/// the images cannot be compared (Prepare warns).
+template <typename Metric>
+double Measure(vtkImageData* a, vtkImageData* b, double valueScale, Metric metric)
+{
+  ImageAccess va, vb;
+  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
+  {
+    return -1.0;
+  }
+  return metric(va.view, vb.view);
+}
 } // namespace
 
 double gumImageMetrics::DefaultValueScale(vtkImageData* image)
@@ -128,12 +143,7 @@ double gumImageMetrics::MaxError(vtkImageData* a, vtkImageData* b)
 
 double gumImageMetrics::MaxError(vtkImageData* a, vtkImageData* b, double valueScale)
 {
-  ImageAccess va, vb;
-  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
-  {
-    return -1.0;
-  }
-  return gum::MaxError(va.view, vb.view);
+  return Measure(a, b, valueScale, [](View x, View y) { return gum::MaxError(x, y); });
 }
 
 double gumImageMetrics::RMSError(vtkImageData* a, vtkImageData* b)
@@ -143,12 +153,7 @@ double gumImageMetrics::RMSError(vtkImageData* a, vtkImageData* b)
 
 double gumImageMetrics::RMSError(vtkImageData* a, vtkImageData* b, double valueScale)
 {
-  ImageAccess va, vb;
-  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
-  {
-    return -1.0;
-  }
-  return gum::RMSError(va.view, vb.view);
+  return Measure(a, b, valueScale, [](View x, View y) { return gum::RMSError(x, y); });
 }
 
 double gumImageMetrics::PercentileError(vtkImageData* a, vtkImageData* b, double q)
@@ -159,19 +164,16 @@ double gumImageMetrics::PercentileError(vtkImageData* a, vtkImageData* b, double
 double gumImageMetrics::PercentileError(
   vtkImageData* a, vtkImageData* b, double q, double valueScale)
 {
-  ImageAccess va, vb;
-  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
-  {
-    return -1.0;
-  }
-  double value = -1.0;
-  const gum::Status st = gum::PercentilePixelError(va.view, vb.view, q, value);
-  if (!st.IsOk())
-  {
-    vtkGenericWarningMacro("gumImageMetrics: " << st.message << "; result -1");
-    return -1.0;
-  }
-  return value;
+  return Measure(a, b, valueScale, [q](View x, View y) {
+    double value = -1.0;
+    const gum::Status st = gum::PercentilePixelError(x, y, q, value);
+    if (!st.IsOk())
+    {
+      vtkGenericWarningMacro("gumImageMetrics: " << st.message << "; result -1");
+      return -1.0;
+    }
+    return value;
+  });
 }
 
 double gumImageMetrics::SSIM(vtkImageData* a, vtkImageData* b)
@@ -181,28 +183,20 @@ double gumImageMetrics::SSIM(vtkImageData* a, vtkImageData* b)
 
 double gumImageMetrics::SSIM(vtkImageData* a, vtkImageData* b, double valueScale)
 {
-  ImageAccess va, vb;
-  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
-  {
-    return -1.0;
-  }
-  return gum::SSIM(va.view, vb.view);
+  return Measure(a, b, valueScale, [](View x, View y) { return gum::SSIM(x, y); });
 }
 
 double gumImageMetrics::ChannelMaxError(
   vtkImageData* a, vtkImageData* b, int component, double valueScale)
 {
-  ImageAccess va, vb;
-  if (!Prepare(a, b, Scale(a, valueScale), Scale(b, valueScale), va, vb))
-  {
-    return -1.0;
-  }
-  gum::ImageErrors e;
-  gum::CompareImages(va.view, vb.view, e);
-  if (component < 0 || component >= e.components)
-  {
-    vtkGenericWarningMacro("gumImageMetrics: no component " << component << "; result -1");
-    return -1.0;
-  }
-  return e.channelMax[component];
+  return Measure(a, b, valueScale, [component](View x, View y) {
+    gum::ImageErrors e;
+    gum::CompareImages(x, y, e);
+    if (component < 0 || component >= e.components)
+    {
+      vtkGenericWarningMacro("gumImageMetrics: no component " << component << "; result -1");
+      return -1.0;
+    }
+    return e.channelMax[component];
+  });
 }
