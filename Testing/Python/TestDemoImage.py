@@ -34,6 +34,12 @@ def render(name, **kw):
 
 
 class TestDemoImage(unittest.TestCase):
+    def assertRejected(self, wrong, what, why):
+        """The comparison with the baseline must fail for the image `wrong` (`what` differs)."""
+        ok, report = metrics.compare(wrong, self.baseline)
+        print(what + " vs baseline:", report)
+        self.assertFalse(ok, why + ": " + report)
+
     @classmethod
     def setUpClass(cls):
         cls.path, cls.image = render("gumDemo.png")
@@ -50,34 +56,26 @@ class TestDemoImage(unittest.TestCase):
 
     def test_rotated_camera_fails(self):
         _, wrong = render("gumDemo-rotated.png", azimuth=32.0)
-        ok, report = metrics.compare(wrong, self.baseline)
-        print("2 degrees rotated vs baseline:", report)
-        self.assertFalse(ok, "a camera rotated by 2 degrees must fail: " + report)
+        self.assertRejected(wrong, "2 degrees rotated", "a camera rotated by 2 degrees must fail")
 
     def test_painted_square_fails(self):
         wrong = self.image.copy()
         wrong[190:210, 190:210, :] = 255.0  # 400 of 160,000 pixels
-        ok, report = metrics.compare(wrong, self.baseline)
-        print("20x20 white square vs baseline:", report)
-        self.assertFalse(ok, "a 20x20 white square must fail: " + report)
+        self.assertRejected(wrong, "20x20 white square", "a 20x20 white square must fail")
 
     def test_opacity_ten_percent_off_fails(self):
         _, wrong = render("gumDemo-opacity.png", unit_distance=0.44)
-        ok, report = metrics.compare(wrong, self.baseline)
-        print("opacity unit distance +10% vs baseline:", report)
-        self.assertFalse(ok, "a transfer function 10% less opaque must fail: " + report)
+        self.assertRejected(wrong, "opacity unit distance +10%",
+                            "a transfer function 10% less opaque must fail")
 
     def test_vtk_projected_tetra_fails(self):
         _, wrong = render("gumDemo-vtk.png", renderer="vtk")
-        ok, report = metrics.compare(wrong, self.baseline)
-        print("VTK's projected tetra vs baseline:", report)
-        self.assertFalse(ok, "the baseline is gum's renderer: VTK's image must fail: " + report)
+        self.assertRejected(wrong, "VTK's projected tetra",
+                            "the baseline is gum's renderer: VTK's image must fail")
 
     def test_other_mesh_resolution_fails(self):
         _, wrong = render("gumDemo-coarse.png", cells=10000)
-        ok, report = metrics.compare(wrong, self.baseline)
-        print("half the cells vs baseline:", report)
-        self.assertFalse(ok, "a mesh of half the resolution must fail: " + report)
+        self.assertRejected(wrong, "half the cells", "a mesh of half the resolution must fail")
 
 
 if __name__ == "__main__":
