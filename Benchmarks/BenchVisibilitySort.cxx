@@ -19,13 +19,12 @@
 //                                                convex mesh from 2 M tets up to maxCells and of
 //                                                the 1 M-tet trefoil and heat sink; no violations)
 #include "BenchUtilities.h"
-#include "SortTestSupport.h" // Random, Bounds, RandomCamera: the tests' viewpoints
+#include "SortTestSupport.h" // the sort tests' viewpoints (Random, RandomCamera) and grid split
 #include "gumVisibilitySort.h"
 
 #include "gum/Convexify.h"
 #include "gum/Generators.h"
 #include "gum/SortOracle.h"
-#include "gum/Tetrahedralize.h"
 #include "gum/VisibilitySort.h"
 
 #include <vtkCamera.h>
@@ -97,7 +96,8 @@ Mesh Generated(const std::string& generator, gum::Index target, double jitter = 
   return FromData(generator, std::move(d));
 }
 
-/// A curvilinear grid: n^3 points, a boundary-preserving warp, sheared (convex).
+/// A curvilinear grid: n^3 points, a boundary-preserving warp, sheared (convex); the sort tests'
+/// CurvilinearMesh but for the rounding of its warp (kept: the benchmark's published meshes).
 Mesh Curvilinear(int n)
 {
   gum::TetMeshData m;
@@ -113,11 +113,7 @@ Mesh Curvilinear(int n)
         p = glm::dvec3(p.x + 0.3 * p.y, p.y + 0.2 * p.z, p.z);
         m.points.insert(m.points.end(), { p.x, p.y, p.z });
       }
-  const int dims[3] = { n, n, n };
-  gum::TetrahedralizeResult r;
-  gum::TetrahedralizeStructured(
-    gum::PointView(m.points.data(), m.NumberOfPoints()), dims, gum::HexSplit::Five, r);
-  m.tets.assign(r.tets.begin(), r.tets.end());
+  gum::sorttest::TetrahedralizeGrid(m, n);
   return FromData("Curvilinear", std::move(m));
 }
 

@@ -98,6 +98,15 @@ inline TetMeshData SphereMesh(Index cells = 3000, double jitter = 0.15)
   return m;
 }
 
+/// Sets m.tets: m.points as an n x n x n structured grid (i fastest), five tets per hexahedron.
+inline void TetrahedralizeGrid(TetMeshData& m, int n)
+{
+  const int dims[3] = { n, n, n };
+  TetrahedralizeResult r;
+  TetrahedralizeStructured(PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
+  m.tets.assign(r.tets.begin(), r.tets.end());
+}
+
 /**
  * A tetrahedralized curvilinear grid: n^3 points of [0, 1]^3 displaced by a smooth field that
  * vanishes on the boundary (so the boundary stays the planar faces of a box: convex), then
@@ -124,10 +133,7 @@ inline TetMeshData CurvilinearMesh(int n = 9, double amplitude = 0.25)
       }
     }
   }
-  const int dims[3] = { n, n, n };
-  TetrahedralizeResult r;
-  TetrahedralizeStructured(PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
-  m.tets.assign(r.tets.begin(), r.tets.end());
+  TetrahedralizeGrid(m, n);
   return m;
 }
 
@@ -146,10 +152,7 @@ inline TetMeshData AxisBlock(int n = 5)
       }
     }
   }
-  const int dims[3] = { n, n, n };
-  TetrahedralizeResult r;
-  TetrahedralizeStructured(PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
-  m.tets.assign(r.tets.begin(), r.tets.end());
+  TetrahedralizeGrid(m, n);
   return m;
 }
 
