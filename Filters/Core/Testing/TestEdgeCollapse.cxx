@@ -1081,9 +1081,6 @@ TEST(EdgeCollapseMultipleChoiceBadInput, OptionsAndAbort)
   EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
   o.candidatesPerStep = 64;
   EXPECT_TRUE(Simplify(f, o).status.HasResult()) << "64 is allowed";
-  o.candidatesPerStep = 8;
-  o.stallSteps = 0;
-  EXPECT_EQ(Simplify(f, o).status.code, Status::Code::Error);
   class Stop : public ProgressVisitor
   {
   public:

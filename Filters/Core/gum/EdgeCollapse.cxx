@@ -440,20 +440,6 @@ private:
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
     return z ^ (z >> 31);
   }
-  void AliveAdd(Index c)
-  {
-    this->AlivePosition[std::size_t(c)] = Index(this->AliveCells.size());
-    this->AliveCells.push_back(c);
-  }
-  void AliveRemove(Index c)
-  {
-    const Index at = this->AlivePosition[std::size_t(c)];
-    const Index last = this->AliveCells.back();
-    this->AliveCells[std::size_t(at)] = last;
-    this->AlivePosition[std::size_t(last)] = at;
-    this->AliveCells.pop_back();
-    this->AlivePosition[std::size_t(c)] = -1;
-  }
 
   const EdgeCollapseOptions& Options;
   EdgeCollapseResult& Out;
@@ -495,9 +481,11 @@ private:
   EdgeQueue Queue;
   /// false in the random phase of MultipleChoice: no queue, nothing re-queued
   bool Greedy = true;
-  /// MultipleChoice: the live cells (for drawing) and each cell's place among them (-1: dead)
+  /// MultipleChoice: the cells to draw from, in cell order (new cells at the end; entries of
+  /// cells that died since the last compaction are skipped), and how many of them are dead
   bool TrackAlive = false;
-  std::vector<Index> AliveCells, AlivePosition;
+  std::vector<Index> AliveCells;
+  std::size_t DeadListed = 0;
   std::uint64_t RandomState = 0;
   Index RealCells = 0;
   double Diagonal = 1.0;
@@ -1325,10 +1313,7 @@ void Simplifier::Commit(const Candidate& cand)
   for (Index c : this->EdgeCells)
   {
     this->CellAlive[std::size_t(c)] = 0;
-    if (this->TrackAlive)
-    {
-      this->AliveRemove(c);
-    }
+    this->DeadListed += this->TrackAlive ? 1 : 0;
     if (!this->CellImaginary[std::size_t(c)])
     {
       --this->RealCells;
@@ -1355,8 +1340,7 @@ void Simplifier::Commit(const Candidate& cand)
       }
       if (this->TrackAlive)
       {
-        this->AlivePosition.push_back(-1);
-        this->AliveAdd(id);
+        this->AliveCells.push_back(id);
       }
       ++this->Out.hullCellsInserted;
     }
@@ -1418,6 +1402,20 @@ bool Simplifier::RunMultipleChoice(
     double cost;
     Index a, b;
   };
+  // Draws come from a window of kWindow consecutive live cells (in cell order, which keeps
+  // neighbours near each other in memory), so that successive collapses find their stars in
+  // the cache; a window is left after kWindowSteps steps in a row without a collapse. A
+  // circuit passes every window once. Only edges no dearer than the threshold are taken; it
+  // starts at 0 and rises (to the cheapest edge drawn above it, by kGrowth at least) after a
+  // circuit that made few collapses: the collapses follow the greedy order in cost bands over
+  // the whole mesh. (Measured on the 100 k heat sink and trefoil and the 1 M trefoil, optimal
+  // placement, 90 %: windows of 16 k cells or a rise after every circuit cost 2-5 x the
+  // boundary quadric error; drawing from the whole mesh at once, without windows, 2-5 x too,
+  // and at 1 M it was no faster.)
+  static constexpr std::size_t kWindow = 4096;
+  static constexpr int kWindowSteps = 8;
+  static constexpr double kGrowth = 1.25;
+  static constexpr double kLevelDone = 8.0;
   const int k = this->Options.candidatesPerStep;
   std::vector<Pick> picks;
   picks.reserve(std::size_t(k));
@@ -1425,38 +1423,80 @@ bool Simplifier::RunMultipleChoice(
   this->TrackAlive = true;
   this->RandomState = this->Options.seed;
   this->AliveCells.clear();
-  this->AlivePosition.assign(this->Cells.size(), -1);
   for (std::size_t c = 0; c < this->Cells.size(); ++c)
   {
     if (this->CellAlive[c])
     {
-      this->AliveAdd(Index(c));
+      this->AliveCells.push_back(Index(c));
     }
   }
-  // the threshold: only edges no dearer than it are taken; it rises (by at least kGrowth) when
-  // kRaiseAfter steps in a row collapse nothing and a dearer edge was drawn, so the collapses
-  // follow the greedy order in cost bands. (A factor 2 cost the 100 k trefoil 1.8 x the
-  // boundary error at 90 % for 10 % fewer instructions per collapse.)
-  constexpr int kRaiseAfter = 8;
-  constexpr double kGrowth = 1.25;
+  this->DeadListed = 0;
   double threshold = 0.0, dearest = HUGE_VAL; // dearest: the cheapest drawn above the threshold
-  int failed = 0, sinceRaise = 0;
+  std::size_t at = 0;                         // the window's first entry in AliveCells
+  Index circuitCollapses = 0;
+  int failed = 0;
   bool go = true;
-  while (this->RealCells > target && failed < this->Options.stallSteps && !this->AliveCells.empty())
+  while (this->RealCells > target)
   {
     if (this->Out.collapses >= maxCollapses)
     {
       looping = true;
       break;
     }
+    if (failed >= kWindowSteps || at >= this->AliveCells.size())
+    {
+      failed = 0;
+      at += kWindow;
+      if (at < this->AliveCells.size())
+      {
+        continue;
+      }
+      // the end of a circuit: nothing collapsed and nothing dearer drawn means the tests
+      // refuse what is left below the threshold, and no higher threshold would help: stall
+      if (circuitCollapses == 0 && !(dearest < HUGE_VAL))
+      {
+        break;
+      }
+      // the threshold rises once this level is nearly used up: at most kLevelDone collapses
+      // per window in the whole circuit (otherwise another circuit at the same level)
+      const double windows = double(this->AliveCells.size()) / double(kWindow) + 1.0;
+      if (dearest < HUGE_VAL && double(circuitCollapses) <= kLevelDone * windows)
+      {
+        threshold = std::max(kGrowth * threshold, dearest);
+        dearest = HUGE_VAL;
+        ++this->Out.thresholdRaises;
+      }
+      circuitCollapses = 0;
+      at = 0;
+      if (2 * this->DeadListed > this->AliveCells.size())
+      {
+        // drop the dead entries, keeping the order
+        std::size_t w = 0;
+        for (Index c : this->AliveCells)
+        {
+          if (this->CellAlive[std::size_t(c)])
+          {
+            this->AliveCells[w++] = c;
+          }
+        }
+        this->AliveCells.resize(w);
+        this->DeadListed = 0;
+      }
+      continue;
+    }
     ++this->Out.multipleChoiceSteps;
-    // draw k edges (a random live cell, a random edge of it), cost them, cheapest first
+    // draw k edges of live cells in the window, cost them, cheapest first
     picks.clear();
-    const std::uint64_t alive = this->AliveCells.size();
+    const std::uint64_t span = std::min(kWindow, this->AliveCells.size() - at);
     for (int d = 0; d < k; ++d)
     {
       const std::uint64_t r = this->Random();
-      const Cell& cell = this->Cells[std::size_t(this->AliveCells[std::size_t(r % alive)])];
+      const Index c = this->AliveCells[at + std::size_t(r % span)];
+      if (!this->CellAlive[std::size_t(c)])
+      {
+        continue;
+      }
+      const Cell& cell = this->Cells[std::size_t(c)];
       const int* ends = EdgeEnds[(r >> 40) % 6];
       const Index u = cell[std::size_t(ends[0])], v = cell[std::size_t(ends[1])];
       const Index a = std::min(u, v), b = std::max(u, v);
@@ -1471,13 +1511,13 @@ bool Simplifier::RunMultipleChoice(
         continue;
       }
       // (an insertion into the sorted list: stable, k is small)
-      std::size_t at = picks.size();
+      std::size_t slot = picks.size();
       picks.push_back({ cost, a, b });
-      for (; at > 0 && picks[at - 1].cost > cost; --at)
+      for (; slot > 0 && picks[slot - 1].cost > cost; --slot)
       {
-        picks[at] = picks[at - 1];
+        picks[slot] = picks[slot - 1];
       }
-      picks[at] = { cost, a, b };
+      picks[slot] = { cost, a, b };
     }
     // the cheapest valid below the threshold: each edge is taken at a placement no dearer than
     // the next edge drawn
@@ -1496,18 +1536,10 @@ bool Simplifier::RunMultipleChoice(
     if (!collapsed)
     {
       ++failed;
-      if (++sinceRaise >= kRaiseAfter && dearest < HUGE_VAL)
-      {
-        threshold = std::max(kGrowth * threshold, dearest);
-        dearest = HUGE_VAL;
-        sinceRaise = 0;
-        failed = 0;
-        ++this->Out.thresholdRaises;
-      }
       continue;
     }
     failed = 0;
-    sinceRaise = 0;
+    ++circuitCollapses;
     ++this->Out.multipleChoiceCollapses;
     if ((this->Out.collapses % 1024) == 0)
     {
@@ -1592,10 +1624,9 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   {
     return Status::Error("error bounds and weights must be >= 0");
   }
-  if (this->Options.candidatesPerStep < 1 || this->Options.candidatesPerStep > 64 ||
-    this->Options.stallSteps < 1)
+  if (this->Options.candidatesPerStep < 1 || this->Options.candidatesPerStep > 64)
   {
-    return Status::Error("the candidates per step must lie in [1, 64] and the stall steps be >= 1");
+    return Status::Error("the candidates per step must lie in [1, 64]");
   }
   if (this->Options.targetCells < -1)
   {

@@ -64,8 +64,8 @@
  * midpoint keeps empty quadrics well posed; discarded when farther than the edge's length from
  * the midpoint), then the other three. Hull vertices never move, whatever the placement.
  * EdgeSelection::MultipleChoice replaces the queue by random draws below a rising cost
- * threshold (see there): fewer instructions and memory accesses per collapse, a different
- * order (so a different mesh and somewhat larger errors), the same tests.
+ * threshold (see there): fewer instructions and cache misses per collapse, a different order
+ * (so a different mesh and somewhat larger errors), the same tests.
  * The target is a number of real cells (targetCells) or a fraction of them (targetFraction);
  * the error bounds stop the simplification earlier when they are reached first.
  *
@@ -103,14 +103,16 @@ enum class EdgeSelection
   /// re-costs and re-queues the merged vertex's edges.
   Greedy,
   /// Multiple-choice selection (after Wu & Kobbelt 2002): each step draws candidatesPerStep
-  /// random edges (a random live cell, a random edge of it; a seeded generator, so a seed
-  /// always gives the same mesh), costs them and collapses the cheapest valid one that is no
-  /// dearer than a cost threshold. The threshold starts at 0 and rises (to the cheapest edge
-  /// drawn above it, by a factor 1.25 at least) after 8 steps in a row without a collapse, so
-  /// the collapses follow the greedy order in cost bands. No queue, no re-queueing; every
-  /// validity test and bound of the greedy mode applies unchanged. When steps keep failing
-  /// with nothing dearer drawn (stallSteps in a row) the run finishes with greedy passes, so
-  /// it stops only where no collapse passes any more, as the greedy mode does.
+  /// random edges (random live cells of a window of 4096 consecutive cells, a random edge of
+  /// each; a seeded generator, so a seed always gives the same mesh), costs them and collapses
+  /// the cheapest valid one that is no dearer than a cost threshold. A window is left after 8
+  /// steps in a row without a collapse; after a circuit over all windows that made at most 8
+  /// collapses per window the threshold rises (from 0, to the cheapest edge drawn above it, by
+  /// a factor 1.25 at least), so the collapses follow the greedy order in cost bands. No queue,
+  /// no re-queueing, and successive collapses share the cache; every validity test and bound of
+  /// the greedy mode applies unchanged. After a circuit without a collapse and with nothing
+  /// dearer drawn the run finishes with greedy passes, so it stops only where no collapse
+  /// passes any more, as the greedy mode does.
   MultipleChoice
 };
 
@@ -165,9 +167,6 @@ struct EdgeCollapseOptions
   /// MultipleChoice: seed of the random generator (splitmix64; the same seed gives the same
   /// result on every platform). Default 1.
   std::uint64_t seed = 1;
-  /// MultipleChoice: this many steps in a row without a collapse (and without a threshold
-  /// raise) end the random phase and the rest runs greedily, >= 1. Default 64.
-  int stallSteps = 64;
 };
 
 struct EdgeCollapseStep
