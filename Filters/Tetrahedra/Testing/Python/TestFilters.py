@@ -39,6 +39,15 @@ def properties(grid):
     return p
 
 
+def generated(kind, cells):
+    """gum's generated mesh `kind` of about `cells` tetrahedra (default seed and jitter)."""
+    src = gum.gumMeshSource()
+    src.SetMeshType(kind)
+    src.SetTargetNumberOfCells(cells)
+    src.Update()
+    return src.GetOutput()
+
+
 def image(nx, ny, nz, scalar=None):
     img = vtkImageData()
     img.SetDimensions(nx, ny, nz)
@@ -124,11 +133,7 @@ class TestTetrahedralize(unittest.TestCase):
     def test_32bit_cell_storage(self):
         # a grid whose vtkCellArray stores 32-bit ids goes through the adapter's copy path
         from vtkmodules.vtkCommonDataModel import vtkCellArray
-        src = gum.gumMeshSource()
-        src.SetMeshType(gum.gumMeshSource.TREFOIL_TUBE)
-        src.SetTargetNumberOfCells(3000)
-        src.Update()
-        mesh = src.GetOutput()
+        mesh = generated(gum.gumMeshSource.TREFOIL_TUBE, 3000)
         cells32 = vtkCellArray()
         cells32.Use32BitStorage()
         for c in range(mesh.GetNumberOfCells()):
@@ -211,11 +216,7 @@ class TestTetrahedralize(unittest.TestCase):
 
 class TestClean(unittest.TestCase):
     def test_counts_in_field_data(self):
-        src = gum.gumMeshSource()
-        src.SetMeshType(gum.gumMeshSource.SPHERE_DISTANCE)
-        src.SetTargetNumberOfCells(1000)
-        src.Update()
-        mesh = src.GetOutput()
+        mesh = generated(gum.gumMeshSource.SPHERE_DISTANCE, 1000)
         n = mesh.GetNumberOfCells()
         # duplicate every point (unmerged copy of the mesh appended) and one cell twice
         app = vtkAppendFilter()
@@ -317,11 +318,7 @@ class TestProgressAndAbort(unittest.TestCase):
     """ParaView's progress bar and abort button: UpdateProgress events and AbortExecute."""
 
     def make(self):
-        src = gum.gumMeshSource()
-        src.SetMeshType(gum.gumMeshSource.SPHERE_DISTANCE)
-        src.SetTargetNumberOfCells(200000)
-        src.Update()
-        return src.GetOutput()
+        return generated(gum.gumMeshSource.SPHERE_DISTANCE, 200000)
 
     def test_progress_moves(self):
         mesh = self.make()
