@@ -103,12 +103,14 @@ public:
   ///@{
   /**
    * Edge selection: GREEDY (default) takes the globally cheapest edge every time (a priority
-   * queue, re-costed after every collapse); MULTIPLE_CHOICE (Wu & Kobbelt 2002) draws
-   * CandidatesPerStep random edges per step from a generator seeded with RandomSeed and
-   * collapses the cheapest valid one that is no dearer than a cost threshold, which starts at 0
-   * and rises when the draws find nothing below it. Every validity test and bound is the same;
-   * the fast mode is quicker per collapse at some extra error (see the edge-collapse
-   * documentation), and the same seed always gives the same mesh.
+   * queue, re-costed after every collapse); MULTIPLE_CHOICE (after Wu & Kobbelt 2002) draws
+   * CandidatesPerStep random edges per step (from windows of consecutive cells, with a
+   * generator seeded with RandomSeed) and collapses the cheapest valid one that is no dearer
+   * than a cost threshold, which starts at 0 and rises as the cheap edges are used up. Every
+   * validity test and bound is the same; the fast mode pays off on large meshes and strong
+   * reductions (1 M cells, 90 %: about 2.7 x the collapses per second at 1.3 x the boundary
+   * error with the optimal placement; see the edge-collapse documentation), and the same seed
+   * always gives the same mesh.
    */
   vtkSetClampMacro(EdgeSelection, int, GREEDY, MULTIPLE_CHOICE);
   vtkGetMacro(EdgeSelection, int);
