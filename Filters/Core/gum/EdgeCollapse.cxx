@@ -14,7 +14,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <ctime>
+#include <new>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -118,58 +120,64 @@ public:
   void Init(const std::vector<Index>& counts)
   {
     const std::size_t n = counts.size();
-    this->Start.resize(n);
-    this->Size.assign(n, 0);
-    this->Room.resize(n);
+    this->Lists.assign(n, List());
     std::size_t total = 0;
     for (std::size_t v = 0; v < n; ++v)
     {
-      this->Start[v] = total;
-      this->Room[v] = std::uint32_t(counts[v] + counts[v] / 2 + 4);
-      total += this->Room[v];
+      this->Lists[v].start = total;
+      this->Lists[v].room = std::uint32_t(counts[v] + counts[v] / 2 + 4);
+      total += this->Lists[v].room;
     }
     this->Data.assign(total, -1);
   }
   Range operator[](std::size_t v) const
   {
-    const Index* p = this->Data.data() + this->Start[v];
-    return { p, p + this->Size[v] };
+    const List& list = this->Lists[v];
+    const Index* p = this->Data.data() + list.start;
+    return { p, p + list.size };
   }
   void Push(std::size_t v, Index c)
   {
-    if (this->Size[v] == this->Room[v])
+    List& list = this->Lists[v];
+    if (list.size == list.room)
     {
-      const std::size_t from = this->Start[v];
-      this->Start[v] = this->Data.size();
-      this->Room[v] *= 2;
-      this->Data.resize(this->Data.size() + this->Room[v], -1);
+      const std::size_t from = list.start;
+      list.start = this->Data.size();
+      list.room *= 2;
+      this->Data.resize(this->Data.size() + list.room, -1);
       std::copy(this->Data.begin() + std::ptrdiff_t(from),
-        this->Data.begin() + std::ptrdiff_t(from + this->Size[v]),
-        this->Data.begin() + std::ptrdiff_t(this->Start[v]));
+        this->Data.begin() + std::ptrdiff_t(from + list.size),
+        this->Data.begin() + std::ptrdiff_t(list.start));
     }
-    this->Data[this->Start[v] + this->Size[v]++] = c;
+    this->Data[list.start + list.size++] = c;
   }
   /// Removes c from list v (the last entry takes its place).
   void Erase(std::size_t v, Index c)
   {
-    Index* p = this->Data.data() + this->Start[v];
-    const std::uint32_t n = this->Size[v];
+    List& list = this->Lists[v];
+    Index* p = this->Data.data() + list.start;
+    const std::uint32_t n = list.size;
     for (std::uint32_t k = 0; k < n; ++k)
     {
       if (p[k] == c)
       {
         p[k] = p[n - 1];
-        this->Size[v] = n - 1;
+        list.size = n - 1;
         return;
       }
     }
   }
-  void Clear(std::size_t v) { this->Size[v] = 0; }
+  void Clear(std::size_t v) { this->Lists[v].size = 0; }
 
 private:
+  /// where list v lies (one 16-byte record: a lookup touches one cache line)
+  struct List
+  {
+    std::size_t start = 0;
+    std::uint32_t size = 0, room = 0;
+  };
   std::vector<Index> Data;
-  std::vector<std::size_t> Start;
-  std::vector<std::uint32_t> Size, Room;
+  std::vector<List> Lists;
 };
 
 /// Garland-Heckbert quadric of hyperplanes n . x + d = 0 in D dimensions (symmetric, upper
@@ -320,23 +328,58 @@ struct QueueEntry
   std::uint32_t stampA, stampB;
 };
 
+static_assert(sizeof(QueueEntry) == 32, "two queue entries per cache line");
+
+/// Storage on 64-byte boundaries (cache lines).
+template <class T>
+struct CacheLineAllocator
+{
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&)
+  {
+  }
+  T* allocate(std::size_t n)
+  {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64)));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const CacheLineAllocator<U>&) const
+  {
+    return false;
+  }
+};
+
 /// A binary min-heap of queue entries by cost (std::priority_queue's algorithm, with its order
 /// among equal costs). Entries go stale instead of being removed (their stamps no longer match
-/// the vertices').
+/// the vertices'). The heap starts at slot 1 of line-aligned storage, so the two children of a
+/// node (heap positions 2i + 1 and 2i + 2, slots 2i + 2 and 2i + 3) share one cache line: a pop
+/// reads one line per level instead of two.
 class EdgeQueue
 {
 public:
-  bool Empty() const { return this->Heap.empty(); }
-  void Clear() { this->Heap.clear(); }
-  const QueueEntry& Top() const { return this->Heap.front(); }
+  EdgeQueue()
+    : Heap(1)
+  {
+  }
+  bool Empty() const { return this->Heap.size() <= 1; }
+  void Clear() { this->Heap.resize(1); }
+  const QueueEntry& Top() const { return this->Heap[1]; }
   void Push(const QueueEntry& e)
   {
     this->Heap.push_back(e);
-    std::push_heap(this->Heap.begin(), this->Heap.end(), After());
+    std::push_heap(this->Heap.begin() + 1, this->Heap.end(), After());
   }
   void Pop()
   {
-    std::pop_heap(this->Heap.begin(), this->Heap.end(), After());
+    std::pop_heap(this->Heap.begin() + 1, this->Heap.end(), After());
     this->Heap.pop_back();
   }
 
@@ -346,7 +389,7 @@ private:
   {
     bool operator()(const QueueEntry& x, const QueueEntry& y) const { return x.cost > y.cost; }
   };
-  std::vector<QueueEntry> Heap;
+  std::vector<QueueEntry, CacheLineAllocator<QueueEntry>> Heap;
 };
 
 /// One way to collapse an edge: which vertex is kept, where it goes, and whether the hull vertex
@@ -397,12 +440,12 @@ private:
   /// Whether all three vertices are on the hull (a hull face needs this).
   bool OnHullFace(Index x, Index y, Index z) const
   {
-    return this->OnHull[std::size_t(x)] && this->OnHull[std::size_t(y)] &&
-      this->OnHull[std::size_t(z)];
+    return this->Vertices[std::size_t(x)].onHull && this->Vertices[std::size_t(y)].onHull &&
+      this->Vertices[std::size_t(z)].onHull;
   }
   glm::dvec3 Position(Index v, const Candidate& cand) const
   {
-    return v == cand.kept ? cand.position : this->Positions[std::size_t(v)];
+    return v == cand.kept ? cand.position : this->Points[std::size_t(v)].position;
   }
   double ScalarAfter(const Candidate& cand) const;
   /// Calls sink(candidate) for each way to collapse (a, b) that the placement allows.
@@ -444,18 +487,32 @@ private:
   const EdgeCollapseOptions& Options;
   EdgeCollapseResult& Out;
 
-  std::vector<glm::dvec3> Positions;
-  std::vector<double> Scalars;
+  // Per-vertex state, laid out by use: the position and scalar (read for every vertex of a
+  // star by the inversion test, and for both ends of every edge that is costed) in one 32-byte
+  // record, two to a cache line; the rest of what costing an edge or popping it reads (both
+  // quadrics, the stamps and flags) in one 256-byte record of four aligned lines. As separate
+  // arrays, costing an edge touched about seven lines per vertex.
+  struct alignas(32) PointRecord
+  {
+    glm::dvec3 position{ 0.0 };
+    double scalar = 0.0;
+  };
+  struct alignas(64) VertexRecord
+  {
+    Quadric quadric;
+    FieldQuadric field;
+    std::uint32_t stamp = 0;
+    std::uint32_t mark = 0; ///< MarkStamp when already listed (PushEdges)
+    char onHull = 0;
+    char alive = 0;
+  };
+  std::vector<PointRecord> Points;
   bool HasScalars = false;
   std::vector<Cell> Cells;
   std::vector<char> CellAlive;
   std::vector<std::uint8_t> CellImaginary;
   IncidenceLists VertexCells;
-  std::vector<char> OnHull;
-  std::vector<char> VertexAlive;
-  std::vector<Quadric> Quadrics;
-  std::vector<FieldQuadric> FieldQuadrics;
-  std::vector<std::uint32_t> Stamps;
+  std::vector<VertexRecord> Vertices;
   std::vector<Stencil> Stencils;
   // original points (tracked only with a scalar error bound)
   bool TrackScalarError = false;
@@ -509,7 +566,6 @@ private:
   // scratch of Commit and PushEdges (reused: no allocation per collapse)
   std::vector<Index> NewIds, Neighbours;
   Stencil BlendScratch;
-  std::vector<std::uint32_t> Mark; ///< per vertex: MarkStamp when already listed
   std::uint32_t MarkStamp = 0;
 };
 
@@ -519,8 +575,8 @@ double Simplifier::ScalarAfter(const Candidate& cand) const
   {
     return 0.0;
   }
-  const double sk = this->Scalars[std::size_t(cand.kept)];
-  const double sr = this->Scalars[std::size_t(cand.removed)];
+  const double sk = this->Points[std::size_t(cand.kept)].scalar;
+  const double sr = this->Points[std::size_t(cand.removed)].scalar;
   return cand.weight == 0.0 ? sk
     : cand.weight == 1.0    ? sr
                             : (1.0 - cand.weight) * sk + cand.weight * sr;
@@ -529,7 +585,8 @@ double Simplifier::ScalarAfter(const Candidate& cand) const
 bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
   glm::dvec3& x, double& weight) const
 {
-  const glm::dvec3 pk = this->Positions[std::size_t(k)], pr = this->Positions[std::size_t(r)];
+  const glm::dvec3 pk = this->Points[std::size_t(k)].position;
+  const glm::dvec3 pr = this->Points[std::size_t(r)].position;
   const glm::dvec3 e = pr - pk, mid = 0.5 * (pk + pr);
   const double e2 = glm::dot(e, e);
   if (!(e2 > 0.0))
@@ -549,7 +606,7 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
   }
   if (this->HasScalars && this->Options.scalarWeight > 0.0)
   {
-    const double sk = this->Scalars[std::size_t(k)], sr = this->Scalars[std::size_t(r)];
+    const double sk = this->Points[std::size_t(k)].scalar, sr = this->Points[std::size_t(r)].scalar;
     const glm::dvec3 g = (sr - sk) / (e2 * this->ScalarRange) * e;
     double B[5][4] = {};
     for (int i = 0; i < 3; ++i)
@@ -614,19 +671,22 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
 template <class Sink>
 GUM_ALWAYS_INLINE void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
 {
-  const bool ha = this->OnHull[std::size_t(a)] != 0, hb = this->OnHull[std::size_t(b)] != 0;
-  const glm::dvec3 pa = this->Positions[std::size_t(a)], pb = this->Positions[std::size_t(b)];
+  const VertexRecord& va = this->Vertices[std::size_t(a)];
+  const VertexRecord& vb = this->Vertices[std::size_t(b)];
+  const bool ha = va.onHull != 0, hb = vb.onHull != 0;
+  const glm::dvec3 pa = this->Points[std::size_t(a)].position;
+  const glm::dvec3 pb = this->Points[std::size_t(b)].position;
   const glm::dvec3 mid = 0.5 * (pa + pb);
-  Quadric q = this->Quadrics[std::size_t(a)];
-  q.Add(this->Quadrics[std::size_t(b)]);
-  FieldQuadric field = this->FieldQuadrics[std::size_t(a)];
-  field.Add(this->FieldQuadrics[std::size_t(b)]);
+  Quadric q = va.quadric;
+  q.Add(vb.quadric);
+  FieldQuadric field = va.field;
+  field.Add(vb.field);
   auto add = [&](Index kept, Index removed, const glm::dvec3& p, bool cone, bool slide = false,
                double weight = -1.0) {
-    const glm::dvec3 pk = this->Positions[std::size_t(kept)];
+    const glm::dvec3 pk = this->Points[std::size_t(kept)].position;
     if (weight < 0.0)
     {
-      weight = p == pk ? 0.0 : p == this->Positions[std::size_t(removed)] ? 1.0 : 0.5;
+      weight = p == pk ? 0.0 : p == this->Points[std::size_t(removed)].position ? 1.0 : 0.5;
     }
     Candidate c{ kept, removed, p, cone, slide, weight, 0.0, 0.0 };
     const double x[3] = { p.x, p.y, p.z };
@@ -738,7 +798,7 @@ bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edge
     {
       for (Index v : { a, b })
       {
-        if (!this->OnHull[std::size_t(v)])
+        if (!this->Vertices[std::size_t(v)].onHull)
         {
           continue;
         }
@@ -828,7 +888,7 @@ bool Simplifier::FeatureAllows(const Candidate& cand) const
   const Index k = cand.kept, r = cand.removed;
   const auto& fk = this->FeatureNeighbours[std::size_t(k)];
   const auto& fr = this->FeatureNeighbours[std::size_t(r)];
-  const bool kMoves = cand.position != this->Positions[std::size_t(k)];
+  const bool kMoves = cand.position != this->Points[std::size_t(k)].position;
   // a vertex on a feature line or at an irregular place never moves off it
   if (kMoves && (!fk.empty() || this->Irregular[std::size_t(k)]))
   {
@@ -906,7 +966,7 @@ bool Simplifier::FoldOverAllows(const Candidate& cand)
       for (int m = 0; m < 3; ++m)
       {
         pn[m] = this->Position(now[std::size_t(OutwardFace[j][m])], cand);
-        pb[m] = this->Positions[std::size_t(before[std::size_t(OutwardFace[j][m])])];
+        pb[m] = this->Points[std::size_t(before[std::size_t(OutwardFace[j][m])])].position;
       }
       const glm::dvec3 nn = glm::cross(pn[1] - pn[0], pn[2] - pn[0]);
       const glm::dvec3 nb = glm::cross(pb[1] - pb[0], pb[2] - pb[0]);
@@ -929,7 +989,7 @@ bool Simplifier::Build(const Candidate& cand, Index a)
     // both vertices on the hull: every hull face around the removed vertex must stay in its
     // plane when the vertex moves onto the kept one (the hull is then unchanged)
     const Index r = cand.removed;
-    const glm::dvec3 to = this->Positions[std::size_t(cand.kept)];
+    const glm::dvec3 to = this->Points[std::size_t(cand.kept)].position;
     for (Index c : this->VertexCells[std::size_t(r)])
     {
       const Cell& cell = this->Cells[std::size_t(c)];
@@ -948,8 +1008,9 @@ bool Simplifier::Build(const Candidate& cand, Index a)
         {
           continue;
         }
-        if (FastOrient3D(this->Positions[std::size_t(x)], this->Positions[std::size_t(y)],
-              this->Positions[std::size_t(z)], to) != 0)
+        if (FastOrient3D(this->Points[std::size_t(x)].position,
+              this->Points[std::size_t(y)].position,
+              this->Points[std::size_t(z)].position, to) != 0)
         {
           ++this->Out.rejectedHull;
           return false;
@@ -962,7 +1023,7 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   // removed vertex's cells first (they change most), a cell of the kept vertex only when that
   // vertex moves (else it is the old, positive cell); then the F6 cones
   const Index kept = cand.kept, removed = cand.removed;
-  const bool keptMoves = cand.position != this->Positions[std::size_t(kept)];
+  const bool keptMoves = cand.position != this->Points[std::size_t(kept)].position;
   const std::size_t ring = this->Ring.size();
   const bool keptIsA = kept == a;
   const std::size_t removedFirst = keptIsA ? this->RingOfA : 0;
@@ -971,9 +1032,9 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   const std::size_t keptLast = keptIsA ? this->RingOfA : ring;
   this->RenamedFirst = removedFirst;
   this->RenamedLast = removedLast;
-  const glm::dvec3* positions = this->Positions.data();
+  const PointRecord* points = this->Points.data();
   auto at = [&](Index v) {
-    return v == removed || v == kept ? cand.position : positions[std::size_t(v)];
+    return v == removed || v == kept ? cand.position : points[std::size_t(v)].position;
   };
   auto positiveOld = [&](std::size_t k) {
     const Cell& cell = this->Cells[std::size_t(this->Ring[k])];
@@ -1103,7 +1164,9 @@ bool Simplifier::ScalarErrorAllows(const Candidate& cand)
     return true;
   }
   const double sNew = this->ScalarAfter(cand);
-  auto scalarOf = [&](Index v) { return v == cand.kept ? sNew : this->Scalars[std::size_t(v)]; };
+  auto scalarOf = [&](Index v) {
+    return v == cand.kept ? sNew : this->Points[std::size_t(v)].scalar;
+  };
   this->Placement.clear();
   for (Index c : this->Star)
   {
@@ -1198,7 +1261,8 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
   // (no vertex has a neighbour of another type), F9 and F10 (every edge cell's faces at a or b
   // have a neighbour of its own type) pass, and no real boundary face touches the merged
   // vertex, so the fold-over test has nothing to check.
-  this->PlainStar = types != 3u && !this->OnHull[std::size_t(a)] && !this->OnHull[std::size_t(b)];
+  this->PlainStar = types != 3u && !this->Vertices[std::size_t(a)].onHull &&
+    !this->Vertices[std::size_t(b)].onHull;
   std::vector<Candidate>& candidates = this->CandidateList;
   this->Candidates(a, b, candidates);
   if (candidates.empty())
@@ -1234,7 +1298,8 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
       if (this->Greedy)
       {
         this->Queue.Push({ cand.cost, std::min(a, b), std::max(a, b),
-          this->Stamps[std::size_t(std::min(a, b))], this->Stamps[std::size_t(std::max(a, b))] });
+          this->Vertices[std::size_t(std::min(a, b))].stamp,
+          this->Vertices[std::size_t(std::max(a, b))].stamp });
       }
       return false;
     }
@@ -1262,7 +1327,7 @@ void Simplifier::Commit(const Candidate& cand)
   // scalars, stencils, quadrics of the kept vertex
   if (this->HasScalars)
   {
-    this->Scalars[std::size_t(kept)] = this->ScalarAfter(cand);
+    this->Points[std::size_t(kept)].scalar = this->ScalarAfter(cand);
   }
   if (cand.weight == 1.0)
   {
@@ -1290,9 +1355,9 @@ void Simplifier::Commit(const Candidate& cand)
     }
     this->FeatureNeighbours[std::size_t(removed)].clear();
   }
-  this->Quadrics[std::size_t(kept)].Add(this->Quadrics[std::size_t(removed)]);
-  this->FieldQuadrics[std::size_t(kept)].Add(this->FieldQuadrics[std::size_t(removed)]);
-  this->Positions[std::size_t(kept)] = cand.position;
+  this->Vertices[std::size_t(kept)].quadric.Add(this->Vertices[std::size_t(removed)].quadric);
+  this->Vertices[std::size_t(kept)].field.Add(this->Vertices[std::size_t(removed)].field);
+  this->Points[std::size_t(kept)].position = cand.position;
   this->Out.maxBoundaryError = std::max(this->Out.maxBoundaryError, cand.geometric);
 
   // cells: edge neighbours die, the others are renamed in place, cones are appended.
@@ -1374,10 +1439,10 @@ void Simplifier::Commit(const Candidate& cand)
   }
   if (!cand.coneHull)
   {
-    this->VertexAlive[std::size_t(removed)] = 0;
+    this->Vertices[std::size_t(removed)].alive = 0;
   }
-  ++this->Stamps[std::size_t(kept)];
-  ++this->Stamps[std::size_t(removed)];
+  ++this->Vertices[std::size_t(kept)].stamp;
+  ++this->Vertices[std::size_t(removed)].stamp;
   ++this->Out.collapses;
   this->Out.steps.push_back({ this->RealCells, cand.cost, cand.geometric, kept, removed });
   if (!this->Greedy)
@@ -1563,16 +1628,19 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
   neighbours.clear();
   if (++this->MarkStamp == 0)
   {
-    std::fill(this->Mark.begin(), this->Mark.end(), 0u);
+    for (VertexRecord& record : this->Vertices)
+    {
+      record.mark = 0u;
+    }
     this->MarkStamp = 1;
   }
   for (Index c : this->VertexCells[std::size_t(v)])
   {
     for (Index w : this->Cells[std::size_t(c)])
     {
-      if (w != v && this->Mark[std::size_t(w)] != this->MarkStamp)
+      if (w != v && this->Vertices[std::size_t(w)].mark != this->MarkStamp)
       {
-        this->Mark[std::size_t(w)] = this->MarkStamp;
+        this->Vertices[std::size_t(w)].mark = this->MarkStamp;
         neighbours.push_back(w);
       }
     }
@@ -1591,7 +1659,8 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
       continue;
     }
     const Index a = std::min(v, w), b = std::max(v, w);
-    this->Queue.Push({ cost, a, b, this->Stamps[std::size_t(a)], this->Stamps[std::size_t(b)] });
+    this->Queue.Push(
+      { cost, a, b, this->Vertices[std::size_t(a)].stamp, this->Vertices[std::size_t(b)].stamp });
   }
 }
 
@@ -1674,22 +1743,21 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   // ---- state ---------------------------------------------------------------------------------
   this->HasScalars = !scalars.Empty();
   this->TrackScalarError = this->HasScalars && std::isfinite(this->Options.maxScalarError);
-  this->Positions.resize(std::size_t(np));
-  this->Scalars.assign(std::size_t(np), 0.0);
+  this->Points.assign(std::size_t(np), PointRecord());
+  this->Vertices.assign(std::size_t(np), VertexRecord());
   glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
   double smin = HUGE_VAL, smax = -HUGE_VAL;
   for (Index p = 0; p < np; ++p)
   {
-    this->Positions[std::size_t(p)] = mesh.Point(p);
+    this->Points[std::size_t(p)].position = mesh.Point(p);
     if (this->HasScalars)
     {
-      this->Scalars[std::size_t(p)] = scalars[p];
+      this->Points[std::size_t(p)].scalar = scalars[p];
     }
   }
   this->Cells.resize(std::size_t(n));
   this->CellAlive.assign(std::size_t(n), 1);
   this->CellImaginary.assign(std::size_t(n), 0);
-  this->VertexAlive.assign(std::size_t(np), 0);
   {
     std::vector<Index> counts(std::size_t(np), 0);
     for (Index t = 0; t < n; ++t)
@@ -1700,7 +1768,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       for (Index v : this->Cells[std::size_t(t)])
       {
         ++counts[std::size_t(v)];
-        this->VertexAlive[std::size_t(v)] = 1;
+        this->Vertices[std::size_t(v)].alive = 1;
       }
     }
     this->VertexCells.Init(counts);
@@ -1714,18 +1782,18 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   }
   for (Index p = 0; p < np; ++p)
   {
-    if (!this->VertexAlive[std::size_t(p)])
+    if (!this->Vertices[std::size_t(p)].alive)
     {
       continue;
     }
-    const glm::dvec3 x = this->Positions[std::size_t(p)];
+    const glm::dvec3 x = this->Points[std::size_t(p)].position;
     lo = glm::min(lo, x);
     hi = glm::max(hi, x);
     if (this->HasScalars)
     {
-      smin = std::min(smin, this->Scalars[std::size_t(p)]);
-      smax = std::max(smax, this->Scalars[std::size_t(p)]);
-      if (!std::isfinite(this->Scalars[std::size_t(p)]))
+      smin = std::min(smin, this->Points[std::size_t(p)].scalar);
+      smax = std::max(smax, this->Points[std::size_t(p)].scalar);
+      if (!std::isfinite(this->Points[std::size_t(p)].scalar))
       {
         return Status::Error("the scalar of point " + std::to_string(p) + " is not finite");
       }
@@ -1736,14 +1804,12 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   this->Out.inputRealCells = this->RealCells;
 
   // hull vertices (boundary of the convex mesh) and quadrics of the real boundary
-  this->OnHull.assign(std::size_t(np), 0);
-  this->Quadrics.assign(std::size_t(np), Quadric());
   std::vector<std::array<Index, 3>> realBoundary;
   for (const FaceRef& f : mesh.BoundaryFaces())
   {
     for (int k = 0; k < 3; ++k)
     {
-      this->OnHull[std::size_t(mesh.FacePoint(f.cell, f.face, k))] = 1;
+      this->Vertices[std::size_t(mesh.FacePoint(f.cell, f.face, k))].onHull = 1;
     }
   }
   for (Index t = 0; t < n; ++t)
@@ -1772,7 +1838,8 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       for (int k = 0; k < 3; ++k)
       {
         const double n3[3] = { unit.x, unit.y, unit.z };
-        this->Quadrics[std::size_t(mesh.FacePoint(t, i, k))].AddPlane(n3, -glm::dot(unit, p0));
+        this->Vertices[std::size_t(mesh.FacePoint(t, i, k))].quadric.AddPlane(
+          n3, -glm::dot(unit, p0));
       }
       // outward: face i lies opposite local vertex (i + 3) mod 4 of the (positive) cell
       const int* f = OutwardFace[(i + 3) % 4];
@@ -1814,7 +1881,6 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   }
   // field quadrics: each real cell's linear function s = g . x + c as a hyperplane of
   // (x, s), in the normalised coordinates x / diagonal, s / range
-  this->FieldQuadrics.assign(std::size_t(np), FieldQuadric());
   if (this->HasScalars)
   {
     for (Index t = 0; t < n; ++t)
@@ -1828,7 +1894,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       for (int k = 0; k < 4; ++k)
       {
         p[k] = mesh.CellPoint(t, k) / this->Diagonal;
-        v[k] = this->Scalars[std::size_t(mesh.Tets().Vertex(t, k))] / this->ScalarRange;
+        v[k] = this->Points[std::size_t(mesh.Tets().Vertex(t, k))].scalar / this->ScalarRange;
       }
       glm::dvec3 g;
       if (!LinearGradient(p, v, g))
@@ -1841,12 +1907,10 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       const double n4[4] = { g.x / length, g.y / length, g.z / length, -1.0 / length };
       for (int k = 0; k < 4; ++k)
       {
-        this->FieldQuadrics[std::size_t(mesh.Tets().Vertex(t, k))].AddPlane(n4, c / length);
+        this->Vertices[std::size_t(mesh.Tets().Vertex(t, k))].field.AddPlane(n4, c / length);
       }
     }
   }
-  this->Stamps.assign(std::size_t(np), 0);
-  this->Mark.assign(std::size_t(np), 0u);
   this->Stencils.resize(std::size_t(np));
   for (Index p = 0; p < np; ++p)
   {
@@ -1855,8 +1919,13 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   if (this->TrackScalarError)
   {
     // every point of a real cell is tracked, placed in one of its cells
-    this->OriginalPositions = this->Positions;
-    this->OriginalScalars = this->Scalars;
+    this->OriginalPositions.resize(std::size_t(np));
+    this->OriginalScalars.resize(std::size_t(np));
+    for (std::size_t p = 0; p < std::size_t(np); ++p)
+    {
+      this->OriginalPositions[p] = this->Points[p].position;
+      this->OriginalScalars[p] = this->Points[p].scalar;
+    }
     this->Contained.assign(std::size_t(n), {});
     for (Index p = 0; p < np; ++p)
     {
@@ -1901,7 +1970,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     this->Queue.Clear();
     for (Index p = 0; p < np; ++p)
     {
-      if (this->VertexAlive[std::size_t(p)])
+      if (this->Vertices[std::size_t(p)].alive)
       {
         this->PushEdges(p, true);
       }
@@ -1917,8 +1986,9 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       }
       const QueueEntry e = this->Queue.Top();
       this->Queue.Pop();
-      if (!this->VertexAlive[std::size_t(e.a)] || !this->VertexAlive[std::size_t(e.b)] ||
-        this->Stamps[std::size_t(e.a)] != e.stampA || this->Stamps[std::size_t(e.b)] != e.stampB)
+      if (!this->Vertices[std::size_t(e.a)].alive || !this->Vertices[std::size_t(e.b)].alive ||
+        this->Vertices[std::size_t(e.a)].stamp != e.stampA ||
+        this->Vertices[std::size_t(e.b)].stamp != e.stampB)
       {
         continue;
       }
@@ -1980,13 +2050,13 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   for (Index k = 0; k < next; ++k)
   {
     const Index p = order[std::size_t(k)];
-    const glm::dvec3 x = this->Positions[std::size_t(p)];
+    const glm::dvec3 x = this->Points[std::size_t(p)].position;
     this->Out.points[std::size_t(3 * k)] = x.x;
     this->Out.points[std::size_t(3 * k + 1)] = x.y;
     this->Out.points[std::size_t(3 * k + 2)] = x.z;
     if (this->HasScalars)
     {
-      this->Out.scalars[std::size_t(k)] = this->Scalars[std::size_t(p)];
+      this->Out.scalars[std::size_t(k)] = this->Points[std::size_t(p)].scalar;
     }
     for (const auto& e : this->Stencils[std::size_t(p)])
     {
@@ -2009,7 +2079,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       glm::dvec3 q[4];
       for (int j = 0; j < 4; ++j)
       {
-        q[j] = this->Positions[std::size_t(cell[std::size_t(j)])];
+        q[j] = this->Points[std::size_t(cell[std::size_t(j)])].position;
       }
       const double v = SignedVolume(q[0], q[1], q[2], q[3]);
       for (Index p : this->Contained[c])
@@ -2021,7 +2091,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         double s = 0.0;
         for (int j = 0; j < 4; ++j)
         {
-          s += l[j] * this->Scalars[std::size_t(cell[std::size_t(j)])];
+          s += l[j] * this->Points[std::size_t(cell[std::size_t(j)])].scalar;
         }
         worst = std::max(worst, std::abs(s - this->OriginalScalars[std::size_t(p)]));
       }
