@@ -508,7 +508,8 @@ private:
   };
   std::vector<PointRecord> Points;
   bool HasScalars = false;
-  std::vector<Cell> Cells;
+  /// (line-aligned: with 32-byte cells, a cell never straddles two cache lines)
+  std::vector<Cell, CacheLineAllocator<Cell>> Cells;
   std::vector<char> CellAlive;
   std::vector<std::uint8_t> CellImaginary;
   IncidenceLists VertexCells;
