@@ -101,6 +101,16 @@ inline int FastOrient3D(
   return Orient3D(a, b, c, d);
 }
 
+/// A hint to fetch the cache line at p (no effect on results).
+inline void Prefetch(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 /// Per-vertex lists of incident cells in one array, edited in place: list v occupies
 /// [Start[v], Start[v] + Size[v]) with room for Room[v] entries; a full list moves to the end of
 /// the array with twice the room (the space it leaves is not reused; lists grow only by the
@@ -377,10 +387,49 @@ public:
     this->Heap.push_back(e);
     std::push_heap(this->Heap.begin() + 1, this->Heap.end(), After());
   }
+  /// Removes the top: std::pop_heap's algorithm step for step (libstdc++'s: the hole goes down
+  /// the cheaper children to the bottom, then the last entry rises from there), so the order
+  /// among equal costs is the same; only a fetch hint for the grandchildren of the hole is
+  /// added, so that a level's line is on its way while the level above is compared.
   void Pop()
   {
-    std::pop_heap(this->Heap.begin() + 1, this->Heap.end(), After());
+    const QueueEntry value = this->Heap.back();
     this->Heap.pop_back();
+    QueueEntry* first = this->Heap.data() + 1;
+    const std::ptrdiff_t len = std::ptrdiff_t(this->Heap.size()) - 1;
+    if (len <= 0)
+    {
+      return;
+    }
+    std::ptrdiff_t hole = 0, child = 0;
+    while (child < (len - 1) / 2)
+    {
+      child = 2 * (child + 1);
+      if (first[child].cost > first[child - 1].cost)
+      {
+        --child;
+      }
+      first[hole] = first[child];
+      hole = child;
+      if (4 * hole + 6 < len)
+      {
+        Prefetch(first + 4 * hole + 3);
+        Prefetch(first + 4 * hole + 5);
+      }
+    }
+    if ((len & 1) == 0 && child == (len - 2) / 2)
+    {
+      child = 2 * (child + 1);
+      first[hole] = first[child - 1];
+      hole = child - 1;
+    }
+    for (std::ptrdiff_t parent = (hole - 1) / 2; hole > 0 && first[parent].cost > value.cost;
+         parent = (hole - 1) / 2)
+    {
+      first[hole] = first[parent];
+      hole = parent;
+    }
+    first[hole] = value;
   }
 
 private:
@@ -507,6 +556,16 @@ private:
     char alive = 0;
   };
   std::vector<PointRecord> Points;
+  /// Fetch hint for what costing an edge reads of vertex v (its two records, five lines).
+  void PrefetchVertex(Index v) const
+  {
+    const char* record = reinterpret_cast<const char*>(&this->Vertices[std::size_t(v)]);
+    for (std::size_t line = 0; line < sizeof(VertexRecord); line += 64)
+    {
+      Prefetch(record + line);
+    }
+    Prefetch(&this->Points[std::size_t(v)]);
+  }
   bool HasScalars = false;
   /// (line-aligned: with 32-byte cells, a cell never straddles two cache lines)
   std::vector<Cell, CacheLineAllocator<Cell>> Cells;
@@ -1229,6 +1288,14 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
   this->EdgeCells.clear();
   this->Ring.clear();
   const std::uint8_t* imaginary = this->CellImaginary.data();
+  for (Index v : { a, b })
+  {
+    for (Index c : this->VertexCells[std::size_t(v)])
+    {
+      Prefetch(&this->Cells[std::size_t(c)]); // (the misses of the loops below overlap)
+      Prefetch(imaginary + c);
+    }
+  }
   unsigned types = 0; // bit 0: a real cell, bit 1: an imaginary one
   for (Index c : this->VertexCells[std::size_t(a)])
   {
@@ -1485,6 +1552,9 @@ bool Simplifier::RunMultipleChoice(
   const int k = this->Options.candidatesPerStep;
   std::vector<Pick> picks;
   picks.reserve(std::size_t(k));
+  std::uint64_t drawRandom[64];
+  Index drawCell[64];
+  Index drawEdge[64][2];
   this->Greedy = false;
   this->TrackAlive = true;
   this->RandomState = this->Options.seed;
@@ -1554,18 +1624,39 @@ bool Simplifier::RunMultipleChoice(
     // draw k edges of live cells in the window, cost them, cheapest first
     picks.clear();
     const std::uint64_t span = std::min(kWindow, this->AliveCells.size() - at);
+    // Three passes over the k draws, each fetching ahead what the next one reads (the cells,
+    // then both ends' records), so that the draws' cache misses overlap instead of coming one
+    // after another; the same random numbers in the same order, so the same picks.
     for (int d = 0; d < k; ++d)
     {
-      const std::uint64_t r = this->Random();
-      const Index c = this->AliveCells[at + std::size_t(r % span)];
+      drawRandom[d] = this->Random();
+      drawCell[d] = this->AliveCells[at + std::size_t(drawRandom[d] % span)];
+      Prefetch(&this->Cells[std::size_t(drawCell[d])]);
+      Prefetch(&this->CellAlive[std::size_t(drawCell[d])]);
+    }
+    for (int d = 0; d < k; ++d)
+    {
+      const Index c = drawCell[d];
+      drawEdge[d][0] = -1;
       if (!this->CellAlive[std::size_t(c)])
       {
         continue;
       }
       const Cell& cell = this->Cells[std::size_t(c)];
-      const int* ends = EdgeEnds[(r >> 40) % 6];
+      const int* ends = EdgeEnds[(drawRandom[d] >> 40) % 6];
       const Index u = cell[std::size_t(ends[0])], v = cell[std::size_t(ends[1])];
-      const Index a = std::min(u, v), b = std::max(u, v);
+      drawEdge[d][0] = std::min(u, v);
+      drawEdge[d][1] = std::max(u, v);
+      this->PrefetchVertex(u);
+      this->PrefetchVertex(v);
+    }
+    for (int d = 0; d < k; ++d)
+    {
+      if (drawEdge[d][0] < 0)
+      {
+        continue;
+      }
+      const Index a = drawEdge[d][0], b = drawEdge[d][1];
       bool seen = false;
       for (const Pick& p : picks)
       {
@@ -1647,6 +1738,10 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
     }
   }
   std::sort(neighbours.begin(), neighbours.end());
+  for (Index w : neighbours)
+  {
+    this->PrefetchVertex(w); // (the costs below then find the records in the cache)
+  }
   for (Index w : neighbours)
   {
     if (higherOnly && w < v)
