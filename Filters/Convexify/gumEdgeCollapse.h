@@ -107,10 +107,9 @@ public:
    * CandidatesPerStep random edges per step (from windows of consecutive cells, with a
    * generator seeded with RandomSeed) and collapses the cheapest valid one that is no dearer
    * than a cost threshold, which starts at 0 and rises as the cheap edges are used up. Every
-   * validity test and bound is the same; the fast mode pays off on large meshes and strong
-   * reductions (1 M cells, 90 %: about 2.7 x the collapses per second at 1.3 x the boundary
-   * error with the optimal placement; see the edge-collapse documentation), and the same seed
-   * always gives the same mesh.
+   * validity test and bound is the same; the fast mode gives about 1.2-2.2 x the collapses per
+   * second (1 M cells, 90 %, optimal placement: 1.9 x at 1.3 x the boundary error; see the
+   * edge-collapse documentation), and the same seed always gives the same mesh.
    */
   vtkSetClampMacro(EdgeSelection, int, GREEDY, MULTIPLE_CHOICE);
   vtkGetMacro(EdgeSelection, int);
