@@ -152,7 +152,7 @@
         <Documentation>How the next edge is chosen. Greedy: always the cheapest edge of the
         whole mesh (a priority queue). Multiple choice (after Wu and Kobbelt 2002): each step
         draws a few random edges and collapses the cheapest valid one below a rising cost
-        threshold; faster on large meshes and strong reductions (1 M cells, 90 %: about 2.7
+        threshold; faster on large meshes and strong reductions (1 M cells, 90 %: about 2
         times the collapses per second), at some extra error; the same seed always gives the
         same mesh. Every validity test and error bound applies in both.</Documentation>
       </IntVectorProperty>
