@@ -338,8 +338,6 @@ struct QueueEntry
   std::uint32_t stampA, stampB;
 };
 
-static_assert(sizeof(QueueEntry) == 32, "two queue entries per cache line");
-
 /// Storage on 64-byte boundaries (cache lines).
 template <class T>
 struct CacheLineAllocator
@@ -369,9 +367,11 @@ struct CacheLineAllocator
 
 /// A binary min-heap of queue entries by cost (std::priority_queue's algorithm, with its order
 /// among equal costs). Entries go stale instead of being removed (their stamps no longer match
-/// the vertices'). The heap starts at slot 1 of line-aligned storage, so the two children of a
-/// node (heap positions 2i + 1 and 2i + 2, slots 2i + 2 and 2i + 3) share one cache line: a pop
-/// reads one line per level instead of two.
+/// the vertices'). The heap holds 16-byte nodes (the cost and the slot of the edge's ends and
+/// stamps in a side table, slots reused through a free list), four per cache line; it starts at
+/// slot 1 of line-aligned storage, so the two children of a node (heap positions 2i + 1 and
+/// 2i + 2, slots 2i + 2 and 2i + 3) share one line, and so do its four grandchildren: a pop reads
+/// one line per level and moves half the bytes of a 32-byte entry.
 class EdgeQueue
 {
 public:
@@ -380,26 +380,47 @@ public:
   {
   }
   bool Empty() const { return this->Heap.size() <= 1; }
-  void Clear() { this->Heap.resize(1); }
-  const QueueEntry& Top() const { return this->Heap[1]; }
+  void Clear()
+  {
+    this->Heap.resize(1);
+    this->Side.clear();
+    this->Free.clear();
+  }
   void Push(const QueueEntry& e)
   {
-    this->Heap.push_back(e);
+    std::uint32_t slot;
+    if (this->Free.empty())
+    {
+      slot = std::uint32_t(this->Side.size());
+      this->Side.push_back({ e.a, e.b, e.stampA, e.stampB });
+    }
+    else
+    {
+      slot = this->Free.back();
+      this->Free.pop_back();
+      this->Side[slot] = { e.a, e.b, e.stampA, e.stampB };
+    }
+    this->Heap.push_back({ e.cost, slot });
     std::push_heap(this->Heap.begin() + 1, this->Heap.end(), After());
   }
-  /// Removes the top: std::pop_heap's algorithm step for step (libstdc++'s: the hole goes down
-  /// the cheaper children to the bottom, then the last entry rises from there), so the order
-  /// among equal costs is the same; only a fetch hint for the grandchildren of the hole is
-  /// added, so that a level's line is on its way while the level above is compared.
-  void Pop()
+  /// Takes the top out: std::pop_heap's algorithm step for step (libstdc++'s: the hole goes
+  /// down the cheaper children to the bottom, then the last entry rises from there), so the order
+  /// among equal costs is the same; only fetch hints are added (the grandchildren's line of the
+  /// hole, so that a level's line is on its way while the level above is compared, and the new
+  /// top's side-table record).
+  QueueEntry PopTop()
   {
-    const QueueEntry value = this->Heap.back();
+    const Node top = this->Heap[1];
+    const SideRecord& r = this->Side[top.slot];
+    const QueueEntry out{ top.cost, r.a, r.b, r.stampA, r.stampB };
+    this->Free.push_back(top.slot);
+    const Node value = this->Heap.back();
     this->Heap.pop_back();
-    QueueEntry* first = this->Heap.data() + 1;
+    Node* first = this->Heap.data() + 1;
     const std::ptrdiff_t len = std::ptrdiff_t(this->Heap.size()) - 1;
     if (len <= 0)
     {
-      return;
+      return out;
     }
     std::ptrdiff_t hole = 0, child = 0;
     while (child < (len - 1) / 2)
@@ -411,10 +432,10 @@ public:
       }
       first[hole] = first[child];
       hole = child;
-      if (4 * hole + 6 < len)
+      if (8 * hole + 14 < len)
       {
-        Prefetch(first + 4 * hole + 3);
-        Prefetch(first + 4 * hole + 5);
+        Prefetch(first + 8 * hole + 7);
+        Prefetch(first + 8 * hole + 11);
       }
     }
     if ((len & 1) == 0 && child == (len - 2) / 2)
@@ -430,15 +451,30 @@ public:
       hole = parent;
     }
     first[hole] = value;
+    Prefetch(&this->Side[first[0].slot]);
+    return out;
   }
 
 private:
+  struct Node
+  {
+    double cost;
+    std::uint32_t slot;
+  };
+  static_assert(sizeof(Node) == 16, "four heap nodes per cache line");
+  struct SideRecord
+  {
+    Index a, b;
+    std::uint32_t stampA, stampB;
+  };
   /// std heaps put the largest first: "less" is "costs more" here (a functor: inlined)
   struct After
   {
-    bool operator()(const QueueEntry& x, const QueueEntry& y) const { return x.cost > y.cost; }
+    bool operator()(const Node& x, const Node& y) const { return x.cost > y.cost; }
   };
-  std::vector<QueueEntry, CacheLineAllocator<QueueEntry>> Heap;
+  std::vector<Node, CacheLineAllocator<Node>> Heap;
+  std::vector<SideRecord> Side;
+  std::vector<std::uint32_t> Free;
 };
 
 /// One way to collapse an edge: which vertex is kept, where it goes, and whether the hull vertex
@@ -2080,8 +2116,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         looping = true;
         break;
       }
-      const QueueEntry e = this->Queue.Top();
-      this->Queue.Pop();
+      const QueueEntry e = this->Queue.PopTop();
       if (!this->Vertices[std::size_t(e.a)].alive || !this->Vertices[std::size_t(e.b)].alive ||
         this->Vertices[std::size_t(e.a)].stamp != e.stampA ||
         this->Vertices[std::size_t(e.b)].stamp != e.stampB)
