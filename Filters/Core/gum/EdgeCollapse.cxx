@@ -1762,6 +1762,16 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
     }
     this->MarkStamp = 1;
   }
+  // (the marks' lines fetched first, all at once, instead of one miss after another in the
+  // scan; each new neighbour's records fetched as soon as it is found, so that they arrive
+  // while the scan goes on and the costs below find them in the cache)
+  for (Index c : this->VertexCells[std::size_t(v)])
+  {
+    for (Index w : this->Cells[std::size_t(c)])
+    {
+      Prefetch(&this->Vertices[std::size_t(w)].mark);
+    }
+  }
   for (Index c : this->VertexCells[std::size_t(v)])
   {
     for (Index w : this->Cells[std::size_t(c)])
@@ -1770,14 +1780,11 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
       {
         this->Vertices[std::size_t(w)].mark = this->MarkStamp;
         neighbours.push_back(w);
+        this->PrefetchVertex(w);
       }
     }
   }
   std::sort(neighbours.begin(), neighbours.end());
-  for (Index w : neighbours)
-  {
-    this->PrefetchVertex(w); // (the costs below then find the records in the cache)
-  }
   for (Index w : neighbours)
   {
     if (higherOnly && w < v)
