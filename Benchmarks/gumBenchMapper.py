@@ -235,6 +235,25 @@ def make_window(size):
     return win, ren
 
 
+def volume_window(mapper, mesh, prop, projection, size):
+    """(window, renderer) of its own showing `mesh` through `mapper` with the scene's camera."""
+    mapper.SetInputData(mesh)
+    win, ren = make_window(size)
+    vol = vtkVolume()
+    vol.SetMapper(mapper)
+    vol.SetProperty(prop)
+    ren.AddVolume(vol)
+    set_camera(ren, mesh, projection, 30.0)
+    return win, ren
+
+
+def close_window(win, ren, mapper):
+    """Frees the mapper's graphics resources and the window."""
+    ren.RemoveAllViewProps()
+    mapper.ReleaseGraphicsResources(win)
+    win.Finalize()
+
+
 def render_timed(win):
     t = time.perf_counter()
     win.Render()
@@ -253,13 +272,7 @@ def run_scene(mesh, prop, names, projection, repeats, size):
         if made is None:
             continue
         mapper, mode, model = made
-        mapper.SetInputData(mesh)
-        win, ren = make_window(size)
-        vol = vtkVolume()
-        vol.SetMapper(mapper)
-        vol.SetProperty(prop)
-        ren.AddVolume(vol)
-        set_camera(ren, mesh, projection, 30.0)
+        win, ren = volume_window(mapper, mesh, prop, projection, size)
         cam = ren.GetActiveCamera()
         first = render_timed(win)
         cam0 = vtkCamera()  # camera of the first frame, for the reference
@@ -279,9 +292,7 @@ def run_scene(mesh, prop, names, projection, repeats, size):
     results = {}
     med = statistics.median
     for c in cases:
-        c["ren"].RemoveAllViewProps()
-        c["mapper"].ReleaseGraphicsResources(c["win"])
-        c["win"].Finalize()
+        close_window(c["win"], c["ren"], c["mapper"])
         results[c["name"]] = {
             "mode": c["mode"], "model": c["model"], "first": c["first"],
             "median": med(c["times"]) if c["times"] else float("nan"),

@@ -21,7 +21,6 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import gumBenchMapper as B  # noqa: E402  (the benchmark's scene, camera and window)
 import numpy as np  # noqa: E402
-from vtkmodules.vtkRenderingCore import vtkVolume  # noqa: E402
 
 
 def thread_times():
@@ -42,13 +41,7 @@ def thread_times():
 
 def process_seconds(mapper, mesh, prop, args):
     """Median processor time of the whole process per frame (all threads, ended ones too)."""
-    mapper.SetInputData(mesh)
-    win, ren = B.make_window(args.size)
-    vol = vtkVolume()
-    vol.SetMapper(mapper)
-    vol.SetProperty(prop)
-    ren.AddVolume(vol)
-    B.set_camera(ren, mesh, args.projection, 30.0)
+    win, ren = B.volume_window(mapper, mesh, prop, args.projection, args.size)
     B.render_timed(win)
     spent = []
     for _ in range(args.frames):
@@ -58,9 +51,7 @@ def process_seconds(mapper, mesh, prop, args):
         win.Render()
         win.WaitForCompletion()
         spent.append(time.process_time() - start)
-    ren.RemoveAllViewProps()
-    mapper.ReleaseGraphicsResources(win)
-    win.Finalize()
+    B.close_window(win, ren, mapper)
     return sorted(spent)[len(spent) // 2]
 
 
@@ -81,18 +72,12 @@ def main():
         prop = B.make_property("sharp", mesh.GetPointData().GetScalars().GetRange(), diagonal)
         mapper = B.gum.gumPreIntegratedProjectedTetrahedraMapper()
         mapper.SetMode(args.mode)
-        mapper.SetInputData(mesh)
         process = {}
         if args.bunyk:
             process["vtk-bunyk"] = process_seconds(B.make_mapper("vtk-bunyk")[0], mesh, prop,
                                                    args)
             process["gum"] = process_seconds(mapper, mesh, prop, args)
-        win, ren = B.make_window(args.size)
-        vol = vtkVolume()
-        vol.SetMapper(mapper)
-        vol.SetProperty(prop)
-        ren.AddVolume(vol)
-        B.set_camera(ren, mesh, args.projection, 30.0)
+        win, ren = B.volume_window(mapper, mesh, prop, args.projection, args.size)
         B.render_timed(win)  # first frame: tables, uploads, shader compilation
         before = thread_times()
         wall = time.perf_counter()
@@ -118,9 +103,7 @@ def main():
             print("  process time, %-9s %.3f s/frame" % (name, seconds))
         if process:
             print("  Bunyk / gum process time: %.2f" % (process["vtk-bunyk"] / process["gum"]))
-        ren.RemoveAllViewProps()
-        mapper.ReleaseGraphicsResources(win)
-        win.Finalize()
+        B.close_window(win, ren, mapper)
 
 
 if __name__ == "__main__":

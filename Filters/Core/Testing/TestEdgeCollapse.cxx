@@ -471,13 +471,10 @@ Index RealVertexComponents(const EdgeCollapseResult& r)
   return n;
 }
 
-TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
+/// Two 4 x 4 x 3 blocks half a unit apart along x (collapses in the convexified mesh could join
+/// them).
+TetMeshData TwoBlocks()
 {
-  // two blocks half a unit apart: collapses in the convexified mesh can join them. F8 and F9
-  // keep edge (vertex) connectivity, the thesis's notion, so the components are counted by shared
-  // vertices (blocks joined at a vertex still count two face-connected components). The
-  // feature test is off: every edge of a block's boundary is a feature edge, so it alone would
-  // stop the run long before the blocks could meet.
   TetMeshData d = test::Block(4, 4, 3);
   const Index first = d.NumberOfPoints();
   TetMeshData b = test::Block(4, 4, 3);
@@ -491,7 +488,17 @@ TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
   }
   d.points.insert(d.points.end(), b.points.begin(), b.points.end());
   d.scalars.insert(d.scalars.end(), b.scalars.begin(), b.scalars.end());
-  const Fixture f = Convexified(d);
+  return d;
+}
+
+TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
+{
+  // two blocks half a unit apart: collapses in the convexified mesh can join them. F8 and F9
+  // keep edge (vertex) connectivity, the thesis's notion, so the components are counted by shared
+  // vertices (blocks joined at a vertex still count two face-connected components). The
+  // feature test is off: every edge of a block's boundary is a feature edge, so it alone would
+  // stop the run long before the blocks could meet.
+  const Fixture f = Convexified(TwoBlocks());
   ASSERT_EQ(RealComponents(f.convex.points, f.convex.tets, f.convex.imaginary), 2);
   EdgeCollapseOptions o;
   o.targetFraction = 0.02;
@@ -1020,20 +1027,7 @@ TEST(EdgeCollapseMultipleChoice, HullTopologyAndTargetCount)
   EXPECT_GT(count.result.NumberOfRealCells(), 990) << "collapses remove a few cells each";
   CheckSimplified(f, count.result);
   // F8/F9 keep two blocks apart (as TopologyTestsKeepComponentsApart)
-  TetMeshData d = test::Block(4, 4, 3);
-  const Index first = d.NumberOfPoints();
-  TetMeshData b = test::Block(4, 4, 3);
-  for (std::size_t k = 0; k < b.points.size(); k += 3)
-  {
-    b.points[k] += 3.5;
-  }
-  for (std::int64_t v : b.tets)
-  {
-    d.tets.push_back(v + first);
-  }
-  d.points.insert(d.points.end(), b.points.begin(), b.points.end());
-  d.scalars.insert(d.scalars.end(), b.scalars.begin(), b.scalars.end());
-  const Fixture blocks = Convexified(d);
+  const Fixture blocks = Convexified(TwoBlocks());
   EdgeCollapseOptions t = MultipleChoice();
   t.targetFraction = 0.02;
   t.placement = VertexPlacement::Best;
