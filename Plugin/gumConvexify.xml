@@ -190,6 +190,14 @@
         <Documentation>No real boundary face around a collapsed edge may turn its normal by more
         than this (degrees). 180 turns the test off. Default 90.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumRelativeVolume" command="SetMinimumRelativeVolume"
+                            number_of_elements="1" default_values="1e-6"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.0999"/>
+        <Documentation>No slivers: a collapse may not leave a changed cell whose volume is below
+        this times the cube of its longest edge (a regular tetrahedron has 0.118). The default
+        refuses only near-flat cells; 0 turns the test off.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="InsertHullCells" command="SetInsertHullCells"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

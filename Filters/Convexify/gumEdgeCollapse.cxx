@@ -43,6 +43,7 @@ void gumEdgeCollapse::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetNumberOfCells: " << this->TargetNumberOfCells << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "FoldOverAngle: " << this->FoldOverAngle << "\n";
+  os << indent << "MinimumRelativeVolume: " << this->MinimumRelativeVolume << "\n";
   os << indent << "MaximumScalarError: " << this->MaximumScalarError << "\n";
   os << indent << "MaximumBoundaryError: " << this->MaximumBoundaryError << "\n";
   os << indent << "ScalarWeight: " << this->ScalarWeight << "\n";
@@ -111,6 +112,7 @@ int gumEdgeCollapse::RequestData(
   options.targetCells = this->TargetNumberOfCells < 0 ? -1 : gum::Index(this->TargetNumberOfCells);
   options.featureAngleDegrees = this->FeatureAngle;
   options.foldOverAngleDegrees = this->FoldOverAngle;
+  options.minRelativeVolume = this->MinimumRelativeVolume;
   const double unbounded = std::numeric_limits<double>::infinity();
   options.maxScalarError = this->MaximumScalarError < 0.0 ? unbounded : this->MaximumScalarError;
   options.maxBoundaryError =
@@ -197,6 +199,7 @@ int gumEdgeCollapse::RequestData(
   gumSetFieldValue(fd, "gumRejectedErrorBound", result.rejectedError);
   gumSetFieldValue(fd, "gumRejectedFeature", result.rejectedFeature);
   gumSetFieldValue(fd, "gumRejectedFoldOver", result.rejectedFoldOver);
+  gumSetFieldValue(fd, "gumRejectedSliver", result.rejectedSliver);
   gumSetFieldValue(fd, "gumNumberOfFeatureEdges", result.featureEdges);
   gumSetFieldValue(fd, "gumNumberOfMultipleChoiceCollapses", result.multipleChoiceCollapses);
   if (!result.boundaryDefects.empty())

@@ -162,6 +162,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * No slivers: a collapse may not leave a changed cell whose volume is below
+   * MinimumRelativeVolume times the cube of its longest edge (a regular tetrahedron has 0.118;
+   * default 1e-6, which refuses only near-flat cells; 0 turns the test off; clamped to
+   * [0, 0.1)).
+   */
+  vtkSetClampMacro(MinimumRelativeVolume, double, 0.0, 0.0999);
+  vtkGetMacro(MinimumRelativeVolume, double);
+  ///@}
+
+  ///@{
   /// Keep the imaginary cells in the output (default on); off outputs the real cells only.
   vtkSetMacro(KeepImaginaryCells, bool);
   vtkGetMacro(KeepImaginaryCells, bool);
@@ -192,6 +203,7 @@ private:
   vtkIdType TargetNumberOfCells = -1;
   double FeatureAngle = 60.0;
   double FoldOverAngle = 90.0;
+  double MinimumRelativeVolume = 1e-6;
   double MaximumScalarError = -1.0;
   double MaximumBoundaryError = -1.0;
   double ScalarWeight = 1.0;

@@ -221,7 +221,14 @@ void CheckSimplified(const Fixture& f, const EdgeCollapseResult& r)
   }
 }
 
-/// Largest |s_out(x) - s(x)| over the original points x of real cells, by brute-force location.
+/// Largest |s_out(x) - s(x)| over the original points x of real cells, by brute-force location:
+/// x lies in the cells whose four exact orientation signs (gum::Orient3D) are all >= 0, and its
+/// value is interpolated in the best-shaped of them (largest volume / longest edge^3), where
+/// floating-point barycentric coordinates are accurate. (Taking the cell with the largest
+/// smallest floating-point coordinate instead trusts coordinates that mean nothing in a sliver:
+/// in the curvilinear grid's test, an imaginary cell of the convexified input with a relative
+/// volume of 4.8e-34, next to original point 766, gave 2.31 where the real cell there gives
+/// 0.020.)
 double MeasuredScalarError(const Fixture& f, const EdgeCollapseResult& r)
 {
   TetMesh out = View(r);
@@ -244,7 +251,7 @@ double MeasuredScalarError(const Fixture& f, const EdgeCollapseResult& r)
       continue;
     }
     const glm::dvec3 x = f.convex.View().Point(p);
-    double bestMin = -HUGE_VAL, value = 0.0;
+    double bestShape = -1.0, value = 0.0;
     for (Index t = 0; t < out.NumberOfCells(); ++t)
     {
       glm::dvec3 q[4];
@@ -252,22 +259,36 @@ double MeasuredScalarError(const Fixture& f, const EdgeCollapseResult& r)
       {
         q[k] = out.CellPoint(t, k);
       }
+      if (Orient3D(x, q[1], q[2], q[3]) < 0 || Orient3D(q[0], x, q[2], q[3]) < 0 ||
+        Orient3D(q[0], q[1], x, q[3]) < 0 || Orient3D(q[0], q[1], q[2], x) < 0)
+      {
+        continue; // x is outside
+      }
       const double v = SignedVolume(q[0], q[1], q[2], q[3]);
+      double longest = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          longest = std::max(longest, glm::length(q[i] - q[j]));
+        }
+      }
+      const double shape = v / (longest * longest * longest);
+      if (shape <= bestShape)
+      {
+        continue;
+      }
+      bestShape = shape;
       const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
         SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
         SignedVolume(q[0], q[1], q[2], x) / v };
-      const double lowest = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
-      if (lowest > bestMin)
+      value = 0.0;
+      for (int k = 0; k < 4; ++k)
       {
-        bestMin = lowest;
-        value = 0.0;
-        for (int k = 0; k < 4; ++k)
-        {
-          value += l[k] * r.scalars[out.Tets().Vertex(t, k)];
-        }
+        value += l[k] * r.scalars[out.Tets().Vertex(t, k)];
       }
     }
-    EXPECT_GT(bestMin, -1e-9) << "original point " << p << " lies outside the simplified mesh";
+    EXPECT_GT(bestShape, 0.0) << "original point " << p << " lies outside the simplified mesh";
     worst = std::max(worst, std::abs(value - f.convex.scalars[p]));
   }
   return worst;
@@ -699,6 +720,27 @@ TEST(EdgeCollapse, FeatureCornersStayAndFeatureEdgesStayOnTheirLines)
   CheckFeatureCorners(f, s.result);
 }
 
+/// The smallest volume / longest edge^3 of the cells (a regular tetrahedron has 0.118).
+double SmallestShape(const std::vector<double>& points, const std::vector<std::int64_t>& tets)
+{
+  const TetMesh m(PointView(points.data(), Index(points.size() / 3)),
+    TetView(tets.data(), Index(tets.size() / 4)));
+  double smallest = HUGE_VAL;
+  for (Index t = 0; t < m.NumberOfCells(); ++t)
+  {
+    double longest = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        longest = std::max(longest, glm::length(m.CellPoint(t, i) - m.CellPoint(t, j)));
+      }
+    }
+    smallest = std::min(smallest, m.SignedVolume(t) / (longest * longest * longest));
+  }
+  return smallest;
+}
+
 TEST(EdgeCollapse, TetrahedralizedCurvilinearGrid)
 {
   // a quarter annulus, r in [1, 2], 8 x 24 x 4 points, as tetrahedra: curved inner and outer
@@ -724,6 +766,40 @@ TEST(EdgeCollapse, TetrahedralizedCurvilinearGrid)
   EXPECT_LE(measured, 0.05 + 1e-9);
   EXPECT_NEAR(s.result.maxScalarError, measured, 1e-9);
   EXPECT_LT(s.seconds, 10.0);
+}
+
+TEST(EdgeCollapse, NoSlivers)
+{
+  // the heat sink at 15 %, optimal placement: without the sliver test, collapses next to the
+  // flat fin sides leave imaginary cells that are flat up to rounding (all positive by the
+  // exact test); with it no changed cell is flatter than the bound
+  const Fixture f = HeatSink();
+  const double input = SmallestShape(f.convex.points, f.convex.tets);
+  EdgeCollapseOptions o;
+  o.targetFraction = 0.15;
+  o.placement = VertexPlacement::Optimal;
+  o.minRelativeVolume = 0.0;
+  const Simplified off = Simplify(f, o);
+  ASSERT_TRUE(off.status.HasResult()) << off.status.message;
+  CheckSimplified(f, off.result);
+  EXPECT_EQ(off.result.rejectedSliver, 0);
+  const double offShape = SmallestShape(off.result.points, off.result.tets);
+  EXPECT_LT(offShape, 1e-12) << "the test needs a run that makes slivers";
+  for (const double bound : { 1e-6, 1e-3 })
+  {
+    o.minRelativeVolume = bound;
+    const Simplified on = Simplify(f, o);
+    ASSERT_TRUE(on.status.HasResult()) << on.status.message;
+    CheckSimplified(f, on.result);
+    EXPECT_GT(on.result.rejectedSliver, 0);
+    const double onShape = SmallestShape(on.result.points, on.result.tets);
+    EXPECT_GE(onShape, std::min(bound, input)) << "bound " << bound;
+    EXPECT_LE(on.result.NumberOfRealCells(), Index(std::ceil(0.15 * double(on.result.inputRealCells)))) << "the target is still reached";
+  }
+  o.minRelativeVolume = 0.2;
+  const Simplified bad = Simplify(f, o);
+  EXPECT_FALSE(bad.status.HasResult());
+  EXPECT_NE(bad.status.message.find("relative cell volume"), std::string::npos) << bad.status.message;
 }
 
 TEST(EdgeCollapse, AlreadyConvexMeshNeedsNoImaginaryCells)

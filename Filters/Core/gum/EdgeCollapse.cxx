@@ -528,6 +528,26 @@ private:
     return this->Vertices[std::size_t(x)].onHull && this->Vertices[std::size_t(y)].onHull &&
       this->Vertices[std::size_t(z)].onHull;
   }
+  /// Whether the (positive) cell is flatter than Options.minRelativeVolume allows: its volume
+  /// below that times the cube of its longest edge (compared as squares, no roots).
+  bool IsSliver(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
+    const glm::dvec3& p3) const
+  {
+    const double bound = this->Options.minRelativeVolume;
+    if (!(bound > 0.0))
+    {
+      return false;
+    }
+    const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, e3 = p3 - p0;
+    const double volume = glm::dot(e1, glm::cross(e2, e3)) / 6.0;
+    const glm::dvec3 e4 = p2 - p1, e5 = p3 - p1, e6 = p3 - p2;
+    const double longest = std::max(std::max(std::max(glm::dot(e1, e1), glm::dot(e2, e2)),
+                                      std::max(glm::dot(e3, e3), glm::dot(e4, e4))),
+      std::max(glm::dot(e5, e5), glm::dot(e6, e6)));
+    // volume < bound * longest^(3/2), both sides squared (the exact test found the cell
+    // positive; a rounded volume <= 0 means a sliver as well)
+    return !(volume > 0.0) || volume * volume < bound * bound * longest * longest * longest;
+  }
   glm::dvec3 Position(Index v, const Candidate& cand) const
   {
     return v == cand.kept ? cand.position : this->Points[std::size_t(v)].position;
@@ -1132,9 +1152,16 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   auto at = [&](Index v) {
     return v == removed || v == kept ? cand.position : points[std::size_t(v)].position;
   };
+  bool sliver = false;
   auto positiveOld = [&](std::size_t k) {
     const Cell& cell = this->Cells[std::size_t(this->Ring[k])];
-    return FastOrient3D(at(cell[0]), at(cell[1]), at(cell[2]), at(cell[3])) > 0;
+    const glm::dvec3 p0 = at(cell[0]), p1 = at(cell[1]), p2 = at(cell[2]), p3 = at(cell[3]);
+    if (FastOrient3D(p0, p1, p2, p3) <= 0)
+    {
+      return false;
+    }
+    sliver = this->IsSliver(p0, p1, p2, p3);
+    return !sliver;
   };
   bool valid = true;
   for (std::size_t k = removedFirst; valid && k < removedLast; ++k)
@@ -1147,7 +1174,7 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   }
   if (!valid)
   {
-    ++this->Out.rejectedInversion;
+    ++(sliver ? this->Out.rejectedSliver : this->Out.rejectedInversion);
     return false;
   }
   // replacements: every ring cell with `removed` renamed to `kept`
@@ -1191,12 +1218,15 @@ bool Simplifier::Build(const Candidate& cand, Index a)
     for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
     {
       const Cell& cell = this->NewCells[k];
-      valid = FastOrient3D(this->Position(cell[0], cand), this->Position(cell[1], cand),
-                this->Position(cell[2], cand), this->Position(cell[3], cand)) > 0;
+      const glm::dvec3 p0 = this->Position(cell[0], cand), p1 = this->Position(cell[1], cand),
+                       p2 = this->Position(cell[2], cand), p3 = this->Position(cell[3], cand);
+      valid = FastOrient3D(p0, p1, p2, p3) > 0;
+      sliver = valid && this->IsSliver(p0, p1, p2, p3);
+      valid = valid && !sliver;
     }
     if (!valid)
     {
-      ++this->Out.rejectedInversion;
+      ++(sliver ? this->Out.rejectedSliver : this->Out.rejectedInversion);
       return false;
     }
   }
@@ -1831,6 +1861,11 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     !(this->Options.scalarWeight >= 0.0))
   {
     return Status::Error("error bounds and weights must be >= 0");
+  }
+  if (!(this->Options.minRelativeVolume >= 0.0 && this->Options.minRelativeVolume < 0.1))
+  {
+    return Status::Error("the smallest relative cell volume must lie in [0, 0.1) (a regular "
+                         "tetrahedron has 0.118)");
   }
   if (this->Options.candidatesPerStep < 1 || this->Options.candidatesPerStep > 64)
   {

@@ -26,6 +26,8 @@
  *     so flat hull patches and straight hull edges can be simplified and the hull is unchanged;
  *  4. F7, the endless-loop guard: no collapse when all edge neighbours are imaginary, a vertex
  *     is on the hull and all of that vertex's neighbours are imaginary;
+ *     A changed cell must also keep a volume of at least minRelativeVolume times the cube of
+ *     its longest edge (no slivers);
  *  5. optional type-based topology tests of the real / imaginary cells: F8 no new connection,
  *     F9 no disconnection (no isolated edge neighbour), F10 no new face connection (no actively
  *     isolated edge neighbour); a face without neighbour counts as "not of the same type" for F9
@@ -156,6 +158,12 @@ struct EdgeCollapseOptions
   /// No fold-over: no real boundary face around the merged vertex may turn its normal by more
   /// than this (degrees, (0, 180]); 180 turns it off. Default 90.
   double foldOverAngleDegrees = 90.0;
+  /// No slivers: refuse a collapse that leaves a changed or new cell (real or imaginary) with a
+  /// volume below this times the cube of its longest edge, >= 0 (a regular tetrahedron has
+  /// 1 / (6 sqrt 2) = 0.118). The exact inversion test alone lets near-flat cells through
+  /// (volumes of 1e-30 and less), in which floating-point barycentric coordinates, ray
+  /// intersections and pre-integration lose all accuracy. Default 1e-6 (only slivers); 0 off.
+  double minRelativeVolume = 1e-6;
   /// Also check combinatorially that each collapse re-tetrahedralizes its region (test 2 above).
   /// The renaming leaves the boundary of the region unchanged, so with test 1 this holds anyway;
   /// the check is a safeguard for debugging. Default off (it costs about a quarter of the time).
@@ -201,6 +209,7 @@ struct EdgeCollapseResult
   Index rejectedTopology = 0;       ///< F8-F10
   Index rejectedFeature = 0;        ///< would move a feature vertex off its feature line
   Index rejectedFoldOver = 0;       ///< a real boundary face would turn too far
+  Index rejectedSliver = 0;         ///< a changed cell would be flatter than minRelativeVolume
   /// valid, but dearer than its queue position (greedy: re-queued at its cost) or than the
   /// next candidate drawn (multiple choice: passed over)
   Index requeued = 0;

@@ -375,6 +375,37 @@ class TestEdgeCollapse(unittest.TestCase):
         self.assertEqual(field(g.GetOutput(), "gumNumberOfFeatureEdges"), 0)
         self.assertEqual(field(g.GetOutput(), "gumRejectedFeature"), 0)
 
+    def test_no_slivers(self):
+        # the heat sink at 15 %, optimal placement: without the sliver test some imaginary cells
+        # come out flat up to rounding; with the default bound none is flatter than 1e-6
+        grid = self.convexified()
+
+        def smallest_shape(out):
+            pts = out.GetPoints()
+            shapes = []
+            for t, v in enumerate(volumes(out)):
+                ids = out.GetCell(t).GetPointIds()
+                p = [pts.GetPoint(ids.GetId(k)) for k in range(4)]
+                longest = max(sum((p[i][c] - p[j][c]) ** 2 for c in range(3)) ** 0.5
+                              for i in range(4) for j in range(i + 1, 4))
+                shapes.append(v / longest ** 3)
+            return min(shapes)
+
+        results = {}
+        for bound in (0.0, None):
+            settings = dict(TargetReduction=0.85, VertexPlacement=gum.gumEdgeCollapse.OPTIMAL)
+            if bound is not None:
+                settings["MinimumRelativeVolume"] = bound
+            f, out, errors, _, _ = run_filter(gum.gumEdgeCollapse, grid, **settings)
+            self.assertEqual(errors, [])
+            results[bound] = (smallest_shape(out), field(out, "gumRejectedSliver"))
+            self.assertTrue(all(v > 0 for v in volumes(out)), "no inverted cell")
+        self.assertEqual(gum.gumEdgeCollapse().GetMinimumRelativeVolume(), 1e-6)
+        self.assertLess(results[0.0][0], 1e-12, "the run makes slivers without the test")
+        self.assertEqual(results[0.0][1], 0)
+        self.assertGreaterEqual(results[None][0], 1e-6)
+        self.assertGreater(results[None][1], 0)
+
     def test_progress_and_abort(self):
         grid = self.convexified(gum.gumMeshSource.TREFOIL_TUBE, 20000)
         f = gum.gumEdgeCollapse()

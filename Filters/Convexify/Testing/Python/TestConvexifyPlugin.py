@@ -47,6 +47,7 @@ assert field(props2, "gumIsConvex") == 1, "the simplified mesh keeps the hull"
 print("simplified: %d collapses, %d real cells left" % (collapses, real))
 # the documented defaults and the new properties reach the server
 assert collapse.FeatureAngle == 60.0 and collapse.FoldOverAngle == 90.0
+assert collapse.MinimumRelativeVolume == 1e-6
 assert collapse.TargetNumberOfCells == -1
 optimal = gumEdgeCollapse(Input=conv, TargetNumberOfCells=800, VertexPlacement="Optimal (quadric)")
 optimal.UpdatePipeline()
