@@ -20,6 +20,9 @@
 //                    collapses / loop_cpu_seconds (the rate of the target)
 // With repeats > 1 every time is the median of the runs.
 //   inverted, flat   cells with a negative / zero exact orientation in the result
+//   smallest_shape, slivers   the smallest volume / longest edge^3 over the result's cells
+//                    (imaginary ones too; a regular tetrahedron has 0.118), and the number of
+//                    cells below 1e-6
 //   self_intersections  pairs of intersecting boundary triangles (exact, only up to 3000
 //                    boundary triangles; -1 when skipped)
 //   hausdorff, boundary_rms   distance between the original boundary surface and the result's
@@ -251,7 +254,8 @@ void OneSided(vtkPolyData* from, const std::vector<std::array<gum::Index, 3>>& f
 
 struct Quality
 {
-  long long inverted = 0, flat = 0, selfIntersections = -1, outside = 0;
+  long long inverted = 0, flat = 0, selfIntersections = -1, outside = 0, slivers = 0;
+  double smallestShape = HUGE_VAL;
   double hausdorff = 0, boundaryRms = 0, scalarMax = 0, scalarRms = 0;
   double imageRms = -1, imageMax = -1;
 };
@@ -337,6 +341,20 @@ Quality Measure(const Mesh& original, const Mesh& result, double diagonal, doubl
     q.inverted += o < 0;
     q.flat += o == 0;
   }
+  for (gum::Index t = 0; t < view.NumberOfCells(); ++t)
+  {
+    double longest = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        longest = std::max(longest, glm::length(view.CellPoint(t, i) - view.CellPoint(t, j)));
+      }
+    }
+    const double shape = view.SignedVolume(t) / (longest * longest * longest);
+    q.smallestShape = std::min(q.smallestShape, shape);
+    q.slivers += shape < 1e-6;
+  }
   const auto fo = RealBoundary(original);
   const auto fr = RealBoundary(result);
   if (fr.size() <= 3000 && q.inverted == 0 && q.flat == 0)
@@ -410,7 +428,7 @@ int main(int argc, char** argv)
               "collapses,collapses_per_s,inverted,flat,self_intersections,hausdorff,boundary_rms,"
               "scalar_max,scalar_rms,outside,image_rms,image_max,cpu_seconds,setup_cpu_seconds,"
               "loop_seconds,loop_cpu_seconds,queue_cpu_seconds,loop_collapses_per_s,"
-              "loop_collapses_per_cpu_s\n");
+              "loop_collapses_per_cpu_s,smallest_shape,slivers\n");
   for (const char* name : { "TrefoilTube", "HeatSink" })
   {
     for (long long target : { 10000LL, 100000LL, 1000000LL })
@@ -555,7 +573,7 @@ int main(int argc, char** argv)
           const Quality q =
             Measure(original, result, diagonal, scalarRange, camera, shader, reference);
           std::printf("%s,%lld,%s,%.2f,%lld,%.4f,%.4f,%.4f,%lld,%.0f,%lld,%lld,%lld,%.6f,%.6f,"
-                      "%.6f,%.6f,%lld,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f\n",
+                      "%.6f,%.6f,%lld,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f,%.3g,%lld\n",
             name, (long long)original.Cells(), label.c_str(), reduction, (long long)real,
             1.0 - double(real) / double(original.Cells()), seconds, isGum ? convexSeconds : 0.0,
             collapses, isGum ? double(collapses) / seconds : 0.0, q.inverted, q.flat,
@@ -563,7 +581,8 @@ int main(int argc, char** argv)
             q.imageRms, q.imageMax, cpuSeconds, isGum ? setupCpu : 0.0, isGum ? loopWall : 0.0,
             isGum ? loopCpu : 0.0, isGum ? queueCpu : 0.0,
             isGum && loopWall > 0.0 ? double(collapses) / loopWall : 0.0,
-            isGum && loopCpu > 0.0 ? double(collapses) / loopCpu : 0.0);
+            isGum && loopCpu > 0.0 ? double(collapses) / loopCpu : 0.0, q.smallestShape,
+            q.slivers);
           std::fflush(stdout);
         }
       }

@@ -70,13 +70,13 @@ private:
   double Cpu = 0.0;
 };
 
-/// Sign of det(b - a, c - a, d - a). The floating-point value decides when it exceeds
+/// Sign of det(b - a, c - a, d - a) (and, in `value`, its floating-point value). The floating-point value decides when it exceeds
 /// Shewchuk's a-priori error bound for this evaluation (orient3d stage A, errbound
 /// (7 + 56 eps) eps times the permanent; Shewchuk 1997, "Adaptive precision floating-point
 /// arithmetic and fast robust geometric predicates"); otherwise, and whenever the bound is so
 /// small that underflow could spoil it, the exact gum::Orient3D decides.
-inline int FastOrient3D(
-  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d)
+inline int FastOrient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+  const glm::dvec3& d, double* value = nullptr)
 {
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
@@ -84,6 +84,10 @@ inline int FastOrient3D(
   const double m1 = vy * wz, m2 = vz * wy, m3 = vz * wx, m4 = vx * wz, m5 = vx * wy,
                m6 = vy * wx;
   const double det = ux * (m1 - m2) + uy * (m3 - m4) + uz * (m5 - m6);
+  if (value)
+  {
+    *value = det; // (the floating-point determinant, for callers that need its size)
+  }
   const double permanent = std::abs(ux) * (std::abs(m1) + std::abs(m2)) +
     std::abs(uy) * (std::abs(m3) + std::abs(m4)) + std::abs(uz) * (std::abs(m5) + std::abs(m6));
   const double bound = 7.7715611723761027e-16 * permanent;
@@ -529,24 +533,33 @@ private:
       this->Vertices[std::size_t(z)].onHull;
   }
   /// Whether the (positive) cell is flatter than Options.minRelativeVolume allows: its volume
-  /// below that times the cube of its longest edge (compared as squares, no roots).
+  /// (det / 6, det from FastOrient3D) below that times the cube of its longest edge (compared
+  /// as squares, no roots).
   bool IsSliver(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
-    const glm::dvec3& p3) const
+    const glm::dvec3& p3, double det) const
   {
     const double bound = this->Options.minRelativeVolume;
     if (!(bound > 0.0))
     {
       return false;
     }
+    const double volume = det / 6.0;
     const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, e3 = p3 - p0;
-    const double volume = glm::dot(e1, glm::cross(e2, e3)) / 6.0;
+    // the longest edge is at most twice the longest one at p0 (|e2 - e1| <= |e1| + |e2|): a
+    // cell that passes with that bound passes (most do, and skip the other three edges)
+    const double atP0 = std::max(std::max(glm::dot(e1, e1), glm::dot(e2, e2)), glm::dot(e3, e3));
+    const double bound2 = bound * bound;
+    if (volume * volume >= bound2 * 64.0 * atP0 * atP0 * atP0)
+    {
+      return false;
+    }
     const glm::dvec3 e4 = p2 - p1, e5 = p3 - p1, e6 = p3 - p2;
     const double longest = std::max(std::max(std::max(glm::dot(e1, e1), glm::dot(e2, e2)),
                                       std::max(glm::dot(e3, e3), glm::dot(e4, e4))),
       std::max(glm::dot(e5, e5), glm::dot(e6, e6)));
     // volume < bound * longest^(3/2), both sides squared (the exact test found the cell
     // positive; a rounded volume <= 0 means a sliver as well)
-    return !(volume > 0.0) || volume * volume < bound * bound * longest * longest * longest;
+    return !(volume > 0.0) || volume * volume < bound2 * longest * longest * longest;
   }
   glm::dvec3 Position(Index v, const Candidate& cand) const
   {
@@ -679,6 +692,7 @@ private:
   std::vector<OrientedFace> FacesOld, FacesNew;
   std::vector<Cell> OldCells;
   std::vector<Candidate> CandidateList;
+  std::vector<double> RingDets; ///< Build: the determinant of each ring cell's sign test
   // scratch of Commit and PushEdges (reused: no allocation per collapse)
   std::vector<Index> NewIds, Neighbours;
   Stencil BlendScratch;
@@ -1152,16 +1166,24 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   auto at = [&](Index v) {
     return v == removed || v == kept ? cand.position : points[std::size_t(v)].position;
   };
-  bool sliver = false;
-  auto positiveOld = [&](std::size_t k) {
+  // (the signs first, keeping the determinants: most candidates fail on a sign, and the
+  // sliver test then runs only for those that pass)
+  std::vector<double>& dets = this->RingDets;
+  if (dets.size() < ring)
+  {
+    dets.resize(ring);
+  }
+  auto corners = [&](std::size_t k, glm::dvec3* p) {
     const Cell& cell = this->Cells[std::size_t(this->Ring[k])];
-    const glm::dvec3 p0 = at(cell[0]), p1 = at(cell[1]), p2 = at(cell[2]), p3 = at(cell[3]);
-    if (FastOrient3D(p0, p1, p2, p3) <= 0)
+    for (int j = 0; j < 4; ++j)
     {
-      return false;
+      p[j] = at(cell[std::size_t(j)]);
     }
-    sliver = this->IsSliver(p0, p1, p2, p3);
-    return !sliver;
+  };
+  auto positiveOld = [&](std::size_t k) {
+    glm::dvec3 p[4];
+    corners(k, p);
+    return FastOrient3D(p[0], p[1], p[2], p[3], &dets[k]) > 0;
   };
   bool valid = true;
   for (std::size_t k = removedFirst; valid && k < removedLast; ++k)
@@ -1174,8 +1196,30 @@ bool Simplifier::Build(const Candidate& cand, Index a)
   }
   if (!valid)
   {
-    ++(sliver ? this->Out.rejectedSliver : this->Out.rejectedInversion);
+    ++this->Out.rejectedInversion;
     return false;
+  }
+  if (this->Options.minRelativeVolume > 0.0)
+  {
+    auto sliverOld = [&](std::size_t k) {
+      glm::dvec3 p[4];
+      corners(k, p);
+      return this->IsSliver(p[0], p[1], p[2], p[3], dets[k]);
+    };
+    bool sliver = false;
+    for (std::size_t k = removedFirst; !sliver && k < removedLast; ++k)
+    {
+      sliver = sliverOld(k);
+    }
+    for (std::size_t k = keptFirst; !sliver && keptMoves && k < keptLast; ++k)
+    {
+      sliver = sliverOld(k);
+    }
+    if (sliver)
+    {
+      ++this->Out.rejectedSliver;
+      return false;
+    }
   }
   // replacements: every ring cell with `removed` renamed to `kept`
   this->NewCells.clear();
@@ -1215,13 +1259,15 @@ bool Simplifier::Build(const Candidate& cand, Index a)
         this->NewCellIds.push_back(-1);
       }
     }
+    bool sliver = false;
     for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
     {
       const Cell& cell = this->NewCells[k];
       const glm::dvec3 p0 = this->Position(cell[0], cand), p1 = this->Position(cell[1], cand),
                        p2 = this->Position(cell[2], cand), p3 = this->Position(cell[3], cand);
-      valid = FastOrient3D(p0, p1, p2, p3) > 0;
-      sliver = valid && this->IsSliver(p0, p1, p2, p3);
+      double det;
+      valid = FastOrient3D(p0, p1, p2, p3, &det) > 0;
+      sliver = valid && this->IsSliver(p0, p1, p2, p3, det);
       valid = valid && !sliver;
     }
     if (!valid)
