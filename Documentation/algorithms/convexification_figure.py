@@ -10,32 +10,17 @@ translucent with their edges. The counts in the captions are computed here by th
 import os
 import sys
 
-from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPlane
-from vtkmodules.vtkFiltersCore import vtkExtractEdges, vtkThreshold
+from vtkmodules.vtkCommonDataModel import vtkPlane
+from vtkmodules.vtkFiltersCore import vtkExtractEdges
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
-import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
+from figure_common import part, save, window
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "images", "convexification.png")
-
-
-def part(grid, imaginary):
-    """The real (imaginary = 0) or imaginary (1) cells of a convexified grid."""
-    t = vtkThreshold()
-    t.SetInputData(grid)
-    t.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_CELLS, "Imaginary")
-    t.SetLowerThreshold(imaginary - 0.5)
-    t.SetUpperThreshold(imaginary + 0.5)
-    t.SetThresholdFunction(vtkThreshold.THRESHOLD_BETWEEN)
-    t.Update()
-    return t.GetOutput()
 
 
 def surface_actor(grid, scalars, opacity, colour=None):
@@ -125,10 +110,7 @@ def panel(mesh_type, cells, viewport, camera, title, cut_plane=None):
 
 
 def main():
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(1600, 700)
-    win.SetMultiSamples(0)
+    win = window(1600, 700)
     # the heat sink is cut open at y = 2 to show its filled cavity
     for ren in (panel(gum.gumMeshSource.HEAT_SINK, 6000, (0.0, 0.0, 0.5, 1.0), (9, 14, 7),
                       "heat sink, cut at y = 2", ((0, 2, 0), (0, 1, 0))),
@@ -138,15 +120,7 @@ def main():
         ren.SetMaximumNumberOfPeels(8)
         win.AddRenderer(ren)
     win.SetAlphaBitPlanes(1)
-    win.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(win)
-    grab.Update()
-    w = vtkPNGWriter()
-    w.SetFileName(OUT)
-    w.SetInputConnection(grab.GetOutputPort())
-    w.Write()
-    print("wrote", os.path.normpath(OUT))
+    save(win, OUT)
 
 
 if __name__ == "__main__":

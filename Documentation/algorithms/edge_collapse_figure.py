@@ -11,30 +11,15 @@ scalar, with the surface's edges; the counts in the captions are computed here b
 import os
 import sys
 
-from vtkmodules.vtkCommonDataModel import vtkDataObject
-from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkThreshold
+from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow, vtkTextActor, vtkWindowToImageFilter)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
-import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
+from figure_common import field, part, save, window
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "images", "edge-collapse.png")
-
-
-def real_part(grid):
-    t = vtkThreshold()
-    t.SetInputData(grid)
-    t.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_CELLS, "Imaginary")
-    t.SetLowerThreshold(-0.5)
-    t.SetUpperThreshold(0.5)
-    t.SetThresholdFunction(vtkThreshold.THRESHOLD_BETWEEN)
-    t.Update()
-    return t.GetOutput()
 
 
 def actors(grid, scalars, scalar_range):
@@ -91,10 +76,6 @@ def panel(grid, scalars, scalar_range, viewport, camera, title):
     return ren
 
 
-def field(ds, name):
-    return ds.GetFieldData().GetArray(name).GetValue(0)
-
-
 def row(mesh_type, cells, name, camera, y0, y1, win):
     src = gum.gumMeshSource()
     src.SetMeshType(mesh_type)
@@ -109,7 +90,7 @@ def row(mesh_type, cells, name, camera, y0, y1, win):
     simp.SetTargetReduction(0.9)
     simp.SetVertexPlacement(gum.gumEdgeCollapse.OPTIMAL)
     simp.Update()
-    before, after = real_part(conv.GetOutput()), real_part(simp.GetOutput())
+    before, after = part(conv.GetOutput(), 0), part(simp.GetOutput(), 0)
     scalars = before.GetPointData().GetArrayName(0)
     scalar_range = before.GetPointData().GetArray(scalars).GetRange()
     n0, n1 = before.GetNumberOfCells(), after.GetNumberOfCells()
@@ -124,21 +105,10 @@ def row(mesh_type, cells, name, camera, y0, y1, win):
 
 
 def main():
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(1600, 1200)
-    win.SetMultiSamples(0)
+    win = window(1600, 1200)
     row(gum.gumMeshSource.TREFOIL_TUBE, 20000, "trefoil tube", (3, -6, 9), 0.5, 1.0, win)
     row(gum.gumMeshSource.HEAT_SINK, 12000, "heat sink", (9, -14, 7), 0.0, 0.5, win)
-    win.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(win)
-    grab.Update()
-    w = vtkPNGWriter()
-    w.SetFileName(OUT)
-    w.SetInputConnection(grab.GetOutputPort())
-    w.Write()
-    print("wrote", os.path.normpath(OUT))
+    save(win, OUT)
 
 
 if __name__ == "__main__":
