@@ -8,7 +8,6 @@ translucent with their edges. The counts in the captions are computed here by th
         scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/convexification_figure.py
 """
 import os
-import sys
 
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkFiltersCore import vtkExtractEdges
@@ -17,7 +16,7 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-from figure_common import part, save, window
+from figure_common import convexified, part, save, window
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "images", "convexification.png")
@@ -72,14 +71,7 @@ def cut(grid, origin, normal):
 
 
 def panel(mesh_type, cells, viewport, camera, title, cut_plane=None):
-    src = gum.gumMeshSource()
-    src.SetMeshType(mesh_type)
-    src.SetTargetNumberOfCells(cells)
-    conv = gum.gumConvexify()
-    conv.SetInputConnection(src.GetOutputPort())
-    conv.Update()
-    if not conv.GetConvexified():
-        sys.exit("convexification failed")
+    conv = convexified(mesh_type, cells)
     out = conv.GetOutput()
     scalars = out.GetPointData().GetArrayName(0)
     real, imaginary = part(out, 0), part(out, 1)

@@ -9,14 +9,13 @@ scalar, with the surface's edges; the counts in the captions are computed here b
         scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/edge_collapse_figure.py
 """
 import os
-import sys
 
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-from figure_common import field, part, save, window
+from figure_common import convexified, field, part, save, window
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "images", "edge-collapse.png")
@@ -77,14 +76,7 @@ def panel(grid, scalars, scalar_range, viewport, camera, title):
 
 
 def row(mesh_type, cells, name, camera, y0, y1, win):
-    src = gum.gumMeshSource()
-    src.SetMeshType(mesh_type)
-    src.SetTargetNumberOfCells(cells)
-    conv = gum.gumConvexify()
-    conv.SetInputConnection(src.GetOutputPort())
-    conv.Update()
-    if not conv.GetConvexified():
-        sys.exit("convexification failed")
+    conv = convexified(mesh_type, cells)
     simp = gum.gumEdgeCollapse()
     simp.SetInputConnection(conv.GetOutputPort())
     simp.SetTargetReduction(0.9)

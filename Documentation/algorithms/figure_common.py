@@ -1,6 +1,8 @@
-"""What the convexification and edge-collapse figure scripts share: the window, the real or
-imaginary part of a convexified grid, a field-data value, and writing the window to a PNG."""
+"""What the convexification and edge-collapse figure scripts share: a convexified generated mesh,
+the window, the real or imaginary part of a convexified grid, a field-data value, and writing the
+window to a PNG."""
 import os
+import sys
 
 from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkFiltersCore import vtkThreshold
@@ -8,6 +10,8 @@ from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
+
+import gum
 
 
 def window(width, height):
@@ -47,3 +51,16 @@ def save(win, path):
     w.SetInputConnection(grab.GetOutputPort())
     w.Write()
     print("wrote", os.path.normpath(path))
+
+
+def convexified(mesh_type, cells):
+    """gumConvexify on a generated mesh (gumMeshSource); exits when it fails."""
+    src = gum.gumMeshSource()
+    src.SetMeshType(mesh_type)
+    src.SetTargetNumberOfCells(cells)
+    conv = gum.gumConvexify()
+    conv.SetInputConnection(src.GetOutputPort())
+    conv.Update()
+    if not conv.GetConvexified():
+        sys.exit("convexification failed")
+    return conv
