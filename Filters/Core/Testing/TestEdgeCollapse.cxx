@@ -512,6 +512,29 @@ TetMeshData TwoBlocks()
   return d;
 }
 
+/// F8/F9 keep the two blocks of `f` (TwoBlocks) apart in a run to 2 % with the `Best` placement
+/// and no feature test, and without them the same run joins the blocks (both reach the target
+/// of 4 real cells); returns the options of that run (topology tests on).
+EdgeCollapseOptions ExpectTopologyTestsKeepBlocksApart(const Fixture& f, EdgeCollapseOptions o)
+{
+  o.targetFraction = 0.02;
+  o.placement = VertexPlacement::Best;
+  o.featureAngleDegrees = 180.0;
+  const Simplified s = Simplify(f, o);
+  EXPECT_TRUE(s.status.HasResult()) << s.status.message;
+  EXPECT_GT(s.result.rejectedTopology, 0);
+  CheckSimplified(f, s.result);
+  EXPECT_EQ(RealVertexComponents(s.result), 2) << "F8/F9 keep the two blocks apart";
+  EdgeCollapseOptions free = o;
+  free.topologyTests = 0;
+  const Simplified joined = Simplify(f, free);
+  EXPECT_TRUE(joined.status.HasResult()) << joined.status.message;
+  EXPECT_EQ(joined.result.rejectedTopology, 0);
+  CheckSimplified(f, joined.result);
+  EXPECT_EQ(RealVertexComponents(joined.result), 1) << "collapses across the gap joined them";
+  return o;
+}
+
 TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
 {
   // two blocks half a unit apart: collapses in the convexified mesh can join them. F8 and F9
@@ -521,22 +544,7 @@ TEST(EdgeCollapse, TopologyTestsKeepComponentsApart)
   // stop the run long before the blocks could meet.
   const Fixture f = Convexified(TwoBlocks());
   ASSERT_EQ(RealComponents(f.convex.points, f.convex.tets, f.convex.imaginary), 2);
-  EdgeCollapseOptions o;
-  o.targetFraction = 0.02;
-  o.placement = VertexPlacement::Best;
-  o.featureAngleDegrees = 180.0;
-  const Simplified s = Simplify(f, o);
-  ASSERT_TRUE(s.status.HasResult()) << s.status.message;
-  EXPECT_GT(s.result.rejectedTopology, 0);
-  CheckSimplified(f, s.result);
-  EXPECT_EQ(RealVertexComponents(s.result), 2) << "F8/F9 keep the two blocks apart";
-  // without the tests the same run joins the blocks (both reach the target of 4 real cells)
-  o.topologyTests = 0;
-  const Simplified free = Simplify(f, o);
-  ASSERT_TRUE(free.status.HasResult()) << free.status.message;
-  EXPECT_EQ(free.result.rejectedTopology, 0);
-  CheckSimplified(f, free.result);
-  EXPECT_EQ(RealVertexComponents(free.result), 1) << "collapses across the gap joined them";
+  EdgeCollapseOptions o = ExpectTopologyTestsKeepBlocksApart(f, EdgeCollapseOptions());
   // with the feature test on (the default) the blocks keep their shape and stay apart anyway
   o.featureAngleDegrees = 60.0;
   const Simplified features = Simplify(f, o);
@@ -1103,21 +1111,7 @@ TEST(EdgeCollapseMultipleChoice, HullTopologyAndTargetCount)
   EXPECT_GT(count.result.NumberOfRealCells(), 990) << "collapses remove a few cells each";
   CheckSimplified(f, count.result);
   // F8/F9 keep two blocks apart (as TopologyTestsKeepComponentsApart)
-  const Fixture blocks = Convexified(TwoBlocks());
-  EdgeCollapseOptions t = MultipleChoice();
-  t.targetFraction = 0.02;
-  t.placement = VertexPlacement::Best;
-  t.featureAngleDegrees = 180.0;
-  const Simplified apart = Simplify(blocks, t);
-  ASSERT_TRUE(apart.status.HasResult()) << apart.status.message;
-  EXPECT_GT(apart.result.rejectedTopology, 0);
-  CheckSimplified(blocks, apart.result);
-  EXPECT_EQ(RealVertexComponents(apart.result), 2) << "F8/F9 keep the two blocks apart";
-  t.topologyTests = 0;
-  const Simplified joined = Simplify(blocks, t);
-  ASSERT_TRUE(joined.status.HasResult()) << joined.status.message;
-  CheckSimplified(blocks, joined.result);
-  EXPECT_EQ(RealVertexComponents(joined.result), 1) << "without them the blocks are joined";
+  ExpectTopologyTestsKeepBlocksApart(Convexified(TwoBlocks()), MultipleChoice());
 }
 
 TEST(EdgeCollapseMultipleChoice, CurvilinearGridWithScalarBound)
