@@ -802,12 +802,15 @@ TEST(EdgeCollapse, NoSlivers)
     EXPECT_GT(on.result.rejectedSliver, 0);
     const double onShape = SmallestShape(on.result.points, on.result.tets);
     EXPECT_GE(onShape, std::min(bound, input)) << "bound " << bound;
-    EXPECT_LE(on.result.NumberOfRealCells(), Index(std::ceil(0.15 * double(on.result.inputRealCells)))) << "the target is still reached";
+    EXPECT_LE(on.result.NumberOfRealCells(),
+      Index(std::ceil(0.15 * double(on.result.inputRealCells))))
+      << "the target is still reached";
   }
   o.minRelativeVolume = 0.2;
   const Simplified bad = Simplify(f, o);
   EXPECT_FALSE(bad.status.HasResult());
-  EXPECT_NE(bad.status.message.find("relative cell volume"), std::string::npos) << bad.status.message;
+  EXPECT_NE(bad.status.message.find("relative cell volume"), std::string::npos)
+    << bad.status.message;
 }
 
 TEST(EdgeCollapse, AlreadyConvexMeshNeedsNoImaginaryCells)

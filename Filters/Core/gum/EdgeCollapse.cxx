@@ -70,11 +70,12 @@ private:
   double Cpu = 0.0;
 };
 
-/// Sign of det(b - a, c - a, d - a) (and, in `value`, its floating-point value). The floating-point value decides when it exceeds
-/// Shewchuk's a-priori error bound for this evaluation (orient3d stage A, errbound
-/// (7 + 56 eps) eps times the permanent; Shewchuk 1997, "Adaptive precision floating-point
-/// arithmetic and fast robust geometric predicates"); otherwise, and whenever the bound is so
-/// small that underflow could spoil it, the exact gum::Orient3D decides.
+/// Sign of det(b - a, c - a, d - a) (and, in `value`, its floating-point value). The
+/// floating-point value decides when it exceeds Shewchuk's a-priori error bound for this
+/// evaluation (orient3d stage A, errbound (7 + 56 eps) eps times the permanent; Shewchuk 1997,
+/// "Adaptive precision floating-point arithmetic and fast robust geometric predicates");
+/// otherwise, and whenever the bound is so small that underflow could spoil it, the exact
+/// gum::Orient3D decides.
 inline int FastOrient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
   const glm::dvec3& d, double* value = nullptr)
 {
