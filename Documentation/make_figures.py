@@ -26,8 +26,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 from vtkmodules.vtkCommonCore import vtkLogger, vtkLookupTable, vtkPoints  # noqa: E402
-from vtkmodules.vtkCommonDataModel import (vtkCellArray, vtkPlane, vtkPolyData,  # noqa: E402
-                                           vtkStructuredGrid)
+from vtkmodules.vtkCommonDataModel import (vtkCellArray, vtkDataObject, vtkPlane,  # noqa: E402
+                                           vtkPolyData, vtkStructuredGrid)
 from vtkmodules.vtkFiltersCore import (vtkExtractEdges, vtkPolyDataConnectivityFilter,  # noqa: E402
                                        vtkThreshold, vtkTubeFilter)
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry  # noqa: E402
@@ -230,6 +230,29 @@ def mesh_source(kind, cells, jitter=0.0, seed=1):
     s.SetSeed(seed)
     s.Update()
     return s
+
+
+def convexified(kind, cells):
+    """gumConvexify on a generated mesh (mesh_source); exits when it fails."""
+    conv = gum.gumConvexify()
+    # (the data, not the port: the source object is not kept alive here)
+    conv.SetInputData(mesh_source(kind, cells).GetOutput())
+    conv.Update()
+    if not conv.GetConvexified():
+        sys.exit("convexification failed")
+    return conv
+
+
+def imaginary_part(grid, imaginary):
+    """The real (imaginary = 0) or imaginary (1) cells of a convexified grid."""
+    t = vtkThreshold()
+    t.SetInputData(grid)
+    t.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_CELLS, "Imaginary")
+    t.SetLowerThreshold(imaginary - 0.5)
+    t.SetUpperThreshold(imaginary + 0.5)
+    t.SetThresholdFunction(vtkThreshold.THRESHOLD_BETWEEN)
+    t.Update()
+    return t.GetOutput()
 
 
 def set_camera(ren, position, focal, up=(0, 0, 1), zoom=1.0):

@@ -8,6 +8,7 @@ translucent with their edges. The counts in the captions are computed here by th
         scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/convexification_figure.py
 """
 import os
+import sys
 
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkFiltersCore import vtkExtractEdges
@@ -16,10 +17,10 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-from figure_common import convexified, part, save, window
+# the figure helpers of Documentation/make_figures.py
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from make_figures import convexified, imaginary_part, make_window, save_window  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = os.path.join(HERE, "..", "images", "convexification.png")
 
 
 def surface_actor(grid, scalars, opacity, colour=None):
@@ -74,7 +75,7 @@ def panel(mesh_type, cells, viewport, camera, title, cut_plane=None):
     conv = convexified(mesh_type, cells)
     out = conv.GetOutput()
     scalars = out.GetPointData().GetArrayName(0)
-    real, imaginary = part(out, 0), part(out, 1)
+    real, imaginary = imaginary_part(out, 0), imaginary_part(out, 1)
     n_real, n_imaginary = real.GetNumberOfCells(), imaginary.GetNumberOfCells()
     if cut_plane:
         real, imaginary = cut(real, *cut_plane), cut(imaginary, *cut_plane)
@@ -102,7 +103,8 @@ def panel(mesh_type, cells, viewport, camera, title, cut_plane=None):
 
 
 def main():
-    win = window(1600, 700)
+    win = make_window(1600, 700)
+    win.SetMultiSamples(0)  # (depth peeling needs it off)
     # the heat sink is cut open at y = 2 to show its filled cavity
     for ren in (panel(gum.gumMeshSource.HEAT_SINK, 6000, (0.0, 0.0, 0.5, 1.0), (9, 14, 7),
                       "heat sink, cut at y = 2", ((0, 2, 0), (0, 1, 0))),
@@ -112,7 +114,7 @@ def main():
         ren.SetMaximumNumberOfPeels(8)
         win.AddRenderer(ren)
     win.SetAlphaBitPlanes(1)
-    save(win, OUT)
+    print("wrote", save_window(win, "convexification.png"))
 
 
 if __name__ == "__main__":

@@ -9,16 +9,17 @@ scalar, with the surface's edges; the counts in the captions are computed here b
         scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/edge_collapse_figure.py
 """
 import os
+import sys
 
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-from figure_common import convexified, field, part, save, window
+# the figure helpers of Documentation/make_figures.py
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from make_figures import convexified, field, imaginary_part, make_window, save_window  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = os.path.join(HERE, "..", "images", "edge-collapse.png")
 
 
 def actors(grid, scalars, scalar_range):
@@ -82,7 +83,7 @@ def row(mesh_type, cells, name, camera, y0, y1, win):
     simp.SetTargetReduction(0.9)
     simp.SetVertexPlacement(gum.gumEdgeCollapse.OPTIMAL)
     simp.Update()
-    before, after = part(conv.GetOutput(), 0), part(simp.GetOutput(), 0)
+    before, after = imaginary_part(conv.GetOutput(), 0), imaginary_part(simp.GetOutput(), 0)
     scalars = before.GetPointData().GetArrayName(0)
     scalar_range = before.GetPointData().GetArray(scalars).GetRange()
     n0, n1 = before.GetNumberOfCells(), after.GetNumberOfCells()
@@ -97,10 +98,10 @@ def row(mesh_type, cells, name, camera, y0, y1, win):
 
 
 def main():
-    win = window(1600, 1200)
+    win = make_window(1600, 1200)
     row(gum.gumMeshSource.TREFOIL_TUBE, 20000, "trefoil tube", (3, -6, 9), 0.5, 1.0, win)
     row(gum.gumMeshSource.HEAT_SINK, 12000, "heat sink", (9, -14, 7), 0.0, 0.5, win)
-    save(win, OUT)
+    print("wrote", save_window(win, "edge-collapse.png"))
 
 
 if __name__ == "__main__":
