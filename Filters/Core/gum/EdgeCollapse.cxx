@@ -4,6 +4,8 @@
 #include "gum/BoundarySurface.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
+#include "gum/CompilerHints.h"
+#include "gum/SplitMix64.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -23,11 +25,6 @@
 
 // (the candidate loop is hot in both the re-queueing and the multiple-choice draws: inlined
 // into each, as it was into the one caller it once had)
-#if defined(__GNUC__)
-#define GUM_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define GUM_ALWAYS_INLINE inline
-#endif
 
 namespace gum
 {
@@ -104,16 +101,6 @@ inline int FastOrient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
     }
   }
   return Orient3D(a, b, c, d);
-}
-
-/// A hint to fetch the cache line at p (no effect on results).
-inline void Prefetch(const void* p)
-{
-#if defined(__GNUC__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
 }
 
 /// Per-vertex lists of incident cells in one array, edited in place: list v occupies
@@ -555,9 +542,8 @@ private:
       return false;
     }
     const glm::dvec3 e4 = p2 - p1, e5 = p3 - p1, e6 = p3 - p2;
-    const double longest = std::max(std::max(std::max(glm::dot(e1, e1), glm::dot(e2, e2)),
-                                      std::max(glm::dot(e3, e3), glm::dot(e4, e4))),
-      std::max(glm::dot(e5, e5), glm::dot(e6, e6)));
+    const double longest =
+      std::max(std::max(atP0, glm::dot(e4, e4)), std::max(glm::dot(e5, e5), glm::dot(e6, e6)));
     // volume < bound * longest^(3/2), both sides squared (the exact test found the cell
     // positive; a rounded volume <= 0 means a sliver as well)
     return !(volume > 0.0) || volume * volume < bound2 * longest * longest * longest;
@@ -569,11 +555,11 @@ private:
   double ScalarAfter(const Candidate& cand) const;
   /// Calls sink(candidate) for each way to collapse (a, b) that the placement allows.
   template <class Sink>
-  GUM_ALWAYS_INLINE void ForEachCandidate(Index a, Index b, Sink&& sink) const;
+  GUM_ALWAYS_INLINE inline void ForEachCandidate(Index a, Index b, Sink&& sink) const;
   /// The candidates of (a, b), cheapest first.
   void Candidates(Index a, Index b, std::vector<Candidate>& list) const;
   /// The cost of the cheapest candidate of (a, b); false when there is none.
-  GUM_ALWAYS_INLINE bool CheapestCost(Index a, Index b, double& cost) const;
+  GUM_ALWAYS_INLINE inline bool CheapestCost(Index a, Index b, double& cost) const;
   /// The minimum of the edge's combined quadric (kept vertex `k`, other vertex `r`), or false
   /// when it is not well defined or lies farther than the edge's length from its midpoint.
   bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
@@ -594,14 +580,6 @@ private:
   /// the progress visitor asked to stop.
   bool RunMultipleChoice(Index target, Index toRemove, Index maxCollapses, bool& looping,
     ProgressVisitor* progress);
-  /// The next number of the seeded generator (splitmix64).
-  std::uint64_t Random()
-  {
-    std::uint64_t z = (this->RandomState += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
 
   const EdgeCollapseOptions& Options;
   EdgeCollapseResult& Out;
@@ -673,7 +651,7 @@ private:
   bool TrackAlive = false;
   std::vector<Index> AliveCells;
   std::size_t DeadListed = 0;
-  std::uint64_t RandomState = 0;
+  SplitMix64 Random; ///< MultipleChoice: the seeded draws
   Index RealCells = 0;
   double Diagonal = 1.0;
   double ScalarRange = 1.0;
@@ -800,7 +778,7 @@ bool Simplifier::OptimalPosition(Index k, Index r, const Quadric& q, const Field
 }
 
 template <class Sink>
-GUM_ALWAYS_INLINE void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
+GUM_ALWAYS_INLINE inline void Simplifier::ForEachCandidate(Index a, Index b, Sink&& sink) const
 {
   const VertexRecord& va = this->Vertices[std::size_t(a)];
   const VertexRecord& vb = this->Vertices[std::size_t(b)];
@@ -903,7 +881,7 @@ void Simplifier::Candidates(Index a, Index b, std::vector<Candidate>& list) cons
   }
 }
 
-GUM_ALWAYS_INLINE bool Simplifier::CheapestCost(Index a, Index b, double& cost) const
+GUM_ALWAYS_INLINE inline bool Simplifier::CheapestCost(Index a, Index b, double& cost) const
 {
   bool any = false;
   cost = HUGE_VAL;
@@ -1670,7 +1648,7 @@ bool Simplifier::RunMultipleChoice(
   Index drawEdge[64][2];
   this->Greedy = false;
   this->TrackAlive = true;
-  this->RandomState = this->Options.seed;
+  this->Random = SplitMix64(this->Options.seed);
   this->AliveCells.clear();
   for (std::size_t c = 0; c < this->Cells.size(); ++c)
   {
@@ -1742,7 +1720,7 @@ bool Simplifier::RunMultipleChoice(
     // after another; the same random numbers in the same order, so the same picks.
     for (int d = 0; d < k; ++d)
     {
-      drawRandom[d] = this->Random();
+      drawRandom[d] = this->Random.Next();
       drawCell[d] = this->AliveCells[at + std::size_t(drawRandom[d] % span)];
       Prefetch(&this->Cells[std::size_t(drawCell[d])]);
       Prefetch(&this->CellAlive[std::size_t(drawCell[d])]);

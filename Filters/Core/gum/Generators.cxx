@@ -3,6 +3,7 @@
 
 #include "gum/Parallel.h"
 #include "gum/Predicates.h"
+#include "gum/SplitMix64.h"
 #include "gum/Tetrahedralize.h"
 
 #include <glm/geometric.hpp>
@@ -22,29 +23,7 @@ constexpr Index MaximumCells = 5000000;
 constexpr double MaximumJitter = 0.25;
 constexpr double Pi = 3.14159265358979323846;
 
-// ---- random numbers ---------------------------------------------------------------------------
-
-/// splitmix64 (Steele, Lea, Flood 2014): tiny, fast and identical on every platform.
-class SplitMix64
-{
-public:
-  explicit SplitMix64(std::uint64_t seed)
-    : State(seed)
-  {
-  }
-  std::uint64_t Next()
-  {
-    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [-1, 1): 53 random bits, exact in double.
-  double NextSigned() { return double(this->Next() >> 11) * (2.0 / 9007199254740992.0) - 1.0; }
-
-private:
-  std::uint64_t State;
-};
+// ---- random numbers (gum::SplitMix64) ------------------------------------------------------------
 
 /// A random point of the closed unit ball (rejection from the cube), from the stream of point p.
 glm::dvec3 RandomInBall(std::uint64_t seed, Index p)

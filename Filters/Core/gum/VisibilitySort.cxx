@@ -2,6 +2,7 @@
 #include "gum/VisibilitySort.h"
 
 #include "gum/MeshProperties.h"
+#include "gum/CompilerHints.h"
 #include "gum/OcclusionConstraints.h"
 #include "gum/Parallel.h"
 #include "gum/VisibilityPredicates.h"
@@ -27,11 +28,6 @@
 #include <emmintrin.h>
 #endif
 
-#if defined(__GNUC__) || defined(__clang__)
-#define GUM_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define GUM_ALWAYS_INLINE
-#endif
 
 namespace gum
 {
@@ -124,15 +120,6 @@ inline unsigned LiveMask(const std::uint32_t* cells)
 #else
   return unsigned(cells[0] != Done) | unsigned(cells[1] != Done) << 1 |
     unsigned(cells[2] != Done) << 2 | unsigned(cells[3] != Done) << 3;
-#endif
-}
-
-inline void Prefetch(const void* address)
-{
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(address);
-#else
-  (void)address;
 #endif
 }
 
