@@ -644,11 +644,11 @@ private:
   std::vector<FoldFace> FoldFaces;
 
   EdgeQueue Queue;
-  /// false in the random phase of MultipleChoice: no queue, nothing re-queued
+  /// false in the random phase of MultipleChoice: no queue, nothing re-queued, and AliveCells
+  /// kept up to date
   bool Greedy = true;
   /// MultipleChoice: the cells to draw from, in cell order (new cells at the end; entries of
   /// cells that died since the last compaction are skipped), and how many of them are dead
-  bool TrackAlive = false;
   std::vector<Index> AliveCells;
   std::size_t DeadListed = 0;
   SplitMix64 Random; ///< MultipleChoice: the seeded draws
@@ -1537,7 +1537,7 @@ void Simplifier::Commit(const Candidate& cand)
   for (Index c : this->EdgeCells)
   {
     this->CellAlive[std::size_t(c)] = 0;
-    this->DeadListed += this->TrackAlive ? 1 : 0;
+    this->DeadListed += this->Greedy ? 0 : 1;
     if (!this->CellImaginary[std::size_t(c)])
     {
       --this->RealCells;
@@ -1562,7 +1562,7 @@ void Simplifier::Commit(const Candidate& cand)
       {
         this->Contained.emplace_back();
       }
-      if (this->TrackAlive)
+      if (!this->Greedy)
       {
         this->AliveCells.push_back(id);
       }
@@ -1647,7 +1647,6 @@ bool Simplifier::RunMultipleChoice(
   Index drawCell[64];
   Index drawEdge[64][2];
   this->Greedy = false;
-  this->TrackAlive = true;
   this->Random = SplitMix64(this->Options.seed);
   this->AliveCells.clear();
   for (std::size_t c = 0; c < this->Cells.size(); ++c)
@@ -1800,7 +1799,6 @@ bool Simplifier::RunMultipleChoice(
     }
   }
   this->Greedy = true;
-  this->TrackAlive = false;
   return go;
 }
 
