@@ -1,6 +1,6 @@
-"""Small hand-made unstructured grids and a message catcher, shared by the Python bad-input
-tests (Testing/Python/TestBadInput.py, the pre-integrated mapper's TestPreIntegratedPTBadInput.py)
-and the visibility-sort test."""
+"""Small hand-made unstructured grids, gum's generated meshes and a message catcher, shared by the
+Python bad-input tests (Testing/Python/TestBadInput.py, the pre-integrated mapper's
+TestPreIntegratedPTBadInput.py), the visibility-sort test and the filter tests."""
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
 
@@ -60,3 +60,15 @@ def observe(obj):
     obj.AddObserver(vtkCommand.ErrorEvent, on_error)
     obj.AddObserver(vtkCommand.WarningEvent, on_warning)
     return m
+
+
+def generated(kind, cells):
+    """gum's generated mesh `kind` of about `cells` tetrahedra (gumMeshSource, default seed and
+    jitter)."""
+    import gum  # (here: the hand-made grids above need only VTK)
+
+    src = gum.gumMeshSource()
+    src.SetMeshType(kind)
+    src.SetTargetNumberOfCells(cells)
+    src.Update()
+    return src.GetOutput()

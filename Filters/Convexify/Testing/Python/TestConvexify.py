@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
 """gumConvexify from Python: numbers, not pictures (counts, volumes, convexity, messages)."""
+import os
+import sys
 import time
 import unittest
 
@@ -8,6 +10,10 @@ from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, VTK_TETRA, vtkUnstruct
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 
 import gum
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "..", "Testing", "Python"))
+from gum_test_grids import generated  # noqa: E402
 
 
 def volumes(grid):
@@ -25,14 +31,6 @@ def field(ds, name):
     a = ds.GetFieldData().GetArray(name)
     assert a is not None, "field data %s missing" % name
     return a.GetValue(0)
-
-
-def source(mesh_type, cells):
-    src = gum.gumMeshSource()
-    src.SetMeshType(mesh_type)
-    src.SetTargetNumberOfCells(cells)
-    src.Update()
-    return src.GetOutput()
 
 
 def block(n=2, spacing=1.0):
@@ -152,7 +150,7 @@ class TestConvexify(unittest.TestCase):
                              out.GetNumberOfPoints(), name)
 
     def test_heat_sink(self):
-        grid = source(gum.gumMeshSource.HEAT_SINK, 3000)
+        grid = generated(gum.gumMeshSource.HEAT_SINK, 3000)
         f, out, errors, warnings, seconds = run(grid)
         self.assertEqual(errors, [])
         self.assertGreater(f.GetNumberOfImaginaryCells(), 0)
@@ -162,13 +160,13 @@ class TestConvexify(unittest.TestCase):
         self.assertLess(seconds, 20)
 
     def test_trefoil(self):
-        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 3000)
+        grid = generated(gum.gumMeshSource.TREFOIL_TUBE, 3000)
         f, out, errors, warnings, _ = run(grid)
         self.assertEqual(errors, [])
         self.check_convexified(grid, f, out)
 
     def test_already_convex(self):
-        grid = source(gum.gumMeshSource.SPHERE_DISTANCE, 2000)
+        grid = generated(gum.gumMeshSource.SPHERE_DISTANCE, 2000)
         f, out, errors, warnings, _ = run(grid)
         self.assertEqual(errors + warnings, [])
         self.assertTrue(f.GetAlreadyConvex())
@@ -194,7 +192,7 @@ class TestConvexify(unittest.TestCase):
         self.assertAlmostEqual(f.GetImaginaryVolume(), 1.0, places=12)
 
     def test_progress_and_abort(self):
-        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 3000)
+        grid = generated(gum.gumMeshSource.TREFOIL_TUBE, 3000)
         f = gum.gumConvexify()
         f.SetInputData(grid)
         seen = []
@@ -269,7 +267,7 @@ class TestConvexifyBadInput(unittest.TestCase):
         self.assertEqual(out.GetNumberOfCells(), 0)
 
     def test_time_limit(self):
-        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 20000)
+        grid = generated(gum.gumMeshSource.TREFOIL_TUBE, 20000)
         f, out, errors, warnings, seconds = run(grid, TimeLimit=0.01)
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("time limit of 0.01 s", errors[0])
@@ -300,11 +298,8 @@ class TestConvexifyBadInput(unittest.TestCase):
 
 class TestEdgeCollapse(unittest.TestCase):
     def convexified(self, mesh_type=gum.gumMeshSource.HEAT_SINK, cells=3000):
-        src = gum.gumMeshSource()
-        src.SetMeshType(mesh_type)
-        src.SetTargetNumberOfCells(cells)
         conv = gum.gumConvexify()
-        conv.SetInputConnection(src.GetOutputPort())
+        conv.SetInputData(generated(mesh_type, cells))
         conv.Update()
         return conv.GetOutput()
 
@@ -459,7 +454,7 @@ class TestEdgeCollapse(unittest.TestCase):
         self.assertNotEqual(runs[0], [gp.GetPoint(k) for k in range(gp.GetNumberOfPoints())])
 
     def test_non_convex_input_is_an_error(self):
-        grid = source(gum.gumMeshSource.TREFOIL_TUBE, 2000)
+        grid = generated(gum.gumMeshSource.TREFOIL_TUBE, 2000)
         f, out, errors, _, seconds = run_filter(gum.gumEdgeCollapse, grid)
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("run gumConvexify first", errors[0])

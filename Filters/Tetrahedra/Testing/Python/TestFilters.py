@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Filter tests: numbers, not pictures (counts, volumes, adjacency invariants, no cracks)."""
 import math
+import os
 import random
+import sys
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
@@ -12,6 +14,10 @@ from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
 
 import gum
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "..", "Testing", "Python"))
+from gum_test_grids import generated  # noqa: E402
 
 
 def total_volume(grid):
@@ -37,15 +43,6 @@ def properties(grid):
     p.SetInputData(grid)
     p.Update()
     return p
-
-
-def generated(kind, cells):
-    """gum's generated mesh `kind` of about `cells` tetrahedra (default seed and jitter)."""
-    src = gum.gumMeshSource()
-    src.SetMeshType(kind)
-    src.SetTargetNumberOfCells(cells)
-    src.Update()
-    return src.GetOutput()
 
 
 def image(nx, ny, nz, scalar=None):
