@@ -5,31 +5,15 @@
 #include "gum/ConvexHull.h"
 #include "gum/MeshProperties.h"
 #include "gum/Predicates.h"
-
-#include <tetgen.h>
+#include "gum/TetGenRunner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <new>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <tuple>
-
-#if defined(__unix__) || defined(__APPLE__)
-#define GUM_CONVEXIFY_FORK 1
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <cerrno>
-#endif
 
 namespace gum
 {
@@ -66,84 +50,6 @@ bool Report(ProgressVisitor* progress, double fraction)
 
 // ---- TetGen ------------------------------------------------------------------------------------
 
-/// The PLC handed to TetGen: points and triangles in a compact numbering.
-struct Plc
-{
-  std::vector<double> points;    ///< xyz
-  std::vector<int> triangles;    ///< 3 local ids per triangle
-  int NumberOfPoints() const { return int(this->points.size() / 3); }
-  int NumberOfTriangles() const { return int(this->triangles.size() / 3); }
-};
-
-struct TetGenOutput
-{
-  std::vector<double> points;
-  std::vector<std::int64_t> tets;
-  std::vector<std::int64_t> faces; ///< only in diagnosis mode: the intersecting triangles
-};
-
-/// Outcome codes of one TetGen run (>0: TetGen's own error code).
-enum RunCode : int
-{
-  RunOk = 0,
-  RunBadAlloc = -1,
-  RunException = -2,
-  RunUnknown = -3,
-  RunTimeout = -4,
-  RunCrashed = -5,
-  RunSystem = -6,
-  RunAborted = -7,
-  RunCorrupt = -8
-};
-
-std::string DescribeTetGenCode(int code, const ConvexifyOptions& options)
-{
-  std::ostringstream s;
-  switch (code)
-  {
-    case 1:
-    case RunBadAlloc:
-      s << "TetGen ran out of memory (limit " << options.memoryLimitMiB << " MiB)";
-      break;
-    case 2:
-      s << "TetGen hit an internal error";
-      break;
-    case 3:
-      s << "TetGen found boundary faces that intersect each other (self-intersecting or "
-           "non-conforming boundary)";
-      break;
-    case 4:
-      s << "TetGen found a very small input feature (nearly coincident points or faces)";
-      break;
-    case 5:
-      s << "TetGen found two boundary faces that are very close (nearly overlapping)";
-      break;
-    case 10:
-      s << "TetGen rejected the input as invalid";
-      break;
-    case RunTimeout:
-      s << "TetGen exceeded the time limit of " << options.timeLimitSeconds << " s";
-      break;
-    case RunCrashed:
-      s << "TetGen crashed";
-      break;
-    case RunSystem:
-      s << "TetGen could not be started (fork or pipe failed)";
-      break;
-    case RunCorrupt:
-      s << "TetGen's result could not be read back";
-      break;
-    case RunException:
-    case RunUnknown:
-      s << "TetGen threw an exception";
-      break;
-    default:
-      s << "TetGen failed with code " << code;
-      break;
-  }
-  return s.str();
-}
-
 std::string TetGenSwitches(const ConvexifyOptions& options)
 {
   // p: PLC; Y: keep the input surface mesh (no Steiner point on a boundary triangle); c: keep
@@ -158,313 +64,29 @@ std::string TetGenSwitches(const ConvexifyOptions& options)
 /// The switches of TetGen's self-intersection check (-d): reports intersecting facets.
 const char* const DiagnosisSwitches = "pdzQ";
 
-/// Runs TetGen in this process; returns a RunCode.
-int TetrahedralizeInProcess(const Plc& plc, const std::string& switches, TetGenOutput& out)
+/// The TetGen job of the options (their limits); `diagnose`: TetGen's self-intersection check
+/// instead of the tetrahedralization.
+TetGenJob MakeJob(const ConvexifyOptions& options, bool diagnose = false)
 {
-  out = TetGenOutput();
-  try
-  {
-    tetgenio in, result;
-    in.firstnumber = 0;
-    in.numberofpoints = plc.NumberOfPoints();
-    in.pointlist = new REAL[plc.points.size()];
-    std::copy(plc.points.begin(), plc.points.end(), in.pointlist);
-    in.numberoffacets = plc.NumberOfTriangles();
-    in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
-    for (int f = 0; f < in.numberoffacets; ++f)
-    {
-      tetgenio::facet& facet = in.facetlist[f];
-      tetgenio::init(&facet);
-      facet.numberofpolygons = 1;
-      facet.polygonlist = new tetgenio::polygon[1];
-      tetgenio::init(&facet.polygonlist[0]);
-      facet.polygonlist[0].numberofvertices = 3;
-      facet.polygonlist[0].vertexlist = new int[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        facet.polygonlist[0].vertexlist[k] = plc.triangles[std::size_t(3 * f + k)];
-      }
-    }
-    tetgenbehavior behavior;
-    std::vector<char> sw(switches.begin(), switches.end());
-    sw.push_back('\0');
-    if (!behavior.parse_commandline(sw.data()))
-    {
-      return 10;
-    }
-    tetrahedralize(&behavior, &in, &result);
-    if (result.numberofcorners != 4 || result.numberofpoints < plc.NumberOfPoints() ||
-      (result.numberoftetrahedra > 0 && !result.tetrahedronlist))
-    {
-      return RunCorrupt;
-    }
-    out.points.assign(result.pointlist, result.pointlist + 3 * std::size_t(result.numberofpoints));
-    out.tets.assign(
-      result.tetrahedronlist, result.tetrahedronlist + 4 * std::size_t(result.numberoftetrahedra));
-    if (switches == DiagnosisSwitches && result.trifacelist)
-    {
-      out.faces.assign(
-        result.trifacelist, result.trifacelist + 3 * std::size_t(result.numberoftrifaces));
-    }
-    return RunOk;
-  }
-  catch (int code)
-  {
-    return code > 0 ? code : RunUnknown;
-  }
-  catch (const std::bad_alloc&)
-  {
-    return RunBadAlloc;
-  }
-  catch (const std::exception&)
-  {
-    return RunException;
-  }
-  catch (...)
-  {
-    return RunUnknown;
-  }
+  TetGenJob job;
+  job.switches = diagnose ? DiagnosisSwitches : TetGenSwitches(options);
+  job.returnFaces = diagnose;
+  job.timeLimitSeconds = options.timeLimitSeconds;
+  job.memoryLimitMiB = options.memoryLimitMiB;
+  job.isolate = options.isolate;
+  return job;
 }
 
-#ifdef GUM_CONVEXIFY_FORK
-/// Bytes of address space this process maps now (0 when unknown).
-double MappedBytes()
-{
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f)
-  {
-    return 0.0;
-  }
-  unsigned long pages = 0;
-  const int read = std::fscanf(f, "%lu", &pages);
-  std::fclose(f);
-  return read == 1 ? double(pages) * double(sysconf(_SC_PAGESIZE)) : 0.0;
-}
-
-bool WriteAll(int fd, const void* data, std::size_t bytes)
-{
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0)
-  {
-    const ssize_t w = write(fd, p, bytes);
-    if (w < 0)
-    {
-      if (errno == EINTR)
-      {
-        continue;
-      }
-      return false;
-    }
-    p += w;
-    bytes -= std::size_t(w);
-  }
-  return true;
-}
-
-struct ChildHeader
-{
-  std::int64_t magic;
-  std::int64_t code;
-  std::int64_t points;
-  std::int64_t tets;
-  std::int64_t faces;
-};
-constexpr std::int64_t HeaderMagic = 0x67756d54657447LL; // "gumTetG"
-
-/// Runs TetGen in a forked child under the options' limits; returns a RunCode.
-int TetrahedralizeInChild(const Plc& plc, const std::string& switches,
-  const ConvexifyOptions& options, TetGenOutput& out, ProgressVisitor* progress, double begin,
-  double end)
-{
-  out = TetGenOutput();
-  int fds[2];
-#ifdef __linux__
-  // close-on-exec: a process another thread starts meanwhile must not inherit the pipe
-  if (pipe2(fds, O_CLOEXEC) != 0)
-#else
-  if (pipe(fds) != 0)
-#endif
-  {
-    return RunSystem;
-  }
-  // limit what TetGen may add to what is mapped now (the child shares the parent's mappings)
-  const double limitBytes = MappedBytes() + std::max(1.0, options.memoryLimitMiB) * 1048576.0;
-  const pid_t pid = fork();
-  if (pid < 0)
-  {
-    close(fds[0]);
-    close(fds[1]);
-    return RunSystem;
-  }
-  if (pid == 0)
-  {
-    // child: silence TetGen, bound it, run it, send the result, leave without cleanup
-    close(fds[0]);
-    const int devnull = open("/dev/null", O_WRONLY);
-    if (devnull >= 0)
-    {
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-    }
-    struct rlimit memory;
-    memory.rlim_cur = memory.rlim_max = rlim_t(limitBytes);
-    setrlimit(RLIMIT_AS, &memory);
-    struct rlimit core;
-    core.rlim_cur = core.rlim_max = 0;
-    setrlimit(RLIMIT_CORE, &core);
-    struct rlimit cpu;
-    cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(options.timeLimitSeconds) + 2.0);
-    setrlimit(RLIMIT_CPU, &cpu);
-    TetGenOutput result;
-    const int code = TetrahedralizeInProcess(plc, switches, result);
-    ChildHeader header{ HeaderMagic, code, std::int64_t(result.points.size() / 3),
-      std::int64_t(result.tets.size() / 4), std::int64_t(result.faces.size() / 3) };
-    bool ok = WriteAll(fds[1], &header, sizeof(header));
-    ok = ok && WriteAll(fds[1], result.points.data(), result.points.size() * sizeof(double));
-    ok = ok && WriteAll(fds[1], result.tets.data(), result.tets.size() * sizeof(std::int64_t));
-    ok = ok && WriteAll(fds[1], result.faces.data(), result.faces.size() * sizeof(std::int64_t));
-    close(fds[1]);
-    _exit(ok ? 0 : 3);
-  }
-
-  // parent: read everything the child sends, watching the clock and the abort flag
-  close(fds[1]);
-  const Clock::time_point start = Clock::now();
-  std::vector<char> buffer;
-  std::size_t expected = 0; // total bytes, known once the header has arrived
-  int code = RunOk;
-  bool finished = false;
-  char chunk[1 << 16];
-  while (!finished)
-  {
-    struct pollfd fd;
-    fd.fd = fds[0];
-    fd.events = POLLIN;
-    fd.revents = 0;
-    const int ready = poll(&fd, 1, 50);
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    if (ready > 0)
-    {
-      const ssize_t r = read(fds[0], chunk, sizeof(chunk));
-      if (r > 0)
-      {
-        buffer.insert(buffer.end(), chunk, chunk + r);
-        if (expected == 0 && buffer.size() >= sizeof(ChildHeader))
-        {
-          ChildHeader header;
-          std::memcpy(&header, buffer.data(), sizeof(header));
-          if (header.magic != HeaderMagic || header.points < 0 || header.tets < 0 ||
-            header.faces < 0)
-          {
-            code = RunCorrupt;
-            break;
-          }
-          expected = sizeof(header) + std::size_t(header.points) * 3 * sizeof(double) +
-            std::size_t(header.tets) * 4 * sizeof(std::int64_t) +
-            std::size_t(header.faces) * 3 * sizeof(std::int64_t);
-        }
-        finished = expected > 0 && buffer.size() >= expected;
-        continue;
-      }
-      if (r == 0)
-      {
-        finished = true; // end of file: the child closed its end
-        continue;
-      }
-      if (errno != EINTR && errno != EAGAIN)
-      {
-        code = RunSystem;
-        break;
-      }
-    }
-    else if (ready < 0 && errno != EINTR)
-    {
-      code = RunSystem;
-      break;
-    }
-    if (elapsed > options.timeLimitSeconds)
-    {
-      code = RunTimeout;
-      break;
-    }
-    // TetGen reports no progress: move the bar towards `end` as time passes
-    const double fraction = begin + (end - begin) * (elapsed / (elapsed + 2.0));
-    if (!Report(progress, fraction))
-    {
-      code = RunAborted;
-      break;
-    }
-  }
-  close(fds[0]);
-  if (!finished)
-  {
-    kill(pid, SIGKILL);
-  }
-  // the child exits right after writing; reap it (it can not block: it is killed otherwise)
-  int status = 0;
-  pid_t waited;
-  do
-  {
-    waited = waitpid(pid, &status, 0);
-  } while (waited < 0 && errno == EINTR);
-  if (code != RunOk)
-  {
-    return code;
-  }
-  if (buffer.size() < sizeof(ChildHeader) || buffer.size() != expected)
-  {
-    // no complete message: the child died (a signal: segfault, CPU limit, out of memory)
-    if (waited == pid && WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
-    {
-      return RunTimeout;
-    }
-    return RunCrashed;
-  }
-  ChildHeader header;
-  std::memcpy(&header, buffer.data(), sizeof(header));
-  if (header.code != RunOk)
-  {
-    return int(header.code);
-  }
-  const char* p = buffer.data() + sizeof(header);
-  out.points.resize(std::size_t(header.points) * 3);
-  std::memcpy(out.points.data(), p, out.points.size() * sizeof(double));
-  p += out.points.size() * sizeof(double);
-  out.tets.resize(std::size_t(header.tets) * 4);
-  std::memcpy(out.tets.data(), p, out.tets.size() * sizeof(std::int64_t));
-  p += out.tets.size() * sizeof(std::int64_t);
-  out.faces.resize(std::size_t(header.faces) * 3);
-  std::memcpy(out.faces.data(), p, out.faces.size() * sizeof(std::int64_t));
-  return RunOk;
-}
-#endif
-
-/// One bounded TetGen run: returns a RunCode and adds its wall-clock time to `seconds`.
-/// `diagnose`: run TetGen's self-intersection check instead of the tetrahedralization.
-int RunTetGen(const Plc& plc, const ConvexifyOptions& options, TetGenOutput& out,
+/// One bounded TetGen run (gum::RunTetGen): returns its TetGenCode and adds its wall-clock time
+/// to `seconds`.
+int RunBounded(const TetGenPlc& plc, const ConvexifyOptions& options, TetGenOutput& out,
   ProgressVisitor* progress, double begin, double end, double& seconds, bool diagnose = false)
 {
-  const Clock::time_point start = Clock::now();
-  const std::string switches = diagnose ? DiagnosisSwitches : TetGenSwitches(options);
-  int code;
-#ifdef GUM_CONVEXIFY_FORK
-  if (options.isolate)
-  {
-    code = TetrahedralizeInChild(plc, switches, options, out, progress, begin, end);
-  }
-  else
-#endif
-  {
-    (void)begin;
-    code = TetrahedralizeInProcess(plc, switches, out);
-    if (code == RunOk && !Report(progress, end))
-    {
-      code = RunAborted;
-    }
-  }
-  seconds += std::chrono::duration<double>(Clock::now() - start).count();
-  return code;
+  RunTetGen(plc, MakeJob(options, diagnose), out, progress, begin, end);
+  seconds += out.seconds;
+  return out.code;
 }
+
 
 // ---- boundary --------------------------------------------------------------------------------
 
@@ -555,9 +177,9 @@ void BuildBoundaryModel(const TetMesh& mesh, BoundaryModel& model)
 
 /// The PLC of the faces on the surfaces `surfaces` (all faces when it is empty).
 void MakePlc(const TetMesh& mesh, const BoundaryModel& model, const std::vector<Index>& surfaces,
-  Plc& plc, std::vector<Index>& localToGlobal)
+  TetGenPlc& plc, std::vector<Index>& localToGlobal)
 {
-  plc = Plc();
+  plc = TetGenPlc();
   localToGlobal.clear();
   auto selected = [&](std::size_t f) {
     return surfaces.empty() ||
@@ -654,14 +276,14 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
   const ConvexifyOptions& options, int code, ProgressVisitor* progress, double& seconds)
 {
   const std::vector<Box> boxes = SurfaceBoxes(mesh, model);
-  const std::string message = DescribeTetGenCode(code, options) +
+  const std::string message = DescribeTetGenCode(code, MakeJob(options)) +
     " while tetrahedralizing the gaps between the convex hull and the " +
     std::to_string(model.faces.size()) + " boundary triangles";
   // at most one more time budget in total, and at most 64 more runs
   ConvexifyOptions trial = options;
   const Clock::time_point start = Clock::now();
   int runs = 0;
-  const bool resources = code == 1 || code == RunBadAlloc || code == RunTimeout;
+  const bool resources = code == 1 || code == TetGenBadAlloc || code == TetGenTimeout;
   // TetGen's own self-intersection check of a failing region, as a sentence ("" if none found)
   auto diagnose = [&](const std::vector<Index>& surfaces) -> std::string {
     const double used = std::chrono::duration<double>(Clock::now() - start).count();
@@ -670,11 +292,11 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
     {
       return "";
     }
-    Plc plc;
+    TetGenPlc plc;
     std::vector<Index> localToGlobal;
     MakePlc(mesh, model, surfaces, plc, localToGlobal);
     TetGenOutput found;
-    if (RunTetGen(plc, trial, found, nullptr, 0.0, 0.0, seconds, true) != RunOk ||
+    if (RunBounded(plc, trial, found, nullptr, 0.0, 0.0, seconds, true) != TetGenOk ||
       found.faces.empty())
     {
       return "";
@@ -703,11 +325,11 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
       return false;
     }
     ++runs;
-    Plc plc;
+    TetGenPlc plc;
     std::vector<Index> localToGlobal;
     MakePlc(mesh, model, surfaces, plc, localToGlobal);
     TetGenOutput ignored;
-    result = RunTetGen(plc, trial, ignored, nullptr, 0.0, 0.0, seconds);
+    result = RunBounded(plc, trial, ignored, nullptr, 0.0, 0.0, seconds);
     return true;
   };
   if (model.numberOfSurfaces <= 1)
@@ -725,7 +347,7 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
     std::to_string(model.numberOfSurfaces) + " boundary surfaces";
   for (Index s = 0; s < model.numberOfSurfaces; ++s)
   {
-    int alone = RunOk;
+    int alone = TetGenOk;
     if (!attempt({ s }, alone))
     {
       return Status::Error(ranOut);
@@ -734,11 +356,11 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
     {
       return Status::Aborted();
     }
-    if (alone != RunOk)
+    if (alone != TetGenOk)
     {
       return Status::Error(message + "; the failing region is the gap around " +
         DescribeSurface(model, boxes, s) + ", which fails on its own: " +
-        DescribeTetGenCode(alone, trial) + (resources ? "" : diagnose({ s })));
+        DescribeTetGenCode(alone, MakeJob(trial)) + (resources ? "" : diagnose({ s })));
     }
   }
   for (Index a = 0; a < model.numberOfSurfaces; ++a)
@@ -749,7 +371,7 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
       {
         continue;
       }
-      int together = RunOk;
+      int together = TetGenOk;
       if (!attempt({ a, b }, together))
       {
         return Status::Error(ranOut);
@@ -758,13 +380,13 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
       {
         return Status::Aborted();
       }
-      if (together != RunOk)
+      if (together != TetGenOk)
       {
         return Status::Error(message + "; the failing region lies between boundary surfaces " +
           std::to_string(a + 1) + " and " + std::to_string(b + 1) + " of " +
           std::to_string(model.numberOfSurfaces) + " (" + DescribeBox(boxes[std::size_t(a)]) +
           "; " + DescribeBox(boxes[std::size_t(b)]) + "), which fail together: " +
-          DescribeTetGenCode(together, trial) + (resources ? "" : diagnose({ a, b })));
+          DescribeTetGenCode(together, MakeJob(trial)) + (resources ? "" : diagnose({ a, b })));
       }
     }
   }
@@ -969,17 +591,17 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
   }
 
   // ---- 3. TetGen -------------------------------------------------------------------------------
-  Plc plc;
+  TetGenPlc plc;
   std::vector<Index> localToGlobal;
   MakePlc(mesh, model, {}, plc, localToGlobal);
   const int nLocal = plc.NumberOfPoints();
   TetGenOutput tg;
-  const int code = RunTetGen(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
-  if (code == RunAborted)
+  const int code = RunBounded(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
+  if (code == TetGenAborted)
   {
     return Status::Aborted();
   }
-  if (code != RunOk)
+  if (code != TetGenOk)
   {
     Status failure = DescribeFailure(mesh, model, options, code, progress, out.tetgenSeconds);
     const double seconds = out.tetgenSeconds;

@@ -32,7 +32,7 @@
  *
  * TetGen runs in a forked child process (POSIX) under an address-space limit and a wall-clock
  * limit (and a CPU-time limit), so a run-away or crashing TetGen never takes the caller with it;
- * its error codes and exceptions are turned into a Status. On failure the boundary surfaces are
+ * its error codes and exceptions are turned into a Status (gum::RunTetGen, gum/TetGenRunner.h). On failure the boundary surfaces are
  * tried one by one, then the pairs of surfaces whose bounding boxes touch, to report which
  * region fails, and TetGen's self-intersection check (-d) is run on that region to say whether
  * (and near where) its boundary triangles intersect.
