@@ -11,13 +11,9 @@ draw time against the number of tetrahedra (log-log, with a line of slope 1 for 
 
     usage: plot_gumBenchMapper.py DIR
 """
-import csv
-import os
-import sys
+import math
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import plt, read_rows, run, save
 
 COLOURS = {"gum-exact": "#d62728", "gum-thesis-pt": "#ff7f0e", "gum-fast-2d": "#bcbd22",
            "vtk-projected-tetra": "#1f77b4", "vtk-bunyk": "#2ca02c", "vtk-zsweep": "#9467bd"}
@@ -65,16 +61,11 @@ def ratios(rows):
     return lines
 
 
-def main(directory):
-    path = os.path.join(directory, "gumBenchMapper.csv")
-    if not os.path.exists(path):
-        print("no %s: nothing to plot" % path, file=sys.stderr)
-        return 0
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+def plot_frames(directory):
+    """The Pareto plot of gumBenchMapper.csv, and the ratios of the issue's targets printed."""
+    rows = read_rows(directory, "gumBenchMapper")
     if not rows:
-        print("%s has no rows: nothing to plot" % path, file=sys.stderr)
-        return 0
+        return
     tfs = [t for t in ("smooth", "sharp") if any(r["tf"] == t for r in rows)]
     fig, axes = plt.subplots(1, len(tfs), figsize=(max(7.5, 6.0 * len(tfs)), 5.0), squeeze=False)
     for ax, tf in zip(axes[0], tfs):
@@ -108,25 +99,17 @@ def main(directory):
     fig.suptitle("Unstructured-grid volume mappers: time against error\nGL_RENDERER: %s" % gl,
                  fontsize=9)
     fig.tight_layout()
-    out = os.path.join(directory, "gumBenchMapper.png")
-    fig.savefig(out, dpi=110)
-    print("wrote %s" % out)
+    save(fig, directory, "gumBenchMapper.png", dpi=110)
     for line in ratios(rows):
         print(line)
-    return 0
 
 
 def plot_scaling(directory):
     """Frame time (and gum's sort and draw times) against tetrahedra, one line per renderer and
     scene; slopes from the first to the last size printed (1: linear)."""
-    path = os.path.join(directory, "gumBenchMapper_scaling.csv")
-    if not os.path.exists(path):
-        return
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(directory, "gumBenchMapper_scaling", optional=True)
     if not rows:
         return
-    import math
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     scenes = sorted({(r["renderer"], r["projection"], int(r["width"]), r["tf"]) for r in rows})
     for renderer, projection, width, tf in scenes:
@@ -160,12 +143,13 @@ def plot_scaling(directory):
     ax.set_title("Scaling in tetrahedra (%s); GL_RENDERER: %s"
                  % (rows[0]["mesh"], rows[0].get("gl_renderer", "")), fontsize=8)
     fig.tight_layout()
-    out = os.path.join(directory, "gumBenchMapper_scaling.png")
-    fig.savefig(out, dpi=110)
-    print("wrote %s" % out)
+    save(fig, directory, "gumBenchMapper_scaling.png", dpi=110)
+
+
+def main(directory):
+    plot_frames(directory)
+    plot_scaling(directory)
 
 
 if __name__ == "__main__":
-    code = main(sys.argv[1] if len(sys.argv) > 1 else ".")
-    plot_scaling(sys.argv[1] if len(sys.argv) > 1 else ".")
-    sys.exit(code)
+    run(main)

@@ -4,13 +4,7 @@ directory into gumBenchPreIntegration.png next to it. Does nothing when the CSV 
 
     usage: plot_gumBenchPreIntegration.py DIR
 """
-import csv
-import os
-import sys
-
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import plt, read_rows, run, save
 
 STYLE = {
     "exact3d": ("tab:blue", "o", "gum exact 3D"),
@@ -31,11 +25,9 @@ def is_5pct(r):
 
 
 def main(directory):
-    path = os.path.join(directory, "gumBenchPreIntegration.csv")
-    if not os.path.exists(path):
+    rows = read_rows(directory, "gumBenchPreIntegration")
+    if not rows:
         return
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
     tfs = sorted({r["tf"] for r in rows}, key=lambda t: (t != "smooth", t))
     fig, axes = plt.subplots(1, len(tfs) + 2, figsize=(5.5 * (len(tfs) + 2), 5.0))
     for ax, tf in zip(axes, tfs):
@@ -98,8 +90,8 @@ def main(directory):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=6)
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, "gumBenchPreIntegration.png"), dpi=110)
+    save(fig, directory, "gumBenchPreIntegration.png", dpi=110)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    run(main)

@@ -5,24 +5,15 @@ mesh, image size, projection and shader.
 
     usage: plot_gumBenchReferenceRenderer.py DIR
 """
-import csv
-import os
-import sys
-
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import colours, plt, read_rows, run, save
 
 
 def main(directory):
-    path = os.path.join(directory, "gumBenchReferenceRenderer.csv")
-    if not os.path.exists(path):
-        print("no %s: nothing to plot" % path, file=sys.stderr)
+    rows = read_rows(directory, "gumBenchReferenceRenderer")
+    if not rows:
         return 0
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
     styles = {"SphereDistance": ("-", "s"), "TrefoilTube": ("--", "o"), "HeatSink": (":", "^")}
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    palette = colours()
     variants = sorted({(int(r["width"]), r["projection"], r["shader"]) for r in rows})
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11.0, 4.4))
     for vi, (size, projection, shader) in enumerate(variants):
@@ -34,7 +25,7 @@ def main(directory):
             if not pts:
                 continue
             label = "%d² %s %s" % (size, projection, shader) if mesh == "SphereDistance" else None
-            colour = colours[vi % len(colours)]
+            colour = palette[vi % len(palette)]
             ax1.loglog([p[0] for p in pts], [p[1] for p in pts], color=colour, linestyle=ls,
                        marker=mk, markersize=4, label=label)
             ax2.semilogx([p[0] for p in pts], [p[2] / 1e6 for p in pts], color=colour,
@@ -52,11 +43,9 @@ def main(directory):
     ax2.set_ylim(bottom=0)
     ax2.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    out = os.path.join(directory, "gumBenchReferenceRenderer.png")
-    fig.savefig(out, dpi=110)
-    print("wrote %s" % out)
+    save(fig, directory, "gumBenchReferenceRenderer.png", dpi=110)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "."))
+    run(main)

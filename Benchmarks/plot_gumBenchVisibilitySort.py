@@ -9,20 +9,9 @@
 
     usage: plot_gumBenchVisibilitySort.py DIR
 """
-import csv
-import os
-import sys
-
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import plt, read_rows, run, save
 
 NAME = "gumBenchVisibilitySort"
-
-
-def read(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
 
 
 def number(row, key):
@@ -30,7 +19,7 @@ def number(row, key):
     return float(value) if value not in ("", None) else 0.0
 
 
-def plot_time(rows, out):
+def plot_time(rows, directory):
     timing = [r for r in rows if r["section"] == "timing" and r["projection"] == "perspective"]
     fig, axes = plt.subplots(1, 2, figsize=(11.5, 4.2))
     ax = axes[0]
@@ -81,10 +70,10 @@ def plot_time(rows, out):
     ax.set_title("where the time goes")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save(fig, directory, NAME + "_time.png", dpi=120)
 
 
-def plot_violations(rows, out):
+def plot_violations(rows, directory):
     viol = [r for r in rows if r["section"] == "violations"]
     meshes = []
     for r in viol:
@@ -114,21 +103,18 @@ def plot_violations(rows, out):
     axes[1].set_xticklabels(meshes, fontsize=7, rotation=15)
     axes[0].legend(fontsize=6, ncol=3)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save(fig, directory, NAME + "_violations.png", dpi=120)
 
 
 def main(directory):
-    path = os.path.join(directory, NAME + ".csv")
-    if not os.path.exists(path):
-        print("no %s: nothing to plot" % path)
+    rows = read_rows(directory, NAME)
+    if not rows:
         return
-    rows = read(path)
     # the long run (gumBenchVisibilitySort 3 5000000 0: 2-5 M tets, 1 M non-convex), when there
-    long_path = os.path.join(directory, NAME + "_long.csv")
-    timing_rows = rows + (read(long_path) if os.path.exists(long_path) else [])
-    plot_time(timing_rows, os.path.join(directory, NAME + "_time.png"))
-    plot_violations(rows, os.path.join(directory, NAME + "_violations.png"))
+    timing_rows = rows + (read_rows(directory, NAME + "_long", optional=True) or [])
+    plot_time(timing_rows, directory)
+    plot_violations(rows, directory)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    run(main)

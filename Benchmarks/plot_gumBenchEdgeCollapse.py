@@ -7,15 +7,9 @@ collapses per processor second of the simplification loop alone (with the issue'
 with multiple-choice selection ("_mc", dotted) and vtkUnstructuredGridQuadricDecimation. Does
 nothing when the CSV is missing.
 
-    usage: plot_edge_collapse.py DIR
+    usage: plot_gumBenchEdgeCollapse.py DIR
 """
-import csv
-import os
-import sys
-
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import plt, read_rows, run, save
 
 STYLE = {
     "gum_midpoint": ("tab:blue", "o", "-"),
@@ -36,11 +30,9 @@ TARGET = 200000.0  # the issue's target, collapses per second
 
 
 def main(directory):
-    path = os.path.join(directory, "gumBenchEdgeCollapse.csv")
-    if not os.path.exists(path):
+    rows = read_rows(directory, "gumBenchEdgeCollapse")
+    if not rows:
         return
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
     meshes = sorted({(r["mesh"], int(r["cells"])) for r in rows}, key=lambda m: (m[0], m[1]))
     fig, axes = plt.subplots(len(PANELS), len(meshes), figsize=(3.6 * len(meshes), 13.5),
                              squeeze=False)
@@ -76,8 +68,8 @@ def main(directory):
     fig.suptitle("Edge collapse: error and time against reduction (all methods in one run, "
                  "same machine; dotted: multiple-choice selection; dashed: the 200 k/s target)")
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, "gumBenchEdgeCollapse.png"), dpi=90)
+    save(fig, directory, "gumBenchEdgeCollapse.png", dpi=90)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    run(main)

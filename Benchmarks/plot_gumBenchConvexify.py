@@ -3,30 +3,23 @@
 DIR/gumBenchConvexify.png: convexification time (total and TetGen's part) and the share of
 imaginary cells, against the number of real cells. Does nothing when the CSV is missing.
 
-    usage: plot_convexify.py DIR
+    usage: plot_gumBenchConvexify.py DIR
 """
-import csv
-import os
-import sys
-
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from bench_plotting import colours, plt, read_rows, run, save
 
 
 def main(directory):
-    path = os.path.join(directory, "gumBenchConvexify.csv")
-    if not os.path.exists(path):
+    rows = read_rows(directory, "gumBenchConvexify")
+    if not rows:
         return
-    with open(path) as f:
-        rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
+    rows = [r for r in rows if r["status"] == "ok"]
     meshes = sorted({r["mesh"] for r in rows})
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    palette = colours()
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
     for k, mesh in enumerate(meshes):
         pts = sorted((int(r["cells"]), float(r["seconds"]), float(r["seconds_tetgen"]),
                       float(r["imaginary_percent"])) for r in rows if r["mesh"] == mesh)
-        c = colours[k % len(colours)]
+        c = palette[k % len(palette)]
         left.loglog([p[0] for p in pts], [p[1] for p in pts], "-o", color=c, markersize=4,
                     label=mesh + " (total)")
         left.loglog([p[0] for p in pts], [p[2] for p in pts], "--", color=c,
@@ -45,8 +38,8 @@ def main(directory):
     right.set_ylim(bottom=0)
     right.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, "gumBenchConvexify.png"), dpi=110)
+    save(fig, directory, "gumBenchConvexify.png", dpi=110)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else ".")
+    run(main)
