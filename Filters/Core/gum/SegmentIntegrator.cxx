@@ -323,4 +323,17 @@ SegmentRGBA ExactSegmentShader::Shade(double sf, double sb, double length) const
   return result.rgba;
 }
 
+SegmentRGBA ClosedFormSegmentShader::Shade(double sf, double sb, double length) const
+{
+  linear::SegmentColor<double> result;
+  if (!IntegrateSegmentClosedForm(this->Function, sf, sb, length, result).IsOk())
+  {
+    return SegmentRGBA();
+  }
+  SegmentRGBA rgba;
+  rgba.color = result.color;
+  rgba.alpha = result.alpha;
+  return rgba;
+}
+
 } // namespace gum

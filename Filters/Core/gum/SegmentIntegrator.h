@@ -41,12 +41,14 @@
 #ifndef gum_SegmentIntegrator_h
 #define gum_SegmentIntegrator_h
 
+#include "gum/LinearPieceIntegral.h"
 #include "gum/Segment.h"
 #include "gum/Status.h"
 #include "gum/TransferFunction.h"
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -141,6 +143,71 @@ public:
 private:
   TransferFunction Function;
   SegmentIntegrationOptions Options;
+};
+
+/**
+ * The pieces from SplitSegment integrated by the fixed-cost closed form of gum::linear (the
+ * arithmetic of the EXACT mode's fragment shader), in precision T (float: what the shader
+ * computes; double: relative error < 1e-9). `length` finite and >= 0 (not checked).
+ */
+template <typename T>
+linear::SegmentColor<T> IntegratePiecesClosedForm(
+  const SegmentPiece* pieces, std::size_t count, ColorKind kind, double length)
+{
+  thread_local std::vector<linear::Piece<T>> converted;
+  converted.resize(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const SegmentPiece& p = pieces[i];
+    linear::Piece<T>& q = converted[i];
+    q.length = T(length * (p.omega1 - p.omega0));
+    q.tau0 = T(p.extinction0);
+    q.tau1 = T(p.extinction1);
+    q.color0 = glm::vec<3, T>(p.color0);
+    q.color1 = glm::vec<3, T>(p.color1);
+  }
+  return linear::IntegratePieces<T>(converted.data(), int(count), kind == ColorKind::Associated);
+}
+
+/**
+ * The segment (sf -> sb, length) integrated by the closed form (IntegratePiecesClosedForm) in
+ * precision T. Errors as IntegrateSegment (the result is then zero).
+ */
+template <typename T>
+Status IntegrateSegmentClosedForm(const TransferFunction& tf, double sf, double sb,
+  double length, linear::SegmentColor<T>& result)
+{
+  result = linear::SegmentColor<T>();
+  if (!std::isfinite(length) || length < 0.0)
+  {
+    return Status::Error("segment length is NaN, Inf or negative");
+  }
+  thread_local std::vector<SegmentPiece> pieces;
+  const Status status = SplitSegment(tf, sf, sb, pieces);
+  if (status.IsOk())
+  {
+    result = IntegratePiecesClosedForm<T>(pieces.data(), pieces.size(), tf.GetColorKind(), length);
+  }
+  return status;
+}
+
+/**
+ * A SegmentShader that integrates every segment by the closed form in double (same pieces as
+ * ExactSegmentShader, fixed cost, relative error < 1e-9).
+ */
+class ClosedFormSegmentShader : public SegmentShader
+{
+public:
+  explicit ClosedFormSegmentShader(const TransferFunction& tf)
+    : Function(tf)
+  {
+  }
+  /// Transparent black for invalid input (NaN/Inf, negative length); never NaN.
+  SegmentRGBA Shade(double sf, double sb, double length) const override;
+  const TransferFunction& GetTransferFunction() const { return this->Function; }
+
+private:
+  TransferFunction Function;
 };
 
 } // namespace gum
