@@ -1,6 +1,6 @@
 """VTK's own vtkProjectedTetrahedraMapper drawing a mesh in the order of a given visibility sort
 (gum's or VTK's), shared by TestVisibilitySort.py and the visibility-sorting page's figure
-(Documentation/algorithms/visibility_sorting_figure.py)."""
+(Documentation/figures/visibility_sorting_figure.py)."""
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factories)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume

@@ -6,19 +6,15 @@ scalar, with the surface's edges; the counts in the captions are computed here b
 
     usage (from the repository root, with gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/edge_collapse_figure.py
+        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/edge_collapse_figure.py
 """
-import os
-import sys
-
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-# the figure helpers of Documentation/make_figures.py
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from make_figures import convexified, field, imaginary_part, make_window, save_window  # noqa: E402
+
+from figure_helpers import convexified, field, imaginary_part, make_window, save_window
 
 
 

@@ -5,11 +5,8 @@ translucent with their edges. The counts in the captions are computed here by th
 
     usage (from the repository root, with gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/algorithms/convexification_figure.py
+        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/convexification_figure.py
 """
-import os
-import sys
-
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkFiltersCore import vtkExtractEdges
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry
@@ -17,9 +14,8 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkTextActor
 
 import gum
-# the figure helpers of Documentation/make_figures.py
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from make_figures import convexified, imaginary_part, make_window, save_window  # noqa: E402
+
+from figure_helpers import convexified, imaginary_part, make_window, save_window
 
 
 

@@ -17,8 +17,11 @@ VTK's ray cast and Z sweep read the scalar opacity as an attenuation coefficient
 a transmittance (see Benchmarks/gumBenchMapper.py), so their error is against the reference of
 their own opacity model. Needs an X display (scripts/with-xvfb.sh).
 
-    usage: compare_mappers.py [--mesh FILE.vtu] [--scalars NAME] [--cells N] [--size S]
-                              [--peak F] [--width F] [--perspective] [--output PNG]
+    usage (from the repository root, with gum built in BUILD):
+      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
+        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/compare_mappers_figure.py \\
+        [--mesh FILE.vtu] [--scalars NAME] [--cells N] [--size S] [--peak F] [--width F]
+        [--perspective] [--output PNG]   (default output: Documentation/images/compare-mappers.png)
 """
 import argparse
 import os
@@ -39,7 +42,7 @@ import gum
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 # the mapper benchmark's window, frame timing, framebuffer grab and exact reference image
-sys.path.insert(0, os.path.join(HERE, "..", "Benchmarks"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Benchmarks"))
 import gumBenchMapper as bench  # noqa: E402
 
 
@@ -112,7 +115,7 @@ def main(argv=None):
     ap.add_argument("--peak", type=float, default=0.45, help="peak position, fraction of range")
     ap.add_argument("--width", type=float, default=0.02, help="peak width, fraction of range")
     ap.add_argument("--perspective", action="store_true")
-    ap.add_argument("--output", default=os.path.join(HERE, "images", "compare-mappers.png"))
+    ap.add_argument("--output", default=os.path.join(HERE, "..", "images", "compare-mappers.png"))
     args = ap.parse_args(argv)
 
     mesh = load_mesh(args.mesh, args.scalars, args.cells)

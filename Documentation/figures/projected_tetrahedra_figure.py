@@ -12,7 +12,7 @@ over the float RGBA images, composited over black).
     usage (from the repository root, with gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
         scripts/with-xvfb.sh /usr/bin/python3 \\
-        Documentation/algorithms/projected_tetrahedra_figure.py
+        Documentation/figures/projected_tetrahedra_figure.py
 """
 import os
 import sys

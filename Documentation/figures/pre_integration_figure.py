@@ -8,7 +8,7 @@ Every value shown is read from the tables or computed by gum's exact integrator
 
     usage (from the repository root, gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        /usr/bin/python3 Documentation/make_preintegration_figure.py
+        /usr/bin/python3 Documentation/figures/pre_integration_figure.py
 """
 import os
 
@@ -131,7 +131,7 @@ def main():
     ax.legend(fontsize=6)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    out = os.path.join(HERE, "images", "pre-integration.png")
+    out = os.path.join(HERE, "..", "images", "pre-integration.png")
     fig.savefig(out, dpi=100)
     print(out)
 

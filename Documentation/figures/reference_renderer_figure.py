@@ -4,8 +4,9 @@ renderer: the trefoil-knot tube and the heat sink (both non-convex) with a piece
 transfer function, and where VTK's unstructured-grid ray caster departs from it on rays that
 pass exactly through vertices.
 
-    usage: PYTHONPATH=build/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-           scripts/with-xvfb.sh /usr/bin/python3 Documentation/make_reference_renderer_figure.py
+    usage (from the repository root, with gum built in BUILD):
+      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
+        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/reference_renderer_figure.py
 """
 import os
 import sys
@@ -24,7 +25,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import gum  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Rendering", "Reference", "Testing", "Python"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Rendering", "Reference", "Testing",
+                                "Python"))
 import TestReferenceRenderer as helpers  # noqa: E402
 
 SIZE = 360
@@ -89,7 +91,7 @@ def main():
         a.set_xticks([])
         a.set_yticks([])
     fig.tight_layout()
-    out = os.path.join(HERE, "images", "reference-renderer.png")
+    out = os.path.join(HERE, "..", "images", "reference-renderer.png")
     fig.savefig(out, dpi=100)
     print("wrote", out)
 

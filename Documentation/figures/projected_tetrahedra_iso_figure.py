@@ -1,13 +1,20 @@
-"""Figure of Documentation/algorithms/projected-tetrahedra.md: gum mapper isosurfaces, iso 0.3 of
-the sphere distance (12 k cells): TABLE (the thesis's isosurface table, with its cracks), FLAT
-(crossings per fragment), SMOOTH (ambient 0.1, diffuse 0.7, specular 0.3, power 20),
-semi-transparent (opacity 0.5) TABLE and FLAT. Usage (with the gum package on the path,
-under scripts/with-xvfb.sh):
-  python3 make_iso_shading_figure.py images/projected-tetrahedra-iso.png"""
+#!/usr/bin/env python3
+"""Renders Documentation/images/projected-tetrahedra-iso.png (or PNG) for
+Documentation/algorithms/projected-tetrahedra.md: gum mapper isosurfaces, iso 0.3 of the sphere
+distance (12 k cells): TABLE (the thesis's isosurface table, with its cracks), FLAT (crossings per
+fragment), SMOOTH (ambient 0.1, diffuse 0.7, specular 0.3, power 20), semi-transparent (opacity
+0.5) TABLE and FLAT.
+
+    usage (from the repository root, with gum built in BUILD):
+      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
+        scripts/with-xvfb.sh /usr/bin/python3 \\
+        Documentation/figures/projected_tetrahedra_iso_figure.py [PNG]
+"""
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..",
-                                "Rendering", "VolumeOpenGL2", "Testing", "Python"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Rendering", "VolumeOpenGL2", "Testing",
+                                "Python"))
 import numpy as np
 import gum
 import pt_scenes as S
@@ -40,5 +47,7 @@ u8 = (255 * out + 0.5).astype(np.uint8)
 h, w = u8.shape[:2]
 im = vtkImageData(); im.SetDimensions(w, h, 1)
 im.GetPointData().SetScalars(numpy_to_vtk(u8.reshape(-1, 3)))
-wr = vtkPNGWriter(); wr.SetFileName(sys.argv[1]); wr.SetInputData(im); wr.Write()
-print("wrote", sys.argv[1], w, h)
+path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "images",
+                                                         "projected-tetrahedra-iso.png")
+wr = vtkPNGWriter(); wr.SetFileName(path); wr.SetInputData(im); wr.Write()
+print("wrote", path, w, h)

@@ -12,7 +12,7 @@ different). The numbers in the titles are measured here.
     usage (from the repository root, with gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
         scripts/with-xvfb.sh /usr/bin/python3 \\
-        Documentation/algorithms/visibility_sorting_figure.py BUILD
+        Documentation/figures/visibility_sorting_figure.py BUILD
 """
 import os
 import subprocess
