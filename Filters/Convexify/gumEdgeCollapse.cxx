@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumEdgeCollapse.h"
 
+#include "gumCellHelpers.h"
+#include "gumProgressAdapter.h"
+#include "gumStatusAdapter.h"
 #include "gumTetMeshAdapter.h"
 
 #include "gum/EdgeCollapse.h"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumMeshSource.h"
 
-#include "gumTetMeshAdapter.h"
+#include "gumCellHelpers.h"
+#include "gumStatusAdapter.h"
 
 #include "gum/Generators.h"
 

@@ -2,6 +2,9 @@
 #include "gumVisibilitySortFilter.h"
 
 #include "gumSortGlue.h"
+#include "gumCellHelpers.h"
+#include "gumProgressAdapter.h"
+#include "gumStatusAdapter.h"
 
 #include <vtkCamera.h>
 #include <vtkCellArray.h>

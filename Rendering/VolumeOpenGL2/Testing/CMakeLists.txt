@@ -7,7 +7,7 @@ set(gum_pt_env
 
 add_executable(gumTestPreIntegratedPTAccuracy Cxx/TestPreIntegratedPTAccuracy.cxx)
 target_link_libraries(gumTestPreIntegratedPTAccuracy PRIVATE
-  gum::RenderingVolumeOpenGL2 gum::RenderingVolume gum::FiltersSources gum::FiltersTetrahedra
+  gum::RenderingVolumeOpenGL2 gum::RenderingVolume gum::FiltersSources gum::FiltersAdaptors
   gumCore VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS gumTestPreIntegratedPTAccuracy
   MODULES VTK::RenderingOpenGL2 gum::RenderingVolumeOpenGL2)

@@ -1,28 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumTetMeshAdapter.h"
 
-#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <algorithm>
 #include <cmath>
-
-bool gumProgressAdapter::Progress(double fraction)
-{
-  this->Algorithm->UpdateProgress(this->Begin + (this->End - this->Begin) * fraction);
-  return !this->Algorithm->GetAbortExecute();
-}
 
 gum::PointView gumTetMeshAdapter::ViewPoints(vtkPoints* points, vtkSmartPointer<vtkDataArray>& keep)
 {
@@ -143,66 +133,4 @@ gum::ScalarView gumTetMeshAdapter::Scalars(vtkDataArray* array)
   }
   this->ScalarsKeep = copy;
   return gum::ScalarView(copy->GetPointer(0), n);
-}
-
-void gumSetFieldValue(vtkFieldData* fd, const char* name, long long value)
-{
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, vtkIdType(value));
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
-
-vtkSmartPointer<vtkCellArray> gumMakeTetCells(const std::vector<gum::Index>& tets)
-{
-  const vtkIdType nt = vtkIdType(tets.size() / 4);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(4 * nt);
-  std::copy(tets.begin(), tets.end(), connectivity->GetPointer(0));
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(nt + 1);
-  for (vtkIdType t = 0; t <= nt; ++t)
-  {
-    offsets->SetValue(t, 4 * t);
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  return cells;
-}
-
-gumOutcome gumPrepareTetrahedra(
-  vtkAlgorithm* algorithm, vtkUnstructuredGrid* input, gumTetMeshAdapter& adapter)
-{
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkWarningWithObjectMacro(algorithm, "The input has no cells; the output is empty.");
-    return gumOutcome::Empty;
-  }
-  std::string error;
-  if (!adapter.SetInput(input, error))
-  {
-    vtkErrorWithObjectMacro(algorithm, << error);
-    return gumOutcome::Fail;
-  }
-  return gumOutcome::Continue;
-}
-
-gumOutcome gumCheckStatus(vtkAlgorithm* algorithm, const gum::Status& status, const char* what)
-{
-  switch (status.code)
-  {
-    case gum::Status::Code::Ok:
-      return gumOutcome::Continue;
-    case gum::Status::Code::Warning:
-      vtkWarningWithObjectMacro(algorithm, << status.message);
-      return gumOutcome::Continue;
-    case gum::Status::Code::Aborted:
-      return gumOutcome::Empty;
-    case gum::Status::Code::Error:
-    default:
-      vtkErrorWithObjectMacro(algorithm, << what << " failed: " << status.message);
-      return gumOutcome::Fail;
-  }
 }

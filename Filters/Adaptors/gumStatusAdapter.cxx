@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumStatusAdapter.h"
+
+#include "gumTetMeshAdapter.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <string>
+
+gumOutcome gumPrepareTetrahedra(
+  vtkAlgorithm* algorithm, vtkUnstructuredGrid* input, gumTetMeshAdapter& adapter)
+{
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningWithObjectMacro(algorithm, "The input has no cells; the output is empty.");
+    return gumOutcome::Empty;
+  }
+  std::string error;
+  if (!adapter.SetInput(input, error))
+  {
+    vtkErrorWithObjectMacro(algorithm, << error);
+    return gumOutcome::Fail;
+  }
+  return gumOutcome::Continue;
+}
+
+gumOutcome gumCheckStatus(vtkAlgorithm* algorithm, const gum::Status& status, const char* what)
+{
+  switch (status.code)
+  {
+    case gum::Status::Code::Ok:
+      return gumOutcome::Continue;
+    case gum::Status::Code::Warning:
+      vtkWarningWithObjectMacro(algorithm, << status.message);
+      return gumOutcome::Continue;
+    case gum::Status::Code::Aborted:
+      return gumOutcome::Empty;
+    case gum::Status::Code::Error:
+    default:
+      vtkErrorWithObjectMacro(algorithm, << what << " failed: " << status.message);
+      return gumOutcome::Fail;
+  }
+}

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file gumStatusAdapter.h
+ * @brief A core gum::Status as VTK reports it, and the common start of a filter on tetrahedra
+ * (C++ only). The policy (Documentation/architecture.md): an error gives vtkErrorMacro, an empty
+ * output and RequestData returns 0; a warning gives vtkWarningMacro; abort gives an empty output.
+ */
+#ifndef gumStatusAdapter_h
+#define gumStatusAdapter_h
+
+#include "gumFiltersAdaptorsModule.h"
+
+#include "gum/Status.h"
+
+class gumTetMeshAdapter;
+class vtkAlgorithm;
+class vtkUnstructuredGrid;
+
+/// What RequestData does after a check: go on, stop with an empty output (return 1), or fail
+/// (return 0, after vtkErrorMacro).
+enum class gumOutcome
+{
+  Continue,
+  Empty,
+  Fail
+};
+
+/// The value RequestData returns for an outcome other than Continue.
+inline int gumRequestDataResult(gumOutcome outcome)
+{
+  return outcome == gumOutcome::Fail ? 0 : 1;
+}
+
+/**
+ * The common start of every filter that needs tetrahedra: an input without cells gives a warning
+ * and Empty; non-tetrahedral cells or point ids out of range give an error and Fail; otherwise the
+ * adapter's views are set and the result is Continue.
+ */
+GUMFILTERSADAPTORS_EXPORT gumOutcome gumPrepareTetrahedra(
+  vtkAlgorithm* algorithm, vtkUnstructuredGrid* input, gumTetMeshAdapter& adapter);
+
+/**
+ * Reports a core status on `algorithm`: Error -> vtkErrorMacro "<what> failed: <message>" and
+ * Fail; Warning -> vtkWarningMacro and Continue; Aborted -> Empty; Ok -> Continue.
+ */
+GUMFILTERSADAPTORS_EXPORT gumOutcome gumCheckStatus(
+  vtkAlgorithm* algorithm, const gum::Status& status, const char* what);
+
+#endif

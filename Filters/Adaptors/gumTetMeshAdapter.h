@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file gumTetMeshAdapter.h
+ * @brief Views of a tetrahedral vtkUnstructuredGrid for the VTK-free gum core (C++ only).
+ *
+ * Builds gum::PointView / TetView / ScalarView over a vtkUnstructuredGrid's own arrays without
+ * copying when their types allow it (float or double points, 64-bit cell storage, float or
+ * double scalars), and converts into owned buffers otherwise.
+ */
+#ifndef gumTetMeshAdapter_h
+#define gumTetMeshAdapter_h
+
+#include "gumFiltersAdaptorsModule.h"
+
+#include "gum/TetMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPoints;
+class vtkUnstructuredGrid;
+
+/// Views of a tetrahedral vtkUnstructuredGrid for the core; keeps any converted copies alive.
+class GUMFILTERSADAPTORS_EXPORT gumTetMeshAdapter
+{
+public:
+  /**
+   * Builds the views. Fails (with a message) when the grid has non-tetrahedral cells or a point
+   * id out of range. NaN/Inf coordinates are not checked here; the core calls that need finite
+   * coordinates report them.
+   */
+  bool SetInput(vtkUnstructuredGrid* grid, std::string& error);
+  const gum::TetMesh& Mesh() const { return this->TheMesh; }
+  gum::TetMesh& Mesh() { return this->TheMesh; }
+
+  /// A scalar view over a 1-component array (converted to double when needed).
+  gum::ScalarView Scalars(vtkDataArray* array);
+
+  /// Views of any vtkPoints (float and double zero-copy).
+  static gum::PointView ViewPoints(vtkPoints* points, vtkSmartPointer<vtkDataArray>& keep);
+
+  /// Number of cells of the grid that are not VTK_TETRA.
+  static vtkIdType CountNonTetrahedra(vtkUnstructuredGrid* grid);
+
+private:
+  gum::TetMesh TheMesh;
+  vtkSmartPointer<vtkDataArray> PointsKeep;
+  vtkSmartPointer<vtkDataArray> ScalarsKeep;
+  std::vector<std::int64_t> Connectivity;
+};
+
+#endif
