@@ -3,6 +3,7 @@
 # every gum module that reaches the core depends on it, privately where its headers allow.
 set(classes
   gumCellHelpers
+  gumImageDataAdapter
   gumProgressAdapter
   gumStatusAdapter
   gumTetMeshAdapter)
