@@ -16,6 +16,18 @@ foreach (exe IN ITEMS pvbatch pvpython)
     TIMEOUT 300)
 endforeach ()
 
+# uniform grids: gum Image Source, gum Critical Points, gum Topology-Guided Downsampling
+if (GUM_PVBATCH)
+  add_test(NAME Plugin.Image.pvbatch
+    COMMAND "${GUM_PVBATCH}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestImagePlugin.py" "$<TARGET_FILE:gumPlugin>")
+  set_tests_properties(Plugin.Image.pvbatch PROPERTIES
+    LABELS "gum;ParaView"
+    PASS_REGULAR_EXPRESSION "(\n|^)OK"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR|(\n|^)FAIL|Segmentation fault|Traceback"
+    TIMEOUT 300)
+endif ()
+
 # client/server: pvpython drives a pvserver that loads the plugin (private network namespace)
 find_program(GUM_PVSERVER NAMES pvserver HINTS "${ParaView_PREFIX_PATH}/bin")
 if (GUM_PVPYTHON AND GUM_PVSERVER)

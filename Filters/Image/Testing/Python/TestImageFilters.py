@@ -226,6 +226,25 @@ class TestDownsampling(unittest.TestCase):
         print("iso, original, topology, average:", rows)
         self.assertGreaterEqual(closer, 14, "closer at %d of 16 isovalues" % closer)
 
+    def test_real_volume_components_closer_than_averaging(self):
+        # Data/frog_tissues_64.vti: a 64^3 crop of PyVista's frog tissue labels (uint8, 0-29)
+        from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+        r = vtkXMLImageDataReader()
+        r.SetFileName(os.path.join(SOURCE_DIR, "Data", "frog_tissues_64.vti"))
+        r.Update()
+        img = r.GetOutput()
+        self.assertEqual(img.GetDimensions(), (64, 64, 64))
+        topo, _ = downsample(img, levels=2)
+        avg, _ = downsample(img, method=1, levels=2)
+        closer = 0
+        for k in range(16):
+            iso = 0.5 + k * 28.0 / 15
+            o = components(img, iso)
+            closer += abs(components(topo.GetOutput(), iso) - o) < abs(components(avg.GetOutput(), iso) - o)
+        # measured 15 of 16 (AVERAGE in place of TOPOLOGY: 0)
+        self.assertGreaterEqual(closer, 12, "closer at %d of 16 isovalues" % closer)
+        self.assertEqual(values(topo.GetOutput()).max(), 29)
+
     def test_every_scalar_type_and_2d_planes(self):
         for dtype in (np.int8, np.uint8, np.int16, np.uint16, np.int32, np.uint32, np.int64,
                       np.uint64, np.float32, np.float64):
