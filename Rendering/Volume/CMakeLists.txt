@@ -1,6 +1,7 @@
 set(classes
   gumPreIntegratedProjectedTetrahedraMapper
-  gumPreIntegrationTable)
+  gumPreIntegrationTable
+  gumTetrahedralRayCastMapper)
 # The module header of an IMPLEMENTABLE / IMPLEMENTS module uses VTK_MODULE_AUTOINIT: it
 # must include vtkAutoInit.h (VTK sets this property for its own modules).
 set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
@@ -12,5 +13,6 @@ vtk_module_add_module(gum::RenderingVolume
   # implementation (gum::RenderingVolumeOpenGL2); C++ only.
   NOWRAP_HEADERS
     gumTransferFunctionAdapter.h
-    gumPreIntegratedProjectedTetrahedraFrame.h)
+    gumPreIntegratedProjectedTetrahedraFrame.h
+    gumTetrahedralRayCastFrame.h)
 vtk_module_link(gum::RenderingVolume PRIVATE gumCore)

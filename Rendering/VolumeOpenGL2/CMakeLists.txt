@@ -1,11 +1,15 @@
 # OpenGL implementation of gumPreIntegratedProjectedTetrahedraMapper, returned by its New()
 # through VTK's object factory once this module is loaded.
 set(classes
-  gumOpenGLPreIntegratedProjectedTetrahedraMapper)
+  gumOpenGLPreIntegratedProjectedTetrahedraMapper
+  gumOpenGLTetrahedralRayCastMapper)
 
 vtk_object_factory_declare(
   BASE gumPreIntegratedProjectedTetrahedraMapper
   OVERRIDE gumOpenGLPreIntegratedProjectedTetrahedraMapper)
+vtk_object_factory_declare(
+  BASE gumTetrahedralRayCastMapper
+  OVERRIDE gumOpenGLTetrahedralRayCastMapper)
 vtk_object_factory_configure(
   SOURCE_FILE factory_source
   HEADER_FILE factory_header
@@ -17,7 +21,11 @@ set(shader_files
   shaders/gumPTTablesFS.glsl
   shaders/gumPreIntegratedPTCompositeFS.glsl
   shaders/gumThesisPTVS.glsl
-  shaders/gumThesisPTFS.glsl)
+  shaders/gumThesisPTFS.glsl
+  shaders/gumRayCastCommonFS.glsl
+  shaders/gumRayCastEntryVS.glsl
+  shaders/gumRayCastEntryFS.glsl
+  shaders/gumRayCastWalkFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumTetrahedralRayCastMapper
+ * @brief Ray casting in tetrahedral meshes on the GPU (Kraus 2003 §3.3, "hardware-assisted ray
+ * casting"): every pixel's ray walks from cell to cell through the face adjacency, each cell's
+ * exit found from its four face planes, each segment integrated with the pre-integration table
+ * and composited front to back. No visibility sort, so visibility cycles need nothing.
+ *
+ * The whole mesh lives in GPU buffers (97 bytes per cell: 4 face planes, 64 B; the 4 face
+ * neighbours with the entry-face index packed into the low 2 bits, 16 B; the linear scalar
+ * function g_t, ĝ_t of §3.3, 16 B; 1 state byte: integrate or only traverse). A frame is a
+ * sequence of peels: (a) the boundary faces the rays enter through are rasterised, nearest
+ * first, behind each pixel's last exit (depth peeling: a non-convex mesh, its cavities and
+ * several components are re-entered), giving per pixel the entry cell and face; (b) a full
+ * screen pass walks every pixel's ray from there until it leaves the mesh through a boundary
+ * face, reaches the step limit or the opacity EarlyTerminationOpacity. The peels stop when no
+ * ray enters again (an occlusion query) or after MaximumEntriesPerRay of them.
+ *
+ * Per cell: the exit is the nearest plane crossing among the faces other than the entry face
+ * that the ray leaves through (n_i . r > 0); the ray parameter never decreases (ties and
+ * rounding at edges and vertices cannot step backwards); a cell with no such face ends the walk
+ * (counted as stuck; the ray goes on at its next boundary entry). s_f, s_b come from the cell's
+ * linear function at the entry and exit points, l is the world length between them (the
+ * volume's matrix included), in orthographic and perspective views alike; the segment's
+ * premultiplied colour and opacity are read from the 3D table C~, alpha(s_f, s_b, l) (Eq. 3.1)
+ * of gum::BuildPreIntegrationTable (Exact3D), the table gumPreIntegratedProjectedTetrahedraMapper
+ * uses in its EXACT mode.
+ *
+ * Cells not integrated but walked through: imaginary cells (cell array ImaginaryArrayName,
+ * gumConvexify), cells whose scalar range is fully transparent (thesis §3.1.6), cells with NaN
+ * / Inf scalars and flat cells.
+ *
+ * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only; errors
+ * and warnings as gumPreIntegratedProjectedTetrahedraMapper's, plus an error when the mesh does
+ * not fit the GPU's buffer textures. Not done (see Documentation/algorithms/
+ * tetrahedral-ray-casting.md): isosurfaces, clipping by opaque geometry, a camera inside the
+ * mesh, progressive refinement.
+ *
+ * New() gives the OpenGL implementation (gumOpenGLTetrahedralRayCastMapper, module
+ * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
+ */
+#ifndef gumTetrahedralRayCastMapper_h
+#define gumTetrahedralRayCastMapper_h
+
+#include "gumRenderingVolumeModule.h"
+
+#include <vtkUnstructuredGridVolumeMapper.h>
+
+#include <memory>
+#include <string>
+
+class vtkFloatArray;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+struct gumRayCastFrame;
+
+class GUMRENDERINGVOLUME_EXPORT gumTetrahedralRayCastMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static gumTetrahedralRayCastMapper* New();
+  vtkTypeMacro(gumTetrahedralRayCastMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Table nodes per scalar axis (s_f, s_b); [2, 1024], default 128.
+  vtkSetClampMacro(TableSize, int, 2, 1024);
+  vtkGetMacro(TableSize, int);
+  /// Table nodes along l; [2, 1024], default 64.
+  vtkSetClampMacro(LengthTableSize, int, 2, 1024);
+  vtkGetMacro(LengthTableSize, int);
+  ///@}
+
+  ///@{
+  /// A ray stops once its opacity reaches this; (0, 1], default 0.998 (what is left behind
+  /// adds at most 0.002 = 0.51/255 to a pixel). 1 = never before the end of the mesh.
+  vtkSetClampMacro(EarlyTerminationOpacity, double, 1e-3, 1.0);
+  vtkGetMacro(EarlyTerminationOpacity, double);
+  /// Cells a ray may visit (all its walks together); [1, 2^30], default 1,000,000. Rays that
+  /// reach it are stopped and counted (GetLastTruncatedRays).
+  vtkSetClampMacro(MaximumStepsPerRay, int, 1, 1 << 30);
+  vtkGetMacro(MaximumStepsPerRay, int);
+  /// Boundary entries per ray (peels); [1, 4096], default 256. Rays with more entries lose the
+  /// rest (counted in GetLastPeels == MaximumEntriesPerRay).
+  vtkSetClampMacro(MaximumEntriesPerRay, int, 1, 4096);
+  vtkGetMacro(MaximumEntriesPerRay, int);
+  ///@}
+
+  ///@{
+  /// Cell array flagging imaginary cells (nonzero), default "Imaginary": walked through, not
+  /// integrated.
+  vtkSetStringMacro(ImaginaryArrayName);
+  vtkGetStringMacro(ImaginaryArrayName);
+  ///@}
+
+  ///@{
+  /// Read the rays' counters back after each frame (GetLastSteps, ...); default on. Costs one
+  /// read of a float image of the viewport's size.
+  vtkSetMacro(ComputeStatistics, bool);
+  vtkGetMacro(ComputeStatistics, bool);
+  vtkBooleanMacro(ComputeStatistics, bool);
+  ///@}
+
+  ///@{
+  /// Statistics of the last frame (the ray counters only with ComputeStatistics).
+  vtkGetMacro(LastDrawTime, double);       ///< seconds of the GPU part (uploads, peels, walks)
+  vtkGetMacro(LastPeels, int);              ///< entry passes drawn
+  vtkGetMacro(LastRays, vtkIdType);         ///< rays that entered the mesh
+  vtkGetMacro(LastSteps, double);           ///< cell visits, all rays
+  vtkGetMacro(LastTruncatedRays, vtkIdType); ///< rays stopped by MaximumStepsPerRay
+  vtkGetMacro(LastTerminatedRays, vtkIdType); ///< rays stopped by EarlyTerminationOpacity
+  vtkGetMacro(LastStuckWalks, vtkIdType);   ///< walks that found no exit face
+  vtkGetMacro(LastCulledCells, vtkIdType);  ///< cells with a transparent scalar range
+  vtkGetMacro(LastImaginaryCells, vtkIdType);
+  vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
+  vtkGetMacro(NumberOfTableBuilds, int);
+  /// Bytes of the per-cell data on the GPU (planes, neighbours, functions, state bytes).
+  vtkGetMacro(GPUBytesPerCell, int);
+  ///@}
+
+  ///@{
+  /// Largest number of texels a buffer texture may have: 0 (default) = the GL's
+  /// GL_MAX_TEXTURE_BUFFER_SIZE; a smaller value makes the mapper treat smaller meshes as too
+  /// large (for tests of that error).
+  vtkSetClampMacro(MaximumBufferTexels, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumBufferTexels, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Keep a float copy of the volume's own image (premultiplied RGBA over transparent black,
+  /// width * height tuples, row 0 at the bottom) after each render; default off. For tests.
+  vtkSetMacro(CaptureImage, bool);
+  vtkGetMacro(CaptureImage, bool);
+  vtkBooleanMacro(CaptureImage, bool);
+  vtkFloatArray* GetCapturedImage() { return this->CapturedImage; }
+  vtkGetVector2Macro(CapturedImageSize, int);
+  ///@}
+
+  /// The GL_RENDERER string of the last render ("" before the first).
+  const char* GetRendererString() { return this->RendererString.c_str(); }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  gumTetrahedralRayCastMapper();
+  ~gumTetrahedralRayCastMapper() override;
+
+  /// The device-free part of a frame: checks the input, rebuilds what changed (per-cell GPU
+  /// layout, boundary faces, table, state bytes) and fills this->Frame. Returns false when there
+  /// is nothing to draw (after reporting why).
+  bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
+
+  int TableSize = 128;
+  int LengthTableSize = 64;
+  double EarlyTerminationOpacity = 0.998;
+  int MaximumStepsPerRay = 1000000;
+  int MaximumEntriesPerRay = 256;
+  char* ImaginaryArrayName = nullptr;
+  bool ComputeStatistics = true;
+  vtkIdType MaximumBufferTexels = 0;
+
+  double LastDrawTime = 0.0;
+  int LastPeels = 0;
+  vtkIdType LastRays = 0;
+  double LastSteps = 0.0;
+  vtkIdType LastTruncatedRays = 0;
+  vtkIdType LastTerminatedRays = 0;
+  vtkIdType LastStuckWalks = 0;
+  vtkIdType LastCulledCells = 0;
+  vtkIdType LastImaginaryCells = 0;
+  int NumberOfGeometryUploads = 0;
+  int NumberOfTableBuilds = 0;
+  int GPUBytesPerCell = 97;
+  bool CaptureImage = false;
+  vtkFloatArray* CapturedImage = nullptr;
+  int CapturedImageSize[2] = { 0, 0 };
+  std::string RendererString;
+
+  std::unique_ptr<gumRayCastFrame> Frame;
+
+private:
+  gumTetrahedralRayCastMapper(const gumTetrahedralRayCastMapper&) = delete;
+  void operator=(const gumTetrahedralRayCastMapper&) = delete;
+};
+
+#endif

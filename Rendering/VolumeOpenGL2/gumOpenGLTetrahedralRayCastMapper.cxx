@@ -1,0 +1,626 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumOpenGLTetrahedralRayCastMapper.h"
+
+#include "gumTetrahedralRayCastFrame.h"
+
+#include "gumPTTablesFS.h"
+#include "gumPreIntegratedPTCompositeFS.h"
+#include "gumRayCastCommonFS.h"
+#include "gumRayCastEntryFS.h"
+#include "gumRayCastEntryVS.h"
+#include "gumRayCastWalkFS.h"
+
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureUnitManager.h>
+#include <vtkVolume.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(gumOpenGLTetrahedralRayCastMapper);
+
+namespace
+{
+/// A buffer texture (TBO): a GL buffer viewed as a 1D texel array of one format.
+struct BufferTexture
+{
+  GLuint Buffer = 0;
+  GLuint Texture = 0;
+  void Upload(const void* data, std::size_t bytes, GLenum format)
+  {
+    if (!this->Buffer)
+    {
+      glGenBuffers(1, &this->Buffer);
+      glGenTextures(1, &this->Texture);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, this->Buffer);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<std::size_t>(bytes, 16)), nullptr,
+      GL_STATIC_DRAW);
+    if (bytes)
+    {
+      glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(bytes), data);
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, this->Buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+  }
+  void Release()
+  {
+    if (this->Buffer)
+    {
+      glDeleteTextures(1, &this->Texture);
+      glDeleteBuffers(1, &this->Buffer);
+    }
+    this->Buffer = this->Texture = 0;
+  }
+};
+
+GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
+{
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+GLuint UploadTable(GLuint texture, const gum::PreIntegrationTable& table)
+{
+  if (!texture)
+  {
+    glGenTextures(1, &texture);
+  }
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, table.ScalarResolution(), table.ScalarResolution(),
+    table.LengthResolution(), 0, GL_RGBA, GL_FLOAT, table.GetData().data());
+  glBindTexture(GL_TEXTURE_3D, 0);
+  return texture;
+}
+
+/// The shared GLSL (table lookups, the pixel's ray) inserted after the first line of `source`
+/// (VTK's `//VTK::System::Dec`, which becomes the `#version` line).
+std::string WithCommon(const char* source)
+{
+  const std::string text(source);
+  const std::size_t eol = text.find('\n');
+  return text.substr(0, eol + 1) + "#define GUM_VOLUME_MODE 1\n" + gumPTTablesFS +
+    gumRayCastCommonFS + text.substr(eol + 1);
+}
+
+void Transpose(const double m[16], float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[4 * c + r] = float(m[4 * r + c]);
+    }
+  }
+}
+} // namespace
+
+struct gumOpenGLTetrahedralRayCastMapper::GLResources
+{
+  vtkOpenGLRenderWindow* Context = nullptr;
+  BufferTexture Planes, Neighbors, Functions, State;
+  GLuint BoundaryBuffer = 0;
+  GLsizei BoundaryVertices = 0;
+  vtkOpenGLVertexArrayObject* VAO = nullptr;
+  GLuint VolumeTable = 0;
+  GLuint Query = 0;
+  // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
+  int Width = 0, Height = 0;
+  GLuint EntryFramebuffer = 0, WalkFramebuffer = 0;
+  GLuint EntryColor = 0, EntryDepth = 0;
+  GLuint Image[2] = { 0, 0 }, RayState[2] = { 0, 0 };
+  vtkOpenGLQuadHelper* Walk = nullptr;
+  vtkOpenGLQuadHelper* Composite = nullptr;
+  std::string EntrySource, WalkSource;
+  std::uint64_t GeometryVersion = ~std::uint64_t(0);
+  std::uint64_t TableVersion = ~std::uint64_t(0);
+  std::uint64_t StateVersion = ~std::uint64_t(0);
+
+  void ReleaseTargets()
+  {
+    if (this->EntryFramebuffer)
+    {
+      glDeleteFramebuffers(1, &this->EntryFramebuffer);
+      glDeleteFramebuffers(1, &this->WalkFramebuffer);
+      glDeleteTextures(1, &this->EntryColor);
+      glDeleteRenderbuffers(1, &this->EntryDepth);
+      glDeleteTextures(2, this->Image);
+      glDeleteTextures(2, this->RayState);
+    }
+    this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
+    this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
+    this->Width = this->Height = 0;
+  }
+
+  void EnsureTargets(int w, int h)
+  {
+    if (this->EntryFramebuffer && this->Width == w && this->Height == h)
+    {
+      return;
+    }
+    this->ReleaseTargets();
+    glGenFramebuffers(1, &this->EntryFramebuffer);
+    glGenFramebuffers(1, &this->WalkFramebuffer);
+    this->EntryColor = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+    glGenRenderbuffers(1, &this->EntryDepth);
+    glBindRenderbuffer(GL_RENDERBUFFER, this->EntryDepth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    for (int k = 0; k < 2; ++k)
+    {
+      this->Image[k] = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+      this->RayState[k] = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+    }
+    this->Width = w;
+    this->Height = h;
+  }
+
+  void Release()
+  {
+    if (!this->Context)
+    {
+      return;
+    }
+    this->Context->MakeCurrent();
+    this->Planes.Release();
+    this->Neighbors.Release();
+    this->Functions.Release();
+    this->State.Release();
+    if (this->BoundaryBuffer)
+    {
+      glDeleteBuffers(1, &this->BoundaryBuffer);
+      this->BoundaryBuffer = 0;
+    }
+    if (this->VolumeTable)
+    {
+      glDeleteTextures(1, &this->VolumeTable);
+      this->VolumeTable = 0;
+    }
+    if (this->Query)
+    {
+      glDeleteQueries(1, &this->Query);
+      this->Query = 0;
+    }
+    this->ReleaseTargets();
+    if (this->VAO)
+    {
+      this->VAO->ReleaseGraphicsResources();
+      this->VAO->Delete();
+      this->VAO = nullptr;
+    }
+    delete this->Walk;
+    delete this->Composite;
+    this->Walk = this->Composite = nullptr;
+    this->GeometryVersion = this->TableVersion = this->StateVersion = ~std::uint64_t(0);
+    this->Context = nullptr;
+  }
+};
+
+gumOpenGLTetrahedralRayCastMapper::gumOpenGLTetrahedralRayCastMapper()
+  : GL(new GLResources)
+{
+}
+
+gumOpenGLTetrahedralRayCastMapper::~gumOpenGLTetrahedralRayCastMapper()
+{
+  this->GL->Release();
+}
+
+void gumOpenGLTetrahedralRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->GL->Context && (!window || window == this->GL->Context))
+  {
+    this->GL->Release();
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------------------------
+void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  using Clock = std::chrono::steady_clock;
+  this->CapturedImageSize[0] = this->CapturedImageSize[1] = 0;
+  if (!this->PrepareFrame(ren, vol))
+  {
+    return;
+  }
+  const auto start = Clock::now();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("an OpenGL render window is required");
+    return;
+  }
+  GLResources& G = *this->GL;
+  gumRayCastFrame& F = *this->Frame;
+  if (G.Context && G.Context != renWin)
+  {
+    G.Release();
+  }
+  G.Context = renWin;
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLClearErrorMacro();
+  if (this->RendererString.empty())
+  {
+    const GLubyte* r = glGetString(GL_RENDERER);
+    const GLubyte* v = glGetString(GL_VERSION);
+    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
+      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+  }
+  int w = 0, h = 0, lx = 0, ly = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
+  if (w <= 0 || h <= 0)
+  {
+    return;
+  }
+
+  // ---- uploads of what changed --------------------------------------------------------------
+  const std::int64_t cells = std::int64_t(F.State.size());
+  if (G.GeometryVersion != F.GeometryVersion)
+  {
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
+    std::int64_t texels = std::int64_t(limit);
+    if (this->MaximumBufferTexels > 0)
+    {
+      texels = std::min<std::int64_t>(texels, std::int64_t(this->MaximumBufferTexels));
+    }
+    if (4 * cells > texels)
+    {
+      vtkErrorMacro("the mesh is too large for the GPU's buffer textures: "
+        << cells << " cells need " << 4 * cells << " texels of face planes, the limit is "
+        << texels << " (GL_MAX_TEXTURE_BUFFER_SIZE of " << this->RendererString
+        << "); nothing drawn");
+      return;
+    }
+    G.Planes.Upload(F.Planes.data(), F.Planes.size() * sizeof(float), GL_RGBA32F);
+    G.Neighbors.Upload(
+      F.Neighbors.data(), F.Neighbors.size() * sizeof(std::int32_t), GL_RGBA32I);
+    G.Functions.Upload(F.Functions.data(), F.Functions.size() * sizeof(float), GL_RGBA32F);
+    if (!G.BoundaryBuffer)
+    {
+      glGenBuffers(1, &G.BoundaryBuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, G.BoundaryBuffer);
+    glBufferData(GL_ARRAY_BUFFER,
+      GLsizeiptr(std::max<std::size_t>(F.Boundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
+      F.Boundary.empty() ? nullptr : F.Boundary.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    G.BoundaryVertices = GLsizei(F.Boundary.size());
+    G.GeometryVersion = F.GeometryVersion;
+    ++this->NumberOfGeometryUploads;
+    if (glGetError() != GL_NO_ERROR)
+    {
+      vtkErrorMacro("the GPU could not hold the mesh (" << cells << " cells, "
+                                                        << this->GPUBytesPerCell * cells
+                                                        << " bytes): nothing drawn");
+      G.GeometryVersion = ~std::uint64_t(0);
+      return;
+    }
+  }
+  if (G.StateVersion != F.StateVersion)
+  {
+    G.State.Upload(F.State.data(), F.State.size(), GL_R8UI);
+    G.StateVersion = F.StateVersion;
+  }
+  if (G.TableVersion != F.TableVersion)
+  {
+    G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
+    G.TableVersion = F.TableVersion;
+  }
+
+  // ---- programs -----------------------------------------------------------------------------
+  if (G.EntrySource.empty())
+  {
+    G.EntrySource = WithCommon(gumRayCastEntryFS);
+    G.WalkSource = WithCommon(gumRayCastWalkFS);
+  }
+  if (!G.Walk)
+  {
+    G.Walk = new vtkOpenGLQuadHelper(renWin, nullptr, G.WalkSource.c_str(), "");
+    G.Composite = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
+  }
+  if (!G.Walk->Program || !G.Composite->Program)
+  {
+    vtkErrorMacro("cannot compile the ray-casting shaders");
+    return;
+  }
+  vtkShaderProgram* entry =
+    renWin->GetShaderCache()->ReadyShaderProgram(gumRayCastEntryVS, G.EntrySource.c_str(), "");
+  if (!entry)
+  {
+    vtkErrorMacro("cannot compile the ray-casting entry shaders");
+    return;
+  }
+  if (!G.VAO)
+  {
+    G.VAO = vtkOpenGLVertexArrayObject::New();
+  }
+  if (!G.Query)
+  {
+    glGenQueries(1, &G.Query);
+  }
+
+  // ---- state we change, restored at the end -------------------------------------------------
+  vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable sDepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable sScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate sBlendFunc(ostate);
+  vtkOpenGLState::ScopedglViewport sViewport(ostate);
+  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+  vtkOpenGLState::ScopedglDepthFunc sDepthFunc(ostate);
+  vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
+  vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
+  ostate->PushFramebufferBindings();
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+
+  const int W = w, H = h;
+  G.EnsureTargets(W, H);
+  ostate->vtkglViewport(0, 0, W, H);
+
+  // matrices: shifted data coordinates -> clip, and back
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* worldToClip =
+    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  const glm::dvec3& origin = F.Geometry.origin;
+  double shift[16] = { 1, 0, 0, origin.x, 0, 1, 0, origin.y, 0, 0, 1, origin.z, 0, 0, 0, 1 };
+  double modelShift[16], mcdc[16], dcmc[16];
+  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, modelShift);
+  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
+  vtkMatrix4x4::Invert(mcdc, dcmc);
+  float mcdcF[16], dcmcF[16];
+  Transpose(mcdc, mcdcF);
+  Transpose(dcmc, dcmcF);
+  float linear[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear[3 * c + r] = float(F.ModelToWorld[4 * r + c]); // column-major
+    }
+  }
+  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
+  const float eye[3] = { float(F.Eye[0]), float(F.Eye[1]), float(F.Eye[2]) };
+  const float dir[3] = { float(F.Direction[0]), float(F.Direction[1]), float(F.Direction[2]) };
+  const int n = F.Volume.ScalarResolution();
+  const double smin = F.TableRange[0], smax = F.TableRange[1];
+  const double su = double(n - 1) / ((smax - smin) * double(n));
+  const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
+  const int nl = F.Volume.LengthResolution();
+  const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
+  const float l2t[2] = { float(lu), float(0.5 / nl) };
+
+  vtkTextureUnitManager* units = renWin->GetTextureUnitManager();
+  std::vector<int> allocated;
+  auto bind = [&](GLenum target, GLuint texture) {
+    const int u = units->Allocate();
+    allocated.push_back(u);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(target, texture);
+    return u;
+  };
+  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.Texture);
+  const int uNeighbors = bind(GL_TEXTURE_BUFFER, G.Neighbors.Texture);
+  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.Texture);
+  const int uState = bind(GL_TEXTURE_BUFFER, G.State.Texture);
+  const int uTable = bind(GL_TEXTURE_3D, G.VolumeTable);
+  const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
+  const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
+  const int uImage = units->Allocate();
+  allocated.push_back(uRayState);
+  allocated.push_back(uImage);
+  auto common = [&](vtkShaderProgram* p) {
+    p->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
+    p->SetUniform4f("fragToNDC", fragToNDC);
+    p->SetUniformi("perspective", F.Parallel ? 0 : 1);
+    p->SetUniform3f("eyeMC", eye);
+    p->SetUniform3f("directionMC", dir);
+    p->SetUniformi("planes", uPlanes);
+    p->SetUniformi("neighbors", uNeighbors);
+    p->SetUniformi("functions", uFunctions);
+    p->SetUniformi("cellState", uState);
+    p->SetUniformi("rayState", uRayState);
+    p->SetUniformi("volumeTable", uTable);
+    p->SetUniform2f("scalarToTexture", s2t);
+    p->SetUniform2f("lengthToTexture", l2t);
+  };
+
+  // ---- 1. clear the image and the rays' state -----------------------------------------------
+  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[0], 0);
+  glFramebufferTexture2D(
+    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[0], 0);
+  const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+  glDrawBuffers(2, two);
+  const float clearImage[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  const float clearState[4] = { -3.0e38f, 0.0f, 0.0f, 0.0f };
+  glClearBufferfv(GL_COLOR, 0, clearImage);
+  glClearBufferfv(GL_COLOR, 1, clearState);
+
+  // ---- 2. peels: entry pass, walk pass ------------------------------------------------------
+  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.EntryFramebuffer);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.EntryColor, 0);
+  glFramebufferRenderbuffer(
+    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.EntryDepth);
+  glDrawBuffers(1, two);
+  const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  int current = 0;
+  int peels = 0;
+  for (; complete && peels < this->MaximumEntriesPerRay; ++peels)
+  {
+    // entry: nearest entering boundary face behind the last exit
+    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.EntryFramebuffer);
+    const float noEntry[4] = { 0.0f, 0.0f, 0.0f, -1.0f };
+    glClearBufferfv(GL_COLOR, 0, noEntry);
+    ostate->vtkglDepthMask(GL_TRUE); // before the clear: a masked depth buffer is not cleared
+    const float farDepth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &farDepth);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    renWin->GetShaderCache()->ReadyShaderProgram(entry);
+    common(entry);
+    entry->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uRayState));
+    glBindTexture(GL_TEXTURE_2D, G.RayState[current]);
+    G.VAO->Bind();
+    glBindBuffer(GL_ARRAY_BUFFER, G.BoundaryBuffer);
+    const GLint aPos = glGetAttribLocation(entry->GetHandle(), "vertexMC");
+    const GLint aFace = glGetAttribLocation(entry->GetHandle(), "faceIn");
+    if (aPos >= 0)
+    {
+      glEnableVertexAttribArray(GLuint(aPos));
+      glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 16, nullptr);
+    }
+    if (aFace >= 0)
+    {
+      glEnableVertexAttribArray(GLuint(aFace));
+      glVertexAttribIPointer(GLuint(aFace), 1, GL_INT, 16, reinterpret_cast<const void*>(12));
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBeginQuery(GL_SAMPLES_PASSED, G.Query);
+    glDrawArrays(GL_TRIANGLES, 0, G.BoundaryVertices);
+    glEndQuery(GL_SAMPLES_PASSED);
+    G.VAO->Release();
+    GLuint passed = 0;
+    glGetQueryObjectuiv(G.Query, GL_QUERY_RESULT, &passed);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    if (passed == 0)
+    {
+      break;
+    }
+    // walk: every ray with an entry, from its entry cell to its exit from the mesh
+    const int next = 1 - current;
+    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[next], 0);
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[next], 0);
+    glDrawBuffers(2, two);
+    renWin->GetShaderCache()->ReadyShaderProgram(G.Walk->Program);
+    vtkShaderProgram* walk = G.Walk->Program;
+    common(walk);
+    walk->SetUniformi("entry", uEntry);
+    walk->SetUniformi("imageIn", uImage);
+    walk->SetUniformMatrix3x3("modelToWorld", linear);
+    walk->SetUniformi("maximumSteps", this->MaximumStepsPerRay);
+    walk->SetUniformf("terminationOpacity", float(this->EarlyTerminationOpacity));
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uRayState));
+    glBindTexture(GL_TEXTURE_2D, G.RayState[current]);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uImage));
+    glBindTexture(GL_TEXTURE_2D, G.Image[current]);
+    G.Walk->Render();
+    current = next;
+  }
+  this->LastPeels = peels;
+
+  // ---- 3. statistics and capture ------------------------------------------------------------
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.WalkFramebuffer);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[current], 0);
+  glFramebufferTexture2D(
+    GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[current], 0);
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (this->ComputeStatistics)
+  {
+    std::vector<float> state(std::size_t(W) * std::size_t(H) * 4);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, state.data());
+    double steps = 0.0;
+    vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0;
+    for (std::size_t k = 0; k < state.size(); k += 4)
+    {
+      steps += state[k + 1];
+      rays += state[k + 1] > 0.0f ? 1 : 0;
+      terminated += state[k + 2] == 1.0f ? 1 : 0;
+      truncated += state[k + 2] == 2.0f ? 1 : 0;
+      stuck += vtkIdType(state[k + 3]);
+    }
+    this->LastSteps = steps;
+    this->LastRays = rays;
+    this->LastTruncatedRays = truncated;
+    this->LastTerminatedRays = terminated;
+    this->LastStuckWalks = stuck;
+  }
+  if (this->CaptureImage)
+  {
+    if (!this->CapturedImage)
+    {
+      this->CapturedImage = vtkFloatArray::New();
+      this->CapturedImage->SetName("gumRGBA");
+    }
+    this->CapturedImage->SetNumberOfComponents(4);
+    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
+    this->CapturedImageSize[0] = W;
+    this->CapturedImageSize[1] = H;
+  }
+
+  // ---- 4. over the scene --------------------------------------------------------------------
+  ostate->PopFramebufferBindings();
+  ostate->vtkglViewport(lx, ly, w, h);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  renWin->GetShaderCache()->ReadyShaderProgram(G.Composite->Program);
+  ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uImage));
+  glBindTexture(GL_TEXTURE_2D, G.Image[current]);
+  G.Composite->Program->SetUniformi("image", uImage);
+  G.Composite->Render();
+
+  for (int u : allocated)
+  {
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_3D, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    units->Free(u);
+  }
+  ostate->vtkglActiveTexture(GL_TEXTURE0);
+  glFinish();
+  vtkOpenGLCheckErrorMacro("failed after ray casting the tetrahedra");
+  this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << peels << " peels, "
+                << this->LastRays << " rays, " << this->LastSteps << " steps, "
+                << this->LastTruncatedRays << " truncated, draw " << this->LastDrawTime << " s");
+}
+
+void gumOpenGLTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// gum tetrahedral ray casting: what its entry and walk fragment shaders share (the mapper
+// inserts this text after the first line, with gumPTTablesFS.glsl). The ray of a pixel, in the
+// shifted data coordinates of the mesh buffers: orthographic rays start on the near plane and
+// run along the view direction, perspective rays start at the eye; both shaders compute it
+// from gl_FragCoord the same way, so the entry's ray parameter and the walk's agree.
+uniform mat4 DCMCMatrix;   // clip -> shifted data coordinates
+uniform vec4 fragToNDC;    // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
+uniform int perspective;   // 1: rays from eyeMC; 0: along directionMC
+uniform vec3 eyeMC;
+uniform vec3 directionMC;
+uniform samplerBuffer planes;     // RGBA32F, 4 texels per cell: (outward unit n_i, d_i)
+uniform isamplerBuffer neighbors; // RGBA32I, 1 texel per cell: 4 a_{t,i} + f_{t,i}, or -1
+uniform samplerBuffer functions;  // RGBA32F, 1 texel per cell: (g_t, ghat_t)
+uniform usamplerBuffer cellState; // R8UI, 1 texel per cell: 1 integrate, 0 walk through
+uniform sampler2D rayState;       // per pixel: last exit t, steps, done (1 opaque, 2 step
+                                  // limit), stuck walks
+
+void gumPixelRay(vec2 frag, out vec3 origin, out vec3 direction)
+{
+  vec2 ndc = frag * fragToNDC.xy + fragToNDC.zw;
+  vec4 a = DCMCMatrix * vec4(ndc, -1.0, 1.0);
+  vec3 nearPoint = a.xyz / a.w;
+  if (perspective != 0)
+  {
+    origin = eyeMC;
+    direction = normalize(nearPoint - eyeMC);
+  }
+  else
+  {
+    origin = nearPoint;
+    direction = directionMC;
+  }
+}

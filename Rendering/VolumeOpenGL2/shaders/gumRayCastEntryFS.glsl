@@ -1,0 +1,33 @@
+//VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
+// gum tetrahedral ray casting, entry pass (one depth peel): of the boundary faces the pixel's
+// ray enters the mesh through (n . r < 0, decided by the face plane, not by the winding) and
+// that lie behind the ray's last exit, the depth test keeps the nearest; its ray parameter,
+// cell and face go to the entry target: (t, cell / 4096, cell % 4096, face) - two float parts
+// keep cell ids exact beyond 2^24. Rays already finished (opaque, step limit) take no entry.
+in vec3 positionMC;
+flat in int faceRef;
+//VTK::Output::Dec
+void main()
+{
+  vec4 state = texelFetch(rayState, ivec2(gl_FragCoord.xy), 0);
+  if (state.z != 0.0)
+  {
+    discard;
+  }
+  vec3 o, r;
+  gumPixelRay(gl_FragCoord.xy, o, r);
+  int cell = faceRef >> 2;
+  int face = faceRef & 3;
+  vec4 plane = texelFetch(planes, 4 * cell + face);
+  if (!(dot(plane.xyz, r) < 0.0))
+  {
+    discard; // not an entry face (or a flat cell's)
+  }
+  float t = dot(positionMC - o, r);
+  if (!(t > state.x))
+  {
+    discard; // in front of the last exit: already walked
+  }
+  gl_FragData[0] = vec4(t, float(cell >> 12), float(cell & 4095), float(face));
+}

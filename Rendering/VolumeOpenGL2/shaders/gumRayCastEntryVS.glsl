@@ -1,0 +1,15 @@
+//VTK::System::Dec
+// SPDX-License-Identifier: BSD-3-Clause
+// gum tetrahedral ray casting, entry pass: the boundary faces of the mesh (three vertices per
+// face, each with the face's id 4 cell + face).
+in vec3 vertexMC;
+in int faceIn;
+uniform mat4 MCDCMatrix; // shifted data coordinates -> clip
+out vec3 positionMC;
+flat out int faceRef;
+void main()
+{
+  positionMC = vertexMC;
+  faceRef = faceIn;
+  gl_Position = MCDCMatrix * vec4(vertexMC, 1.0);
+}
