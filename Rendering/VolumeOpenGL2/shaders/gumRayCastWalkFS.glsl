@@ -38,6 +38,7 @@ void main()
   gumPixelRay(gl_FragCoord.xy, o, r);
   o += e.x * r; // ray parameters from the entry point: small numbers inside the mesh
   float lengthScale = length(modelToWorld * r);
+  float slack = 1.0e-5 * abs(e.x) + 1.0e-30; // rounding of the plane crossings, relative
   float t = 0.0;
   int steps = int(state.y);
   float done = 0.0;
@@ -52,16 +53,32 @@ void main()
     ++steps;
     float tExit = 3.0e38;
     int exitFace = -1;
+    vec4 tj = vec4(3.0e38);
     for (int j = 0; j < 4; ++j)
     {
       vec4 p = texelFetch(planes, 4 * cell + j);
       float den = dot(p.xyz, r);
       if (j != entryFace && den > 0.0)
       {
-        float tj = (p.w - dot(p.xyz, o)) / den;
-        if (tj < tExit)
+        tj[j] = (p.w - dot(p.xyz, o)) / den;
+        if (tj[j] < tExit)
         {
-          tExit = tj;
+          tExit = tj[j];
+          exitFace = j;
+        }
+      }
+    }
+    ivec4 across = texelFetch(neighbors, cell);
+    if (exitFace >= 0 && across[exitFace] < 0)
+    {
+      // tie rule at the boundary: where the ray passes (nearly) through an edge or vertex of
+      // the boundary, a face into a neighbour that the ray leaves through within the rounding
+      // slack is preferred to leaving the mesh (leaving would skip what lies behind, up to the
+      // next boundary entry)
+      for (int j = 0; j < 4; ++j)
+      {
+        if (tj[j] <= tExit + slack && across[j] >= 0)
+        {
           exitFace = j;
         }
       }
@@ -87,7 +104,7 @@ void main()
       done = 1.0;
       break;
     }
-    int next = texelFetch(neighbors, cell)[exitFace];
+    int next = across[exitFace];
     if (next < 0)
     {
       break; // left the mesh: the next entry pass looks behind t
@@ -96,5 +113,11 @@ void main()
     entryFace = next & 3;
   }
   gl_FragData[0] = color;
-  gl_FragData[1] = vec4(e.x + t, float(steps), done, stuck);
+  // the next entry pass takes entries behind this exit, with a little slack (relative 1e-5):
+  // where the ray leaves through a boundary face and re-enters at once (a concave edge or
+  // vertex it passes through), rounding may put the re-entry a hair in front of the exit.
+  // After a walk of (almost) zero length there is no slack, so a ray cannot take the same
+  // entry again.
+  float exitT = e.x + t;
+  gl_FragData[1] = vec4(t > 2.0 * slack ? exitT - slack : exitT, float(steps), done, stuck);
 }
