@@ -51,3 +51,21 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
     two_rings two_rings_perspective isosurfaces iso_mixed three_tet_cycle trefoil)
 endif ()
+
+# gum's tetrahedral ray caster (gumTetrahedralRayCastMapper): accuracy against the reference
+# renderer, counters, caching and bad input
+if (VTK_WRAP_PYTHON)
+  gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCast
+    factory_gives_opengl_mapper convex heat_sink_reentry trefoil_reentry convexified
+    three_tet_cycle narrow_transfer_function_as_exact_pt bounds_reject_wrong_images
+    counters_and_limits caches)
+  gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
+    good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
+    too_large_for_the_gpu)
+  # these provoke errors on purpose (and check their texts)
+  foreach (method IN ITEMS good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars
+      flat_cell empty_mesh too_large_for_the_gpu)
+    set_tests_properties(RenderingVolumeOpenGL2.TetrahedralRayCast.${method} PROPERTIES
+      FAIL_REGULAR_EXPRESSION "Segmentation fault")
+  endforeach ()
+endif ()

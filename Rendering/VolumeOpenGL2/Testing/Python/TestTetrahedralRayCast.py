@@ -1,0 +1,285 @@
+#!/usr/bin/env python3
+"""gumTetrahedralRayCastMapper (GPU ray casting in tetrahedral meshes, thesis §3.3): accuracy
+against gum's reference renderer (float images) on a convex mesh, non-convex meshes by re-entry
+and convexified, the three-tetrahedron cycle, both projections; each bound shown to reject a
+wrong image; the counters (step limit, early termination) and the caching; bad input.
+
+The accuracy criterion (issue 17): over the covered pixels (either image's alpha > 0) the RMS
+error <= 0.5/255 and at most 0.1 % of the pixels with an error above 4/255 (the largest channel
+difference). With a smooth transfer function the error is what is left of the pre-integration
+table and float rounding; with the narrow two-ring function of thesis Fig. 3.3 the table's
+resolution dominates and the ray caster is held to the error of the projected-tetrahedra
+mapper's EXACT mode, which uses the same table."""
+import math
+import unittest
+
+import numpy as np
+
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkPiecewiseFunction, vtkUnstructuredGrid
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+
+import pt_scenes as S  # also puts Testing/Python on the path
+from gum_test_grids import TWO, UNIT, observe, tets
+
+import gum
+
+SIZE = (128, 128)
+CELLS = 5000
+_meshes = {}
+
+
+def mesh(kind):
+    if kind not in _meshes:
+        if kind == "convexified heat sink":
+            conv = gum.gumConvexify()
+            conv.SetInputData(mesh("HEAT_SINK"))
+            conv.Update()
+            _meshes[kind] = conv.GetOutput()
+        else:
+            _meshes[kind] = S.mesh(getattr(gum.gumMeshSource, kind), CELLS)
+    return _meshes[kind]
+
+
+def smooth(grid, scale=1.0):
+    """Opacity and colour ramps over the scalar range of grid; unit distance half the size."""
+    lo, hi = grid.GetPointData().GetScalars().GetRange()
+    b = grid.GetBounds()
+    size = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+    prop = vtkVolumeProperty()
+    ctf = vtkColorTransferFunction()
+    ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
+    ctf.AddRGBPoint(0.5 * (lo + hi), 1.0, 0.9, 0.3)
+    ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+    otf = vtkPiecewiseFunction()
+    otf.AddPoint(lo, 0.0)
+    otf.AddPoint(0.5 * (lo + hi), 0.3 * scale)
+    otf.AddPoint(hi, 0.6 * scale)
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetScalarOpacityUnitDistance(0.5 * size)
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def view(grid, parallel, azimuth=30.0):
+    b = grid.GetBounds()
+    c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    r = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+    return S.camera(parallel=parallel, focal=c, distance=3 * r, scale=0.6 * r, azimuth=azimuth)
+
+
+def criterion(img, ref):
+    """(rms, fraction of pixels above 4/255, max) over the covered pixels, in 1/255."""
+    covered = (ref[..., 3] > 1e-6) | (img[..., 3] > 1e-6)
+    assert covered.sum() > 0.05 * covered.size, "the scene covers too few pixels"
+    d = 255.0 * np.abs(img - ref)
+    per_pixel = d.max(axis=2)[covered]
+    return math.sqrt((d[covered] ** 2).mean()), (per_pixel > 4.0).mean(), per_pixel.max()
+
+
+def passes(img, ref):
+    rms, above, _ = criterion(img, ref)
+    return rms <= 0.5 and above < 0.001
+
+
+def ray_cast(grid, prop, cam, mapper=None):
+    m = mapper or gum.gumTetrahedralRayCastMapper()
+    sc = S.Scene(grid, prop, cam, SIZE, mapper=m)
+    m.CaptureImageOn()
+    return sc.render(), sc
+
+
+class TestTetrahedralRayCast(unittest.TestCase):
+    def check(self, kind, parallel, reference_kind=None):
+        grid = mesh(kind)
+        ref_grid = mesh(reference_kind or kind)
+        prop = smooth(ref_grid)
+        cam = view(ref_grid, parallel)
+        img, sc = ray_cast(grid, prop, cam)
+        ref = S.reference(ref_grid, prop, cam, SIZE)
+        rms, above, worst = criterion(img, ref)
+        report = "%s %s: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255, %d peels" % (
+            kind, "orthographic" if parallel else "perspective", rms, 100 * above, worst,
+            sc.mapper.GetLastPeels())
+        print(report)
+        self.assertTrue(passes(img, ref), report)
+        self.assertFalse(np.isnan(img).any())
+        self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
+        self.assertEqual(sc.mapper.GetLastStuckWalks(), 0)
+        return img, sc
+
+    def test_factory_gives_opengl_mapper(self):
+        m = gum.gumTetrahedralRayCastMapper()
+        self.assertEqual(m.GetClassName(), "gumOpenGLTetrahedralRayCastMapper")
+        self.assertEqual(m.GetGPUBytesPerCell(), 97)
+
+    def test_convex(self):
+        for parallel in (True, False):
+            img, sc = self.check("SPHERE_DISTANCE", parallel)
+            self.assertEqual(sc.mapper.GetLastPeels(), 1, "a convex mesh needs one entry")
+
+    def test_heat_sink_reentry(self):
+        for parallel in (True, False):
+            img, sc = self.check("HEAT_SINK", parallel)
+            self.assertGreater(sc.mapper.GetLastPeels(), 1, "fins: rays re-enter")
+
+    def test_trefoil_reentry(self):
+        for parallel in (True, False):
+            self.check("TREFOIL_TUBE", parallel)
+
+    def test_convexified(self):
+        # the convexified heat sink (imaginary cells walked, not integrated) against the
+        # reference of the heat sink itself, and against the re-entry image of the heat sink
+        for parallel in (True, False):
+            img, sc = self.check("convexified heat sink", parallel, "HEAT_SINK")
+            self.assertEqual(sc.mapper.GetLastPeels(), 1, "the convex hull: one entry")
+            self.assertGreater(sc.mapper.GetLastImaginaryCells(), 0)
+            direct, _ = ray_cast(mesh("HEAT_SINK"), smooth(mesh("HEAT_SINK")),
+                                 view(mesh("HEAT_SINK"), parallel))
+            self.assertTrue(passes(img, direct), "convexified and re-entry images differ")
+
+    def test_three_tet_cycle(self):
+        for parallel in (True, False):
+            self.check("THREE_TET_CYCLE", parallel)
+
+    def test_narrow_transfer_function_as_exact_pt(self):
+        # the two rings of thesis Fig. 3.3: the table's resolution limits both mappers alike
+        for kind in ("SPHERE_DISTANCE", "HEAT_SINK"):
+            grid = mesh(kind)
+            prop = S.two_rings()
+            cam = view(grid, False)
+            img, _ = ray_cast(grid, prop, cam)
+            pt = S.Scene(grid, prop, cam, SIZE).render()
+            ref = S.reference(grid, prop, cam, SIZE)
+            rc_rms, rc_above, _ = criterion(img, ref)
+            pt_rms, pt_above, _ = criterion(pt, ref)
+            print("%s two rings: ray caster RMS %.3f, %.4f above 4; PT EXACT RMS %.3f, %.4f" % (
+                kind, rc_rms, rc_above, pt_rms, pt_above))
+            self.assertLessEqual(rc_rms, pt_rms + 0.02)
+            self.assertLessEqual(rc_above, pt_above + 0.0005)
+
+    def test_bounds_reject_wrong_images(self):
+        grid = mesh("HEAT_SINK")
+        prop = smooth(grid)
+        for parallel in (True, False):
+            ref = S.reference(grid, prop, view(grid, parallel), SIZE)
+            turned, _ = ray_cast(grid, prop, view(grid, parallel, azimuth=31.0))
+            rms, above, worst = criterion(turned, ref)
+            print("camera turned by 1 degree: RMS %.3f, %.3f %% above 4/255" % (rms, 100 * above))
+            self.assertGreater(rms, 0.5, "the RMS bound must reject a camera turned by 1 degree")
+            self.assertGreater(above, 0.001, "so must the bound on pixels above 4/255")
+            denser, _ = ray_cast(grid, smooth(grid, 1.05), view(grid, parallel))
+            rms, above, worst = criterion(denser, ref)
+            print("opacity 5 %% higher: RMS %.3f, %.3f %% above 4/255" % (rms, 100 * above))
+            self.assertGreater(rms, 0.5, "the RMS bound must reject an opacity 5 % higher")
+
+    def test_counters_and_limits(self):
+        grid = mesh("SPHERE_DISTANCE")
+        prop = smooth(grid)
+        cam = view(grid, True)
+        full, sc = ray_cast(grid, prop, cam)
+        m = sc.mapper
+        rays, steps = m.GetLastRays(), m.GetLastSteps()
+        self.assertGreater(rays, 0.3 * SIZE[0] * SIZE[1])
+        self.assertGreater(steps, 5 * rays)
+        self.assertEqual(m.GetLastTruncatedRays(), 0)
+        # a step limit of 3 cells stops (nearly) every ray, and they are counted
+        m.SetMaximumStepsPerRay(3)
+        short = sc.render()
+        self.assertGreater(m.GetLastTruncatedRays(), 0.9 * rays)
+        self.assertLessEqual(m.GetLastSteps(), 3 * m.GetLastRays())
+        self.assertLess(short[..., 3].sum(), 0.9 * full[..., 3].sum())
+        # early termination: rays stop once their opacity reaches 0.1, and are counted
+        m.SetMaximumStepsPerRay(1000000)
+        m.SetEarlyTerminationOpacity(0.1)
+        sc.render()
+        self.assertGreater(m.GetLastTerminatedRays(), 0)
+        self.assertLess(m.GetLastSteps(), steps)
+
+    def test_caches(self):
+        grid = mesh("HEAT_SINK")
+        prop = smooth(grid)
+        img, sc = ray_cast(grid, prop, view(grid, True))
+        m = sc.mapper
+        uploads, builds = m.GetNumberOfGeometryUploads(), m.GetNumberOfTableBuilds()
+        sc.renderer.GetActiveCamera().Azimuth(10.0)
+        sc.render()
+        self.assertEqual((m.GetNumberOfGeometryUploads(), m.GetNumberOfTableBuilds()),
+                         (uploads, builds), "a camera move rebuilds nothing")
+        prop.GetScalarOpacity().AddPoint(0.3, 0.5)
+        sc.render()
+        self.assertEqual(m.GetNumberOfGeometryUploads(), uploads)
+        self.assertEqual(m.GetNumberOfTableBuilds(), builds + 1)
+        grid.GetPointData().GetScalars().Modified()
+        sc.render()
+        self.assertEqual(m.GetNumberOfGeometryUploads(), uploads + 1)
+
+
+def render_bad(grid, **settings):
+    prop = S.two_rings(rings=((0.5, 0.5, 0.5),))
+    m = gum.gumTetrahedralRayCastMapper()
+    for k, v in settings.items():
+        getattr(m, "Set" + k)(v)
+    sc = S.Scene(grid, prop, S.camera(focal=(0.4, 0.4, 0.4), scale=1.0), (64, 64), mapper=m)
+    m.CaptureImageOn()
+    msgs = observe(m)
+    sc.render()
+    return msgs, sc
+
+
+class TestTetrahedralRayCastBadInput(unittest.TestCase):
+    def assertMessage(self, messages, text):
+        self.assertTrue(any(text in m for m in messages), "%r not in %r" % (text, messages))
+
+    def test_good_input_is_silent(self):
+        msgs, sc = render_bad(tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2]))
+        self.assertEqual((msgs.errors, msgs.warnings), ([], []))
+        self.assertGreater(sc.captured()[..., 3].max(), 0.0)
+
+    def test_no_scalars(self):
+        msgs, sc = render_bad(tets(UNIT, TWO))
+        self.assertMessage(msgs.errors, "no point scalars")
+        self.assertIsNone(sc.captured())
+
+    def test_non_tetrahedral_cells(self):
+        cube = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1),
+                (0, 1, 1)]
+        grid = tets(cube, [list(range(8))], [0, 1, 0, 1, 0, 1, 0, 1], kind=VTK_HEXAHEDRON)
+        msgs, sc = render_bad(grid)
+        self.assertMessage(msgs.errors, "cells are not tetrahedra; run gumTetrahedralize first")
+        self.assertIsNone(sc.captured())
+
+    def test_nan_scalars(self):
+        # the second cell has a NaN vertex: walked through, not integrated
+        msgs, sc = render_bad(tets(UNIT, TWO, [0, 0.5, 1, 0.5, math.nan]))
+        self.assertMessage(msgs.warnings, "NaN or infinite")
+        img = sc.captured()
+        self.assertFalse(np.isnan(img).any(), "no NaN reaches the image")
+        self.assertGreater(img[..., 3].max(), 0.0)
+        msgs, sc = render_bad(tets(UNIT, TWO, [math.nan] * 5))
+        self.assertMessage(msgs.warnings, "no cell can be drawn")
+        self.assertIsNone(sc.captured())
+
+    def test_flat_cell(self):
+        flat = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0.3, 0.3, 0.0), (1, 1, 1)]
+        msgs, sc = render_bad(tets(flat, TWO, [0, 0.5, 1, 0.5, 0.2]))
+        self.assertMessage(msgs.warnings, "flat cells are not drawn")
+        img = sc.captured()
+        self.assertFalse(np.isnan(img).any())
+
+    def test_empty_mesh(self):
+        msgs, sc = render_bad(vtkUnstructuredGrid())
+        self.assertMessage(msgs.warnings, "empty")
+        self.assertIsNone(sc.captured())
+
+    def test_too_large_for_the_gpu(self):
+        # the buffer-texture limit lowered to 7 texels: two cells need 8 (face planes)
+        msgs, sc = render_bad(tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2]), MaximumBufferTexels=7)
+        self.assertMessage(msgs.errors, "too large for the GPU's buffer textures")
+        self.assertIsNone(sc.captured())
+        msgs, sc = render_bad(tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2]), MaximumBufferTexels=8)
+        self.assertEqual(msgs.errors, [])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
