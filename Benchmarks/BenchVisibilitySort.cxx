@@ -19,12 +19,12 @@
 //                                                convex mesh from 2 M tets up to maxCells and of
 //                                                the 1 M-tet trefoil and heat sink; no violations)
 #include "BenchUtilities.h"
+#include "SortOracle.h"      // the tests' ray oracle (gumCoreTestSupport)
 #include "SortTestSupport.h" // the sort tests' viewpoints (Random, RandomCamera) and grid split
 #include "gumVisibilitySort.h"
 
 #include "gum/Convexify.h"
 #include "gum/Generators.h"
-#include "gum/SortOracle.h"
 #include "gum/VisibilitySort.h"
 
 #include <vtkCamera.h>

@@ -47,6 +47,8 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(gum/Generators.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
-if (BUILD_TESTING)
+# Testing/: the test-support library gumCoreTestSupport (also linked by the benchmarks) and,
+# with BUILD_TESTING, the core tests
+if (BUILD_TESTING OR GUM_BUILD_BENCHMARKS)
   add_subdirectory(Testing)
 endif ()

@@ -2,10 +2,10 @@
 // Tests of the sort oracle: its ray sequences against a brute-force ray/tetrahedron clipper,
 // the violation definition on hand-made sequences (order, clusters, skipped cells, direction),
 // and that it tells a correct order from reversed and shuffled ones.
+#include "SortOracle.h"
 #include "SortTestSupport.h"
 #include "TestMeshes.h"
 
-#include "gum/SortOracle.h"
 #include "gum/VisibilitySort.h"
 
 #include <gtest/gtest.h>

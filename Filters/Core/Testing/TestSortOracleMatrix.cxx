@@ -10,10 +10,10 @@
 // Required (issue 4): zero violations on convex acyclic meshes and on convexified meshes
 // (MPVOC, emitting only the real cells); cycles found as clusters; on non-convex meshes without
 // convexification MPVONC's violation rate is reported and lower than the centroid sort's.
+#include "SortOracle.h"
 #include "SortTestSupport.h"
 
 #include "gum/Convexify.h"
-#include "gum/SortOracle.h"
 #include "gum/VisibilitySort.h"
 
 #include <gtest/gtest.h>

@@ -4,11 +4,11 @@
 // Williams' three-tetrahedron cycle found as one cluster, MPVONC against the centroid sort on
 // non-convex meshes, convexified meshes (imaginary cells), the visibility mask, the cache, and
 // degenerate input.
+#include "SortOracle.h"
 #include "SortTestSupport.h"
 #include "TestMeshes.h"
 
 #include "gum/Predicates.h"
-#include "gum/SortOracle.h"
 #include "gum/VisibilityPredicates.h"
 #include "gum/VisibilitySort.h"
 

@@ -2,8 +2,8 @@
 /**
  * @file VisibilitySort.h
  * @brief Visibility (depth) ordering of the cells of a tetrahedral mesh for cell projection:
- * MPVO (BFS and DFS), MPVOC, MPVONC, MPVONCC and a centroid-depth baseline (Kraus 2003, §4.3;
- * digest §1.13; Williams 1992 [80]; Kraus & Ertl 2001 [31]).
+ * MPVO (BFS and DFS), MPVOC, MPVONC, MPVONCC and a centroid-depth baseline (thesis §4.3.1-§4.3.3;
+ * Williams 1992 [80]; Kraus & Ertl 2001 [31]).
  *
  * A back-to-front order lists cell b before cell a whenever a obstructs b. The sorter works in
  * the three phases of Williams' MPVO:
@@ -67,7 +67,8 @@
  * 25 B per tet. All of it is on top of the mesh's adjacency (36 B per tet, owned by
  * gum::TetMesh).
  *
- * @sa gum::SortOracle (SortOracle.h) counts the pixels whose order a sort gets wrong.
+ * @sa gum::SortOracle (Filters/Core/Testing/SortOracle.h, test support, not shipped) counts the
+ * pixels whose order a sort gets wrong.
  */
 #ifndef gum_VisibilitySort_h
 #define gum_VisibilitySort_h

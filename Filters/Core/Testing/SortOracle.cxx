@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "gum/SortOracle.h"
+#include "SortOracle.h"
 
 #include "gum/Parallel.h"
 

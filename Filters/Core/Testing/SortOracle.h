@@ -23,6 +23,9 @@
  * orthographic rays are walked along the whole line, as the sorter treats the view direction.
  *
  * Typical use: Prepare once per mesh, Trace once per camera, Count once per order to compare.
+ *
+ * Test support: built into the static library gumCoreTestSupport, which the core tests and the
+ * benchmarks link; it is not part of the shipped core (gumCore).
  */
 #ifndef gum_SortOracle_h
 #define gum_SortOracle_h
