@@ -170,43 +170,45 @@ constexpr Index MaximumBinsPerFace = 1024;
 constexpr double RelativeAreaTolerance = 1e-10;
 /// depths closer than this fraction of their magnitude count as equal (touching faces)
 constexpr double RelativeDepthTolerance = 1e-12;
-} // namespace
-
-Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
-  const std::vector<std::int8_t>& faceSides, bool parallel, std::vector<OcclusionEdge>& edges,
-  OcclusionStatistics& statistics)
+/// The camera frame of the screen projection: x right, y up, z forward (camera coordinates).
+struct CameraFrame
 {
-  edges.clear();
-  statistics = OcclusionStatistics();
-  const Index n = mesh.NumberOfCells();
-  if (Index(faceSides.size()) != 4 * n)
-  {
-    return Status::Error("occlusion constraints need one side per cell face");
-  }
-  if (!mesh.HasAdjacency())
-  {
-    return Status::Error("occlusion constraints need the mesh's adjacency");
-  }
+  glm::dvec3 forward{ 0.0 };
+  glm::dvec3 right{ 0.0 };
+  glm::dvec3 up{ 0.0 };
+  glm::dvec3 origin{ 0.0 };
+  bool ortho = false;
 
-  // camera frame
-  const glm::dvec3 forward = camera.Direction();
-  glm::dvec3 right = glm::cross(forward, camera.viewUp);
-  if (!(glm::length(right) > 1e-12))
+  explicit CameraFrame(const Camera& camera)
   {
-    const glm::dvec3 axis = std::fabs(forward.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    right = glm::cross(forward, axis);
+    this->forward = camera.Direction();
+    glm::dvec3 r = glm::cross(this->forward, camera.viewUp);
+    if (!(glm::length(r) > 1e-12))
+    {
+      const glm::dvec3 axis =
+        std::fabs(this->forward.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+      r = glm::cross(this->forward, axis);
+    }
+    this->right = glm::normalize(r);
+    this->up = glm::cross(this->right, this->forward);
+    this->origin = camera.position;
+    this->ortho = camera.parallel;
   }
-  right = glm::normalize(right);
-  const glm::dvec3 up = glm::cross(right, forward);
-  const glm::dvec3 origin = camera.position;
-  const bool ortho = camera.parallel;
-  auto toCamera = [&](const glm::dvec3& p) {
-    const glm::dvec3 d = p - origin;
-    return glm::dvec3(glm::dot(d, right), glm::dot(d, up), glm::dot(d, forward));
-  };
+  glm::dvec3 ToCamera(const glm::dvec3& p) const
+  {
+    const glm::dvec3 d = p - this->origin;
+    return glm::dvec3(glm::dot(d, this->right), glm::dot(d, this->up), glm::dot(d, this->forward));
+  }
+};
 
-  // 1. project the boundary faces that face the viewer or away from it
-  std::vector<ScreenFace> faces;
+/**
+ * Step 1a: the boundary faces that face the viewer or away from it (faceSides +2 / -2), in
+ * camera coordinates, with their exact eye side; faces seen exactly edge-on are dropped (no ray
+ * crosses them). Returns the largest camera depth of their vertices.
+ */
+double CollectBoundaryFaces(const TetMesh& mesh, const std::vector<std::int8_t>& faceSides,
+  const CameraFrame& frame, std::vector<ScreenFace>& faces, OcclusionStatistics& statistics)
+{
   double depthScale = 0.0;
   for (const FaceRef& b : mesh.BoundaryFaces())
   {
@@ -222,13 +224,13 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
     for (int k = 0; k < 3; ++k)
     {
       f.w[k] = mesh.Point(mesh.FacePoint(b.cell, b.face, k));
-      q[k] = toCamera(f.w[k]);
+      q[k] = frame.ToCamera(f.w[k]);
       depthScale = std::max(depthScale, std::fabs(q[k].z));
     }
     std::int64_t unused = 0;
-    f.eyeSide = ortho
-      ? -visibility::OrientDirectionFiltered(f.w[0], f.w[1], f.w[2], forward, unused)
-      : visibility::Orient3DFiltered(f.w[0], f.w[1], f.w[2], origin, unused);
+    f.eyeSide = frame.ortho
+      ? -visibility::OrientDirectionFiltered(f.w[0], f.w[1], f.w[2], frame.forward, unused)
+      : visibility::Orient3DFiltered(f.w[0], f.w[1], f.w[2], frame.origin, unused);
     if (f.eyeSide == 0)
     {
       continue; // seen exactly edge-on: no ray crosses it
@@ -248,80 +250,83 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
     statistics.frontFaces += f.front;
     statistics.backFaces += !f.front;
   }
-  const double zNear = 1e-7 * depthScale;
-  const double depthMargin = 1e-9 * depthScale; // far above the rounding of the depths
-  const double limit = 1e3; // perspective: screen coordinates beyond ~89.94 degrees are clamped
-  for (ScreenFace& f : faces)
-  {
-    const double* z = f.z;
-    Vec2 polygon[4];
-    int count = 0;
-    if (ortho)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        polygon[count++] = f.p[k];
-      }
-    }
-    else
-    {
-      // clip the triangle to z >= zNear, then divide by depth
-      for (int k = 0; k < 3; ++k)
-      {
-        const int l = (k + 1) % 3;
-        const bool inK = z[k] >= zNear;
-        const bool inL = z[l] >= zNear;
-        if (inK)
-        {
-          polygon[count++] = { f.p[k].x / z[k], f.p[k].y / z[k] };
-        }
-        if (inK != inL)
-        {
-          const double t = (zNear - z[k]) / (z[l] - z[k]);
-          const double x = f.p[k].x + t * (f.p[l].x - f.p[k].x);
-          const double y = f.p[k].y + t * (f.p[l].y - f.p[k].y);
-          polygon[count++] = { x / zNear, y / zNear };
-        }
-      }
-    }
-    f.count = 0;
-    if (count < 3)
-    {
-      continue;
-    }
-    double area = SignedArea(polygon, count);
-    if (!(std::fabs(area) > 0.0) || !std::isfinite(area))
-    {
-      continue; // projects to a segment: no ray crosses it
-    }
-    if (area < 0.0)
-    {
-      std::reverse(polygon, polygon + count);
-      area = -area;
-    }
-    f.count = count;
-    f.area = area;
-    std::copy(polygon, polygon + count, f.p);
-    f.minX = f.maxX = polygon[0].x;
-    f.minY = f.maxY = polygon[0].y;
-    for (int k = 1; k < count; ++k)
-    {
-      f.minX = std::min(f.minX, polygon[k].x);
-      f.maxX = std::max(f.maxX, polygon[k].x);
-      f.minY = std::min(f.minY, polygon[k].y);
-      f.maxY = std::max(f.maxY, polygon[k].y);
-    }
-  }
-  faces.erase(std::remove_if(faces.begin(), faces.end(),
-                [](const ScreenFace& f) { return f.count == 0; }),
-    faces.end());
-  const Index nf = Index(faces.size());
-  if (nf < 2)
-  {
-    return Status::Ok();
-  }
+  return depthScale;
+}
 
-  // 2. a screen grid over the faces' bounding boxes
+/**
+ * Step 1b: projects one face onto the screen (perspective: clipped to z >= zNear, then divided
+ * by depth), counter-clockwise, with its area and bounding box; f.count = 0 when it projects
+ * to less than a triangle or to a segment (no ray crosses it).
+ */
+void ProjectFace(ScreenFace& f, bool ortho, double zNear)
+{
+  const double* z = f.z;
+  Vec2 polygon[4];
+  int count = 0;
+  if (ortho)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      polygon[count++] = f.p[k];
+    }
+  }
+  else
+  {
+    // clip the triangle to z >= zNear, then divide by depth
+    for (int k = 0; k < 3; ++k)
+    {
+      const int l = (k + 1) % 3;
+      const bool inK = z[k] >= zNear;
+      const bool inL = z[l] >= zNear;
+      if (inK)
+      {
+        polygon[count++] = { f.p[k].x / z[k], f.p[k].y / z[k] };
+      }
+      if (inK != inL)
+      {
+        const double t = (zNear - z[k]) / (z[l] - z[k]);
+        const double x = f.p[k].x + t * (f.p[l].x - f.p[k].x);
+        const double y = f.p[k].y + t * (f.p[l].y - f.p[k].y);
+        polygon[count++] = { x / zNear, y / zNear };
+      }
+    }
+  }
+  f.count = 0;
+  if (count < 3)
+  {
+    return;
+  }
+  double area = SignedArea(polygon, count);
+  if (!(std::fabs(area) > 0.0) || !std::isfinite(area))
+  {
+    return; // projects to a segment: no ray crosses it
+  }
+  if (area < 0.0)
+  {
+    std::reverse(polygon, polygon + count);
+    area = -area;
+  }
+  f.count = count;
+  f.area = area;
+  std::copy(polygon, polygon + count, f.p);
+  f.minX = f.maxX = polygon[0].x;
+  f.minY = f.maxY = polygon[0].y;
+  for (int k = 1; k < count; ++k)
+  {
+    f.minX = std::min(f.minX, polygon[k].x);
+    f.maxX = std::max(f.maxX, polygon[k].x);
+    f.minY = std::min(f.minY, polygon[k].y);
+    f.maxY = std::max(f.maxY, polygon[k].y);
+  }
+}
+
+/// perspective: screen coordinates beyond ~89.94 degrees are clamped
+constexpr double ScreenLimit = 1e3;
+
+/// Step 2a: a screen grid over the faces' bounding boxes (at least two faces).
+Grid MakeGrid(const std::vector<ScreenFace>& faces, bool ortho)
+{
+  const Index nf = Index(faces.size());
   Grid grid;
   double x0 = faces[0].minX, x1 = faces[0].maxX, y0 = faces[0].minY, y1 = faces[0].maxY;
   for (const ScreenFace& f : faces)
@@ -333,10 +338,10 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
   }
   if (!ortho)
   {
-    x0 = std::max(x0, -limit);
-    y0 = std::max(y0, -limit);
-    x1 = std::min(x1, limit);
-    y1 = std::min(y1, limit);
+    x0 = std::max(x0, -ScreenLimit);
+    y0 = std::max(y0, -ScreenLimit);
+    x1 = std::min(x1, ScreenLimit);
+    y1 = std::min(y1, ScreenLimit);
   }
   const double width = std::max(x1 - x0, 1e-300);
   const double height = std::max(y1 - y0, 1e-300);
@@ -356,12 +361,32 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
   grid.y0 = y0;
   grid.cellX = width / grid.nx;
   grid.cellY = height / grid.ny;
-  const Index bins = Index(grid.nx) * grid.ny;
+  return grid;
+}
 
-  std::vector<std::uint8_t> big(std::size_t(nf), 0);
-  // per bin: its back-facing faces, then its front-facing ones (backCount of them are back)
-  std::vector<Index> offsets(std::size_t(bins + 1), 0);
-  std::vector<Index> backCount(std::size_t(bins), 0);
+/// The faces in the bins of the grid: per bin its back-facing faces, then its front-facing
+/// ones (backCount of them are back); faces covering more than MaximumBinsPerFace bins are
+/// "big" and tested against every other face instead.
+struct ScreenBins
+{
+  Grid grid;
+  Index bins = 0;
+  std::vector<Index> offsets;
+  std::vector<Index> backCount;
+  std::vector<std::uint32_t> binFaces;
+  std::vector<std::uint8_t> big;
+  std::vector<std::uint32_t> bigFaces;
+};
+
+/// Step 2b: sorts the faces into the grid's bins.
+void BinFaces(const std::vector<ScreenFace>& faces, ScreenBins& s)
+{
+  const Index nf = Index(faces.size());
+  const Grid& grid = s.grid;
+  const Index bins = s.bins = Index(grid.nx) * grid.ny;
+  s.big.assign(std::size_t(nf), 0);
+  s.offsets.assign(std::size_t(bins + 1), 0);
+  s.backCount.assign(std::size_t(bins), 0);
   for (Index i = 0; i < nf; ++i)
   {
     const ScreenFace& f = faces[i];
@@ -369,7 +394,7 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
     const int by0 = grid.BinY(f.minY), by1 = grid.BinY(f.maxY);
     if (Index(bx1 - bx0 + 1) * (by1 - by0 + 1) > MaximumBinsPerFace)
     {
-      big[i] = 1;
+      s.big[i] = 1;
       continue;
     }
     for (int by = by0; by <= by1; ++by)
@@ -377,134 +402,148 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
       for (int bx = bx0; bx <= bx1; ++bx)
       {
         const Index b = Index(by) * grid.nx + bx;
-        ++offsets[b + 1];
-        backCount[b] += !f.front;
+        ++s.offsets[b + 1];
+        s.backCount[b] += !f.front;
       }
     }
   }
   for (Index b = 0; b < bins; ++b)
   {
-    offsets[b + 1] += offsets[b];
+    s.offsets[b + 1] += s.offsets[b];
   }
-  std::vector<std::uint32_t> binFaces(std::size_t(offsets[bins]));
+  s.binFaces.assign(std::size_t(s.offsets[bins]), 0);
+  std::vector<Index> backCursor(s.offsets.begin(), s.offsets.end() - 1);
+  std::vector<Index> frontCursor(static_cast<std::size_t>(bins));
+  for (Index b = 0; b < bins; ++b)
   {
-    std::vector<Index> backCursor(offsets.begin(), offsets.end() - 1);
-    std::vector<Index> frontCursor(static_cast<std::size_t>(bins));
-    for (Index b = 0; b < bins; ++b)
-    {
-      frontCursor[b] = offsets[b] + backCount[b];
-    }
-    for (Index i = 0; i < nf; ++i)
-    {
-      if (big[i])
-      {
-        continue;
-      }
-      const ScreenFace& f = faces[i];
-      const int bx0 = grid.BinX(f.minX), bx1 = grid.BinX(f.maxX);
-      const int by0 = grid.BinY(f.minY), by1 = grid.BinY(f.maxY);
-      for (int by = by0; by <= by1; ++by)
-      {
-        for (int bx = bx0; bx <= bx1; ++bx)
-        {
-          const Index b = Index(by) * grid.nx + bx;
-          binFaces[f.front ? frontCursor[b]++ : backCursor[b]++] = std::uint32_t(i);
-        }
-      }
-    }
+    frontCursor[b] = s.offsets[b] + s.backCount[b];
   }
-  std::vector<std::uint32_t> bigFaces;
   for (Index i = 0; i < nf; ++i)
   {
-    if (big[i])
+    if (s.big[i])
     {
-      bigFaces.push_back(std::uint32_t(i));
+      continue;
+    }
+    const ScreenFace& f = faces[i];
+    const int bx0 = grid.BinX(f.minX), bx1 = grid.BinX(f.maxX);
+    const int by0 = grid.BinY(f.minY), by1 = grid.BinY(f.maxY);
+    for (int by = by0; by <= by1; ++by)
+    {
+      for (int bx = bx0; bx <= bx1; ++bx)
+      {
+        const Index b = Index(by) * grid.nx + bx;
+        s.binFaces[f.front ? frontCursor[b]++ : backCursor[b]++] = std::uint32_t(i);
+      }
     }
   }
+  s.bigFaces.clear();
+  for (Index i = 0; i < nf; ++i)
+  {
+    if (s.big[i])
+    {
+      s.bigFaces.push_back(std::uint32_t(i));
+    }
+  }
+}
 
-  // 3. test the candidate pairs
+inline bool OverlapBoxes(const ScreenFace& f, const ScreenFace& g)
+{
+  return f.minX <= g.maxX && g.minX <= f.maxX && f.minY <= g.maxY && g.minY <= f.maxY;
+}
+
+/**
+ * Step 3, one candidate pair: tests faces i and j; appends an edge when they overlap at
+ * different depths and the back-facing face is nearer; counts the clipped pairs and the ties.
+ */
+void TestPair(const std::vector<ScreenFace>& faces, bool ortho, double depthMargin,
+  std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out, Index& pairs, Index& ties)
+{
+  const ScreenFace& f = faces[i];
+  const ScreenFace& g = faces[j];
+  if (f.front == g.front || f.cell == g.cell)
+  {
+    return;
+  }
+  // exact order first (cheap): one face entirely on one side of the other's plane decides.
+  // Only "the back-facing face is nearer" is kept: that is a ray leaving one cell through a
+  // gap and entering the other; the opposite relation follows along the ray from the
+  // consecutive ones, so it is not needed (and not tested further)
+  const ScreenFace& back = f.front ? g : f;
+  const ScreenFace& front = f.front ? f : g;
+  if (back.zMin > front.zMax + depthMargin)
+  {
+    return; // the front-facing face is nearer everywhere (camera depth along the view axis)
+  }
+  std::int64_t fallbacks = 0;
+  int order = SideOrder(back, front, fallbacks); // +1: the front-facing face is nearer
+  if (order == 0)
+  {
+    order = -SideOrder(front, back, fallbacks);
+  }
+  if (order > 0)
+  {
+    return;
+  }
+  ++pairs;
+  Vec2 overlap[16];
+  const int m = ClipConvex(f.p, f.count, g.p, g.count, overlap);
+  if (m < 3)
+  {
+    return;
+  }
+  const double area = SignedArea(overlap, m);
+  if (!(area > RelativeAreaTolerance * std::min(f.area, g.area)))
+  {
+    return;
+  }
+  if (order == 0)
+  {
+    // the faces straddle each other's planes (or are coplanar): compare the depths of both
+    // planes on the ray through the overlap's centroid
+    const Vec2 c = Centroid(overlap, m, area);
+    double zBack, zFront;
+    if (!Depth(back, c, ortho, zBack) || !Depth(front, c, ortho, zFront) ||
+      std::fabs(zBack - zFront) <= RelativeDepthTolerance * (std::fabs(zBack) + std::fabs(zFront)))
+    {
+      ++ties;
+      return;
+    }
+    if (zFront < zBack)
+    {
+      return;
+    }
+  }
+  out.push_back({ back.cell, front.cell });
+}
+
+/**
+ * Step 3: tests the candidate pairs, each once: in the bins (in the bin of the lower-left
+ * corner of the two boxes' intersection; in parallel when asked), then the big faces against
+ * every other face. Appends the edges unsorted; returns the pair and tie counts.
+ */
+void TestCandidatePairs(const std::vector<ScreenFace>& faces, const ScreenBins& s, bool ortho,
+  double depthMargin, bool parallel, std::vector<OcclusionEdge>& edges, Index& totalPairs,
+  Index& totalTies)
+{
+  const Index nf = Index(faces.size());
+  const Grid& grid = s.grid;
   std::mutex merge;
-  Index totalPairs = 0, totalTies = 0;
-  // tests faces i and j; appends an edge when they overlap at different depths
-  auto test = [&](std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out, Index& pairs,
-                Index& ties) {
-    const ScreenFace& f = faces[i];
-    const ScreenFace& g = faces[j];
-    if (f.front == g.front || f.cell == g.cell)
-    {
-      return;
-    }
-    // exact order first (cheap): one face entirely on one side of the other's plane decides.
-    // Only "the back-facing face is nearer" is kept: that is a ray leaving one cell through a
-    // gap and entering the other; the opposite relation follows along the ray from the
-    // consecutive ones, so it is not needed (and not tested further)
-    const ScreenFace& back = f.front ? g : f;
-    const ScreenFace& front = f.front ? f : g;
-    if (back.zMin > front.zMax + depthMargin)
-    {
-      return; // the front-facing face is nearer everywhere (camera depth along the view axis)
-    }
-    std::int64_t fallbacks = 0;
-    int order = SideOrder(back, front, fallbacks); // +1: the front-facing face is nearer
-    if (order == 0)
-    {
-      order = -SideOrder(front, back, fallbacks);
-    }
-    if (order > 0)
-    {
-      return;
-    }
-    ++pairs;
-    Vec2 overlap[16];
-    const int m = ClipConvex(f.p, f.count, g.p, g.count, overlap);
-    if (m < 3)
-    {
-      return;
-    }
-    const double area = SignedArea(overlap, m);
-    if (!(area > RelativeAreaTolerance * std::min(f.area, g.area)))
-    {
-      return;
-    }
-    if (order == 0)
-    {
-      // the faces straddle each other's planes (or are coplanar): compare the depths of both
-      // planes on the ray through the overlap's centroid
-      const Vec2 c = Centroid(overlap, m, area);
-      double zBack, zFront;
-      if (!Depth(back, c, ortho, zBack) || !Depth(front, c, ortho, zFront) ||
-        std::fabs(zBack - zFront) <=
-          RelativeDepthTolerance * (std::fabs(zBack) + std::fabs(zFront)))
-      {
-        ++ties;
-        return;
-      }
-      if (zFront < zBack)
-      {
-        return;
-      }
-    }
-    out.push_back({ back.cell, front.cell });
-  };
-  auto overlapBoxes = [&](const ScreenFace& f, const ScreenFace& g) {
-    return f.minX <= g.maxX && g.minX <= f.maxX && f.minY <= g.maxY && g.minY <= f.maxY;
-  };
   ParallelFor(
-    bins,
+    s.bins,
     [&](Index begin, Index end) {
       std::vector<OcclusionEdge> local;
       Index pairs = 0, ties = 0;
       for (Index b = begin; b < end; ++b)
       {
         const int bx = int(b % grid.nx), by = int(b / grid.nx);
-        const Index split = offsets[b] + backCount[b];
-        for (Index u = offsets[b]; u < split; ++u)
+        const Index split = s.offsets[b] + s.backCount[b];
+        for (Index u = s.offsets[b]; u < split; ++u)
         {
-          const ScreenFace& f = faces[binFaces[u]];
-          for (Index v = split; v < offsets[b + 1]; ++v)
+          const ScreenFace& f = faces[s.binFaces[u]];
+          for (Index v = split; v < s.offsets[b + 1]; ++v)
           {
-            const ScreenFace& g = faces[binFaces[v]];
-            if (f.cell == g.cell || !overlapBoxes(f, g))
+            const ScreenFace& g = faces[s.binFaces[v]];
+            if (f.cell == g.cell || !OverlapBoxes(f, g))
             {
               continue;
             }
@@ -514,7 +553,7 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
             {
               continue;
             }
-            test(binFaces[u], binFaces[v], local, pairs, ties);
+            TestPair(faces, ortho, depthMargin, s.binFaces[u], s.binFaces[v], local, pairs, ties);
           }
         }
       }
@@ -523,29 +562,73 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
       totalPairs += pairs;
       totalTies += ties;
     },
-    parallel ? 64 : bins + 1);
+    parallel ? 64 : s.bins + 1);
   // big faces against everything else
+  std::vector<OcclusionEdge> local;
+  Index pairs = 0, ties = 0;
+  for (std::uint32_t i : s.bigFaces)
   {
-    std::vector<OcclusionEdge> local;
-    Index pairs = 0, ties = 0;
-    for (std::uint32_t i : bigFaces)
+    for (Index j = 0; j < nf; ++j)
     {
-      for (Index j = 0; j < nf; ++j)
+      if (s.big[j] && std::uint32_t(j) <= i)
       {
-        if (big[j] && std::uint32_t(j) <= i)
-        {
-          continue; // big-big pairs once
-        }
-        if (overlapBoxes(faces[i], faces[j]))
-        {
-          test(i, std::uint32_t(j), local, pairs, ties);
-        }
+        continue; // big-big pairs once
+      }
+      if (OverlapBoxes(faces[i], faces[j]))
+      {
+        TestPair(faces, ortho, depthMargin, i, std::uint32_t(j), local, pairs, ties);
       }
     }
-    edges.insert(edges.end(), local.begin(), local.end());
-    totalPairs += pairs;
-    totalTies += ties;
   }
+  edges.insert(edges.end(), local.begin(), local.end());
+  totalPairs += pairs;
+  totalTies += ties;
+}
+} // namespace
+
+Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
+  const std::vector<std::int8_t>& faceSides, bool parallel, std::vector<OcclusionEdge>& edges,
+  OcclusionStatistics& statistics)
+{
+  edges.clear();
+  statistics = OcclusionStatistics();
+  const Index n = mesh.NumberOfCells();
+  if (Index(faceSides.size()) != 4 * n)
+  {
+    return Status::Error("occlusion constraints need one side per cell face");
+  }
+  if (!mesh.HasAdjacency())
+  {
+    return Status::Error("occlusion constraints need the mesh's adjacency");
+  }
+  const CameraFrame frame(camera);
+
+  // 1. project the boundary faces that face the viewer or away from it
+  std::vector<ScreenFace> faces;
+  const double depthScale = CollectBoundaryFaces(mesh, faceSides, frame, faces, statistics);
+  const double zNear = 1e-7 * depthScale;
+  const double depthMargin = 1e-9 * depthScale; // far above the rounding of the depths
+  for (ScreenFace& f : faces)
+  {
+    ProjectFace(f, frame.ortho, zNear);
+  }
+  faces.erase(std::remove_if(faces.begin(), faces.end(),
+                [](const ScreenFace& f) { return f.count == 0; }),
+    faces.end());
+  if (Index(faces.size()) < 2)
+  {
+    return Status::Ok();
+  }
+
+  // 2. a screen grid over the faces' bounding boxes
+  ScreenBins bins;
+  bins.grid = MakeGrid(faces, frame.ortho);
+  BinFaces(faces, bins);
+
+  // 3. test the candidate pairs
+  Index totalPairs = 0, totalTies = 0;
+  TestCandidatePairs(
+    faces, bins, frame.ortho, depthMargin, parallel, edges, totalPairs, totalTies);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   statistics.pairs = totalPairs;

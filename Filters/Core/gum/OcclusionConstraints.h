@@ -3,7 +3,8 @@
  * @file OcclusionConstraints.h
  * @brief Visibility constraints between cells that overlap on screen without sharing a face:
  * what MPVO's face-adjacency graph misses on non-convex and disconnected meshes (thesis §4.3.3;
- * object-space counterpart of XMPVO's ray-shooting constraints [62], digest §1.13.6).
+ * object-space counterpart of XMPVO's ray-shooting constraints [62], cited in thesis §4.3.1 and
+ * §4.3.3).
  *
  * A ray that leaves the mesh through a back-facing boundary face F of cell a and re-enters it
  * through a front-facing boundary face G of cell b needs "a in front of b"; no chain of shared
