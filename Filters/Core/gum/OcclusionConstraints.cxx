@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gum/OcclusionConstraints.h"
 
+#include "gum/CompilerHints.h"
 #include "gum/Parallel.h"
 #include "gum/VisibilityPredicates.h"
 
@@ -455,8 +456,9 @@ inline bool OverlapBoxes(const ScreenFace& f, const ScreenFace& g)
  * Step 3, one candidate pair: tests faces i and j; appends an edge when they overlap at
  * different depths and the back-facing face is nearer; counts the clipped pairs and the ties.
  */
-void TestPair(const std::vector<ScreenFace>& faces, bool ortho, double depthMargin,
-  std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out, Index& pairs, Index& ties)
+GUM_ALWAYS_INLINE inline void TestPair(const std::vector<ScreenFace>& faces, bool ortho,
+  double depthMargin, std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out,
+  Index& pairs, Index& ties)
 {
   const ScreenFace& f = faces[i];
   const ScreenFace& g = faces[j];

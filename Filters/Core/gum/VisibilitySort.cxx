@@ -23,22 +23,11 @@ namespace gum
 {
 const char* SortMethodName(SortMethod method)
 {
-  switch (method)
-  {
-    case SortMethod::MpvoBfs:
-      return "MPVO-BFS";
-    case SortMethod::MpvoDfs:
-      return "MPVO-DFS";
-    case SortMethod::Mpvoc:
-      return "MPVOC";
-    case SortMethod::Mpvonc:
-      return "MPVONC";
-    case SortMethod::Mpvoncc:
-      return "MPVONCC";
-    case SortMethod::Centroid:
-      return "Centroid";
-  }
-  return "unknown";
+  // in the order of the enumeration's values (0 to 5)
+  static const char* const names[] = { "MPVO-BFS", "MPVO-DFS", "MPVOC", "MPVONC", "MPVONCC",
+    "Centroid" };
+  const int i = int(method);
+  return i >= 0 && i < int(sizeof(names) / sizeof(names[0])) ? names[i] : "unknown";
 }
 
 namespace
@@ -51,6 +40,23 @@ using sorting::Seconds;
 bool Finite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// Sort's input errors: a camera whose position and focal point are not finite and distinct,
+/// a tolerance outside [0, 0.01].
+Status CheckSortInput(const Camera& camera, double edgeOnTolerance)
+{
+  const glm::dvec3 offset = camera.focalPoint - camera.position;
+  if (!Finite(camera.position) || !Finite(camera.focalPoint) || !(glm::length(offset) > 0.0) ||
+    !std::isfinite(glm::length(offset)))
+  {
+    return Status::Error("the camera's position and focal point must be finite and distinct");
+  }
+  if (!(edgeOnTolerance >= 0.0) || !(edgeOnTolerance <= 0.01))
+  {
+    return Status::Error("edgeOnTolerance must be in [0, 0.01]");
+  }
+  return Status::Ok();
 }
 
 /// Face-connected components: shared faces relate cells of one component only; separate
@@ -226,6 +232,27 @@ struct SortKey
   bool frontToBack = false;
   bool parallel = false;
   glm::dvec3 viewpoint{ 0.0 };
+  /// The key of a sort: the eye for perspective, the direction for parallel (and for the
+  /// centroid sort, which like vtkCellCenterDepthSort projects on the view direction in both
+  /// cases).
+  static SortKey Of(const TetMesh* mesh, std::uint64_t meshVersion,
+    const VisibilitySortCells& cells, const VisibilitySortOptions& options,
+    const sorting::Viewpoint& view)
+  {
+    SortKey key;
+    key.mesh = mesh;
+    key.meshVersion = meshVersion;
+    key.imaginary = cells.imaginary;
+    key.visible = cells.visible;
+    key.cellsVersion = cells.version;
+    key.method = options.method;
+    key.occlusion = options.occlusion;
+    key.tolerance = options.edgeOnTolerance;
+    key.frontToBack = options.frontToBack;
+    key.parallel = view.parallel || options.method == SortMethod::Centroid;
+    key.viewpoint = key.parallel ? view.direction : view.eye;
+    return key;
+  }
   bool operator==(const SortKey& o) const
   {
     return this->mesh == o.mesh && this->meshVersion == o.meshVersion &&
@@ -443,37 +470,17 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   {
     return this->LastSortStatus = Status::Error("no mesh to sort");
   }
-  const glm::dvec3 offset = camera.focalPoint - camera.position;
-  if (!Finite(camera.position) || !Finite(camera.focalPoint) || !(glm::length(offset) > 0.0) ||
-    !std::isfinite(glm::length(offset)))
+  const Status input = CheckSortInput(camera, this->Options.edgeOnTolerance);
+  if (!input.IsOk())
   {
-    return this->LastSortStatus =
-             Status::Error("the camera's position and focal point must be finite and distinct");
-  }
-  if (!(this->Options.edgeOnTolerance >= 0.0) || !(this->Options.edgeOnTolerance <= 0.01))
-  {
-    return this->LastSortStatus = Status::Error("edgeOnTolerance must be in [0, 0.01]");
+    return this->LastSortStatus = input;
   }
   const SortMethod method = this->Options.method;
   sorting::Viewpoint view;
   view.parallel = camera.parallel;
   view.eye = camera.position;
-  view.direction = glm::normalize(offset);
-
-  // the cache key: the eye for perspective, the direction for parallel (and for the centroid
-  // sort, which like vtkCellCenterDepthSort projects on the view direction in both cases)
-  SortKey key;
-  key.mesh = this->Mesh;
-  key.meshVersion = this->MeshVersion;
-  key.imaginary = this->Cells.imaginary;
-  key.visible = this->Cells.visible;
-  key.cellsVersion = this->Cells.version;
-  key.method = method;
-  key.occlusion = this->Options.occlusion;
-  key.tolerance = this->Options.edgeOnTolerance;
-  key.frontToBack = this->Options.frontToBack;
-  key.parallel = view.parallel || method == SortMethod::Centroid;
-  key.viewpoint = key.parallel ? view.direction : view.eye;
+  view.direction = glm::normalize(camera.focalPoint - camera.position);
+  const SortKey key = SortKey::Of(this->Mesh, this->MeshVersion, this->Cells, this->Options, view);
   if (this->OrderValid && this->Prepared && key == d.key)
   {
     VisibilitySortStatistics& s = this->LastResult.statistics;
