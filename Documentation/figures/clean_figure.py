@@ -1,13 +1,11 @@
 #!/usr/bin/env python3
-"""Renders Documentation/images/clean.png for Documentation/algorithms/clean-tetrahedra.md.
+"""Documentation/images/clean.png for Documentation/algorithms/clean-tetrahedra.md:
+what gumCleanTetrahedra's DegenerateTolerance does: the normalised volume q of the
+sphere-distance mesh with and without jitter, computed in numpy, its count below the tolerance
+checked against the filter's.
 
-Every number printed in the figure is computed here from gum's own filters (or, where the
-filters do not expose a quantity, from a few lines of plain Python that say so); rerun it after
-changing the algorithm.
-
-    usage (from the repository root, with gum built in BUILD):
-      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/clean_figure.py
+    usage: scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/clean_figure.py
+    (PYTHONPATH: see README.md)
 """
 import math
 

@@ -1,13 +1,10 @@
 #!/usr/bin/env python3
-"""Renders Documentation/images/generators.png for Documentation/algorithms/synthetic-meshes.md.
+"""Documentation/images/generators.png for Documentation/algorithms/synthetic-meshes.md:
+gumMeshSource's four synthetic meshes at small sizes, surfaces coloured by their scalar
+(SphereDistance and HeatSink cut open by a plane).
 
-Every number printed in the figure is computed here from gum's own filters (or, where the
-filters do not expose a quantity, from a few lines of plain Python that say so); rerun it after
-changing the algorithm.
-
-    usage (from the repository root, with gum built in BUILD):
-      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/generators_figure.py
+    usage: scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/generators_figure.py
+    (PYTHONPATH: see README.md)
 """
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkFiltersExtraction import vtkExtractGeometry

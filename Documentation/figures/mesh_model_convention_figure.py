@@ -1,14 +1,13 @@
 #!/usr/bin/env python3
-"""Renders Documentation/images/mesh-model-convention.png for
-Documentation/algorithms/mesh-model.md.
+"""Documentation/images/mesh-model-convention.png for
+Documentation/algorithms/mesh-model.md:
+gum's face convention (thesis §3.3): one positively oriented cell with its local vertices,
+faces and outward normals, and a face neighbour, drawn from the same face table as
+gum/TetMesh.h.
 
-Every number printed in the figure is computed here from gum's own filters (or, where the
-filters do not expose a quantity, from a few lines of plain Python that say so); rerun it after
-changing the algorithm.
-
-    usage (from the repository root, with gum built in BUILD):
-      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/mesh_model_convention_figure.py
+    usage: scripts/with-xvfb.sh /usr/bin/python3 \\
+             Documentation/figures/mesh_model_convention_figure.py
+    (PYTHONPATH: see README.md)
 """
 import numpy as np
 

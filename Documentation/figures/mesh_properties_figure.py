@@ -1,13 +1,9 @@
 #!/usr/bin/env python3
-"""Renders Documentation/images/mesh-properties.png for Documentation/algorithms/mesh-properties.md.
+"""Documentation/images/mesh-properties.png for Documentation/algorithms/mesh-properties.md:
+port 1 of gumMeshProperties: boundary triangles and reflex edges, counted by the filter.
 
-Every number printed in the figure is computed here from gum's own filters (or, where the
-filters do not expose a quantity, from a few lines of plain Python that say so); rerun it after
-changing the algorithm.
-
-    usage (from the repository root, with gum built in BUILD):
-      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/mesh_properties_figure.py
+    usage: scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/mesh_properties_figure.py
+    (PYTHONPATH: see README.md)
 """
 import numpy as np
 

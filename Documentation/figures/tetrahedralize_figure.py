@@ -1,13 +1,10 @@
 #!/usr/bin/env python3
-"""Renders Documentation/images/tetrahedralize.png for Documentation/algorithms/tetrahedralize.md.
+"""Documentation/images/tetrahedralize.png for Documentation/algorithms/tetrahedralize.md:
+a curvilinear block of hexahedra split by gumTetrahedralize with both rules (FIVE_TETS,
+SIX_TETS), each tet shrunk; the counts are the filter's.
 
-Every number printed in the figure is computed here from gum's own filters (or, where the
-filters do not expose a quantity, from a few lines of plain Python that say so); rerun it after
-changing the algorithm.
-
-    usage (from the repository root, with gum built in BUILD):
-      PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/tetrahedralize_figure.py
+    usage: scripts/with-xvfb.sh /usr/bin/python3 Documentation/figures/tetrahedralize_figure.py
+    (PYTHONPATH: see README.md)
 """
 import math
 

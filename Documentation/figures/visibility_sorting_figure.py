@@ -23,15 +23,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
 from vtkmodules.vtkRenderingCore import (vtkCellCenterDepthSort,  # noqa: E402
-                                         vtkColorTransferFunction, vtkVolumeProperty,
-                                         vtkWindowToImageFilter)
+                                         vtkColorTransferFunction, vtkVolumeProperty)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: E402,F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: E402,F401
 
 import gum  # noqa: E402
+
+from figure_helpers import window_to_array  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 # the sorting test's window: VTK's projected tetrahedra mapper in the order of a given sort
@@ -80,15 +80,7 @@ def render(data, sort):
     cam.Azimuth(20)
     cam.Zoom(1.3)
     ren.ResetCameraClippingRange()
-    win.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(win)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    image = grab.GetOutput()
-    w, h, _ = image.GetDimensions()
-    rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
-    return np.flipud(rgb).astype(np.float64)
+    return window_to_array(win).astype(np.float64)
 
 
 def main():
