@@ -58,6 +58,35 @@ const char* gumSortMethodName(int method)
   return gum::SortMethodName(gum::SortMethod(std::clamp(method, 0, 5)));
 }
 
+void gumFillSortStatistics(
+  gumSortStatistics& out, const gum::VisibilitySortStatistics& s, vtkIdType emitted)
+{
+  out.NumberOfCycles = vtkIdType(s.cycles);
+  out.LargestCycle = vtkIdType(s.largestCycle);
+  out.NumberOfCellsInCycles = vtkIdType(s.cellsInCycles);
+  out.NumberOfEdgeOnFaces = vtkIdType(s.edgeOnFaces);
+  out.NumberOfOcclusionEdges = vtkIdType(s.occlusionEdges);
+  out.NumberOfEmittedCells = emitted;
+  out.Phase2Time = s.phase2Seconds;
+  out.Phase3Time = s.phase3Seconds;
+  out.SortTime = s.reused ? 0.0 : s.totalSeconds;
+  out.LastSortReused = s.reused;
+}
+
+void gumPrintSortStatistics(ostream& os, vtkIndent indent, const gumSortStatistics& s)
+{
+  os << indent << "NumberOfCycles: " << s.NumberOfCycles << "\n";
+  os << indent << "LargestCycle: " << s.LargestCycle << "\n";
+  os << indent << "NumberOfCellsInCycles: " << s.NumberOfCellsInCycles << "\n";
+  os << indent << "NumberOfEdgeOnFaces: " << s.NumberOfEdgeOnFaces << "\n";
+  os << indent << "NumberOfOcclusionEdges: " << s.NumberOfOcclusionEdges << "\n";
+  os << indent << "NumberOfEmittedCells: " << s.NumberOfEmittedCells << "\n";
+  os << indent << "Phase2Time: " << s.Phase2Time << "\n";
+  os << indent << "Phase3Time: " << s.Phase3Time << "\n";
+  os << indent << "SortTime: " << s.SortTime << "\n";
+  os << indent << "LastSortReused: " << s.LastSortReused << "\n";
+}
+
 gumSortSession::gumSortSession() = default;
 gumSortSession::~gumSortSession() = default;
 

@@ -3,16 +3,21 @@
  * @file gumSortGlue.h
  * @brief What gumVisibilitySort and gumVisibilitySortFilter share (not wrapped, not installed
  * API): one mesh view + sorter per input, rebuilt only when the input changes, and the
- * per-cell flags (imaginary cells, cells made invisible by an opacity transfer function).
+ * per-cell flags (imaginary cells, cells made invisible by an opacity transfer function); the
+ * sort options and the input flags taken from the properties both classes have (Method,
+ * Occlusion, EdgeOnTolerance, ImaginaryArrayName, ScalarOpacity, ScalarArrayName), and their
+ * statistics (gumSortStatistics) filled and printed.
  */
 #ifndef gumSortGlue_h
 #define gumSortGlue_h
 
+#include "gumSortStatistics.h"
 #include "gumTetMeshAdapter.h"
 
 #include "gum/Camera.h"
 #include "gum/VisibilitySort.h"
 
+#include <vtkIndent.h>
 #include <vtkType.h>
 
 #include <cstdint>
@@ -73,5 +78,51 @@ private:
 
 /// The sort methods' VTK-side names, indexed by gum::SortMethod.
 const char* gumSortMethodName(int method);
+
+/**
+ * The core's options from the properties gumVisibilitySort and gumVisibilitySortFilter share
+ * (`Sort` is either class): method, occlusion mode and edge-on tolerance; the caller sets the
+ * direction (and gumVisibilitySort the threading).
+ */
+template <class Sort>
+gum::VisibilitySortOptions gumSortOptions(Sort* self)
+{
+  gum::VisibilitySortOptions options;
+  options.method = gum::SortMethod(self->GetMethod());
+  options.occlusion = gum::OcclusionConstraints(self->GetOcclusion());
+  options.edgeOnTolerance = self->GetEdgeOnTolerance();
+  return options;
+}
+
+/// gumSortSession::Update with the cell flags named by `self`'s ImaginaryArrayName,
+/// ScalarOpacity and ScalarArrayName.
+template <class Sort>
+bool gumUpdateSortSession(
+  gumSortSession& session, Sort* self, vtkUnstructuredGrid* grid, std::string& error)
+{
+  return session.Update(grid, self->GetImaginaryArrayName(), self->GetScalarOpacity(),
+    self->GetScalarArrayName(), error);
+}
+
+/// PrintSelf lines of the shared properties.
+template <class Sort>
+void gumPrintSortProperties(ostream& os, vtkIndent indent, Sort* self)
+{
+  const char* imaginary = self->GetImaginaryArrayName();
+  const char* scalars = self->GetScalarArrayName();
+  os << indent << "Method: " << gumSortMethodName(self->GetMethod()) << "\n";
+  os << indent << "Occlusion: " << self->GetOcclusion() << "\n";
+  os << indent << "EdgeOnTolerance: " << self->GetEdgeOnTolerance() << "\n";
+  os << indent << "ImaginaryArrayName: " << (imaginary ? imaginary : "(none)") << "\n";
+  os << indent << "ScalarOpacity: " << self->GetScalarOpacity() << "\n";
+  os << indent << "ScalarArrayName: " << (scalars ? scalars : "(none)") << "\n";
+}
+
+/// The statistics of a sort that computed its order (`emitted`: the cells in it).
+void gumFillSortStatistics(
+  gumSortStatistics& out, const gum::VisibilitySortStatistics& s, vtkIdType emitted);
+
+/// PrintSelf lines of the statistics.
+void gumPrintSortStatistics(ostream& os, vtkIndent indent, const gumSortStatistics& s);
 
 #endif

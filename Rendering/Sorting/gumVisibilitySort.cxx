@@ -46,16 +46,13 @@ gumVisibilitySort::~gumVisibilitySort()
 void gumVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->GetMethodAsString() << "\n";
-  os << indent << "Occlusion: " << this->Occlusion << "\n";
-  os << indent << "EdgeOnTolerance: " << this->EdgeOnTolerance << "\n";
+  gumPrintSortProperties(os, indent, this);
   os << indent << "Parallel: " << this->Parallel << "\n";
-  os << indent << "ImaginaryArrayName: "
-     << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)") << "\n";
-  os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
-  os << indent << "NumberOfCycles: " << this->NumberOfCycles << "\n";
+  gumPrintSortStatistics(os, indent, this->Statistics);
   os << indent << "NumberOfSorts: " << this->NumberOfSorts << "\n";
-  os << indent << "SortTime: " << this->SortTime << "\n";
+  os << indent << "NumberOfTraversals: " << this->NumberOfTraversals << "\n";
+  os << indent << "NumberOfCellsReturned: " << this->NumberOfCellsReturned << "\n";
+  os << indent << "MemoryInBytes: " << this->MemoryInBytes << "\n";
 }
 
 const char* gumVisibilitySort::GetMethodAsString()
@@ -97,7 +94,7 @@ void gumVisibilitySort::SortFallback()
   }
   this->Order = in.Fallback.data();
   this->OrderSize = vtkIdType(in.Fallback.size());
-  this->NumberOfEmittedCells = this->OrderSize;
+  this->Statistics.NumberOfEmittedCells = this->OrderSize;
 }
 
 void gumVisibilitySort::InitTraversal()
@@ -108,7 +105,7 @@ void gumVisibilitySort::InitTraversal()
   this->NumberOfCellsReturned = 0;
   this->Order = nullptr;
   this->OrderSize = 0;
-  this->NumberOfEmittedCells = 0;
+  this->Statistics.NumberOfEmittedCells = 0;
   in.UsingFallback = false;
   if (!this->Input)
   {
@@ -131,9 +128,7 @@ void gumVisibilitySort::InitTraversal()
     error = std::string("the input is a ") + this->Input->GetClassName() +
       ", not a vtkUnstructuredGrid of tetrahedra";
   }
-  if (!grid ||
-    !in.Session.Update(grid, this->ImaginaryArrayName, this->ScalarOpacity,
-      this->ScalarArrayName, error))
+  if (!grid || !gumUpdateSortSession(in.Session, this, grid, error))
   {
     if (error != in.LastWarning)
     {
@@ -145,10 +140,7 @@ void gumVisibilitySort::InitTraversal()
     return;
   }
 
-  gum::VisibilitySortOptions options;
-  options.method = gum::SortMethod(this->Method);
-  options.occlusion = gum::OcclusionConstraints(this->Occlusion);
-  options.edgeOnTolerance = this->EdgeOnTolerance;
+  gum::VisibilitySortOptions options = gumSortOptions(this);
   options.parallel = this->Parallel;
   options.frontToBack = this->Direction == FRONT_TO_BACK;
   gum::VisibilitySorter& sorter = in.Session.Sorter();
@@ -172,23 +164,21 @@ void gumVisibilitySort::InitTraversal()
   }
   const gum::VisibilitySortResult& result = sorter.Result();
   const gum::VisibilitySortStatistics& s = result.statistics;
-  this->LastSortReused = s.reused;
-  this->NumberOfSorts += s.reused ? 0 : 1;
-  if (!s.reused)
-  {
-    this->NumberOfCycles = s.cycles;
-    this->LargestCycle = s.largestCycle;
-    this->NumberOfCellsInCycles = s.cellsInCycles;
-    this->NumberOfEdgeOnFaces = s.edgeOnFaces;
-    this->NumberOfOcclusionEdges = s.occlusionEdges;
-    this->Phase2Time = s.phase2Seconds;
-    this->Phase3Time = s.phase3Seconds;
-    this->MemoryInBytes = vtkIdType(s.memoryBytes);
-  }
-  this->SortTime = s.reused ? 0.0 : s.totalSeconds;
   this->Order = result.order.data();
   this->OrderSize = vtkIdType(result.order.size());
-  this->NumberOfEmittedCells = this->OrderSize;
+  if (s.reused)
+  {
+    // the statistics of the sort that computed the order stay, but for these
+    this->Statistics.LastSortReused = true;
+    this->Statistics.SortTime = 0.0;
+    this->Statistics.NumberOfEmittedCells = this->OrderSize;
+  }
+  else
+  {
+    gumFillSortStatistics(this->Statistics, s, this->OrderSize);
+    ++this->NumberOfSorts;
+    this->MemoryInBytes = vtkIdType(s.memoryBytes);
+  }
 }
 
 vtkIdTypeArray* gumVisibilitySort::GetNextCells()

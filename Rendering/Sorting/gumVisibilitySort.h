@@ -33,6 +33,7 @@
 #define gumVisibilitySort_h
 
 #include "gumRenderingSortingModule.h"
+#include "gumSortStatistics.h"
 
 #include <vtkVisibilitySort.h>
 
@@ -122,16 +123,17 @@ public:
 
   ///@{
   /// Statistics of the last InitTraversal.
-  vtkGetMacro(NumberOfCycles, vtkIdType);       ///< visibility cycles (MPVOC / MPVONCC)
-  vtkGetMacro(LargestCycle, vtkIdType);         ///< cells in the largest cycle
-  vtkGetMacro(NumberOfCellsInCycles, vtkIdType);
-  vtkGetMacro(NumberOfEdgeOnFaces, vtkIdType);  ///< shared faces seen edge-on
-  vtkGetMacro(NumberOfOcclusionEdges, vtkIdType);
-  vtkGetMacro(NumberOfEmittedCells, vtkIdType); ///< cells the traversal returns
-  vtkGetMacro(Phase2Time, double);              ///< seconds, behind relations
-  vtkGetMacro(Phase3Time, double);              ///< seconds, topological sort
-  vtkGetMacro(SortTime, double);                ///< seconds, the whole sort (0 when reused)
-  vtkGetMacro(LastSortReused, bool);            ///< the cached order was used
+  /// (the struct gumSortStatistics documents each; VTK's wrappers need the getters spelt out)
+  virtual vtkIdType GetNumberOfCycles() { return this->Statistics.NumberOfCycles; }
+  virtual vtkIdType GetLargestCycle() { return this->Statistics.LargestCycle; }
+  virtual vtkIdType GetNumberOfCellsInCycles() { return this->Statistics.NumberOfCellsInCycles; }
+  virtual vtkIdType GetNumberOfEdgeOnFaces() { return this->Statistics.NumberOfEdgeOnFaces; }
+  virtual vtkIdType GetNumberOfOcclusionEdges() { return this->Statistics.NumberOfOcclusionEdges; }
+  virtual vtkIdType GetNumberOfEmittedCells() { return this->Statistics.NumberOfEmittedCells; }
+  virtual double GetPhase2Time() { return this->Statistics.Phase2Time; }
+  virtual double GetPhase3Time() { return this->Statistics.Phase3Time; }
+  virtual double GetSortTime() { return this->Statistics.SortTime; }
+  virtual bool GetLastSortReused() { return this->Statistics.LastSortReused; }
   vtkGetMacro(NumberOfSorts, vtkIdType);        ///< sorts actually computed since creation
   vtkGetMacro(NumberOfTraversals, vtkIdType);   ///< InitTraversal calls since creation
   vtkGetMacro(NumberOfCellsReturned, vtkIdType); ///< by GetNextCells since InitTraversal
@@ -161,16 +163,7 @@ private:
   char* ScalarArrayName = nullptr;
   vtkPiecewiseFunction* ScalarOpacity = nullptr;
 
-  vtkIdType NumberOfCycles = 0;
-  vtkIdType LargestCycle = 0;
-  vtkIdType NumberOfCellsInCycles = 0;
-  vtkIdType NumberOfEdgeOnFaces = 0;
-  vtkIdType NumberOfOcclusionEdges = 0;
-  vtkIdType NumberOfEmittedCells = 0;
-  double Phase2Time = 0.0;
-  double Phase3Time = 0.0;
-  double SortTime = 0.0;
-  bool LastSortReused = false;
+  gumSortStatistics Statistics;
   vtkIdType NumberOfSorts = 0;
   vtkIdType NumberOfTraversals = 0;
   vtkIdType NumberOfCellsReturned = 0;

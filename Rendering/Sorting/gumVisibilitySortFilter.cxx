@@ -46,9 +46,7 @@ gumVisibilitySortFilter::~gumVisibilitySortFilter()
 void gumVisibilitySortFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << gumSortMethodName(this->Method) << "\n";
-  os << indent << "Occlusion: " << this->Occlusion << "\n";
-  os << indent << "EdgeOnTolerance: " << this->EdgeOnTolerance << "\n";
+  gumPrintSortProperties(os, indent, this);
   os << indent << "FrontToBack: " << this->FrontToBack << "\n";
   os << indent << "CameraPosition: " << this->CameraPosition[0] << " " << this->CameraPosition[1]
      << " " << this->CameraPosition[2] << "\n";
@@ -56,8 +54,7 @@ void gumVisibilitySortFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->CameraFocalPoint[1] << " " << this->CameraFocalPoint[2] << "\n";
   os << indent << "ParallelProjection: " << this->ParallelProjection << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "NumberOfCycles: " << this->NumberOfCycles << "\n";
-  os << indent << "SortTime: " << this->SortTime << "\n";
+  gumPrintSortStatistics(os, indent, this->Statistics);
 }
 
 vtkMTimeType gumVisibilitySortFilter::GetMTime()
@@ -92,18 +89,14 @@ int gumVisibilitySortFilter::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  this->NumberOfCycles = this->LargestCycle = this->NumberOfCellsInCycles = 0;
-  this->NumberOfEdgeOnFaces = this->NumberOfOcclusionEdges = this->NumberOfEmittedCells = 0;
-  this->Phase2Time = this->Phase3Time = this->SortTime = 0.0;
-  this->LastSortReused = false;
+  this->Statistics = gumSortStatistics();
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkWarningMacro("The input has no cells; the output is empty.");
     return 1;
   }
   std::string error;
-  if (!this->Session->Update(input, this->ImaginaryArrayName, this->ScalarOpacity,
-        this->ScalarArrayName, error))
+  if (!gumUpdateSortSession(*this->Session, this, input, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -124,10 +117,7 @@ int gumVisibilitySortFilter::RequestData(
       glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
     camera.parallel = this->ParallelProjection != 0;
   }
-  gum::VisibilitySortOptions options;
-  options.method = gum::SortMethod(this->Method);
-  options.occlusion = gum::OcclusionConstraints(this->Occlusion);
-  options.edgeOnTolerance = this->EdgeOnTolerance;
+  gum::VisibilitySortOptions options = gumSortOptions(this);
   options.frontToBack = this->FrontToBack;
   gum::VisibilitySorter& sorter = this->Session->Sorter();
   sorter.SetOptions(options);
@@ -204,16 +194,7 @@ int gumVisibilitySortFilter::RequestData(
   SetFieldDouble(fd, "gumPhase3Seconds", s.phase3Seconds);
   SetFieldDouble(fd, "gumSortSeconds", s.reused ? 0.0 : s.totalSeconds);
 
-  this->NumberOfCycles = s.cycles;
-  this->LargestCycle = s.largestCycle;
-  this->NumberOfCellsInCycles = s.cellsInCycles;
-  this->NumberOfEdgeOnFaces = s.edgeOnFaces;
-  this->NumberOfOcclusionEdges = s.occlusionEdges;
-  this->NumberOfEmittedCells = m;
-  this->Phase2Time = s.phase2Seconds;
-  this->Phase3Time = s.phase3Seconds;
-  this->SortTime = s.reused ? 0.0 : s.totalSeconds;
-  this->LastSortReused = s.reused;
+  gumFillSortStatistics(this->Statistics, s, m);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -26,6 +26,7 @@
 #define gumVisibilitySortFilter_h
 
 #include "gumRenderingSortingModule.h"
+#include "gumSortStatistics.h"
 
 #include <vtkUnstructuredGridAlgorithm.h>
 
@@ -116,16 +117,17 @@ public:
 
   ///@{
   /// Statistics of the last execution.
-  vtkGetMacro(NumberOfCycles, vtkIdType);
-  vtkGetMacro(LargestCycle, vtkIdType);
-  vtkGetMacro(NumberOfCellsInCycles, vtkIdType);
-  vtkGetMacro(NumberOfEdgeOnFaces, vtkIdType);
-  vtkGetMacro(NumberOfOcclusionEdges, vtkIdType);
-  vtkGetMacro(NumberOfEmittedCells, vtkIdType);
-  vtkGetMacro(Phase2Time, double);
-  vtkGetMacro(Phase3Time, double);
-  vtkGetMacro(SortTime, double);
-  vtkGetMacro(LastSortReused, bool);
+  /// (the struct gumSortStatistics documents each; VTK's wrappers need the getters spelt out)
+  virtual vtkIdType GetNumberOfCycles() { return this->Statistics.NumberOfCycles; }
+  virtual vtkIdType GetLargestCycle() { return this->Statistics.LargestCycle; }
+  virtual vtkIdType GetNumberOfCellsInCycles() { return this->Statistics.NumberOfCellsInCycles; }
+  virtual vtkIdType GetNumberOfEdgeOnFaces() { return this->Statistics.NumberOfEdgeOnFaces; }
+  virtual vtkIdType GetNumberOfOcclusionEdges() { return this->Statistics.NumberOfOcclusionEdges; }
+  virtual vtkIdType GetNumberOfEmittedCells() { return this->Statistics.NumberOfEmittedCells; }
+  virtual double GetPhase2Time() { return this->Statistics.Phase2Time; }
+  virtual double GetPhase3Time() { return this->Statistics.Phase3Time; }
+  virtual double GetSortTime() { return this->Statistics.SortTime; }
+  virtual bool GetLastSortReused() { return this->Statistics.LastSortReused; }
   ///@}
 
   /// Includes the camera's modification time.
@@ -153,16 +155,7 @@ private:
   char* ScalarArrayName = nullptr;
   vtkPiecewiseFunction* ScalarOpacity = nullptr;
 
-  vtkIdType NumberOfCycles = 0;
-  vtkIdType LargestCycle = 0;
-  vtkIdType NumberOfCellsInCycles = 0;
-  vtkIdType NumberOfEdgeOnFaces = 0;
-  vtkIdType NumberOfOcclusionEdges = 0;
-  vtkIdType NumberOfEmittedCells = 0;
-  double Phase2Time = 0.0;
-  double Phase3Time = 0.0;
-  double SortTime = 0.0;
-  bool LastSortReused = false;
+  gumSortStatistics Statistics;
 
   std::unique_ptr<gumSortSession> Session;
 };
