@@ -15,8 +15,8 @@
         gumNumberOfNewPoints, gumNumberOfGapRegions, gumAlreadyConvex. A mesh that is already
         convex passes through with no imaginary cell. On an error (inverted, degenerate or
         non-tetrahedral cells, duplicate points, a self-intersecting boundary, TetGen out of time
-        or memory) the message names the boundary surface that failed and the output is the
-        input, unchanged. Run gum Clean Tetrahedra first.
+        or memory) the message names the boundary surface that failed and the output is
+        empty. Run gum Clean Tetrahedra first.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

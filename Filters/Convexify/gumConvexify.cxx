@@ -56,12 +56,6 @@ int gumConvexify::RequestData(
   this->ImaginaryVolume = 0.0;
   gumTetMeshAdapter adapter;
   const gumOutcome prepared = gumPrepareTetrahedra(this, input, adapter);
-  if (prepared == gumOutcome::Fail)
-  {
-    // like every other error of this filter: reported, and the input passes through unchanged
-    output->ShallowCopy(input);
-    return 1;
-  }
   if (prepared != gumOutcome::Continue)
   {
     return gumRequestDataResult(prepared);
@@ -76,20 +70,12 @@ int gumConvexify::RequestData(
   gum::ConvexifyResult result;
   gumProgressAdapter progress(this, 0.0, 0.9);
   const gum::Status st = gum::Convexify(adapter.Mesh(), options, result, &progress);
-  if (st.code == gum::Status::Code::Aborted)
+  // an error (named by the core: which boundary surface, what failed) gives vtkErrorMacro, an
+  // empty output and 0, as in every gum filter; abort gives an empty output
+  const gumOutcome outcome = gumCheckStatus(this, st, "Convexification");
+  if (outcome != gumOutcome::Continue)
   {
-    return 1; // empty output
-  }
-  if (st.code == gum::Status::Code::Error)
-  {
-    // the input passes through unchanged; the error names what failed
-    vtkErrorMacro(<< "Convexification failed: " << st.message);
-    output->ShallowCopy(input);
-    return 1;
-  }
-  if (st.code == gum::Status::Code::Warning)
-  {
-    vtkWarningMacro(<< st.message);
+    return gumRequestDataResult(outcome);
   }
 
   const vtkIdType np = input->GetNumberOfPoints();

@@ -25,8 +25,8 @@
  * An input that is already convex passes through with every cell real. On an error (inverted,
  * degenerate or duplicate cells, duplicate points, a self-intersecting boundary, TetGen out of
  * time or memory) the filter reports it with vtkErrorMacro, naming the boundary surface that
- * failed, and its output is the input unchanged (no Imaginary array); GetConvexified() is then
- * false. TetGen runs in a child process bounded by TimeLimit and MemoryLimit, so it can never
+ * failed; the output is then empty, RequestData returns 0 (the executive reports the failed
+ * request) and GetConvexified() is false. TetGen runs in a child process bounded by TimeLimit and MemoryLimit, so it can never
  * hang or exhaust the caller. Progress is reported and the abort flag is honoured (an aborted
  * run gives an empty output).
  * @sa gum::Convexify, gumMeshProperties (IsConvex)

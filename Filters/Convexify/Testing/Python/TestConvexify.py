@@ -105,10 +105,18 @@ def run_filter(cls, grid, **settings):
 
     def on_warning(obj, event, data):
         warnings.append(data)
+    # the executive reports a RequestData that returned 0 ("... returned failure for request")
+    failures = []
+
+    def on_failure(obj, event, data):
+        failures.append(data)
     on_error.CallDataType = 'string0'
     on_warning.CallDataType = 'string0'
+    on_failure.CallDataType = 'string0'
     f.AddObserver(vtkCommand.ErrorEvent, on_error)
     f.AddObserver(vtkCommand.WarningEvent, on_warning)
+    f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_failure)
+    f.failed_requests = failures
     start = time.time()
     f.Update()
     return f, f.GetOutput(), errors, warnings, time.time() - start
@@ -217,7 +225,15 @@ class TestConvexify(unittest.TestCase):
 
 
 class TestConvexifyBadInput(unittest.TestCase):
-    def test_inverted_cells_pass_input_through(self):
+    def check_failed(self, f, out):
+        """The error policy of every gum filter: an empty output and RequestData returns 0."""
+        self.assertFalse(f.GetConvexified())
+        self.assertEqual(out.GetNumberOfCells(), 0, "the output of a failed run is empty")
+        self.assertEqual(out.GetNumberOfPoints(), 0, "the output of a failed run is empty")
+        self.assertEqual(len(f.failed_requests), 1, "RequestData must return 0 on an error")
+        self.assertIn("returned failure for request", f.failed_requests[0])
+
+    def test_inverted_cells_fail(self):
         grid = block(2)
         ids = [grid.GetCell(3).GetPointId(k) for k in range(4)]
         ids[1], ids[2] = ids[2], ids[1]
@@ -226,9 +242,8 @@ class TestConvexifyBadInput(unittest.TestCase):
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("inverted (negative volume; first: cell 3)", errors[0])
         self.assertIn("gumCleanTetrahedra", errors[0])
-        self.assertFalse(f.GetConvexified())
-        self.assertEqual(out.GetNumberOfCells(), grid.GetNumberOfCells())
-        self.assertIsNone(out.GetCellData().GetArray("Imaginary"), "the input, unchanged")
+        self.check_failed(f, out)
+        self.assertIsNone(out.GetCellData().GetArray("Imaginary"))
         self.assertLess(seconds, 5)
 
     def test_duplicate_points(self):
@@ -246,6 +261,7 @@ class TestConvexifyBadInput(unittest.TestCase):
         f, out, errors, warnings, _ = run(app.GetOutput())
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("same position", errors[0])
+        self.check_failed(f, out)
 
     def test_not_tetrahedra(self):
         ug = vtkUnstructuredGrid()
@@ -258,7 +274,7 @@ class TestConvexifyBadInput(unittest.TestCase):
         f, out, errors, warnings, _ = run(ug)
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("not tetrahedra", errors[0])
-        self.assertEqual(out.GetNumberOfCells(), 1, "the input, unchanged")
+        self.check_failed(f, out)
 
     def test_empty(self):
         f, out, errors, warnings, _ = run(vtkUnstructuredGrid())
@@ -272,7 +288,7 @@ class TestConvexifyBadInput(unittest.TestCase):
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("time limit of 0.01 s", errors[0])
         self.assertIn("boundary surface 1 of 1", errors[0])
-        self.assertEqual(out.GetNumberOfCells(), grid.GetNumberOfCells())
+        self.check_failed(f, out)
         self.assertLess(seconds, 5)
 
     def test_touching_parts_warn(self):
