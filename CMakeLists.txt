@@ -52,11 +52,15 @@ if (VTK_WRAP_PYTHON)
   find_package(Python3 ${VTK_PYTHON_VERSION} REQUIRED COMPONENTS Interpreter Development.Module)
   vtk_module_python_default_destination(gum_python_destination)
   set(GUM_PYTHONPATH "${CMAKE_BINARY_DIR}/${gum_python_destination}")
-  message(STATUS "gum: Python package directory ${GUM_PYTHONPATH}")
+  # VTK's (and ParaView's) Python modules, from VTK's CMake package (Debian:
+  # /usr/lib/python3/dist-packages); the tests run plain python3 with both on PYTHONPATH
+  set(GUM_VTK_PYTHONPATH "${VTK_PREFIX_PATH}/${VTK_PYTHONPATH}")
+  message(STATUS "gum: Python package directory ${GUM_PYTHONPATH}, VTK's ${GUM_VTK_PYTHONPATH}")
 endif ()
 
 if (BUILD_TESTING)
   find_package(GTest REQUIRED)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/gumPythonTest.cmake")
 endif ()
 
 # ---- the VTK-free core -----------------------------------------------------------------------

@@ -1,10 +1,5 @@
 # Tests of gum's pre-integrated projected tetrahedra: C++ accuracy against the reference
 # renderer (float images), Python features, bad input and image regression with baselines.
-set(gum_pt_env
-  "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages"
-  "GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-  "GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
-
 add_executable(gumTestPreIntegratedPTAccuracy Cxx/TestPreIntegratedPTAccuracy.cxx)
 target_link_libraries(gumTestPreIntegratedPTAccuracy PRIVATE
   gum::RenderingVolumeOpenGL2 gum::RenderingVolume gum::FiltersSources gum::FiltersAdaptors
@@ -20,22 +15,16 @@ foreach (part IN ITEMS sphere sphere256 meshes cycle modes)
     TIMEOUT 120)
 endforeach ()
 
-# Python tests: one ctest per test method (each a few seconds)
+# Python tests: one ctest per test method (each a few seconds); the bad-input tests provoke the
+# mapper's errors and check them through observers
 function (gum_pt_python_test script class)
+  set(expects)
+  if (script STREQUAL "PreIntegratedPTBadInput")
+    set(expects EXPECTS_VTK_ERRORS)
+  endif ()
   foreach (method IN LISTS ARGN)
-    set(name RenderingVolumeOpenGL2.${script}.${method})
-    add_test(NAME ${name}
-      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${script}.py"
-              ${class}.test_${method})
-    set_tests_properties(${name} PROPERTIES
-      LABELS "gum;Python"
-      ENVIRONMENT "${gum_pt_env}"
-      SKIP_RETURN_CODE 125
-      TIMEOUT 120)
-    if (NOT script STREQUAL "PreIntegratedPTBadInput")
-      set_tests_properties(${name} PROPERTIES
-        FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault")
-    endif ()
+    gum_add_python_test(NAME RenderingVolumeOpenGL2.${script}.${method}
+      SCRIPT Python/Test${script}.py ARGS ${class}.test_${method} TIMEOUT 120 ${expects})
   endforeach ()
 endfunction ()
 

@@ -4,15 +4,8 @@
 # must be rejected); VTK in perspective on a finer convex mesh, and VTK's opacity trap; VTK on
 # the non-convex meshes; the centred view (rays through vertices, reported).
 function (gum_reference_python_test name)
-  add_test(NAME RenderingReference.${name}
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceRenderer.py"
-      ${ARGN})
-  set_tests_properties(RenderingReference.${name} PROPERTIES
-    LABELS "gum;Python"
-    ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages;GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR};GUM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: |ERR\\||Segmentation fault"
-    SKIP_RETURN_CODE 125
-    TIMEOUT 300)
+  gum_add_python_test(NAME RenderingReference.${name} SCRIPT TestReferenceRenderer.py
+    ARGS ${ARGN})
 endfunction ()
 
 set(_vtk TestAgainstVTKRayCaster)
