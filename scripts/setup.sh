@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing (Debian 12, as root or with sudo), configures and builds gum.
+# Installs what is missing (Debian 12, as root or with sudo), configures and builds gum, saying
+# what it does: one line per phase, the build's progress, each phase's full log in
+# $build/logs/ (printed in full when the phase fails).
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 #   usage: scripts/setup.sh            (build directory: $GUM_BUILD_DIR or ./build)
 set -euo pipefail
 src="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${GUM_BUILD_DIR:-$src/build}"
+GUM_LOG_DIR="$build/logs"
+# shellcheck source=scripts/gum_phases.sh
+. "$src/scripts/gum_phases.sh"
 
 # The ParaView 5.11 stack with its bundled VTK 9.2 (see Documentation/architecture.md). Debian's
 # python3-paraview conflicts with python3-vtk9, and paraview-dev's CMake config needs the -dev
@@ -16,21 +21,33 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ "${#missing[@]}" -gt 0 ]; then
-  echo "gum setup: installing ${missing[*]}"
-  sudo_cmd=""
+install_packages() {
+  local sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
   export DEBIAN_FRONTEND=noninteractive
-  $sudo_cmd apt-get update -qq
+  $sudo_cmd apt-get update -q
   if ! dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
-    $sudo_cmd apt-get install -y -qq --no-install-recommends libvtk9-dev python3-vtk9 paraview \
-      paraview-dev >/dev/null
+    $sudo_cmd apt-get install -y -q --no-install-recommends libvtk9-dev python3-vtk9 paraview \
+      paraview-dev
   fi
-  $sudo_cmd apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+  $sudo_cmd apt-get install -y -q --no-install-recommends "${packages[@]}"
+}
+if [ "${#missing[@]}" -gt 0 ]; then
+  gum_phase "installing ${#missing[@]} Debian packages with their dependencies (about 2 minutes," \
+    "2.6 GB): ${missing[*]}"
+  gum_logged install install_packages
+else
+  gum_phase "packages: all ${#packages[@]} installed"
 fi
 
 if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DPython3_EXECUTABLE=/usr/bin/python3
+  gum_phase "configuring (CMake, build directory $build)"
+  launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  fi
+  gum_logged configure cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}"
 fi
-cmake --build "$build" -j "$(nproc)"
+gum_phase "building on $(nproc) cores (a few minutes the first time; then only what changed)"
+gum_build build cmake --build "$build" -j "$(nproc)"
