@@ -1,7 +1,3 @@
 # Uniform-grid filter tests compare numbers (critical-point counts, extrema, component counts).
-add_test(NAME FiltersImage.Python
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestImageFilters.py")
-set_tests_properties(FiltersImage.Python PROPERTIES
-  LABELS "gum;Python"
-  ENVIRONMENT "PYTHONPATH=${GUM_PYTHONPATH}:/usr/lib/python3/dist-packages;GUM_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-  TIMEOUT 300)
+# The bad-input cases provoke errors (and the executive's "returned failure") and check them.
+gum_add_python_test(NAME FiltersImage.Python SCRIPT TestImageFilters.py EXPECTS_VTK_ERRORS)
