@@ -16,10 +16,10 @@ foreach (part IN ITEMS sphere sphere256 meshes cycle modes)
 endforeach ()
 
 # Python tests: one ctest per test method (each a few seconds); the bad-input tests provoke the
-# mapper's errors and check them through observers
+# mapper's errors and check them through observers (their classes are named *BadInput)
 function (gum_pt_python_test script class)
   set(expects)
-  if (script STREQUAL "PreIntegratedPTBadInput")
+  if (class MATCHES "BadInput$")
     set(expects EXPECTS_VTK_ERRORS)
   endif ()
   foreach (method IN LISTS ARGN)
@@ -51,10 +51,4 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu)
-  # these provoke errors on purpose (and check their texts)
-  foreach (method IN ITEMS good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars
-      flat_cell empty_mesh too_large_for_the_gpu)
-    set_tests_properties(RenderingVolumeOpenGL2.TetrahedralRayCast.${method} PROPERTIES
-      FAIL_REGULAR_EXPRESSION "Segmentation fault")
-  endforeach ()
 endif ()
