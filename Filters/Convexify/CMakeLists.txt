@@ -1,3 +1,3 @@
 vtk_module_add_module(gum::FiltersConvexify
-  CLASSES gumConvexify gumEdgeCollapse)
+  CLASSES gumConvexify)
 vtk_module_link(gum::FiltersConvexify PRIVATE gumCore)

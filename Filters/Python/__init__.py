@@ -5,7 +5,9 @@
     clean = gum.gumCleanTetrahedra(); clean.SetInputConnection(src.GetOutputPort())
 
 Every class works with the VTK of ParaView 5.11 (``vtkmodules`` from python3-paraview). All gum
-modules of this package (gumFilters*, gumRendering*) are imported into its namespace.
+modules of this package (gumFilters*, gumRendering*: Tetrahedra, Sources, Convexify, EdgeCollapse,
+Volume, VolumeOpenGL2, Sorting, Reference) are imported into its namespace; the C++-only glue
+(gum::FiltersAdaptors) and the ParaView-only modules (Plugin/*PV) are not part of it.
 """
 import importlib as _importlib
 import pkgutil as _pkgutil

@@ -80,6 +80,75 @@ int gumEdgeCollapse::FillOutputPortInformation(int port, vtkInformation* info)
   return this->Superclass::FillOutputPortInformation(port, info);
 }
 
+namespace
+{
+/// The result's points; point data as the weighted average of the merged input points.
+void WritePoints(const gum::EdgeCollapseResult& result, vtkUnstructuredGrid* input,
+  vtkUnstructuredGrid* output)
+{
+  const vtkIdType np = result.NumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    points->SetPoint(p, &result.points[std::size_t(3 * p)]);
+  }
+  output->SetPoints(points);
+  vtkPointData* inPd = input->GetPointData();
+  vtkPointData* outPd = output->GetPointData();
+  outPd->InterpolateAllocate(inPd, np);
+  vtkNew<vtkIdList> ids;
+  std::vector<double> weights;
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const gum::Index begin = result.stencilOffsets[std::size_t(p)];
+    const gum::Index end = result.stencilOffsets[std::size_t(p + 1)];
+    if (end - begin == 1)
+    {
+      outPd->CopyData(inPd, result.stencilIds[std::size_t(begin)], p);
+      continue;
+    }
+    ids->SetNumberOfIds(end - begin);
+    weights.resize(std::size_t(end - begin));
+    for (gum::Index e = begin; e < end; ++e)
+    {
+      ids->SetId(e - begin, result.stencilIds[std::size_t(e)]);
+      weights[std::size_t(e - begin)] = result.stencilWeights[std::size_t(e)];
+    }
+    outPd->InterpolatePoint(inPd, p, ids, weights.data());
+  }
+}
+
+/// Per-step statistics (second output): step, real cells, cost, boundary error.
+void WriteSteps(const gum::EdgeCollapseResult& result, vtkTable* steps)
+{
+  vtkNew<vtkIdTypeArray> step, real;
+  vtkNew<vtkDoubleArray> cost, boundary;
+  step->SetName("Step");
+  real->SetName("RealCells");
+  cost->SetName("Cost");
+  boundary->SetName("BoundaryError");
+  const vtkIdType ns = vtkIdType(result.steps.size());
+  step->SetNumberOfValues(ns);
+  real->SetNumberOfValues(ns);
+  cost->SetNumberOfValues(ns);
+  boundary->SetNumberOfValues(ns);
+  for (vtkIdType k = 0; k < ns; ++k)
+  {
+    step->SetValue(k, k + 1);
+    real->SetValue(k, result.steps[std::size_t(k)].realCells);
+    cost->SetValue(k, result.steps[std::size_t(k)].cost);
+    boundary->SetValue(k, result.steps[std::size_t(k)].boundaryError);
+  }
+  steps->AddColumn(step);
+  steps->AddColumn(real);
+  steps->AddColumn(cost);
+  steps->AddColumn(boundary);
+
+}
+} // namespace
+
 int gumEdgeCollapse::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -143,39 +212,7 @@ int gumEdgeCollapse::RequestData(
     return gumRequestDataResult(checked);
   }
 
-  // points; point data as the weighted average of the merged input points
-  const vtkIdType np = result.NumberOfPoints();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    points->SetPoint(p, &result.points[std::size_t(3 * p)]);
-  }
-  output->SetPoints(points);
-  vtkPointData* inPd = input->GetPointData();
-  vtkPointData* outPd = output->GetPointData();
-  outPd->InterpolateAllocate(inPd, np);
-  vtkNew<vtkIdList> ids;
-  std::vector<double> weights;
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    const gum::Index begin = result.stencilOffsets[std::size_t(p)];
-    const gum::Index end = result.stencilOffsets[std::size_t(p + 1)];
-    if (end - begin == 1)
-    {
-      outPd->CopyData(inPd, result.stencilIds[std::size_t(begin)], p);
-      continue;
-    }
-    ids->SetNumberOfIds(end - begin);
-    weights.resize(std::size_t(end - begin));
-    for (gum::Index e = begin; e < end; ++e)
-    {
-      ids->SetId(e - begin, result.stencilIds[std::size_t(e)]);
-      weights[std::size_t(e - begin)] = result.stencilWeights[std::size_t(e)];
-    }
-    outPd->InterpolatePoint(inPd, p, ids, weights.data());
-  }
+  WritePoints(result, input, output);
   this->UpdateProgress(0.95);
 
   // cells and their flags
@@ -217,29 +254,7 @@ int gumEdgeCollapse::RequestData(
   fd->RemoveArray("gumMaximumScalarError");
   fd->AddArray(measured);
 
-  // per-step statistics
-  vtkNew<vtkIdTypeArray> step, real;
-  vtkNew<vtkDoubleArray> cost, boundary;
-  step->SetName("Step");
-  real->SetName("RealCells");
-  cost->SetName("Cost");
-  boundary->SetName("BoundaryError");
-  const vtkIdType ns = vtkIdType(result.steps.size());
-  step->SetNumberOfValues(ns);
-  real->SetNumberOfValues(ns);
-  cost->SetNumberOfValues(ns);
-  boundary->SetNumberOfValues(ns);
-  for (vtkIdType k = 0; k < ns; ++k)
-  {
-    step->SetValue(k, k + 1);
-    real->SetValue(k, result.steps[std::size_t(k)].realCells);
-    cost->SetValue(k, result.steps[std::size_t(k)].cost);
-    boundary->SetValue(k, result.steps[std::size_t(k)].boundaryError);
-  }
-  steps->AddColumn(step);
-  steps->AddColumn(real);
-  steps->AddColumn(cost);
-  steps->AddColumn(boundary);
+  WriteSteps(result, steps);
 
   this->NumberOfCollapses = result.collapses;
   this->NumberOfRealCells = result.NumberOfRealCells();

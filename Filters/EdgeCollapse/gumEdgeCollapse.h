@@ -27,13 +27,13 @@
 #ifndef gumEdgeCollapse_h
 #define gumEdgeCollapse_h
 
-#include "gumFiltersConvexifyModule.h"
+#include "gumFiltersEdgeCollapseModule.h"
 
 #include <vtkUnstructuredGridAlgorithm.h>
 
 class vtkTable;
 
-class GUMFILTERSCONVEXIFY_EXPORT gumEdgeCollapse : public vtkUnstructuredGridAlgorithm
+class GUMFILTERSEDGECOLLAPSE_EXPORT gumEdgeCollapse : public vtkUnstructuredGridAlgorithm
 {
 public:
   static gumEdgeCollapse* New();

@@ -17,7 +17,7 @@
 #ifndef gumSortedVolumeRepresentation_h
 #define gumSortedVolumeRepresentation_h
 
-#include "gumRenderingSortingParaViewModule.h" // for export macro
+#include "gumSortingPVModule.h" // for export macro
 
 #include <vtkNew.h> // for vtkNew
 #include <vtkUnstructuredGridVolumeRepresentation.h>
@@ -25,7 +25,7 @@
 class gumVisibilitySort;
 class vtkProjectedTetrahedraMapper;
 
-class GUMRENDERINGSORTINGPARAVIEW_EXPORT gumSortedVolumeRepresentation
+class GUMSORTINGPV_EXPORT gumSortedVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
 {
 public:

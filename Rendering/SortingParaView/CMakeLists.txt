@@ -1,2 +1,0 @@
-vtk_module_add_module(gum::RenderingSortingParaView
-  CLASSES gumSortedVolumeRepresentation)
