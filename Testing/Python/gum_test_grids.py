@@ -1,6 +1,7 @@
-"""Small hand-made unstructured grids, gum's generated meshes and a message catcher, shared by the
-Python bad-input tests (Testing/Python/TestBadInput.py, the pre-integrated mapper's
-TestPreIntegratedPTBadInput.py), the visibility-sort test and the filter tests."""
+"""Small hand-made unstructured grids, gum's generated meshes, a message catcher and a filter
+runner, shared by the Python bad-input tests (Testing/Python/TestBadInput.py, the pre-integrated
+mapper's TestPreIntegratedPTBadInput.py), the visibility-sort test and the filter tests
+(tetrahedra, convexify, edge collapse)."""
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
 
@@ -72,3 +73,41 @@ def generated(kind, cells):
     src.SetTargetNumberOfCells(cells)
     src.Update()
     return src.GetOutput()
+
+
+def run_filter(cls, grid, **settings):
+    """Runs a new `cls` on `grid` with Set<Name>(value) for each setting. Returns the filter, its
+    output, its error and warning texts and the seconds Update took; f.failed_requests holds the
+    executive's reports of a RequestData that returned 0 ("... returned failure for request")."""
+    import time
+
+    f = cls()
+    for name, value in settings.items():
+        getattr(f, "Set" + name)(value)
+    f.SetInputData(grid)
+    messages = observe(f)
+    f.failed_requests = observe(f.GetExecutive()).errors
+    start = time.time()
+    f.Update()
+    return f, f.GetOutput(), messages.errors, messages.warnings, time.time() - start
+
+
+def volumes(grid):
+    """The signed volume of every cell of `grid` (vtkCellSizeFilter)."""
+    from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+
+    f = vtkCellSizeFilter()
+    f.SetInputData(grid)
+    f.ComputeVertexCountOff()
+    f.ComputeLengthOff()
+    f.ComputeAreaOff()
+    f.Update()
+    a = f.GetOutput().GetCellData().GetArray("Volume")
+    return [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
+
+
+def field(ds, name):
+    """The one value of the field-data array `name` of `ds` (which must exist)."""
+    a = ds.GetFieldData().GetArray(name)
+    assert a is not None, "field data %s missing" % name
+    return a.GetValue(0)

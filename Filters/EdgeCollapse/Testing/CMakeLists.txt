@@ -1,0 +1,3 @@
+if (VTK_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()
