@@ -139,6 +139,8 @@ if info(display, "GumNumberOfCellsReturned") != n:
 # the method property reaches the sort
 display.GumSortMethod = 5
 Render(view)
-if rep.GetSortMethod() != 5 or mapper.GetVisibilitySort().GetMethod() != 5:
+# (read back from the mapper's gumVisibilitySort: gumSortedVolumeRepresentation is ParaView-only,
+# Plugin/SortingPV, so Python sees `rep` as its base class)
+if mapper.GetVisibilitySort().GetMethod() != 5:
     fail("GumSortMethod did not reach the sort")
 print("OK")
