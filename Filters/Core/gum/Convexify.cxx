@@ -394,30 +394,12 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
     " boundary surfaces, and each pair of them, succeeds on its own");
 }
 
-} // namespace
+// ---- 1. checks ---------------------------------------------------------------------------------
 
-Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult& out,
-  ProgressVisitor* progress)
+/// Every cell's points have finite coordinates.
+Status CheckCoordinates(const TetMesh& mesh)
 {
-  out = ConvexifyResult();
-  if (!(options.timeLimitSeconds > 0.0))
-  {
-    return Status::Error("the time limit must be positive");
-  }
-  Status st = mesh.Validate();
-  if (!st.HasResult())
-  {
-    return st;
-  }
-  const Index n = mesh.NumberOfCells();
-  const Index np = mesh.NumberOfPoints();
-  out.numberOfInputPoints = np;
-  out.numberOfRealCells = n;
-  if (n == 0)
-  {
-    return Status::Error("the mesh has no cells");
-  }
-  for (Index t = 0; t < n; ++t)
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
   {
     for (int k = 0; k < 4; ++k)
     {
@@ -429,14 +411,34 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       }
     }
   }
+  return Status::Ok();
+}
 
-  // ---- 1. checks -----------------------------------------------------------------------------
-  MeshPropertiesOptions propertyOptions;
-  propertyOptions.gradients = false;
-  MeshPropertiesResult properties;
+/// The first cell with the orientation sign `sign` (-1 or 0), or -1.
+Index FirstCellOfSign(const TetMesh& mesh, int sign)
+{
+  const std::vector<std::int8_t> orientation = mesh.ComputeOrientations();
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    if ((sign < 0 && orientation[std::size_t(t)] < 0) ||
+      (sign == 0 && orientation[std::size_t(t)] == 0))
+    {
+      return t;
+    }
+  }
+  return Index(-1);
+}
+
+/// The cells' properties (gum::ComputeMeshProperties, progress 0 to 0.12): no inverted,
+/// degenerate, non-manifold or folded cells; boundary edges where parts touch add a warning to
+/// `result`.
+Status CheckCells(TetMesh& mesh, const MeshPropertiesOptions& propertyOptions,
+  MeshPropertiesResult& properties, ProgressVisitor* progress, Status& result)
+{
+  const Index n = mesh.NumberOfCells();
   {
     ScaledProgress sub(progress, 0.0, 0.12);
-    st = ComputeMeshProperties(mesh, ScalarView(), propertyOptions, properties, &sub);
+    const Status st = ComputeMeshProperties(mesh, ScalarView(), propertyOptions, properties, &sub);
     if (st.code == Status::Code::Aborted)
     {
       return st;
@@ -446,30 +448,18 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       return st;
     }
   }
-  auto firstCell = [&](int sign) {
-    const std::vector<std::int8_t> orientation = mesh.ComputeOrientations();
-    for (Index t = 0; t < n; ++t)
-    {
-      if ((sign < 0 && orientation[std::size_t(t)] < 0) ||
-        (sign == 0 && orientation[std::size_t(t)] == 0))
-      {
-        return t;
-      }
-    }
-    return Index(-1);
-  };
   if (properties.numberOfInvertedCells > 0)
   {
     return Status::Error(std::to_string(properties.numberOfInvertedCells) + " of " +
       std::to_string(n) + " cells are inverted (negative volume; first: cell " +
-      std::to_string(firstCell(-1)) +
+      std::to_string(FirstCellOfSign(mesh, -1)) +
       "); flip or remove them first (gumCleanTetrahedra, InvertedCells = Flip or Remove)");
   }
   if (properties.numberOfDegenerateCells > 0)
   {
     return Status::Error(std::to_string(properties.numberOfDegenerateCells) + " of " +
       std::to_string(n) + " cells are degenerate (zero volume; first: cell " +
-      std::to_string(firstCell(0)) + "); remove them first (gumCleanTetrahedra)");
+      std::to_string(FirstCellOfSign(mesh, 0)) + "); remove them first (gumCleanTetrahedra)");
   }
   if (properties.numberOfNonManifoldFaces > 0)
   {
@@ -482,7 +472,6 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
     return Status::Error(std::to_string(properties.numberOfFoldedFaces) +
       " interior faces are folded (both cells on the same side): the mesh overlaps itself");
   }
-  Status result;
   if (properties.numberOfNonManifoldBoundaryEdges > 0)
   {
     result.AddWarning("the boundary is not a 2-manifold: " +
@@ -490,184 +479,164 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       " boundary edges are shared by more than two boundary faces (parts of the mesh touch "
       "along an edge); convexified anyway");
   }
-  out.numberOfBoundaryFaces = properties.numberOfBoundaryFaces;
-  out.numberOfBoundarySurfaces = properties.numberOfBoundarySurfaces;
-  for (Index t = 0; t < n; ++t)
-  {
-    out.realVolume += mesh.SignedVolume(t);
-  }
+  return Status::Ok();
+}
 
-  BoundaryModel model;
-  BuildBoundaryModel(mesh, model);
-  out.numberOfBoundaryPoints = Index(model.points.size());
-  // the boundary as a half-edge mesh (OpenMesh): a closed, consistently oriented surface except
-  // where parts of the mesh touch along an edge or at a point
+/// The boundary as a half-edge mesh (OpenMesh): a closed, consistently oriented surface except
+/// where parts of the mesh touch along an edge or at a point (a warning in `result`).
+Status CheckBoundarySurface(
+  const TetMesh& mesh, const BoundaryModel& model, ConvexifyResult& out, Status& result)
+{
+  std::vector<std::array<Index, 3>> oriented = model.faces;
+  for (std::size_t f = 0; f < oriented.size(); ++f)
   {
-    std::vector<std::array<Index, 3>> oriented = model.faces;
-    for (std::size_t f = 0; f < oriented.size(); ++f)
+    auto& t = oriented[f];
+    if (Orient3D(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]),
+          mesh.Point(model.opposite[f])) > 0)
     {
-      auto& t = oriented[f];
-      if (Orient3D(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]),
-            mesh.Point(model.opposite[f])) > 0)
-      {
-        std::swap(t[1], t[2]); // outward: the cell lies behind the face
-      }
-    }
-    BoundarySurfaceResult surface;
-    st = AnalyzeBoundarySurface(mesh.Points(), oriented, BoundarySurfaceOptions(), surface);
-    if (!st.HasResult())
-    {
-      return st;
-    }
-    out.numberOfNonManifoldBoundaryEdges = surface.numberOfNonManifoldEdges;
-    out.numberOfNonManifoldBoundaryVertices = surface.numberOfNonManifoldVertices;
-    if (surface.numberOfMisorientedEdges > 0 || surface.numberOfOpenEdges > 0 ||
-      surface.numberOfRejectedTriangles > 0 || surface.numberOfDegenerateTriangles > 0)
-    {
-      return Status::Error("the boundary surface is not closed and consistently oriented (" +
-        surface.Describe() + "): the mesh is not a valid tetrahedral mesh");
-    }
-    if (surface.numberOfNonManifoldVertices > 0 && surface.numberOfNonManifoldEdges == 0)
-    {
-      const Index k = surface.numberOfNonManifoldVertices;
-      result.AddWarning("the boundary is not a 2-manifold: parts of the mesh touch at " +
-        std::to_string(k) + (k == 1 ? " point" : " points") + "; convexified anyway");
+      std::swap(t[1], t[2]); // outward: the cell lies behind the face
     }
   }
-  // two boundary points at one position: a crack (unmerged duplicate points)
-  {
-    std::vector<Index> order = model.points;
-    auto less = [&](Index a, Index b) {
-      const glm::dvec3 p = mesh.Point(a), q = mesh.Point(b);
-      return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
-    };
-    std::sort(order.begin(), order.end(), less);
-    Index duplicates = 0, firstA = -1, firstB = -1;
-    for (std::size_t k = 1; k < order.size(); ++k)
-    {
-      if (!less(order[k - 1], order[k]))
-      {
-        if (duplicates++ == 0)
-        {
-          firstA = std::min(order[k - 1], order[k]);
-          firstB = std::max(order[k - 1], order[k]);
-        }
-      }
-    }
-    if (duplicates > 0)
-    {
-      return Status::Error(std::to_string(duplicates) +
-        " boundary points lie at the same position as another boundary point (first: points " +
-        std::to_string(firstA) + " and " + std::to_string(firstB) +
-        "): the mesh has cracks or duplicate points; merge them first (gumCleanTetrahedra)");
-    }
-  }
-  if (!Report(progress, 0.14))
-  {
-    return Status::Aborted();
-  }
-
-  // ---- 2. convex hull --------------------------------------------------------------------------
-  ConvexHullResult hull;
-  st = ComputeConvexHull(mesh.Points(), model.points, hull);
+  BoundarySurfaceResult surface;
+  const Status st =
+    AnalyzeBoundarySurface(mesh.Points(), oriented, BoundarySurfaceOptions(), surface);
   if (!st.HasResult())
   {
     return st;
   }
-  out.numberOfHullVertices = Index(hull.vertices.size());
-  out.numberOfHullTriangles = Index(hull.triangles.size());
-  out.hullVolume = hull.volume;
-  if (properties.isConvex)
+  out.numberOfNonManifoldBoundaryEdges = surface.numberOfNonManifoldEdges;
+  out.numberOfNonManifoldBoundaryVertices = surface.numberOfNonManifoldVertices;
+  if (surface.numberOfMisorientedEdges > 0 || surface.numberOfOpenEdges > 0 ||
+    surface.numberOfRejectedTriangles > 0 || surface.numberOfDegenerateTriangles > 0)
   {
-    out.alreadyConvex = true;
-    out.imaginaryVolume = 0.0;
-    out.validated = options.validate;
-    Report(progress, 1.0);
-    return result;
+    return Status::Error("the boundary surface is not closed and consistently oriented (" +
+      surface.Describe() + "): the mesh is not a valid tetrahedral mesh");
   }
-  if (!Report(progress, 0.2))
+  if (surface.numberOfNonManifoldVertices > 0 && surface.numberOfNonManifoldEdges == 0)
   {
-    return Status::Aborted();
+    const Index k = surface.numberOfNonManifoldVertices;
+    result.AddWarning("the boundary is not a 2-manifold: parts of the mesh touch at " +
+      std::to_string(k) + (k == 1 ? " point" : " points") + "; convexified anyway");
   }
+  return Status::Ok();
+}
 
-  // ---- 3. TetGen -------------------------------------------------------------------------------
-  TetGenPlc plc;
-  std::vector<Index> localToGlobal;
-  MakePlc(mesh, model, {}, plc, localToGlobal);
-  const int nLocal = plc.NumberOfPoints();
-  TetGenOutput tg;
-  const int code = RunBounded(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
-  if (code == TetGenAborted)
-  {
-    return Status::Aborted();
-  }
-  if (code != TetGenOk)
-  {
-    Status failure = DescribeFailure(mesh, model, options, code, progress, out.tetgenSeconds);
-    const double seconds = out.tetgenSeconds;
-    out = ConvexifyResult();
-    out.numberOfInputPoints = np;
-    out.numberOfRealCells = n;
-    out.tetgenSeconds = seconds;
-    return failure;
-  }
-  auto fail = [&](const std::string& message) {
-    const double seconds = out.tetgenSeconds;
-    out = ConvexifyResult();
-    out.numberOfInputPoints = np;
-    out.numberOfRealCells = n;
-    out.tetgenSeconds = seconds;
-    return Status::Error(message);
+/// No two boundary points at one position (a crack: unmerged duplicate points).
+Status CheckCoincidentBoundaryPoints(const TetMesh& mesh, const BoundaryModel& model)
+{
+  std::vector<Index> order = model.points;
+  auto less = [&](Index a, Index b) {
+    const glm::dvec3 p = mesh.Point(a), q = mesh.Point(b);
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
   };
-  const Index ntg = Index(tg.tets.size() / 4);
-  const Index ntgPoints = Index(tg.points.size() / 3);
-  out.numberOfTetGenCells = ntg;
-  for (int k = 0; k < 3 * nLocal; ++k)
+  std::sort(order.begin(), order.end(), less);
+  Index duplicates = 0, firstA = -1, firstB = -1;
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    if (!less(order[k - 1], order[k]))
+    {
+      if (duplicates++ == 0)
+      {
+        firstA = std::min(order[k - 1], order[k]);
+        firstB = std::max(order[k - 1], order[k]);
+      }
+    }
+  }
+  if (duplicates > 0)
+  {
+    return Status::Error(std::to_string(duplicates) +
+      " boundary points lie at the same position as another boundary point (first: points " +
+      std::to_string(firstA) + " and " + std::to_string(firstB) +
+      "): the mesh has cracks or duplicate points; merge them first (gumCleanTetrahedra)");
+  }
+  return Status::Ok();
+}
+
+/// Step 1: the checks (coordinates, cells, boundary surface, coincident boundary points) and
+/// the boundary model; fills the input's counts and volume into `out`, warnings into `result`.
+Status CheckMesh(TetMesh& mesh, const MeshPropertiesOptions& propertyOptions,
+  ProgressVisitor* progress, MeshPropertiesResult& properties, BoundaryModel& model,
+  ConvexifyResult& out, Status& result)
+{
+  Status st = CheckCoordinates(mesh);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  st = CheckCells(mesh, propertyOptions, properties, progress, result);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  out.numberOfBoundaryFaces = properties.numberOfBoundaryFaces;
+  out.numberOfBoundarySurfaces = properties.numberOfBoundarySurfaces;
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    out.realVolume += mesh.SignedVolume(t);
+  }
+  BuildBoundaryModel(mesh, model);
+  out.numberOfBoundaryPoints = Index(model.points.size());
+  st = CheckBoundarySurface(mesh, model, out, result);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  return CheckCoincidentBoundaryPoints(mesh, model);
+}
+
+// ---- 3. TetGen's result ------------------------------------------------------------------------
+
+/// TetGen kept the input points and returned ids in range; orients every TetGen cell positively
+/// (exactly) in `tg` (which `tgMesh` views).
+Status CheckTetGenOutput(const TetGenPlc& plc, const std::vector<Index>& localToGlobal,
+  TetGenOutput& tg, const TetMesh& tgMesh)
+{
+  const Index ntg = tgMesh.NumberOfCells();
+  const Index ntgPoints = tgMesh.NumberOfPoints();
+  for (int k = 0; k < 3 * plc.NumberOfPoints(); ++k)
   {
     if (tg.points[std::size_t(k)] != plc.points[std::size_t(k)])
     {
-      return fail("TetGen moved input point " + std::to_string(localToGlobal[std::size_t(k / 3)]) +
-        " (internal error)");
+      return Status::Error("TetGen moved input point " +
+        std::to_string(localToGlobal[std::size_t(k / 3)]) + " (internal error)");
     }
   }
   for (std::int64_t v : tg.tets)
   {
     if (v < 0 || v >= ntgPoints)
     {
-      return fail("TetGen returned a point id out of range (internal error)");
+      return Status::Error("TetGen returned a point id out of range (internal error)");
     }
   }
-  // orient every TetGen cell positively (exactly)
-  TetMesh tgMesh(PointView(tg.points.data(), ntgPoints), TetView(tg.tets.data(), ntg));
   for (Index t = 0; t < ntg; ++t)
   {
     const int o = Orient3D(tgMesh.CellPoint(t, 0), tgMesh.CellPoint(t, 1), tgMesh.CellPoint(t, 2),
       tgMesh.CellPoint(t, 3));
     if (o == 0)
     {
-      return fail("TetGen produced a flat cell (internal error)");
+      return Status::Error("TetGen produced a flat cell (internal error)");
     }
     if (o < 0)
     {
       std::swap(tg.tets[std::size_t(4 * t + 2)], tg.tets[std::size_t(4 * t + 3)]);
     }
   }
-  if (!Report(progress, 0.72))
-  {
-    return Status::Aborted();
-  }
+  return Status::Ok();
+}
 
-  // ---- 4. classification -----------------------------------------------------------------------
-  st = tgMesh.BuildAdjacency();
-  if (!st.HasResult() || tgMesh.NumberOfNonManifoldFaces() > 0)
-  {
-    return fail("TetGen's tetrahedralization is not conforming (internal error)");
-  }
-  tgMesh.BuildVertexCells();
-  // constraint[4 t + i]: the boundary face on face i of TetGen cell t, or -1
-  std::vector<Index> constraint(std::size_t(4 * ntg), -1);
-  // per TetGen cell: 0 unknown, 1 inside the real mesh, 2 outside (imaginary)
-  std::vector<std::int8_t> label(std::size_t(ntg), 0);
+// ---- 4. classification -----------------------------------------------------------------------
+
+/// Labels the TetGen cells on the boundary faces: `label` 1 inside the real mesh (on the real
+/// cell's side of the face, exact orientation), 2 outside, 0 not on a boundary face;
+/// `constraint[4 t + i]` the boundary face on face i of TetGen cell t, or -1. Every boundary
+/// face must separate exactly one inside cell from at most one outside cell.
+Status VoteAtBoundaryFaces(const TetMesh& mesh, const BoundaryModel& model, const TetGenPlc& plc,
+  const TetGenOutput& tg, const TetMesh& tgMesh, std::vector<Index>& constraint,
+  std::vector<std::int8_t>& label)
+{
+  const Index ntg = tgMesh.NumberOfCells();
+  constraint.assign(std::size_t(4 * ntg), -1);
+  label.assign(std::size_t(ntg), 0);
   const Index nb = Index(model.faces.size());
   std::vector<std::int8_t> insideMatches(std::size_t(nb), 0), outsideMatches(std::size_t(nb), 0);
   for (Index f = 0; f < nb; ++f)
@@ -708,7 +677,8 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       const std::int8_t vote = side == realSide ? 1 : 2;
       if (label[std::size_t(t)] != 0 && label[std::size_t(t)] != vote)
       {
-        return fail("a TetGen cell lies both inside and outside the mesh (boundary face " +
+        return Status::Error("a TetGen cell lies both inside and outside the mesh (boundary "
+                             "face " +
           std::to_string(f) + "): the boundary intersects itself");
       }
       label[std::size_t(t)] = vote;
@@ -720,12 +690,20 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
     if (insideMatches[std::size_t(f)] != 1 || outsideMatches[std::size_t(f)] > 1)
     {
       const FaceRef& ref = mesh.BoundaryFaces()[std::size_t(f)];
-      return fail("TetGen did not keep boundary face " + std::to_string(ref.face) + " of cell " +
-        std::to_string(ref.cell) + " as one face between the mesh and a gap (the boundary "
-        "probably intersects itself there)");
+      return Status::Error("TetGen did not keep boundary face " + std::to_string(ref.face) +
+        " of cell " + std::to_string(ref.cell) + " as one face between the mesh and a gap (the "
+        "boundary probably intersects itself there)");
     }
   }
-  // spread the labels across faces that are not boundary faces; count the gap regions
+  return Status::Ok();
+}
+
+/// Spreads the labels across faces that are not boundary faces (each region between boundary
+/// faces must get one label) and counts the gap regions (label 2) in `gapRegions`.
+Status SpreadLabels(const TetMesh& tgMesh, const std::vector<Index>& constraint,
+  std::vector<std::int8_t>& label, Index& gapRegions)
+{
+  const Index ntg = tgMesh.NumberOfCells();
   std::vector<Index> region(std::size_t(ntg), -1);
   std::vector<Index> stack;
   Index regions = 0;
@@ -749,8 +727,8 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       {
         if (regionLabel != 0 && regionLabel != label[std::size_t(t)])
         {
-          return fail("a region between boundary faces is both inside and outside the mesh: the "
-                      "boundary intersects itself or is not closed");
+          return Status::Error("a region between boundary faces is both inside and outside the "
+                               "mesh: the boundary intersects itself or is not closed");
         }
         regionLabel = label[std::size_t(t)];
       }
@@ -766,40 +744,81 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
     }
     if (regionLabel == 0)
     {
-      return fail("a region of TetGen cells touches no boundary face (internal error)");
+      return Status::Error("a region of TetGen cells touches no boundary face (internal error)");
     }
     for (Index t : members)
     {
       label[std::size_t(t)] = regionLabel;
     }
-    out.numberOfGapRegions += regionLabel == 2;
+    gapRegions += regionLabel == 2;
     ++regions;
   }
-  if (!Report(progress, 0.8))
-  {
-    return Status::Aborted();
-  }
-  // the cells inside must fill exactly the real mesh
+  return Status::Ok();
+}
+
+/// The TetGen cells inside must fill exactly the real mesh (within `volumeTolerance`).
+Status CheckInsideVolume(const TetMesh& tgMesh, const std::vector<std::int8_t>& label,
+  double realVolume, double volumeTolerance)
+{
   double insideVolume = 0.0;
-  for (Index t = 0; t < ntg; ++t)
+  for (Index t = 0; t < tgMesh.NumberOfCells(); ++t)
   {
     if (label[std::size_t(t)] == 1)
     {
       insideVolume += tgMesh.SignedVolume(t);
     }
   }
-  const double volumeTolerance = 1e-9 * out.hullVolume;
-  if (std::abs(insideVolume - out.realVolume) > volumeTolerance)
+  if (std::abs(insideVolume - realVolume) > volumeTolerance)
   {
     std::ostringstream s;
     s << "the TetGen cells inside the mesh have volume " << insideVolume
-      << " but the mesh has volume " << out.realVolume
+      << " but the mesh has volume " << realVolume
       << ": the boundary is not closed or intersects itself";
-    return fail(s.str());
+    return Status::Error(s.str());
   }
+  return Status::Ok();
+}
 
-  // ---- imaginary cells and new points --------------------------------------------------------
-  std::vector<Index> newId(std::size_t(ntgPoints - nLocal), -1);
+/// Step 4: labels every TetGen cell inside (1) or outside (2) the real mesh (`tgMesh` gets its
+/// adjacency), counts the gap regions in `out` and checks the inside volume; Aborted when the
+/// visitor stops it (at 0.8).
+Status ClassifyTetGenCells(const TetMesh& mesh, const BoundaryModel& model,
+  const TetGenPlc& plc, const TetGenOutput& tg, double volumeTolerance, ProgressVisitor* progress,
+  TetMesh& tgMesh, std::vector<std::int8_t>& label, ConvexifyResult& out)
+{
+  Status st = tgMesh.BuildAdjacency();
+  if (!st.HasResult() || tgMesh.NumberOfNonManifoldFaces() > 0)
+  {
+    return Status::Error("TetGen's tetrahedralization is not conforming (internal error)");
+  }
+  tgMesh.BuildVertexCells();
+  std::vector<Index> constraint;
+  st = VoteAtBoundaryFaces(mesh, model, plc, tg, tgMesh, constraint, label);
+  if (st.HasResult())
+  {
+    st = SpreadLabels(tgMesh, constraint, label, out.numberOfGapRegions);
+  }
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  if (!Report(progress, 0.8))
+  {
+    return Status::Aborted();
+  }
+  return CheckInsideVolume(tgMesh, label, out.realVolume, volumeTolerance);
+}
+
+// ---- imaginary cells and new points ------------------------------------------------------------
+
+/// The outside TetGen cells become the imaginary cells (input point ids, new points after the
+/// np input points, in order of first use); adds their volume.
+void CollectImaginaryCells(const TetGenOutput& tg, const TetMesh& tgMesh,
+  const std::vector<std::int8_t>& label, const std::vector<Index>& localToGlobal, Index nLocal,
+  Index np, ConvexifyResult& out)
+{
+  const Index ntg = tgMesh.NumberOfCells();
+  std::vector<Index> newId(std::size_t(tgMesh.NumberOfPoints() - nLocal), -1);
   for (Index t = 0; t < ntg; ++t)
   {
     if (label[std::size_t(t)] != 2)
@@ -829,7 +848,11 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
     out.imaginaryTets.insert(out.imaginaryTets.end(), ids.begin(), ids.end());
     out.imaginaryVolume += tgMesh.SignedVolume(t);
   }
+}
 
+/// No more Steiner points than ConvexifyOptions::maxSteinerPoints allows.
+Status CheckSteinerPoints(const ConvexifyOptions& options, const ConvexifyResult& out)
+{
   const Index nNew = out.NumberOfNewPoints();
   if (options.maxSteinerPoints >= 0 && nNew > options.maxSteinerPoints)
   {
@@ -838,119 +861,324 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
       << options.maxSteinerPoints << "); the first is at (" << out.newPoints[0] << ", "
       << out.newPoints[1] << ", " << out.newPoints[2]
       << "), in a gap that cannot be tetrahedralized without one (e.g. a Schoenhardt polyhedron)";
-    return fail(s.str());
+    return Status::Error(s.str());
   }
+  return Status::Ok();
+}
 
-  // stencils of the new points: inverse squared distance over edge neighbours
-  if (nNew > 0)
+using Weights = std::vector<std::pair<Index, double>>;
+
+/// Per new point: the points joined to it by an edge of an imaginary cell (with repeats).
+std::vector<std::vector<Index>> NewPointNeighbours(const ConvexifyResult& out, Index np)
+{
+  std::vector<std::vector<Index>> neighbours(static_cast<std::size_t>(out.NumberOfNewPoints()));
+  const Index ni = out.NumberOfImaginaryCells();
+  for (Index t = 0; t < ni; ++t)
   {
-    std::vector<std::vector<Index>> neighbours(static_cast<std::size_t>(nNew));
-    const Index ni = out.NumberOfImaginaryCells();
-    for (Index t = 0; t < ni; ++t)
+    for (int k = 0; k < 4; ++k)
     {
-      for (int k = 0; k < 4; ++k)
+      const Index v = out.imaginaryTets[std::size_t(4 * t + k)];
+      if (v < np)
       {
-        const Index v = out.imaginaryTets[std::size_t(4 * t + k)];
-        if (v < np)
+        continue;
+      }
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j != k)
         {
-          continue;
-        }
-        for (int j = 0; j < 4; ++j)
-        {
-          if (j != k)
-          {
-            neighbours[std::size_t(v - np)].push_back(out.imaginaryTets[std::size_t(4 * t + j)]);
-          }
+          neighbours[std::size_t(v - np)].push_back(out.imaginaryTets[std::size_t(4 * t + j)]);
         }
       }
     }
-    auto position = [&](Index id) {
-      return id < np ? mesh.Point(id)
-                     : glm::dvec3(out.newPoints[std::size_t(3 * (id - np))],
-                         out.newPoints[std::size_t(3 * (id - np) + 1)],
-                         out.newPoints[std::size_t(3 * (id - np) + 2)]);
-    };
-    std::vector<std::vector<std::pair<Index, double>>> stencil(static_cast<std::size_t>(nNew));
-    bool progressMade = true;
-    Index resolved = 0;
-    while (resolved < nNew && progressMade)
+  }
+  return neighbours;
+}
+
+/// The inverse-squared-distance weights of new point np + k over its neighbours `list`
+/// (sorted, distinct): over its original neighbours when it has any, else over its resolved new
+/// neighbours, their weights composed. Empty when no neighbour is usable yet.
+template <class Position>
+Weights InverseDistanceWeights(Index k, Index np, const std::vector<Index>& list,
+  const std::vector<Weights>& stencil, const Position& position)
+{
+  bool anyOriginal = false;
+  for (Index v : list)
+  {
+    anyOriginal = anyOriginal || v < np;
+  }
+  Weights combined;
+  double total = 0.0;
+  const glm::dvec3 p = position(np + k);
+  for (Index v : list)
+  {
+    if (anyOriginal ? v >= np : (v >= np && stencil[std::size_t(v - np)].empty()))
     {
-      progressMade = false;
-      for (Index k = 0; k < nNew; ++k)
+      continue;
+    }
+    const glm::dvec3 d = position(v) - p;
+    const double w = 1.0 / std::max(d.x * d.x + d.y * d.y + d.z * d.z, 1e-300);
+    total += w;
+    if (v < np)
+    {
+      combined.emplace_back(v, w);
+    }
+    else
+    {
+      for (const auto& entry : stencil[std::size_t(v - np)])
       {
-        auto& list = neighbours[std::size_t(k)];
-        if (!stencil[std::size_t(k)].empty())
-        {
-          continue;
-        }
-        std::sort(list.begin(), list.end());
-        list.erase(std::unique(list.begin(), list.end()), list.end());
-        // original neighbours first; otherwise neighbours already resolved
-        bool anyOriginal = false;
-        for (Index v : list)
-        {
-          anyOriginal = anyOriginal || v < np;
-        }
-        std::vector<std::pair<Index, double>> combined;
-        double total = 0.0;
-        const glm::dvec3 p = position(np + k);
-        for (Index v : list)
-        {
-          if (anyOriginal ? v >= np : (v >= np && stencil[std::size_t(v - np)].empty()))
-          {
-            continue;
-          }
-          const glm::dvec3 d = position(v) - p;
-          const double w = 1.0 / std::max(d.x * d.x + d.y * d.y + d.z * d.z, 1e-300);
-          total += w;
-          if (v < np)
-          {
-            combined.emplace_back(v, w);
-          }
-          else
-          {
-            for (const auto& entry : stencil[std::size_t(v - np)])
-            {
-              combined.emplace_back(entry.first, w * entry.second);
-            }
-          }
-        }
-        if (combined.empty())
-        {
-          continue;
-        }
-        std::sort(combined.begin(), combined.end());
-        std::vector<std::pair<Index, double>> merged;
-        for (const auto& entry : combined)
-        {
-          if (!merged.empty() && merged.back().first == entry.first)
-          {
-            merged.back().second += entry.second / total;
-          }
-          else
-          {
-            merged.emplace_back(entry.first, entry.second / total);
-          }
-        }
-        stencil[std::size_t(k)] = merged;
-        ++resolved;
-        progressMade = true;
+        combined.emplace_back(entry.first, w * entry.second);
       }
     }
-    if (resolved < nNew)
+  }
+  std::sort(combined.begin(), combined.end());
+  Weights merged;
+  for (const auto& entry : combined)
+  {
+    if (!merged.empty() && merged.back().first == entry.first)
     {
-      return fail("a group of new points is not connected to any original point (internal error)");
+      merged.back().second += entry.second / total;
     }
-    out.newPointOffsets.assign(1, 0);
+    else
+    {
+      merged.emplace_back(entry.first, entry.second / total);
+    }
+  }
+  return merged;
+}
+
+/// The stencils of the new points (inverse squared distance over edge neighbours; new points
+/// whose neighbours are all new take their neighbours' weights, composed), into `out`.
+Status BuildNewPointStencils(const TetMesh& mesh, ConvexifyResult& out)
+{
+  const Index np = mesh.NumberOfPoints();
+  const Index nNew = out.NumberOfNewPoints();
+  std::vector<std::vector<Index>> neighbours = NewPointNeighbours(out, np);
+  auto position = [&](Index id) {
+    return id < np ? mesh.Point(id)
+                   : glm::dvec3(out.newPoints[std::size_t(3 * (id - np))],
+                       out.newPoints[std::size_t(3 * (id - np) + 1)],
+                       out.newPoints[std::size_t(3 * (id - np) + 2)]);
+  };
+  std::vector<Weights> stencil(static_cast<std::size_t>(nNew));
+  bool progressMade = true;
+  Index resolved = 0;
+  while (resolved < nNew && progressMade)
+  {
+    progressMade = false;
     for (Index k = 0; k < nNew; ++k)
     {
-      for (const auto& entry : stencil[std::size_t(k)])
+      auto& list = neighbours[std::size_t(k)];
+      if (!stencil[std::size_t(k)].empty())
       {
-        out.newPointIds.push_back(entry.first);
-        out.newPointWeights.push_back(entry.second);
+        continue;
       }
-      out.newPointOffsets.push_back(Index(out.newPointIds.size()));
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      Weights merged = InverseDistanceWeights(k, np, list, stencil, position);
+      if (merged.empty())
+      {
+        continue;
+      }
+      stencil[std::size_t(k)] = merged;
+      ++resolved;
+      progressMade = true;
     }
+  }
+  if (resolved < nNew)
+  {
+    return Status::Error(
+      "a group of new points is not connected to any original point (internal error)");
+  }
+  out.newPointOffsets.assign(1, 0);
+  for (Index k = 0; k < nNew; ++k)
+  {
+    for (const auto& entry : stencil[std::size_t(k)])
+    {
+      out.newPointIds.push_back(entry.first);
+      out.newPointWeights.push_back(entry.second);
+    }
+    out.newPointOffsets.push_back(Index(out.newPointIds.size()));
+  }
+  return Status::Ok();
+}
+
+// ---- 5. validation ---------------------------------------------------------------------------
+
+/// The new points lie inside the hull; the mesh with the imaginary cells is convex (progress
+/// 0.85 to 0.99) and fills the hull's volume. Aborted when the visitor stops it.
+Status ValidateConvexified(const TetMesh& mesh, const ConvexHullResult& hull,
+  const MeshPropertiesOptions& propertyOptions, double volumeTolerance, ProgressVisitor* progress,
+  const ConvexifyResult& out)
+{
+  for (Index k = 0; k < out.NumberOfNewPoints(); ++k)
+  {
+    const glm::dvec3 p(out.newPoints[std::size_t(3 * k)], out.newPoints[std::size_t(3 * k + 1)],
+      out.newPoints[std::size_t(3 * k + 2)]);
+    if (ClassifyAgainstHull(mesh.Points(), hull, p) > 0)
+    {
+      return Status::Error("TetGen added a point outside the convex hull (internal error)");
+    }
+  }
+  ConvexifiedMesh combined;
+  AssembleConvexified(mesh, ScalarView(), out, combined);
+  TetMesh check = combined.View();
+  MeshPropertiesResult checked;
+  ScaledProgress sub(progress, 0.85, 0.99);
+  const Status st = ComputeMeshProperties(check, ScalarView(), propertyOptions, checked, &sub);
+  if (st.code == Status::Code::Aborted)
+  {
+    return Status::Aborted();
+  }
+  if (!st.HasResult())
+  {
+    return Status::Error("validation failed: " + st.message);
+  }
+  if (!checked.isConvex)
+  {
+    std::ostringstream s;
+    s << "validation failed: the convexified mesh is not convex (" << checked.numberOfComponents
+      << " components, " << checked.numberOfBoundarySurfaces << " boundary surfaces, "
+      << checked.NumberOfNonConvexEdges() << " non-convex edges, "
+      << checked.numberOfNonManifoldFaces << " non-manifold faces, "
+      << checked.numberOfFoldedFaces << " folded faces, " << checked.numberOfInvertedCells
+      << " inverted and " << checked.numberOfDegenerateCells << " degenerate cells)";
+    return Status::Error(s.str());
+  }
+  const double total = out.realVolume + out.imaginaryVolume;
+  if (std::abs(total - out.hullVolume) > volumeTolerance)
+  {
+    std::ostringstream s;
+    s << "validation failed: the convexified mesh has volume " << total
+      << " but the convex hull has volume " << out.hullVolume;
+    return Status::Error(s.str());
+  }
+  return Status::Ok();
+}
+
+} // namespace
+
+Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult& out,
+  ProgressVisitor* progress)
+{
+  out = ConvexifyResult();
+  if (!(options.timeLimitSeconds > 0.0))
+  {
+    return Status::Error("the time limit must be positive");
+  }
+  Status st = mesh.Validate();
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  out.numberOfInputPoints = np;
+  out.numberOfRealCells = n;
+  if (n == 0)
+  {
+    return Status::Error("the mesh has no cells");
+  }
+
+  // ---- 1. checks -----------------------------------------------------------------------------
+  MeshPropertiesOptions propertyOptions;
+  propertyOptions.gradients = false;
+  MeshPropertiesResult properties;
+  BoundaryModel model;
+  Status result;
+  st = CheckMesh(mesh, propertyOptions, progress, properties, model, out, result);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  if (!Report(progress, 0.14))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 2. convex hull --------------------------------------------------------------------------
+  ConvexHullResult hull;
+  st = ComputeConvexHull(mesh.Points(), model.points, hull);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  out.numberOfHullVertices = Index(hull.vertices.size());
+  out.numberOfHullTriangles = Index(hull.triangles.size());
+  out.hullVolume = hull.volume;
+  if (properties.isConvex)
+  {
+    out.alreadyConvex = true;
+    out.imaginaryVolume = 0.0;
+    out.validated = options.validate;
+    Report(progress, 1.0);
+    return result;
+  }
+  if (!Report(progress, 0.2))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 3. TetGen -------------------------------------------------------------------------------
+  TetGenPlc plc;
+  std::vector<Index> localToGlobal;
+  MakePlc(mesh, model, {}, plc, localToGlobal);
+  const int nLocal = plc.NumberOfPoints();
+  TetGenOutput tg;
+  const int code = RunBounded(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
+  if (code == TetGenAborted)
+  {
+    return Status::Aborted();
+  }
+  // (on an error `out` keeps only the input's size and the time TetGen took)
+  auto fail = [&](const Status& failure) {
+    const double seconds = out.tetgenSeconds;
+    out = ConvexifyResult();
+    out.numberOfInputPoints = np;
+    out.numberOfRealCells = n;
+    out.tetgenSeconds = seconds;
+    return failure;
+  };
+  if (code != TetGenOk)
+  {
+    return fail(DescribeFailure(mesh, model, options, code, progress, out.tetgenSeconds));
+  }
+  const Index ntg = Index(tg.tets.size() / 4);
+  const Index ntgPoints = Index(tg.points.size() / 3);
+  out.numberOfTetGenCells = ntg;
+  TetMesh tgMesh(PointView(tg.points.data(), ntgPoints), TetView(tg.tets.data(), ntg));
+  st = CheckTetGenOutput(plc, localToGlobal, tg, tgMesh);
+  if (!st.HasResult())
+  {
+    return fail(st);
+  }
+  if (!Report(progress, 0.72))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- 4. classification -----------------------------------------------------------------------
+  std::vector<std::int8_t> label; // per TetGen cell: 0 unknown, 1 inside, 2 outside (imaginary)
+  const double volumeTolerance = 1e-9 * out.hullVolume;
+  st = ClassifyTetGenCells(mesh, model, plc, tg, volumeTolerance, progress, tgMesh, label, out);
+  if (st.code == Status::Code::Aborted)
+  {
+    return st;
+  }
+  if (!st.HasResult())
+  {
+    return fail(st);
+  }
+
+  // ---- imaginary cells and new points --------------------------------------------------------
+  CollectImaginaryCells(tg, tgMesh, label, localToGlobal, nLocal, np, out);
+  st = CheckSteinerPoints(options, out);
+  if (st.HasResult() && out.NumberOfNewPoints() > 0)
+  {
+    st = BuildNewPointStencils(mesh, out);
+  }
+  if (!st.HasResult())
+  {
+    return fail(st);
   }
   if (!Report(progress, 0.85))
   {
@@ -960,47 +1188,14 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
   // ---- 5. validation ---------------------------------------------------------------------------
   if (options.validate)
   {
-    for (Index k = 0; k < nNew; ++k)
-    {
-      const glm::dvec3 p(out.newPoints[std::size_t(3 * k)], out.newPoints[std::size_t(3 * k + 1)],
-        out.newPoints[std::size_t(3 * k + 2)]);
-      if (ClassifyAgainstHull(mesh.Points(), hull, p) > 0)
-      {
-        return fail("TetGen added a point outside the convex hull (internal error)");
-      }
-    }
-    ConvexifiedMesh combined;
-    AssembleConvexified(mesh, ScalarView(), out, combined);
-    TetMesh check = combined.View();
-    MeshPropertiesResult checked;
-    ScaledProgress sub(progress, 0.85, 0.99);
-    st = ComputeMeshProperties(check, ScalarView(), propertyOptions, checked, &sub);
+    st = ValidateConvexified(mesh, hull, propertyOptions, volumeTolerance, progress, out);
     if (st.code == Status::Code::Aborted)
     {
-      return Status::Aborted();
+      return st;
     }
     if (!st.HasResult())
     {
-      return fail("validation failed: " + st.message);
-    }
-    if (!checked.isConvex)
-    {
-      std::ostringstream s;
-      s << "validation failed: the convexified mesh is not convex (" << checked.numberOfComponents
-        << " components, " << checked.numberOfBoundarySurfaces << " boundary surfaces, "
-        << checked.NumberOfNonConvexEdges() << " non-convex edges, "
-        << checked.numberOfNonManifoldFaces << " non-manifold faces, "
-        << checked.numberOfFoldedFaces << " folded faces, " << checked.numberOfInvertedCells
-        << " inverted and " << checked.numberOfDegenerateCells << " degenerate cells)";
-      return fail(s.str());
-    }
-    const double total = out.realVolume + out.imaginaryVolume;
-    if (std::abs(total - out.hullVolume) > volumeTolerance)
-    {
-      std::ostringstream s;
-      s << "validation failed: the convexified mesh has volume " << total
-        << " but the convex hull has volume " << out.hullVolume;
-      return fail(s.str());
+      return fail(st);
     }
     out.validated = true;
   }
