@@ -470,13 +470,13 @@ private:
 };
 
 /// One way to collapse an edge: which vertex is kept, where it goes, and whether the hull vertex
-/// stays behind with new imaginary cells (F6).
+/// stays behind with new imaginary cells (hull preservation).
 struct Candidate
 {
   Index kept;
-  Index removed; ///< the vertex that disappears (F6: the hull vertex, which stays in place)
+  Index removed; ///< the vertex that disappears (hull preservation: the hull vertex, which stays)
   glm::dvec3 position;
-  bool coneHull;  ///< F6: `removed` is a hull vertex that keeps its hull faces
+  bool coneHull;  ///< hull preservation: `removed` is a hull vertex that keeps its hull faces
   bool hullSlide; ///< both on the hull: `removed` slides onto `kept` within the hull's planes
   double weight;  ///< share of `removed` in the new vertex's scalar and stencil, in [0, 1]
   double cost;
@@ -496,6 +496,31 @@ public:
     bool keepImaginary, ProgressVisitor* progress);
 
 private:
+  // ---- the steps of Run -------------------------------------------------------------------------
+  Status CheckOptions() const;
+  /// Valid ids, no cells or scalars missing, options in range, finite coordinates, convex.
+  Status CheckInput(TetMesh& mesh, const ScalarView& scalars) const;
+  /// Points, cells, incidence lists, flags, the bounding-box diagonal and the scalar range.
+  Status LoadMesh(const TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars);
+  /// Marks the hull vertices, adds the real boundary faces' planes to their vertices' quadrics
+  /// and lists those faces (outward) in `realBoundary`.
+  void BuildBoundaryQuadrics(const TetMesh& mesh, std::vector<std::array<Index, 3>>& realBoundary);
+  /// The real boundary as a half-edge mesh (gum::AnalyzeBoundarySurface): feature lines and
+  /// non-manifold places for the boundary-side tests.
+  Status LoadFeatures(const TetMesh& mesh, const std::vector<std::array<Index, 3>>& realBoundary);
+  /// Adds each real cell's linear scalar function, as a hyperplane, to its vertices' quadrics.
+  void BuildFieldQuadrics(const TetMesh& mesh);
+  /// One-point stencils; with a scalar error bound, the original points and their cells.
+  void InitStencilsAndTracking(Index n, Index np);
+  /// Greedy: up to four passes of filling the queue with every edge and popping it; false when
+  /// the progress visitor asked to stop.
+  bool RunGreedy(Index target, Index toRemove, Index maxCollapses, bool& looping,
+    ProgressVisitor* progress);
+  /// The alive cells (and their points, renumbered in order of first use) into Out.
+  void WriteOutput(bool keepImaginary);
+  /// The largest scalar change at the tracked original points, in their final cells.
+  double TrackedScalarError() const;
+
   // ---- queries --------------------------------------------------------------------------------
   bool Contains(const Cell& c, Index v) const
   {
@@ -570,8 +595,20 @@ private:
   /// Tries the candidates of edge (a, b) no dearer than `queuedCost`; a dearer valid one is
   /// queued again at its own cost instead of being taken out of order.
   bool Try(Index a, Index b, double queuedCost);
-  /// Tests candidate `cand` of edge (a, b) (F6 hull, F5 inversion) and fills NewCells.
+  /// Tests candidate `cand` of edge (a, b) (hull, inversion) and fills NewCells.
   bool Build(const Candidate& cand, Index a);
+  /// Build, both ends on the hull: the hull faces around the removed vertex stay in their planes.
+  GUM_ALWAYS_INLINE inline bool HullSlideAllows(const Candidate& cand);
+  /// Build, the inversion test and the sliver bound on the ring cells at the new position
+  /// (sets RenamedFirst, RenamedLast).
+  GUM_ALWAYS_INLINE inline bool RingStaysPositive(const Candidate& cand, Index a);
+  /// Build: NewCells = the ring cells with the removed vertex renamed to the kept one.
+  GUM_ALWAYS_INLINE inline void RenameRing(const Candidate& cand);
+  /// Build, hull preservation: the cones from the kept vertex to the hull faces around the hull
+  /// vertex, tested.
+  GUM_ALWAYS_INLINE inline bool AddHullCones(const Candidate& cand);
+  /// Build, verifyConformity: the new cells have the old cells' oriented boundary.
+  bool LocallyConforming();
   bool ScalarErrorAllows(const Candidate& cand);
   void Commit(const Candidate& cand);
   /// Queues the edges of v (only those to higher ids when `higherOnly`).
@@ -580,6 +617,31 @@ private:
   /// the progress visitor asked to stop.
   bool RunMultipleChoice(Index target, Index toRemove, Index maxCollapses, bool& looping,
     ProgressVisitor* progress);
+  /// MultipleChoice: an edge drawn and costed
+  struct Pick
+  {
+    double cost;
+    Index a, b;
+  };
+  /// MultipleChoice: where the draws are (the window's first entry in AliveCells, the steps
+  /// in a row without a collapse) and the cost threshold of this circuit
+  struct MultipleChoiceState
+  {
+    double threshold = 0.0;
+    double dearest = HUGE_VAL; ///< the cheapest edge drawn above the threshold
+    std::size_t at = 0;
+    Index circuitCollapses = 0;
+    int failed = 0;
+  };
+  /// MultipleChoice: draws candidatesPerStep edges of live cells in the window at `at`, costs
+  /// them, and lists the valid ones cheapest first (each edge once).
+  GUM_ALWAYS_INLINE inline void DrawPicks(std::size_t at, std::vector<Pick>& picks);
+  /// MultipleChoice: collapses the cheapest valid pick no dearer than the threshold.
+  GUM_ALWAYS_INLINE inline bool CollapseCheapestPick(
+    const std::vector<Pick>& picks, MultipleChoiceState& s);
+  /// MultipleChoice, after the last window: raises the threshold when this level is nearly used
+  /// up and compacts AliveCells; false when the random phase stalls.
+  bool EndCircuit(MultipleChoiceState& s);
 
   const EdgeCollapseOptions& Options;
   EdgeCollapseResult& Out;
@@ -850,7 +912,7 @@ GUM_ALWAYS_INLINE inline void Simplifier::ForEachCandidate(Index a, Index b, Sin
     }
     if (this->Options.insertHullCells)
     {
-      // F6: the real cells move to o at the new position, h keeps its hull faces
+      // hull preservation: the real cells move to o at the new position, h keeps its hull faces
       if (wantOptimal && this->OptimalPosition(o, h, q, field, optimum, weight))
       {
         add(o, h, optimum, true, false, weight);
@@ -895,7 +957,7 @@ GUM_ALWAYS_INLINE inline bool Simplifier::CheapestCost(Index a, Index b, double&
 bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells)
 {
   const auto type = [&](Index c) { return this->CellImaginary[std::size_t(c)]; };
-  // F7: all edge neighbours imaginary, a hull vertex whose neighbours are all imaginary
+  // loop guard: all edge neighbours imaginary, a hull vertex whose neighbours are all imaginary
   if (this->Options.loopGuard)
   {
     bool allImaginary = true;
@@ -927,7 +989,8 @@ bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edge
   const unsigned tests = this->Options.topologyTests;
   if (tests & NoNewConnections)
   {
-    // F8: all edge neighbours of one type t, and both vertices have a neighbour of another type
+    // no new connections: all edge neighbours of one type t, and both vertices have a neighbour
+    // of another type
     const std::uint8_t t = type(edgeCells.front());
     bool same = true;
     for (Index c : edgeCells)
@@ -975,8 +1038,9 @@ bool Simplifier::TopologyAllows(Index a, Index b, const std::vector<Index>& edge
           (type(n) == t ? sameType : otherType)++;
         }
       }
-      // F9: isolated (no face neighbour of its type across its two other faces)
-      // F10: actively isolated (both other faces shared with cells of the other type)
+      // no disconnections: isolated (no face neighbour of its type across its two other faces)
+      // no new face connections: actively isolated (both other faces shared with cells of the
+      // other type)
       if (((tests & NoDisconnections) && sameType == 0) ||
         ((tests & NoNewFaceConnections) && otherType == 2))
       {
@@ -1006,7 +1070,8 @@ bool Simplifier::FeatureAllows(const Candidate& cand) const
   const bool rPlain = fr.empty() && !this->Irregular[std::size_t(r)];
   if (cand.coneHull)
   {
-    // F6 takes the real cells away from the hull vertex r: only where r is no feature vertex
+    // hull preservation takes the real cells away from the hull vertex r: only where r is no
+    // feature vertex
     return rPlain;
   }
   if (rPlain)
@@ -1090,47 +1155,49 @@ bool Simplifier::FoldOverAllows(const Candidate& cand)
   return true;
 }
 
-bool Simplifier::Build(const Candidate& cand, Index a)
+GUM_ALWAYS_INLINE inline bool Simplifier::HullSlideAllows(const Candidate& cand)
 {
-  if (cand.hullSlide)
+  // both vertices on the hull: every hull face around the removed vertex must stay in its
+  // plane when the vertex moves onto the kept one (the hull is then unchanged)
+  const Index r = cand.removed;
+  const glm::dvec3 to = this->Points[std::size_t(cand.kept)].position;
+  for (Index c : this->VertexCells[std::size_t(r)])
   {
-    // (first: it needs no new cells, and it rejects most hull edges)
-    // both vertices on the hull: every hull face around the removed vertex must stay in its
-    // plane when the vertex moves onto the kept one (the hull is then unchanged)
-    const Index r = cand.removed;
-    const glm::dvec3 to = this->Points[std::size_t(cand.kept)].position;
-    for (Index c : this->VertexCells[std::size_t(r)])
+    const Cell& cell = this->Cells[std::size_t(c)];
+    for (int k = 0; k < 4; ++k)
     {
-      const Cell& cell = this->Cells[std::size_t(c)];
-      for (int k = 0; k < 4; ++k)
+      if (cell[std::size_t(k)] == r)
       {
-        if (cell[std::size_t(k)] == r)
-        {
-          continue;
-        }
-        const Index x = cell[std::size_t(OutwardFace[k][0])];
-        const Index y = cell[std::size_t(OutwardFace[k][1])];
-        const Index z = cell[std::size_t(OutwardFace[k][2])];
-        // (a hull face has three hull vertices: the cheap test first)
-        if (x == cand.kept || y == cand.kept || z == cand.kept || !this->OnHullFace(x, y, z) ||
-          this->FaceNeighbor(c, x, y, z) >= 0)
-        {
-          continue;
-        }
-        if (FastOrient3D(this->Points[std::size_t(x)].position,
-              this->Points[std::size_t(y)].position,
-              this->Points[std::size_t(z)].position, to) != 0)
-        {
-          ++this->Out.rejectedHull;
-          return false;
-        }
+        continue;
+      }
+      const Index x = cell[std::size_t(OutwardFace[k][0])];
+      const Index y = cell[std::size_t(OutwardFace[k][1])];
+      const Index z = cell[std::size_t(OutwardFace[k][2])];
+      // (a hull face has three hull vertices: the cheap test first)
+      if (x == cand.kept || y == cand.kept || z == cand.kept || !this->OnHullFace(x, y, z) ||
+        this->FaceNeighbor(c, x, y, z) >= 0)
+      {
+        continue;
+      }
+      if (FastOrient3D(this->Points[std::size_t(x)].position,
+            this->Points[std::size_t(y)].position,
+            this->Points[std::size_t(z)].position, to) != 0)
+      {
+        ++this->Out.rejectedHull;
+        return false;
       }
     }
   }
-  // F5: every new cell positive (exact). First the ring, straight from the old cells with the
-  // two vertices at the new position (no copies for the many candidates that fail here): the
-  // removed vertex's cells first (they change most), a cell of the kept vertex only when that
-  // vertex moves (else it is the old, positive cell); then the F6 cones
+  return true;
+}
+
+GUM_ALWAYS_INLINE inline bool Simplifier::RingStaysPositive(const Candidate& cand, Index a)
+{
+  // inversion test: every new cell positive (exact). First the ring, straight from the old
+  // cells with the two vertices at the new position (no copies for the many candidates that
+  // fail here): the removed vertex's cells first (they change most), a cell of the kept vertex
+  // only when that vertex moves (else it is the old, positive cell); then the hull cones
+  // (AddHullCones)
   const Index kept = cand.kept, removed = cand.removed;
   const bool keptMoves = cand.position != this->Points[std::size_t(kept)].position;
   const std::size_t ring = this->Ring.size();
@@ -1200,7 +1267,13 @@ bool Simplifier::Build(const Candidate& cand, Index a)
       return false;
     }
   }
+  return true;
+}
+
+GUM_ALWAYS_INLINE inline void Simplifier::RenameRing(const Candidate& cand)
+{
   // replacements: every ring cell with `removed` renamed to `kept`
+  const Index kept = cand.kept, removed = cand.removed;
   this->NewCells.clear();
   this->NewCellIds.clear();
   for (Index c : this->Ring)
@@ -1213,99 +1286,127 @@ bool Simplifier::Build(const Candidate& cand, Index a)
     this->NewCells.push_back(cell);
     this->NewCellIds.push_back(c);
   }
-  if (cand.coneHull)
+}
+
+GUM_ALWAYS_INLINE inline bool Simplifier::AddHullCones(const Candidate& cand)
+{
+  // hull preservation: the hull faces around the hull vertex, coned to the kept vertex
+  const Index kept = cand.kept;
+  const Index h = cand.removed;
+  const std::size_t ring = this->Ring.size();
+  for (Index c : this->VertexCells[std::size_t(h)])
   {
-    // F6: the hull faces around the hull vertex, coned to the kept vertex
-    const Index h = removed;
-    for (Index c : this->VertexCells[std::size_t(h)])
+    const Cell& cell = this->Cells[std::size_t(c)];
+    for (int k = 0; k < 4; ++k)
     {
-      const Cell& cell = this->Cells[std::size_t(c)];
-      for (int k = 0; k < 4; ++k)
+      if (cell[std::size_t(k)] == h)
       {
-        if (cell[std::size_t(k)] == h)
-        {
-          continue; // the face opposite h does not contain it
-        }
-        const Index x = cell[std::size_t(OutwardFace[k][0])];
-        const Index y = cell[std::size_t(OutwardFace[k][1])];
-        const Index z = cell[std::size_t(OutwardFace[k][2])];
-        if (!this->OnHullFace(x, y, z) || this->FaceNeighbor(c, x, y, z) >= 0)
-        {
-          continue;
-        }
-        // outward hull face (x, y, z): the kept vertex must lie strictly inside its plane
-        this->NewCells.push_back({ x, z, y, kept });
-        this->NewCellIds.push_back(-1);
+        continue; // the face opposite h does not contain it
       }
-    }
-    bool sliver = false;
-    for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
-    {
-      const Cell& cell = this->NewCells[k];
-      const glm::dvec3 p0 = this->Position(cell[0], cand), p1 = this->Position(cell[1], cand),
-                       p2 = this->Position(cell[2], cand), p3 = this->Position(cell[3], cand);
-      double det;
-      valid = FastOrient3D(p0, p1, p2, p3, &det) > 0;
-      sliver = valid && this->IsSliver(p0, p1, p2, p3, det);
-      valid = valid && !sliver;
-    }
-    if (!valid)
-    {
-      ++(sliver ? this->Out.rejectedSliver : this->Out.rejectedInversion);
-      return false;
+      const Index x = cell[std::size_t(OutwardFace[k][0])];
+      const Index y = cell[std::size_t(OutwardFace[k][1])];
+      const Index z = cell[std::size_t(OutwardFace[k][2])];
+      if (!this->OnHullFace(x, y, z) || this->FaceNeighbor(c, x, y, z) >= 0)
+      {
+        continue;
+      }
+      // outward hull face (x, y, z): the kept vertex must lie strictly inside its plane
+      this->NewCells.push_back({ x, z, y, kept });
+      this->NewCellIds.push_back(-1);
     }
   }
-  if (!this->Options.verifyConformity)
+  bool valid = true;
+  bool sliver = false;
+  for (std::size_t k = ring; valid && k < this->NewCells.size(); ++k)
   {
-    return true;
+    const Cell& cell = this->NewCells[k];
+    const glm::dvec3 p0 = this->Position(cell[0], cand), p1 = this->Position(cell[1], cand),
+                     p2 = this->Position(cell[2], cand), p3 = this->Position(cell[3], cand);
+    double det;
+    valid = FastOrient3D(p0, p1, p2, p3, &det) > 0;
+    sliver = valid && this->IsSliver(p0, p1, p2, p3, det);
+    valid = valid && !sliver;
   }
+  if (!valid)
+  {
+    ++(sliver ? this->Out.rejectedSliver : this->Out.rejectedInversion);
+    return false;
+  }
+  return true;
+}
+
+/// The boundary faces of `cells` (faces used once), sorted; false when a face is shared by more
+/// than two cells, or by two on the same side.
+bool BoundaryFacesOf(const std::vector<Cell>& cells, std::vector<OrientedFace>& faces)
+{
+  faces.clear();
+  for (const Cell& cell : cells)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      faces.push_back(MakeFace(cell[std::size_t(OutwardFace[k][0])],
+        cell[std::size_t(OutwardFace[k][1])], cell[std::size_t(OutwardFace[k][2])]));
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::size_t w = 0;
+  for (std::size_t r = 0; r < faces.size();)
+  {
+    std::size_t e = r + 1;
+    while (e < faces.size() && faces[e].ids == faces[r].ids)
+    {
+      ++e;
+    }
+    if (e - r == 1)
+    {
+      faces[w++] = faces[r];
+    }
+    else if (e - r != 2 || faces[r].parity == faces[r + 1].parity)
+    {
+      return false; // shared by more than two cells, or by two on the same side
+    }
+    r = e;
+  }
+  faces.resize(w);
+  return true;
+}
+
+bool Simplifier::LocallyConforming()
+{
   // local conformity: the same oriented boundary, inner faces shared by exactly two cells
-  auto boundaryOf = [&](const std::vector<Cell>& cells, std::vector<OrientedFace>& faces) {
-    faces.clear();
-    for (const Cell& cell : cells)
-    {
-      for (int k = 0; k < 4; ++k)
-      {
-        faces.push_back(MakeFace(cell[std::size_t(OutwardFace[k][0])],
-          cell[std::size_t(OutwardFace[k][1])], cell[std::size_t(OutwardFace[k][2])]));
-      }
-    }
-    std::sort(faces.begin(), faces.end());
-    std::size_t w = 0;
-    for (std::size_t r = 0; r < faces.size();)
-    {
-      std::size_t e = r + 1;
-      while (e < faces.size() && faces[e].ids == faces[r].ids)
-      {
-        ++e;
-      }
-      if (e - r == 1)
-      {
-        faces[w++] = faces[r];
-      }
-      else if (e - r != 2 || faces[r].parity == faces[r + 1].parity)
-      {
-        return false; // shared by more than two cells, or by two on the same side
-      }
-      r = e;
-    }
-    faces.resize(w);
-    return true;
-  };
   std::vector<Cell>& oldCells = this->OldCells;
   oldCells.clear();
   for (Index c : this->Star)
   {
     oldCells.push_back(this->Cells[std::size_t(c)]);
   }
-  // (with F6 the hull faces around h are boundary faces of both: the cones keep them)
-  if (!boundaryOf(oldCells, this->FacesOld) || !boundaryOf(this->NewCells, this->FacesNew) ||
-    this->FacesOld != this->FacesNew)
+  // (with hull cones the hull faces around h are boundary faces of both: the cones keep them)
+  if (!BoundaryFacesOf(oldCells, this->FacesOld) ||
+    !BoundaryFacesOf(this->NewCells, this->FacesNew) || this->FacesOld != this->FacesNew)
   {
     ++this->Out.rejectedConformity;
     return false;
   }
   return true;
+}
+
+bool Simplifier::Build(const Candidate& cand, Index a)
+{
+  // (the hull slide first: it needs no new cells, and it rejects most hull edges)
+  if (cand.hullSlide && !this->HullSlideAllows(cand))
+  {
+    return false;
+  }
+  if (!this->RingStaysPositive(cand, a))
+  {
+    return false;
+  }
+  this->RenameRing(cand);
+  if (cand.coneHull && !this->AddHullCones(cand))
+  {
+    return false;
+  }
+  return !this->Options.verifyConformity || this->LocallyConforming();
 }
 
 bool Simplifier::ScalarErrorAllows(const Candidate& cand)
@@ -1416,10 +1517,11 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
     }
   }
   // One type and no hull vertex: no face at a or b lies on the hull, so every face at a, b or
-  // the merged vertex is shared by two cells of that type. Then F7 (needs a hull vertex), F8
-  // (no vertex has a neighbour of another type), F9 and F10 (every edge cell's faces at a or b
-  // have a neighbour of its own type) pass, and no real boundary face touches the merged
-  // vertex, so the fold-over test has nothing to check.
+  // the merged vertex is shared by two cells of that type. Then the loop guard (needs a hull
+  // vertex), no new connections (no vertex has a neighbour of another type), no (face)
+  // disconnections (every edge cell's faces at a or b have a neighbour of its own type) pass,
+  // and no real boundary face touches the merged vertex, so the fold-over test has nothing to
+  // check.
   this->PlainStar = types != 3u && !this->Vertices[std::size_t(a)].onHull &&
     !this->Vertices[std::size_t(b)].onHull;
   std::vector<Candidate>& candidates = this->CandidateList;
@@ -1615,37 +1717,148 @@ void Simplifier::Commit(const Candidate& cand)
   }
 }
 
-bool Simplifier::RunMultipleChoice(
-  Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress)
+// MultipleChoice: draws come from a window of kWindow consecutive live cells (in cell order,
+// which keeps neighbours near each other in memory), so that successive collapses find their
+// stars in the cache; a window is left after kWindowSteps steps in a row without a collapse. A
+// circuit passes every window once. Only edges no dearer than the threshold are taken; it
+// starts at 0 and rises (to the cheapest edge drawn above it, by kGrowth at least) after a
+// circuit that made few collapses: the collapses follow the greedy order in cost bands over
+// the whole mesh. (Measured on the 100 k heat sink and trefoil and the 1 M trefoil, optimal
+// placement, 90 %: windows of 16 k cells or a rise after every circuit cost 2-5 x the
+// boundary quadric error; drawing from the whole mesh at once, without windows, 2-5 x too,
+// and at 1 M it was no faster.)
+constexpr std::size_t kWindow = 4096;
+constexpr int kWindowSteps = 8;
+constexpr double kGrowth = 1.25;
+constexpr double kLevelDone = 8.0;
+
+GUM_ALWAYS_INLINE inline void Simplifier::DrawPicks(
+  std::size_t at, std::vector<Pick>& picks)
 {
   // the six edges of a cell, as local vertex pairs
   static constexpr int EdgeEnds[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 },
     { 2, 3 } };
-  struct Pick
-  {
-    double cost;
-    Index a, b;
-  };
-  // Draws come from a window of kWindow consecutive live cells (in cell order, which keeps
-  // neighbours near each other in memory), so that successive collapses find their stars in
-  // the cache; a window is left after kWindowSteps steps in a row without a collapse. A
-  // circuit passes every window once. Only edges no dearer than the threshold are taken; it
-  // starts at 0 and rises (to the cheapest edge drawn above it, by kGrowth at least) after a
-  // circuit that made few collapses: the collapses follow the greedy order in cost bands over
-  // the whole mesh. (Measured on the 100 k heat sink and trefoil and the 1 M trefoil, optimal
-  // placement, 90 %: windows of 16 k cells or a rise after every circuit cost 2-5 x the
-  // boundary quadric error; drawing from the whole mesh at once, without windows, 2-5 x too,
-  // and at 1 M it was no faster.)
-  static constexpr std::size_t kWindow = 4096;
-  static constexpr int kWindowSteps = 8;
-  static constexpr double kGrowth = 1.25;
-  static constexpr double kLevelDone = 8.0;
   const int k = this->Options.candidatesPerStep;
-  std::vector<Pick> picks;
-  picks.reserve(std::size_t(k));
   std::uint64_t drawRandom[64];
   Index drawCell[64];
   Index drawEdge[64][2];
+  picks.clear();
+  const std::uint64_t span = std::min(kWindow, this->AliveCells.size() - at);
+  // Three passes over the k draws, each fetching ahead what the next one reads (the cells,
+  // then both ends' records), so that the draws' cache misses overlap instead of coming one
+  // after another; the same random numbers in the same order, so the same picks.
+  for (int d = 0; d < k; ++d)
+  {
+    drawRandom[d] = this->Random.Next();
+    drawCell[d] = this->AliveCells[at + std::size_t(drawRandom[d] % span)];
+    Prefetch(&this->Cells[std::size_t(drawCell[d])]);
+    Prefetch(&this->CellAlive[std::size_t(drawCell[d])]);
+  }
+  for (int d = 0; d < k; ++d)
+  {
+    const Index c = drawCell[d];
+    drawEdge[d][0] = -1;
+    if (!this->CellAlive[std::size_t(c)])
+    {
+      continue;
+    }
+    const Cell& cell = this->Cells[std::size_t(c)];
+    const int* ends = EdgeEnds[(drawRandom[d] >> 40) % 6];
+    const Index u = cell[std::size_t(ends[0])], v = cell[std::size_t(ends[1])];
+    drawEdge[d][0] = std::min(u, v);
+    drawEdge[d][1] = std::max(u, v);
+    this->PrefetchVertex(u);
+    this->PrefetchVertex(v);
+  }
+  for (int d = 0; d < k; ++d)
+  {
+    if (drawEdge[d][0] < 0)
+    {
+      continue;
+    }
+    const Index a = drawEdge[d][0], b = drawEdge[d][1];
+    bool seen = false;
+    for (const Pick& p : picks)
+    {
+      seen = seen || (p.a == a && p.b == b);
+    }
+    double cost;
+    if (seen || !this->CheapestCost(a, b, cost))
+    {
+      continue;
+    }
+    // (an insertion into the sorted list: stable, k is small)
+    std::size_t slot = picks.size();
+    picks.push_back({ cost, a, b });
+    for (; slot > 0 && picks[slot - 1].cost > cost; --slot)
+    {
+      picks[slot] = picks[slot - 1];
+    }
+    picks[slot] = { cost, a, b };
+  }
+}
+
+GUM_ALWAYS_INLINE inline bool Simplifier::CollapseCheapestPick(
+  const std::vector<Pick>& picks, MultipleChoiceState& s)
+{
+  // the cheapest valid below the threshold: each edge is taken at a placement no dearer than
+  // the next edge drawn
+  bool collapsed = false;
+  for (std::size_t i = 0; i < picks.size() && !collapsed; ++i)
+  {
+    if (picks[i].cost > s.threshold)
+    {
+      s.dearest = std::min(s.dearest, picks[i].cost);
+      break;
+    }
+    const double limit =
+      std::min(s.threshold, i + 1 < picks.size() ? picks[i + 1].cost : HUGE_VAL);
+    collapsed = this->Try(picks[i].a, picks[i].b, limit);
+  }
+  return collapsed;
+}
+
+bool Simplifier::EndCircuit(MultipleChoiceState& s)
+{
+  // the end of a circuit: nothing collapsed and nothing dearer drawn means the tests
+  // refuse what is left below the threshold, and no higher threshold would help: stall
+  if (s.circuitCollapses == 0 && !(s.dearest < HUGE_VAL))
+  {
+    return false;
+  }
+  // the threshold rises once this level is nearly used up: at most kLevelDone collapses
+  // per window in the whole circuit (otherwise another circuit at the same level)
+  const double windows = double(this->AliveCells.size()) / double(kWindow) + 1.0;
+  if (s.dearest < HUGE_VAL && double(s.circuitCollapses) <= kLevelDone * windows)
+  {
+    s.threshold = std::max(kGrowth * s.threshold, s.dearest);
+    s.dearest = HUGE_VAL;
+    ++this->Out.thresholdRaises;
+  }
+  s.circuitCollapses = 0;
+  s.at = 0;
+  if (2 * this->DeadListed > this->AliveCells.size())
+  {
+    // drop the dead entries, keeping the order
+    std::size_t w = 0;
+    for (Index c : this->AliveCells)
+    {
+      if (this->CellAlive[std::size_t(c)])
+      {
+        this->AliveCells[w++] = c;
+      }
+    }
+    this->AliveCells.resize(w);
+    this->DeadListed = 0;
+  }
+  return true;
+}
+
+bool Simplifier::RunMultipleChoice(
+  Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress)
+{
+  std::vector<Pick> picks;
+  picks.reserve(std::size_t(this->Options.candidatesPerStep));
   this->Greedy = false;
   this->Random = SplitMix64(this->Options.seed);
   this->AliveCells.clear();
@@ -1657,10 +1870,7 @@ bool Simplifier::RunMultipleChoice(
     }
   }
   this->DeadListed = 0;
-  double threshold = 0.0, dearest = HUGE_VAL; // dearest: the cheapest drawn above the threshold
-  std::size_t at = 0;                         // the window's first entry in AliveCells
-  Index circuitCollapses = 0;
-  int failed = 0;
+  MultipleChoiceState s;
   bool go = true;
   while (this->RealCells > target)
   {
@@ -1669,124 +1879,30 @@ bool Simplifier::RunMultipleChoice(
       looping = true;
       break;
     }
-    if (failed >= kWindowSteps || at >= this->AliveCells.size())
+    if (s.failed >= kWindowSteps || s.at >= this->AliveCells.size())
     {
-      failed = 0;
-      at += kWindow;
-      if (at < this->AliveCells.size())
+      s.failed = 0;
+      s.at += kWindow;
+      if (s.at < this->AliveCells.size())
       {
         continue;
       }
-      // the end of a circuit: nothing collapsed and nothing dearer drawn means the tests
-      // refuse what is left below the threshold, and no higher threshold would help: stall
-      if (circuitCollapses == 0 && !(dearest < HUGE_VAL))
+      if (!this->EndCircuit(s))
       {
-        break;
-      }
-      // the threshold rises once this level is nearly used up: at most kLevelDone collapses
-      // per window in the whole circuit (otherwise another circuit at the same level)
-      const double windows = double(this->AliveCells.size()) / double(kWindow) + 1.0;
-      if (dearest < HUGE_VAL && double(circuitCollapses) <= kLevelDone * windows)
-      {
-        threshold = std::max(kGrowth * threshold, dearest);
-        dearest = HUGE_VAL;
-        ++this->Out.thresholdRaises;
-      }
-      circuitCollapses = 0;
-      at = 0;
-      if (2 * this->DeadListed > this->AliveCells.size())
-      {
-        // drop the dead entries, keeping the order
-        std::size_t w = 0;
-        for (Index c : this->AliveCells)
-        {
-          if (this->CellAlive[std::size_t(c)])
-          {
-            this->AliveCells[w++] = c;
-          }
-        }
-        this->AliveCells.resize(w);
-        this->DeadListed = 0;
+        break; // stalled
       }
       continue;
     }
     ++this->Out.multipleChoiceSteps;
     // draw k edges of live cells in the window, cost them, cheapest first
-    picks.clear();
-    const std::uint64_t span = std::min(kWindow, this->AliveCells.size() - at);
-    // Three passes over the k draws, each fetching ahead what the next one reads (the cells,
-    // then both ends' records), so that the draws' cache misses overlap instead of coming one
-    // after another; the same random numbers in the same order, so the same picks.
-    for (int d = 0; d < k; ++d)
+    this->DrawPicks(s.at, picks);
+    if (!this->CollapseCheapestPick(picks, s))
     {
-      drawRandom[d] = this->Random.Next();
-      drawCell[d] = this->AliveCells[at + std::size_t(drawRandom[d] % span)];
-      Prefetch(&this->Cells[std::size_t(drawCell[d])]);
-      Prefetch(&this->CellAlive[std::size_t(drawCell[d])]);
-    }
-    for (int d = 0; d < k; ++d)
-    {
-      const Index c = drawCell[d];
-      drawEdge[d][0] = -1;
-      if (!this->CellAlive[std::size_t(c)])
-      {
-        continue;
-      }
-      const Cell& cell = this->Cells[std::size_t(c)];
-      const int* ends = EdgeEnds[(drawRandom[d] >> 40) % 6];
-      const Index u = cell[std::size_t(ends[0])], v = cell[std::size_t(ends[1])];
-      drawEdge[d][0] = std::min(u, v);
-      drawEdge[d][1] = std::max(u, v);
-      this->PrefetchVertex(u);
-      this->PrefetchVertex(v);
-    }
-    for (int d = 0; d < k; ++d)
-    {
-      if (drawEdge[d][0] < 0)
-      {
-        continue;
-      }
-      const Index a = drawEdge[d][0], b = drawEdge[d][1];
-      bool seen = false;
-      for (const Pick& p : picks)
-      {
-        seen = seen || (p.a == a && p.b == b);
-      }
-      double cost;
-      if (seen || !this->CheapestCost(a, b, cost))
-      {
-        continue;
-      }
-      // (an insertion into the sorted list: stable, k is small)
-      std::size_t slot = picks.size();
-      picks.push_back({ cost, a, b });
-      for (; slot > 0 && picks[slot - 1].cost > cost; --slot)
-      {
-        picks[slot] = picks[slot - 1];
-      }
-      picks[slot] = { cost, a, b };
-    }
-    // the cheapest valid below the threshold: each edge is taken at a placement no dearer than
-    // the next edge drawn
-    bool collapsed = false;
-    for (std::size_t i = 0; i < picks.size() && !collapsed; ++i)
-    {
-      if (picks[i].cost > threshold)
-      {
-        dearest = std::min(dearest, picks[i].cost);
-        break;
-      }
-      const double limit =
-        std::min(threshold, i + 1 < picks.size() ? picks[i + 1].cost : HUGE_VAL);
-      collapsed = this->Try(picks[i].a, picks[i].b, limit);
-    }
-    if (!collapsed)
-    {
-      ++failed;
+      ++s.failed;
       continue;
     }
-    failed = 0;
-    ++circuitCollapses;
+    s.failed = 0;
+    ++s.circuitCollapses;
     ++this->Out.multipleChoiceCollapses;
     if ((this->Out.collapses % 1024) == 0)
     {
@@ -1856,26 +1972,8 @@ void Simplifier::PushEdges(Index v, bool higherOnly)
   }
 }
 
-Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars,
-  bool keepImaginary, ProgressVisitor* progress)
+Status Simplifier::CheckOptions() const
 {
-  PhaseClock clock;
-  Status st = mesh.Validate();
-  if (!st.HasResult())
-  {
-    return st;
-  }
-  const Index n = mesh.NumberOfCells();
-  const Index np = mesh.NumberOfPoints();
-  if (n == 0)
-  {
-    return Status::Error("the mesh has no cells");
-  }
-  if (!scalars.Empty() && scalars.Size() != np)
-  {
-    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
-      " values but the mesh has " + std::to_string(np) + " points");
-  }
   if (!(this->Options.targetFraction > 0.0 && this->Options.targetFraction <= 1.0))
   {
     return Status::Error("the target fraction must lie in (0, 1]");
@@ -1903,6 +2001,32 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   {
     return Status::Error("the feature angle must lie in [0, 180] and the fold-over angle in "
                          "(0, 180] degrees");
+  }
+  return Status::Ok();
+}
+
+Status Simplifier::CheckInput(TetMesh& mesh, const ScalarView& scalars) const
+{
+  Status st = mesh.Validate();
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  if (n == 0)
+  {
+    return Status::Error("the mesh has no cells");
+  }
+  if (!scalars.Empty() && scalars.Size() != np)
+  {
+    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
+      " values but the mesh has " + std::to_string(np) + " points");
+  }
+  st = this->CheckOptions();
+  if (!st.HasResult())
+  {
+    return st;
   }
   for (Index t = 0; t < n; ++t)
   {
@@ -1932,12 +2056,14 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       " inverted and " + std::to_string(props.numberOfDegenerateCells) +
       " degenerate cells): edge collapses need a convexified mesh; run gumConvexify first");
   }
-  if (!Report(progress, 0.05))
-  {
-    return Status::Aborted();
-  }
+  return Status::Ok();
+}
 
-  // ---- state ---------------------------------------------------------------------------------
+Status Simplifier::LoadMesh(
+  const TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars)
+{
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
   this->HasScalars = !scalars.Empty();
   this->TrackScalarError = this->HasScalars && std::isfinite(this->Options.maxScalarError);
   this->Points.assign(std::size_t(np), PointRecord());
@@ -1999,9 +2125,12 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   this->Diagonal = glm::length(hi - lo) > 0.0 ? glm::length(hi - lo) : 1.0;
   this->ScalarRange = this->HasScalars && smax > smin ? smax - smin : 1.0;
   this->Out.inputRealCells = this->RealCells;
+  return Status::Ok();
+}
 
-  // hull vertices (boundary of the convex mesh) and quadrics of the real boundary
-  std::vector<std::array<Index, 3>> realBoundary;
+void Simplifier::BuildBoundaryQuadrics(
+  const TetMesh& mesh, std::vector<std::array<Index, 3>>& realBoundary)
+{
   for (const FaceRef& f : mesh.BoundaryFaces())
   {
     for (int k = 0; k < 3; ++k)
@@ -2009,7 +2138,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       this->Vertices[std::size_t(mesh.FacePoint(f.cell, f.face, k))].onHull = 1;
     }
   }
-  for (Index t = 0; t < n; ++t)
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
   {
     if (this->CellImaginary[std::size_t(t)])
     {
@@ -2044,121 +2173,112 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         mesh.Tets().Vertex(t, f[2]) });
     }
   }
-  // the real boundary as a half-edge mesh (OpenMesh): feature lines and non-manifold places
+}
+
+Status Simplifier::LoadFeatures(
+  const TetMesh& mesh, const std::vector<std::array<Index, 3>>& realBoundary)
+{
+  const Index np = mesh.NumberOfPoints();
+  BoundarySurfaceOptions bo;
+  bo.featureAngleDegrees = this->Options.featureAngleDegrees;
+  BoundarySurfaceResult surface;
+  const Status st = AnalyzeBoundarySurface(mesh.Points(), realBoundary, bo, surface);
+  if (!st.HasResult())
   {
-    BoundarySurfaceOptions bo;
-    bo.featureAngleDegrees = this->Options.featureAngleDegrees;
-    BoundarySurfaceResult surface;
-    st = AnalyzeBoundarySurface(mesh.Points(), realBoundary, bo, surface);
-    if (!st.HasResult())
-    {
-      return st;
-    }
-    this->Out.boundaryFaces = surface.numberOfTriangles;
-    this->Out.boundaryDefects = surface.Describe();
-    this->UseFeatures = this->Options.featureAngleDegrees < 180.0;
-    this->FeatureNeighbours.assign(std::size_t(np), {});
-    this->Irregular.assign(std::size_t(np), 0);
-    if (this->UseFeatures)
-    {
-      this->Out.featureEdges = Index(surface.featureEdges.size());
-      for (const auto& e : surface.featureEdges)
-      {
-        this->FeatureNeighbours[std::size_t(e[0])].push_back(e[1]);
-        this->FeatureNeighbours[std::size_t(e[1])].push_back(e[0]);
-      }
-      for (Index p : surface.irregularPoints)
-      {
-        this->Irregular[std::size_t(p)] = 1;
-      }
-    }
-    this->FoldCosine = this->Options.foldOverAngleDegrees >= 180.0
-      ? -1.0
-      : std::cos(this->Options.foldOverAngleDegrees * M_PI / 180.0);
+    return st;
   }
-  // field quadrics: each real cell's linear function s = g . x + c as a hyperplane of
-  // (x, s), in the normalised coordinates x / diagonal, s / range
-  if (this->HasScalars)
+  this->Out.boundaryFaces = surface.numberOfTriangles;
+  this->Out.boundaryDefects = surface.Describe();
+  this->UseFeatures = this->Options.featureAngleDegrees < 180.0;
+  this->FeatureNeighbours.assign(std::size_t(np), {});
+  this->Irregular.assign(std::size_t(np), 0);
+  if (this->UseFeatures)
   {
-    for (Index t = 0; t < n; ++t)
+    this->Out.featureEdges = Index(surface.featureEdges.size());
+    for (const auto& e : surface.featureEdges)
     {
-      if (this->CellImaginary[std::size_t(t)])
-      {
-        continue;
-      }
-      glm::dvec3 p[4];
-      double v[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        p[k] = mesh.CellPoint(t, k) / this->Diagonal;
-        v[k] = this->Points[std::size_t(mesh.Tets().Vertex(t, k))].scalar / this->ScalarRange;
-      }
-      glm::dvec3 g;
-      if (!LinearGradient(p, v, g))
-      {
-        continue;
-      }
-      const double c = v[0] - glm::dot(g, p[0]);
-      // g . x - s + c = 0, normalised
-      const double length = std::sqrt(glm::dot(g, g) + 1.0);
-      const double n4[4] = { g.x / length, g.y / length, g.z / length, -1.0 / length };
-      for (int k = 0; k < 4; ++k)
-      {
-        this->Vertices[std::size_t(mesh.Tets().Vertex(t, k))].field.AddPlane(n4, c / length);
-      }
+      this->FeatureNeighbours[std::size_t(e[0])].push_back(e[1]);
+      this->FeatureNeighbours[std::size_t(e[1])].push_back(e[0]);
+    }
+    for (Index p : surface.irregularPoints)
+    {
+      this->Irregular[std::size_t(p)] = 1;
     }
   }
+  this->FoldCosine = this->Options.foldOverAngleDegrees >= 180.0
+    ? -1.0
+    : std::cos(this->Options.foldOverAngleDegrees * M_PI / 180.0);
+  return Status::Ok();
+}
+
+void Simplifier::BuildFieldQuadrics(const TetMesh& mesh)
+{
+  for (Index t = 0; t < mesh.NumberOfCells(); ++t)
+  {
+    if (this->CellImaginary[std::size_t(t)])
+    {
+      continue;
+    }
+    glm::dvec3 p[4];
+    double v[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = mesh.CellPoint(t, k) / this->Diagonal;
+      v[k] = this->Points[std::size_t(mesh.Tets().Vertex(t, k))].scalar / this->ScalarRange;
+    }
+    glm::dvec3 g;
+    if (!LinearGradient(p, v, g))
+    {
+      continue;
+    }
+    const double c = v[0] - glm::dot(g, p[0]);
+    // g . x - s + c = 0, normalised
+    const double length = std::sqrt(glm::dot(g, g) + 1.0);
+    const double n4[4] = { g.x / length, g.y / length, g.z / length, -1.0 / length };
+    for (int k = 0; k < 4; ++k)
+    {
+      this->Vertices[std::size_t(mesh.Tets().Vertex(t, k))].field.AddPlane(n4, c / length);
+    }
+  }
+}
+
+void Simplifier::InitStencilsAndTracking(Index n, Index np)
+{
   this->Stencils.resize(std::size_t(np));
   for (Index p = 0; p < np; ++p)
   {
     this->Stencils[std::size_t(p)] = { { p, 1.0 } };
   }
-  if (this->TrackScalarError)
+  if (!this->TrackScalarError)
   {
-    // every point of a real cell is tracked, placed in one of its cells
-    this->OriginalPositions.resize(std::size_t(np));
-    this->OriginalScalars.resize(std::size_t(np));
-    for (std::size_t p = 0; p < std::size_t(np); ++p)
+    return;
+  }
+  // every point of a real cell is tracked, placed in one of its cells
+  this->OriginalPositions.resize(std::size_t(np));
+  this->OriginalScalars.resize(std::size_t(np));
+  for (std::size_t p = 0; p < std::size_t(np); ++p)
+  {
+    this->OriginalPositions[p] = this->Points[p].position;
+    this->OriginalScalars[p] = this->Points[p].scalar;
+  }
+  this->Contained.assign(std::size_t(n), {});
+  for (Index p = 0; p < np; ++p)
+  {
+    for (Index c : this->VertexCells[std::size_t(p)])
     {
-      this->OriginalPositions[p] = this->Points[p].position;
-      this->OriginalScalars[p] = this->Points[p].scalar;
-    }
-    this->Contained.assign(std::size_t(n), {});
-    for (Index p = 0; p < np; ++p)
-    {
-      for (Index c : this->VertexCells[std::size_t(p)])
+      if (!this->CellImaginary[std::size_t(c)])
       {
-        if (!this->CellImaginary[std::size_t(c)])
-        {
-          this->Contained[std::size_t(c)].push_back(p);
-          break;
-        }
+        this->Contained[std::size_t(c)].push_back(p);
+        break;
       }
     }
   }
-  if (!Report(progress, 0.1))
-  {
-    return Status::Aborted();
-  }
+}
 
-  // ---- collapses -------------------------------------------------------------------------------
-  this->Out.setupSeconds = clock.WallSeconds();
-  this->Out.setupCpuSeconds = clock.CpuSeconds();
-  clock.Restart();
-  const Index target = this->Options.targetCells >= 0
-    ? this->Options.targetCells
-    : std::max<Index>(
-        0, Index(std::ceil(this->Options.targetFraction * double(this->Out.inputRealCells))));
-  const Index toRemove = std::max<Index>(1, this->Out.inputRealCells - target);
-  // F6 collapses keep the hull vertex: without the F7 guard they can repeat forever; this bound
-  // (far above what a run with the guard needs) ends such a loop
-  const Index maxCollapses = 4 * (np + n);
-  bool looping = false;
-  if (this->Options.selection == EdgeSelection::MultipleChoice &&
-    !this->RunMultipleChoice(target, toRemove, maxCollapses, looping, progress))
-  {
-    return Status::Aborted();
-  }
+bool Simplifier::RunGreedy(
+  Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress)
+{
+  const Index np = Index(this->Points.size());
   // (multiple choice: greedy passes finish what the random steps left)
   for (int pass = 0; pass < 4 && this->RealCells > target && !looping; ++pass)
   {
@@ -2193,7 +2313,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
         const double done = double(this->Out.inputRealCells - this->RealCells) / double(toRemove);
         if (!Report(progress, 0.1 + 0.8 * std::min(1.0, done)))
         {
-          return Status::Aborted();
+          return false;
         }
       }
     }
@@ -2202,15 +2322,12 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
       break;
     }
   }
-  this->Out.loopSeconds = clock.WallSeconds();
-  this->Out.loopCpuSeconds = clock.CpuSeconds();
-  clock.Restart();
-  if (!Report(progress, 0.9))
-  {
-    return Status::Aborted();
-  }
+  return true;
+}
 
-  // ---- output ----------------------------------------------------------------------------------
+void Simplifier::WriteOutput(bool keepImaginary)
+{
+  const Index np = Index(this->Points.size());
   std::vector<Index> id(std::size_t(np), -1);
   Index next = 0;
   for (std::size_t c = 0; c < this->Cells.size(); ++c)
@@ -2261,43 +2378,118 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
     }
     this->Out.stencilOffsets.push_back(Index(this->Out.stencilIds.size()));
   }
-  if (this->TrackScalarError)
+}
+
+double Simplifier::TrackedScalarError() const
+{
+  // the largest error at the tracked original points, in their final cells
+  double worst = 0.0;
+  for (std::size_t c = 0; c < this->Cells.size(); ++c)
   {
-    // the largest error at the tracked original points, in their final cells
-    double worst = 0.0;
-    for (std::size_t c = 0; c < this->Cells.size(); ++c)
+    if (!this->CellAlive[c])
     {
-      if (!this->CellAlive[c])
-      {
-        continue;
-      }
-      const Cell& cell = this->Cells[c];
-      glm::dvec3 q[4];
+      continue;
+    }
+    const Cell& cell = this->Cells[c];
+    glm::dvec3 q[4];
+    for (int j = 0; j < 4; ++j)
+    {
+      q[j] = this->Points[std::size_t(cell[std::size_t(j)])].position;
+    }
+    const double v = SignedVolume(q[0], q[1], q[2], q[3]);
+    for (Index p : this->Contained[c])
+    {
+      const glm::dvec3 x = this->OriginalPositions[std::size_t(p)];
+      const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
+        SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
+        SignedVolume(q[0], q[1], q[2], x) / v };
+      double s = 0.0;
       for (int j = 0; j < 4; ++j)
       {
-        q[j] = this->Points[std::size_t(cell[std::size_t(j)])].position;
+        s += l[j] * this->Points[std::size_t(cell[std::size_t(j)])].scalar;
       }
-      const double v = SignedVolume(q[0], q[1], q[2], q[3]);
-      for (Index p : this->Contained[c])
-      {
-        const glm::dvec3 x = this->OriginalPositions[std::size_t(p)];
-        const double l[4] = { SignedVolume(x, q[1], q[2], q[3]) / v,
-          SignedVolume(q[0], x, q[2], q[3]) / v, SignedVolume(q[0], q[1], x, q[3]) / v,
-          SignedVolume(q[0], q[1], q[2], x) / v };
-        double s = 0.0;
-        for (int j = 0; j < 4; ++j)
-        {
-          s += l[j] * this->Points[std::size_t(cell[std::size_t(j)])].scalar;
-        }
-        worst = std::max(worst, std::abs(s - this->OriginalScalars[std::size_t(p)]));
-      }
+      worst = std::max(worst, std::abs(s - this->OriginalScalars[std::size_t(p)]));
     }
-    this->Out.maxScalarError = worst;
   }
-  else
+  return worst;
+}
+
+Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const ScalarView& scalars,
+  bool keepImaginary, ProgressVisitor* progress)
+{
+  PhaseClock clock;
+  Status st = this->CheckInput(mesh, scalars);
+  if (!st.HasResult())
   {
-    this->Out.maxScalarError = -1.0;
+    return st;
   }
+  if (!Report(progress, 0.05))
+  {
+    return Status::Aborted();
+  }
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+
+  // ---- state ---------------------------------------------------------------------------------
+  st = this->LoadMesh(mesh, imaginary, scalars);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  // hull vertices (boundary of the convex mesh) and quadrics of the real boundary
+  std::vector<std::array<Index, 3>> realBoundary;
+  this->BuildBoundaryQuadrics(mesh, realBoundary);
+  // the real boundary as a half-edge mesh (OpenMesh): feature lines and non-manifold places
+  st = this->LoadFeatures(mesh, realBoundary);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+  // field quadrics: each real cell's linear function s = g . x + c as a hyperplane of
+  // (x, s), in the normalised coordinates x / diagonal, s / range
+  if (this->HasScalars)
+  {
+    this->BuildFieldQuadrics(mesh);
+  }
+  this->InitStencilsAndTracking(n, np);
+  if (!Report(progress, 0.1))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- collapses -------------------------------------------------------------------------------
+  this->Out.setupSeconds = clock.WallSeconds();
+  this->Out.setupCpuSeconds = clock.CpuSeconds();
+  clock.Restart();
+  const Index target = this->Options.targetCells >= 0
+    ? this->Options.targetCells
+    : std::max<Index>(
+        0, Index(std::ceil(this->Options.targetFraction * double(this->Out.inputRealCells))));
+  const Index toRemove = std::max<Index>(1, this->Out.inputRealCells - target);
+  // hull-preserving collapses keep the hull vertex: without the loop guard they can repeat
+  // forever; this bound (far above what a run with the guard needs) ends such a loop
+  const Index maxCollapses = 4 * (np + n);
+  bool looping = false;
+  if (this->Options.selection == EdgeSelection::MultipleChoice &&
+    !this->RunMultipleChoice(target, toRemove, maxCollapses, looping, progress))
+  {
+    return Status::Aborted();
+  }
+  if (!this->RunGreedy(target, toRemove, maxCollapses, looping, progress))
+  {
+    return Status::Aborted();
+  }
+  this->Out.loopSeconds = clock.WallSeconds();
+  this->Out.loopCpuSeconds = clock.CpuSeconds();
+  clock.Restart();
+  if (!Report(progress, 0.9))
+  {
+    return Status::Aborted();
+  }
+
+  // ---- output ----------------------------------------------------------------------------------
+  this->WriteOutput(keepImaginary);
+  this->Out.maxScalarError = this->TrackScalarError ? this->TrackedScalarError() : -1.0;
   this->Out.outputSeconds = clock.WallSeconds();
   this->Out.outputCpuSeconds = clock.CpuSeconds();
   Report(progress, 1.0);
