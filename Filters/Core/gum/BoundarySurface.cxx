@@ -57,34 +57,15 @@ void Append(std::string& text, Index count, const char* what)
     text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + what;
   }
 }
-} // namespace
-
-std::string BoundarySurfaceResult::Describe() const
+/// Point ids in range, finite coordinates; flags (and counts) triangles with a repeated point
+/// id and counts the distinct points.
+Status CheckTriangles(const PointView& points, const std::vector<std::array<Index, 3>>& triangles,
+  std::vector<char>& degenerate, BoundarySurfaceResult& out)
 {
-  std::string text;
-  Append(text, this->numberOfNonManifoldEdges, "edges shared by more than two faces");
-  Append(text, this->numberOfMisorientedEdges, "edges whose two faces are oriented alike");
-  Append(text, this->numberOfOpenEdges, "open edges (one face)");
-  Append(text, this->numberOfNonManifoldVertices, "points where parts touch (several fans)");
-  Append(text, this->numberOfDegenerateTriangles, "faces with a repeated point");
-  Append(text, this->numberOfRejectedTriangles, "faces the half-edge mesh refused");
-  return text;
-}
-
-Status AnalyzeBoundarySurface(const PointView& points,
-  const std::vector<std::array<Index, 3>>& triangles, const BoundarySurfaceOptions& options,
-  BoundarySurfaceResult& out)
-{
-  out = BoundarySurfaceResult();
-  if (!(options.featureAngleDegrees >= 0.0 && options.featureAngleDegrees <= 180.0))
-  {
-    return Status::Error("the feature angle must lie in [0, 180] degrees");
-  }
   const Index nt = Index(triangles.size());
-  out.numberOfTriangles = nt;
   std::vector<Index> used;
   used.reserve(std::size_t(3 * nt));
-  std::vector<char> degenerate(std::size_t(nt), 0);
+  degenerate.assign(std::size_t(nt), 0);
   for (Index t = 0; t < nt; ++t)
   {
     const auto& tri = triangles[std::size_t(t)];
@@ -111,8 +92,18 @@ Status AnalyzeBoundarySurface(const PointView& points,
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
   out.numberOfPoints = Index(used.size());
+  return Status::Ok();
+}
 
-  // ---- edges: classify every undirected edge by how the triangles use it --------------------
+/// Classifies every undirected edge by how the triangles use it (open, non-manifold,
+/// misoriented, regular) and unites, across each regular edge, the corners that lie in one
+/// fan around their point (`parent`: union-find over 3 t + k); the ends of the other edges go
+/// to `irregular`.
+void ClassifyEdges(const std::vector<std::array<Index, 3>>& triangles,
+  const std::vector<char>& degenerate, std::vector<Index>& parent, std::vector<Index>& irregular,
+  BoundarySurfaceResult& out)
+{
+  const Index nt = Index(triangles.size());
   std::vector<EdgeUse> uses;
   uses.reserve(std::size_t(3 * nt));
   for (Index t = 0; t < nt; ++t)
@@ -131,11 +122,6 @@ Status AnalyzeBoundarySurface(const PointView& points,
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return std::tie(x.lo, x.hi, x.triangle, x.local) < std::tie(y.lo, y.hi, y.triangle, y.local);
   });
-  // corners (triangle, local vertex) that lie in one fan around their point are united across
-  // every manifold, consistently oriented edge
-  std::vector<Index> parent(std::size_t(3 * nt));
-  std::iota(parent.begin(), parent.end(), Index(0));
-  std::vector<Index> irregular;
   for (std::size_t r = 0; r < uses.size();)
   {
     std::size_t e = r + 1;
@@ -175,6 +161,104 @@ Status AnalyzeBoundarySurface(const PointView& points,
     }
     r = e;
   }
+}
+
+/// Face-connected components of the half-edge mesh.
+Index CountSurfaces(const HalfEdgeMesh& mesh)
+{
+  Index surfaces = 0;
+  std::vector<char> seen(mesh.n_faces(), 0);
+  std::vector<HalfEdgeMesh::FaceHandle> stack;
+  for (HalfEdgeMesh::FaceHandle f : mesh.faces())
+  {
+    if (seen[std::size_t(f.idx())])
+    {
+      continue;
+    }
+    ++surfaces;
+    seen[std::size_t(f.idx())] = 1;
+    stack.push_back(f);
+    while (!stack.empty())
+    {
+      const HalfEdgeMesh::FaceHandle g = stack.back();
+      stack.pop_back();
+      for (auto it = mesh.cff_iter(g); it.is_valid(); ++it)
+      {
+        if (!seen[std::size_t(it->idx())])
+        {
+          seen[std::size_t(it->idx())] = 1;
+          stack.push_back(*it);
+        }
+      }
+    }
+  }
+  return surfaces;
+}
+
+/// Feature edges (point-id pairs, sorted, distinct): every border edge of the half-edge mesh
+/// and, below 180 degrees, every edge whose dihedral angle exceeds the threshold.
+void CollectFeatureEdges(const HalfEdgeMesh& mesh, const OpenMesh::VPropHandleT<Index>& pointId,
+  double featureAngleDegrees, BoundarySurfaceResult& out)
+{
+  const double threshold = featureAngleDegrees * M_PI / 180.0;
+  for (HalfEdgeMesh::EdgeHandle e : mesh.edges())
+  {
+    const HalfEdgeMesh::HalfedgeHandle h = mesh.halfedge_handle(e, 0);
+    Index a = mesh.property(pointId, mesh.from_vertex_handle(h));
+    Index b = mesh.property(pointId, mesh.to_vertex_handle(h));
+    bool feature = mesh.is_boundary(e);
+    if (!feature && featureAngleDegrees < 180.0)
+    {
+      feature = std::abs(mesh.calc_dihedral_angle(e)) > threshold;
+    }
+    if (feature)
+    {
+      out.featureEdges.push_back({ std::min(a, b), std::max(a, b) });
+    }
+  }
+  std::sort(out.featureEdges.begin(), out.featureEdges.end());
+  out.featureEdges.erase(
+    std::unique(out.featureEdges.begin(), out.featureEdges.end()), out.featureEdges.end());
+}
+} // namespace
+
+std::string BoundarySurfaceResult::Describe() const
+{
+  std::string text;
+  Append(text, this->numberOfNonManifoldEdges, "edges shared by more than two faces");
+  Append(text, this->numberOfMisorientedEdges, "edges whose two faces are oriented alike");
+  Append(text, this->numberOfOpenEdges, "open edges (one face)");
+  Append(text, this->numberOfNonManifoldVertices, "points where parts touch (several fans)");
+  Append(text, this->numberOfDegenerateTriangles, "faces with a repeated point");
+  Append(text, this->numberOfRejectedTriangles, "faces the half-edge mesh refused");
+  return text;
+}
+
+Status AnalyzeBoundarySurface(const PointView& points,
+  const std::vector<std::array<Index, 3>>& triangles, const BoundarySurfaceOptions& options,
+  BoundarySurfaceResult& out)
+{
+  out = BoundarySurfaceResult();
+  if (!(options.featureAngleDegrees >= 0.0 && options.featureAngleDegrees <= 180.0))
+  {
+    return Status::Error("the feature angle must lie in [0, 180] degrees");
+  }
+  const Index nt = Index(triangles.size());
+  out.numberOfTriangles = nt;
+  std::vector<char> degenerate;
+  const Status st = CheckTriangles(points, triangles, degenerate, out);
+  if (!st.HasResult())
+  {
+    return st;
+  }
+
+  // ---- edges: classify every undirected edge by how the triangles use it --------------------
+  // corners (triangle, local vertex) that lie in one fan around their point are united across
+  // every manifold, consistently oriented edge
+  std::vector<Index> parent(std::size_t(3 * nt));
+  std::iota(parent.begin(), parent.end(), Index(0));
+  std::vector<Index> irregular;
+  ClassifyEdges(triangles, degenerate, parent, irregular, out);
 
   // ---- half-edge mesh: one vertex per fan --------------------------------------------------
   HalfEdgeMesh mesh;
@@ -235,52 +319,10 @@ Status AnalyzeBoundarySurface(const PointView& points,
   }
 
   // ---- surfaces: face-connected over half-edges --------------------------------------------
-  std::vector<char> seen(mesh.n_faces(), 0);
-  std::vector<HalfEdgeMesh::FaceHandle> stack;
-  for (HalfEdgeMesh::FaceHandle f : mesh.faces())
-  {
-    if (seen[std::size_t(f.idx())])
-    {
-      continue;
-    }
-    ++out.numberOfSurfaces;
-    seen[std::size_t(f.idx())] = 1;
-    stack.push_back(f);
-    while (!stack.empty())
-    {
-      const HalfEdgeMesh::FaceHandle g = stack.back();
-      stack.pop_back();
-      for (auto it = mesh.ff_iter(g); it.is_valid(); ++it)
-      {
-        if (!seen[std::size_t(it->idx())])
-        {
-          seen[std::size_t(it->idx())] = 1;
-          stack.push_back(*it);
-        }
-      }
-    }
-  }
+  out.numberOfSurfaces = CountSurfaces(mesh);
 
   // ---- feature edges: sharp manifold edges and every border of the half-edge mesh ----------
-  const double threshold = options.featureAngleDegrees * M_PI / 180.0;
-  for (HalfEdgeMesh::EdgeHandle e : mesh.edges())
-  {
-    const HalfEdgeMesh::HalfedgeHandle h = mesh.halfedge_handle(e, 0);
-    Index a = mesh.property(pointId, mesh.from_vertex_handle(h));
-    Index b = mesh.property(pointId, mesh.to_vertex_handle(h));
-    bool feature = mesh.is_boundary(e);
-    if (!feature && options.featureAngleDegrees < 180.0)
-    {
-      feature = std::abs(mesh.calc_dihedral_angle(e)) > threshold;
-    }
-    if (feature)
-    {
-      out.featureEdges.push_back({ std::min(a, b), std::max(a, b) });
-    }
-  }
-  std::sort(out.featureEdges.begin(), out.featureEdges.end());
-  out.featureEdges.erase(
-    std::unique(out.featureEdges.begin(), out.featureEdges.end()), out.featureEdges.end());
+  CollectFeatureEdges(mesh, pointId, options.featureAngleDegrees, out);
   std::sort(irregular.begin(), irregular.end());
   irregular.erase(std::unique(irregular.begin(), irregular.end()), irregular.end());
   out.irregularPoints = std::move(irregular);

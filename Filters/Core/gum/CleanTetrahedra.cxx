@@ -137,6 +137,60 @@ Status MergePoints(const PointView& pts, double relTol, std::vector<Index>& rep,
   }
   return Status::Ok();
 }
+/// Marks in `drop` every cell on the same four points as an earlier cell (any order) and
+/// counts them in `duplicates`. Buckets the cells by their smallest point id (counting sort,
+/// O(n + np)), then sorts each small bucket by the other three.
+void MarkDuplicateCells(const std::vector<std::array<Index, 4>>& kept, Index np,
+  std::vector<char>& drop, Index& duplicates)
+{
+  struct Key
+  {
+    std::array<Index, 3> rest;
+    Index cell;
+    bool operator<(const Key& o) const
+    {
+      return rest < o.rest || (rest == o.rest && cell < o.cell);
+    }
+  };
+  std::vector<Index> start(np + 1, 0);
+  std::vector<std::array<Index, 4>> sorted(kept.size());
+  for (std::size_t c = 0; c < kept.size(); ++c)
+  {
+    sorted[c] = kept[c];
+    std::sort(sorted[c].begin(), sorted[c].end());
+    ++start[sorted[c][0] + 1];
+  }
+  for (Index p = 0; p < np; ++p)
+  {
+    start[p + 1] += start[p];
+  }
+  std::vector<Key> keys(kept.size());
+  {
+    std::vector<Index> cursor(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < kept.size(); ++c)
+    {
+      keys[cursor[sorted[c][0]]++] = { { sorted[c][1], sorted[c][2], sorted[c][3] }, Index(c) };
+    }
+  }
+  for (Index p = 0; p < np; ++p)
+  {
+    Key* b = keys.data() + start[p];
+    Key* e = keys.data() + start[p + 1];
+    if (e - b < 2)
+    {
+      continue;
+    }
+    std::sort(b, e);
+    for (Key* k = b + 1; k < e; ++k)
+    {
+      if (k->rest == (k - 1)->rest)
+      {
+        drop[std::size_t(k->cell)] = 1; // the later cell of an equal run
+        ++duplicates;
+      }
+    }
+  }
+}
 } // namespace
 
 Status CleanTetrahedra(const TetMesh& mesh, const CleanOptions& options, CleanResult& out,
@@ -209,58 +263,11 @@ Status CleanTetrahedra(const TetMesh& mesh, const CleanOptions& options, CleanRe
     keptFrom.push_back(t);
   }
 
-  // duplicate cells: same sorted point set as an earlier cell. Bucket the cells by their
-  // smallest point id (counting sort, O(n + np)), then sort each small bucket by the other three.
+  // duplicate cells: same sorted point set as an earlier cell
   std::vector<char> drop(kept.size(), 0);
   if (options.removeDuplicateCells && kept.size() > 1)
   {
-    struct Key
-    {
-      std::array<Index, 3> rest;
-      Index cell;
-      bool operator<(const Key& o) const
-      {
-        return rest < o.rest || (rest == o.rest && cell < o.cell);
-      }
-    };
-    std::vector<Index> start(np + 1, 0);
-    std::vector<std::array<Index, 4>> sorted(kept.size());
-    for (std::size_t c = 0; c < kept.size(); ++c)
-    {
-      sorted[c] = kept[c];
-      std::sort(sorted[c].begin(), sorted[c].end());
-      ++start[sorted[c][0] + 1];
-    }
-    for (Index p = 0; p < np; ++p)
-    {
-      start[p + 1] += start[p];
-    }
-    std::vector<Key> keys(kept.size());
-    {
-      std::vector<Index> cursor(start.begin(), start.end() - 1);
-      for (std::size_t c = 0; c < kept.size(); ++c)
-      {
-        keys[cursor[sorted[c][0]]++] = { { sorted[c][1], sorted[c][2], sorted[c][3] }, Index(c) };
-      }
-    }
-    for (Index p = 0; p < np; ++p)
-    {
-      Key* b = keys.data() + start[p];
-      Key* e = keys.data() + start[p + 1];
-      if (e - b < 2)
-      {
-        continue;
-      }
-      std::sort(b, e);
-      for (Key* k = b + 1; k < e; ++k)
-      {
-        if (k->rest == (k - 1)->rest)
-        {
-          drop[std::size_t(k->cell)] = 1; // the later cell of an equal run
-          ++out.duplicateCells;
-        }
-      }
-    }
+    MarkDuplicateCells(kept, np, drop, out.duplicateCells);
   }
   if (progress && !progress->Progress(0.9))
   {

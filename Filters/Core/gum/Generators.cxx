@@ -255,6 +255,136 @@ struct Slice
   glm::dvec3 centre, tangent, normal, binormal;
 };
 
+namespace
+{
+/// One cross-section of the trefoil tube: q x q core cells, `layers` rings of `around` points.
+struct TubeSection
+{
+  Index q = 2, layers = 0, around = 8, corePoints = 9, slicePoints = 9;
+  std::vector<Index> walk;      ///< core boundary walk: position a -> core point id
+  std::vector<double> section;  ///< cross-section coordinates (x along N, y along B) per point
+  std::vector<char> onSurface;  ///< per point of the section: on the tube's surface
+};
+
+/// The cross-section's points: the core grid, then the rings blending from the core's
+/// boundary to the circle (or, without rings, the core's boundary on the circle).
+void BuildTubeSection(double coreHalfWidth, TubeSection& ts)
+{
+  const Index q = ts.q, layers = ts.layers, around = ts.around;
+  const Index corePoints = ts.corePoints, slicePoints = ts.slicePoints;
+  // core boundary walk: position a -> core point id
+  ts.walk.assign(static_cast<std::size_t>(around), 0);
+  std::vector<Index>& walk = ts.walk;
+  for (Index a = 0; a < around; ++a)
+  {
+    Index u, v;
+    if (a < q)
+    {
+      u = a, v = 0;
+    }
+    else if (a < 2 * q)
+    {
+      u = q, v = a - q;
+    }
+    else if (a < 3 * q)
+    {
+      u = 3 * q - a, v = q;
+    }
+    else
+    {
+      u = 0, v = 4 * q - a;
+    }
+    walk[a] = u + (q + 1) * v;
+  }
+
+  // cross-section coordinates (x along N, y along B) of one slice
+  ts.section.assign(static_cast<std::size_t>(2 * slicePoints), 0.0);
+  std::vector<double>& section = ts.section;
+  for (Index v = 0; v <= q; ++v)
+  {
+    for (Index u = 0; u <= q; ++u)
+    {
+      const Index p = u + (q + 1) * v;
+      section[2 * p] = coreHalfWidth * (-1.0 + 2.0 * double(u) / double(q));
+      section[2 * p + 1] = coreHalfWidth * (-1.0 + 2.0 * double(v) / double(q));
+    }
+  }
+  // the surface: ring L, or the core's boundary when there is no annulus
+  ts.onSurface.assign(static_cast<std::size_t>(slicePoints), 0);
+  std::vector<char>& onSurface = ts.onSurface;
+  if (layers == 0)
+  {
+    for (Index a = 0; a < around; ++a)
+    {
+      const double angle = 1.25 * Pi + 2.0 * Pi * double(a) / double(around);
+      section[2 * walk[a]] = TubeRadius * std::cos(angle);
+      section[2 * walk[a] + 1] = TubeRadius * std::sin(angle);
+      onSurface[walk[a]] = 1;
+    }
+  }
+  else
+  {
+    std::fill(onSurface.begin() + corePoints + (layers - 1) * around, onSurface.end(), 1);
+  }
+  for (Index r = 1; r <= layers; ++r)
+  {
+    const double w = double(r) / double(layers);
+    for (Index a = 0; a < around; ++a)
+    {
+      const double angle = 1.25 * Pi + 2.0 * Pi * double(a) / double(around);
+      const Index p = corePoints + (r - 1) * around + a;
+      const Index b = walk[a];
+      section[2 * p] = (1.0 - w) * section[2 * b] + w * TubeRadius * std::cos(angle);
+      section[2 * p + 1] = (1.0 - w) * section[2 * b + 1] + w * TubeRadius * std::sin(angle);
+    }
+  }
+}
+
+/// The cells: every core hexahedron (i, u, v) and annulus hexahedron (i, a, r) of each slice,
+/// five tets each (EmitFiveTets, alternating by the parity of the index sum).
+void EmitTubeCells(const TubeSection& ts, Index slices, std::vector<std::int64_t>& tets)
+{
+  const Index q = ts.q, layers = ts.layers, around = ts.around;
+  const Index corePoints = ts.corePoints, slicePoints = ts.slicePoints;
+  const std::vector<Index>& walk = ts.walk;
+  Index ids[8];
+  for (Index i = 0; i < slices; ++i)
+  {
+    // core hexes
+    for (Index v = 0; v < q; ++v)
+    {
+      for (Index u = 0; u < q; ++u)
+      {
+        for (int c = 0; c < 8; ++c)
+        {
+          const Index slice = (i + HexCorner[c][0]) % slices;
+          ids[c] = slice * slicePoints + (u + HexCorner[c][1]) + (q + 1) * (v + HexCorner[c][2]);
+        }
+        EmitFiveTets(ids, ((i + u + v) & 1) != 0, false, tets);
+      }
+    }
+    // annulus hexes
+    for (Index r = 0; r < layers; ++r)
+    {
+      for (Index a = 0; a < around; ++a)
+      {
+        for (int c = 0; c < 8; ++c)
+        {
+          const Index slice = (i + HexCorner[c][0]) % slices;
+          const Index position = (a + HexCorner[c][1]) % around;
+          const Index ring = r + HexCorner[c][2];
+          const Index local =
+            ring == 0 ? walk[position] : corePoints + (ring - 1) * around + position;
+          ids[c] = slice * slicePoints + local;
+        }
+        EmitFiveTets(ids, ((i + a + r) & 1) != 0, true, tets);
+      }
+    }
+  }
+}
+
+} // namespace
+
 /**
  * The frame is the fixed axis z projected onto the normal plane: N = normalize(z - (z.T) T),
  * B = T x N. It is smooth and periodic because the tangent of this trefoil never comes within
@@ -380,69 +510,15 @@ Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out)
   const Index slicePoints = corePoints + layers * around;
   const double coreHalfWidth = 0.45 * TubeRadius;
 
-  // core boundary walk: position a -> core point id
-  std::vector<Index> walk(static_cast<std::size_t>(around));
-  for (Index a = 0; a < around; ++a)
-  {
-    Index u, v;
-    if (a < q)
-    {
-      u = a, v = 0;
-    }
-    else if (a < 2 * q)
-    {
-      u = q, v = a - q;
-    }
-    else if (a < 3 * q)
-    {
-      u = 3 * q - a, v = q;
-    }
-    else
-    {
-      u = 0, v = 4 * q - a;
-    }
-    walk[a] = u + (q + 1) * v;
-  }
-
-  // cross-section coordinates (x along N, y along B) of one slice
-  std::vector<double> section(static_cast<std::size_t>(2 * slicePoints));
-  for (Index v = 0; v <= q; ++v)
-  {
-    for (Index u = 0; u <= q; ++u)
-    {
-      const Index p = u + (q + 1) * v;
-      section[2 * p] = coreHalfWidth * (-1.0 + 2.0 * double(u) / double(q));
-      section[2 * p + 1] = coreHalfWidth * (-1.0 + 2.0 * double(v) / double(q));
-    }
-  }
-  // the surface: ring L, or the core's boundary when there is no annulus
-  std::vector<char> onSurface(static_cast<std::size_t>(slicePoints), 0);
-  if (layers == 0)
-  {
-    for (Index a = 0; a < around; ++a)
-    {
-      const double angle = 1.25 * Pi + 2.0 * Pi * double(a) / double(around);
-      section[2 * walk[a]] = TubeRadius * std::cos(angle);
-      section[2 * walk[a] + 1] = TubeRadius * std::sin(angle);
-      onSurface[walk[a]] = 1;
-    }
-  }
-  else
-  {
-    std::fill(onSurface.begin() + corePoints + (layers - 1) * around, onSurface.end(), 1);
-  }
-  for (Index r = 1; r <= layers; ++r)
-  {
-    const double w = double(r) / double(layers);
-    for (Index a = 0; a < around; ++a)
-    {
-      const double angle = 1.25 * Pi + 2.0 * Pi * double(a) / double(around);
-      const Index p = corePoints + (r - 1) * around + a;
-      const Index b = walk[a];
-      section[2 * p] = (1.0 - w) * section[2 * b] + w * TubeRadius * std::cos(angle);
-      section[2 * p + 1] = (1.0 - w) * section[2 * b + 1] + w * TubeRadius * std::sin(angle);
-    }
-  }
+  TubeSection ts;
+  ts.q = q;
+  ts.layers = layers;
+  ts.around = around;
+  ts.corePoints = corePoints;
+  ts.slicePoints = slicePoints;
+  BuildTubeSection(coreHalfWidth, ts);
+  const std::vector<double>& section = ts.section;
+  const std::vector<char>& onSurface = ts.onSurface;
 
   const Index np = slices * slicePoints;
   out.points.resize(std::size_t(3 * np));
@@ -464,40 +540,7 @@ Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out)
   }
 
   out.tets.reserve(std::size_t(4 * 5 * slices * crossCells));
-  Index ids[8];
-  for (Index i = 0; i < slices; ++i)
-  {
-    // core hexes
-    for (Index v = 0; v < q; ++v)
-    {
-      for (Index u = 0; u < q; ++u)
-      {
-        for (int c = 0; c < 8; ++c)
-        {
-          const Index slice = (i + HexCorner[c][0]) % slices;
-          ids[c] = slice * slicePoints + (u + HexCorner[c][1]) + (q + 1) * (v + HexCorner[c][2]);
-        }
-        EmitFiveTets(ids, ((i + u + v) & 1) != 0, false, out.tets);
-      }
-    }
-    // annulus hexes
-    for (Index r = 0; r < layers; ++r)
-    {
-      for (Index a = 0; a < around; ++a)
-      {
-        for (int c = 0; c < 8; ++c)
-        {
-          const Index slice = (i + HexCorner[c][0]) % slices;
-          const Index position = (a + HexCorner[c][1]) % around;
-          const Index ring = r + HexCorner[c][2];
-          const Index local =
-            ring == 0 ? walk[position] : corePoints + (ring - 1) * around + position;
-          ids[c] = slice * slicePoints + local;
-        }
-        EmitFiveTets(ids, ((i + a + r) & 1) != 0, true, out.tets);
-      }
-    }
-  }
+  EmitTubeCells(ts, slices, out.tets);
   JitterPoints(out, movable, s.seed, s.jitter);
 
   // TubeField from the final positions, in the frame of the point's own slice (exact without

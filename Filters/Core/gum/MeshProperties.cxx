@@ -64,6 +64,159 @@ struct BoundaryEdge
   Index a, b;  // point ids, a < b
   Index face;  // index into the boundary-face list
 };
+
+/// Per-cell gradients of the linear interpolant and their plain average per vertex (over the
+/// incident non-degenerate cells with finite scalars).
+void ComputeGradients(TetMesh& mesh, const ScalarView& scalars,
+  const std::vector<std::int8_t>& orientation, MeshPropertiesResult& out, Status& result)
+{
+  const Index n = mesh.NumberOfCells();
+  const Index np = mesh.NumberOfPoints();
+  Status lf = mesh.BuildLinearFunctions(scalars);
+  if (!lf.IsOk())
+  {
+    result.AddWarning(lf.message);
+  }
+  out.cellGradients.resize(std::size_t(n));
+  out.vertexGradients.assign(std::size_t(np), glm::dvec3(0.0));
+  std::vector<Index> count(std::size_t(np), 0);
+  for (Index t = 0; t < n; ++t)
+  {
+    out.cellGradients[t] = mesh.CellGradient(t);
+    const bool finite = std::isfinite(mesh.CellOffset(t));
+    out.numberOfNonFiniteCells += !finite;
+    if (!finite || orientation[t] == 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const Index v = mesh.Tets().Vertex(t, k);
+      out.vertexGradients[v] += mesh.CellGradient(t);
+      ++count[v];
+    }
+  }
+  for (Index p = 0; p < np; ++p)
+  {
+    if (count[p] > 0)
+    {
+      out.vertexGradients[p] /= double(count[p]);
+    }
+  }
+}
+
+/// Interior faces whose two cells lie on the same side of the face (exact).
+Index CountFoldedFaces(const TetMesh& mesh)
+{
+  const Index n = mesh.NumberOfCells();
+  Index folded = 0;
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index u = mesh.Neighbor(t, i);
+      if (u <= t) // each interior face once (and skip the boundary: NoNeighbor < 0)
+      {
+        continue;
+      }
+      const int j = mesh.NeighborFace(t, i);
+      const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
+      const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
+      const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
+      const int s1 = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
+      const int s2 = Orient3D(a, b, c, mesh.CellPoint(u, TetMesh::OppositeVertex[j]));
+      if (s1 != 0 && s1 == s2)
+      {
+        ++folded;
+      }
+    }
+  }
+  return folded;
+}
+
+/// Boundary edges (sorted by point ids), the non-manifold and reflex ones, and the
+/// edge-connected boundary surfaces.
+void AnalyzeBoundaryEdges(const TetMesh& mesh, MeshPropertiesResult& out)
+{
+  const std::vector<FaceRef>& boundary = mesh.BoundaryFaces();
+  const Index nb = Index(boundary.size());
+  std::vector<BoundaryEdge> edges;
+  edges.reserve(std::size_t(3 * nb));
+  for (Index f = 0; f < nb; ++f)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      Index a = mesh.FacePoint(boundary[f].cell, boundary[f].face, e);
+      Index b = mesh.FacePoint(boundary[f].cell, boundary[f].face, (e + 1) % 3);
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      edges.push_back({ a, b, f });
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& x, const BoundaryEdge& y) {
+    return x.a < y.a || (x.a == y.a && (x.b < y.b || (x.b == y.b && x.face < y.face)));
+  });
+  DisjointSets surfaces(nb);
+  // the vertex of boundary face f that is not on edge (a, b)
+  auto farVertex = [&](Index f, Index a, Index b) {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index v = mesh.FacePoint(boundary[f].cell, boundary[f].face, k);
+      if (v != a && v != b)
+      {
+        return v;
+      }
+    }
+    return Index(-1);
+  };
+  // +1 when point w is strictly outside the plane of boundary face f, 0 on it, -1 inside;
+  // 2 when the face's cell is degenerate (no outside defined)
+  auto outside = [&](Index f, Index w) {
+    const Index t = boundary[f].cell;
+    const int i = boundary[f].face;
+    const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
+    const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
+    const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
+    const int inner = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
+    if (inner == 0)
+    {
+      return 2;
+    }
+    return -inner * Orient3D(a, b, c, mesh.Point(w));
+  };
+  for (std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t e = k + 1;
+    while (e < edges.size() && edges[e].a == edges[k].a && edges[e].b == edges[k].b)
+    {
+      ++e;
+    }
+    ++out.numberOfBoundaryEdges;
+    for (std::size_t q = k + 1; q < e; ++q)
+    {
+      surfaces.Union(edges[k].face, edges[q].face);
+    }
+    if (e - k != 2)
+    {
+      ++out.numberOfNonManifoldBoundaryEdges;
+    }
+    else
+    {
+      const Index f1 = edges[k].face, f2 = edges[k + 1].face;
+      const int o1 = outside(f1, farVertex(f2, edges[k].a, edges[k].b));
+      const int o2 = outside(f2, farVertex(f1, edges[k].a, edges[k].b));
+      if (o1 == 1 || o2 == 1)
+      {
+        out.nonConvexEdges.push_back({ edges[k].a, edges[k].b });
+      }
+    }
+    k = e;
+  }
+  std::vector<Index> surfaceLabel;
+  out.numberOfBoundarySurfaces = nb > 0 ? surfaces.Label(surfaceLabel) : 0;
+}
 } // namespace
 
 Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
@@ -110,37 +263,7 @@ Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
   // gradients
   if (options.gradients && !scalars.Empty())
   {
-    Status lf = mesh.BuildLinearFunctions(scalars);
-    if (!lf.IsOk())
-    {
-      result.AddWarning(lf.message);
-    }
-    out.cellGradients.resize(std::size_t(n));
-    out.vertexGradients.assign(std::size_t(np), glm::dvec3(0.0));
-    std::vector<Index> count(std::size_t(np), 0);
-    for (Index t = 0; t < n; ++t)
-    {
-      out.cellGradients[t] = mesh.CellGradient(t);
-      const bool finite = std::isfinite(mesh.CellOffset(t));
-      out.numberOfNonFiniteCells += !finite;
-      if (!finite || orientation[t] == 0)
-      {
-        continue;
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        const Index v = mesh.Tets().Vertex(t, k);
-        out.vertexGradients[v] += mesh.CellGradient(t);
-        ++count[v];
-      }
-    }
-    for (Index p = 0; p < np; ++p)
-    {
-      if (count[p] > 0)
-      {
-        out.vertexGradients[p] /= double(count[p]);
-      }
-    }
+    ComputeGradients(mesh, scalars, orientation, out, result);
   }
   else if (options.gradients)
   {
@@ -160,27 +283,7 @@ Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
   {
     ++out.boundaryFacesPerCell[f.cell];
   }
-  for (Index t = 0; t < n; ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      const Index u = mesh.Neighbor(t, i);
-      if (u <= t) // each interior face once (and skip the boundary: NoNeighbor < 0)
-      {
-        continue;
-      }
-      const int j = mesh.NeighborFace(t, i);
-      const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
-      const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
-      const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
-      const int s1 = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
-      const int s2 = Orient3D(a, b, c, mesh.CellPoint(u, TetMesh::OppositeVertex[j]));
-      if (s1 != 0 && s1 == s2)
-      {
-        ++out.numberOfFoldedFaces;
-      }
-    }
-  }
+  out.numberOfFoldedFaces = CountFoldedFaces(mesh);
   if (out.numberOfFoldedFaces > 0)
   {
     result.AddWarning(std::to_string(out.numberOfFoldedFaces) +
@@ -213,83 +316,7 @@ Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
   // boundary edges and convexity
   if (options.convexity)
   {
-    const Index nb = Index(boundary.size());
-    std::vector<BoundaryEdge> edges;
-    edges.reserve(std::size_t(3 * nb));
-    for (Index f = 0; f < nb; ++f)
-    {
-      for (int e = 0; e < 3; ++e)
-      {
-        Index a = mesh.FacePoint(boundary[f].cell, boundary[f].face, e);
-        Index b = mesh.FacePoint(boundary[f].cell, boundary[f].face, (e + 1) % 3);
-        if (a > b)
-        {
-          std::swap(a, b);
-        }
-        edges.push_back({ a, b, f });
-      }
-    }
-    std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& x, const BoundaryEdge& y) {
-      return x.a < y.a || (x.a == y.a && (x.b < y.b || (x.b == y.b && x.face < y.face)));
-    });
-    DisjointSets surfaces(nb);
-    // the vertex of boundary face f that is not on edge (a, b)
-    auto farVertex = [&](Index f, Index a, Index b) {
-      for (int k = 0; k < 3; ++k)
-      {
-        const Index v = mesh.FacePoint(boundary[f].cell, boundary[f].face, k);
-        if (v != a && v != b)
-        {
-          return v;
-        }
-      }
-      return Index(-1);
-    };
-    // +1 when point w is strictly outside the plane of boundary face f, 0 on it, -1 inside;
-    // 2 when the face's cell is degenerate (no outside defined)
-    auto outside = [&](Index f, Index w) {
-      const Index t = boundary[f].cell;
-      const int i = boundary[f].face;
-      const glm::dvec3 a = mesh.Point(mesh.FacePoint(t, i, 0));
-      const glm::dvec3 b = mesh.Point(mesh.FacePoint(t, i, 1));
-      const glm::dvec3 c = mesh.Point(mesh.FacePoint(t, i, 2));
-      const int inner = Orient3D(a, b, c, mesh.CellPoint(t, TetMesh::OppositeVertex[i]));
-      if (inner == 0)
-      {
-        return 2;
-      }
-      return -inner * Orient3D(a, b, c, mesh.Point(w));
-    };
-    for (std::size_t k = 0; k < edges.size();)
-    {
-      std::size_t e = k + 1;
-      while (e < edges.size() && edges[e].a == edges[k].a && edges[e].b == edges[k].b)
-      {
-        ++e;
-      }
-      ++out.numberOfBoundaryEdges;
-      for (std::size_t q = k + 1; q < e; ++q)
-      {
-        surfaces.Union(edges[k].face, edges[q].face);
-      }
-      if (e - k != 2)
-      {
-        ++out.numberOfNonManifoldBoundaryEdges;
-      }
-      else
-      {
-        const Index f1 = edges[k].face, f2 = edges[k + 1].face;
-        const int o1 = outside(f1, farVertex(f2, edges[k].a, edges[k].b));
-        const int o2 = outside(f2, farVertex(f1, edges[k].a, edges[k].b));
-        if (o1 == 1 || o2 == 1)
-        {
-          out.nonConvexEdges.push_back({ edges[k].a, edges[k].b });
-        }
-      }
-      k = e;
-    }
-    std::vector<Index> surfaceLabel;
-    out.numberOfBoundarySurfaces = nb > 0 ? surfaces.Label(surfaceLabel) : 0;
+    AnalyzeBoundaryEdges(mesh, out);
     out.isConvex = n > 0 && out.numberOfComponents == 1 && out.numberOfBoundarySurfaces == 1 &&
       out.nonConvexEdges.empty() && out.numberOfNonManifoldBoundaryEdges == 0 &&
       out.numberOfNonManifoldFaces == 0 && out.numberOfFoldedFaces == 0 &&
