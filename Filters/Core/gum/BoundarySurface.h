@@ -2,8 +2,8 @@
 /**
  * @file BoundarySurface.h
  * @brief The boundary surface of a tetrahedral mesh as a half-edge mesh (OpenMesh 9): checks of
- * manifoldness and orientation, connected surfaces, and feature edges (thesis §4.1-4.2, digest
- * §1.11-1.12; issue 6, item 3).
+ * manifoldness and orientation, connected surfaces, and feature edges (thesis §4.1-4.2;
+ * issue 6, item 3).
  *
  * The input is a list of oriented triangles (point ids; outward orientation, as the boundary
  * faces of positively oriented cells have). The triangles are loaded into an OpenMesh triangle

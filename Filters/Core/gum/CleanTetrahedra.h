@@ -2,7 +2,7 @@
 /**
  * @file CleanTetrahedra.h
  * @brief Merges duplicate points and removes collapsed, degenerate, inverted and duplicate
- * tetrahedra (thesis F2: Blunt Fin 187,395 -> 187,318 tets).
+ * tetrahedra (thesis §4.1: Blunt Fin 187,395 -> 187,318 tets without the degenerate ones).
  *
  * Order of the steps, each counted in CleanResult:
  *  1. merge points closer than `mergeTolerance * diagonal of the bounding box` (0: only points

@@ -2,7 +2,7 @@
 /**
  * @file ConvexHull.h
  * @brief Exact 3D convex hull of a set of mesh points (CGAL quickhull, filtered exact
- * predicates), returned as point ids of the input (thesis §4.1 step 1, digest §1.11).
+ * predicates), returned as point ids of the input (thesis §4.1).
  *
  * Used by gum::Convexify to check its input (every hull vertex must be a boundary point of the
  * mesh) and its result (the convexified mesh must fill exactly this hull). The hull is kept in

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Convexify.h
- * @brief Convexification of a non-convex tetrahedral mesh (Williams; Kraus 2003 §4.1, digest
- * §1.11, feature F4): the space between the convex hull and the mesh boundary, and every
- * internal void, is filled with *imaginary* tetrahedra, so that the mesh together with them is
- * a convex, face-conforming tetrahedralization of the convex hull of its points.
+ * @brief Convexification of a non-convex tetrahedral mesh (Williams; Kraus 2003 §4.1): the
+ * space between the convex hull and the mesh boundary, and every internal void, is filled with
+ * *imaginary* tetrahedra, so that the mesh together with them is a convex, face-conforming
+ * tetrahedralization of the convex hull of its points.
  *
  * Method (the "whole hull" variant):
  *  1. checks: point ids, finite coordinates, no inverted or degenerate cells, no face shared by

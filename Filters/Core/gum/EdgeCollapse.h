@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file EdgeCollapse.h
- * @brief Edge-collapse simplification of a convexified tetrahedral mesh (Kraus 2003 §4.2,
- * digest §1.12, features F5-F11).
+ * @brief Edge-collapse simplification of a convexified tetrahedral mesh (Kraus 2003 §4.2).
  *
  * In a non-convex mesh an edge collapse can make cells intersect without inverting any of them;
  * in a convexified mesh (gum::Convexify) every such self-intersection inverts at least one
- * imaginary cell, so a local test suffices (§4.2.3). Each collapse of an edge (a, b) removes the
- * cells that contain both vertices, merges the vertices into one at the placed position, and is
- * accepted only when
- *  1. F5, inversion: every vertex neighbour of the edge, imaginary cells included, stays
- *     positively oriented (exact gum::Orient3D, sign only);
+ * imaginary cell, so a local test suffices (§4.2.2, "Geometric Tests"). Each collapse of an
+ * edge (a, b) removes the cells that contain both vertices, merges the vertices into one at the
+ * placed position, and is accepted only when
+ *  1. inversion (§4.2.2, "Geometric Tests"): every vertex neighbour of the edge, imaginary cells
+ *     included, stays positively oriented (exact gum::Orient3D, sign only);
  *  2. local conformity: the new cells around the merged vertex tile exactly the region the old
  *     ones covered. Renaming a vertex keeps the boundary of the region as a chain, and positive
  *     cells with that boundary cover the region exactly once, so test 1 implies it: the result
@@ -18,28 +17,30 @@
  *     cells), which Dey et al.'s link condition [16] guarantees combinatorially. An explicit
  *     check (same oriented boundary faces, inner faces shared by two cells) is available as a
  *     safeguard (verifyConformity);
- *  3. F6, convex-hull preservation: a vertex on the convex hull never moves off it. An edge with
- *     one hull vertex h either collapses onto h (endpoint placement) or, as in the thesis (Fig.
- *     4.10), its real cells move to the new vertex while h stays: new imaginary cells join the
- *     new vertex to every hull face around h. An edge with two hull vertices collapses only onto
- *     one of them, and only when every hull face around the other stays in its plane (exact),
- *     so flat hull patches and straight hull edges can be simplified and the hull is unchanged;
- *  4. F7, the endless-loop guard: no collapse when all edge neighbours are imaginary, a vertex
+ *  3. convex-hull preservation (§4.2.2, "Preservation of the Convex Hull"): a vertex on the
+ *     convex hull never moves off it. An edge with one hull vertex h either collapses onto h
+ *     (endpoint placement) or, as in the thesis (Fig. 4.10), its real cells move to the new
+ *     vertex while h stays: new imaginary cells join the new vertex to every hull face around
+ *     h. An edge with two hull vertices collapses only onto one of them, and only when every
+ *     hull face around the other stays in its plane (exact), so flat hull patches and straight
+ *     hull edges can be simplified and the hull is unchanged;
+ *  4. the endless-loop guard (ibid.): no collapse when all edge neighbours are imaginary, a vertex
  *     is on the hull and all of that vertex's neighbours are imaginary;
  *     A changed cell must also keep a volume of at least minRelativeVolume times the cube of
  *     its longest edge (no slivers);
- *  5. optional type-based topology tests of the real / imaginary cells: F8 no new connection,
- *     F9 no disconnection (no isolated edge neighbour), F10 no new face connection (no actively
- *     isolated edge neighbour); a face without neighbour counts as "not of the same type" for F9
- *     and as "no neighbour" (so not actively isolating) for F10;
+ *  5. optional type-based topology tests of the real / imaginary cells (§4.2.2, "Incomplete
+ *     Topology Preservation" and "Complete Topology Preservation"): no new connection, no
+ *     disconnection (no isolated edge neighbour), no new face connection (no actively isolated
+ *     edge neighbour); a face without neighbour counts as "not of the same type" for the second
+ *     and as "no neighbour" (so not actively isolating) for the third;
  *  6. boundary-side tests on the real boundary surface (the faces between real and imaginary
  *     cells or the outside), which is loaded into an OpenMesh half-edge mesh once at the start
  *     (gum::AnalyzeBoundarySurface): its feature edges (dihedral angle above
  *     featureAngleDegrees, and every non-manifold edge) are kept — a vertex on a feature line
  *     only slides along a feature edge onto its neighbour, a feature corner or a non-manifold
- *     point never moves, F6 never takes the real cells away from a feature vertex — and no real
- *     boundary face around the merged vertex may turn its normal by more than
- *     foldOverAngleDegrees (no fold-over). The hull is kept by test 3;
+ *     point never moves, hull preservation never takes the real cells away from a feature
+ *     vertex — and no real boundary face around the merged vertex may turn its normal by more
+ *     than foldOverAngleDegrees (no fold-over). The hull is kept by test 3;
  *  7. optional error bounds: the interpolated scalar at every original point, evaluated in the
  *     simplified mesh, stays within maxScalarError of its original value (checked exactly for
  *     the points inside the changed region at every collapse), and the quadric distance of the
@@ -59,8 +60,9 @@
  * (Garland-Heckbert with the scalar as a fourth coordinate), so it grows with the deviation from
  * the original field accumulated by earlier collapses. Both quadrics add up as vertices merge.
  * An edge is collapsed at its cheapest valid placement; a valid placement dearer than the edge's
- * queue position goes back into the queue at its own cost. Placement (F11): the edge midpoint
- * (the thesis's choice), an endpoint, the cheapest valid of both endpoints and the midpoint, or
+ * queue position goes back into the queue at its own cost. Placement: the edge midpoint (the
+ * thesis's choice; §4.2.2 notes that other positions allow more collapses), an endpoint, the
+ * cheapest valid of both endpoints and the midpoint, or
  * (Optimal) first the minimum of the summed quadrics (boundary planes / diagonal^2 + scalarWeight^2
  * x field hyperplanes, with the scalar interpolated linearly along the edge; a tiny pull to the
  * midpoint keeps empty quadrics well posed; discarded when farther than the edge's length from
@@ -121,9 +123,9 @@ enum class EdgeSelection
 /// Type-based topology tests of §4.2.4 (bit flags).
 enum TopologyTest : unsigned
 {
-  NoNewConnections = 1u,     ///< F8
-  NoDisconnections = 2u,     ///< F9
-  NoNewFaceConnections = 4u  ///< F10
+  NoNewConnections = 1u,     ///< thesis §4.2.2, "Incomplete Topology Preservation"
+  NoDisconnections = 2u,     ///< ibid.
+  NoNewFaceConnections = 4u  ///< thesis §4.2.2, "Complete Topology Preservation"
 };
 
 struct EdgeCollapseOptions
@@ -142,12 +144,14 @@ struct EdgeCollapseOptions
   /// Weight of the scalar term of the cost against the geometric term, >= 0. Default 1.
   double scalarWeight = 1.0;
   VertexPlacement placement = VertexPlacement::Midpoint;
-  /// F6 for edges with one hull vertex off the hull vertex: insert imaginary cells (default).
+  /// Hull preservation for edges with one hull vertex off the hull vertex: insert imaginary
+  /// cells (default).
   /// When false such edges may only collapse onto the hull vertex.
   bool insertHullCells = true;
-  /// F7 endless-loop guard (default on).
+  /// The endless-loop guard (default on).
   bool loopGuard = true;
-  /// Bit set of TopologyTest; default F8 | F9 (keeps the real part's edge connectivity).
+  /// Bit set of TopologyTest; default NoNewConnections | NoDisconnections (keeps the real
+  /// part's edge connectivity).
   unsigned topologyTests = NoNewConnections | NoDisconnections;
   /// Boundary-side tests on the real boundary surface (gum::AnalyzeBoundarySurface, OpenMesh):
   /// edges of the real boundary whose dihedral angle exceeds this (degrees, [0, 180]) are
@@ -183,7 +187,7 @@ struct EdgeCollapseStep
   double cost;          ///< cost of the collapsed edge
   double boundaryError; ///< its quadric distance to the original boundary (relative)
   Index kept;           ///< input point id of the vertex that stays (at its new position)
-  Index removed;        ///< input point id of the other (with F6: the hull vertex left behind)
+  Index removed;        ///< input point id of the other (hull preservation: the hull vertex)
 };
 
 struct EdgeCollapseResult
@@ -201,12 +205,12 @@ struct EdgeCollapseResult
 
   Index inputRealCells = 0;
   Index collapses = 0;
-  Index hullCellsInserted = 0;      ///< F6 imaginary cells added
-  Index rejectedInversion = 0;      ///< F5
+  Index hullCellsInserted = 0;      ///< imaginary cells added by hull preservation
+  Index rejectedInversion = 0;      ///< inversion test
   Index rejectedConformity = 0;     ///< not a valid local re-tetrahedralization
   Index rejectedHull = 0;           ///< hull edges whose collapse would bend the hull
-  Index rejectedLoopGuard = 0;      ///< F7
-  Index rejectedTopology = 0;       ///< F8-F10
+  Index rejectedLoopGuard = 0;      ///< endless-loop guard
+  Index rejectedTopology = 0;       ///< topology tests
   Index rejectedFeature = 0;        ///< would move a feature vertex off its feature line
   Index rejectedFoldOver = 0;       ///< a real boundary face would turn too far
   Index rejectedSliver = 0;         ///< a changed cell would be flatter than minRelativeVolume

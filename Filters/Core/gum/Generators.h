@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Generators.h
- * @brief Reproducible synthetic tetrahedral meshes from the thesis (digest §3 "Data sets used").
+ * @brief Reproducible synthetic tetrahedral meshes from the thesis (Figs. 3.3, 4.2, 4.3c, 4.21).
  *
  * Each generator is sized by a target number of tets (from 1 k to 5 M; the result is within a
  * factor of about 1.5 of the target) and reproducible from a seed: the same (target, seed,
@@ -69,17 +69,17 @@ Status GenerateSphereDistance(const GeneratorOptions& options, TetMeshData& out)
 Status GenerateTrefoilTube(const GeneratorOptions& options, TetMeshData& out);
 
 /**
- * A heat-sink-like block (digest §3: HeatSink): a base plate [0, 4] x [0, 4] x [0, 1] with five
- * fins (thickness 0.4, height 2, along y) on top, and a closed cubic cavity [1.5, 2.5] x
- * [1.5, 2.5] x [0.25, 0.75] inside the base (an internal void: a second boundary component). Built from a
- * voxel mask split into tets with the alternating five-tet rule. Non-convex. Scalar
- * "Temperature": 1 at the bottom (z = 0), decaying exponentially with height and distance
- * from the plate centre.
+ * A heat-sink-like block (thesis Fig. 4.3c, Tables 4.1, 4.2: HeatSink): a base plate
+ * [0, 4] x [0, 4] x [0, 1] with five fins (thickness 0.4, height 2, along y) on top, and a
+ * closed cubic cavity [1.5, 2.5] x [1.5, 2.5] x [0.25, 0.75] inside the base (an internal void:
+ * a second boundary component). Built from a voxel mask split into tets with the alternating
+ * five-tet rule. Non-convex. Scalar "Temperature": 1 at the bottom (z = 0), decaying
+ * exponentially with height and distance from the plate centre.
  */
 Status GenerateHeatSink(const GeneratorOptions& options, TetMeshData& out);
 
 /**
- * Williams' three-tetrahedron visibility cycle (thesis Fig. 4.21, digest §1.13): three disjoint
+ * Williams' three-tetrahedron visibility cycle (thesis Fig. 4.21, §4.3): three disjoint
  * tetrahedra interlocked so that, seen along -z, each one is partly in front of the next (a
  * cyclic "in front of" relation that no back-to-front order satisfies). 3 cells, 12 points,
  * scalar "CellIndex" = 0, 1, 2 per tetrahedron (on its points).

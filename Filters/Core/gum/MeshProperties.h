@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MeshProperties.h
- * @brief Gradients, boundary, convexity and connectivity of a tetrahedral mesh (thesis F3,
+ * @brief Gradients, boundary, convexity and connectivity of a tetrahedral mesh (thesis §3.1.2,
  * §2.8 question 1, §4.1).
  *
  *  - per-cell gradient g_t of the linear interpolant (TetMesh::BuildLinearFunctions);
  *  - per-vertex gradient: plain average of the gradients of the incident non-degenerate cells
- *    with finite scalars (thesis F3, used for smooth shading); 0 where no such cell exists;
+ *    with finite scalars (thesis §3.1.2, for smooth shading); 0 where no such cell exists;
  *  - boundary faces (faces without a neighbour) and boundary edges;
  *  - convexity: a boundary edge is *non-convex* (reflex) when the far vertex of one of its two
  *    boundary faces lies strictly outside the plane of the other (exact gum::Orient3D). The mesh

@@ -2,7 +2,8 @@
 /**
  * @file TetMesh.h
  * @brief The tetrahedral mesh model of gum: non-owning views of points, cells and scalars, plus
- * the derived tables every algorithm needs (thesis D1-D3, digest §1.10).
+ * the derived tables every algorithm needs (thesis §3.3: face neighbours and normals;
+ * §4.2: vertex neighbours).
  *
  * Notation follows Kraus 2003, §3.3 (Fig. 3.14):
  *  - cells t = 0..n-1, each with four faces i = 0..3 and four vertices v_{t,i};

@@ -2,7 +2,7 @@
 /**
  * @file Tetrahedralize.h
  * @brief Splits hexahedra, voxels, wedges and pyramids (and structured grids) into tetrahedra
- * whose shared faces match exactly (thesis F1, §2.6/§4.1; digest §1.4).
+ * whose shared faces match exactly (thesis §2.6, §4.1).
  *
  * Two rules, both crack-free between face neighbours:
  *  - **global-id rule** (any unstructured mix of cells, and structured grids in mode Six): each
