@@ -8,7 +8,7 @@ more than one figure) next to it; it says "nothing to plot" and writes nothing w
 missing or empty. scripts/benchmark.sh runs every Benchmarks/plot_*.py with
 Documentation/benchmarks.
 
-    from bench_plotting import plt, read_rows, save, run
+    from bench_plotting import plt, read_rows, save, run  (or plot_csv for one CSV)
 """
 import csv
 import os
@@ -53,6 +53,16 @@ def save(fig, directory, filename, dpi):
     plt.close(fig)
     print("wrote %s" % out)
     return out
+
+
+def plot_csv(name, plot):
+    """The command line of a plot script that draws one CSV: plot(rows of DIR/<name>.csv, DIR),
+    unless there is nothing to plot."""
+    def main(directory):
+        rows = read_rows(directory, name)
+        if rows:
+            plot(rows, directory)
+    run(main)
 
 
 def run(main):

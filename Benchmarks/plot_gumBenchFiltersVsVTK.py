@@ -5,7 +5,7 @@ what a VTK user picks instead, same run and data. Does nothing when the CSV is m
 
     usage: plot_gumBenchFiltersVsVTK.py DIR
 """
-from bench_plotting import plt, read_rows, run, save
+from bench_plotting import plot_csv, plt, save
 
 
 def plot_filters(rows, directory):
@@ -26,11 +26,5 @@ def plot_filters(rows, directory):
     save(fig, directory, "gumBenchFiltersVsVTK.png", dpi=120)
 
 
-def main(directory):
-    rows = read_rows(directory, "gumBenchFiltersVsVTK")
-    if rows:
-        plot_filters(rows, directory)
-
-
 if __name__ == "__main__":
-    run(main)
+    plot_csv("gumBenchFiltersVsVTK", plot_filters)

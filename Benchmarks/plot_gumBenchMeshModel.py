@@ -5,7 +5,7 @@ tetrahedra, per mesh. Does nothing when the CSV is missing.
 
     usage: plot_gumBenchMeshModel.py DIR
 """
-from bench_plotting import colours, plt, read_rows, run, save
+from bench_plotting import colours, plot_csv, plt, save
 
 
 def plot_mesh_model(rows, directory):
@@ -38,11 +38,5 @@ def plot_mesh_model(rows, directory):
     save(fig, directory, "gumBenchMeshModel.png", dpi=120)
 
 
-def main(directory):
-    rows = read_rows(directory, "gumBenchMeshModel")
-    if rows:
-        plot_mesh_model(rows, directory)
-
-
 if __name__ == "__main__":
-    run(main)
+    plot_csv("gumBenchMeshModel", plot_mesh_model)
