@@ -3,6 +3,13 @@
 set(classes
   gumOpenGLPreIntegratedProjectedTetrahedraMapper
   gumOpenGLTetrahedralRayCastMapper)
+# GL helpers shared by gum's GL mappers (buffer textures, table textures, off-screen targets,
+# shader specialisation): plain C++ classes, not VTK objects, so neither installed nor wrapped.
+set(private_classes
+  gumOpenGLBufferTexture
+  gumOpenGLRenderTarget
+  gumOpenGLShaderUtilities
+  gumOpenGLTableTexture)
 
 vtk_object_factory_declare(
   BASE gumPreIntegratedProjectedTetrahedraMapper
@@ -42,6 +49,7 @@ endforeach ()
 set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
 vtk_module_add_module(gum::RenderingVolumeOpenGL2
   CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES ${factory_source} ${shader_sources}
   PRIVATE_HEADERS ${factory_header} ${shader_headers})
 vtk_module_link(gum::RenderingVolumeOpenGL2 PRIVATE gumCore)

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLPreIntegratedProjectedTetrahedraMapper.h"
 
+#include "gumOpenGLBufferTexture.h"
+#include "gumOpenGLRenderTarget.h"
+#include "gumOpenGLShaderUtilities.h"
+#include "gumOpenGLTableTexture.h"
 #include "gumPreIntegratedProjectedTetrahedraFrame.h"
 
 #include "gumPreIntegratedPTCompositeFS.h"
@@ -44,204 +48,24 @@ vtkStandardNewMacro(gumOpenGLPreIntegratedProjectedTetrahedraMapper);
 
 namespace
 {
-/// A buffer texture (TBO): a GL buffer viewed as a 1D texel array of one format.
-struct BufferTexture
-{
-  GLuint Buffer = 0;
-  GLuint Texture = 0;
-  void Upload(const void* data, std::size_t bytes, GLenum format)
-  {
-    if (!this->Buffer)
-    {
-      glGenBuffers(1, &this->Buffer);
-      glGenTextures(1, &this->Texture);
-    }
-    glBindBuffer(GL_TEXTURE_BUFFER, this->Buffer);
-    // at least one texel so that the texture is complete
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<std::size_t>(bytes, 16)), nullptr,
-      GL_STATIC_DRAW);
-    if (bytes)
-    {
-      glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(bytes), data);
-    }
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, format, this->Buffer);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-  }
-  void Release()
-  {
-    if (this->Buffer)
-    {
-      glDeleteTextures(1, &this->Texture);
-      glDeleteBuffers(1, &this->Buffer);
-    }
-    this->Buffer = this->Texture = 0;
-  }
-};
-
-/// A colour (RGBA32F) target with an optional depth attachment.
-struct Target
-{
-  GLuint Framebuffer = 0;
-  GLuint Color = 0;
-  GLuint Depth = 0; ///< texture (scene depth copy) or renderbuffer (cluster pass)
-  bool DepthIsTexture = false;
-  int Width = 0;
-  int Height = 0;
-  GLenum DepthFormat = 0;
-  void Release()
-  {
-    if (this->Framebuffer)
-    {
-      glDeleteFramebuffers(1, &this->Framebuffer);
-    }
-    if (this->Color)
-    {
-      glDeleteTextures(1, &this->Color);
-    }
-    if (this->Depth)
-    {
-      if (this->DepthIsTexture)
-      {
-        glDeleteTextures(1, &this->Depth);
-      }
-      else
-      {
-        glDeleteRenderbuffers(1, &this->Depth);
-      }
-    }
-    *this = Target();
-  }
-};
-
-GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type, GLenum filter)
-{
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  return t;
-}
-
-/// A fragment shader text with `#define NAME VALUE` lines and the shared table lookups
-/// (gumPTTablesFS.glsl) inserted after its first line (VTK's `//VTK::System::Dec`, which becomes
-/// the `#version` line): one compiled variant per scene kind.
-std::string SpecializeShader(
-  const char* source, std::initializer_list<std::pair<const char*, int>> defines)
-{
-  const std::string text(source);
-  const std::size_t eol = text.find('\n');
-  std::string out = text.substr(0, eol == std::string::npos ? text.size() : eol + 1);
-  for (const auto& d : defines)
-  {
-    out += "#define " + std::string(d.first) + " " + std::to_string(d.second) + "\n";
-  }
-  out += gumPTTablesFS;
-  if (eol != std::string::npos)
-  {
-    out += text.substr(eol + 1);
-  }
-  return out;
-}
-
 /// The 4 faces of a cell's corners 0-3 (face 0 = corners 0 1 2, CCW from outside; corner 3 the
 /// fourth), each CCW from outside and rotated so that the last (provoking) vertices are
 /// 2, 1, 3, 0: the fragment shader's flat per-face data come from four different corners.
 constexpr int SlotPattern[12] = { 0, 1, 2, 0, 3, 1, 2, 1, 3, 2, 3, 0 };
 
-/// The depth format of the read framebuffer's depth buffer (to blit into a matching one).
-bool QueryDepthFormat(GLint readFramebuffer, GLenum& internal, GLenum& format, GLenum& type,
-  GLenum& attachment)
-{
-  const GLenum which = readFramebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
-  GLint objectType = GL_NONE;
-  glGetFramebufferAttachmentParameteriv(
-    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &objectType);
-  if (objectType == GL_NONE)
-  {
-    return false;
-  }
-  GLint bits = 0, stencil = 0, component = GL_UNSIGNED_NORMALIZED;
-  glGetFramebufferAttachmentParameteriv(
-    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
-  glGetFramebufferAttachmentParameteriv(
-    GL_READ_FRAMEBUFFER, which, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &component);
-  glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER,
-    readFramebuffer == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT,
-    GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
-  glGetError(); // the stencil query fails harmlessly where there is no stencil attachment
-  if (stencil > 0 && bits == 32)
-  {
-    internal = GL_DEPTH32F_STENCIL8;
-    format = GL_DEPTH_STENCIL;
-    type = GL_FLOAT_32_UNSIGNED_INT_24_8_REV;
-    attachment = GL_DEPTH_STENCIL_ATTACHMENT;
-  }
-  else if (stencil > 0)
-  {
-    internal = GL_DEPTH24_STENCIL8;
-    format = GL_DEPTH_STENCIL;
-    type = GL_UNSIGNED_INT_24_8;
-    attachment = GL_DEPTH_STENCIL_ATTACHMENT;
-  }
-  else
-  {
-    format = GL_DEPTH_COMPONENT;
-    attachment = GL_DEPTH_ATTACHMENT;
-    if (component == GL_FLOAT)
-    {
-      internal = GL_DEPTH_COMPONENT32F;
-      type = GL_FLOAT;
-    }
-    else if (bits >= 32)
-    {
-      internal = GL_DEPTH_COMPONENT32;
-      type = GL_UNSIGNED_INT;
-    }
-    else if (bits >= 24)
-    {
-      internal = GL_DEPTH_COMPONENT24;
-      type = GL_UNSIGNED_INT;
-    }
-    else
-    {
-      internal = GL_DEPTH_COMPONENT16;
-      type = GL_UNSIGNED_SHORT;
-    }
-  }
-  return true;
-}
-
-void Transpose(const double m[16], float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[4 * c + r] = float(m[4 * r + c]);
-    }
-  }
-}
 } // namespace
 
 struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 {
   vtkOpenGLRenderWindow* Context = nullptr;
-  BufferTexture Order, Corners, Points, Planes, Functions, Gradients;
+  gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
   GLuint SlotIndices = 0;        ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
-  GLuint VolumeTable = 0, IsoTable = 0;
-  int VolumeTableSize[2] = { 0, 0 }; ///< scalar and length resolution of VolumeTable
+  gumOpenGLTableTexture VolumeTable, IsoTable;
   std::map<int, std::string> FragmentSources; ///< specialised fragment shaders by variant
-  Target Scene;   ///< depth copy of the scene (texture)
-  Target Accum;   ///< the volume's float image
-  Target Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
+  gumOpenGLRenderTarget Scene;   ///< depth copy of the scene (texture)
+  gumOpenGLRenderTarget Accum;   ///< the volume's float image
+  gumOpenGLRenderTarget Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   vtkOpenGLQuadHelper* Quad = nullptr;
   // THESIS_PT: per-frame vertices (position xyz, s_f, s_b, l)
@@ -275,15 +99,8 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->Planes.Release();
     this->Functions.Release();
     this->Gradients.Release();
-    if (this->VolumeTable)
-    {
-      glDeleteTextures(1, &this->VolumeTable);
-    }
-    if (this->IsoTable)
-    {
-      glDeleteTextures(1, &this->IsoTable);
-    }
-    this->VolumeTable = this->IsoTable = 0;
+    this->VolumeTable.Release();
+    this->IsoTable.Release();
     this->Scene.Release();
     this->Accum.Release();
     this->Cluster.Release();
@@ -330,85 +147,6 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(v
   }
   this->Superclass::ReleaseGraphicsResources(window);
 }
-
-namespace
-{
-GLuint UploadTable(GLuint texture, const gum::PreIntegrationTable& table)
-{
-  if (!texture)
-  {
-    glGenTextures(1, &texture);
-  }
-  glBindTexture(GL_TEXTURE_3D, texture);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  const int n = std::max(1, table.ScalarResolution());
-  const int nl = std::max(1, table.LengthResolution());
-  const float zero[4] = { 0, 0, 0, 0 };
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, table.IsEmpty() ? 1 : n, table.IsEmpty() ? 1 : n,
-    table.IsEmpty() ? 1 : nl, 0, GL_RGBA, GL_FLOAT,
-    table.IsEmpty() ? zero : table.GetData().data());
-  glBindTexture(GL_TEXTURE_3D, 0);
-  return texture;
-}
-
-/// Uploads the entries of a local table update (see gumPTFrame::TableUpdateIsLocal): the boxes
-/// front <= high, back >= low and front >= low, back <= high, every length.
-void UploadTableRegion(GLuint texture, const gum::PreIntegrationTable& table, int low, int high)
-{
-  const int n = table.ScalarResolution();
-  const int nl = table.LengthResolution();
-  low = std::max(low, 0);
-  high = std::min(high, n - 1);
-  glBindTexture(GL_TEXTURE_3D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, n);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, n);
-  // box (x: fronts [x0, x1], y: backs [y0, y1], all lengths)
-  const auto box = [&](int x0, int x1, int y0, int y1) {
-    if (x1 < x0 || y1 < y0)
-    {
-      return;
-    }
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, x0);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, y0);
-    glTexSubImage3D(GL_TEXTURE_3D, 0, x0, y0, 0, x1 - x0 + 1, y1 - y0 + 1, nl, GL_RGBA,
-      GL_FLOAT, table.GetData().data());
-  };
-  box(0, high, low, n - 1);
-  box(low, n - 1, 0, high);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
-  glBindTexture(GL_TEXTURE_3D, 0);
-}
-
-/// (Re)creates a colour target of w x h; with depth: a renderbuffer DEPTH_COMPONENT32F.
-void EnsureColorTarget(Target& t, int w, int h, bool depth)
-{
-  if (t.Framebuffer && t.Width == w && t.Height == h)
-  {
-    return;
-  }
-  t.Release();
-  glGenFramebuffers(1, &t.Framebuffer);
-  t.Color = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_LINEAR);
-  if (depth)
-  {
-    glGenRenderbuffers(1, &t.Depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, t.Depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  }
-  t.Width = w;
-  t.Height = h;
-}
-} // namespace
 
 //------------------------------------------------------------------------------------------------
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -499,19 +237,16 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   if (G.TableVersion != F.TableVersion)
   {
-    if (F.TableUpdateIsLocal && G.VolumeTable && G.TableVersion + 1 == F.TableVersion &&
-      G.VolumeTableSize[0] == F.Volume.ScalarResolution() &&
-      G.VolumeTableSize[1] == F.Volume.LengthResolution())
+    if (F.TableUpdateIsLocal && G.TableVersion + 1 == F.TableVersion &&
+      G.VolumeTable.CanUploadRegion(F.Volume))
     {
-      UploadTableRegion(G.VolumeTable, F.Volume, F.UpdatedLow, F.UpdatedHigh);
+      G.VolumeTable.UploadRegion(F.Volume, F.UpdatedLow, F.UpdatedHigh);
       this->LastTableUploadWasPartial = true;
     }
     else
     {
-      G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
-      G.IsoTable = UploadTable(G.IsoTable, F.Iso);
-      G.VolumeTableSize[0] = F.Volume.ScalarResolution();
-      G.VolumeTableSize[1] = F.Volume.LengthResolution();
+      G.VolumeTable.Upload(F.Volume);
+      G.IsoTable.Upload(F.Iso);
       this->LastTableUploadWasPartial = false;
     }
     G.TableVersion = F.TableVersion;
@@ -582,34 +317,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   bool sceneDepth = false;
   if (opaqueScene)
   {
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(sourceFramebuffer));
-    GLenum internal = 0, format = 0, type = 0, attachment = 0;
-    if (QueryDepthFormat(sourceFramebuffer, internal, format, type, attachment))
-    {
-      if (!G.Scene.Framebuffer || G.Scene.Width != W || G.Scene.Height != H ||
-        G.Scene.DepthFormat != internal)
-      {
-        G.Scene.Release();
-        glGenFramebuffers(1, &G.Scene.Framebuffer);
-        G.Scene.Depth = MakeTexture2D(internal, W, H, format, type, GL_NEAREST);
-        G.Scene.DepthIsTexture = true;
-        G.Scene.DepthFormat = internal;
-        G.Scene.Width = W;
-        G.Scene.Height = H;
-        ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Scene.Framebuffer);
-        glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, G.Scene.Depth, 0);
-        ostate->vtkglDrawBuffer(GL_NONE);
-      }
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Scene.Framebuffer);
-      while (glGetError() != GL_NO_ERROR)
-      {
-      }
-      glBlitFramebuffer(lx, ly, lx + w, ly + h, 0, 0, W, H,
-        GL_DEPTH_BUFFER_BIT | (format == GL_DEPTH_STENCIL ? GL_STENCIL_BUFFER_BIT : 0),
-        GL_NEAREST);
-      sceneDepth = glGetError() == GL_NO_ERROR &&
-        glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    }
+    sceneDepth = G.Scene.CopyDepth(ostate, sourceFramebuffer, lx, ly, w, h, W, H);
     this->LastFrameUsedSceneDepth = sceneDepth;
     if (!sceneDepth && !G.WarnedBlit)
     {
@@ -620,7 +328,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
 
   // ---- 2. the float image -----------------------------------------------------------------
-  EnsureColorTarget(G.Accum, W, H, false);
+  G.Accum.EnsureColor(W, H, false);
   bool hasSmallCluster = false;
   for (const auto& cluster : F.Clusters)
   {
@@ -628,15 +336,15 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   if (hasSmallCluster)
   {
-    EnsureColorTarget(G.Cluster, W, H, true);
+    G.Cluster.EnsureColor(W, H, true);
   }
   if (!G.Quad)
   {
     G.Quad = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
   }
-  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.Framebuffer);
+  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.GetFramebuffer());
   glFramebufferTexture2D(
-    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.Color, 0);
+    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.GetColor(), 0);
   ostate->vtkglViewport(0, 0, W, H);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
@@ -658,8 +366,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
   vtkMatrix4x4::Invert(mcdc, dcmc);
   float mcdcF[16], dcmcF[16];
-  Transpose(mcdc, mcdcF);
-  Transpose(dcmc, dcmcF);
+  gumOpenGLShaderUtilities::TransposeToFloat(mcdc, mcdcF);
+  gumOpenGLShaderUtilities::TransposeToFloat(dcmc, dcmcF);
   float linear[9];
   for (int r = 0; r < 3; ++r)
   {
@@ -699,9 +407,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
   if (fragmentSource.empty())
   {
-    fragmentSource = SpecializeShader(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
+    fragmentSource = gumOpenGLShaderUtilities::Specialize(
+      thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
       { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
-        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } });
+        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } },
+      gumPTTablesFS);
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
     thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
@@ -711,16 +421,16 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     ostate->PopFramebufferBindings();
     return;
   }
-  const int uOrder = bind(GL_TEXTURE_BUFFER, G.Order.Texture);
-  const int uCorners = bind(GL_TEXTURE_BUFFER, G.Corners.Texture);
-  const int uPoints = bind(GL_TEXTURE_BUFFER, G.Points.Texture);
-  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.Texture);
-  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.Texture);
-  const int uVolume = bind(GL_TEXTURE_3D, G.VolumeTable);
-  const int uIso = bind(GL_TEXTURE_3D, G.IsoTable);
-  const int uDepth = bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.Depth : 0);
-  const int uCluster = bind(GL_TEXTURE_2D, G.Cluster.Color);
-  const int uGradients = bind(GL_TEXTURE_BUFFER, G.Gradients.Texture);
+  const int uOrder = bind(GL_TEXTURE_BUFFER, G.Order.GetTexture());
+  const int uCorners = bind(GL_TEXTURE_BUFFER, G.Corners.GetTexture());
+  const int uPoints = bind(GL_TEXTURE_BUFFER, G.Points.GetTexture());
+  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.GetTexture());
+  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.GetTexture());
+  const int uVolume = bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
+  const int uIso = bind(GL_TEXTURE_3D, G.IsoTable.GetTexture());
+  const int uDepth = bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.GetDepth() : 0);
+  const int uCluster = bind(GL_TEXTURE_2D, G.Cluster.GetColor());
+  const int uGradients = bind(GL_TEXTURE_BUFFER, G.Gradients.GetTexture());
   if (!thesis)
   {
     program->SetUniformi("order", uOrder);
@@ -978,11 +688,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     // second term: each cell, attenuated by the cells in front of it, added
     for (std::int64_t i = 0; i < size; ++i)
     {
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Cluster.Framebuffer);
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Cluster.GetFramebuffer());
       glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Cluster.Color, 0);
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Cluster.GetColor(), 0);
       glFramebufferRenderbuffer(
-        GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.Cluster.Depth);
+        GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.Cluster.GetDepth());
       ostate->vtkglDepthMask(GL_TRUE);
       ostate->vtkglClearDepth(1.0);
       ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -998,7 +708,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
       drawSlots(begin + i + 1, begin + size);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       // add into the image
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.Framebuffer);
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.GetFramebuffer());
       ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
       renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
       G.Quad->Program->SetUniformi("image", uCluster);
@@ -1039,7 +749,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     }
     this->CapturedImage->SetNumberOfComponents(4);
     this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.Framebuffer);
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.GetFramebuffer());
     ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
     ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
@@ -1055,7 +765,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDisable(GL_CULL_FACE);
   renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
-  const int uImage = bind(GL_TEXTURE_2D, G.Accum.Color);
+  const int uImage = bind(GL_TEXTURE_2D, G.Accum.GetColor());
   G.Quad->Program->SetUniformi("image", uImage);
   G.Quad->Render();
 
