@@ -7,12 +7,15 @@ set(classes
 set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
 vtk_module_add_module(gum::RenderingVolume
   CLASSES ${classes}
-  SOURCES gumTransferFunctionAdapter.cxx
-  # vtkVolumeProperty -> gum::TransferFunction, shared with the other gum modules; C++ only.
-  # gumPreIntegratedProjectedTetrahedraFrame.h: what the mapper prepares for its device
-  # implementation (gum::RenderingVolumeOpenGL2); C++ only.
+  SOURCES gumTransferFunctionAdapter.cxx gumTransferFunctionTableCache.cxx gumVolumeRenderFrame.cxx
+  # vtkVolumeProperty -> gum::TransferFunction, shared with the other gum modules, and the
+  # table cache every gum renderer uses (property -> function -> tables); C++ only.
+  # gumVolumeRenderFrame.h (what every mapper prepares for its device implementation) and
+  # gumProjectedTetrahedraFrame.h (what the projected-tetrahedra mapper adds); C++ only.
   NOWRAP_HEADERS
     gumTransferFunctionAdapter.h
-    gumPreIntegratedProjectedTetrahedraFrame.h
+    gumTransferFunctionTableCache.h
+    gumVolumeRenderFrame.h
+    gumProjectedTetrahedraFrame.h
     gumTetrahedralRayCastFrame.h)
 vtk_module_link(gum::RenderingVolume PRIVATE gumCore)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumPreIntegratedProjectedTetrahedraMapper.h"
 
-#include "gumPreIntegratedProjectedTetrahedraFrame.h"
+#include "gumProjectedTetrahedraFrame.h"
 #include "gumTransferFunctionAdapter.h"
 
 #include "gum/MeshProperties.h"
@@ -24,77 +24,9 @@
 
 vtkObjectFactoryNewMacro(gumPreIntegratedProjectedTetrahedraMapper);
 
-namespace
-{
-/// Largest singular value of the 3x3 part of m (power iteration on M^T M).
-double SpectralNorm(const double m[16])
-{
-  double v[3] = { 1.0, 0.7, 0.3 };
-  double s = 0.0;
-  for (int it = 0; it < 50; ++it)
-  {
-    double w[3], u[3];
-    for (int r = 0; r < 3; ++r)
-    {
-      w[r] = m[4 * r] * v[0] + m[4 * r + 1] * v[1] + m[4 * r + 2] * v[2];
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      u[c] = m[c] * w[0] + m[4 + c] * w[1] + m[8 + c] * w[2];
-    }
-    const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    if (!(n > 0.0))
-    {
-      return 0.0;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      v[c] = u[c] / n;
-    }
-    s = std::sqrt(n);
-  }
-  return s;
-}
-/// The isosurfaces of the tables: colours resolved against `function` where unset.
-std::vector<gum::Isosurface> ResolveIsosurfaces(
-  const std::vector<gumPTIso>& values, const gum::TransferFunction& function)
-{
-  std::vector<gum::Isosurface> isos;
-  for (const gumPTIso& iso : values)
-  {
-    gum::Isosurface s;
-    s.value = iso.value;
-    const glm::dvec3 tfColor = function.Color(iso.value);
-    s.colorIncreasing =
-      iso.color[0] >= 0.0 ? glm::dvec3(iso.color[0], iso.color[1], iso.color[2]) : tfColor;
-    s.colorDecreasing = iso.backColor[0] >= 0.0
-      ? glm::dvec3(iso.backColor[0], iso.backColor[1], iso.backColor[2])
-      : s.colorIncreasing;
-    s.opacity = iso.opacity;
-    if (std::isfinite(s.value))
-    {
-      isos.push_back(s);
-    }
-  }
-  return isos;
-}
-
-/// Same isovalues, colours and opacities (the isosurface tables depend on them, not only on
-/// the transfer function, so a change needs a rebuild).
-bool SameIsosurfaces(const std::vector<gum::Isosurface>& a, const std::vector<gum::Isosurface>& b)
-{
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-    [](const gum::Isosurface& x, const gum::Isosurface& y) {
-      return x.value == y.value && x.colorIncreasing == y.colorIncreasing &&
-        x.colorDecreasing == y.colorDecreasing && x.opacity == y.opacity;
-    });
-}
-} // namespace
-
-
 //------------------------------------------------------------------------------------------------
 gumPreIntegratedProjectedTetrahedraMapper::gumPreIntegratedProjectedTetrahedraMapper()
-  : Frame(new gumPTFrame)
+  : Frame(new gumProjectedTetrahedraFrame)
 {
   this->SetImaginaryArrayName("Imaginary");
 }
@@ -214,15 +146,38 @@ void gumPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWind
 //------------------------------------------------------------------------------------------------
 bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
 {
-  gumPTFrame& F = *this->Frame;
-  // warnings are reported once per distinct message (a render loop would repeat them)
-  auto once = [&F](const std::string& m) { return F.Reported.insert(m).second; };
+  gumProjectedTetrahedraFrame& F = *this->Frame;
   this->LastDrawnCells = 0;
   this->LastClusters = 0;
   this->LastSortTime = 0.0;
+  vtkUnstructuredGrid* grid = nullptr;
+  vtkDataArray* scalars = nullptr;
+  if (!this->CheckInput(ren, vol, grid, scalars) || !this->PrepareGeometry(grid, scalars))
+  {
+    return false;
+  }
+  // the camera in the data's coordinates
+  double eye[3], focal[3];
+  std::string error;
+  if (!F.UpdateCamera(ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye,
+        focal, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  return this->PrepareTables(property) && this->PrepareIsosurfaces(property, scalars) &&
+    this->PrepareCull(grid) && this->PrepareSort(eye, focal);
+}
 
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
+  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
   vtkUnstructuredGridBase* base = this->GetInput();
-  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(base);
+  grid = vtkUnstructuredGrid::SafeDownCast(base);
   if (!base)
   {
     vtkErrorMacro("no input");
@@ -258,7 +213,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     return false;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(grid, this->ScalarMode,
+  scalars = vtkAbstractMapper::GetScalars(grid, this->ScalarMode,
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
@@ -274,19 +229,26 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
          "vtkCellDataToPointData");
     return false;
   }
+  return true;
+}
 
-  // ---- per-cell data ----------------------------------------------------------------------
-  if (grid != F.Grid || grid->GetMTime() != F.GridTime || scalars != F.Scalars ||
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
+  vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
+  if (grid != F.Input || grid->GetMTime() != F.InputTime || scalars != F.Scalars ||
     scalars->GetMTime() != F.ScalarsTime)
   {
-    F.Grid = grid;
-    F.GridTime = grid->GetMTime();
+    F.Input = grid;
+    F.InputTime = grid->GetMTime();
     F.Scalars = scalars;
     F.ScalarsTime = scalars->GetMTime();
     F.LastInputError.clear();
     F.Geometry = gum::ProjectedTetrahedraGeometry();
     ++F.GeometryVersion;
-    F.TableKey.clear();
+    F.Tables.Invalidate();
     F.FlagsKey.clear();
     std::string error;
     if (!F.Adapter.SetInput(grid, error))
@@ -331,223 +293,19 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     }
     return false;
   }
+  return true;
+}
 
-  // ---- camera in the data's coordinates ---------------------------------------------------
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* m = vol->GetMatrix();
-  double M[16], Minv[16];
-  for (int k = 0; k < 16; ++k)
-  {
-    M[k] = m->GetElement(k / 4, k % 4);
-  }
-  vtkMatrix4x4::Invert(M, Minv);
-  std::copy(M, M + 16, F.ModelToWorld);
-  F.LengthScale = SpectralNorm(M);
-  auto toModel = [&Minv](const double w[3], double out[3]) {
-    double v[4] = { w[0], w[1], w[2], 1.0 };
-    double r[4];
-    vtkMatrix4x4::MultiplyPoint(Minv, v, r);
-    for (int k = 0; k < 3; ++k)
-    {
-      out[k] = r[k] / r[3];
-    }
-  };
-  double eyeW[3], focalW[3], eye[3], focal[3];
-  cam->GetPosition(eyeW);
-  cam->GetFocalPoint(focalW);
-  toModel(eyeW, eye);
-  toModel(focalW, focal);
-  F.Parallel = cam->GetParallelProjection() != 0;
-  double dir[3] = { focal[0] - eye[0], focal[1] - eye[1], focal[2] - eye[2] };
-  const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  if (!(dn > 0.0) || !std::isfinite(dn))
-  {
-    vtkErrorMacro("the camera's position and focal point coincide or are not finite");
-    return false;
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    F.Direction[k] = dir[k] / dn;
-    F.Eye[k] = eye[k] - F.Geometry.origin[k];
-  }
-  const double key[7] = { eye[0], eye[1], eye[2], focal[0], focal[1], focal[2],
-    double(F.Parallel) };
-  F.CameraMoved = !std::equal(key, key + 7, F.LastViewKey);
-  std::copy(key, key + 7, F.LastViewKey);
-
-  // ---- transfer function and tables -------------------------------------------------------
-  double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
-  if (!(range[1] > range[0]))
-  {
-    const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
-    range[0] -= pad;
-    range[1] += pad;
-  }
-  vtkVolumeProperty* property = vol->GetProperty();
-  const bool hasIso = !F.IsoValues.empty();
-  const double maxLength = std::max(F.Geometry.maximumEdgeLength * F.LengthScale, 1e-30);
-  const double lbar = std::max(F.AverageThickness * F.LengthScale, 1e-30);
-  std::ostringstream tk;
-  tk.precision(17);
-  // everything but the transfer function itself: while this part stays the same, an edit of
-  // the transfer function can be applied to the tables by a local update
-  tk << range[0] << ' ' << range[1] << ' ' << this->Mode << ' ' << this->TableSize << ' '
-     << this->LengthTableSize << ' ' << this->IsoSurfacesOnly << ' '
-     << maxLength << ' ' << lbar;
-  for (const gumPTIso& iso : F.IsoValues)
-  {
-    tk << ' ' << iso.value << ' ' << iso.opacity;
-    for (int k = 0; k < 3; ++k)
-    {
-      tk << ' ' << iso.color[k] << ' ' << iso.backColor[k];
-    }
-  }
-  if (tk.str() != F.TableKey || property->GetMTime() != F.PropertyTime)
-  {
-    const bool sameOptions = tk.str() == F.TableKey && !F.TableKey.empty();
-    F.TableKey.clear();
-    F.PropertyTime = property->GetMTime();
-    std::string error, warning;
-    gum::TransferFunction function;
-    if (!gumTransferFunctionAdapter::Convert(property, range, gumTransferFunctionAdapter::Options(),
-          function, error, &warning))
-    {
-      vtkErrorMacro("cannot use the volume property: " << error);
-      return false;
-    }
-    if (!warning.empty() && once("tf:" + warning))
-    {
-      vtkWarningMacro(<< warning);
-    }
-    std::vector<gum::Isosurface> isosNew = ResolveIsosurfaces(F.IsoValues, function);
-    // same options and the same isosurfaces: compare the functions; an unchanged one keeps the
-    // tables, a sub-range edit updates the entries it reaches (thesis §2.5.2 item 2,
-    // gum::UpdatePreIntegrationTable, bit for bit a rebuild), anything else rebuilds
-    bool differ = true;
-    double low = 0.0, high = 0.0;
-    if (sameOptions && SameIsosurfaces(isosNew, F.TableIsos))
-    {
-      gum::ChangedScalarRange(F.Function, function, differ, low, high);
-    }
-    F.Function = function;
-    if (sameOptions && !differ)
-    {
-      F.TableKey = tk.str(); // e.g. a volume-property edit that leaves the function alone
-    }
-    else if (sameOptions && SameIsosurfaces(isosNew, F.TableIsos) &&
-      (low > range[0] || high < range[1]))
-    {
-      std::int64_t updated = 0, total = 0;
-      bool isoTableChanged = false;
-      for (gum::PreIntegrationTable* table : { &F.Volume, &F.Iso })
-      {
-        if (table->IsEmpty())
-        {
-          continue;
-        }
-        gum::TableUpdateReport report;
-        gum::Status st = gum::UpdatePreIntegrationTable(F.Function, *table, nullptr, &report);
-        if (!st.HasResult())
-        {
-          vtkErrorMacro("cannot update the pre-integration table: " << st.message);
-          *table = gum::PreIntegrationTable();
-          return false;
-        }
-        updated += report.updatedEntries;
-        total += report.totalEntries;
-        isoTableChanged = isoTableChanged || (table == &F.Iso && report.updatedEntries > 0);
-      }
-      this->LastTableUpdateFraction = total > 0 ? double(updated) / double(total) : 0.0;
-      ++this->NumberOfTableUpdates;
-      ++F.TableVersion;
-      // the nodes the update reached (gum::UpdatePreIntegrationTable rewrites an entry when
-      // max(s_f, s_b) >= low and min(s_f, s_b) <= high): for a partial upload
-      F.TableUpdateIsLocal = !isoTableChanged && !F.Volume.IsEmpty();
-      F.UpdatedLow = F.Volume.ScalarResolution();
-      F.UpdatedHigh = -1;
-      for (int i = 0; i < F.Volume.ScalarResolution(); ++i)
-      {
-        const double s = F.Volume.ScalarAt(i);
-        if (s >= low && i < F.UpdatedLow)
-        {
-          F.UpdatedLow = i;
-        }
-        if (s <= high)
-        {
-          F.UpdatedHigh = i;
-        }
-      }
-      F.TableKey = tk.str();
-    }
-  }
-  if (tk.str() != F.TableKey)
-  {
-    gum::PreIntegrationTableOptions vo;
-    vo.scalarMin = range[0];
-    vo.scalarMax = range[1];
-    vo.scalarResolution = this->TableSize;
-    const std::vector<gum::Isosurface> isos = ResolveIsosurfaces(F.IsoValues, F.Function);
-    F.TableIsos = isos;
-    F.HasVolume = !(hasIso && this->IsoSurfacesOnly);
-    F.VolumeIs2D = false;
-    if (hasIso)
-    {
-      vo.method = gum::PreIntegrationMethod::IsoStoppedVolume;
-      vo.lengthResolution = this->LengthTableSize;
-      vo.length = maxLength;
-      vo.isosurfaces = isos;
-    }
-    else if (this->Mode == FAST_2D)
-    {
-      vo.method = gum::PreIntegrationMethod::LinearLength2D;
-      vo.lengthResolution = 1;
-      vo.length = lbar;
-      F.VolumeIs2D = true;
-    }
-    else
-    {
-      vo.method = gum::PreIntegrationMethod::Exact3D;
-      vo.lengthResolution = this->LengthTableSize;
-      vo.length = maxLength;
-    }
-    F.Volume = gum::PreIntegrationTable();
-    F.Iso = gum::PreIntegrationTable();
-    if (F.HasVolume)
-    {
-      gum::Status st = gum::BuildPreIntegrationTable(F.Function, vo, F.Volume);
-      if (!st.HasResult())
-      {
-        vtkErrorMacro("cannot build the pre-integration table: " << st.message);
-        return false;
-      }
-    }
-    if (hasIso)
-    {
-      gum::PreIntegrationTableOptions io = vo;
-      io.method = gum::PreIntegrationMethod::Isosurfaces;
-      io.lengthResolution = 1;
-      gum::Status st = gum::BuildPreIntegrationTable(F.Function, io, F.Iso);
-      if (!st.HasResult())
-      {
-        vtkErrorMacro("cannot build the isosurface table: " << st.message);
-        return false;
-      }
-    }
-    this->TableRange[0] = range[0];
-    this->TableRange[1] = range[1];
-    this->TableLength = F.VolumeIs2D ? lbar : maxLength;
-    ++this->NumberOfTableBuilds;
-    this->LastTableUpdateFraction = 1.0;
-    ++F.TableVersion;
-    F.TableUpdateIsLocal = false;
-    F.TableKey = tk.str();
-  }
-
-  // ---- isosurfaces crossed per fragment (FLAT, SMOOTH); gradient fields for SMOOTH -------
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareIsosurfaces(
+  vtkVolumeProperty* property, vtkDataArray* scalars)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
   F.PerFragmentIsos = false;
   F.LightIsos = false;
   const bool smooth = this->IsoSurfaceShading == SMOOTH;
-  if (this->IsoSurfaceShading != TABLE && !F.TableIsos.empty())
+  if (this->IsoSurfaceShading != TABLE && !F.Tables.GetIsosurfaces().empty())
   {
     if (this->Mode == THESIS_PT)
     {
@@ -557,12 +315,12 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
                         "THESIS_PT mode draws the isosurfaces flat");
       }
     }
-    else if (F.TableIsos.size() > 16)
+    else if (F.Tables.GetIsosurfaces().size() > 16)
     {
       if (smooth && once("smooth-many"))
       {
         vtkWarningMacro("smooth isosurface shading supports up to 16 isovalues, not "
-          << F.TableIsos.size() << ": drawn flat");
+          << F.Tables.GetIsosurfaces().size() << ": drawn flat");
       }
     }
     else
@@ -588,7 +346,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
         F.GradientGeometry = F.GeometryVersion;
         ++F.GradientVersion;
       }
-      F.SortedIsos = F.TableIsos;
+      F.SortedIsos = F.Tables.GetIsosurfaces();
       std::sort(F.SortedIsos.begin(), F.SortedIsos.end(),
         [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
       F.Lighting[0] = property->GetAmbient();
@@ -599,10 +357,15 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
       F.LightIsos = smooth;
     }
   }
+  return true;
+}
 
-  // ---- cull fully transparent cells, flags for the sort -----------------------------------
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareCull(vtkUnstructuredGrid* grid)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
   std::ostringstream fk;
-  fk << F.GeometryVersion << ' ' << F.TableVersion << ' '
+  fk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' '
      << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "");
   if (fk.str() != F.FlagsKey)
   {
@@ -619,14 +382,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
       }
     }
     std::vector<double> isovalues;
-    for (const gumPTIso& iso : F.IsoValues)
+    for (const gumTransferFunctionTableCache::Isosurface& iso : F.IsoValues)
     {
       isovalues.push_back(iso.value);
     }
     gum::Index culled = 0;
     std::vector<std::uint8_t> visible;
     gum::Status st = gum::ComputeTransparentCells(
-      F.Geometry, F.Function, isovalues, F.HasVolume, visible, &culled);
+      F.Geometry, F.Tables.GetFunction(), isovalues, F.HasVolume, visible, &culled);
     if (!st.HasResult())
     {
       vtkErrorMacro("cell culling failed: " << st.message);
@@ -647,8 +410,15 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     F.Sorter.SetCells(cells);
     F.FlagsKey = fk.str();
   }
+  return true;
+}
 
-  // ---- sort -------------------------------------------------------------------------------
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareSort(
+  const double eye[3], const double focal[3])
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
   gum::VisibilitySortOptions so = F.Sorter.GetOptions();
   if (this->SortMethod == SORT_AUTO)
   {
@@ -697,6 +467,94 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   this->LastDrawnCells = vtkIdType(F.Order.size());
   this->LastClusters = vtkIdType(F.Clusters.size());
   return !F.Order.empty();
+}
+
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty* property)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
+  if (!(range[1] > range[0]))
+  {
+    const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
+    range[0] -= pad;
+    range[1] += pad;
+  }
+  const bool hasIso = !F.IsoValues.empty();
+  const double maxLength = std::max(F.Geometry.maximumEdgeLength * F.LengthScale, 1e-30);
+  const double lbar = std::max(F.AverageThickness * F.LengthScale, 1e-30);
+  // everything but the transfer function itself: while the key stays the same, an edit of the
+  // transfer function is applied to the tables by a local update (thesis §2.5.2)
+  gumTransferFunctionTableCache::Key key;
+  key.scalarRange[0] = range[0];
+  key.scalarRange[1] = range[1];
+  key.mode = this->Mode;
+  key.scalarResolution = this->TableSize;
+  key.volumeTable = !(hasIso && this->IsoSurfacesOnly);
+  key.isosurfaceTable = hasIso;
+  key.isosurfaces = F.IsoValues;
+  if (hasIso)
+  {
+    // the exact mix of volume and isosurfaces (thesis §3.1.2) has no 2D form
+    key.method = gum::PreIntegrationMethod::IsoStoppedVolume;
+    key.lengthResolution = this->LengthTableSize;
+    key.length = maxLength;
+  }
+  else if (this->Mode == FAST_2D)
+  {
+    key.method = gum::PreIntegrationMethod::LinearLength2D;
+    key.lengthResolution = 1;
+    key.length = lbar;
+  }
+  else
+  {
+    key.method = gum::PreIntegrationMethod::Exact3D;
+    key.lengthResolution = this->LengthTableSize;
+    key.length = maxLength;
+  }
+  F.HasVolume = key.volumeTable;
+  F.VolumeIs2D = key.method == gum::PreIntegrationMethod::LinearLength2D;
+
+  const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
+  if (!r.warning.empty() && F.Reported.insert("tf:" + r.warning).second)
+  {
+    vtkWarningMacro(<< r.warning);
+  }
+  switch (r.stage)
+  {
+    case gumTransferFunctionTableCache::Stage::None:
+      break;
+    case gumTransferFunctionTableCache::Stage::Conversion:
+      vtkErrorMacro("cannot use the volume property: " << r.error);
+      return false;
+    case gumTransferFunctionTableCache::Stage::Update:
+      vtkErrorMacro("cannot update the pre-integration table: " << r.error);
+      return false;
+    case gumTransferFunctionTableCache::Stage::VolumeTable:
+      vtkErrorMacro("cannot build the pre-integration table: " << r.error);
+      return false;
+    case gumTransferFunctionTableCache::Stage::IsosurfaceTable:
+      vtkErrorMacro("cannot build the isosurface table: " << r.error);
+      return false;
+  }
+  if (r.change == gumTransferFunctionTableCache::Change::Updated)
+  {
+    this->LastTableUpdateFraction = r.updatedFraction;
+    ++this->NumberOfTableUpdates;
+    F.TableUpdateIsLocal = r.volumeOnly;
+    F.UpdatedLow = r.updatedLow;
+    F.UpdatedHigh = r.updatedHigh;
+  }
+  else if (r.change == gumTransferFunctionTableCache::Change::Rebuilt)
+  {
+    this->TableRange[0] = range[0];
+    this->TableRange[1] = range[1];
+    this->TableLength = key.length;
+    ++this->NumberOfTableBuilds;
+    this->LastTableUpdateFraction = 1.0;
+    F.TableUpdateIsLocal = false;
+  }
+  return true;
 }
 
 void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -2,8 +2,8 @@
 /**
  * @class gumPreIntegratedProjectedTetrahedraMapper
  * @brief Pre-integrated projected tetrahedra for tetrahedral vtkUnstructuredGrids: as fast as
- * cell projection, as accurate as ray integration (Kraus 2003 §3.1, §3.3, §4.4; digest §1.7,
- * §1.10, §1.14).
+ * cell projection, as accurate as ray integration (Kraus 2003, thesis §3.1,
+ * §3.3, §4.4).
  *
  * Every visible tetrahedron is drawn as its front faces, back to front in the order of gum's
  * visibility sort (gum::VisibilitySorter: MPVOC, with occlusion constraints on non-convex
@@ -20,15 +20,16 @@
  *    (computed on the CPU each frame) with (s_f, s_b, l) at the thick vertex, interpolated
  *    linearly in screen space, and the same 3D table (thesis §3.1, Fig. 3.2);
  *  - FAST_2D: exact s_f, s_b, l per fragment, but the 2D table at the average cell thickness
- *    l_bar, linear in l (Eq. 3.2 in the corrected form of digest Appendix B, with clamping).
+ *    l_bar, linear in l (Eq. 3.2, with the parenthesis of the printed blend result corrected to
+ *    (1 - (l / l_bar) alpha) C~, and clamping).
  *    With isovalues set, the volume uses the iso-stopped 3D table as in EXACT (the exact mix of
- *    §3.1.5 has no 2D form), so FAST_2D then renders as EXACT does.
+ *    thesis §3.1.2 has no 2D form), so FAST_2D then renders as EXACT does.
  *
  * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost
  * (or smoothly shaded with vertex gradients, SetIsoSurfaceShading),
- * from a pre-integrated isosurface table (thesis §3.1.4, Fig. 3.6) with two-sided colours
+ * from a pre-integrated isosurface table (thesis §3.1.2, Fig. 3.6) with two-sided colours
  * (SetIsoColor / SetIsoBackColor) and opacities; mixed with the volume exactly through an
- * iso-stopped volume table (§3.1.5) unless IsoSurfacesOnly.
+ * iso-stopped volume table (thesis §3.1.2) unless IsoSurfacesOnly.
  *
  * Cyclic clusters of the sort (MPVOC / MPVONCC) are composited with Eq. 4.1 (attenuate, then
  * add each cell attenuated by the cells in front of it; thesis §4.4) in an extra float buffer,
@@ -68,8 +69,11 @@
 class vtkFloatArray;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
+class vtkDataArray;
+class vtkUnstructuredGrid;
 class vtkWindow;
-struct gumPTFrame;
+class gumProjectedTetrahedraFrame;
 
 class GUMRENDERINGVOLUME_EXPORT gumPreIntegratedProjectedTetrahedraMapper
   : public vtkUnstructuredGridVolumeMapper
@@ -129,11 +133,11 @@ public:
    * up to 16 isovalues every fragment finds the isovalues its segment crosses (exactly, so the
    * surfaces have no cracks at cell faces); otherwise as TABLE.
    * SMOOTH (EXACT and FAST_2D modes, up to 16 isovalues): the same crossings, each lit: the
-   * per-vertex gradients (average of the incident cells' gradients, thesis F3) interpolated
+   * per-vertex gradients (average of the incident cells' gradients, thesis §3.1.2) interpolated
    * linearly to the crossing, a headlight, colour (ambient + diffuse |n.v|) + white specular
    * |n.v|^power with the coefficients of the volume property (Ambient, Diffuse, Specular,
    * SpecularPower). THESIS_PT, or more than 16 isovalues: flat from the table, with a warning.
-   * TABLE: unlit, from the pre-integrated isosurface table (thesis §3.1.4): one lookup per
+   * TABLE: unlit, from the pre-integrated isosurface table (thesis §3.1.2): one lookup per
    * fragment for any number of isosurfaces, with faint cracks where a crossing lies near a cell
    * face (the table's linear interpolation).
    */
@@ -229,6 +233,25 @@ protected:
    */
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
 
+  ///@{
+  /// The steps of PrepareFrame, in this order; each returns false after reporting why.
+  /// The input: a vtkUnstructuredGrid with point scalars, a renderer with a non-empty viewport.
+  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid,
+    vtkDataArray*& scalars);
+  /// The per-cell data (gum::BuildProjectedTetrahedraGeometry) when the input changed.
+  bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  /// The tables of `property` for the frame's geometry through its
+  /// gumTransferFunctionTableCache, with the statistics.
+  bool PrepareTables(vtkVolumeProperty* property);
+  /// Isosurfaces crossed per fragment (FLAT, SMOOTH); the gradient fields for SMOOTH.
+  bool PrepareIsosurfaces(vtkVolumeProperty* property, vtkDataArray* scalars);
+  /// Fully transparent cells culled, imaginary flags, both handed to the sorter.
+  bool PrepareCull(vtkUnstructuredGrid* grid);
+  /// The visibility sort from the eye and focal point in the data's coordinates; false when
+  /// nothing is left to draw.
+  bool PrepareSort(const double eye[3], const double focal[3]);
+  ///@}
+
   int Mode = EXACT;
   int TableSize = 128;
   int LengthTableSize = 64;
@@ -256,7 +279,7 @@ protected:
   double TableRange[2] = { 0.0, 1.0 };
   double TableLength = 1.0;
 
-  std::unique_ptr<gumPTFrame> Frame;
+  std::unique_ptr<gumProjectedTetrahedraFrame> Frame;
 
 private:
   gumPreIntegratedProjectedTetrahedraMapper(

@@ -2,6 +2,7 @@
 #include "gumPreIntegrationTable.h"
 
 #include "gumTransferFunctionAdapter.h"
+#include "gumTransferFunctionTableCache.h"
 
 #include "gum/PreIntegrationTable.h"
 #include "gum/SegmentIntegrator.h"
@@ -72,11 +73,17 @@ gum::PreIntegrationMethod ToMethod(int method)
 
 struct gumPreIntegrationTable::Internals
 {
-  gum::PreIntegrationTable table;
+  gumTransferFunctionTableCache cache; ///< the property's function and the table
   std::vector<gum::Isosurface> isosurfaces;
   bool valid = false;
   vtkTimeStamp arrayTime; ///< when Table was last copied from `table`
   vtkTimeStamp dataTime;  ///< when `table` last changed
+  /// The table (empty unless valid).
+  const gum::PreIntegrationTable& table() const
+  {
+    static const gum::PreIntegrationTable empty;
+    return this->valid ? this->cache.GetVolumeTable() : empty;
+  }
 };
 
 gumPreIntegrationTable::gumPreIntegrationTable()
@@ -143,7 +150,7 @@ int gumPreIntegrationTable::GetNumberOfIsosurfaces()
 
 void gumPreIntegrationTable::Clear()
 {
-  this->Internal->table = gum::PreIntegrationTable();
+  this->Internal->cache.Invalidate();
   this->Internal->valid = false;
   this->Internal->dataTime.Modified();
   this->Table = nullptr;
@@ -173,73 +180,70 @@ bool gumPreIntegrationTable::Update()
     return true;
   }
 
-  gumTransferFunctionAdapter::Options options;
-  options.component = this->Component;
-  options.mapping = this->OpacityMapping == LINEAR_ATTENUATION
+  if (parametersChanged)
+  {
+    this->Internal->cache.Invalidate();
+  }
+  gumTransferFunctionTableCache::Key key;
+  key.scalarRange[0] = this->ScalarRange[0];
+  key.scalarRange[1] = this->ScalarRange[1];
+  key.conversion.component = this->Component;
+  key.conversion.mapping = this->OpacityMapping == LINEAR_ATTENUATION
     ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
     : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
-  options.maximumOpacity = this->MaximumOpacity;
-  gum::TransferFunction tf;
-  std::string error;
-  std::string warning;
-  if (!gumTransferFunctionAdapter::Convert(
-        this->VolumeProperty, this->ScalarRange, options, tf, error, &warning))
+  key.conversion.maximumOpacity = this->MaximumOpacity;
+  key.method = ToMethod(this->Method);
+  key.scalarResolution = this->ScalarResolution;
+  key.lengthResolution = this->LengthResolution;
+  key.length = this->Length;
+  for (const gum::Isosurface& iso : this->Internal->isosurfaces)
   {
-    vtkErrorMacro("Invalid transfer function: " << error);
-    this->Clear();
-    return false;
+    gumTransferFunctionTableCache::Isosurface spec;
+    spec.value = iso.value;
+    spec.opacity = iso.opacity;
+    for (int k = 0; k < 3; ++k)
+    {
+      spec.color[k] = iso.colorIncreasing[k];
+      spec.backColor[k] = iso.colorDecreasing[k];
+    }
+    key.isosurfaces.push_back(spec);
   }
-  if (!warning.empty())
-  {
-    vtkDebugMacro(<< warning);
-  }
+  key.localUpdates = this->LocalUpdates;
 
   EventProgress progress(this);
   const auto start = std::chrono::steady_clock::now();
-  gum::Status status;
-  if (parametersChanged || !this->LocalUpdates)
+  const gumTransferFunctionTableCache::Result r =
+    this->Internal->cache.Update(this->VolumeProperty, key, &progress);
+  if (!r.warning.empty())
   {
-    gum::PreIntegrationTableOptions o;
-    o.method = ToMethod(this->Method);
-    o.scalarResolution = this->ScalarResolution;
-    o.lengthResolution = this->LengthResolution;
-    o.scalarMin = this->ScalarRange[0];
-    o.scalarMax = this->ScalarRange[1];
-    o.length = this->Length;
-    o.isosurfaces = this->Internal->isosurfaces;
-    status = gum::BuildPreIntegrationTable(tf, o, this->Internal->table, &progress);
-    this->LastUpdateWasLocal = false;
-    this->LastUpdatedFraction = 1.0;
-    if (status.HasResult())
-    {
-      ++this->NumberOfBuilds;
-    }
+    vtkDebugMacro(<< r.warning);
   }
-  else
+  if (!r.ok)
   {
-    gum::TableUpdateReport report;
-    status = gum::UpdatePreIntegrationTable(tf, this->Internal->table, &progress, &report);
-    this->LastUpdateWasLocal = !report.full;
-    this->LastUpdatedFraction = report.totalEntries > 0
-      ? double(report.updatedEntries) / double(report.totalEntries)
-      : 0.0;
-    if (status.HasResult() && report.updatedEntries > 0 && !report.full)
+    if (r.stage == gumTransferFunctionTableCache::Stage::Conversion)
     {
-      ++this->NumberOfLocalUpdates;
+      vtkErrorMacro("Invalid transfer function: " << r.error);
     }
-    if (status.HasResult() && report.full)
+    else
     {
-      ++this->NumberOfBuilds;
+      vtkErrorMacro("Pre-integration table failed: " << r.error);
     }
-  }
-  this->BuildTime =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!status.HasResult())
-  {
-    vtkErrorMacro("Pre-integration table failed: " << status.message);
     this->Clear();
     return false;
   }
+  // an unchanged function counts as a local update of no entry
+  this->LastUpdateWasLocal = r.change != gumTransferFunctionTableCache::Change::Rebuilt;
+  this->LastUpdatedFraction = r.updatedFraction;
+  if (r.change == gumTransferFunctionTableCache::Change::Rebuilt)
+  {
+    ++this->NumberOfBuilds;
+  }
+  else if (r.change == gumTransferFunctionTableCache::Change::Updated && r.updatedFraction > 0.0)
+  {
+    ++this->NumberOfLocalUpdates;
+  }
+  this->BuildTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   this->Internal->valid = true;
   this->Internal->dataTime.Modified();
   this->TableTime.Modified();
@@ -254,7 +258,7 @@ vtkFloatArray* gumPreIntegrationTable::GetTable()
   }
   if (!this->Table || this->Internal->arrayTime < this->Internal->dataTime)
   {
-    const std::vector<float>& data = this->Internal->table.GetData();
+    const std::vector<float>& data = this->Internal->table().GetData();
     if (!this->Table)
     {
       this->Table = vtkSmartPointer<vtkFloatArray>::New();
@@ -276,7 +280,7 @@ vtkImageData* gumPreIntegrationTable::GetTableImage()
   {
     return nullptr;
   }
-  const gum::PreIntegrationTable& t = this->Internal->table;
+  const gum::PreIntegrationTable& t = this->Internal->table();
   const int n = t.ScalarResolution();
   const int slices = t.LengthResolution();
   if (!this->TableImage)
@@ -294,12 +298,12 @@ vtkImageData* gumPreIntegrationTable::GetTableImage()
 
 vtkIdType gumPreIntegrationTable::GetMemorySize()
 {
-  return vtkIdType(this->Internal->table.MemoryInBytes());
+  return vtkIdType(this->Internal->table().MemoryInBytes());
 }
 
 void gumPreIntegrationTable::Lookup(double sf, double sb, double length, double rgba[4])
 {
-  const gum::SegmentRGBA v = this->Internal->table.Lookup(sf, sb, length,
+  const gum::SegmentRGBA v = this->Internal->table().Lookup(sf, sb, length,
     this->Interpolation == NEAREST ? gum::TableInterpolation::Nearest
                                    : gum::TableInterpolation::Linear);
   rgba[0] = v.color.x;
@@ -316,7 +320,7 @@ void gumPreIntegrationTable::Integrate(double sf, double sb, double length, doub
     return;
   }
   gum::SegmentIntegrationResult r;
-  if (!gum::IntegrateSegment(this->Internal->table.GetTransferFunction(), sf, sb, length,
+  if (!gum::IntegrateSegment(this->Internal->table().GetTransferFunction(), sf, sb, length,
          gum::SegmentIntegrationOptions(), r)
          .IsOk())
   {

@@ -5,7 +5,7 @@
 #include "gumOpenGLRenderTarget.h"
 #include "gumOpenGLShaderUtilities.h"
 #include "gumOpenGLTableTexture.h"
-#include "gumPreIntegratedProjectedTetrahedraFrame.h"
+#include "gumProjectedTetrahedraFrame.h"
 
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumPreIntegratedPTFS.h"
@@ -148,6 +148,57 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(v
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
+/// One frame of Render: what its steps share. Steps in order: Upload, ChooseLevelOfDetail,
+/// CopySceneDepth, BeginImage, ReadyProgram, SetUniforms, PrepareGeometry, DrawClusters,
+/// Capture, Composite.
+struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
+{
+  gumOpenGLPreIntegratedProjectedTetrahedraMapper* Self;
+  GLResources& G;
+  gumProjectedTetrahedraFrame& F;
+  vtkRenderer* Ren;
+  vtkVolume* Vol;
+  vtkOpenGLRenderWindow* RenWin;
+  vtkOpenGLState* State;
+  int w = 0, h = 0, lx = 0, ly = 0; ///< the viewport
+  int W = 1, H = 1, Lod = 1;        ///< the image, at 1/Lod of the viewport
+  GLint SourceFramebuffer = 0;
+  bool SceneDepth = false;
+  bool Thesis = false;
+  double WorldToClip[16];
+  double ModelShift[16]; ///< shifted data coordinates -> world
+  vtkShaderProgram* Program = nullptr;
+  vtkTextureUnitManager* Units = nullptr;
+  std::vector<int> Allocated;
+  int uCluster = 0;
+
+  /// Binds `texture` to a texture unit of its own; returns the unit.
+  int Bind(GLenum target, GLuint texture)
+  {
+    const int u = this->Units->Allocate();
+    this->Allocated.push_back(u);
+    this->State->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(target, texture);
+    return u;
+  }
+
+  void Upload();
+  void ChooseLevelOfDetail();
+  void CopySceneDepth();
+  void BeginImage();
+  bool ReadyProgram();
+  void SetUniforms();
+  void SetIsosurfaceUniforms();
+  void PrepareGeometry();
+  void PrepareThesisGeometry();
+  void PrepareIndexedGeometry();
+  void DrawSlots(std::int64_t begin, std::int64_t end);
+  void DrawClusters();
+  void DrawCluster(std::int64_t begin, std::int64_t size);
+  void Capture();
+  void Composite();
+};
+
 //------------------------------------------------------------------------------------------------
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
@@ -165,13 +216,13 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   GLResources& G = *this->GL;
-  gumPTFrame& F = *this->Frame;
   if (G.Context && G.Context != renWin)
   {
     G.Release();
   }
   G.Context = renWin;
-  vtkOpenGLState* ostate = renWin->GetState();
+  Pass P{ this, G, *this->Frame, ren, vol, renWin, renWin->GetState() };
+  vtkOpenGLState* ostate = P.State;
   vtkOpenGLClearErrorMacro();
   if (this->RendererString.empty())
   {
@@ -180,16 +231,73 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
       " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
   }
-
-  int w = 0, h = 0, lx = 0, ly = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
-  if (w <= 0 || h <= 0)
+  ren->GetTiledSizeAndOrigin(&P.w, &P.h, &P.lx, &P.ly);
+  if (P.w <= 0 || P.h <= 0)
   {
     vtkWarningMacro("the viewport has zero size: nothing to draw");
     return;
   }
+  P.Upload();
+  P.ChooseLevelOfDetail();
 
-  // ---- uploads of what changed ------------------------------------------------------------
+  // ---- state we change, restored at the end -----------------------------------------------
+  vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable sDepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable sScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate sBlendFunc(ostate);
+  vtkOpenGLState::ScopedglViewport sViewport(ostate);
+  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+  vtkOpenGLState::ScopedglDepthFunc sDepthFunc(ostate);
+  vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
+  vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
+  ostate->PushFramebufferBindings();
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+
+  P.CopySceneDepth(); // 1. the scene's depth
+  P.BeginImage();     // 2. the float image
+  if (!P.ReadyProgram())
+  {
+    vtkErrorMacro("cannot compile the projected-tetrahedra shaders");
+    ostate->PopFramebufferBindings();
+    return;
+  }
+  P.SetUniforms();
+  P.PrepareGeometry();
+  P.DrawClusters(); // 2. and 3., cluster by cluster
+  P.Capture();
+  P.Composite(); // 4. over the scene
+
+  for (int u : P.Allocated)
+  {
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_3D, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    P.Units->Free(u);
+  }
+  ostate->vtkglActiveTexture(GL_TEXTURE0);
+  if (this->LODBudget > 0.0 || this->GetDebug())
+  {
+    glFinish();
+  }
+  vtkOpenGLCheckErrorMacro("failed after rendering the pre-integrated tetrahedra");
+  this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  if (P.Lod == 1)
+  {
+    G.LastFullDrawSeconds = this->LastDrawTime;
+  }
+  vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << this->LastDrawnCells
+                << " cells, " << this->LastCulledCells << " culled, " << this->LastClusters
+                << " clusters, sort " << this->LastSortTime << " s, draw " << this->LastDrawTime
+                << " s, LOD " << P.Lod);
+}
+
+/// The uploads of what changed: per-cell data, tables (whole or the boxes of a local update),
+/// gradient fields, the order.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
+{
   if (G.GeometryVersion != F.GeometryVersion)
   {
     const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
@@ -233,23 +341,23 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.Planes.Upload(planes.data(), planes.size() * sizeof(float), GL_RGBA32F);
     G.Functions.Upload(g.functions.data(), g.functions.size() * sizeof(float), GL_RGBA32F);
     G.GeometryVersion = F.GeometryVersion;
-    ++this->NumberOfGeometryUploads;
+    ++Self->NumberOfGeometryUploads;
   }
-  if (G.TableVersion != F.TableVersion)
+  if (G.TableVersion != F.Tables.GetVersion())
   {
-    if (F.TableUpdateIsLocal && G.TableVersion + 1 == F.TableVersion &&
-      G.VolumeTable.CanUploadRegion(F.Volume))
+    if (F.TableUpdateIsLocal && G.TableVersion + 1 == F.Tables.GetVersion() &&
+      G.VolumeTable.CanUploadRegion(F.Tables.GetVolumeTable()))
     {
-      G.VolumeTable.UploadRegion(F.Volume, F.UpdatedLow, F.UpdatedHigh);
-      this->LastTableUploadWasPartial = true;
+      G.VolumeTable.UploadRegion(F.Tables.GetVolumeTable(), F.UpdatedLow, F.UpdatedHigh);
+      Self->LastTableUploadWasPartial = true;
     }
     else
     {
-      G.VolumeTable.Upload(F.Volume);
-      G.IsoTable.Upload(F.Iso);
-      this->LastTableUploadWasPartial = false;
+      G.VolumeTable.Upload(F.Tables.GetVolumeTable());
+      G.IsoTable.Upload(F.Tables.GetIsosurfaceTable());
+      Self->LastTableUploadWasPartial = false;
     }
-    G.TableVersion = F.TableVersion;
+    G.TableVersion = F.Tables.GetVersion();
   }
   if (F.LightIsos && G.GradientVersion != F.GradientVersion)
   {
@@ -266,86 +374,81 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   {
     G.VAO = vtkOpenGLVertexArrayObject::New();
   }
+}
 
-  // ---- level of detail --------------------------------------------------------------------
-  GLint sourceFramebuffer = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &sourceFramebuffer);
+/// The level of detail: while the camera moves and the last full frame was over the budget,
+/// the image is drawn at 1/Lod of the viewport in x and y.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ChooseLevelOfDetail()
+{
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &this->SourceFramebuffer);
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLES, &samples); // of the draw framebuffer: the source
   int lod = 1;
-  if (this->LODBudget > 0.0 && F.CameraMoved && samples <= 1 &&
-    G.LastFullDrawSeconds * 1000.0 > this->LODBudget)
+  if (Self->LODBudget > 0.0 && F.CameraMoved && samples <= 1 &&
+    G.LastFullDrawSeconds * 1000.0 > Self->LODBudget)
   {
-    lod = int(std::ceil(std::sqrt(G.LastFullDrawSeconds * 1000.0 / this->LODBudget)));
+    lod = int(std::ceil(std::sqrt(G.LastFullDrawSeconds * 1000.0 / Self->LODBudget)));
     lod = std::max(1, std::min(lod, 8));
   }
-  this->LastLODFactor = lod;
-  const int W = std::max(1, (w + lod - 1) / lod);
-  const int H = std::max(1, (h + lod - 1) / lod);
+  Self->LastLODFactor = this->Lod = lod;
+  this->W = std::max(1, (this->w + lod - 1) / lod);
+  this->H = std::max(1, (this->h + lod - 1) / lod);
+}
 
-  // ---- state we change, restored at the end -----------------------------------------------
-  vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable sDepth(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable sScissor(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglBlendFuncSeparate sBlendFunc(ostate);
-  vtkOpenGLState::ScopedglViewport sViewport(ostate);
-  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
-  vtkOpenGLState::ScopedglDepthFunc sDepthFunc(ostate);
-  vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
-  vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
-  ostate->PushFramebufferBindings();
-  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-
-  // ---- 1. the scene's depth ---------------------------------------------------------------
-  // only where the renderer has visible opaque 3D geometry besides volumes: otherwise the depth
-  // buffer holds nothing the volume could be clipped by, and every fragment would pay for it
+/// Step 1: the scene's depth, only where the renderer has visible opaque 3D geometry besides
+/// volumes: otherwise the depth buffer holds nothing the volume could be clipped by, and every
+/// fragment would pay for it.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::CopySceneDepth()
+{
   bool opaqueScene = false;
+  vtkPropCollection* props = this->Ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
   {
-    vtkPropCollection* props = ren->GetViewProps();
-    vtkCollectionSimpleIterator it;
-    props->InitTraversal(it);
-    while (vtkProp* prop = props->GetNextProp(it))
-    {
-      opaqueScene = opaqueScene ||
-        (prop != vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
-          !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
-    }
+    opaqueScene = opaqueScene ||
+      (prop != this->Vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
+        !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
   }
-  this->LastFrameUsedSceneDepth = false;
-  bool sceneDepth = false;
+  Self->LastFrameUsedSceneDepth = false;
+  this->SceneDepth = false;
   if (opaqueScene)
   {
-    sceneDepth = G.Scene.CopyDepth(ostate, sourceFramebuffer, lx, ly, w, h, W, H);
-    this->LastFrameUsedSceneDepth = sceneDepth;
-    if (!sceneDepth && !G.WarnedBlit)
+    this->SceneDepth = G.Scene.CopyDepth(this->State, this->SourceFramebuffer, this->lx, this->ly,
+      this->w, this->h, this->W, this->H);
+    Self->LastFrameUsedSceneDepth = this->SceneDepth;
+    if (!this->SceneDepth && !G.WarnedBlit)
     {
-      vtkWarningMacro("cannot copy the scene's depth buffer: the volume is not clipped by "
-                      "opaque geometry");
+      vtkWarningWithObjectMacro(Self, "cannot copy the scene's depth buffer: the volume is not "
+                                      "clipped by opaque geometry");
       G.WarnedBlit = true;
     }
   }
+}
 
-  // ---- 2. the float image -----------------------------------------------------------------
-  G.Accum.EnsureColor(W, H, false);
+/// Step 2's set-up: the float image cleared to transparent black, premultiplied blending back
+/// to front (Eq. 2.6), the cluster target where a cluster is small enough for Eq. 4.1.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::BeginImage()
+{
+  vtkOpenGLState* ostate = this->State;
+  G.Accum.EnsureColor(this->W, this->H, false);
   bool hasSmallCluster = false;
   for (const auto& cluster : F.Clusters)
   {
-    hasSmallCluster = hasSmallCluster || cluster[1] <= this->MaximumClusterSize;
+    hasSmallCluster = hasSmallCluster || cluster[1] <= Self->MaximumClusterSize;
   }
   if (hasSmallCluster)
   {
-    G.Cluster.EnsureColor(W, H, true);
+    G.Cluster.EnsureColor(this->W, this->H, true);
   }
   if (!G.Quad)
   {
-    G.Quad = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
+    G.Quad = new vtkOpenGLQuadHelper(this->RenWin, nullptr, gumPreIntegratedPTCompositeFS, "");
   }
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.GetFramebuffer());
   glFramebufferTexture2D(
     GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Accum.GetColor(), 0);
-  ostate->vtkglViewport(0, 0, W, H);
+  ostate->vtkglViewport(0, 0, this->W, this->H);
   ostate->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   ostate->vtkglDisable(GL_DEPTH_TEST);
@@ -355,15 +458,56 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   ostate->vtkglEnable(GL_CULL_FACE);
   ostate->vtkglCullFace(GL_BACK);
 
-  // matrices: shifted data coordinates -> clip, and back
-  vtkCamera* cam = ren->GetActiveCamera();
+  vtkCamera* cam = this->Ren->GetActiveCamera();
   vtkMatrix4x4* worldToClip =
-    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
-  double shift[16] = { 1, 0, 0, F.Geometry.origin.x, 0, 1, 0, F.Geometry.origin.y, 0, 0, 1,
-    F.Geometry.origin.z, 0, 0, 0, 1 };
-  double modelShift[16], mcdc[16], dcmc[16];
-  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, modelShift);
-  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
+    cam->GetCompositeProjectionTransformMatrix(this->Ren->GetTiledAspectRatio(), -1.0, 1.0);
+  std::copy_n(&worldToClip->Element[0][0], 16, this->WorldToClip);
+  const double shift[16] = { 1, 0, 0, F.Geometry.origin.x, 0, 1, 0, F.Geometry.origin.y, 0, 0,
+    1, F.Geometry.origin.z, 0, 0, 0, 1 };
+  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, this->ModelShift);
+  const double* m = F.ModelToWorld;
+  const double det3 = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  glFrontFace(det3 < 0.0 ? GL_CW : GL_CCW);
+  this->Units = this->RenWin->GetTextureUnitManager();
+  this->Thesis = Self->Mode == THESIS_PT;
+}
+
+/// The program of this scene kind: one fragment-shader variant per kind, no branch on a
+/// uniform, so a software rasteriser does not pay for the lookups a scene does not use (see the
+/// shader's header).
+bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
+{
+  const bool thesis = this->Thesis;
+  // 0: none, 1: flat from the isosurface table, 2: crossings per fragment, lit, 3: unlit
+  // (PerFragmentIsos is never set in THESIS_PT)
+  const int isoKind = F.Tables.GetIsosurfaceTable().IsEmpty()
+    ? 0
+    : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
+  const int perspective = F.Parallel ? 0 : 1;
+  const int volumeMode = !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1);
+  const int variant = (((thesis ? 1 : 0) * 2 + perspective) * 3 + volumeMode) * 8 +
+    isoKind * 2 + (this->SceneDepth ? 1 : 0);
+  std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
+  if (fragmentSource.empty())
+  {
+    fragmentSource = gumOpenGLShaderUtilities::Specialize(
+      thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
+      { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
+        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 } },
+      gumPTTablesFS);
+  }
+  this->Program = this->RenWin->GetShaderCache()->ReadyShaderProgram(
+    thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
+  return this->Program != nullptr;
+}
+
+/// Textures (each sampler on its own unit), matrices, camera and table mappings.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
+{
+  vtkShaderProgram* program = this->Program;
+  double mcdc[16], dcmc[16];
+  vtkMatrix4x4::Multiply4x4(this->WorldToClip, this->ModelShift, mcdc);
   vtkMatrix4x4::Invert(mcdc, dcmc);
   float mcdcF[16], dcmcF[16];
   gumOpenGLShaderUtilities::TransposeToFloat(mcdc, mcdcF);
@@ -376,62 +520,17 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
       linear[3 * c + r] = float(F.ModelToWorld[4 * r + c]); // column-major
     }
   }
-  const double det3 = F.ModelToWorld[0] * (F.ModelToWorld[5] * F.ModelToWorld[10] -
-                                            F.ModelToWorld[6] * F.ModelToWorld[9]) -
-    F.ModelToWorld[1] * (F.ModelToWorld[4] * F.ModelToWorld[10] -
-                          F.ModelToWorld[6] * F.ModelToWorld[8]) +
-    F.ModelToWorld[2] * (F.ModelToWorld[4] * F.ModelToWorld[9] -
-                          F.ModelToWorld[5] * F.ModelToWorld[8]);
-  glFrontFace(det3 < 0.0 ? GL_CW : GL_CCW);
-
-  // texture units: every sampler gets its own unit
-  vtkTextureUnitManager* units = renWin->GetTextureUnitManager();
-  std::vector<int> allocated;
-  auto bind = [&](GLenum target, GLuint texture) {
-    const int u = units->Allocate();
-    allocated.push_back(u);
-    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
-    glBindTexture(target, texture);
-    return u;
-  };
-  const bool thesis = this->Mode == THESIS_PT;
-  // one fragment-shader variant per scene kind: no branch on a uniform, so a software
-  // rasteriser does not pay for the lookups a scene does not use (see the shader's header)
-  // 0: none, 1: flat from the isosurface table, 2: crossings per fragment, lit, 3: unlit
-  // (PerFragmentIsos is never set in THESIS_PT)
-  const int isoKind = F.Iso.IsEmpty() ? 0 : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
-  const int perspective = F.Parallel ? 0 : 1;
-  const int volumeMode = !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1);
-  const int variant = (((thesis ? 1 : 0) * 2 + perspective) * 3 + volumeMode) * 8 +
-    isoKind * 2 + (sceneDepth ? 1 : 0);
-  std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
-  if (fragmentSource.empty())
-  {
-    fragmentSource = gumOpenGLShaderUtilities::Specialize(
-      thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
-      { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
-        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 } },
-      gumPTTablesFS);
-  }
-  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
-    thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
-  if (!program)
-  {
-    vtkErrorMacro("cannot compile the projected-tetrahedra shaders");
-    ostate->PopFramebufferBindings();
-    return;
-  }
-  const int uOrder = bind(GL_TEXTURE_BUFFER, G.Order.GetTexture());
-  const int uCorners = bind(GL_TEXTURE_BUFFER, G.Corners.GetTexture());
-  const int uPoints = bind(GL_TEXTURE_BUFFER, G.Points.GetTexture());
-  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.GetTexture());
-  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.GetTexture());
-  const int uVolume = bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
-  const int uIso = bind(GL_TEXTURE_3D, G.IsoTable.GetTexture());
-  const int uDepth = bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.GetDepth() : 0);
-  const int uCluster = bind(GL_TEXTURE_2D, G.Cluster.GetColor());
-  const int uGradients = bind(GL_TEXTURE_BUFFER, G.Gradients.GetTexture());
-  if (!thesis)
+  const int uOrder = this->Bind(GL_TEXTURE_BUFFER, G.Order.GetTexture());
+  const int uCorners = this->Bind(GL_TEXTURE_BUFFER, G.Corners.GetTexture());
+  const int uPoints = this->Bind(GL_TEXTURE_BUFFER, G.Points.GetTexture());
+  const int uPlanes = this->Bind(GL_TEXTURE_BUFFER, G.Planes.GetTexture());
+  const int uFunctions = this->Bind(GL_TEXTURE_BUFFER, G.Functions.GetTexture());
+  const int uVolume = this->Bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
+  const int uIso = this->Bind(GL_TEXTURE_3D, G.IsoTable.GetTexture());
+  const int uDepth = this->Bind(GL_TEXTURE_2D, this->SceneDepth ? G.Scene.GetDepth() : 0);
+  this->uCluster = this->Bind(GL_TEXTURE_2D, G.Cluster.GetColor());
+  const int uGradients = this->Bind(GL_TEXTURE_BUFFER, G.Gradients.GetTexture());
+  if (!this->Thesis)
   {
     program->SetUniformi("order", uOrder);
     program->SetUniformi("corners", uCorners);
@@ -439,55 +538,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     program->SetUniformi("planes", uPlanes);
     program->SetUniformi("functions", uFunctions);
     program->SetUniformi("gradients", uGradients);
-    // smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting
-    const int ni = F.PerFragmentIsos ? int(F.SortedIsos.size()) : 0;
-    float values[16] = {}, front[64] = {}, back[64] = {};
-    for (int i = 0; i < ni; ++i)
-    {
-      const gum::Isosurface& iso = F.SortedIsos[std::size_t(i)];
-      values[i] = float(iso.value);
-      for (int k = 0; k < 3; ++k)
-      {
-        front[4 * i + k] = float(iso.colorIncreasing[k]);
-        back[4 * i + k] = float(iso.colorDecreasing[k]);
-      }
-      front[4 * i + 3] = back[4 * i + 3] = float(iso.opacity);
-    }
-    program->SetUniformi("numberOfIsos", ni);
-    program->SetUniform1fv("isoValues", 16, values);
-    program->SetUniform4fv("isoFront", 16, reinterpret_cast<const float(*)[4]>(front));
-    program->SetUniform4fv("isoBack", 16, reinterpret_cast<const float(*)[4]>(back));
-    const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]),
-      float(F.Lighting[2]), float(F.Lighting[3]) };
-    program->SetUniform4f("lighting", lighting);
-    // normals to world: the inverse transpose of the volume matrix's linear part
-    double lin[9], inv[9];
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        lin[3 * r + c] = F.ModelToWorld[4 * r + c];
-      }
-    }
-    const double d = lin[0] * (lin[4] * lin[8] - lin[5] * lin[7]) -
-      lin[1] * (lin[3] * lin[8] - lin[5] * lin[6]) + lin[2] * (lin[3] * lin[7] - lin[4] * lin[6]);
-    const double id = d != 0.0 ? 1.0 / d : 0.0;
-    inv[0] = (lin[4] * lin[8] - lin[5] * lin[7]) * id; // inverse, row-major
-    inv[1] = (lin[2] * lin[7] - lin[1] * lin[8]) * id;
-    inv[2] = (lin[1] * lin[5] - lin[2] * lin[4]) * id;
-    inv[3] = (lin[5] * lin[6] - lin[3] * lin[8]) * id;
-    inv[4] = (lin[0] * lin[8] - lin[2] * lin[6]) * id;
-    inv[5] = (lin[2] * lin[3] - lin[0] * lin[5]) * id;
-    inv[6] = (lin[3] * lin[7] - lin[4] * lin[6]) * id;
-    inv[7] = (lin[1] * lin[6] - lin[0] * lin[7]) * id;
-    inv[8] = (lin[0] * lin[4] - lin[1] * lin[3]) * id;
-    // (M^-1)^T as column-major = M^-1 row-major read as columns
-    float normalMatrix[9];
-    for (int k = 0; k < 9; ++k)
-    {
-      normalMatrix[k] = float(inv[k]);
-    }
-    program->SetUniformMatrix3x3("normalToWorld", normalMatrix);
+    this->SetIsosurfaceUniforms();
   }
   program->SetUniformi("volumeTable", uVolume);
   program->SetUniformi("isoTable", uIso);
@@ -495,241 +546,280 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
   program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
   program->SetUniformMatrix3x3("modelToWorld", linear);
-  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
+  const float fragToNDC[4] = { 2.0f / float(this->W), 2.0f / float(this->H), -1.0f, -1.0f };
   program->SetUniform4f("fragToNDC", fragToNDC);
   const float eye[3] = { float(F.Eye[0]), float(F.Eye[1]), float(F.Eye[2]) };
   const float dir[3] = { float(F.Direction[0]), float(F.Direction[1]), float(F.Direction[2]) };
   program->SetUniform3f("eyeMC", eye);
   program->SetUniform3f("directionMC", dir);
-  const int n = std::max(1, F.HasVolume ? F.Volume.ScalarResolution() : F.Iso.ScalarResolution());
-  const double smin = this->TableRange[0], smax = this->TableRange[1];
+  const gum::PreIntegrationTable& volume = F.Tables.GetVolumeTable();
+  const int n = std::max(1,
+    F.HasVolume ? volume.ScalarResolution() : F.Tables.GetIsosurfaceTable().ScalarResolution());
+  const double smin = Self->TableRange[0], smax = Self->TableRange[1];
   const double su = double(n - 1) / ((smax - smin) * double(n));
   const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
   program->SetUniform2f("scalarToTexture", s2t);
-  const int nl = std::max(1, F.Volume.LengthResolution());
-  const double lu = double(nl - 1) / (std::max(this->TableLength, 1e-30) * double(nl));
+  const int nl = std::max(1, volume.LengthResolution());
+  const double lu = double(nl - 1) / (std::max(Self->TableLength, 1e-30) * double(nl));
   const float l2t[2] = { float(lu), float(0.5 / nl) };
   program->SetUniform2f("lengthToTexture", l2t);
-  program->SetUniformf("inverseMeanLength", float(1.0 / std::max(this->TableLength, 1e-30)));
+  program->SetUniformf("inverseMeanLength", float(1.0 / std::max(Self->TableLength, 1e-30)));
+}
 
-  // ---- draw, cluster by cluster -----------------------------------------------------------
-  const std::int64_t cells = std::int64_t(F.Order.size());
-  auto drawSlots = [&](std::int64_t begin, std::int64_t end) {
-    if (end <= begin)
-    {
-      return;
-    }
-    if (thesis)
-    {
-      glDrawArrays(GL_TRIANGLES, GLint(12 * begin), GLsizei(12 * (end - begin)));
-      return;
-    }
-    // indexed: 4 vertex shader runs per cell instead of 12, in batches of IndexedSlots
-    for (std::int64_t b = begin; b < end; b += G.IndexedSlots)
-    {
-      const std::int64_t count = std::min(end - b, G.IndexedSlots);
-      glDrawElementsBaseVertex(
-        GL_TRIANGLES, GLsizei(12 * count), GL_UNSIGNED_INT, nullptr, GLint(4 * b));
-    }
-  };
-  if (thesis)
+/// Smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting, and the
+/// normals' matrix to world (the inverse transpose of the volume matrix's linear part).
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetIsosurfaceUniforms()
+{
+  vtkShaderProgram* program = this->Program;
+  const int ni = F.PerFragmentIsos ? int(F.SortedIsos.size()) : 0;
+  float values[16] = {}, front[64] = {}, back[64] = {};
+  for (int i = 0; i < ni; ++i)
   {
-    // THESIS_PT: the decomposition is computed on the CPU for this view (slots in order)
-    const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
-    double wc[16];
-    vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, wc);
-    std::vector<std::int64_t> offsets(std::size_t(cells) + 1, 0);
-    G.ThesisVertices.resize(std::size_t(cells) * 12 * 6);
-    std::vector<std::uint8_t> count(std::size_t(cells), 0);
-    const double lscale = F.LengthScale;
-    gum::ParallelFor(cells, [&](std::int64_t b, std::int64_t e) {
-      for (std::int64_t k = b; k < e; ++k)
-      {
-        const std::int32_t cell = F.Order[std::size_t(k)];
-        std::array<gum::ProjectedVertex, 4> v;
-        double clipW[4];
-        // face 0's three points, and the one of face 1 not in face 0
-        std::int32_t ids4[4] = { g.triangles[12 * cell], g.triangles[12 * cell + 1],
-          g.triangles[12 * cell + 2], g.triangles[12 * cell + 3] };
-        for (int j = 0; j < 3; ++j)
-        {
-          const std::int32_t q = g.triangles[12 * cell + 3 + j];
-          if (q != ids4[0] && q != ids4[1] && q != ids4[2])
-          {
-            ids4[3] = q;
-          }
-        }
-        for (int i = 0; i < 4; ++i)
-        {
-          const float* p = g.points.data() + 4 * ids4[i];
-          const double x[4] = { p[0], p[1], p[2], 1.0 };
-          double c[4] = { 0, 0, 0, 0 };
-          for (int r = 0; r < 4; ++r)
-          {
-            c[r] = wc[4 * r] * x[0] + wc[4 * r + 1] * x[1] + wc[4 * r + 2] * x[2] + wc[4 * r + 3];
-          }
-          clipW[i] = c[3];
-          v[i].screen = { c[0] / c[3], c[1] / c[3] };
-          v[i].world = { x[0], x[1], x[2] };
-          v[i].depth = c[2] / c[3];
-          v[i].scalar = p[3];
-        }
-        gum::ShirleyTuchmanDecomposition d = gum::ClassifyProjectedTetrahedron(v);
-        float* out = G.ThesisVertices.data() + std::size_t(k) * 72;
-        int emitted = 0;
-        if (d.profileClass != 0 && clipW[0] > 0 && clipW[1] > 0 && clipW[2] > 0 && clipW[3] > 0)
-        {
-          for (int t = 0; t < d.silhouetteSize; ++t)
-          {
-            const int a = d.silhouette[std::size_t(t)];
-            const int bIdx = d.silhouette[std::size_t((t + 1) % d.silhouetteSize)];
-            const double pts[3][6] = {
-              { d.thickScreen.x, d.thickScreen.y, d.thickDepth, d.thickFront, d.thickBack,
-                d.thickLength * lscale },
-              { v[a].screen.x, v[a].screen.y, v[a].depth, v[a].scalar, v[a].scalar, 0.0 },
-              { v[bIdx].screen.x, v[bIdx].screen.y, v[bIdx].depth, v[bIdx].scalar,
-                v[bIdx].scalar, 0.0 }
-            };
-            // wind every triangle counter-clockwise (culling is off for this mode)
-            for (int j = 0; j < 3; ++j)
-            {
-              for (int q = 0; q < 6; ++q)
-              {
-                out[18 * t + 6 * j + q] = float(pts[j][q]);
-              }
-            }
-            ++emitted;
-          }
-        }
-        count[std::size_t(k)] = std::uint8_t(emitted);
-      }
-    });
-    // compact: triangles of slot k stay at 12 k vertices; unused ones are degenerate
-    for (std::int64_t k = 0; k < cells; ++k)
+    const gum::Isosurface& iso = F.SortedIsos[std::size_t(i)];
+    values[i] = float(iso.value);
+    for (int k = 0; k < 3; ++k)
     {
-      for (int t = count[std::size_t(k)]; t < 4; ++t)
-      {
-        std::fill_n(G.ThesisVertices.data() + std::size_t(k) * 72 + 18 * t, 18, 0.0f);
-      }
+      front[4 * i + k] = float(iso.colorIncreasing[k]);
+      back[4 * i + k] = float(iso.colorDecreasing[k]);
     }
-    if (!G.ThesisBuffer)
+    front[4 * i + 3] = back[4 * i + 3] = float(iso.opacity);
+  }
+  program->SetUniformi("numberOfIsos", ni);
+  program->SetUniform1fv("isoValues", 16, values);
+  program->SetUniform4fv("isoFront", 16, reinterpret_cast<const float(*)[4]>(front));
+  program->SetUniform4fv("isoBack", 16, reinterpret_cast<const float(*)[4]>(back));
+  const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]), float(F.Lighting[2]),
+    float(F.Lighting[3]) };
+  program->SetUniform4f("lighting", lighting);
+  double lin[9], inv[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
     {
-      glGenBuffers(1, &G.ThesisBuffer);
+      lin[3 * r + c] = F.ModelToWorld[4 * r + c];
     }
-    if (!G.ThesisVAO)
-    {
-      G.ThesisVAO = vtkOpenGLVertexArrayObject::New();
-    }
-    G.ThesisVAO->Bind();
-    glBindBuffer(GL_ARRAY_BUFFER, G.ThesisBuffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(G.ThesisVertices.size() * sizeof(float)),
-      G.ThesisVertices.data(), GL_STREAM_DRAW);
-    const GLint aPos = glGetAttribLocation(program->GetHandle(), "vertexNDC");
-    const GLint aVal = glGetAttribLocation(program->GetHandle(), "segmentIn");
-    if (aPos >= 0)
-    {
-      glEnableVertexAttribArray(GLuint(aPos));
-      glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 24, nullptr);
-    }
-    if (aVal >= 0)
-    {
-      glEnableVertexAttribArray(GLuint(aVal));
-      glVertexAttribPointer(GLuint(aVal), 3, GL_FLOAT, GL_FALSE, 24,
-        reinterpret_cast<const void*>(12));
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    ostate->vtkglDisable(GL_CULL_FACE);
+  }
+  const double d = lin[0] * (lin[4] * lin[8] - lin[5] * lin[7]) -
+    lin[1] * (lin[3] * lin[8] - lin[5] * lin[6]) + lin[2] * (lin[3] * lin[7] - lin[4] * lin[6]);
+  const double id = d != 0.0 ? 1.0 / d : 0.0;
+  inv[0] = (lin[4] * lin[8] - lin[5] * lin[7]) * id; // inverse, row-major
+  inv[1] = (lin[2] * lin[7] - lin[1] * lin[8]) * id;
+  inv[2] = (lin[1] * lin[5] - lin[2] * lin[4]) * id;
+  inv[3] = (lin[5] * lin[6] - lin[3] * lin[8]) * id;
+  inv[4] = (lin[0] * lin[8] - lin[2] * lin[6]) * id;
+  inv[5] = (lin[2] * lin[3] - lin[0] * lin[5]) * id;
+  inv[6] = (lin[3] * lin[7] - lin[4] * lin[6]) * id;
+  inv[7] = (lin[1] * lin[6] - lin[0] * lin[7]) * id;
+  inv[8] = (lin[0] * lin[4] - lin[1] * lin[3]) * id;
+  // (M^-1)^T as column-major = M^-1 row-major read as columns
+  float normalMatrix[9];
+  for (int k = 0; k < 9; ++k)
+  {
+    normalMatrix[k] = float(inv[k]);
+  }
+  program->SetUniformMatrix3x3("normalToWorld", normalMatrix);
+}
+
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::PrepareGeometry()
+{
+  if (this->Thesis)
+  {
+    this->PrepareThesisGeometry();
   }
   else
   {
-    G.VAO->Bind();
-    const std::int64_t batch = std::max<std::int64_t>(1, std::min<std::int64_t>(cells, 1 << 16));
-    if (!G.SlotIndices || G.IndexedSlots < batch)
+    this->PrepareIndexedGeometry();
+  }
+}
+
+/// THESIS_PT: the decomposition is computed on the CPU for this view (slots in order; thesis
+/// §3.1, Shirley-Tuchman), 12 vertices per slot, unused ones degenerate.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::PrepareThesisGeometry()
+{
+  const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
+  const std::int64_t cells = std::int64_t(F.Order.size());
+  double wc[16];
+  vtkMatrix4x4::Multiply4x4(this->WorldToClip, this->ModelShift, wc);
+  G.ThesisVertices.resize(std::size_t(cells) * 12 * 6);
+  std::vector<std::uint8_t> count(std::size_t(cells), 0);
+  const double lscale = F.LengthScale;
+  gum::ParallelFor(cells, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t k = b; k < e; ++k)
     {
-      std::vector<std::uint32_t> indices(std::size_t(12 * batch));
-      for (std::int64_t k = 0; k < batch; ++k)
+      const std::int32_t cell = F.Order[std::size_t(k)];
+      std::array<gum::ProjectedVertex, 4> v;
+      double clipW[4];
+      // face 0's three points, and the one of face 1 not in face 0
+      std::int32_t ids4[4] = { g.triangles[12 * cell], g.triangles[12 * cell + 1],
+        g.triangles[12 * cell + 2], g.triangles[12 * cell + 3] };
+      for (int j = 0; j < 3; ++j)
       {
-        for (int j = 0; j < 12; ++j)
+        const std::int32_t q = g.triangles[12 * cell + 3 + j];
+        if (q != ids4[0] && q != ids4[1] && q != ids4[2])
         {
-          indices[std::size_t(12 * k + j)] = std::uint32_t(4 * k + SlotPattern[j]);
+          ids4[3] = q;
         }
       }
-      if (!G.SlotIndices)
+      for (int i = 0; i < 4; ++i)
       {
-        glGenBuffers(1, &G.SlotIndices);
+        const float* p = g.points.data() + 4 * ids4[i];
+        const double x[4] = { p[0], p[1], p[2], 1.0 };
+        double c[4] = { 0, 0, 0, 0 };
+        for (int r = 0; r < 4; ++r)
+        {
+          c[r] = wc[4 * r] * x[0] + wc[4 * r + 1] * x[1] + wc[4 * r + 2] * x[2] + wc[4 * r + 3];
+        }
+        clipW[i] = c[3];
+        v[i].screen = { c[0] / c[3], c[1] / c[3] };
+        v[i].world = { x[0], x[1], x[2] };
+        v[i].depth = c[2] / c[3];
+        v[i].scalar = p[3];
       }
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-        indices.data(), GL_STATIC_DRAW);
-      G.IndexedSlots = batch;
+      gum::ShirleyTuchmanDecomposition d = gum::ClassifyProjectedTetrahedron(v);
+      float* out = G.ThesisVertices.data() + std::size_t(k) * 72;
+      int emitted = 0;
+      if (d.profileClass != 0 && clipW[0] > 0 && clipW[1] > 0 && clipW[2] > 0 && clipW[3] > 0)
+      {
+        for (int t = 0; t < d.silhouetteSize; ++t)
+        {
+          const int a = d.silhouette[std::size_t(t)];
+          const int bIdx = d.silhouette[std::size_t((t + 1) % d.silhouetteSize)];
+          const double pts[3][6] = {
+            { d.thickScreen.x, d.thickScreen.y, d.thickDepth, d.thickFront, d.thickBack,
+              d.thickLength * lscale },
+            { v[a].screen.x, v[a].screen.y, v[a].depth, v[a].scalar, v[a].scalar, 0.0 },
+            { v[bIdx].screen.x, v[bIdx].screen.y, v[bIdx].depth, v[bIdx].scalar,
+              v[bIdx].scalar, 0.0 }
+          };
+          // wind every triangle counter-clockwise (culling is off for this mode)
+          for (int j = 0; j < 3; ++j)
+          {
+            for (int q = 0; q < 6; ++q)
+            {
+              out[18 * t + 6 * j + q] = float(pts[j][q]);
+            }
+          }
+          ++emitted;
+        }
+      }
+      count[std::size_t(k)] = std::uint8_t(emitted);
     }
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices); // VAO state
-    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);         // the default, which the pattern needs
+  });
+  // compact: triangles of slot k stay at 12 k vertices; unused ones are degenerate
+  for (std::int64_t k = 0; k < cells; ++k)
+  {
+    for (int t = count[std::size_t(k)]; t < 4; ++t)
+    {
+      std::fill_n(G.ThesisVertices.data() + std::size_t(k) * 72 + 18 * t, 18, 0.0f);
+    }
   }
+  if (!G.ThesisBuffer)
+  {
+    glGenBuffers(1, &G.ThesisBuffer);
+  }
+  if (!G.ThesisVAO)
+  {
+    G.ThesisVAO = vtkOpenGLVertexArrayObject::New();
+  }
+  G.ThesisVAO->Bind();
+  glBindBuffer(GL_ARRAY_BUFFER, G.ThesisBuffer);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(G.ThesisVertices.size() * sizeof(float)),
+    G.ThesisVertices.data(), GL_STREAM_DRAW);
+  const GLint aPos = glGetAttribLocation(this->Program->GetHandle(), "vertexNDC");
+  const GLint aVal = glGetAttribLocation(this->Program->GetHandle(), "segmentIn");
+  if (aPos >= 0)
+  {
+    glEnableVertexAttribArray(GLuint(aPos));
+    glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+  }
+  if (aVal >= 0)
+  {
+    glEnableVertexAttribArray(GLuint(aVal));
+    glVertexAttribPointer(
+      GLuint(aVal), 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<const void*>(12));
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  this->State->vtkglDisable(GL_CULL_FACE);
+}
+
+/// EXACT, FAST_2D: the cells are drawn from the buffer textures; an element buffer of the
+/// static face pattern (SlotPattern) for batches of up to 65536 slots.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::PrepareIndexedGeometry()
+{
+  const std::int64_t cells = std::int64_t(F.Order.size());
+  G.VAO->Bind();
+  const std::int64_t batch = std::max<std::int64_t>(1, std::min<std::int64_t>(cells, 1 << 16));
+  if (!G.SlotIndices || G.IndexedSlots < batch)
+  {
+    std::vector<std::uint32_t> indices(std::size_t(12 * batch));
+    for (std::int64_t k = 0; k < batch; ++k)
+    {
+      for (int j = 0; j < 12; ++j)
+      {
+        indices[std::size_t(12 * k + j)] = std::uint32_t(4 * k + SlotPattern[j]);
+      }
+    }
+    if (!G.SlotIndices)
+    {
+      glGenBuffers(1, &G.SlotIndices);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+      indices.data(), GL_STATIC_DRAW);
+    G.IndexedSlots = batch;
+  }
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, G.SlotIndices); // VAO state
+  glProvokingVertex(GL_LAST_VERTEX_CONVENTION);         // the default, which the pattern needs
+}
+
+/// Draws the slots [begin, end) of the order.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawSlots(
+  std::int64_t begin, std::int64_t end)
+{
+  if (end <= begin)
+  {
+    return;
+  }
+  if (this->Thesis)
+  {
+    glDrawArrays(GL_TRIANGLES, GLint(12 * begin), GLsizei(12 * (end - begin)));
+    return;
+  }
+  // indexed: 4 vertex shader runs per cell instead of 12, in batches of IndexedSlots
+  for (std::int64_t b = begin; b < end; b += G.IndexedSlots)
+  {
+    const std::int64_t count = std::min(end - b, G.IndexedSlots);
+    glDrawElementsBaseVertex(
+      GL_TRIANGLES, GLsizei(12 * count), GL_UNSIGNED_INT, nullptr, GLint(4 * b));
+  }
+}
+
+/// Steps 2 and 3: the order back to front, each cyclic cluster composited with Eq. 4.1
+/// (thesis §4.4); clusters larger than MaximumClusterSize in the sort's order.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawClusters()
+{
+  const std::int64_t cells = std::int64_t(F.Order.size());
   std::int64_t done = 0;
   for (const auto& cluster : F.Clusters)
   {
     const std::int64_t begin = cluster[0], size = cluster[1];
-    if (size > this->MaximumClusterSize)
+    if (size > Self->MaximumClusterSize)
     {
       if (!G.WarnedCluster)
       {
-        vtkWarningMacro("a visibility cycle of " << size << " cells is larger than "
-          << this->MaximumClusterSize << " (MaximumClusterSize): drawn in the sort's order");
+        vtkWarningWithObjectMacro(Self, "a visibility cycle of "
+            << size << " cells is larger than " << Self->MaximumClusterSize
+            << " (MaximumClusterSize): drawn in the sort's order");
         G.WarnedCluster = true;
       }
       continue;
     }
-    drawSlots(done, begin);
-    // Eq. 4.1, first term: attenuate what is behind by every cell of the cluster
-    ostate->vtkglBlendFuncSeparate(
-      GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
-    drawSlots(begin, begin + size);
-    // second term: each cell, attenuated by the cells in front of it, added
-    for (std::int64_t i = 0; i < size; ++i)
-    {
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Cluster.GetFramebuffer());
-      glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Cluster.GetColor(), 0);
-      glFramebufferRenderbuffer(
-        GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.Cluster.GetDepth());
-      ostate->vtkglDepthMask(GL_TRUE);
-      ostate->vtkglClearDepth(1.0);
-      ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      ostate->vtkglEnable(GL_DEPTH_TEST);
-      ostate->vtkglDepthFunc(GL_LESS);
-      ostate->vtkglDisable(GL_BLEND);
-      drawSlots(begin + i, begin + i + 1);
-      ostate->vtkglDepthMask(GL_FALSE);
-      ostate->vtkglEnable(GL_BLEND);
-      ostate->vtkglBlendFuncSeparate(
-        GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
-      drawSlots(begin, begin + i);
-      drawSlots(begin + i + 1, begin + size);
-      ostate->vtkglDisable(GL_DEPTH_TEST);
-      // add into the image
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.GetFramebuffer());
-      ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-      renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
-      G.Quad->Program->SetUniformi("image", uCluster);
-      ostate->vtkglDisable(GL_CULL_FACE);
-      G.Quad->Render();
-      renWin->GetShaderCache()->ReadyShaderProgram(program);
-      if (thesis)
-      {
-        G.ThesisVAO->Bind(); // the decomposition's triangles: culling stays off
-      }
-      else
-      {
-        ostate->vtkglEnable(GL_CULL_FACE);
-        G.VAO->Bind();
-      }
-    }
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    this->DrawSlots(done, begin);
+    this->DrawCluster(begin, size);
     done = begin + size;
   }
-  drawSlots(done, cells);
-  if (thesis)
+  this->DrawSlots(done, cells);
+  if (this->Thesis)
   {
     G.ThesisVAO->Release();
   }
@@ -738,60 +828,96 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.VAO->Release();
   }
   glFrontFace(GL_CCW);
+}
 
-  // ---- capture (tests) --------------------------------------------------------------------
-  if (this->CaptureImage)
+/// Eq. 4.1 for the cluster [begin, begin + size) of the order.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawCluster(
+  std::int64_t begin, std::int64_t size)
+{
+  vtkOpenGLState* ostate = this->State;
+  // Eq. 4.1, first term: attenuate what is behind by every cell of the cluster
+  ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+  this->DrawSlots(begin, begin + size);
+  // second term: each cell, attenuated by the cells in front of it, added
+  for (std::int64_t i = 0; i < size; ++i)
   {
-    if (!this->CapturedImage)
+    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Cluster.GetFramebuffer());
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Cluster.GetColor(), 0);
+    glFramebufferRenderbuffer(
+      GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.Cluster.GetDepth());
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    ostate->vtkglDisable(GL_BLEND);
+    this->DrawSlots(begin + i, begin + i + 1);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(
+      GL_ZERO, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
+    this->DrawSlots(begin, begin + i);
+    this->DrawSlots(begin + i + 1, begin + size);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    // add into the image
+    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Accum.GetFramebuffer());
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    this->RenWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
+    G.Quad->Program->SetUniformi("image", this->uCluster);
+    ostate->vtkglDisable(GL_CULL_FACE);
+    G.Quad->Render();
+    this->RenWin->GetShaderCache()->ReadyShaderProgram(this->Program);
+    if (this->Thesis)
     {
-      this->CapturedImage = vtkFloatArray::New();
-      this->CapturedImage->SetName("gumRGBA");
+      G.ThesisVAO->Bind(); // the decomposition's triangles: culling stays off
     }
-    this->CapturedImage->SetNumberOfComponents(4);
-    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.GetFramebuffer());
-    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-    ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
-    this->CapturedImageSize[0] = W;
-    this->CapturedImageSize[1] = H;
+    else
+    {
+      ostate->vtkglEnable(GL_CULL_FACE);
+      G.VAO->Bind();
+    }
   }
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
 
-  // ---- 4. over the scene ------------------------------------------------------------------
+/// The float image into CapturedImage (CaptureImage on; tests).
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Capture()
+{
+  if (!Self->CaptureImage)
+  {
+    return;
+  }
+  if (!Self->CapturedImage)
+  {
+    Self->CapturedImage = vtkFloatArray::New();
+    Self->CapturedImage->SetName("gumRGBA");
+  }
+  Self->CapturedImage->SetNumberOfComponents(4);
+  Self->CapturedImage->SetNumberOfTuples(vtkIdType(this->W) * this->H);
+  this->State->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.GetFramebuffer());
+  this->State->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+  this->State->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(
+    0, 0, this->W, this->H, GL_RGBA, GL_FLOAT, Self->CapturedImage->GetPointer(0));
+  Self->CapturedImageSize[0] = this->W;
+  Self->CapturedImageSize[1] = this->H;
+}
+
+/// Step 4: the float image blended over the renderer's viewport.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Composite()
+{
+  vtkOpenGLState* ostate = this->State;
   ostate->PopFramebufferBindings();
-  ostate->vtkglViewport(lx, ly, w, h);
+  ostate->vtkglViewport(this->lx, this->ly, this->w, this->h);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDisable(GL_CULL_FACE);
-  renWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
-  const int uImage = bind(GL_TEXTURE_2D, G.Accum.GetColor());
+  this->RenWin->GetShaderCache()->ReadyShaderProgram(G.Quad->Program);
+  const int uImage = this->Bind(GL_TEXTURE_2D, G.Accum.GetColor());
   G.Quad->Program->SetUniformi("image", uImage);
   G.Quad->Render();
-
-  for (int u : allocated)
-  {
-    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    glBindTexture(GL_TEXTURE_3D, 0);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    units->Free(u);
-  }
-  ostate->vtkglActiveTexture(GL_TEXTURE0);
-  if (this->LODBudget > 0.0 || this->GetDebug())
-  {
-    glFinish();
-  }
-  vtkOpenGLCheckErrorMacro("failed after rendering the pre-integrated tetrahedra");
-  this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
-  if (lod == 1)
-  {
-    G.LastFullDrawSeconds = this->LastDrawTime;
-  }
-  vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << this->LastDrawnCells
-                << " cells, " << this->LastCulledCells << " culled, " << this->LastClusters
-                << " clusters, sort " << this->LastSortTime << " s, draw " << this->LastDrawTime
-                << " s, LOD " << lod);
 }
 
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -70,7 +70,8 @@ private:
     const gumOpenGLPreIntegratedProjectedTetrahedraMapper&) = delete;
   void operator=(const gumOpenGLPreIntegratedProjectedTetrahedraMapper&) = delete;
 
-  struct GLResources;
+  struct GLResources; ///< what lives on the GPU between frames
+  struct Pass;        ///< one frame of Render, step by step
   std::unique_ptr<GLResources> GL;
 };
 

@@ -29,27 +29,13 @@ double Cross2(const glm::dvec2& a, const glm::dvec2& b)
 }
 } // namespace
 
-Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& scalars,
-  ProjectedTetrahedraGeometry& out, ProgressVisitor* progress)
+namespace
 {
-  out = ProjectedTetrahedraGeometry();
+/// The points shifted by the centre of the finite points' bounding box (out.origin), with
+/// their scalars, as float xyzs.
+void ShiftPoints(const TetMesh& mesh, const ScalarView& scalars, ProjectedTetrahedraGeometry& out)
+{
   const Index np = mesh.NumberOfPoints();
-  const Index nc = mesh.NumberOfCells();
-  if (scalars.Size() != np)
-  {
-    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
-      " values for " + std::to_string(np) + " points");
-  }
-  if (np > Index(std::numeric_limits<std::int32_t>::max()))
-  {
-    return Status::Error("more than 2^31 - 1 points");
-  }
-  Status valid = mesh.Validate();
-  if (!valid.HasResult())
-  {
-    return valid;
-  }
-  // origin: centre of the finite points' bounding box
   glm::dvec3 lo(std::numeric_limits<double>::infinity());
   glm::dvec3 hi(-std::numeric_limits<double>::infinity());
   for (Index p = 0; p < np; ++p)
@@ -72,6 +58,139 @@ Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& s
     o[2] = float(x.z);
     o[3] = float(scalars[p]);
   }
+}
+
+enum class CellKind
+{
+  Valid,
+  NonFinite, ///< a NaN or infinite coordinate or scalar
+  Flat       ///< |det| <= 1e-12 longest^3
+};
+
+/// The per-cell data of cell t (face triangles CCW from outside, face planes, the linear
+/// scalar function and its range); `longest`, `lo`, `hi` of a valid cell: its longest edge and
+/// scalar range.
+CellKind BuildCell(const TetMesh& mesh, const ScalarView& scalars, Index t,
+  ProjectedTetrahedraGeometry& out, double& longest, double& lo, double& hi)
+{
+  const std::array<Index, 4> v = mesh.Tets()[t];
+  glm::dvec3 x[4];
+  double s[4];
+  bool finite = true;
+  for (int k = 0; k < 4; ++k)
+  {
+    x[k] = mesh.Point(v[k]) - out.origin;
+    s[k] = scalars[v[k]];
+    finite = finite && Finite(x[k]) && std::isfinite(s[k]);
+  }
+  std::int32_t* tri = out.triangles.data() + 12 * t;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      tri[3 * i + j] = std::int32_t(v[TetMesh::FaceVertex[i][j]]);
+    }
+  }
+  if (!finite)
+  {
+    return CellKind::NonFinite;
+  }
+  longest = 0.0;
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      longest = std::max(longest, glm::length(x[b] - x[a]));
+    }
+  }
+  const glm::dvec3 e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
+  const double det = glm::dot(e1, glm::cross(e2, e3));
+  if (!(std::abs(det) > 1e-12 * longest * longest * longest))
+  {
+    return CellKind::Flat;
+  }
+  float* pl = out.planes.data() + 16 * t;
+  for (int i = 0; i < 4; ++i)
+  {
+    const int a = TetMesh::FaceVertex[i][0], b = TetMesh::FaceVertex[i][1],
+              c = TetMesh::FaceVertex[i][2], o = TetMesh::OppositeVertex[i];
+    glm::dvec3 n = glm::cross(x[b] - x[a], x[c] - x[a]);
+    const bool inward = glm::dot(n, x[o] - x[a]) > 0.0;
+    if (inward)
+    {
+      n = -n;
+      std::swap(tri[3 * i + 1], tri[3 * i + 2]); // CCW seen from outside
+    }
+    n = glm::normalize(n);
+    // plane offset from the mean of the three vertices (symmetric rounding)
+    const double d = glm::dot(n, (x[a] + x[b] + x[c]) / 3.0);
+    pl[4 * i + 0] = float(n.x);
+    pl[4 * i + 1] = float(n.y);
+    pl[4 * i + 2] = float(n.z);
+    pl[4 * i + 3] = float(d);
+  }
+  // gradient: [e1; e2; e3] g = (s1 - s0, s2 - s0, s3 - s0) by Cramer's rule
+  const glm::dvec3 ds(s[1] - s[0], s[2] - s[0], s[3] - s[0]);
+  const glm::dvec3 c23 = glm::cross(e2, e3), c31 = glm::cross(e3, e1), c12 = glm::cross(e1, e2);
+  const glm::dvec3 g = (ds.x * c23 + ds.y * c31 + ds.z * c12) / det;
+  const glm::dvec3 centroid = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+  const double sc = 0.25 * (s[0] + s[1] + s[2] + s[3]);
+  const double c = sc - glm::dot(g, centroid);
+  lo = std::min(std::min(s[0], s[1]), std::min(s[2], s[3]));
+  hi = std::max(std::max(s[0], s[1]), std::max(s[2], s[3]));
+  float* fn = out.functions.data() + 8 * t;
+  fn[0] = float(g.x);
+  fn[1] = float(g.y);
+  fn[2] = float(g.z);
+  fn[3] = float(c);
+  fn[4] = float(lo);
+  fn[5] = float(hi);
+  out.valid[std::size_t(t)] = 1;
+  return CellKind::Valid;
+}
+
+/// The counts of invalid cells, as warnings added to `valid` (the mesh's validation status).
+Status CountInvalidCells(
+  ProjectedTetrahedraGeometry& out, Index nonFinite, Index flat, Status valid)
+{
+  out.nonFiniteCells = nonFinite;
+  out.flatCells = flat;
+  out.invalidCells = out.nonFiniteCells + out.flatCells;
+  Status st = valid;
+  if (out.nonFiniteCells > 0)
+  {
+    st.AddWarning(std::to_string(out.nonFiniteCells) +
+      " cells with a NaN or infinite coordinate or scalar are not drawn");
+  }
+  if (out.flatCells > 0)
+  {
+    st.AddWarning(std::to_string(out.flatCells) + " flat cells are not drawn");
+  }
+  return st;
+}
+} // namespace
+
+Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& scalars,
+  ProjectedTetrahedraGeometry& out, ProgressVisitor* progress)
+{
+  out = ProjectedTetrahedraGeometry();
+  const Index np = mesh.NumberOfPoints();
+  const Index nc = mesh.NumberOfCells();
+  if (scalars.Size() != np)
+  {
+    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
+      " values for " + std::to_string(np) + " points");
+  }
+  if (np > Index(std::numeric_limits<std::int32_t>::max()))
+  {
+    return Status::Error("more than 2^31 - 1 points");
+  }
+  Status valid = mesh.Validate();
+  if (!valid.HasResult())
+  {
+    return valid;
+  }
+  ShiftPoints(mesh, scalars, out);
   out.triangles.assign(12 * std::size_t(nc), 0);
   out.planes.assign(16 * std::size_t(nc), 0.0f);
   out.functions.assign(8 * std::size_t(nc), 0.0f);
@@ -102,85 +221,21 @@ Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& s
       {
         return;
       }
-      const std::array<Index, 4> v = mesh.Tets()[t];
-      glm::dvec3 x[4];
-      double s[4];
-      bool finite = true;
-      for (int k = 0; k < 4; ++k)
+      double longest = 0.0, lo = 0.0, hi = 0.0;
+      switch (BuildCell(mesh, scalars, t, out, longest, lo, hi))
       {
-        x[k] = mesh.Point(v[k]) - out.origin;
-        s[k] = scalars[v[k]];
-        finite = finite && Finite(x[k]) && std::isfinite(s[k]);
+        case CellKind::NonFinite:
+          ++nonFinite;
+          break;
+        case CellKind::Flat:
+          ++flat;
+          break;
+        case CellKind::Valid:
+          maxEdge[slot] = std::max(maxEdge[slot], longest);
+          sMin[slot] = std::min(sMin[slot], lo);
+          sMax[slot] = std::max(sMax[slot], hi);
+          break;
       }
-      std::int32_t* tri = out.triangles.data() + 12 * t;
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          tri[3 * i + j] = std::int32_t(v[TetMesh::FaceVertex[i][j]]);
-        }
-      }
-      if (!finite)
-      {
-        ++nonFinite;
-        continue;
-      }
-      double longest = 0.0;
-      for (int a = 0; a < 4; ++a)
-      {
-        for (int b = a + 1; b < 4; ++b)
-        {
-          longest = std::max(longest, glm::length(x[b] - x[a]));
-        }
-      }
-      const glm::dvec3 e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
-      const double det = glm::dot(e1, glm::cross(e2, e3));
-      if (!(std::abs(det) > 1e-12 * longest * longest * longest))
-      {
-        ++flat;
-        continue;
-      }
-      float* pl = out.planes.data() + 16 * t;
-      for (int i = 0; i < 4; ++i)
-      {
-        const int a = TetMesh::FaceVertex[i][0], b = TetMesh::FaceVertex[i][1],
-                  c = TetMesh::FaceVertex[i][2], o = TetMesh::OppositeVertex[i];
-        glm::dvec3 n = glm::cross(x[b] - x[a], x[c] - x[a]);
-        const bool inward = glm::dot(n, x[o] - x[a]) > 0.0;
-        if (inward)
-        {
-          n = -n;
-          std::swap(tri[3 * i + 1], tri[3 * i + 2]); // CCW seen from outside
-        }
-        n = glm::normalize(n);
-        // plane offset from the mean of the three vertices (symmetric rounding)
-        const double d = glm::dot(n, (x[a] + x[b] + x[c]) / 3.0);
-        pl[4 * i + 0] = float(n.x);
-        pl[4 * i + 1] = float(n.y);
-        pl[4 * i + 2] = float(n.z);
-        pl[4 * i + 3] = float(d);
-      }
-      // gradient: [e1; e2; e3] g = (s1 - s0, s2 - s0, s3 - s0) by Cramer's rule
-      const glm::dvec3 ds(s[1] - s[0], s[2] - s[0], s[3] - s[0]);
-      const glm::dvec3 c23 = glm::cross(e2, e3), c31 = glm::cross(e3, e1),
-                       c12 = glm::cross(e1, e2);
-      const glm::dvec3 g = (ds.x * c23 + ds.y * c31 + ds.z * c12) / det;
-      const glm::dvec3 centroid = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-      const double sc = 0.25 * (s[0] + s[1] + s[2] + s[3]);
-      const double c = sc - glm::dot(g, centroid);
-      const double lo4 = std::min(std::min(s[0], s[1]), std::min(s[2], s[3]));
-      const double hi4 = std::max(std::max(s[0], s[1]), std::max(s[2], s[3]));
-      float* fn = out.functions.data() + 8 * t;
-      fn[0] = float(g.x);
-      fn[1] = float(g.y);
-      fn[2] = float(g.z);
-      fn[3] = float(c);
-      fn[4] = float(lo4);
-      fn[5] = float(hi4);
-      out.valid[std::size_t(t)] = 1;
-      maxEdge[slot] = std::max(maxEdge[slot], longest);
-      sMin[slot] = std::min(sMin[slot], lo4);
-      sMax[slot] = std::max(sMax[slot], hi4);
     }
   };
   ParallelFor(nc, body, grain);
@@ -202,20 +257,7 @@ Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& s
     out.scalarRange[0] = smin;
     out.scalarRange[1] = smax;
   }
-  out.nonFiniteCells = nonFinite;
-  out.flatCells = flat;
-  out.invalidCells = out.nonFiniteCells + out.flatCells;
-  Status st = valid;
-  if (out.nonFiniteCells > 0)
-  {
-    st.AddWarning(std::to_string(out.nonFiniteCells) +
-      " cells with a NaN or infinite coordinate or scalar are not drawn");
-  }
-  if (out.flatCells > 0)
-  {
-    st.AddWarning(std::to_string(out.flatCells) + " flat cells are not drawn");
-  }
-  return st;
+  return CountInvalidCells(out, nonFinite, flat, valid);
 }
 
 std::vector<std::array<double, 2>> ZeroExtinctionIntervals(const TransferFunction& tf)

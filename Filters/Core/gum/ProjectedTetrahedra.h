@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file ProjectedTetrahedra.h
- * @brief Device-free geometry of gum's pre-integrated projected tetrahedra (thesis §3.1, §3.3;
- * digest §1.7, §1.10): what a GPU needs per cell to compute, for every fragment, the exact
- * entry, exit, s_f, s_b and l of its ray; the transparent-cell cull; and the Shirley-Tuchman
- * classification of a projected tetrahedron.
+ * @brief Device-free geometry of gum's pre-integrated projected tetrahedra (thesis §3.1, §3.3):
+ * what a GPU needs per cell to compute, for every fragment, the exact entry, exit, s_f, s_b and
+ * l of its ray; the transparent-cell cull; and the Shirley-Tuchman classification of a
+ * projected tetrahedron.
  *
  * Per-cell data (BuildProjectedTetrahedraGeometry), in coordinates shifted by `origin` (the
  * centre of the points' bounding box, so that float keeps the precision of small cells far from
@@ -21,14 +21,15 @@
  * 1e-12 times the cube of its longest edge: no face plane or gradient is defined).
  *
  * Cull (ComputeTransparentCells): a cell adds nothing to any pixel when the extinction of the
- * transfer function is zero on its whole scalar range (thesis §3.1.6, digest §1.7.5 note; exact
+ * transfer function is zero on its whole scalar range (thesis §3.1.2; exact
  * for gum's piecewise-linear functions, no sampling) - unless an isovalue lies in that range.
  *
  * Shirley-Tuchman (ClassifyProjectedTetrahedron): the projected profile of a tetrahedron is
  * class 1 (one vertex inside the triangle of the other three: 3 triangles around the thick
  * vertex) or class 2 (two edges cross: 4 triangles around the crossing); degenerate projections
  * fall into the class of a perturbed neighbour. The thick point carries (s_f, s_b, l): the two
- * points of the cell on the ray through it, nearest first (digest §1.7.2).
+ * points of the cell on the ray through it, nearest first (Shirley and Tuchman's
+ * classification, thesis ref. [61], Fig. 3.1).
  */
 #ifndef gum_ProjectedTetrahedra_h
 #define gum_ProjectedTetrahedra_h
@@ -69,10 +70,10 @@ struct ProjectedTetrahedraGeometry
 };
 
 /**
- * Smooth isosurface shading (thesis §3.1.4 with vertex gradients, digest §1.7.6, F3): the
- * per-vertex gradients (gum::ComputeMeshProperties: average of the incident cells' gradients)
- * interpolated linearly in each cell are an affine field G(x) = A x + b per cell; `out` gets
- * 12 floats per cell, the rows (A_r, b_r), r = 0..2, in the shifted coordinates of `geometry`
+ * Smooth isosurface shading (thesis §3.1.2): the per-vertex gradients
+ * (gum::ComputeMeshProperties: average of the incident cells' gradients) interpolated
+ * linearly in each cell are an affine field G(x) = A x + b per cell; `out` gets 12 floats per
+ * cell, the rows (A_r, b_r), r = 0..2, in the shifted coordinates of `geometry`
  * (so G at a fragment's iso crossing is three dot products). Invalid cells get their own
  * constant gradient (zeros when flat or not finite).
  * @return Error when `vertexGradients` does not have one entry per mesh point or the geometry
@@ -130,9 +131,9 @@ struct ShirleyTuchmanDecomposition
 };
 
 /**
- * Shirley-Tuchman classification of a projected tetrahedron (digest §1.7.1-1.7.2): class 1 when
- * one vertex projects inside (or on) the triangle of the other three, else class 2 (two
- * crossing edges). Returns class 0 when the projection has no area.
+ * Shirley-Tuchman classification of a projected tetrahedron (thesis §3.1.1, Fig. 3.1; thesis
+ * ref. [61]): class 1 when one vertex projects inside (or on) the triangle of the other three,
+ * else class 2 (two crossing edges). Returns class 0 when the projection has no area.
  */
 ShirleyTuchmanDecomposition ClassifyProjectedTetrahedron(const std::array<ProjectedVertex, 4>& v);
 

@@ -6,7 +6,7 @@
 // the cell's linear function, l is converted to world length, the ray is clipped at the depth of
 // the opaque geometry already drawn, and the segment's premultiplied colour and opacity are
 // looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
-// isosurfaces when isovalues are set (§3.1.4-3.1.5): from the isosurface table (TABLE), or the
+// isosurfaces when isovalues are set (thesis §3.1.2): from the isosurface table (TABLE), or the
 // isovalues the segment crosses are found here (FLAT: unlit; SMOOTH: each lit at its crossing
 // with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight).
 // The mapper compiles one variant per scene kind, defining before this text GUM_PERSPECTIVE

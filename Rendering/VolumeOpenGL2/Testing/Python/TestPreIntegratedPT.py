@@ -270,7 +270,7 @@ class TestPreIntegratedPT(unittest.TestCase):
         self.assertGreater(np.abs(vol_fast - vol_exact).max(), 1e-3)
 
     def test_semi_transparent_isosurface(self):
-        """A semi-transparent isosurface without double blending (digest R7): every ray
+        """A semi-transparent isosurface without double blending (thesis §3.1.2): every ray
         composites each crossing once, opacity 0.5: rays through the shell between the two
         spheres cross twice (alpha 1 - 0.5^2 = 0.75), rays through the inner sphere four times
         (1 - 0.5^4 = 0.9375). Tetrahedron faces that a crossing lies on would show as lines of

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumProjectedTetrahedraFrame
+ * @brief What gumPreIntegratedProjectedTetrahedraMapper prepares on the CPU for its device
+ * implementation beyond the shared gumVolumeRenderFrame (C++ only, not wrapped): the per-cell
+ * data of projection (gum::ProjectedTetrahedraGeometry), vertex gradient fields, the cull and
+ * imaginary flags, and the sorted order with its cyclic clusters (thesis §4.4).
+ */
+#ifndef gumProjectedTetrahedraFrame_h
+#define gumProjectedTetrahedraFrame_h
+
+#include "gumVolumeRenderFrame.h"
+
+#include "gum/ProjectedTetrahedra.h"
+#include "gum/VisibilitySort.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class GUMRENDERINGVOLUME_EXPORT gumProjectedTetrahedraFrame : public gumVolumeRenderFrame
+{
+public:
+  // ---- per-cell data (GeometryVersion) -------------------------------------------------------
+  gum::ProjectedTetrahedraGeometry Geometry;
+  double AverageThickness = 1.0; ///< l_bar in data units (FAST_2D)
+
+  // ---- gradient fields of the smooth isosurfaces (SMOOTH) ------------------------------------
+  std::vector<float> GradientField; ///< gum::BuildVertexGradientFields (12 per cell)
+  std::uint64_t GradientGeometry = ~std::uint64_t(0); ///< GeometryVersion it was built for
+  std::uint64_t GradientVersion = 0;
+
+  // ---- cull, imaginary flags and the sort (OrderVersion) ------------------------------------
+  std::vector<std::uint8_t> Visible;
+  std::vector<std::uint8_t> Imaginary;
+  std::uint64_t FlagsVersion = 0;
+  std::string FlagsKey;
+  gum::VisibilitySorter Sorter;
+  std::vector<std::int32_t> Order;                   ///< back to front
+  std::vector<std::array<std::int64_t, 2>> Clusters; ///< (begin, size) in Order
+  std::uint64_t OrderVersion = 0;
+};
+
+#endif

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumVolumeRenderFrame.h"
+
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+/// Largest singular value of the 3x3 part of m (power iteration on M^T M).
+double SpectralNorm(const double m[16])
+{
+  double v[3] = { 1.0, 0.7, 0.3 };
+  double s = 0.0;
+  for (int it = 0; it < 50; ++it)
+  {
+    double w[3], u[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      w[r] = m[4 * r] * v[0] + m[4 * r + 1] * v[1] + m[4 * r + 2] * v[2];
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      u[c] = m[c] * w[0] + m[4 + c] * w[1] + m[8 + c] * w[2];
+    }
+    const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (!(n > 0.0))
+    {
+      return 0.0;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      v[c] = u[c] / n;
+    }
+    s = std::sqrt(n);
+  }
+  return s;
+}
+} // namespace
+
+bool gumVolumeRenderFrame::UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix,
+  const double origin[3], double eye[3], double focal[3], std::string& error)
+{
+  double M[16], Minv[16];
+  for (int k = 0; k < 16; ++k)
+  {
+    M[k] = matrix->GetElement(k / 4, k % 4);
+  }
+  vtkMatrix4x4::Invert(M, Minv);
+  std::copy(M, M + 16, this->ModelToWorld);
+  this->LengthScale = SpectralNorm(M);
+  auto toModel = [&Minv](const double w[3], double out[3]) {
+    double v[4] = { w[0], w[1], w[2], 1.0 };
+    double r[4];
+    vtkMatrix4x4::MultiplyPoint(Minv, v, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = r[k] / r[3];
+    }
+  };
+  double eyeW[3], focalW[3];
+  camera->GetPosition(eyeW);
+  camera->GetFocalPoint(focalW);
+  toModel(eyeW, eye);
+  toModel(focalW, focal);
+  this->Parallel = camera->GetParallelProjection() != 0;
+  double dir[3] = { focal[0] - eye[0], focal[1] - eye[1], focal[2] - eye[2] };
+  const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  if (!(dn > 0.0) || !std::isfinite(dn))
+  {
+    error = "the camera's position and focal point coincide or are not finite";
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Direction[k] = dir[k] / dn;
+    this->Eye[k] = eye[k] - origin[k];
+  }
+  const double key[7] = { eye[0], eye[1], eye[2], focal[0], focal[1], focal[2],
+    double(this->Parallel) };
+  this->CameraMoved = !std::equal(key, key + 7, this->LastViewKey);
+  std::copy(key, key + 7, this->LastViewKey);
+  return true;
+}

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumVolumeRenderFrame
+ * @brief What every gum volume mapper prepares on the CPU for its device implementation, whatever
+ * its algorithm (C++ only, not wrapped): the input it was prepared for and its mesh adapter, the
+ * transfer function and its tables (gumTransferFunctionTableCache), the isosurfaces, the camera
+ * in the data's coordinates, and the warnings already given. Version counters tell the device
+ * what changed since it last uploaded.
+ *
+ * A mapper derives its own frame from it for its algorithm's state (e.g.
+ * gumProjectedTetrahedraFrame: per-cell geometry, cull and visibility sort).
+ */
+#ifndef gumVolumeRenderFrame_h
+#define gumVolumeRenderFrame_h
+
+#include "gumRenderingVolumeModule.h"
+
+#include "gumTetMeshAdapter.h"
+#include "gumTransferFunctionTableCache.h"
+
+#include "gum/PreIntegrationTable.h"
+
+#include <vtkType.h>
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkDataArray;
+class vtkDataSet;
+class vtkMatrix4x4;
+
+class GUMRENDERINGVOLUME_EXPORT gumVolumeRenderFrame
+{
+public:
+  virtual ~gumVolumeRenderFrame() = default;
+
+  /**
+   * The camera step of a frame: ModelToWorld and LengthScale from the volume's matrix, Eye,
+   * Direction, Parallel in the data's coordinates shifted by `origin` (the origin of the
+   * device's coordinates), CameraMoved against the previous call. The unshifted eye and focal
+   * point go to `eye` and `focal` (for a sort). False with `error` for a camera whose position
+   * and focal point coincide or are not finite.
+   */
+  bool UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix, const double origin[3],
+    double eye[3], double focal[3], std::string& error);
+
+  /// Whether `message` is given for the first time (each warning is given once).
+  bool FirstTime(const std::string& message) { return this->Reported.insert(message).second; }
+
+  // ---- input (GeometryVersion counts its changes) -------------------------------------------
+  gumTetMeshAdapter Adapter; ///< the unstructured mappers' mesh
+  std::uint64_t GeometryVersion = 0;
+  vtkDataSet* Input = nullptr;
+  vtkMTimeType InputTime = 0;
+  vtkDataArray* Scalars = nullptr;
+  vtkMTimeType ScalarsTime = 0;
+  std::string LastInputError; ///< reported once per input state
+
+  // ---- transfer function and tables (Tables.GetVersion()) ----------------------------------
+  gumTransferFunctionTableCache Tables; ///< Volume: Exact3D, LinearLength2D or IsoStoppedVolume
+  bool VolumeIs2D = false;              ///< LinearLength2D
+  bool HasVolume = true;                ///< false: isosurfaces only
+  /// The last version step was a local update of the volume table (the isosurface table
+  /// unchanged) that rewrote only the entries (front f, back b) with f <= UpdatedHigh and
+  /// b >= UpdatedLow, or b <= UpdatedHigh and f >= UpdatedLow (node indices): a device may
+  /// upload those two boxes instead of the whole table.
+  bool TableUpdateIsLocal = false;
+  int UpdatedLow = 0;
+  int UpdatedHigh = -1;
+  std::vector<gumTransferFunctionTableCache::Isosurface> IsoValues; ///< as the user set them
+
+  // ---- isosurfaces crossed per fragment (FLAT, SMOOTH) ---------------------------------------
+  bool PerFragmentIsos = false;            ///< crossings found per fragment (FLAT or SMOOTH)
+  bool LightIsos = false;                  ///< ... and lit (SMOOTH; gradient fields needed)
+  std::vector<gum::Isosurface> SortedIsos; ///< the tables' isosurfaces ascending
+  double Lighting[4] = { 0, 1, 0, 1 };     ///< ambient, diffuse, specular, specular power
+
+  // ---- camera, in the data coordinates shifted by the device's origin ------------------------
+  bool Parallel = false;
+  double Eye[3] = { 0, 0, 0 };       ///< perspective eye
+  double Direction[3] = { 0, 0, 1 }; ///< unit view direction
+  double ModelToWorld[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  double LengthScale = 1.0; ///< largest world length of a unit data vector (bound)
+  bool CameraMoved = false; ///< the viewpoint differs from the previous frame's
+  double LastViewKey[7] = { 0, 0, 0, 0, 0, 0, 0 };
+
+  std::set<std::string> Reported; ///< warnings already given (each is given once)
+};
+
+#endif
