@@ -183,15 +183,17 @@ public:
     std::uint32_t pattern = 0;
     if (this->IsInterior(i, j, k))
     {
-      const T* base = this->Grid.data + this->Grid.component;
-      const std::int64_t stride = this->Grid.numberOfComponents;
-      for (int n = 0; n < kind.numberOfNodes; ++n)
+      // strict order with the index as tie-break: a neighbour with a larger index (positive
+      // offset) is greater when equal; offsets are pre-multiplied by the tuple stride
+      const T* p = this->Grid.data + this->Grid.component + c * this->Grid.numberOfComponents;
+      for (int n = 0; n < kind.numberOfBefore; ++n)
       {
-        const std::int64_t o = kind.linear[n];
-        const T vn = base[(c + o) * stride];
-        // strict order with the index as tie-break: a later vertex is greater when equal
-        const bool greater = o > 0 ? !(vn < vc) && vn == vn : vn > vc;
-        pattern |= std::uint32_t(greater) << n;
+        pattern |= std::uint32_t(p[kind.before[n]] > vc) << kind.beforeBit[n];
+      }
+      for (int n = 0; n < kind.numberOfAfter; ++n)
+      {
+        const T vn = p[kind.after[n]];
+        pattern |= std::uint32_t(!(vn < vc) && vn == vn) << kind.afterBit[n];
       }
     }
     else
@@ -237,6 +239,14 @@ private:
     const CriticalPointTable* table = nullptr;
     std::array<std::array<int, 3>, 18> offsets{};
     std::array<std::int64_t, 18> linear{};
+    // interior path: neighbours before / after the centre in index order (stride-scaled
+    // offsets) and their bits
+    int numberOfBefore = 0;
+    int numberOfAfter = 0;
+    std::array<std::int64_t, 18> before{};
+    std::array<std::int64_t, 18> after{};
+    std::array<int, 18> beforeBit{};
+    std::array<int, 18> afterBit{};
   };
   ImageGrid<T> Grid;
   std::array<std::int64_t, 3> Dims{};
@@ -305,6 +315,17 @@ VertexClassifier<T>::VertexClassifier(const ImageGrid<T>& grid, Neighbourhood ne
       }
       kind.offsets[n] = o;
       kind.linear[n] = o[0] + this->Dims[0] * (o[1] + this->Dims[1] * std::int64_t(o[2]));
+      const std::int64_t scaled = kind.linear[n] * grid.numberOfComponents;
+      if (kind.linear[n] < 0)
+      {
+        kind.before[std::size_t(kind.numberOfBefore)] = scaled;
+        kind.beforeBit[std::size_t(kind.numberOfBefore++)] = n;
+      }
+      else
+      {
+        kind.after[std::size_t(kind.numberOfAfter)] = scaled;
+        kind.afterBit[std::size_t(kind.numberOfAfter++)] = n;
+      }
     }
   }
   for (int a = 0; a < 3; ++a)
