@@ -24,6 +24,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkTextureUnitManager.h>
 #include <vtkVolume.h>
+#include <vtkWeakPointer.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
@@ -128,7 +129,9 @@ void Transpose(const double m[16], float out[16])
 
 struct gumOpenGLTetrahedralRayCastMapper::GLResources
 {
-  vtkOpenGLRenderWindow* Context = nullptr;
+  /// weak: a window destroyed before the mapper takes its GL objects with it
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  bool HasResources = false;
   BufferTexture Planes, Neighbors, Functions, State;
   GLuint BoundaryBuffer = 0;
   GLsizei BoundaryVertices = 0;
@@ -190,6 +193,20 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   {
     if (!this->Context)
     {
+      if (this->HasResources)
+      {
+        // the window (and its context) is gone: its GL objects went with it; forget ours
+        // without GL calls (the quad helpers' programs belonged to its shader cache)
+        this->Planes = this->Neighbors = this->Functions = this->State = BufferTexture();
+        this->BoundaryBuffer = this->VolumeTable = this->Query = 0;
+        this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
+        this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
+        this->Width = this->Height = 0;
+        this->VAO = nullptr;
+        this->Walk = this->Composite = nullptr;
+        this->GeometryVersion = this->TableVersion = this->StateVersion = ~std::uint64_t(0);
+        this->HasResources = false;
+      }
       return;
     }
     this->Context->MakeCurrent();
@@ -224,6 +241,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     this->Walk = this->Composite = nullptr;
     this->GeometryVersion = this->TableVersion = this->StateVersion = ~std::uint64_t(0);
     this->Context = nullptr;
+    this->HasResources = false;
   }
 };
 
@@ -264,11 +282,12 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   GLResources& G = *this->GL;
   gumRayCastFrame& F = *this->Frame;
-  if (G.Context && G.Context != renWin)
+  if (G.Context != renWin)
   {
     G.Release();
   }
   G.Context = renWin;
+  G.HasResources = true;
   vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLClearErrorMacro();
   if (this->RendererString.empty())
