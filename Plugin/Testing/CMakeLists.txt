@@ -58,4 +58,11 @@ if (TARGET gum::RenderingVolumeOpenGL2)
                   "GUM_TEST_PLUGIN=${_gum_plugin}" "GUM_TEST_OUTDIR=${_gum_volume_out}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
+  if (GUM_PVBATCH)
+    # the representation's mapper choice "gum ray cast" (gumTetrahedralRayCastMapper)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.RayCast
+      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
+      SCRIPT TestRayCastRepresentation.py ARGS "${_gum_plugin}" "${_gum_volume_out}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
+  endif ()
 endif ()

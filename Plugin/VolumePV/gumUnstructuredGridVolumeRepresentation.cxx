@@ -2,6 +2,7 @@
 #include "gumUnstructuredGridVolumeRepresentation.h"
 
 #include "gumPreIntegratedProjectedTetrahedraMapper.h"
+#include "gumTetrahedralRayCastMapper.h"
 
 #include <vtkObjectFactory.h>
 
@@ -9,7 +10,9 @@ vtkStandardNewMacro(gumUnstructuredGridVolumeRepresentation);
 
 gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation()
   : GumMapper(vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper>::New())
+  , GumRayCastMapper(vtkSmartPointer<gumTetrahedralRayCastMapper>::New())
 {
+  this->AddVolumeMapper(GetGumRayCastMapperName(), this->GumRayCastMapper);
   // VTK's own mappers are registered after construction by the proxy's si_class
   // (vtkSIUnstructuredGridVolumeRepresentationProxy); gum's is the default.
   this->AddVolumeMapper(GetGumMapperName(), this->GumMapper);
@@ -21,6 +24,16 @@ gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentatio
 gumPreIntegratedProjectedTetrahedraMapper* gumUnstructuredGridVolumeRepresentation::GetGumMapper()
 {
   return this->GumMapper;
+}
+
+gumTetrahedralRayCastMapper* gumUnstructuredGridVolumeRepresentation::GetGumRayCastMapper()
+{
+  return this->GumRayCastMapper;
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumRayCastLastRays()
+{
+  return static_cast<int>(this->GumRayCastMapper->GetLastRays());
 }
 
 // The mapper's own MTime makes the next render use a changed option; the representation's
@@ -38,6 +51,7 @@ int gumUnstructuredGridVolumeRepresentation::GetMode()
 void gumUnstructuredGridVolumeRepresentation::SetTableSize(int size)
 {
   this->GumMapper->SetTableSize(size);
+  this->GumRayCastMapper->SetTableSize(size);
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetTableSize()
@@ -48,6 +62,7 @@ int gumUnstructuredGridVolumeRepresentation::GetTableSize()
 void gumUnstructuredGridVolumeRepresentation::SetLengthTableSize(int size)
 {
   this->GumMapper->SetLengthTableSize(size);
+  this->GumRayCastMapper->SetLengthTableSize(size);
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetLengthTableSize()

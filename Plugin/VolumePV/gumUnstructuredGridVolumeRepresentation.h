@@ -27,6 +27,7 @@
 #include <vtkUnstructuredGridVolumeRepresentation.h>
 
 class gumPreIntegratedProjectedTetrahedraMapper;
+class gumTetrahedralRayCastMapper;
 
 class GUMVOLUMEPV_EXPORT gumUnstructuredGridVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -41,6 +42,13 @@ public:
 
   /// gum's mapper of this process (never null).
   gumPreIntegratedProjectedTetrahedraMapper* GetGumMapper();
+
+  /// The name of gum's tetrahedral ray caster among the volume mappers (SelectMapper value).
+  static const char* GetGumRayCastMapperName() { return "gum ray cast"; }
+  /// gum's ray caster of this process (never null); the table sizes are forwarded to it too.
+  gumTetrahedralRayCastMapper* GetGumRayCastMapper();
+  /// Rays that entered the mesh in the last frame of the ray caster of this process.
+  int GetGumRayCastLastRays();
 
   ///@{
   /// Forwarded to gumPreIntegratedProjectedTetrahedraMapper.
@@ -76,6 +84,7 @@ protected:
   ~gumUnstructuredGridVolumeRepresentation() override;
 
   vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper> GumMapper;
+  vtkSmartPointer<gumTetrahedralRayCastMapper> GumRayCastMapper;
 
 private:
   gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) =

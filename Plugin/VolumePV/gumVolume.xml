@@ -29,13 +29,16 @@
                             number_of_elements="1">
         <StringListDomain name="list">
           <String value="gum pre-integrated" />
+          <String value="gum ray cast" />
           <String value="Projected tetra" />
           <String value="Z sweep" />
           <String value="Bunyk ray cast" />
           <String value="Resample To Image" />
         </StringListDomain>
-        <Documentation>The volume mapper. "gum pre-integrated" is gum's; the others are
-        ParaView's own (as in the Volume representation).</Documentation>
+        <Documentation>The volume mapper. "gum pre-integrated" is gum's; "gum ray cast" is
+        gum's GPU ray casting in the tetrahedral mesh (thesis section 3.3: no sort, each ray
+        walks cell to cell; the table sizes apply to it, the mode, isosurface and LOD options
+        do not); the others are ParaView's own (as in the Volume representation).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="gumMode"
                          label="gum Mode"
@@ -179,6 +182,9 @@
         <ExposedProperties>
           <PropertyGroup label="gum Volume">
             <Property name="gumMode" />
+            <!-- the gum representation's own mapper choice ("SelectMapper" of the display is
+                 the stock Volume representation's) -->
+            <Property name="SelectMapper" exposed_name="gumMapper" />
             <Property name="gumTableSize" panel_visibility="advanced" />
             <Property name="gumLengthTableSize" panel_visibility="advanced" />
             <Property name="gumIsoValues" />
