@@ -142,6 +142,65 @@ class TestTetrahedralRayCast(unittest.TestCase):
         for parallel in (True, False):
             self.check("THREE_TET_CYCLE", parallel)
 
+    def test_rays_through_vertices_and_edges(self):
+        # a tetrahedralised 8^3 grid (2560 cells, spacing 1/4 = 16 pixels): looking along z
+        # with the pixel centres on the grid lines, every 16th ray runs exactly along mesh edges
+        # (faces seen edge-on); looking along the cube's diagonal, rays pass through vertices
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.vtkRenderingCore import vtkCamera
+        img = vtkImageData()
+        img.SetDimensions(9, 9, 9)
+        img.SetOrigin(-1, -1, -1)
+        img.SetSpacing(0.25, 0.25, 0.25)
+        a = vtkDoubleArray()
+        a.SetName("s")
+        for k in range(9):
+            for j in range(9):
+                for i in range(9):
+                    a.InsertNextValue(math.sqrt((i - 4) ** 2 + (j - 4) ** 2 + (k - 4) ** 2) / 4)
+        img.GetPointData().SetScalars(a)
+        t = gum.gumTetrahedralize()
+        t.SetInputData(img)
+        t.Update()
+        grid = t.GetOutput()
+        prop = smooth(grid)
+        half = 1.0 / 128  # half a pixel at parallel scale 1 and 128 pixels
+        for position, focal in (((half, half, 5.0), (half, half, 0.0)), ((3, 3, 3), (0, 0, 0))):
+            for parallel in (True, False):
+                cam = vtkCamera()
+                cam.SetFocalPoint(*focal)
+                cam.SetPosition(*position)
+                cam.SetViewUp(0, 1, 0)
+                cam.SetParallelProjection(1 if parallel else 0)
+                cam.SetParallelScale(1.0)
+                cam.SetClippingRange(0.1, 100)
+                image, sc = ray_cast(grid, prop, cam)
+                ref = S.reference(grid, prop, cam, SIZE)
+                rms, above, worst = criterion(image, ref)
+                print("grid from %s, %s: RMS %.3f, max %.2f" % (
+                    position, "orthographic" if parallel else "perspective", rms, worst))
+                self.assertTrue(passes(image, ref))
+                self.assertFalse(np.isnan(image).any())
+                self.assertEqual(sc.mapper.GetLastStuckWalks(), 0)
+                self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
+
+    def test_slivers(self):
+        # the sphere-distance cube with its vertices jittered (jitter 0.45): badly shaped cells
+        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, CELLS, jitter=0.45)
+        prop = smooth(grid)
+        for parallel in (True, False):
+            cam = view(grid, parallel)
+            image, sc = ray_cast(grid, prop, cam)
+            ref = S.reference(grid, prop, cam, SIZE)
+            rms, above, worst = criterion(image, ref)
+            print("jittered cube, %s: RMS %.3f, %.4f %% above 4/255, max %.2f, %d stuck" % (
+                "orthographic" if parallel else "perspective", rms, 100 * above, worst,
+                sc.mapper.GetLastStuckWalks()))
+            self.assertTrue(passes(image, ref))
+            self.assertFalse(np.isnan(image).any())
+            self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
+
     def test_narrow_transfer_function_as_exact_pt(self):
         # the two rings of thesis Fig. 3.3: the table's resolution limits both mappers alike
         for kind in ("SPHERE_DISTANCE", "HEAT_SINK"):
