@@ -2,7 +2,8 @@
 """Unstructured-grid volume mappers: frame time against error (issue 5's benchmark).
 
 Renders the same scenes with gum's pre-integrated projected tetrahedra mapper in its three modes
-(exact per-fragment, thesis PT, fast 2D) and with VTK's three unstructured-grid mappers
+(exact per-fragment, thesis PT, fast 2D), gum's tetrahedral ray caster (gum-ray-cast) and with
+VTK's three unstructured-grid mappers
 (projected tetrahedra, Bunyk ray cast, Z sweep), in one run, and measures for each
 
 * the first frame (a fresh mapper: data upload, tables, first sort, first draw), separately;
@@ -74,7 +75,9 @@ MESHES = {"TrefoilTube": gum.gumMeshSource.TREFOIL_TUBE,
           "HeatSink": gum.gumMeshSource.HEAT_SINK}
 GUM_MODES = [("gum-exact", 0), ("gum-thesis-pt", 1), ("gum-fast-2d", 2)]
 VTK_RENDERERS = ["vtk-projected-tetra", "vtk-bunyk", "vtk-zsweep"]
-ALL_RENDERERS = [n for n, _ in GUM_MODES] + VTK_RENDERERS
+# gum's GPU ray casting in the tetrahedral mesh (thesis §3.3; gumTetrahedralRayCastMapper)
+GUM_RAY_CAST = "gum-ray-cast"
+ALL_RENDERERS = [n for n, _ in GUM_MODES] + [GUM_RAY_CAST] + VTK_RENDERERS
 TRANSMITTANCE, ATTENUATION = "transmittance", "attenuation"
 COLUMNS = ["mesh", "cells", "width", "height", "projection", "tf", "renderer", "mode",
            "opacity_model", "first_frame_s", "frame_median_s", "frames", "rms_err_255",
@@ -152,6 +155,13 @@ def make_mapper(name):
             m = cls()
             m.SetMode(mode)
             return m, m.GetModeAsString(), TRANSMITTANCE
+    if name == GUM_RAY_CAST:
+        cls = getattr(gum, "gumTetrahedralRayCastMapper", None)
+        if cls is None:
+            return None
+        m = cls()
+        m.ComputeStatisticsOff()  # no read-back of the rays' counters in timed frames
+        return m, "RayCast", TRANSMITTANCE
     if name == "vtk-projected-tetra":
         return vtkProjectedTetrahedraMapper(), "-", TRANSMITTANCE
     if name == "vtk-bunyk":
@@ -288,6 +298,9 @@ def run_scene(mesh, prop, names, projection, repeats, size):
             m = c["mapper"]
             if hasattr(m, "GetLastSortTime") and hasattr(m, "GetLastDrawTime"):
                 c["sorts"].append(m.GetLastSortTime())
+                c["draws"].append(m.GetLastDrawTime())
+            elif hasattr(m, "GetLastDrawTime"):  # the ray caster: no sort
+                c["sorts"].append(0.0)
                 c["draws"].append(m.GetLastDrawTime())
     results = {}
     med = statistics.median
