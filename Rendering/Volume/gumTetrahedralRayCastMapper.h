@@ -27,7 +27,7 @@
  * uses in its EXACT mode.
  *
  * Cells not integrated but walked through: imaginary cells (cell array ImaginaryArrayName,
- * gumConvexify), cells whose scalar range is fully transparent (thesis §3.1.6), cells with NaN
+ * gumConvexify), cells whose scalar range is fully transparent (thesis §3.1.2), cells with NaN
  * / Inf scalars and flat cells.
  *
  * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only; errors
