@@ -18,11 +18,12 @@ VTK's three unstructured-grid mappers
 Scenes: mesh (default TrefoilTube: non-convex, genus 1) x number of tetrahedra x image size x
 projection (orthographic, perspective) x transfer function (smooth ramp, sharp peak).
 
-Opacity model. VTK's scalar opacity o with unit distance u means two different things to VTK's
-own mappers: the projected tetrahedra mapper (and gum's mapper, and VTK's ray casters of image
-data) use the transmittance 1 - (1 - o)^(l / u), the Bunyk and Z-sweep integrators use o / u as
-an attenuation coefficient. Each renderer is measured against the exact image of its own model
-(column `opacity_model`), so that a convention is not counted as an error.
+Opacity model. VTK's scalar opacity o with unit distance u can mean the transmittance
+1 - (1 - o)^(l / u) (VTK's ray casters of image data) or an attenuation coefficient o / u.
+VTK's unstructured-grid mappers (projected tetrahedra, measured: 0.9/255 RMS against an exact
+o / u image, 6.1/255 against the other; Bunyk and Z sweep, documented) use o / u; gum's mapper
+(so far) the transmittance. Each renderer is measured against the exact image of its own
+model (column `opacity_model`), so that a convention is not counted as an error.
 
 The image is the framebuffer (8 bits, black background) against the reference composited over
 black; an exact renderer still shows up to 0.5/255 from rounding (RMS about 0.3/255).
@@ -163,7 +164,7 @@ def make_mapper(name):
         m.ComputeStatisticsOff()  # no read-back of the rays' counters in timed frames
         return m, "RayCast", TRANSMITTANCE
     if name == "vtk-projected-tetra":
-        return vtkProjectedTetrahedraMapper(), "-", TRANSMITTANCE
+        return vtkProjectedTetrahedraMapper(), "-", ATTENUATION
     if name == "vtk-bunyk":
         return vtkUnstructuredGridVolumeRayCastMapper(), "-", ATTENUATION
     if name == "vtk-zsweep":

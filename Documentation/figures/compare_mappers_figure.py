@@ -13,9 +13,10 @@ value, `--width` of the scalar range wide) and renders the same view with
 
 and, as the ground truth, gum's exact reference renderer (gumReferenceRenderer), into one PNG
 with each panel's frame time and its error against the reference (RMS / max, in 1/255).
-VTK's ray cast and Z sweep read the scalar opacity as an attenuation coefficient rather than
-a transmittance (see Benchmarks/gumBenchMapper.py), so their error is against the reference of
-their own opacity model. Needs an X display (scripts/with-xvfb.sh).
+VTK's three mappers read the scalar opacity as an attenuation coefficient o / u (projected
+tetra: measured, see Documentation/algorithms/pre-integration.md), gum's mapper as a
+transmittance (see Benchmarks/gumBenchMapper.py), so each error is against the reference of its
+own opacity model. Needs an X display (scripts/with-xvfb.sh).
 
     usage (from the repository root, with gum built in BUILD):
       PYTHONPATH=BUILD/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
@@ -129,7 +130,7 @@ def main(argv=None):
         panels.append(("gum pre-integrated PT\n(exact per-fragment)", gum_cls, False))
     else:
         print("note: this build has no gumPreIntegratedProjectedTetrahedraMapper", file=sys.stderr)
-    panels += [("VTK projected tetra", vtkProjectedTetrahedraMapper, False),
+    panels += [("VTK projected tetra", vtkProjectedTetrahedraMapper, True),
                ("VTK Bunyk ray cast", vtkUnstructuredGridVolumeRayCastMapper, True),
                ("VTK Z sweep", vtkUnstructuredGridVolumeZSweepMapper, True)]
 

@@ -88,6 +88,8 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfHitRays: " << this->NumberOfHitRays << "\n";
   os << indent << "NumberOfStuckWalks: " << this->NumberOfStuckWalks << "\n";
   os << indent << "RenderTime: " << this->RenderTime << "\n";
+  os << indent << "NumberOfControlPoints: " << this->NumberOfControlPoints << "\n";
+  os << indent << "NumberOfAddedControlPoints: " << this->NumberOfAddedControlPoints << "\n";
 }
 
 vtkMTimeType gumReferenceRenderer::GetMTime()
@@ -231,8 +233,9 @@ int gumReferenceRenderer::RequestData(
     ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
     : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
   std::string warning;
+  gumTransferFunctionAdapter::Report report;
   if (!gumTransferFunctionAdapter::Convert(this->VolumeProperty, range, conversion, tf, error,
-        &warning))
+        &warning, &report))
   {
     vtkErrorMacro("Invalid transfer function: " << error);
     return 0;
@@ -241,6 +244,8 @@ int gumReferenceRenderer::RequestData(
   {
     vtkWarningMacro("Transfer function: " << warning);
   }
+  this->NumberOfAddedControlPoints = report.AddedPoints();
+  this->NumberOfControlPoints = report.colorPoints + report.extinctionPoints;
   const gum::ExactSegmentShader shader(tf);
 
   in.camera = MakeCamera(this->Camera, width, height);

@@ -66,10 +66,13 @@ public:
   enum OpacityMappings
   {
     /// tau = -ln(1 - o) / u: o is the opacity of a slab of thickness u, as in VTK's ray
-    /// casters (vtkGPUVolumeRayCastMapper, vtkFixedPointVolumeRayCastMapper). Default.
+    /// casters of image data (vtkGPUVolumeRayCastMapper, vtkFixedPointVolumeRayCastMapper), and
+    /// as gumPreIntegratedProjectedTetrahedraMapper does. Default.
     TRANSMITTANCE = 0,
-    /// tau = o / u: o is an attenuation coefficient, as in VTK's unstructured-grid ray
-    /// integrators (vtkUnstructuredGridLinearRayIntegrator and its relatives).
+    /// tau = o / u: o is an attenuation coefficient, as in VTK's unstructured-grid mappers
+    /// (vtkProjectedTetrahedraMapper, ParaView's Volume representation of an unstructured grid;
+    /// vtkUnstructuredGridLinearRayIntegrator and its relatives): 0.9/255 RMS from
+    /// vtkProjectedTetrahedraMapper on a smooth ramp, where TRANSMITTANCE is 6.1/255 away.
     LINEAR_ATTENUATION = 1
   };
 
@@ -101,6 +104,11 @@ public:
   vtkGetMacro(NumberOfHitRays, vtkIdType);
   vtkGetMacro(NumberOfStuckWalks, vtkIdType);
   vtkGetMacro(RenderTime, double);
+  /// Points the transfer-function conversion added to VTK's nodes to follow curved intervals
+  /// (colour spaces other than RGB, midpoints, sharpness; see gumTransferFunctionAdapter).
+  vtkGetMacro(NumberOfAddedControlPoints, int);
+  /// gum colour and extinction nodes the volume property became.
+  vtkGetMacro(NumberOfControlPoints, int);
   ///@}
 
   /**
@@ -132,6 +140,8 @@ private:
   vtkIdType NumberOfHitRays = 0;
   vtkIdType NumberOfStuckWalks = 0;
   double RenderTime = 0.0;
+  int NumberOfAddedControlPoints = 0;
+  int NumberOfControlPoints = 0;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

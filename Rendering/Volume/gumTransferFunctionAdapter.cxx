@@ -3,6 +3,7 @@
 
 #include <vtkColorTransferFunction.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkSmartPointer.h>
 #include <vtkVolumeProperty.h>
 
 #include <glm/common.hpp>
@@ -17,6 +18,9 @@ namespace
 {
 using Value = std::array<double, 3>;
 using Curve = std::function<Value(double)>;
+/// The curve between node i - 1 and node i (VTK's functions search all nodes per evaluation:
+/// evaluating a copy of just the two nodes keeps the conversion linear in the node count).
+using IntervalCurve = std::function<Curve(std::size_t i)>;
 
 struct Sample
 {
@@ -68,8 +72,9 @@ void Refine(const Curve& curve, int channels, double a, double b, const Value& f
  * nodes as they are (equal scalars: a step), the intervals between them refined. Clamping off:
  * zero-width steps to `zero` at both ends.
  */
-std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes, const Curve& curve,
-  int channels, bool clamping, const Value& zero, double tolerance, int depth)
+std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes,
+  const IntervalCurve& intervalCurve, int channels, bool clamping, const Value& zero,
+  double tolerance, int depth)
 {
   std::vector<Sample> out;
   if (!clamping)
@@ -86,7 +91,8 @@ std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes, const Curve
       out.push_back(b);
       continue;
     }
-    Refine(curve, channels, a.scalar, b.scalar, a.value, b.value, tolerance, depth, out);
+    Refine(intervalCurve(i), channels, a.scalar, b.scalar, a.value, b.value, tolerance, depth,
+      out);
   }
   if (!clamping)
   {
@@ -99,11 +105,12 @@ std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes, const Curve
 bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
   gum::TransferFunction& tf, std::string& error)
 {
-  return Convert(property, range, Options(), tf, error, nullptr);
+  return Convert(property, range, Options(), tf, error, nullptr, nullptr);
 }
 
 bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
-  const Options& options, gum::TransferFunction& tf, std::string& error, std::string* warning)
+  const Options& options, gum::TransferFunction& tf, std::string& error, std::string* warning,
+  Report* report)
 {
   tf = gum::TransferFunction();
   std::string notes;
@@ -180,8 +187,19 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
     opacityNodes.push_back(
       { range[0], { toTau(opacity ? opacity->GetValue(range[0]) : 0.0), 0.0, 0.0 } });
   }
-  const Curve opacityCurve = [&](double s) -> Value
-  { return { toTau(opacity ? opacity->GetValue(s) : 0.0), 0.0, 0.0 }; };
+  const IntervalCurve opacityCurve = [&](std::size_t i) -> Curve
+  {
+    vtkSmartPointer<vtkPiecewiseFunction> local = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    local->SetUseLogScale(opacity->GetUseLogScale());
+    local->AllowDuplicateScalarsOn();
+    for (int k : { int(i) - 1, int(i) })
+    {
+      double node[4];
+      opacity->GetNodeValue(k, node);
+      local->AddPoint(node[0], node[1], node[2], node[3]);
+    }
+    return [local, toTau](double s) -> Value { return { toTau(local->GetValue(s)), 0.0, 0.0 }; };
+  };
   // the tolerance is in opacity over one unit distance: tau error <= tolerance / u
   const std::vector<Sample> tauSamples =
     SampleFunction(opacityNodes, opacityCurve, 1, !opacity || opacity->GetClamping(),
@@ -189,7 +207,8 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
 
   // ---- colour ----------------------------------------------------------------------------------
   std::vector<Sample> colorNodes;
-  Curve colorCurve;
+  Curve colorCurve; // the whole function, where there is no node
+  IntervalCurve colorInterval;
   bool clamping = true;
   if (property->GetColorChannels(component) == 3)
   {
@@ -210,10 +229,27 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
       }
       return v;
     };
-    if (color && color->GetColorSpace() != VTK_CTF_RGB)
+    colorInterval = [color](std::size_t i) -> Curve
     {
-      note("the colour space is not RGB: colours sampled to the tolerance");
-    }
+      vtkSmartPointer<vtkColorTransferFunction> local =
+        vtkSmartPointer<vtkColorTransferFunction>::New();
+      local->SetColorSpace(color->GetColorSpace());
+      local->SetHSVWrap(color->GetHSVWrap());
+      local->SetScale(color->GetScale());
+      local->AllowDuplicateScalarsOn();
+      for (int k : { int(i) - 1, int(i) })
+      {
+        double node[6];
+        color->GetNodeValue(k, node);
+        local->AddRGBPoint(node[0], node[1], node[2], node[3], node[4], node[5]);
+      }
+      return [local](double s) -> Value
+      {
+        Value v{ 0.0, 0.0, 0.0 };
+        local->GetColor(s, v.data());
+        return v;
+      };
+    };
   }
   else
   {
@@ -230,12 +266,29 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
       const double g = gray ? gray->GetValue(s) : 0.0;
       return { g, g, g };
     };
+    colorInterval = [gray](std::size_t i) -> Curve
+    {
+      vtkSmartPointer<vtkPiecewiseFunction> local = vtkSmartPointer<vtkPiecewiseFunction>::New();
+      local->SetUseLogScale(gray->GetUseLogScale());
+      local->AllowDuplicateScalarsOn();
+      for (int k : { int(i) - 1, int(i) })
+      {
+        double node[4];
+        gray->GetNodeValue(k, node);
+        local->AddPoint(node[0], node[1], node[2], node[3]);
+      }
+      return [local](double s) -> Value
+      {
+        const double g = local->GetValue(s);
+        return { g, g, g };
+      };
+    };
   }
   if (colorNodes.empty())
   {
     colorNodes.push_back({ range[0], colorCurve(range[0]) });
   }
-  const std::vector<Sample> colorSamples = SampleFunction(colorNodes, colorCurve, 3, clamping,
+  const std::vector<Sample> colorSamples = SampleFunction(colorNodes, colorInterval, 3, clamping,
     { 0.0, 0.0, 0.0 }, options.tolerance, options.maximumDepth);
 
   // ---- gum nodes -------------------------------------------------------------------------------
@@ -276,6 +329,13 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
   if (warning)
   {
     *warning = notes;
+  }
+  if (report)
+  {
+    report->colorNodes = int(colorNodes.size());
+    report->colorPoints = int(gumColors.size());
+    report->opacityNodes = int(opacityNodes.size());
+    report->extinctionPoints = int(gumExtinctions.size());
   }
   return true;
 }

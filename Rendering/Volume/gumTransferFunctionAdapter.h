@@ -7,22 +7,27 @@
  * Colour: the RGB (or grey) transfer function becomes gum's non-associated colour c(s)
  * (ColorKind::NonAssociated: VTK colours are not premultiplied; the emission is tau c).
  *
- * Opacity -> extinction. VTK's scalar opacity o(s) with unit distance u is the opacity of a slab
- * of thickness u: light crossing it keeps the fraction 1 - o, so over a length l it keeps
- * (1 - o)^(l / u) = exp(-tau l) with
- *
- *   tau(s) = -ln(1 - o(s)) / u                           (OpacityMapping::Transmittance)
- *
- * This is what VTK's ray casters do per sample (opacity correction 1 - (1 - o)^(d / u)), and
- * the default. Because o is clamped to at most `maximumOpacity` (default 1 - 1e-6) before the
- * logarithm, o = 1 gives tau = -ln(1e-6) / u = 13.8155 / u: a segment of one unit distance lets
- * 1e-6 of the light through, one of u / 10 still 25 %. VTK's unstructured-grid ray integrators
- * (vtkUnstructuredGridLinearRayIntegrator, ...PartialPreIntegration, ...PreIntegration) read the
- * same property differently, as an attenuation coefficient:
+ * Opacity -> extinction. VTK's scalar opacity o(s) with unit distance u is read in one of two
+ * ways:
  *
  *   tau(s) = o(s) / u                                    (OpacityMapping::LinearAttenuation)
  *
- * (no clamping needed). Use that mapping to compare with those classes.
+ * o is an attenuation coefficient per unit distance: what VTK's unstructured-grid mappers do
+ * (vtkProjectedTetrahedraMapper, measured; vtkUnstructuredGridLinearRayIntegrator,
+ * ...PartialPreIntegration, ...PreIntegration, documented): with it gum shows the same volume as
+ * ParaView's *Volume* representation of an unstructured grid for the same colour map (measured
+ * on a smooth opacity ramp against vtkProjectedTetrahedraMapper,
+ * Documentation/algorithms/pre-integration.md: 0.9/255 RMS, against 6.1/255 for the other).
+ * It is meant to become the default together with the mapper's OpacityMapping property (issue
+ * 13); the default is still Transmittance, what gum's mapper has always used.
+ *
+ *   tau(s) = -ln(1 - o(s)) / u                           (OpacityMapping::Transmittance)
+ *
+ * o is the opacity of a slab of thickness u: light crossing it keeps the fraction 1 - o, so over
+ * a length l it keeps (1 - o)^(l / u) = exp(-tau l). This is what VTK's ray casters of image
+ * data do per sample (opacity correction 1 - (1 - o)^(d / u)). Because o is clamped to at most
+ * `maximumOpacity` (default 1 - 1e-6) before the logarithm, o = 1 gives
+ * tau = -ln(1e-6) / u = 13.8155 / u. The default (see above).
  *
  * Piecewise linearity: gum's functions are piecewise linear in tau and in RGB. VTK's are
  * piecewise linear in o (and in RGB only for the RGB colour space, midpoint 0.5, sharpness 0).
@@ -32,7 +37,10 @@
  * distance), at most 2^maximumDepth pieces per interval. Linear intervals stay one piece. So
  * tau = -ln(1 - o) / u, HSV / Lab / diverging colour spaces, midpoints and sharpness are all
  * reproduced to the tolerance; sharpness 1 (a step) becomes a ramp of width 2^-maximumDepth of
- * its interval.
+ * its interval. This is done once per conversion, and the number of points it added is in the
+ * Report (not a warning: it is the expected way of reading a non-RGB colour map). The cost is
+ * linear in the number of nodes (each interval is evaluated on a copy of its two nodes; VTK's
+ * own evaluation searches all nodes each time, which made thousands of nodes quadratic).
  *
  * Clamping: a function with Clamping off is 0 (black, transparent) outside its nodes; the
  * converter adds zero-width steps at its first and last node. Ignored: shading, gradient opacity,
@@ -54,8 +62,23 @@ class GUMRENDERINGVOLUME_EXPORT gumTransferFunctionAdapter
 public:
   enum class OpacityMapping
   {
-    Transmittance,    ///< tau = -ln(1 - o) / u (VTK's ray casters; default)
-    LinearAttenuation ///< tau = o / u (VTK's unstructured-grid ray integrators)
+    Transmittance,    ///< tau = -ln(1 - o) / u (VTK's ray casters of image data; default)
+    LinearAttenuation ///< tau = o / u (VTK's unstructured-grid mappers)
+  };
+
+  /// What a conversion made of the VTK functions.
+  struct Report
+  {
+    int colorNodes = 0;       ///< nodes of VTK's colour (or grey) function
+    int colorPoints = 0;      ///< gum colour nodes made from them
+    int opacityNodes = 0;     ///< nodes of VTK's scalar opacity function
+    int extinctionPoints = 0; ///< gum extinction nodes made from them
+    /// points added to follow curved intervals (colour spaces other than RGB, midpoints,
+    /// sharpness, the transmittance logarithm, clamping steps)
+    int AddedPoints() const
+    {
+      return (this->colorPoints - this->colorNodes) + (this->extinctionPoints - this->opacityNodes);
+    }
   };
 
   struct Options
@@ -68,8 +91,9 @@ public:
     /// Largest deviation of the piecewise-linear result from VTK's curve (see above); > 0,
     /// default 1e-4.
     double tolerance = 1e-4;
-    /// Deepest bisection of one interval between nodes; [0, 16], default 10.
-    int maximumDepth = 10;
+    /// Deepest bisection of one interval between nodes; [0, 16], default 14 (at 10, the kinks of
+    /// an HSV map were 2.7e-4 off: the depth, not the tolerance, limited them).
+    int maximumDepth = 14;
   };
 
   /**
@@ -82,9 +106,11 @@ public:
   static bool Convert(vtkVolumeProperty* property, const double range[2],
     gum::TransferFunction& tf, std::string& error);
 
-  /// The same with options; `warning` (optional) receives what was ignored or approximated.
+  /// The same with options; `warning` (optional) receives what was ignored (shading, gradient
+  /// opacity, dependent components, negative colours); `report` (optional) the node counts.
   static bool Convert(vtkVolumeProperty* property, const double range[2], const Options& options,
-    gum::TransferFunction& tf, std::string& error, std::string* warning = nullptr);
+    gum::TransferFunction& tf, std::string& error, std::string* warning = nullptr,
+    Report* report = nullptr);
 };
 
 #endif

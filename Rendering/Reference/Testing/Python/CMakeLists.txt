@@ -16,3 +16,7 @@ gum_reference_python_test(PythonVTKConvexFine
   ${_vtk}.test_vtk_opacity_trap_is_visible)
 gum_reference_python_test(PythonVTKNonConvex ${_vtk}.test_non_convex_meshes)
 gum_reference_python_test(PythonVTKCentredView ${_vtk}.test_rays_through_vertices)
+
+# issue 13: the opacity convention against VTK's projected tetrahedra, transfer-function input
+# (its bad-input cases observe the executive's 'returned failure' themselves)
+gum_add_python_test(NAME RenderingReference.PythonOpacityMapping SCRIPT TestOpacityMapping.py)

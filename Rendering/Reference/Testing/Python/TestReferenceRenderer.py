@@ -146,6 +146,7 @@ class TestReferenceRenderer(unittest.TestCase):
                     r.SetOpacityMappingToLinearAttenuation()
                     tau = 0.3 / 0.5
                 else:
+                    r.SetOpacityMappingToTransmittance()
                     tau = -math.log(1 - 0.3) / 0.5
                 r.Update()
                 img = rgba(r)
