@@ -241,3 +241,79 @@ TEST(LinearPieceIntegral, ClosedFormShaderMatchesTheExactShader)
     }
   }
 }
+
+TEST(LinearPieceIntegral, ShaderPathAcrossControlPointsInFloat)
+{
+  // the fragment shader's path: control points in a float buffer, the segment cut by binary
+  // search and a walk in float, each piece in closed form. Against the adaptive double
+  // reference on narrow tents, a function with zero-width steps and random functions of 40
+  // nodes, random segments in both directions, thin to opaque: within 1e-4 absolute (0.026/255).
+  // Measured: 1.6e-7 built with -O1 or -O2 -fno-tree-vectorize, 6.1e-5 with -O2 (GCC 12), on
+  // the 1/10000 tent only; its area changes by ~1e-4 per float ulp of its node scalars, so the
+  // difference is likely which way a scalar rounds, not the integration (not pinned down).
+  std::mt19937_64 random(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<TransferFunction> functions = { Tent(1.0 / 200, 40.0), Tent(1.0 / 1000, 400.0),
+    Tent(1.0 / 10000, 4000.0),
+    Make({ { 0.0, { 1.0, 0.0, 0.0 } }, { 0.4, { 0.0, 1.0, 0.0 } }, { 0.4, { 0.0, 0.0, 1.0 } },
+           { 1.0, { 1.0, 1.0, 0.0 } } },
+      { { 0.2, 0.0 }, { 0.2, 3.0 }, { 0.6, 3.0 }, { 0.6, 0.5 }, { 0.8, 8.0 } }) };
+  for (int f = 0; f < 3; ++f)
+  {
+    std::vector<ColorNode> c;
+    std::vector<ExtinctionNode> e;
+    for (int i = 0; i < 40; ++i)
+    {
+      const double s = i / 39.0;
+      c.push_back({ s, { unit(random), unit(random), unit(random) } });
+      e.push_back({ s, 20.0 * std::pow(unit(random), 4.0) });
+    }
+    functions.push_back(Make(c, e));
+  }
+  double worst = 0.0;
+  for (const TransferFunction& given : functions)
+  {
+    // the shader's buffer is float: the reference gets the same rounded nodes (rounding the
+    // scalars of the 1/10000 tent moves its area by up to 6e-5 of the light, not the method)
+    std::vector<ColorNode> c = given.GetColorNodes();
+    std::vector<ExtinctionNode> e = given.GetExtinctionNodes();
+    for (ColorNode& n : c)
+    {
+      n.scalar = float(n.scalar);
+      n.color = glm::dvec3(glm::vec3(n.color));
+    }
+    for (ExtinctionNode& n : e)
+    {
+      n.scalar = float(n.scalar);
+      n.extinction = float(n.extinction);
+    }
+    const TransferFunction tf = Make(c, e);
+    const std::vector<linear::ControlPoint<float>> points = MakeControlPoints<float>(tf);
+    for (int i = 0; i < 300; ++i)
+    {
+      const double sf = -0.1 + 1.2 * unit(random);
+      const double sb = i % 10 == 0 ? sf : -0.1 + 1.2 * unit(random);
+      const double l = std::pow(10.0, -4.0 + 4.5 * unit(random));
+      // the shader's inputs are floats: the reference gets the same rounded values
+      const float fsf = float(sf), fsb = float(sb), fl = float(l);
+      const SegmentRGBA exact = Reference(tf, fsf, fsb, fl);
+      bool truncated = true;
+      const linear::SegmentColor<float> got = linear::IntegrateAcrossControlPoints(
+        points.data(), int(points.size()), fsf, fsb, fl, false, 256, &truncated);
+      EXPECT_FALSE(truncated);
+      SegmentRGBA mine;
+      mine.color = glm::dvec3(got.color);
+      mine.alpha = got.alpha;
+      const double err = AbsoluteError(mine, exact);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-4) << sf << " " << sb << " " << l;
+    }
+  }
+  std::cout << "shader path in float: worst absolute error " << worst << "\n";
+  // the loop bound: a segment across all 40 nodes with room for 8 pieces says so
+  const std::vector<linear::ControlPoint<float>> points = MakeControlPoints<float>(functions.back());
+  bool truncated = false;
+  linear::IntegrateAcrossControlPoints(
+    points.data(), int(points.size()), 0.0f, 1.0f, 1e-3f, false, 8, &truncated);
+  EXPECT_TRUE(truncated);
+}

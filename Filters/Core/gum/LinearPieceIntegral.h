@@ -245,6 +245,132 @@ SegmentColor<T> IntegratePieces(const Piece<T>* pieces, int count, bool associat
   return out;
 }
 
+/**
+ * One breakpoint of a piecewise-linear transfer function as a fragment shader would read it from
+ * a buffer: its scalar and the values just below and just above it (equal unless the function
+ * steps there). Between two consecutive points both functions are linear; below the first and
+ * above the last they are constant.
+ */
+template <typename T>
+struct ControlPoint
+{
+  T scalar = T(0);
+  T tauBelow = T(0);
+  T tauAbove = T(0);
+  glm::vec<3, T> colorBelow{ T(0) };
+  glm::vec<3, T> colorAbove{ T(0) };
+};
+
+/// Index of the first control point whose scalar is > s (upward) or >= s (downward).
+template <typename T>
+int FirstAbove(const ControlPoint<T>* points, int count, T s, bool strictly)
+{
+  int low = 0, high = count; // binary search, as the shader does on its buffer
+  while (low < high)
+  {
+    const int mid = (low + high) / 2;
+    const bool below = strictly ? !(points[mid].scalar > s) : points[mid].scalar < s;
+    low = below ? mid + 1 : low;
+    high = below ? high : mid;
+  }
+  return low;
+}
+
+/// Extinction and colour at s inside the interval (points[k - 1], points[k]) (k in [0, count]).
+template <typename T>
+void ValueInInterval(const ControlPoint<T>* points, int count, int k, T s, T& tau,
+  glm::vec<3, T>& color)
+{
+  if (k <= 0)
+  {
+    tau = points[0].tauBelow;
+    color = points[0].colorBelow;
+    return;
+  }
+  if (k >= count)
+  {
+    tau = points[count - 1].tauAbove;
+    color = points[count - 1].colorAbove;
+    return;
+  }
+  const ControlPoint<T>& a = points[k - 1];
+  const ControlPoint<T>& b = points[k];
+  const T width = b.scalar - a.scalar;
+  const T r = width > T(0) ? std::min(T(1), std::max(T(0), (s - a.scalar) / width)) : T(0);
+  tau = a.tauAbove * (T(1) - r) + b.tauBelow * r;
+  color = a.colorAbove * (T(1) - r) + b.colorBelow * r;
+}
+
+/**
+ * The segment (sf -> sb, length l) cut at every control point strictly between sf and sb and
+ * integrated piece by piece (IntegratePiece), front to back: what the EXACT mode's fragment
+ * shader does with the control points in a buffer, in the same order of operations. At most
+ * `maxPieces` pieces are integrated (the shader's loop bound); `truncated` tells whether more
+ * were crossed. count >= 1.
+ */
+template <typename T>
+SegmentColor<T> IntegrateAcrossControlPoints(const ControlPoint<T>* points, int count, T sf,
+  T sb, T l, bool associated, int maxPieces, bool* truncated = nullptr)
+{
+  SegmentColor<T> out;
+  if (truncated)
+  {
+    *truncated = false;
+  }
+  const bool up = sb > sf;
+  const T span = sb - sf;
+  // the interval that contains sf on the side the ray runs to
+  int k = FirstAbove(points, count, sf, up);
+  T x0 = sf;
+  T tau0;
+  glm::vec<3, T> color0;
+  ValueInInterval(points, count, k, sf, tau0, color0);
+  for (int piece = 0; piece < maxPieces && out.depth <= TruncationDepth<T>(); ++piece)
+  {
+    // the next control point in the ray's direction, or sb
+    const bool inside = up ? (k < count && points[k].scalar < sb)
+                           : (k > 0 && points[k - 1].scalar > sb);
+    const T x1 = inside ? (up ? points[k].scalar : points[k - 1].scalar) : sb;
+    T tau1;
+    glm::vec<3, T> color1;
+    if (inside)
+    {
+      tau1 = up ? points[k].tauBelow : points[k - 1].tauAbove;
+      color1 = up ? points[k].colorBelow : points[k - 1].colorAbove;
+    }
+    else
+    {
+      ValueInInterval(points, count, k, sb, tau1, color1);
+    }
+    const T pieceLength = span != T(0) ? l * ((x1 - x0) / span) : l;
+    if (pieceLength > T(0))
+    {
+      const PieceIntegrals<T> s = IntegratePiece(tau0 * pieceLength, tau1 * pieceLength, associated);
+      const T front = std::exp(-out.depth);
+      out.color += associated
+        ? front * pieceLength * (color0 * s.moment0 + color1 * s.moment1)
+        : front * (color0 * s.p + color1 * s.q);
+      out.depth += s.depth;
+    }
+    if (!inside)
+    {
+      out.alpha = OneMinusExp(out.depth);
+      return out;
+    }
+    // step across the control point: its value on the far side starts the next piece
+    tau0 = up ? points[k].tauAbove : points[k - 1].tauBelow;
+    color0 = up ? points[k].colorAbove : points[k - 1].colorBelow;
+    x0 = x1;
+    k = up ? k + 1 : k - 1;
+  }
+  if (truncated && out.depth <= TruncationDepth<T>())
+  {
+    *truncated = true;
+  }
+  out.alpha = OneMinusExp(out.depth);
+  return out;
+}
+
 } // namespace linear
 } // namespace gum
 

@@ -192,6 +192,35 @@ Status IntegrateSegmentClosedForm(const TransferFunction& tf, double sf, double 
 }
 
 /**
+ * The breakpoints of `tf` as control points (value below and above each) in precision T: the
+ * buffer a fragment shader integrates with linear::IntegrateAcrossControlPoints. Empty for an
+ * invalid function.
+ */
+template <typename T>
+std::vector<linear::ControlPoint<T>> MakeControlPoints(const TransferFunction& tf)
+{
+  std::vector<linear::ControlPoint<T>> points;
+  if (!tf.IsValid())
+  {
+    return points;
+  }
+  const std::vector<double>& breakpoints = tf.Breakpoints();
+  points.resize(breakpoints.size());
+  for (std::size_t j = 0; j < breakpoints.size(); ++j)
+  {
+    const TransferFunction::Piece& below = tf.GetPiece(j);
+    const TransferFunction::Piece& above = tf.GetPiece(j + 1);
+    linear::ControlPoint<T>& c = points[j];
+    c.scalar = T(breakpoints[j]);
+    c.tauBelow = T(below.extinctionHigh);
+    c.tauAbove = T(above.extinctionLow);
+    c.colorBelow = glm::vec<3, T>(below.colorHigh);
+    c.colorAbove = glm::vec<3, T>(above.colorLow);
+  }
+  return points;
+}
+
+/**
  * A SegmentShader that integrates every segment by the closed form in double (same pieces as
  * ExactSegmentShader, fixed cost, relative error < 1e-9).
  */
