@@ -9,3 +9,28 @@ add_test(NAME Core.NoVTKIncludes
   COMMAND "${CMAKE_COMMAND}" "-DCORE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsVTKFree.cmake")
 set_tests_properties(Core.NoVTKIncludes PROPERTIES LABELS "Core")
+
+# Sanitizers.Core: the core (gumCore), its GoogleTest suite and gumFuzz built with
+# AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers and run there; any finding
+# fails. Built by the test, not by `cmake --build build`, so the normal build stays as fast.
+# Documentation/robustness.md has the times and how to run the whole suite under sanitizers.
+option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" ON)
+if (GUM_TEST_SANITIZERS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_gum_san_args
+    "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"
+    "-DBINARY_DIR=${CMAKE_BINARY_DIR}/sanitizers"
+    "-DGENERATOR=${CMAKE_GENERATOR}")
+  if (CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND _gum_san_args "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+  endif ()
+  add_test(NAME Sanitizers.Core
+    COMMAND "${CMAKE_COMMAND}" ${_gum_san_args}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/Sanitizers/RunSanitizers.cmake")
+  set_tests_properties(Sanitizers.Core PROPERTIES
+    LABELS "Sanitizers"
+    # it builds and tests on every core itself
+    PROCESSORS 2
+    TIMEOUT 1500
+    ENVIRONMENT
+      "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+endif ()
