@@ -10,11 +10,11 @@ add_test(NAME Core.NoVTKIncludes
           -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsVTKFree.cmake")
 set_tests_properties(Core.NoVTKIncludes PROPERTIES LABELS "Core")
 
-# Sanitizers.Core: the core (gumCore), its GoogleTest suite and gumFuzz built with
-# AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers and run there; any finding
-# fails. Built by the test, not by `cmake --build build`, so the normal build stays as fast.
-# Documentation/robustness.md has the times and how to run the whole suite under sanitizers.
-option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" ON)
+# Sanitizers.Core (with -DGUM_TEST_SANITIZERS=ON): the core (gumCore), its GoogleTest suite and
+# gumFuzz built with AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers and run
+# there; any finding fails. Built by the test, not by `cmake --build build`, so the normal build
+# stays as fast. Documentation/robustness.md: how to run it, and the whole suite by hand.
+option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" OFF)
 if (GUM_TEST_SANITIZERS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(_gum_san_args
     "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"

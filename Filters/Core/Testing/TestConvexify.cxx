@@ -639,6 +639,12 @@ TEST(ConvexifyBadInput, TimeLimitStopsTetGen)
 
 TEST(ConvexifyBadInput, MemoryLimitStopsTetGen)
 {
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer the child's address space is mostly ASan's shadow and allocator
+  // reservations made before RLIMIT_AS is set, so the limit does not bound TetGen there: the time
+  // limit ends the run first (issue 14). The limit is tested in the normal build.
+  GTEST_SKIP() << "RLIMIT_AS does not bound an AddressSanitizer process";
+#endif
   const TetMeshData d = test::Generated(GenerateTrefoilTube, 20000);
   ConvexifyOptions o = TestOptions();
   o.memoryLimitMiB = 1.0;
