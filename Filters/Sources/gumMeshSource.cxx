@@ -2,6 +2,7 @@
 #include "gumMeshSource.h"
 
 #include "gumCellHelpers.h"
+#include "gumProgressAdapter.h"
 #include "gumStatusAdapter.h"
 
 #include "gum/Generators.h"
@@ -46,6 +47,13 @@ void gumMeshSource::PrintSelf(ostream& os, vtkIndent indent)
 int gumMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // abort: the generators take no visitor, so the flag is read between the stages (the adapter
+  // also clears a flag left set by an earlier abort)
+  gumProgressAdapter progress(this);
+  if (!progress.Progress(0.0))
+  {
+    return gumRequestDataResult(gumOutcome::Empty);
+  }
   gum::GeneratorOptions options;
   options.targetCells = this->TargetNumberOfCells;
   options.seed = this->Seed;
@@ -57,7 +65,10 @@ int gumMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   {
     return gumRequestDataResult(checked);
   }
-  this->UpdateProgress(0.7);
+  if (!progress.Progress(0.7))
+  {
+    return gumRequestDataResult(gumOutcome::Empty);
+  }
 
   const vtkIdType np = mesh.NumberOfPoints();
   const vtkIdType nt = mesh.NumberOfCells();
@@ -73,6 +84,10 @@ int gumMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   scalars->SetNumberOfTuples(np);
   std::copy(mesh.scalars.begin(), mesh.scalars.end(), scalars->GetPointer(0));
 
+  if (!progress.Progress(0.9))
+  {
+    return gumRequestDataResult(gumOutcome::Empty);
+  }
   output->SetPoints(points);
   output->SetCells(VTK_TETRA, gumMakeTetCells(mesh.tets));
   output->GetPointData()->SetScalars(scalars);

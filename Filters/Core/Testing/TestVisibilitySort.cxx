@@ -985,3 +985,82 @@ TEST(VisibilitySort, AbortStopsTheSort)
   EXPECT_EQ(sorter.Sort(LookFrom(glm::dvec3(3, 0, 0), glm::dvec3(0.0), false), &stop).code,
     Status::Code::Aborted);
 }
+
+TEST(VisibilitySort, AbortedSortLeavesNothingStale)
+{
+  // issue 14: a sort stopped at any progress call (phase I's adjacency build included), then
+  // run again to the end, must give the order of a fresh sorter on a fresh mesh view
+  struct StopAt : ProgressVisitor
+  {
+    int calls = 0;
+    int stopAt = 0;
+    bool Progress(double) override { return ++this->calls < this->stopAt; }
+  };
+  TetMeshData data = SphereMesh(3000);
+  const Camera camera = LookFrom(glm::dvec3(3, 0.4, 0.2), glm::dvec3(0.0), false);
+  TetMesh fresh = data.View();
+  VisibilitySorter reference;
+  reference.SetMesh(&fresh);
+  ASSERT_TRUE(reference.Sort(camera).HasResult());
+  const std::vector<Index> expected = reference.Result().order;
+  ASSERT_EQ(expected.size(), std::size_t(fresh.NumberOfCells()));
+  int aborted = 0;
+  for (int stopAt = 1; stopAt < 64; ++stopAt)
+  {
+    TetMesh mesh = data.View();
+    VisibilitySorter sorter;
+    sorter.SetMesh(&mesh);
+    StopAt stop;
+    stop.stopAt = stopAt;
+    const Status first = sorter.Sort(camera, &stop);
+    if (first.code != Status::Code::Aborted)
+    {
+      break; // the sort finished before the visitor stopped it: every stop point is covered
+    }
+    ++aborted;
+    ASSERT_TRUE(sorter.Sort(camera).HasResult()) << "stopped at progress call " << stopAt;
+    EXPECT_EQ(sorter.Result().order, expected) << "stopped at progress call " << stopAt;
+  }
+  EXPECT_GE(aborted, 3) << "the adjacency build and the sort's phases were each stopped";
+}
+
+TEST(VisibilitySort, FarEyeIsNotAnOverflow)
+{
+  // issue 14: an eye at z = 1e300 was rejected as "not finite" (the squared offset overflowed).
+  // A parallel view sorts at any distance; a perspective eye is exact up to 1e100 and beyond it
+  // a clear error (the eye-relative sign products overflow: at (-1e300, 1e300, 1e300) the order
+  // broke 1273 face relations when it was let through)
+  TetMeshData data = SphereMesh(2000, 0.2);
+  TetMesh mesh = data.View();
+  // not along an axis: this mesh has faces exactly edge-on to an axis-parallel view
+  const glm::dvec3 directions[] = { glm::dvec3(0.3, -0.2, 1), glm::dvec3(-1, 1, 1),
+    glm::dvec3(0.1, 0.2, -1) };
+  for (const glm::dvec3& dir : directions)
+  {
+    for (const double distance : { 1e100, 1e300, 1.7e308 })
+    {
+      for (const bool parallel : { false, true })
+      {
+        const Camera camera = LookFrom(dir * distance, glm::dvec3(0.0), parallel);
+        Status st;
+        VisibilitySortOptions o;
+        o.method = SortMethod::MpvoBfs;
+        VisibilitySortResult r;
+        st = SortCells(mesh, camera, o, r);
+        if (!parallel && distance > 1e100)
+        {
+          EXPECT_EQ(st.code, Status::Code::Error) << distance;
+          EXPECT_NE(st.message.find("within 1e100"), std::string::npos) << st.message;
+          EXPECT_EQ(st.message.find("finite"), std::string::npos) << st.message;
+          continue;
+        }
+        ASSERT_TRUE(st.HasResult()) << st.message << " distance " << distance;
+        ASSERT_TRUE(IsPartialPermutation(r.order, mesh.NumberOfCells(), mesh.NumberOfCells()));
+        // the oracle's exact arithmetic reaches 1e100; a parallel view depends on the direction
+        const Camera check = LookFrom(dir * 1e100, glm::dvec3(0.0), parallel);
+        EXPECT_EQ(FaceRelationsViolated(mesh, check, r.order), 0)
+          << "distance " << distance << (parallel ? " parallel" : "") << " dir " << dir.x << dir.y << dir.z;
+      }
+    }
+  }
+}

@@ -182,7 +182,7 @@ struct CameraFrame
 
   explicit CameraFrame(const Camera& camera)
   {
-    this->forward = camera.Direction();
+    this->forward = visibility::UnitDirection(camera.position, camera.focalPoint);
     glm::dvec3 r = glm::cross(this->forward, camera.viewUp);
     if (!(glm::length(r) > 1e-12))
     {

@@ -17,6 +17,7 @@
 
 #include "gum/Predicates.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <cmath>
@@ -31,6 +32,30 @@ int OrientDirection3DExact(
 
 namespace visibility
 {
+/**
+ * The unit vector from `from` to `to`, without overflow or underflow: the difference is scaled
+ * by its largest component before it is normalized, so an eye at 1e300 or a focal point 1e-300
+ * away still gives a direction (glm::normalize squares the components: inf or 0 there). The
+ * zero vector when the difference is zero or not finite. Where the plain normalization neither
+ * overflows nor underflows, the result is glm::normalize's, bit for bit.
+ */
+inline glm::dvec3 UnitDirection(const glm::dvec3& from, const glm::dvec3& to)
+{
+  const glm::dvec3 d = to - from;
+  const double m = std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z)));
+  if (!(m > 0.0) || !std::isfinite(m))
+  {
+    return glm::dvec3(0.0);
+  }
+  const double length2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  if (length2 > 1e-280 && length2 < 1e280)
+  {
+    return glm::normalize(d);
+  }
+  const glm::dvec3 s = d / m;
+  return s / std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z);
+}
+
 /// Shewchuk's errboundA for the 3x3 orientation determinant.
 constexpr double OrientErrorBound = (7.0 + 56.0 * 1.1102230246251565e-16) * 1.1102230246251565e-16;
 

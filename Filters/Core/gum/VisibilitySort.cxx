@@ -9,6 +9,7 @@
 #include "gum/OcclusionConstraints.h"
 #include "gum/Parallel.h"
 #include "gum/Predicates.h"
+#include "gum/VisibilityPredicates.h"
 #include "gum/VisibilitySortInternal.h"
 
 #include <glm/geometric.hpp>
@@ -42,15 +43,28 @@ bool Finite(const glm::dvec3& v)
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+/// The largest eye coordinate of a perspective sort (see CheckSortInput).
+constexpr double MaximumPerspectiveEye = 1e100;
+
 /// Sort's input errors: a camera whose position and focal point are not finite and distinct,
-/// a tolerance outside [0, 0.01].
+/// a perspective eye beyond 1e100, a tolerance outside [0, 0.01].
 Status CheckSortInput(const Camera& camera, double edgeOnTolerance)
 {
-  const glm::dvec3 offset = camera.focalPoint - camera.position;
-  if (!Finite(camera.position) || !Finite(camera.focalPoint) || !(glm::length(offset) > 0.0) ||
-    !std::isfinite(glm::length(offset)))
+  // not glm::length(offset): it squares the offset, so an eye at 1e300 overflowed (issue 14)
+  if (!Finite(camera.position) || !Finite(camera.focalPoint) ||
+    visibility::UnitDirection(camera.position, camera.focalPoint) == glm::dvec3(0.0))
   {
     return Status::Error("the camera's position and focal point must be finite and distinct");
+  }
+  const double far = std::fmax(std::fabs(camera.position.x),
+    std::fmax(std::fabs(camera.position.y), std::fabs(camera.position.z)));
+  if (!camera.parallel && far > MaximumPerspectiveEye)
+  {
+    // phase II's filtered signs multiply three eye-relative coordinates: beyond this they
+    // overflow and the order would be wrong (a parallel view has no eye point: any distance)
+    return Status::Error("a perspective camera's position must be within 1e100 of the origin "
+                         "(the exact face signs would overflow); use a parallel projection for "
+                         "a viewer this far away");
   }
   if (!(edgeOnTolerance >= 0.0) || !(edgeOnTolerance <= 0.01))
   {
@@ -357,13 +371,17 @@ Status VisibilitySorter::Prepare(ProgressVisitor* progress)
     return st;
   }
   Status result;
-  if (!mesh.HasAdjacency() || Index(mesh.NeighborTableData().size()) != 4 * n)
+  if (!mesh.HasAdjacency() || Index(mesh.NeighborTableData().size()) != 4 * n ||
+    d.adjacencyIncomplete)
   {
+    // an aborted build leaves the tables sized but unfilled: never take them for built
+    d.adjacencyIncomplete = true;
     Status adjacency = mesh.BuildAdjacency(progress);
     if (!adjacency.HasResult())
     {
       return adjacency;
     }
+    d.adjacencyIncomplete = false;
     if (!adjacency.IsOk())
     {
       result.AddWarning(adjacency.message);
@@ -479,7 +497,7 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   sorting::Viewpoint view;
   view.parallel = camera.parallel;
   view.eye = camera.position;
-  view.direction = glm::normalize(camera.focalPoint - camera.position);
+  view.direction = visibility::UnitDirection(camera.position, camera.focalPoint);
   const SortKey key = SortKey::Of(this->Mesh, this->MeshVersion, this->Cells, this->Options, view);
   if (this->OrderValid && this->Prepared && key == d.key)
   {

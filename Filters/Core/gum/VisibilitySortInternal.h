@@ -159,6 +159,9 @@ struct Tables
   Index nonFiniteCells = 0;
   Index components = 0; ///< face-connected components
   int convex = -1; ///< -1 unknown, 0 / 1
+  /// an adjacency build of ours was stopped: the mesh's tables are allocated but incomplete, so
+  /// HasAdjacency() lies until the next build finishes (issue 14)
+  bool adjacencyIncomplete = false;
   double phase1Seconds = 0.0;
   // phase II
   std::vector<std::int8_t> side; ///< 4 per cell, the codes above

@@ -9,3 +9,6 @@ if (GUM_BUILD_PLUGIN AND GUM_PVBATCH)
     SCRIPT TestSortingPlugin.py ARGS "$<TARGET_FILE:gumPlugin>"
     LABELS gum ParaView REQUIRE_OK)
 endif ()
+
+# abort, then Update again: full output, and no stale sort cache (issue 14)
+gum_add_python_test(NAME RenderingSorting.Abort SCRIPT TestAbort.py)
