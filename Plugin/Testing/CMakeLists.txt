@@ -48,6 +48,17 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       ARGS "${_gum_plugin}" "${_gum_volume_out}" --pvserver "${GUM_PVSERVER}" --port 11113
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180 RESOURCE_LOCK gum_pvserver)
   endif ()
+  # two MPI ranks of pvbatch against the serial image (run_mpi.sh; skipped without mpirun).
+  # DISABLED: ParaView 5.11's ordered compositing does not give the serial image yet (measured
+  # in Documentation/algorithms/projected-tetrahedra.md, "Parallel (MPI)"); run it with
+  # ctest -R Plugin.VolumeRepresentation.MPI --output-on-failure after enabling it here.
+  if (GUM_PVBATCH)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.MPI
+      RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_mpi.sh" "${GUM_PVBATCH}"
+      ARGS "${_gum_plugin}" "${_gum_volume_out}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
+    set_tests_properties(Plugin.VolumeRepresentation.MPI PROPERTIES DISABLED TRUE)
+  endif ()
   # the same checks inside the ParaView GUI (the Qt client; needs an X display, as every
   # rendering test here: the README's test command runs ctest under Xvfb)
   if (GUM_PARAVIEW)

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# 'gum Volume' under MPI: renders TestVolumeMPI.py's scene serially with pvbatch, then on two
+# ranks (mpirun -np 2 pvbatch --symmetric, each rank with its own Xvfb), and lets rank 0 compare
+# the two images. Exits 125 (skip) where mpirun is absent.
+#   usage: run_mpi.sh PVBATCH PLUGIN OUTDIR [SCRIPT-ARG...]
+set -u
+pvbatch=$1 plugin=$2 outdir=$3
+shift 3
+here=$(cd "$(dirname "$0")" && pwd)
+script="$here/TestVolumeMPI.py"
+xvfb="$here/../../scripts/with-xvfb.sh"
+if ! command -v mpirun >/dev/null 2>&1; then
+  echo "SKIP: mpirun is not installed"
+  exit 125
+fi
+"$pvbatch" --force-offscreen-rendering "$script" "$plugin" "$outdir" --serial "$@" || exit 1
+root=()
+if [ "$(id -u)" = 0 ]; then root=(--allow-run-as-root); fi
+exec mpirun "${root[@]}" --oversubscribe -np 2 "$xvfb" "$pvbatch" --symmetric \
+  --force-offscreen-rendering "$script" "$plugin" "$outdir" "$@"
