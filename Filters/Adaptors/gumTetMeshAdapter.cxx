@@ -2,11 +2,13 @@
 #include "gumTetMeshAdapter.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -49,8 +51,85 @@ vtkIdType gumTetMeshAdapter::CountNonTetrahedra(vtkUnstructuredGrid* grid)
   return count;
 }
 
+namespace
+{
+/// The first array of `data` whose tuple count is not `expected`, described in `error`.
+bool CheckArrayLengths(vtkDataSetAttributes* data, vtkIdType expected, const char* what,
+  const char* per, std::string& error)
+{
+  const int arrays = data ? data->GetNumberOfArrays() : 0;
+  for (int a = 0; a < arrays; ++a)
+  {
+    vtkAbstractArray* array = data->GetAbstractArray(a);
+    if (array && array->GetNumberOfTuples() != expected)
+    {
+      const char* name = array->GetName();
+      error = std::string(what) + " array '" + (name ? name : "(unnamed)") + "' has " +
+        std::to_string(array->GetNumberOfTuples()) + " tuples, but the grid has " +
+        std::to_string(expected) + " " + per;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The first cell whose point count is not 4 (the core reads the connectivity with a stride of
+/// 4), described in `error`. Reads only the offsets array: O(n).
+bool CheckFourIdsPerCell(vtkCellArray* cells, vtkIdType n, std::string& error)
+{
+  vtkDataArray* offsets = cells->GetOffsetsArray();
+  if (!offsets || offsets->GetNumberOfTuples() != n + 1)
+  {
+    error = "the cell array's offsets do not match its " + std::to_string(n) + " cells";
+    return false;
+  }
+  vtkIdType bad = -1;
+  vtkIdType count = 0;
+  auto scan = [&](const auto* off)
+  {
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      if (off[c + 1] - off[c] != 4)
+      {
+        bad = c;
+        count = vtkIdType(off[c + 1] - off[c]);
+        return;
+      }
+    }
+  };
+  if (cells->IsStorage64Bit())
+  {
+    scan(cells->GetOffsetsArray64()->GetPointer(0));
+  }
+  else
+  {
+    scan(cells->GetOffsetsArray32()->GetPointer(0));
+  }
+  if (bad >= 0)
+  {
+    error = "cell " + std::to_string(bad) + " is a VTK_TETRA with " + std::to_string(count) +
+      " point ids; a tetrahedron has 4";
+    return false;
+  }
+  if (n > 0 && cells->GetConnectivityArray()->GetNumberOfTuples() != 4 * n)
+  {
+    error = "the cell array holds " +
+      std::to_string(cells->GetConnectivityArray()->GetNumberOfTuples()) +
+      " point ids for " + std::to_string(n) + " tetrahedra";
+    return false;
+  }
+  return true;
+}
+} // namespace
+
 bool gumTetMeshAdapter::SetInput(vtkUnstructuredGrid* grid, std::string& error)
 {
+  this->TheMesh = gum::TetMesh();
+  if (!grid)
+  {
+    error = "no input grid";
+    return false;
+  }
   const vtkIdType nonTets = CountNonTetrahedra(grid);
   if (nonTets > 0)
   {
@@ -58,9 +137,23 @@ bool gumTetMeshAdapter::SetInput(vtkUnstructuredGrid* grid, std::string& error)
       " cells are not tetrahedra; run gumTetrahedralize first";
     return false;
   }
-  const gum::PointView points = ViewPoints(grid->GetPoints(), this->PointsKeep);
   vtkCellArray* cells = grid->GetCells();
   const gum::Index n = grid->GetNumberOfCells();
+  if (n > 0 && (!cells || !CheckFourIdsPerCell(cells, n, error)))
+  {
+    if (!cells)
+    {
+      error = "the grid has cell types but no cell array";
+    }
+    return false;
+  }
+  if (!CheckArrayLengths(grid->GetPointData(), grid->GetNumberOfPoints(), "point", "points",
+        error) ||
+    !CheckArrayLengths(grid->GetCellData(), n, "cell", "cells", error))
+  {
+    return false;
+  }
+  const gum::PointView points = ViewPoints(grid->GetPoints(), this->PointsKeep);
   gum::TetView tets;
   if (n > 0)
   {

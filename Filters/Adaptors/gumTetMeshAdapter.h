@@ -29,9 +29,12 @@ class GUMFILTERSADAPTORS_EXPORT gumTetMeshAdapter
 {
 public:
   /**
-   * Builds the views. Fails (with a message) when the grid has non-tetrahedral cells or a point
-   * id out of range. NaN/Inf coordinates are not checked here; the core calls that need finite
-   * coordinates report them.
+   * Builds the views. Fails (with a message naming the first offender, and an empty mesh) when
+   * the grid has non-tetrahedral cells, a VTK_TETRA whose point count is not 4, a point id out of
+   * range, or a point-data (cell-data) array whose tuple count differs from the number of points
+   * (cells): nothing is ever read past an array's end. NaN/Inf coordinates are not rejected
+   * here; the core calls that need finite coordinates report them (the mapper and the sort skip
+   * such cells with a warning).
    */
   bool SetInput(vtkUnstructuredGrid* grid, std::string& error);
   const gum::TetMesh& Mesh() const { return this->TheMesh; }

@@ -4,9 +4,11 @@ output, and no crash. Messages are caught through VTK's ErrorEvent/WarningEvent 
 import math
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TRIANGLE, vtkImageData,
-                                           vtkPolyData, vtkUnstructuredGrid)
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_TETRA, VTK_TRIANGLE,
+                                           vtkImageData, vtkPiecewiseFunction, vtkPolyData,
+                                           vtkUnstructuredGrid)
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkColorTransferFunction, vtkVolumeProperty
 
 import gum
 from gum_test_grids import TWO, UNIT, observe, tets
@@ -147,6 +149,84 @@ class TestBadInput(unittest.TestCase):
         c.SetInputData(out)
         c.Update()
         self.assertEqual(c.GetOutput().GetNumberOfCells(), 6, "all six tets are positive")
+
+
+# ---- malformed cells and arrays (issue 14's findings): every filter that views a tetrahedral
+# mesh goes through one adapter, which must reject them before anything reads past an array
+
+
+def tet_filters():
+    """Every filter and renderer that reads a tetrahedral mesh through gumTetMeshAdapter."""
+    sort = gum.gumVisibilitySortFilter()
+    ref = gum.gumReferenceRenderer()
+    ctf = vtkColorTransferFunction()
+    ctf.AddRGBPoint(0.0, 1.0, 1.0, 1.0)
+    otf = vtkPiecewiseFunction()
+    otf.AddPoint(0.0, 0.5)
+    prop = vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    ref.SetVolumeProperty(prop)
+    cam = vtkCamera()
+    cam.SetPosition(0.3, 0.4, 5.0)
+    ref.SetCamera(cam)
+    ref.SetSize(8, 8)
+    return [gum.gumCleanTetrahedra(), gum.gumMeshProperties(), gum.gumConvexify(),
+            gum.gumEdgeCollapse(), sort, ref]
+
+
+def with_scalars(ug, n=None):
+    a = vtkDoubleArray()
+    a.SetName("s")
+    for i in range(ug.GetNumberOfPoints() if n is None else n):
+        a.InsertNextValue(float(i))
+    ug.GetPointData().SetScalars(a)
+    return ug
+
+
+def grid_with_cell(ids, extra_cells=()):
+    """UNIT's five points, the cells `extra_cells` and then one VTK_TETRA with `ids` (any
+    count), with point scalars."""
+    ug = tets(UNIT, list(extra_cells))
+    ug.InsertNextCell(VTK_TETRA, len(ids), ids)
+    return with_scalars(ug)
+
+
+class TestMalformedCells(unittest.TestCase):
+    def expect_error(self, ug, text):
+        for alg in tet_filters():
+            name = alg.GetClassName()
+            msgs, out = run(alg, ug)
+            self.assertTrue(any(text in e for e in msgs.errors), (name, text, msgs))
+            if out.IsA("vtkUnstructuredGrid"):
+                self.assertEqual(out.GetNumberOfCells(), 0, name + ": a defined, empty output")
+
+    def test_tetra_with_no_point_ids(self):
+        # was SIGSEGV in TetMesh::Validate in every tet filter, the mapper and the reference
+        self.expect_error(grid_with_cell([]), "cell 0 is a VTK_TETRA with 0 point ids")
+
+    def test_tetra_with_three_point_ids(self):
+        # was an error naming a garbage point id read past the connectivity array
+        self.expect_error(grid_with_cell([0, 1, 2], TWO), "cell 2 is a VTK_TETRA with 3 point ids")
+
+    def test_tetra_with_five_point_ids(self):
+        # was misread with a 4-id stride: gumCleanTetrahedra output 1 of 2 tets, no message
+        self.expect_error(grid_with_cell([0, 1, 2, 3, 4], TWO[:1]),
+                          "cell 1 is a VTK_TETRA with 5 point ids")
+
+    def test_point_scalars_of_the_wrong_length(self):
+        # were accepted silently by gumCleanTetrahedra and the sort
+        ug = with_scalars(tets(UNIT, TWO), n=3)
+        self.expect_error(ug, "point array 's' has 3 tuples, but the grid has 5 points")
+
+    def test_imaginary_array_of_one_tuple(self):
+        # gumEdgeCollapse read past it: 257-349 of 1.7 k cells came out imaginary
+        ug = with_scalars(tets(UNIT, TWO))
+        flags = vtkUnsignedCharArray()
+        flags.SetName("Imaginary")
+        flags.InsertNextValue(0)
+        ug.GetCellData().AddArray(flags)
+        self.expect_error(ug, "cell array 'Imaginary' has 1 tuples, but the grid has 2 cells")
 
 
 if __name__ == "__main__":
