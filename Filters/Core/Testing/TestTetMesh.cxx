@@ -177,3 +177,86 @@ TEST(TetMesh, CellRepeatingAPointIsNeverItsOwnNeighbour)
   }
   EXPECT_GT(m.NumberOfNonManifoldFaces(), 0);
 }
+
+namespace
+{
+/// `d` with every cell given its own copies of its four points (what vtkShrinkFilter at factor
+/// 1, discontinuous-Galerkin and many FEM exports write): no point id is shared.
+TetMeshData Unshared(const TetMeshData& d)
+{
+  TetMeshData u;
+  for (Index t = 0; t < d.NumberOfCells(); ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::int64_t p = d.tets[std::size_t(4 * t + k)];
+      u.tets.push_back(std::int64_t(4 * t + k));
+      for (int c = 0; c < 3; ++c)
+      {
+        u.points.push_back(d.points[std::size_t(3 * p + c)]);
+      }
+    }
+  }
+  return u;
+}
+} // namespace
+
+TEST(TetMesh, FacesMatchedByPositionWhenCellsShareNoPoints)
+{
+  const TetMeshData merged = test::Block(5, 4, 3);
+  const TetMeshData unshared = Unshared(merged);
+  TetMesh a = merged.View();
+  TetMesh b = unshared.View();
+  ASSERT_TRUE(a.BuildAdjacency().IsOk());
+  ASSERT_TRUE(b.BuildAdjacency().IsOk());
+  EXPECT_EQ(b.BoundaryFaces().size(), std::size_t(4 * b.NumberOfCells()))
+    << "by point id every face of a mesh without shared points is a boundary face";
+  EXPECT_EQ(b.NumberOfFacesPairedByPosition(), 0);
+
+  b.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  EXPECT_FALSE(b.HasAdjacency()) << "a new rule drops the old adjacency";
+  ASSERT_TRUE(b.BuildAdjacency().IsOk());
+  EXPECT_EQ(b.BoundaryFaces().size(), a.BoundaryFaces().size());
+  EXPECT_EQ(b.NumberOfFacesPairedByPosition(),
+    Index(4 * a.NumberOfCells() - Index(a.BoundaryFaces().size())));
+  for (Index t = 0; t < a.NumberOfCells(); ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      ASSERT_EQ(b.Neighbor(t, i), a.Neighbor(t, i)) << "cell " << t << " face " << i;
+      ASSERT_EQ(b.NeighborFace(t, i), a.NeighborFace(t, i)) << "cell " << t << " face " << i;
+    }
+  }
+
+  // on the merged mesh the rule changes nothing (all faces are paired by id first)
+  a.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  ASSERT_TRUE(a.BuildAdjacency().IsOk());
+  EXPECT_EQ(a.NumberOfFacesPairedByPosition(), 0);
+}
+
+TEST(TetMesh, FacesByPositionKeepNonManifoldAndSeparatePartsApart)
+{
+  // two tets touching at a face through duplicated points, and a third copy of that face: three
+  // coincident faces are non-manifold (unpaired, not boundary), as with shared ids
+  TetMeshData d;
+  d.points = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, // cell 0: 0..3
+    1, 1, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0,            // cell 1: apex (1,1,1), face copies 5..7
+    -1, -1, -1, 1, 0, 0, 0, 1, 0, 0, 0, 1 };       // cell 2: apex (-1,-1,-1), face copies 9..11
+  d.tets = { 0, 1, 2, 3, 4, 5, 7, 6 };
+  {
+    TetMesh m = d.View();
+    m.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+    ASSERT_TRUE(m.BuildAdjacency().IsOk());
+    EXPECT_EQ(m.NumberOfFacesPairedByPosition(), 2);
+    EXPECT_EQ(m.BoundaryFaces().size(), 6u);
+    EXPECT_EQ(m.Neighbor(0, 1), 1) << "face (1, 2, 3) of cell 0 meets cell 1";
+    EXPECT_EQ(m.Neighbor(1, m.NeighborFace(0, 1)), 0);
+  }
+  d.tets.insert(d.tets.end(), { 8, 9, 10, 11 });
+  TetMesh m = d.View();
+  m.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  EXPECT_EQ(m.BuildAdjacency().code, Status::Code::Warning);
+  EXPECT_EQ(m.NumberOfNonManifoldFaces(), 1);
+  EXPECT_EQ(m.NumberOfFacesPairedByPosition(), 0);
+  EXPECT_EQ(m.BoundaryFaces().size(), 9u) << "12 faces, 3 of them non-manifold";
+}

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <string>
 
@@ -174,6 +175,11 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
     },
     8192);
   this->NonManifoldFaces = nonManifoldTotal.load();
+  this->PairedByPosition = 0;
+  if (this->Matching == FaceMatching::ByPosition)
+  {
+    this->NonManifoldFaces += this->PairOpenFacesByPosition();
+  }
   if (progress && !progress->Progress(0.9))
   {
     return Status::Aborted();
@@ -193,6 +199,155 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
       " non-manifold faces (a triangle shared by more than two cells); they were left unpaired");
   }
   return Status::Ok();
+}
+
+void TetMesh::SetFaceMatching(FaceMatching matching)
+{
+  if (matching != this->Matching)
+  {
+    this->Matching = matching;
+    this->NeighborTable.clear();
+    this->NeighborFaceTable.clear();
+    this->Boundary.clear();
+    this->NonManifoldFaces = 0;
+    this->PairedByPosition = 0;
+  }
+}
+
+Index TetMesh::PairOpenFacesByPosition()
+{
+  const Index n = this->NumberOfCells();
+  const Index np = this->NumberOfPoints();
+  Index* nbr = this->NeighborTable.data();
+  std::int8_t* nbrFace = this->NeighborFaceTable.data();
+  std::vector<Index> open;
+  for (Index f = 0; f < 4 * n; ++f)
+  {
+    if (nbr[f] == NoNeighbor && nbrFace[f] == -1)
+    {
+      open.push_back(f);
+    }
+  }
+  if (open.size() < 2)
+  {
+    return 0;
+  }
+
+  // representatives: the smallest id among the open faces' points at the same (finite)
+  // coordinates; exact equality, as gum::CleanTetrahedra merges points
+  struct Keyed
+  {
+    double x, y, z;
+    Index id;
+  };
+  std::vector<std::uint8_t> seen(std::size_t(np), 0);
+  std::vector<Keyed> points;
+  for (const Index f : open)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      const Index p = this->FacePoint(f / 4, int(f % 4), j);
+      if (!seen[std::size_t(p)])
+      {
+        seen[std::size_t(p)] = 1;
+        const glm::dvec3 x = this->Point(p);
+        if (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))
+        {
+          points.push_back({ x.x, x.y, x.z, p });
+        }
+      }
+    }
+  }
+  std::sort(points.begin(), points.end(), [](const Keyed& a, const Keyed& b) {
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z ||
+      (a.z == b.z && a.id < b.id)))));
+  });
+  std::vector<Index> representative;
+  bool anyShared = false;
+  for (std::size_t k = 0; k < points.size();)
+  {
+    std::size_t e = k + 1;
+    while (e < points.size() && points[e].x == points[k].x && points[e].y == points[k].y &&
+      points[e].z == points[k].z)
+    {
+      ++e;
+    }
+    if (e - k > 1)
+    {
+      if (!anyShared)
+      {
+        anyShared = true;
+        representative.resize(std::size_t(np));
+        for (Index p = 0; p < np; ++p)
+        {
+          representative[std::size_t(p)] = p;
+        }
+      }
+      for (std::size_t q = k + 1; q < e; ++q)
+      {
+        representative[std::size_t(points[q].id)] = points[k].id;
+      }
+    }
+    k = e;
+  }
+  if (!anyShared)
+  {
+    return 0; // no two open faces can coincide
+  }
+  points = std::vector<Keyed>();
+
+  // pair open faces with the same three representatives, as step 2 pairs ids
+  struct OpenFace
+  {
+    Index lo, mi, hi, face;
+  };
+  std::vector<OpenFace> faces;
+  faces.reserve(open.size());
+  for (const Index f : open)
+  {
+    OpenFace o;
+    o.face = f;
+    SortedTriple(representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 0))],
+      representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 1))],
+      representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 2))], o.lo, o.mi, o.hi);
+    faces.push_back(o);
+  }
+  open = std::vector<Index>();
+  std::sort(faces.begin(), faces.end(), [](const OpenFace& a, const OpenFace& b) {
+    return a.lo < b.lo || (a.lo == b.lo && (a.mi < b.mi || (a.mi == b.mi && (a.hi < b.hi ||
+      (a.hi == b.hi && a.face < b.face)))));
+  });
+  Index nonManifold = 0;
+  for (std::size_t r = 0; r < faces.size();)
+  {
+    std::size_t e = r + 1;
+    while (e < faces.size() && faces[e].lo == faces[r].lo && faces[e].mi == faces[r].mi &&
+      faces[e].hi == faces[r].hi)
+    {
+      ++e;
+    }
+    const std::size_t run = e - r;
+    if (run == 2 && faces[r].face / 4 != faces[r + 1].face / 4)
+    {
+      const Index a = faces[r].face, b = faces[r + 1].face;
+      nbr[a] = b / 4;
+      nbrFace[a] = std::int8_t(b % 4);
+      nbr[b] = a / 4;
+      nbrFace[b] = std::int8_t(a % 4);
+      this->PairedByPosition += 2;
+    }
+    else if (run >= 2)
+    {
+      // more than two coincident faces, or one cell with two: unpaired, not boundary (step 2)
+      ++nonManifold;
+      for (std::size_t q = r; q < e; ++q)
+      {
+        nbrFace[faces[q].face] = -2;
+      }
+    }
+    r = e;
+  }
+  return nonManifold;
 }
 
 void TetMesh::BuildVertexCells()

@@ -175,6 +175,25 @@ public:
    * Requires Validate() to pass; returns Aborted if the visitor stops it.
    */
   Status BuildAdjacency(ProgressVisitor* progress = nullptr);
+
+  /// How BuildAdjacency decides that two cells share a face.
+  enum class FaceMatching
+  {
+    /// the same three point ids (default; what every topological filter needs)
+    ByPointId,
+    /// the same three point ids, or else three points at exactly the same coordinates: cells
+    /// that do not share points (vtkShrinkFilter at factor 1, discontinuous-Galerkin and many FEM
+    /// exports) are then as adjacent as their merged twin, without changing their point ids or
+    /// scalars. For the visibility sort and the renderers (thesis §4.3 needs the face
+    /// adjacency of the geometry, not of the ids). Costs O(b log b) for b faces left unpaired by
+    /// the ids, nothing more when no two of their points coincide.
+    ByPosition
+  };
+  /// Sets the rule of the next BuildAdjacency; a change drops the current adjacency.
+  void SetFaceMatching(FaceMatching matching);
+  FaceMatching GetFaceMatching() const { return this->Matching; }
+  /// Faces that BuildAdjacency paired by position only (0 with ByPointId).
+  Index NumberOfFacesPairedByPosition() const { return this->PairedByPosition; }
   bool HasAdjacency() const { return !this->NeighborTable.empty() || this->NumberOfCells() == 0; }
   Index Neighbor(Index t, int i) const { return this->NeighborTable[4 * t + i]; }
   int NeighborFace(Index t, int i) const { return this->NeighborFaceTable[4 * t + i]; }
@@ -235,6 +254,11 @@ private:
   std::vector<std::int8_t> NeighborFaceTable;
   std::vector<FaceRef> Boundary;
   Index NonManifoldFaces = 0;
+  FaceMatching Matching = FaceMatching::ByPointId;
+  Index PairedByPosition = 0;
+
+  /// BuildAdjacency's step for FaceMatching::ByPosition; returns the new non-manifold faces.
+  Index PairOpenFacesByPosition();
 
   std::vector<Index> VertexCellOffsets;
   std::vector<Index> VertexCellList;
