@@ -208,6 +208,9 @@ int gumReferenceRenderer::RequestData(
       return 0;
     }
     const gum::ScalarView scalars = in.adapter.Scalars(array);
+    // rays cross coincident faces of cells that share no points as in the merged twin; each
+    // cell keeps its own scalars (a discontinuous field stays discontinuous)
+    in.adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
     in.renderer.reset(new gum::ReferenceRenderer(in.adapter.Mesh(), scalars));
     gumProgressAdapter progress(this, 0.0, 0.1);
     const gumOutcome checked =

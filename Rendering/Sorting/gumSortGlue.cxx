@@ -125,6 +125,8 @@ bool gumSortSession::Update(vtkUnstructuredGrid* grid, const char* imaginaryArra
       this->FailedError = error;
       return false;
     }
+    // cells without shared points sort as their merged twin (issue 15)
+    this->Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
     this->FailedGrid = nullptr;
     this->Grid = grid;
     this->GridTime = gridTime;

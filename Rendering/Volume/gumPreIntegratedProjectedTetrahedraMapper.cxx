@@ -257,6 +257,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
     }
     else
     {
+      // cells without shared points sort as their merged twin; each keeps its own scalars
+      F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
       gum::Status st =
         gum::BuildProjectedTetrahedraGeometry(F.Adapter.Mesh(), F.Adapter.Scalars(scalars),
           F.Geometry);

@@ -264,6 +264,9 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     }
     else
     {
+      // rays walk from a cell into its neighbour across coincident faces of cells that share no
+      // points, as in the merged twin; each cell keeps its own scalars
+      F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
       gum::Status st = gum::BuildProjectedTetrahedraGeometry(
         F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry);
       if (st.HasResult())

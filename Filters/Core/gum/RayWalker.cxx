@@ -327,6 +327,7 @@ Status RayWalker::Prepare(ProgressVisitor* progress)
   if (!in.HasAdjacency())
   {
     this->Own = TetMesh(in.Points(), in.Tets());
+    this->Own.SetFaceMatching(in.GetFaceMatching());
     const Status adjacency = this->Own.BuildAdjacency(progress);
     if (!adjacency.HasResult())
     {

@@ -37,6 +37,8 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPTBadInput TestBadInput
     good_input_is_silent no_scalars cell_scalars_only non_tetrahedral_cells nan_scalars
     empty_mesh zero_size_window flat_cell)
+  gum_pt_python_test(UnsharedPoints TestUnsharedPoints
+    sorted_as_the_merged_twin rendered_as_the_merged_twin discontinuous_field_keeps_both_sides)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
     two_rings two_rings_perspective isosurfaces iso_mixed three_tet_cycle trefoil)
 endif ()
