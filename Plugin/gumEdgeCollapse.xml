@@ -8,9 +8,9 @@
         imaginary cell, so a collapse is accepted when no vertex neighbour of the edge, imaginary
         cells included, inverts (exact predicate). Hull vertices never move: with Insert Hull
         Cells the real cells may leave a hull vertex, which keeps its hull faces through new
-        imaginary cells (F6); the loop guard (F7) stops the collapses those cells would invite.
-        The topology tests keep the real part's connectivity (F8, F9) and face connectivity
-        (F10). Edges go cheapest first: quadric distance to the original boundary planes plus
+        imaginary cells (thesis §4.2.2, Fig. 4.10); the endless-loop guard stops the collapses those cells would invite.
+        The type-based topology tests (§4.2.2) keep the real part's connectivity and face
+        connectivity. Edges go cheapest first: quadric distance to the original boundary planes plus
         Scalar Weight times the scalar change. Output: the simplified mesh with its Imaginary
         array and the input's point arrays (moved points: the average of the merged ones); field
         data gumNumberOfCollapses, gumNumberOfRealCells, gumNumberOfInsertedHullCells,
@@ -72,7 +72,7 @@
           <Entry value="2" text="Best of both"/>
           <Entry value="3" text="Optimal (quadric)"/>
         </EnumerationDomain>
-        <Documentation>Where the merged vertex goes (F11): the edge midpoint (the thesis's
+        <Documentation>Where the merged vertex goes: the edge midpoint (the thesis's
         choice), the cheaper valid endpoint (points keep their positions), the cheapest valid
         of the three, or the minimum of the edge's quadric of boundary planes and scalar error
         (falling back to the other three). Hull vertices never move.</Documentation>
@@ -135,32 +135,32 @@
       <IntVectorProperty name="InsertHullCells" command="SetInsertHullCells"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>F6: let real cells leave a hull vertex, which keeps its hull faces through
+        <Documentation>Convex-hull preservation (§4.2.2): let real cells leave a hull vertex, which keeps its hull faces through
         new imaginary cells. Off: edges at the hull may only collapse onto the hull vertex.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LoopGuard" command="SetLoopGuard" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>F7: do not collapse an edge whose neighbours are all imaginary when one of
+        <Documentation>Endless-loop guard (§4.2.2): do not collapse an edge whose neighbours are all imaginary when one of
         its vertices is on the hull with only imaginary neighbours. Without it the simplification
         can cycle (it is then stopped after a bounded number of collapses, with a warning).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NoNewConnections" command="SetNoNewConnections"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>F8: reject collapses that could connect cells of one type (real or
+        <Documentation>Topology test "no new connections" (§4.2.2): reject collapses that could connect cells of one type (real or
         imaginary) that were not connected.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NoDisconnections" command="SetNoDisconnections"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>F9: reject collapses that could disconnect cells of one type (an isolated
+        <Documentation>Topology test "no disconnections" (§4.2.2): reject collapses that could disconnect cells of one type (an isolated
         edge neighbour).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NoNewFaceConnections" command="SetNoNewFaceConnections"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>F10: reject collapses that could face-connect cells of one type (an
+        <Documentation>Topology test "no new face connections" (§4.2.2): reject collapses that could face-connect cells of one type (an
         actively isolated edge neighbour). Default off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="KeepImaginaryCells" command="SetKeepImaginaryCells"

@@ -2,7 +2,7 @@
 /**
  * @class gumEdgeCollapse
  * @brief Simplifies a convexified tetrahedral mesh by edge collapses whose validity is decided
- * locally, with imaginary cells taking part in the tests (Kraus 2003 §4.2, F5-F11).
+ * locally, with imaginary cells taking part in the tests (Kraus 2003 §4.2).
  *
  * Input: the output of gumConvexify (a convex tetrahedral vtkUnstructuredGrid with the cell
  * array "Imaginary"; without it every cell counts as real, and the mesh must then be convex
@@ -17,7 +17,7 @@
  * A collapse is accepted when no vertex neighbour of the edge, imaginary ones included, inverts
  * (exact predicate: in a convexified mesh this excludes every self-intersection), the convex
  * hull is kept (hull vertices never move; with InsertHullCells, real cells may leave a hull
- * vertex, which keeps its hull faces through new imaginary cells), the F7 loop guard and the
+ * vertex, which keeps its hull faces through new imaginary cells), the endless-loop guard (§4.2.2) and the
  * selected topology tests pass, feature edges of the real boundary are kept and no boundary face
  * folds over (FeatureAngle, FoldOverAngle), and the error bounds hold. Edges are taken cheapest first
  * (quadric distance to the original boundary planes + ScalarWeight x scalar change), exactly
@@ -88,7 +88,7 @@ public:
   ///@}
 
   ///@{
-  /// Where the merged vertex goes (F11); default MIDPOINT.
+  /// Where the merged vertex goes (§4.2.2 uses the midpoint); default MIDPOINT.
   vtkSetClampMacro(VertexPlacement, int, MIDPOINT, OPTIMAL);
   vtkGetMacro(VertexPlacement, int);
   ///@}
@@ -122,21 +122,23 @@ public:
   ///@}
 
   ///@{
-  /// F6: let real cells leave a hull vertex, adding imaginary cells to keep the hull (default on).
+  /// Convex-hull preservation (§4.2.2, Fig. 4.10): let real cells leave a hull vertex, adding imaginary cells to keep the hull (default on).
   vtkSetMacro(InsertHullCells, bool);
   vtkGetMacro(InsertHullCells, bool);
   vtkBooleanMacro(InsertHullCells, bool);
   ///@}
 
   ///@{
-  /// F7 endless-loop guard (default on).
+  /// The endless-loop guard of §4.2.2, "Preservation of the Convex Hull" (default on).
   vtkSetMacro(LoopGuard, bool);
   vtkGetMacro(LoopGuard, bool);
   vtkBooleanMacro(LoopGuard, bool);
   ///@}
 
   ///@{
-  /// Topology tests of §4.2.4: F8 (default on), F9 (default on), F10 (default off).
+  /// Type-based topology tests of §4.2.2 ("Incomplete / Complete Topology Preservation"):
+  /// no new connections (default on), no disconnections (default on), no new face connections
+  /// (default off).
   vtkSetMacro(NoNewConnections, bool);
   vtkGetMacro(NoNewConnections, bool);
   vtkBooleanMacro(NoNewConnections, bool);

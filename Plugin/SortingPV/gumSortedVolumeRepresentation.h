@@ -3,7 +3,7 @@
  * @class gumSortedVolumeRepresentation
  * @brief ParaView's unstructured-grid volume representation with one more volume mapper,
  * "Projected tetra (gum sort)": VTK's own vtkProjectedTetrahedraMapper driven by
- * gumVisibilitySort instead of vtkCellCenterDepthSort (Kraus 2003 §4.3, digest §1.13).
+ * gumVisibilitySort instead of vtkCellCenterDepthSort (Kraus 2003 §4.3).
  *
  * In ParaView it is the representation type "Volume (gum exact sort)" of every unstructured
  * grid display. Everything else (transfer functions, LOD, the stock mappers) is inherited. The

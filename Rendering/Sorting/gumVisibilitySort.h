@@ -2,7 +2,7 @@
 /**
  * @class gumVisibilitySort
  * @brief Exact visibility sorting of tetrahedral meshes for VTK's cell-projection mappers: a
- * drop-in replacement for vtkCellCenterDepthSort (Kraus 2003 §4.3, digest §1.13).
+ * drop-in replacement for vtkCellCenterDepthSort (Kraus 2003 §4.3).
  *
  *     mapper = vtkProjectedTetrahedraMapper()
  *     mapper.SetVisibilitySort(gum.gumVisibilitySort())

@@ -2497,7 +2497,7 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   if (looping)
   {
     result.AddWarning("stopped after " + std::to_string(this->Out.collapses) +
-      " collapses: collapses next to the hull keep re-creating edges (enable the F7 loop guard)");
+      " collapses: collapses next to the hull keep re-creating edges (enable the loop guard, LoopGuard)");
   }
   else if (this->RealCells > target)
   {

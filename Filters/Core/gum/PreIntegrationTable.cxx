@@ -622,7 +622,7 @@ SegmentRGBA PreIntegrationTable::Lookup(
   {
     case PreIntegrationMethod::LinearLength2D:
     {
-      // Eq. 3.2 (corrected blend, digest App. B 5): linear in l / l_bar, clamped so alpha <= 1
+      // Eq. 3.2 (the §3.1 blend (1 - (l / l_bar) alpha_2D) C~; the printed bracket is misplaced): linear in l / l_bar, clamped so alpha <= 1
       double factor = length / this->Options.length;
       if (alpha > 0.0 && factor * alpha > 1.0)
       {

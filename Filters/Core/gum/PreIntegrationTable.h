@@ -2,8 +2,9 @@
 /**
  * @file PreIntegrationTable.h
  * @brief Pre-integration tables: the colour C~ and opacity alpha of a segment with linear scalar
- * looked up from (s_f, s_b, l) instead of integrated (thesis §2.5, §3.1; digest §1.3, §1.7,
- * §1.8; Eqs. 2.10-2.12, 3.1, 3.2 in the corrected form of digest Appendix B).
+ * looked up from (s_f, s_b, l) instead of integrated (thesis §2.5, §3.1;
+ * Eqs. 2.10-2.12, 3.1, 3.2; Eqs. 2.7-2.9 with the factor d that Eqs. 2.10-2.12 carry, and the
+ * 2D blend of §3.1 as (1 - (l / l_bar) alpha_2D) C~, where the printed text misplaces a bracket).
  *
  * Methods (PreIntegrationMethod):
  *  - Exact3D: C~, alpha (s_f, s_b, l) of Eq. 3.1 integrated with Gauss 7 on panels of optical

@@ -2,8 +2,7 @@
 /**
  * @file RayWalker.h
  * @brief Walks a ray through a tetrahedral mesh cell by cell (face-neighbour traversal), also
- * through non-convex meshes, several components and cavities (thesis §2.8 question 1, §3.3;
- * digest §1.6, §1.10).
+ * through non-convex meshes, several components and cavities (thesis §2.8 question 1, §3.3).
  *
  * The walker is the geometric half of gum's reference renderer (gum::ReferenceRenderer) and the
  * correctness oracle of the visibility-sorting code: for one ray it returns, front to back, every

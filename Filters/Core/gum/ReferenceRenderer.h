@@ -2,8 +2,7 @@
 /**
  * @file ReferenceRenderer.h
  * @brief Ground-truth volume rendering of a tetrahedral mesh: one ray per pixel, walked cell by
- * cell and integrated exactly segment by segment (thesis §2.4, §2.5.1, §3.3; digest §1.2,
- * §1.3, §1.10).
+ * cell and integrated exactly segment by segment (thesis §2.4, §2.5.1, §3.3).
  *
  * For every pixel of a gum::Camera the renderer casts the ray through the pixel centre
  * (gum::Camera::Ray), lets gum::RayWalker list the cells it passes through front to back, and
