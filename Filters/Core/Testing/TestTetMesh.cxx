@@ -260,3 +260,27 @@ TEST(TetMesh, FacesByPositionKeepNonManifoldAndSeparatePartsApart)
   EXPECT_EQ(m.NumberOfFacesPairedByPosition(), 0);
   EXPECT_EQ(m.BoundaryFaces().size(), 9u) << "12 faces, 3 of them non-manifold";
 }
+
+TEST(TetMesh, AbortedAdjacencyLeavesNoTables)
+{
+  // a visitor that stops at its k-th call: every abort point of BuildAdjacency leaves no
+  // half-built tables behind (HasAdjacency() false), and a later build gives the full result
+  struct StopAt : ProgressVisitor
+  {
+    int calls = 0, stop = 0;
+    bool Progress(double) override { return ++this->calls < this->stop; }
+  };
+  const TetMeshData d = test::Block(4, 3, 3);
+  TetMesh reference = d.View();
+  ASSERT_TRUE(reference.BuildAdjacency().IsOk());
+  for (int stop = 1; stop <= 3; ++stop)
+  {
+    TetMesh m = d.View();
+    StopAt visitor;
+    visitor.stop = stop;
+    EXPECT_EQ(m.BuildAdjacency(&visitor).code, Status::Code::Aborted) << "stop " << stop;
+    EXPECT_FALSE(m.HasAdjacency()) << "stop " << stop << ": no half-built adjacency";
+    ASSERT_TRUE(m.BuildAdjacency().IsOk());
+    EXPECT_EQ(m.NeighborTableData(), reference.NeighborTableData()) << "stop " << stop;
+  }
+}

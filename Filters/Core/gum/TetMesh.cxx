@@ -79,6 +79,16 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
   {
     return Status::Ok();
   }
+  // an aborted build leaves no tables behind, so HasAdjacency() never reports half a build
+  auto aborted = [this]()
+  {
+    this->NeighborTable.clear();
+    this->NeighborFaceTable.clear();
+    this->Boundary.clear();
+    this->NonManifoldFaces = 0;
+    this->PairedByPosition = 0;
+    return Status::Aborted();
+  };
 
   // 1. bucket every face by its smallest point id (counting sort): O(n + np)
   std::vector<Index> offsets(np + 1, 0);
@@ -98,7 +108,7 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
   }
   if (progress && !progress->Progress(0.2))
   {
-    return Status::Aborted();
+    return aborted();
   }
   std::vector<FaceEntry> entries(4 * n);
   {
@@ -116,7 +126,7 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
   }
   if (progress && !progress->Progress(0.5))
   {
-    return Status::Aborted();
+    return aborted();
   }
 
   // 2. inside each bucket (a few dozen faces) sort by the two other ids and pair equal runs
@@ -182,7 +192,7 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
   }
   if (progress && !progress->Progress(0.9))
   {
-    return Status::Aborted();
+    return aborted();
   }
 
   // 3. boundary list, in cell order
