@@ -152,9 +152,9 @@ Status ClassifyTyped(const ImageGrid<T>& grid, const CriticalPointOptions& optio
         const std::int64_t j = r % d[1];
         const std::int64_t k = r / d[1];
         CriticalType* out = types.data() + r * d[0];
+        classify.ClassifyRow(j, k, out);
         for (std::int64_t i = 0; i < d[0]; ++i)
         {
-          out[i] = classify(i, j, k);
           local.Add(out[i]);
         }
       }

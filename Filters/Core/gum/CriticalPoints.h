@@ -51,6 +51,7 @@
 #include "gum/ImageGrid.h"
 #include "gum/Status.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -225,6 +226,15 @@ public:
     return kind.table->Classify(pattern);
   }
 
+  /**
+   * Types of the vertices (0 .. nx - 1, j, k) of one grid row into out[0 .. nx - 1]: the same
+   * answers as operator(), faster. Inside the grid (no mirroring, one link kind, one component)
+   * the row is done in runs of contiguous vertices, one neighbour offset at a time over the whole
+   * run (branch-free comparisons the compiler can vectorise), then one table look-up per vertex;
+   * the two row ends and the boundary rows go through operator().
+   */
+  void ClassifyRow(std::int64_t j, std::int64_t k, CriticalType* out) const;
+
   /// True when every neighbour of (i, j, k) lies inside the grid (no mirroring needed).
   bool IsInterior(std::int64_t i, std::int64_t j, std::int64_t k) const
   {
@@ -276,6 +286,84 @@ Status ClassifyCriticalPoints(const ImageGrid<T>& grid, const CriticalPointOptio
   ProgressVisitor* progress = nullptr);
 
 // ---------------------------------------------------------------------------------------------
+
+namespace detail
+{
+/// lane[t] |= (q[t] > c[t]) << bit for a run of m vertices (neighbours before the centre in
+/// index order: strictly greater). The 18-bit patterns are kept as three byte lanes (bits 0-7,
+/// 8-15, 16-17) so that 8-bit data compares and accumulates without widening.
+template <typename T>
+inline void MarkBefore(const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane,
+  int m, int bit)
+{
+  const std::uint8_t one = std::uint8_t(1u << bit);
+  for (int t = 0; t < m; ++t)
+  {
+    lane[t] |= q[t] > c[t] ? one : std::uint8_t(0);
+  }
+}
+
+/// lane[t] |= (q[t] >= c[t], q[t] not NaN) << bit (neighbours after the centre: greater or
+/// equal, the index tie-break).
+template <typename T>
+inline void MarkAfter(const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane,
+  int m, int bit)
+{
+  const std::uint8_t one = std::uint8_t(1u << bit);
+  for (int t = 0; t < m; ++t)
+  {
+    const T vn = q[t];
+    lane[t] |= (!(vn < c[t]) && vn == vn) ? one : std::uint8_t(0);
+  }
+}
+} // namespace detail
+
+template <typename T>
+void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalType* out) const
+{
+  const std::int64_t nx = this->Dims[0];
+  const bool fast = !this->Mixed && this->Grid.numberOfComponents == 1 && nx >= 3 &&
+    this->Kinds[0].numberOfNodes > 0 && j >= this->Lo[1] && j <= this->Hi[1] && k >= this->Lo[2] &&
+    k <= this->Hi[2];
+  if (!fast)
+  {
+    for (std::int64_t i = 0; i < nx; ++i)
+    {
+      out[i] = (*this)(i, j, k);
+    }
+    return;
+  }
+  out[0] = (*this)(0, j, k);
+  out[nx - 1] = (*this)(nx - 1, j, k);
+  const Kind& kind = this->Kinds[0];
+  const T* row = this->Grid.data + this->Grid.component + nx * (j + this->Dims[1] * k);
+  constexpr int Run = 256;
+  std::uint8_t lanes[3][Run];
+  for (std::int64_t i0 = 1; i0 <= nx - 2; i0 += Run)
+  {
+    const int m = int(std::min<std::int64_t>(Run, nx - 1 - i0));
+    const T* c = row + i0;
+    std::fill_n(&lanes[0][0], 3 * Run, std::uint8_t(0));
+    for (int n = 0; n < kind.numberOfBefore; ++n)
+    {
+      const int bit = kind.beforeBit[n];
+      detail::MarkBefore(c + kind.before[n], c, lanes[bit >> 3], m, bit & 7);
+    }
+    for (int n = 0; n < kind.numberOfAfter; ++n)
+    {
+      const int bit = kind.afterBit[n];
+      detail::MarkAfter(c + kind.after[n], c, lanes[bit >> 3], m, bit & 7);
+    }
+    CriticalType* o = out + i0;
+    for (int t = 0; t < m; ++t)
+    {
+      const T vc = c[t];
+      const std::uint32_t pattern = std::uint32_t(lanes[0][t]) | (std::uint32_t(lanes[1][t]) << 8) |
+        (std::uint32_t(lanes[2][t]) << 16);
+      o[t] = vc != vc ? CriticalType::Regular : kind.table->Classify(pattern);
+    }
+  }
+}
 
 template <typename T>
 VertexClassifier<T>::VertexClassifier(const ImageGrid<T>& grid, Neighbourhood neighbourhood)

@@ -86,6 +86,7 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
   if (topology && options.keepGlobalExtrema)
   {
     const std::int64_t n = fine.geometry.NumberOfPoints();
+    T vMax = T(0), vMin = T(0);
     for (std::int64_t p = 0; p < n; ++p)
     {
       const T v = fine.Value(p);
@@ -93,13 +94,15 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
       {
         continue;
       }
-      if (argMax < 0 || !(v < fine.Value(argMax)))
+      if (argMax < 0 || !(v < vMax))
       {
         argMax = p;
+        vMax = v;
       }
-      if (argMin < 0 || v < fine.Value(argMin))
+      if (argMin < 0 || v < vMin)
       {
         argMin = p;
+        vMin = v;
       }
     }
   }
@@ -116,7 +119,93 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
   const std::int64_t threads =
     options.numberOfThreads > 0 ? options.numberOfThreads : NumberOfThreads();
   std::vector<DownsamplingLevelStatistics> perThread(std::size_t(std::max<std::int64_t>(threads, 1)));
-  const bool done = ParallelDynamic(items, threads, progress,
+  const std::int64_t nc = fine.numberOfComponents;
+  const T* base = fine.data + fine.component;
+  // Topology: per coarse row, the (up to 4) fine rows it covers are classified as whole rows
+  // (VertexClassifier::ClassifyRow), then every group reads its types from those rows
+  const auto topologyItem = [&](std::int64_t item, std::int64_t slot)
+  {
+    DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
+    std::vector<CriticalType> rowTypes(std::size_t(4 * fd[0]));
+    std::int64_t typeCounts[4] = { 0, 0, 0, 0 };
+    const std::int64_t maxI = argMax >= 0 ? argMax % fd[0] : -1;
+    const std::int64_t maxJK = argMax >= 0 ? argMax / fd[0] : -1;
+    const std::int64_t minI = argMin >= 0 ? argMin % fd[0] : -1;
+    const std::int64_t minJK = argMin >= 0 ? argMin / fd[0] : -1;
+    T values[8];
+    CriticalType types[8];
+    const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
+    for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
+    {
+      const std::int64_t cj = r % cd[1];
+      const std::int64_t ck = r / cd[1];
+      T* out = coarse.values.data() + r * cd[0];
+      const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
+      const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
+      // the fine rows of this coarse row in group order (k outer, j inner)
+      const T* rowValues[4];
+      const CriticalType* rowType[4];
+      int m = 0;
+      int rowOfMax = -1, rowOfMin = -1;
+      for (std::int64_t k = k0; k < k1; ++k)
+      {
+        for (std::int64_t j = j0; j < j1; ++j)
+        {
+          const std::int64_t jk = j + fd[1] * k;
+          rowValues[m] = base + jk * fd[0] * nc;
+          CriticalType* t = rowTypes.data() + m * fd[0];
+          classify.ClassifyRow(j, k, t);
+          for (std::int64_t i = 0; i < fd[0]; ++i)
+          {
+            ++typeCounts[int(t[i])];
+          }
+          rowType[m] = t;
+          rowOfMax = jk == maxJK ? m : rowOfMax;
+          rowOfMin = jk == minJK ? m : rowOfMin;
+          ++m;
+        }
+      }
+      for (std::int64_t ci = 0; ci < cd[0]; ++ci)
+      {
+        const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
+        int n = 0, hasMax = -1, hasMin = -1;
+        for (int row = 0; row < m; ++row)
+        {
+          for (std::int64_t i = i0; i < i1; ++i)
+          {
+            values[n] = rowValues[row][i * nc];
+            types[n] = rowType[row][i];
+            hasMax = (row == rowOfMax && i == maxI) ? n : hasMax;
+            hasMin = (row == rowOfMin && i == minI) ? n : hasMin;
+            ++n;
+          }
+        }
+        int rule = 2;
+        out[ci] = SelectGroupValue(values, types, n, &rule);
+        ++st.groupsByRule[std::size_t(rule)];
+        if (hasMax >= 0 && hasMin >= 0)
+        {
+          const double avg = GroupAverage(values, n);
+          out[ci] = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
+            ? values[hasMax] : values[hasMin];
+        }
+        else if (hasMax >= 0)
+        {
+          out[ci] = values[hasMax];
+        }
+        else if (hasMin >= 0)
+        {
+          out[ci] = values[hasMin];
+        }
+      }
+    }
+    st.fineCounts.regular += typeCounts[int(CriticalType::Regular)];
+    st.fineCounts.minima += typeCounts[int(CriticalType::Minimum)];
+    st.fineCounts.maxima += typeCounts[int(CriticalType::Maximum)];
+    st.fineCounts.saddles += typeCounts[int(CriticalType::Saddle)];
+  };
+  const bool done = topology ? ParallelDynamic(items, threads, progress, topologyItem)
+                             : ParallelDynamic(items, threads, progress,
     [&](std::int64_t item, std::int64_t slot)
     {
       DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
