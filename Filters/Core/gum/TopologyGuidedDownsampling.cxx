@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -165,9 +166,34 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
           ++m;
         }
       }
+      const bool plainRow = m == 4 && rowOfMax < 0 && rowOfMin < 0;
       for (std::int64_t ci = 0; ci < cd[0]; ++ci)
       {
         const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
+        if (plainRow && i1 - i0 == 2)
+        {
+          // the common case: a full 2x2x2 group without the global extrema
+          for (int row = 0; row < 4; ++row)
+          {
+            values[2 * row] = rowValues[row][i0 * nc];
+            values[2 * row + 1] = rowValues[row][(i0 + 1) * nc];
+            types[2 * row] = rowType[row][i0];
+            types[2 * row + 1] = rowType[row][i0 + 1];
+          }
+          std::uint64_t anyCritical;
+          static_assert(sizeof(types) == sizeof(anyCritical), "8 one-byte types");
+          std::memcpy(&anyCritical, types, sizeof(anyCritical));
+          if (!anyCritical) // rule 2 without the search
+          {
+            out[ci] = FromAverage<T>(GroupAverage(values, 8));
+            ++st.groupsByRule[2];
+            continue;
+          }
+          int rule = 2;
+          out[ci] = SelectGroupValue(values, types, 8, &rule);
+          ++st.groupsByRule[std::size_t(rule)];
+          continue;
+        }
         int n = 0, hasMax = -1, hasMin = -1;
         for (int row = 0; row < m; ++row)
         {
