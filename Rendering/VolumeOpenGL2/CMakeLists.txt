@@ -26,6 +26,7 @@ set(shader_files
   shaders/gumPreIntegratedPTVS.glsl
   shaders/gumPreIntegratedPTFS.glsl
   shaders/gumPTTablesFS.glsl
+  shaders/gumLinearPieceIntegralFS.glsl
   shaders/gumPreIntegratedPTCompositeFS.glsl
   shaders/gumThesisPTVS.glsl
   shaders/gumThesisPTFS.glsl

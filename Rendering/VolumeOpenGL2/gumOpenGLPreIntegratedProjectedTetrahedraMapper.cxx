@@ -10,6 +10,7 @@
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumPreIntegratedPTFS.h"
 #include "gumPreIntegratedPTVS.h"
+#include "gumLinearPieceIntegralFS.h"
 #include "gumPTTablesFS.h"
 #include "gumThesisPTFS.h"
 #include "gumThesisPTVS.h"
@@ -33,6 +34,7 @@
 #include <vtk_glew.h>
 
 #include "gum/Parallel.h"
+#include "gum/SegmentIntegrator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -59,6 +61,10 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 {
   vtkOpenGLRenderWindow* Context = nullptr;
   gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
+  /// EXACT: the transfer function's control points (3 texels each, gumLinearPieceIntegral.glsl)
+  gumOpenGLBufferTexture ControlPoints;
+  int NumberOfControlPoints = 0; ///< uploaded; 0: none (over the bound or no volume)
+  bool ControlPointsAssociated = false;
   GLuint SlotIndices = 0;        ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
@@ -165,6 +171,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
   GLint SourceFramebuffer = 0;
   bool SceneDepth = false;
   bool Thesis = false;
+  bool ExactVolume = false; ///< EXACT integrates across the control points this frame
   double WorldToClip[16];
   double ModelShift[16]; ///< shifted data coordinates -> world
   vtkShaderProgram* Program = nullptr;
@@ -183,6 +190,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
   }
 
   void Upload();
+  void UploadControlPoints();
   void ChooseLevelOfDetail();
   void CopySceneDepth();
   void BeginImage();
@@ -357,6 +365,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
       G.IsoTable.Upload(F.Tables.GetIsosurfaceTable());
       Self->LastTableUploadWasPartial = false;
     }
+    this->UploadControlPoints();
     G.TableVersion = F.Tables.GetVersion();
   }
   if (F.LightIsos && G.GradientVersion != F.GradientVersion)
@@ -378,6 +387,49 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
 
 /// The level of detail: while the camera moves and the last full frame was over the budget,
 /// the image is drawn at 1/Lod of the viewport in x and y.
+/// EXACT: the transfer function's breakpoints as control points (gum::MakeControlPoints, float),
+/// 3 RGBA32F texels each, for gumLinearPieceIntegral.glsl. Bound: GL_MAX_TEXTURE_BUFFER_SIZE / 3
+/// points (at least 65536 / 3 = 21845 by the GL 3.1 minimum); beyond it an error and the 3D
+/// table instead.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::UploadControlPoints()
+{
+  G.NumberOfControlPoints = 0;
+  const gum::TransferFunction& tf = F.Tables.GetFunction();
+  const std::vector<gum::linear::ControlPoint<float>> points = gum::MakeControlPoints<float>(tf);
+  if (!F.HasVolume || points.empty())
+  {
+    return;
+  }
+  GLint maxTexels = 65536;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  const std::size_t bound = std::size_t(std::max<GLint>(maxTexels, 3)) / 3;
+  if (points.size() > bound)
+  {
+    vtkErrorWithObjectMacro(Self,
+      "EXACT: the transfer function has " << points.size()
+        << " control points, more than the " << bound
+        << " a buffer texture holds here; the 3D pre-integration table is used instead");
+    return;
+  }
+  std::vector<float> texels(12 * points.size(), 0.0f);
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const gum::linear::ControlPoint<float>& c = points[k];
+    float* t = texels.data() + 12 * k;
+    t[0] = c.scalar;
+    t[1] = c.tauBelow;
+    t[2] = c.tauAbove;
+    for (int i = 0; i < 3; ++i)
+    {
+      t[4 + i] = c.colorBelow[i];
+      t[8 + i] = c.colorAbove[i];
+    }
+  }
+  G.ControlPoints.Upload(texels.data(), texels.size() * sizeof(float), GL_RGBA32F);
+  G.NumberOfControlPoints = int(points.size());
+  G.ControlPointsAssociated = tf.GetColorKind() == gum::ColorKind::Associated;
+}
+
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ChooseLevelOfDetail()
 {
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &this->SourceFramebuffer);
@@ -485,17 +537,28 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
     ? 0
     : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
   const int perspective = F.Parallel ? 0 : 1;
-  const int volumeMode = !F.HasVolume ? 0 : (F.VolumeIs2D ? 2 : 1);
-  const int variant = (((thesis ? 1 : 0) * 2 + perspective) * 3 + volumeMode) * 8 +
+  // 3: EXACT integrates across the control points (gumLinearPieceIntegralFS.glsl); with
+  // isovalues set EXACT still uses the 3D table in this step (the iso-stopped mix, FAST_2D's
+  // fallback to EXACT's table)
+  const bool exact = !thesis && Self->Mode == EXACT && F.HasVolume && !F.VolumeIs2D &&
+    G.NumberOfControlPoints > 0 && isoKind == 0;
+  const int volumeMode = !F.HasVolume ? 0 : (exact ? 3 : (F.VolumeIs2D ? 2 : 1));
+  const int associated = exact && G.ControlPointsAssociated ? 1 : 0;
+  this->ExactVolume = exact;
+  const int variant = ((((thesis ? 1 : 0) * 2 + perspective) * 4 + volumeMode) * 2 + associated) *
+      8 +
     isoKind * 2 + (this->SceneDepth ? 1 : 0);
   std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
   if (fragmentSource.empty())
   {
+    const std::string shared =
+      std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "");
     fragmentSource = gumOpenGLShaderUtilities::Specialize(
       thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
       { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
-        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 } },
-      gumPTTablesFS);
+        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 },
+        { "GUM_ASSOCIATED", associated } },
+      shared.c_str());
   }
   this->Program = this->RenWin->GetShaderCache()->ReadyShaderProgram(
     thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
@@ -538,6 +601,12 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
     program->SetUniformi("planes", uPlanes);
     program->SetUniformi("functions", uFunctions);
     program->SetUniformi("gradients", uGradients);
+    if (this->ExactVolume)
+    {
+      program->SetUniformi(
+        "controlPoints", this->Bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
+      program->SetUniformi("numberOfControlPoints", G.NumberOfControlPoints);
+    }
     this->SetIsosurfaceUniforms();
   }
   program->SetUniformi("volumeTable", uVolume);

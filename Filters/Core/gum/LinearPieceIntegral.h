@@ -4,7 +4,7 @@
  * @brief Fixed-cost, cancellation-free integration of the volume rendering integral over a ray
  * segment on which colour and extinction are linear (thesis §3.2, Eq. 3.1; §2.4.1, Eq. 2.7-2.9),
  * written once as a float/double template so that the GLSL fragment shader of the EXACT mode
- * (gumPTExactFS.glsl) can mirror it line by line.
+ * (Rendering/VolumeOpenGL2/shaders/gumLinearPieceIntegralFS.glsl) can mirror it line by line.
  *
  * One piece: length L, extinction linear from tau0 (front) to tau1 (back), colour linear from
  * c0 to c1. In the piece's own coordinate w = t / L in [0, 1], with the dimensionless depths

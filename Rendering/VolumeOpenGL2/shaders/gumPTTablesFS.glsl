@@ -2,7 +2,7 @@
 // gum pre-integrated projected tetrahedra: the table lookups both fragment shaders share
 // (gumPreIntegratedPTFS.glsl, gumThesisPTFS.glsl). The mapper inserts this text after the
 // variant's #defines (GUM_VOLUME_MODE: 0 none, 1 3D table of Eq. 3.1, 2 the 2D table of Eq. 3.2
-// linear in l).
+// linear in l, 3 none here: EXACT across the control points, gumLinearPieceIntegralFS.glsl).
 uniform sampler3D volumeTable;   // RGBA: premultiplied colour, opacity
 uniform sampler3D isoTable;      // RGBA of the isosurfaces crossed (depth 1)
 uniform vec2 scalarToTexture;    // u = s * x + y (node-centred)

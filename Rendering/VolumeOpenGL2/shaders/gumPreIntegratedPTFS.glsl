@@ -86,7 +86,11 @@ void main()
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
   vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
+#if GUM_VOLUME_MODE == 3
+  vec4 color = gumExactSegment(sf, sb, lw); // across the control points (EXACT)
+#else
   vec4 color = gumVolumeSegment(uv, lw);
+#endif
 #if GUM_ISO == 2 || GUM_ISO == 3
   {
     // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table

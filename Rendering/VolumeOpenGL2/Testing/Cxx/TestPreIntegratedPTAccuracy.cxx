@@ -363,16 +363,16 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     std::vector<Rendered> g = RenderGum(sphere, rings, { ortho, persp }, exact, 128);
     std::printf("  coverage (mean alpha) %.4f\n", Coverage(g[0].rgba));
     Check(Coverage(g[0].rgba) > 0.05, "sphere image is not empty");
-    Compare("sphere ortho vs same-table reference", g[0].rgba,
-      Reference(sphere, rings, ortho, g[0], 128, M3, false), 2.0, 0.5, true);
-    Compare("sphere perspective vs same-table reference", g[1].rgba,
-      Reference(sphere, rings, persp, g[1], 128, M3, false), 2.0, 0.5, true);
     const std::vector<float> exactOrtho = Reference(sphere, rings, ortho, g[0], 0, M3, true);
     const std::vector<float> exactPersp = Reference(sphere, rings, persp, g[1], 0, M3, true);
-    // the default table (128 x 128 x 64) resolves the narrow rings only to a few 1/255
-    Compare("sphere ortho (table 128) vs exact reference", g[0].rgba, exactOrtho, 8.0, 0.5, true);
-    Compare("sphere perspective (table 128) vs exact reference", g[1].rgba, exactPersp, 8.0, 0.5,
+    // EXACT integrates across the control points in the shader: exact whatever the table size
+    Compare("sphere ortho (EXACT) vs exact reference", g[0].rgba, exactOrtho, 2.0, 0.5, true);
+    Compare("sphere perspective (EXACT) vs exact reference", g[1].rgba, exactPersp, 2.0, 0.5,
       true);
+    // the old path (the default 128 x 128 x 64 table) fails the same bound: the narrow rings
+    // are resolved only to a few 1/255
+    Compare("old table path (128) vs exact reference", Reference(sphere, rings, ortho, g[0], 128,
+      M3, false), exactOrtho, 2.0, 0.5, false);
   }
   else if (part == "sphere256")
   {
