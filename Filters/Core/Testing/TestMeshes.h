@@ -100,6 +100,26 @@ inline double TotalVolume(const TetMesh& mesh)
   return v;
 }
 
+/// `d` with every cell given its own copies of its four points (bit-identical coordinates, as
+/// discontinuous-Galerkin and many FEM exports write them): no point id is shared.
+inline TetMeshData Unshared(const TetMeshData& d)
+{
+  TetMeshData u;
+  for (Index t = 0; t < d.NumberOfCells(); ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::int64_t p = d.tets[std::size_t(4 * t + k)];
+      u.tets.push_back(std::int64_t(4 * t + k));
+      for (int c = 0; c < 3; ++c)
+      {
+        u.points.push_back(d.points[std::size_t(3 * p + c)]);
+      }
+    }
+  }
+  return u;
+}
+
 } // namespace test
 } // namespace gum
 

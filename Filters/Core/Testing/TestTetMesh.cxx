@@ -178,33 +178,11 @@ TEST(TetMesh, CellRepeatingAPointIsNeverItsOwnNeighbour)
   EXPECT_GT(m.NumberOfNonManifoldFaces(), 0);
 }
 
-namespace
-{
-/// `d` with every cell given its own copies of its four points (what vtkShrinkFilter at factor
-/// 1, discontinuous-Galerkin and many FEM exports write): no point id is shared.
-TetMeshData Unshared(const TetMeshData& d)
-{
-  TetMeshData u;
-  for (Index t = 0; t < d.NumberOfCells(); ++t)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::int64_t p = d.tets[std::size_t(4 * t + k)];
-      u.tets.push_back(std::int64_t(4 * t + k));
-      for (int c = 0; c < 3; ++c)
-      {
-        u.points.push_back(d.points[std::size_t(3 * p + c)]);
-      }
-    }
-  }
-  return u;
-}
-} // namespace
 
 TEST(TetMesh, FacesMatchedByPositionWhenCellsShareNoPoints)
 {
   const TetMeshData merged = test::Block(5, 4, 3);
-  const TetMeshData unshared = Unshared(merged);
+  const TetMeshData unshared = test::Unshared(merged);
   TetMesh a = merged.View();
   TetMesh b = unshared.View();
   ASSERT_TRUE(a.BuildAdjacency().IsOk());

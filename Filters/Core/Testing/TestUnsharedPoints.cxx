@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Meshes whose cells share no points (vtkShrinkFilter at factor 1, discontinuous-Galerkin and
-// many FEM exports): with TetMesh::FaceMatching::ByPosition the visibility sort (thesis §4.3)
+// many FEM exports; test::Unshared makes them): with TetMesh::FaceMatching::ByPosition the visibility sort (thesis §4.3)
 // sees the face adjacency of the geometry and orders such a mesh exactly as its merged twin.
 #include "SortTestSupport.h"
+#include "TestMeshes.h"
 
 #include "gum/TetMesh.h"
 #include "gum/VisibilitySort.h"
@@ -16,24 +17,6 @@ using namespace gum::sorttest;
 
 namespace
 {
-TetMeshData Unshared(const TetMeshData& d)
-{
-  TetMeshData u;
-  for (Index t = 0; t < d.NumberOfCells(); ++t)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::int64_t p = d.tets[std::size_t(4 * t + k)];
-      u.tets.push_back(std::int64_t(4 * t + k));
-      for (int c = 0; c < 3; ++c)
-      {
-        u.points.push_back(d.points[std::size_t(3 * p + c)]);
-      }
-    }
-  }
-  return u;
-}
-
 std::vector<Index> Order(TetMesh& mesh, const Camera& camera, SortMethod method)
 {
   VisibilitySortOptions o;
@@ -53,7 +36,7 @@ TEST(UnsharedPoints, SortedLikeTheirMergedTwin)
   for (int m = 0; m < 3; ++m)
   {
     const TetMeshData& merged = meshes[m];
-    const TetMeshData unshared = Unshared(merged);
+    const TetMeshData unshared = test::Unshared(merged);
     Random random(17 + m);
     const Bounds b = BoundsOf(merged);
     for (int view = 0; view < 6; ++view)
