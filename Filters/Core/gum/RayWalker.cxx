@@ -31,6 +31,133 @@ bool IsFinite(const glm::dvec3& v)
 constexpr int EdgeSlot[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
   { 2, 4, 5, -1 } };
 
+/// Every face without a neighbour: boundary faces and the copies of non-manifold faces.
+void CollectOpenFaces(const TetMesh& mesh, std::vector<FaceRef>& faces)
+{
+  const Index n = mesh.NumberOfCells();
+  for (Index t = 0; t < n; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (mesh.Neighbor(t, i) == TetMesh::NoNeighbor)
+      {
+        faces.push_back({ t, i });
+      }
+    }
+  }
+}
+
+/// Bounds of the whole mesh; both zero for a mesh without points.
+void MeshBounds(const TetMesh& mesh, glm::dvec3& boundsLo, glm::dvec3& boundsHi)
+{
+  boundsLo = glm::dvec3(std::numeric_limits<double>::max());
+  boundsHi = glm::dvec3(-std::numeric_limits<double>::max());
+  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    boundsLo = glm::min(boundsLo, mesh.Point(p));
+    boundsHi = glm::max(boundsHi, mesh.Point(p));
+  }
+  if (mesh.NumberOfPoints() == 0)
+  {
+    boundsLo = boundsHi = glm::dvec3(0.0);
+  }
+}
+
+/// Warnings for inverted and flat cells.
+void WarnAboutOrientations(const std::vector<std::int8_t>& orientation, Status& status)
+{
+  Index inverted = 0, flat = 0;
+  for (std::int8_t o : orientation)
+  {
+    inverted += o < 0;
+    flat += o == 0;
+  }
+  if (inverted > 0)
+  {
+    status.AddWarning(std::to_string(inverted) + " inverted cells");
+  }
+  if (flat > 0)
+  {
+    status.AddWarning(std::to_string(flat) + " flat (degenerate) cells");
+  }
+}
+
+/**
+ * BVH over `faces`: median split along the longest axis of the centroids' bounds, leaves of
+ * LeafSize. Fills `nodes` (NodeT is RayWalker's private node type) and returns the leaf order
+ * of the faces.
+ */
+template <class NodeT>
+std::vector<std::int32_t> BuildFaceBvh(
+  const TetMesh& mesh, const std::vector<FaceRef>& faces, std::vector<NodeT>& nodes)
+{
+  const std::size_t m = faces.size();
+  std::vector<glm::dvec3> lo(m), hi(m), centre(m);
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const FaceRef f = faces[k];
+    glm::dvec3 a = mesh.Point(mesh.FacePoint(f.cell, f.face, 0));
+    glm::dvec3 b = mesh.Point(mesh.FacePoint(f.cell, f.face, 1));
+    glm::dvec3 c = mesh.Point(mesh.FacePoint(f.cell, f.face, 2));
+    lo[k] = glm::min(a, glm::min(b, c));
+    hi[k] = glm::max(a, glm::max(b, c));
+    centre[k] = 0.5 * (lo[k] + hi[k]);
+  }
+  std::vector<std::int32_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  struct Task
+  {
+    std::int32_t begin, end, node;
+  };
+  if (m > 0)
+  {
+    nodes.reserve(2 * (m / LeafSize + 1));
+    std::vector<Task> stack;
+    nodes.push_back({});
+    stack.push_back({ 0, std::int32_t(m), 0 });
+    while (!stack.empty())
+    {
+      const Task task = stack.back();
+      stack.pop_back();
+      NodeT node;
+      node.lo = glm::dvec3(std::numeric_limits<double>::max());
+      node.hi = glm::dvec3(-std::numeric_limits<double>::max());
+      glm::dvec3 clo = node.lo, chi = node.hi;
+      for (std::int32_t k = task.begin; k < task.end; ++k)
+      {
+        node.lo = glm::min(node.lo, lo[order[k]]);
+        node.hi = glm::max(node.hi, hi[order[k]]);
+        clo = glm::min(clo, centre[order[k]]);
+        chi = glm::max(chi, centre[order[k]]);
+      }
+      if (task.end - task.begin <= LeafSize)
+      {
+        node.first = task.begin;
+        node.count = task.end - task.begin;
+        nodes[task.node] = node;
+        continue;
+      }
+      const glm::dvec3 extent = chi - clo;
+      const int axis =
+        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+      const std::int32_t mid = task.begin + (task.end - task.begin) / 2;
+      std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
+        [&](std::int32_t x, std::int32_t y) { return centre[x][axis] < centre[y][axis]; });
+      // the two children are stored next to each other: left = first, right = first + 1
+      const std::int32_t left = std::int32_t(nodes.size());
+      const std::int32_t right = left + 1;
+      nodes.push_back({});
+      nodes.push_back({});
+      node.first = left;
+      node.count = 0;
+      nodes[task.node] = node;
+      stack.push_back({ mid, task.end, right });
+      stack.push_back({ task.begin, mid, left });
+    }
+  }
+  return order;
+}
+
 } // namespace
 
 /// Sides of the six local edges j -> k (j < k) of one cell, computed on demand; 2 = not yet.
@@ -343,113 +470,17 @@ Status RayWalker::Prepare(ProgressVisitor* progress)
   }
 
   this->Orientation = mesh.ComputeOrientations();
-  Index inverted = 0, flat = 0;
-  for (std::int8_t o : this->Orientation)
-  {
-    inverted += o < 0;
-    flat += o == 0;
-  }
-  if (inverted > 0)
-  {
-    status.AddWarning(std::to_string(inverted) + " inverted cells");
-  }
-  if (flat > 0)
-  {
-    status.AddWarning(std::to_string(flat) + " flat (degenerate) cells");
-  }
+  WarnAboutOrientations(this->Orientation, status);
 
   // every face without a neighbour: boundary faces and the copies of non-manifold faces
-  const Index n = mesh.NumberOfCells();
-  for (Index t = 0; t < n; ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      if (mesh.Neighbor(t, i) == TetMesh::NoNeighbor)
-      {
-        this->Faces.push_back({ t, i });
-      }
-    }
-  }
+  CollectOpenFaces(mesh, this->Faces);
 
   // bounds of the whole mesh (the far point B must lie outside them)
-  this->BoundsLo = glm::dvec3(std::numeric_limits<double>::max());
-  this->BoundsHi = glm::dvec3(-std::numeric_limits<double>::max());
-  for (Index p = 0; p < mesh.NumberOfPoints(); ++p)
-  {
-    this->BoundsLo = glm::min(this->BoundsLo, mesh.Point(p));
-    this->BoundsHi = glm::max(this->BoundsHi, mesh.Point(p));
-  }
-  if (mesh.NumberOfPoints() == 0)
-  {
-    this->BoundsLo = this->BoundsHi = glm::dvec3(0.0);
-  }
+  MeshBounds(mesh, this->BoundsLo, this->BoundsHi);
   this->Diagonal = glm::length(this->BoundsHi - this->BoundsLo);
 
-  // BVH: median split along the longest axis of the centroids' bounds, leaves of LeafSize
   const std::size_t m = this->Faces.size();
-  std::vector<glm::dvec3> lo(m), hi(m), centre(m);
-  for (std::size_t k = 0; k < m; ++k)
-  {
-    const FaceRef f = this->Faces[k];
-    glm::dvec3 a = mesh.Point(mesh.FacePoint(f.cell, f.face, 0));
-    glm::dvec3 b = mesh.Point(mesh.FacePoint(f.cell, f.face, 1));
-    glm::dvec3 c = mesh.Point(mesh.FacePoint(f.cell, f.face, 2));
-    lo[k] = glm::min(a, glm::min(b, c));
-    hi[k] = glm::max(a, glm::max(b, c));
-    centre[k] = 0.5 * (lo[k] + hi[k]);
-  }
-  std::vector<std::int32_t> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  struct Task
-  {
-    std::int32_t begin, end, node;
-  };
-  if (m > 0)
-  {
-    this->Nodes.reserve(2 * (m / LeafSize + 1));
-    std::vector<Task> stack;
-    this->Nodes.push_back({});
-    stack.push_back({ 0, std::int32_t(m), 0 });
-    while (!stack.empty())
-    {
-      const Task task = stack.back();
-      stack.pop_back();
-      Node node;
-      node.lo = glm::dvec3(std::numeric_limits<double>::max());
-      node.hi = glm::dvec3(-std::numeric_limits<double>::max());
-      glm::dvec3 clo = node.lo, chi = node.hi;
-      for (std::int32_t k = task.begin; k < task.end; ++k)
-      {
-        node.lo = glm::min(node.lo, lo[order[k]]);
-        node.hi = glm::max(node.hi, hi[order[k]]);
-        clo = glm::min(clo, centre[order[k]]);
-        chi = glm::max(chi, centre[order[k]]);
-      }
-      if (task.end - task.begin <= LeafSize)
-      {
-        node.first = task.begin;
-        node.count = task.end - task.begin;
-        this->Nodes[task.node] = node;
-        continue;
-      }
-      const glm::dvec3 extent = chi - clo;
-      const int axis =
-        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-      const std::int32_t mid = task.begin + (task.end - task.begin) / 2;
-      std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
-        [&](std::int32_t x, std::int32_t y) { return centre[x][axis] < centre[y][axis]; });
-      // the two children are stored next to each other: left = first, right = first + 1
-      const std::int32_t left = std::int32_t(this->Nodes.size());
-      const std::int32_t right = left + 1;
-      this->Nodes.push_back({});
-      this->Nodes.push_back({});
-      node.first = left;
-      node.count = 0;
-      this->Nodes[task.node] = node;
-      stack.push_back({ mid, task.end, right });
-      stack.push_back({ task.begin, mid, left });
-    }
-  }
+  const std::vector<std::int32_t> order = BuildFaceBvh(mesh, this->Faces, this->Nodes);
   // reorder the faces into leaf order
   std::vector<FaceRef> sorted(m);
   for (std::size_t k = 0; k < m; ++k)
