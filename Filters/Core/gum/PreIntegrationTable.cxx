@@ -171,62 +171,26 @@ Status ValidateOptions(const PreIntegrationTableOptions& o)
   return ValidateIntegrationOptions(o.integration);
 }
 
+// Gauss-Legendre 7 on [-1, 1]
+static constexpr double GaussNode[4] = { 0.949107912342758524526189684047851,
+  0.741531185599394439863864773280788, 0.405845151377397166906606412076961, 0.0 };
+static constexpr double GaussWeight[4] = { 0.129484966168869693270611432679082,
+  0.279705391489276667901467771423780, 0.381830050505118944950369775488975,
+  0.417959183673469387755102040816327 };
+// a group of span 1 needs degree 18: 1 / 19! = 8e-18
+static constexpr int MaximumDegree = 18;
+static constexpr double GroupSpan = 1.0;
+
 /**
- * All lengths l_k = k lMax / (nl - 1) of one segment at once. The quadrature nodes of the
- * equal-depth panels do not move with l (the optical depth scales with l), so
- *   C~(l) = l sum_i W_i exp(-t x_i),  alpha(l) = 1 - exp(-l U),  t = l / lMax,
- * with W_i >= 0 the Gauss weight times emission times piece fraction and x_i the optical depth
- * at lMax from the front to node i (non-decreasing in i). Panels laid out for lMax are at most
- * `panelDepth` deep at every l.
- *
- * The sum over nodes is not evaluated node by node for every length. Consecutive nodes whose
- * depths lie within GroupSpan of the group's first node x_0 form a group, and
- *   sum_group W_i exp(-t x_i) = exp(-t x_0) sum_{m <= M} (-t)^m A_m,
- *   A_m = sum_group W_i (x_i - x_0)^m / m!,
- * the Taylor series of exp(-t (x_i - x_0)) cut after degree M. Since t (x_i - x_0) is in
- * [0, X] (X: the group's span, <= GroupSpan) the remainder is below X^(M+1) / (M+1)! times
- * the group's weight (Lagrange form: every derivative of exp(-y) is at most 1 for y >= 0), and M
- * is the smallest degree that makes this <= 1e-16, so the result is the Gauss sum to rounding
- * (relative 1e-15; the series' terms add up to at most e^X times the sum, no cancellation). A
- * group of fewer nodes than M + 1 keeps its nodes (degree 0 each). A smooth segment of depth
- * <= 1 at lMax becomes one group of <= 19 terms instead of 7 nodes per transfer-function piece,
- * and the exponentials are one per group, not one per node.
+ * AllLengths, step 1: the weights W_i (w) and depths at lMax x_i (x) of the quadrature nodes of
+ * the equal-depth panels of every piece, up to `limit` when `deep`.
  */
-template <typename Store>
-bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax, int nl,
-  const SegmentIntegrationOptions& options, Store&& store)
+static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKind kind,
+  double lMax, bool deep, double limit, const SegmentIntegrationOptions& options,
+  std::vector<glm::dvec3>& w, std::vector<double>& x)
 {
-  double total = 0.0; // optical depth per unit length
-  for (const SegmentPiece& p : pieces)
-  {
-    total += (p.omega1 - p.omega0) * 0.5 * (p.extinction0 + p.extinction1);
-  }
-  // Deeper than the truncation depth at lMax: length l_k needs the nodes up to depth
-  // truncationDepth at l_k, i.e. truncationDepth (nl - 1) / k at lMax, so nodes are laid out up
-  // to `limit` (what l_1 needs) and every length stops at the first group beyond its own
-  // truncation depth (what lies behind is below e^-truncationDepth of the emission, the per-length
-  // integrator's truncation). Refused (false: integrate length by length) when that takes more
-  // than 4096 panels.
-  const double deepest = total * lMax;
-  const double limit = options.truncationDepth * double(nl - 1);
-  const bool deep = !(deepest <= options.truncationDepth);
-  if (deep && !(std::min(deepest, limit) <= 4096.0 * options.panelDepth))
-  {
-    return false;
-  }
-  // Gauss-Legendre 7 on [-1, 1]
-  static constexpr double node[4] = { 0.949107912342758524526189684047851,
-    0.741531185599394439863864773280788, 0.405845151377397166906606412076961, 0.0 };
-  static constexpr double weight[4] = { 0.129484966168869693270611432679082,
-    0.279705391489276667901467771423780, 0.381830050505118944950369775488975,
-    0.417959183673469387755102040816327 };
-  // a group of span 1 needs degree 18: 1 / 19! = 8e-18
-  static constexpr int MaximumDegree = 18;
-  static constexpr double GroupSpan = 1.0;
-  thread_local std::vector<glm::dvec3> w;
-  thread_local std::vector<double> x;
-  w.clear();
-  x.clear();
+  const double* node = GaussNode;
+  const double* weight = GaussWeight;
   double front = 0.0; // depth per unit length in front of the current piece
   for (const SegmentPiece& p : pieces)
   {
@@ -285,29 +249,79 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
     }
     front += depth;
   }
-  // groups: attenuation factor per length step q = exp(-x_0 / (nl - 1)), running power z,
-  // coefficients a[offset .. offset + degree]
-  thread_local std::vector<double> q;
-  thread_local std::vector<double> first; // x_0
-  thread_local std::vector<double> z;
-  thread_local std::vector<int> offset;
-  thread_local std::vector<int> degree;
-  thread_local std::vector<glm::dvec3> a;
-  thread_local std::vector<double> power;
-  thread_local std::vector<double> delta;
-  q.clear();
-  first.clear();
-  offset.clear();
-  degree.clear();
-  a.clear();
-  const double step = 1.0 / double(nl - 1);
+}
+
+/// The groups of AllLengths (see there): per group q = exp(-x_0 / (nl - 1)), x_0 (first),
+/// coefficients a[offset .. offset + degree]; power and delta are scratch.
+struct LengthGroups
+{
+  std::vector<double> q, first;
+  std::vector<int> offset, degree;
+  std::vector<glm::dvec3> a;
+  std::vector<double> power, delta;
+};
+
+/**
+ * AllLengths, step 2b: coefficient[m] = sum_j wi[j] (x_j - x_0)^m / m!, m = 0 .. order, for the
+ * `size` nodes of one group (wi, x: its first node).
+ */
+static inline void GroupCoefficients(const glm::dvec3* wi, const double* x, std::size_t size,
+  int order, std::vector<double>& power, std::vector<double>& delta, glm::dvec3* coefficient)
+{
+  // degree outside, nodes inside: independent products (no dependency chain per node), two
+  // sets of scalar sums (kept in registers)
+  power.assign(size, 1.0); // (x_j - x_0)^m
+  delta.resize(size);
+  for (std::size_t j = 0; j < size; ++j)
+  {
+    delta[j] = x[j] - x[0];
+  }
+  double inverseFactorial = 1.0; // 1 / m!
+  for (int mm = 0; mm <= order; ++mm)
+  {
+    double r0 = 0.0, g0 = 0.0, b0 = 0.0, r1 = 0.0, g1 = 0.0, b1 = 0.0;
+    std::size_t j = 0;
+    for (; j + 1 < size; j += 2)
+    {
+      const double p0 = power[j];
+      const double p1 = power[j + 1];
+      r0 += p0 * wi[j].x;
+      g0 += p0 * wi[j].y;
+      b0 += p0 * wi[j].z;
+      r1 += p1 * wi[j + 1].x;
+      g1 += p1 * wi[j + 1].y;
+      b1 += p1 * wi[j + 1].z;
+      power[j] = p0 * delta[j];
+      power[j + 1] = p1 * delta[j + 1];
+    }
+    if (j < size)
+    {
+      r0 += power[j] * wi[j].x;
+      g0 += power[j] * wi[j].y;
+      b0 += power[j] * wi[j].z;
+      power[j] *= delta[j];
+    }
+    coefficient[mm] = inverseFactorial * glm::dvec3(r0 + r1, g0 + g1, b0 + b1);
+    inverseFactorial /= double(mm + 1);
+  }
+}
+
+/// AllLengths, step 2: the nodes (w, x) gathered into groups (see AllLengths).
+static inline void BuildGroups(
+  const std::vector<glm::dvec3>& w, const std::vector<double>& x, double step, LengthGroups& groups)
+{
+  groups.q.clear();
+  groups.first.clear();
+  groups.offset.clear();
+  groups.degree.clear();
+  groups.a.clear();
   const auto single = [&](std::size_t i)
   {
-    q.push_back(std::exp(-step * x[i]));
-    first.push_back(x[i]);
-    offset.push_back(int(a.size()));
-    degree.push_back(0);
-    a.push_back(w[i]);
+    groups.q.push_back(std::exp(-step * x[i]));
+    groups.first.push_back(x[i]);
+    groups.offset.push_back(int(groups.a.size()));
+    groups.degree.push_back(0);
+    groups.a.push_back(w[i]);
   };
   const std::size_t count = w.size();
   std::size_t i = 0;
@@ -334,52 +348,76 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
       }
       continue;
     }
-    q.push_back(std::exp(-step * x[i]));
-    first.push_back(x[i]);
-    offset.push_back(int(a.size()));
-    degree.push_back(order);
-    a.resize(a.size() + std::size_t(order) + 1, glm::dvec3(0.0));
-    glm::dvec3* coefficient = a.data() + offset.back();
-    // degree outside, nodes inside: independent products (no dependency chain per node), two
-    // sets of scalar sums (kept in registers)
-    const std::size_t size = e - i;
-    power.assign(size, 1.0); // (x_j - x_0)^m
-    delta.resize(size);
-    for (std::size_t j = 0; j < size; ++j)
-    {
-      delta[j] = x[i + j] - x[i];
-    }
-    const glm::dvec3* wi = w.data() + i;
-    double inverseFactorial = 1.0; // 1 / m!
-    for (int mm = 0; mm <= order; ++mm)
-    {
-      double r0 = 0.0, g0 = 0.0, b0 = 0.0, r1 = 0.0, g1 = 0.0, b1 = 0.0;
-      std::size_t j = 0;
-      for (; j + 1 < size; j += 2)
-      {
-        const double p0 = power[j];
-        const double p1 = power[j + 1];
-        r0 += p0 * wi[j].x;
-        g0 += p0 * wi[j].y;
-        b0 += p0 * wi[j].z;
-        r1 += p1 * wi[j + 1].x;
-        g1 += p1 * wi[j + 1].y;
-        b1 += p1 * wi[j + 1].z;
-        power[j] = p0 * delta[j];
-        power[j + 1] = p1 * delta[j + 1];
-      }
-      if (j < size)
-      {
-        r0 += power[j] * wi[j].x;
-        g0 += power[j] * wi[j].y;
-        b0 += power[j] * wi[j].z;
-        power[j] *= delta[j];
-      }
-      coefficient[mm] = inverseFactorial * glm::dvec3(r0 + r1, g0 + g1, b0 + b1);
-      inverseFactorial /= double(mm + 1);
-    }
+    groups.q.push_back(std::exp(-step * x[i]));
+    groups.first.push_back(x[i]);
+    groups.offset.push_back(int(groups.a.size()));
+    groups.degree.push_back(order);
+    groups.a.resize(groups.a.size() + std::size_t(order) + 1, glm::dvec3(0.0));
+    GroupCoefficients(w.data() + i, x.data() + i, e - i, order, groups.power, groups.delta,
+      groups.a.data() + groups.offset.back());
     i = e;
   }
+}
+
+/**
+ * All lengths l_k = k lMax / (nl - 1) of one segment at once. The quadrature nodes of the
+ * equal-depth panels do not move with l (the optical depth scales with l), so
+ *   C~(l) = l sum_i W_i exp(-t x_i),  alpha(l) = 1 - exp(-l U),  t = l / lMax,
+ * with W_i >= 0 the Gauss weight times emission times piece fraction and x_i the optical depth
+ * at lMax from the front to node i (non-decreasing in i). Panels laid out for lMax are at most
+ * `panelDepth` deep at every l.
+ *
+ * The sum over nodes is not evaluated node by node for every length. Consecutive nodes whose
+ * depths lie within GroupSpan of the group's first node x_0 form a group, and
+ *   sum_group W_i exp(-t x_i) = exp(-t x_0) sum_{m <= M} (-t)^m A_m,
+ *   A_m = sum_group W_i (x_i - x_0)^m / m!,
+ * the Taylor series of exp(-t (x_i - x_0)) cut after degree M. Since t (x_i - x_0) is in
+ * [0, X] (X: the group's span, <= GroupSpan) the remainder is below X^(M+1) / (M+1)! times
+ * the group's weight (Lagrange form: every derivative of exp(-y) is at most 1 for y >= 0), and M
+ * is the smallest degree that makes this <= 1e-16, so the result is the Gauss sum to rounding
+ * (relative 1e-15; the series' terms add up to at most e^X times the sum, no cancellation). A
+ * group of fewer nodes than M + 1 keeps its nodes (degree 0 each). A smooth segment of depth
+ * <= 1 at lMax becomes one group of <= 19 terms instead of 7 nodes per transfer-function piece,
+ * and the exponentials are one per group, not one per node.
+ */
+template <typename Store>
+bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax, int nl,
+  const SegmentIntegrationOptions& options, Store&& store)
+{
+  double total = 0.0; // optical depth per unit length
+  for (const SegmentPiece& p : pieces)
+  {
+    total += (p.omega1 - p.omega0) * 0.5 * (p.extinction0 + p.extinction1);
+  }
+  // Deeper than the truncation depth at lMax: length l_k needs the nodes up to depth
+  // truncationDepth at l_k, i.e. truncationDepth (nl - 1) / k at lMax, so nodes are laid out up
+  // to `limit` (what l_1 needs) and every length stops at the first group beyond its own
+  // truncation depth (what lies behind is below e^-truncationDepth of the emission, the per-length
+  // integrator's truncation). Refused (false: integrate length by length) when that takes more
+  // than 4096 panels.
+  const double deepest = total * lMax;
+  const double limit = options.truncationDepth * double(nl - 1);
+  const bool deep = !(deepest <= options.truncationDepth);
+  if (deep && !(std::min(deepest, limit) <= 4096.0 * options.panelDepth))
+  {
+    return false;
+  }
+  thread_local std::vector<glm::dvec3> w;
+  thread_local std::vector<double> x;
+  w.clear();
+  x.clear();
+  LayOutNodes(pieces, kind, lMax, deep, limit, options, w, x);
+  // groups: attenuation factor per length step q = exp(-x_0 / (nl - 1)), running power z,
+  // coefficients a[offset .. offset + degree]
+  thread_local LengthGroups lengthGroups;
+  thread_local std::vector<double> z;
+  const double step = 1.0 / double(nl - 1);
+  BuildGroups(w, x, step, lengthGroups);
+  const std::vector<double>& q = lengthGroups.q;
+  const std::vector<double>& first = lengthGroups.first;
+  const std::vector<int>& offset = lengthGroups.offset;
+  const std::vector<int>& degree = lengthGroups.degree;
+  const std::vector<glm::dvec3>& a = lengthGroups.a;
   std::size_t groups = q.size();
   z.assign(groups, 1.0);
   store(0, SegmentRGBA());
