@@ -100,33 +100,15 @@ std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes,
   }
   return out;
 }
-} // namespace
-
-bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
-  gum::TransferFunction& tf, std::string& error)
+void AddNote(std::string& notes, const std::string& m)
 {
-  return Convert(property, range, Options(), tf, error, nullptr, nullptr);
+  notes += notes.empty() ? m : "; " + m;
 }
 
-bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
-  const Options& options, gum::TransferFunction& tf, std::string& error, std::string* warning,
-  Report* report)
+/// The checks of the options that do not need the property; false with `error` set.
+bool CheckOptions(const gumTransferFunctionAdapter::Options& options, std::string& error)
 {
-  tf = gum::TransferFunction();
-  std::string notes;
-  const auto note = [&notes](const std::string& m) { notes += notes.empty() ? m : "; " + m; };
-  if (!property)
-  {
-    error = "no volume property";
-    return false;
-  }
-  if (!range || !std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] > range[1])
-  {
-    error = "the scalar range must be finite with range[0] <= range[1]";
-    return false;
-  }
-  const int component = options.component;
-  if (component < 0 || component > 3)
+  if (options.component < 0 || options.component > 3)
   {
     error = "the component must be in [0, 3]";
     return false;
@@ -141,29 +123,40 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
     error = "tolerance must be > 0 and maximumDepth in [0, 16]";
     return false;
   }
-  const double unit = property->GetScalarOpacityUnitDistance(component);
-  if (!std::isfinite(unit) || !(unit > 0.0))
-  {
-    error = "the scalar opacity unit distance must be finite and > 0";
-    return false;
-  }
+  return true;
+}
+
+/// Notes on the parts of the property that the conversion does not use.
+void NoteIgnoredProperties(vtkVolumeProperty* property, int component, std::string& notes)
+{
   if (!property->GetIndependentComponents())
   {
-    note("dependent components are not supported: component " + std::to_string(component) +
-      " is used as an independent scalar");
+    AddNote(notes,
+      "dependent components are not supported: component " + std::to_string(component) +
+        " is used as an independent scalar");
   }
   if (property->GetShade(component))
   {
-    note("shading is ignored");
+    AddNote(notes, "shading is ignored");
   }
   if (!property->GetDisableGradientOpacity(component) && property->HasGradientOpacity(component))
   {
-    note("gradient opacity is ignored");
+    AddNote(notes, "gradient opacity is ignored");
   }
+}
 
-  // ---- extinction from the scalar opacity ----------------------------------------------------
+/**
+ * The extinction samples of the scalar opacity of `component` (opacity over the unit distance
+ * `unit`, mapped as `options.mapping` says); its nodes (or one sample at range[0]) in
+ * `opacityNodes`.
+ */
+std::vector<Sample> SampleExtinction(vtkVolumeProperty* property, int component,
+  const double range[2], double unit, const gumTransferFunctionAdapter::Options& options,
+  std::vector<Sample>& opacityNodes)
+{
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(component);
-  const bool transmittance = options.mapping == OpacityMapping::Transmittance;
+  const bool transmittance =
+    options.mapping == gumTransferFunctionAdapter::OpacityMapping::Transmittance;
   const double maximumOpacity = options.maximumOpacity;
   const auto toTau = [&](double o)
   {
@@ -174,7 +167,6 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
     o = std::max(o, 0.0);
     return transmittance ? -std::log1p(-std::min(o, maximumOpacity)) / unit : o / unit;
   };
-  std::vector<Sample> opacityNodes;
   const int opacitySize = opacity ? opacity->GetSize() : 0;
   for (int i = 0; i < opacitySize; ++i)
   {
@@ -201,12 +193,18 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
     return [local, toTau](double s) -> Value { return { toTau(local->GetValue(s)), 0.0, 0.0 }; };
   };
   // the tolerance is in opacity over one unit distance: tau error <= tolerance / u
-  const std::vector<Sample> tauSamples =
-    SampleFunction(opacityNodes, opacityCurve, 1, !opacity || opacity->GetClamping(),
+  return SampleFunction(opacityNodes, opacityCurve, 1, !opacity || opacity->GetClamping(),
       { 0.0, 0.0, 0.0 }, options.tolerance / unit, options.maximumDepth);
+}
 
-  // ---- colour ----------------------------------------------------------------------------------
-  std::vector<Sample> colorNodes;
+/**
+ * The colour samples of `component` (RGB or gray transfer function); its nodes (or one sample
+ * at range[0]) in `colorNodes`.
+ */
+std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
+  const double range[2], const gumTransferFunctionAdapter::Options& options,
+  std::vector<Sample>& colorNodes)
+{
   Curve colorCurve; // the whole function, where there is no node
   IntervalCurve colorInterval;
   bool clamping = true;
@@ -288,8 +286,56 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
   {
     colorNodes.push_back({ range[0], colorCurve(range[0]) });
   }
-  const std::vector<Sample> colorSamples = SampleFunction(colorNodes, colorInterval, 3, clamping,
+  return SampleFunction(colorNodes, colorInterval, 3, clamping,
     { 0.0, 0.0, 0.0 }, options.tolerance, options.maximumDepth);
+}
+} // namespace
+
+bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
+  gum::TransferFunction& tf, std::string& error)
+{
+  return Convert(property, range, Options(), tf, error, nullptr, nullptr);
+}
+
+bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
+  const Options& options, gum::TransferFunction& tf, std::string& error, std::string* warning,
+  Report* report)
+{
+  tf = gum::TransferFunction();
+  std::string notes;
+  const auto note = [&notes](const std::string& m) { AddNote(notes, m); };
+  if (!property)
+  {
+    error = "no volume property";
+    return false;
+  }
+  if (!range || !std::isfinite(range[0]) || !std::isfinite(range[1]) || range[0] > range[1])
+  {
+    error = "the scalar range must be finite with range[0] <= range[1]";
+    return false;
+  }
+  if (!CheckOptions(options, error))
+  {
+    return false;
+  }
+  const int component = options.component;
+  const double unit = property->GetScalarOpacityUnitDistance(component);
+  if (!std::isfinite(unit) || !(unit > 0.0))
+  {
+    error = "the scalar opacity unit distance must be finite and > 0";
+    return false;
+  }
+  NoteIgnoredProperties(property, component, notes);
+
+  // ---- extinction from the scalar opacity ----------------------------------------------------
+  std::vector<Sample> opacityNodes;
+  const std::vector<Sample> tauSamples =
+    SampleExtinction(property, component, range, unit, options, opacityNodes);
+
+  // ---- colour ----------------------------------------------------------------------------------
+  std::vector<Sample> colorNodes;
+  const std::vector<Sample> colorSamples =
+    SampleColor(property, component, range, options, colorNodes);
 
   // ---- gum nodes -------------------------------------------------------------------------------
   std::vector<gum::ColorNode> gumColors;
