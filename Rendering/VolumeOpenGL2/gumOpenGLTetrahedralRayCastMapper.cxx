@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLTetrahedralRayCastMapper.h"
+#include "gumOpenGLBufferTexture.h"
+#include "gumOpenGLShaderUtilities.h"
+#include "gumOpenGLTableTexture.h"
 
 #include "gumTetrahedralRayCastFrame.h"
 
@@ -37,41 +40,6 @@ vtkStandardNewMacro(gumOpenGLTetrahedralRayCastMapper);
 
 namespace
 {
-/// A buffer texture (TBO): a GL buffer viewed as a 1D texel array of one format.
-struct BufferTexture
-{
-  GLuint Buffer = 0;
-  GLuint Texture = 0;
-  void Upload(const void* data, std::size_t bytes, GLenum format)
-  {
-    if (!this->Buffer)
-    {
-      glGenBuffers(1, &this->Buffer);
-      glGenTextures(1, &this->Texture);
-    }
-    glBindBuffer(GL_TEXTURE_BUFFER, this->Buffer);
-    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(std::max<std::size_t>(bytes, 16)), nullptr,
-      GL_STATIC_DRAW);
-    if (bytes)
-    {
-      glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(bytes), data);
-    }
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    glBindTexture(GL_TEXTURE_BUFFER, this->Texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, format, this->Buffer);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-  }
-  void Release()
-  {
-    if (this->Buffer)
-    {
-      glDeleteTextures(1, &this->Texture);
-      glDeleteBuffers(1, &this->Buffer);
-    }
-    this->Buffer = this->Texture = 0;
-  }
-};
-
 GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
 {
   GLuint t = 0;
@@ -86,44 +54,13 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
   return t;
 }
 
-GLuint UploadTable(GLuint texture, const gum::PreIntegrationTable& table)
-{
-  if (!texture)
-  {
-    glGenTextures(1, &texture);
-  }
-  glBindTexture(GL_TEXTURE_3D, texture);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32F, table.ScalarResolution(), table.ScalarResolution(),
-    table.LengthResolution(), 0, GL_RGBA, GL_FLOAT, table.GetData().data());
-  glBindTexture(GL_TEXTURE_3D, 0);
-  return texture;
-}
-
 /// The shared GLSL (table lookups, the pixel's ray) inserted after the first line of `source`
 /// (VTK's `//VTK::System::Dec`, which becomes the `#version` line).
 std::string WithCommon(const char* source)
 {
-  const std::string text(source);
-  const std::size_t eol = text.find('\n');
-  return text.substr(0, eol + 1) + "#define GUM_VOLUME_MODE 1\n" + gumPTTablesFS +
-    gumRayCastCommonFS + text.substr(eol + 1);
-}
-
-void Transpose(const double m[16], float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[4 * c + r] = float(m[4 * r + c]);
-    }
-  }
+  const std::string shared = std::string(gumPTTablesFS) + gumRayCastCommonFS;
+  return gumOpenGLShaderUtilities::Specialize(
+    source, { { "GUM_VOLUME_MODE", 1 } }, shared.c_str());
 }
 } // namespace
 
@@ -132,11 +69,11 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   /// weak: a window destroyed before the mapper takes its GL objects with it
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   bool HasResources = false;
-  BufferTexture Planes, Neighbors, Functions, State;
+  gumOpenGLBufferTexture Planes, Neighbors, Functions, State;
   GLuint BoundaryBuffer = 0;
   GLsizei BoundaryVertices = 0;
   vtkOpenGLVertexArrayObject* VAO = nullptr;
-  GLuint VolumeTable = 0;
+  gumOpenGLTableTexture VolumeTable;
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
   int Width = 0, Height = 0;
@@ -197,8 +134,10 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       {
         // the window (and its context) is gone: its GL objects went with it; forget ours
         // without GL calls (the quad helpers' programs belonged to its shader cache)
-        this->Planes = this->Neighbors = this->Functions = this->State = BufferTexture();
-        this->BoundaryBuffer = this->VolumeTable = this->Query = 0;
+        this->Planes = this->Neighbors = this->Functions = this->State =
+          gumOpenGLBufferTexture();
+        this->VolumeTable = gumOpenGLTableTexture();
+        this->BoundaryBuffer = this->Query = 0;
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
         this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
         this->Width = this->Height = 0;
@@ -219,11 +158,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glDeleteBuffers(1, &this->BoundaryBuffer);
       this->BoundaryBuffer = 0;
     }
-    if (this->VolumeTable)
-    {
-      glDeleteTextures(1, &this->VolumeTable);
-      this->VolumeTable = 0;
-    }
+    this->VolumeTable.Release();
     if (this->Query)
     {
       glDeleteQueries(1, &this->Query);
@@ -355,7 +290,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (G.TableVersion != F.TableVersion)
   {
-    G.VolumeTable = UploadTable(G.VolumeTable, F.Volume);
+    G.VolumeTable.Upload(F.Volume);
     G.TableVersion = F.TableVersion;
   }
 
@@ -423,8 +358,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
   vtkMatrix4x4::Invert(mcdc, dcmc);
   float mcdcF[16], dcmcF[16];
-  Transpose(mcdc, mcdcF);
-  Transpose(dcmc, dcmcF);
+  gumOpenGLShaderUtilities::TransposeToFloat(mcdc, mcdcF);
+  gumOpenGLShaderUtilities::TransposeToFloat(dcmc, dcmcF);
   float linear[9];
   for (int r = 0; r < 3; ++r)
   {
@@ -453,11 +388,11 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     glBindTexture(target, texture);
     return u;
   };
-  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.Texture);
-  const int uNeighbors = bind(GL_TEXTURE_BUFFER, G.Neighbors.Texture);
-  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.Texture);
-  const int uState = bind(GL_TEXTURE_BUFFER, G.State.Texture);
-  const int uTable = bind(GL_TEXTURE_3D, G.VolumeTable);
+  const int uPlanes = bind(GL_TEXTURE_BUFFER, G.Planes.GetTexture());
+  const int uNeighbors = bind(GL_TEXTURE_BUFFER, G.Neighbors.GetTexture());
+  const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.GetTexture());
+  const int uState = bind(GL_TEXTURE_BUFFER, G.State.GetTexture());
+  const int uTable = bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
   const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
