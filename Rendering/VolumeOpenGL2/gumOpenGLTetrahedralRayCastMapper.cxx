@@ -62,6 +62,80 @@ std::string WithCommon(const char* source)
   return gumOpenGLShaderUtilities::Specialize(
     source, { { "GUM_VOLUME_MODE", 1 } }, shared.c_str());
 }
+
+/// The uniforms every pass shares: shifted data coordinates <-> clip, the model's linear part,
+/// the pixel's ray, and the table's texture coordinates.
+struct FrameUniforms
+{
+  float MCDC[16], DCMC[16], Linear[9], FragToNDC[4], Eye[3], Direction[3];
+  float ScalarToTexture[2], LengthToTexture[2];
+  int Perspective;
+};
+
+/// The texture units the passes read.
+struct TextureUnits
+{
+  int Planes, Neighbors, Functions, State, Table, Entry, RayState, Image;
+};
+
+FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
+{
+  // matrices: shifted data coordinates -> clip, and back
+  FrameUniforms u;
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* worldToClip =
+    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  const glm::dvec3& origin = F.Geometry.origin;
+  double shift[16] = { 1, 0, 0, origin.x, 0, 1, 0, origin.y, 0, 0, 1, origin.z, 0, 0, 0, 1 };
+  double modelShift[16], mcdc[16], dcmc[16];
+  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, modelShift);
+  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
+  vtkMatrix4x4::Invert(mcdc, dcmc);
+  gumOpenGLShaderUtilities::TransposeToFloat(mcdc, u.MCDC);
+  gumOpenGLShaderUtilities::TransposeToFloat(dcmc, u.DCMC);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      u.Linear[3 * c + r] = float(F.ModelToWorld[4 * r + c]); // column-major
+    }
+  }
+  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
+  std::copy_n(fragToNDC, 4, u.FragToNDC);
+  const int n = F.Volume.ScalarResolution();
+  const double smin = F.TableRange[0], smax = F.TableRange[1];
+  const double su = double(n - 1) / ((smax - smin) * double(n));
+  u.ScalarToTexture[0] = float(su);
+  u.ScalarToTexture[1] = float(0.5 / n - smin * su);
+  const int nl = F.Volume.LengthResolution();
+  const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
+  u.LengthToTexture[0] = float(lu);
+  u.LengthToTexture[1] = float(0.5 / nl);
+  for (int k = 0; k < 3; ++k)
+  {
+    u.Eye[k] = float(F.Eye[k]);
+    u.Direction[k] = float(F.Direction[k]);
+  }
+  u.Perspective = F.Parallel ? 0 : 1;
+  return u;
+}
+
+void SetCommonUniforms(vtkShaderProgram* p, const FrameUniforms& u, const TextureUnits& t)
+{
+  p->SetUniformMatrix4x4("DCMCMatrix", const_cast<float*>(u.DCMC));
+  p->SetUniform4f("fragToNDC", u.FragToNDC);
+  p->SetUniformi("perspective", u.Perspective);
+  p->SetUniform3f("eyeMC", u.Eye);
+  p->SetUniform3f("directionMC", u.Direction);
+  p->SetUniformi("planes", t.Planes);
+  p->SetUniformi("neighbors", t.Neighbors);
+  p->SetUniformi("functions", t.Functions);
+  p->SetUniformi("cellState", t.State);
+  p->SetUniformi("rayState", t.RayState);
+  p->SetUniformi("volumeTable", t.Table);
+  p->SetUniform2f("scalarToTexture", u.ScalarToTexture);
+  p->SetUniform2f("lengthToTexture", u.LengthToTexture);
+}
 } // namespace
 
 struct gumOpenGLTetrahedralRayCastMapper::GLResources
@@ -124,6 +198,91 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     }
     this->Width = w;
     this->Height = h;
+  }
+
+  /// The peels (entry pass, walk pass) until no ray enters again or `maxEntries`; the number
+  /// in `peels`, the index of the final image and ray state returned.
+  int CastPeels(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* entry, const FrameUniforms& u,
+    const TextureUnits& t, int maxEntries, int maxSteps, float termination, int& peels)
+  {
+    vtkOpenGLState* ostate = renWin->GetState();
+    const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->EntryFramebuffer);
+    glFramebufferTexture2D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, this->EntryColor, 0);
+    glFramebufferRenderbuffer(
+      GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, this->EntryDepth);
+    glDrawBuffers(1, two);
+    const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    int current = 0;
+    peels = 0;
+    for (; complete && peels < maxEntries; ++peels)
+    {
+      // entry: nearest entering boundary face behind the last exit
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->EntryFramebuffer);
+      const float noEntry[4] = { 0.0f, 0.0f, 0.0f, -1.0f };
+      glClearBufferfv(GL_COLOR, 0, noEntry);
+      ostate->vtkglDepthMask(GL_TRUE); // before the clear: a masked depth buffer is not cleared
+      const float farDepth = 1.0f;
+      glClearBufferfv(GL_DEPTH, 0, &farDepth);
+      ostate->vtkglEnable(GL_DEPTH_TEST);
+      ostate->vtkglDepthFunc(GL_LESS);
+      renWin->GetShaderCache()->ReadyShaderProgram(entry);
+      SetCommonUniforms(entry, u, t);
+      entry->SetUniformMatrix4x4("MCDCMatrix", const_cast<float*>(u.MCDC));
+      ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
+      glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
+      this->VAO->Bind();
+      glBindBuffer(GL_ARRAY_BUFFER, this->BoundaryBuffer);
+      const GLint aPos = glGetAttribLocation(entry->GetHandle(), "vertexMC");
+      const GLint aFace = glGetAttribLocation(entry->GetHandle(), "faceIn");
+      if (aPos >= 0)
+      {
+        glEnableVertexAttribArray(GLuint(aPos));
+        glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 16, nullptr);
+      }
+      if (aFace >= 0)
+      {
+        glEnableVertexAttribArray(GLuint(aFace));
+        glVertexAttribIPointer(GLuint(aFace), 1, GL_INT, 16, reinterpret_cast<const void*>(12));
+      }
+      glBindBuffer(GL_ARRAY_BUFFER, 0);
+      glBeginQuery(GL_SAMPLES_PASSED, this->Query);
+      glDrawArrays(GL_TRIANGLES, 0, this->BoundaryVertices);
+      glEndQuery(GL_SAMPLES_PASSED);
+      this->VAO->Release();
+      GLuint passed = 0;
+      glGetQueryObjectuiv(this->Query, GL_QUERY_RESULT, &passed);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      ostate->vtkglDepthMask(GL_FALSE);
+      if (passed == 0)
+      {
+        break;
+      }
+      // walk: every ray with an entry, from its entry cell to its exit from the mesh
+      const int next = 1 - current;
+      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->WalkFramebuffer);
+      glFramebufferTexture2D(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, this->Image[next], 0);
+      glFramebufferTexture2D(
+        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, this->RayState[next], 0);
+      glDrawBuffers(2, two);
+      renWin->GetShaderCache()->ReadyShaderProgram(this->Walk->Program);
+      vtkShaderProgram* walk = this->Walk->Program;
+      SetCommonUniforms(walk, u, t);
+      walk->SetUniformi("entry", t.Entry);
+      walk->SetUniformi("imageIn", t.Image);
+      walk->SetUniformMatrix3x3("modelToWorld", const_cast<float*>(u.Linear));
+      walk->SetUniformi("maximumSteps", maxSteps);
+      walk->SetUniformf("terminationOpacity", termination);
+      ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
+      glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
+      ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Image));
+      glBindTexture(GL_TEXTURE_2D, this->Image[current]);
+      this->Walk->Render();
+      current = next;
+    }
+    return current;
   }
 
   void Release()
@@ -199,6 +358,149 @@ void gumOpenGLTetrahedralRayCastMapper::ReleaseGraphicsResources(vtkWindow* wind
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
+/// Uploads what changed since the last frame (geometry, cell state, table); false (after an
+/// error) when the mesh does not fit the GPU.
+bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
+{
+  GLResources& G = *this->GL;
+  const gumRayCastFrame& F = *this->Frame;
+  // ---- uploads of what changed --------------------------------------------------------------
+  const std::int64_t cells = std::int64_t(F.State.size());
+  if (G.GeometryVersion != F.GeometryVersion)
+  {
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
+    std::int64_t texels = std::int64_t(limit);
+    if (this->MaximumBufferTexels > 0)
+    {
+      texels = std::min<std::int64_t>(texels, std::int64_t(this->MaximumBufferTexels));
+    }
+    if (4 * cells > texels)
+    {
+      vtkErrorMacro("the mesh is too large for the GPU's buffer textures: "
+        << cells << " cells need " << 4 * cells << " texels of face planes, the limit is "
+        << texels << " (GL_MAX_TEXTURE_BUFFER_SIZE of " << this->RendererString
+        << "); nothing drawn");
+      return false;
+    }
+    G.Planes.Upload(F.Planes.data(), F.Planes.size() * sizeof(float), GL_RGBA32F);
+    G.Neighbors.Upload(
+      F.Neighbors.data(), F.Neighbors.size() * sizeof(std::int32_t), GL_RGBA32I);
+    G.Functions.Upload(F.Functions.data(), F.Functions.size() * sizeof(float), GL_RGBA32F);
+    if (!G.BoundaryBuffer)
+    {
+      glGenBuffers(1, &G.BoundaryBuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, G.BoundaryBuffer);
+    glBufferData(GL_ARRAY_BUFFER,
+      GLsizeiptr(std::max<std::size_t>(F.Boundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
+      F.Boundary.empty() ? nullptr : F.Boundary.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    G.BoundaryVertices = GLsizei(F.Boundary.size());
+    G.GeometryVersion = F.GeometryVersion;
+    ++this->NumberOfGeometryUploads;
+    if (glGetError() != GL_NO_ERROR)
+    {
+      vtkErrorMacro("the GPU could not hold the mesh (" << cells << " cells, "
+                                                        << this->GPUBytesPerCell * cells
+                                                        << " bytes): nothing drawn");
+      G.GeometryVersion = ~std::uint64_t(0);
+      return false;
+    }
+  }
+  if (G.StateVersion != F.StateVersion)
+  {
+    G.State.Upload(F.State.data(), F.State.size(), GL_R8UI);
+    G.StateVersion = F.StateVersion;
+  }
+  if (G.TableVersion != F.TableVersion)
+  {
+    G.VolumeTable.Upload(F.Volume);
+    G.TableVersion = F.TableVersion;
+  }
+  return true;
+}
+
+/// Compiles the programs on first use; the entry program, or null (after an error).
+vtkShaderProgram* gumOpenGLTetrahedralRayCastMapper::ReadyPrograms(vtkOpenGLRenderWindow* renWin)
+{
+  GLResources& G = *this->GL;
+  // ---- programs -----------------------------------------------------------------------------
+  if (G.EntrySource.empty())
+  {
+    G.EntrySource = WithCommon(gumRayCastEntryFS);
+    G.WalkSource = WithCommon(gumRayCastWalkFS);
+  }
+  if (!G.Walk)
+  {
+    G.Walk = new vtkOpenGLQuadHelper(renWin, nullptr, G.WalkSource.c_str(), "");
+    G.Composite = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
+  }
+  if (!G.Walk->Program || !G.Composite->Program)
+  {
+    vtkErrorMacro("cannot compile the ray-casting shaders");
+    return nullptr;
+  }
+  vtkShaderProgram* entry =
+    renWin->GetShaderCache()->ReadyShaderProgram(gumRayCastEntryVS, G.EntrySource.c_str(), "");
+  if (!entry)
+  {
+    vtkErrorMacro("cannot compile the ray-casting entry shaders");
+    return nullptr;
+  }
+  if (!G.VAO)
+  {
+    G.VAO = vtkOpenGLVertexArrayObject::New();
+  }
+  if (!G.Query)
+  {
+    glGenQueries(1, &G.Query);
+  }
+  return entry;
+}
+
+/// Reads the rays' state (ComputeStatistics) and the image (CaptureImage) from the walk
+/// framebuffer bound for reading (attachments 1 and 0).
+void gumOpenGLTetrahedralRayCastMapper::ReadBack(int W, int H)
+{
+  vtkOpenGLState* ostate = this->GL->Context->GetState();
+  if (this->ComputeStatistics)
+  {
+    std::vector<float> state(std::size_t(W) * std::size_t(H) * 4);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, state.data());
+    double steps = 0.0;
+    vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0;
+    for (std::size_t k = 0; k < state.size(); k += 4)
+    {
+      steps += state[k + 1];
+      rays += state[k + 1] > 0.0f ? 1 : 0;
+      terminated += state[k + 2] == 1.0f ? 1 : 0;
+      truncated += state[k + 2] == 2.0f ? 1 : 0;
+      stuck += vtkIdType(state[k + 3]);
+    }
+    this->LastSteps = steps;
+    this->LastRays = rays;
+    this->LastTruncatedRays = truncated;
+    this->LastTerminatedRays = terminated;
+    this->LastStuckWalks = stuck;
+  }
+  if (this->CaptureImage)
+  {
+    if (!this->CapturedImage)
+    {
+      this->CapturedImage = vtkFloatArray::New();
+      this->CapturedImage->SetName("gumRGBA");
+    }
+    this->CapturedImage->SetNumberOfComponents(4);
+    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
+    this->CapturedImageSize[0] = W;
+    this->CapturedImageSize[1] = H;
+  }
+}
+
 //------------------------------------------------------------------------------------------------
 void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
@@ -239,91 +541,15 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // ---- uploads of what changed --------------------------------------------------------------
-  const std::int64_t cells = std::int64_t(F.State.size());
-  if (G.GeometryVersion != F.GeometryVersion)
+  if (!this->UploadChanges())
   {
-    GLint limit = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
-    std::int64_t texels = std::int64_t(limit);
-    if (this->MaximumBufferTexels > 0)
-    {
-      texels = std::min<std::int64_t>(texels, std::int64_t(this->MaximumBufferTexels));
-    }
-    if (4 * cells > texels)
-    {
-      vtkErrorMacro("the mesh is too large for the GPU's buffer textures: "
-        << cells << " cells need " << 4 * cells << " texels of face planes, the limit is "
-        << texels << " (GL_MAX_TEXTURE_BUFFER_SIZE of " << this->RendererString
-        << "); nothing drawn");
-      return;
-    }
-    G.Planes.Upload(F.Planes.data(), F.Planes.size() * sizeof(float), GL_RGBA32F);
-    G.Neighbors.Upload(
-      F.Neighbors.data(), F.Neighbors.size() * sizeof(std::int32_t), GL_RGBA32I);
-    G.Functions.Upload(F.Functions.data(), F.Functions.size() * sizeof(float), GL_RGBA32F);
-    if (!G.BoundaryBuffer)
-    {
-      glGenBuffers(1, &G.BoundaryBuffer);
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, G.BoundaryBuffer);
-    glBufferData(GL_ARRAY_BUFFER,
-      GLsizeiptr(std::max<std::size_t>(F.Boundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
-      F.Boundary.empty() ? nullptr : F.Boundary.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    G.BoundaryVertices = GLsizei(F.Boundary.size());
-    G.GeometryVersion = F.GeometryVersion;
-    ++this->NumberOfGeometryUploads;
-    if (glGetError() != GL_NO_ERROR)
-    {
-      vtkErrorMacro("the GPU could not hold the mesh (" << cells << " cells, "
-                                                        << this->GPUBytesPerCell * cells
-                                                        << " bytes): nothing drawn");
-      G.GeometryVersion = ~std::uint64_t(0);
-      return;
-    }
-  }
-  if (G.StateVersion != F.StateVersion)
-  {
-    G.State.Upload(F.State.data(), F.State.size(), GL_R8UI);
-    G.StateVersion = F.StateVersion;
-  }
-  if (G.TableVersion != F.TableVersion)
-  {
-    G.VolumeTable.Upload(F.Volume);
-    G.TableVersion = F.TableVersion;
+    return;
   }
 
-  // ---- programs -----------------------------------------------------------------------------
-  if (G.EntrySource.empty())
-  {
-    G.EntrySource = WithCommon(gumRayCastEntryFS);
-    G.WalkSource = WithCommon(gumRayCastWalkFS);
-  }
-  if (!G.Walk)
-  {
-    G.Walk = new vtkOpenGLQuadHelper(renWin, nullptr, G.WalkSource.c_str(), "");
-    G.Composite = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
-  }
-  if (!G.Walk->Program || !G.Composite->Program)
-  {
-    vtkErrorMacro("cannot compile the ray-casting shaders");
-    return;
-  }
-  vtkShaderProgram* entry =
-    renWin->GetShaderCache()->ReadyShaderProgram(gumRayCastEntryVS, G.EntrySource.c_str(), "");
+  vtkShaderProgram* entry = this->ReadyPrograms(renWin);
   if (!entry)
   {
-    vtkErrorMacro("cannot compile the ray-casting entry shaders");
     return;
-  }
-  if (!G.VAO)
-  {
-    G.VAO = vtkOpenGLVertexArrayObject::New();
-  }
-  if (!G.Query)
-  {
-    glGenQueries(1, &G.Query);
   }
 
   // ---- state we change, restored at the end -------------------------------------------------
@@ -347,38 +573,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   G.EnsureTargets(W, H);
   ostate->vtkglViewport(0, 0, W, H);
 
-  // matrices: shifted data coordinates -> clip, and back
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* worldToClip =
-    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
-  const glm::dvec3& origin = F.Geometry.origin;
-  double shift[16] = { 1, 0, 0, origin.x, 0, 1, 0, origin.y, 0, 0, 1, origin.z, 0, 0, 0, 1 };
-  double modelShift[16], mcdc[16], dcmc[16];
-  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, modelShift);
-  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], modelShift, mcdc);
-  vtkMatrix4x4::Invert(mcdc, dcmc);
-  float mcdcF[16], dcmcF[16];
-  gumOpenGLShaderUtilities::TransposeToFloat(mcdc, mcdcF);
-  gumOpenGLShaderUtilities::TransposeToFloat(dcmc, dcmcF);
-  float linear[9];
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      linear[3 * c + r] = float(F.ModelToWorld[4 * r + c]); // column-major
-    }
-  }
-  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
-  const float eye[3] = { float(F.Eye[0]), float(F.Eye[1]), float(F.Eye[2]) };
-  const float dir[3] = { float(F.Direction[0]), float(F.Direction[1]), float(F.Direction[2]) };
-  const int n = F.Volume.ScalarResolution();
-  const double smin = F.TableRange[0], smax = F.TableRange[1];
-  const double su = double(n - 1) / ((smax - smin) * double(n));
-  const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
-  const int nl = F.Volume.LengthResolution();
-  const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
-  const float l2t[2] = { float(lu), float(0.5 / nl) };
-
+  const FrameUniforms uniforms = MakeUniforms(ren, F, W, H);
   vtkTextureUnitManager* units = renWin->GetTextureUnitManager();
   std::vector<int> allocated;
   auto bind = [&](GLenum target, GLuint texture) {
@@ -398,21 +593,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uImage = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
-  auto common = [&](vtkShaderProgram* p) {
-    p->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
-    p->SetUniform4f("fragToNDC", fragToNDC);
-    p->SetUniformi("perspective", F.Parallel ? 0 : 1);
-    p->SetUniform3f("eyeMC", eye);
-    p->SetUniform3f("directionMC", dir);
-    p->SetUniformi("planes", uPlanes);
-    p->SetUniformi("neighbors", uNeighbors);
-    p->SetUniformi("functions", uFunctions);
-    p->SetUniformi("cellState", uState);
-    p->SetUniformi("rayState", uRayState);
-    p->SetUniformi("volumeTable", uTable);
-    p->SetUniform2f("scalarToTexture", s2t);
-    p->SetUniform2f("lengthToTexture", l2t);
-  };
+  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uEntry,
+    uRayState, uImage };
 
   // ---- 1. clear the image and the rays' state -----------------------------------------------
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
@@ -427,123 +609,19 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   glClearBufferfv(GL_COLOR, 1, clearState);
 
   // ---- 2. peels: entry pass, walk pass ------------------------------------------------------
-  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.EntryFramebuffer);
-  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.EntryColor, 0);
-  glFramebufferRenderbuffer(
-    GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, G.EntryDepth);
-  glDrawBuffers(1, two);
-  const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  int current = 0;
   int peels = 0;
-  for (; complete && peels < this->MaximumEntriesPerRay; ++peels)
-  {
-    // entry: nearest entering boundary face behind the last exit
-    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.EntryFramebuffer);
-    const float noEntry[4] = { 0.0f, 0.0f, 0.0f, -1.0f };
-    glClearBufferfv(GL_COLOR, 0, noEntry);
-    ostate->vtkglDepthMask(GL_TRUE); // before the clear: a masked depth buffer is not cleared
-    const float farDepth = 1.0f;
-    glClearBufferfv(GL_DEPTH, 0, &farDepth);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    renWin->GetShaderCache()->ReadyShaderProgram(entry);
-    common(entry);
-    entry->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
-    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uRayState));
-    glBindTexture(GL_TEXTURE_2D, G.RayState[current]);
-    G.VAO->Bind();
-    glBindBuffer(GL_ARRAY_BUFFER, G.BoundaryBuffer);
-    const GLint aPos = glGetAttribLocation(entry->GetHandle(), "vertexMC");
-    const GLint aFace = glGetAttribLocation(entry->GetHandle(), "faceIn");
-    if (aPos >= 0)
-    {
-      glEnableVertexAttribArray(GLuint(aPos));
-      glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 16, nullptr);
-    }
-    if (aFace >= 0)
-    {
-      glEnableVertexAttribArray(GLuint(aFace));
-      glVertexAttribIPointer(GLuint(aFace), 1, GL_INT, 16, reinterpret_cast<const void*>(12));
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glBeginQuery(GL_SAMPLES_PASSED, G.Query);
-    glDrawArrays(GL_TRIANGLES, 0, G.BoundaryVertices);
-    glEndQuery(GL_SAMPLES_PASSED);
-    G.VAO->Release();
-    GLuint passed = 0;
-    glGetQueryObjectuiv(G.Query, GL_QUERY_RESULT, &passed);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDepthMask(GL_FALSE);
-    if (passed == 0)
-    {
-      break;
-    }
-    // walk: every ray with an entry, from its entry cell to its exit from the mesh
-    const int next = 1 - current;
-    ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
-    glFramebufferTexture2D(
-      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[next], 0);
-    glFramebufferTexture2D(
-      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[next], 0);
-    glDrawBuffers(2, two);
-    renWin->GetShaderCache()->ReadyShaderProgram(G.Walk->Program);
-    vtkShaderProgram* walk = G.Walk->Program;
-    common(walk);
-    walk->SetUniformi("entry", uEntry);
-    walk->SetUniformi("imageIn", uImage);
-    walk->SetUniformMatrix3x3("modelToWorld", linear);
-    walk->SetUniformi("maximumSteps", this->MaximumStepsPerRay);
-    walk->SetUniformf("terminationOpacity", float(this->EarlyTerminationOpacity));
-    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uRayState));
-    glBindTexture(GL_TEXTURE_2D, G.RayState[current]);
-    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + uImage));
-    glBindTexture(GL_TEXTURE_2D, G.Image[current]);
-    G.Walk->Render();
-    current = next;
-  }
+  const int current = G.CastPeels(renWin, entry, uniforms, tu, this->MaximumEntriesPerRay,
+    this->MaximumStepsPerRay, float(this->EarlyTerminationOpacity), peels);
   this->LastPeels = peels;
 
   // ---- 3. statistics and capture ------------------------------------------------------------
   ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.WalkFramebuffer);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[current], 0);
+  glFramebufferTexture2D(
+    GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[current], 0);
   glFramebufferTexture2D(
     GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[current], 0);
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  if (this->ComputeStatistics)
-  {
-    std::vector<float> state(std::size_t(W) * std::size_t(H) * 4);
-    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, state.data());
-    double steps = 0.0;
-    vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0;
-    for (std::size_t k = 0; k < state.size(); k += 4)
-    {
-      steps += state[k + 1];
-      rays += state[k + 1] > 0.0f ? 1 : 0;
-      terminated += state[k + 2] == 1.0f ? 1 : 0;
-      truncated += state[k + 2] == 2.0f ? 1 : 0;
-      stuck += vtkIdType(state[k + 3]);
-    }
-    this->LastSteps = steps;
-    this->LastRays = rays;
-    this->LastTruncatedRays = truncated;
-    this->LastTerminatedRays = terminated;
-    this->LastStuckWalks = stuck;
-  }
-  if (this->CaptureImage)
-  {
-    if (!this->CapturedImage)
-    {
-      this->CapturedImage = vtkFloatArray::New();
-      this->CapturedImage->SetName("gumRGBA");
-    }
-    this->CapturedImage->SetNumberOfComponents(4);
-    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
-    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
-    this->CapturedImageSize[0] = W;
-    this->CapturedImageSize[1] = H;
-  }
+  this->ReadBack(W, H);
 
   // ---- 4. over the scene --------------------------------------------------------------------
   ostate->PopFramebufferBindings();

@@ -26,6 +26,9 @@
 
 #include <memory>
 
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
 class GUMRENDERINGVOLUMEOPENGL2_EXPORT gumOpenGLTetrahedralRayCastMapper
   : public gumTetrahedralRayCastMapper
 {
@@ -44,6 +47,10 @@ protected:
 private:
   gumOpenGLTetrahedralRayCastMapper(const gumOpenGLTetrahedralRayCastMapper&) = delete;
   void operator=(const gumOpenGLTetrahedralRayCastMapper&) = delete;
+
+  bool UploadChanges();
+  vtkShaderProgram* ReadyPrograms(vtkOpenGLRenderWindow* renWin);
+  void ReadBack(int W, int H);
 
   struct GLResources;
   std::unique_ptr<GLResources> GL;
