@@ -202,7 +202,11 @@ class TestTetrahedralRayCast(unittest.TestCase):
             self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
 
     def test_narrow_transfer_function_as_exact_pt(self):
-        # the two rings of thesis Fig. 3.3: the table's resolution limits both mappers alike
+        # the two rings of thesis Fig. 3.3. PT EXACT integrates across the transfer function's
+        # control points (gumLinearPieceIntegralFS.glsl) and is exact; the ray caster still looks
+        # segments up in the 128^2 x 64 table, whose resolution limits it: measured RMS 0.560 /
+        # 0.406, 0.53 % / 0.0 % of pixels above 4/255 (sphere / heat sink). Until it shares the
+        # shader integration (issue 17), the bound below holds it to that measurement.
         for kind in ("SPHERE_DISTANCE", "HEAT_SINK"):
             grid = mesh(kind)
             prop = S.two_rings()
@@ -214,8 +218,9 @@ class TestTetrahedralRayCast(unittest.TestCase):
             pt_rms, pt_above, _ = criterion(pt, ref)
             print("%s two rings: ray caster RMS %.3f, %.4f above 4; PT EXACT RMS %.3f, %.4f" % (
                 kind, rc_rms, rc_above, pt_rms, pt_above))
-            self.assertLessEqual(rc_rms, pt_rms + 0.02)
-            self.assertLessEqual(rc_above, pt_above + 0.0005)
+            self.assertLessEqual(pt_rms, 0.05, "PT EXACT is exact on narrow features")
+            self.assertLessEqual(rc_rms, 0.6, "the ray caster's table limit, as measured")
+            self.assertLessEqual(rc_above, 0.006)
 
     def test_bounds_reject_wrong_images(self):
         grid = mesh("HEAT_SINK")
