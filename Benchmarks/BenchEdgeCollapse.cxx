@@ -297,7 +297,8 @@ gum::TransferFunction MakeTransferFunction(double a, double b, double diagonal)
 }
 
 /// Exactly pre-integrated rendering of the real cells of `m`.
-std::vector<float> Render(const Mesh& m, const gum::Camera& camera, const gum::SegmentShader& shader)
+std::vector<float> Render(
+  const Mesh& m, const gum::Camera& camera, const gum::SegmentShader& shader)
 {
   Mesh real;
   real.points = m.points;
@@ -359,8 +360,8 @@ Quality Measure(const Mesh& original, const Mesh& result, double diagonal, doubl
   const auto fr = RealBoundary(result);
   if (fr.size() <= 3000 && q.inverted == 0 && q.flat == 0)
   {
-    q.selfIntersections =
-      gum::CountIntersectingTrianglePairs(gum::PointView(result.points.data(), result.Points()), fr);
+    q.selfIntersections = gum::CountIntersectingTrianglePairs(
+      gum::PointView(result.points.data(), result.Points()), fr);
   }
   vtkSmartPointer<vtkPolyData> so = Surface(original, fo), sr = Surface(result, fr);
   double worst = 0.0, sum = 0.0, count = 0.0;
@@ -399,7 +400,8 @@ Quality Measure(const Mesh& original, const Mesh& result, double diagonal, doubl
   probe->SetTolerance(1e-9 * diagonal);
   probe->Update();
   vtkDataArray* values = probe->GetOutput()->GetPointData()->GetArray("s");
-  vtkDataArray* valid = probe->GetOutput()->GetPointData()->GetArray(probe->GetValidPointMaskArrayName());
+  vtkDataArray* valid =
+    probe->GetOutput()->GetPointData()->GetArray(probe->GetValidPointMaskArrayName());
   double sumScalar = 0.0;
   long long inside = 0;
   for (std::size_t k = 0; k < expected.size(); ++k)
@@ -476,8 +478,7 @@ int main(int argc, char** argv)
       gum::AssembleConvexified(
         view, gum::ScalarView(data.scalars.data(), data.NumberOfPoints()), convex, assembled);
       const gum::Camera camera = Frame(original, 160);
-      const gum::TransferFunction tf =
-        MakeTransferFunction(*range.first, *range.second, diagonal);
+      const gum::TransferFunction tf = MakeTransferFunction(*range.first, *range.second, diagonal);
       const gum::ExactSegmentShader shader(tf);
       const std::vector<float> reference = Render(original, camera, shader);
 
@@ -581,8 +582,7 @@ int main(int argc, char** argv)
             q.imageRms, q.imageMax, cpuSeconds, isGum ? setupCpu : 0.0, isGum ? loopWall : 0.0,
             isGum ? loopCpu : 0.0, isGum ? queueCpu : 0.0,
             isGum && loopWall > 0.0 ? double(collapses) / loopWall : 0.0,
-            isGum && loopCpu > 0.0 ? double(collapses) / loopCpu : 0.0, q.smallestShape,
-            q.slivers);
+            isGum && loopCpu > 0.0 ? double(collapses) / loopCpu : 0.0, q.smallestShape, q.slivers);
           std::fflush(stdout);
         }
       }

@@ -85,11 +85,12 @@ int main(int argc, char** argv)
 {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
   const long long maxCells = argc > 2 ? std::atoll(argv[2]) : 1000000;
-  std::printf("task,method,cells,seconds,boundary_faces,nonmanifold_faces,inverted,degenerate,points\n");
+  std::printf(
+    "task,method,cells,seconds,boundary_faces,nonmanifold_faces,inverted,degenerate,points\n");
   auto row = [](const char* task, const char* method, long long cells, double s, long long b,
                long long nm, long long inv, long long deg, long long pts) {
-    std::printf("%s,%s,%lld,%.6f,%lld,%lld,%lld,%lld,%lld\n", task, method, cells, s, b, nm, inv,
-      deg, pts);
+    std::printf(
+      "%s,%s,%lld,%.6f,%lld,%lld,%lld,%lld,%lld\n", task, method, cells, s, b, nm, inv, deg, pts);
     std::fflush(stdout);
   };
 
@@ -145,17 +146,23 @@ int main(int argc, char** argv)
     auto sg = Curvilinear(g);
     vtkNew<gumTetrahedralize> gt;
     gt->SetInputData(sg);
-    s = TimeIt(repeats, [&]() { gt->Modified(); gt->Update(); });
+    s = TimeIt(repeats, [&]() {
+      gt->Modified();
+      gt->Update();
+    });
     long long b, inv, deg, nm;
     Quality(gt->GetOutput(), b, inv, deg, nm);
     row("tetrahedralize", "gum", gt->GetOutput()->GetNumberOfCells(), s, b, nm, inv, deg,
       gt->GetOutput()->GetNumberOfPoints());
     vtkNew<vtkDataSetTriangleFilter> vt;
     vt->SetInputData(sg);
-    s = TimeIt(repeats, [&]() { vt->Modified(); vt->Update(); });
+    s = TimeIt(repeats, [&]() {
+      vt->Modified();
+      vt->Update();
+    });
     Quality(vt->GetOutput(), b, inv, deg, nm);
-    row("tetrahedralize", "vtk_DataSetTriangleFilter", vt->GetOutput()->GetNumberOfCells(), s, b, nm,
-      inv, deg, vt->GetOutput()->GetNumberOfPoints());
+    row("tetrahedralize", "vtk_DataSetTriangleFilter", vt->GetOutput()->GetNumberOfCells(), s, b,
+      nm, inv, deg, vt->GetOutput()->GetNumberOfPoints());
 
     // ---- clean a mesh whose points are all duplicated -------------------------------------
     vtkNew<vtkAppendFilter> twice;
@@ -165,17 +172,23 @@ int main(int argc, char** argv)
     twice->Update();
     vtkNew<gumCleanTetrahedra> gc;
     gc->SetInputData(twice->GetOutput());
-    s = TimeIt(repeats, [&]() { gc->Modified(); gc->Update(); });
+    s = TimeIt(repeats, [&]() {
+      gc->Modified();
+      gc->Update();
+    });
     Quality(gc->GetOutput(), b, inv, deg, nm);
     row("clean", "gum", gc->GetOutput()->GetNumberOfCells(), s, b, nm, inv, deg,
       gc->GetOutput()->GetNumberOfPoints());
     vtkNew<vtkStaticCleanUnstructuredGrid> vc;
     vc->SetInputData(twice->GetOutput());
     vc->SetTolerance(0.0);
-    s = TimeIt(repeats, [&]() { vc->Modified(); vc->Update(); });
+    s = TimeIt(repeats, [&]() {
+      vc->Modified();
+      vc->Update();
+    });
     Quality(vc->GetOutput(), b, inv, deg, nm);
-    row("clean", "vtk_StaticCleanUnstructuredGrid", vc->GetOutput()->GetNumberOfCells(), s, b, nm, inv,
-      deg, vc->GetOutput()->GetNumberOfPoints());
+    row("clean", "vtk_StaticCleanUnstructuredGrid", vc->GetOutput()->GetNumberOfCells(), s, b, nm,
+      inv, deg, vc->GetOutput()->GetNumberOfPoints());
   }
   return 0;
 }

@@ -51,13 +51,16 @@ int main(int argc, char** argv)
           (long long)data.NumberOfPoints(), stage, s, bytes);
         std::fflush(stdout);
       };
-      row("generate", generate, double(sizeof(double) * data.points.size() +
-                                    sizeof(std::int64_t) * data.tets.size() +
-                                    sizeof(double) * data.scalars.size()) /
+      row("generate", generate,
+        double(sizeof(double) * data.points.size() + sizeof(std::int64_t) * data.tets.size() +
+          sizeof(double) * data.scalars.size()) /
           double(data.NumberOfCells()));
       // bytes_per_tet: what each stage adds to the tables held by the TetMesh
       gum::TetMesh m = data.View();
-      double s = TimeIt(repeats, [&]() { m = data.View(); m.BuildAdjacency(); });
+      double s = TimeIt(repeats, [&]() {
+        m = data.View();
+        m.BuildAdjacency();
+      });
       std::size_t held = m.MemoryInBytes();
       const double n = double(data.NumberOfCells());
       row("adjacency", s, double(held) / n);
@@ -67,7 +70,10 @@ int main(int argc, char** argv)
       s = TimeIt(repeats, [&]() { m.BuildFaceNormals(); });
       row("face_normals", s, double(m.MemoryInBytes() - held) / n);
       held = m.MemoryInBytes();
-      s = TimeIt(repeats, [&]() { volatile auto o = m.ComputeOrientations(); (void)o; });
+      s = TimeIt(repeats, [&]() {
+        volatile auto o = m.ComputeOrientations();
+        (void)o;
+      });
       row("orientations_exact", s, 1.0); // a temporary int8 per cell, not held
       s = TimeIt(repeats, [&]() { m.BuildLinearFunctions(scalars); });
       row("linear_functions", s, double(m.MemoryInBytes() - held) / n);

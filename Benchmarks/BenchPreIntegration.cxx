@@ -113,8 +113,7 @@ std::vector<Segment> Segments(const gum::TransferFunction& tf, double l0, double
   }
   gum::ParallelFor(
     std::int64_t(out.size()),
-    [&](std::int64_t b, std::int64_t e)
-    {
+    [&](std::int64_t b, std::int64_t e) {
       for (std::int64_t i = b; i < e; ++i)
       {
         gum::SegmentIntegrationResult r;
@@ -150,8 +149,9 @@ Error Measure(const std::vector<Segment>& segments,
 /// Trilinear lookup in a node-centred RGBA table of n x n x nl entries over [0, 1]^2 x [0, lMax].
 gum::SegmentRGBA Trilinear(const float* table, int n, int nl, double sf, double sb, double l)
 {
-  const auto coordinate = [](double v, int size)
-  { return std::clamp(v * (size - 1), 0.0, double(size - 1)); };
+  const auto coordinate = [](double v, int size) {
+    return std::clamp(v * (size - 1), 0.0, double(size - 1));
+  };
   const double x = coordinate(sf, n), y = coordinate(sb, n), z = coordinate(l / MaxLength, nl);
   const int x0 = std::min(int(x), n - 1), y0 = std::min(int(y), n - 1),
             z0 = std::min(int(z), nl - 1);
@@ -162,9 +162,8 @@ gum::SegmentRGBA Trilinear(const float* table, int n, int nl, double sf, double 
   {
     const double w = ((c & 1) ? x - x0 : 1 - (x - x0)) * ((c & 2) ? y - y0 : 1 - (y - y0)) *
       ((c & 4) ? z - z0 : 1 - (z - z0));
-    const float* e =
-      table + 4 * ((std::int64_t((c & 4) ? z1 : z0) * n + ((c & 2) ? y1 : y0)) * n +
-                    ((c & 1) ? x1 : x0));
+    const float* e = table +
+      4 * ((std::int64_t((c & 4) ? z1 : z0) * n + ((c & 2) ? y1 : y0)) * n + ((c & 1) ? x1 : x0));
     for (int k = 0; k < 4; ++k)
     {
       out[k] += w * e[k];
@@ -251,14 +250,12 @@ int main(int argc, char** argv)
               "rms_err_255,updated,threads,edit_width,rebuild_seconds,cpu_seconds,"
               "rebuild_cpu_seconds\n");
   const unsigned threads = gum::NumberOfThreads();
-  const auto row = [threads](const std::string& tf, const char* method, const char* lookup,
-                     int n, int nl, double seconds, const Error& e, double updated,
-                     bool singleThread, double editWidth = 0.0, double rebuild = 0.0,
-                     double rebuildCpu = 0.0)
-  {
+  const auto row = [threads](const std::string& tf, const char* method, const char* lookup, int n,
+                     int nl, double seconds, const Error& e, double updated, bool singleThread,
+                     double editWidth = 0.0, double rebuild = 0.0, double rebuildCpu = 0.0) {
     const long long entries = (long long)n * n * nl;
-    std::printf("%s,%s,%s,%d,%d,%lld,%lld,%.6f,%.4f,%.4f,%.4f,%u,%.4f,%.6f,%.6f,%.6f\n",
-      tf.c_str(), method, lookup, n, nl, entries, entries * 16, seconds, e.max, e.rms, updated,
+    std::printf("%s,%s,%s,%d,%d,%lld,%lld,%.6f,%.4f,%.4f,%.4f,%u,%.4f,%.6f,%.6f,%.6f\n", tf.c_str(),
+      method, lookup, n, nl, entries, entries * 16, seconds, e.max, e.rms, updated,
       singleThread ? 1u : threads, editWidth, rebuild, LastCpuSeconds, rebuildCpu);
     std::fflush(stdout);
   };
@@ -291,8 +288,7 @@ int main(int argc, char** argv)
     const std::vector<Segment> thin = Segments(tf, 0.0, 0.5 * MaxLength);
 
     const auto gumTable = [&](gum::PreIntegrationMethod method, int n, int nl, double length,
-                            gum::PreIntegrationTable& table)
-    {
+                            gum::PreIntegrationTable& table) {
       gum::PreIntegrationTableOptions o;
       o.method = method;
       o.scalarResolution = n;
@@ -300,8 +296,7 @@ int main(int argc, char** argv)
       o.length = length;
       return Time(repeats, [&]() { gum::BuildPreIntegrationTable(tf, o, table); });
     };
-    const auto lookup = [](const gum::PreIntegrationTable& t, gum::TableInterpolation mode)
-    {
+    const auto lookup = [](const gum::PreIntegrationTable& t, gum::TableInterpolation mode) {
       return [&t, mode](double sf, double sb, double l) { return t.Lookup(sf, sb, l, mode); };
     };
 
@@ -332,23 +327,21 @@ int main(int argc, char** argv)
         vtkTable->SetIntegrationTableScalarResolution(n);
         vtkTable->SetIntegrationTableLengthResolution(nl);
         vtkTable->SetIncrementalPreIntegration(incremental);
-        const double s = Time(repeats,
-          [&]()
-          {
-            vtkTable->Modified(); // Initialize rebuilds only when something changed
-            vtkTable->Initialize(volume, grid->GetPointData()->GetScalars());
-          });
+        const double s = Time(repeats, [&]() {
+          vtkTable->Modified(); // Initialize rebuilds only when something changed
+          vtkTable->Initialize(volume, grid->GetPointData()->GetScalars());
+        });
         const float* data = vtkTable->GetPreIntegrationTable(0);
-        const auto vtkNearest = [&](double sf, double sb, double l)
-        {
+        const auto vtkNearest = [&](double sf, double sb, double l) {
           const float* e = vtkTable->GetTableEntry(sf, sb, l, 0);
           gum::SegmentRGBA v;
           v.color = glm::dvec3(e[0], e[1], e[2]);
           v.alpha = e[3];
           return v;
         };
-        const auto vtkLinear = [&](double sf, double sb, double l)
-        { return Trilinear(data, n, nl, sf, sb, l); };
+        const auto vtkLinear = [&](double sf, double sb, double l) {
+          return Trilinear(data, n, nl, sf, sb, l);
+        };
         const char* method = incremental ? "vtk_incremental" : "vtk_direct";
         row(name, method, "linear", n, nl, s, Measure(all, vtkLinear), 1.0, true);
         row(name, method, "nearest", n, nl, s, Measure(all, vtkNearest), 1.0, true);
@@ -392,16 +385,17 @@ int main(int argc, char** argv)
         std::vector<gum::ExtinctionNode> base = tf.GetExtinctionNodes();
         for (double x : { low, centre, high })
         {
-          const bool present = std::any_of(base.begin(), base.end(),
-            [x](const gum::ExtinctionNode& e) { return e.scalar == x; });
+          const bool present = std::any_of(
+            base.begin(), base.end(), [x](const gum::ExtinctionNode& e) { return e.scalar == x; });
           if (!present)
           {
             base.push_back({ x, tf.Extinction(x) });
           }
         }
-        std::sort(base.begin(), base.end(),
-          [](const gum::ExtinctionNode& a, const gum::ExtinctionNode& b)
-          { return a.scalar < b.scalar; });
+        std::sort(
+          base.begin(), base.end(), [](const gum::ExtinctionNode& a, const gum::ExtinctionNode& b) {
+            return a.scalar < b.scalar;
+          });
         std::vector<gum::ExtinctionNode> edited = base;
         for (gum::ExtinctionNode& e : edited)
         {
@@ -454,8 +448,8 @@ int main(int argc, char** argv)
           const std::vector<Segment> edits = Segments(after, 0.0, MaxLength);
           row(name, middle ? "local_update_mid" : "local_update_end", "linear", n, nl,
             updateSeconds, Measure(edits, lookup(table, gum::TableInterpolation::Linear)),
-            double(report.updatedEntries) / double(report.totalEntries), false, w,
-            rebuildSeconds, rebuildCpu);
+            double(report.updatedEntries) / double(report.totalEntries), false, w, rebuildSeconds,
+            rebuildCpu);
         }
       }
     }

@@ -35,10 +35,7 @@ namespace
 class ConstantExtinctionShader : public gum::SegmentShader
 {
 public:
-  explicit ConstantExtinctionShader(double tau)
-    : Tau(tau)
-  {
-  }
+  explicit ConstantExtinctionShader(double tau) : Tau(tau) {}
   gum::SegmentRGBA Shade(double, double, double length) const override
   {
     gum::SegmentRGBA r;
@@ -163,10 +160,9 @@ int main(int argc, char** argv)
             const gum::RenderStatistics& s = image.statistics;
             std::printf(
               "%s,%lld,%d,%d,%s,%s,%u,%.6f,%.6f,%.6f,%lld,%lld,%lld,%.2f,%.0f,%.0f,%.0f,%zu\n",
-              name, (long long)data.NumberOfCells(), size, size,
-              parallel ? "ortho" : "perspective", which == 0 ? "constant" : "exact",
-              gum::NumberOfThreads(), prepare, seconds, cpuSeconds, (long long)s.rays,
-              (long long)s.hitRays, (long long)s.segments,
+              name, (long long)data.NumberOfCells(), size, size, parallel ? "ortho" : "perspective",
+              which == 0 ? "constant" : "exact", gum::NumberOfThreads(), prepare, seconds,
+              cpuSeconds, (long long)s.rays, (long long)s.hitRays, (long long)s.segments,
               s.hitRays ? double(s.segments) / double(s.hitRays) : 0.0, double(s.rays) / seconds,
               double(s.segments) / seconds, double(s.segments) / cpuSeconds,
               renderer.Walker().MemoryInBytes());

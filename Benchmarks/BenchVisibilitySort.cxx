@@ -108,8 +108,8 @@ Mesh Curvilinear(int n)
       {
         const double x = i * h, y = j * h, z = k * h;
         const double a = 0.25 * h * std::sin(Pi * x) * std::sin(Pi * y) * std::sin(Pi * z);
-        glm::dvec3 p(x + a * std::sin(2 * Pi * y), y + a * std::sin(2 * Pi * z),
-          z + a * std::sin(2 * Pi * x));
+        glm::dvec3 p(
+          x + a * std::sin(2 * Pi * y), y + a * std::sin(2 * Pi * z), z + a * std::sin(2 * Pi * x));
         p = glm::dvec3(p.x + 0.3 * p.y, p.y + 0.2 * p.z, p.z);
         m.points.insert(m.points.end(), { p.x, p.y, p.z });
       }
@@ -166,8 +166,8 @@ vtkSmartPointer<vtkUnstructuredGrid> ToVTK(const Mesh& m)
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(vtkIdType(m.points.size() / 3));
-  std::copy(m.points.begin(), m.points.end(),
-    static_cast<double*>(points->GetData()->GetVoidPointer(0)));
+  std::copy(
+    m.points.begin(), m.points.end(), static_cast<double*>(points->GetData()->GetVoidPointer(0)));
   ug->SetPoints(points);
   vtkNew<vtkTypeInt64Array> connectivity, offsets;
   connectivity->SetNumberOfValues(vtkIdType(m.tets.size()));
@@ -216,9 +216,8 @@ void Header()
 }
 
 /// One timing row; tets_per_s from the median total (left empty for cached rows).
-void TimingRow(const Mesh& m, const char* method, bool parallel, int samples, double p1,
-  double p2, double po, double p3, const std::vector<double>& totals, double bytesPerTet,
-  bool cached = false)
+void TimingRow(const Mesh& m, const char* method, bool parallel, int samples, double p1, double p2,
+  double po, double p3, const std::vector<double>& totals, double bytesPerTet, bool cached = false)
 {
   const double total = gumbench::Median(totals);
   const double best = *std::min_element(totals.begin(), totals.end());
@@ -299,8 +298,8 @@ void Timing(const Mesh& m, int repeats)
             sorter.Sort(camera);
             cached.push_back(sorter.Result().statistics.totalSeconds);
           }
-          TimingRow(m, "MPVOC (cached)", parallel, repeats, 0.0, 0.0, 0.0, 0.0, cached, bytes,
-            true);
+          TimingRow(
+            m, "MPVOC (cached)", parallel, repeats, 0.0, 0.0, 0.0, 0.0, cached, bytes, true);
         }
       }
     }
@@ -352,13 +351,13 @@ struct Tally
   }
 };
 
-void ViolationRow(const Mesh& m, const std::string& method, bool parallel, int views,
-  const Tally& t)
+void ViolationRow(
+  const Mesh& m, const std::string& method, bool parallel, int views, const Tally& t)
 {
   std::printf("violations,%s,%lld,%s,%s,%d,,,,,,,,,%lld,%lld,%lld,%.6f,%.6f,%lld,%lld,%lld\n",
     m.name.c_str(), (long long)m.Cells(), method.c_str(), parallel ? "parallel" : "perspective",
-    views, t.pixels, t.hit, t.violated, t.hit ? double(t.violated) / double(t.hit) : 0.0,
-    t.maxRate, t.cycles, t.viewsWithCycles, t.largest);
+    views, t.pixels, t.hit, t.violated, t.hit ? double(t.violated) / double(t.hit) : 0.0, t.maxRate,
+    t.cycles, t.viewsWithCycles, t.largest);
   std::fflush(stdout);
 }
 

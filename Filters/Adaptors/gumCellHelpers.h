@@ -18,9 +18,11 @@ class vtkCellArray;
 class vtkFieldData;
 
 /// A vtkCellArray of tetrahedra from 4 point ids per cell.
-GUMFILTERSADAPTORS_EXPORT vtkSmartPointer<vtkCellArray> gumMakeTetCells(const std::vector<gum::Index>& tets);
+GUMFILTERSADAPTORS_EXPORT vtkSmartPointer<vtkCellArray> gumMakeTetCells(
+  const std::vector<gum::Index>& tets);
 
 /// Adds (or replaces) a one-value vtkIdTypeArray named `name` in field data.
-GUMFILTERSADAPTORS_EXPORT void gumSetFieldValue(vtkFieldData* fd, const char* name, long long value);
+GUMFILTERSADAPTORS_EXPORT void gumSetFieldValue(
+  vtkFieldData* fd, const char* name, long long value);
 
 #endif

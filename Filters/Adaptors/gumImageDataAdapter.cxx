@@ -13,26 +13,46 @@ bool gumImageDataAdapter::ToScalarType(int vtkType, gum::ScalarType& type)
 {
   switch (vtkType)
   {
-    case VTK_SIGNED_CHAR: type = gum::ScalarType::Int8; return true;
-    case VTK_CHAR: type = gum::ScalarType::Int8; return true; // char is signed on x86-64 Linux
-    case VTK_UNSIGNED_CHAR: type = gum::ScalarType::UInt8; return true;
-    case VTK_SHORT: type = gum::ScalarType::Int16; return true;
-    case VTK_UNSIGNED_SHORT: type = gum::ScalarType::UInt16; return true;
-    case VTK_INT: type = gum::ScalarType::Int32; return true;
-    case VTK_UNSIGNED_INT: type = gum::ScalarType::UInt32; return true;
+    case VTK_SIGNED_CHAR:
+      type = gum::ScalarType::Int8;
+      return true;
+    case VTK_CHAR:
+      type = gum::ScalarType::Int8;
+      return true; // char is signed on x86-64 Linux
+    case VTK_UNSIGNED_CHAR:
+      type = gum::ScalarType::UInt8;
+      return true;
+    case VTK_SHORT:
+      type = gum::ScalarType::Int16;
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      type = gum::ScalarType::UInt16;
+      return true;
+    case VTK_INT:
+      type = gum::ScalarType::Int32;
+      return true;
+    case VTK_UNSIGNED_INT:
+      type = gum::ScalarType::UInt32;
+      return true;
     case VTK_LONG:
     case VTK_LONG_LONG:
     case VTK_ID_TYPE:
-      type = sizeof(long) == 8 || vtkType != VTK_LONG ? gum::ScalarType::Int64 : gum::ScalarType::Int32;
+      type =
+        sizeof(long) == 8 || vtkType != VTK_LONG ? gum::ScalarType::Int64 : gum::ScalarType::Int32;
       return true;
     case VTK_UNSIGNED_LONG:
     case VTK_UNSIGNED_LONG_LONG:
       type = sizeof(unsigned long) == 8 || vtkType != VTK_UNSIGNED_LONG ? gum::ScalarType::UInt64
                                                                         : gum::ScalarType::UInt32;
       return true;
-    case VTK_FLOAT: type = gum::ScalarType::Float32; return true;
-    case VTK_DOUBLE: type = gum::ScalarType::Float64; return true;
-    default: return false;
+    case VTK_FLOAT:
+      type = gum::ScalarType::Float32;
+      return true;
+    case VTK_DOUBLE:
+      type = gum::ScalarType::Float64;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -40,16 +60,26 @@ int gumImageDataAdapter::ToVTKType(gum::ScalarType type)
 {
   switch (type)
   {
-    case gum::ScalarType::Int8: return VTK_SIGNED_CHAR;
-    case gum::ScalarType::UInt8: return VTK_UNSIGNED_CHAR;
-    case gum::ScalarType::Int16: return VTK_SHORT;
-    case gum::ScalarType::UInt16: return VTK_UNSIGNED_SHORT;
-    case gum::ScalarType::Int32: return VTK_INT;
-    case gum::ScalarType::UInt32: return VTK_UNSIGNED_INT;
-    case gum::ScalarType::Int64: return VTK_LONG_LONG;
-    case gum::ScalarType::UInt64: return VTK_UNSIGNED_LONG_LONG;
-    case gum::ScalarType::Float32: return VTK_FLOAT;
-    case gum::ScalarType::Float64: return VTK_DOUBLE;
+    case gum::ScalarType::Int8:
+      return VTK_SIGNED_CHAR;
+    case gum::ScalarType::UInt8:
+      return VTK_UNSIGNED_CHAR;
+    case gum::ScalarType::Int16:
+      return VTK_SHORT;
+    case gum::ScalarType::UInt16:
+      return VTK_UNSIGNED_SHORT;
+    case gum::ScalarType::Int32:
+      return VTK_INT;
+    case gum::ScalarType::UInt32:
+      return VTK_UNSIGNED_INT;
+    case gum::ScalarType::Int64:
+      return VTK_LONG_LONG;
+    case gum::ScalarType::UInt64:
+      return VTK_UNSIGNED_LONG_LONG;
+    case gum::ScalarType::Float32:
+      return VTK_FLOAT;
+    case gum::ScalarType::Float64:
+      return VTK_DOUBLE;
   }
   return VTK_FLOAT;
 }
@@ -57,7 +87,9 @@ int gumImageDataAdapter::ToVTKType(gum::ScalarType type)
 vtkDataArray* gumImageDataAdapter::SelectArray(vtkImageData* image, vtkDataArray* array,
   int association, vtkInformation* info, std::string& error)
 {
-  const char* name = info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
   bool inCellData = false;
   for (int a = 0; array && a < image->GetCellData()->GetNumberOfArrays(); ++a)
   {
@@ -90,14 +122,16 @@ vtkDataArray* gumImageDataAdapter::SelectArray(vtkImageData* image, vtkDataArray
     }
     else
     {
-      error = name ? std::string("no point array named '") + name + "'" : "the image has no point scalars";
+      error = name ? std::string("no point array named '") + name + "'"
+                   : "the image has no point scalars";
     }
     return nullptr;
   }
   return array;
 }
 
-bool gumImageDataAdapter::SetInput(vtkImageData* image, vtkDataArray* array, int component, std::string& error)
+bool gumImageDataAdapter::SetInput(
+  vtkImageData* image, vtkDataArray* array, int component, std::string& error)
 {
   if (!image || !array)
   {
@@ -122,7 +156,8 @@ bool gumImageDataAdapter::SetInput(vtkImageData* image, vtkDataArray* array, int
   image->GetSpacing(spacing);
   for (int a = 0; a < 3; ++a)
   {
-    this->TheGeometry.dimensions[std::size_t(a)] = std::int64_t(extent[2 * a + 1]) - extent[2 * a] + 1;
+    this->TheGeometry.dimensions[std::size_t(a)] =
+      std::int64_t(extent[2 * a + 1]) - extent[2 * a] + 1;
     this->TheGeometry.origin[std::size_t(a)] = origin[a] + extent[2 * a] * spacing[a];
     this->TheGeometry.spacing[std::size_t(a)] = spacing[a];
   }
@@ -131,8 +166,9 @@ bool gumImageDataAdapter::SetInput(vtkImageData* image, vtkDataArray* array, int
   {
     const auto& d = this->TheGeometry.dimensions;
     error = "the image dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
-      std::to_string(d[2]) + " do not match the array '" + (array->GetName() ? array->GetName() : "") +
-      "' of " + std::to_string(array->GetNumberOfTuples()) + " tuples";
+      std::to_string(d[2]) + " do not match the array '" +
+      (array->GetName() ? array->GetName() : "") + "' of " +
+      std::to_string(array->GetNumberOfTuples()) + " tuples";
     return false;
   }
   for (int a = 0; a < 3; ++a)

@@ -4,9 +4,7 @@
 #include <vtkAlgorithm.h>
 
 gumProgressAdapter::gumProgressAdapter(vtkAlgorithm* algorithm, double begin, double end)
-  : Algorithm(algorithm)
-  , Begin(begin)
-  , End(end)
+  : Algorithm(algorithm), Begin(begin), End(end)
 {
   if (algorithm && begin <= 0.0)
   {

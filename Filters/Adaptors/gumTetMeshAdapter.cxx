@@ -85,8 +85,7 @@ bool CheckFourIdsPerCell(vtkCellArray* cells, vtkIdType n, std::string& error)
   }
   vtkIdType bad = -1;
   vtkIdType count = 0;
-  auto scan = [&](const auto* off)
-  {
+  auto scan = [&](const auto* off) {
     for (vtkIdType c = 0; c < n; ++c)
     {
       if (off[c + 1] - off[c] != 4)
@@ -114,8 +113,8 @@ bool CheckFourIdsPerCell(vtkCellArray* cells, vtkIdType n, std::string& error)
   if (n > 0 && cells->GetConnectivityArray()->GetNumberOfTuples() != 4 * n)
   {
     error = "the cell array holds " +
-      std::to_string(cells->GetConnectivityArray()->GetNumberOfTuples()) +
-      " point ids for " + std::to_string(n) + " tetrahedra";
+      std::to_string(cells->GetConnectivityArray()->GetNumberOfTuples()) + " point ids for " +
+      std::to_string(n) + " tetrahedra";
     return false;
   }
   return true;
@@ -147,8 +146,8 @@ bool gumTetMeshAdapter::SetInput(vtkUnstructuredGrid* grid, std::string& error)
     }
     return false;
   }
-  if (!CheckArrayLengths(grid->GetPointData(), grid->GetNumberOfPoints(), "point", "points",
-        error) ||
+  if (!CheckArrayLengths(
+        grid->GetPointData(), grid->GetNumberOfPoints(), "point", "points", error) ||
     !CheckArrayLengths(grid->GetCellData(), n, "cell", "cells", error))
   {
     return false;
@@ -159,9 +158,8 @@ bool gumTetMeshAdapter::SetInput(vtkUnstructuredGrid* grid, std::string& error)
   {
     if (cells->IsStorage64Bit())
     {
-      tets = gum::TetView(reinterpret_cast<const std::int64_t*>(
-                            cells->GetConnectivityArray64()->GetPointer(0)),
-        n);
+      tets = gum::TetView(
+        reinterpret_cast<const std::int64_t*>(cells->GetConnectivityArray64()->GetPointer(0)), n);
     }
     else
     {

@@ -83,8 +83,8 @@ int gumEdgeCollapse::FillOutputPortInformation(int port, vtkInformation* info)
 namespace
 {
 /// The result's points; point data as the weighted average of the merged input points.
-void WritePoints(const gum::EdgeCollapseResult& result, vtkUnstructuredGrid* input,
-  vtkUnstructuredGrid* output)
+void WritePoints(
+  const gum::EdgeCollapseResult& result, vtkUnstructuredGrid* input, vtkUnstructuredGrid* output)
 {
   const vtkIdType np = result.NumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -145,7 +145,6 @@ void WriteSteps(const gum::EdgeCollapseResult& result, vtkTable* steps)
   steps->AddColumn(real);
   steps->AddColumn(cost);
   steps->AddColumn(boundary);
-
 }
 } // namespace
 
@@ -194,7 +193,7 @@ int gumEdgeCollapse::RequestData(
     gum::VertexPlacement::Endpoint, gum::VertexPlacement::Best, gum::VertexPlacement::Optimal };
   options.placement = placements[this->VertexPlacement];
   options.selection = this->EdgeSelection == MULTIPLE_CHOICE ? gum::EdgeSelection::MultipleChoice
-                                                            : gum::EdgeSelection::Greedy;
+                                                             : gum::EdgeSelection::Greedy;
   options.candidatesPerStep = this->CandidatesPerStep;
   options.seed = std::uint64_t(this->RandomSeed);
   options.insertHullCells = this->InsertHullCells;

@@ -33,15 +33,18 @@ gumCriticalPoints::~gumCriticalPoints() = default;
 void gumCriticalPoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Neighbourhood: " << (this->Neighbourhood == UNIFORM ? "UNIFORM" : "DECOMPOSITION") << "\n";
+  os << indent
+     << "Neighbourhood: " << (this->Neighbourhood == UNIFORM ? "UNIFORM" : "DECOMPOSITION") << "\n";
   os << indent << "Component: " << this->Component << "\n";
 }
 
-int gumCriticalPoints::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int gumCriticalPoints::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  this->NumberOfMinima = this->NumberOfMaxima = this->NumberOfSaddles = this->NumberOfRegularPoints = 0;
+  this->NumberOfMinima = this->NumberOfMaxima = this->NumberOfSaddles =
+    this->NumberOfRegularPoints = 0;
   if (!input || !output)
   {
     return 0;
@@ -53,9 +56,9 @@ int gumCriticalPoints::RequestData(vtkInformation*, vtkInformationVector** input
   }
   std::string error;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = gumImageDataAdapter::SelectArray(input,
-    this->GetInputArrayToProcess(0, input, association), association,
-    this->GetInputArrayInformation(0), error);
+  vtkDataArray* array =
+    gumImageDataAdapter::SelectArray(input, this->GetInputArrayToProcess(0, input, association),
+      association, this->GetInputArrayInformation(0), error);
   gumImageDataAdapter adapter;
   if (!array || !adapter.SetInput(input, array, this->Component, error))
   {
@@ -63,16 +66,15 @@ int gumCriticalPoints::RequestData(vtkInformation*, vtkInformationVector** input
     return 0;
   }
   gum::CriticalPointOptions options;
-  options.neighbourhood = this->Neighbourhood == UNIFORM ? gum::Neighbourhood::Uniform : gum::Neighbourhood::Decomposition;
+  options.neighbourhood = this->Neighbourhood == UNIFORM ? gum::Neighbourhood::Uniform
+                                                         : gum::Neighbourhood::Decomposition;
   std::vector<gum::CriticalType> types;
   gum::CriticalPointCounts counts;
   gumProgressAdapter progress(this);
-  const gum::Status st = gum::DispatchScalarType(adapter.Type(),
-    [&](auto tag)
-    {
-      using T = decltype(tag);
-      return gum::ClassifyCriticalPoints(adapter.View<T>(), options, types, &counts, &progress);
-    });
+  const gum::Status st = gum::DispatchScalarType(adapter.Type(), [&](auto tag) {
+    using T = decltype(tag);
+    return gum::ClassifyCriticalPoints(adapter.View<T>(), options, types, &counts, &progress);
+  });
   const gumOutcome checked = gumCheckStatus(this, st, "Critical points");
   if (checked != gumOutcome::Continue)
   {

@@ -36,7 +36,8 @@ public:
 
   enum NeighbourhoodTypes
   {
-    UNIFORM = 0,      ///< the thesis's choice: 8-neighbour polygon / triangulated cuboctahedron everywhere
+    UNIFORM =
+      0, ///< the thesis's choice: 8-neighbour polygon / triangulated cuboctahedron everywhere
     DECOMPOSITION = 1 ///< the link of the actual decomposition by point parity (8 or 4 / 18 or 6)
   };
 

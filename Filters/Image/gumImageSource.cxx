@@ -42,7 +42,8 @@ void gumImageSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputScalarType: " << this->OutputScalarType << "\n";
 }
 
-int gumImageSource::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int gumImageSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int extent[6];
@@ -60,12 +61,15 @@ int gumImageSource::RequestInformation(vtkInformation*, vtkInformationVector**, 
   return 1;
 }
 
-int gumImageSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int gumImageSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  const std::array<std::int64_t, 3> dims{ { this->Dimensions[0], this->Dimensions[1], this->Dimensions[2] } };
+  const std::array<std::int64_t, 3> dims{ { this->Dimensions[0], this->Dimensions[1],
+    this->Dimensions[2] } };
   gum::ImageBuffer<float> image;
-  const gum::Status st = gum::GenerateImage(gum::ImageKind(this->ImageType), dims, this->Seed, image);
+  const gum::Status st =
+    gum::GenerateImage(gum::ImageKind(this->ImageType), dims, this->Seed, image);
   const gumOutcome checked = gumCheckStatus(this, st, "Image generation");
   if (checked != gumOutcome::Continue)
   {

@@ -66,8 +66,9 @@ gum::DownsamplingOptions Options(gumTopologyGuidedDownsampling* self)
   gum::DownsamplingOptions o;
   o.method = self->GetMethod() == gumTopologyGuidedDownsampling::TOPOLOGY
     ? gum::DownsamplingMethod::Topology
-    : self->GetMethod() == gumTopologyGuidedDownsampling::AVERAGE ? gum::DownsamplingMethod::Average
-                                                                  : gum::DownsamplingMethod::Subsample;
+    : self->GetMethod() == gumTopologyGuidedDownsampling::AVERAGE
+    ? gum::DownsamplingMethod::Average
+    : gum::DownsamplingMethod::Subsample;
   o.neighbourhood = self->GetNeighbourhood() == gumTopologyGuidedDownsampling::UNIFORM
     ? gum::Neighbourhood::Uniform
     : gum::Neighbourhood::Decomposition;
@@ -94,7 +95,8 @@ void gumTopologyGuidedDownsampling::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << MethodNames[this->Method] << "\n";
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "TargetSize: " << this->TargetSize << "\n";
-  os << indent << "Neighbourhood: " << (this->Neighbourhood == UNIFORM ? "UNIFORM" : "DECOMPOSITION") << "\n";
+  os << indent
+     << "Neighbourhood: " << (this->Neighbourhood == UNIFORM ? "UNIFORM" : "DECOMPOSITION") << "\n";
   os << indent << "KeepGlobalExtrema: " << this->KeepGlobalExtrema << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "GeneratePyramid: " << this->GeneratePyramid << "\n";
@@ -195,9 +197,9 @@ int gumTopologyGuidedDownsampling::RequestData(
   }
   std::string error;
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = gumImageDataAdapter::SelectArray(input,
-    this->GetInputArrayToProcess(0, input, association), association,
-    this->GetInputArrayInformation(0), error);
+  vtkDataArray* array =
+    gumImageDataAdapter::SelectArray(input, this->GetInputArrayToProcess(0, input, association),
+      association, this->GetInputArrayInformation(0), error);
   gumImageDataAdapter adapter;
   if (!array || !adapter.SetInput(input, array, this->Component, error))
   {
@@ -217,39 +219,37 @@ int gumTopologyGuidedDownsampling::RequestData(
 
   // each level as a vtkImageData (in index units -> physical geometry of the input)
   std::vector<vtkSmartPointer<vtkImageData>> images;
-  const gum::Status st = gum::DispatchScalarType(adapter.Type(),
-    [&](auto tag)
+  const gum::Status st = gum::DispatchScalarType(adapter.Type(), [&](auto tag) {
+    using T = decltype(tag);
+    gum::ImageGrid<T> view = adapter.View<T>();
+    view.geometry = IndexGeometry(extent);
+    std::vector<gum::ImageBuffer<T>> levels;
+    gum::Status s = gum::Downsample(view, options, levels, nullptr, &progress);
+    if (!s.HasResult())
     {
-      using T = decltype(tag);
-      gum::ImageGrid<T> view = adapter.View<T>();
-      view.geometry = IndexGeometry(extent);
-      std::vector<gum::ImageBuffer<T>> levels;
-      gum::Status s = gum::Downsample(view, options, levels, nullptr, &progress);
-      if (!s.HasResult())
-      {
-        return s;
-      }
-      for (const auto& level : levels)
-      {
-        auto img = vtkSmartPointer<vtkImageData>::New();
-        const auto& d = level.geometry.dimensions;
-        img->SetExtent(0, int(d[0]) - 1, 0, int(d[1]) - 1, 0, int(d[2]) - 1);
-        double o[3], sp[3];
-        PhysicalGeometry(level.geometry, extent, origin, spacing, direction, o, sp);
-        img->SetOrigin(o);
-        img->SetSpacing(sp);
-        img->SetDirectionMatrix(input->GetDirectionMatrix());
-        vtkSmartPointer<vtkDataArray> values =
-          vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
-        values->SetName(name.c_str());
-        values->SetNumberOfComponents(1);
-        values->SetNumberOfTuples(vtkIdType(level.values.size()));
-        std::memcpy(values->GetVoidPointer(0), level.values.data(), level.values.size() * sizeof(T));
-        img->GetPointData()->SetScalars(values);
-        images.push_back(img);
-      }
       return s;
-    });
+    }
+    for (const auto& level : levels)
+    {
+      auto img = vtkSmartPointer<vtkImageData>::New();
+      const auto& d = level.geometry.dimensions;
+      img->SetExtent(0, int(d[0]) - 1, 0, int(d[1]) - 1, 0, int(d[2]) - 1);
+      double o[3], sp[3];
+      PhysicalGeometry(level.geometry, extent, origin, spacing, direction, o, sp);
+      img->SetOrigin(o);
+      img->SetSpacing(sp);
+      img->SetDirectionMatrix(input->GetDirectionMatrix());
+      vtkSmartPointer<vtkDataArray> values =
+        vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
+      values->SetName(name.c_str());
+      values->SetNumberOfComponents(1);
+      values->SetNumberOfTuples(vtkIdType(level.values.size()));
+      std::memcpy(values->GetVoidPointer(0), level.values.data(), level.values.size() * sizeof(T));
+      img->GetPointData()->SetScalars(values);
+      images.push_back(img);
+    }
+    return s;
+  });
   const gumOutcome checked = gumCheckStatus(this, st, "Topology-guided downsampling");
   if (checked != gumOutcome::Continue)
   {
@@ -272,7 +272,8 @@ int gumTopologyGuidedDownsampling::RequestData(
     for (std::size_t l = 0; l < images.size(); ++l)
     {
       pyramid->SetBlock(unsigned(l + 1), images[l]);
-      pyramid->GetMetaData(unsigned(l + 1))->Set(vtkCompositeDataSet::NAME(), ("Level " + std::to_string(l + 1)).c_str());
+      pyramid->GetMetaData(unsigned(l + 1))
+        ->Set(vtkCompositeDataSet::NAME(), ("Level " + std::to_string(l + 1)).c_str());
     }
   }
   return 1;

@@ -44,7 +44,8 @@ void gumMeshSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Jitter: " << this->Jitter << "\n";
 }
 
-int gumMeshSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int gumMeshSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   // abort: the generators take no visitor, so the flag is read between the stages (the adapter

@@ -52,7 +52,8 @@ int gumCleanTetrahedra::RequestData(
   options.degenerateTolerance = this->DegenerateTolerance;
   options.inverted = this->InvertedCells == FLIP_INVERTED
     ? gum::InvertedPolicy::Flip
-    : (this->InvertedCells == KEEP_INVERTED ? gum::InvertedPolicy::Keep : gum::InvertedPolicy::Remove);
+    : (this->InvertedCells == KEEP_INVERTED ? gum::InvertedPolicy::Keep
+                                            : gum::InvertedPolicy::Remove);
   options.removeDuplicateCells = this->RemoveDuplicateCells;
   options.removeUnusedPoints = this->RemoveUnusedPoints;
   gum::CleanResult result;

@@ -9,8 +9,8 @@
 vtkStandardNewMacro(gumUnstructuredGridVolumeRepresentation);
 
 gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation()
-  : GumMapper(vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper>::New())
-  , GumRayCastMapper(vtkSmartPointer<gumTetrahedralRayCastMapper>::New())
+  : GumMapper(vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper>::New()),
+    GumRayCastMapper(vtkSmartPointer<gumTetrahedralRayCastMapper>::New())
 {
   this->AddVolumeMapper(GetGumRayCastMapperName(), this->GumRayCastMapper);
   // VTK's own mappers are registered after construction by the proxy's si_class

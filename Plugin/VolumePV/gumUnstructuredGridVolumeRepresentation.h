@@ -87,8 +87,7 @@ protected:
   vtkSmartPointer<gumTetrahedralRayCastMapper> GumRayCastMapper;
 
 private:
-  gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) =
-    delete;
+  gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) = delete;
   void operator=(const gumUnstructuredGridVolumeRepresentation&) = delete;
 };
 

@@ -87,8 +87,8 @@ struct ImageAccess
 };
 
 /// Both views, or false (with a warning) when an image cannot be read or they differ.
-bool Prepare(vtkImageData* a, vtkImageData* b, double scaleA, double scaleB, ImageAccess& va,
-  ImageAccess& vb)
+bool Prepare(
+  vtkImageData* a, vtkImageData* b, double scaleA, double scaleB, ImageAccess& va, ImageAccess& vb)
 {
   if (!va.Set(a, scaleA) || !vb.Set(b, scaleB))
   {

@@ -58,8 +58,7 @@ struct gumReferenceRenderer::Internals
   }
 };
 
-gumReferenceRenderer::gumReferenceRenderer()
-  : Internal(new Internals)
+gumReferenceRenderer::gumReferenceRenderer() : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -82,8 +81,7 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityMapping: "
      << (this->OpacityMapping == LINEAR_ATTENUATION ? "LinearAttenuation" : "Transmittance")
      << "\n";
-  os << indent << "PixelOffset: " << this->PixelOffset[0] << ", " << this->PixelOffset[1]
-     << "\n";
+  os << indent << "PixelOffset: " << this->PixelOffset[0] << ", " << this->PixelOffset[1] << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "NumberOfHitRays: " << this->NumberOfHitRays << "\n";
   os << indent << "NumberOfStuckWalks: " << this->NumberOfStuckWalks << "\n";
@@ -237,8 +235,8 @@ int gumReferenceRenderer::RequestData(
     : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
   std::string warning;
   gumTransferFunctionAdapter::Report report;
-  if (!gumTransferFunctionAdapter::Convert(this->VolumeProperty, range, conversion, tf, error,
-        &warning, &report))
+  if (!gumTransferFunctionAdapter::Convert(
+        this->VolumeProperty, range, conversion, tf, error, &warning, &report))
   {
     vtkErrorMacro("Invalid transfer function: " << error);
     return 0;
@@ -288,8 +286,8 @@ vtkIdType gumReferenceRenderer::GetPixelCells(int i, int j, vtkIdList* cells)
     cells->Reset();
   }
   Internals& in = *this->Internal;
-  if (!cells || !in.rendered || !in.grid || !in.IsCurrent(in.grid, in.array) || i < 0 ||
-    j < 0 || i >= in.camera.width || j >= in.camera.height)
+  if (!cells || !in.rendered || !in.grid || !in.IsCurrent(in.grid, in.array) || i < 0 || j < 0 ||
+    i >= in.camera.width || j >= in.camera.height)
   {
     return -1;
   }

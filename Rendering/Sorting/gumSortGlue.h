@@ -48,8 +48,8 @@ public:
    * invisible. Returns false with `error` set when the grid cannot be sorted (non-tetrahedral
    * cells, bad point ids).
    */
-  bool Update(vtkUnstructuredGrid* grid, const char* imaginaryArray,
-    vtkPiecewiseFunction* opacity, const char* scalars, std::string& error);
+  bool Update(vtkUnstructuredGrid* grid, const char* imaginaryArray, vtkPiecewiseFunction* opacity,
+    const char* scalars, std::string& error);
 
   gum::VisibilitySorter& Sorter() { return this->TheSorter; }
   const gum::TetMesh& Mesh() const { return this->Adapter.Mesh(); }

@@ -27,8 +27,7 @@ struct gumVisibilitySort::Internals
   bool UsingFallback = false;
 };
 
-gumVisibilitySort::gumVisibilitySort()
-  : Internal(new Internals)
+gumVisibilitySort::gumVisibilitySort() : Internal(new Internals)
 {
   this->SetImaginaryArrayName("Imaginary");
   this->Batch = vtkIdTypeArray::New();

@@ -134,10 +134,10 @@ public:
   virtual double GetPhase3Time() { return this->Statistics.Phase3Time; }
   virtual double GetSortTime() { return this->Statistics.SortTime; }
   virtual bool GetLastSortReused() { return this->Statistics.LastSortReused; }
-  vtkGetMacro(NumberOfSorts, vtkIdType);        ///< sorts actually computed since creation
-  vtkGetMacro(NumberOfTraversals, vtkIdType);   ///< InitTraversal calls since creation
+  vtkGetMacro(NumberOfSorts, vtkIdType);         ///< sorts actually computed since creation
+  vtkGetMacro(NumberOfTraversals, vtkIdType);    ///< InitTraversal calls since creation
   vtkGetMacro(NumberOfCellsReturned, vtkIdType); ///< by GetNextCells since InitTraversal
-  vtkGetMacro(MemoryInBytes, vtkIdType);        ///< held by the sorter
+  vtkGetMacro(MemoryInBytes, vtkIdType);         ///< held by the sorter
   ///@}
 
   /// The cluster boundaries: (first position, size) pairs of cyclic clusters in the order.

@@ -29,8 +29,7 @@ vtkStandardNewMacro(gumVisibilitySortFilter);
 vtkCxxSetObjectMacro(gumVisibilitySortFilter, Camera, vtkCamera);
 vtkCxxSetObjectMacro(gumVisibilitySortFilter, ScalarOpacity, vtkPiecewiseFunction);
 
-gumVisibilitySortFilter::gumVisibilitySortFilter()
-  : Session(new gumSortSession)
+gumVisibilitySortFilter::gumVisibilitySortFilter() : Session(new gumSortSession)
 {
   this->SetImaginaryArrayName("Imaginary");
 }
@@ -109,12 +108,11 @@ int gumVisibilitySortFilter::RequestData(
   }
   else
   {
-    camera.position = glm::dvec3(this->CameraPosition[0], this->CameraPosition[1],
-      this->CameraPosition[2]);
-    camera.focalPoint = glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1],
-      this->CameraFocalPoint[2]);
-    camera.viewUp =
-      glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
+    camera.position =
+      glm::dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
+    camera.focalPoint =
+      glm::dvec3(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
+    camera.viewUp = glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
     camera.parallel = this->ParallelProjection != 0;
   }
   gum::VisibilitySortOptions options = gumSortOptions(this);

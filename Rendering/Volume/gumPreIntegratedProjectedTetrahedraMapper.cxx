@@ -104,8 +104,7 @@ void gumPreIntegratedProjectedTetrahedraMapper::SetIsoColor(int i, double r, dou
   this->Modified();
 }
 
-void gumPreIntegratedProjectedTetrahedraMapper::SetIsoBackColor(
-  int i, double r, double g, double b)
+void gumPreIntegratedProjectedTetrahedraMapper::SetIsoBackColor(int i, double r, double g, double b)
 {
   if (i < 0 || i >= this->GetNumberOfIsoValues())
   {
@@ -159,8 +158,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   // the camera in the data's coordinates
   double eye[3], focal[3];
   std::string error;
-  if (!F.UpdateCamera(ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye,
-        focal, error))
+  if (!F.UpdateCamera(
+        ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye, focal, error))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -185,8 +184,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
   }
   if (!grid)
   {
-    vtkErrorMacro("the input must be a vtkUnstructuredGrid of tetrahedra, not "
-      << base->GetClassName());
+    vtkErrorMacro(
+      "the input must be a vtkUnstructuredGrid of tetrahedra, not " << base->GetClassName());
     return false;
   }
   if (!ren || !vol || !vol->GetProperty())
@@ -199,8 +198,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
   {
     if (once("zero-size"))
     {
-      vtkWarningMacro("the viewport has zero size (" << size[0] << " x " << size[1]
-                                                     << "): nothing to draw");
+      vtkWarningMacro(
+        "the viewport has zero size (" << size[0] << " x " << size[1] << "): nothing to draw");
     }
     return false;
   }
@@ -213,8 +212,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
     return false;
   }
   int cellFlag = 0;
-  scalars = vtkAbstractMapper::GetScalars(grid, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  scalars = vtkAbstractMapper::GetScalars(
+    grid, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
     vtkErrorMacro("the input has no point scalars to render (set them active or select them "
@@ -259,9 +258,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
     {
       // cells without shared points sort as their merged twin; each keeps its own scalars
       F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
-      gum::Status st =
-        gum::BuildProjectedTetrahedraGeometry(F.Adapter.Mesh(), F.Adapter.Scalars(scalars),
-          F.Geometry);
+      gum::Status st = gum::BuildProjectedTetrahedraGeometry(
+        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry);
       if (!st.HasResult())
       {
         F.LastInputError = st.message;
@@ -333,8 +331,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareIsosurfaces(
         po.convexity = false;
         po.components = false;
         gum::MeshPropertiesResult pr;
-        gum::Status gs = gum::ComputeMeshProperties(
-          F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
+        gum::Status gs =
+          gum::ComputeMeshProperties(F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
         if (gs.HasResult())
         {
           gs = gum::BuildVertexGradientFields(
@@ -573,7 +571,8 @@ void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent
      << "\n";
   os << indent << "SortMethod: " << this->SortMethod << "\n";
   os << indent << "LODBudget: " << this->LODBudget << "\n";
-  os << indent << "ImaginaryArrayName: "
-     << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)") << "\n";
+  os << indent
+     << "ImaginaryArrayName: " << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)")
+     << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

@@ -183,9 +183,9 @@ public:
 
   ///@{
   /// Statistics of the last frame.
-  vtkGetMacro(LastSortTime, double);  ///< seconds of the sort (0 when the order was reused)
-  vtkGetMacro(LastDrawTime, double);  ///< seconds of the GPU part (uploads, draw, composite)
-  vtkGetMacro(NumberOfSorts, int);    ///< sorts actually computed since creation
+  vtkGetMacro(LastSortTime, double);     ///< seconds of the sort (0 when the order was reused)
+  vtkGetMacro(LastDrawTime, double);     ///< seconds of the GPU part (uploads, draw, composite)
+  vtkGetMacro(NumberOfSorts, int);       ///< sorts actually computed since creation
   vtkGetMacro(NumberOfTableBuilds, int); ///< full table builds since creation
   /// Local table updates since creation: transfer-function edits confined to a sub-range of
   /// the scalars, applied by gum::UpdatePreIntegrationTable (bit for bit a rebuild).
@@ -193,10 +193,10 @@ public:
   /// Entries recomputed by the last table change over all entries (1 after a build).
   vtkGetMacro(LastTableUpdateFraction, double);
   vtkGetMacro(LastDrawnCells, vtkIdType);
-  vtkGetMacro(LastCulledCells, vtkIdType); ///< fully transparent cells skipped
-  vtkGetMacro(LastClusters, vtkIdType);    ///< cyclic clusters composited by Eq. 4.1
+  vtkGetMacro(LastCulledCells, vtkIdType);   ///< fully transparent cells skipped
+  vtkGetMacro(LastClusters, vtkIdType);      ///< cyclic clusters composited by Eq. 4.1
   vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
-  vtkGetMacro(LastLODFactor, int);   ///< 1: full resolution; k: 1/k of it in x and y
+  vtkGetMacro(LastLODFactor, int);           ///< 1: full resolution; k: 1/k of it in x and y
   ///@}
 
   ///@{
@@ -236,8 +236,8 @@ protected:
   ///@{
   /// The steps of PrepareFrame, in this order; each returns false after reporting why.
   /// The input: a vtkUnstructuredGrid with point scalars, a renderer with a non-empty viewport.
-  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid,
-    vtkDataArray*& scalars);
+  bool CheckInput(
+    vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars);
   /// The per-cell data (gum::BuildProjectedTetrahedraGeometry) when the input changed.
   bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
   /// The tables of `property` for the frame's geometry through its

@@ -35,10 +35,7 @@ namespace
 class EventProgress : public gum::ProgressVisitor
 {
 public:
-  explicit EventProgress(vtkObject* object)
-    : Object(object)
-  {
-  }
+  explicit EventProgress(vtkObject* object) : Object(object) {}
   bool Progress(double fraction) override
   {
     this->Object->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
@@ -86,10 +83,7 @@ struct gumPreIntegrationTable::Internals
   }
 };
 
-gumPreIntegrationTable::gumPreIntegrationTable()
-  : Internal(new Internals)
-{
-}
+gumPreIntegrationTable::gumPreIntegrationTable() : Internal(new Internals) {}
 
 gumPreIntegrationTable::~gumPreIntegrationTable()
 {
@@ -116,14 +110,14 @@ void gumPreIntegrationTable::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLocalUpdates: " << this->NumberOfLocalUpdates << "\n";
 }
 
-void gumPreIntegrationTable::AddIsosurface(double value, double r, double g, double b,
-  double opacity)
+void gumPreIntegrationTable::AddIsosurface(
+  double value, double r, double g, double b, double opacity)
 {
   this->AddTwoSidedIsosurface(value, r, g, b, r, g, b, opacity);
 }
 
-void gumPreIntegrationTable::AddTwoSidedIsosurface(double value, double rUp, double gUp,
-  double bUp, double rDown, double gDown, double bDown, double opacity)
+void gumPreIntegrationTable::AddTwoSidedIsosurface(double value, double rUp, double gUp, double bUp,
+  double rDown, double gDown, double bDown, double opacity)
 {
   gum::Isosurface iso;
   iso.value = value;
@@ -242,8 +236,7 @@ bool gumPreIntegrationTable::Update()
   {
     ++this->NumberOfLocalUpdates;
   }
-  this->BuildTime =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->BuildTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   this->Internal->valid = true;
   this->Internal->dataTime.Modified();
   this->TableTime.Modified();
@@ -321,7 +314,7 @@ void gumPreIntegrationTable::Integrate(double sf, double sb, double length, doub
   }
   gum::SegmentIntegrationResult r;
   if (!gum::IntegrateSegment(this->Internal->table().GetTransferFunction(), sf, sb, length,
-         gum::SegmentIntegrationOptions(), r)
+        gum::SegmentIntegrationOptions(), r)
          .IsOk())
   {
     return;

@@ -37,9 +37,9 @@ struct gumRayCastFrame
   // ---- input and per-cell layout (GeometryVersion) ------------------------------------------
   gumTetMeshAdapter Adapter;
   gum::ProjectedTetrahedraGeometry Geometry; ///< origin, functions, ranges (planes patched)
-  std::vector<float> Planes;          ///< 16 per cell: (outward unit n_i, d_i), face i
-  std::vector<std::int32_t> Neighbors; ///< 4 per cell: 4 a_{t,i} + f_{t,i}, or -1 (boundary)
-  std::vector<float> Functions;       ///< 4 per cell: (g_t, ĝ_t) in shifted coordinates
+  std::vector<float> Planes;                 ///< 16 per cell: (outward unit n_i, d_i), face i
+  std::vector<std::int32_t> Neighbors;       ///< 4 per cell: 4 a_{t,i} + f_{t,i}, or -1 (boundary)
+  std::vector<float> Functions;              ///< 4 per cell: (g_t, ĝ_t) in shifted coordinates
   std::vector<gumRayCastBoundaryVertex> Boundary; ///< 3 per boundary face
   std::uint64_t GeometryVersion = 0;
   vtkUnstructuredGrid* Grid = nullptr;

@@ -147,8 +147,7 @@ void BuildLayout(const gum::TetMesh& mesh, gumRayCastFrame& F)
 } // namespace
 
 //------------------------------------------------------------------------------------------------
-gumTetrahedralRayCastMapper::gumTetrahedralRayCastMapper()
-  : Frame(new gumRayCastFrame)
+gumTetrahedralRayCastMapper::gumTetrahedralRayCastMapper() : Frame(new gumRayCastFrame)
 {
   this->SetImaginaryArrayName("Imaginary");
 }
@@ -189,8 +188,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!grid)
   {
-    vtkErrorMacro("the input must be a vtkUnstructuredGrid of tetrahedra, not "
-      << base->GetClassName());
+    vtkErrorMacro(
+      "the input must be a vtkUnstructuredGrid of tetrahedra, not " << base->GetClassName());
     return false;
   }
   if (!ren || !vol || !vol->GetProperty())
@@ -203,8 +202,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     if (once("zero-size"))
     {
-      vtkWarningMacro("the viewport has zero size (" << size[0] << " x " << size[1]
-                                                     << "): nothing to draw");
+      vtkWarningMacro(
+        "the viewport has zero size (" << size[0] << " x " << size[1] << "): nothing to draw");
     }
     return false;
   }
@@ -217,8 +216,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     return false;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(grid, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    grid, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
     vtkErrorMacro("the input has no point scalars to render (set them active or select them "
@@ -275,8 +274,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
         {
           vtkWarningMacro(<< st.message);
         }
-        gum::Status as = F.Adapter.Mesh().HasAdjacency() ? gum::Status()
-                                                         : F.Adapter.Mesh().BuildAdjacency();
+        gum::Status as =
+          F.Adapter.Mesh().HasAdjacency() ? gum::Status() : F.Adapter.Mesh().BuildAdjacency();
         if (!as.HasResult())
         {
           st = as;
@@ -358,15 +357,15 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   const double maxLength = std::max(F.Geometry.maximumEdgeLength * lengthScale, 1e-30);
   std::ostringstream tk;
   tk.precision(17);
-  tk << range[0] << ' ' << range[1] << ' ' << this->TableSize << ' ' << this->LengthTableSize
-     << ' ' << maxLength << ' ' << property->GetMTime();
+  tk << range[0] << ' ' << range[1] << ' ' << this->TableSize << ' ' << this->LengthTableSize << ' '
+     << maxLength << ' ' << property->GetMTime();
   if (tk.str() != F.TableKey)
   {
     F.TableKey.clear();
     std::string error, warning;
     gum::TransferFunction function;
-    if (!gumTransferFunctionAdapter::Convert(property, range,
-          gumTransferFunctionAdapter::Options(), function, error, &warning))
+    if (!gumTransferFunctionAdapter::Convert(
+          property, range, gumTransferFunctionAdapter::Options(), function, error, &warning))
     {
       vtkErrorMacro("cannot use the volume property: " << error);
       return false;
@@ -456,8 +455,9 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "MaximumStepsPerRay: " << this->MaximumStepsPerRay << "\n";
   os << indent << "MaximumEntriesPerRay: " << this->MaximumEntriesPerRay << "\n";
-  os << indent << "ImaginaryArrayName: "
-     << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)") << "\n";
+  os << indent
+     << "ImaginaryArrayName: " << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)")
+     << "\n";
   os << indent << "ComputeStatistics: " << this->ComputeStatistics << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

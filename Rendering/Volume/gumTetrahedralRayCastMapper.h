@@ -103,14 +103,14 @@ public:
 
   ///@{
   /// Statistics of the last frame (the ray counters only with ComputeStatistics).
-  vtkGetMacro(LastDrawTime, double);       ///< seconds of the GPU part (uploads, peels, walks)
-  vtkGetMacro(LastPeels, int);              ///< entry passes drawn
-  vtkGetMacro(LastRays, vtkIdType);         ///< rays that entered the mesh
-  vtkGetMacro(LastSteps, double);           ///< cell visits, all rays
-  vtkGetMacro(LastTruncatedRays, vtkIdType); ///< rays stopped by MaximumStepsPerRay
+  vtkGetMacro(LastDrawTime, double);          ///< seconds of the GPU part (uploads, peels, walks)
+  vtkGetMacro(LastPeels, int);                ///< entry passes drawn
+  vtkGetMacro(LastRays, vtkIdType);           ///< rays that entered the mesh
+  vtkGetMacro(LastSteps, double);             ///< cell visits, all rays
+  vtkGetMacro(LastTruncatedRays, vtkIdType);  ///< rays stopped by MaximumStepsPerRay
   vtkGetMacro(LastTerminatedRays, vtkIdType); ///< rays stopped by EarlyTerminationOpacity
-  vtkGetMacro(LastStuckWalks, vtkIdType);   ///< walks that found no exit face
-  vtkGetMacro(LastCulledCells, vtkIdType);  ///< cells with a transparent scalar range
+  vtkGetMacro(LastStuckWalks, vtkIdType);     ///< walks that found no exit face
+  vtkGetMacro(LastCulledCells, vtkIdType);    ///< cells with a transparent scalar range
   vtkGetMacro(LastImaginaryCells, vtkIdType);
   vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
   vtkGetMacro(NumberOfTableBuilds, int);

@@ -37,8 +37,8 @@ bool FiniteValue(const Value& v)
  * Appends samples in (a, b] so that the chords between them follow `curve` to `tolerance`
  * (checked at the quarter points of every chord), b last.
  */
-void Refine(const Curve& curve, int channels, double a, double b, const Value& fa,
-  const Value& fb, double tolerance, int depth, std::vector<Sample>& out)
+void Refine(const Curve& curve, int channels, double a, double b, const Value& fa, const Value& fb,
+  double tolerance, int depth, std::vector<Sample>& out)
 {
   bool straight = true;
   if (depth > 0)
@@ -91,8 +91,7 @@ std::vector<Sample> SampleFunction(const std::vector<Sample>& nodes,
       out.push_back(b);
       continue;
     }
-    Refine(intervalCurve(i), channels, a.scalar, b.scalar, a.value, b.value, tolerance, depth,
-      out);
+    Refine(intervalCurve(i), channels, a.scalar, b.scalar, a.value, b.value, tolerance, depth, out);
   }
   if (!clamping)
   {
@@ -158,8 +157,7 @@ std::vector<Sample> SampleExtinction(vtkVolumeProperty* property, int component,
   const bool transmittance =
     options.mapping == gumTransferFunctionAdapter::OpacityMapping::Transmittance;
   const double maximumOpacity = options.maximumOpacity;
-  const auto toTau = [&](double o)
-  {
+  const auto toTau = [&](double o) {
     if (!std::isfinite(o))
     {
       return o;
@@ -179,8 +177,7 @@ std::vector<Sample> SampleExtinction(vtkVolumeProperty* property, int component,
     opacityNodes.push_back(
       { range[0], { toTau(opacity ? opacity->GetValue(range[0]) : 0.0), 0.0, 0.0 } });
   }
-  const IntervalCurve opacityCurve = [&](std::size_t i) -> Curve
-  {
+  const IntervalCurve opacityCurve = [&](std::size_t i) -> Curve {
     vtkSmartPointer<vtkPiecewiseFunction> local = vtkSmartPointer<vtkPiecewiseFunction>::New();
     local->SetUseLogScale(opacity->GetUseLogScale());
     local->AllowDuplicateScalarsOn();
@@ -194,16 +191,15 @@ std::vector<Sample> SampleExtinction(vtkVolumeProperty* property, int component,
   };
   // the tolerance is in opacity over one unit distance: tau error <= tolerance / u
   return SampleFunction(opacityNodes, opacityCurve, 1, !opacity || opacity->GetClamping(),
-      { 0.0, 0.0, 0.0 }, options.tolerance / unit, options.maximumDepth);
+    { 0.0, 0.0, 0.0 }, options.tolerance / unit, options.maximumDepth);
 }
 
 /**
  * The colour samples of `component` (RGB or gray transfer function); its nodes (or one sample
  * at range[0]) in `colorNodes`.
  */
-std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
-  const double range[2], const gumTransferFunctionAdapter::Options& options,
-  std::vector<Sample>& colorNodes)
+std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component, const double range[2],
+  const gumTransferFunctionAdapter::Options& options, std::vector<Sample>& colorNodes)
 {
   Curve colorCurve; // the whole function, where there is no node
   IntervalCurve colorInterval;
@@ -218,8 +214,7 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
       color->GetNodeValue(i, node);
       colorNodes.push_back({ node[0], { node[1], node[2], node[3] } });
     }
-    colorCurve = [color](double s) -> Value
-    {
+    colorCurve = [color](double s) -> Value {
       Value v{ 0.0, 0.0, 0.0 };
       if (color)
       {
@@ -227,8 +222,7 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
       }
       return v;
     };
-    colorInterval = [color](std::size_t i) -> Curve
-    {
+    colorInterval = [color](std::size_t i) -> Curve {
       vtkSmartPointer<vtkColorTransferFunction> local =
         vtkSmartPointer<vtkColorTransferFunction>::New();
       local->SetColorSpace(color->GetColorSpace());
@@ -241,8 +235,7 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
         color->GetNodeValue(k, node);
         local->AddRGBPoint(node[0], node[1], node[2], node[3], node[4], node[5]);
       }
-      return [local](double s) -> Value
-      {
+      return [local](double s) -> Value {
         Value v{ 0.0, 0.0, 0.0 };
         local->GetColor(s, v.data());
         return v;
@@ -259,13 +252,11 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
       gray->GetNodeValue(i, node);
       colorNodes.push_back({ node[0], { node[1], node[1], node[1] } });
     }
-    colorCurve = [gray](double s) -> Value
-    {
+    colorCurve = [gray](double s) -> Value {
       const double g = gray ? gray->GetValue(s) : 0.0;
       return { g, g, g };
     };
-    colorInterval = [gray](std::size_t i) -> Curve
-    {
+    colorInterval = [gray](std::size_t i) -> Curve {
       vtkSmartPointer<vtkPiecewiseFunction> local = vtkSmartPointer<vtkPiecewiseFunction>::New();
       local->SetUseLogScale(gray->GetUseLogScale());
       local->AllowDuplicateScalarsOn();
@@ -275,8 +266,7 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
         gray->GetNodeValue(k, node);
         local->AddPoint(node[0], node[1], node[2], node[3]);
       }
-      return [local](double s) -> Value
-      {
+      return [local](double s) -> Value {
         const double g = local->GetValue(s);
         return { g, g, g };
       };
@@ -286,13 +276,13 @@ std::vector<Sample> SampleColor(vtkVolumeProperty* property, int component,
   {
     colorNodes.push_back({ range[0], colorCurve(range[0]) });
   }
-  return SampleFunction(colorNodes, colorInterval, 3, clamping,
-    { 0.0, 0.0, 0.0 }, options.tolerance, options.maximumDepth);
+  return SampleFunction(colorNodes, colorInterval, 3, clamping, { 0.0, 0.0, 0.0 },
+    options.tolerance, options.maximumDepth);
 }
 } // namespace
 
-bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const double range[2],
-  gum::TransferFunction& tf, std::string& error)
+bool gumTransferFunctionAdapter::Convert(
+  vtkVolumeProperty* property, const double range[2], gum::TransferFunction& tf, std::string& error)
 {
   return Convert(property, range, Options(), tf, error, nullptr, nullptr);
 }
@@ -365,8 +355,7 @@ bool gumTransferFunctionAdapter::Convert(vtkVolumeProperty* property, const doub
   {
     note("negative colours clamped to 0");
   }
-  const gum::Status status =
-    tf.Set(gumColors, gumExtinctions, gum::ColorKind::NonAssociated);
+  const gum::Status status = tf.Set(gumColors, gumExtinctions, gum::ColorKind::NonAssociated);
   if (!status.IsOk())
   {
     error = status.message;

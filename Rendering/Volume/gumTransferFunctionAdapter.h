@@ -103,8 +103,8 @@ public:
    * @return false with a message in `error` for a null property, NaN/Inf range or node values,
    * a unit distance <= 0, or a gum::TransferFunction::Set error.
    */
-  static bool Convert(vtkVolumeProperty* property, const double range[2],
-    gum::TransferFunction& tf, std::string& error);
+  static bool Convert(vtkVolumeProperty* property, const double range[2], gum::TransferFunction& tf,
+    std::string& error);
 
   /// The same with options; `warning` (optional) receives what was ignored (shading, gradient
   /// opacity, dependent components, negative colours); `report` (optional) the node counts.

@@ -39,8 +39,8 @@ std::vector<gum::Isosurface> ResolveIsosurfaces(
 /// function, so a change needs a rebuild).
 bool SameIsosurfaces(const std::vector<gum::Isosurface>& a, const std::vector<gum::Isosurface>& b)
 {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-    [](const gum::Isosurface& x, const gum::Isosurface& y) {
+  return std::equal(
+    a.begin(), a.end(), b.begin(), b.end(), [](const gum::Isosurface& x, const gum::Isosurface& y) {
       return x.value == y.value && x.colorIncreasing == y.colorIncreasing &&
         x.colorDecreasing == y.colorDecreasing && x.opacity == y.opacity;
     });
@@ -69,10 +69,9 @@ bool gumTransferFunctionTableCache::Key::operator==(const Key& o) const
   return this->scalarRange[0] == o.scalarRange[0] && this->scalarRange[1] == o.scalarRange[1] &&
     SameConversion(this->conversion, o.conversion) && this->mode == o.mode &&
     this->volumeTable == o.volumeTable && this->method == o.method &&
-    this->scalarResolution == o.scalarResolution &&
-    this->lengthResolution == o.lengthResolution && this->length == o.length &&
-    this->isosurfaceTable == o.isosurfaceTable && this->isosurfaces == o.isosurfaces &&
-    this->localUpdates == o.localUpdates;
+    this->scalarResolution == o.scalarResolution && this->lengthResolution == o.lengthResolution &&
+    this->length == o.length && this->isosurfaceTable == o.isosurfaceTable &&
+    this->isosurfaces == o.isosurfaces && this->localUpdates == o.localUpdates;
 }
 
 void gumTransferFunctionTableCache::Invalidate()

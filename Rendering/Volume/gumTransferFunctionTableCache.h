@@ -64,10 +64,10 @@ public:
   /// field rebuilds the tables.
   struct Key
   {
-    double scalarRange[2] = { 0.0, 1.0 };          ///< finite, [0] < [1]
+    double scalarRange[2] = { 0.0, 1.0 };           ///< finite, [0] < [1]
     gumTransferFunctionAdapter::Options conversion; ///< component, opacity mapping, ...
-    int mode = 0; ///< the renderer's mode (tables of different modes are never shared)
-    bool volumeTable = true;                        ///< build the volume table
+    int mode = 0;            ///< the renderer's mode (tables of different modes are never shared)
+    bool volumeTable = true; ///< build the volume table
     gum::PreIntegrationMethod method = gum::PreIntegrationMethod::Exact3D;
     int scalarResolution = 128;
     int lengthResolution = 64;
@@ -88,9 +88,9 @@ public:
   enum class Stage
   {
     None,
-    Conversion,    ///< the property could not be converted
-    Update,        ///< a local update failed
-    VolumeTable,   ///< building the volume table failed
+    Conversion,     ///< the property could not be converted
+    Update,         ///< a local update failed
+    VolumeTable,    ///< building the volume table failed
     IsosurfaceTable ///< building the isosurface table failed
   };
 

@@ -44,8 +44,8 @@ public:
    * point go to `eye` and `focal` (for a sort). False with `error` for a camera whose position
    * and focal point coincide or are not finite.
    */
-  bool UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix, const double origin[3],
-    double eye[3], double focal[3], std::string& error);
+  bool UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix, const double origin[3], double eye[3],
+    double focal[3], std::string& error);
 
   /// Whether `message` is given for the first time (each warning is given once).
   bool FirstTime(const std::string& message) { return this->Reported.insert(message).second; }

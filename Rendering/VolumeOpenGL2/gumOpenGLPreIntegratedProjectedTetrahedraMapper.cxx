@@ -65,12 +65,12 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   gumOpenGLBufferTexture ControlPoints;
   int NumberOfControlPoints = 0; ///< uploaded; 0: none (over the bound or no volume)
   bool ControlPointsAssociated = false;
-  GLuint SlotIndices = 0;        ///< element buffer: the 4 faces of IndexedSlots slots
+  GLuint SlotIndices = 0; ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
   std::map<int, std::string> FragmentSources; ///< specialised fragment shaders by variant
-  gumOpenGLRenderTarget Scene;   ///< depth copy of the scene (texture)
-  gumOpenGLRenderTarget Accum;   ///< the volume's float image
+  gumOpenGLRenderTarget Scene;                ///< depth copy of the scene (texture)
+  gumOpenGLRenderTarget Accum;                ///< the volume's float image
   gumOpenGLRenderTarget Cluster; ///< one cell of a cluster, attenuated by the others (Eq. 4.1)
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   vtkOpenGLQuadHelper* Quad = nullptr;
@@ -339,8 +339,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
               opposite = k;
             }
           }
-          std::copy_n(g.planes.data() + 16 * c + 4 * f, 4,
-            planes.data() + 16 * c + 4 * ((opposite + 3) % 4));
+          std::copy_n(
+            g.planes.data() + 16 * c + 4 * f, 4, planes.data() + 16 * c + 4 * ((opposite + 3) % 4));
         }
         std::copy_n(v, 4, corners.data() + 4 * c);
       }
@@ -370,8 +370,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
   }
   if (F.LightIsos && G.GradientVersion != F.GradientVersion)
   {
-    G.Gradients.Upload(
-      F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
+    G.Gradients.Upload(F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
     G.GradientVersion = F.GradientVersion;
   }
   if (G.OrderVersion != F.OrderVersion)
@@ -406,8 +405,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::UploadControlPoints(
   if (points.size() > bound)
   {
     vtkErrorWithObjectMacro(Self,
-      "EXACT: the transfer function has " << points.size()
-        << " control points, more than the " << bound
+      "EXACT: the transfer function has "
+        << points.size() << " control points, more than the " << bound
         << " a buffer texture holds here; the 3D pre-integration table is used instead");
     return;
   }
@@ -466,13 +465,14 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::CopySceneDepth()
   this->SceneDepth = false;
   if (opaqueScene)
   {
-    this->SceneDepth = G.Scene.CopyDepth(this->State, this->SourceFramebuffer, this->lx, this->ly,
-      this->w, this->h, this->W, this->H);
+    this->SceneDepth = G.Scene.CopyDepth(
+      this->State, this->SourceFramebuffer, this->lx, this->ly, this->w, this->h, this->W, this->H);
     Self->LastFrameUsedSceneDepth = this->SceneDepth;
     if (!this->SceneDepth && !G.WarnedBlit)
     {
-      vtkWarningWithObjectMacro(Self, "cannot copy the scene's depth buffer: the volume is not "
-                                      "clipped by opaque geometry");
+      vtkWarningWithObjectMacro(Self,
+        "cannot copy the scene's depth buffer: the volume is not "
+        "clipped by opaque geometry");
       G.WarnedBlit = true;
     }
   }
@@ -514,8 +514,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::BeginImage()
   vtkMatrix4x4* worldToClip =
     cam->GetCompositeProjectionTransformMatrix(this->Ren->GetTiledAspectRatio(), -1.0, 1.0);
   std::copy_n(&worldToClip->Element[0][0], 16, this->WorldToClip);
-  const double shift[16] = { 1, 0, 0, F.Geometry.origin.x, 0, 1, 0, F.Geometry.origin.y, 0, 0,
-    1, F.Geometry.origin.z, 0, 0, 0, 1 };
+  const double shift[16] = { 1, 0, 0, F.Geometry.origin.x, 0, 1, 0, F.Geometry.origin.y, 0, 0, 1,
+    F.Geometry.origin.z, 0, 0, 0, 1 };
   vtkMatrix4x4::Multiply4x4(F.ModelToWorld, shift, this->ModelShift);
   const double* m = F.ModelToWorld;
   const double det3 = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
@@ -533,9 +533,8 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   const bool thesis = this->Thesis;
   // 0: none, 1: flat from the isosurface table, 2: crossings per fragment, lit, 3: unlit
   // (PerFragmentIsos is never set in THESIS_PT)
-  const int isoKind = F.Tables.GetIsosurfaceTable().IsEmpty()
-    ? 0
-    : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
+  const int isoKind =
+    F.Tables.GetIsosurfaceTable().IsEmpty() ? 0 : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
   const int perspective = F.Parallel ? 0 : 1;
   // 3: EXACT integrates across the control points (gumLinearPieceIntegralFS.glsl); with
   // isovalues set EXACT still uses the 3D table in this step (the iso-stopped mix, FAST_2D's
@@ -545,20 +544,19 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   const int volumeMode = !F.HasVolume ? 0 : (exact ? 3 : (F.VolumeIs2D ? 2 : 1));
   const int associated = exact && G.ControlPointsAssociated ? 1 : 0;
   this->ExactVolume = exact;
-  const int variant = ((((thesis ? 1 : 0) * 2 + perspective) * 4 + volumeMode) * 2 + associated) *
-      8 +
-    isoKind * 2 + (this->SceneDepth ? 1 : 0);
+  const int variant =
+    ((((thesis ? 1 : 0) * 2 + perspective) * 4 + volumeMode) * 2 + associated) * 8 + isoKind * 2 +
+    (this->SceneDepth ? 1 : 0);
   std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
   if (fragmentSource.empty())
   {
-    const std::string shared =
-      std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "");
-    fragmentSource = gumOpenGLShaderUtilities::Specialize(
-      thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
-      { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
-        { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 },
-        { "GUM_ASSOCIATED", associated } },
-      shared.c_str());
+    const std::string shared = std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "");
+    fragmentSource =
+      gumOpenGLShaderUtilities::Specialize(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
+        { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
+          { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 },
+          { "GUM_ASSOCIATED", associated } },
+        shared.c_str());
   }
   this->Program = this->RenWin->GetShaderCache()->ReadyShaderProgram(
     thesis ? gumThesisPTVS : gumPreIntegratedPTVS, fragmentSource.c_str(), "");
@@ -622,8 +620,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
   program->SetUniform3f("eyeMC", eye);
   program->SetUniform3f("directionMC", dir);
   const gum::PreIntegrationTable& volume = F.Tables.GetVolumeTable();
-  const int n = std::max(1,
-    F.HasVolume ? volume.ScalarResolution() : F.Tables.GetIsosurfaceTable().ScalarResolution());
+  const int n = std::max(
+    1, F.HasVolume ? volume.ScalarResolution() : F.Tables.GetIsosurfaceTable().ScalarResolution());
   const double smin = Self->TableRange[0], smax = Self->TableRange[1];
   const double su = double(n - 1) / ((smax - smin) * double(n));
   const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
@@ -753,13 +751,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::PrepareThesisGeometr
         {
           const int a = d.silhouette[std::size_t(t)];
           const int bIdx = d.silhouette[std::size_t((t + 1) % d.silhouetteSize)];
-          const double pts[3][6] = {
-            { d.thickScreen.x, d.thickScreen.y, d.thickDepth, d.thickFront, d.thickBack,
-              d.thickLength * lscale },
+          const double pts[3][6] = { { d.thickScreen.x, d.thickScreen.y, d.thickDepth, d.thickFront,
+                                       d.thickBack, d.thickLength * lscale },
             { v[a].screen.x, v[a].screen.y, v[a].depth, v[a].scalar, v[a].scalar, 0.0 },
-            { v[bIdx].screen.x, v[bIdx].screen.y, v[bIdx].depth, v[bIdx].scalar,
-              v[bIdx].scalar, 0.0 }
-          };
+            { v[bIdx].screen.x, v[bIdx].screen.y, v[bIdx].depth, v[bIdx].scalar, v[bIdx].scalar,
+              0.0 } };
           // wind every triangle counter-clockwise (culling is off for this mode)
           for (int j = 0; j < 3; ++j)
           {
@@ -876,9 +872,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawClusters()
     {
       if (!G.WarnedCluster)
       {
-        vtkWarningWithObjectMacro(Self, "a visibility cycle of "
-            << size << " cells is larger than " << Self->MaximumClusterSize
-            << " (MaximumClusterSize): drawn in the sort's order");
+        vtkWarningWithObjectMacro(Self,
+          "a visibility cycle of " << size << " cells is larger than " << Self->MaximumClusterSize
+                                   << " (MaximumClusterSize): drawn in the sort's order");
         G.WarnedCluster = true;
       }
       continue;
@@ -967,8 +963,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Capture()
   this->State->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.GetFramebuffer());
   this->State->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
   this->State->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(
-    0, 0, this->W, this->H, GL_RGBA, GL_FLOAT, Self->CapturedImage->GetPointer(0));
+  glReadPixels(0, 0, this->W, this->H, GL_RGBA, GL_FLOAT, Self->CapturedImage->GetPointer(0));
   Self->CapturedImageSize[0] = this->W;
   Self->CapturedImageSize[1] = this->H;
 }

@@ -109,8 +109,7 @@ bool gumOpenGLRenderTarget::CopyDepth(
   {
     return false;
   }
-  if (!this->Framebuffer || this->Width != W || this->Height != H ||
-    this->DepthFormat != internal)
+  if (!this->Framebuffer || this->Width != W || this->Height != H || this->DepthFormat != internal)
   {
     this->Release();
     glGenFramebuffers(1, &this->Framebuffer);

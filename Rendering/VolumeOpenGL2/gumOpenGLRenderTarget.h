@@ -23,14 +23,14 @@ class gumOpenGLRenderTarget
 public:
   /// A w x h 2D texture with clamped edges and `filter` for both minification and
   /// magnification, without data.
-  static GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type,
-    GLenum filter);
+  static GLuint MakeTexture2D(
+    GLenum internal, int w, int h, GLenum format, GLenum type, GLenum filter);
 
   /// The format of the depth buffer of the framebuffer bound to GL_READ_FRAMEBUFFER
   /// (`readFramebuffer` is its name; 0 the default framebuffer), to create one that a blit can
   /// copy into; false when it has no depth buffer.
-  static bool QueryDepthFormat(GLint readFramebuffer, GLenum& internal, GLenum& format,
-    GLenum& type, GLenum& attachment);
+  static bool QueryDepthFormat(
+    GLint readFramebuffer, GLenum& internal, GLenum& format, GLenum& type, GLenum& attachment);
 
   /// (Re)creates a colour target of w x h (RGBA32F, linear filtering); with `depth` also a
   /// DEPTH_COMPONENT32F renderbuffer. Nothing happens when the size is already w x h.

@@ -59,8 +59,7 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
 std::string WithCommon(const char* source)
 {
   const std::string shared = std::string(gumPTTablesFS) + gumRayCastCommonFS;
-  return gumOpenGLShaderUtilities::Specialize(
-    source, { { "GUM_VOLUME_MODE", 1 } }, shared.c_str());
+  return gumOpenGLShaderUtilities::Specialize(source, { { "GUM_VOLUME_MODE", 1 } }, shared.c_str());
 }
 
 /// The uniforms every pass shares: shifted data coordinates <-> clip, the model's linear part,
@@ -293,8 +292,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       {
         // the window (and its context) is gone: its GL objects went with it; forget ours
         // without GL calls (the quad helpers' programs belonged to its shader cache)
-        this->Planes = this->Neighbors = this->Functions = this->State =
-          gumOpenGLBufferTexture();
+        this->Planes = this->Neighbors = this->Functions = this->State = gumOpenGLBufferTexture();
         this->VolumeTable = gumOpenGLTableTexture();
         this->BoundaryBuffer = this->Query = 0;
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
@@ -339,10 +337,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   }
 };
 
-gumOpenGLTetrahedralRayCastMapper::gumOpenGLTetrahedralRayCastMapper()
-  : GL(new GLResources)
-{
-}
+gumOpenGLTetrahedralRayCastMapper::gumOpenGLTetrahedralRayCastMapper() : GL(new GLResources) {}
 
 gumOpenGLTetrahedralRayCastMapper::~gumOpenGLTetrahedralRayCastMapper()
 {
@@ -378,14 +373,12 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
     if (4 * cells > texels)
     {
       vtkErrorMacro("the mesh is too large for the GPU's buffer textures: "
-        << cells << " cells need " << 4 * cells << " texels of face planes, the limit is "
-        << texels << " (GL_MAX_TEXTURE_BUFFER_SIZE of " << this->RendererString
-        << "); nothing drawn");
+        << cells << " cells need " << 4 * cells << " texels of face planes, the limit is " << texels
+        << " (GL_MAX_TEXTURE_BUFFER_SIZE of " << this->RendererString << "); nothing drawn");
       return false;
     }
     G.Planes.Upload(F.Planes.data(), F.Planes.size() * sizeof(float), GL_RGBA32F);
-    G.Neighbors.Upload(
-      F.Neighbors.data(), F.Neighbors.size() * sizeof(std::int32_t), GL_RGBA32I);
+    G.Neighbors.Upload(F.Neighbors.data(), F.Neighbors.size() * sizeof(std::int32_t), GL_RGBA32I);
     G.Functions.Upload(F.Functions.data(), F.Functions.size() * sizeof(float), GL_RGBA32F);
     if (!G.BoundaryBuffer)
     {
@@ -401,9 +394,8 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
     ++this->NumberOfGeometryUploads;
     if (glGetError() != GL_NO_ERROR)
     {
-      vtkErrorMacro("the GPU could not hold the mesh (" << cells << " cells, "
-                                                        << this->GPUBytesPerCell * cells
-                                                        << " bytes): nothing drawn");
+      vtkErrorMacro("the GPU could not hold the mesh ("
+        << cells << " cells, " << this->GPUBytesPerCell * cells << " bytes): nothing drawn");
       G.GeometryVersion = ~std::uint64_t(0);
       return false;
     }
@@ -593,8 +585,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uImage = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
-  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uEntry,
-    uRayState, uImage };
+  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uEntry, uRayState,
+    uImage };
 
   // ---- 1. clear the image and the rays' state -----------------------------------------------
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);

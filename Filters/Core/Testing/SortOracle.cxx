@@ -14,11 +14,7 @@
 namespace gum
 {
 
-SortOracle::SortOracle(const TetMesh& mesh)
-  : Mesh(mesh)
-  , TheWalker(new RayWalker(mesh))
-{
-}
+SortOracle::SortOracle(const TetMesh& mesh) : Mesh(mesh), TheWalker(new RayWalker(mesh)) {}
 
 SortOracle::~SortOracle() = default;
 
@@ -145,8 +141,8 @@ Status SortOracle::Count(const RayCellSequences& sequences, Index numberOfCells,
     const Index c = order[r];
     if (c < 0 || c >= numberOfCells)
     {
-      return Status::Error("the order names cell " + std::to_string(c) + " of " +
-        std::to_string(numberOfCells));
+      return Status::Error(
+        "the order names cell " + std::to_string(c) + " of " + std::to_string(numberOfCells));
     }
     key[c] = frontToBack ? m - 1 - r : r;
   }
@@ -210,8 +206,8 @@ Status SortOracle::Count(const RayCellSequences& sequences, Index numberOfCells,
   return Status::Ok();
 }
 
-Status SortOracle::Check(const Camera& camera, const VisibilitySortResult& result,
-  bool frontToBack, const SortOracleOptions& options, SortOracleReport& report) const
+Status SortOracle::Check(const Camera& camera, const VisibilitySortResult& result, bool frontToBack,
+  const SortOracleOptions& options, SortOracleReport& report) const
 {
   report = SortOracleReport();
   RayCellSequences sequences;
@@ -220,8 +216,8 @@ Status SortOracle::Check(const Camera& camera, const VisibilitySortResult& resul
   {
     return st;
   }
-  Status counted = Count(sequences, this->Mesh.NumberOfCells(), result.order, frontToBack,
-    result.clusters, report);
+  Status counted = Count(
+    sequences, this->Mesh.NumberOfCells(), result.order, frontToBack, result.clusters, report);
   if (!counted.HasResult())
   {
     return counted;

@@ -59,9 +59,9 @@ struct SortOracleOptions
 /// The true front-to-back cells met by the traced rays of one camera.
 struct RayCellSequences
 {
-  int width = 0;  ///< traced columns
-  int height = 0; ///< traced rows
-  int stride = 1; ///< pixel stride used
+  int width = 0;              ///< traced columns
+  int height = 0;             ///< traced rows
+  int stride = 1;             ///< pixel stride used
   std::vector<Index> offsets; ///< width * height + 1 entries, row-major from the bottom row
   std::vector<Index> cells;   ///< cells of ray r: cells[offsets[r] .. offsets[r + 1])
   Index stuckWalks = 0;       ///< walks the walker could not finish (inconsistent meshes)

@@ -67,8 +67,8 @@ inline Bounds BoundsOf(const TetMeshData& m)
 }
 
 /// A camera on a random direction at `distance` radii from the centre, looking at it.
-inline Camera RandomCamera(Random& random, const Bounds& b, bool parallel, int pixels,
-  double distance = 3.0)
+inline Camera RandomCamera(
+  Random& random, const Bounds& b, bool parallel, int pixels, double distance = 3.0)
 {
   const double z = 2.0 * random.Next() - 1.0;
   const double phi = 2.0 * Pi * random.Next();
@@ -125,8 +125,8 @@ inline TetMeshData CurvilinearMesh(int n = 9, double amplitude = 0.25)
         const double x = i * h, y = j * h, z = k * h;
         const double bump = std::sin(Pi * x) * std::sin(Pi * y) * std::sin(Pi * z);
         const double a = amplitude * h * bump;
-        glm::dvec3 p(x + a * std::sin(2 * Pi * y), y + a * std::sin(2 * Pi * z),
-          z + a * std::sin(2 * Pi * x));
+        glm::dvec3 p(
+          x + a * std::sin(2 * Pi * y), y + a * std::sin(2 * Pi * z), z + a * std::sin(2 * Pi * x));
         p = glm::dvec3(p.x + 0.3 * p.y, p.y + 0.2 * p.z, p.z); // shear: still a convex box
         m.points.insert(m.points.end(), { p.x, p.y, p.z });
         m.scalars.push_back(x);

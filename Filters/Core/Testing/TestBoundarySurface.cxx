@@ -43,7 +43,8 @@ TetMeshData TwoBlocks(double sx, double sy, double sz)
   const Index first = d.NumberOfPoints();
   for (std::size_t k = 0; k < b.points.size(); k += 3)
   {
-    d.points.insert(d.points.end(), { b.points[k] + sx, b.points[k + 1] + sy, b.points[k + 2] + sz });
+    d.points.insert(
+      d.points.end(), { b.points[k] + sx, b.points[k + 1] + sy, b.points[k + 2] + sz });
   }
   for (std::int64_t v : b.tets)
   {
@@ -52,8 +53,8 @@ TetMeshData TwoBlocks(double sx, double sy, double sz)
   return d;
 }
 
-BoundarySurfaceResult Analyze(TetMeshData& d, const std::vector<std::array<Index, 3>>& faces,
-  double featureAngle = 180.0)
+BoundarySurfaceResult Analyze(
+  TetMeshData& d, const std::vector<std::array<Index, 3>>& faces, double featureAngle = 180.0)
 {
   BoundarySurfaceOptions o;
   o.featureAngleDegrees = featureAngle;
@@ -131,7 +132,8 @@ TEST(BoundarySurface, BlocksTouchingAlongAnEdgeAreNonManifold)
   EXPECT_NE(r.Describe().find("2 edges shared by more than two faces"), std::string::npos)
     << r.Describe();
   // the shared edge is a feature edge (once, although OpenMesh holds it twice)
-  EXPECT_EQ(std::count(r.featureEdges.begin(), r.featureEdges.end(), std::array<Index, 2>{ 8, 17 }), 1)
+  EXPECT_EQ(
+    std::count(r.featureEdges.begin(), r.featureEdges.end(), std::array<Index, 2>{ 8, 17 }), 1)
     << "points 8 = (2, 2, 0) and 17 = (2, 2, 1)";
 }
 
@@ -174,15 +176,15 @@ TEST(BoundarySurface, BadInput)
 {
   TetMeshData d = test::Block(2, 2, 2);
   BoundarySurfaceResult r;
-  EXPECT_EQ(AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 99 } }, {}, r).code,
-    Status::Code::Error);
+  EXPECT_EQ(
+    AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 99 } }, {}, r).code, Status::Code::Error);
   BoundarySurfaceOptions o;
   o.featureAngleDegrees = 200.0;
-  EXPECT_EQ(AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 2 } }, o, r).code,
-    Status::Code::Error);
+  EXPECT_EQ(
+    AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 2 } }, o, r).code, Status::Code::Error);
   d.points[0] = std::nan("");
-  EXPECT_EQ(AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 2 } }, {}, r).code,
-    Status::Code::Error);
+  EXPECT_EQ(
+    AnalyzeBoundarySurface(d.View().Points(), { { 0, 1, 2 } }, {}, r).code, Status::Code::Error);
   EXPECT_TRUE(AnalyzeBoundarySurface(d.View().Points(), {}, {}, r).IsOk());
   EXPECT_EQ(r.numberOfSurfaces, 0);
 }

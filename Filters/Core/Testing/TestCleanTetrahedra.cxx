@@ -71,12 +71,13 @@ TEST(CleanTetrahedra, RemovesDegenerateInvertedDuplicate)
 {
   TetMeshData d = test::UnitTet();
   d.points.insert(d.points.end(), { 0.5, 0.5, 0, 2, 2, 2 });
-  d.tets.insert(d.tets.end(), {
-                                0, 1, 2, 4, // flat: point 4 in the plane z = 0
-                                0, 2, 1, 3, // inverted copy
-                                1, 0, 3, 2, // duplicate (even permutation of cell 0)
-                                0, 0, 1, 2, // collapsed
-                              });
+  d.tets.insert(d.tets.end(),
+    {
+      0, 1, 2, 4, // flat: point 4 in the plane z = 0
+      0, 2, 1, 3, // inverted copy
+      1, 0, 3, 2, // duplicate (even permutation of cell 0)
+      0, 0, 1, 2, // collapsed
+    });
   CleanResult r;
   CleanTetrahedra(d.View(), CleanOptions(), r);
   EXPECT_EQ(r.degenerateCells, 1);

@@ -61,8 +61,8 @@ TetMeshData Append(TetMeshData a, const TetMeshData& b, glm::dvec3 offset, bool 
   std::vector<Index> id(std::size_t(b.NumberOfPoints()), -1);
   for (Index p = 0; p < b.NumberOfPoints(); ++p)
   {
-    const glm::dvec3 x(b.points[3 * p] + offset.x, b.points[3 * p + 1] + offset.y,
-      b.points[3 * p + 2] + offset.z);
+    const glm::dvec3 x(
+      b.points[3 * p] + offset.x, b.points[3 * p + 1] + offset.y, b.points[3 * p + 2] + offset.z);
     if (merge)
     {
       for (Index q = 0; q < na; ++q)
@@ -219,10 +219,7 @@ void CheckConvexified(const TetMeshData& input, const ConvexifyResult& r)
 class Visitor : public ProgressVisitor
 {
 public:
-  explicit Visitor(double stopAt = 2.0)
-    : StopAt(stopAt)
-  {
-  }
+  explicit Visitor(double stopAt = 2.0) : StopAt(stopAt) {}
   bool Progress(double f) override
   {
     ++this->Calls;
@@ -334,8 +331,8 @@ TEST(Convexify, InternalVoid)
       centre +=
         0.25 * glm::dvec3(full.points[3 * v], full.points[3 * v + 1], full.points[3 * v + 2]);
     }
-    const bool inVoid = centre.x > 1 && centre.x < 3 && centre.y > 1 && centre.y < 3 &&
-      centre.z > 1 && centre.z < 3;
+    const bool inVoid =
+      centre.x > 1 && centre.x < 3 && centre.y > 1 && centre.y < 3 && centre.z > 1 && centre.z < 3;
     if (!inVoid)
     {
       d.tets.insert(d.tets.end(), full.tets.begin() + t, full.tets.begin() + t + 4);
@@ -525,8 +522,8 @@ TEST(Convexify, SchoenhardtVoidNeedsASteinerPoint)
   CheckConvexified(holed, run.result);
   // the new point's scalar is a convex combination of the prism's six corners
   ConvexifiedMesh c;
-  AssembleConvexified(holed.View(), ScalarView(holed.scalars.data(), holed.NumberOfPoints()),
-    run.result, c);
+  AssembleConvexified(
+    holed.View(), ScalarView(holed.scalars.data(), holed.NumberOfPoints()), run.result, c);
   for (Index k = 0; k < run.result.NumberOfNewPoints(); ++k)
   {
     const Index id = holed.NumberOfPoints() + k;
@@ -546,7 +543,6 @@ TEST(Convexify, SchoenhardtVoidNeedsASteinerPoint)
 }
 
 // ---- bad input: clear messages, no crash, no hang -------------------------------------------
-
 
 TEST(ConvexifyBadInput, InvertedCells)
 {
@@ -584,8 +580,8 @@ TEST(ConvexifyBadInput, OpenNonConformingContact)
 {
   // a big cube against a block of 2x2x2 small ones: corners merged, but the big face is not
   // split like the small ones (hanging points): the boundary is open along that face
-  TetMeshData d = Append(Scaled(test::Block(2, 2, 2), 2.0), test::Block(3, 3, 3),
-    { 2.0, 0.0, 0.0 }, true);
+  TetMeshData d =
+    Append(Scaled(test::Block(2, 2, 2), 2.0), test::Block(3, 3, 3), { 2.0, 0.0, 0.0 }, true);
   const ConvexifyRun run = RunConvexify(d);
   ExpectError(run, "between boundary surfaces 1 and 2 of 2");
   EXPECT_NE(run.status.message.find("triangles that intersect others"), std::string::npos)
@@ -597,8 +593,8 @@ TEST(ConvexifyBadInput, FailingRegionIsNamed)
   // a good block far away plus the bad contact of OpenNonConformingContact: its two surfaces
   // (big cube, small block) each succeed alone and fail together; both are named with their
   // bounding boxes
-  TetMeshData bad = Append(Scaled(test::Block(2, 2, 2), 2.0), test::Block(3, 3, 3),
-    { 2.0, 0.0, 0.0 }, true);
+  TetMeshData bad =
+    Append(Scaled(test::Block(2, 2, 2), 2.0), test::Block(3, 3, 3), { 2.0, 0.0, 0.0 }, true);
   TetMeshData d = Append(test::Block(2, 2, 2), bad, { 10.0, 0.0, 0.0 }, false);
   const ConvexifyRun run = RunConvexify(d);
   ExpectError(run, "between boundary surfaces 2 and 3 of 3");

@@ -56,7 +56,8 @@ std::vector<Tri> FiveTetLink(int central)
           }
         }
         EXPECT_EQ(centralCorners.size(), 4u);
-        tets.push_back({ { centralCorners[0], centralCorners[1], centralCorners[2], centralCorners[3] } });
+        tets.push_back(
+          { { centralCorners[0], centralCorners[1], centralCorners[2], centralCorners[3] } });
         for (const auto& t : tets)
         {
           int at = -1;
@@ -162,7 +163,8 @@ int BruteComponents(int nodes, const std::vector<std::pair<int, int>>& edges, st
   return count;
 }
 
-gum::CriticalType BruteType(int nodes, const std::vector<std::pair<int, int>>& edges, std::uint32_t pattern)
+gum::CriticalType BruteType(
+  int nodes, const std::vector<std::pair<int, int>>& edges, std::uint32_t pattern)
 {
   if (pattern == 0)
   {
@@ -191,7 +193,8 @@ void CheckKind(gum::LinkKind kind, const std::vector<std::array<P3, 2>>& linkEdg
   std::set<std::pair<int, int>> fromDecomposition;
   for (const auto& e : linkEdges)
   {
-    ASSERT_TRUE(id.count(e[0]) && id.count(e[1])) << "a link vertex of the decomposition is not a node";
+    ASSERT_TRUE(id.count(e[0]) && id.count(e[1]))
+      << "a link vertex of the decomposition is not a node";
     fromDecomposition.insert({ std::min(id[e[0]], id[e[1]]), std::max(id[e[0]], id[e[1]]) });
   }
   std::set<std::pair<int, int>> ours;
@@ -225,8 +228,8 @@ gum::ImageGrid<T> View(const std::vector<T>& v, std::int64_t nx, std::int64_t ny
 }
 
 template <typename T>
-std::vector<gum::CriticalType> Classify(const gum::ImageGrid<T>& g, gum::CriticalPointCounts* counts = nullptr,
-  gum::Neighbourhood nb = gum::Neighbourhood::Uniform)
+std::vector<gum::CriticalType> Classify(const gum::ImageGrid<T>& g,
+  gum::CriticalPointCounts* counts = nullptr, gum::Neighbourhood nb = gum::Neighbourhood::Uniform)
 {
   std::vector<gum::CriticalType> types;
   gum::CriticalPointOptions o;
@@ -237,7 +240,8 @@ std::vector<gum::CriticalType> Classify(const gum::ImageGrid<T>& g, gum::Critica
 }
 
 /// A field sampled on [-h, h]^3 around the centre (centre index h).
-std::vector<double> Sample(int h, bool threeD, const std::function<double(double, double, double)>& f)
+std::vector<double> Sample(
+  int h, bool threeD, const std::function<double(double, double, double)>& f)
 {
   const int n = 2 * h + 1;
   std::vector<double> v;
@@ -297,17 +301,32 @@ TEST(CriticalPoints, SaddlesMonkeySaddleAndExtremaAtTheCentre)
     gum::CriticalType expected;
   };
   const Case cases[] = {
-    { "2D saddle x^2-y^2", false, [](double x, double y, double) { return x * x - y * y; }, gum::CriticalType::Saddle },
-    { "2D monkey saddle", false, [](double x, double y, double) { return x * x * x - 3 * x * y * y; }, gum::CriticalType::Saddle },
-    { "2D maximum", false, [](double x, double y, double) { return -(x * x + 2 * y * y); }, gum::CriticalType::Maximum },
-    { "2D minimum", false, [](double x, double y, double) { return x * x + y * y; }, gum::CriticalType::Minimum },
-    { "2D regular", false, [](double x, double y, double) { return 2 * x + y; }, gum::CriticalType::Regular },
-    { "3D saddle x^2+y^2-z^2", true, [](double x, double y, double z) { return x * x + y * y - z * z; }, gum::CriticalType::Saddle },
-    { "3D saddle x^2-y^2-z^2", true, [](double x, double y, double z) { return x * x - y * y - z * z; }, gum::CriticalType::Saddle },
-    { "3D monkey saddle", true, [](double x, double y, double z) { return x * x * x - 3 * x * y * y + z * z; }, gum::CriticalType::Saddle },
-    { "3D maximum", true, [](double x, double y, double z) { return -(x * x + y * y + 3 * z * z); }, gum::CriticalType::Maximum },
-    { "3D minimum", true, [](double x, double y, double z) { return x * x + 2 * y * y + z * z; }, gum::CriticalType::Minimum },
-    { "3D regular", true, [](double x, double y, double z) { return x + 2 * y + 3 * z; }, gum::CriticalType::Regular },
+    { "2D saddle x^2-y^2", false, [](double x, double y, double) { return x * x - y * y; },
+      gum::CriticalType::Saddle },
+    { "2D monkey saddle", false,
+      [](double x, double y, double) { return x * x * x - 3 * x * y * y; },
+      gum::CriticalType::Saddle },
+    { "2D maximum", false, [](double x, double y, double) { return -(x * x + 2 * y * y); },
+      gum::CriticalType::Maximum },
+    { "2D minimum", false, [](double x, double y, double) { return x * x + y * y; },
+      gum::CriticalType::Minimum },
+    { "2D regular", false, [](double x, double y, double) { return 2 * x + y; },
+      gum::CriticalType::Regular },
+    { "3D saddle x^2+y^2-z^2", true,
+      [](double x, double y, double z) { return x * x + y * y - z * z; },
+      gum::CriticalType::Saddle },
+    { "3D saddle x^2-y^2-z^2", true,
+      [](double x, double y, double z) { return x * x - y * y - z * z; },
+      gum::CriticalType::Saddle },
+    { "3D monkey saddle", true,
+      [](double x, double y, double z) { return x * x * x - 3 * x * y * y + z * z; },
+      gum::CriticalType::Saddle },
+    { "3D maximum", true, [](double x, double y, double z) { return -(x * x + y * y + 3 * z * z); },
+      gum::CriticalType::Maximum },
+    { "3D minimum", true, [](double x, double y, double z) { return x * x + 2 * y * y + z * z; },
+      gum::CriticalType::Minimum },
+    { "3D regular", true, [](double x, double y, double z) { return x + 2 * y + 3 * z; },
+      gum::CriticalType::Regular },
   };
   for (const Case& c : cases)
   {
@@ -342,13 +361,15 @@ TEST(CriticalPoints, PlateauHasOneMaximumAndOneMinimumByIndex)
       for (std::int64_t j = 0; j < n; ++j)
         for (std::int64_t i = 0; i < n; ++i)
         {
-          const bool corner = (i == 0 || i == n - 1) && (j == 0 || j == n - 1) && (k == 0 || k == nz - 1);
+          const bool corner =
+            (i == 0 || i == n - 1) && (j == 0 || j == n - 1) && (k == 0 || k == nz - 1);
           if (!corner)
           {
             EXPECT_EQ(types[std::size_t(i + n * (j + n * k))], gum::CriticalType::Regular);
           }
         }
-    EXPECT_EQ(types.front(), gum::CriticalType::Minimum) << "the lowest index is the plateau's minimum";
+    EXPECT_EQ(types.front(), gum::CriticalType::Minimum)
+      << "the lowest index is the plateau's minimum";
     EXPECT_EQ(types.back(), gum::CriticalType::Maximum) << "the highest index is its maximum";
   }
 }
@@ -441,8 +462,11 @@ TEST(CriticalPoints, BadViewsAreErrors)
     << "27 points need 27 values";
   EXPECT_EQ(gum::ClassifyCriticalPoints(View(v, 1 << 22, 1 << 22, 1 << 22), o, types).code,
     gum::Status::Code::Error);
-  EXPECT_EQ(gum::ClassifyCriticalPoints(View(v, std::int64_t(1) << 40, std::int64_t(1) << 40, 1 << 20), o, types).code,
-    gum::Status::Code::Error) << "overflowing product";
+  EXPECT_EQ(gum::ClassifyCriticalPoints(
+              View(v, std::int64_t(1) << 40, std::int64_t(1) << 40, 1 << 20), o, types)
+              .code,
+    gum::Status::Code::Error)
+    << "overflowing product";
   auto g = View(v, 2, 2, 2);
   g.component = 1;
   EXPECT_EQ(gum::ClassifyCriticalPoints(g, o, types).code, gum::Status::Code::Error);

@@ -46,8 +46,8 @@ Fixture Convexified(const TetMeshData& input)
   ConvexifyResult result;
   const Status st = Convexify(mesh, options, result);
   EXPECT_TRUE(st.HasResult()) << st.message;
-  AssembleConvexified(mesh, ScalarView(input.scalars.data(), input.NumberOfPoints()), result,
-    f.convex);
+  AssembleConvexified(
+    mesh, ScalarView(input.scalars.data(), input.NumberOfPoints()), result, f.convex);
   return f;
 }
 
@@ -63,8 +63,8 @@ struct Simplified
   double seconds = 0.0;
 };
 
-Simplified Simplify(const Fixture& f, const EdgeCollapseOptions& options,
-  ProgressVisitor* progress = nullptr)
+Simplified Simplify(
+  const Fixture& f, const EdgeCollapseOptions& options, ProgressVisitor* progress = nullptr)
 {
   TetMesh mesh = f.convex.View();
   Simplified s;
@@ -107,7 +107,8 @@ std::vector<std::array<Index, 3>> RealBoundary(TetMesh& mesh, const std::vector<
 }
 
 /// RealBoundary, each face oriented outward from its real cell.
-std::vector<std::array<Index, 3>> OutwardRealBoundary(TetMesh& mesh, const std::vector<std::uint8_t>& imag)
+std::vector<std::array<Index, 3>> OutwardRealBoundary(
+  TetMesh& mesh, const std::vector<std::uint8_t>& imag)
 {
   EXPECT_TRUE(mesh.BuildAdjacency().IsOk());
   std::vector<std::array<Index, 3>> faces;
@@ -145,7 +146,8 @@ Index RealComponents(const std::vector<double>& points, const std::vector<std::i
       real.insert(real.end(), tets.begin() + 4 * t, tets.begin() + 4 * t + 4);
     }
   }
-  TetMesh m(PointView(points.data(), Index(points.size() / 3)), TetView(real.data(), Index(real.size() / 4)));
+  TetMesh m(PointView(points.data(), Index(points.size() / 3)),
+    TetView(real.data(), Index(real.size() / 4)));
   MeshPropertiesOptions po;
   po.gradients = false;
   po.convexity = false;
@@ -414,8 +416,9 @@ TEST(EdgeCollapse, ZeroBoundaryErrorKeepsTheRealRegion)
   o.targetCells = 58;
   const Simplified free = Simplify(f, o);
   ASSERT_TRUE(free.status.HasResult()) << free.status.message;
-  EXPECT_GT(std::abs(RealVolume(free.result.points, free.result.tets, free.result.imaginary) -
-              before), 0.01 * before);
+  EXPECT_GT(
+    std::abs(RealVolume(free.result.points, free.result.tets, free.result.imaginary) - before),
+    0.01 * before);
 }
 
 TEST(EdgeCollapse, ScalarErrorBoundHolds)
@@ -600,7 +603,8 @@ TEST(EdgeCollapse, TargetCountAndOptimalPlacement)
   for (Index k = 0; k < s.result.NumberOfPoints(); ++k)
   {
     const glm::dvec3 x = View(s.result).Point(k);
-    const Index n = s.result.stencilOffsets[std::size_t(k + 1)] - s.result.stencilOffsets[std::size_t(k)];
+    const Index n =
+      s.result.stencilOffsets[std::size_t(k + 1)] - s.result.stencilOffsets[std::size_t(k)];
     const bool midpointOfTwo = n == 2 &&
       s.result.stencilWeights[std::size_t(s.result.stencilOffsets[std::size_t(k)])] == 0.5;
     moved += !inputPoints.count({ x.x, x.y, x.z }) && !midpointOfTwo;
@@ -643,7 +647,8 @@ TEST(EdgeCollapse, FoldOverTestRefusesTurningFaces)
   TetMesh in = f.convex.View();
   TetMesh outStrict = View(strict.result), outOff = View(off.result);
   const double a0 = area(f.convex.points, RealBoundary(in, f.convex.imaginary));
-  const double aStrict = area(strict.result.points, RealBoundary(outStrict, strict.result.imaginary));
+  const double aStrict =
+    area(strict.result.points, RealBoundary(outStrict, strict.result.imaginary));
   const double aOff = area(off.result.points, RealBoundary(outOff, off.result.imaginary));
   EXPECT_LT(std::abs(aStrict - a0), std::abs(aOff - a0))
     << "the strict test keeps the boundary closer to the original";
@@ -664,7 +669,8 @@ void CheckFeatureCorners(const Fixture& f, const EdgeCollapseResult& r, bool all
     BoundarySurfaceOptions bo;
     bo.featureAngleDegrees = 60.0;
     BoundarySurfaceResult r;
-    EXPECT_TRUE(AnalyzeBoundarySurface(PointView(xyz.data(), Index(xyz.size() / 3)), faces, bo, r).IsOk());
+    EXPECT_TRUE(
+      AnalyzeBoundarySurface(PointView(xyz.data(), Index(xyz.size() / 3)), faces, bo, r).IsOk());
     std::map<Index, int> degree;
     for (const auto& e : r.featureEdges)
     {
@@ -685,7 +691,8 @@ void CheckFeatureCorners(const Fixture& f, const EdgeCollapseResult& r, bool all
   };
   TetMesh in = f.convex.View(), out = View(r);
   std::set<std::tuple<double, double, double>> featureIn, featureOut;
-  const auto cornersIn = corners(f.convex.points, OutwardRealBoundary(in, f.convex.imaginary), featureIn);
+  const auto cornersIn =
+    corners(f.convex.points, OutwardRealBoundary(in, f.convex.imaginary), featureIn);
   const auto cornersOut = corners(r.points, OutwardRealBoundary(out, r.imaginary), featureOut);
   EXPECT_GT(cornersIn.size(), 8u);
   for (const auto& x : cornersIn)
@@ -708,9 +715,9 @@ void CheckFeatureCorners(const Fixture& f, const EdgeCollapseResult& r, bool all
     {
       break;
     }
-    EXPECT_TRUE(featureIn.count(x)) << "a feature vertex of the result that was none before: ("
-                                    << std::get<0>(x) << ", " << std::get<1>(x) << ", "
-                                    << std::get<2>(x) << ")";
+    EXPECT_TRUE(featureIn.count(x))
+      << "a feature vertex of the result that was none before: (" << std::get<0>(x) << ", "
+      << std::get<1>(x) << ", " << std::get<2>(x) << ")";
   }
 }
 
@@ -802,8 +809,8 @@ TEST(EdgeCollapse, NoSlivers)
     EXPECT_GT(on.result.rejectedSliver, 0);
     const double onShape = SmallestShape(on.result.points, on.result.tets);
     EXPECT_GE(onShape, std::min(bound, input)) << "bound " << bound;
-    EXPECT_LE(on.result.NumberOfRealCells(),
-      Index(std::ceil(0.15 * double(on.result.inputRealCells))))
+    EXPECT_LE(
+      on.result.NumberOfRealCells(), Index(std::ceil(0.15 * double(on.result.inputRealCells))))
       << "the target is still reached";
   }
   o.minRelativeVolume = 0.2;
@@ -829,8 +836,8 @@ TEST(EdgeCollapse, AlreadyConvexMeshNeedsNoImaginaryCells)
   EdgeCollapseOptions o;
   o.targetFraction = 0.2;
   o.placement = VertexPlacement::Best;
-  const Status st = SimplifyByEdgeCollapse(mesh, nullptr,
-    ScalarView(d.scalars.data(), d.NumberOfPoints()), o, true, r);
+  const Status st = SimplifyByEdgeCollapse(
+    mesh, nullptr, ScalarView(d.scalars.data(), d.NumberOfPoints()), o, true, r);
   ASSERT_TRUE(st.HasResult()) << st.message;
   EXPECT_GT(r.collapses, 100);
   EXPECT_EQ(r.hullCellsInserted, 0) << "the boundary is the hull: F6 cones need a real cell off it";
@@ -878,8 +885,8 @@ TEST(EdgeCollapse, NonManifoldRealBoundaryIsKept)
   o.placement = VertexPlacement::Best;
   const Simplified s = Simplify(f, o);
   ASSERT_TRUE(s.status.HasResult()) << s.status.message;
-  EXPECT_NE(s.result.boundaryDefects.find("2 edges shared by more than two faces"),
-    std::string::npos)
+  EXPECT_NE(
+    s.result.boundaryDefects.find("2 edges shared by more than two faces"), std::string::npos)
     << s.result.boundaryDefects;
   EXPECT_GT(s.result.collapses, 10) << "the rest of the blocks is simplified";
   CheckSimplified(f, s.result);

@@ -43,8 +43,8 @@ const std::vector<NamedGenerator>& SizedGenerators()
   return all;
 }
 
-TetMeshData Make(const Generator& generate, Index target, double jitter = 0.0,
-  std::uint64_t seed = 1)
+TetMeshData Make(
+  const Generator& generate, Index target, double jitter = 0.0, std::uint64_t seed = 1)
 {
   GeneratorOptions o;
   o.targetCells = target;
@@ -84,7 +84,7 @@ struct BoundarySurface
   Index vertices = 0;
   Index edges = 0;
   Index edgesNotSharedByTwo = 0; ///< a closed 2-manifold surface has none
-  Index components = 0;         ///< connected through shared edges
+  Index components = 0;          ///< connected through shared edges
   double area = 0.0;
   std::vector<char> onBoundary; ///< per point
   Index EulerCharacteristic() const { return this->vertices - this->edges + this->faces; }
@@ -110,12 +110,12 @@ BoundarySurface CheckMesh(const TetMeshData& m, const std::string& what)
   EXPECT_EQ(m.tets.size() % 4, 0u) << "cells are 4 ids each";
   EXPECT_FALSE(m.scalarName.empty()) << "the scalar array needs a name";
   EXPECT_EQ(Index(m.scalars.size()), m.NumberOfPoints()) << "one scalar per point";
-  EXPECT_TRUE(std::all_of(m.scalars.begin(), m.scalars.end(), [](double s) {
-    return std::isfinite(s);
-  })) << "scalars must be finite";
-  EXPECT_TRUE(std::all_of(m.points.begin(), m.points.end(), [](double x) {
-    return std::isfinite(x);
-  })) << "coordinates must be finite";
+  EXPECT_TRUE(
+    std::all_of(m.scalars.begin(), m.scalars.end(), [](double s) { return std::isfinite(s); }))
+    << "scalars must be finite";
+  EXPECT_TRUE(
+    std::all_of(m.points.begin(), m.points.end(), [](double x) { return std::isfinite(x); }))
+    << "coordinates must be finite";
 
   TetMesh mesh = m.View();
   const Status valid = mesh.Validate();
@@ -339,8 +339,8 @@ bool Separated(const std::array<glm::dvec3, 4>& a, const std::array<glm::dvec3, 
 }
 
 /// z interval of the vertical line through (x, y) inside tet p; false when the line misses it.
-bool VerticalInterval(const std::array<glm::dvec3, 4>& p, double x, double y, double& lo,
-  double& hi)
+bool VerticalInterval(
+  const std::array<glm::dvec3, 4>& p, double x, double y, double& lo, double& hi)
 {
   lo = -1e300;
   hi = 1e300;
@@ -475,8 +475,7 @@ TEST(Generators, TrefoilTubeIsEmbeddedAndItsFrameIsRegular)
     const double speed = glm::length(d1);
     minimumCurvatureRadius =
       std::min(minimumCurvatureRadius, speed * speed * speed / glm::length(glm::cross(d1, d2)));
-    minimumAngleToZ =
-      std::min(minimumAngleToZ, std::acos(std::abs(d1.z) / speed) * 180.0 / Pi);
+    minimumAngleToZ = std::min(minimumAngleToZ, std::acos(std::abs(d1.z) / speed) * 180.0 / Pi);
     arc[i + 1] = arc[i] + glm::length(TrefoilD1(t)) * 2 * Pi / n;
   }
   const double length = arc[n];
@@ -613,8 +612,8 @@ TEST(Generators, SizeFollowsTarget)
     {
       const TetMeshData m = Make(g.generate, target);
       const double ratio = double(m.NumberOfCells()) / double(target);
-      EXPECT_GT(ratio, 1 / 1.5) << g.name << " target " << target << " gave "
-                                << m.NumberOfCells() << " cells: within a factor 1.5";
+      EXPECT_GT(ratio, 1 / 1.5) << g.name << " target " << target << " gave " << m.NumberOfCells()
+                                << " cells: within a factor 1.5";
       EXPECT_LT(ratio, 1.5) << g.name << " target " << target << " gave " << m.NumberOfCells()
                             << " cells: within a factor 1.5";
       if (target == 200000)
@@ -749,9 +748,10 @@ TEST(Generators, ByName)
     g.generate(o, direct);
     EXPECT_TRUE(byName.points == direct.points && byName.tets == direct.tets)
       << g.name << ": GenerateByName dispatches to the same generator";
-    EXPECT_EQ(byName.scalarName, g.name == std::string("TrefoilTube") ? "TubeField"
-        : g.name == std::string("HeatSink")                          ? "Temperature"
-                                                                     : "SphereDistance")
+    EXPECT_EQ(byName.scalarName,
+      g.name == std::string("TrefoilTube")  ? "TubeField"
+        : g.name == std::string("HeatSink") ? "Temperature"
+                                            : "SphereDistance")
       << g.name << ": scalar name";
   }
   TetMeshData cycle;

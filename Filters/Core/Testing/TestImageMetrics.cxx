@@ -170,9 +170,8 @@ TEST(ImageMetrics, BadInput)
     Status::Code::Error)
     << "a NaN must not pass as a small error";
   double q = 0.0;
-  EXPECT_EQ(PercentilePixelError(ImageView(a.data(), 4, 4, 4), ImageView(a.data(), 4, 4, 4),
-              101.0, q)
-              .code,
+  EXPECT_EQ(
+    PercentilePixelError(ImageView(a.data(), 4, 4, 4), ImageView(a.data(), 4, 4, 4), 101.0, q).code,
     Status::Code::Error);
   EXPECT_EQ(SSIM(ImageView(), ImageView()), -1.0);
 }

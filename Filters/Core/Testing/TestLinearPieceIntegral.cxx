@@ -83,8 +83,7 @@ TEST(LinearPieceIntegral, OneMinusExpHasFullRelativePrecision)
   for (double x : { 1e-30, 1e-12, 1e-6, 1e-3, 0.1, 0.4999, 0.5, 0.7, 3.0, 50.0 })
   {
     EXPECT_LT(Relative(linear::OneMinusExp(x), -std::expm1(-x)), 4e-16) << x;
-    EXPECT_LT(Relative(double(linear::OneMinusExp(float(x))), -std::expm1(-double(float(x)))),
-      3e-7)
+    EXPECT_LT(Relative(double(linear::OneMinusExp(float(x))), -std::expm1(-double(float(x)))), 3e-7)
       << x;
   }
 }
@@ -105,7 +104,8 @@ TEST(LinearPieceIntegral, RandomLinearPiecesMatchTheAdaptiveReference)
     const double l = std::pow(10.0, -6.0 + 7.0 * unit(random));
     for (ColorKind kind : { ColorKind::NonAssociated, ColorKind::Associated })
     {
-      const TransferFunction tf = Make({ { 0.0, c0 }, { 1.0, c1 } }, { { 0.0, tau0 }, { 1.0, tau1 } }, kind);
+      const TransferFunction tf =
+        Make({ { 0.0, c0 }, { 1.0, c1 } }, { { 0.0, tau0 }, { 1.0, tau1 } }, kind);
       const SegmentRGBA exact = Reference(tf, 0.0, 1.0, l);
       const double ed = RelativeError(ClosedForm<double>(tf, 0.0, 1.0, l), exact);
       worstDouble = std::max(worstDouble, ed);
@@ -123,8 +123,8 @@ TEST(LinearPieceIntegral, ShortSegmentsLoseNothing)
   // red -> green, tau 1 -> 1.1 over the segment: VTK's linear integrator is off by 1.0 at
   // l = 1e-8 and by 30 % at l = 1e-4 (cancellation). The closed form keeps its relative
   // precision for every length, in float and in double.
-  const TransferFunction tf = Make({ { 0.0, { 1.0, 0.0, 0.0 } }, { 1.0, { 0.0, 1.0, 0.0 } } },
-    { { 0.0, 1.0 }, { 1.0, 1.1 } });
+  const TransferFunction tf = Make(
+    { { 0.0, { 1.0, 0.0, 0.0 } }, { 1.0, { 0.0, 1.0, 0.0 } } }, { { 0.0, 1.0 }, { 1.0, 1.1 } });
   for (double l : { 1e-12, 1e-8, 1e-6, 1e-4, 1e-2, 1.0 })
   {
     const SegmentRGBA exact = Reference(tf, 0.0, 1.0, l);
@@ -223,8 +223,7 @@ TEST(LinearPieceIntegral, OpaqueAndExtremeInputsStayDefined)
   EXPECT_EQ(zero.color.x, 0.0);
   linear::SegmentColor<double> bad;
   EXPECT_FALSE(IntegrateSegmentClosedForm<double>(tf, 0.0, 1.0, -1.0, bad).IsOk());
-  EXPECT_FALSE(
-    IntegrateSegmentClosedForm<double>(tf, std::nan(""), 1.0, 1.0, bad).IsOk());
+  EXPECT_FALSE(IntegrateSegmentClosedForm<double>(tf, std::nan(""), 1.0, 1.0, bad).IsOk());
   EXPECT_EQ(bad.alpha, 0.0);
 }
 
@@ -311,7 +310,8 @@ TEST(LinearPieceIntegral, ShaderPathAcrossControlPointsInFloat)
   }
   std::cout << "shader path in float: worst absolute error " << worst << "\n";
   // the loop bound: a segment across all 40 nodes with room for 8 pieces says so
-  const std::vector<linear::ControlPoint<float>> points = MakeControlPoints<float>(functions.back());
+  const std::vector<linear::ControlPoint<float>> points =
+    MakeControlPoints<float>(functions.back());
   bool truncated = false;
   linear::IntegrateAcrossControlPoints(
     points.data(), int(points.size()), 0.0f, 1.0f, 1e-3f, false, 8, &truncated);

@@ -21,7 +21,8 @@ void DropCells(TetMeshData& d, Predicate drop)
     glm::dvec3 c(0.0);
     for (int k = 0; k < 4; ++k)
       c += glm::dvec3(d.points[3 * d.tets[t + k]], d.points[3 * d.tets[t + k] + 1],
-             d.points[3 * d.tets[t + k] + 2]) / 4.0;
+             d.points[3 * d.tets[t + k] + 2]) /
+        4.0;
     if (!drop(c))
       kept.insert(kept.end(), d.tets.begin() + t, d.tets.begin() + t + 4);
   }

@@ -55,8 +55,7 @@ inline TetMeshData Block(int nx, int ny, int nz, HexSplit split = HexSplit::Five
 
 /// A generated mesh of about `cells` tets (GenerateTrefoilTube, GenerateHeatSink, ...); a
 /// generator that gives no result fails the test.
-inline TetMeshData Generated(
-  Status (*generate)(const GeneratorOptions&, TetMeshData&), Index cells)
+inline TetMeshData Generated(Status (*generate)(const GeneratorOptions&, TetMeshData&), Index cells)
 {
   GeneratorOptions g;
   g.targetCells = cells;
@@ -78,14 +77,12 @@ inline TetMeshData QuarterAnnulus(int nr, int nt, int nz)
       {
         const double r = 1.0 + double(i) / (nr - 1);
         const double t = 0.5 * M_PI * double(j) / (nt - 1);
-        m.points.insert(
-          m.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
+        m.points.insert(m.points.end(), { r * std::cos(t), r * std::sin(t), double(k) / (nz - 1) });
         m.scalars.push_back(r);
       }
   const int dims[3] = { nr, nt, nz };
   TetrahedralizeResult r;
-  TetrahedralizeStructured(
-    PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
+  TetrahedralizeStructured(PointView(m.points.data(), m.NumberOfPoints()), dims, HexSplit::Five, r);
   m.tets.assign(r.tets.begin(), r.tets.end());
   return m;
 }

@@ -68,15 +68,15 @@ double MaxTableError(const PreIntegrationTable& table, const TransferFunction& t
   unsigned seed = 7)
 {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> s(table.GetOptions().scalarMin,
-    table.GetOptions().scalarMax);
+  std::uniform_real_distribution<double> s(
+    table.GetOptions().scalarMin, table.GetOptions().scalarMax);
   std::uniform_real_distribution<double> l(minLength, maxLength);
   double worst = 0.0;
   for (int i = 0; i < count; ++i)
   {
     const double sf = s(rng), sb = s(rng), length = l(rng);
-    worst = std::max(worst,
-      MaxDifference(table.Lookup(sf, sb, length, interpolation), Exact(tf, sf, sb, length)));
+    worst = std::max(
+      worst, MaxDifference(table.Lookup(sf, sb, length, interpolation), Exact(tf, sf, sb, length)));
   }
   return worst;
 }
@@ -119,10 +119,7 @@ void ExpectSane(const PreIntegrationTable& t)
 class CountingVisitor : public ProgressVisitor
 {
 public:
-  explicit CountingVisitor(int stopAfter)
-    : StopAfter(stopAfter)
-  {
-  }
+  explicit CountingVisitor(int stopAfter) : StopAfter(stopAfter) {}
   bool Progress(double fraction) override
   {
     EXPECT_GE(fraction, 0.0);
@@ -172,8 +169,7 @@ TEST(PreIntegrationTable, LinearLookupIsTrilinearInterpolationOfTheEntries)
   // for a 2D table (bilinear, l ignored), with s and l clamped to the table.
   const TransferFunction tf = Smooth();
   const PreIntegrationTable t = Build(tf, Options(PreIntegrationMethod::Exact3D, 17, 9, 2.0));
-  const auto expected = [&](double sf, double sb, double l, int c)
-  {
+  const auto expected = [&](double sf, double sb, double l, int c) {
     const double x = std::clamp(sf, 0.0, 1.0) * 16.0, y = std::clamp(sb, 0.0, 1.0) * 16.0;
     const double z = std::clamp(l / 2.0, 0.0, 1.0) * 8.0;
     const int i = std::min(int(x), 15), j = std::min(int(y), 15), k = std::min(int(z), 7);
@@ -240,8 +236,7 @@ TEST(PreIntegrationTable, NodesMatchTheAdaptiveIntegrator)
 TransferFunction Sharp(double peak)
 {
   const double c = 0.55, w = 0.01;
-  const auto opacity = [&](double s)
-  {
+  const auto opacity = [&](double s) {
     if (s < c - w)
     {
       return 0.02 * s / (c - w);
@@ -298,8 +293,7 @@ TEST(PreIntegrationTable, SharpPeakAllLengthsEqualsPerLengthIntegration)
   for (ColorKind kind : { ColorKind::NonAssociated, ColorKind::Associated })
   {
     const TransferFunction sharp = Sharp(0.95);
-    const TransferFunction tf =
-      Make(sharp.GetColorNodes(), sharp.GetExtinctionNodes(), kind);
+    const TransferFunction tf = Make(sharp.GetColorNodes(), sharp.GetExtinctionNodes(), kind);
     const PreIntegrationTable t = Build(tf, Options(PreIntegrationMethod::Exact3D, 40, 12, 5.0));
     ExpectSane(t);
     EXPECT_LT(MaxEntryDifference(t, tf, TableIntegrationOptions()), bound);
@@ -452,9 +446,8 @@ TEST(PreIntegrationTable, LocalUpdateEqualsRebuild)
     ASSERT_TRUE(UpdatePreIntegrationTable(after, updated, nullptr, &report).IsOk());
     const PreIntegrationTable rebuilt = Build(after, o);
     ASSERT_EQ(updated.GetData().size(), rebuilt.GetData().size());
-    EXPECT_EQ(std::memcmp(updated.GetData().data(), rebuilt.GetData().data(),
-                updated.MemoryInBytes()),
-      0)
+    EXPECT_EQ(
+      std::memcmp(updated.GetData().data(), rebuilt.GetData().data(), updated.MemoryInBytes()), 0)
       << "a local update must equal a full rebuild bit for bit";
     EXPECT_TRUE(report.changed);
     EXPECT_FALSE(report.full);
@@ -490,9 +483,8 @@ TEST(PreIntegrationTable, LocalUpdateEqualsRebuild)
   EXPECT_TRUE(report.full);
   const PreIntegrationTable rebuilt =
     Build(after, Options(PreIntegrationMethod::IntegralFunctions, 64, 1, 0.0));
-  EXPECT_EQ(std::memcmp(integral.GetData().data(), rebuilt.GetData().data(),
-              integral.MemoryInBytes()),
-    0);
+  EXPECT_EQ(
+    std::memcmp(integral.GetData().data(), rebuilt.GetData().data(), integral.MemoryInBytes()), 0);
 }
 
 TEST(PreIntegrationTable, IsosurfaceOrderingAndTwoSidedColours)
@@ -504,8 +496,9 @@ TEST(PreIntegrationTable, IsosurfaceOrderingAndTwoSidedColours)
     { 0.5, { 0, 0, 1 }, { 1, 1, 0 }, 0.5 } };
   const PreIntegrationTable t = Build(tf, o);
   ExpectSane(t);
-  const auto at = [&](double sf, double sb)
-  { return t.Lookup(sf, sb, 1.0, TableInterpolation::Nearest); };
+  const auto at = [&](double sf, double sb) {
+    return t.Lookup(sf, sb, 1.0, TableInterpolation::Nearest);
+  };
   // rays running up meet the smallest isovalue first: red, opaque
   SegmentRGBA v = at(0.1, 0.9);
   EXPECT_DOUBLE_EQ(v.alpha, 1.0);
@@ -594,11 +587,11 @@ TEST(PreIntegrationTable, StressTransferFunctions)
   // tau up to 1e6, zero-width steps, denormal values: every entry finite, alpha in [0, 1]
   const double tiny = 4e-310;
   const TransferFunction wild = Make({ { 0.0, { 1, 0, 0 } }, { 0.5, { 1, 0, 0 } },
-                                        { 0.5, { 0, 0, tiny } }, { 1.0, { tiny, 1, 1 } } },
+                                       { 0.5, { 0, 0, tiny } }, { 1.0, { tiny, 1, 1 } } },
     { { 0.0, tiny }, { 0.2, 1e6 }, { 0.2, 0.0 }, { 0.7, 0.0 }, { 0.7, 1e6 }, { 0.71, tiny } });
-  for (PreIntegrationMethod method : { PreIntegrationMethod::Exact3D,
-         PreIntegrationMethod::IntegralFunctions, PreIntegrationMethod::LinearLength2D,
-         PreIntegrationMethod::IntegralFunctionsAttenuated })
+  for (PreIntegrationMethod method :
+    { PreIntegrationMethod::Exact3D, PreIntegrationMethod::IntegralFunctions,
+      PreIntegrationMethod::LinearLength2D, PreIntegrationMethod::IntegralFunctionsAttenuated })
   {
     const PreIntegrationTable t = Build(wild, Options(method, 33, 9, 2.0));
     ExpectSane(t);
@@ -633,8 +626,7 @@ TEST(PreIntegrationTable, BadInputIsAnError)
 {
   const TransferFunction tf = Smooth();
   PreIntegrationTable t;
-  const auto fails = [&](const PreIntegrationTableOptions& o, const TransferFunction& f)
-  {
+  const auto fails = [&](const PreIntegrationTableOptions& o, const TransferFunction& f) {
     const Status s = BuildPreIntegrationTable(f, o, t);
     EXPECT_EQ(s.code, Status::Code::Error);
     EXPECT_FALSE(s.message.empty());
@@ -679,8 +671,7 @@ TEST(PreIntegrationTable, ProgressAndAbort)
   EXPECT_GT(all.Calls, 0);
   CountingVisitor stop(2);
   EXPECT_EQ(
-    BuildPreIntegrationTable(tf, Options(PreIntegrationMethod::Exact3D, 64, 4, 1.0), t, &stop)
-      .code,
+    BuildPreIntegrationTable(tf, Options(PreIntegrationMethod::Exact3D, 64, 4, 1.0), t, &stop).code,
     Status::Code::Aborted);
   EXPECT_TRUE(t.IsEmpty());
 }

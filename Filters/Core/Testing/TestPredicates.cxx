@@ -13,8 +13,8 @@ TEST(Predicates, UnitTetIsPositive)
     << "gum's positive orientation must be VTK's: det(p1-p0, p2-p0, p3-p0) > 0";
   EXPECT_EQ(Orient3D({ 0, 0, 0 }, { 0, 1, 0 }, { 1, 0, 0 }, { 0, 0, 1 }), -1)
     << "swapping two vertices flips the sign";
-  EXPECT_NEAR(gum::SignedVolume({ 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }), 1.0 / 6.0,
-    1e-15);
+  EXPECT_NEAR(
+    gum::SignedVolume({ 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }), 1.0 / 6.0, 1e-15);
 }
 
 TEST(Predicates, ExactOnNearlyCoplanarInput)

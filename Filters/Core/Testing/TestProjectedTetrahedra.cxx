@@ -45,8 +45,7 @@ TEST(ProjectedTetrahedra, UnitTetPlanesFunctionAndExit)
   TetMeshData m = test::UnitTet(); // s = x + 2y + 3z
   TetMesh mesh = m.View();
   ProjectedTetrahedraGeometry g;
-  ASSERT_TRUE(BuildProjectedTetrahedraGeometry(
-    mesh, ScalarView(m.scalars.data(), 4), g).IsOk());
+  ASSERT_TRUE(BuildProjectedTetrahedraGeometry(mesh, ScalarView(m.scalars.data(), 4), g).IsOk());
   // origin: centre of the bounding box [0,1]^3
   EXPECT_DOUBLE_EQ(g.origin.x, 0.5);
   EXPECT_DOUBLE_EQ(g.origin.z, 0.5);
@@ -136,8 +135,9 @@ TEST(ProjectedTetrahedra, TransparentCellsAreCulled)
   ASSERT_TRUE(BuildProjectedTetrahedraGeometry(mesh, ScalarView(m.scalars.data(), 8), g).IsOk());
   TransferFunction tf;
   // extinction zero up to 2.5, ramps to 1 at 2.6, zero again from 2.9 on
-  ASSERT_TRUE(tf.Set({ { 0.0, glm::dvec3(1.0) } },
-    { { 0.0, 0.0 }, { 2.5, 0.0 }, { 2.6, 1.0 }, { 2.9, 0.0 } }, ColorKind::NonAssociated)
+  ASSERT_TRUE(
+    tf.Set({ { 0.0, glm::dvec3(1.0) } }, { { 0.0, 0.0 }, { 2.5, 0.0 }, { 2.6, 1.0 }, { 2.9, 0.0 } },
+        ColorKind::NonAssociated)
       .IsOk());
   const auto zero = ZeroExtinctionIntervals(tf);
   ASSERT_EQ(zero.size(), 2u);

@@ -38,7 +38,6 @@ double TotalLength(const std::vector<RaySegment>& segments)
   return l;
 }
 
-
 /// Segments are sorted, disjoint, of positive length, within [t0, t1].
 void ExpectWellFormed(const std::vector<RaySegment>& segments, double t0, double t1)
 {
@@ -55,8 +54,8 @@ void ExpectWellFormed(const std::vector<RaySegment>& segments, double t0, double
 }
 
 /// Integer-valued orient determinant (exact for small integer input).
-double OrientValue(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& p,
-  const glm::dvec3& q)
+double OrientValue(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& p, const glm::dvec3& q)
 {
   return glm::dot(b - a, glm::cross(p - a, q - a));
 }
@@ -295,9 +294,8 @@ TEST(RayWalker, BlockRandomRaysOrthoAndFromInside)
     const glm::dvec3 dir = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
     // origins inside (the walk starts behind them) and outside; t ranges clipped
     const glm::dvec3 jitter(u(rng), u(rng), u(rng));
-    const glm::dvec3 origin = k % 2
-      ? glm::dvec3(2.5, 2.0, 1.5) + glm::dvec3(2.0, 1.5, 1.0) * jitter
-      : glm::dvec3(2.5, 2.0, 1.5) - 8.0 * dir + jitter;
+    const glm::dvec3 origin = k % 2 ? glm::dvec3(2.5, 2.0, 1.5) + glm::dvec3(2.0, 1.5, 1.0) * jitter
+                                    : glm::dvec3(2.5, 2.0, 1.5) - 8.0 * dir + jitter;
     const double t0 = k % 3 == 0 ? 0.0 : -Inf;
     const double t1 = k % 5 == 0 ? 2.0 : Inf;
     w.Walk(origin, dir, t0, t1, seg);

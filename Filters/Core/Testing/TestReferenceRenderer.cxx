@@ -27,11 +27,7 @@ constexpr double Inf = std::numeric_limits<double>::infinity();
 class ConstantExtinctionShader : public SegmentShader
 {
 public:
-  ConstantExtinctionShader(double tau, glm::dvec3 color)
-    : Tau(tau)
-    , Color(color)
-  {
-  }
+  ConstantExtinctionShader(double tau, glm::dvec3 color) : Tau(tau), Color(color) {}
   SegmentRGBA Shade(double, double, double length) const override
   {
     SegmentRGBA r;
@@ -58,10 +54,7 @@ public:
 class StopAfter : public ProgressVisitor
 {
 public:
-  explicit StopAfter(int calls)
-    : Calls(calls)
-  {
-  }
+  explicit StopAfter(int calls) : Calls(calls) {}
   bool Progress(double) override { return --this->Calls > 0; }
   int Calls;
 };
@@ -107,8 +100,8 @@ TEST(ReferenceRenderer, ConstantExtinctionIsExactPerPixelOnHeatSink)
       {
         glm::dvec3 origin, direction;
         camera.Ray(i, j, origin, direction);
-        const double length = test::LengthFromCrossings(
-          test::BoundaryCrossings(m, origin, direction), 0.0, Inf);
+        const double length =
+          test::LengthFromCrossings(test::BoundaryCrossings(m, origin, direction), 0.0, Inf);
         const double alpha = -std::expm1(-0.8 * length);
         const float* px = &image.rgba[4 * (i + camera.width * j)];
         worst = std::max(worst, std::abs(px[3] - alpha));

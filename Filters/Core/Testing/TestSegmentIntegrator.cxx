@@ -113,9 +113,8 @@ TEST(SegmentIntegrator, ConstantExtinctionLinearColorClosedForm)
   // associated colour density linear from a to a + b along the segment, tau constant:
   // C = a (1 - e^{-tau l}) / tau + (b / l) (1 - e^{-tau l} (1 + tau l)) / tau^2
   const double tau = 1.7, l = 1.3, a = 0.2, b = 0.6;
-  const TransferFunction tf =
-    Make({ { 0.0, { a, a, a } }, { 1.0, { a + b, a + b, a + b } } }, { { 0.0, tau } },
-      ColorKind::Associated);
+  const TransferFunction tf = Make({ { 0.0, { a, a, a } }, { 1.0, { a + b, a + b, a + b } } },
+    { { 0.0, tau } }, ColorKind::Associated);
   const long double x = (long double)tau * l;
   const long double exact = a * (1 - std::exp(-x)) / tau +
     (b / (long double)l) * (1 - std::exp(-x) * (1 + x)) / ((long double)tau * tau);
@@ -144,8 +143,8 @@ TEST(SegmentIntegrator, LinearExtinctionLinearColorWilliamsMax)
         Make({ { 0.0, { k.c0, k.c0, k.c0 } }, { 1.0, { k.c1, k.c1, k.c1 } } },
           { { 0.0, k.tau0 }, { 1.0, k.tau1 } }, kind);
       long double color, alpha;
-      LinearClosedForm(k.tau0, k.tau1, k.c0, k.c1, k.l, kind == ColorKind::Associated, color,
-        alpha);
+      LinearClosedForm(
+        k.tau0, k.tau1, k.c0, k.c1, k.l, kind == ColorKind::Associated, color, alpha);
       const SegmentIntegrationResult r = Integrate(tf, 0.0, 1.0, k.l);
       EXPECT_LT(RelativeError(r.rgba.color.x, color), 1e-10)
         << k.tau0 << " " << k.tau1 << " assoc " << (kind == ColorKind::Associated);
@@ -159,9 +158,9 @@ TEST(SegmentIntegrator, PiecesCompositeLikeClosedForms)
 {
   // three linear pieces in one segment: the integrator splits at the breakpoints 0.3 and 0.6;
   // the result is the front-to-back composite of the closed form of each piece
-  const TransferFunction tf = Make({ { 0.0, { 0.1, 0, 0 } }, { 0.6, { 1.0, 0, 0 } },
-                                     { 1.0, { 0.2, 0, 0 } } },
-    { { 0.0, 0.5 }, { 0.3, 5.0 }, { 1.0, 1.0 } });
+  const TransferFunction tf =
+    Make({ { 0.0, { 0.1, 0, 0 } }, { 0.6, { 1.0, 0, 0 } }, { 1.0, { 0.2, 0, 0 } } },
+      { { 0.0, 0.5 }, { 0.3, 5.0 }, { 1.0, 1.0 } });
   const double l = 2.0;
   SegmentRGBA expected;
   const double cuts[] = { 0.0, 0.3, 0.6, 1.0 };
@@ -212,8 +211,8 @@ TEST(SegmentIntegrator, ErrorEstimateBoundsTheError)
 
 TEST(SegmentIntegrator, EqualAndNearlyEqualScalars)
 {
-  const TransferFunction tf = Make({ { 0.0, { 0, 0, 1 } }, { 1.0, { 1, 0, 0 } } },
-    { { 0.0, 0.0 }, { 0.5, 8.0 }, { 1.0, 0.0 } });
+  const TransferFunction tf = Make(
+    { { 0.0, { 0, 0, 1 } }, { 1.0, { 1, 0, 0 } } }, { { 0.0, 0.0 }, { 0.5, 8.0 }, { 1.0, 0.0 } });
   // s_f = s_b: constant segment, closed form
   const double s = 0.3, l = 0.4;
   const double tau = tf.Extinction(s);
@@ -269,8 +268,8 @@ TEST(SegmentIntegrator, ExtremeLengths)
 TEST(SegmentIntegrator, HugeExtinction)
 {
   // tau = 1e6 per unit length on a peak: opaque within 1e-5 units, and exact for short segments
-  const TransferFunction tf = Make({ { 0.0, { 0.2, 0.4, 0.8 } } },
-    { { 0.0, 0.0 }, { 0.49, 0.0 }, { 0.5, 1e6 }, { 0.51, 0.0 } });
+  const TransferFunction tf = Make(
+    { { 0.0, { 0.2, 0.4, 0.8 } } }, { { 0.0, 0.0 }, { 0.49, 0.0 }, { 0.5, 1e6 }, { 0.51, 0.0 } });
   SegmentIntegrationResult r = Integrate(tf, 0.0, 1.0, 1.0);
   EXPECT_EQ(r.rgba.alpha, 1.0);
   EXPECT_NEAR(r.rgba.color.z, 0.8, 1e-12);
@@ -288,8 +287,7 @@ TEST(SegmentIntegrator, ZeroWidthStepAndDenormals)
 {
   // extinction steps from 1 to 3 at s = 0.5: a segment across the step is the composite of the
   // constant parts on each side
-  const TransferFunction tf =
-    Make({ { 0.0, { 1, 1, 1 } } }, { { 0.5, 1.0 }, { 0.5, 3.0 } });
+  const TransferFunction tf = Make({ { 0.0, { 1, 1, 1 } } }, { { 0.5, 1.0 }, { 0.5, 3.0 } });
   const SegmentIntegrationResult r = Integrate(tf, 0.25, 0.75, 2.0);
   SegmentRGBA expected;
   expected.color = glm::dvec3(-std::expm1(-1.0));
@@ -350,8 +348,8 @@ TEST(SegmentIntegrator, PropertiesOnRandomSegments)
   // a spiky transfer function with a step, in both colour conventions
   const std::vector<ColorNode> c = { { 0.0, { 1, 0, 0 } }, { 0.3, { 0, 1, 0 } },
     { 0.3, { 0, 0, 1 } }, { 1.0, { 1, 1, 1 } } };
-  const std::vector<ExtinctionNode> e = { { 0.0, 0.5 }, { 0.2, 0.5 }, { 0.25, 40.0 },
-    { 0.3, 0.0 }, { 0.7, 3.0 }, { 0.7, 0.1 }, { 1.0, 2.0 } };
+  const std::vector<ExtinctionNode> e = { { 0.0, 0.5 }, { 0.2, 0.5 }, { 0.25, 40.0 }, { 0.3, 0.0 },
+    { 0.7, 3.0 }, { 0.7, 0.1 }, { 1.0, 2.0 } };
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> scalar(-0.1, 1.1), length(0.0, 2.0);
   for (ColorKind kind : { ColorKind::NonAssociated, ColorKind::Associated })

@@ -38,8 +38,7 @@ std::vector<Index> BruteForceCells(
     for (int i = 0; i < 4 && t0 < t1; ++i)
     {
       const glm::dvec3& a = p[TetMesh::FaceVertex[i][0]];
-      glm::dvec3 n =
-        glm::cross(p[TetMesh::FaceVertex[i][1]] - a, p[TetMesh::FaceVertex[i][2]] - a);
+      glm::dvec3 n = glm::cross(p[TetMesh::FaceVertex[i][1]] - a, p[TetMesh::FaceVertex[i][2]] - a);
       if (glm::dot(n, p[TetMesh::OppositeVertex[i]] - a) > 0.0)
       {
         n = -n; // outward
@@ -92,8 +91,8 @@ TEST(SortOracle, RaySequencesMatchABruteForceClipper)
 {
   for (int which = 0; which < 3; ++which)
   {
-    TetMeshData data = which == 0 ? SphereMesh(800, 0.2)
-                                  : (which == 1 ? Trefoil(1500) : HeatSink(1500));
+    TetMeshData data =
+      which == 0 ? SphereMesh(800, 0.2) : (which == 1 ? Trefoil(1500) : HeatSink(1500));
     TetMesh mesh = data.View();
     SortOracle oracle(mesh);
     ASSERT_TRUE(oracle.Prepare().HasResult());
@@ -119,8 +118,8 @@ TEST(SortOracle, RaySequencesMatchABruteForceClipper)
           const Index r = Index(j) * 12 + i;
           const std::vector<Index> got(sequences.cells.begin() + sequences.offsets[r],
             sequences.cells.begin() + sequences.offsets[r + 1]);
-          EXPECT_EQ(got, expected) << "mesh " << which << " view " << v << " pixel " << i << ","
-                                   << j;
+          EXPECT_EQ(got, expected)
+            << "mesh " << which << " view " << v << " pixel " << i << "," << j;
           compared += Index(expected.size());
         }
       }
@@ -183,15 +182,15 @@ TEST(SortOracle, TellsCorrectFromReversedAndShuffledOrders)
   ASSERT_TRUE(oracle.Trace(camera, SortOracleOptions(), sequences).IsOk());
   SortOracleReport good, reversed, shuffled;
   std::vector<std::uint8_t> image;
-  ASSERT_TRUE(SortOracle::Count(sequences, mesh.NumberOfCells(), sorted.order, false, {}, good,
-    &image)
-                .IsOk());
+  ASSERT_TRUE(
+    SortOracle::Count(sequences, mesh.NumberOfCells(), sorted.order, false, {}, good, &image)
+      .IsOk());
   EXPECT_EQ(good.violatedPixels, 0);
   EXPECT_EQ(std::count(image.begin(), image.end(), 1), 0);
   EXPECT_GT(good.pixelsOrdered, 500);
-  ASSERT_TRUE(SortOracle::Count(sequences, mesh.NumberOfCells(), sorted.order, true, {}, reversed,
-    &image)
-                .IsOk());
+  ASSERT_TRUE(
+    SortOracle::Count(sequences, mesh.NumberOfCells(), sorted.order, true, {}, reversed, &image)
+      .IsOk());
   EXPECT_EQ(reversed.violatedPixels, reversed.pixelsOrdered) << "every ordered pixel is wrong";
   EXPECT_EQ(Index(std::count(image.begin(), image.end(), 1)), reversed.violatedPixels);
   std::vector<Index> order = sorted.order;

@@ -178,7 +178,6 @@ TEST(TetMesh, CellRepeatingAPointIsNeverItsOwnNeighbour)
   EXPECT_GT(m.NumberOfNonManifoldFaces(), 0);
 }
 
-
 TEST(TetMesh, FacesMatchedByPositionWhenCellsShareNoPoints)
 {
   const TetMeshData merged = test::Block(5, 4, 3);

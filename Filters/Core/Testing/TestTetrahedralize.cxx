@@ -60,8 +60,8 @@ Index BoundaryFaces(const std::vector<double>& pts, const TetrahedralizeResult& 
 TEST(Tetrahedralize, SingleCellsAllPermutations)
 {
   // every cell type under many random relabellings of its point ids: positive tets, exact volume
-  const std::vector<double> cube = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1,
-    1, 0, 1, 1 };
+  const std::vector<double> cube = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1,
+    0, 1, 1 };
   std::mt19937 rng(7);
   for (int trial = 0; trial < 50; ++trial)
   {
@@ -111,7 +111,8 @@ TEST(Tetrahedralize, NoCracksInShuffledHexBlock)
       for (int i = 0; i < nx; ++i)
       {
         const std::int64_t p = pid(i, j, k);
-        pts[3 * p] = i + ((i > 0 && i + 1 < nx) ? 0.1 * std::sin(3.0 * j + k) : 0.0); // curvilinear inside
+        pts[3 * p] =
+          i + ((i > 0 && i + 1 < nx) ? 0.1 * std::sin(3.0 * j + k) : 0.0); // curvilinear inside
         pts[3 * p + 1] = j;
         pts[3 * p + 2] = k;
       }
@@ -120,12 +121,14 @@ TEST(Tetrahedralize, NoCracksInShuffledHexBlock)
     for (int j = 0; j + 1 < ny; ++j)
       for (int i = 0; i + 1 < nx; ++i)
       {
-        cells.Add(Hexahedron, { pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k),
-                                pid(i, j + 1, k), pid(i, j, k + 1), pid(i + 1, j, k + 1),
-                                pid(i + 1, j + 1, k + 1), pid(i, j + 1, k + 1) });
+        cells.Add(Hexahedron,
+          { pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k), pid(i, j + 1, k),
+            pid(i, j, k + 1), pid(i + 1, j, k + 1), pid(i + 1, j + 1, k + 1),
+            pid(i, j + 1, k + 1) });
       }
   TetrahedralizeResult r;
-  ASSERT_TRUE(TetrahedralizeCells(PointView(pts.data(), Index(perm.size())), cells.View(), r).IsOk());
+  ASSERT_TRUE(
+    TetrahedralizeCells(PointView(pts.data(), Index(perm.size())), cells.View(), r).IsOk());
   EXPECT_EQ(r.NumberOfTets(), 6 * 4 * 3 * 3);
   EXPECT_NEAR(CheckPositive(pts, r), 4.0 * 3 * 3, 1e-9);
   EXPECT_EQ(BoundaryFaces(pts, r), 2 * 2 * (4 * 3 + 4 * 3 + 3 * 3))

@@ -32,8 +32,8 @@ gum::ImageGrid<T> View(const std::vector<T>& v, std::int64_t nx, std::int64_t ny
 }
 
 template <typename T>
-std::vector<gum::ImageBuffer<T>> Levels(const gum::ImageGrid<T>& g, gum::DownsamplingMethod m, int levels,
-  gum::Status* status = nullptr, bool keepGlobal = true)
+std::vector<gum::ImageBuffer<T>> Levels(const gum::ImageGrid<T>& g, gum::DownsamplingMethod m,
+  int levels, gum::Status* status = nullptr, bool keepGlobal = true)
 {
   gum::DownsamplingOptions o;
   o.keepGlobalExtrema = keepGlobal;
@@ -98,10 +98,7 @@ int SuperlevelComponents(const gum::ImageBuffer<T>& img, double iso)
 class CountingVisitor : public gum::ProgressVisitor
 {
 public:
-  explicit CountingVisitor(int stopAfter)
-    : StopAfter(stopAfter)
-  {
-  }
+  explicit CountingVisitor(int stopAfter) : StopAfter(stopAfter) {}
   bool Progress(double f) override
   {
     EXPECT_GE(f, this->Last - 1e-12) << "progress must not go backwards";
@@ -238,7 +235,8 @@ TEST(TopologyGuidedDownsampling, GeometryOddDimensionsAndLevels)
 TEST(TopologyGuidedDownsampling, GlobalExtremaKeptExactlyOnEveryLevel)
 {
   int lostByRulesAlone = 0;
-  for (auto kind : { gum::ImageKind::NoisyBlobs, gum::ImageKind::VesselTree, gum::ImageKind::ThreeMaterial })
+  for (auto kind :
+    { gum::ImageKind::NoisyBlobs, gum::ImageKind::VesselTree, gum::ImageKind::ThreeMaterial })
   {
     gum::ImageBuffer<float> f;
     ASSERT_TRUE(gum::GenerateImage(kind, { { 40, 36, 30 } }, 3, f).IsOk());
@@ -255,10 +253,14 @@ TEST(TopologyGuidedDownsampling, GlobalExtremaKeptExactlyOnEveryLevel)
     {
       const auto& a = fl[std::size_t(l)].values;
       const auto& b = ul[std::size_t(l)].values;
-      EXPECT_EQ(*std::max_element(a.begin(), a.end()), fmax) << gum::ImageKindName(kind) << " level " << l + 1;
-      EXPECT_EQ(*std::min_element(a.begin(), a.end()), fmin) << gum::ImageKindName(kind) << " level " << l + 1;
-      EXPECT_EQ(*std::max_element(b.begin(), b.end()), umax) << gum::ImageKindName(kind) << " level " << l + 1;
-      EXPECT_EQ(*std::min_element(b.begin(), b.end()), umin) << gum::ImageKindName(kind) << " level " << l + 1;
+      EXPECT_EQ(*std::max_element(a.begin(), a.end()), fmax)
+        << gum::ImageKindName(kind) << " level " << l + 1;
+      EXPECT_EQ(*std::min_element(a.begin(), a.end()), fmin)
+        << gum::ImageKindName(kind) << " level " << l + 1;
+      EXPECT_EQ(*std::max_element(b.begin(), b.end()), umax)
+        << gum::ImageKindName(kind) << " level " << l + 1;
+      EXPECT_EQ(*std::min_element(b.begin(), b.end()), umin)
+        << gum::ImageKindName(kind) << " level " << l + 1;
     }
     // the check can fail: averaging loses the maximum by the second level
     const auto& a2 = al[1].values;
@@ -301,7 +303,8 @@ TEST(TopologyGuidedDownsampling, VesselTreeComponentsCloserThanAveraging)
     RecordProperty("iso" + std::to_string(int(iso)),
       std::to_string(o) + "/" + std::to_string(t) + "/" + std::to_string(a));
   }
-  EXPECT_GE(closer, 14) << "measured 16 of 16; topology-guided closer at " << closer << " of 16 isovalues";
+  EXPECT_GE(closer, 14) << "measured 16 of 16; topology-guided closer at " << closer
+                        << " of 16 isovalues";
 }
 
 TEST(TopologyGuidedDownsampling, SubsampleAndAverageAreOptionsOfTheSamePath)

@@ -134,8 +134,8 @@ TEST(TransferFunction, AveragesAreStableForTinyIntervals)
   EXPECT_NEAR(tf.AverageExtinction(a, b), tf.Extinction(0.5 * (a + b)), 1e-13);
   EXPECT_DOUBLE_EQ(tf.AverageExtinction(a, b), tf.AverageExtinction(b, a));
   // across a breakpoint
-  EXPECT_NEAR(tf.AverageExtinction(0.4, 0.6), 0.5 * (3.2 + 4.0) * 0.5 + 0.5 * (4.0 + 3.4) * 0.5,
-    1e-14);
+  EXPECT_NEAR(
+    tf.AverageExtinction(0.4, 0.6), 0.5 * (3.2 + 4.0) * 0.5 + 0.5 * (4.0 + 3.4) * 0.5, 1e-14);
   // the difference quotient of T agrees where it is well conditioned
   EXPECT_NEAR(tf.AverageExtinction(0.1, 0.9),
     (tf.ExtinctionIntegral(0.9) - tf.ExtinctionIntegral(0.1)) / 0.8, 1e-14);
@@ -159,8 +159,8 @@ TEST(TransferFunction, DenormalAndSingleNodeInputs)
 TEST(TransferFunction, ChangedScalarRange)
 {
   const std::vector<ColorNode> c = { { 0.0, { 0, 0, 0 } }, { 1.0, { 1, 1, 1 } } };
-  const std::vector<ExtinctionNode> e = { { 0.0, 0.0 }, { 0.25, 1.0 }, { 0.5, 2.0 },
-    { 0.75, 1.0 }, { 1.0, 0.0 } };
+  const std::vector<ExtinctionNode> e = { { 0.0, 0.0 }, { 0.25, 1.0 }, { 0.5, 2.0 }, { 0.75, 1.0 },
+    { 1.0, 0.0 } };
   const TransferFunction a = Make(c, e);
   bool differ = true;
   double low = 0.0, high = 0.0;

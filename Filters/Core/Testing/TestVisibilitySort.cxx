@@ -52,8 +52,8 @@ Camera LookFrom(const glm::dvec3& position, const glm::dvec3& focal, bool parall
   Camera c;
   c.position = position;
   c.focalPoint = focal;
-  c.viewUp = std::fabs(glm::normalize(focal - position).z) < 0.9 ? glm::dvec3(0, 0, 1)
-                                                                   : glm::dvec3(0, 1, 0);
+  c.viewUp =
+    std::fabs(glm::normalize(focal - position).z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
   c.parallel = parallel;
   return c;
 }
@@ -195,9 +195,9 @@ TEST(VisibilityPredicates, FilteredSignsAreExactNearDegeneracy)
               glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1), fallbacks),
     -1);
   EXPECT_EQ(fallbacks, 0);
-  EXPECT_EQ(visibility::Orient3DFiltered(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0),
-              glm::dvec3(0, 1, 0), glm::dvec3(std::numeric_limits<double>::quiet_NaN(), 0, 0),
-              fallbacks),
+  EXPECT_EQ(
+    visibility::Orient3DFiltered(glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0),
+      glm::dvec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), fallbacks),
     0)
     << "NaN gives 0, never an exception";
 }
@@ -354,8 +354,7 @@ ClusterReports CheckWithAndWithoutClusters(
   check(flat, reports.without);
   return reports;
 }
-}
-
+} // namespace
 
 TEST(VisibilitySort, ThreeTetCycleIsOneClusterOfThree)
 {
@@ -456,7 +455,7 @@ TEST(VisibilitySort, MpvoncIsInexactByDesign)
   // farther away. MPVONC's roots (farthest centroid first) put the long cell behind the small
   // one; the occlusion constraints of MPVOC order them right.
   TetMeshData m;
-  m.points = { -1, -1, 8, 1, -1, 8, 0, 1, 8.5, 40, 0, 40, // long cell, near end at z = 8
+  m.points = { -1, -1, 8, 1, -1, 8, 0, 1, 8.5, 40, 0, 40,    // long cell, near end at z = 8
     -0.5, -0.5, 10, 0.5, -0.5, 10, 0, 0.5, 10, 0, 0, 10.5 }; // small cell at z = 10
   m.tets = { 0, 1, 2, 3, 4, 5, 6, 7 };
   for (int t = 0; t < 2; ++t)
@@ -515,8 +514,8 @@ TEST(VisibilitySort, ConvexifiedMeshEmitsOnlyRealCellsExactly)
       ASSERT_FALSE(imaginary[c]);
     }
     EXPECT_FALSE(r.statistics.occlusionUsed) << "the whole mesh is convex";
-    const ViolationTotals t = OracleOverViews(data, SortMethod::Mpvoc, parallel, 20, 40, 77,
-      OcclusionConstraints::Off, cells);
+    const ViolationTotals t = OracleOverViews(
+      data, SortMethod::Mpvoc, parallel, 20, 40, 77, OcclusionConstraints::Off, cells);
     EXPECT_EQ(t.violated, 0);
     EXPECT_GT(t.hit, 0);
   }
@@ -532,8 +531,8 @@ TEST(VisibilitySort, VisibilityMaskKeepsTheOrderOfTheRest)
   const std::vector<double> nodes = { 0.0, 0.0, 0.3, 0.0, 0.35, 1.0, 2.0, 1.0 };
   std::vector<std::uint8_t> visible;
   Index invisible = 0;
-  ASSERT_TRUE(ComputeVisibleCells(mesh, ScalarView(data.scalars.data(), data.NumberOfPoints()),
-    nodes, visible, &invisible)
+  ASSERT_TRUE(ComputeVisibleCells(
+    mesh, ScalarView(data.scalars.data(), data.NumberOfPoints()), nodes, visible, &invisible)
                 .IsOk());
   ASSERT_GT(invisible, 100);
   ASSERT_LT(invisible, data.NumberOfCells());
@@ -576,8 +575,8 @@ TEST(VisibilitySort, ComputeVisibleCellsRanges)
   // clamped ends: opacity 1 beyond the last node
   ASSERT_TRUE(ComputeVisibleCells(mesh, s, { 0.0, 0.0, 1.0, 0.0, 1.2, 1.0 }, visible).IsOk());
   EXPECT_EQ(visible, (std::vector<std::uint8_t>{ 0, 1 }));
-  EXPECT_EQ(ComputeVisibleCells(mesh, s, { 1.0, 0.0, 0.0, 0.0 }, visible).code,
-    Status::Code::Error);
+  EXPECT_EQ(
+    ComputeVisibleCells(mesh, s, { 1.0, 0.0, 0.0, 0.0 }, visible).code, Status::Code::Error);
 }
 
 TEST(VisibilitySort, CacheReusesTheOrderForTheSameViewpoint)
@@ -675,8 +674,8 @@ TEST(VisibilitySort, VectorAndScalarPhaseTwoAgree)
   Random random(99);
   for (int k = 0; k < 12; ++k)
   {
-    const glm::dvec3 d = glm::normalize(glm::dvec3(
-      2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
+    const glm::dvec3 d = glm::normalize(
+      glm::dvec3(2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
     cases.push_back({ &sphere, LookFrom(4.0 * d, glm::dvec3(0.0), k % 2 == 0) });
   }
   const glm::dvec3 centre(2.5, 2.5, 2.5);
@@ -751,8 +750,8 @@ TEST(VisibilitySort, CycleAfterManyCellsRestartsWithTarjan)
     EXPECT_EQ(r.statistics.cycles, 1);
     ASSERT_EQ(r.clusters.size(), 1u);
     ASSERT_EQ(r.clusters[0].size, 3);
-    std::vector<Index> members(r.order.begin() + r.clusters[0].begin,
-      r.order.begin() + r.clusters[0].begin + 3);
+    std::vector<Index> members(
+      r.order.begin() + r.clusters[0].begin, r.order.begin() + r.clusters[0].begin + 3);
     std::sort(members.begin(), members.end());
     EXPECT_EQ(members, (std::vector<Index>{ blockCells, blockCells + 1, blockCells + 2 }));
     // without the cluster the order is wrong somewhere (the cycle is real)
@@ -773,8 +772,8 @@ TEST(VisibilitySort, TarjanMethodsEqualTheDepthFirstOrderWithoutCycles)
   Random random(5);
   for (int k = 0; k < 8; ++k)
   {
-    const glm::dvec3 d = glm::normalize(glm::dvec3(
-      2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
+    const glm::dvec3 d = glm::normalize(
+      glm::dvec3(2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0, 2.0 * random.Next() - 1.0));
     const Camera camera = LookFrom(4.0 * d, glm::dvec3(0.0), k % 2 == 1);
     const VisibilitySortResult c = SortWith(mesh, camera, SortMethod::Mpvoc);
     const VisibilitySortResult dfs = SortWith(mesh, camera, SortMethod::MpvoDfs);
@@ -852,8 +851,8 @@ namespace
 {
 /// Sorts `mesh` with every method; each must give a valid order (a permutation of all cells)
 /// and a warning whose message contains `expected`.
-void ExpectValidOrderAndWarning(TetMesh& mesh, const Camera& camera, const char* expected,
-  const SortMethod* methods, int count)
+void ExpectValidOrderAndWarning(
+  TetMesh& mesh, const Camera& camera, const char* expected, const SortMethod* methods, int count)
 {
   for (int k = 0; k < count; ++k)
   {
@@ -1059,7 +1058,8 @@ TEST(VisibilitySort, FarEyeIsNotAnOverflow)
         // the oracle's exact arithmetic reaches 1e100; a parallel view depends on the direction
         const Camera check = LookFrom(dir * 1e100, glm::dvec3(0.0), parallel);
         EXPECT_EQ(FaceRelationsViolated(mesh, check, r.order), 0)
-          << "distance " << distance << (parallel ? " parallel" : "") << " dir " << dir.x << dir.y << dir.z;
+          << "distance " << distance << (parallel ? " parallel" : "") << " dir " << dir.x << dir.y
+          << dir.z;
       }
     }
   }

@@ -19,8 +19,8 @@ inline constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 inline constexpr double Inf = std::numeric_limits<double>::infinity();
 
 /// A transfer function of these nodes; a test failure where TransferFunction::Set rejects them.
-inline TransferFunction Make(const std::vector<ColorNode>& c,
-  const std::vector<ExtinctionNode>& e, ColorKind kind = ColorKind::NonAssociated)
+inline TransferFunction Make(const std::vector<ColorNode>& c, const std::vector<ExtinctionNode>& e,
+  ColorKind kind = ColorKind::NonAssociated)
 {
   TransferFunction tf;
   EXPECT_TRUE(tf.Set(c, e, kind).IsOk());

@@ -48,15 +48,15 @@ struct BoundarySurfaceOptions
 struct BoundarySurfaceResult
 {
   Index numberOfTriangles = 0;
-  Index numberOfPoints = 0;            ///< distinct mesh points used by the triangles
-  Index numberOfHalfEdgeVertices = 0;  ///< OpenMesh vertices (one per fan of triangles)
-  Index numberOfEdges = 0;             ///< distinct undirected edges
-  Index numberOfSurfaces = 0;          ///< edge-connected components (in OpenMesh)
-  Index numberOfNonManifoldEdges = 0;  ///< used by more than two triangles
-  Index numberOfMisorientedEdges = 0;  ///< two triangles, same direction
-  Index numberOfOpenEdges = 0;         ///< one triangle
+  Index numberOfPoints = 0;              ///< distinct mesh points used by the triangles
+  Index numberOfHalfEdgeVertices = 0;    ///< OpenMesh vertices (one per fan of triangles)
+  Index numberOfEdges = 0;               ///< distinct undirected edges
+  Index numberOfSurfaces = 0;            ///< edge-connected components (in OpenMesh)
+  Index numberOfNonManifoldEdges = 0;    ///< used by more than two triangles
+  Index numberOfMisorientedEdges = 0;    ///< two triangles, same direction
+  Index numberOfOpenEdges = 0;           ///< one triangle
   Index numberOfNonManifoldVertices = 0; ///< more than one fan of triangles
-  Index numberOfRejectedTriangles = 0; ///< triangles OpenMesh refused (0 unless degenerate ids)
+  Index numberOfRejectedTriangles = 0;   ///< triangles OpenMesh refused (0 unless degenerate ids)
   Index numberOfDegenerateTriangles = 0; ///< a point id repeated, skipped
   /// Feature edges as point-id pairs (smaller id first), sorted.
   std::vector<std::array<Index, 2>> featureEdges;

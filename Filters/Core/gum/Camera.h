@@ -25,11 +25,11 @@ struct Camera
   glm::dvec3 position{ 0.0, 0.0, 1.0 };
   glm::dvec3 focalPoint{ 0.0, 0.0, 0.0 };
   glm::dvec3 viewUp{ 0.0, 1.0, 0.0 };
-  bool parallel = false;     ///< orthographic when true
-  double viewAngle = 30.0;   ///< perspective: vertical view angle in degrees
+  bool parallel = false;      ///< orthographic when true
+  double viewAngle = 30.0;    ///< perspective: vertical view angle in degrees
   double parallelScale = 1.0; ///< orthographic: half the viewport height in world units
-  int width = 256;           ///< pixels
-  int height = 256;          ///< pixels
+  int width = 256;            ///< pixels
+  int height = 256;           ///< pixels
 
   /// Unit view direction (from the position towards the focal point).
   glm::dvec3 Direction() const { return glm::normalize(this->focalPoint - this->position); }

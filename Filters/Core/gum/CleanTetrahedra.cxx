@@ -15,8 +15,8 @@
 namespace gum
 {
 
-double NormalisedVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-  const glm::dvec3& d)
+double NormalisedVolume(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d)
 {
   const glm::dvec3 e[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
   double l2 = 0.0;
@@ -193,8 +193,8 @@ void MarkDuplicateCells(const std::vector<std::array<Index, 4>>& kept, Index np,
 }
 } // namespace
 
-Status CleanTetrahedra(const TetMesh& mesh, const CleanOptions& options, CleanResult& out,
-  ProgressVisitor* progress)
+Status CleanTetrahedra(
+  const TetMesh& mesh, const CleanOptions& options, CleanResult& out, ProgressVisitor* progress)
 {
   out = CleanResult();
   Status valid = mesh.Validate();

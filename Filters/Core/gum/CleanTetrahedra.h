@@ -42,7 +42,7 @@ enum class InvertedPolicy
 
 struct CleanOptions
 {
-  double mergeTolerance = 0.0;       ///< relative to the bounding-box diagonal, >= 0
+  double mergeTolerance = 0.0;        ///< relative to the bounding-box diagonal, >= 0
   double degenerateTolerance = 1e-12; ///< on the normalised volume q in [0, 1]
   InvertedPolicy inverted = InvertedPolicy::Remove;
   bool removeDuplicateCells = true;
@@ -72,8 +72,8 @@ Status CleanTetrahedra(const TetMesh& mesh, const CleanOptions& options, CleanRe
   ProgressVisitor* progress = nullptr);
 
 /// Normalised volume q = 6 sqrt(2) |V| / L_max^3 of four points (0 for coincident points).
-double NormalisedVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-  const glm::dvec3& d);
+double NormalisedVolume(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
 } // namespace gum
 

@@ -34,8 +34,8 @@ struct KeyedPoint
 };
 } // namespace
 
-Status ComputeConvexHull(const PointView& points, const std::vector<Index>& ids,
-  ConvexHullResult& out)
+Status ComputeConvexHull(
+  const PointView& points, const std::vector<Index>& ids, ConvexHullResult& out)
 {
   out = ConvexHullResult();
   std::vector<KeyedPoint> keyed;
@@ -51,8 +51,8 @@ Status ComputeConvexHull(const PointView& points, const std::vector<Index>& ids,
     const glm::dvec3 p = points[id];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
     {
-      return Status::Error("convex hull: point " + std::to_string(id) +
-        " has a non-finite coordinate");
+      return Status::Error(
+        "convex hull: point " + std::to_string(id) + " has a non-finite coordinate");
     }
     keyed.push_back({ p.x, p.y, p.z, id });
   }
@@ -146,8 +146,7 @@ Status ComputeConvexHull(const PointView& points, const std::vector<Index>& ids,
   return Status::Ok();
 }
 
-int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull,
-  const glm::dvec3& p)
+int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull, const glm::dvec3& p)
 {
   bool onBoundary = false;
   for (const auto& tri : hull.triangles)

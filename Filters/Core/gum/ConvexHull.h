@@ -39,15 +39,14 @@ struct ConvexHullResult
  * Errors: fewer than four points, non-finite coordinates, all points coplanar (a flat hull has
  * no volume), or two listed ids with identical coordinates.
  */
-Status ComputeConvexHull(const PointView& points, const std::vector<Index>& ids,
-  ConvexHullResult& out);
+Status ComputeConvexHull(
+  const PointView& points, const std::vector<Index>& ids, ConvexHullResult& out);
 
 /**
  * Exact position of point `p` against the hull: +1 strictly outside, 0 on its boundary, -1
  * strictly inside. `hull` must come from ComputeConvexHull over the same `points`.
  */
-int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull,
-  const glm::dvec3& p);
+int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull, const glm::dvec3& p);
 
 /**
  * Number of pairs of triangles (point ids into `points`) that intersect other than in the

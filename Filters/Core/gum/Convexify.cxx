@@ -26,9 +26,7 @@ class ScaledProgress : public ProgressVisitor
 {
 public:
   ScaledProgress(ProgressVisitor* parent, double begin, double end)
-    : Parent(parent)
-    , Begin(begin)
-    , End(end)
+    : Parent(parent), Begin(begin), End(end)
   {
   }
   bool Progress(double fraction) override
@@ -87,15 +85,14 @@ int RunBounded(const TetGenPlc& plc, const ConvexifyOptions& options, TetGenOutp
   return out.code;
 }
 
-
 // ---- boundary --------------------------------------------------------------------------------
 
 struct BoundaryModel
 {
-  std::vector<Index> points;                 ///< global ids of boundary points (local -> global)
-  std::vector<std::array<Index, 3>> faces;   ///< global point ids per boundary face
-  std::vector<Index> opposite;               ///< global id of the real cell's vertex off the face
-  std::vector<Index> surface;                ///< edge-connected component of each face
+  std::vector<Index> points;               ///< global ids of boundary points (local -> global)
+  std::vector<std::array<Index, 3>> faces; ///< global point ids per boundary face
+  std::vector<Index> opposite;             ///< global id of the real cell's vertex off the face
+  std::vector<Index> surface;              ///< edge-connected component of each face
   Index numberOfSurfaces = 0;
 };
 
@@ -199,8 +196,8 @@ void MakePlc(const TetMesh& mesh, const BoundaryModel& model, const std::vector<
       }
     }
     std::sort(localToGlobal.begin(), localToGlobal.end());
-    localToGlobal.erase(std::unique(localToGlobal.begin(), localToGlobal.end()),
-      localToGlobal.end());
+    localToGlobal.erase(
+      std::unique(localToGlobal.begin(), localToGlobal.end()), localToGlobal.end());
   }
   plc.points.reserve(3 * localToGlobal.size());
   for (Index g : localToGlobal)
@@ -216,8 +213,8 @@ void MakePlc(const TetMesh& mesh, const BoundaryModel& model, const std::vector<
     }
     for (int k = 0; k < 3; ++k)
     {
-      const auto it = std::lower_bound(localToGlobal.begin(), localToGlobal.end(),
-        model.faces[f][std::size_t(k)]);
+      const auto it = std::lower_bound(
+        localToGlobal.begin(), localToGlobal.end(), model.faces[f][std::size_t(k)]);
       plc.triangles.push_back(int(it - localToGlobal.begin()));
     }
   }
@@ -245,10 +242,10 @@ std::vector<Box> SurfaceBoxes(const TetMesh& mesh, const BoundaryModel& model)
     for (Index v : model.faces[f])
     {
       const glm::dvec3 p = mesh.Point(v);
-      box.lo = glm::dvec3(
-        std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z));
-      box.hi = glm::dvec3(
-        std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z));
+      box.lo =
+        glm::dvec3(std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z));
+      box.hi =
+        glm::dvec3(std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z));
     }
   }
   return boxes;
@@ -308,7 +305,8 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
       if (v >= 0 && v < plc.NumberOfPoints())
       {
         at += glm::dvec3(plc.points[std::size_t(3 * v)], plc.points[std::size_t(3 * v + 1)],
-                plc.points[std::size_t(3 * v + 2)]) / 3.0;
+                plc.points[std::size_t(3 * v + 2)]) /
+          3.0;
       }
     }
     std::ostringstream s;
@@ -342,8 +340,9 @@ Status DescribeFailure(const TetMesh& mesh, const BoundaryModel& model,
     return Status::Error(message + " (" + std::to_string(model.numberOfSurfaces) +
       " boundary surfaces)" + (resources ? "" : diagnose({})));
   }
-  const std::string ranOut = message + "; the time or run budget ran out while locating the "
-                                       "failing one of " +
+  const std::string ranOut = message +
+    "; the time or run budget ran out while locating the "
+    "failing one of " +
     std::to_string(model.numberOfSurfaces) + " boundary surfaces";
   for (Index s = 0; s < model.numberOfSurfaces; ++s)
   {
@@ -406,8 +405,8 @@ Status CheckCoordinates(const TetMesh& mesh)
       const glm::dvec3 p = mesh.CellPoint(t, k);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       {
-        return Status::Error("point " + std::to_string(mesh.Tets().Vertex(t, k)) +
-          " (of cell " + std::to_string(t) + ") has a non-finite coordinate");
+        return Status::Error("point " + std::to_string(mesh.Tets().Vertex(t, k)) + " (of cell " +
+          std::to_string(t) + ") has a non-finite coordinate");
       }
     }
   }
@@ -491,8 +490,8 @@ Status CheckBoundarySurface(
   for (std::size_t f = 0; f < oriented.size(); ++f)
   {
     auto& t = oriented[f];
-    if (Orient3D(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]),
-          mesh.Point(model.opposite[f])) > 0)
+    if (Orient3D(
+          mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]), mesh.Point(model.opposite[f])) > 0)
     {
       std::swap(t[1], t[2]); // outward: the cell lies behind the face
     }
@@ -691,7 +690,8 @@ Status VoteAtBoundaryFaces(const TetMesh& mesh, const BoundaryModel& model, cons
     {
       const FaceRef& ref = mesh.BoundaryFaces()[std::size_t(f)];
       return Status::Error("TetGen did not keep boundary face " + std::to_string(ref.face) +
-        " of cell " + std::to_string(ref.cell) + " as one face between the mesh and a gap (the "
+        " of cell " + std::to_string(ref.cell) +
+        " as one face between the mesh and a gap (the "
         "boundary probably intersects itself there)");
     }
   }
@@ -782,9 +782,9 @@ Status CheckInsideVolume(const TetMesh& tgMesh, const std::vector<std::int8_t>& 
 /// Step 4: labels every TetGen cell inside (1) or outside (2) the real mesh (`tgMesh` gets its
 /// adjacency), counts the gap regions in `out` and checks the inside volume; Aborted when the
 /// visitor stops it (at 0.8).
-Status ClassifyTetGenCells(const TetMesh& mesh, const BoundaryModel& model,
-  const TetGenPlc& plc, const TetGenOutput& tg, double volumeTolerance, ProgressVisitor* progress,
-  TetMesh& tgMesh, std::vector<std::int8_t>& label, ConvexifyResult& out)
+Status ClassifyTetGenCells(const TetMesh& mesh, const BoundaryModel& model, const TetGenPlc& plc,
+  const TetGenOutput& tg, double volumeTolerance, ProgressVisitor* progress, TetMesh& tgMesh,
+  std::vector<std::int8_t>& label, ConvexifyResult& out)
 {
   Status st = tgMesh.BuildAdjacency();
   if (!st.HasResult() || tgMesh.NumberOfNonManifoldFaces() > 0)
@@ -857,9 +857,10 @@ Status CheckSteinerPoints(const ConvexifyOptions& options, const ConvexifyResult
   if (options.maxSteinerPoints >= 0 && nNew > options.maxSteinerPoints)
   {
     std::ostringstream s;
-    s << "the gaps need " << nNew << " Steiner points inside them (allowed: "
-      << options.maxSteinerPoints << "); the first is at (" << out.newPoints[0] << ", "
-      << out.newPoints[1] << ", " << out.newPoints[2]
+    s << "the gaps need " << nNew
+      << " Steiner points inside them (allowed: " << options.maxSteinerPoints
+      << "); the first is at (" << out.newPoints[0] << ", " << out.newPoints[1] << ", "
+      << out.newPoints[2]
       << "), in a gap that cannot be tetrahedralized without one (e.g. a Schoenhardt polyhedron)";
     return Status::Error(s.str());
   }
@@ -1039,9 +1040,9 @@ Status ValidateConvexified(const TetMesh& mesh, const ConvexHullResult& hull,
     s << "validation failed: the convexified mesh is not convex (" << checked.numberOfComponents
       << " components, " << checked.numberOfBoundarySurfaces << " boundary surfaces, "
       << checked.NumberOfNonConvexEdges() << " non-convex edges, "
-      << checked.numberOfNonManifoldFaces << " non-manifold faces, "
-      << checked.numberOfFoldedFaces << " folded faces, " << checked.numberOfInvertedCells
-      << " inverted and " << checked.numberOfDegenerateCells << " degenerate cells)";
+      << checked.numberOfNonManifoldFaces << " non-manifold faces, " << checked.numberOfFoldedFaces
+      << " folded faces, " << checked.numberOfInvertedCells << " inverted and "
+      << checked.numberOfDegenerateCells << " degenerate cells)";
     return Status::Error(s.str());
   }
   const double total = out.realVolume + out.imaginaryVolume;
@@ -1057,8 +1058,8 @@ Status ValidateConvexified(const TetMesh& mesh, const ConvexHullResult& hull,
 
 } // namespace
 
-Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult& out,
-  ProgressVisitor* progress)
+Status Convexify(
+  TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult& out, ProgressVisitor* progress)
 {
   out = ConvexifyResult();
   if (!(options.timeLimitSeconds > 0.0))

@@ -116,13 +116,13 @@ struct ConvexifyResult
   Index numberOfNonManifoldBoundaryVertices = 0;
   Index numberOfHullVertices = 0;
   Index numberOfHullTriangles = 0;
-  Index numberOfGapRegions = 0;    ///< face-connected groups of imaginary cells (pockets, voids)
-  Index numberOfTetGenCells = 0;   ///< cells TetGen produced (inside and outside the mesh)
-  double realVolume = 0.0;         ///< sum of the input cells' volumes
-  double imaginaryVolume = 0.0;    ///< sum of the imaginary cells' volumes
-  double hullVolume = 0.0;         ///< volume of the exact convex hull
-  double tetgenSeconds = 0.0;      ///< wall-clock time of the TetGen run(s)
-  bool validated = false;          ///< the validation ran and passed
+  Index numberOfGapRegions = 0;  ///< face-connected groups of imaginary cells (pockets, voids)
+  Index numberOfTetGenCells = 0; ///< cells TetGen produced (inside and outside the mesh)
+  double realVolume = 0.0;       ///< sum of the input cells' volumes
+  double imaginaryVolume = 0.0;  ///< sum of the imaginary cells' volumes
+  double hullVolume = 0.0;       ///< volume of the exact convex hull
+  double tetgenSeconds = 0.0;    ///< wall-clock time of the TetGen run(s)
+  bool validated = false;        ///< the validation ran and passed
 
   Index NumberOfNewPoints() const { return Index(this->newPoints.size() / 3); }
   Index NumberOfImaginaryCells() const { return Index(this->imaginaryTets.size() / 4); }
@@ -141,10 +141,10 @@ Status Convexify(TetMesh& mesh, const ConvexifyOptions& options, ConvexifyResult
 /// An owning convexified mesh (see AssembleConvexified).
 struct ConvexifiedMesh
 {
-  std::vector<double> points;         ///< input points, then the new points
-  std::vector<std::int64_t> tets;     ///< input cells, then the imaginary cells
+  std::vector<double> points;          ///< input points, then the new points
+  std::vector<std::int64_t> tets;      ///< input cells, then the imaginary cells
   std::vector<std::uint8_t> imaginary; ///< per cell: 1 imaginary, 0 real
-  std::vector<double> scalars;        ///< when scalars were given: input values + interpolated
+  std::vector<double> scalars;         ///< when scalars were given: input values + interpolated
   Index NumberOfPoints() const { return Index(this->points.size() / 3); }
   Index NumberOfCells() const { return Index(this->tets.size() / 4); }
   TetMesh View() const

@@ -16,8 +16,7 @@ namespace
 LinkGraph MakeLink(LinkKind kind)
 {
   LinkGraph g;
-  auto cycle = [&g]()
-  {
+  auto cycle = [&g]() {
     const int n = int(g.offsets.size());
     for (int a = 0; a < n; ++a)
     {
@@ -154,13 +153,14 @@ Status ClassifyTyped(const ImageGrid<T>& grid, const CriticalPointOptions& optio
   types.resize(std::size_t(n));
   const VertexClassifier<T> classify(grid, options.neighbourhood);
   const std::int64_t rows = d[1] * d[2];
-  const std::int64_t rowsPerItem = std::max<std::int64_t>(1, 65536 / std::max<std::int64_t>(d[0], 1));
+  const std::int64_t rowsPerItem =
+    std::max<std::int64_t>(1, 65536 / std::max<std::int64_t>(d[0], 1));
   const std::int64_t items = (rows + rowsPerItem - 1) / rowsPerItem;
-  const std::int64_t threads = options.numberOfThreads > 0 ? options.numberOfThreads : NumberOfThreads();
+  const std::int64_t threads =
+    options.numberOfThreads > 0 ? options.numberOfThreads : NumberOfThreads();
   std::vector<CriticalPointCounts> perThread(std::size_t(std::max<std::int64_t>(threads, 1)));
-  const bool done = ParallelDynamic(items, threads, progress,
-    [&](std::int64_t item, std::int64_t slot)
-    {
+  const bool done =
+    ParallelDynamic(items, threads, progress, [&](std::int64_t item, std::int64_t slot) {
       CriticalPointCounts local;
       const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
       for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
@@ -277,11 +277,28 @@ const CriticalPointTable& GetCriticalPointTable(LinkKind kind)
   // one function-local static per kind: built on first use, thread-safe (C++11)
   switch (kind)
   {
-    case LinkKind::Line2: { static const CriticalPointTable t(LinkKind::Line2); return t; }
-    case LinkKind::Square4: { static const CriticalPointTable t(LinkKind::Square4); return t; }
-    case LinkKind::Ring8: { static const CriticalPointTable t(LinkKind::Ring8); return t; }
-    case LinkKind::Octahedron6: { static const CriticalPointTable t(LinkKind::Octahedron6); return t; }
-    case LinkKind::Cuboctahedron18: break;
+    case LinkKind::Line2:
+    {
+      static const CriticalPointTable t(LinkKind::Line2);
+      return t;
+    }
+    case LinkKind::Square4:
+    {
+      static const CriticalPointTable t(LinkKind::Square4);
+      return t;
+    }
+    case LinkKind::Ring8:
+    {
+      static const CriticalPointTable t(LinkKind::Ring8);
+      return t;
+    }
+    case LinkKind::Octahedron6:
+    {
+      static const CriticalPointTable t(LinkKind::Octahedron6);
+      return t;
+    }
+    case LinkKind::Cuboctahedron18:
+      break;
   }
   static const CriticalPointTable t(LinkKind::Cuboctahedron18);
   return t;
@@ -299,7 +316,8 @@ std::array<LinkKind, 2> LinkKindsFor(const ImageGeometry& geometry, Neighbourhoo
   {
     return { { LinkKind::Ring8, uniform ? LinkKind::Ring8 : LinkKind::Square4 } };
   }
-  return { { LinkKind::Cuboctahedron18, uniform ? LinkKind::Cuboctahedron18 : LinkKind::Octahedron6 } };
+  return { { LinkKind::Cuboctahedron18,
+    uniform ? LinkKind::Cuboctahedron18 : LinkKind::Octahedron6 } };
 }
 
 template <typename T>
@@ -309,8 +327,8 @@ Status ClassifyCriticalPoints(const ImageGrid<T>& grid, const CriticalPointOptio
   return ClassifyTyped(grid, options, types, counts, progress);
 }
 
-#define GUM_INSTANTIATE(T)                                                                       \
-  template Status ClassifyCriticalPoints<T>(const ImageGrid<T>&, const CriticalPointOptions&,   \
+#define GUM_INSTANTIATE(T)                                                                         \
+  template Status ClassifyCriticalPoints<T>(const ImageGrid<T>&, const CriticalPointOptions&,      \
     std::vector<CriticalType>&, CriticalPointCounts*, ProgressVisitor*);
 GUM_INSTANTIATE(std::int8_t)
 GUM_INSTANTIATE(std::uint8_t)

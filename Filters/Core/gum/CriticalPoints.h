@@ -71,8 +71,8 @@ enum class CriticalType : std::uint8_t
 /// Which link (surrounding polygon / polyhedron) classifies a vertex.
 enum class Neighbourhood
 {
-  Uniform,       ///< the thesis's choice: 8-cycle (2D) / triangulated cuboctahedron (3D) for every vertex
-  Decomposition  ///< the link of the actual decomposition: by vertex parity, 8 or 4 (2D), 18 or 6 (3D)
+  Uniform, ///< the thesis's choice: 8-cycle (2D) / triangulated cuboctahedron (3D) for every vertex
+  Decomposition ///< the link of the actual decomposition: by vertex parity, 8 or 4 (2D), 18 or 6 (3D)
 };
 
 /// The link kinds (node count).
@@ -119,7 +119,7 @@ public:
       return CriticalType::Minimum;
     }
     return ((this->Bits[pattern >> 6] >> (pattern & 63)) & 1u) ? CriticalType::Saddle
-                                                                 : CriticalType::Regular;
+                                                               : CriticalType::Regular;
   }
   std::uint32_t NumberOfPatterns() const { return this->AllOnes + 1; }
   /// Table size in bytes (one bit per pattern, as in thesis §5.2.1).
@@ -144,10 +144,18 @@ struct CriticalPointCounts
   {
     switch (t)
     {
-      case CriticalType::Regular: ++this->regular; break;
-      case CriticalType::Minimum: ++this->minima; break;
-      case CriticalType::Maximum: ++this->maxima; break;
-      case CriticalType::Saddle: ++this->saddles; break;
+      case CriticalType::Regular:
+        ++this->regular;
+        break;
+      case CriticalType::Minimum:
+        ++this->minima;
+        break;
+      case CriticalType::Maximum:
+        ++this->maxima;
+        break;
+      case CriticalType::Saddle:
+        ++this->saddles;
+        break;
     }
   }
   void Add(const CriticalPointCounts& o)
@@ -293,8 +301,8 @@ namespace detail
 /// index order: strictly greater). The 18-bit patterns are kept as three byte lanes (bits 0-7,
 /// 8-15, 16-17) so that 8-bit data compares and accumulates without widening.
 template <typename T>
-inline void MarkBefore(const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane,
-  int m, int bit)
+inline void MarkBefore(
+  const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane, int m, int bit)
 {
   const std::uint8_t one = std::uint8_t(1u << bit);
   for (int t = 0; t < m; ++t)
@@ -306,8 +314,8 @@ inline void MarkBefore(const T* __restrict q, const T* __restrict c, std::uint8_
 /// lane[t] |= (q[t] >= c[t], q[t] not NaN) << bit (neighbours after the centre: greater or
 /// equal, the index tie-break).
 template <typename T>
-inline void MarkAfter(const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane,
-  int m, int bit)
+inline void MarkAfter(
+  const T* __restrict q, const T* __restrict c, std::uint8_t* __restrict lane, int m, int bit)
 {
   const std::uint8_t one = std::uint8_t(1u << bit);
   for (int t = 0; t < m; ++t)
@@ -367,8 +375,7 @@ void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalTy
 
 template <typename T>
 VertexClassifier<T>::VertexClassifier(const ImageGrid<T>& grid, Neighbourhood neighbourhood)
-  : Grid(grid)
-  , Dims(grid.geometry.dimensions)
+  : Grid(grid), Dims(grid.geometry.dimensions)
 {
   // the active axes (more than one point) carry the local coordinates u, v, w of the link
   int axes[3] = { 0, 0, 0 };

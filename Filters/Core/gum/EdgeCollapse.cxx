@@ -79,8 +79,7 @@ inline int FastOrient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   const double wx = d.x - a.x, wy = d.y - a.y, wz = d.z - a.z;
-  const double m1 = vy * wz, m2 = vz * wy, m3 = vz * wx, m4 = vx * wz, m5 = vx * wy,
-               m6 = vy * wx;
+  const double m1 = vy * wz, m2 = vz * wy, m3 = vz * wx, m4 = vx * wz, m5 = vx * wy, m6 = vy * wx;
   const double det = ux * (m1 - m2) + uy * (m3 - m4) + uz * (m5 - m6);
   if (value)
   {
@@ -367,10 +366,7 @@ struct CacheLineAllocator
 class EdgeQueue
 {
 public:
-  EdgeQueue()
-    : Heap(1)
-  {
-  }
+  EdgeQueue() : Heap(1) {}
   bool Empty() const { return this->Heap.size() <= 1; }
   void Clear()
   {
@@ -487,8 +483,7 @@ class Simplifier
 {
 public:
   Simplifier(const EdgeCollapseOptions& options, EdgeCollapseResult& out)
-    : Options(options)
-    , Out(out)
+    : Options(options), Out(out)
   {
   }
 
@@ -514,8 +509,8 @@ private:
   void InitStencilsAndTracking(Index n, Index np);
   /// Greedy: up to four passes of filling the queue with every edge and popping it; false when
   /// the progress visitor asked to stop.
-  bool RunGreedy(Index target, Index toRemove, Index maxCollapses, bool& looping,
-    ProgressVisitor* progress);
+  bool RunGreedy(
+    Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress);
   /// The alive cells (and their points, renumbered in order of first use) into Out.
   void WriteOutput(bool keepImaginary);
   /// The largest scalar change at the tracked original points, in their final cells.
@@ -587,8 +582,8 @@ private:
   GUM_ALWAYS_INLINE inline bool CheapestCost(Index a, Index b, double& cost) const;
   /// The minimum of the edge's combined quadric (kept vertex `k`, other vertex `r`), or false
   /// when it is not well defined or lies farther than the edge's length from its midpoint.
-  bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field,
-    glm::dvec3& x, double& weight) const;
+  bool OptimalPosition(Index k, Index r, const Quadric& q, const FieldQuadric& field, glm::dvec3& x,
+    double& weight) const;
   bool FeatureAllows(const Candidate& cand) const;
   bool FoldOverAllows(const Candidate& cand);
   bool TopologyAllows(Index a, Index b, const std::vector<Index>& edgeCells);
@@ -615,8 +610,8 @@ private:
   void PushEdges(Index v, bool higherOnly = false);
   /// MultipleChoice: random steps until the target, a stall or the collapse bound; false when
   /// the progress visitor asked to stop.
-  bool RunMultipleChoice(Index target, Index toRemove, Index maxCollapses, bool& looping,
-    ProgressVisitor* progress);
+  bool RunMultipleChoice(
+    Index target, Index toRemove, Index maxCollapses, bool& looping, ProgressVisitor* progress);
   /// MultipleChoice: an edge drawn and costed
   struct Pick
   {
@@ -688,7 +683,7 @@ private:
   bool TrackScalarError = false;
   std::vector<glm::dvec3> OriginalPositions;
   std::vector<double> OriginalScalars;
-  std::vector<std::vector<Index>> Contained; ///< per cell: original points inside it
+  std::vector<std::vector<Index>> Contained;      ///< per cell: original points inside it
   std::vector<std::pair<Index, Index>> Placement; ///< scratch: original point -> new cell slot
 
   // boundary-side tests (feature lines of the real boundary)
@@ -719,17 +714,17 @@ private:
   double ScalarRange = 1.0;
 
   // scratch of the candidate being built
-  std::vector<Index> Star;         ///< old cells around a or b
-  std::vector<Index> EdgeCells;    ///< old cells with both a and b
-  std::vector<Index> Ring;         ///< old cells around a or b without the other one
-  std::size_t RingOfA = 0;         ///< Ring[0, RingOfA) contain a, the rest b
+  std::vector<Index> Star;      ///< old cells around a or b
+  std::vector<Index> EdgeCells; ///< old cells with both a and b
+  std::vector<Index> Ring;      ///< old cells around a or b without the other one
+  std::size_t RingOfA = 0;      ///< Ring[0, RingOfA) contain a, the rest b
   /// NewCells[RenamedFirst, RenamedLast): the ring cells of the removed vertex (set by Build)
   std::size_t RenamedFirst = 0, RenamedLast = 0;
   /// the star's cells are all of one type and neither end is on the hull: the topology tests
   /// and the fold-over test pass without looking (see Try)
   bool PlainStar = false;
-  std::vector<Cell> NewCells;      ///< replacements of the kept cells, then the cones
-  std::vector<Index> NewCellIds;   ///< id of each replacement (-1: a new cone cell)
+  std::vector<Cell> NewCells;    ///< replacements of the kept cells, then the cones
+  std::vector<Index> NewCellIds; ///< id of each replacement (-1: a new cone cell)
   std::vector<OrientedFace> FacesOld, FacesNew;
   std::vector<Cell> OldCells;
   std::vector<Candidate> CandidateList;
@@ -1120,9 +1115,8 @@ bool Simplifier::FoldOverAllows(const Candidate& cand)
       faces.push_back({ std::min(x, y), std::max(x, y), k, j });
     }
   }
-  std::sort(faces.begin(), faces.end(), [](const FoldFace& f, const FoldFace& g) {
-    return f.x < g.x || (f.x == g.x && f.y < g.y);
-  });
+  std::sort(faces.begin(), faces.end(),
+    [](const FoldFace& f, const FoldFace& g) { return f.x < g.x || (f.x == g.x && f.y < g.y); });
   for (std::size_t r = 0; r < faces.size();)
   {
     std::size_t e = r + 1;
@@ -1179,8 +1173,7 @@ GUM_ALWAYS_INLINE inline bool Simplifier::HullSlideAllows(const Candidate& cand)
       {
         continue;
       }
-      if (FastOrient3D(this->Points[std::size_t(x)].position,
-            this->Points[std::size_t(y)].position,
+      if (FastOrient3D(this->Points[std::size_t(x)].position, this->Points[std::size_t(y)].position,
             this->Points[std::size_t(z)].position, to) != 0)
       {
         ++this->Out.rejectedHull;
@@ -1522,8 +1515,8 @@ bool Simplifier::Try(Index a, Index b, double queuedCost)
   // disconnections (every edge cell's faces at a or b have a neighbour of its own type) pass,
   // and no real boundary face touches the merged vertex, so the fold-over test has nothing to
   // check.
-  this->PlainStar = types != 3u && !this->Vertices[std::size_t(a)].onHull &&
-    !this->Vertices[std::size_t(b)].onHull;
+  this->PlainStar =
+    types != 3u && !this->Vertices[std::size_t(a)].onHull && !this->Vertices[std::size_t(b)].onHull;
   std::vector<Candidate>& candidates = this->CandidateList;
   this->Candidates(a, b, candidates);
   if (candidates.empty())
@@ -1732,8 +1725,7 @@ constexpr int kWindowSteps = 8;
 constexpr double kGrowth = 1.25;
 constexpr double kLevelDone = 8.0;
 
-GUM_ALWAYS_INLINE inline void Simplifier::DrawPicks(
-  std::size_t at, std::vector<Pick>& picks)
+GUM_ALWAYS_INLINE inline void Simplifier::DrawPicks(std::size_t at, std::vector<Pick>& picks)
 {
   // the six edges of a cell, as local vertex pairs
   static constexpr int EdgeEnds[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 },
@@ -1811,8 +1803,7 @@ GUM_ALWAYS_INLINE inline bool Simplifier::CollapseCheapestPick(
       s.dearest = std::min(s.dearest, picks[i].cost);
       break;
     }
-    const double limit =
-      std::min(s.threshold, i + 1 < picks.size() ? picks[i + 1].cost : HUGE_VAL);
+    const double limit = std::min(s.threshold, i + 1 < picks.size() ? picks[i + 1].cost : HUGE_VAL);
     collapsed = this->Try(picks[i].a, picks[i].b, limit);
   }
   return collapsed;
@@ -2035,8 +2026,8 @@ Status Simplifier::CheckInput(TetMesh& mesh, const ScalarView& scalars) const
       const glm::dvec3 p = mesh.CellPoint(t, k);
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       {
-        return Status::Error("point " + std::to_string(mesh.Tets().Vertex(t, k)) +
-          " has a non-finite coordinate");
+        return Status::Error(
+          "point " + std::to_string(mesh.Tets().Vertex(t, k)) + " has a non-finite coordinate");
       }
     }
   }
@@ -2169,8 +2160,8 @@ void Simplifier::BuildBoundaryQuadrics(
       }
       // outward: face i lies opposite local vertex (i + 3) mod 4 of the (positive) cell
       const int* f = OutwardFace[(i + 3) % 4];
-      realBoundary.push_back({ mesh.Tets().Vertex(t, f[0]), mesh.Tets().Vertex(t, f[1]),
-        mesh.Tets().Vertex(t, f[2]) });
+      realBoundary.push_back(
+        { mesh.Tets().Vertex(t, f[0]), mesh.Tets().Vertex(t, f[1]), mesh.Tets().Vertex(t, f[2]) });
     }
   }
 }
@@ -2497,12 +2488,15 @@ Status Simplifier::Run(TetMesh& mesh, const std::uint8_t* imaginary, const Scala
   if (looping)
   {
     result.AddWarning("stopped after " + std::to_string(this->Out.collapses) +
-      " collapses: collapses next to the hull keep re-creating edges (enable the loop guard, LoopGuard)");
+      " collapses: collapses next to the hull keep re-creating edges (enable the loop guard, "
+      "LoopGuard)");
   }
   else if (this->RealCells > target)
   {
-    result.AddWarning("stopped at " + std::to_string(this->RealCells) + " real cells, above the "
-      "target of " + std::to_string(target) + ": no further collapse passes the tests");
+    result.AddWarning("stopped at " + std::to_string(this->RealCells) +
+      " real cells, above the "
+      "target of " +
+      std::to_string(target) + ": no further collapse passes the tests");
   }
   return result;
 }

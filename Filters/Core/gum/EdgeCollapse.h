@@ -123,9 +123,9 @@ enum class EdgeSelection
 /// Type-based topology tests of §4.2.4 (bit flags).
 enum TopologyTest : unsigned
 {
-  NoNewConnections = 1u,     ///< thesis §4.2.2, "Incomplete Topology Preservation"
-  NoDisconnections = 2u,     ///< ibid.
-  NoNewFaceConnections = 4u  ///< thesis §4.2.2, "Complete Topology Preservation"
+  NoNewConnections = 1u,    ///< thesis §4.2.2, "Incomplete Topology Preservation"
+  NoDisconnections = 2u,    ///< ibid.
+  NoNewFaceConnections = 4u ///< thesis §4.2.2, "Complete Topology Preservation"
 };
 
 struct EdgeCollapseOptions
@@ -192,10 +192,10 @@ struct EdgeCollapseStep
 
 struct EdgeCollapseResult
 {
-  std::vector<double> points;        ///< xyz of the output points
-  std::vector<std::int64_t> tets;    ///< 4 output point ids per cell, positively oriented
+  std::vector<double> points;          ///< xyz of the output points
+  std::vector<std::int64_t> tets;      ///< 4 output point ids per cell, positively oriented
   std::vector<std::uint8_t> imaginary; ///< per output cell: 1 imaginary, 0 real
-  std::vector<double> scalars;       ///< per output point (when scalars were given)
+  std::vector<double> scalars;         ///< per output point (when scalars were given)
   /// Output point k is the average of input points stencilIds[o[k] .. o[k+1]) with weights
   /// stencilWeights (summing to 1), o = stencilOffsets; an unmoved point has itself, weight 1.
   std::vector<Index> stencilOffsets;
@@ -205,28 +205,28 @@ struct EdgeCollapseResult
 
   Index inputRealCells = 0;
   Index collapses = 0;
-  Index hullCellsInserted = 0;      ///< imaginary cells added by hull preservation
-  Index rejectedInversion = 0;      ///< inversion test
-  Index rejectedConformity = 0;     ///< not a valid local re-tetrahedralization
-  Index rejectedHull = 0;           ///< hull edges whose collapse would bend the hull
-  Index rejectedLoopGuard = 0;      ///< endless-loop guard
-  Index rejectedTopology = 0;       ///< topology tests
-  Index rejectedFeature = 0;        ///< would move a feature vertex off its feature line
-  Index rejectedFoldOver = 0;       ///< a real boundary face would turn too far
-  Index rejectedSliver = 0;         ///< a changed cell would be flatter than minRelativeVolume
+  Index hullCellsInserted = 0;  ///< imaginary cells added by hull preservation
+  Index rejectedInversion = 0;  ///< inversion test
+  Index rejectedConformity = 0; ///< not a valid local re-tetrahedralization
+  Index rejectedHull = 0;       ///< hull edges whose collapse would bend the hull
+  Index rejectedLoopGuard = 0;  ///< endless-loop guard
+  Index rejectedTopology = 0;   ///< topology tests
+  Index rejectedFeature = 0;    ///< would move a feature vertex off its feature line
+  Index rejectedFoldOver = 0;   ///< a real boundary face would turn too far
+  Index rejectedSliver = 0;     ///< a changed cell would be flatter than minRelativeVolume
   /// valid, but dearer than its queue position (greedy: re-queued at its cost) or than the
   /// next candidate drawn (multiple choice: passed over)
   Index requeued = 0;
   /// MultipleChoice: steps drawn, and the collapses they made (the rest: greedy finish)
   Index multipleChoiceSteps = 0;
   Index multipleChoiceCollapses = 0;
-  Index thresholdRaises = 0; ///< MultipleChoice: how often the cost threshold rose
-  Index featureEdges = 0;           ///< feature edges of the input's real boundary
-  Index boundaryFaces = 0;          ///< real boundary faces of the input
-  std::string boundaryDefects;      ///< non-manifold places of the real boundary (empty: none)
-  Index rejectedError = 0;          ///< error bounds
-  double maxScalarError = 0.0;      ///< largest scalar change at an original point (tracked)
-  double maxBoundaryError = 0.0;    ///< largest accepted quadric distance (relative)
+  Index thresholdRaises = 0;     ///< MultipleChoice: how often the cost threshold rose
+  Index featureEdges = 0;        ///< feature edges of the input's real boundary
+  Index boundaryFaces = 0;       ///< real boundary faces of the input
+  std::string boundaryDefects;   ///< non-manifold places of the real boundary (empty: none)
+  Index rejectedError = 0;       ///< error bounds
+  double maxScalarError = 0.0;   ///< largest scalar change at an original point (tracked)
+  double maxBoundaryError = 0.0; ///< largest accepted quadric distance (relative)
   /// Time of the three phases, wall clock and processor time of the calling thread (seconds):
   /// setup = validation (mesh, convexity), incidence lists, the OpenMesh boundary surface and
   /// the quadrics; loop = the simplification loop: filling the priority queue at the start of

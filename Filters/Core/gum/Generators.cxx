@@ -63,8 +63,8 @@ Settings Normalize(const GeneratorOptions& options, Status& status)
   if (!(s.jitter >= 0.0 && s.jitter <= MaximumJitter)) // also catches NaN
   {
     s.jitter = std::isnan(s.jitter) ? 0.0 : std::clamp(s.jitter, 0.0, MaximumJitter);
-    status.AddWarning("jitter " + std::to_string(options.jitter) +
-      " is outside [0, 0.25]; using " + std::to_string(s.jitter));
+    status.AddWarning("jitter " + std::to_string(options.jitter) + " is outside [0, 0.25]; using " +
+      std::to_string(s.jitter));
   }
   return s;
 }
@@ -88,7 +88,7 @@ struct FiveSplit
 
   FiveSplit()
     : tets{ { { { 0, 2, 5, 7 }, { 1, 0, 2, 5 }, { 3, 0, 2, 7 }, { 4, 0, 5, 7 }, { 6, 2, 5, 7 } } },
-      { { { 1, 3, 4, 6 }, { 0, 1, 3, 4 }, { 2, 1, 3, 6 }, { 5, 1, 4, 6 }, { 7, 3, 4, 6 } } } }
+        { { { 1, 3, 4, 6 }, { 0, 1, 3, 4 }, { 2, 1, 3, 6 }, { 5, 1, 4, 6 }, { 7, 3, 4, 6 } } } }
   {
     for (auto& split : this->tets)
     {
@@ -144,8 +144,8 @@ void EmitFiveTets(const Index ids[8], bool odd, bool leftHanded, std::vector<std
  * strictly positive (exact Orient3D) gets its four points put back; this repeats until no point
  * moves back any more (so with a valid unjittered mesh no non-positive cell is left).
  */
-void JitterPoints(TetMeshData& mesh, const std::vector<char>& movable, std::uint64_t seed,
-  double jitter)
+void JitterPoints(
+  TetMeshData& mesh, const std::vector<char>& movable, std::uint64_t seed, double jitter)
 {
   if (jitter <= 0.0)
   {
@@ -261,9 +261,9 @@ namespace
 struct TubeSection
 {
   Index q = 2, layers = 0, around = 8, corePoints = 9, slicePoints = 9;
-  std::vector<Index> walk;      ///< core boundary walk: position a -> core point id
-  std::vector<double> section;  ///< cross-section coordinates (x along N, y along B) per point
-  std::vector<char> onSurface;  ///< per point of the section: on the tube's surface
+  std::vector<Index> walk;     ///< core boundary walk: position a -> core point id
+  std::vector<double> section; ///< cross-section coordinates (x along N, y along B) per point
+  std::vector<char> onSurface; ///< per point of the section: on the tube's surface
 };
 
 /// The cross-section's points: the core grid, then the rings blending from the core's
@@ -417,7 +417,7 @@ Status GenerateSphereDistance(const GeneratorOptions& options, TetMeshData& out)
   // n^3 hexes of 5 tets: the n closest to the target on a log scale
   Index n = std::max<Index>(1, Index(std::cbrt(double(s.targetCells) / 5.0)));
   if (std::abs(std::log(5.0 * double((n + 1) * (n + 1) * (n + 1)) / double(s.targetCells))) <
-      std::abs(std::log(5.0 * double(n * n * n) / double(s.targetCells))))
+    std::abs(std::log(5.0 * double(n * n * n) / double(s.targetCells))))
   {
     ++n;
   }

@@ -30,10 +30,10 @@ namespace gum
 /// An owning tetrahedral mesh: the output of generators and a convenient test fixture.
 struct TetMeshData
 {
-  std::vector<double> points;  ///< xyz interleaved
+  std::vector<double> points;     ///< xyz interleaved
   std::vector<std::int64_t> tets; ///< 4 point ids per cell
-  std::vector<double> scalars; ///< one value per point
-  std::string scalarName;      ///< name for the scalar array
+  std::vector<double> scalars;    ///< one value per point
+  std::string scalarName;         ///< name for the scalar array
   Index NumberOfPoints() const { return Index(this->points.size() / 3); }
   Index NumberOfCells() const { return Index(this->tets.size() / 4); }
   /// A TetMesh view over this data (valid while this object lives and is not resized).
@@ -46,9 +46,10 @@ struct TetMeshData
 
 struct GeneratorOptions
 {
-  Index targetCells = 20000; ///< approximate number of tets, clamped to [1, 5e6] (three-tet cycle: ignored)
-  std::uint64_t seed = 1;    ///< drives the jitter
-  double jitter = 0.0;       ///< interior point displacement, fraction of the local spacing, [0, 0.25]
+  Index targetCells =
+    20000; ///< approximate number of tets, clamped to [1, 5e6] (three-tet cycle: ignored)
+  std::uint64_t seed = 1; ///< drives the jitter
+  double jitter = 0.0;    ///< interior point displacement, fraction of the local spacing, [0, 0.25]
 };
 
 /**

@@ -81,7 +81,8 @@ void GrowTree(SplitMix64& rng, const double start[3], const double dir[3], doubl
       d[a] = std::cos(angle) * dir[a] + std::sin(angle) * p[a];
     }
     const double ratio = 0.62 + 0.1 * rng.NextSigned();
-    GrowTree(rng, s.b, d, length * (0.72 + 0.08 * rng.NextSigned()), radius * ratio, depth - 1, out);
+    GrowTree(
+      rng, s.b, d, length * (0.72 + 0.08 * rng.NextSigned()), radius * ratio, depth - 1, out);
   }
 }
 
@@ -168,8 +169,8 @@ void BlobsSlice(const std::array<std::int64_t, 3>& dimensions, const std::vector
       double v = 0.0;
       for (const Blob& b : blobs)
       {
-        const double d2 = (x - b.c[0]) * (x - b.c[0]) + (y - b.c[1]) * (y - b.c[1]) +
-          (z - b.c[2]) * (z - b.c[2]);
+        const double d2 =
+          (x - b.c[0]) * (x - b.c[0]) + (y - b.c[1]) * (y - b.c[1]) + (z - b.c[2]) * (z - b.c[2]);
         v += b.height * std::exp(-d2 / (2.0 * b.sigma * b.sigma));
       }
       const std::uint64_t idx = std::uint64_t(i + nx * (j + ny * k));
@@ -210,8 +211,7 @@ void VesselSlice(const std::array<std::int64_t, 3>& dimensions,
     {
       continue;
     }
-    auto range = [&](int a, std::int64_t n, std::int64_t& lo, std::int64_t& hi)
-    {
+    auto range = [&](int a, std::int64_t n, std::int64_t& lo, std::int64_t& hi) {
       const double mn = std::min(s.a[a], s.b[a]) - reach;
       const double mx = std::max(s.a[a], s.b[a]) + reach;
       if (n == 1)
@@ -294,9 +294,12 @@ const char* ImageKindName(ImageKind kind)
 {
   switch (kind)
   {
-    case ImageKind::NoisyBlobs: return "NoisyBlobs";
-    case ImageKind::VesselTree: return "VesselTree";
-    case ImageKind::ThreeMaterial: return "ThreeMaterial";
+    case ImageKind::NoisyBlobs:
+      return "NoisyBlobs";
+    case ImageKind::VesselTree:
+      return "VesselTree";
+    case ImageKind::ThreeMaterial:
+      return "ThreeMaterial";
   }
   return "unknown";
 }
@@ -309,8 +312,8 @@ Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensio
   {
     if (d < 1 || d > 1024)
     {
-      return Status::Error("generated image dimensions must be in [1, 1024] (got " +
-        std::to_string(d) + ")");
+      return Status::Error(
+        "generated image dimensions must be in [1, 1024] (got " + std::to_string(d) + ")");
     }
   }
   out.geometry.dimensions = dimensions;
@@ -332,8 +335,7 @@ Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensio
   }
 
   const std::uint64_t noiseSeed = seed * 31 + std::uint64_t(kind);
-  auto slice = [&](std::int64_t k0, std::int64_t k1)
-  {
+  auto slice = [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
     {
       const double z = unit(2, k);
@@ -353,8 +355,7 @@ Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensio
     }
   };
   const std::int64_t threads = numberOfThreads > 0 ? numberOfThreads : NumberOfThreads();
-  ParallelDynamic(nz, threads, nullptr,
-    [&](std::int64_t k, std::int64_t) { slice(k, k + 1); });
+  ParallelDynamic(nz, threads, nullptr, [&](std::int64_t k, std::int64_t) { slice(k, k + 1); });
   return Status::Ok();
 }
 

@@ -25,10 +25,10 @@ namespace gum
 
 enum class ImageKind
 {
-  NoisyBlobs,    ///< a dozen Gaussian blobs of different heights and widths plus grain noise
-  VesselTree,    ///< CTA-like: a branching tree of tubes (radius down to about one voxel at 64^3,
-                 ///< a fixed fraction of the size), dark noisy background, small bright specks
-  ThreeMaterial  ///< engine-like: air, alloy A block with bores of alloy B and air holes, noise
+  NoisyBlobs,   ///< a dozen Gaussian blobs of different heights and widths plus grain noise
+  VesselTree,   ///< CTA-like: a branching tree of tubes (radius down to about one voxel at 64^3,
+                ///< a fixed fraction of the size), dark noisy background, small bright specks
+  ThreeMaterial ///< engine-like: air, alloy A block with bores of alloy B and air holes, noise
 };
 
 /// Name of a kind ("NoisyBlobs", ...).

@@ -44,27 +44,37 @@ inline const char* ScalarTypeName(ScalarType t)
 {
   switch (t)
   {
-    case ScalarType::Int8: return "int8";
-    case ScalarType::UInt8: return "uint8";
-    case ScalarType::Int16: return "int16";
-    case ScalarType::UInt16: return "uint16";
-    case ScalarType::Int32: return "int32";
-    case ScalarType::UInt32: return "uint32";
-    case ScalarType::Int64: return "int64";
-    case ScalarType::UInt64: return "uint64";
-    case ScalarType::Float32: return "float32";
-    case ScalarType::Float64: return "float64";
+    case ScalarType::Int8:
+      return "int8";
+    case ScalarType::UInt8:
+      return "uint8";
+    case ScalarType::Int16:
+      return "int16";
+    case ScalarType::UInt16:
+      return "uint16";
+    case ScalarType::Int32:
+      return "int32";
+    case ScalarType::UInt32:
+      return "uint32";
+    case ScalarType::Int64:
+      return "int64";
+    case ScalarType::UInt64:
+      return "uint64";
+    case ScalarType::Float32:
+      return "float32";
+    case ScalarType::Float64:
+      return "float64";
   }
   return "unknown";
 }
 
 template <typename T>
 struct ScalarTypeOf;
-#define GUM_SCALAR_TYPE_OF(CType, Tag)                                                           \
-  template <>                                                                                    \
-  struct ScalarTypeOf<CType>                                                                     \
-  {                                                                                              \
-    static constexpr ScalarType value = ScalarType::Tag;                                         \
+#define GUM_SCALAR_TYPE_OF(CType, Tag)                                                             \
+  template <>                                                                                      \
+  struct ScalarTypeOf<CType>                                                                       \
+  {                                                                                                \
+    static constexpr ScalarType value = ScalarType::Tag;                                           \
   };
 GUM_SCALAR_TYPE_OF(std::int8_t, Int8)
 GUM_SCALAR_TYPE_OF(std::uint8_t, UInt8)
@@ -134,7 +144,10 @@ struct ImageGrid
   int numberOfComponents = 1;
   int component = 0;
 
-  T Value(std::int64_t p) const { return this->data[p * this->numberOfComponents + this->component]; }
+  T Value(std::int64_t p) const
+  {
+    return this->data[p * this->numberOfComponents + this->component];
+  }
   const std::array<std::int64_t, 3>& Dimensions() const { return this->geometry.dimensions; }
 
   /// Checks the view: dimensions non-negative and not overflowing, enough tuples, component in range.
@@ -142,7 +155,8 @@ struct ImageGrid
   {
     const std::int64_t n = this->geometry.NumberOfPoints();
     const auto& d = this->geometry.dimensions;
-    const std::string dims = std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+    const std::string dims =
+      std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
     if (n < 0)
     {
       return Status::Error("image dimensions " + dims + " are negative or their product overflows");
@@ -200,16 +214,26 @@ auto DispatchScalarType(ScalarType type, F&& f) -> decltype(f(float{}))
 {
   switch (type)
   {
-    case ScalarType::Int8: return f(std::int8_t{});
-    case ScalarType::UInt8: return f(std::uint8_t{});
-    case ScalarType::Int16: return f(std::int16_t{});
-    case ScalarType::UInt16: return f(std::uint16_t{});
-    case ScalarType::Int32: return f(std::int32_t{});
-    case ScalarType::UInt32: return f(std::uint32_t{});
-    case ScalarType::Int64: return f(std::int64_t{});
-    case ScalarType::UInt64: return f(std::uint64_t{});
-    case ScalarType::Float32: return f(float{});
-    case ScalarType::Float64: return f(double{});
+    case ScalarType::Int8:
+      return f(std::int8_t{});
+    case ScalarType::UInt8:
+      return f(std::uint8_t{});
+    case ScalarType::Int16:
+      return f(std::int16_t{});
+    case ScalarType::UInt16:
+      return f(std::uint16_t{});
+    case ScalarType::Int32:
+      return f(std::int32_t{});
+    case ScalarType::UInt32:
+      return f(std::uint32_t{});
+    case ScalarType::Int64:
+      return f(std::int64_t{});
+    case ScalarType::UInt64:
+      return f(std::uint64_t{});
+    case ScalarType::Float32:
+      return f(float{});
+    case ScalarType::Float64:
+      return f(double{});
   }
   return f(float{});
 }

@@ -105,8 +105,8 @@ Status CheckComparable(const ImageView& a, const ImageView& b)
   }
   if (a.GetComponents() < 1 || a.GetComponents() > 4)
   {
-    return Status::Error("images must have 1 to 4 components, not " +
-      std::to_string(a.GetComponents()));
+    return Status::Error(
+      "images must have 1 to 4 components, not " + std::to_string(a.GetComponents()));
   }
   if (a.GetWidth() <= 0 || a.GetHeight() <= 0)
   {

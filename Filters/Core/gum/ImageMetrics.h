@@ -89,13 +89,13 @@ private:
 /// Errors between two images, in units of 1/255.
 struct ImageErrors
 {
-  double maxError = 0.0;                  ///< over pixels and components
-  double rmsError = 0.0;                  ///< over pixels and components
-  std::array<double, 4> channelMax{};     ///< per component (unused components 0)
-  std::array<double, 4> channelRMS{};     ///< per component
-  std::int64_t pixels = 0;                ///< number of pixels compared
-  int components = 0;                     ///< number of components compared
-  std::int64_t differingPixels = 0;       ///< pixels with a per-pixel error > 0
+  double maxError = 0.0;              ///< over pixels and components
+  double rmsError = 0.0;              ///< over pixels and components
+  std::array<double, 4> channelMax{}; ///< per component (unused components 0)
+  std::array<double, 4> channelRMS{}; ///< per component
+  std::int64_t pixels = 0;            ///< number of pixels compared
+  int components = 0;                 ///< number of components compared
+  std::int64_t differingPixels = 0;   ///< pixels with a per-pixel error > 0
 };
 
 /**

@@ -97,11 +97,11 @@ T OneMinusExp(T x)
 template <typename T>
 struct PieceIntegrals
 {
-  T depth = T(0);         ///< D = (A + B) / 2
-  T p = T(0);             ///< int (1 - e^-u) dw
-  T q = T(0);             ///< int (e^-u - e^-D) dw
-  T moment0 = T(0);       ///< int (1 - w) e^-u dw
-  T moment1 = T(0);       ///< int w e^-u dw
+  T depth = T(0);   ///< D = (A + B) / 2
+  T p = T(0);       ///< int (1 - e^-u) dw
+  T q = T(0);       ///< int (e^-u - e^-D) dw
+  T moment0 = T(0); ///< int (1 - w) e^-u dw
+  T moment1 = T(0); ///< int w e^-u dw
 };
 
 /// Depth u(w) from the front for the depths A (front) and B (back) per unit w.
@@ -144,14 +144,14 @@ PieceIntegrals<T> IntegratePiece(T a, T b, bool moments)
   const int count = single ? 5 : 8;
   const T node5[5] = { T(0.0469100770306680036), T(0.230765344947158454), T(0.5),
     T(0.769234655052841546), T(0.953089922969331996) };
-  const T weight5[5] = { T(0.118463442528094544), T(0.239314335249683234),
-    T(0.284444444444444444), T(0.239314335249683234), T(0.118463442528094544) };
-  const T node8[8] = { T(0.0198550717512318842), T(0.101666761293186630),
-    T(0.237233795041835507), T(0.408282678752175098), T(0.591717321247824902),
-    T(0.762766204958164493), T(0.898333238706813370), T(0.980144928248768116) };
-  const T weight8[8] = { T(0.0506142681451881296), T(0.111190517226687235),
-    T(0.156853322938943644), T(0.181341891689180991), T(0.181341891689180991),
-    T(0.156853322938943644), T(0.111190517226687235), T(0.0506142681451881296) };
+  const T weight5[5] = { T(0.118463442528094544), T(0.239314335249683234), T(0.284444444444444444),
+    T(0.239314335249683234), T(0.118463442528094544) };
+  const T node8[8] = { T(0.0198550717512318842), T(0.101666761293186630), T(0.237233795041835507),
+    T(0.408282678752175098), T(0.591717321247824902), T(0.762766204958164493),
+    T(0.898333238706813370), T(0.980144928248768116) };
+  const T weight8[8] = { T(0.0506142681451881296), T(0.111190517226687235), T(0.156853322938943644),
+    T(0.181341891689180991), T(0.181341891689180991), T(0.156853322938943644),
+    T(0.111190517226687235), T(0.0506142681451881296) };
   const T* node = single ? node5 : node8;
   const T* weight = single ? weight5 : weight8;
   // beyond these the piece is opaque at once; keeps a * a and b - a finite
@@ -167,8 +167,9 @@ PieceIntegrals<T> IntegratePiece(T a, T b, bool moments)
   T w0 = T(0);
   for (int k = 1; k <= panels; ++k)
   {
-    const T w1 = (k == panels && !truncated) ? T(1)
-                                             : std::max(w0, InvertDepth(a, b, covered * T(k) / T(panels)));
+    const T w1 = (k == panels && !truncated)
+      ? T(1)
+      : std::max(w0, InvertDepth(a, b, covered * T(k) / T(panels)));
     const T h = w1 - w0;
     for (int i = 0; i < count; ++i)
     {
@@ -278,8 +279,8 @@ int FirstAbove(const ControlPoint<T>* points, int count, T s, bool strictly)
 
 /// Extinction and colour at s inside the interval (points[k - 1], points[k]) (k in [0, count]).
 template <typename T>
-void ValueInInterval(const ControlPoint<T>* points, int count, int k, T s, T& tau,
-  glm::vec<3, T>& color)
+void ValueInInterval(
+  const ControlPoint<T>* points, int count, int k, T s, T& tau, glm::vec<3, T>& color)
 {
   if (k <= 0)
   {
@@ -309,8 +310,8 @@ void ValueInInterval(const ControlPoint<T>* points, int count, int k, T s, T& ta
  * were crossed. count >= 1.
  */
 template <typename T>
-SegmentColor<T> IntegrateAcrossControlPoints(const ControlPoint<T>* points, int count, T sf,
-  T sb, T l, bool associated, int maxPieces, bool* truncated = nullptr)
+SegmentColor<T> IntegrateAcrossControlPoints(const ControlPoint<T>* points, int count, T sf, T sb,
+  T l, bool associated, int maxPieces, bool* truncated = nullptr)
 {
   SegmentColor<T> out;
   if (truncated)
@@ -328,8 +329,8 @@ SegmentColor<T> IntegrateAcrossControlPoints(const ControlPoint<T>* points, int 
   for (int piece = 0; piece < maxPieces && out.depth <= TruncationDepth<T>(); ++piece)
   {
     // the next control point in the ray's direction, or sb
-    const bool inside = up ? (k < count && points[k].scalar < sb)
-                           : (k > 0 && points[k - 1].scalar > sb);
+    const bool inside =
+      up ? (k < count && points[k].scalar < sb) : (k > 0 && points[k - 1].scalar > sb);
     const T x1 = inside ? (up ? points[k].scalar : points[k - 1].scalar) : sb;
     T tau1;
     glm::vec<3, T> color1;
@@ -345,11 +346,11 @@ SegmentColor<T> IntegrateAcrossControlPoints(const ControlPoint<T>* points, int 
     const T pieceLength = span != T(0) ? l * ((x1 - x0) / span) : l;
     if (pieceLength > T(0))
     {
-      const PieceIntegrals<T> s = IntegratePiece(tau0 * pieceLength, tau1 * pieceLength, associated);
+      const PieceIntegrals<T> s =
+        IntegratePiece(tau0 * pieceLength, tau1 * pieceLength, associated);
       const T front = std::exp(-out.depth);
-      out.color += associated
-        ? front * pieceLength * (color0 * s.moment0 + color1 * s.moment1)
-        : front * (color0 * s.p + color1 * s.q);
+      out.color += associated ? front * pieceLength * (color0 * s.moment0 + color1 * s.moment1)
+                              : front * (color0 * s.p + color1 * s.q);
       out.depth += s.depth;
     }
     if (!inside)

@@ -15,8 +15,7 @@ namespace
 /// Union-find with path halving.
 struct DisjointSets
 {
-  explicit DisjointSets(Index n)
-    : Parent(std::size_t(n))
+  explicit DisjointSets(Index n) : Parent(std::size_t(n))
   {
     std::iota(this->Parent.begin(), this->Parent.end(), Index(0));
   }
@@ -61,8 +60,8 @@ struct DisjointSets
 
 struct BoundaryEdge
 {
-  Index a, b;  // point ids, a < b
-  Index face;  // index into the boundary-face list
+  Index a, b; // point ids, a < b
+  Index face; // index into the boundary-face list
 };
 
 /// Per-cell gradients of the linear interpolant and their plain average per vertex (over the

@@ -35,7 +35,7 @@ namespace gum
 
 struct MeshPropertiesOptions
 {
-  bool gradients = true;   ///< needs scalars; skipped (with a warning) when none are given
+  bool gradients = true; ///< needs scalars; skipped (with a warning) when none are given
   bool convexity = true;
   bool components = true;
 };
@@ -45,18 +45,18 @@ struct MeshPropertiesResult
   std::vector<glm::dvec3> cellGradients;   ///< g_t per cell (empty without scalars)
   std::vector<glm::dvec3> vertexGradients; ///< per point (empty without scalars)
   std::vector<std::uint8_t> boundaryFacesPerCell;
-  std::vector<Index> component;            ///< face-connected component id per cell
+  std::vector<Index> component;                     ///< face-connected component id per cell
   std::vector<std::array<Index, 2>> nonConvexEdges; ///< point ids of reflex boundary edges
   Index numberOfComponents = 0;
   Index numberOfBoundaryFaces = 0;
   Index numberOfBoundaryEdges = 0;
-  Index numberOfBoundarySurfaces = 0;      ///< edge-connected components of the boundary
+  Index numberOfBoundarySurfaces = 0;         ///< edge-connected components of the boundary
   Index numberOfNonManifoldBoundaryEdges = 0; ///< boundary edges not shared by exactly 2 faces
-  Index numberOfNonManifoldFaces = 0;      ///< faces shared by more than two cells
+  Index numberOfNonManifoldFaces = 0;         ///< faces shared by more than two cells
   Index numberOfFoldedFaces = 0;
-  Index numberOfDegenerateCells = 0;       ///< Orient3D == 0
-  Index numberOfInvertedCells = 0;         ///< Orient3D < 0
-  Index numberOfNonFiniteCells = 0;        ///< cells with a NaN/Inf vertex scalar
+  Index numberOfDegenerateCells = 0; ///< Orient3D == 0
+  Index numberOfInvertedCells = 0;   ///< Orient3D < 0
+  Index numberOfNonFiniteCells = 0;  ///< cells with a NaN/Inf vertex scalar
   bool isConvex = false;
   Index NumberOfNonConvexEdges() const { return Index(this->nonConvexEdges.size()); }
 };

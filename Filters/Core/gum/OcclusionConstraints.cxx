@@ -29,8 +29,8 @@ struct ScreenFace
   Vec2 p[4];
   double minX = 0, minY = 0, maxX = 0, maxY = 0;
   double area = 0;
-  glm::dvec3 q0{ 0.0 };     ///< a vertex, camera coordinates
-  glm::dvec3 normal{ 0.0 }; ///< plane normal, camera coordinates (not unit)
+  glm::dvec3 q0{ 0.0 };      ///< a vertex, camera coordinates
+  glm::dvec3 normal{ 0.0 };  ///< plane normal, camera coordinates (not unit)
   double z[3] = { 0, 0, 0 }; ///< camera-space depths of the triangle (before clipping)
   double zMin = 0, zMax = 0; ///< their range
   glm::dvec3 w[3];           ///< world coordinates of the triangle
@@ -614,8 +614,8 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
   {
     ProjectFace(f, frame.ortho, zNear);
   }
-  faces.erase(std::remove_if(faces.begin(), faces.end(),
-                [](const ScreenFace& f) { return f.count == 0; }),
+  faces.erase(
+    std::remove_if(faces.begin(), faces.end(), [](const ScreenFace& f) { return f.count == 0; }),
     faces.end());
   if (Index(faces.size()) < 2)
   {
@@ -629,8 +629,7 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
 
   // 3. test the candidate pairs
   Index totalPairs = 0, totalTies = 0;
-  TestCandidatePairs(
-    faces, bins, frame.ortho, depthMargin, parallel, edges, totalPairs, totalTies);
+  TestCandidatePairs(faces, bins, frame.ortho, depthMargin, parallel, edges, totalPairs, totalTies);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   statistics.pairs = totalPairs;

@@ -33,8 +33,8 @@ inline unsigned NumberOfThreads()
 template <typename Body>
 void ParallelFor(std::int64_t n, Body&& body, std::int64_t grain = 32768)
 {
-  const std::int64_t threads =
-    std::min<std::int64_t>(NumberOfThreads(), std::max<std::int64_t>(1, n / std::max<std::int64_t>(grain, 1)));
+  const std::int64_t threads = std::min<std::int64_t>(
+    NumberOfThreads(), std::max<std::int64_t>(1, n / std::max<std::int64_t>(grain, 1)));
   if (threads <= 1)
   {
     if (n > 0)
@@ -85,8 +85,7 @@ bool ParallelDynamic(
   threads = std::max<std::int64_t>(1, std::min(threads, std::max<std::int64_t>(count, 1)));
   ParallelFor(
     threads,
-    [&](std::int64_t begin, std::int64_t end)
-    {
+    [&](std::int64_t begin, std::int64_t end) {
       for (std::int64_t slot = begin; slot < end; ++slot)
       {
         const bool caller = slot == 0;

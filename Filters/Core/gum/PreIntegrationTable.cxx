@@ -90,8 +90,7 @@ bool FirstCrossing(const std::vector<Isosurface>& sorted, double sf, double sb, 
 SegmentRGBA IsosurfaceEntry(const std::vector<Isosurface>& sorted, double sf, double sb)
 {
   SegmentRGBA out;
-  const auto add = [&out](const glm::dvec3& color, double opacity)
-  {
+  const auto add = [&out](const glm::dvec3& color, double opacity) {
     SegmentRGBA layer;
     layer.color = opacity * color;
     layer.alpha = opacity;
@@ -126,8 +125,7 @@ Status ValidateOptions(const PreIntegrationTableOptions& o)
   {
     return Status::Error("scalarResolution must be in [1, 4096]");
   }
-  if (HasLengthAxis(o.method) &&
-    (o.lengthResolution < 1 || o.lengthResolution > MaximumResolution))
+  if (HasLengthAxis(o.method) && (o.lengthResolution < 1 || o.lengthResolution > MaximumResolution))
   {
     return Status::Error("lengthResolution must be in [1, 4096]");
   }
@@ -185,9 +183,9 @@ static constexpr double GroupSpan = 1.0;
  * AllLengths, step 1: the weights W_i (w) and depths at lMax x_i (x) of the quadrature nodes of
  * the equal-depth panels of every piece, up to `limit` when `deep`.
  */
-static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKind kind,
-  double lMax, bool deep, double limit, const SegmentIntegrationOptions& options,
-  std::vector<glm::dvec3>& w, std::vector<double>& x)
+static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax,
+  bool deep, double limit, const SegmentIntegrationOptions& options, std::vector<glm::dvec3>& w,
+  std::vector<double>& x)
 {
   const double* node = GaussNode;
   const double* weight = GaussWeight;
@@ -218,8 +216,7 @@ static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKin
     const int panels = int(std::clamp(std::ceil(laid / options.panelDepth), 1.0, 4096.0));
     const double m = std::max(p.extinction0, p.extinction1);
     // r at which the depth inside the piece reaches the fraction f of the piece's depth
-    const auto invert = [&](double f)
-    {
+    const auto invert = [&](double f) {
       const double qm = 0.5 * (p.extinction0 + p.extinction1) * f / m;
       const double a = tau0 / m;
       const double root = std::sqrt(std::max(0.0, a * a + 2.0 * (tauDelta / m) * qm));
@@ -229,9 +226,8 @@ static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKin
     double r0 = 0.0;
     for (int k = 1; k <= panels; ++k)
     {
-      const double r1 = k == panels && reach == 1.0
-        ? 1.0
-        : std::max(r0, invert(reach * double(k) / panels));
+      const double r1 =
+        k == panels && reach == 1.0 ? 1.0 : std::max(r0, invert(reach * double(k) / panels));
       const double half = 0.5 * (r1 - r0);
       const double mid = r0 + half;
       for (int g = 0; g < 7; ++g)
@@ -240,8 +236,7 @@ static inline void LayOutNodes(const std::vector<SegmentPiece>& pieces, ColorKin
         const double wg = weight[g < 4 ? g : 6 - g];
         const double r = mid + half * xg;
         const glm::dvec3 c = p.color0 + r * colorDelta;
-        const glm::dvec3 emission =
-          kind == ColorKind::Associated ? c : c * (tau0 + r * tauDelta);
+        const glm::dvec3 emission = kind == ColorKind::Associated ? c : c * (tau0 + r * tauDelta);
         w.push_back((fraction * half * wg) * emission);
         x.push_back(lMax * (front + fraction * r * (tau0 + 0.5 * tauDelta * r)));
       }
@@ -315,8 +310,7 @@ static inline void BuildGroups(
   groups.offset.clear();
   groups.degree.clear();
   groups.a.clear();
-  const auto single = [&](std::size_t i)
-  {
+  const auto single = [&](std::size_t i) {
     groups.q.push_back(std::exp(-step * x[i]));
     groups.first.push_back(x[i]);
     groups.offset.push_back(int(groups.a.size()));
@@ -454,8 +448,8 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
 
 /// Computes the entries of row `back` (all fronts, all lengths) whose segment meets
 /// [low, high]; every entry when `all`. Returns the number of entries written.
-std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction& tf,
-  float* data, int back, bool all, double low, double high)
+std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction& tf, float* data,
+  int back, bool all, double low, double high)
 {
   const PreIntegrationTableOptions& o = table.GetOptions();
   const int n = table.ScalarResolution();
@@ -470,8 +464,7 @@ std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction
     {
       continue;
     }
-    const auto store = [&](int k, const SegmentRGBA& v)
-    {
+    const auto store = [&](int k, const SegmentRGBA& v) {
       float* e = data + 4 * table.EntryIndex(front, back, k);
       e[0] = ToFloat(v.color.x);
       e[1] = ToFloat(v.color.y);
@@ -492,16 +485,17 @@ std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction
       fraction = (end - sf) / (sb - sf);
     }
     SplitSegment(tf, sf, end, pieces);
-    if (nl >= 3 && AllLengths(pieces, tf.GetColorKind(), table.LengthAt(nl - 1) * fraction, nl,
-                     o.integration, store))
+    if (nl >= 3 &&
+      AllLengths(
+        pieces, tf.GetColorKind(), table.LengthAt(nl - 1) * fraction, nl, o.integration, store))
     {
       continue;
     }
     for (int k = 0; k < nl; ++k)
     {
       SegmentIntegrationResult r;
-      IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(),
-        table.LengthAt(k) * fraction, tf.MaximumColor(), o.integration, r);
+      IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(), table.LengthAt(k) * fraction,
+        tf.MaximumColor(), o.integration, r);
       store(k, r.rgba);
     }
   }
@@ -521,9 +515,9 @@ bool BuildIntegralFunctionTable(const PreIntegrationTable& table, const Transfer
     t[i] = tf.ExtinctionIntegral(s[i]);
     k[i] = tf.EmissionIntegral(s[i]);
   }
-  return ForEachRow(n, progress,
-    [&](int back)
-    {
+  return ForEachRow(
+    n, progress,
+    [&](int back) {
       for (int front = 0; front < n; ++front)
       {
         double tau;
@@ -639,8 +633,8 @@ SegmentRGBA PreIntegrationTable::Lookup(
   double sf, double sb, double length, TableInterpolation interpolation) const
 {
   SegmentRGBA out;
-  if (this->Data.empty() || !std::isfinite(sf) || !std::isfinite(sb) ||
-    !std::isfinite(length) || length < 0.0)
+  if (this->Data.empty() || !std::isfinite(sf) || !std::isfinite(sb) || !std::isfinite(length) ||
+    length < 0.0)
   {
     return out;
   }
@@ -649,8 +643,7 @@ SegmentRGBA PreIntegrationTable::Lookup(
   double z = 0.0;
   if (HasLengthAxis(this->Options.method) && this->Nl > 1)
   {
-    z = std::clamp(length / this->Options.length * double(this->Nl - 1), 0.0,
-      double(this->Nl - 1));
+    z = std::clamp(length / this->Options.length * double(this->Nl - 1), 0.0, double(this->Nl - 1));
   }
   double v[4];
   this->Fetch(x, y, z, interpolation, v);
@@ -744,8 +737,8 @@ Status BuildPreIntegrationTable(const TransferFunction& tf,
   else
   {
     float* data = table.Data.data();
-    completed = ForEachRow(n, progress,
-      [&](int back) { ComputeRow(table, tf, data, back, true, 0.0, 0.0); });
+    completed =
+      ForEachRow(n, progress, [&](int back) { ComputeRow(table, tf, data, back, true, 0.0, 0.0); });
   }
   if (!completed)
   {

@@ -84,10 +84,10 @@ enum class PreIntegrationMethod
 /// An isosurface for the Isosurfaces and IsoStoppedVolume tables.
 struct Isosurface
 {
-  double value = 0.0;                  ///< isovalue (scalar units), finite
-  glm::dvec3 colorIncreasing{ 1.0 };   ///< colour seen by rays running up the scalar (s_f < s_b)
-  glm::dvec3 colorDecreasing{ 1.0 };   ///< colour seen by rays running down (s_f > s_b)
-  double opacity = 1.0;                ///< in [0, 1]; 1: opaque
+  double value = 0.0;                ///< isovalue (scalar units), finite
+  glm::dvec3 colorIncreasing{ 1.0 }; ///< colour seen by rays running up the scalar (s_f < s_b)
+  glm::dvec3 colorDecreasing{ 1.0 }; ///< colour seen by rays running down (s_f > s_b)
+  double opacity = 1.0;              ///< in [0, 1]; 1: opaque
 };
 
 enum class TableInterpolation
@@ -125,10 +125,10 @@ struct PreIntegrationTableOptions
 /// What UpdatePreIntegrationTable did.
 struct TableUpdateReport
 {
-  bool changed = false;          ///< the transfer function differed from the table's
-  bool full = false;             ///< every entry was recomputed (integral-function tables)
-  double changedLow = 0.0;       ///< gum::ChangedScalarRange of the edit (may be -inf)
-  double changedHigh = 0.0;      ///< (may be +inf)
+  bool changed = false;            ///< the transfer function differed from the table's
+  bool full = false;               ///< every entry was recomputed (integral-function tables)
+  double changedLow = 0.0;         ///< gum::ChangedScalarRange of the edit (may be -inf)
+  double changedHigh = 0.0;        ///< (may be +inf)
   std::int64_t updatedEntries = 0; ///< entries recomputed (all lengths counted)
   std::int64_t totalEntries = 0;
 };
@@ -169,8 +169,8 @@ public:
   SegmentRGBA Lookup(double sf, double sb, double length, TableInterpolation interpolation) const;
 
 private:
-  friend Status BuildPreIntegrationTable(const TransferFunction&,
-    const PreIntegrationTableOptions&, PreIntegrationTable&, ProgressVisitor*);
+  friend Status BuildPreIntegrationTable(const TransferFunction&, const PreIntegrationTableOptions&,
+    PreIntegrationTable&, ProgressVisitor*);
   friend Status UpdatePreIntegrationTable(
     const TransferFunction&, PreIntegrationTable&, ProgressVisitor*, TableUpdateReport*);
 
@@ -212,8 +212,7 @@ class TableSegmentShader : public SegmentShader
 public:
   explicit TableSegmentShader(
     const PreIntegrationTable& table, TableInterpolation interpolation = TableInterpolation::Linear)
-    : Table(table)
-    , Interpolation(interpolation)
+    : Table(table), Interpolation(interpolation)
   {
   }
   SegmentRGBA Shade(double sf, double sb, double length) const override

@@ -23,8 +23,8 @@ int Orient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
 {
   // CGAL::orientation(p, q, r, s) is POSITIVE when s lies on the positive side of the
   // oriented plane through p, q, r, i.e. det(q - p, r - p, s - p) > 0.
-  return Sign(CGAL::orientation(P3(a.x, a.y, a.z), P3(b.x, b.y, b.z), P3(c.x, c.y, c.z),
-    P3(d.x, d.y, d.z)));
+  return Sign(
+    CGAL::orientation(P3(a.x, a.y, a.z), P3(b.x, b.y, b.z), P3(c.x, c.y, c.z), P3(d.x, d.y, d.z)));
 }
 
 int Orient2D(double ax, double ay, double bx, double by, double cx, double cy)
@@ -32,8 +32,8 @@ int Orient2D(double ax, double ay, double bx, double by, double cx, double cy)
   return Sign(CGAL::orientation(P2(ax, ay), P2(bx, by), P2(cx, cy)));
 }
 
-double SignedVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-  const glm::dvec3& d)
+double SignedVolume(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d)
 {
   return glm::dot(glm::cross(b - a, c - a), d - a) / 6.0;
 }

@@ -24,8 +24,8 @@ int Orient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
 int Orient2D(double ax, double ay, double bx, double by, double cx, double cy);
 
 /// Floating-point signed volume det(b - a, c - a, d - a) / 6 (sign not guaranteed near 0).
-double SignedVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-  const glm::dvec3& d);
+double SignedVolume(
+  const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
 } // namespace gum
 

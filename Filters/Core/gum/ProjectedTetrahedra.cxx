@@ -178,8 +178,8 @@ Status BuildProjectedTetrahedraGeometry(const TetMesh& mesh, const ScalarView& s
   const Index nc = mesh.NumberOfCells();
   if (scalars.Size() != np)
   {
-    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) +
-      " values for " + std::to_string(np) + " points");
+    return Status::Error("the scalar array has " + std::to_string(scalars.Size()) + " values for " +
+      std::to_string(np) + " points");
   }
   if (np > Index(std::numeric_limits<std::int32_t>::max()))
   {
@@ -307,8 +307,8 @@ Status BuildVertexGradientFields(const TetMesh& mesh, const ProjectedTetrahedraG
   out.clear();
   if (Index(vertexGradients.size()) != mesh.NumberOfPoints())
   {
-    return Status::Error("vertex gradients: " + std::to_string(vertexGradients.size()) +
-      " for " + std::to_string(mesh.NumberOfPoints()) + " points");
+    return Status::Error("vertex gradients: " + std::to_string(vertexGradients.size()) + " for " +
+      std::to_string(mesh.NumberOfPoints()) + " points");
   }
   if (Index(geometry.valid.size()) != cells || Index(geometry.functions.size()) != 8 * cells)
   {
@@ -385,8 +385,8 @@ Status ComputeTransparentCells(const ProjectedTetrahedraGeometry& geometry,
   }
   else
   {
-    zero.push_back({ { -std::numeric_limits<double>::infinity(),
-      std::numeric_limits<double>::infinity() } });
+    zero.push_back(
+      { { -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() } });
   }
   std::vector<double> iso;
   for (double v : isovalues)
@@ -445,8 +445,8 @@ ShirleyTuchmanDecomposition ClassifyProjectedTetrahedron(const std::array<Projec
     {
       for (int c = b + 1; c < 4; ++c)
       {
-        area = std::max(area,
-          std::abs(Cross2(v[b].screen - v[a].screen, v[c].screen - v[a].screen)));
+        area =
+          std::max(area, std::abs(Cross2(v[b].screen - v[a].screen, v[c].screen - v[a].screen)));
       }
     }
   }
@@ -454,8 +454,8 @@ ShirleyTuchmanDecomposition ClassifyProjectedTetrahedron(const std::array<Projec
   {
     return out;
   }
-  auto setThick = [&out](const glm::dvec3& p, double dp, double sp, const glm::dvec3& q,
-                    double dq, double sq) {
+  auto setThick = [&out](const glm::dvec3& p, double dp, double sp, const glm::dvec3& q, double dq,
+                    double sq) {
     out.thickLength = glm::length(q - p);
     if (dp <= dq)
     {

@@ -51,7 +51,7 @@ namespace gum
 /// Per-cell data for exact per-fragment projection (see the file comment).
 struct ProjectedTetrahedraGeometry
 {
-  glm::dvec3 origin{ 0.0 };   ///< subtracted from every coordinate below
+  glm::dvec3 origin{ 0.0 }; ///< subtracted from every coordinate below
   /// 4 floats per point: x, y, z (shifted), scalar (NaN scalars stay NaN).
   std::vector<float> points;
   /// 12 point ids per cell: the 4 faces' triangles wound CCW seen from outside; face i first.
@@ -62,9 +62,9 @@ struct ProjectedTetrahedraGeometry
   std::vector<float> functions;
   /// 1: drawable, 0: invalid (NaN / Inf, flat).
   std::vector<std::uint8_t> valid;
-  Index invalidCells = 0;    ///< cells flagged 0 in `valid`
-  Index nonFiniteCells = 0;  ///< of which with a NaN / Inf coordinate or scalar
-  Index flatCells = 0;       ///< of which flat
+  Index invalidCells = 0;         ///< cells flagged 0 in `valid`
+  Index nonFiniteCells = 0;       ///< of which with a NaN / Inf coordinate or scalar
+  Index flatCells = 0;            ///< of which flat
   double maximumEdgeLength = 0.0; ///< longest edge of a valid cell: the longest chord of any cell
   double scalarRange[2] = { 0.0, 0.0 }; ///< of the finite scalars of valid cells (0, 0: none)
 };
@@ -119,7 +119,7 @@ struct ProjectedVertex
 /// A triangle fan of the decomposition: the thick point first, then the silhouette.
 struct ShirleyTuchmanDecomposition
 {
-  int profileClass = 0;     ///< 1 or 2 (0: degenerate, nothing to draw)
+  int profileClass = 0; ///< 1 or 2 (0: degenerate, nothing to draw)
   glm::dvec2 thickScreen{ 0.0 };
   double thickFront = 0.0;  ///< s_f at the thick point
   double thickBack = 0.0;   ///< s_b at the thick point

@@ -182,11 +182,7 @@ struct RayWalker::RayContext
   double sideError;
 };
 
-RayWalker::RayWalker(const TetMesh& mesh)
-  : Input(mesh)
-  , Walked(&mesh)
-{
-}
+RayWalker::RayWalker(const TetMesh& mesh) : Input(mesh), Walked(&mesh) {}
 
 /*
  * Simulation of simplicity for the side of a line. With D(p, q, r, s) the 4x4 determinant of
@@ -584,8 +580,8 @@ void RayWalker::Walk(const glm::dvec3& origin, const glm::dvec3& direction, doub
   const double k = reach / std::sqrt(dd);
   ray.b = origin + k * direction;
   const double bInf = std::max({ std::abs(ray.b.x), std::abs(ray.b.y), std::abs(ray.b.z) });
-  ray.sideError = 5e-15 *
-    (std::abs(direction.x) + std::abs(direction.y) + std::abs(direction.z) + bInf / k);
+  ray.sideError =
+    5e-15 * (std::abs(direction.x) + std::abs(direction.y) + std::abs(direction.z) + bInf / k);
   const double scale = std::max({ std::abs(origin.x), std::abs(origin.y), std::abs(origin.z),
     std::abs(this->BoundsLo.x), std::abs(this->BoundsLo.y), std::abs(this->BoundsLo.z),
     std::abs(this->BoundsHi.x), std::abs(this->BoundsHi.y), std::abs(this->BoundsHi.z) });
@@ -593,8 +589,8 @@ void RayWalker::Walk(const glm::dvec3& origin, const glm::dvec3& direction, doub
 
   thread_local std::vector<Crossing> entries;
   this->CollectEntries(ray, tMax, entries);
-  std::sort(entries.begin(), entries.end(),
-    [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+  std::sort(
+    entries.begin(), entries.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
 
   const TetMesh& mesh = *this->Walked;
   const Index bound = mesh.NumberOfCells() + 1;

@@ -92,10 +92,10 @@ struct RaySegment
 /// Counters of one or many walks (summed over rays by the renderer).
 struct WalkStatistics
 {
-  std::int64_t entries = 0;    ///< boundary faces through which rays entered the mesh
-  std::int64_t steps = 0;      ///< cells visited (including zero-length visits)
-  std::int64_t stuck = 0;      ///< walks that found no exit face (inconsistent meshes)
-  std::int64_t truncated = 0;  ///< walks stopped by the step bound
+  std::int64_t entries = 0;   ///< boundary faces through which rays entered the mesh
+  std::int64_t steps = 0;     ///< cells visited (including zero-length visits)
+  std::int64_t stuck = 0;     ///< walks that found no exit face (inconsistent meshes)
+  std::int64_t truncated = 0; ///< walks stopped by the step bound
   void Add(const WalkStatistics& o)
   {
     this->entries += o.entries;

@@ -36,10 +36,7 @@ void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm:
 }
 
 ReferenceRenderer::ReferenceRenderer(const TetMesh& mesh, const ScalarView& scalars)
-  : Mesh(mesh)
-  , Scalars(scalars)
-  , Functions(mesh.Points(), mesh.Tets())
-  , Walk(mesh)
+  : Mesh(mesh), Scalars(scalars), Functions(mesh.Points(), mesh.Tets()), Walk(mesh)
 {
 }
 
@@ -89,9 +86,9 @@ double ReferenceRenderer::ScalarAt(Index cell, const glm::dvec3& x) const
   return std::min(std::max(s, lo), hi);
 }
 
-SegmentRGBA ReferenceRenderer::IntegrateRay(const glm::dvec3& origin,
-  const glm::dvec3& direction, double tMin, double tMax, const SegmentShader& shader,
-  std::vector<RaySegment>* segments, WalkStatistics* statistics) const
+SegmentRGBA ReferenceRenderer::IntegrateRay(const glm::dvec3& origin, const glm::dvec3& direction,
+  double tMin, double tMax, const SegmentShader& shader, std::vector<RaySegment>* segments,
+  WalkStatistics* statistics) const
 {
   thread_local std::vector<RaySegment> scratch;
   std::vector<RaySegment>& list = segments ? *segments : scratch;
@@ -160,17 +157,15 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
   const int threads = int(std::min<unsigned>(NumberOfThreads(), unsigned(height)));
   std::vector<RenderStatistics> locals(std::size_t(std::max(threads, 1)));
   std::vector<std::vector<RaySegment>> scratch(locals.size());
-  const bool completed = ParallelDynamic(height, threads, progress,
-    [&](std::int64_t row, std::int64_t slot)
-    {
+  const bool completed =
+    ParallelDynamic(height, threads, progress, [&](std::int64_t row, std::int64_t slot) {
       const int j = int(row);
       RenderStatistics& local = locals[std::size_t(slot)];
       std::vector<RaySegment>& segments = scratch[std::size_t(slot)];
       for (int i = 0; i < width; ++i)
       {
         glm::dvec3 origin, direction;
-        PixelRay(
-          camera, i + options.pixelOffset[0], j + options.pixelOffset[1], origin, direction);
+        PixelRay(camera, i + options.pixelOffset[0], j + options.pixelOffset[1], origin, direction);
         const SegmentRGBA c = this->IntegrateRay(
           origin, direction, options.tMin, options.tMax, shader, &segments, &local.walk);
         float* px = image.rgba.data() + 4 * (std::size_t(i) + std::size_t(width) * j);

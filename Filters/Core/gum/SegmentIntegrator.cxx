@@ -308,8 +308,8 @@ Status IntegrateSegment(const TransferFunction& tf, double sf, double sb, double
   {
     return status;
   }
-  IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(), length, tf.MaximumColor(),
-    options, result);
+  IntegratePieces(
+    pieces.data(), pieces.size(), tf.GetColorKind(), length, tf.MaximumColor(), options, result);
   return Status::Ok();
 }
 

@@ -77,9 +77,9 @@ struct SegmentIntegrationOptions
 
 struct SegmentIntegrationResult
 {
-  SegmentRGBA rgba;           ///< associated colour C~ (>= 0) and alpha in [0, 1]
-  double opticalDepth = 0.0;  ///< u(l) = int_0^l tau dt (dimensionless, >= 0)
-  double colorError = 0.0;    ///< estimated absolute error of rgba.color (largest channel)
+  SegmentRGBA rgba;             ///< associated colour C~ (>= 0) and alpha in [0, 1]
+  double opticalDepth = 0.0;    ///< u(l) = int_0^l tau dt (dimensionless, >= 0)
+  double colorError = 0.0;      ///< estimated absolute error of rgba.color (largest channel)
   std::int64_t evaluations = 0; ///< integrand evaluations
   /// false when a panel was accepted above the tolerance (bisection or evaluation limit hit);
   /// colorError still bounds the error then
@@ -132,8 +132,7 @@ class ExactSegmentShader : public SegmentShader
 public:
   explicit ExactSegmentShader(
     const TransferFunction& tf, const SegmentIntegrationOptions& options = {})
-    : Function(tf)
-    , Options(options)
+    : Function(tf), Options(options)
   {
   }
   /// Transparent black for invalid input (NaN/Inf, negative length); never NaN.
@@ -174,8 +173,8 @@ linear::SegmentColor<T> IntegratePiecesClosedForm(
  * precision T. Errors as IntegrateSegment (the result is then zero).
  */
 template <typename T>
-Status IntegrateSegmentClosedForm(const TransferFunction& tf, double sf, double sb,
-  double length, linear::SegmentColor<T>& result)
+Status IntegrateSegmentClosedForm(
+  const TransferFunction& tf, double sf, double sb, double length, linear::SegmentColor<T>& result)
 {
   result = linear::SegmentColor<T>();
   if (!std::isfinite(length) || length < 0.0)
@@ -227,10 +226,7 @@ std::vector<linear::ControlPoint<T>> MakeControlPoints(const TransferFunction& t
 class ClosedFormSegmentShader : public SegmentShader
 {
 public:
-  explicit ClosedFormSegmentShader(const TransferFunction& tf)
-    : Function(tf)
-  {
-  }
+  explicit ClosedFormSegmentShader(const TransferFunction& tf) : Function(tf) {}
   /// Transparent black for invalid input (NaN/Inf, negative length); never NaN.
   SegmentRGBA Shade(double sf, double sb, double length) const override;
   const TransferFunction& GetTransferFunction() const { return this->Function; }

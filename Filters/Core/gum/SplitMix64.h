@@ -15,10 +15,7 @@ namespace gum
 class SplitMix64
 {
 public:
-  explicit SplitMix64(std::uint64_t seed = 0)
-    : State(seed)
-  {
-  }
+  explicit SplitMix64(std::uint64_t seed = 0) : State(seed) {}
   std::uint64_t Next()
   {
     std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);

@@ -72,11 +72,8 @@ class ProgressReporter
 public:
   ProgressReporter(ProgressVisitor* visitor, std::size_t total, double begin = 0.0,
     double end = 1.0, std::size_t stride = 16384)
-    : Visitor(visitor)
-    , Total(total ? total : 1)
-    , Begin(begin)
-    , End(end)
-    , Stride(stride ? stride : 1)
+    : Visitor(visitor), Total(total ? total : 1), Begin(begin), End(end),
+      Stride(stride ? stride : 1)
   {
   }
   /// @return false when the visitor asked to stop.

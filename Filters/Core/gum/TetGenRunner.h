@@ -37,11 +37,11 @@ struct TetGenPlc
 /// What to run and within which bounds.
 struct TetGenJob
 {
-  std::string switches;           ///< TetGen's command-line switches without the dash
-  bool returnFaces = false;       ///< also return TetGen's triangle list (its -d check's result)
+  std::string switches;            ///< TetGen's command-line switches without the dash
+  bool returnFaces = false;        ///< also return TetGen's triangle list (its -d check's result)
   double timeLimitSeconds = 300.0; ///< wall clock (and, plus 2 s, CPU time in the child), > 0
-  double memoryLimitMiB = 8192.0; ///< address space the child may add to the caller's
-  bool isolate = true;            ///< run in a forked child (POSIX only; else in this process)
+  double memoryLimitMiB = 8192.0;  ///< address space the child may add to the caller's
+  bool isolate = true;             ///< run in a forked child (POSIX only; else in this process)
 };
 
 /// Outcome codes of one TetGen run: 0 success, > 0 TetGen's own error code (1 out of memory,

@@ -80,8 +80,7 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
     return Status::Ok();
   }
   // an aborted build leaves no tables behind, so HasAdjacency() never reports half a build
-  auto aborted = [this]()
-  {
+  auto aborted = [this]() {
     this->NeighborTable.clear();
     this->NeighborFaceTable.clear();
     this->Boundary.clear();
@@ -97,8 +96,8 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
     for (int i = 0; i < 4; ++i)
     {
       Index lo, mi, hi;
-      SortedTriple(this->FacePoint(t, i, 0), this->FacePoint(t, i, 1), this->FacePoint(t, i, 2),
-        lo, mi, hi);
+      SortedTriple(
+        this->FacePoint(t, i, 0), this->FacePoint(t, i, 1), this->FacePoint(t, i, 2), lo, mi, hi);
       ++offsets[lo + 1];
     }
   }
@@ -118,8 +117,8 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
       for (int i = 0; i < 4; ++i)
       {
         Index lo, mi, hi;
-        SortedTriple(this->FacePoint(t, i, 0), this->FacePoint(t, i, 1), this->FacePoint(t, i, 2),
-          lo, mi, hi);
+        SortedTriple(
+          this->FacePoint(t, i, 0), this->FacePoint(t, i, 1), this->FacePoint(t, i, 2), lo, mi, hi);
         entries[cursor[lo]++] = { mi, hi, 4 * t + i };
       }
     }
@@ -146,7 +145,8 @@ Status TetMesh::BuildAdjacency(ProgressVisitor* progress)
           continue;
         }
         std::sort(b, e, [](const FaceEntry& x, const FaceEntry& y) {
-          return x.mid < y.mid || (x.mid == y.mid && (x.max < y.max || (x.max == y.max && x.face < y.face)));
+          return x.mid < y.mid ||
+            (x.mid == y.mid && (x.max < y.max || (x.max == y.max && x.face < y.face)));
         });
         for (FaceEntry* r = b; r < e;)
         {
@@ -269,8 +269,8 @@ Index TetMesh::PairOpenFacesByPosition()
     }
   }
   std::sort(points.begin(), points.end(), [](const Keyed& a, const Keyed& b) {
-    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z ||
-      (a.z == b.z && a.id < b.id)))));
+    return a.x < b.x ||
+      (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z || (a.z == b.z && a.id < b.id)))));
   });
   std::vector<Index> representative;
   bool anyShared = false;
@@ -324,8 +324,9 @@ Index TetMesh::PairOpenFacesByPosition()
   }
   open = std::vector<Index>();
   std::sort(faces.begin(), faces.end(), [](const OpenFace& a, const OpenFace& b) {
-    return a.lo < b.lo || (a.lo == b.lo && (a.mi < b.mi || (a.mi == b.mi && (a.hi < b.hi ||
-      (a.hi == b.hi && a.face < b.face)))));
+    return a.lo < b.lo ||
+      (a.lo == b.lo &&
+        (a.mi < b.mi || (a.mi == b.mi && (a.hi < b.hi || (a.hi == b.hi && a.face < b.face)))));
   });
   Index nonManifold = 0;
   for (std::size_t r = 0; r < faces.size();)
@@ -478,7 +479,8 @@ bool LinearGradient(const glm::dvec3 p[4], const double s[4], glm::dvec3& g)
     return false;
   }
   // rows of M are e1, e2, e3; M g = ds  =>  g = (ds1 (e2 x e3) + ds2 (e3 x e1) + ds3 (e1 x e2)) / det
-  g = ((s[1] - s[0]) * c23 + (s[2] - s[0]) * glm::cross(e3, e1) + (s[3] - s[0]) * glm::cross(e1, e2)) /
+  g = ((s[1] - s[0]) * c23 + (s[2] - s[0]) * glm::cross(e3, e1) +
+        (s[3] - s[0]) * glm::cross(e1, e2)) /
     det;
   return true;
 }
@@ -539,8 +541,8 @@ std::size_t TetMesh::MemoryInBytes() const
   return this->NeighborTable.capacity() * sizeof(Index) + this->NeighborFaceTable.capacity() +
     this->Boundary.capacity() * sizeof(FaceRef) +
     (this->VertexCellOffsets.capacity() + this->VertexCellList.capacity()) * sizeof(Index) +
-    this->Normals.capacity() * sizeof(glm::dvec3) + this->Gradients.capacity() * sizeof(glm::dvec3) +
-    this->Offsets.capacity() * sizeof(double);
+    this->Normals.capacity() * sizeof(glm::dvec3) +
+    this->Gradients.capacity() * sizeof(glm::dvec3) + this->Offsets.capacity() * sizeof(double);
 }
 
 } // namespace gum

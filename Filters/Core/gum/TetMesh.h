@@ -43,16 +43,8 @@ class PointView
 {
 public:
   PointView() = default;
-  PointView(const double* xyz, Index n)
-    : D(xyz)
-    , N(n)
-  {
-  }
-  PointView(const float* xyz, Index n)
-    : F(xyz)
-    , N(n)
-  {
-  }
+  PointView(const double* xyz, Index n) : D(xyz), N(n) {}
+  PointView(const float* xyz, Index n) : F(xyz), N(n) {}
   Index Size() const { return this->N; }
   glm::dvec3 operator[](Index i) const
   {
@@ -76,16 +68,8 @@ class TetView
 {
 public:
   TetView() = default;
-  TetView(const std::int64_t* ids, Index n)
-    : I64(ids)
-    , N(n)
-  {
-  }
-  TetView(const std::int32_t* ids, Index n)
-    : I32(ids)
-    , N(n)
-  {
-  }
+  TetView(const std::int64_t* ids, Index n) : I64(ids), N(n) {}
+  TetView(const std::int32_t* ids, Index n) : I32(ids), N(n) {}
   Index Size() const { return this->N; }
   Index Vertex(Index t, int k) const
   {
@@ -107,16 +91,8 @@ class ScalarView
 {
 public:
   ScalarView() = default;
-  ScalarView(const double* s, Index n)
-    : D(s)
-    , N(n)
-  {
-  }
-  ScalarView(const float* s, Index n)
-    : F(s)
-    , N(n)
-  {
-  }
+  ScalarView(const double* s, Index n) : D(s), N(n) {}
+  ScalarView(const float* s, Index n) : F(s), N(n) {}
   Index Size() const { return this->N; }
   bool Empty() const { return this->N == 0; }
   double operator[](Index i) const { return this->D ? this->D[i] : double(this->F[i]); }
@@ -146,18 +122,17 @@ public:
   static constexpr int FaceOppositeVertex[4] = { 1, 2, 3, 0 };
 
   TetMesh() = default;
-  TetMesh(PointView points, TetView tets)
-    : PointsView(points)
-    , TetsView(tets)
-  {
-  }
+  TetMesh(PointView points, TetView tets) : PointsView(points), TetsView(tets) {}
 
   const PointView& Points() const { return this->PointsView; }
   const TetView& Tets() const { return this->TetsView; }
   Index NumberOfPoints() const { return this->PointsView.Size(); }
   Index NumberOfCells() const { return this->TetsView.Size(); }
   glm::dvec3 Point(Index p) const { return this->PointsView[p]; }
-  glm::dvec3 CellPoint(Index t, int k) const { return this->PointsView[this->TetsView.Vertex(t, k)]; }
+  glm::dvec3 CellPoint(Index t, int k) const
+  {
+    return this->PointsView[this->TetsView.Vertex(t, k)];
+  }
   /// Global point id of face i's j-th vertex.
   Index FacePoint(Index t, int i, int j) const
   {

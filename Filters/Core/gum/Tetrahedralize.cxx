@@ -71,7 +71,8 @@ void EmitCell(const PointView& points, const Shape& shape, const Index* ids,
       out.tets.push_back(ids[t[k]]);
     }
     out.parentCell.push_back(parent);
-    total += SignedVolume(points[ids[t[0]]], points[ids[t[1]]], points[ids[t[2]]], points[ids[t[3]]]);
+    total +=
+      SignedVolume(points[ids[t[0]]], points[ids[t[1]]], points[ids[t[2]]], points[ids[t[3]]]);
   }
   if (total < 0.0)
   {

@@ -21,9 +21,7 @@ class SubProgress : public ProgressVisitor
 {
 public:
   SubProgress(ProgressVisitor* outer, double begin, double end)
-    : Outer(outer)
-    , Begin(begin)
-    , End(end)
+    : Outer(outer), Begin(begin), End(end)
   {
   }
   bool Progress(double f) override
@@ -115,17 +113,18 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
     g[a] = fd[a] > 1 ? 2 : 1;
   }
   const std::int64_t rows = cd[1] * cd[2];
-  const std::int64_t rowsPerItem = std::max<std::int64_t>(1, 8192 / std::max<std::int64_t>(cd[0], 1));
+  const std::int64_t rowsPerItem =
+    std::max<std::int64_t>(1, 8192 / std::max<std::int64_t>(cd[0], 1));
   const std::int64_t items = (rows + rowsPerItem - 1) / rowsPerItem;
   const std::int64_t threads =
     options.numberOfThreads > 0 ? options.numberOfThreads : NumberOfThreads();
-  std::vector<DownsamplingLevelStatistics> perThread(std::size_t(std::max<std::int64_t>(threads, 1)));
+  std::vector<DownsamplingLevelStatistics> perThread(
+    std::size_t(std::max<std::int64_t>(threads, 1)));
   const std::int64_t nc = fine.numberOfComponents;
   const T* base = fine.data + fine.component;
   // Topology: per coarse row, the (up to 4) fine rows it covers are classified as whole rows
   // (VertexClassifier::ClassifyRow), then every group reads its types from those rows
-  const auto topologyItem = [&](std::int64_t item, std::int64_t slot)
-  {
+  const auto topologyItem = [&](std::int64_t item, std::int64_t slot) {
     DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
     std::vector<CriticalType> rowTypes(std::size_t(4 * fd[0]));
     std::int64_t typeCounts[4] = { 0, 0, 0, 0 };
@@ -213,7 +212,8 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
         {
           const double avg = GroupAverage(values, n);
           out[ci] = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
-            ? values[hasMax] : values[hasMin];
+            ? values[hasMax]
+            : values[hasMin];
         }
         else if (hasMax >= 0)
         {
@@ -230,84 +230,85 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
     st.fineCounts.maxima += typeCounts[int(CriticalType::Maximum)];
     st.fineCounts.saddles += typeCounts[int(CriticalType::Saddle)];
   };
-  const bool done = topology ? ParallelDynamic(items, threads, progress, topologyItem)
-                             : ParallelDynamic(items, threads, progress,
-    [&](std::int64_t item, std::int64_t slot)
-    {
-      DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
-      T values[8];
-      CriticalType types[8];
-      std::int64_t ids[8];
-      const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
-      for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
-      {
-        const std::int64_t cj = r % cd[1];
-        const std::int64_t ck = r / cd[1];
-        T* out = coarse.values.data() + r * cd[0];
-        const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
-        const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
-        for (std::int64_t ci = 0; ci < cd[0]; ++ci)
+  const bool done = topology
+    ? ParallelDynamic(items, threads, progress, topologyItem)
+    : ParallelDynamic(items, threads, progress, [&](std::int64_t item, std::int64_t slot) {
+        DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
+        T values[8];
+        CriticalType types[8];
+        std::int64_t ids[8];
+        const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
+        for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
         {
-          const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
-          if (options.method == DownsamplingMethod::Subsample)
+          const std::int64_t cj = r % cd[1];
+          const std::int64_t ck = r / cd[1];
+          T* out = coarse.values.data() + r * cd[0];
+          const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
+          const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
+          for (std::int64_t ci = 0; ci < cd[0]; ++ci)
           {
-            out[ci] = fine.Value(fine.geometry.Index(i0, j0, k0));
-            continue;
-          }
-          int n = 0;
-          for (std::int64_t k = k0; k < k1; ++k)
-          {
-            for (std::int64_t j = j0; j < j1; ++j)
+            const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
+            if (options.method == DownsamplingMethod::Subsample)
             {
-              for (std::int64_t i = i0; i < i1; ++i)
+              out[ci] = fine.Value(fine.geometry.Index(i0, j0, k0));
+              continue;
+            }
+            int n = 0;
+            for (std::int64_t k = k0; k < k1; ++k)
+            {
+              for (std::int64_t j = j0; j < j1; ++j)
               {
-                ids[n] = fine.geometry.Index(i, j, k);
-                values[n] = fine.Value(ids[n]);
-                if (topology)
+                for (std::int64_t i = i0; i < i1; ++i)
                 {
-                  types[n] = classify(i, j, k);
-                  st.fineCounts.Add(types[n]);
+                  ids[n] = fine.geometry.Index(i, j, k);
+                  values[n] = fine.Value(ids[n]);
+                  if (topology)
+                  {
+                    types[n] = classify(i, j, k);
+                    st.fineCounts.Add(types[n]);
+                  }
+                  ++n;
                 }
-                ++n;
               }
             }
-          }
-          if (topology)
-          {
-            int rule = 2;
-            out[ci] = SelectGroupValue(values, types, n, &rule);
-            ++st.groupsByRule[std::size_t(rule)];
-            if (argMax >= 0)
+            if (topology)
             {
-              int hasMax = -1, hasMin = -1;
-              for (int a = 0; a < n; ++a)
+              int rule = 2;
+              out[ci] = SelectGroupValue(values, types, n, &rule);
+              ++st.groupsByRule[std::size_t(rule)];
+              if (argMax >= 0)
               {
-                hasMax = ids[a] == argMax ? a : hasMax;
-                hasMin = ids[a] == argMin ? a : hasMin;
-              }
-              if (hasMax >= 0 && hasMin >= 0)
-              {
-                const double avg = GroupAverage(values, n);
-                out[ci] = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
-                  ? values[hasMax] : values[hasMin];
-              }
-              else if (hasMax >= 0)
-              {
-                out[ci] = values[hasMax];
-              }
-              else if (hasMin >= 0)
-              {
-                out[ci] = values[hasMin];
+                int hasMax = -1, hasMin = -1;
+                for (int a = 0; a < n; ++a)
+                {
+                  hasMax = ids[a] == argMax ? a : hasMax;
+                  hasMin = ids[a] == argMin ? a : hasMin;
+                }
+                if (hasMax >= 0 && hasMin >= 0)
+                {
+                  const double avg = GroupAverage(values, n);
+                  out[ci] =
+                    std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
+                    ? values[hasMax]
+                    : values[hasMin];
+                }
+                else if (hasMax >= 0)
+                {
+                  out[ci] = values[hasMax];
+                }
+                else if (hasMin >= 0)
+                {
+                  out[ci] = values[hasMin];
+                }
               }
             }
-          }
-          else
-          {
-            out[ci] = FromAverage<T>(GroupAverage(values, n));
+            else
+            {
+              out[ci] = FromAverage<T>(GroupAverage(values, n));
+            }
           }
         }
-      }
-    });
+      });
   if (!done)
   {
     coarse.values.clear();
@@ -362,7 +363,8 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
     {
       statistics->emplace_back();
     }
-    st.AddWarning("nothing to downsample: the image has one point per axis or is at the target size");
+    st.AddWarning(
+      "nothing to downsample: the image has one point per axis or is at the target size");
     return st;
   }
   // memory of all levels, checked before allocating anything
@@ -526,9 +528,9 @@ Status Downsample(const ImageGrid<T>& input, const DownsamplingOptions& options,
   return DownsampleTyped(input, options, levels, statistics, progress);
 }
 
-#define GUM_INSTANTIATE(T)                                                                       \
-  template T SelectGroupValue<T>(const T*, const CriticalType*, int, int*);                      \
-  template Status Downsample<T>(const ImageGrid<T>&, const DownsamplingOptions&,                \
+#define GUM_INSTANTIATE(T)                                                                         \
+  template T SelectGroupValue<T>(const T*, const CriticalType*, int, int*);                        \
+  template Status Downsample<T>(const ImageGrid<T>&, const DownsamplingOptions&,                   \
     std::vector<ImageBuffer<T>>&, std::vector<DownsamplingLevelStatistics>*, ProgressVisitor*);
 GUM_INSTANTIATE(std::int8_t)
 GUM_INSTANTIATE(std::uint8_t)

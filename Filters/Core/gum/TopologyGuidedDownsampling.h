@@ -59,9 +59,9 @@ namespace gum
 
 enum class DownsamplingMethod
 {
-  Topology,  ///< the six selection rules of thesis §5.2.2
-  Average,   ///< 2x2x2 averaging (the thesis's baseline)
-  Subsample  ///< the first vertex of every group
+  Topology, ///< the six selection rules of thesis §5.2.2
+  Average,  ///< 2x2x2 averaging (the thesis's baseline)
+  Subsample ///< the first vertex of every group
 };
 
 struct DownsamplingOptions

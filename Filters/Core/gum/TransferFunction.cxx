@@ -94,8 +94,8 @@ bool SameNode(const ExtinctionNode& a, const ExtinctionNode& b)
 
 /// Hull of the nodes that differ between two lists, with their unchanged neighbours.
 template <typename Node>
-void ListChange(const std::vector<Node>& a, const std::vector<Node>& b, bool& differ,
-  double& low, double& high)
+void ListChange(
+  const std::vector<Node>& a, const std::vector<Node>& b, bool& differ, double& low, double& high)
 {
   const std::size_t na = a.size();
   const std::size_t nb = b.size();
@@ -194,18 +194,19 @@ Status TransferFunction::Set(const std::vector<ColorNode>& colorNodes,
     this->MaxExtinction = std::max(this->MaxExtinction, n.extinction);
   }
   std::sort(this->BreakpointList.begin(), this->BreakpointList.end());
-  this->BreakpointList.erase(
-    std::unique(this->BreakpointList.begin(), this->BreakpointList.end()),
+  this->BreakpointList.erase(std::unique(this->BreakpointList.begin(), this->BreakpointList.end()),
     this->BreakpointList.end());
-  this->MaxEmission = kind == ColorKind::Associated ? this->MaxColor
-                                                    : this->MaxColor * this->MaxExtinction;
+  this->MaxEmission =
+    kind == ColorKind::Associated ? this->MaxColor : this->MaxColor * this->MaxExtinction;
 
   const std::vector<double>& bp = this->BreakpointList;
   const std::size_t m = bp.size();
-  const auto colorAt = [this](double x, bool fromAbove)
-  { return Limit<ColorNode, glm::dvec3>(this->ColorNodes, x, fromAbove, GetColor); };
-  const auto extinctionAt = [this](double x, bool fromAbove)
-  { return Limit<ExtinctionNode, double>(this->ExtinctionNodes, x, fromAbove, GetExtinction); };
+  const auto colorAt = [this](double x, bool fromAbove) {
+    return Limit<ColorNode, glm::dvec3>(this->ColorNodes, x, fromAbove, GetColor);
+  };
+  const auto extinctionAt = [this](double x, bool fromAbove) {
+    return Limit<ExtinctionNode, double>(this->ExtinctionNodes, x, fromAbove, GetExtinction);
+  };
   this->Pieces.resize(m + 1);
   {
     Piece& first = this->Pieces.front();
@@ -248,15 +249,13 @@ Status TransferFunction::Set(const std::vector<ColorNode>& colorNodes,
 
 std::size_t TransferFunction::PieceIndex(double s) const
 {
-  return std::size_t(
-    std::upper_bound(this->BreakpointList.begin(), this->BreakpointList.end(), s) -
+  return std::size_t(std::upper_bound(this->BreakpointList.begin(), this->BreakpointList.end(), s) -
     this->BreakpointList.begin());
 }
 
 std::size_t TransferFunction::PieceIndexFromAbove(double s) const
 {
-  return std::size_t(
-    std::lower_bound(this->BreakpointList.begin(), this->BreakpointList.end(), s) -
+  return std::size_t(std::lower_bound(this->BreakpointList.begin(), this->BreakpointList.end(), s) -
     this->BreakpointList.begin());
 }
 

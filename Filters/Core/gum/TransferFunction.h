@@ -154,8 +154,8 @@ private:
   std::vector<ExtinctionNode> ExtinctionNodes;
   std::vector<double> BreakpointList;
   std::vector<Piece> Pieces;
-  std::vector<double> ExtinctionPrefix;    ///< T at each breakpoint
-  std::vector<glm::dvec3> EmissionPrefix;  ///< K at each breakpoint
+  std::vector<double> ExtinctionPrefix;   ///< T at each breakpoint
+  std::vector<glm::dvec3> EmissionPrefix; ///< K at each breakpoint
   double MaxExtinction = 0.0;
   glm::dvec3 MaxColor{ 0.0 };
   glm::dvec3 MaxEmission{ 0.0 };

@@ -186,8 +186,8 @@ Status AddOcclusionConstraints(sorting::Tables& d, const TetMesh& mesh, const Ca
 }
 
 /// The warnings of a graph sort (valid order, but see the message).
-void AddSortWarnings(const VisibilitySortResult& out, SortMethod method, double tolerance,
-  Status& status)
+void AddSortWarnings(
+  const VisibilitySortResult& out, SortMethod method, double tolerance, Status& status)
 {
   const VisibilitySortStatistics& stats = out.statistics;
   if (stats.edgeOnFaces > 0)
@@ -198,8 +198,8 @@ void AddSortWarnings(const VisibilitySortResult& out, SortMethod method, double 
   if (stats.cycles > 0)
   {
     status.AddWarning(std::to_string(stats.cycles) +
-      (stats.cycles == 1 ? " visibility cycle" : " visibility cycles") + " (largest: " +
-      std::to_string(stats.largestCycle) + " cells) emitted as clusters; " +
+      (stats.cycles == 1 ? " visibility cycle" : " visibility cycles") +
+      " (largest: " + std::to_string(stats.largestCycle) + " cells) emitted as clusters; " +
       std::to_string(out.clusters.size()) + " of the emitted clusters " +
       (out.clusters.size() == 1 ? "needs" : "need") + " cyclic compositing (thesis §4.4)");
   }
@@ -283,10 +283,7 @@ struct VisibilitySorter::Internal : sorting::Tables
   SortKey key; ///< of the cached order
 };
 
-VisibilitySorter::VisibilitySorter()
-  : Impl(new Internal)
-{
-}
+VisibilitySorter::VisibilitySorter() : Impl(new Internal) {}
 
 VisibilitySorter::~VisibilitySorter()
 {
@@ -318,8 +315,8 @@ void VisibilitySorter::SetCells(const VisibilitySortCells& cells)
 std::size_t VisibilitySorter::MemoryInBytes() const
 {
   const Internal& d = *this->Impl;
-  return d.orientation.capacity() + d.plain.capacity() + d.side.capacity() +
-    d.state.capacity() + d.occlusion.capacity() * sizeof(OcclusionEdge) +
+  return d.orientation.capacity() + d.plain.capacity() + d.side.capacity() + d.state.capacity() +
+    d.occlusion.capacity() * sizeof(OcclusionEdge) +
     (d.behind.capacity() + d.numbers.capacity() + d.behindOffsets.capacity() +
       d.behindCells.capacity() + d.frontOffsets.capacity() + d.frontCells.capacity() +
       d.stack.capacity() + d.roots.capacity()) *

@@ -87,13 +87,13 @@ namespace gum
 /// The phase-III algorithm (thesis §4.3.1-§4.3.3).
 enum class SortMethod : int
 {
-  MpvoBfs = 0,  ///< MPVO, Kahn's breadth-first topological sort (convex, acyclic meshes)
-  MpvoDfs = 1,  ///< MPVO, depth-first post-order of the reversed graph
-  Mpvoc = 2,    ///< MPVOC: Tarjan's SCCs, cycles emitted as clusters (convex meshes) - default
-  Mpvonc = 3,   ///< MPVONC: DFS from the front-facing boundary cells, farthest first
-  Mpvoncc = 4,  ///< MPVONCC: MPVONC's roots with MPVOC's Tarjan search
-  Centroid = 5  ///< baseline: cell centroids sorted by depth along the view direction, like
-                ///< vtkCellCenterDepthSort (approximate; no graph, no cycles)
+  MpvoBfs = 0, ///< MPVO, Kahn's breadth-first topological sort (convex, acyclic meshes)
+  MpvoDfs = 1, ///< MPVO, depth-first post-order of the reversed graph
+  Mpvoc = 2,   ///< MPVOC: Tarjan's SCCs, cycles emitted as clusters (convex meshes) - default
+  Mpvonc = 3,  ///< MPVONC: DFS from the front-facing boundary cells, farthest first
+  Mpvoncc = 4, ///< MPVONCC: MPVONC's roots with MPVOC's Tarjan search
+  Centroid = 5 ///< baseline: cell centroids sorted by depth along the view direction, like
+               ///< vtkCellCenterDepthSort (approximate; no graph, no cycles)
 };
 
 /// Printable name of a method ("MPVO-BFS", "MPVO-DFS", "MPVOC", "MPVONC", "MPVONCC", "Centroid").
@@ -140,33 +140,33 @@ struct VisibilitySortCells
 struct VisibilitySortStatistics
 {
   SortMethod method = SortMethod::Mpvoc;
-  Index cells = 0;             ///< cells in the mesh
-  Index emittedCells = 0;      ///< cells in the output (not imaginary, visible)
-  Index components = 0;        ///< face-connected components of the mesh (phase I)
-  Index sharedFaces = 0;       ///< faces shared by two cells
-  Index edgeOnFaces = 0;       ///< shared faces seen edge-on (exactly or within the tolerance)
-  Index degenerateFaces = 0;   ///< shared faces next to a flat or non-finite cell (no constraint)
-  Index exactFallbacks = 0;    ///< sign tests the floating-point filter left to exact arithmetic
-  Index frontBoundaryFaces = 0; ///< boundary faces facing the viewer
-  Index occlusionPairs = 0;    ///< overlapping boundary-face pairs tested
-  Index occlusionEdges = 0;    ///< constraints added by them
-  Index occlusionTies = 0;     ///< overlapping pairs at equal depth (touching or coplanar faces)
-  Index roots = 0;             ///< search roots from the method's root list
-  Index unreachedCells = 0;    ///< cells not reached from those roots (searched from extra roots)
-  Index cycles = 0;            ///< visibility cycles (SCCs of >1 cell; MPVOC / MPVONCC)
-  Index cellsInCycles = 0;     ///< cells in those cycles
-  Index largestCycle = 0;      ///< cells in the largest one
+  Index cells = 0;               ///< cells in the mesh
+  Index emittedCells = 0;        ///< cells in the output (not imaginary, visible)
+  Index components = 0;          ///< face-connected components of the mesh (phase I)
+  Index sharedFaces = 0;         ///< faces shared by two cells
+  Index edgeOnFaces = 0;         ///< shared faces seen edge-on (exactly or within the tolerance)
+  Index degenerateFaces = 0;     ///< shared faces next to a flat or non-finite cell (no constraint)
+  Index exactFallbacks = 0;      ///< sign tests the floating-point filter left to exact arithmetic
+  Index frontBoundaryFaces = 0;  ///< boundary faces facing the viewer
+  Index occlusionPairs = 0;      ///< overlapping boundary-face pairs tested
+  Index occlusionEdges = 0;      ///< constraints added by them
+  Index occlusionTies = 0;       ///< overlapping pairs at equal depth (touching or coplanar faces)
+  Index roots = 0;               ///< search roots from the method's root list
+  Index unreachedCells = 0;      ///< cells not reached from those roots (searched from extra roots)
+  Index cycles = 0;              ///< visibility cycles (SCCs of >1 cell; MPVOC / MPVONCC)
+  Index cellsInCycles = 0;       ///< cells in those cycles
+  Index largestCycle = 0;        ///< cells in the largest one
   std::vector<Index> cycleSizes; ///< size of every cycle, in output order
-  Index backEdges = 0;         ///< MPVO-DFS / MPVONC: edges closing a cycle (order inexact there)
-  Index forcedCells = 0;       ///< MPVO-BFS: cells emitted to break a stall (cycle)
-  bool occlusionUsed = false;  ///< occlusion constraints were computed for this sort
-  bool reused = false;         ///< the cached order was returned: no phase II / III ran
-  double phase1Seconds = 0.0;  ///< phase I (0 when cached)
-  double phase2Seconds = 0.0;  ///< behind relations
+  Index backEdges = 0;           ///< MPVO-DFS / MPVONC: edges closing a cycle (order inexact there)
+  Index forcedCells = 0;         ///< MPVO-BFS: cells emitted to break a stall (cycle)
+  bool occlusionUsed = false;    ///< occlusion constraints were computed for this sort
+  bool reused = false;           ///< the cached order was returned: no phase II / III ran
+  double phase1Seconds = 0.0;    ///< phase I (0 when cached)
+  double phase2Seconds = 0.0;    ///< behind relations
   double occlusionSeconds = 0.0; ///< occlusion constraints
-  double phase3Seconds = 0.0;  ///< topological sort (or the centroid sort)
-  double totalSeconds = 0.0;   ///< the whole Sort() call
-  std::size_t memoryBytes = 0; ///< bytes held by the sorter after the sort (not the mesh)
+  double phase3Seconds = 0.0;    ///< topological sort (or the centroid sort)
+  double totalSeconds = 0.0;     ///< the whole Sort() call
+  std::size_t memoryBytes = 0;   ///< bytes held by the sorter after the sort (not the mesh)
 };
 
 /// A contiguous run of the output that forms one visibility cycle (cyclic cluster, §4.4).

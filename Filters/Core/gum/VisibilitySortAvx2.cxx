@@ -54,9 +54,9 @@ struct Avx2Kernel
       det = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(z, mbc), _mm256_mul_pd(GUM_ROT1(z), mca)),
         _mm256_mul_pd(GUM_ROT2(z), mab));
       const __m256d za = GUM_ABS(z);
-      permanent = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(abc, za), _mm256_mul_pd(aca, GUM_ROT1(za))),
-        _mm256_mul_pd(aab, GUM_ROT2(za)));
+      permanent =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(abc, za), _mm256_mul_pd(aca, GUM_ROT1(za))),
+          _mm256_mul_pd(aab, GUM_ROT2(za)));
       bound = _mm256_mul_pd(_mm256_set1_pd(visibility::OrientErrorBound), permanent);
     }
     else
@@ -85,8 +85,8 @@ struct Avx2Kernel
 #undef GUM_ABS
     FaceSigns r;
     r.neg = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(det, bound, _CMP_GT_OQ)));
-    r.pos = unsigned(_mm256_movemask_pd(
-              _mm256_cmp_pd(_mm256_xor_pd(det, signBit), bound, _CMP_GT_OQ))) &
+    r.pos =
+      unsigned(_mm256_movemask_pd(_mm256_cmp_pd(_mm256_xor_pd(det, signBit), bound, _CMP_GT_OQ))) &
       ~r.neg;
     r.exact = 0;
     unsigned undecided = ~(r.pos | r.neg) & 0xfu;
@@ -130,8 +130,7 @@ struct Avx2Kernel
 
 __attribute__((target("avx2"), flatten)) void BehindRelationsAvx2(const TetMesh& mesh,
   const std::int8_t* orient, const std::uint8_t* plainCells, const Viewpoint& view,
-  double tolerance, Index begin, Index end, std::int8_t* side, std::uint32_t* behind,
-  Index* counts)
+  double tolerance, Index begin, Index end, std::int8_t* side, std::uint32_t* behind, Index* counts)
 {
   BehindRelationsLoop<Avx2Kernel>(
     mesh, orient, plainCells, view, tolerance, begin, end, side, behind, counts);

@@ -158,7 +158,7 @@ struct Tables
   Index degenerateCells = 0;
   Index nonFiniteCells = 0;
   Index components = 0; ///< face-connected components
-  int convex = -1; ///< -1 unknown, 0 / 1
+  int convex = -1;      ///< -1 unknown, 0 / 1
   /// an adjacency build of ours was stopped: the mesh's tables are allocated but incomplete, so
   /// HasAdjacency() lies until the next build finishes (issue 14)
   bool adjacencyIncomplete = false;
@@ -199,8 +199,8 @@ struct Tables
  * `view`, in parallel when asked; fills the face counts of `stats` (shared, edge-on,
  * degenerate, exact fallbacks, front-facing boundary faces).
  */
-void ComputeBehindRelations(Tables& d, const TetMesh& mesh, const Viewpoint& view,
-  double tolerance, bool parallel, VisibilitySortStatistics& stats);
+void ComputeBehindRelations(Tables& d, const TetMesh& mesh, const Viewpoint& view, double tolerance,
+  bool parallel, VisibilitySortStatistics& stats);
 
 /**
  * Phase III (VisibilitySortPhaseThree.cxx): the method's root list, then the topological sort

@@ -509,9 +509,9 @@ bool SortBehindGraph(Tables& d, const TetMesh& mesh, SortMethod method, const Vi
   }
   const bool extras = d.extras;
   Search s{ d, mesh, n, d.side.data(), d.behind.data(), extras,
-    extras ? d.behindOffsets.data() : nullptr, extras ? d.behindCells.data() : nullptr,
-    imaginary, visible, !imaginary && !visible, out.order.data(), reporter, out.statistics,
-    out.clusters, std::size_t(std::min<Index>(1024, std::max<Index>(n, 1))),
+    extras ? d.behindOffsets.data() : nullptr, extras ? d.behindCells.data() : nullptr, imaginary,
+    visible, !imaginary && !visible, out.order.data(), reporter, out.statistics, out.clusters,
+    std::size_t(std::min<Index>(1024, std::max<Index>(n, 1))),
     std::max<std::size_t>(std::size_t(n), 1) };
   bool completed;
   if (method == SortMethod::MpvoBfs)

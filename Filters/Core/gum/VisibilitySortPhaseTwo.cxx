@@ -108,8 +108,8 @@ struct ScalarKernel
 };
 
 void BehindRelationsScalar(const TetMesh& mesh, const std::int8_t* orient,
-  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin,
-  Index end, std::int8_t* side, std::uint32_t* behind, Index* counts)
+  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin, Index end,
+  std::int8_t* side, std::uint32_t* behind, Index* counts)
 {
   BehindRelationsLoop<ScalarKernel>(
     mesh, orient, plainCells, view, tolerance, begin, end, side, behind, counts);
@@ -131,8 +131,8 @@ BehindRelationsFunction SelectBehindRelations()
 }
 } // namespace
 
-void ComputeBehindRelations(Tables& d, const TetMesh& mesh, const Viewpoint& view,
-  double tolerance, bool parallel, VisibilitySortStatistics& stats)
+void ComputeBehindRelations(Tables& d, const TetMesh& mesh, const Viewpoint& view, double tolerance,
+  bool parallel, VisibilitySortStatistics& stats)
 {
   const Index n = mesh.NumberOfCells();
   d.ClearView();
@@ -157,8 +157,8 @@ void ComputeBehindRelations(Tables& d, const TetMesh& mesh, const Viewpoint& vie
   const Index chunks = (n + chunk - 1) / chunk;
   if (parallel && chunks > 1)
   {
-    ParallelDynamic(chunks, std::int64_t(NumberOfThreads()), nullptr,
-      [&](std::int64_t item, std::int64_t) {
+    ParallelDynamic(
+      chunks, std::int64_t(NumberOfThreads()), nullptr, [&](std::int64_t item, std::int64_t) {
         body(item * chunk, std::min(n, (item + 1) * chunk));
       });
   }

@@ -65,10 +65,9 @@ struct FaceSigns
  * a shared face once (at its lower id).
  */
 template <class Kernel>
-GUM_ALWAYS_INLINE inline void BehindRelationsLoop(const TetMesh& mesh,
-  const std::int8_t* orient, const std::uint8_t* plainCells, const Viewpoint& view,
-  double tolerance, Index begin, Index end, std::int8_t* side, std::uint32_t* behind,
-  Index counts[5])
+GUM_ALWAYS_INLINE inline void BehindRelationsLoop(const TetMesh& mesh, const std::int8_t* orient,
+  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin, Index end,
+  std::int8_t* side, std::uint32_t* behind, Index counts[5])
 {
   Index edgeOn = 0, degenerate = 0, front = 0, fallbacks = 0;
   const double tolerance2 = tolerance * tolerance;
@@ -199,16 +198,15 @@ GUM_ALWAYS_INLINE inline void BehindRelationsLoop(const TetMesh& mesh,
 }
 
 /// One phase-II loop over cells [begin, end) with a given kernel (BehindRelationsLoop).
-using BehindRelationsFunction = void (*)(const TetMesh&, const std::int8_t*,
-  const std::uint8_t*, const Viewpoint&, double, Index, Index, std::int8_t*, std::uint32_t*,
-  Index*);
+using BehindRelationsFunction = void (*)(const TetMesh&, const std::int8_t*, const std::uint8_t*,
+  const Viewpoint&, double, Index, Index, std::int8_t*, std::uint32_t*, Index*);
 
 #if GUM_VISIBILITY_AVX2
 /// BehindRelationsLoop with the AVX2 kernel (VisibilitySortAvx2.cxx); call only where
 /// CpuHasAvx2() is true.
 void BehindRelationsAvx2(const TetMesh& mesh, const std::int8_t* orient,
-  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin,
-  Index end, std::int8_t* side, std::uint32_t* behind, Index* counts);
+  const std::uint8_t* plainCells, const Viewpoint& view, double tolerance, Index begin, Index end,
+  std::int8_t* side, std::uint32_t* behind, Index* counts);
 /// Whether the CPU running this has AVX2.
 bool CpuHasAvx2();
 #endif

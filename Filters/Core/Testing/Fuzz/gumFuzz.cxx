@@ -101,10 +101,7 @@ public:
 // ---- the generator -----------------------------------------------------------------------------
 struct Random
 {
-  explicit Random(std::uint64_t seed)
-    : R(seed * 0x9E3779B97F4A7C15ull + 1)
-  {
-  }
+  explicit Random(std::uint64_t seed) : R(seed * 0x9E3779B97F4A7C15ull + 1) {}
   double Uniform() { return double(this->R.Next() >> 11) / 9007199254740992.0; } // [0, 1)
   Index Below(Index n) { return n <= 0 ? 0 : Index(this->R.Next() % std::uint64_t(n)); }
   bool Chance(double p) { return this->Uniform() < p; }
@@ -422,8 +419,9 @@ std::vector<std::string> RunCase(const Case& in, bool verbose)
   {
     f.Check(props.numberOfInvertedCells == 0 && props.numberOfDegenerateCells == 0,
       "ComputeMeshProperties: inverted or degenerate cells left after cleaning");
-    f.Check(Index(props.component.size()) == cc && IdsInRange(props.component,
-      props.numberOfComponents), "ComputeMeshProperties: component ids out of range");
+    f.Check(
+      Index(props.component.size()) == cc && IdsInRange(props.component, props.numberOfComponents),
+      "ComputeMeshProperties: component ids out of range");
     f.Check(props.numberOfComponents <= cc && (cc == 0 || props.numberOfComponents >= 1),
       "ComputeMeshProperties: component count");
     f.Check(Index(props.cellGradients.size()) == cc, "ComputeMeshProperties: gradient count");
@@ -467,8 +465,7 @@ std::vector<std::string> RunCase(const Case& in, bool verbose)
     f.Check(AllFinite(cr.newPoints) || !AllFinite(points), "Convexify: non-finite new point");
     f.Check(!(cr.realVolume < 0.0) && !(cr.imaginaryVolume < 0.0), "Convexify: negative volume");
     if (cr.validated && std::isfinite(cr.hullVolume) && cr.hullVolume > 0.0)
-      f.Check(std::fabs(cr.realVolume + cr.imaginaryVolume - cr.hullVolume) <=
-          1e-6 * cr.hullVolume,
+      f.Check(std::fabs(cr.realVolume + cr.imaginaryVolume - cr.hullVolume) <= 1e-6 * cr.hullVolume,
         "Convexify: real + imaginary volume != hull volume");
     AssembleConvexified(mesh, scalarView, cr, convex);
     f.Check(Index(convex.imaginary.size()) == convex.NumberOfCells() &&
@@ -490,7 +487,8 @@ std::vector<std::string> RunCase(const Case& in, bool verbose)
         ScalarView(convex.scalars.data(), convex.NumberOfPoints()), eo, true, ec);
     }
     if (verbose)
-      std::printf("    edge collapse: %s %s\n", st.HasResult() ? "ok" : "error", st.message.c_str());
+      std::printf(
+        "    edge collapse: %s %s\n", st.HasResult() ? "ok" : "error", st.message.c_str());
     simplified = st.HasResult();
     if (st.HasResult())
     {
@@ -506,15 +504,17 @@ std::vector<std::string> RunCase(const Case& in, bool verbose)
   }
 
   // sort (the simplified mesh if any, else the convexified one, else the cleaned one)
-  const std::vector<double>& sp = simplified ? ec.points : convex.NumberOfCells() ? convex.points : points;
+  const std::vector<double>& sp = simplified ? ec.points
+    : convex.NumberOfCells()                 ? convex.points
+                                             : points;
   std::vector<std::int64_t> stets = simplified ? ec.tets
     : convex.NumberOfCells()                   ? convex.tets
-                                               : std::vector<std::int64_t>(clean.tets.begin(), clean.tets.end());
+                             : std::vector<std::int64_t>(clean.tets.begin(), clean.tets.end());
   std::vector<std::uint8_t> simag = simplified ? ec.imaginary
     : convex.NumberOfCells()                   ? convex.imaginary
                                                : std::vector<std::uint8_t>(cc, 0);
-  TetMesh sortMesh(PointView(sp.data(), Index(sp.size() / 3)), TetView(stets.data(),
-    Index(stets.size() / 4)));
+  TetMesh sortMesh(
+    PointView(sp.data(), Index(sp.size() / 3)), TetView(stets.data(), Index(stets.size() / 4)));
   const Camera camera = FitCamera(sp);
   {
     VisibilitySorter sorter;
@@ -546,8 +546,9 @@ std::vector<std::string> RunCase(const Case& in, bool verbose)
         }
       f.Check(once, "VisibilitySorter: a cell emitted twice");
       f.Check(onlyReal, "VisibilitySorter: an imaginary cell emitted");
-      f.Check(Index(order.size()) == real, "VisibilitySorter: " + std::to_string(order.size()) +
-          " cells emitted of " + std::to_string(real) + " real cells");
+      f.Check(Index(order.size()) == real,
+        "VisibilitySorter: " + std::to_string(order.size()) + " cells emitted of " +
+          std::to_string(real) + " real cells");
     }
     else
       f.Check(!st.message.empty(), "VisibilitySorter: error without a message");

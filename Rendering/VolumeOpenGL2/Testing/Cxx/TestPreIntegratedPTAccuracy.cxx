@@ -125,8 +125,8 @@ void SetCamera(vtkCamera* cam, const View& v)
   const double a = v.azimuth * M_PI / 180.0, e = v.elevation * M_PI / 180.0;
   const double d[3] = { std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a) };
   cam->SetFocalPoint(v.focal);
-  cam->SetPosition(v.focal[0] + v.distance * d[0], v.focal[1] + v.distance * d[1],
-    v.focal[2] + v.distance * d[2]);
+  cam->SetPosition(
+    v.focal[0] + v.distance * d[0], v.focal[1] + v.distance * d[1], v.focal[2] + v.distance * d[2]);
   cam->SetViewUp(0, 1, 0);
   cam->SetParallelProjection(v.parallel ? 1 : 0);
   cam->SetParallelScale(v.scale);
@@ -301,17 +301,16 @@ void Compare(const std::string& name, const std::vector<float>& a, const std::ve
   gum::PercentilePixelError(va, vb, 99.9, p999);
   std::vector<double> pixel;
   gum::PixelErrors(va, vb, pixel);
-  const long above = long(std::count_if(pixel.begin(), pixel.end(), [maxBound](double v) {
-    return v > maxBound;
-  }));
+  const long above =
+    long(std::count_if(pixel.begin(), pixel.end(), [maxBound](double v) { return v > maxBound; }));
   // max error over all but 0.1 % of the pixels (the project's image criterion: single pixels
   // whose ray grazes a cell edge are decided by the rasteriser's tie rule on one side and by the
   // walker on the other), and the RMS over all pixels; the true max is printed
   char buf[320];
   std::snprintf(buf, sizeof buf,
     "%s: p99.9 %.3f/255 (%s %.2f), RMS %.4f/255 (%s %.2f); max %.3f/255, %ld pixel(s) above %.1f",
-    name.c_str(), p999, expectPass ? "<=" : "fails", maxBound, e.rmsError,
-    expectPass ? "<" : "or", rmsBound, e.maxError, above, maxBound);
+    name.c_str(), p999, expectPass ? "<=" : "fails", maxBound, e.rmsError, expectPass ? "<" : "or",
+    rmsBound, e.maxError, above, maxBound);
   const bool pass = p999 <= maxBound && e.rmsError < rmsBound;
   Check(pass == expectPass, buf);
 }
@@ -326,8 +325,8 @@ double Coverage(const std::vector<float>& a)
   return s / double(a.size() / 4);
 }
 /// The three-tetrahedron cycle (cyclic cluster, Eq. 4.1), a smooth function, a front view.
-void CycleScene(vtkSmartPointer<vtkUnstructuredGrid>& cycle,
-  vtkSmartPointer<vtkVolumeProperty>& cprop, View& cv)
+void CycleScene(
+  vtkSmartPointer<vtkUnstructuredGrid>& cycle, vtkSmartPointer<vtkVolumeProperty>& cprop, View& cv)
 {
   cycle = Mesh(3, 3);
   double cr[2];
@@ -367,12 +366,11 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     const std::vector<float> exactPersp = Reference(sphere, rings, persp, g[1], 0, M3, true);
     // EXACT integrates across the control points in the shader: exact whatever the table size
     Compare("sphere ortho (EXACT) vs exact reference", g[0].rgba, exactOrtho, 2.0, 0.5, true);
-    Compare("sphere perspective (EXACT) vs exact reference", g[1].rgba, exactPersp, 2.0, 0.5,
-      true);
+    Compare("sphere perspective (EXACT) vs exact reference", g[1].rgba, exactPersp, 2.0, 0.5, true);
     // the old path (the default 128 x 128 x 64 table) fails the same bound: the narrow rings
     // are resolved only to a few 1/255
-    Compare("old table path (128) vs exact reference", Reference(sphere, rings, ortho, g[0], 128,
-      M3, false), exactOrtho, 2.0, 0.5, false);
+    Compare("old table path (128) vs exact reference",
+      Reference(sphere, rings, ortho, g[0], 128, M3, false), exactOrtho, 2.0, 0.5, false);
   }
   else if (part == "sphere256")
   {
@@ -382,10 +380,10 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     std::vector<Rendered> g256 = RenderGum(sphere, rings, { ortho, persp }, exact, 256);
     const std::vector<float> exactOrtho = Reference(sphere, rings, ortho, g256[0], 0, M3, true);
     const std::vector<float> exactPersp = Reference(sphere, rings, persp, g256[1], 0, M3, true);
-    Compare("sphere ortho (table 256) vs exact reference", g256[0].rgba, exactOrtho, 2.0, 0.5,
+    Compare(
+      "sphere ortho (table 256) vs exact reference", g256[0].rgba, exactOrtho, 2.0, 0.5, true);
+    Compare("sphere perspective (table 256) vs exact reference", g256[1].rgba, exactPersp, 2.0, 0.5,
       true);
-    Compare("sphere perspective (table 256) vs exact reference", g256[1].rgba, exactPersp, 2.0,
-      0.5, true);
     // the same thresholds reject wrong images
     Compare("opacity +10% vs exact reference", g256[0].rgba,
       Reference(sphere, TwoRings(1.1), ortho, g256[0], 0, M3, true), 2.0, 0.5, false);
@@ -393,8 +391,8 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     turned.azimuth += 2.0;
     Compare("camera turned 2 degrees vs exact reference", g256[0].rgba,
       Reference(sphere, rings, turned, g256[0], 0, M3, true), 2.0, 0.5, false);
-    Compare("orthographic image vs perspective reference", g256[0].rgba, exactPersp, 2.0, 0.5,
-      false);
+    Compare(
+      "orthographic image vs perspective reference", g256[0].rgba, exactPersp, 2.0, 0.5, false);
   }
   else if (part == "meshes")
   {
@@ -447,19 +445,18 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     const std::vector<float> cref = Reference(cycle, cprop, cv, tc[0], 128, M3, false);
     Compare("three-tet cycle THESIS_PT vs same-table reference", tc[0].rgba, cref, 2.0, 0.5, true);
     std::vector<Rendered> tplain = RenderGum(cycle, cprop, { cv }, thesisMode, 128, {}, false, 2);
-    Compare("three-tet cycle THESIS_PT without Eq. 4.1 (must fail)", tplain[0].rgba, cref, 2.0,
-      0.5, false);
+    Compare("three-tet cycle THESIS_PT without Eq. 4.1 (must fail)", tplain[0].rgba, cref, 2.0, 0.5,
+      false);
   }
   else if (part == "modes")
   {
     auto sphere = Mesh(0, 12000);
     auto rings = TwoRings();
     // ---- FAST_2D against its own table (Eq. 3.2) --------------------------------------------
-    std::vector<Rendered> gf = RenderGum(
-      sphere, rings, { ortho }, gumPreIntegratedProjectedTetrahedraMapper::FAST_2D, 128);
+    std::vector<Rendered> gf =
+      RenderGum(sphere, rings, { ortho }, gumPreIntegratedProjectedTetrahedraMapper::FAST_2D, 128);
     Compare("FAST_2D vs reference with the same 2D table (Eq. 3.2)", gf[0].rgba,
-      Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D,
-        false),
+      Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D, false),
       2.0, 0.5, true);
     Compare("FAST_2D vs exact reference (approximation error, must differ)", gf[0].rgba,
       Reference(sphere, rings, ortho, gf[0], 0, M3, true), 2.0, 0.5, false);
@@ -469,10 +466,10 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     std::vector<Rendered> gi = RenderGum(sphere, rings, { ortho }, exact, 128, isos, true, 64,
       gumPreIntegratedProjectedTetrahedraMapper::TABLE);
     Check(Coverage(gi[0].rgba) > 0.3, "isosurface image is not empty");
-    const std::vector<float> isoRef = Reference(sphere, rings, ortho, gi[0], 128,
-      gum::PreIntegrationMethod::Isosurfaces, false, isos);
-    Compare("isosurfaces (TABLE) vs reference with the same isosurface table", gi[0].rgba,
-      isoRef, 2.0, 0.5, true);
+    const std::vector<float> isoRef = Reference(
+      sphere, rings, ortho, gi[0], 128, gum::PreIntegrationMethod::Isosurfaces, false, isos);
+    Compare("isosurfaces (TABLE) vs reference with the same isosurface table", gi[0].rgba, isoRef,
+      2.0, 0.5, true);
     // FLAT finds the crossings per fragment: not the table's image (no cracks, no smoothing)
     std::vector<Rendered> gx = RenderGum(sphere, rings, { ortho }, exact, 128, isos, true);
     Compare("isosurfaces (FLAT, per-fragment crossings) vs the table reference (must differ)",
