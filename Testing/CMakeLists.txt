@@ -10,11 +10,12 @@ add_test(NAME Core.NoVTKIncludes
           -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreIsVTKFree.cmake")
 set_tests_properties(Core.NoVTKIncludes PROPERTIES LABELS "Core")
 
-# Sanitizers.Core (with -DGUM_TEST_SANITIZERS=ON): the core (gumCore), its GoogleTest suite and
+# Sanitizers.Core (on by default; -DGUM_TEST_SANITIZERS=OFF to leave it out): the core (gumCore), its GoogleTest suite and
 # gumFuzz built with AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers and run
 # there; any finding fails. Built by the test, not by `cmake --build build`, so the normal build
 # stays as fast. Documentation/robustness.md: how to run it, and the whole suite by hand.
-option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" OFF)
+# Measured on a fresh clone, quiet 2-core machine: 4 min 26 s wall, 531 processor-seconds.
+option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" ON)
 if (GUM_TEST_SANITIZERS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(_gum_san_args
     "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"
