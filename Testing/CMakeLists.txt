@@ -29,8 +29,10 @@ if (GUM_TEST_SANITIZERS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
             -P "${CMAKE_CURRENT_SOURCE_DIR}/Sanitizers/RunSanitizers.cmake")
   set_tests_properties(Sanitizers.Core PROPERTIES
     LABELS "Sanitizers"
-    # it builds and tests on every core itself
+    # it builds and tests on every core itself; alone, so that its load never slows the
+    # timing-sensitive client/server tests (Plugin.ClientServer failed to connect once beside it)
     PROCESSORS 2
+    RUN_SERIAL TRUE
     TIMEOUT 1500
     ENVIRONMENT
       "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
