@@ -3,6 +3,7 @@
 
 #include "gumTetrahedralRayCastFrame.h"
 #include "gumTransferFunctionAdapter.h"
+#include "gumVolumeRenderFrame.h"
 
 #include "gum/Parallel.h"
 
@@ -27,36 +28,6 @@ vtkObjectFactoryNewMacro(gumTetrahedralRayCastMapper);
 
 namespace
 {
-/// Largest singular value of the 3x3 part of m (power iteration on M^T M).
-double SpectralNorm(const double m[16])
-{
-  double v[3] = { 1.0, 0.7, 0.3 };
-  double s = 0.0;
-  for (int it = 0; it < 50; ++it)
-  {
-    double w[3], u[3];
-    for (int r = 0; r < 3; ++r)
-    {
-      w[r] = m[4 * r] * v[0] + m[4 * r + 1] * v[1] + m[4 * r + 2] * v[2];
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      u[c] = m[c] * w[0] + m[4 + c] * w[1] + m[8 + c] * w[2];
-    }
-    const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    if (!(n > 0.0))
-    {
-      return 0.0;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      v[c] = u[c] / n;
-    }
-    s = std::sqrt(n);
-  }
-  return s;
-}
-
 /// The per-cell GPU layout of gumRayCastFrame from the mesh (with adjacency) and its geometry.
 /// Cells the geometry flags invalid (NaN / Inf scalars, flat) still get face planes when their
 /// coordinates are finite, so rays walk through them; planes are outward for the cell's own
@@ -316,7 +287,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   vtkMatrix4x4::Invert(M, Minv);
   std::copy(M, M + 16, F.ModelToWorld);
-  const double lengthScale = SpectralNorm(M);
+  const double lengthScale = gumVolumeRenderFrame::SpectralNorm(M);
   auto toModel = [&Minv](const double w[3], double out[3]) {
     double v[4] = { w[0], w[1], w[2], 1.0 };
     double r[4];

@@ -7,10 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-namespace
-{
 /// Largest singular value of the 3x3 part of m (power iteration on M^T M).
-double SpectralNorm(const double m[16])
+double gumVolumeRenderFrame::SpectralNorm(const double m[16])
 {
   double v[3] = { 1.0, 0.7, 0.3 };
   double s = 0.0;
@@ -38,7 +36,6 @@ double SpectralNorm(const double m[16])
   }
   return s;
 }
-} // namespace
 
 bool gumVolumeRenderFrame::UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix,
   const double origin[3], double eye[3], double focal[3], std::string& error)
@@ -50,7 +47,7 @@ bool gumVolumeRenderFrame::UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix,
   }
   vtkMatrix4x4::Invert(M, Minv);
   std::copy(M, M + 16, this->ModelToWorld);
-  this->LengthScale = SpectralNorm(M);
+  this->LengthScale = gumVolumeRenderFrame::SpectralNorm(M);
   auto toModel = [&Minv](const double w[3], double out[3]) {
     double v[4] = { w[0], w[1], w[2], 1.0 };
     double r[4];

@@ -37,6 +37,10 @@ class GUMRENDERINGVOLUME_EXPORT gumVolumeRenderFrame
 public:
   virtual ~gumVolumeRenderFrame() = default;
 
+  /// Largest singular value of the 3x3 part of a row-major 4x4 matrix (power iteration on
+  /// M^T M): how much the model matrix stretches lengths.
+  static double SpectralNorm(const double m[16]);
+
   /**
    * The camera step of a frame: ModelToWorld and LengthScale from the volume's matrix, Eye,
    * Direction, Parallel in the data's coordinates shifted by `origin` (the origin of the
