@@ -6,6 +6,8 @@ import subprocess
 import sys
 import time
 
+from pv_test_support import listening
+
 pvserver, plugin, port = sys.argv[1], sys.argv[2], int(sys.argv[3])
 server = subprocess.Popen([pvserver, "--server-port=%d" % port, "--force-offscreen-rendering"],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
@@ -13,13 +15,15 @@ try:
     from paraview import servermanager as sm
     from paraview.simple import *  # noqa: F401,F403
 
-    for _ in range(100):  # wait until the server accepts connections
-        try:
-            Connect("localhost", port)
+    # connect only once the server listens: a refused first try logs VTK errors ("ERR|"), which
+    # fail the test even when the retry connects
+    for _ in range(300):
+        if listening(port) or server.poll() is not None:
             break
-        except Exception:
-            time.sleep(0.1)
-    else:
+        time.sleep(0.1)
+    try:
+        Connect("localhost", port)
+    except Exception:
         print("FAIL: could not connect to pvserver")
         sys.exit(1)
     assert sm.ActiveConnection.IsRemote(), "the client is connected to a remote server"

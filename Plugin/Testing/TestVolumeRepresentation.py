@@ -24,6 +24,8 @@ import subprocess
 import sys
 import time
 
+from pv_test_support import listening  # noqa: E402
+
 ap = argparse.ArgumentParser()
 ap.add_argument("plugin")
 ap.add_argument("outdir")
@@ -46,20 +48,6 @@ def check(cond, msg):
     print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
     if not cond:
         failures.append(msg)
-
-
-def listening(port):
-    """Whether a socket listens on `port` (from /proc/net/tcp and tcp6)."""
-    for name in ("/proc/net/tcp", "/proc/net/tcp6"):
-        try:
-            lines = open(name).read().splitlines()[1:]
-        except OSError:
-            continue
-        for line in lines:
-            cols = line.split()
-            if int(cols[1].split(":")[1], 16) == port and cols[3] == "0A":
-                return True
-    return False
 
 
 server = None
