@@ -15,6 +15,7 @@ import runpy
 import sys
 
 _here = os.environ["GUM_TEST_SOURCE_DIR"]  # this folder (the GUI gives no __file__)
+sys.path.insert(0, _here)  # for the tests' shared helpers (pv_test_support)
 _test = os.path.join(_here, "TestVolumeRepresentation.py")
 sys.argv = [_test, os.environ["GUM_TEST_PLUGIN"], os.environ["GUM_TEST_OUTDIR"], "--gui"]
 try:
