@@ -50,7 +50,8 @@ struct gumRayCastFrame
 
   // ---- table (TableVersion) -----------------------------------------------------------------
   gum::TransferFunction Function;
-  gum::PreIntegrationTable Volume; ///< Exact3D
+  bool Exact = true;               ///< EXACT: the device integrates across Function's points
+  gum::PreIntegrationTable Volume; ///< TABLE: Exact3D; EXACT: empty
   std::string TableKey;
   vtkMTimeType PropertyTime = 0;
   std::uint64_t TableVersion = 0;

@@ -328,8 +328,9 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   const double maxLength = std::max(F.Geometry.maximumEdgeLength * lengthScale, 1e-30);
   std::ostringstream tk;
   tk.precision(17);
-  tk << range[0] << ' ' << range[1] << ' ' << this->TableSize << ' ' << this->LengthTableSize << ' '
-     << maxLength << ' ' << property->GetMTime();
+  const bool exact = this->IntegrationMode == EXACT;
+  tk << range[0] << ' ' << range[1] << ' ' << exact << ' ' << this->TableSize << ' '
+     << this->LengthTableSize << ' ' << maxLength << ' ' << property->GetMTime();
   if (tk.str() != F.TableKey)
   {
     F.TableKey.clear();
@@ -353,17 +354,26 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     vo.lengthResolution = this->LengthTableSize;
     vo.length = maxLength;
     gum::PreIntegrationTable table;
-    gum::Status st = gum::BuildPreIntegrationTable(function, vo, table);
-    if (!st.HasResult())
+    if (!exact)
     {
-      vtkErrorMacro("cannot build the pre-integration table: " << st.message);
-      return false;
+      gum::Status st = gum::BuildPreIntegrationTable(function, vo, table);
+      if (!st.HasResult())
+      {
+        vtkErrorMacro("cannot build the pre-integration table: " << st.message);
+        return false;
+      }
     }
-    // an edit of the property that leaves the table alone keeps the table's version
-    if (F.Volume.IsEmpty() || table.GetData() != F.Volume.GetData())
+    // an edit of the property that leaves the table (TABLE) or the function (EXACT) alone keeps
+    // the version
+    bool differ = true;
+    double low = 0.0, high = 0.0;
+    gum::ChangedScalarRange(function, F.Function, differ, low, high);
+    if (exact != F.Exact || F.TableVersion == 0 ||
+      (exact ? differ : F.Volume.IsEmpty() || table.GetData() != F.Volume.GetData()))
     {
       ++F.TableVersion;
     }
+    F.Exact = exact;
     F.Function = function;
     F.Volume = std::move(table);
     F.TableRange[0] = range[0];
@@ -421,6 +431,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
 void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntegrationMode: " << (this->IntegrationMode == EXACT ? "EXACT" : "TABLE")
+     << "\n";
   os << indent << "TableSize: " << this->TableSize << "\n";
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";

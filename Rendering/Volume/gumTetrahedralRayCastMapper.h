@@ -22,9 +22,10 @@
  * (counted as stuck; the ray goes on at its next boundary entry). s_f, s_b come from the cell's
  * linear function at the entry and exit points, l is the world length between them (the
  * volume's matrix included), in orthographic and perspective views alike; the segment's
- * premultiplied colour and opacity are read from the 3D table C~, alpha(s_f, s_b, l) (Eq. 3.1)
- * of gum::BuildPreIntegrationTable (Exact3D), the table gumPreIntegratedProjectedTetrahedraMapper
- * uses in its EXACT mode.
+ * premultiplied colour and opacity (Eq. 3.1) are integrated across the transfer function's
+ * control points in the shader (EXACT, the integration gumPreIntegratedProjectedTetrahedraMapper
+ * uses in its EXACT mode) or read from the 3D table C~, alpha(s_f, s_b, l) of
+ * gum::BuildPreIntegrationTable (Exact3D) (TABLE).
  *
  * Cells not integrated but walked through: imaginary cells (cell array ImaginaryArrayName,
  * gumConvexify), cells whose scalar range is fully transparent (thesis §3.1.2), cells with NaN
@@ -62,11 +63,29 @@ public:
   vtkTypeMacro(gumTetrahedralRayCastMapper, vtkUnstructuredGridVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How each segment (s_f, s_b, l) is integrated (IntegrationMode).
+  enum
+  {
+    /// across the transfer function's control points in the shader (thesis §3.2, Eq. 3.1;
+    /// gumLinearPieceIntegralFS.glsl, shared with the PT mapper's EXACT mode): exact for
+    /// piecewise-linear functions whatever their features' width
+    EXACT = 0,
+    /// looked up in the 3D pre-integration table (TableSize^2 x LengthTableSize): fewer
+    /// instructions per step, accurate to the table's resolution
+    TABLE = 1
+  };
+
   ///@{
-  /// Table nodes per scalar axis (s_f, s_b); [2, 1024], default 128.
+  /// EXACT (default) or TABLE.
+  vtkSetClampMacro(IntegrationMode, int, EXACT, TABLE);
+  vtkGetMacro(IntegrationMode, int);
+  ///@}
+
+  ///@{
+  /// TABLE: table nodes per scalar axis (s_f, s_b); [2, 1024], default 128.
   vtkSetClampMacro(TableSize, int, 2, 1024);
   vtkGetMacro(TableSize, int);
-  /// Table nodes along l; [2, 1024], default 64.
+  /// TABLE: table nodes along l; [2, 1024], default 64.
   vtkSetClampMacro(LengthTableSize, int, 2, 1024);
   vtkGetMacro(LengthTableSize, int);
   ///@}
@@ -113,6 +132,7 @@ public:
   vtkGetMacro(LastCulledCells, vtkIdType);    ///< cells with a transparent scalar range
   vtkGetMacro(LastImaginaryCells, vtkIdType);
   vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
+  /// Transfer-function preparations: table builds (TABLE) or control-point conversions (EXACT).
   vtkGetMacro(NumberOfTableBuilds, int);
   /// Bytes of the per-cell data on the GPU (planes, neighbours, functions, state bytes).
   vtkGetMacro(GPUBytesPerCell, int);
@@ -151,6 +171,7 @@ protected:
   /// is nothing to draw (after reporting why).
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
 
+  int IntegrationMode = EXACT;
   int TableSize = 128;
   int LengthTableSize = 64;
   double EarlyTerminationOpacity = 0.998;

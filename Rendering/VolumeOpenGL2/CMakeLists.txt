@@ -7,6 +7,7 @@ set(classes
 # shader specialisation): plain C++ classes, not VTK objects, so neither installed nor wrapped.
 set(private_classes
   gumOpenGLBufferTexture
+  gumOpenGLControlPoints
   gumOpenGLRenderTarget
   gumOpenGLShaderUtilities
   gumOpenGLTableTexture)

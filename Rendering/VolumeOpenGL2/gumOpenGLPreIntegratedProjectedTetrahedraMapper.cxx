@@ -2,6 +2,7 @@
 #include "gumOpenGLPreIntegratedProjectedTetrahedraMapper.h"
 
 #include "gumOpenGLBufferTexture.h"
+#include "gumOpenGLControlPoints.h"
 #include "gumOpenGLRenderTarget.h"
 #include "gumOpenGLShaderUtilities.h"
 #include "gumOpenGLTableTexture.h"
@@ -62,10 +63,8 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   vtkOpenGLRenderWindow* Context = nullptr;
   gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
   /// EXACT: the transfer function's control points (3 texels each, gumLinearPieceIntegral.glsl)
-  gumOpenGLBufferTexture ControlPoints;
-  int NumberOfControlPoints = 0; ///< uploaded; 0: none (over the bound or no volume)
-  bool ControlPointsAssociated = false;
-  GLuint SlotIndices = 0; ///< element buffer: the 4 faces of IndexedSlots slots
+  gumOpenGLControlPoints ControlPoints; ///< count 0: none (over the bound or no volume)
+  GLuint SlotIndices = 0;               ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
   std::map<int, std::string> FragmentSources; ///< specialised fragment shaders by variant
@@ -105,6 +104,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->Planes.Release();
     this->Functions.Release();
     this->Gradients.Release();
+    this->ControlPoints.Release();
     this->VolumeTable.Release();
     this->IsoTable.Release();
     this->Scene.Release();
@@ -384,51 +384,24 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
   }
 }
 
-/// The level of detail: while the camera moves and the last full frame was over the budget,
-/// the image is drawn at 1/Lod of the viewport in x and y.
-/// EXACT: the transfer function's breakpoints as control points (gum::MakeControlPoints, float),
-/// 3 RGBA32F texels each, for gumLinearPieceIntegral.glsl. Bound: GL_MAX_TEXTURE_BUFFER_SIZE / 3
-/// points (at least 65536 / 3 = 21845 by the GL 3.1 minimum); beyond it an error and the 3D
-/// table instead.
+/// EXACT: the transfer function's control points (gumOpenGLControlPoints); beyond what a
+/// buffer texture holds an error and the 3D table instead.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::UploadControlPoints()
 {
-  G.NumberOfControlPoints = 0;
-  const gum::TransferFunction& tf = F.Tables.GetFunction();
-  const std::vector<gum::linear::ControlPoint<float>> points = gum::MakeControlPoints<float>(tf);
-  if (!F.HasVolume || points.empty())
+  std::string error;
+  if (!F.HasVolume)
   {
-    return;
+    G.ControlPoints.Release();
   }
-  GLint maxTexels = 65536;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-  const std::size_t bound = std::size_t(std::max<GLint>(maxTexels, 3)) / 3;
-  if (points.size() > bound)
+  else if (!G.ControlPoints.Upload(F.Tables.GetFunction(), error))
   {
-    vtkErrorWithObjectMacro(Self,
-      "EXACT: the transfer function has "
-        << points.size() << " control points, more than the " << bound
-        << " a buffer texture holds here; the 3D pre-integration table is used instead");
-    return;
+    vtkErrorWithObjectMacro(
+      Self, "EXACT: " << error << "; the 3D pre-integration table is used instead");
   }
-  std::vector<float> texels(12 * points.size(), 0.0f);
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    const gum::linear::ControlPoint<float>& c = points[k];
-    float* t = texels.data() + 12 * k;
-    t[0] = c.scalar;
-    t[1] = c.tauBelow;
-    t[2] = c.tauAbove;
-    for (int i = 0; i < 3; ++i)
-    {
-      t[4 + i] = c.colorBelow[i];
-      t[8 + i] = c.colorAbove[i];
-    }
-  }
-  G.ControlPoints.Upload(texels.data(), texels.size() * sizeof(float), GL_RGBA32F);
-  G.NumberOfControlPoints = int(points.size());
-  G.ControlPointsAssociated = tf.GetColorKind() == gum::ColorKind::Associated;
 }
 
+/// The level of detail: while the camera moves and the last full frame was over the budget,
+/// the image is drawn at 1/Lod of the viewport in x and y.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ChooseLevelOfDetail()
 {
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &this->SourceFramebuffer);
@@ -540,9 +513,9 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   // isovalues set EXACT still uses the 3D table in this step (the iso-stopped mix, FAST_2D's
   // fallback to EXACT's table)
   const bool exact = !thesis && Self->Mode == EXACT && F.HasVolume && !F.VolumeIs2D &&
-    G.NumberOfControlPoints > 0 && isoKind == 0;
+    G.ControlPoints.GetCount() > 0 && isoKind == 0;
   const int volumeMode = !F.HasVolume ? 0 : (exact ? 3 : (F.VolumeIs2D ? 2 : 1));
-  const int associated = exact && G.ControlPointsAssociated ? 1 : 0;
+  const int associated = exact && G.ControlPoints.IsAssociated() ? 1 : 0;
   this->ExactVolume = exact;
   const int variant =
     ((((thesis ? 1 : 0) * 2 + perspective) * 4 + volumeMode) * 2 + associated) * 8 + isoKind * 2 +
@@ -603,7 +576,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
     {
       program->SetUniformi(
         "controlPoints", this->Bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
-      program->SetUniformi("numberOfControlPoints", G.NumberOfControlPoints);
+      program->SetUniformi("numberOfControlPoints", G.ControlPoints.GetCount());
     }
     this->SetIsosurfaceUniforms();
   }

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLTetrahedralRayCastMapper.h"
 #include "gumOpenGLBufferTexture.h"
+#include "gumOpenGLControlPoints.h"
 #include "gumOpenGLShaderUtilities.h"
 #include "gumOpenGLTableTexture.h"
 
 #include "gumTetrahedralRayCastFrame.h"
 
+#include "gumLinearPieceIntegralFS.h"
 #include "gumPTTablesFS.h"
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumRayCastCommonFS.h"
@@ -54,12 +56,16 @@ GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
   return t;
 }
 
-/// The shared GLSL (table lookups, the pixel's ray) inserted after the first line of `source`
-/// (VTK's `//VTK::System::Dec`, which becomes the `#version` line).
-std::string WithCommon(const char* source)
+/// The shared GLSL (table lookups, the integration across the control points when `exact`, the
+/// pixel's ray) inserted after the first line of `source` (VTK's `//VTK::System::Dec`, which
+/// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table.
+std::string WithCommon(const char* source, bool exact = false, bool associated = false)
 {
-  const std::string shared = std::string(gumPTTablesFS) + gumRayCastCommonFS;
-  return gumOpenGLShaderUtilities::Specialize(source, { { "GUM_VOLUME_MODE", 1 } }, shared.c_str());
+  const std::string shared =
+    std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "") + gumRayCastCommonFS;
+  return gumOpenGLShaderUtilities::Specialize(source,
+    { { "GUM_VOLUME_MODE", exact ? 3 : 1 }, { "GUM_ASSOCIATED", associated ? 1 : 0 } },
+    shared.c_str());
 }
 
 /// The uniforms every pass shares: shifted data coordinates <-> clip, the model's linear part,
@@ -74,7 +80,7 @@ struct FrameUniforms
 /// The texture units the passes read.
 struct TextureUnits
 {
-  int Planes, Neighbors, Functions, State, Table, Entry, RayState, Image;
+  int Planes, Neighbors, Functions, State, Table, ControlPoints, Entry, RayState, Image;
 };
 
 FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
@@ -101,12 +107,12 @@ FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, in
   }
   const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
   std::copy_n(fragToNDC, 4, u.FragToNDC);
-  const int n = F.Volume.ScalarResolution();
+  const int n = std::max(F.Volume.ScalarResolution(), 2); // TABLE only
   const double smin = F.TableRange[0], smax = F.TableRange[1];
   const double su = double(n - 1) / ((smax - smin) * double(n));
   u.ScalarToTexture[0] = float(su);
   u.ScalarToTexture[1] = float(0.5 / n - smin * su);
-  const int nl = F.Volume.LengthResolution();
+  const int nl = std::max(F.Volume.LengthResolution(), 2);
   const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
   u.LengthToTexture[0] = float(lu);
   u.LengthToTexture[1] = float(0.5 / nl);
@@ -147,6 +153,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   GLsizei BoundaryVertices = 0;
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   gumOpenGLTableTexture VolumeTable;
+  gumOpenGLControlPoints ControlPoints; ///< EXACT
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
   int Width = 0, Height = 0;
@@ -156,6 +163,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   vtkOpenGLQuadHelper* Walk = nullptr;
   vtkOpenGLQuadHelper* Composite = nullptr;
   std::string EntrySource, WalkSource;
+  int WalkVariant = -1; ///< the walk program's: 2 exact + associated, -1 none
   std::uint64_t GeometryVersion = ~std::uint64_t(0);
   std::uint64_t TableVersion = ~std::uint64_t(0);
   std::uint64_t StateVersion = ~std::uint64_t(0);
@@ -273,6 +281,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       walk->SetUniformi("imageIn", t.Image);
       walk->SetUniformMatrix3x3("modelToWorld", const_cast<float*>(u.Linear));
       walk->SetUniformi("maximumSteps", maxSteps);
+      walk->SetUniformi("controlPoints", t.ControlPoints);
+      walk->SetUniformi("numberOfControlPoints", this->ControlPoints.GetCount());
       walk->SetUniformf("terminationOpacity", termination);
       ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
       glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
@@ -294,12 +304,14 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         // without GL calls (the quad helpers' programs belonged to its shader cache)
         this->Planes = this->Neighbors = this->Functions = this->State = gumOpenGLBufferTexture();
         this->VolumeTable = gumOpenGLTableTexture();
+        this->ControlPoints = gumOpenGLControlPoints();
         this->BoundaryBuffer = this->Query = 0;
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
         this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
         this->Width = this->Height = 0;
         this->VAO = nullptr;
         this->Walk = this->Composite = nullptr;
+        this->WalkVariant = -1;
         this->GeometryVersion = this->TableVersion = this->StateVersion = ~std::uint64_t(0);
         this->HasResources = false;
       }
@@ -316,6 +328,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       this->BoundaryBuffer = 0;
     }
     this->VolumeTable.Release();
+    this->ControlPoints.Release();
     if (this->Query)
     {
       glDeleteQueries(1, &this->Query);
@@ -331,6 +344,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     delete this->Walk;
     delete this->Composite;
     this->Walk = this->Composite = nullptr;
+    this->WalkVariant = -1;
     this->GeometryVersion = this->TableVersion = this->StateVersion = ~std::uint64_t(0);
     this->Context = nullptr;
     this->HasResources = false;
@@ -407,7 +421,16 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
   }
   if (G.TableVersion != F.TableVersion)
   {
-    G.VolumeTable.Upload(F.Volume);
+    std::string error;
+    if (!F.Exact)
+    {
+      G.VolumeTable.Upload(F.Volume);
+    }
+    else if (!G.ControlPoints.Upload(F.Function, error))
+    {
+      vtkErrorMacro("EXACT: " << error << "; set IntegrationMode to TABLE: nothing drawn");
+      return false;
+    }
     G.TableVersion = F.TableVersion;
   }
   return true;
@@ -421,11 +444,18 @@ vtkShaderProgram* gumOpenGLTetrahedralRayCastMapper::ReadyPrograms(vtkOpenGLRend
   if (G.EntrySource.empty())
   {
     G.EntrySource = WithCommon(gumRayCastEntryFS);
-    G.WalkSource = WithCommon(gumRayCastWalkFS);
   }
-  if (!G.Walk)
+  const bool exact = this->Frame->Exact;
+  const int variant = exact ? (G.ControlPoints.IsAssociated() ? 2 : 1) : 0;
+  if (G.WalkVariant != variant)
   {
+    G.WalkSource = WithCommon(gumRayCastWalkFS, exact, variant == 2);
+    delete G.Walk;
     G.Walk = new vtkOpenGLQuadHelper(renWin, nullptr, G.WalkSource.c_str(), "");
+    G.WalkVariant = variant;
+  }
+  if (!G.Composite)
+  {
     G.Composite = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
   }
   if (!G.Walk->Program || !G.Composite->Program)
@@ -580,13 +610,14 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uFunctions = bind(GL_TEXTURE_BUFFER, G.Functions.GetTexture());
   const int uState = bind(GL_TEXTURE_BUFFER, G.State.GetTexture());
   const int uTable = bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
+  const int uControlPoints = bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture());
   const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
-  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uEntry, uRayState,
-    uImage };
+  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints, uEntry,
+    uRayState, uImage };
 
   // ---- 1. clear the image and the rays' state -----------------------------------------------
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);

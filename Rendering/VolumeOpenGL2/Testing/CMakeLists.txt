@@ -48,8 +48,8 @@ endif ()
 if (VTK_WRAP_PYTHON)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCast
     factory_gives_opengl_mapper convex heat_sink_reentry trefoil_reentry convexified
-    three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_function_as_exact_pt
-    bounds_reject_wrong_images
+    three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions
+    narrow_bounds_reject_wrong_images bounds_reject_wrong_images
     counters_and_limits caches)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh

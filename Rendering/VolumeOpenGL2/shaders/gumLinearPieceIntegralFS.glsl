@@ -14,15 +14,22 @@ uniform int numberOfControlPoints; // >= 1
 const float gumTruncationDepth = 20.0;
 const float gumPanelDepth = 2.0;
 
+// The loops of these functions are written out: llvmpipe ends every loop of a shader once
+// their iterations together reach 65535 (LP_MAX_TGSI_LOOP_ITERATIONS), which a ray caster
+// calling gumExactSegment per cell reached on long rays.
 float gumOneMinusExp(float x)
 {
   if (x < 0.5)
   {
-    float sum = 1.0;
-    for (int n = 9; n >= 2; --n)
-    {
-      sum = 1.0 - x / float(n) * sum;
-    }
+    // 1 - x/n (1 - x/(n+1) (...)), n = 9 down to 2
+    float sum = 1.0 - x / 9.0;
+    sum = 1.0 - x / 8.0 * sum;
+    sum = 1.0 - x / 7.0 * sum;
+    sum = 1.0 - x / 6.0 * sum;
+    sum = 1.0 - x / 5.0 * sum;
+    sum = 1.0 - x / 4.0 * sum;
+    sum = 1.0 - x / 3.0 * sum;
+    sum = 1.0 - x / 2.0 * sum;
     return x * sum;
   }
   return 1.0 - exp(-x);
@@ -50,13 +57,22 @@ float gumInvertDepth(float a, float b, float d)
   return min(1.0, max(0.0, 2.0 * d / denominator));
 }
 
+// one Gauss-Legendre node at w of weight hw, added to (P, Q, M0, M1)
+void gumAddNode(float a, float b, float w, float hw, inout vec4 r)
+{
+  float u = gumDepthAt(a, b, w);
+  float e = exp(-u);
+  r.x += hw * gumOneMinusExp(u);
+  r.y += hw * e * gumOneMinusExp(gumDepthBehind(a, b, w));
+#if GUM_ASSOCIATED
+  r.z += hw * (1.0 - w) * e;
+  r.w += hw * w * e;
+#endif
+}
+
 // (P, Q, M0, M1) of one piece with the depths a = tau0 L, b = tau1 L; .w of depth in `depth`
 vec4 gumIntegratePiece(float a, float b, out float depth)
 {
-  const float node[5] = float[5](0.0469100770306680036, 0.230765344947158454, 0.5,
-    0.769234655052841546, 0.953089922969331996);
-  const float weight[5] = float[5](0.118463442528094544, 0.239314335249683234,
-    0.284444444444444444, 0.239314335249683234, 0.118463442528094544);
   a = min(a, 1.0e30);
   b = min(b, 1.0e30);
   depth = 0.5 * a + 0.5 * b;
@@ -71,19 +87,12 @@ vec4 gumIntegratePiece(float a, float b, out float depth)
       ? 1.0
       : max(w0, gumInvertDepth(a, b, covered * float(k) / float(panels)));
     float h = w1 - w0;
-    for (int i = 0; i < 5; ++i)
-    {
-      float w = w0 + h * node[i];
-      float u = gumDepthAt(a, b, w);
-      float e = exp(-u);
-      float hw = h * weight[i];
-      r.x += hw * gumOneMinusExp(u);
-      r.y += hw * e * gumOneMinusExp(gumDepthBehind(a, b, w));
-#if GUM_ASSOCIATED
-      r.z += hw * (1.0 - w) * e;
-      r.w += hw * w * e;
-#endif
-    }
+    // 5-point Gauss-Legendre on [w0, w1]
+    gumAddNode(a, b, w0 + h * 0.0469100770306680036, h * 0.118463442528094544, r);
+    gumAddNode(a, b, w0 + h * 0.230765344947158454, h * 0.239314335249683234, r);
+    gumAddNode(a, b, w0 + h * 0.5, h * 0.284444444444444444, r);
+    gumAddNode(a, b, w0 + h * 0.769234655052841546, h * 0.239314335249683234, r);
+    gumAddNode(a, b, w0 + h * 0.953089922969331996, h * 0.118463442528094544, r);
     w0 = w1;
   }
   if (truncated)

@@ -5,9 +5,11 @@
 // boundary face. Per cell: the exit is the nearest crossing with the planes of the faces other
 // than the entry face that the ray leaves through (n_i . r > 0); t never decreases; the segment
 // from t to the exit has s_f, s_b from the cell's linear function and world length l, and its
-// premultiplied colour and opacity come from the pre-integration table (Eq. 3.1), composited
-// front to back: C += (1 - A) c, A += (1 - A) a. Cells whose state byte is 0 (imaginary,
-// transparent, NaN, flat) are walked through without integrating. Outputs: the image so far and
+// premultiplied colour and opacity are integrated across the transfer function's control
+// points (GUM_VOLUME_MODE 3, EXACT, thesis §3.2 Eq. 3.1, the shared gumExactSegment) or read
+// from the 3D pre-integration table (GUM_VOLUME_MODE 1, TABLE), composited front to back:
+// C += (1 - A) c, A += (1 - A) a. Cells whose state byte is 0 (imaginary, transparent, NaN,
+// flat) are walked through without integrating. Outputs: the image so far and
 // the ray's state (exit t, steps, done flag, stuck walks); the pass reads the previous ones.
 in vec2 texCoord;
 uniform sampler2D entry;     // from the entry pass; w < 0: no entry
@@ -94,8 +96,13 @@ void main()
       vec4 f = texelFetch(functions, cell);
       float sf = dot(f.xyz, o + t * r) + f.w;
       float sb = dot(f.xyz, o + tExit * r) + f.w;
+#if GUM_VOLUME_MODE == 3
+      // EXACT: across the transfer function's control points (gumLinearPieceIntegralFS.glsl)
+      vec4 segment = gumExactSegment(sf, sb, (tExit - t) * lengthScale);
+#else
       vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
       vec4 segment = gumVolumeSegment(uv, (tExit - t) * lengthScale);
+#endif
       color += (1.0 - color.a) * segment;
     }
     t = tExit;
