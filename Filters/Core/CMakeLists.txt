@@ -45,6 +45,8 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(gumCore PRIVATE -Wall -Wextra)
   # generated meshes must not depend on whether the compiler fuses multiply-adds
   set_source_files_properties(gum/Generators.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  # AdaptiveLookup must compute what gumAdaptiveTextureLookup.glsl computes, operation by operation
+  set_source_files_properties(gum/AdaptiveVolumeTexture.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
 # Testing/: the test-support library gumCoreTestSupport (also linked by the benchmarks) and,

@@ -1,4 +1,5 @@
 set(classes
+  gumAdaptiveVolumeTexture
   gumCriticalPoints
   gumImageSource
   gumTopologyGuidedDownsampling)
