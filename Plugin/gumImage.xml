@@ -195,5 +195,105 @@
         <ShowInMenu category="gum"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="gumAdaptiveVolumeTexture" class="gumAdaptiveVolumeTexture"
+                 label="gum Adaptive Volume Texture">
+      <Documentation short_help="What an adaptive volume texture of an image reconstructs, and what it costs."
+                     long_help="Blocks at the coarsest level within an error bound, empty blocks shared, packed into one 3D texture with an index texture (Kraus 2003, §5.3).">
+        Splits the image into blocks (neighbours share their face layer), stores every block at
+        the coarsest level of a 2x2x2 hierarchy whose trilinear reconstruction stays within the
+        error bound of the full-resolution data, lets all empty blocks share one packed block,
+        makes shared faces consistent so the reconstruction is continuous across blocks, and packs
+        everything into one 3D texture addressed through an index texture (Kraus 2003, §5.3,
+        Eqs. 5.1-5.3). The output is the reconstruction (float, full resolution) with the point
+        array AdaptiveLevel (the level of each point's block; -1 = empty), and in field data the
+        memory of packed + index texture against the full texture, their ratio and the error
+        reached.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" optional="1"/>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" label="Scalars">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array (cell data must first be converted with Cell Data to
+        Point Data).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Component" command="SetComponent" number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Component of a multi-component array.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlockSize" command="SetBlockSize" number_of_elements="1"
+                         default_values="17">
+        <EnumerationDomain name="enum">
+          <Entry value="3" text="3"/>
+          <Entry value="5" text="5"/>
+          <Entry value="9" text="9"/>
+          <Entry value="17" text="17"/>
+          <Entry value="33" text="33"/>
+          <Entry value="65" text="65"/>
+          <Entry value="129" text="129"/>
+        </EnumerationDomain>
+        <Documentation>Points per block edge, the shared face layer included (2^k + 1). Larger
+        blocks: less index data and replication; smaller: more adaptive.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ErrorBound" command="SetErrorBound" number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The largest reconstruction error allowed per block, a fraction of the
+        array's range when Error Bound Is Relative is on (0.01 = 1 %), else in scalar units.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ErrorBoundIsRelative" command="SetErrorBoundIsRelative"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>The error bound is a fraction of the array's range.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Norm" command="SetNorm" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="L-infinity (every point)"/>
+          <Entry value="1" text="L2 (RMS per block)"/>
+        </EnumerationDomain>
+        <Documentation>How a block's error is measured against the full-resolution data.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LevelSource" command="SetLevelSource" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Average (2x2x2)"/>
+          <Entry value="1" text="Subsample"/>
+          <Entry value="2" text="Topology-guided"/>
+        </EnumerationDomain>
+        <Documentation>Where the coarser levels come from: filtered averages, every second point,
+        or the topology-guided downsampling of Kraus 2003, §5.2.2.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseEmptyRange" command="SetUseEmptyRange" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Blocks whose values all lie in Empty Range are empty and share one packed
+        block holding the range's lower end.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EmptyRange" command="SetEmptyRange" number_of_elements="2"
+                            default_values="0 0">
+        <Documentation>The closed range of empty values (e.g. 0 0 for a background of zeros).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Worker threads; 0 uses every hardware thread.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="gum"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

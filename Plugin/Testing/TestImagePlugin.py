@@ -1,5 +1,5 @@
 """pvbatch: the uniform-grid proxies of the gum plugin (gum Image Source, gum Critical Points,
-gum Topology-Guided Downsampling) run on the server and their numbers check out.
+gum Topology-Guided Downsampling, gum Adaptive Volume Texture) run on the server and their numbers check out.
 usage: pvbatch TestImagePlugin.py PLUGIN.so"""
 import sys
 
@@ -7,7 +7,8 @@ from paraview import servermanager as sm
 from paraview.simple import *  # noqa: F401,F403
 
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
-for name in ("gumImageSource", "gumCriticalPoints", "gumTopologyGuidedDownsampling"):
+for name in ("gumImageSource", "gumCriticalPoints", "gumTopologyGuidedDownsampling",
+             "gumAdaptiveVolumeTexture"):
     if name not in globals():
         print("FAIL: %s is not available in paraview.simple" % name)
         sys.exit(1)
@@ -46,6 +47,16 @@ target = gumTopologyGuidedDownsampling(Input=src, TargetSize=10)
 target.UpdatePipeline()
 ext = target.GetDataInformation().GetExtent()
 assert max(ext[1], ext[3], ext[5]) + 1 <= 10, ext
+
+# the vessel tree's grain noise keeps every block at full resolution under an L-inf bound of a
+# few percent; the L2 norm (RMS per block) lets blocks coarsen
+ada = gumAdaptiveVolumeTexture(Input=src, BlockSize=9, ErrorBound=0.05, Norm=1)
+ada.UpdatePipeline()
+assert ada.GetDataInformation().GetNumberOfPoints() == 48 * 40 * 30
+assert 0 < field(ada, "gumErrorReached") <= 0.05 * (hi - lo) + 1e-9, field(ada, "gumErrorReached")
+ratio = field(ada, "gumAdaptiveMemoryBytes") / field(ada, "gumFullMemoryBytes")
+assert 0 < ratio and abs(field(ada, "gumMemoryRatio") - ratio) < 1e-9 * ratio, ratio
+assert ada.PointData["AdaptiveLevel"].GetRange(0)[1] >= 1, "coarse blocks used"
 
 # the data reaches the client as vtkImageData
 img = sm.Fetch(down)
