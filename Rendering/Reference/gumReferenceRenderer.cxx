@@ -2,23 +2,28 @@
 #include "gumReferenceRenderer.h"
 
 #include "gumCellHelpers.h"
+#include "gumImageDataAdapter.h"
 #include "gumProgressAdapter.h"
 #include "gumStatusAdapter.h"
 #include "gumTetMeshAdapter.h"
 #include "gumTransferFunctionAdapter.h"
 
 #include "gum/Camera.h"
+#include "gum/ImageReferenceRenderer.h"
 #include "gum/ReferenceRenderer.h"
 #include "gum/SegmentIntegrator.h"
 #include "gum/TransferFunction.h"
 
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -86,6 +91,7 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfHitRays: " << this->NumberOfHitRays << "\n";
   os << indent << "NumberOfStuckWalks: " << this->NumberOfStuckWalks << "\n";
   os << indent << "RenderTime: " << this->RenderTime << "\n";
+  os << indent << "MaxResidual: " << this->MaxResidual << "\n";
   os << indent << "NumberOfControlPoints: " << this->NumberOfControlPoints << "\n";
   os << indent << "NumberOfAddedControlPoints: " << this->NumberOfAddedControlPoints << "\n";
 }
@@ -106,7 +112,8 @@ vtkMTimeType gumReferenceRenderer::GetMTime()
 
 int gumReferenceRenderer::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  // a tetrahedral vtkUnstructuredGrid or a vtkImageData; RequestData rejects other data sets
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   return 1;
 }
 
@@ -123,6 +130,19 @@ int gumReferenceRenderer::RequestInformation(
   info->Set(vtkDataObject::SPACING(), spacing, 3);
   info->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 4);
+  return 1;
+}
+
+int gumReferenceRenderer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  if (in && in->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  }
   return 1;
 }
 
@@ -150,13 +170,42 @@ gum::Camera MakeCamera(vtkCamera* c, int width, int height)
 }
 } // namespace
 
+bool gumReferenceRenderer::MakeTransferFunction(vtkDataArray* array, gum::TransferFunction& tf)
+{
+  std::string error;
+  double range[2];
+  array->GetRange(range, 0);
+  gumTransferFunctionAdapter::Options conversion;
+  conversion.mapping = this->OpacityMapping == LINEAR_ATTENUATION
+    ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
+    : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
+  std::string warning;
+  gumTransferFunctionAdapter::Report report;
+  if (!gumTransferFunctionAdapter::Convert(
+        this->VolumeProperty, range, conversion, tf, error, &warning, &report))
+  {
+    vtkErrorMacro("Invalid transfer function: " << error);
+    return false;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro("Transfer function: " << warning);
+  }
+  this->NumberOfAddedControlPoints = report.AddedPoints();
+  this->NumberOfControlPoints = report.colorPoints + report.extinctionPoints;
+  return true;
+}
+
 int gumReferenceRenderer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkDataObject* object = vtkDataObject::GetData(inputVector[0]);
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(object);
+  vtkImageData* imageInput = vtkImageData::SafeDownCast(object);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   this->NumberOfSegments = this->NumberOfHitRays = this->NumberOfStuckWalks = 0;
   this->RenderTime = 0.0;
+  this->MaxResidual = 0.0;
   this->Internal->rendered = false;
   const int width = std::max(this->Size[0], 1);
   const int height = std::max(this->Size[1], 1);
@@ -179,6 +228,17 @@ int gumReferenceRenderer::RequestData(
   {
     vtkErrorMacro("No volume property: call SetVolumeProperty.");
     return 0;
+  }
+  if (object && !input && !imageInput)
+  {
+    vtkErrorMacro("Cannot render a " << object->GetClassName()
+                                     << ": the input must be a vtkUnstructuredGrid of tetrahedra "
+                                        "or a vtkImageData.");
+    return 0;
+  }
+  if (imageInput)
+  {
+    return this->RenderImage(imageInput, output);
   }
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
   if (input && input->GetNumberOfCells() > 0 && !array)
@@ -226,27 +286,10 @@ int gumReferenceRenderer::RequestData(
 
   // the transfer function of component 0
   gum::TransferFunction tf;
-  std::string error;
-  double range[2];
-  array->GetRange(range, 0);
-  gumTransferFunctionAdapter::Options conversion;
-  conversion.mapping = this->OpacityMapping == LINEAR_ATTENUATION
-    ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
-    : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
-  std::string warning;
-  gumTransferFunctionAdapter::Report report;
-  if (!gumTransferFunctionAdapter::Convert(
-        this->VolumeProperty, range, conversion, tf, error, &warning, &report))
+  if (!this->MakeTransferFunction(array, tf))
   {
-    vtkErrorMacro("Invalid transfer function: " << error);
     return 0;
   }
-  if (!warning.empty())
-  {
-    vtkWarningMacro("Transfer function: " << warning);
-  }
-  this->NumberOfAddedControlPoints = report.AddedPoints();
-  this->NumberOfControlPoints = report.colorPoints + report.extinctionPoints;
   const gum::ExactSegmentShader shader(tf);
 
   in.camera = MakeCamera(this->Camera, width, height);
@@ -298,4 +341,115 @@ vtkIdType gumReferenceRenderer::GetPixelCells(int i, int j, vtkIdList* cells)
     cells->InsertNextId(s.cell);
   }
   return vtkIdType(segments.size());
+}
+
+int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
+{
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  std::string error;
+  vtkDataArray* array =
+    gumImageDataAdapter::SelectArray(input, this->GetInputArrayToProcess(0, input, association),
+      association, this->GetInputArrayInformation(0), error);
+  gumImageDataAdapter adapter;
+  if (!array || !adapter.SetInput(input, array, 0, error))
+  {
+    vtkErrorMacro("Image data: " << error);
+    return 0;
+  }
+  gum::TransferFunction tf;
+  if (!this->MakeTransferFunction(array, tf))
+  {
+    return 0;
+  }
+  const int width = std::max(this->Size[0], 1);
+  const int height = std::max(this->Size[1], 1);
+  gum::Camera camera = MakeCamera(this->Camera, width, height);
+
+  // a direction matrix D (world = origin + D (index * spacing)): a rotation is applied by taking
+  // the camera into the image's own frame, x' = D^T (x - origin); anything else is refused
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  gum::ImageGeometry geometry = adapter.Geometry();
+  if (direction && !direction->IsIdentity())
+  {
+    double d[3][3];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        d[r][c] = direction->GetElement(r, c);
+      }
+    }
+    bool rotation = vtkMatrix3x3::Determinant(&d[0][0]) > 0.0;
+    for (int a = 0; a < 3 && rotation; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        const double dot = d[0][a] * d[0][b] + d[1][a] * d[1][b] + d[2][a] * d[2][b];
+        rotation = rotation && std::abs(dot - (a == b ? 1.0 : 0.0)) <= 1e-9;
+      }
+    }
+    if (!rotation)
+    {
+      vtkErrorMacro("Image data: the direction matrix is not a rotation (a reflection, scaling "
+                    "or shear); only rotations are supported.");
+      return 0;
+    }
+    double origin[3];
+    input->GetOrigin(origin);
+    auto toFrame = [&](glm::dvec3 x, bool point) {
+      const glm::dvec3 v = point ? x - glm::dvec3(origin[0], origin[1], origin[2]) : x;
+      return glm::dvec3(d[0][0] * v.x + d[1][0] * v.y + d[2][0] * v.z,
+        d[0][1] * v.x + d[1][1] * v.y + d[2][1] * v.z,
+        d[0][2] * v.x + d[1][2] * v.y + d[2][2] * v.z);
+    };
+    camera.position = toFrame(camera.position, true);
+    camera.focalPoint = toFrame(camera.focalPoint, true);
+    camera.viewUp = toFrame(camera.viewUp, false);
+    int extent[6];
+    input->GetExtent(extent);
+    const double* spacing = input->GetSpacing();
+    for (int a = 0; a < 3; ++a)
+    {
+      geometry.origin[a] = extent[2 * a] * spacing[a];
+    }
+  }
+
+  gum::ImageReferenceOptions options;
+  options.pixelOffset[0] = this->PixelOffset[0];
+  options.pixelOffset[1] = this->PixelOffset[1];
+  gum::ImageReferenceImage result;
+  gumProgressAdapter progress(this, 0.0, 1.0);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const gum::Status st = gum::DispatchScalarType(adapter.Type(), [&](auto tag) {
+    using T = decltype(tag);
+    gum::ImageGrid<T> view = adapter.View<T>();
+    view.geometry = geometry;
+    const gum::ImageReferenceRenderer renderer(view);
+    return renderer.Render(camera, tf, result, options, &progress);
+  });
+  timer->StopTimer();
+  const gumOutcome checked = gumCheckStatus(this, st, "Reference rendering of image data");
+  if (checked != gumOutcome::Continue)
+  {
+    return gumRequestDataResult(checked);
+  }
+  vtkFloatArray* rgba = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
+  std::copy(result.rgba.begin(), result.rgba.end(), rgba->GetPointer(0));
+  const gum::ImageRenderStatistics& stats = result.statistics;
+  this->RenderTime = timer->GetElapsedTime();
+  this->NumberOfSegments = stats.sum.cellSegments;
+  this->NumberOfHitRays = stats.hitRays;
+  this->MaxResidual = stats.maxResidual;
+  vtkFieldData* fd = output->GetFieldData();
+  gumSetFieldValue(fd, "gumNumberOfRays", stats.rays);
+  gumSetFieldValue(fd, "gumNumberOfHitRays", stats.hitRays);
+  gumSetFieldValue(fd, "gumNumberOfSegments", stats.sum.cellSegments);
+  gumSetFieldValue(fd, "gumNumberOfStuckWalks", 0);
+  gumSetFieldValue(fd, "gumNumberOfNaNSegments", stats.sum.nanSegments);
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("gumMaxResidual");
+  residual->InsertNextValue(stats.maxResidual);
+  fd->AddArray(residual);
+  return 1;
 }

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class gumReferenceRenderer
- * @brief Ground-truth volume rendering of a tetrahedral vtkUnstructuredGrid into a vtkImageData:
- * one ray per pixel, walked cell by cell through the mesh (also non-convex meshes, cavities,
- * several components) and integrated exactly segment by segment.
+ * @brief Ground-truth volume rendering of a tetrahedral vtkUnstructuredGrid or of a vtkImageData
+ * into a vtkImageData: one ray per pixel, walked cell by cell through the mesh (also non-convex
+ * meshes, cavities, several components) or voxel cell by voxel cell through the image, and
+ * integrated exactly (tetrahedra) or to convergence (the trilinear field of image data).
  *
- * Input: a vtkUnstructuredGrid of tetrahedra (anything else is an error) with the point scalar
- * selected by SetInputArrayToProcess(0, 0, 0, POINTS, name) (default: the active point scalars).
+ * Input: a vtkUnstructuredGrid of tetrahedra or a vtkImageData (any other data set is an error),
+ * with the point scalar selected by SetInputArrayToProcess(0, 0, 0, POINTS, name) (default: the
+ * active point scalars; for image data component 0 of a multi-component array, cell data is an
+ * error: convert it with vtkCellDataToPointData).
  * Parameters: a vtkVolumeProperty (its colour transfer function, scalar opacity function and
  * scalar opacity unit distance of component 0, converted by gumTransferFunctionAdapter over the
  * scalar range of the data, with the chosen OpacityMapping), a vtkCamera (position, focal point,
@@ -27,6 +30,14 @@
  * pieces where the transfer function is linear, thesis §2.4, §3.1): the result is the reference
  * every gum renderer's error is measured against (gumImageMetrics).
  *
+ * Image data (gum::ImageReferenceRenderer; thesis §5.1's setting): the trilinear field of the
+ * voxel cells, each ray clipped to the bounding box of the points, cut at every voxel face and
+ * at every crossing of a transfer-function node, integrated by adaptive Gauss-Kronrod to a
+ * residual of about 1e-13 per pixel (GetMaxResidual, field data gumMaxResidual). A rotation in
+ * the image's direction matrix is applied (other direction matrices are an error); a grid of one
+ * point along an axis (a 2D image) renders transparent with a warning; voxel cells with a NaN
+ * corner are transparent (warning); gumNumberOfSegments counts the voxel-cell parts of the rays.
+ *
  * Kraus 2003 §2.4 (ray integration), §2.8 question 1 (non-convex boundaries), §3.3 (walking
  * from cell to cell). @sa gum::ReferenceRenderer, gum::RayWalker, gumImageMetrics
  */
@@ -40,8 +51,14 @@
 #include <memory>
 
 class vtkCamera;
+class vtkDataArray;
 class vtkIdList;
+class vtkImageData;
 class vtkVolumeProperty;
+namespace gum
+{
+class TransferFunction;
+}
 
 class GUMRENDERINGREFERENCE_EXPORT gumReferenceRenderer : public vtkImageAlgorithm
 {
@@ -104,6 +121,9 @@ public:
   vtkGetMacro(NumberOfHitRays, vtkIdType);
   vtkGetMacro(NumberOfStuckWalks, vtkIdType);
   vtkGetMacro(RenderTime, double);
+  /// Image data: the largest estimated colour error of a pixel (the integration residual, see
+  /// gum::ImageReferenceRenderer); 0 for tetrahedra (integrated to rounding, gum::IntegrateSegment).
+  vtkGetMacro(MaxResidual, double);
   /// Points the transfer-function conversion added to VTK's nodes to follow curved intervals
   /// (colour spaces other than RGB, midpoints, sharpness; see gumTransferFunctionAdapter).
   vtkGetMacro(NumberOfAddedControlPoints, int);
@@ -114,7 +134,7 @@ public:
   /**
    * The cells that the ray of pixel (i, j) meets, front to back, each once per crossing (the
    * visibility-sorting oracle), for the input, camera and size of the last Update. Returns the
-   * number of cells, or -1 (and an empty list) before a successful Update.
+   * number of cells, or -1 (and an empty list) before a successful Update and for image data.
    */
   vtkIdType GetPixelCells(int i, int j, vtkIdList* cells);
 
@@ -125,9 +145,16 @@ protected:
   ~gumReferenceRenderer() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Image-data input: the whole extent (the output's extent is the image, not the volume's).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /// The volume property as a gum transfer function over the range of `array` (component 0).
+  bool MakeTransferFunction(vtkDataArray* array, gum::TransferFunction& tf);
+  /// The image-data path of RequestData (output already sized and cleared).
+  int RenderImage(vtkImageData* input, vtkImageData* output);
+
   gumReferenceRenderer(const gumReferenceRenderer&) = delete;
   void operator=(const gumReferenceRenderer&) = delete;
 
@@ -140,6 +167,7 @@ private:
   vtkIdType NumberOfHitRays = 0;
   vtkIdType NumberOfStuckWalks = 0;
   double RenderTime = 0.0;
+  double MaxResidual = 0.0;
   int NumberOfAddedControlPoints = 0;
   int NumberOfControlPoints = 0;
 

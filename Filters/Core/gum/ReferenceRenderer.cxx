@@ -35,6 +35,28 @@ void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm:
   }
 }
 
+Status ValidateRenderCamera(const Camera& camera, const double pixelOffset[2])
+{
+  if (camera.width <= 0 || camera.height <= 0)
+  {
+    return Status::Error("the image size must be positive");
+  }
+  if (!std::isfinite(pixelOffset[0]) || !std::isfinite(pixelOffset[1]))
+  {
+    return Status::Error("the pixel offset must be finite");
+  }
+  const glm::dvec3 view = camera.focalPoint - camera.position;
+  const glm::dvec3 side = glm::cross(view, camera.viewUp);
+  if (!(glm::dot(view, view) > 0.0) || !(glm::dot(side, side) > 0.0) ||
+    !(camera.parallel ? camera.parallelScale > 0.0
+                      : camera.viewAngle > 0.0 && camera.viewAngle < 180.0))
+  {
+    return Status::Error("invalid camera: position equals focal point, view up is parallel "
+                         "to the view direction, or the view angle / parallel scale is invalid");
+  }
+  return Status::Ok();
+}
+
 ReferenceRenderer::ReferenceRenderer(const TetMesh& mesh, const ScalarView& scalars)
   : Mesh(mesh), Scalars(scalars), Functions(mesh.Points(), mesh.Tets()), Walk(mesh)
 {
@@ -129,22 +151,10 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
   {
     return Status::Error("ReferenceRenderer::Prepare has not succeeded");
   }
-  if (camera.width <= 0 || camera.height <= 0)
+  const Status cameraStatus = ValidateRenderCamera(camera, options.pixelOffset);
+  if (!cameraStatus.HasResult())
   {
-    return Status::Error("the image size must be positive");
-  }
-  if (!std::isfinite(options.pixelOffset[0]) || !std::isfinite(options.pixelOffset[1]))
-  {
-    return Status::Error("the pixel offset must be finite");
-  }
-  const glm::dvec3 view = camera.focalPoint - camera.position;
-  const glm::dvec3 side = glm::cross(view, camera.viewUp);
-  if (!(glm::dot(view, view) > 0.0) || !(glm::dot(side, side) > 0.0) ||
-    !(camera.parallel ? camera.parallelScale > 0.0
-                      : camera.viewAngle > 0.0 && camera.viewAngle < 180.0))
-  {
-    return Status::Error("invalid camera: position equals focal point, view up is parallel "
-                         "to the view direction, or the view angle / parallel scale is invalid");
+    return cameraStatus;
   }
   const int width = camera.width;
   const int height = camera.height;

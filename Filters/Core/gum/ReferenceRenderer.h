@@ -69,6 +69,13 @@ struct ReferenceRenderOptions
  */
 void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm::dvec3& direction);
 
+/**
+ * Error unless the camera can cast rays (positive size, position != focal point, view up not
+ * parallel to the view direction, view angle in (0, 180) or parallel scale > 0) and the pixel
+ * offset is finite: the check of both reference renderers.
+ */
+Status ValidateRenderCamera(const Camera& camera, const double pixelOffset[2]);
+
 struct RenderStatistics
 {
   std::int64_t rays = 0;     ///< rays cast (pixels)

@@ -20,3 +20,8 @@ gum_reference_python_test(PythonVTKCentredView ${_vtk}.test_rays_through_vertice
 # issue 13: the opacity convention against VTK's projected tetrahedra, transfer-function input
 # (its bad-input cases observe the executive's 'returned failure' themselves)
 gum_add_python_test(NAME RenderingReference.PythonOpacityMapping SCRIPT TestOpacityMapping.py)
+
+# issue 18: the image-data path (trilinear field, voxel-face and control-point cuts) against the
+# tet path on a linear field, closed forms, a numpy brute force on a synthetic volume and on the
+# frog crop; bad input (its cases observe the executive's 'returned failure' themselves)
+gum_add_python_test(NAME RenderingReference.PythonImage SCRIPT TestImageReference.py)
