@@ -25,3 +25,7 @@ gum_add_python_test(NAME RenderingReference.PythonOpacityMapping SCRIPT TestOpac
 # tet path on a linear field, closed forms, a numpy brute force on a synthetic volume and on the
 # frog crop; bad input (its cases observe the executive's 'returned failure' themselves)
 gum_add_python_test(NAME RenderingReference.PythonImage SCRIPT TestImageReference.py)
+# issue 18: the opacity convention of VTK's image-data GPU ray caster (TRANSMITTANCE) against
+# the image-data reference, smooth ramp, small sample distance
+gum_add_python_test(NAME RenderingReference.PythonImageOpacityMapping
+  SCRIPT TestImageOpacityMapping.py)

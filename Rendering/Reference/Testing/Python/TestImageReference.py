@@ -46,6 +46,16 @@ def volume(values, origin=(0.0, 0.0, 0.0), spacing=(1.0, 1.0, 1.0), name="s"):
     return im
 
 
+def blobs(dims, scalar_type=None):
+    """gumImageSource's noisy blobs of `dims` points (uint8 unless scalar_type), spacing 1."""
+    src = gum.gumImageSource()
+    src.SetDimensions(*dims)
+    if scalar_type is not None:
+        src.SetOutputScalarType(scalar_type)
+    src.Update()
+    return src.GetOutput()
+
+
 def field_volume(f, dims, origin, spacing):
     nx, ny, nz = dims
     z, y, x = np.meshgrid(*[origin[a] + spacing[a] * np.arange(dims[a]) for a in (2, 1, 0)],
@@ -200,11 +210,7 @@ class TestImageReference(unittest.TestCase):
             self.assertGreater((ref[:, :, 3] > 0.05).sum(), 200)
             self.assertLess(diff, 2e-6)
             self.assertLess(r.GetMaxResidual(), 1e-9)
-        blobs = gum.gumImageSource()
-        blobs.SetDimensions(9, 8, 10)
-        blobs.SetOutputScalarType(gum.gumImageSource.FLOAT)
-        blobs.Update()
-        other = blobs.GetOutput()
+        other = blobs((9, 8, 10), gum.gumImageSource.FLOAT)
         other.SetOrigin(-1.0, -0.5, -0.8)
         other.SetSpacing(0.25, 0.2, 0.18)
         lo, hi = other.GetPointData().GetScalars().GetRange()
@@ -246,10 +252,7 @@ class TestImageReference(unittest.TestCase):
         return img, r, worst, worst_coarse
 
     def test_synthetic_volume_against_fine_sampling(self):
-        src = gum.gumImageSource()
-        src.SetDimensions(20, 18, 16)
-        src.Update()
-        data = src.GetOutput()  # uint8 blobs, spacing 1
+        data = blobs((20, 18, 16))
         lo, hi = data.GetPointData().GetScalars().GetRange()
         prop = ramp_property(lo, hi, 0.5, 4.0)
         cam = camera((30.0, 25.0, 40.0), (9.5, 8.5, 7.5), False, angle=30)
@@ -287,10 +290,7 @@ class TestImageReference(unittest.TestCase):
     def test_rotated_direction_matrix(self):
         # the same volume rotated by 90 degrees about z (direction matrix) seen by the rotated
         # camera gives the same image; a shear is refused
-        src = gum.gumImageSource()
-        src.SetDimensions(12, 10, 8)
-        src.Update()
-        data = src.GetOutput()
+        data = blobs((12, 10, 8))
         lo, hi = data.GetPointData().GetScalars().GetRange()
         prop = ramp_property(lo, hi, 0.6, 3.0)
         size = (24, 24)
