@@ -39,6 +39,11 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
       SCRIPT TestVolumeRepresentation.py ARGS "${_gum_plugin}" "${_gum_volume_out}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
+    # "gum Volume" of image data: gum's pre-integrated volume mapper
+    gum_add_python_test(NAME Plugin.ImageVolumeRepresentation.pvbatch
+      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
+      SCRIPT TestImageVolumeRepresentation.py ARGS "${_gum_plugin}" "${_gum_volume_out}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
   if (GUM_PVPYTHON AND GUM_PVSERVER)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.ClientServer

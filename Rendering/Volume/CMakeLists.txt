@@ -1,5 +1,6 @@
 set(classes
   gumPreIntegratedProjectedTetrahedraMapper
+  gumPreIntegratedVolumeMapper
   gumPreIntegrationTable
   gumTetrahedralRayCastMapper)
 # The module header of an IMPLEMENTABLE / IMPLEMENTS module uses VTK_MODULE_AUTOINIT: it
@@ -17,5 +18,6 @@ vtk_module_add_module(gum::RenderingVolume
     gumTransferFunctionTableCache.h
     gumVolumeRenderFrame.h
     gumProjectedTetrahedraFrame.h
-    gumTetrahedralRayCastFrame.h)
+    gumTetrahedralRayCastFrame.h
+    gumPreIntegratedVolumeFrame.h)
 vtk_module_link(gum::RenderingVolume PRIVATE gumCore)

@@ -2,6 +2,7 @@
 # through VTK's object factory once this module is loaded.
 set(classes
   gumOpenGLPreIntegratedProjectedTetrahedraMapper
+  gumOpenGLPreIntegratedVolumeMapper
   gumOpenGLTetrahedralRayCastMapper)
 # GL helpers shared by gum's GL mappers (buffer textures, table textures, off-screen targets,
 # shader specialisation): plain C++ classes, not VTK objects, so neither installed nor wrapped.
@@ -18,6 +19,9 @@ vtk_object_factory_declare(
 vtk_object_factory_declare(
   BASE gumTetrahedralRayCastMapper
   OVERRIDE gumOpenGLTetrahedralRayCastMapper)
+vtk_object_factory_declare(
+  BASE gumPreIntegratedVolumeMapper
+  OVERRIDE gumOpenGLPreIntegratedVolumeMapper)
 vtk_object_factory_configure(
   SOURCE_FILE factory_source
   HEADER_FILE factory_header
@@ -34,7 +38,9 @@ set(shader_files
   shaders/gumRayCastCommonFS.glsl
   shaders/gumRayCastEntryVS.glsl
   shaders/gumRayCastEntryFS.glsl
-  shaders/gumRayCastWalkFS.glsl)
+  shaders/gumRayCastWalkFS.glsl
+  shaders/gumPreIntegratedVolumeVS.glsl
+  shaders/gumPreIntegratedVolumeFS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

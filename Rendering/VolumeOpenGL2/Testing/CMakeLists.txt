@@ -55,3 +55,15 @@ if (VTK_WRAP_PYTHON)
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu)
 endif ()
+
+# gum's pre-integrated volume mapper for image data (gumPreIntegratedVolumeMapper): accuracy
+# against the exact references, skipping, caching, opaque geometry, sample distance, bad input
+if (VTK_WRAP_PYTHON)
+  gum_pt_python_test(PreIntegratedVolume TestPreIntegratedVolume
+    factory_gives_opengl_mapper linear_field_narrow_200_parallel
+    linear_field_narrow_1000_perspective fast_2d_table empty_space_skipping_changes_no_pixel
+    caches opaque_geometry opacity_mappings camera_inside_the_box sample_distance scalar_types)
+  gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
+    good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
+    texture_larger_than_the_gpu_allows)
+endif ()

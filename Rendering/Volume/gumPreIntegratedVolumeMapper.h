@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class gumPreIntegratedVolumeMapper
+ * @brief Pre-integrated GPU ray casting of vtkImageData (Kraus 2003 §5.1, "pre-integrated
+ * texture-based volume rendering"): every pixel's ray runs through the volume's bounding box,
+ * takes trilinear samples of the scalar at a constant step Delta and integrates every pair of
+ * consecutive samples (s_f, s_b) as a segment of length Delta along which s is linear — the
+ * pre-integration of the tetrahedral mappers (thesis §2.5, Eq. 3.1) instead of VTK's one
+ * classified sample per step, so narrow transfer-function features between two samples are not
+ * lost.
+ *
+ * Modes: EXACT (default) integrates each pair exactly across the transfer function's control
+ * points in the fragment shader (gumLinearPieceIntegralFS.glsl, the shader of the projected
+ * tetrahedra mapper's EXACT mode: any feature width, no table); FAST_2D looks each pair up in
+ * the exact 2D pre-integration table of the constant length Delta (gum::PreIntegrationMethod::
+ * Exact2D, TableSize nodes per scalar axis; thesis §2.5.2 item 1), whose resolution limits
+ * narrow features. The last, shorter step of a ray (to the box's exit or the opaque scene) is
+ * integrated at its own length (EXACT) or by opacity correction of the table's entry (FAST_2D).
+ *
+ * Sampling: SampleDistanceMode AUTOMATIC (default) is what vtkOpenGLGPUVolumeRayCastMapper uses
+ * at full resolution (AutoAdjustSampleDistances on, ReductionFactor 1): the smallest spacing of
+ * the volume in world coordinates (spacing times the length of the volume matrix's column, per
+ * axis), i.e. one voxel along the finest axis; VOXELS takes SampleDistance in voxels of that
+ * axis (1 = one voxel, SetSampleDistanceToOneVoxel()); WORLD takes it in world units.
+ *
+ * Texture: TextureMode FULL puts the whole volume (point scalars of any type, component 0 of
+ * the selected array) into one R32F 3D texture: 4 bytes per voxel; the GPU's
+ * GL_MAX_3D_TEXTURE_SIZE (or MaximumTextureSize) bounds each dimension, a larger volume is an
+ * error (nothing drawn). Further modes (adaptive textures, thesis §5.3) are meant to be added
+ * here.
+ *
+ * Skipping (thesis §5.1's empty space, §3.1.2's transparent cells): a min / max grid of blocks
+ * of BlockSize cells (gum::BuildVolumeBlocks, rebuilt only when the data change) is classified
+ * against the transfer function (gum::ClassifyVolumeBlocks, redone when the function changes);
+ * a ray that samples a block whose whole scalar range has zero extinction jumps to the last
+ * sample position inside that block: those segments add nothing, so the image is the one
+ * without skipping (EmptySpaceSkipping off). FAST_2D widens each range by one table node. A ray
+ * stops once its opacity reaches EarlyTerminationOpacity (default 0.998: what is left adds at
+ * most 0.51/255).
+ *
+ * Opacity: OpacityMapping TRANSMITTANCE (default; tau = -ln(1 - o) / u, what VTK's image-data ray
+ * casters do per sample) or LINEAR_ATTENUATION (tau = o / u), the names of gumReferenceRenderer.
+ * Opaque geometry of the scene clips the rays through the depth buffer. NaN / Inf voxels: the
+ * segments that touch their cells add nothing (warned once). Cell scalars, a volume with fewer
+ * than two points along an axis and an empty image are refused with a message.
+ *
+ * New() gives the OpenGL implementation (gumOpenGLPreIntegratedVolumeMapper, module
+ * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
+ */
+#ifndef gumPreIntegratedVolumeMapper_h
+#define gumPreIntegratedVolumeMapper_h
+
+#include "gumRenderingVolumeModule.h"
+
+#include <vtkVolumeMapper.h>
+
+#include <memory>
+#include <string>
+
+class vtkFloatArray;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+struct gumPreIntegratedVolumeFrame;
+
+class GUMRENDERINGVOLUME_EXPORT gumPreIntegratedVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static gumPreIntegratedVolumeMapper* New();
+  vtkTypeMacro(gumPreIntegratedVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Modes
+  {
+    EXACT = 0,  ///< each pair integrated across the control points (default)
+    FAST_2D = 1 ///< each pair from the 2D table of length Delta
+  };
+  ///@{
+  vtkSetClampMacro(Mode, int, EXACT, FAST_2D);
+  vtkGetMacro(Mode, int);
+  void SetModeToExact() { this->SetMode(EXACT); }
+  void SetModeToFast2D() { this->SetMode(FAST_2D); }
+  ///@}
+
+  enum TextureModes
+  {
+    FULL = 0 ///< the whole volume in one R32F 3D texture
+  };
+  ///@{
+  vtkSetClampMacro(TextureMode, int, FULL, FULL);
+  vtkGetMacro(TextureMode, int);
+  void SetTextureModeToFull() { this->SetTextureMode(FULL); }
+  ///@}
+
+  enum SampleDistanceModes
+  {
+    AUTOMATIC = 0, ///< vtkOpenGLGPUVolumeRayCastMapper's: the smallest world spacing (default)
+    VOXELS = 1,    ///< SampleDistance in voxels of the finest axis
+    WORLD = 2      ///< SampleDistance in world units
+  };
+  ///@{
+  vtkSetClampMacro(SampleDistanceMode, int, AUTOMATIC, WORLD);
+  vtkGetMacro(SampleDistanceMode, int);
+  /// VOXELS mode: (0, 1e6], default 1.
+  vtkSetClampMacro(SampleDistance, double, 1e-6, 1e6);
+  vtkGetMacro(SampleDistance, double);
+  /// VOXELS with SampleDistance 1.
+  void SetSampleDistanceToOneVoxel()
+  {
+    this->SetSampleDistanceMode(VOXELS);
+    this->SetSampleDistance(1.0);
+  }
+  /// The world step Delta of the last frame (0 before the first).
+  vtkGetMacro(LastSampleDistance, double);
+  ///@}
+
+  /// How the scalar opacity o(s) with unit distance u becomes the extinction (as
+  /// gumReferenceRenderer's OpacityMapping).
+  enum OpacityMappings
+  {
+    TRANSMITTANCE = 0,     ///< tau = -ln(1 - o) / u (VTK's image-data ray casters; default)
+    LINEAR_ATTENUATION = 1 ///< tau = o / u (VTK's unstructured-grid mappers)
+  };
+  ///@{
+  vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
+  vtkGetMacro(OpacityMapping, int);
+  void SetOpacityMappingToTransmittance() { this->SetOpacityMapping(TRANSMITTANCE); }
+  void SetOpacityMappingToLinearAttenuation() { this->SetOpacityMapping(LINEAR_ATTENUATION); }
+  ///@}
+
+  ///@{
+  /// FAST_2D: table nodes per scalar axis; [2, 4096], default 256.
+  vtkSetClampMacro(TableSize, int, 2, 4096);
+  vtkGetMacro(TableSize, int);
+  ///@}
+
+  ///@{
+  /// A ray stops once its opacity reaches this; [1e-3, 1], default 0.998 (what is left adds at
+  /// most 0.002 = 0.51/255 to a pixel). 1: never before the box's exit.
+  vtkSetClampMacro(EarlyTerminationOpacity, double, 1e-3, 1.0);
+  vtkGetMacro(EarlyTerminationOpacity, double);
+  /// Skip blocks whose scalar range is transparent (default on).
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  /// Cells per block edge of the min / max grid; [2, 256], default 8.
+  vtkSetClampMacro(BlockSize, int, 2, 256);
+  vtkGetMacro(BlockSize, int);
+  /// Samples a ray may take; [1, 2^30], default 100,000 (rays that reach it stop).
+  vtkSetClampMacro(MaximumSamplesPerRay, int, 1, 1 << 30);
+  vtkGetMacro(MaximumSamplesPerRay, int);
+  ///@}
+
+  ///@{
+  /// Largest texture dimension: 0 (default) = the GL's GL_MAX_3D_TEXTURE_SIZE; a smaller value
+  /// makes the mapper treat smaller volumes as too large (for tests of that error).
+  vtkSetClampMacro(MaximumTextureSize, int, 0, 1 << 30);
+  vtkGetMacro(MaximumTextureSize, int);
+  ///@}
+
+  ///@{
+  /// Read the rays' counters back after each frame (GetLastSamples, ...); default on. Costs one
+  /// read of a float image of the viewport's size.
+  vtkSetMacro(ComputeStatistics, bool);
+  vtkGetMacro(ComputeStatistics, bool);
+  vtkBooleanMacro(ComputeStatistics, bool);
+  ///@}
+
+  ///@{
+  /// Statistics of the last frame (the ray counters only with ComputeStatistics).
+  vtkGetMacro(LastDrawTime, double);                 ///< seconds of the GPU part (uploads, rays)
+  vtkGetMacro(LastRays, vtkIdType);                  ///< rays that met the volume
+  vtkGetMacro(LastSamples, double);                  ///< samples taken, all rays
+  vtkGetMacro(LastBlockSkips, double);               ///< jumps over transparent blocks, all rays
+  vtkGetMacro(LastTerminatedRays, vtkIdType);        ///< rays stopped by EarlyTerminationOpacity
+  vtkGetMacro(LastTransparentBlocks, vtkIdType);     ///< blocks classified transparent
+  vtkGetMacro(NumberOfBlocks, vtkIdType);            ///< blocks of the min / max grid
+  vtkGetMacro(NumberOfTextureUploads, int);          ///< volume uploads since creation
+  vtkGetMacro(NumberOfBlockGridBuilds, int);         ///< min / max grids built since creation
+  vtkGetMacro(NumberOfTransferFunctionUpdates, int); ///< table / control-point changes
+  vtkGetMacro(NumberOfNonFiniteVoxels, vtkIdType);   ///< NaN / Inf voxels of the input
+  /// Bytes per voxel of the volume texture (4: R32F).
+  int GetTextureBytesPerVoxel() { return 4; }
+  /// Whether the last frame clipped the rays by the scene's depth buffer.
+  vtkGetMacro(LastFrameUsedSceneDepth, bool);
+  ///@}
+
+  ///@{
+  /// Keep a float copy of the volume's own image (premultiplied RGBA over transparent black,
+  /// width * height tuples, row 0 at the bottom) after each render; default off. For tests.
+  vtkSetMacro(CaptureImage, bool);
+  vtkGetMacro(CaptureImage, bool);
+  vtkBooleanMacro(CaptureImage, bool);
+  vtkFloatArray* GetCapturedImage() { return this->CapturedImage; }
+  vtkGetVector2Macro(CapturedImageSize, int);
+  ///@}
+
+  /// The GL_RENDERER string of the last render ("" before the first).
+  const char* GetRendererString() { return this->RendererString.c_str(); }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  gumPreIntegratedVolumeMapper();
+  ~gumPreIntegratedVolumeMapper() override;
+
+  /// The device-free part of a frame: checks the input, rebuilds what changed (float voxels,
+  /// block grid, transfer function, block classification), the step and the camera. Returns
+  /// false when there is nothing to draw (after reporting why).
+  bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
+
+  int Mode = EXACT;
+  int TextureMode = FULL;
+  int SampleDistanceMode = AUTOMATIC;
+  double SampleDistance = 1.0;
+  int OpacityMapping = TRANSMITTANCE;
+  int TableSize = 256;
+  double EarlyTerminationOpacity = 0.998;
+  bool EmptySpaceSkipping = true;
+  int BlockSize = 8;
+  int MaximumSamplesPerRay = 100000;
+  int MaximumTextureSize = 0;
+  bool ComputeStatistics = true;
+
+  double LastSampleDistance = 0.0;
+  double LastDrawTime = 0.0;
+  vtkIdType LastRays = 0;
+  double LastSamples = 0.0;
+  double LastBlockSkips = 0.0;
+  vtkIdType LastTerminatedRays = 0;
+  vtkIdType LastTransparentBlocks = 0;
+  vtkIdType NumberOfBlocks = 0;
+  int NumberOfTextureUploads = 0;
+  int NumberOfBlockGridBuilds = 0;
+  int NumberOfTransferFunctionUpdates = 0;
+  vtkIdType NumberOfNonFiniteVoxels = 0;
+  bool LastFrameUsedSceneDepth = false;
+  bool CaptureImage = false;
+  vtkFloatArray* CapturedImage = nullptr;
+  int CapturedImageSize[2] = { 0, 0 };
+  std::string RendererString;
+
+  std::unique_ptr<gumPreIntegratedVolumeFrame> Frame;
+
+private:
+  gumPreIntegratedVolumeMapper(const gumPreIntegratedVolumeMapper&) = delete;
+  void operator=(const gumPreIntegratedVolumeMapper&) = delete;
+};
+
+#endif

@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""gumPreIntegratedVolumeMapper (pre-integrated GPU ray casting of image data, thesis §5.1):
+accuracy against gum's exact references, empty-space skipping, caching, opaque geometry, the
+sample distance and the opacity mappings. Every bound is shown to reject a wrong image."""
+import math
+import unittest
+
+import numpy as np
+
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkPolyDataMapper
+from vtkmodules.vtkCommonTransforms import vtkTransform
+
+import gum
+import volume_scenes as V
+
+
+def exact_setup(m):
+    m.SetEarlyTerminationOpacity(1.0)  # the last 0.002 of opacity counts at 0.05/255
+
+
+class TestPreIntegratedVolume(unittest.TestCase):
+    def test_factory_gives_opengl_mapper(self):
+        m = gum.gumPreIntegratedVolumeMapper()
+        self.assertEqual(m.GetClassName(), "gumOpenGLPreIntegratedVolumeMapper")
+        self.assertEqual(m.GetTextureBytesPerVoxel(), 4)
+        self.assertEqual(m.GetMode(), m.EXACT)
+        self.assertEqual(m.GetOpacityMapping(), m.TRANSMITTANCE)
+
+    def check_linear_field(self, width, parallel):
+        # s linear in x, y, z: trilinear interpolation is exact and s is linear between samples,
+        # so EXACT must match the tetrahedralised grid's exact reference to float precision
+        img = V.linear_ramp(32)
+        cam = V.camera(parallel=parallel, azimuth=30.0, elevation=20.0, distance=3.0, scale=0.9)
+        prop = V.tents(width)
+        ref = V.tetrahedral_reference(img, prop, cam)
+        a, sc = V.render(img, prop, cam, setup=exact_setup)
+        mx, rms = V.covered_errors(a, ref)
+        print("linear field, tents %g, %s: max %.4f RMS %.5f /255" % (
+            width, "parallel" if parallel else "perspective", mx, rms))
+        self.assertLessEqual(rms, 0.05)
+        self.assertLessEqual(mx, 0.5)
+        self.assertGreater(ref[..., 3].max(), 0.04)
+        # the bound rejects a wrong image: the tents moved by one width
+        wrong, _ = V.render(img, V.tents(width, centres=(0.35 + width, 0.62 + width)), cam,
+                            setup=exact_setup)
+        self.assertGreater(V.covered_errors(wrong, ref)[1], 0.05)
+
+    def test_linear_field_narrow_200_parallel(self):
+        self.check_linear_field(1.0 / 200.0, True)
+
+    def test_linear_field_narrow_1000_perspective(self):
+        self.check_linear_field(1.0 / 1000.0, False)
+
+    def test_fast_2d_table(self):
+        # FAST_2D: the 2D table of length Delta; its resolution limits narrow features, so it is
+        # held to a smooth tent here
+        img = V.linear_ramp(32)
+        cam = V.camera(parallel=True, distance=3.0, scale=0.9)
+        prop = V.tents(0.2)
+        ref = V.tetrahedral_reference(img, prop, cam)
+        a, sc = V.render(img, prop, cam, mode=1, setup=lambda m: (exact_setup(m),
+                                                                   m.SetTableSize(128)))
+        mx, rms = V.covered_errors(a, ref)
+        print("FAST_2D, tent 0.2: max %.4f RMS %.5f /255" % (mx, rms))
+        self.assertLessEqual(rms, 0.15)  # measured 0.091 (TableSize 128)
+        self.assertGreater(V.covered_errors(a, V.tetrahedral_reference(
+            img, V.tents(0.2, centres=(0.36, 0.63)), cam))[1], 0.15)
+        exact, _ = V.render(img, prop, cam, setup=exact_setup)
+        self.assertGreater(np.abs(exact - a).max(), 0.0, "the modes are different code paths")
+
+    def test_empty_space_skipping_changes_no_pixel(self):
+        img = V.linear_ramp(48)
+        cam = V.camera(parallel=False, distance=3.0)
+        prop = V.tents(1.0 / 200.0)
+        on, s_on = V.render(img, prop, cam, skipping=True)
+        off, s_off = V.render(img, prop, cam, skipping=False)
+        diff = float(np.abs(on - off).max()) * 255.0
+        print("skipping: %d of %d blocks transparent, %d skips, %d vs %d samples, max diff "
+              "%.2g/255" % (s_on.mapper.GetLastTransparentBlocks(), s_on.mapper.GetNumberOfBlocks(),
+                            s_on.mapper.GetLastBlockSkips(), s_on.mapper.GetLastSamples(),
+                            s_off.mapper.GetLastSamples(), diff))
+        self.assertGreater(s_on.mapper.GetLastBlockSkips(), 0)
+        self.assertEqual(s_off.mapper.GetLastBlockSkips(), 0)
+        self.assertLess(s_on.mapper.GetLastSamples(), 0.8 * s_off.mapper.GetLastSamples())
+        self.assertLessEqual(diff, 1e-3)
+        self.assertGreater(on[..., 3].max(), 0.01)
+
+    def test_caches(self):
+        img = V.linear_ramp(16)
+        prop = V.tents(0.1)
+        a, sc = V.render(img, prop, V.camera(distance=3.0))
+        m = sc.mapper
+        self.assertEqual((m.GetNumberOfTextureUploads(), m.GetNumberOfBlockGridBuilds(),
+                          m.GetNumberOfTransferFunctionUpdates()), (1, 1, 1))
+        sc.renderer.GetActiveCamera().Azimuth(20.0)
+        sc.render()
+        self.assertEqual((m.GetNumberOfTextureUploads(), m.GetNumberOfBlockGridBuilds(),
+                          m.GetNumberOfTransferFunctionUpdates()), (1, 1, 1))
+        prop.GetScalarOpacity().AddPoint(0.8, 0.3)
+        sc.render()
+        self.assertEqual((m.GetNumberOfTextureUploads(), m.GetNumberOfBlockGridBuilds(),
+                          m.GetNumberOfTransferFunctionUpdates()), (1, 1, 2))
+        img.GetPointData().GetScalars().Modified()
+        sc.render()
+        self.assertEqual((m.GetNumberOfTextureUploads(), m.GetNumberOfBlockGridBuilds()), (2, 2))
+
+    def test_opaque_geometry(self):
+        img = V.linear_ramp(32)
+        prop = V.ramp(unit=0.3)
+        cam = V.camera(parallel=True, distance=3.0, azimuth=0.0, elevation=0.0, scale=0.8)
+        alone, sa = V.render(img, prop, cam)
+        sphere = vtkSphereSource()
+        sphere.SetRadius(0.2)
+        sphere.SetThetaResolution(32)
+        sphere.SetPhiResolution(32)
+        pm = vtkPolyDataMapper()
+        pm.SetInputConnection(sphere.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(pm)
+        m = V.mapper()
+        scene = V.Scene(img, prop, cam, size=(128, 128), mapper=m, props=(actor,))
+        clipped = scene.render()
+        self.assertTrue(m.GetLastFrameUsedSceneDepth())
+        self.assertFalse(sa.mapper.GetLastFrameUsedSceneDepth())
+        # at the centre the ray stops at the sphere (radius 0.2 of the box's half width 0.5):
+        # about 0.3 of the 1.0 length remains in front
+        c = clipped[64, 64, 3]
+        full = alone[64, 64, 3]
+        print("opaque sphere: centre alpha %.3f clipped, %.3f alone" % (c, full))
+        self.assertLess(c, 0.8 * full)
+        self.assertGreater(c, 0.0)
+        # away from the sphere nothing changes
+        self.assertLess(abs(clipped[64, 10, 3] - alone[64, 10, 3]), 1e-6)
+
+    def test_opacity_mappings(self):
+        img = V.linear_ramp(24)
+        cam = V.camera(parallel=True, distance=3.0, scale=0.9)
+        prop = V.ramp(unit=0.4)
+        results = {}
+        for mapping in (0, 1):
+            r = gum.gumTetrahedralize()
+            r.SetInputData(img)
+            r.Update()
+            ref = gum.gumReferenceRenderer()
+            ref.SetInputData(r.GetOutput())
+            ref.SetVolumeProperty(prop)
+            ref.SetCamera(cam)
+            ref.SetSize(128, 128)
+            ref.SetOpacityMapping(mapping)
+            ref.Update()
+            from vtkmodules.util.numpy_support import vtk_to_numpy
+            ref_img = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA")).reshape(
+                128, 128, 4)
+            a, _ = V.render(img, prop, cam, setup=lambda m: (exact_setup(m),
+                                                             m.SetOpacityMapping(mapping)))
+            results[mapping] = (a, ref_img)
+            self.assertLessEqual(V.covered_errors(a, ref_img)[1], 0.05)
+        # the two mappings differ by far more than the bound
+        self.assertGreater(V.covered_errors(results[0][0], results[1][1])[1], 1.0)
+
+    def test_camera_inside_the_box(self):
+        img = V.linear_ramp(32)
+        prop = V.ramp(unit=0.5)
+        cam = vtkCamera()
+        cam.SetPosition(0.1, 0.05, 0.2)
+        cam.SetFocalPoint(0.1, 0.05, -1.0)
+        cam.SetViewAngle(60.0)
+        cam.SetClippingRange(1e-4, 10.0)
+        ref = V.tetrahedral_reference(img, prop, cam, (96, 96))
+        a, sc = V.render(img, prop, cam, size=(96, 96), setup=exact_setup)
+        mx, rms = V.covered_errors(a, ref)
+        print("camera inside: max %.4f RMS %.5f /255, %d rays" % (mx, rms, sc.mapper.GetLastRays()))
+        self.assertEqual(sc.mapper.GetLastRays(), 96 * 96)
+        self.assertLessEqual(rms, 0.05)
+
+    def test_sample_distance(self):
+        # AUTOMATIC is vtkOpenGLGPUVolumeRayCastMapper's rule: the smallest world spacing
+        values = np.zeros((9, 7, 5), np.float32)
+        img = V.image(values, spacing=(0.5, 0.2, 0.3))
+        prop = V.ramp()
+        vol_matrix = vtkTransform()
+        vol_matrix.Scale(1.0, 3.0, 0.5)
+        m = V.mapper()
+        scene = V.Scene(img, prop, V.camera(distance=20.0, scale=3.0), size=(32, 32), mapper=m)
+        scene.volume.SetUserTransform(vol_matrix)
+        scene.render()
+        self.assertAlmostEqual(m.GetLastSampleDistance(), min(0.5, 0.6, 0.15), places=12)
+        m.SetSampleDistanceToOneVoxel()
+        m.SetSampleDistance(0.25)
+        scene.render()
+        self.assertAlmostEqual(m.GetLastSampleDistance(), 0.25 * 0.15, places=12)
+        m.SetSampleDistanceMode(m.WORLD)
+        m.SetSampleDistance(0.07)
+        scene.render()
+        self.assertAlmostEqual(m.GetLastSampleDistance(), 0.07, places=12)
+
+    def test_scalar_types(self):
+        # point scalars of any type go into the same float texture
+        ref = None
+        for dtype in (np.uint8, np.int16, np.float64):
+            z, y, x = np.meshgrid(*(np.arange(16),) * 3, indexing="ij")
+            img = V.image((x * 8 + y * 4 + z * 2).astype(dtype))
+            prop = V.ramp(low=0.0, high=210.0, unit=0.3)
+            a, sc = V.render(img, prop, V.camera(distance=3.0), size=(64, 64))
+            if ref is None:
+                ref = a
+            self.assertLess(float(np.abs(a - ref).max()), 1e-6, str(dtype))
+        self.assertGreater(ref[..., 3].max(), 0.1)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

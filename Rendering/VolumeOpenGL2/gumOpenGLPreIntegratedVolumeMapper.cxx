@@ -1,0 +1,566 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumOpenGLPreIntegratedVolumeMapper.h"
+
+#include "gumOpenGLControlPoints.h"
+#include "gumOpenGLRenderTarget.h"
+#include "gumOpenGLShaderUtilities.h"
+#include "gumOpenGLTableTexture.h"
+#include "gumPreIntegratedVolumeFrame.h"
+
+#include "gumLinearPieceIntegralFS.h"
+#include "gumPreIntegratedPTCompositeFS.h"
+#include "gumPreIntegratedVolumeFS.h"
+#include "gumPreIntegratedVolumeVS.h"
+
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLError.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkProp3D.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureUnitManager.h>
+#include <vtkVolume.h>
+#include <vtkWeakPointer.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(gumOpenGLPreIntegratedVolumeMapper);
+
+namespace
+{
+/// The 12 triangles of the box [0, hi]^3, counter-clockwise seen from outside.
+std::vector<float> BoxTriangles(const float hi[3])
+{
+  const int faces[6][4] = { { 0, 4, 6, 2 }, { 1, 3, 7, 5 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 2, 3, 1 }, { 4, 5, 7, 6 } };
+  std::vector<float> v;
+  for (const auto& f : faces)
+  {
+    const int tri[6] = { f[0], f[1], f[2], f[0], f[2], f[3] };
+    for (int c : tri)
+    {
+      v.push_back((c & 1) ? hi[0] : 0.0f);
+      v.push_back((c & 2) ? hi[1] : 0.0f);
+      v.push_back((c & 4) ? hi[2] : 0.0f);
+    }
+  }
+  return v;
+}
+
+GLuint Make3DTexture(GLenum internal, int nx, int ny, int nz, GLenum format, GLenum type,
+  const void* data, GLenum filter)
+{
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_3D, t);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), nx, ny, nz, 0, format, type, data);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glBindTexture(GL_TEXTURE_3D, 0);
+  return t;
+}
+} // namespace
+
+struct gumOpenGLPreIntegratedVolumeMapper::GLResources
+{
+  /// weak: a window destroyed before the mapper takes its GL objects with it
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  bool HasResources = false;
+  GLuint Volume = 0; ///< R32F, FULL
+  GLuint Blocks = 0; ///< R8UI, the blocks' visibility
+  GLuint BoxBuffer = 0;
+  vtkOpenGLVertexArrayObject* VAO = nullptr;
+  gumOpenGLControlPoints ControlPoints;
+  gumOpenGLTableTexture Table;
+  gumOpenGLRenderTarget Scene; ///< depth copy of the scene
+  gumOpenGLRenderTarget Image; ///< colour (attachment 0) + Counters (attachment 1)
+  GLuint Counters = 0;
+  int CountersSize[2] = { 0, 0 };
+  vtkOpenGLQuadHelper* Composite = nullptr;
+  std::map<int, std::string> FragmentSources;
+  std::uint64_t GeometryVersion = ~std::uint64_t(0);
+  std::uint64_t BlockVersion = ~std::uint64_t(0);
+  std::uint64_t TableVersion = ~std::uint64_t(0);
+  bool WarnedBlit = false;
+
+  void Forget()
+  {
+    this->Volume = this->Blocks = this->BoxBuffer = this->Counters = 0;
+    this->ControlPoints = gumOpenGLControlPoints();
+    this->Table = gumOpenGLTableTexture();
+    this->Scene = gumOpenGLRenderTarget();
+    this->Image = gumOpenGLRenderTarget();
+    this->CountersSize[0] = this->CountersSize[1] = 0;
+    this->VAO = nullptr;
+    this->Composite = nullptr;
+    this->GeometryVersion = this->BlockVersion = this->TableVersion = ~std::uint64_t(0);
+    this->HasResources = false;
+  }
+
+  void Release()
+  {
+    if (!this->Context)
+    {
+      if (this->HasResources)
+      {
+        this->Forget(); // the window and its GL objects are gone
+      }
+      return;
+    }
+    this->Context->MakeCurrent();
+    if (this->Volume)
+    {
+      glDeleteTextures(1, &this->Volume);
+    }
+    if (this->Blocks)
+    {
+      glDeleteTextures(1, &this->Blocks);
+    }
+    if (this->Counters)
+    {
+      glDeleteTextures(1, &this->Counters);
+    }
+    if (this->BoxBuffer)
+    {
+      glDeleteBuffers(1, &this->BoxBuffer);
+    }
+    this->ControlPoints.Release();
+    this->Table.Release();
+    this->Scene.Release();
+    this->Image.Release();
+    if (this->VAO)
+    {
+      this->VAO->ReleaseGraphicsResources();
+      this->VAO->Delete();
+    }
+    delete this->Composite;
+    this->Forget();
+    this->Context = nullptr;
+  }
+
+  /// The colour and counter targets of W x H.
+  void EnsureTargets(int W, int H)
+  {
+    this->Image.EnsureColor(W, H, false);
+    if (!this->Counters || this->CountersSize[0] != W || this->CountersSize[1] != H)
+    {
+      if (this->Counters)
+      {
+        glDeleteTextures(1, &this->Counters);
+      }
+      this->Counters =
+        gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, W, H, GL_RGBA, GL_FLOAT, GL_NEAREST);
+      this->CountersSize[0] = W;
+      this->CountersSize[1] = H;
+    }
+  }
+};
+
+gumOpenGLPreIntegratedVolumeMapper::gumOpenGLPreIntegratedVolumeMapper() : GL(new GLResources) {}
+
+gumOpenGLPreIntegratedVolumeMapper::~gumOpenGLPreIntegratedVolumeMapper()
+{
+  this->GL->Release();
+}
+
+void gumOpenGLPreIntegratedVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->GL->Context && (!window || window == this->GL->Context))
+  {
+    this->GL->Release();
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+/// Uploads what changed since the last frame (volume, box, block visibility, transfer function);
+/// false (after an error) when the volume does not fit the GPU.
+bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
+{
+  GLResources& G = *this->GL;
+  const gumPreIntegratedVolumeFrame& F = *this->Frame;
+  if (G.GeometryVersion != F.GeometryVersion)
+  {
+    if (G.Volume)
+    {
+      glDeleteTextures(1, &G.Volume);
+      G.Volume = 0;
+    }
+    GLint limit = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limit);
+    const int bound =
+      this->MaximumTextureSize > 0 ? std::min<int>(limit, this->MaximumTextureSize) : int(limit);
+    const int* n = F.Dimensions;
+    if (n[0] > bound || n[1] > bound || n[2] > bound)
+    {
+      vtkErrorMacro("the volume (" << n[0] << " x " << n[1] << " x " << n[2]
+                                   << " points) is too large for one 3D texture: the limit is "
+                                   << bound << " per dimension (GL_MAX_3D_TEXTURE_SIZE of "
+                                   << this->RendererString << "); nothing drawn");
+      return false;
+    }
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    G.Volume =
+      Make3DTexture(GL_R32F, n[0], n[1], n[2], GL_RED, GL_FLOAT, F.Voxels.data(), GL_LINEAR);
+    if (glGetError() != GL_NO_ERROR)
+    {
+      vtkErrorMacro("the GPU could not hold the volume ("
+        << n[0] << " x " << n[1] << " x " << n[2] << " points, "
+        << double(F.Voxels.size()) * 4.0 / (1024.0 * 1024.0) << " MiB as R32F): nothing drawn");
+      glDeleteTextures(1, &G.Volume);
+      G.Volume = 0;
+      return false;
+    }
+    const float hi[3] = { float(n[0] - 1), float(n[1] - 1), float(n[2] - 1) };
+    const std::vector<float> box = BoxTriangles(hi);
+    if (!G.BoxBuffer)
+    {
+      glGenBuffers(1, &G.BoxBuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, G.BoxBuffer);
+    glBufferData(
+      GL_ARRAY_BUFFER, GLsizeiptr(box.size() * sizeof(float)), box.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    G.GeometryVersion = F.GeometryVersion;
+    G.BlockVersion = ~std::uint64_t(0); // the grid's size may have changed
+    ++this->NumberOfTextureUploads;
+  }
+  if (G.BlockVersion != F.BlockVersion)
+  {
+    if (G.Blocks)
+    {
+      glDeleteTextures(1, &G.Blocks);
+    }
+    const auto& b = F.Blocks.blocks;
+    G.Blocks = Make3DTexture(GL_R8UI, int(b[0]), int(b[1]), int(b[2]), GL_RED_INTEGER,
+      GL_UNSIGNED_BYTE, F.BlockVisible.data(), GL_NEAREST);
+    G.BlockVersion = F.BlockVersion;
+  }
+  if (G.TableVersion != F.Tables.GetVersion())
+  {
+    if (F.VolumeIs2D)
+    {
+      G.Table.Upload(F.Tables.GetVolumeTable());
+    }
+    std::string error;
+    if (!G.ControlPoints.Upload(F.Tables.GetFunction(), error))
+    {
+      vtkErrorMacro("EXACT: " << error << "; nothing drawn");
+      return false;
+    }
+    G.TableVersion = F.Tables.GetVersion();
+  }
+  if (!G.VAO)
+  {
+    G.VAO = vtkOpenGLVertexArrayObject::New();
+  }
+  return true;
+}
+
+/// Reads the rays' counters (ComputeStatistics) and the image (CaptureImage) from the image
+/// framebuffer bound for reading (attachments 1 and 0).
+void gumOpenGLPreIntegratedVolumeMapper::ReadBack(int W, int H)
+{
+  vtkOpenGLState* ostate = this->GL->Context->GetState();
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (this->ComputeStatistics)
+  {
+    std::vector<float> counters(std::size_t(W) * std::size_t(H) * 4);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, counters.data());
+    double samples = 0.0, skips = 0.0;
+    vtkIdType rays = 0, terminated = 0;
+    for (std::size_t k = 0; k < counters.size(); k += 4)
+    {
+      samples += counters[k];
+      skips += counters[k + 1];
+      terminated += counters[k + 2] > 0.5f ? 1 : 0;
+      rays += counters[k + 3] > 0.5f ? 1 : 0;
+    }
+    this->LastSamples = samples;
+    this->LastBlockSkips = skips;
+    this->LastRays = rays;
+    this->LastTerminatedRays = terminated;
+  }
+  if (this->CaptureImage)
+  {
+    if (!this->CapturedImage)
+    {
+      this->CapturedImage = vtkFloatArray::New();
+      this->CapturedImage->SetName("gumRGBA");
+    }
+    this->CapturedImage->SetNumberOfComponents(4);
+    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
+    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
+    this->CapturedImageSize[0] = W;
+    this->CapturedImageSize[1] = H;
+  }
+}
+
+//------------------------------------------------------------------------------------------------
+void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  using Clock = std::chrono::steady_clock;
+  this->CapturedImageSize[0] = this->CapturedImageSize[1] = 0;
+  if (!this->PrepareFrame(ren, vol))
+  {
+    return;
+  }
+  const auto start = Clock::now();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("an OpenGL render window is required");
+    return;
+  }
+  GLResources& G = *this->GL;
+  gumPreIntegratedVolumeFrame& F = *this->Frame;
+  if (G.Context != renWin)
+  {
+    G.Release();
+  }
+  G.Context = renWin;
+  G.HasResources = true;
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLClearErrorMacro();
+  if (this->RendererString.empty())
+  {
+    const GLubyte* r = glGetString(GL_RENDERER);
+    const GLubyte* v = glGetString(GL_VERSION);
+    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
+      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+  }
+  int w = 0, h = 0, lx = 0, ly = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
+  if (w <= 0 || h <= 0 || !this->UploadChanges())
+  {
+    return;
+  }
+  const bool exact = this->Mode == EXACT;
+  if (exact && G.ControlPoints.GetCount() == 0)
+  {
+    return; // a function without points: nothing to integrate
+  }
+
+  // ---- the program of this scene kind -------------------------------------------------------
+  GLint source = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
+  bool opaqueScene = false;
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    opaqueScene = opaqueScene ||
+      (prop != vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
+        !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
+  }
+
+  // ---- state we change, restored at the end -------------------------------------------------
+  vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable sDepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable sCull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable sScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate sBlendFunc(ostate);
+  vtkOpenGLState::ScopedglViewport sViewport(ostate);
+  vtkOpenGLState::ScopedglDepthMask sDepthMask(ostate);
+  vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
+  vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
+  ostate->PushFramebufferBindings();
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+
+  // ---- 1. the scene's depth -----------------------------------------------------------------
+  const int W = w, H = h;
+  bool sceneDepth = false;
+  if (opaqueScene)
+  {
+    sceneDepth = G.Scene.CopyDepth(ostate, source, lx, ly, w, h, W, H);
+    if (!sceneDepth && !G.WarnedBlit)
+    {
+      vtkWarningMacro("cannot copy the scene's depth buffer: the volume is not clipped by "
+                      "opaque geometry");
+      G.WarnedBlit = true;
+    }
+  }
+  this->LastFrameUsedSceneDepth = sceneDepth;
+
+  const bool skip = this->EmptySpaceSkipping;
+  const int variant = ((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0);
+  std::string& fragmentSource = G.FragmentSources[variant];
+  if (fragmentSource.empty())
+  {
+    fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
+      { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
+        { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 } },
+      exact ? gumLinearPieceIntegralFS : "");
+  }
+  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
+    gumPreIntegratedVolumeVS, fragmentSource.c_str(), "");
+  if (!G.Composite)
+  {
+    G.Composite = new vtkOpenGLQuadHelper(renWin, nullptr, gumPreIntegratedPTCompositeFS, "");
+  }
+  if (!program || !G.Composite->Program)
+  {
+    vtkErrorMacro("cannot compile the pre-integrated volume shaders");
+    ostate->PopFramebufferBindings();
+    return;
+  }
+  renWin->GetShaderCache()->ReadyShaderProgram(program);
+
+  // ---- 2. the rays ----------------------------------------------------------------------------
+  G.EnsureTargets(W, H);
+  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.Image.GetFramebuffer());
+  glFramebufferTexture2D(
+    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image.GetColor(), 0);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.Counters, 0);
+  const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+  glDrawBuffers(2, two);
+  ostate->vtkglViewport(0, 0, W, H);
+  const float zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, zero);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_CULL_FACE);
+  ostate->vtkglCullFace(GL_FRONT);
+
+  // matrices: point index -> world -> clip, and back
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* worldToClip =
+    cam->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
+  double indexToWorld[16], mcdc[16], dcmc[16];
+  vtkMatrix4x4::Multiply4x4(F.ModelToWorld, F.IndexToModel, indexToWorld);
+  vtkMatrix4x4::Multiply4x4(&worldToClip->Element[0][0], indexToWorld, mcdc);
+  vtkMatrix4x4::Invert(mcdc, dcmc);
+  float mcdcF[16], dcmcF[16], linear[9];
+  gumOpenGLShaderUtilities::TransposeToFloat(mcdc, mcdcF);
+  gumOpenGLShaderUtilities::TransposeToFloat(dcmc, dcmcF);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear[3 * c + r] = float(indexToWorld[4 * r + c]); // column-major
+    }
+  }
+  const double* m = indexToWorld;
+  const double det3 = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  glFrontFace(det3 < 0.0 ? GL_CW : GL_CCW);
+  const bool clamp = glIsEnabled(GL_DEPTH_CLAMP) == GL_TRUE;
+  glEnable(GL_DEPTH_CLAMP); // back faces beyond the far plane still cast their rays
+
+  vtkTextureUnitManager* units = renWin->GetTextureUnitManager();
+  std::vector<int> allocated;
+  auto bind = [&](GLenum target, GLuint texture) {
+    const int u = units->Allocate();
+    allocated.push_back(u);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(target, texture);
+    return u;
+  };
+  program->SetUniformi("volume", bind(GL_TEXTURE_3D, G.Volume));
+  program->SetUniformi("blocks", bind(GL_TEXTURE_3D, G.Blocks));
+  program->SetUniformi("sceneDepth", bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.GetDepth() : 0));
+  program->SetUniformi("volumeTable", bind(GL_TEXTURE_3D, G.Table.GetTexture()));
+  if (exact)
+  {
+    program->SetUniformi("controlPoints", bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
+    program->SetUniformi("numberOfControlPoints", G.ControlPoints.GetCount());
+  }
+  program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
+  program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
+  program->SetUniformMatrix3x3("indexToWorld", linear);
+  const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
+  program->SetUniform4f("fragToNDC", fragToNDC);
+  const float dims[3] = { float(F.Dimensions[0]), float(F.Dimensions[1]), float(F.Dimensions[2]) };
+  program->SetUniform3f("dimensions", dims);
+  const float blockCounts[3] = { float(F.Blocks.blocks[0]), float(F.Blocks.blocks[1]),
+    float(F.Blocks.blocks[2]) };
+  program->SetUniform3f("blockCounts", blockCounts);
+  program->SetUniformf("blockSize", float(F.Blocks.blockSize));
+  program->SetUniformf("sampleDistance", float(F.SampleDistance));
+  program->SetUniformf("terminationOpacity", float(this->EarlyTerminationOpacity));
+  program->SetUniformi("maximumSamples", this->MaximumSamplesPerRay);
+  const int n = std::max(1, F.Tables.GetVolumeTable().ScalarResolution());
+  const double smin = F.TableRange[0], smax = F.TableRange[1];
+  const double su = double(n - 1) / ((smax - smin) * double(n));
+  const float s2t[2] = { float(su), float(0.5 / n - smin * su) };
+  program->SetUniform2f("scalarToTexture", s2t);
+
+  G.VAO->Bind();
+  glBindBuffer(GL_ARRAY_BUFFER, G.BoxBuffer);
+  const GLint aPos = glGetAttribLocation(program->GetHandle(), "vertexMC");
+  if (aPos >= 0)
+  {
+    glEnableVertexAttribArray(GLuint(aPos));
+    glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 12, nullptr);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDrawArrays(GL_TRIANGLES, 0, 36);
+  G.VAO->Release();
+  if (!clamp)
+  {
+    glDisable(GL_DEPTH_CLAMP);
+  }
+  glFrontFace(GL_CCW);
+
+  // ---- 3. statistics and capture ------------------------------------------------------------
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Image.GetFramebuffer());
+  this->ReadBack(W, H);
+
+  // ---- 4. over the scene --------------------------------------------------------------------
+  ostate->PopFramebufferBindings();
+  ostate->vtkglViewport(lx, ly, w, h);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  renWin->GetShaderCache()->ReadyShaderProgram(G.Composite->Program);
+  G.Composite->Program->SetUniformi("image", bind(GL_TEXTURE_2D, G.Image.GetColor()));
+  G.Composite->Render();
+
+  for (int u : allocated)
+  {
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_3D, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    units->Free(u);
+  }
+  ostate->vtkglActiveTexture(GL_TEXTURE0);
+  glFinish();
+  vtkOpenGLCheckErrorMacro("failed after ray casting the volume");
+  this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << this->LastRays << " rays, "
+                << this->LastSamples << " samples, " << this->LastBlockSkips
+                << " block skips, draw " << this->LastDrawTime << " s");
+}
+
+void gumOpenGLPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
