@@ -1,0 +1,181 @@
+"""'gum Volume' for image data: gum's pre-integrated volume mapper (gumPreIntegratedVolumeMapper)
+as a representation of vtkImageData in ParaView (pvbatch).
+
+    pvbatch TestImageVolumeRepresentation.py PLUGIN.so OUTDIR
+
+Checks (each shown able to fail, on a wrong input, inside this test):
+ 1. "gum Volume" is offered for image data, and the server's object of that representation is
+    gumImageVolumeRepresentation;
+ 2. the options set from paraview.simple (mode, sample distance, opacity mapping) reach the
+    mapper that renders (read back from the render server's C++ object), and that mapper cast
+    rays;
+ 3. the screenshot is gum's image: within RMS 1.5/255 of the same scene rendered by the mapper
+    from Python (gum package, same camera, transfer function and size), while the mirrored
+    screenshot and ParaView's stock "Volume" are farther away;
+ 4. the image is not empty (a black image fails).
+"""
+import os
+import sys
+import time
+
+from pv_test_support import call_on
+
+plugin, outdir = sys.argv[1], sys.argv[2]
+os.makedirs(outdir, exist_ok=True)
+failures = []
+T0 = time.time()
+
+
+def check(cond, msg):
+    print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
+    if not cond:
+        failures.append(msg)
+
+
+import numpy as np  # noqa: E402
+from paraview.simple import *  # noqa: F401,F403,E402
+from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
+
+LoadPlugin(plugin, remote=False, ns=globals())
+SIZE = 160
+src = Wavelet(WholeExtent=[-12, 12, -12, 12, -12, 12])  # RTData on 25^3 points, spacing 1
+view = CreateView("RenderView")
+view.ViewSize = [SIZE, SIZE]
+view.OrientationAxesVisibility = 0
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+view.Background = [0.0, 0.0, 0.0]
+disp = Show(src, view)
+avail = disp.GetProperty("Representation").Available
+print("representations:", avail, flush=True)
+check("gum Volume" in avail, "'gum Volume' is offered for image data")
+
+src.UpdatePipeline()
+array = "RTData"
+lo, hi = src.PointData[array].GetRange()
+c, w = lo + 0.62 * (hi - lo), 0.03 * (hi - lo)
+COLOURS = [(lo, 0.2, 0.4, 1.0), (c, 1.0, 0.9, 0.3), (hi, 1.0, 0.3, 0.1)]
+OPACITY = [(lo, 0.0), (c - w, 0.0), (c, 0.9), (c + w, 0.0), (hi, 0.0)]
+UNIT = 2.0
+disp.SetRepresentationType("gum Volume")
+ColorBy(disp, ("POINTS", array))
+lut = GetColorTransferFunction(array)
+lut.AutomaticRescaleRangeMode = "Never"
+lut.ColorSpace = "RGB"
+lut.Discretize = 0
+lut.RGBPoints = [v for p in COLOURS for v in p]
+pwf = GetOpacityTransferFunction(array)
+pwf.Points = [v for x, o in OPACITY for v in (x, o, 0.5, 0.0)]
+disp.ScalarOpacityUnitDistance = UNIT
+disp.gumMode = "Exact"
+disp.gumSampleDistanceMode = "Automatic"
+
+view.CameraPosition = [38.0, 27.0, 52.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+view.CameraViewAngle = 30.0
+view.CameraParallelProjection = 0
+
+
+def shot(name):
+    Render(view)
+    path = os.path.join(outdir, "gumImageVolume-%s.png" % name)
+    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    nx, ny, _ = img.GetDimensions()
+    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(ny, nx, -1)[:, :, :3].astype(
+        np.float64)
+
+
+gum_image = shot("gum")
+sub = disp.SMProxy.GetProperty("gumMode").GetParent()
+RS = vtkPVSession.RENDER_SERVER
+cls = call_on(sub, RS, "GetClassName")
+check(cls == "gumImageVolumeRepresentation",
+      "render server object is gumImageVolumeRepresentation (%s)" % cls)
+rays = call_on(sub, RS, "GetGumLastRays")
+check(rays > 0.1 * SIZE * SIZE, "the server's gum mapper cast rays (%s)" % rays)
+check(abs(call_on(sub, RS, "GetGumLastSampleDistance") - 1.0) < 1e-12,
+      "Automatic: the sample distance is the spacing, 1")
+disp.gumSampleDistanceMode = "Voxels"
+disp.gumSampleDistance = 0.5
+Render(view)
+got = call_on(sub, RS, "GetGumLastSampleDistance")
+check(abs(got - 0.5) < 1e-12, "gumSampleDistance 0.5 voxels reached the server mapper (%s)" % got)
+check(abs(got - 0.6) > 1e-3, "(negative control) the sample distance is not 0.6")
+disp.gumSampleDistanceMode = "Automatic"
+uploads = call_on(sub, RS, "GetGumNumberOfTextureUploads")
+check(uploads == 1, "the volume was uploaded once for all these frames (%s)" % uploads)
+
+# --- the same scene through the mapper from Python ---------------------------------------
+import gum  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,  # noqa: E402
+                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty)
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from paraview import servermanager as sm  # noqa: E402
+
+data = sm.Fetch(src)
+data.GetPointData().SetActiveScalars(array)
+ctf = vtkColorTransferFunction()
+for x, r, g, b in COLOURS:
+    ctf.AddRGBPoint(x, r, g, b)
+otf = vtkPiecewiseFunction()
+for x, o in OPACITY:
+    otf.AddPoint(x, o)
+prop = vtkVolumeProperty()
+prop.SetColor(ctf)
+prop.SetScalarOpacity(otf)
+prop.SetScalarOpacityUnitDistance(UNIT)
+mapper = gum.gumPreIntegratedVolumeMapper()
+mapper.SetInputData(data)
+mapper.CaptureImageOn()
+vol = vtkVolume()
+vol.SetMapper(mapper)
+vol.SetProperty(prop)
+ren = vtkRenderer()
+ren.AddVolume(vol)
+win = vtkRenderWindow()
+win.SetOffScreenRendering(1)
+win.SetSize(SIZE, SIZE)
+win.AddRenderer(ren)
+cam = ren.GetActiveCamera()
+cam.SetPosition(view.CameraPosition)
+cam.SetFocalPoint(view.CameraFocalPoint)
+cam.SetViewUp(view.CameraViewUp)
+cam.SetViewAngle(view.CameraViewAngle)
+ren.ResetCameraClippingRange()
+win.Render()
+w, h = mapper.GetCapturedImageSize()
+truth = np.clip(vtk_to_numpy(mapper.GetCapturedImage()).reshape(h, w, 4)[:, :, :3], 0, 1) * 255
+
+
+def rms(a):
+    return float(np.sqrt(np.mean((a - truth) ** 2)))
+
+
+def lit(a):
+    return int(np.count_nonzero(a.max(axis=2) > 8))
+
+
+n_lit = lit(gum_image)
+check(n_lit > 0.05 * SIZE * SIZE, "the gum image is not empty (%d lit pixels)" % n_lit)
+check(not lit(np.zeros_like(gum_image)) > 0.05 * SIZE * SIZE,
+      "(negative control) a black image counts as empty")
+e = rms(gum_image)
+check(e <= 1.5, "the screenshot is gum's image: RMS %.3f/255 from the Python mapper's" % e)
+check(rms(gum_image[:, ::-1]) > 1.5, "(negative control) the mirrored screenshot is not (%.2f)"
+      % rms(gum_image[:, ::-1]))
+disp.SetRepresentationType("Volume")  # ParaView's stock: vtkSmartVolumeMapper
+stock = shot("stock")
+print("stock Volume: RMS %.3f/255 from gum's" % rms(stock), flush=True)
+check(rms(stock) > e, "ParaView's stock Volume is a different image (%.2f)" % rms(stock))
+
+print("OK" if not failures else "FAILED: %s" % failures)

@@ -1,0 +1,156 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's image-data volume representation with gum's pre-integrated volume mapper in
+         place of vtkSmartVolumeMapper (Plugin/VolumePV/gumImageVolumeRepresentation). -->
+    <RepresentationProxy name="gumImageVolumeRepresentation"
+                         class="gumImageVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation
+          short_help="Volume rendering of image data with gum's pre-integrated ray casting.">
+        Image data rendered by gum's pre-integrated GPU ray caster (Kraus 2003, section 5.1):
+        every pair of consecutive samples along a ray is integrated exactly from the
+        piecewise-linear transfer function, so narrow transfer-function features are not lost
+        between samples, at the sample distance ParaView's own mapper uses. Transparent blocks
+        are skipped and rays stop once opaque. The transfer function, the colour array and the
+        scalar opacity unit distance are those of the Volume representation; point scalars
+        only.
+      </Documentation>
+      <IntVectorProperty name="gumMode"
+                         label="gum Mode"
+                         command="SetGumMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="Fast 2D" />
+        </EnumerationDomain>
+        <Documentation>How each pair of samples is integrated. Exact (default): across the
+        transfer function's control points in the shader, any feature width. Fast 2D: from a
+        2D pre-integration table of the sample distance (gum Table Size entries per scalar
+        axis): faster for transfer functions with many control points, limited by the table's
+        resolution.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="gumSampleDistanceMode"
+                         label="gum Sample Distance Mode"
+                         command="SetGumSampleDistanceMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Voxels" />
+          <Entry value="2" text="World" />
+        </EnumerationDomain>
+        <Documentation>Automatic (default): the step ParaView's GPU ray caster takes, the
+        smallest voxel spacing in world coordinates. Voxels: gum Sample Distance in voxels of
+        the finest axis (1 = one voxel). World: gum Sample Distance in world units.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="gumSampleDistance"
+                            label="gum Sample Distance"
+                            command="SetGumSampleDistance"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-6" max="1e6" />
+        <Documentation>The step for the Voxels and World modes.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="gumOpacityMapping"
+                         label="gum Opacity Mapping"
+                         command="SetGumOpacityMapping"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Transmittance" />
+          <Entry value="1" text="Linear attenuation" />
+        </EnumerationDomain>
+        <Documentation>How the scalar opacity o with unit distance u becomes an extinction:
+        Transmittance (default), -ln(1 - o) / u, what ParaView's image-data volume mappers do;
+        Linear attenuation, o / u, what its unstructured-grid mappers do.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="gumTableSize"
+                         label="gum Table Size"
+                         command="SetGumTableSize"
+                         number_of_elements="1"
+                         default_values="256">
+        <IntRangeDomain name="range" min="2" max="4096" />
+        <Documentation>Fast 2D: entries of the table per scalar axis.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="gumEarlyTerminationOpacity"
+                            label="gum Early Termination Opacity"
+                            command="SetGumEarlyTerminationOpacity"
+                            number_of_elements="1"
+                            default_values="0.998">
+        <DoubleRangeDomain name="range" min="0.001" max="1" />
+        <Documentation>A ray stops once its opacity reaches this (0.998: what is left adds at
+        most 0.51/255 to a pixel); 1 never stops early.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="gumEmptySpaceSkipping"
+                         label="gum Empty Space Skipping"
+                         command="SetGumEmptySpaceSkipping"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Skip blocks of 8 x 8 x 8 cells whose scalar range is transparent under
+        the transfer function; the image is the same.</Documentation>
+      </IntVectorProperty>
+      <!-- read back from this process's C++ object (tests) -->
+      <IntVectorProperty name="gumLastRays"
+                         command="GetGumLastRays"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0" />
+      <IntVectorProperty name="gumNumberOfTextureUploads"
+                         command="GetGumNumberOfTextureUploads"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0" />
+      <DoubleVectorProperty name="gumLastSampleDistance"
+                            command="GetGumLastSampleDistance"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0" />
+      <!-- End of gumImageVolumeRepresentation -->
+    </RepresentationProxy>
+
+    <!-- "gum Volume" in the Representation list of every image-data display -->
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="gumImageVolumeRepresentation" text="gum Volume" />
+      <SubProxy>
+        <Proxy name="gumImageVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="gumImageVolumeRepresentation" />
+        <!-- colour array, lookup table, ... -->
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <!-- scalar opacity function, unit distance, ... -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="gum Volume (image data)">
+            <Property name="gumMode" />
+            <Property name="gumSampleDistanceMode" />
+            <Property name="gumSampleDistance" />
+            <Property name="gumOpacityMapping" />
+            <Property name="gumTableSize" panel_visibility="advanced" />
+            <Property name="gumEarlyTerminationOpacity" panel_visibility="advanced" />
+            <Property name="gumEmptySpaceSkipping" panel_visibility="advanced" />
+            <Property name="gumLastRays" panel_visibility="never" />
+            <Property name="gumNumberOfTextureUploads" panel_visibility="never" />
+            <Property name="gumLastSampleDistance" panel_visibility="never" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="gum Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "gumImageVolumeRepresentation.h"
+
+#include "gumPreIntegratedVolumeMapper.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(gumImageVolumeRepresentation);
+
+gumImageVolumeRepresentation::gumImageVolumeRepresentation()
+  : GumMapper(vtkSmartPointer<gumPreIntegratedVolumeMapper>::New())
+{
+  // the base class drives this->VolumeMapper (input, array, scalar mode) and gives it to its
+  // actor in UpdateMapperParameters
+  this->VolumeMapper = this->GumMapper;
+}
+
+gumImageVolumeRepresentation::~gumImageVolumeRepresentation() = default;
+
+gumPreIntegratedVolumeMapper* gumImageVolumeRepresentation::GetGumMapper()
+{
+  return this->GumMapper;
+}
+
+// The mapper's own MTime makes the next render use a changed option; the representation's
+// data need not be re-delivered, so it is not marked modified.
+void gumImageVolumeRepresentation::SetGumMode(int mode)
+{
+  this->GumMapper->SetMode(mode);
+}
+
+void gumImageVolumeRepresentation::SetGumSampleDistanceMode(int mode)
+{
+  this->GumMapper->SetSampleDistanceMode(mode);
+}
+
+void gumImageVolumeRepresentation::SetGumSampleDistance(double distance)
+{
+  this->GumMapper->SetSampleDistance(distance);
+}
+
+void gumImageVolumeRepresentation::SetGumOpacityMapping(int mapping)
+{
+  this->GumMapper->SetOpacityMapping(mapping);
+}
+
+void gumImageVolumeRepresentation::SetGumTableSize(int size)
+{
+  this->GumMapper->SetTableSize(size);
+}
+
+void gumImageVolumeRepresentation::SetGumEarlyTerminationOpacity(double opacity)
+{
+  this->GumMapper->SetEarlyTerminationOpacity(opacity);
+}
+
+void gumImageVolumeRepresentation::SetGumEmptySpaceSkipping(bool skipping)
+{
+  this->GumMapper->SetEmptySpaceSkipping(skipping);
+}
+
+int gumImageVolumeRepresentation::GetGumLastRays()
+{
+  return static_cast<int>(this->GumMapper->GetLastRays());
+}
+
+int gumImageVolumeRepresentation::GetGumNumberOfTextureUploads()
+{
+  return this->GumMapper->GetNumberOfTextureUploads();
+}
+
+double gumImageVolumeRepresentation::GetGumLastSampleDistance()
+{
+  return this->GumMapper->GetLastSampleDistance();
+}
+
+void gumImageVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GumMapper: " << this->GumMapper.Get() << "\n";
+}
