@@ -512,6 +512,15 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     key.lengthResolution = this->LengthTableSize;
     key.length = maxLength;
   }
+  if (!hasIso && this->Mode != EXACT && this->AdaptTableAxes)
+  {
+    // nodes where the transfer function changes, lengths even in optical depth, the error
+    // estimated at each build (gum::PreIntegrationTable: ScalarAxis, LengthAxis)
+    key.scalarAxis = gum::ScalarAxis::TransferFunction;
+    key.lengthAxis = gum::LengthAxis::OpticalDepth;
+    key.errorSamples = 4096;
+    key.errorLength = maxLength;
+  }
   F.HasVolume = key.volumeTable;
   F.VolumeIs2D = key.method == gum::PreIntegrationMethod::LinearLength2D;
 
@@ -536,6 +545,12 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     case gumTransferFunctionTableCache::Stage::IsosurfaceTable:
       vtkErrorMacro("cannot build the isosurface table: " << r.error);
       return false;
+  }
+  if (r.change != gumTransferFunctionTableCache::Change::None)
+  {
+    const gum::TableErrorEstimate& e = F.Tables.GetVolumeTable().GetErrorEstimate();
+    this->LastTableMaximumError = e.samples > 0 ? 255.0 * e.maximum : -1.0;
+    this->LastTableRMSError = e.samples > 0 ? 255.0 * e.rms : -1.0;
   }
   if (r.change == gumTransferFunctionTableCache::Change::Updated)
   {
@@ -563,6 +578,7 @@ void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
   os << indent << "TableSize: " << this->TableSize << "\n";
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";
+  os << indent << "AdaptTableAxes: " << this->AdaptTableAxes << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
   os << indent << "IsoSurfaceShading: "

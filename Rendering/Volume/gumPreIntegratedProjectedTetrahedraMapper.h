@@ -111,6 +111,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * THESIS_PT and FAST_2D without isovalues (default on): the volume table's nodes where the
+   * transfer function changes (every control point a node, the rest graded by its variation)
+   * and lengths even in optical depth, so a feature narrower than a uniform table cell is not
+   * lost and opaque cells are exact in opacity (gum::ScalarAxis::TransferFunction,
+   * gum::LengthAxis::OpticalDepth; Documentation/algorithms/pre-integration.md). Off: the
+   * uniform axes of thesis §3.1.
+   */
+  vtkSetMacro(AdaptTableAxes, bool);
+  vtkGetMacro(AdaptTableAxes, bool);
+  vtkBooleanMacro(AdaptTableAxes, bool);
+  ///@}
+
+  ///@{
   /// Isovalues (scalar units). Colours default to the colour transfer function at the
   /// isovalue on both sides, opacity 1 (opaque).
   void SetNumberOfIsoValues(int n);
@@ -197,6 +211,14 @@ public:
   vtkGetMacro(LastClusters, vtkIdType);      ///< cyclic clusters composited by Eq. 4.1
   vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
   vtkGetMacro(LastLODFactor, int);           ///< 1: full resolution; k: 1/k of it in x and y
+  /**
+   * THESIS_PT and FAST_2D without isovalues: the volume table's estimated error against the
+   * exact integral (gum::EstimateTableError: 4096 random segments up to the longest cell edge,
+   * half of their scalars in the transfer function's intervals), largest and RMS over RGBA, in
+   * units of 1/255; -1 when not estimated (EXACT, isovalues, AdaptTableAxes off).
+   */
+  vtkGetMacro(LastTableMaximumError, double);
+  vtkGetMacro(LastTableRMSError, double);
   ///@}
 
   ///@{
@@ -255,6 +277,7 @@ protected:
   int Mode = EXACT;
   int TableSize = 128;
   int LengthTableSize = 64;
+  bool AdaptTableAxes = true;
   bool IsoSurfacesOnly = false;
   int IsoSurfaceShading = FLAT;
   int SortMethod = SORT_AUTO;
@@ -272,6 +295,8 @@ protected:
   vtkIdType LastClusters = 0;
   int NumberOfGeometryUploads = 0;
   int LastLODFactor = 1;
+  double LastTableMaximumError = -1.0;
+  double LastTableRMSError = -1.0;
   bool CaptureImage = false;
   vtkFloatArray* CapturedImage = nullptr;
   int CapturedImageSize[2] = { 0, 0 };

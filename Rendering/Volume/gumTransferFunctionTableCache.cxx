@@ -71,7 +71,9 @@ bool gumTransferFunctionTableCache::Key::operator==(const Key& o) const
     this->volumeTable == o.volumeTable && this->method == o.method &&
     this->scalarResolution == o.scalarResolution && this->lengthResolution == o.lengthResolution &&
     this->length == o.length && this->isosurfaceTable == o.isosurfaceTable &&
-    this->isosurfaces == o.isosurfaces && this->localUpdates == o.localUpdates;
+    this->isosurfaces == o.isosurfaces && this->localUpdates == o.localUpdates &&
+    this->scalarAxis == o.scalarAxis && this->lengthAxis == o.lengthAxis &&
+    this->errorSamples == o.errorSamples && this->errorLength == o.errorLength;
 }
 
 void gumTransferFunctionTableCache::Invalidate()
@@ -193,6 +195,10 @@ bool gumTransferFunctionTableCache::Rebuild(
   vo.lengthResolution = key.lengthResolution;
   vo.length = key.length;
   vo.isosurfaces = this->Isos;
+  vo.scalarAxis = key.scalarAxis;
+  vo.lengthAxis = key.lengthAxis;
+  vo.errorSamples = key.errorSamples;
+  vo.errorLength = key.errorLength;
   this->Volume = gum::PreIntegrationTable();
   this->Iso = gum::PreIntegrationTable();
   const auto build = [&](const gum::PreIntegrationTableOptions& options,
@@ -216,6 +222,8 @@ bool gumTransferFunctionTableCache::Rebuild(
     gum::PreIntegrationTableOptions io = vo;
     io.method = gum::PreIntegrationMethod::Isosurfaces;
     io.lengthResolution = 1;
+    io.lengthAxis = gum::LengthAxis::Uniform;
+    io.errorSamples = 0;
     if (!build(io, this->Iso, Stage::IsosurfaceTable))
     {
       return false;

@@ -75,6 +75,12 @@ public:
     bool isosurfaceTable = false; ///< also the flat-isosurface table
     std::vector<Isosurface> isosurfaces;
     bool localUpdates = true; ///< false: a changed function always rebuilds
+    /// The volume table's axes (gum::PreIntegrationTableOptions; the isosurface table keeps a
+    /// uniform length axis) and its error estimate (samples 0: none; lengths up to errorLength).
+    gum::ScalarAxis scalarAxis = gum::ScalarAxis::Uniform;
+    gum::LengthAxis lengthAxis = gum::LengthAxis::Uniform;
+    int errorSamples = 0;
+    double errorLength = 0.0;
     bool operator==(const Key& o) const;
     bool operator!=(const Key& o) const { return !(*this == o); }
   };

@@ -64,7 +64,11 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
   /// EXACT: the transfer function's control points (3 texels each, gumLinearPieceIntegral.glsl)
   gumOpenGLControlPoints ControlPoints; ///< count 0: none (over the bound or no volume)
-  GLuint SlotIndices = 0;               ///< element buffer: the 4 faces of IndexedSlots slots
+  /// THESIS_PT, FAST_2D: the knots (s, node index) of the volume table's scalar axis
+  /// (gum::PreIntegrationTable::ScalarAxisKnots), one RGBA32F texel each; 0: uniform axis
+  gumOpenGLBufferTexture ScalarKnots;
+  int NumberOfScalarKnots = 0;
+  GLuint SlotIndices = 0; ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
   std::map<int, std::string> FragmentSources; ///< specialised fragment shaders by variant
@@ -105,6 +109,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->Functions.Release();
     this->Gradients.Release();
     this->ControlPoints.Release();
+    this->ScalarKnots.Release();
     this->VolumeTable.Release();
     this->IsoTable.Release();
     this->Scene.Release();
@@ -171,7 +176,8 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
   GLint SourceFramebuffer = 0;
   bool SceneDepth = false;
   bool Thesis = false;
-  bool ExactVolume = false; ///< EXACT integrates across the control points this frame
+  bool ExactVolume = false;       ///< EXACT integrates across the control points this frame
+  bool NonUniformScalars = false; ///< the volume table's scalar axis is remapped (knots)
   double WorldToClip[16];
   double ModelShift[16]; ///< shifted data coordinates -> world
   vtkShaderProgram* Program = nullptr;
@@ -366,6 +372,21 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
       Self->LastTableUploadWasPartial = false;
     }
     this->UploadControlPoints();
+    // the scalar axis' knots (a non-uniform axis of the volume table)
+    G.NumberOfScalarKnots = 0;
+    const gum::PreIntegrationTable& volume = F.Tables.GetVolumeTable();
+    if (!volume.IsEmpty() && volume.GetOptions().scalarAxis == gum::ScalarAxis::TransferFunction)
+    {
+      const std::vector<int> knots = volume.ScalarAxisKnots();
+      std::vector<float> texels(4 * knots.size(), 0.0f);
+      for (std::size_t k = 0; k < knots.size(); ++k)
+      {
+        texels[4 * k] = float(volume.ScalarAt(knots[k]));
+        texels[4 * k + 1] = float(knots[k]);
+      }
+      G.ScalarKnots.Upload(texels.data(), texels.size() * sizeof(float), GL_RGBA32F);
+      G.NumberOfScalarKnots = int(knots.size());
+    }
     G.TableVersion = F.Tables.GetVersion();
   }
   if (F.LightIsos && G.GradientVersion != F.GradientVersion)
@@ -517,9 +538,18 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   const int volumeMode = !F.HasVolume ? 0 : (exact ? 3 : (F.VolumeIs2D ? 2 : 1));
   const int associated = exact && G.ControlPoints.IsAssociated() ? 1 : 0;
   this->ExactVolume = exact;
+  // the volume table's axes (gum::ScalarAxis, gum::LengthAxis), for the table lookups
+  const gum::PreIntegrationTableOptions& to = F.Tables.GetVolumeTable().GetOptions();
+  const bool tabulated = volumeMode == 1 || volumeMode == 2;
+  const int scalarAxis = tabulated && G.NumberOfScalarKnots >= 2 ? 1 : 0;
+  const int lengthAxis = tabulated && !F.Tables.GetVolumeTable().IsEmpty() &&
+      to.lengthAxis == gum::LengthAxis::OpticalDepth
+    ? 1
+    : 0;
+  this->NonUniformScalars = scalarAxis == 1;
   const int variant =
     ((((thesis ? 1 : 0) * 2 + perspective) * 4 + volumeMode) * 2 + associated) * 8 + isoKind * 2 +
-    (this->SceneDepth ? 1 : 0);
+    (this->SceneDepth ? 1 : 0) + 256 * (scalarAxis + 2 * lengthAxis);
   std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
   if (fragmentSource.empty())
   {
@@ -528,7 +558,8 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
       gumOpenGLShaderUtilities::Specialize(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
         { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
           { "GUM_ISO", isoKind }, { "GUM_SCENE_DEPTH", this->SceneDepth ? 1 : 0 },
-          { "GUM_ASSOCIATED", associated } },
+          { "GUM_ASSOCIATED", associated }, { "GUM_SCALAR_AXIS", scalarAxis },
+          { "GUM_LENGTH_AXIS", lengthAxis } },
         shared.c_str());
   }
   this->Program = this->RenWin->GetShaderCache()->ReadyShaderProgram(
@@ -581,6 +612,13 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
     this->SetIsosurfaceUniforms();
   }
   program->SetUniformi("volumeTable", uVolume);
+  if (this->NonUniformScalars)
+  {
+    program->SetUniformi("scalarKnots", this->Bind(GL_TEXTURE_BUFFER, G.ScalarKnots.GetTexture()));
+    program->SetUniformi("numberOfScalarKnots", G.NumberOfScalarKnots);
+    program->SetUniformf(
+      "tableNodes", float(std::max(1, F.Tables.GetVolumeTable().ScalarResolution())));
+  }
   program->SetUniformi("isoTable", uIso);
   program->SetUniformi("sceneDepth", uDepth);
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);

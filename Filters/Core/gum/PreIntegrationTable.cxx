@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gum/PreIntegrationTable.h"
 
+#include "gum/LinearPieceIntegral.h"
 #include "gum/Parallel.h"
+#include "gum/SplitMix64.h"
 
 #include <glm/geometric.hpp>
 
@@ -10,7 +12,9 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <queue>
 #include <string>
+#include <utility>
 
 namespace gum
 {
@@ -36,6 +40,41 @@ bool IsIntegralFunctions(PreIntegrationMethod m)
 bool HasLengthAxis(PreIntegrationMethod m)
 {
   return m == PreIntegrationMethod::Exact3D || m == PreIntegrationMethod::IsoStoppedVolume;
+}
+
+bool HasOpticalAxis(const PreIntegrationTableOptions& o)
+{
+  return o.lengthAxis == LengthAxis::OpticalDepth &&
+    (o.method == PreIntegrationMethod::Exact3D || o.method == PreIntegrationMethod::LinearLength2D);
+}
+
+/**
+ * OpticalDepth axis: the slice coordinate in [0, 1] of length l (<= lMax) for an entry of mean
+ * extinction tauBar: z(l) / z(lMax) with z = x / (1 + x), x = (tauBar + 1 / lMax) l.
+ */
+double OpticalCoordinate(double tauBar, double lMax, double l)
+{
+  const double reference = tauBar + 1.0 / lMax;
+  const double x = reference * l;
+  const double X = reference * lMax;
+  return std::clamp(x * (1.0 + X) / (X * (1.0 + x)), 0.0, 1.0);
+}
+
+/// The inverse of OpticalCoordinate at slice k of nl (slice nl - 1: lMax exactly).
+double OpticalSliceLength(double tauBar, double lMax, int k, int nl)
+{
+  if (k <= 0 || nl <= 1)
+  {
+    return nl <= 1 ? lMax : 0.0;
+  }
+  if (k >= nl - 1)
+  {
+    return lMax;
+  }
+  const double reference = tauBar + 1.0 / lMax;
+  const double X = reference * lMax;
+  const double z = double(k) / double(nl - 1) * (X / (1.0 + X));
+  return z / (1.0 - z) / reference;
 }
 
 float ToFloat(double v)
@@ -144,6 +183,26 @@ Status ValidateOptions(const PreIntegrationTableOptions& o)
   if (IsTabulatedByIntegration(o.method) && !(std::isfinite(o.length) && o.length > 0.0))
   {
     return Status::Error("the table length must be finite and > 0");
+  }
+  if (!(o.uniformShare >= 0.0 && o.uniformShare <= 1.0))
+  {
+    return Status::Error("uniformShare must be in [0, 1]");
+  }
+  if (!(o.tailWeight >= 0.0 && o.tailWeight <= 100.0))
+  {
+    return Status::Error("tailWeight must be in [0, 100]");
+  }
+  if (o.lengthAxis == LengthAxis::OpticalDepth && !HasOpticalAxis(o))
+  {
+    return Status::Error("the OpticalDepth length axis needs the Exact3D or LinearLength2D method");
+  }
+  if (o.errorSamples < 0 || o.errorSamples > 10000000)
+  {
+    return Status::Error("errorSamples must be in [0, 1e7]");
+  }
+  if (!(std::isfinite(o.errorLength) && o.errorLength >= 0.0))
+  {
+    return Status::Error("errorLength must be finite and >= 0");
   }
   for (std::size_t i = 0; i < o.isosurfaces.size(); ++i)
   {
@@ -376,7 +435,7 @@ static inline void BuildGroups(
  */
 template <typename Store>
 bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double lMax, int nl,
-  const SegmentIntegrationOptions& options, Store&& store)
+  const double* lengths, const SegmentIntegrationOptions& options, Store&& store)
 {
   double total = 0.0; // optical depth per unit length
   for (const SegmentPiece& p : pieces)
@@ -389,8 +448,11 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
   // truncation depth (what lies behind is below e^-truncationDepth of the emission, the per-length
   // integrator's truncation). Refused (false: integrate length by length) when that takes more
   // than 4096 panels.
+  // lengths (non-uniform axis): slice k at lengths[k] <= lMax, lengths[0] = 0; the nodes must
+  // reach the truncation depth of the shortest non-zero length
   const double deepest = total * lMax;
-  const double limit = options.truncationDepth * double(nl - 1);
+  const double limit = lengths ? options.truncationDepth * (lMax / std::max(lengths[1], 1e-300))
+                               : options.truncationDepth * double(nl - 1);
   const bool deep = !(deepest <= options.truncationDepth);
   if (deep && !(std::min(deepest, limit) <= 4096.0 * options.panelDepth))
   {
@@ -417,16 +479,18 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
   store(0, SegmentRGBA());
   for (int k = 1; k < nl; ++k)
   {
-    const double t = -step * k;
+    const double tk = lengths ? lengths[k] / lMax : step * k;
+    const double t = lengths ? -tk : -step * k;
     // groups that start beyond this length's truncation depth are left out (x_0 grows)
-    while (deep && groups > 0 && first[groups - 1] * (step * k) > options.truncationDepth)
+    while (deep && groups > 0 && first[groups - 1] * tk > options.truncationDepth)
     {
       --groups;
     }
     double r = 0.0, gg = 0.0, b = 0.0;
     for (std::size_t g = 0; g < groups; ++g)
     {
-      z[g] *= q[g];
+      // uniform slices: exp(-t x_0) by one factor per step; otherwise directly
+      z[g] = lengths ? std::exp(t * first[g]) : z[g] * q[g];
       const glm::dvec3* coefficient = a.data() + offset[g];
       glm::dvec3 v = coefficient[degree[g]];
       for (int mm = degree[g] - 1; mm >= 0; --mm)
@@ -437,7 +501,7 @@ bool AllLengths(const std::vector<SegmentPiece>& pieces, ColorKind kind, double 
       gg += v.y * z[g];
       b += v.z * z[g];
     }
-    const double l = lMax * step * k;
+    const double l = lengths ? lengths[k] : lMax * step * k;
     SegmentRGBA v;
     v.color = l * glm::dvec3(r, gg, b);
     v.alpha = -std::expm1(-l * total);
@@ -455,7 +519,9 @@ std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction
   const int n = table.ScalarResolution();
   const int nl = table.LengthResolution();
   const double sb = table.ScalarAt(back);
+  const bool optical = HasOpticalAxis(o);
   thread_local std::vector<SegmentPiece> pieces;
+  thread_local std::vector<double> lengths;
   std::int64_t written = 0;
   for (int front = 0; front < n; ++front)
   {
@@ -464,13 +530,24 @@ std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction
     {
       continue;
     }
+    // OpticalDepth: the alpha channel holds the mean extinction, the slices their own lengths
+    const double tauBar = optical ? tf.AverageExtinction(sf, sb) : 0.0;
     const auto store = [&](int k, const SegmentRGBA& v) {
       float* e = data + 4 * table.EntryIndex(front, back, k);
       e[0] = ToFloat(v.color.x);
       e[1] = ToFloat(v.color.y);
       e[2] = ToFloat(v.color.z);
-      e[3] = ToFloat(v.alpha);
+      e[3] = ToFloat(optical ? tauBar : v.alpha);
     };
+    const bool ownLengths = optical && nl > 1;
+    if (ownLengths)
+    {
+      lengths.resize(std::size_t(nl));
+      for (int k = 0; k < nl; ++k)
+      {
+        lengths[std::size_t(k)] = OpticalSliceLength(tauBar, o.length, k, nl);
+      }
+    }
     written += nl;
     if (o.method == PreIntegrationMethod::Isosurfaces)
     {
@@ -485,16 +562,21 @@ std::int64_t ComputeRow(const PreIntegrationTable& table, const TransferFunction
       fraction = (end - sf) / (sb - sf);
     }
     SplitSegment(tf, sf, end, pieces);
-    if (nl >= 3 &&
-      AllLengths(
-        pieces, tf.GetColorKind(), table.LengthAt(nl - 1) * fraction, nl, o.integration, store))
+    // optical slices of a deep segment: most slices are short, and integrating each on its
+    // own (panels of depth <= 1 at its own length) is cheaper than one exponential per group
+    // of the longest length per slice
+    const bool perSlice = ownLengths && tauBar * table.LengthAt(nl - 1) * fraction > 4.0;
+    if (nl >= 3 && !perSlice &&
+      AllLengths(pieces, tf.GetColorKind(), table.LengthAt(nl - 1) * fraction, nl,
+        ownLengths ? lengths.data() : nullptr, o.integration, store))
     {
       continue;
     }
     for (int k = 0; k < nl; ++k)
     {
       SegmentIntegrationResult r;
-      IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(), table.LengthAt(k) * fraction,
+      const double length = ownLengths ? lengths[std::size_t(k)] : table.LengthAt(k);
+      IntegratePieces(pieces.data(), pieces.size(), tf.GetColorKind(), length * fraction,
         tf.MaximumColor(), o.integration, r);
       store(k, r.rgba);
     }
@@ -553,16 +635,268 @@ SegmentIntegrationOptions TableIntegrationOptions()
   return o;
 }
 
-double PreIntegrationTable::ScalarAt(int i) const
+namespace
 {
-  const double a = this->Options.scalarMin;
-  const double b = this->Options.scalarMax;
-  if (this->Ns <= 1)
+/// The uniform axis' node i of n on [a, b].
+double UniformNode(double a, double b, int i, int n)
+{
+  if (n <= 1)
   {
     return 0.5 * a + 0.5 * b;
   }
-  const double r = double(i) / double(this->Ns - 1);
+  const double r = double(i) / double(n - 1);
   return (1.0 - r) * a + r * b;
+}
+
+/// The variation of tau and colour over [lo, hi] (one linear piece of tf), normalised.
+double IntervalVariation(const TransferFunction& tf, double lo, double hi)
+{
+  const TransferFunction::Piece& p = tf.GetPiece(tf.PieceIndex(0.5 * lo + 0.5 * hi));
+  const double tauScale = tf.MaximumExtinction() > 0.0 ? 1.0 / tf.MaximumExtinction() : 0.0;
+  const glm::dvec3 c = tf.MaximumColor();
+  const double colorScale =
+    std::max({ c.x, c.y, c.z }) > 0.0 ? 1.0 / std::max({ c.x, c.y, c.z }) : 0.0;
+  const glm::dvec3 dc = TransferFunction::PieceColor(p, hi) - TransferFunction::PieceColor(p, lo);
+  return std::abs(
+           TransferFunction::PieceExtinction(p, hi) - TransferFunction::PieceExtinction(p, lo)) *
+    tauScale +
+    std::max({ std::abs(dc.x), std::abs(dc.y), std::abs(dc.z) }) * colorScale;
+}
+
+/// The jump of tau and colour at breakpoint s (normalised like IntervalVariation).
+double JumpAt(const TransferFunction& tf, double s)
+{
+  const TransferFunction::Piece& below = tf.GetPiece(tf.PieceIndexFromAbove(s));
+  const TransferFunction::Piece& above = tf.GetPiece(tf.PieceIndex(s));
+  const double tauScale = tf.MaximumExtinction() > 0.0 ? 1.0 / tf.MaximumExtinction() : 0.0;
+  const glm::dvec3 c = tf.MaximumColor();
+  const double colorScale =
+    std::max({ c.x, c.y, c.z }) > 0.0 ? 1.0 / std::max({ c.x, c.y, c.z }) : 0.0;
+  const glm::dvec3 dc =
+    TransferFunction::PieceColor(above, s) - TransferFunction::PieceColor(below, s);
+  return std::abs(TransferFunction::PieceExtinction(above, s) -
+           TransferFunction::PieceExtinction(below, s)) *
+    tauScale +
+    std::max({ std::abs(dc.x), std::abs(dc.y), std::abs(dc.z) }) * colorScale;
+}
+} // namespace
+
+namespace
+{
+/// More intervals than this: no tails (each node placement would cost O(intervals)).
+constexpr int MaximumTailedIntervals = 256;
+
+/**
+ * The cumulative node density R(s) of a TransferFunction axis on [a, b], R(a) = 0, R(b) = 1:
+ * the share uniformShare spread by width, the rest over the intervals between the knots in
+ * proportion to their variation V_j. Interval j of width w_j puts its part uniformly inside
+ * itself and, with weight tailWeight, on both sides with density 1 / (w_j + d) at distance d (a
+ * geometric grading: node spacing growing in proportion to the distance from the feature). The
+ * tails are what a segment that starts or ends near a narrow feature needs: its entry changes
+ * with the fraction of the segment inside the feature, (p - s_f) / (s_b - s_f), on the scale of
+ * the distance to the feature, not of the feature's width.
+ */
+struct NodeDensity
+{
+  std::vector<double> knots, mass; ///< knots; per interval its share of the variation
+  double a = 0.0, b = 1.0, share = 1.0, tail = 0.0;
+
+  double operator()(double s) const
+  {
+    double r = this->share * (s - this->a) / (this->b - this->a);
+    for (std::size_t j = 0; j + 1 < this->knots.size(); ++j)
+    {
+      if (this->mass[j] == 0.0)
+      {
+        continue;
+      }
+      const double lo = this->knots[j], hi = this->knots[j + 1], w = hi - lo;
+      double f = std::clamp(s - lo, 0.0, w) / w;
+      double total = 1.0;
+      if (this->tail > 0.0)
+      {
+        const double left = std::log1p((lo - this->a) / w);
+        const double right = std::log1p((this->b - hi) / w);
+        total += this->tail * (left + right);
+        f += this->tail *
+          (s < lo ? left - std::log1p((lo - s) / w)
+                  : left + (s > hi ? std::log1p((s - hi) / w) : 0.0));
+      }
+      r += (1.0 - this->share) * this->mass[j] * f / total;
+    }
+    return r;
+  }
+
+  /// The s in [lo, hi] with R(s) = target (bisection; R is continuous and increasing).
+  double Inverse(double target, double lo, double hi) const
+  {
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * (std::abs(lo) + std::abs(hi)); ++it)
+    {
+      const double mid = 0.5 * lo + 0.5 * hi;
+      if (mid <= lo || mid >= hi)
+      {
+        break;
+      }
+      ((*this)(mid) < target ? lo : hi) = mid;
+    }
+    return 0.5 * lo + 0.5 * hi;
+  }
+};
+} // namespace
+
+std::vector<double> TransferFunctionScalarNodes(const TransferFunction& tf,
+  const std::vector<Isosurface>& isosurfaces, double a, double b, int n, double uniformShare,
+  double tailWeight, bool& holdsAll)
+{
+  holdsAll = true;
+  std::vector<double> nodes;
+  if (n <= 2 || !tf.IsValid() || !(a < b))
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      nodes.push_back(UniformNode(a, b, i, n));
+    }
+    holdsAll = n >= 2 || tf.Breakpoints().empty();
+    return nodes;
+  }
+  // the knots: the range's ends and every breakpoint and isovalue inside it
+  NodeDensity density;
+  std::vector<double>& knots = density.knots;
+  knots.push_back(a);
+  for (double p : tf.Breakpoints())
+  {
+    if (p > a && p < b)
+    {
+      knots.push_back(p);
+    }
+  }
+  for (const Isosurface& iso : isosurfaces)
+  {
+    if (iso.value > a && iso.value < b)
+    {
+      knots.push_back(iso.value);
+    }
+  }
+  knots.push_back(b);
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  const int intervals = int(knots.size()) - 1;
+  const int cells = n - 1;
+  // each interval's variation, with half of each end's jump
+  density.mass.assign(std::size_t(intervals), 0.0);
+  double totalVariation = 0.0;
+  for (int j = 0; j < intervals; ++j)
+  {
+    const double lo = knots[std::size_t(j)], hi = knots[std::size_t(j) + 1];
+    double v = IntervalVariation(tf, lo, hi);
+    v += 0.5 * (j > 0 ? JumpAt(tf, lo) : 0.0) + 0.5 * (j + 1 < intervals ? JumpAt(tf, hi) : 0.0);
+    density.mass[std::size_t(j)] = v;
+    totalVariation += v;
+  }
+  for (double& m : density.mass)
+  {
+    m = totalVariation > 0.0 ? m / totalVariation : 0.0;
+  }
+  density.a = a;
+  density.b = b;
+  // a floor keeps the density positive (share 0 on a flat stretch)
+  density.share = totalVariation > 0.0 ? std::max(uniformShare, 1e-9) : 1.0;
+  density.tail = intervals <= MaximumTailedIntervals ? tailWeight : 0.0;
+  nodes.reserve(std::size_t(n));
+  if (intervals > cells)
+  {
+    // more intervals than cells: equidistribute the density over the whole range
+    holdsAll = false;
+    nodes.push_back(a);
+    for (int i = 1; i < cells; ++i)
+    {
+      nodes.push_back(density.Inverse(double(i) / double(cells), nodes.back(), b));
+    }
+    nodes.push_back(b);
+    return nodes;
+  }
+  // one cell each, the rest by the highest quotient mass / (cells + 1) (D'Hondt)
+  std::vector<double> at(knots.size());
+  for (std::size_t k = 0; k < knots.size(); ++k)
+  {
+    at[k] = density(knots[k]);
+  }
+  std::vector<int> count(static_cast<std::size_t>(intervals), 1);
+  std::priority_queue<std::pair<double, int>> next;
+  for (int j = 0; j < intervals; ++j)
+  {
+    next.push({ (at[std::size_t(j) + 1] - at[std::size_t(j)]) / 2.0, -j }); // ties: lower first
+  }
+  for (int left = cells - intervals; left > 0; --left)
+  {
+    const int j = -next.top().second;
+    next.pop();
+    ++count[std::size_t(j)];
+    next.push(
+      { (at[std::size_t(j) + 1] - at[std::size_t(j)]) / double(count[std::size_t(j)] + 1), -j });
+  }
+  // inside each interval its cells equidistribute the density
+  for (int j = 0; j < intervals; ++j)
+  {
+    const double lo = knots[std::size_t(j)], hi = knots[std::size_t(j) + 1];
+    const double r0 = at[std::size_t(j)], r1 = at[std::size_t(j) + 1];
+    const int c = count[std::size_t(j)];
+    nodes.push_back(lo);
+    for (int k = 1; k < c; ++k)
+    {
+      nodes.push_back(density.Inverse(r0 + (r1 - r0) * double(k) / double(c), nodes.back(), hi));
+    }
+  }
+  nodes.push_back(b);
+  return nodes;
+}
+
+double PreIntegrationTable::ScalarAt(int i) const
+{
+  if (i >= 0 && i < int(this->Nodes.size()))
+  {
+    return this->Nodes[std::size_t(i)];
+  }
+  return UniformNode(this->Options.scalarMin, this->Options.scalarMax, i, this->Ns);
+}
+
+std::vector<int> PreIntegrationTable::ScalarAxisKnots() const
+{
+  std::vector<int> knots;
+  const int n = int(this->Nodes.size());
+  if (n == 0)
+  {
+    return knots;
+  }
+  knots.push_back(0);
+  if (this->Options.scalarAxis == ScalarAxis::TransferFunction)
+  {
+    for (int i = 1; i + 1 < n; ++i)
+    {
+      const double before = this->Nodes[std::size_t(i)] - this->Nodes[std::size_t(i) - 1];
+      const double after = this->Nodes[std::size_t(i) + 1] - this->Nodes[std::size_t(i)];
+      if (std::abs(after - before) > 1e-9 * (after + before))
+      {
+        knots.push_back(i);
+      }
+    }
+  }
+  if (n > 1)
+  {
+    knots.push_back(n - 1);
+  }
+  return knots;
+}
+
+double PreIntegrationTable::LengthAt(int front, int back, int k) const
+{
+  if (!HasOpticalAxis(this->Options) || this->Nl <= 1)
+  {
+    return this->LengthAt(k);
+  }
+  const double tauBar =
+    this->Function.AverageExtinction(this->ScalarAt(front), this->ScalarAt(back));
+  return OpticalSliceLength(tauBar, this->Options.length, k, this->Nl);
 }
 
 double PreIntegrationTable::LengthAt(int k) const
@@ -579,6 +913,24 @@ double PreIntegrationTable::ScalarCoordinate(double s) const
   if (this->Ns <= 1)
   {
     return 0.0;
+  }
+  if (this->Options.scalarAxis == ScalarAxis::TransferFunction &&
+    int(this->Nodes.size()) == this->Ns)
+  {
+    // m(s): the cell of s by bisection, linear inside it
+    const std::vector<double>& nodes = this->Nodes;
+    if (!(s > nodes.front()))
+    {
+      return 0.0;
+    }
+    if (!(s < nodes.back()))
+    {
+      return double(this->Ns - 1);
+    }
+    const std::size_t i =
+      std::size_t(std::upper_bound(nodes.begin(), nodes.end(), s) - nodes.begin()) - 1;
+    const double width = nodes[i + 1] - nodes[i];
+    return double(i) + (width > 0.0 ? std::clamp((s - nodes[i]) / width, 0.0, 1.0) : 0.0);
   }
   const double a = this->Options.scalarMin;
   const double b = this->Options.scalarMax;
@@ -640,6 +992,32 @@ SegmentRGBA PreIntegrationTable::Lookup(
   }
   const double x = this->ScalarCoordinate(sf);
   const double y = this->ScalarCoordinate(sb);
+  if (HasOpticalAxis(this->Options))
+  {
+    // the mean extinction (the same in every slice), alpha exact for it, the colour at the
+    // entry's own slice coordinate (3D) or scaled from l_bar (2D)
+    double v0[4];
+    this->Fetch(x, y, 0.0, interpolation, v0);
+    const double tauBar = std::max(v0[3], 0.0);
+    const double lMax = this->Options.length;
+    out.alpha = std::clamp(-std::expm1(-tauBar * length), 0.0, 1.0);
+    glm::dvec3 color(v0[0], v0[1], v0[2]);
+    if (this->Options.method == PreIntegrationMethod::Exact3D && this->Nl > 1)
+    {
+      const double z =
+        OpticalCoordinate(tauBar, lMax, std::min(length, lMax)) * double(this->Nl - 1);
+      double v[4];
+      this->Fetch(x, y, z, interpolation, v);
+      color = glm::dvec3(v[0], v[1], v[2]);
+    }
+    else if (this->Options.method == PreIntegrationMethod::LinearLength2D)
+    {
+      const double depth = tauBar * lMax;
+      color *= depth > 1e-9 ? out.alpha / -std::expm1(-depth) : length / lMax;
+    }
+    out.color = glm::clamp(color, glm::dvec3(0.0), glm::dvec3(std::numeric_limits<double>::max()));
+    return out;
+  }
   double z = 0.0;
   if (HasLengthAxis(this->Options.method) && this->Nl > 1)
   {
@@ -728,6 +1106,20 @@ Status BuildPreIntegrationTable(const TransferFunction& tf,
   table.Ns = n;
   table.Nl = nl;
   table.ColorClamp = tf.MaximumColor();
+  table.AllBreakpoints = true;
+  if (options.scalarAxis == ScalarAxis::TransferFunction)
+  {
+    table.Nodes = TransferFunctionScalarNodes(tf, table.Options.isosurfaces, options.scalarMin,
+      options.scalarMax, n, options.uniformShare, options.tailWeight, table.AllBreakpoints);
+  }
+  else
+  {
+    table.Nodes.resize(std::size_t(n));
+    for (int i = 0; i < n; ++i)
+    {
+      table.Nodes[std::size_t(i)] = UniformNode(options.scalarMin, options.scalarMax, i, n);
+    }
+  }
 
   bool completed = true;
   if (IsIntegralFunctions(options.method))
@@ -744,6 +1136,12 @@ Status BuildPreIntegrationTable(const TransferFunction& tf,
   {
     table = PreIntegrationTable();
     return Status::Aborted();
+  }
+  if (options.errorSamples > 0 && options.method != PreIntegrationMethod::Isosurfaces &&
+    options.method != PreIntegrationMethod::IsoStoppedVolume)
+  {
+    EstimateTableError(table, tf, options.errorSamples,
+      options.errorLength > 0.0 ? options.errorLength : options.length, 1, table.Estimate);
   }
   return Status::Ok();
 }
@@ -775,6 +1173,23 @@ Status UpdatePreIntegrationTable(const TransferFunction& tf, PreIntegrationTable
     return Status::Ok();
   }
   const PreIntegrationMethod method = table.Options.method;
+  if (table.Options.scalarAxis == ScalarAxis::TransferFunction &&
+    method != PreIntegrationMethod::Isosurfaces)
+  {
+    // the nodes follow the function: where they move, every entry moves (a rebuild)
+    bool holdsAll = true;
+    const std::vector<double> nodes =
+      TransferFunctionScalarNodes(tf, table.Options.isosurfaces, table.Options.scalarMin,
+        table.Options.scalarMax, table.Ns, table.Options.uniformShare, table.Options.tailWeight, holdsAll);
+    if (nodes != table.Nodes)
+    {
+      const PreIntegrationTableOptions options = table.Options;
+      const Status st = BuildPreIntegrationTable(tf, options, table, progress);
+      r.full = true;
+      r.updatedEntries = st.HasResult() ? table.NumberOfEntries() : 0;
+      return st;
+    }
+  }
   table.Function = tf;
   table.ColorClamp = tf.MaximumColor();
   if (method == PreIntegrationMethod::Isosurfaces)
@@ -798,7 +1213,85 @@ Status UpdatePreIntegrationTable(const TransferFunction& tf, PreIntegrationTable
     r.updatedEntries = updated.load();
     r.full = r.updatedEntries == r.totalEntries;
   }
+  if (completed && table.Options.errorSamples > 0 &&
+    method != PreIntegrationMethod::IsoStoppedVolume)
+  {
+    const PreIntegrationTableOptions& o = table.Options;
+    EstimateTableError(
+      table, tf, o.errorSamples, o.errorLength > 0.0 ? o.errorLength : o.length, 1, table.Estimate);
+  }
   return completed ? Status::Ok() : Status::Aborted();
+}
+
+Status EstimateTableError(const PreIntegrationTable& table, const TransferFunction& tf, int samples,
+  double maxLength, std::uint64_t seed, TableErrorEstimate& estimate)
+{
+  estimate = TableErrorEstimate();
+  const PreIntegrationMethod method = table.GetMethod();
+  if (table.IsEmpty() || !tf.IsValid())
+  {
+    return Status::Error("no table or no valid transfer function");
+  }
+  if (method == PreIntegrationMethod::Isosurfaces ||
+    method == PreIntegrationMethod::IsoStoppedVolume)
+  {
+    return Status::Error("the error estimate is for volume tables (no isosurfaces)");
+  }
+  if (samples < 0 || !(std::isfinite(maxLength) && maxLength >= 0.0))
+  {
+    return Status::Error("samples must be >= 0 and maxLength finite and >= 0");
+  }
+  const PreIntegrationTableOptions& o = table.GetOptions();
+  const double a = o.scalarMin, b = o.scalarMax;
+  // the intervals between consecutive breakpoints inside the range (axis-independent)
+  std::vector<double> knots{ a };
+  for (double p : tf.Breakpoints())
+  {
+    if (p > a && p < b)
+    {
+      knots.push_back(p);
+    }
+  }
+  knots.push_back(b);
+  const std::vector<linear::ControlPoint<double>> points = MakeControlPoints<double>(tf);
+  const int count = int(points.size());
+  const bool associated = tf.GetColorKind() == ColorKind::Associated;
+  SplitMix64 random(seed);
+  const auto unit = [&random]() { return 0.5 * random.NextSigned() + 0.5; };
+  const auto scalar = [&]() {
+    if (random.Next() & 1)
+    {
+      return a + (b - a) * unit();
+    }
+    const std::size_t j = std::size_t(random.Next() % (knots.size() - 1));
+    return knots[j] + (knots[j + 1] - knots[j]) * unit();
+  };
+  double sum = 0.0;
+  for (int i = 0; i < samples; ++i)
+  {
+    const double sf = scalar();
+    const double sb = scalar();
+    const double l = method == PreIntegrationMethod::Exact2D ? o.length : maxLength * unit();
+    const linear::SegmentColor<double> exact =
+      linear::IntegrateAcrossControlPoints(points.data(), count, sf, sb, l, associated, count + 2);
+    const SegmentRGBA got = table.Lookup(sf, sb, l, TableInterpolation::Linear);
+    double e = std::abs(got.alpha - exact.alpha);
+    for (int c = 0; c < 3; ++c)
+    {
+      e = std::max(e, std::abs(got.color[c] - exact.color[c]));
+    }
+    sum += e * e;
+    if (e > estimate.maximum || i == 0)
+    {
+      estimate.maximum = e;
+      estimate.worstFront = sf;
+      estimate.worstBack = sb;
+      estimate.worstLength = l;
+    }
+  }
+  estimate.samples = samples;
+  estimate.rms = samples > 0 ? std::sqrt(sum / samples) : 0.0;
+  return Status::Ok();
 }
 
 Status AverageCellThickness(const TetMesh& mesh, double& thickness)

@@ -36,11 +36,53 @@
  *    Fig. 3.5b): the entry is the exact integral of the segment's part in front of the
  *    isosurface.
  *
- * Sampling: node-centred, like VTK's vtkUnstructuredGridPreIntegration: scalar node i of N is
- * scalarMin + i (scalarMax - scalarMin) / (N - 1) (N = 1: the middle of the range); length node k
- * of Nl is k length / (Nl - 1) (Nl = 1: `length`). Layout: RGBA floats, entry
- * (front i, back j, length k) at 4 ((k N + j) N + i), front index fastest (VTK's order).
- * Lookups clamp scalars to [scalarMin, scalarMax] and lengths to [0, length].
+ * Sampling: node-centred, like VTK's vtkUnstructuredGridPreIntegration. Scalar axis
+ * (ScalarAxis):
+ *  - Uniform (default): scalar node i of N is scalarMin + i (scalarMax - scalarMin) / (N - 1)
+ *    (N = 1: the middle of the range);
+ *  - TransferFunction (gum, beyond the thesis): the nodes are placed where the transfer function
+ *    changes. Every breakpoint of the function (and every isovalue) inside the range is a node,
+ *    so that a feature narrower than a uniform cell is never lost between nodes; the N - 1 cells
+ *    are shared out among the intervals between consecutive breakpoints, at least one each, in
+ *    proportion to their mass of a node density rho(s), by the highest-quotient rule (D'Hondt),
+ *    and placed inside each interval so that they equidistribute rho. rho is the share
+ *    uniformShare (the minimum share of flat stretches) spread by width plus, for the rest,
+ *    each interval I_j's part V_j / sum V (V_j its variation: |delta tau| / tau_max +
+ *    max |delta colour| / colour_max over the interval plus half of the jumps at its ends)
+ *    spread uniformly inside I_j and, with weight tailWeight, with density 1 / (|I_j| + d) at
+ *    distance d beside it: a geometric grading of the flat stretches next to a feature, which a
+ *    segment that starts beside a narrow feature and ends in it needs (its entry changes with
+ *    (p - s_f) / (s_b - s_f), on the scale of the distance to the feature). The lookup maps s to
+ *    its node coordinate u = m(s) (monotone, piecewise linear, linear between consecutive
+ *    nodes), so every entry is integrated in s exactly as before. More intervals than cells:
+ *    the nodes equidistribute rho and no longer hold every breakpoint (HoldsAllBreakpoints()
+ *    false); more than 256 intervals: no tails. Limit: near a breakpoint p on the diagonal
+ *    s_f = s_b = p an entry depends on the direction from (p, p) (a fan), which bilinear
+ *    interpolation cannot follow at any resolution, so the largest error over all (s_f, s_b, l)
+ *    stays large for optically thick features while the RMS error falls (measured in
+ *    TestPreIntegrationTableAxes and Documentation/algorithms/pre-integration.md).
+ * Length axis (LengthAxis; Exact3D and LinearLength2D):
+ *  - Uniform (default): length node k of Nl is k length / (Nl - 1) (Nl = 1: `length`);
+ *  - OpticalDepth (gum): the alpha channel holds the entry's mean extinction tau_bar (s_f, s_b)
+ *    (TransferFunction::AverageExtinction; the same in every slice) and alpha = 1 - exp(-tau_bar
+ *    l) is computed at lookup, exact for every length. Exact3D: slice k of entry (s_f, s_b) is
+ *    at the length where z(l) = x / (1 + x), x = (tau_bar + 1 / length) l, equals
+ *    k / (Nl - 1) z(length): the colour varies evenly in z whatever the optical depth (bounded
+ *    derivatives for thin and for opaque cells: as tau_bar l grows both alpha and the colour
+ *    converge, and z converges with them), instead of saturating inside the first slice of a
+ *    uniform axis. LinearLength2D: the stored colour is C~ at l_bar and the lookup scales it by
+ *    alpha(l) / alpha(l_bar) (l / l_bar where tau_bar l_bar < 1e-9), which is Eq. 3.2 for thin
+ *    cells and exact in alpha and in the opaque limit of a cell thicker than l_bar.
+ * Layout: RGBA floats, entry (front i, back j, length k) at 4 ((k N + j) N + i), front index
+ * fastest (VTK's order). Lookups clamp scalars to [scalarMin, scalarMax] and lengths to
+ * [0, length] (OpticalDepth: alpha uses the length unclamped).
+ *
+ * Error estimate (errorSamples > 0): when the table is built or updated, the lookup is compared
+ * with the closed form across the control points (linear::IntegrateAcrossControlPoints, double)
+ * at errorSamples random segments (fixed seed; scalars half uniform on the range, half uniform
+ * in a random interval between consecutive breakpoints, so narrow features are sampled whatever
+ * the axis; lengths uniform in [0, errorLength]); GetErrorEstimate() has the largest and the
+ * RMS absolute error over RGBA (premultiplied colour, alpha).
  *
  * Local update (UpdatePreIntegrationTable): an entry depends on the transfer function only for
  * scalars between its s_f and s_b (§2.5.2 item 2), so after an edit only the entries whose
@@ -96,6 +138,29 @@ enum class TableInterpolation
   Linear   ///< bilinear in (s_f, s_b), trilinear with l for 3D tables
 };
 
+/// Where the scalar nodes lie (see the file comment).
+enum class ScalarAxis
+{
+  Uniform,         ///< equally spaced over the range
+  TransferFunction ///< every breakpoint a node, the rest by the function's variation
+};
+
+/// How the length slices are placed (see the file comment).
+enum class LengthAxis
+{
+  Uniform,     ///< equally spaced lengths, alpha tabulated
+  OpticalDepth ///< mean extinction tabulated, slices even in x / (1 + x), x ~ tau_bar l
+};
+
+/// What the error estimate found (see the file comment); samples 0: not estimated.
+struct TableErrorEstimate
+{
+  int samples = 0;
+  double maximum = 0.0; ///< largest absolute error over RGBA
+  double rms = 0.0;     ///< root mean square of the per-sample largest error
+  double worstFront = 0.0, worstBack = 0.0, worstLength = 0.0; ///< where the largest occurred
+};
+
 /// The options gum's tables integrate with: Gauss 7, panels of optical depth <= 1, no estimate.
 SegmentIntegrationOptions TableIntegrationOptions();
 
@@ -120,6 +185,19 @@ struct PreIntegrationTableOptions
   std::vector<Isosurface> isosurfaces;
   /// How the numerically integrated tables integrate (see TableIntegrationOptions).
   SegmentIntegrationOptions integration = TableIntegrationOptions();
+  /// Scalar node placement (default Uniform).
+  ScalarAxis scalarAxis = ScalarAxis::Uniform;
+  /// TransferFunction axis: share of the cells spread by width alone; [0, 1], default 0.25.
+  double uniformShare = 0.25;
+  /// TransferFunction axis: weight of the graded tails beside each interval (see the file
+  /// comment); [0, 100], default 0.2.
+  double tailWeight = 0.2;
+  /// Length slices (default Uniform); OpticalDepth needs Exact3D or LinearLength2D.
+  LengthAxis lengthAxis = LengthAxis::Uniform;
+  /// Random segments of the error estimate; 0 (default): none; [0, 1e7].
+  int errorSamples = 0;
+  /// Longest length the estimate samples; 0 (default): `length`.
+  double errorLength = 0.0;
 };
 
 /// What UpdatePreIntegrationTable did.
@@ -149,9 +227,26 @@ public:
   const std::vector<float>& GetData() const { return this->Data; }
   std::size_t MemoryInBytes() const { return this->Data.size() * sizeof(float); }
 
-  /// Scalar at node i; length at slice k (see the file comment).
+  /// Scalar at node i; length at slice k (see the file comment; OpticalDepth: the length of
+  /// slice k of entry (front, back), LengthAt(front, back, k)).
   double ScalarAt(int i) const;
   double LengthAt(int k) const;
+  double LengthAt(int front, int back, int k) const;
+  /// The scalar nodes, ascending.
+  const std::vector<double>& ScalarNodes() const { return this->Nodes; }
+  /// Node coordinate of s in [0, N - 1]: the remapping u = m(s) (linear between nodes).
+  double ScalarCoordinate(double s) const;
+  /**
+   * The nodes where m changes slope (the first and the last included): m is linear between
+   * consecutive ones, so (ScalarAt(k), k) for these k describe it completely (what a shader
+   * needs to remap s). Uniform axis: { 0, N - 1 }.
+   */
+  std::vector<int> ScalarAxisKnots() const;
+  /// TransferFunction axis: whether every breakpoint inside the range is a node (true for a
+  /// uniform axis).
+  bool HoldsAllBreakpoints() const { return this->AllBreakpoints; }
+  /// The estimate of the last build or update (samples 0 when not requested).
+  const TableErrorEstimate& GetErrorEstimate() const { return this->Estimate; }
   std::int64_t EntryIndex(int front, int back, int k) const
   {
     return (std::int64_t(k) * this->Ns + back) * this->Ns + front;
@@ -176,11 +271,13 @@ private:
 
   /// Stored RGBA interpolated at fractional node coordinates.
   void Fetch(double x, double y, double z, TableInterpolation interpolation, double out[4]) const;
-  double ScalarCoordinate(double s) const;
 
   PreIntegrationTableOptions Options;
   TransferFunction Function;
   std::vector<float> Data;
+  std::vector<double> Nodes;
+  bool AllBreakpoints = true;
+  TableErrorEstimate Estimate;
   int Ns = 0;
   int Nl = 0;
   glm::dvec3 ColorClamp{ 0.0 }; ///< largest node colour (integral-function clamping)
@@ -205,6 +302,22 @@ Status BuildPreIntegrationTable(const TransferFunction& tf,
  */
 Status UpdatePreIntegrationTable(const TransferFunction& tf, PreIntegrationTable& table,
   ProgressVisitor* progress = nullptr, TableUpdateReport* report = nullptr);
+
+/**
+ * The error estimate of the file comment for `table` (built for `tf`): `samples` random
+ * segments, lengths in [0, maxLength], seed `seed`. Not for the isosurface methods (Error).
+ */
+Status EstimateTableError(const PreIntegrationTable& table, const TransferFunction& tf, int samples,
+  double maxLength, std::uint64_t seed, TableErrorEstimate& estimate);
+
+/**
+ * The scalar nodes of a TransferFunction axis (see the file comment) for `tf`, the isovalues,
+ * range [a, b], n nodes and the uniform share; `holdsAll`: every breakpoint inside (a, b) is
+ * a node.
+ */
+std::vector<double> TransferFunctionScalarNodes(const TransferFunction& tf,
+  const std::vector<Isosurface>& isosurfaces, double a, double b, int n, double uniformShare,
+  double tailWeight, bool& holdsAll);
 
 /// A SegmentShader that looks segments up in a table (which must outlive the shader).
 class TableSegmentShader : public SegmentShader

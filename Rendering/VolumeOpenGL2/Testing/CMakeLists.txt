@@ -39,6 +39,8 @@ if (VTK_WRAP_PYTHON)
     empty_mesh zero_size_window flat_cell)
   gum_pt_python_test(UnsharedPoints TestUnsharedPoints
     sorted_as_the_merged_twin rendered_as_the_merged_twin discontinuous_field_keeps_both_sides)
+  gum_pt_python_test(PreIntegratedPTTables TestTableAxes
+    thesis_pt_narrow_tent fast_2d_narrow_tent exact_has_no_table_estimate)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
     two_rings two_rings_perspective isosurfaces iso_mixed three_tet_cycle trefoil)
 endif ()

@@ -85,7 +85,7 @@ void main()
   float sb = clamp(dot(linearFunction.xyz, p + l * r) + linearFunction.w, scalarRange.x,
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
-  vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
+  vec2 uv = gumTableCoordinates(sf, sb);
 #if GUM_VOLUME_MODE == 3
   vec4 color = gumExactSegment(sf, sb, lw); // across the control points (EXACT)
 #else

@@ -15,7 +15,7 @@ void main()
     discard;
   }
 #endif
-  vec2 uv = segment.xy * scalarToTexture.x + scalarToTexture.y;
+  vec2 uv = gumTableCoordinates(segment.x, segment.y);
   float lw = max(segment.z, 0.0);
   vec4 color = gumVolumeSegment(uv, lw);
 #if GUM_ISO
