@@ -30,6 +30,9 @@ def main(directory):
             axes[1][col].loglog([max(float(r["seconds"]), 1e-5) for r in sel],
                                 [max(float(r["rms_err_255"]), 1e-3) for r in sel],
                                 marker=marker, color=color, linestyle=line, label=label)
+        axes[0][col].set_xticks([32, 64, 128, 256, 512])
+        axes[0][col].set_xticklabels(["32", "64", "128", "256", "512"])
+        axes[0][col].minorticks_off()
         axes[0][col].set_title(tf, fontsize=9)
         axes[0][col].set_xlabel("scalar nodes per axis")
         axes[0][col].set_ylabel("RMS |table - exact| (1/255)")

@@ -24,6 +24,10 @@
  *    (1 - (l / l_bar) alpha) C~, and clamping).
  *    With isovalues set, the volume uses the iso-stopped 3D table as in EXACT (the exact mix of
  *    thesis §3.1.2 has no 2D form), so FAST_2D then renders as EXACT does.
+ *  THESIS_PT and FAST_2D tabulate with nodes where the transfer function changes and lengths
+ *  even in optical depth (AdaptTableAxes, default on; FAST_2D then scales the l_bar entry by
+ *  alpha(l) / alpha(l_bar) with alpha exact, Eq. 3.2 for thin cells) and report the table's
+ *  estimated error (GetLastTableMaximumError, GetLastTableRMSError).
  *
  * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost
  * (or smoothly shaded with vertex gradients, SetIsoSurfaceShading),

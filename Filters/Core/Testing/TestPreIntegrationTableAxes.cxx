@@ -21,7 +21,9 @@ using namespace gum;
 
 namespace
 {
+using test::AbsoluteError;
 using test::Make;
+using test::Tent;
 
 SegmentRGBA Reference(const TransferFunction& tf, double sf, double sb, double l)
 {
@@ -43,25 +45,6 @@ SegmentRGBA Exact(const TransferFunction& tf, double sf, double sb, double l)
   out.color = c.color;
   out.alpha = c.alpha;
   return out;
-}
-
-double AbsoluteError(const SegmentRGBA& v, const SegmentRGBA& exact)
-{
-  double e = std::abs(v.alpha - exact.alpha);
-  for (int c = 0; c < 3; ++c)
-  {
-    e = std::max(e, std::abs(v.color[c] - exact.color[c]));
-  }
-  return e;
-}
-
-/// A tent of extinction `height` and full width `width` centred at 0.5 on [0, 1], colour
-/// blue -> red across [0, 1] (non-associated, like a VTK colour map).
-TransferFunction Tent(double width, double height)
-{
-  return Make({ { 0.0, { 0.0, 0.2, 1.0 } }, { 1.0, { 1.0, 0.3, 0.0 } } },
-    { { 0.0, 0.0 }, { 0.5 - 0.5 * width, 0.0 }, { 0.5, height }, { 0.5 + 0.5 * width, 0.0 },
-      { 1.0, 0.0 } });
 }
 
 PreIntegrationTableOptions Options(bool adapted, PreIntegrationMethod method, double length)

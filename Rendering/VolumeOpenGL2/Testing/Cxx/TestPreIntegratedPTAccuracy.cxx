@@ -223,7 +223,7 @@ std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* pr
 /// The reference image: exact integration, or lookups in a table built like the mapper's.
 std::vector<float> Reference(vtkUnstructuredGrid* grid, vtkVolumeProperty* prop, const View& view,
   const Rendered& r, int tableSize, gum::PreIntegrationMethod method, bool exact,
-  const std::vector<double>& isovalues = {})
+  const std::vector<double>& isovalues = {}, bool adaptedAxes = false)
 {
   gumTetMeshAdapter adapter;
   std::string error;
@@ -262,6 +262,13 @@ std::vector<float> Reference(vtkUnstructuredGrid* grid, vtkVolumeProperty* prop,
     o.scalarMin = r.range[0];
     o.scalarMax = r.range[1];
     o.length = r.length;
+    if (adaptedAxes)
+    {
+      // the table of THESIS_PT / FAST_2D (AdaptTableAxes): nodes on the transfer function,
+      // lengths even in optical depth
+      o.scalarAxis = gum::ScalarAxis::TransferFunction;
+      o.lengthAxis = gum::LengthAxis::OpticalDepth;
+    }
     for (double v : isovalues)
     {
       gum::Isosurface s;
@@ -442,7 +449,7 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     std::vector<Rendered> tc = RenderGum(cycle, cprop, { cv }, thesisMode, 128);
     std::printf("  three-tet cycle, THESIS_PT: %lld cluster(s)\n", (long long)tc[0].clusters);
     Check(tc[0].clusters >= 1, "THESIS_PT: the three-tet cycle is sorted into a cyclic cluster");
-    const std::vector<float> cref = Reference(cycle, cprop, cv, tc[0], 128, M3, false);
+    const std::vector<float> cref = Reference(cycle, cprop, cv, tc[0], 128, M3, false, {}, true);
     Compare("three-tet cycle THESIS_PT vs same-table reference", tc[0].rgba, cref, 2.0, 0.5, true);
     std::vector<Rendered> tplain = RenderGum(cycle, cprop, { cv }, thesisMode, 128, {}, false, 2);
     Compare("three-tet cycle THESIS_PT without Eq. 4.1 (must fail)", tplain[0].rgba, cref, 2.0, 0.5,
@@ -455,9 +462,13 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     // ---- FAST_2D against its own table (Eq. 3.2) --------------------------------------------
     std::vector<Rendered> gf =
       RenderGum(sphere, rings, { ortho }, gumPreIntegratedProjectedTetrahedraMapper::FAST_2D, 128);
-    Compare("FAST_2D vs reference with the same 2D table (Eq. 3.2)", gf[0].rgba,
-      Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D, false),
+    Compare("FAST_2D vs reference with the same 2D table (nodes on the function)", gf[0].rgba,
+      Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D, false,
+        {}, true),
       2.0, 0.5, true);
+    Compare("FAST_2D vs reference with the uniform 2D table of Eq. 3.2 (must differ)", gf[0].rgba,
+      Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D, false),
+      2.0, 0.5, false);
     Compare("FAST_2D vs exact reference (approximation error, must differ)", gf[0].rgba,
       Reference(sphere, rings, ortho, gf[0], 0, M3, true), 2.0, 0.5, false);
     // ---- isosurfaces only -------------------------------------------------------------------

@@ -48,7 +48,8 @@ SCENES = {"thick": dict(unit=0.25, peak=1.0), "translucent": dict(unit=1.0, peak
 # measured on llvmpipe, RMS / max in 1/255 (new axes; uniform axes of before):
 #   thick:       THESIS_PT 2.21 / 43.4 (3.57 / 68.9), FAST_2D 2.37 / 43.4 (3.59 / 69.2)
 #   translucent: THESIS_PT 0.04 / 1   (0.93 / 24),   FAST_2D 0.04 / 1   (0.93 / 23)
-# bounds with a margin, below the uniform axes' and the 5 % wider tent's RMS
+# bounds with a margin, below the uniform axes' and the 5 % wider tent's RMS (translucent:
+# 0.19 for both modes; thick, measured once: 2.71 and 2.87)
 RMS_BOUND = {"thick": 2.6, "translucent": 0.15}
 MAX_BOUND = {"thick": 50.0, "translucent": 3.0}
 
@@ -69,8 +70,13 @@ class TestTableAxes(unittest.TestCase):
     def setUpClass(cls):
         cls.ball = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 6000)
         cls.cam = S.camera()
-        cls.refs = {k: S.reference(cls.ball, tent(cls.ball, **v), cls.cam, SIZE)
-                    for k, v in SCENES.items()}
+        cls.refs = {}
+
+    def ref(self, scene):
+        if scene not in self.refs:
+            self.refs[scene] = S.reference(self.ball, tent(self.ball, **SCENES[scene]), self.cam,
+                                           SIZE)
+        return self.refs[scene]
 
     def render(self, mode, scene, adapt=True, width=1.0 / 200):
         prop = tent(self.ball, width=width, **SCENES[scene])
@@ -81,14 +87,18 @@ class TestTableAxes(unittest.TestCase):
 
     def check(self, mode):
         for scene in SCENES:
-            ref = self.refs[scene]
+            ref = self.ref(scene)
             rms_bound, max_bound = RMS_BOUND[scene], MAX_BOUND[scene]
             new, m = self.render(mode, scene)
             old, mo = self.render(mode, scene, adapt=False)
-            wider, _ = self.render(mode, scene, width=1.05 / 200)
             rms, worst = criterion(new, ref)
             rms_old, worst_old = criterion(old, ref)
-            rms_w, worst_w = criterion(wider, ref)
+            # the wider tent on the cheaper translucent scene only (measured thick: RMS 2.71
+            # THESIS_PT, 2.87 FAST_2D, both above the thick bound)
+            rms_w, worst_w = float("inf"), float("inf")
+            if scene == "translucent":
+                wider, _ = self.render(mode, scene, width=1.05 / 200)
+                rms_w, worst_w = criterion(wider, ref)
             print("%s, 1/200 tent on the ball, %s: RMS %.2f/255, max %.1f/255 (uniform axes: RMS "
                   "%.2f, max %.1f; tent 5 %% wider: RMS %.2f, max %.1f); table estimate max "
                   "%.1f/255, RMS %.2f/255" % (
@@ -114,7 +124,7 @@ class TestTableAxes(unittest.TestCase):
     def test_exact_has_no_table_estimate(self):
         img, m = self.render(0, "translucent")
         self.assertEqual(m.GetLastTableMaximumError(), -1.0)
-        self.assertLess(criterion(img, self.refs["translucent"])[0], 0.05)
+        self.assertLess(criterion(img, self.ref("translucent"))[0], 0.05)
 
 
 if __name__ == "__main__":
