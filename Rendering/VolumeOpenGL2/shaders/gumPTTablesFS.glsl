@@ -6,6 +6,12 @@
 // GUM_SCALAR_AXIS (0 uniform nodes, 1 nodes on the transfer function: s remapped through the
 // knots of u = m(s)) and GUM_LENGTH_AXIS (0 uniform lengths, alpha tabulated; 1 optical: the
 // alpha channel holds the mean extinction; gum::PreIntegrationTable's ScalarAxis, LengthAxis).
+#ifndef GUM_SCALAR_AXIS
+#define GUM_SCALAR_AXIS 0
+#endif
+#ifndef GUM_LENGTH_AXIS
+#define GUM_LENGTH_AXIS 0
+#endif
 uniform sampler3D volumeTable;   // RGBA: premultiplied colour, opacity (or mean extinction)
 uniform sampler3D isoTable;      // RGBA of the isosurfaces crossed (depth 1)
 uniform vec2 scalarToTexture;    // u = s * x + y (node-centred, uniform axis)
