@@ -64,7 +64,8 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedVolume TestPreIntegratedVolume
     factory_gives_opengl_mapper linear_field_narrow_200_parallel
     linear_field_narrow_1000_perspective fast_2d_table empty_space_skipping_changes_no_pixel
-    caches opaque_geometry opacity_mappings camera_inside_the_box sample_distance scalar_types)
+    caches opaque_geometry opacity_mappings camera_inside_the_box sample_distance scalar_types
+    trilinear_smooth_ramp trilinear_narrow_tents)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows)

@@ -52,6 +52,62 @@ class TestPreIntegratedVolume(unittest.TestCase):
     def test_linear_field_narrow_1000_perspective(self):
         self.check_linear_field(1.0 / 1000.0, False)
 
+    def check_trilinear(self, img, prop, parallel, bound, size=(96, 96), wrong=None):
+        """RMS over covered pixels against the image-data reference (the true trilinear field)
+        at Delta = 1 voxel; `wrong` renders an image the bound must reject."""
+        cam = V.view_of(img, parallel=parallel)
+        ref = V.reference(img, prop, cam, size)
+        a, _ = V.render(img, prop, cam, size=size, setup=lambda m: (
+            exact_setup(m), m.SetSampleDistanceToOneVoxel()))
+        mx, rms = V.covered_errors(a, ref)
+        if wrong is not None:
+            w, _ = V.render(img, wrong, cam, size=size, setup=lambda m: (
+                exact_setup(m), m.SetSampleDistanceToOneVoxel()))
+            self.assertGreater(V.covered_errors(w, ref)[1], bound, "the bound rejects it")
+        self.assertGreater(ref[..., 3].max(), 0.05)
+        return rms, mx, a, ref, cam
+
+    def test_trilinear_smooth_ramp(self):
+        # the issue's target, RMS <= 0.5/255 at one voxel, on a synthetic and a real volume
+        for name, img, parallel in (("blobs", V.blobs(), True), ("blobs", V.blobs(), False),
+                                    ("frog", V.frog(), False)):
+            lo, hi = img.GetPointData().GetScalars().GetRange()
+            size = max(img.GetBounds()[1::2])
+            prop = V.ramp(unit=size / 4.0, low=lo, high=hi, peak=0.5)
+            wrong = V.ramp(unit=size / 4.4, low=lo, high=hi, peak=0.5)  # 10 % denser
+            rms, mx, _, _, _ = self.check_trilinear(img, prop, parallel, 0.5, wrong=wrong)
+            print("trilinear ramp, %s, %s: RMS %.3f max %.2f /255" % (
+                name, "parallel" if parallel else "perspective", rms, mx))
+            self.assertLessEqual(rms, 0.5)
+
+    def test_trilinear_narrow_tents(self):
+        # narrow tents on the true trilinear field: pre-integration takes s linear between two
+        # samples, the field is cubic along the ray, so the error is first order in Delta and
+        # far above the 0.5/255 target at one voxel (measured, 32^3 blobs, 96^2, parallel:
+        # tents 1/200 RMS 8.9 at 1 voxel, 4.8 at 1/2, 2.3 at 1/4). Held to the measurement and
+        # to falling with Delta.
+        img = V.blobs()
+        prop = V.tents(1.0 / 200.0, unit=2.0, low=0.0, high=255.0)
+        cam = V.view_of(img, parallel=True)
+        ref = V.reference(img, prop, cam, (96, 96))
+        errors = []
+        for voxels in (1.0, 0.5, 0.25):
+            a, _ = V.render(img, prop, cam, size=(96, 96), setup=lambda m: (
+                exact_setup(m), m.SetSampleDistanceMode(m.VOXELS), m.SetSampleDistance(voxels)))
+            errors.append(V.covered_errors(a, ref)[1])
+        print("trilinear tents 1/200: RMS %s /255 at 1, 1/2, 1/4 voxel" % (
+            ", ".join("%.3f" % e for e in errors)))
+        self.assertLess(errors[1], errors[0])
+        self.assertLess(errors[2], 0.7 * errors[1])
+        self.assertLessEqual(errors[0], 11.0)
+        self.assertLessEqual(errors[2], 3.0)
+        moved, _ = V.render(img, V.tents(1.0 / 200.0, centres=(0.37, 0.64), unit=2.0, low=0.0,
+                                         high=255.0), cam, size=(96, 96), setup=lambda m: (
+            exact_setup(m), m.SetSampleDistanceMode(m.VOXELS), m.SetSampleDistance(0.25)))
+        wrong = V.covered_errors(moved, ref)[1]
+        print("tents moved by 2/100 of the range, 1/4 voxel: RMS %.3f /255" % wrong)
+        self.assertGreater(wrong, 11.0)
+
     def test_fast_2d_table(self):
         # FAST_2D: the 2D table of length Delta; its resolution limits narrow features, so it is
         # held to a smooth tent here

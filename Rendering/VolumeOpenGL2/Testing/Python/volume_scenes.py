@@ -41,6 +41,42 @@ def linear_ramp(n=32, direction=(1.0, 0.6, 0.3)):
     return image(s.astype(np.float32))
 
 
+def blobs(n=32, seed=7):
+    """gumImageSource's noisy blobs (float, range 0 - 255): a non-linear trilinear field."""
+    src = gum.gumImageSource()
+    src.SetImageType(src.NOISY_BLOBS)
+    src.SetDimensions(n, n, n)
+    src.SetSeed(seed)
+    src.SetOutputScalarType(src.FLOAT)
+    src.Update()
+    return src.GetOutput()
+
+
+def frog():
+    """The committed real crop Data/frog_tissues_64.vti (uint8 labels 0 - 29, spacing 1, 1, 1.5)."""
+    import os
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    from pt_scenes import SRC
+    r = vtkXMLImageDataReader()
+    r.SetFileName(os.path.join(SRC, "Data", "frog_tissues_64.vti"))
+    r.Update()
+    img = r.GetOutput()
+    img.GetPointData().SetActiveScalars("tissue")
+    return img
+
+
+def view_of(img, parallel=True, azimuth=30.0, elevation=20.0, distance=2.2, scale=0.6):
+    """A camera on the image's centre at `distance` times its largest extent (parallel scale
+    `scale` times it), with a clipping range that holds the whole volume."""
+    b = img.GetBounds()
+    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    size = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+    cam = camera(parallel=parallel, azimuth=azimuth, elevation=elevation, distance=distance * size,
+                 focal=centre, scale=scale * size)
+    cam.SetClippingRange(0.01 * size, (distance + 2.0) * size)
+    return cam
+
+
 def tents(width, centres=(0.35, 0.62), peaks=(0.9, 0.7), unit=0.05, low=0.0, high=1.0):
     """Opacity zero except on tents of full width `width` (a fraction of [low, high]) at the
     given fractions; colour a three-point RGB ramp."""
