@@ -15,6 +15,7 @@
 #include "gum/TransferFunction.h"
 
 #include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -55,6 +56,15 @@ struct gumReferenceRenderer::Internals
   gum::Camera camera;
   gum::ReferenceRenderOptions options;
   bool rendered = false;
+  /// The isosurfaces as set (colours: negative = the transfer function's colour).
+  struct Iso
+  {
+    double value = 0.0;
+    double color[3] = { -1.0, -1.0, -1.0 };
+    double backColor[3] = { -1.0, -1.0, -1.0 };
+    double opacity = 1.0;
+  };
+  std::vector<Iso> isos;
 
   bool IsCurrent(vtkUnstructuredGrid* g, vtkDataArray* a) const
   {
@@ -69,6 +79,74 @@ gumReferenceRenderer::gumReferenceRenderer() : Internal(new Internals)
   this->SetNumberOfOutputPorts(1);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+void gumReferenceRenderer::SetNumberOfIsoValues(int n)
+{
+  n = std::max(n, 0);
+  if (std::size_t(n) != this->Internal->isos.size())
+  {
+    this->Internal->isos.resize(std::size_t(n));
+    this->Modified();
+  }
+}
+
+int gumReferenceRenderer::GetNumberOfIsoValues()
+{
+  return int(this->Internal->isos.size());
+}
+
+void gumReferenceRenderer::SetIsoValue(int i, double value)
+{
+  if (i >= 0)
+  {
+    if (std::size_t(i) >= this->Internal->isos.size())
+    {
+      this->Internal->isos.resize(std::size_t(i) + 1);
+    }
+    this->Internal->isos[std::size_t(i)].value = value;
+    this->Modified();
+  }
+}
+
+double gumReferenceRenderer::GetIsoValue(int i)
+{
+  return i >= 0 && std::size_t(i) < this->Internal->isos.size()
+    ? this->Internal->isos[std::size_t(i)].value
+    : 0.0;
+}
+
+void gumReferenceRenderer::SetIsoColor(int i, double r, double g, double b)
+{
+  if (i >= 0 && std::size_t(i) < this->Internal->isos.size())
+  {
+    double* c = this->Internal->isos[std::size_t(i)].color;
+    c[0] = r;
+    c[1] = g;
+    c[2] = b;
+    this->Modified();
+  }
+}
+
+void gumReferenceRenderer::SetIsoBackColor(int i, double r, double g, double b)
+{
+  if (i >= 0 && std::size_t(i) < this->Internal->isos.size())
+  {
+    double* c = this->Internal->isos[std::size_t(i)].backColor;
+    c[0] = r;
+    c[1] = g;
+    c[2] = b;
+    this->Modified();
+  }
+}
+
+void gumReferenceRenderer::SetIsoOpacity(int i, double opacity)
+{
+  if (i >= 0 && std::size_t(i) < this->Internal->isos.size())
+  {
+    this->Internal->isos[std::size_t(i)].opacity = opacity;
+    this->Modified();
+  }
 }
 
 gumReferenceRenderer::~gumReferenceRenderer()
@@ -86,6 +164,8 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityMapping: "
      << (this->OpacityMapping == LINEAR_ATTENUATION ? "LinearAttenuation" : "Transmittance")
      << "\n";
+  os << indent << "NumberOfIsoValues: " << this->Internal->isos.size() << "\n";
+  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
   os << indent << "PixelOffset: " << this->PixelOffset[0] << ", " << this->PixelOffset[1] << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "NumberOfHitRays: " << this->NumberOfHitRays << "\n";
@@ -239,6 +319,11 @@ int gumReferenceRenderer::RequestData(
   if (imageInput)
   {
     return this->RenderImage(imageInput, output);
+  }
+  if (!this->Internal->isos.empty() || this->IsoSurfacesOnly)
+  {
+    vtkWarningMacro("Isosurfaces are rendered for image data only; ignored for the "
+                    "tetrahedral input.");
   }
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
   if (input && input->GetNumberOfCells() > 0 && !array)
@@ -417,6 +502,26 @@ int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
   gum::ImageReferenceOptions options;
   options.pixelOffset[0] = this->PixelOffset[0];
   options.pixelOffset[1] = this->PixelOffset[1];
+  options.isosurfacesOnly = this->IsoSurfacesOnly;
+  vtkColorTransferFunction* ctf = this->VolumeProperty->GetRGBTransferFunction(0);
+  for (const Internals::Iso& iso : this->Internal->isos)
+  {
+    gum::Isosurface g;
+    g.value = iso.value;
+    g.opacity = iso.opacity;
+    double fallback[3] = { 1.0, 1.0, 1.0 };
+    if (ctf && (iso.color[0] < 0.0 || iso.backColor[0] < 0.0))
+    {
+      ctf->GetColor(iso.value, fallback);
+    }
+    const double* front = iso.color[0] < 0.0 ? fallback : iso.color;
+    const double* back = iso.backColor[0] < 0.0 ? fallback : iso.backColor;
+    g.colorIncreasing = glm::dvec3(front[0], front[1], front[2]);
+    g.colorDecreasing = glm::dvec3(back[0], back[1], back[2]);
+    options.isosurfaces.push_back(g);
+  }
+  std::stable_sort(options.isosurfaces.begin(), options.isosurfaces.end(),
+    [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
   gum::ImageReferenceImage result;
   gumProgressAdapter progress(this, 0.0, 1.0);
   vtkNew<vtkTimerLog> timer;
@@ -447,6 +552,7 @@ int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
   gumSetFieldValue(fd, "gumNumberOfSegments", stats.sum.cellSegments);
   gumSetFieldValue(fd, "gumNumberOfStuckWalks", 0);
   gumSetFieldValue(fd, "gumNumberOfNaNSegments", stats.sum.nanSegments);
+  gumSetFieldValue(fd, "gumNumberOfIsoCrossings", stats.sum.isoCrossings);
   vtkNew<vtkDoubleArray> residual;
   residual->SetName("gumMaxResidual");
   residual->InsertNextValue(stats.maxResidual);

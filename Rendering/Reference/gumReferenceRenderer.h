@@ -116,6 +116,27 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Flat isosurfaces (image data only; with a tetrahedral input they are ignored with a
+   * warning), as the pre-integrated mappers define them: where a ray's scalar crosses isovalue i
+   * it composites IsoColor (scalar running up along the ray) or IsoBackColor (running down)
+   * times IsoOpacity and is attenuated by 1 - IsoOpacity; an opaque one (default opacity 1) ends
+   * the ray. Colours default to the colour transfer function at the isovalue.
+   */
+  void SetNumberOfIsoValues(int n);
+  int GetNumberOfIsoValues();
+  void SetIsoValue(int i, double value);
+  double GetIsoValue(int i);
+  void SetIsoColor(int i, double r, double g, double b);
+  void SetIsoBackColor(int i, double r, double g, double b);
+  void SetIsoOpacity(int i, double opacity);
+  /// Render only the isosurfaces, not the volume (default off).
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  ///@{
   /// Results of the last execution.
   vtkGetMacro(NumberOfSegments, vtkIdType);
   vtkGetMacro(NumberOfHitRays, vtkIdType);
@@ -163,6 +184,7 @@ private:
   int Size[2] = { 256, 256 };
   int OpacityMapping = TRANSMITTANCE;
   double PixelOffset[2] = { 0.5, 0.5 };
+  bool IsoSurfacesOnly = false;
   vtkIdType NumberOfSegments = 0;
   vtkIdType NumberOfHitRays = 0;
   vtkIdType NumberOfStuckWalks = 0;

@@ -413,3 +413,108 @@ TEST(ImageReferenceRenderer, BadInput)
   EXPECT_EQ(r.Render(cam, tf, image, {}, &stop).code, Status::Code::Aborted);
   EXPECT_TRUE(image.rgba.empty());
 }
+
+// Flat isosurfaces on s = x (the isovalue 2 lies on the voxel face x = 2): two-sided colours,
+// counted once at the face, semi-transparent and mixed with a homogeneous volume in closed form.
+TEST(ImageReferenceRenderer, IsosurfacesOnALinearField)
+{
+  const ImageBuffer<double> b = Grid(
+    { 5, 4, 4 }, { 0.0, 0.0, 0.0 }, { 1.0, 1.0, 1.0 }, [](double x, double, double) { return x; });
+  const ImageReferenceRenderer r(b.View());
+  const double tau = 0.3;
+  const glm::dvec3 cv(0.2, 0.6, 0.4);
+  const TransferFunction tf = test::Make({ { 0.0, cv } }, { { 0.0, tau } });
+  Isosurface iso;
+  iso.value = 2.0;
+  iso.colorIncreasing = { 1.0, 0.0, 0.0 };
+  iso.colorDecreasing = { 0.0, 0.0, 1.0 };
+  ImageReferenceOptions only;
+  only.isosurfaces = { iso };
+  only.isosurfacesOnly = true;
+  for (bool shortcut : { true, false })
+  {
+    only.linearShortcut = shortcut;
+    ImageRayStatistics stats;
+    const SegmentRGBA up =
+      r.IntegrateRay(tf, { -1.0, 1.5, 1.5 }, { 1.0, 0.0, 0.0 }, 0.0, Inf, only, &stats);
+    EXPECT_EQ(stats.isoCrossings, 1);
+    EXPECT_EQ(up.alpha, 1.0);
+    EXPECT_EQ(up.color, iso.colorIncreasing);
+    const SegmentRGBA down =
+      r.IntegrateRay(tf, { 6.0, 1.5, 1.5 }, { -1.0, 0.0, 0.0 }, 0.0, Inf, only);
+    EXPECT_EQ(down.color, iso.colorDecreasing);
+    // oblique, crossing inside a cell
+    const SegmentRGBA oblique = r.IntegrateRay(
+      tf, { -1.0, 0.2, 0.1 }, glm::normalize(glm::dvec3(1.0, 0.3, 0.2)), 0.0, Inf, only);
+    EXPECT_EQ(oblique.color, iso.colorIncreasing);
+  }
+  // semi-transparent, with the volume: x in [0, 2] volume, the surface, x in [2, 4] volume
+  ImageReferenceOptions mixed;
+  iso.opacity = 0.5;
+  mixed.isosurfaces = { iso };
+  const SegmentRGBA c = r.IntegrateRay(tf, { -1.0, 1.5, 1.5 }, { 1.0, 0.0, 0.0 }, 0.0, Inf, mixed);
+  const double e = std::exp(-2.0 * tau);
+  const glm::dvec3 expected =
+    cv * (1.0 - e) + e * 0.5 * iso.colorIncreasing + e * 0.5 * cv * (1.0 - e);
+  EXPECT_LT(glm::length(c.color - expected), 1e-12);
+  EXPECT_NEAR(c.alpha, 1.0 - 0.5 * e * e, 1e-12);
+  // unsorted or invalid isosurfaces are an Error
+  Camera cam;
+  cam.position = { 2.0, 1.5, 9.0 };
+  cam.focalPoint = { 2.0, 1.5, 1.5 };
+  cam.width = cam.height = 4;
+  ImageReferenceImage image;
+  Isosurface other = iso;
+  other.value = 1.0;
+  mixed.isosurfaces = { iso, other };
+  EXPECT_EQ(r.Render(cam, tf, image, mixed).code, Status::Code::Error);
+  other.opacity = 2.0;
+  mixed.isosurfaces = { other };
+  EXPECT_EQ(r.Render(cam, tf, image, mixed).code, Status::Code::Error);
+}
+
+// An opaque isosurface of the smooth (cubic) field: a ray hits it exactly when 30000 samples
+// along it cross the isovalue, in the colour of the direction of the first crossing.
+TEST(ImageReferenceRenderer, IsosurfaceOfANonLinearFieldAgainstSampling)
+{
+  const ImageBuffer<double> b = Grid({ 5, 5, 5 }, { 0.0, 0.0, 0.0 }, { 1.0, 1.0, 1.0 }, Smooth);
+  const ImageReferenceRenderer r(b.View());
+  const TransferFunction tf = test::Make({ { 0.0, { 1.0, 1.0, 1.0 } } }, { { 0.0, 0.0 } });
+  Isosurface iso;
+  iso.value = 0.35;
+  iso.colorIncreasing = { 1.0, 0.0, 0.0 };
+  iso.colorDecreasing = { 0.0, 1.0, 0.0 };
+  ImageReferenceOptions options;
+  options.isosurfaces = { iso };
+  int hits = 0;
+  for (int n = 0; n < 60; ++n)
+  {
+    const glm::dvec3 o(-1.0, 0.1 + 0.065 * n, 0.2 + 0.06 * n);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(1.0, 0.2 * std::sin(n), -0.3 * std::cos(n)));
+    double t0, t1;
+    if (!Chord(o, d, glm::dvec3(0.0), glm::dvec3(4.0), t0, t1))
+    {
+      continue;
+    }
+    const SegmentRGBA got = r.IntegrateRay(tf, o, d, 0.0, Inf, options);
+    int first = 0; // +1 up, -1 down
+    double previous = r.ScalarAt(o + t0 * d);
+    for (int k = 1; k <= 30000 && first == 0; ++k)
+    {
+      const double v = r.ScalarAt(o + (t0 + (t1 - t0) * k / 30000.0) * d);
+      first = previous < iso.value && v >= iso.value
+        ? 1
+        : (previous > iso.value && v <= iso.value ? -1 : 0);
+      previous = v;
+    }
+    hits += first != 0 ? 1 : 0;
+    EXPECT_EQ(got.alpha, first != 0 ? 1.0 : 0.0) << n;
+    EXPECT_EQ(got.color,
+      first > 0     ? iso.colorIncreasing
+        : first < 0 ? iso.colorDecreasing
+                    : glm::dvec3(0.0))
+      << n;
+  }
+  EXPECT_GT(hits, 10);
+  EXPECT_LT(hits, 55);
+}

@@ -8,6 +8,7 @@
 #include "gum/SegmentIntegrator.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -144,8 +145,31 @@ struct RayState
   ImageRayStatistics& stats;
   glm::dvec3 color{ 0.0 };
   double depth = 0.0;
-  bool stopped = false; ///< truncated (the rest of the ray is below the bound)
+  bool stopped = false; ///< truncated (the rest of the ray is below the bound) or opaque
+  bool opaque = false;  ///< stopped by an opaque isosurface (exactly: nothing behind counts)
   double truncatedAt = 0.0;
+};
+
+/// Composites isosurface `iso` met running up (or down) the scalar into the ray.
+void CompositeIsosurface(RayState& ray, const Isosurface& iso, bool up)
+{
+  const double front = std::exp(-ray.depth);
+  ray.color += front * iso.opacity * (up ? iso.colorIncreasing : iso.colorDecreasing);
+  ray.stats.isoCrossings += 1;
+  if (iso.opacity >= 1.0)
+  {
+    ray.depth = std::numeric_limits<double>::infinity();
+    ray.stopped = ray.opaque = true;
+    return;
+  }
+  ray.depth += -std::log1p(-iso.opacity);
+}
+
+/// A crossing of a breakpoint (iso < 0) or of isosurface `iso` at scalar `level`.
+struct Event
+{
+  double level;
+  int iso;
 };
 
 /**
@@ -306,7 +330,18 @@ void IntegrateCell(RayState& ray, const Cubic& s, double length)
   const ImageReferenceOptions& o = ray.options;
   const bool associated = tf.GetColorKind() == ColorKind::Associated;
   const double scale = std::abs(s.c[0]) + std::abs(s.c[1]) + std::abs(s.c[2]) + std::abs(s.c[3]);
-  if (o.linearShortcut && std::abs(s.c[2]) + std::abs(s.c[3]) <= 1e-13 * scale)
+  const std::vector<Isosurface>& isos = o.isosurfaces;
+  bool isoInside = false;
+  if (!isos.empty())
+  {
+    const double s0 = s.c[0], s1 = s.c[0] + s.c[1] + s.c[2] + s.c[3];
+    const double lo = std::min(s0, s1) - 1e-9 * scale, hi = std::max(s0, s1) + 1e-9 * scale;
+    const auto at = std::lower_bound(
+      isos.begin(), isos.end(), lo, [](const Isosurface& a, double v) { return a.value < v; });
+    isoInside = at != isos.end() && at->value <= hi;
+  }
+  if (o.linearShortcut && !isoInside && !o.isosurfacesOnly &&
+    std::abs(s.c[2]) + std::abs(s.c[3]) <= 1e-13 * scale)
   {
     SegmentIntegrationOptions linear;
     linear.relativeTolerance = std::min(1e-3, o.relativeTolerance);
@@ -346,31 +381,38 @@ void IntegrateCell(RayState& ray, const Cubic& s, double length)
     const bool up = sb > sa;
     // the transfer function piece at the part's start, on the side the field runs to
     std::size_t index = up || sa == sb ? tf.PieceIndex(sa) : tf.PieceIndexFromAbove(sa);
-    // breakpoints strictly between sa and sb, in the order the ray meets them
-    std::size_t first, last; // [first, last) ascending
-    if (up)
+    // the crossings in the order the ray meets them: breakpoints strictly between sa and sb,
+    // isovalues in (sa, sb] running up, [sb, sa) running down (so a ray counts each once)
+    thread_local std::vector<Event> events;
+    events.clear();
+    const double low = std::min(sa, sb), high = std::max(sa, sb);
+    if (sa != sb)
     {
-      first = std::size_t(
-        std::upper_bound(breakpoints.begin(), breakpoints.end(), sa) - breakpoints.begin());
-      last = std::size_t(
-        std::lower_bound(breakpoints.begin(), breakpoints.end(), sb) - breakpoints.begin());
+      for (auto b = std::upper_bound(breakpoints.begin(), breakpoints.end(), low);
+           b != breakpoints.end() && *b < high; ++b)
+      {
+        events.push_back({ *b, -1 });
+      }
+      for (std::size_t k = 0; k < isos.size(); ++k)
+      {
+        const double v = isos[k].value;
+        if (up ? (v > sa && v <= sb) : (v >= sb && v < sa))
+        {
+          events.push_back({ v, int(k) });
+        }
+      }
+      std::sort(events.begin(), events.end(), [up](const Event& a, const Event& b) {
+        return up ? a.level < b.level : a.level > b.level;
+      });
     }
-    else
-    {
-      first = std::size_t(
-        std::upper_bound(breakpoints.begin(), breakpoints.end(), sb) - breakpoints.begin());
-      last = std::size_t(
-        std::lower_bound(breakpoints.begin(), breakpoints.end(), sa) - breakpoints.begin());
-    }
-    const std::size_t crossings = last > first ? last - first : 0;
+    const std::size_t crossings = events.size();
     double w0 = wa;
     for (std::size_t c = 0; c <= crossings && !ray.stopped; ++c)
     {
       double w1 = wb;
       if (c < crossings)
       {
-        const double level = up ? breakpoints[first + c] : breakpoints[last - 1 - c];
-        w1 = std::max(w0, Crossing(s, w0, wb, level, up));
+        w1 = std::max(w0, Crossing(s, w0, wb, events[c].level, up));
       }
       const double delta = w1 - w0;
       if (delta > 0.0)
@@ -396,7 +438,8 @@ void IntegrateCell(RayState& ray, const Cubic& s, double length)
         const bool flat = !f.finite ||
           (P.extinctionLow == P.extinctionHigh && P.colorLow == P.colorHigh) ||
           (f.e[1] == 0.0 && f.e[2] == 0.0 && f.e[3] == 0.0);
-        const bool dark = !associated && P.extinctionLow == 0.0 && P.extinctionHigh == 0.0;
+        const bool dark =
+          o.isosurfacesOnly || (!associated && P.extinctionLow == 0.0 && P.extinctionHigh == 0.0);
         if (!dark)
         {
           ray.stats.pieces += 1;
@@ -404,9 +447,16 @@ void IntegrateCell(RayState& ray, const Cubic& s, double length)
         }
       }
       w0 = w1;
-      if (c < crossings)
+      if (c < crossings && !ray.stopped)
       {
-        index = up ? index + 1 : (index > 0 ? index - 1 : 0);
+        if (events[c].iso < 0)
+        {
+          index = up ? index + 1 : (index > 0 ? index - 1 : 0);
+        }
+        else
+        {
+          CompositeIsosurface(ray, isos[std::size_t(events[c].iso)], up);
+        }
       }
     }
   }
@@ -437,6 +487,24 @@ Status ValidateImageReferenceOptions(const ImageReferenceOptions& o)
     !std::isfinite(o.pixelOffset[1]))
   {
     return Status::Error("tMin, tMax and the pixel offset must not be NaN");
+  }
+  for (std::size_t k = 0; k < o.isosurfaces.size(); ++k)
+  {
+    const Isosurface& iso = o.isosurfaces[k];
+    const bool colours =
+      std::isfinite(iso.colorIncreasing.x + iso.colorIncreasing.y + iso.colorIncreasing.z +
+        iso.colorDecreasing.x + iso.colorDecreasing.y + iso.colorDecreasing.z) &&
+      glm::all(glm::greaterThanEqual(iso.colorIncreasing, glm::dvec3(0.0))) &&
+      glm::all(glm::greaterThanEqual(iso.colorDecreasing, glm::dvec3(0.0)));
+    if (!std::isfinite(iso.value) || !(iso.opacity >= 0.0 && iso.opacity <= 1.0) || !colours)
+    {
+      return Status::Error("isosurface " + std::to_string(k) +
+        ": the value must be finite, the opacity in [0, 1], the colours finite and >= 0");
+    }
+    if (k > 0 && o.isosurfaces[k - 1].value > iso.value)
+    {
+      return Status::Error("the isosurfaces must be sorted by value");
+    }
   }
   if (o.maxPixels < 1 || !(o.maxCellVisits >= 1.0))
   {
@@ -585,12 +653,16 @@ SegmentRGBA ImageReferenceRenderer::IntegrateRay(const TransferFunction& tf,
       else
       {
         IntegrateCell(ray, CellCubic(v, fIn, fOut), (tEnd - t) * speed);
+        if (ray.opaque)
+        {
+          break;
+        }
         if (!ray.stopped && ray.depth > options.truncationDepth)
         {
           ray.stopped = true;
           ray.truncatedAt = ray.depth;
         }
-        if (ray.stopped)
+        if (ray.stopped && !ray.opaque)
         {
           // what lies behind: at most max colour e^-depth (associated: max emission * length)
           const double behind = std::exp(-ray.truncatedAt);

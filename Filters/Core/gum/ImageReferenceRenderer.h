@@ -27,7 +27,10 @@
  *     depth <= panelDepth, bisected until |K15 - G7| (times the transmittance in front) is below
  *     relativeTolerance |K15| + absoluteTolerance;
  *  5. composites the pieces front to back by optical depth (C += e^-depth C_piece,
- *     alpha = 1 - e^-depth at the end), stopping once the depth exceeds truncationDepth.
+ *     alpha = 1 - e^-depth at the end), stopping once the depth exceeds truncationDepth;
+ *  6. flat isosurfaces (options.isosurfaces, the semantics of the tet mapper's flat isosurfaces
+ *     and of gum::PreIntegrationMethod::Isosurfaces) are found as crossings like the
+ *     breakpoints and composited at their exact position, in order with the volume.
  * Where the cubic is linear within rounding (for instance a ray parallel to an axis, or a field
  * linear in space) the segment goes to gum::IntegrateSegment (the tet reference's exact linear
  * integrator, linearShortcut; off, the cubic path is used everywhere).
@@ -64,6 +67,7 @@
 #define gum_ImageReferenceRenderer_h
 
 #include "gum/Camera.h"
+#include "gum/PreIntegrationTable.h"
 #include "gum/ImageGrid.h"
 #include "gum/Segment.h"
 #include "gum/Status.h"
@@ -100,6 +104,17 @@ struct ImageReferenceOptions
   int maxBisections = 40;
   /// Send cell segments on which the field is linear within rounding to gum::IntegrateSegment.
   bool linearShortcut = true;
+  /**
+   * Flat isosurfaces (sorted by value): where the field crosses one, the ray composites its
+   * colour (colorIncreasing when the scalar runs up along the ray, colorDecreasing when it runs
+   * down) times its opacity and is attenuated by 1 - opacity; an opaque one ends the ray. A
+   * crossing counts when the value lies in (s_a, s_b] of a monotone part running up (resp.
+   * [s_b, s_a) running down), so a ray through a voxel face on the isosurface counts it once;
+   * a ray along a plateau at the isovalue does not (as gum::PreIntegrationMethod::Isosurfaces).
+   */
+  std::vector<Isosurface> isosurfaces;
+  /// Only the isosurfaces: the volume (the transfer function) is not integrated.
+  bool isosurfacesOnly = false;
   /// Largest image (pixels) and largest pixels * (cells along x + y + z) accepted.
   std::int64_t maxPixels = std::int64_t(1) << 26;
   double maxCellVisits = 1e10;
@@ -116,6 +131,7 @@ struct ImageRayStatistics
   std::int64_t evaluations = 0;    ///< integrand evaluations
   std::int64_t unconverged = 0;    ///< panels accepted at maxBisections above the tolerance
   std::int64_t truncated = 0;      ///< rays stopped at truncationDepth
+  std::int64_t isoCrossings = 0;   ///< isosurface crossings composited
   double residual = 0.0;           ///< summed colour error estimate (largest channel)
 
   void Add(const ImageRayStatistics& o)
@@ -128,6 +144,7 @@ struct ImageRayStatistics
     this->evaluations += o.evaluations;
     this->unconverged += o.unconverged;
     this->truncated += o.truncated;
+    this->isoCrossings += o.isoCrossings;
     this->residual += o.residual;
   }
 };

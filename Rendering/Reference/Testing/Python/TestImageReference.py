@@ -314,6 +314,63 @@ class TestImageReference(unittest.TestCase):
         self.assertEqual(np.abs(img).max(), 0.0)
 
 
+class TestImageReferenceIsosurfaces(unittest.TestCase):
+    def test_flat_two_sided_isosurface(self):
+        # s = x on 6 x 4 x 4 points, isovalue 2.5: seen from +x the scalar runs down the rays
+        # (IsoBackColor), from -x up (IsoColor); only the isosurface: alpha 1 and exactly its
+        # colour on every covered pixel; the colour defaults to the colour transfer function's;
+        # opacity 0.5 halves it
+        data = field_volume(lambda x, y, z: x, (6, 4, 4), (0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+        prop = ramp_property(0.0, 5.0, 0.5, 1.0)
+        for side, colour in ((1, (0.0, 0.0, 1.0)), (-1, (1.0, 0.0, 0.0))):
+            r = R()
+            r.SetInputData(data)
+            r.SetVolumeProperty(prop)
+            r.SetCamera(camera((2.5 + 10 * side, 1.5, 1.5), (2.5, 1.5, 1.5), True, scale=1.0))
+            r.SetSize(8, 8)
+            r.SetNumberOfIsoValues(1)
+            r.SetIsoValue(0, 2.5)
+            r.SetIsoColor(0, 1.0, 0.0, 0.0)
+            r.SetIsoBackColor(0, 0.0, 0.0, 1.0)
+            r.IsoSurfacesOnlyOn()
+            r.Update()
+            img = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("gumRGBA")).reshape(8, 8, 4)
+            self.assertTrue((img[:, :, 3] == 1.0).all())
+            self.assertTrue((img[:, :, :3] == np.array(colour, dtype=np.float32)).all(), side)
+            crossings = r.GetOutput().GetFieldData().GetArray("gumNumberOfIsoCrossings")
+            self.assertEqual(crossings.GetValue(0), 64)
+        r2 = R()
+        r2.SetInputData(data)
+        r2.SetVolumeProperty(prop)
+        r2.SetCamera(camera((12.5, 1.5, 1.5), (2.5, 1.5, 1.5), True, scale=1.0))
+        r2.SetSize(4, 4)
+        r2.SetIsoValue(0, 2.5)
+        r2.SetIsoOpacity(0, 0.5)
+        r2.IsoSurfacesOnlyOn()
+        r2.Update()
+        img = vtk_to_numpy(r2.GetOutput().GetPointData().GetArray("gumRGBA")).reshape(4, 4, 4)
+        expected = 0.5 * np.array(prop.GetRGBTransferFunction().GetColor(2.5))
+        self.assertLess(np.abs(img[:, :, :3] - expected).max(), 1e-7)
+        self.assertLess(np.abs(img[:, :, 3] - 0.5).max(), 1e-7)
+
+    def test_ignored_for_tetrahedra(self):
+        from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+        t = vtkDataSetTriangleFilter()
+        t.SetInputData(field_volume(lambda x, y, z: x, (3, 3, 3), (0.0, 0.0, 0.0),
+                                    (1.0, 1.0, 1.0)))
+        t.Update()
+        r = R()
+        r.SetInputData(t.GetOutput())
+        r.SetVolumeProperty(ramp_property(0.0, 2.0, 0.5, 1.0))
+        r.SetCamera(camera((1.0, 1.0, 9.0), (1.0, 1.0, 1.0), True))
+        r.SetSize(4, 4)
+        r.SetIsoValue(0, 1.0)
+        m = observe(r)
+        r.Update()
+        self.assertEqual(len(m.warnings), 1, m)
+        self.assertIn("image data only", m.warnings[0])
+
+
 class TestImageReferenceBadInput(unittest.TestCase):
     def setUp(self):
         self.prop = ramp_property(0.0, 1.0, 0.5, 1.0)
