@@ -70,3 +70,7 @@ if (VTK_WRAP_PYTHON)
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows)
 endif ()
+
+# the adaptive-texture lookup (thesis §5.3) compiles; its arithmetic is tested on the CPU mirror
+gum_add_python_test(NAME RenderingVolumeOpenGL2.AdaptiveTextureLookupGLSL
+  SCRIPT Python/TestAdaptiveTextureLookupGLSL.py TIMEOUT 60)
