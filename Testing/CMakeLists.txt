@@ -3,6 +3,9 @@
 gum_add_python_test(NAME Python.Import SCRIPT Python/TestImport.py)
 gum_add_python_test(NAME Python.BadInput SCRIPT Python/TestBadInput.py EXPECTS_VTK_ERRORS)
 gum_add_python_test(NAME Python.DemoImage SCRIPT Python/TestDemoImage.py)
+# issue 14's findings at the VTK level, one regression test each (they provoke VTK errors)
+gum_add_python_test(NAME Python.RobustnessFindings SCRIPT Python/TestRobustnessFindings.py
+  EXPECTS_VTK_ERRORS)
 
 # The core stays VTK-free (TTK's rule): any '#include <vtk...' under Filters/Core fails.
 add_test(NAME Core.NoVTKIncludes

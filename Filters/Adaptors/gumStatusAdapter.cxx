@@ -4,6 +4,7 @@
 #include "gumTetMeshAdapter.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkDataObject.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <string>
@@ -41,4 +42,21 @@ gumOutcome gumCheckStatus(vtkAlgorithm* algorithm, const gum::Status& status, co
       vtkErrorWithObjectMacro(algorithm, << what << " failed: " << status.message);
       return gumOutcome::Fail;
   }
+}
+
+bool gumFinishExecution(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs)
+{
+  algorithm->UpdateProgress(1.0);
+  if (!algorithm->GetAbortExecute())
+  {
+    return true;
+  }
+  for (vtkDataObject* output : outputs)
+  {
+    if (output)
+    {
+      output->Initialize();
+    }
+  }
+  return false;
 }

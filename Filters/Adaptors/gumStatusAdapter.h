@@ -12,8 +12,11 @@
 
 #include "gum/Status.h"
 
+#include <initializer_list>
+
 class gumTetMeshAdapter;
 class vtkAlgorithm;
+class vtkDataObject;
 class vtkUnstructuredGrid;
 
 /// What RequestData does after a check: go on, stop with an empty output (return 1), or fail
@@ -45,5 +48,15 @@ GUMFILTERSADAPTORS_EXPORT gumOutcome gumPrepareTetrahedra(
  */
 GUMFILTERSADAPTORS_EXPORT gumOutcome gumCheckStatus(
   vtkAlgorithm* algorithm, const gum::Status& status, const char* what);
+
+/**
+ * The end of a RequestData that ran to completion: reports progress 1 and, if an abort was asked
+ * for there or at an earlier progress report that nothing checked since (a ProgressEvent
+ * observer setting AbortExecute after the core's last check), empties every output, because an
+ * aborted execution leaves empty outputs (issue 14: gumConvexify aborted at 0.9 kept its cells).
+ * Returns false when it emptied them.
+ */
+GUMFILTERSADAPTORS_EXPORT bool gumFinishExecution(
+  vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs);
 
 #endif

@@ -167,12 +167,15 @@ int gumConvexify::RequestData(
   gumSetFieldValue(fd, "gumNumberOfGapRegions", result.numberOfGapRegions);
   gumSetFieldValue(fd, "gumAlreadyConvex", result.alreadyConvex ? 1 : 0);
 
+  if (!gumFinishExecution(this, { output }))
+  {
+    return 1; // aborted after the core's last check: an empty output, nothing convexified
+  }
   this->Convexified = true;
   this->AlreadyConvex = result.alreadyConvex;
   this->NumberOfImaginaryCells = ni;
   this->NumberOfNewPoints = nNew;
   this->NumberOfGapRegions = result.numberOfGapRegions;
   this->ImaginaryVolume = result.imaginaryVolume;
-  this->UpdateProgress(1.0);
   return 1;
 }

@@ -258,6 +258,6 @@ int gumEdgeCollapse::RequestData(
   this->NumberOfCollapses = result.collapses;
   this->NumberOfRealCells = result.NumberOfRealCells();
   this->MeasuredScalarError = result.maxScalarError;
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output, steps }); // an abort asked for at the end empties it
   return 1;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumImageSource.h"
 
+#include "gumProgressAdapter.h"
 #include "gumStatusAdapter.h"
 
 #include "gum/ImageGenerators.h"
@@ -68,15 +69,15 @@ int gumImageSource::RequestData(
   const std::array<std::int64_t, 3> dims{ { this->Dimensions[0], this->Dimensions[1],
     this->Dimensions[2] } };
   gum::ImageBuffer<float> image;
+  gumProgressAdapter progress(this, 0.0, 0.8); // issue 14: the source ignored abort
   const gum::Status st =
-    gum::GenerateImage(gum::ImageKind(this->ImageType), dims, this->Seed, image);
+    gum::GenerateImage(gum::ImageKind(this->ImageType), dims, this->Seed, image, 0, &progress);
   const gumOutcome checked = gumCheckStatus(this, st, "Image generation");
   if (checked != gumOutcome::Continue)
   {
     output->Initialize();
     return gumRequestDataResult(checked);
   }
-  this->UpdateProgress(0.8);
   output->SetExtent(0, int(dims[0]) - 1, 0, int(dims[1]) - 1, 0, int(dims[2]) - 1);
   output->SetOrigin(0, 0, 0);
   output->SetSpacing(1, 1, 1);
@@ -109,6 +110,6 @@ int gumImageSource::RequestData(
     std::copy(q.values.begin(), q.values.end(), a->GetPointer(0));
     output->GetPointData()->SetScalars(a);
   }
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output }); // an abort asked for at the end empties it
   return 1;
 }

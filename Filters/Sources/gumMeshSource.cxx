@@ -92,6 +92,6 @@ int gumMeshSource::RequestData(
   output->SetPoints(points);
   output->SetCells(VTK_TETRA, gumMakeTetCells(mesh.tets));
   output->GetPointData()->SetScalars(scalars);
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output }); // an abort asked for at the end empties it
   return 1;
 }

@@ -104,6 +104,6 @@ int gumCleanTetrahedra::RequestData(
   gumSetFieldValue(fd, "gumDegenerateCells", result.degenerateCells);
   gumSetFieldValue(fd, "gumInvertedCells", result.invertedCells);
   gumSetFieldValue(fd, "gumDuplicateCells", result.duplicateCells);
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output }); // an abort asked for at the end empties it
   return 1;
 }

@@ -195,6 +195,6 @@ int gumMeshProperties::RequestData(
   boundaryOut->GetCellData()->AddArray(cellId);
   boundaryOut->GetCellData()->AddArray(reflex);
   boundaryOut->GetPointData()->PassData(input->GetPointData());
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output, boundaryOut }); // an abort asked for at the end empties it
   return 1;
 }

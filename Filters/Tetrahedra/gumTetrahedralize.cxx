@@ -180,6 +180,6 @@ int gumTetrahedralize::RequestData(
   output->GetFieldData()->PassData(input->GetFieldData());
   gumSetFieldValue(output->GetFieldData(), "gumReorientedCells", result.reorientedCells);
   gumSetFieldValue(output->GetFieldData(), "gumDroppedCells", this->NumberOfDroppedCells);
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output }); // an abort asked for at the end empties it
   return 1;
 }

@@ -16,6 +16,7 @@
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -35,6 +36,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -55,6 +57,7 @@ struct gumReferenceRenderer::Internals
   std::unique_ptr<gum::ReferenceRenderer> renderer;
   gum::Camera camera;
   gum::ReferenceRenderOptions options;
+  std::vector<std::uint8_t> imaginary; ///< flags from ImaginaryArrayName (empty: none)
   bool rendered = false;
   /// The isosurfaces as set (colours: negative = the transfer function's colour).
   struct Iso
@@ -79,6 +82,7 @@ gumReferenceRenderer::gumReferenceRenderer() : Internal(new Internals)
   this->SetNumberOfOutputPorts(1);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->SetImaginaryArrayName("Imaginary");
 }
 
 void gumReferenceRenderer::SetNumberOfIsoValues(int n)
@@ -153,6 +157,7 @@ gumReferenceRenderer::~gumReferenceRenderer()
 {
   this->SetCamera(nullptr);
   this->SetVolumeProperty(nullptr);
+  this->SetImaginaryArrayName(nullptr);
 }
 
 void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
@@ -166,6 +171,9 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfIsoValues: " << this->Internal->isos.size() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent
+     << "ImaginaryArrayName: " << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)")
+     << "\n";
   os << indent << "PixelOffset: " << this->PixelOffset[0] << ", " << this->PixelOffset[1] << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "NumberOfHitRays: " << this->NumberOfHitRays << "\n";
@@ -292,10 +300,24 @@ int gumReferenceRenderer::RequestData(
   output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   output->SetSpacing(1.0, 1.0, 1.0);
   output->SetOrigin(0.0, 0.0, 0.0);
+  // too large an image is an error before anything is allocated, and so is a failed allocation
+  const gum::Status size = gum::CheckReferenceImageSize(width, height);
+  if (!size.HasResult())
+  {
+    output->SetExtent(0, -1, 0, -1, 0, -1);
+    vtkErrorMacro("Size " << width << " x " << height << ": " << size.message);
+    return 0;
+  }
   vtkNew<vtkFloatArray> rgba;
   rgba->SetName("gumRGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(vtkIdType(width) * height);
+  if (rgba->GetNumberOfTuples() != vtkIdType(width) * height)
+  {
+    output->SetExtent(0, -1, 0, -1, 0, -1);
+    vtkErrorMacro("Not enough memory for an image of " << width << " x " << height << " pixels.");
+    return 0;
+  }
   rgba->FillValue(0.0f);
   output->GetPointData()->SetScalars(rgba);
 
@@ -368,6 +390,21 @@ int gumReferenceRenderer::RequestData(
     in.gridTime = input->GetMTime();
     in.arrayTime = array->GetMTime();
   }
+
+  // imaginary cells (convexified meshes): walked through, not integrated
+  in.imaginary.clear();
+  vtkDataArray* flags = (this->ImaginaryArrayName && *this->ImaginaryArrayName)
+    ? input->GetCellData()->GetArray(this->ImaginaryArrayName)
+    : nullptr;
+  if (flags && flags->GetNumberOfTuples() == input->GetNumberOfCells())
+  {
+    in.imaginary.resize(std::size_t(input->GetNumberOfCells()));
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    {
+      in.imaginary[std::size_t(c)] = flags->GetComponent(c, 0) != 0.0 ? 1 : 0;
+    }
+  }
+  in.renderer->SetSkippedCells(in.imaginary.empty() ? nullptr : in.imaginary.data());
 
   // the transfer function of component 0
   gum::TransferFunction tf;

@@ -15,6 +15,10 @@
  * scalar range of the data, with the chosen OpacityMapping), a vtkCamera (position, focal point,
  * view up, parallel projection, view angle, parallel scale) and an image size.
  *
+ * Cells flagged nonzero in the cell array ImaginaryArrayName (default "Imaginary", as
+ * gumConvexify writes it) are walked through but not integrated, as the mappers do: a
+ * convexified mesh renders as the mesh it was made of.
+ *
  * Output: a vtkImageData of Size[0] x Size[1] x 1 pixels (spacing 1, origin 0; row 0 at the
  * bottom, like a render window) with the point array "gumRGBA": float RGBA with associated
  * (premultiplied) colour, over a transparent black background, i.e. exactly what compositing
@@ -102,7 +106,15 @@ public:
   ///@}
 
   ///@{
-  /// Image width and height in pixels (default 256 x 256; each at least 1).
+  /// Cell array flagging imaginary cells (nonzero: walked through, not integrated); default
+  /// "Imaginary" (gumConvexify's). Empty or absent from the input: every cell is integrated.
+  vtkSetStringMacro(ImaginaryArrayName);
+  vtkGetStringMacro(ImaginaryArrayName);
+  ///@}
+
+  ///@{
+  /// Image width and height in pixels (default 256 x 256; each at least 1; at most
+  /// gum::MaximumReferencePixels = 2^28 pixels in all, larger is an error).
   vtkSetVector2Macro(Size, int);
   vtkGetVector2Macro(Size, int);
   ///@}
@@ -185,6 +197,7 @@ private:
   int OpacityMapping = TRANSMITTANCE;
   double PixelOffset[2] = { 0.5, 0.5 };
   bool IsoSurfacesOnly = false;
+  char* ImaginaryArrayName = nullptr;
   vtkIdType NumberOfSegments = 0;
   vtkIdType NumberOfHitRays = 0;
   vtkIdType NumberOfStuckWalks = 0;

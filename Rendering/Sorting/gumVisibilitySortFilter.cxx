@@ -193,6 +193,6 @@ int gumVisibilitySortFilter::RequestData(
   SetFieldDouble(fd, "gumSortSeconds", s.reused ? 0.0 : s.totalSeconds);
 
   gumFillSortStatistics(this->Statistics, s, m);
-  this->UpdateProgress(1.0);
+  gumFinishExecution(this, { output }); // an abort asked for at the end empties it
   return 1;
 }

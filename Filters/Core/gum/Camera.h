@@ -15,10 +15,22 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gum
 {
+
+/**
+ * v / |v| for components of any finite magnitude: v is first divided by its largest component,
+ * so |v| neither overflows (|v| > 1e154 made glm::normalize return 0) nor underflows (|v| <
+ * 1e-154 made it NaN). As glm::normalize where that component is 0 or not finite.
+ */
+inline glm::dvec3 ScaledNormalize(const glm::dvec3& v)
+{
+  const double m = std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
+  return m > 0.0 && std::isfinite(m) ? glm::normalize(v / m) : glm::normalize(v);
+}
 
 struct Camera
 {
@@ -32,7 +44,7 @@ struct Camera
   int height = 256;           ///< pixels
 
   /// Unit view direction (from the position towards the focal point).
-  glm::dvec3 Direction() const { return glm::normalize(this->focalPoint - this->position); }
+  glm::dvec3 Direction() const { return ScaledNormalize(this->focalPoint - this->position); }
 
   /**
    * The ray through the centre of pixel (i, j): origin and unit direction. Perspective rays
@@ -42,7 +54,7 @@ struct Camera
   void Ray(int i, int j, glm::dvec3& origin, glm::dvec3& direction) const
   {
     const glm::dvec3 d = this->Direction();
-    const glm::dvec3 right = glm::normalize(glm::cross(d, this->viewUp));
+    const glm::dvec3 right = ScaledNormalize(glm::cross(d, ScaledNormalize(this->viewUp)));
     const glm::dvec3 up = glm::cross(right, d);
     const double aspect = double(this->width) / double(this->height);
     const double u = 2.0 * (i + 0.5) / this->width - 1.0;  // [-1, 1] left to right
@@ -57,7 +69,7 @@ struct Camera
     {
       const double h = std::tan(0.5 * this->viewAngle * 3.14159265358979323846 / 180.0);
       origin = this->position;
-      direction = glm::normalize(d + (u * aspect * h) * right + (v * h) * up);
+      direction = ScaledNormalize(d + (u * aspect * h) * right + (v * h) * up);
     }
   }
 };

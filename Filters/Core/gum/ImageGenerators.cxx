@@ -305,7 +305,7 @@ const char* ImageKindName(ImageKind kind)
 }
 
 Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensions,
-  std::uint64_t seed, ImageBuffer<float>& out, int numberOfThreads)
+  std::uint64_t seed, ImageBuffer<float>& out, int numberOfThreads, ProgressVisitor* progress)
 {
   out = ImageBuffer<float>();
   for (std::int64_t d : dimensions)
@@ -355,7 +355,12 @@ Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensio
     }
   };
   const std::int64_t threads = numberOfThreads > 0 ? numberOfThreads : NumberOfThreads();
-  ParallelDynamic(nz, threads, nullptr, [&](std::int64_t k, std::int64_t) { slice(k, k + 1); });
+  if (!ParallelDynamic(
+        nz, threads, progress, [&](std::int64_t k, std::int64_t) { slice(k, k + 1); }))
+  {
+    out = ImageBuffer<float>();
+    return Status::Aborted();
+  }
   return Status::Ok();
 }
 

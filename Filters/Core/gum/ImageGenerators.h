@@ -35,10 +35,13 @@ enum class ImageKind
 const char* ImageKindName(ImageKind kind);
 
 /**
- * Generates a volume of `dimensions` points. Error: a dimension outside [1, 1024]. Multithreaded.
+ * Generates a volume of `dimensions` points. Error: a dimension outside [1, 1024]. Aborted (and
+ * an empty `out`) when `progress` stops it (asked per slice, from the calling thread).
+ * Multithreaded.
  */
 Status GenerateImage(ImageKind kind, const std::array<std::int64_t, 3>& dimensions,
-  std::uint64_t seed, ImageBuffer<float>& out, int numberOfThreads = 0);
+  std::uint64_t seed, ImageBuffer<float>& out, int numberOfThreads = 0,
+  ProgressVisitor* progress = nullptr);
 
 /// Rounds a [0, 255] float image to uint8, or scaled by 257 to uint16 (values clamped).
 void QuantizeImage(const ImageBuffer<float>& in, ImageBuffer<std::uint8_t>& out);

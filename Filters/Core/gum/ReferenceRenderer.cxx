@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <string>
 
 namespace gum
@@ -16,7 +17,7 @@ void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm:
 {
   // the same construction as Camera::Ray, at a continuous image position
   const glm::dvec3 d = camera.Direction();
-  const glm::dvec3 right = glm::normalize(glm::cross(d, camera.viewUp));
+  const glm::dvec3 right = ScaledNormalize(glm::cross(d, ScaledNormalize(camera.viewUp)));
   const glm::dvec3 up = glm::cross(right, d);
   const double aspect = double(camera.width) / double(camera.height);
   const double u = 2.0 * x / camera.width - 1.0;
@@ -31,7 +32,7 @@ void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm:
   {
     const double h = std::tan(0.5 * camera.viewAngle * 3.14159265358979323846 / 180.0);
     origin = camera.position;
-    direction = glm::normalize(d + (u * aspect * h) * right + (v * h) * up);
+    direction = ScaledNormalize(d + (u * aspect * h) * right + (v * h) * up);
   }
 }
 
@@ -53,6 +54,18 @@ Status ValidateRenderCamera(const Camera& camera, const double pixelOffset[2])
   {
     return Status::Error("invalid camera: position equals focal point, view up is parallel "
                          "to the view direction, or the view angle / parallel scale is invalid");
+  }
+  return Status::Ok();
+}
+
+Status CheckReferenceImageSize(int width, int height)
+{
+  const std::int64_t pixels = std::int64_t(width) * std::int64_t(height);
+  if (pixels > MaximumReferencePixels)
+  {
+    return Status::Error("the image of " + std::to_string(width) + " x " + std::to_string(height) +
+      " pixels is larger than the reference renderer's limit of " +
+      std::to_string(MaximumReferencePixels) + " pixels (16384 x 16384, 4 GiB of float RGBA)");
   }
   return Status::Ok();
 }
@@ -124,6 +137,10 @@ SegmentRGBA ReferenceRenderer::IntegrateRay(const glm::dvec3& origin, const glm:
   const double speed = glm::length(direction);
   for (const RaySegment& seg : list)
   {
+    if (this->Skipped && this->Skipped[seg.cell])
+    {
+      continue; // imaginary: walked through, no material
+    }
     const double sf = this->ScalarAt(seg.cell, origin + seg.tIn * direction);
     const double sb = this->ScalarAt(seg.cell, origin + seg.tOut * direction);
     ray.Under(shader.Shade(sf, sb, (seg.tOut - seg.tIn) * speed));
@@ -156,13 +173,29 @@ Status ReferenceRenderer::Render(const Camera& camera, const SegmentShader& shad
   {
     return cameraStatus;
   }
+  const Status size = CheckReferenceImageSize(camera.width, camera.height);
+  if (!size.HasResult())
+  {
+    return size;
+  }
   const int width = camera.width;
   const int height = camera.height;
   image.width = width;
   image.height = height;
-  image.rgba.assign(std::size_t(width) * std::size_t(height) * 4, 0.0f);
-  std::vector<std::vector<Index>> rowCells(options.recordCells ? height : 0);
-  std::vector<std::int64_t> counts(options.recordCells ? std::size_t(width) * height : 0);
+  std::vector<std::vector<Index>> rowCells;
+  std::vector<std::int64_t> counts;
+  try
+  {
+    image.rgba.assign(std::size_t(width) * std::size_t(height) * 4, 0.0f);
+    rowCells.resize(options.recordCells ? std::size_t(height) : 0);
+    counts.resize(options.recordCells ? std::size_t(width) * std::size_t(height) : 0);
+  }
+  catch (const std::bad_alloc&)
+  {
+    image = ReferenceImage();
+    return Status::Error("not enough memory for an image of " + std::to_string(width) + " x " +
+      std::to_string(height) + " pixels");
+  }
 
   const int threads = int(std::min<unsigned>(NumberOfThreads(), unsigned(height)));
   std::vector<RenderStatistics> locals(std::size_t(std::max(threads, 1)));

@@ -76,6 +76,14 @@ void PixelRay(const Camera& camera, double x, double y, glm::dvec3& origin, glm:
  */
 Status ValidateRenderCamera(const Camera& camera, const double pixelOffset[2]);
 
+/// The largest image ReferenceRenderer::Render makes: 2^28 pixels (16384 x 16384), 4 GiB of
+/// float RGBA. Larger sizes are an Error before anything is allocated (issue 14: 30000^2 pixels
+/// aborted in the allocation).
+constexpr std::int64_t MaximumReferencePixels = std::int64_t(1) << 28;
+
+/// Error when width * height exceeds MaximumReferencePixels (the message names both).
+Status CheckReferenceImageSize(int width, int height);
+
 struct RenderStatistics
 {
   std::int64_t rays = 0;     ///< rays cast (pixels)
@@ -139,6 +147,14 @@ public:
   void PixelSegments(const Camera& camera, int i, int j, std::vector<RaySegment>& segments,
     const ReferenceRenderOptions& options = {}) const;
 
+  /**
+   * Cells that rays walk through but never integrate: the imaginary cells of a convexified mesh
+   * (gum::Convexify), which fill the gaps of the convex hull and carry no material. One flag per
+   * cell (nonzero: skipped), outliving the renderer; nullptr (default): every cell integrated.
+   * The walk, and so PixelSegments, still lists them.
+   */
+  void SetSkippedCells(const std::uint8_t* flags) { this->Skipped = flags; }
+
   /// The scalar of cell `cell` at point x (its linear function, clamped to its vertex values).
   double ScalarAt(Index cell, const glm::dvec3& x) const;
 
@@ -150,6 +166,7 @@ private:
   ScalarView Scalars;
   TetMesh Functions; ///< views of the mesh + its linear functions
   RayWalker Walk;
+  const std::uint8_t* Skipped = nullptr;
   bool Prepared = false;
 };
 

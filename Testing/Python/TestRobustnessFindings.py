@@ -1,0 +1,189 @@
+#!/usr/bin/env python3
+"""Regression tests of issue 14's findings at the VTK level (the outside trial of malformed and
+extreme input): each reproduces one finding and failed before its fix. Messages are caught
+through VTK's ErrorEvent/WarningEvent observers."""
+import os
+import subprocess
+import sys
+import textwrap
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkColorTransferFunction, vtkVolumeProperty
+
+import gum
+from gum_test_grids import generated, observe
+
+
+def volume_property(lo, hi, unit_distance=1.0):
+    ctf = vtkColorTransferFunction()
+    ctf.AddRGBPoint(lo, 1.0, 1.0, 1.0)
+    ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+    otf = vtkPiecewiseFunction()
+    otf.AddPoint(lo, 0.2)
+    otf.AddPoint(hi, 0.9)
+    prop = vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetScalarOpacityUnitDistance(unit_distance)
+    return prop
+
+
+def reference(grid, size=(40, 40), position=(0.7, 0.5, 6.0), focal=(0.0, 0.0, 0.0)):
+    """gumReferenceRenderer of `grid` (its active point scalars over their range); returns the
+    filter, its messages and the RGBA values as a flat list."""
+    r = gum.gumReferenceRenderer()
+    lo, hi = grid.GetPointData().GetScalars().GetRange()
+    r.SetVolumeProperty(volume_property(lo, hi))
+    cam = vtkCamera()
+    cam.SetPosition(*position)
+    cam.SetFocalPoint(*focal)
+    r.SetCamera(cam)
+    r.SetSize(*size)
+    r.SetInputData(grid)
+    msgs = observe(r)
+    r.Update()
+    a = r.GetOutput().GetPointData().GetScalars()
+    values = [] if a is None else [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+    return r, msgs, values
+
+
+class TestReferenceRendererFindings(unittest.TestCase):
+    def test_huge_image_is_an_error_not_an_abort(self):
+        # was "Unable to allocate" and then SIGABRT inside RequestData (30000^2 and 65536^2);
+        # run in a child whose address space is bounded, so that an allocation fails there as
+        # it did in the trial instead of filling this machine's memory
+        child = textwrap.dedent("""
+            import resource, sys
+            sys.path[:0] = %r
+            import gum
+            from gum_test_grids import TWO, UNIT, observe, tets
+            from vtkmodules.vtkRenderingCore import vtkCamera, vtkVolumeProperty
+            from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+            with open("/proc/self/statm") as f:
+                mapped = int(f.read().split()[0]) * resource.getpagesize()
+            limit = mapped + (2 << 30)
+            resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+            for side in (30000, 65536):
+                r = gum.gumReferenceRenderer()
+                otf = vtkPiecewiseFunction(); otf.AddPoint(0.0, 0.5)
+                prop = vtkVolumeProperty(); prop.SetScalarOpacity(otf)
+                r.SetVolumeProperty(prop)
+                r.SetCamera(vtkCamera())
+                r.SetSize(side, side)
+                r.SetInputData(tets(UNIT, TWO, [0, 1, 2, 3, 4]))
+                m = observe(r)
+                r.Update()
+                out = r.GetOutput()
+                print("side", side, "points", out.GetNumberOfPoints(), "errors", m.errors)
+            print("survived")
+            """ % sys.path)
+        p = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("survived", p.stdout)
+        for side in (30000, 65536):
+            line = [l for l in p.stdout.splitlines() if l.startswith("side %d " % side)]
+            self.assertEqual(len(line), 1, p.stdout)
+            self.assertIn("points 0", line[0], "a defined, empty output")
+            self.assertIn("larger than the reference renderer's limit of 268435456 pixels",
+                          line[0])
+
+    def test_imaginary_cells_are_not_drawn(self):
+        # the reference drew the imaginary cells of a convexified mesh (the mappers skip them):
+        # the convexified heat sink must render as the heat sink
+        mesh = generated(2, 1500)
+        conv = gum.gumConvexify()
+        conv.SetInputData(mesh)
+        conv.Update()
+        self.assertGreater(conv.GetNumberOfImaginaryCells(), 0)
+        hull = conv.GetOutput()
+        b = mesh.GetBounds()
+        centre = ((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
+        eye = (centre[0] + 3.0 * (b[1] - b[0]), centre[1] + 2.0 * (b[3] - b[2]),
+               centre[2] + 4.0 * (b[5] - b[4]))
+        _, m0, original = reference(mesh, position=eye, focal=centre)
+        r, m1, convexified = reference(hull, position=eye, focal=centre)
+        self.assertEqual(m0.errors + m1.errors, [])
+        worst = max(abs(x - y) for x, y in zip(original, convexified))
+        self.assertLess(worst, 1e-4, "the imaginary cells add nothing to the image")
+        # the same mesh with the flags ignored shows them: the comparison can fail
+        r.SetImaginaryArrayName("")
+        r.Update()
+        a = r.GetOutput().GetPointData().GetScalars()
+        drawn = [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+        self.assertGreater(max(abs(x - y) for x, y in zip(original, drawn)), 0.05)
+
+
+def progress_events(alg, abort_from=None):
+    """Updates `alg` (after Modified) and returns the progress values it reported; with
+    abort_from = p, an observer sets AbortExecute at the first report of at least p."""
+    seen = []
+
+    def on_progress(caller, event):
+        seen.append(caller.GetProgress())
+        if abort_from is not None and seen[-1] >= abort_from and not caller.GetAbortExecute():
+            caller.SetAbortExecute(1)
+    tag = alg.AddObserver(vtkCommand.ProgressEvent, on_progress)
+    alg.Modified()
+    alg.Update()
+    alg.RemoveObserver(tag)
+    return seen
+
+
+class TestAbortLeavesEmptyOutput(unittest.TestCase):
+    def check(self, make, size):
+        """An abort at any progress report inside RequestData empties the output of a new
+        filter `make()` (new each time: a cached result would report less). The abort is asked
+        at the first report of at least p, for every p > 0 a normal run reports (0.0 comes
+        first from the executive, before RequestData, whose start clears the flag; the first
+        1.0 is the filter's own, the executive's comes after RequestData returned)."""
+        alg = make()
+        normal = progress_events(alg)
+        self.assertGreater(size(alg.GetOutputDataObject(0)), 0, alg.GetClassName())
+        self.assertEqual((normal[0], normal[-2:]), (0.0, [1.0, 1.0]), alg.GetClassName())
+        for p in sorted(set(normal) - {0.0}):
+            alg = make()
+            progress_events(alg, abort_from=p)
+            self.assertEqual(size(alg.GetOutputDataObject(0)), 0,
+                             "%s aborted at %g of %r" % (alg.GetClassName(), p, normal))
+            progress_events(alg)  # the flag does not outlive the abort: the next update is whole
+            self.assertGreater(size(alg.GetOutputDataObject(0)), 0, alg.GetClassName())
+
+    def test_tetrahedral_filters(self):
+        # gumConvexify aborted at progress 0.85-0.9 (after the core's last check) kept its
+        # cells; so did gumCleanTetrahedra, gumMeshProperties, gumTetrahedralize and
+        # gumEdgeCollapse aborted at their last reports
+        mesh = generated(2, 400)
+        conv = gum.gumConvexify()
+        conv.SetInputData(mesh)
+        conv.Update()
+        cells = lambda d: d.GetNumberOfCells()
+        for cls, grid in ((gum.gumConvexify, mesh), (gum.gumCleanTetrahedra, mesh),
+                          (gum.gumMeshProperties, mesh), (gum.gumTetrahedralize, mesh),
+                          (gum.gumEdgeCollapse, conv.GetOutput()),
+                          (gum.gumVisibilitySortFilter, mesh)):
+            def make(cls=cls, grid=grid):
+                alg = cls()
+                alg.SetInputData(grid)
+                return alg
+            self.check(make, cells)
+
+        def source():
+            src = gum.gumMeshSource()
+            src.SetTargetNumberOfCells(300)
+            return src
+        self.check(source, cells)
+
+    def test_image_source(self):
+        # gumImageSource ignored abort
+        def source():
+            src = gum.gumImageSource()
+            src.SetDimensions(24, 20, 16)
+            return src
+        self.check(source, lambda d: d.GetNumberOfPoints())
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
