@@ -200,27 +200,12 @@ gum::ScalarView gumTetMeshAdapter::Scalars(vtkDataArray* array)
       return gum::ScalarView(f->GetPointer(0), n);
     }
   }
-  // other types, or the magnitude of a vector array
+  // other types, or component 0 of a multi-component array
   vtkNew<vtkDoubleArray> copy;
   copy->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double v;
-    if (array->GetNumberOfComponents() == 1)
-    {
-      v = array->GetComponent(i, 0);
-    }
-    else
-    {
-      double s = 0.0;
-      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-      {
-        const double x = array->GetComponent(i, c);
-        s += x * x;
-      }
-      v = std::sqrt(s);
-    }
-    copy->SetValue(i, v);
+    copy->SetValue(i, array->GetComponent(i, 0));
   }
   this->ScalarsKeep = copy;
   return gum::ScalarView(copy->GetPointer(0), n);

@@ -40,7 +40,13 @@ public:
   const gum::TetMesh& Mesh() const { return this->TheMesh; }
   gum::TetMesh& Mesh() { return this->TheMesh; }
 
-  /// A scalar view over a 1-component array (converted to double when needed).
+  /**
+   * A scalar view of component 0 of `array` (zero-copy for 1-component float and double arrays,
+   * else converted to double). Component 0, not the magnitude, for every gum filter and
+   * renderer: as VTK's unstructured-grid volume mappers with independent components map a
+   * multi-component array through component 0's transfer function (issue 14: the mapper drew
+   * the magnitude while its header said component 0).
+   */
   gum::ScalarView Scalars(vtkDataArray* array);
 
   /// Views of any vtkPoints (float and double zero-copy).

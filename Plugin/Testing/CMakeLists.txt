@@ -45,6 +45,14 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       SCRIPT TestImageVolumeRepresentation.py ARGS "${_gum_plugin}" "${_gum_volume_out}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
+  # issue 14: switching the representation's mapper back and forth, then deleting the view
+  # before the representation (the pre-integrated mapper kept a raw pointer to the window)
+  if (GUM_PVBATCH)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.SwitchMappers
+      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
+      SCRIPT TestSwitchMappers.py ARGS "${_gum_plugin}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
+  endif ()
   if (GUM_PVPYTHON AND GUM_PVSERVER)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.ClientServer
       RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_netns.sh" "${GUM_PVPYTHON}"

@@ -347,6 +347,16 @@ int gumReferenceRenderer::RequestData(
     vtkWarningMacro("Isosurfaces are rendered for image data only; ignored for the "
                     "tetrahedral input.");
   }
+  if (!(this->Camera->GetDistance() > 1e-20))
+  {
+    // issue 14: a scene scaled by 1e-25 rendered wrongly without a message
+    vtkErrorMacro("The camera's focal point is "
+      << this->Camera->GetDistance()
+      << " from its position, vtkCamera's smallest distance (1e-20; below it vtkCamera moves "
+         "the focal point, which turns the view): a scene this small is not supported; scale "
+         "it up.");
+    return 0;
+  }
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
   if (input && input->GetNumberOfCells() > 0 && !array)
   {
@@ -365,12 +375,6 @@ int gumReferenceRenderer::RequestData(
     if (prepared != gumOutcome::Continue)
     {
       return gumRequestDataResult(prepared); // empty input: transparent image, warning
-    }
-    if (array->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro("The scalars '" << (array->GetName() ? array->GetName() : "")
-                                    << "' must have one component.");
-      return 0;
     }
     const gum::ScalarView scalars = in.adapter.Scalars(array);
     // rays cross coincident faces of cells that share no points as in the merged twin; each

@@ -145,6 +145,13 @@ bool gumSortSession::Update(vtkUnstructuredGrid* grid, const char* imaginaryArra
     values = scalars && *scalars ? grid->GetPointData()->GetArray(scalars)
                                  : grid->GetPointData()->GetScalars();
   }
+  if (opacity && scalars && *scalars && !values)
+  {
+    // issue 14: a misspelt name silently culled nothing
+    error = std::string("ScalarArrayName '") + scalars +
+      "' names no point array of the input (the ScalarOpacity culling needs it)";
+    return false;
+  }
   vtkMTimeType flagsTime = this->GridTime;
   if (imaginary)
   {

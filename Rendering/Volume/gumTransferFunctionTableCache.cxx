@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <string>
 
 namespace
 {
@@ -104,6 +105,20 @@ gumTransferFunctionTableCache::Result gumTransferFunctionTableCache::Update(
     return result;
   }
   const std::vector<gum::Isosurface> isos = ResolveIsosurfaces(key.isosurfaces, function);
+  for (std::size_t k = 0; k < key.isosurfaces.size(); ++k)
+  {
+    // issue 14: NaN and Inf isovalues were left out without a word
+    if (!std::isfinite(key.isosurfaces[k].value))
+    {
+      const double v = key.isosurfaces[k].value;
+      result.warning += std::string(result.warning.empty() ? "" : "; ") + "isovalue " +
+        std::to_string(k) + " (" +
+        (std::isnan(v) ? "nan"
+            : v > 0    ? "inf"
+                       : "-inf") +
+        ") is not finite and is ignored";
+    }
+  }
   const bool sameIsos = sameKey && SameIsosurfaces(isos, this->Isos);
   // same key and the same isosurfaces: compare the functions; an unchanged one keeps the
   // tables, a sub-range edit updates the entries it reaches, anything else rebuilds

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 /// Largest singular value of the 3x3 part of m (power iteration on M^T M).
 double gumVolumeRenderFrame::SpectralNorm(const double m[16])
@@ -40,10 +42,30 @@ double gumVolumeRenderFrame::SpectralNorm(const double m[16])
 bool gumVolumeRenderFrame::UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix,
   const double origin[3], double eye[3], double focal[3], std::string& error)
 {
+  if (!(camera->GetDistance() > 1e-20))
+  {
+    // issue 14: a scene scaled by 1e-30 rendered wrongly with only an edge-on warning
+    std::ostringstream distance;
+    distance << camera->GetDistance();
+    error = "the camera's focal point is " + distance.str() +
+      " from its position, vtkCamera's smallest distance (1e-20; below it vtkCamera moves the "
+      "focal point, which turns the view): a scene this small is not supported; scale it up";
+    return false;
+  }
   double M[16], Minv[16];
   for (int k = 0; k < 16; ++k)
   {
     M[k] = matrix->GetElement(k / 4, k % 4);
+  }
+  // a singular matrix (a volume scaled by 0) has no inverse: say so, not that the camera is bad
+  const double det = vtkMatrix4x4::Determinant(M);
+  if (!(det != 0.0) || !std::isfinite(det))
+  {
+    std::ostringstream d;
+    d << det;
+    error = "the volume's matrix is singular or not finite (determinant " + d.str() +
+      "; a scale of 0?): nothing is drawn";
+    return false;
   }
   vtkMatrix4x4::Invert(M, Minv);
   std::copy(M, M + 16, this->ModelToWorld);

@@ -23,6 +23,7 @@
 #include <vtkOpenGLError.h>
 #include <vtkOpenGLQuadHelper.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkWeakPointer.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
@@ -60,7 +61,11 @@ constexpr int SlotPattern[12] = { 0, 1, 2, 0, 3, 1, 2, 1, 3, 2, 3, 0 };
 
 struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 {
-  vtkOpenGLRenderWindow* Context = nullptr;
+  /// The window whose context holds the resources: weak, since the mapper may outlive it (a
+  /// ParaView representation keeps a mapper it switched away from; issue 14: pvbatch crashed
+  /// making a destroyed window current). Bound: resources were made in some context.
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  bool Bound = false;
   gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
   /// EXACT: the transfer function's control points (3 texels each, gumLinearPieceIntegral.glsl)
   gumOpenGLControlPoints ControlPoints; ///< count 0: none (over the bound or no volume)
@@ -91,8 +96,13 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
 
   void Release()
   {
+    if (!this->Bound)
+    {
+      return;
+    }
     if (!this->Context)
     {
+      this->Forget();
       return;
     }
     this->Context->MakeCurrent();
@@ -137,6 +147,27 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->GeometryVersion = this->TableVersion = this->OrderVersion = ~std::uint64_t(0);
     this->GradientVersion = ~std::uint64_t(0);
     this->Context = nullptr;
+    this->Bound = false;
+  }
+
+  /// The window died with its context, and the context's objects with it: drop the handles
+  /// without a GL call (there is no context to make current). The two vertex-array objects and
+  /// the quad helper are left undeleted, since deleting them may call GL: a few hundred bytes
+  /// once per destroyed window.
+  void Forget()
+  {
+    this->Order = this->Corners = this->Points = this->Planes = gumOpenGLBufferTexture();
+    this->Functions = this->Gradients = gumOpenGLBufferTexture();
+    this->ControlPoints = gumOpenGLControlPoints();
+    this->VolumeTable = this->IsoTable = gumOpenGLTableTexture();
+    this->Scene = this->Accum = this->Cluster = gumOpenGLRenderTarget();
+    this->SlotIndices = this->ThesisBuffer = 0;
+    this->IndexedSlots = 0;
+    this->VAO = this->ThesisVAO = nullptr;
+    this->Quad = nullptr;
+    this->GeometryVersion = this->TableVersion = this->OrderVersion = ~std::uint64_t(0);
+    this->GradientVersion = ~std::uint64_t(0);
+    this->Bound = false;
   }
 };
 
@@ -152,7 +183,7 @@ gumOpenGLPreIntegratedProjectedTetrahedraMapper::~gumOpenGLPreIntegratedProjecte
 
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->GL->Context && (!window || window == this->GL->Context))
+  if (this->GL->Bound && (!window || !this->GL->Context || window == this->GL->Context))
   {
     this->GL->Release();
   }
@@ -235,6 +266,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     G.Release();
   }
   G.Context = renWin;
+  G.Bound = true;
   Pass P{ this, G, *this->Frame, ren, vol, renWin, renWin->GetState() };
   vtkOpenGLState* ostate = P.State;
   vtkOpenGLClearErrorMacro();

@@ -116,6 +116,97 @@ class TestReferenceRendererFindings(unittest.TestCase):
         self.assertGreater(max(abs(x - y) for x, y in zip(original, drawn)), 0.05)
 
 
+    def test_tiny_scenes(self):
+        # mesh, camera and unit distance scaled by 1e-25 gave a wrong image without a message:
+        # vtkCamera keeps its focal point at least 1e-20 from its position (moving it, which
+        # turns the view), so such scenes are an error; down to that scale the image is the
+        # unit scene's
+        base = generated(0, 800)
+
+        def scaled(s):
+            from vtkmodules.vtkCommonTransforms import vtkTransform
+            from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+            t = vtkTransform()
+            t.Scale(s, s, s)
+            f = vtkTransformFilter()
+            f.SetTransform(t)
+            f.SetOutputPointsPrecision(1)  # double
+            f.SetInputData(base)
+            f.Update()
+            return f.GetOutput()
+
+        def render(s):
+            r = gum.gumReferenceRenderer()
+            lo, hi = base.GetPointData().GetScalars().GetRange()
+            r.SetVolumeProperty(volume_property(lo, hi, 0.5 * s))
+            cam = vtkCamera()
+            cam.SetFocalPoint(0.0, 0.0, 0.0)
+            cam.SetPosition(0.3 * s, 0.2 * s, 4.0 * s)
+            r.SetCamera(cam)
+            r.SetSize(24, 24)
+            r.SetInputData(scaled(s))
+            msgs = observe(r)
+            r.Update()
+            a = r.GetOutput().GetPointData().GetScalars()
+            return msgs, [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+
+        _, unit = render(1.0)
+        msgs, small = render(1e-18)
+        self.assertEqual(msgs.errors, [])
+        self.assertLess(max(abs(x - y) for x, y in zip(unit, small)), 1e-5)
+        for s in (1e-21, 1e-25):
+            msgs, image = render(s)
+            self.assertTrue(any("vtkCamera's smallest distance" in e for e in msgs.errors),
+                            (s, msgs))
+            self.assertEqual(max(image), 0.0, "a defined, transparent image")
+
+    def test_vector_scalars_use_component_0(self):
+        # the reference rejected a 3-component array ("must have one component") while the
+        # mapper drew its magnitude; both use component 0 now (gumTetMeshAdapter::Scalars)
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        mesh = generated(0, 800)
+        s = mesh.GetPointData().GetScalars()
+        v = vtkDoubleArray()
+        v.SetName("vector")
+        v.SetNumberOfComponents(3)
+        for i in range(s.GetNumberOfTuples()):
+            x = s.GetValue(i)
+            v.InsertNextTuple3(x, 7.0 - x, 30.0 * x)
+        vec = mesh.NewInstance()
+        vec.DeepCopy(mesh)
+        vec.GetPointData().SetScalars(v)
+        _, m1, one = reference(mesh, size=(24, 24), position=(0.3, 0.2, 4.0))
+        _, m3, three = reference(vec, size=(24, 24), position=(0.3, 0.2, 4.0))
+        self.assertEqual(m1.errors + m3.errors, [])
+        self.assertGreater(max(one), 0.1)
+        self.assertLess(max(abs(x - y) for x, y in zip(one, three)), 1e-7)
+
+
+class TestSortFindings(unittest.TestCase):
+    def test_missing_opacity_array_is_an_error(self):
+        # a ScalarArrayName that names no array was ignored: nothing was culled, no message
+        mesh = generated(0, 600)
+        lo, hi = mesh.GetPointData().GetScalars().GetRange()
+        otf = vtkPiecewiseFunction()
+        otf.AddPoint(lo, 0.0)
+        otf.AddPoint(0.5 * (lo + hi), 0.0)
+        otf.AddPoint(hi, 1.0)
+        sort = gum.gumVisibilitySortFilter()
+        sort.SetInputData(mesh)
+        sort.SetScalarOpacity(otf)
+        sort.SetScalarArrayName(mesh.GetPointData().GetScalars().GetName())
+        msgs = observe(sort)
+        sort.Update()
+        culled = sort.GetOutput().GetNumberOfCells()
+        self.assertEqual(msgs.errors, [])
+        self.assertLess(culled, mesh.GetNumberOfCells(), "the right name culls cells")
+        sort.SetScalarArrayName("doesNotExist")
+        sort.Update()
+        self.assertTrue(any("ScalarArrayName 'doesNotExist' names no point array" in e
+                            for e in msgs.errors), msgs.errors)
+        self.assertEqual(sort.GetOutput().GetNumberOfCells(), 0, "a defined, empty output")
+
+
 def progress_events(alg, abort_from=None):
     """Updates `alg` (after Modified) and returns the progress values it reported; with
     abort_from = p, an observer sets AbortExecute at the first report of at least p."""

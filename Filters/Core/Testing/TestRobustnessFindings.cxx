@@ -4,7 +4,10 @@
 #include "TestMeshes.h"
 
 #include "gum/Camera.h"
+#include "gum/ConvexHull.h"
+#include "gum/Convexify.h"
 #include "gum/ReferenceRenderer.h"
+#include "gum/TetGenRunner.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -136,4 +139,97 @@ TEST(RobustnessFindings, SkippedCellsAreWalkedThroughNotIntegrated)
     shown = std::max(shown, double(all.rgba[k] - b.rgba[k]));
   }
   EXPECT_GT(shown, 0.05);
+}
+
+// issue 14: gumConvexify said "all points are coplanar" for a convex mesh scaled by 1e-150 or
+// two tets at 1e150 (the hull's volume under- or overflowed), and TetGen crashed on the heat
+// sink scaled by 1e-100 or 1e100 (tolerances not relative to the mesh): the hull's volume is
+// now taken at a power-of-two scale, and TetGen runs on the mesh scaled to about unit size
+TEST(RobustnessFindings, ConvexifyAtExtremeScales)
+{
+  const TetMeshData unit = test::Generated(GenerateHeatSink, 800);
+  ConvexifyOptions options;
+  options.timeLimitSeconds = 20.0;
+  options.memoryLimitMiB = 2048.0;
+  ConvexifyResult reference;
+  {
+    TetMeshData copy = unit;
+    TetMesh m = copy.View();
+    ASSERT_TRUE(Convexify(m, options, reference).HasResult());
+  }
+  ASSERT_GT(reference.NumberOfImaginaryCells(), 0);
+  for (double scale : { 1e-150, 1e-100, 1e100, 1e150 })
+  {
+    TetMeshData d = unit;
+    for (double& x : d.points)
+    {
+      x *= scale;
+    }
+    TetMesh m = d.View();
+    ConvexifyResult r;
+    const Status st = Convexify(m, options, r);
+    EXPECT_TRUE(st.HasResult()) << "scale " << scale << ": " << st.message;
+    EXPECT_EQ(r.NumberOfImaginaryCells(), reference.NumberOfImaginaryCells()) << scale;
+    EXPECT_EQ(r.NumberOfNewPoints(), reference.NumberOfNewPoints()) << scale;
+
+    // two tets: convex, so the hull alone decides
+    TetMeshData two = test::TwoTets();
+    for (double& x : two.points)
+    {
+      x *= scale;
+    }
+    ConvexHullResult hull;
+    const Status h = ComputeConvexHull(two.View().Points(), {}, hull);
+    EXPECT_TRUE(h.IsOk()) << "scale " << scale << ": " << h.message;
+    EXPECT_EQ(hull.vertices.size(), 5u);
+    TetMesh twoMesh = two.View();
+    ConvexifyResult tr;
+    const Status ts = Convexify(twoMesh, options, tr);
+    EXPECT_TRUE(ts.HasResult()) << "scale " << scale << ": " << ts.message;
+    EXPECT_TRUE(tr.alreadyConvex) << scale;
+  }
+  // the scale TetGen sees: exact powers of two, none near unit size
+  TetGenPlc plc;
+  plc.points = { 0.0, 1e-100, 3.0 };
+  EXPECT_EQ(TetGenScaleExponent(plc), 0) << "about unit size: left alone";
+  plc.points = { 0.0, 1e-100, 3e-100 };
+  EXPECT_EQ(TetGenScaleExponent(plc), std::ilogb(3e-100));
+  plc.points = { 0.0, -5e120 };
+  EXPECT_EQ(TetGenScaleExponent(plc), std::ilogb(5e120));
+}
+
+// issue 14: gumConvexify with TetGen in this process (child process off) on interpenetrating
+// tets: TetGen corrupted its heap ("free(): invalid pointer" in its memory pool's destructor)
+// and took the process down. In this process nothing can bound or contain it, so crossing
+// boundary triangles are an error before it runs; in the child process TetGen's own error.
+TEST(RobustnessFindings, InProcessTetGenIsNotRunOnACrossingBoundary)
+{
+  TetMeshData d;
+  d.points = { 0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2, 0.2, 0.2, 0.2, 2.2, 0.2, 0.2, 0.2, 2.2, 0.2, 0.2,
+    0.2, 2.2 };
+  d.tets = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  ConvexifyOptions options;
+  options.timeLimitSeconds = 20.0;
+  options.memoryLimitMiB = 2048.0;
+  for (bool isolate : { false, true })
+  {
+    options.isolate = isolate;
+    TetMesh m = d.View();
+    ConvexifyResult r;
+    const Status st = Convexify(m, options, r);
+    EXPECT_EQ(st.code, Status::Code::Error) << isolate;
+    EXPECT_EQ(r.NumberOfImaginaryCells(), 0);
+    EXPECT_EQ(
+      st.message.find("pairs of boundary triangles intersect") != std::string::npos, !isolate)
+      << st.message;
+  }
+  // a valid non-convex boundary (the heat sink: triangles sharing edges and vertices, coplanar
+  // neighbours) passes the check and is convexified in this process
+  TetMeshData sink = test::Generated(GenerateHeatSink, 800);
+  TetMesh m = sink.View();
+  ConvexifyResult r;
+  options.isolate = false;
+  const Status st = Convexify(m, options, r);
+  EXPECT_TRUE(st.HasResult()) << st.message;
+  EXPECT_GT(r.NumberOfImaginaryCells(), 0);
 }

@@ -7,6 +7,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/intersections.h>
 
@@ -112,6 +113,20 @@ Status ComputeConvexHull(
   centre /= double(out.vertices.size());
   std::sort(out.vertices.begin(), out.vertices.end());
 
+  // the volume of points scaled by a power of two (exact) so that it neither underflows (a hull
+  // of extent 1e-150 has volume 1e-450: issue 14's false "coplanar") nor overflows, scaled back
+  double largest = 0.0;
+  for (const Index id : out.vertices)
+  {
+    const glm::dvec3 p = points[id];
+    largest = std::max({ largest, std::abs(p.x), std::abs(p.y), std::abs(p.z) });
+  }
+  const int exponent = largest > 0.0 ? std::ilogb(largest) : 0;
+  const auto scaled = [exponent](const glm::dvec3& p) {
+    return glm::dvec3(
+      std::ldexp(p.x, -exponent), std::ldexp(p.y, -exponent), std::ldexp(p.z, -exponent));
+  };
+  const glm::dvec3 scaledCentre = scaled(centre);
   double volume = 0.0;
   out.triangles.reserve(surface.number_of_faces());
   for (auto f : surface.faces())
@@ -136,13 +151,15 @@ Status ComputeConvexHull(
       return Status::Error("convex hull: CGAL returned an inconsistently oriented hull");
     }
     out.triangles.push_back(tri);
-    volume -= SignedVolume(points[tri[0]], points[tri[1]], points[tri[2]], centre);
+    volume -= SignedVolume(
+      scaled(points[tri[0]]), scaled(points[tri[1]]), scaled(points[tri[2]]), scaledCentre);
   }
-  out.volume = std::abs(volume);
-  if (!(out.volume > 0.0))
+  if (!(std::abs(volume) > 0.0))
   {
     return Status::Error("convex hull: all points are coplanar (the hull has no volume)");
   }
+  // may underflow to 0 or overflow to infinity where the extent is beyond 1e+-100
+  out.volume = std::ldexp(std::abs(volume), 3 * exponent);
   return Status::Ok();
 }
 
@@ -162,8 +179,8 @@ int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull, c
   return onBoundary ? 0 : -1;
 }
 
-Index CountIntersectingTrianglePairs(
-  const PointView& points, const std::vector<std::array<Index, 3>>& triangles)
+Index CountIntersectingTrianglePairs(const PointView& points,
+  const std::vector<std::array<Index, 3>>& triangles, std::array<Index, 2>* first)
 {
   const std::size_t n = triangles.size();
   std::vector<Kernel::Triangle_3> tri(n);
@@ -181,82 +198,98 @@ Index CountIntersectingTrianglePairs(
     lo[k] = glm::min(glm::min(points[t[0]], points[t[1]]), points[t[2]]);
     hi[k] = glm::max(glm::max(points[t[0]], points[t[1]]), points[t[2]]);
   }
-  Index count = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  // the pairs whose bounding boxes meet (CGAL's box intersection, O(n log^3 n + k); was all
+  // n^2 pairs), each tested exactly
+  auto crossing = [&](std::size_t i, std::size_t j) {
+    const auto& a = triangles[i];
+    const auto& b = triangles[j];
+    int shared = 0;
+    int inA[3] = { -1, -1, -1 }; // for each vertex of a: its index in b, or -1
+    for (int p = 0; p < 3; ++p)
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        if (a[std::size_t(p)] == b[std::size_t(q)])
+        {
+          inA[p] = q;
+          ++shared;
+        }
+      }
+    }
+    bool hit = false;
+    if (shared == 3)
+    {
+      hit = true;
+    }
+    else if (shared == 2)
+    {
+      // common edge (p, q); the triangles overlap when coplanar and on the same side
+      int free = 0;
+      while (inA[free] >= 0)
+      {
+        ++free;
+      }
+      const Index r1 = a[std::size_t(free)];
+      Index r2 = -1;
+      for (int q = 0; q < 3; ++q)
+      {
+        if (b[std::size_t(q)] != a[0] && b[std::size_t(q)] != a[1] && b[std::size_t(q)] != a[2])
+        {
+          r2 = b[std::size_t(q)];
+        }
+      }
+      const Index p = a[std::size_t((free + 1) % 3)], q = a[std::size_t((free + 2) % 3)];
+      hit = CGAL::orientation(point(p), point(q), point(r1), point(r2)) == CGAL::COPLANAR &&
+        CGAL::coplanar_orientation(point(p), point(q), point(r1), point(r2)) == CGAL::POSITIVE;
+    }
+    else if (shared == 1)
+    {
+      // common vertex v: the edge opposite v in one triangle must miss the other triangle
+      int va = 0;
+      while (inA[va] < 0)
+      {
+        ++va;
+      }
+      const int vb = inA[va];
+      const Kernel::Segment_3 ea(
+        point(a[std::size_t((va + 1) % 3)]), point(a[std::size_t((va + 2) % 3)]));
+      const Kernel::Segment_3 eb(
+        point(b[std::size_t((vb + 1) % 3)]), point(b[std::size_t((vb + 2) % 3)]));
+      hit = CGAL::do_intersect(ea, tri[j]) || CGAL::do_intersect(eb, tri[i]);
+    }
+    else
+    {
+      hit = CGAL::do_intersect(tri[i], tri[j]);
+    }
+    return hit;
+  };
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    if (!valid[i])
+    if (valid[k])
     {
-      continue;
+      boxes.emplace_back(CGAL::Bbox_3(lo[k].x, lo[k].y, lo[k].z, hi[k].x, hi[k].y, hi[k].z), k);
     }
-    for (std::size_t j = i + 1; j < n; ++j)
+  }
+  Index count = 0;
+  std::array<std::size_t, 2> lowest{ n, n };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+    const std::size_t i = std::min(x.info(), y.info());
+    const std::size_t j = std::max(x.info(), y.info());
+    if (crossing(i, j))
     {
-      if (!valid[j] || lo[i].x > hi[j].x || lo[j].x > hi[i].x || lo[i].y > hi[j].y ||
-        lo[j].y > hi[i].y || lo[i].z > hi[j].z || lo[j].z > hi[i].z)
+      ++count;
+      if (std::make_pair(i, j) < std::make_pair(lowest[0], lowest[1]))
       {
-        continue;
+        lowest = { i, j };
       }
-      const auto& a = triangles[i];
-      const auto& b = triangles[j];
-      int shared = 0;
-      int inA[3] = { -1, -1, -1 }; // for each vertex of a: its index in b, or -1
-      for (int p = 0; p < 3; ++p)
-      {
-        for (int q = 0; q < 3; ++q)
-        {
-          if (a[std::size_t(p)] == b[std::size_t(q)])
-          {
-            inA[p] = q;
-            ++shared;
-          }
-        }
-      }
-      bool hit = false;
-      if (shared == 3)
-      {
-        hit = true;
-      }
-      else if (shared == 2)
-      {
-        // common edge (p, q); the triangles overlap when coplanar and on the same side
-        int free = 0;
-        while (inA[free] >= 0)
-        {
-          ++free;
-        }
-        const Index r1 = a[std::size_t(free)];
-        Index r2 = -1;
-        for (int q = 0; q < 3; ++q)
-        {
-          if (b[std::size_t(q)] != a[0] && b[std::size_t(q)] != a[1] && b[std::size_t(q)] != a[2])
-          {
-            r2 = b[std::size_t(q)];
-          }
-        }
-        const Index p = a[std::size_t((free + 1) % 3)], q = a[std::size_t((free + 2) % 3)];
-        hit = CGAL::orientation(point(p), point(q), point(r1), point(r2)) == CGAL::COPLANAR &&
-          CGAL::coplanar_orientation(point(p), point(q), point(r1), point(r2)) == CGAL::POSITIVE;
-      }
-      else if (shared == 1)
-      {
-        // common vertex v: the edge opposite v in one triangle must miss the other triangle
-        int va = 0;
-        while (inA[va] < 0)
-        {
-          ++va;
-        }
-        const int vb = inA[va];
-        const Kernel::Segment_3 ea(
-          point(a[std::size_t((va + 1) % 3)]), point(a[std::size_t((va + 2) % 3)]));
-        const Kernel::Segment_3 eb(
-          point(b[std::size_t((vb + 1) % 3)]), point(b[std::size_t((vb + 2) % 3)]));
-        hit = CGAL::do_intersect(ea, tri[j]) || CGAL::do_intersect(eb, tri[i]);
-      }
-      else
-      {
-        hit = CGAL::do_intersect(tri[i], tri[j]);
-      }
-      count += hit ? 1 : 0;
     }
+  });
+  if (first)
+  {
+    *first = { Index(lowest[0]), Index(lowest[1]) };
   }
   return count;
 }

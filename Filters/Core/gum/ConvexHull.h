@@ -53,12 +53,14 @@ int ClassifyAgainstHull(const PointView& points, const ConvexHullResult& hull, c
  * vertices or the edge they share: two triangles with a common edge intersect when they are
  * coplanar and on the same side of it, triangles with a common vertex when the edge opposite it
  * in one meets the other, disjoint ones when they meet at all; a triangle listed twice counts
- * too. Exact (CGAL's filtered predicates); O(n^2) with a bounding-box filter, meant for checking
- * small meshes (e.g. the boundary after simplification) independently of the algorithms.
- * Degenerate (zero-area) triangles are skipped.
+ * too. Exact (CGAL's filtered predicates); the candidate pairs are those whose bounding boxes
+ * meet (CGAL's box intersection, O(n log^3 n + k)). Used to check meshes independently of the
+ * algorithms (e.g. the boundary after simplification) and, by gum::Convexify, before TetGen runs
+ * in this process. Degenerate (zero-area) triangles are skipped. `first` (optional) receives the
+ * lowest intersecting pair (i < j), when there is one.
  */
-Index CountIntersectingTrianglePairs(
-  const PointView& points, const std::vector<std::array<Index, 3>>& triangles);
+Index CountIntersectingTrianglePairs(const PointView& points,
+  const std::vector<std::array<Index, 3>>& triangles, std::array<Index, 2>* first = nullptr);
 
 } // namespace gum
 

@@ -8,6 +8,7 @@
 #include "gum/TetGenRunner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -83,6 +84,46 @@ int RunBounded(const TetGenPlc& plc, const ConvexifyOptions& options, TetGenOutp
   RunTetGen(plc, MakeJob(options, diagnose), out, progress, begin, end);
   seconds += out.seconds;
   return out.code;
+}
+
+/// Error naming the first pair of boundary triangles of `plc` that intersect other than in the
+/// vertices or the edge they share (exact; gum::CountIntersectingTrianglePairs).
+Status CheckBoundaryDoesNotCross(const TetGenPlc& plc, const std::vector<Index>& localToGlobal)
+{
+  std::vector<std::array<Index, 3>> triangles(std::size_t(plc.NumberOfTriangles()));
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      triangles[t][k] = plc.triangles[3 * t + k];
+    }
+  }
+  const PointView points(plc.points.data(), plc.NumberOfPoints());
+  std::array<Index, 2> first{ -1, -1 };
+  const Index pairs = CountIntersectingTrianglePairs(points, triangles, &first);
+  if (pairs == 0)
+  {
+    return Status::Ok();
+  }
+  std::ostringstream s;
+  s << pairs << " pairs of boundary triangles intersect, the first (points";
+  for (const Index t : first)
+  {
+    for (const Index p : triangles[std::size_t(t)])
+    {
+      s << ' ' << localToGlobal[std::size_t(p)];
+    }
+    s << (t == first[0] ? " and" : "");
+  }
+  const glm::dvec3 c =
+    (points[triangles[std::size_t(first[0])][0]] + points[triangles[std::size_t(first[0])][1]] +
+      points[triangles[std::size_t(first[0])][2]]) /
+    3.0;
+  s << ") near (" << c.x << ", " << c.y << ", " << c.z
+    << "): TetGen run in this process (isolate off) corrupts its memory on a self-intersecting "
+       "boundary, so it is not run; run it in its child process (the default), or remove the "
+       "overlap";
+  return Status::Error(s.str());
 }
 
 // ---- boundary --------------------------------------------------------------------------------
@@ -1124,6 +1165,17 @@ Status Convexify(
   std::vector<Index> localToGlobal;
   MakePlc(mesh, model, {}, plc, localToGlobal);
   const int nLocal = plc.NumberOfPoints();
+  if (!options.isolate)
+  {
+    // TetGen in this process has no bounds and corrupted its heap (free(): invalid pointer in
+    // its memory pool, then SIGSEGV/SIGABRT) on interpenetrating tets (issue 14): intersecting
+    // boundary triangles are an error before it runs; in its child process they are its own
+    const Status crossing = CheckBoundaryDoesNotCross(plc, localToGlobal);
+    if (!crossing.HasResult())
+    {
+      return crossing;
+    }
+  }
   TetGenOutput tg;
   const int code = RunBounded(plc, options, tg, progress, 0.2, 0.7, out.tetgenSeconds);
   if (code == TetGenAborted)

@@ -342,6 +342,21 @@ int TetrahedralizeInChild(const TetGenPlc& plc, const TetGenJob& job, TetGenOutp
 
 } // namespace
 
+int TetGenScaleExponent(const TetGenPlc& plc)
+{
+  double largest = 0.0;
+  for (const double x : plc.points)
+  {
+    largest = std::max(largest, std::abs(x));
+  }
+  if (!(largest > 0.0) || !std::isfinite(largest))
+  {
+    return 0;
+  }
+  const int exponent = std::ilogb(largest);
+  return exponent < -8 || exponent > 8 ? exponent : 0;
+}
+
 std::string DescribeTetGenCode(int code, const TetGenJob& job)
 {
   std::ostringstream s;
@@ -390,10 +405,26 @@ std::string DescribeTetGenCode(int code, const TetGenJob& job)
   return s.str();
 }
 
-Status RunTetGen(const TetGenPlc& plc, const TetGenJob& job, TetGenOutput& out,
+Status RunTetGen(const TetGenPlc& input, const TetGenJob& job, TetGenOutput& out,
   ProgressVisitor* progress, double begin, double end)
 {
   const Clock::time_point start = Clock::now();
+  // TetGen has tolerances that are not relative to the mesh: it crashed on meshes of extent
+  // 1e-100 or 1e100 (issue 14). Coordinates far from 1 are scaled by a power of two, exactly,
+  // and the result scaled back, so TetGen sees the mesh at unit size and the input points come
+  // back bit for bit.
+  const int exponent = TetGenScaleExponent(input);
+  TetGenPlc scaledCopy;
+  if (exponent != 0)
+  {
+    scaledCopy.triangles = input.triangles;
+    scaledCopy.points.resize(input.points.size());
+    for (std::size_t k = 0; k < input.points.size(); ++k)
+    {
+      scaledCopy.points[k] = std::ldexp(input.points[k], -exponent);
+    }
+  }
+  const TetGenPlc& plc = exponent != 0 ? scaledCopy : input;
   int code;
 #ifdef GUM_TETGEN_FORK
   if (job.isolate)
@@ -408,6 +439,13 @@ Status RunTetGen(const TetGenPlc& plc, const TetGenJob& job, TetGenOutput& out,
     if (code == TetGenOk && !Report(progress, end))
     {
       code = TetGenAborted;
+    }
+  }
+  if (exponent != 0)
+  {
+    for (double& x : out.points)
+    {
+      x = std::ldexp(x, exponent);
     }
   }
   out.code = code;

@@ -78,6 +78,14 @@ struct TetGenOutput
 Status RunTetGen(const TetGenPlc& plc, const TetGenJob& job, TetGenOutput& out,
   ProgressVisitor* progress = nullptr, double begin = 0.0, double end = 1.0);
 
+/**
+ * The power of two RunTetGen scales the PLC by (points times 2^-e, result times 2^e, exact):
+ * e = ilogb of the largest coordinate magnitude when that lies outside [2^-8, 2^9), else 0.
+ * TetGen's tolerances are not all relative to the mesh (it crashed on meshes of extent 1e-100
+ * and 1e100), so it runs on the mesh at about unit size.
+ */
+int TetGenScaleExponent(const TetGenPlc& plc);
+
 /// A sentence for a TetGen outcome code (the job's limits named where they were hit).
 std::string DescribeTetGenCode(int code, const TetGenJob& job);
 
