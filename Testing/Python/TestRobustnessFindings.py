@@ -13,7 +13,7 @@ from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkColorTransferFunction, vtkVolumeProperty
 
 import gum
-from gum_test_grids import generated, observe
+from gum_test_grids import generated, observe, with_vector_scalars
 
 
 def volume_property(lo, hi, unit_distance=1.0):
@@ -163,18 +163,8 @@ class TestReferenceRendererFindings(unittest.TestCase):
     def test_vector_scalars_use_component_0(self):
         # the reference rejected a 3-component array ("must have one component") while the
         # mapper drew its magnitude; both use component 0 now (gumTetMeshAdapter::Scalars)
-        from vtkmodules.vtkCommonCore import vtkDoubleArray
         mesh = generated(0, 800)
-        s = mesh.GetPointData().GetScalars()
-        v = vtkDoubleArray()
-        v.SetName("vector")
-        v.SetNumberOfComponents(3)
-        for i in range(s.GetNumberOfTuples()):
-            x = s.GetValue(i)
-            v.InsertNextTuple3(x, 7.0 - x, 30.0 * x)
-        vec = mesh.NewInstance()
-        vec.DeepCopy(mesh)
-        vec.GetPointData().SetScalars(v)
+        vec = with_vector_scalars(mesh)
         _, m1, one = reference(mesh, size=(24, 24), position=(0.3, 0.2, 4.0))
         _, m3, three = reference(vec, size=(24, 24), position=(0.3, 0.2, 4.0))
         self.assertEqual(m1.errors + m3.errors, [])

@@ -111,3 +111,19 @@ def field(ds, name):
     a = ds.GetFieldData().GetArray(name)
     assert a is not None, "field data %s missing" % name
     return a.GetValue(0)
+
+
+def with_vector_scalars(grid):
+    """A copy of `grid` whose point scalars s are replaced by the 3-component array "vector"
+    (s, 5 - 3 s, 40 s): component 0 is s, the magnitude differs from it everywhere."""
+    s = grid.GetPointData().GetScalars()
+    v = vtkDoubleArray()
+    v.SetName("vector")
+    v.SetNumberOfComponents(3)
+    for i in range(s.GetNumberOfTuples()):
+        x = s.GetValue(i)
+        v.InsertNextTuple3(x, 5.0 - 3.0 * x, 40.0 * x)
+    out = grid.NewInstance()
+    out.DeepCopy(grid)
+    out.GetPointData().SetScalars(v)
+    return out

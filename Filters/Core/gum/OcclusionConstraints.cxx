@@ -21,21 +21,30 @@ struct Vec2
 };
 
 /// One boundary face projected onto the screen (camera coordinates: x right, y up, z forward).
+/// A boundary face on the screen: 128 bytes (was 288 with its world and camera-space triangle
+/// and plane, which are recomputed from the mesh where needed: issue 14, ~220 B per occlusion
+/// constraint for 10^6 separate particle tets).
 struct ScreenFace
 {
   std::uint32_t cell = 0;
+  std::int8_t face = 0;    ///< the cell's local face: its points are mesh.FacePoint(cell, face, k)
+  std::int8_t eyeSide = 0; ///< exact side of the eye: gum::Orient3D(w0, w1, w2, eye) sign
   bool front = false;
-  int count = 0; ///< vertices of the projected (clipped) polygon, 3 or 4; 0 = not on screen
+  std::int8_t count = 0; ///< vertices of the projected (clipped) polygon, 3 or 4; 0 = not on screen
   Vec2 p[4];
   double minX = 0, minY = 0, maxX = 0, maxY = 0;
   double area = 0;
-  glm::dvec3 q0{ 0.0 };      ///< a vertex, camera coordinates
-  glm::dvec3 normal{ 0.0 };  ///< plane normal, camera coordinates (not unit)
-  double z[3] = { 0, 0, 0 }; ///< camera-space depths of the triangle (before clipping)
-  double zMin = 0, zMax = 0; ///< their range
-  glm::dvec3 w[3];           ///< world coordinates of the triangle
-  int eyeSide = 0;           ///< exact side of the eye: gum::Orient3D(w0, w1, w2, eye) sign
+  double zMin = 0, zMax = 0; ///< the range of the triangle's camera-space depths
 };
+
+/// The face's triangle in world coordinates.
+inline void WorldTriangle(const TetMesh& mesh, const ScreenFace& f, glm::dvec3 w[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    w[k] = mesh.Point(mesh.FacePoint(f.cell, f.face, k));
+  }
+}
 
 /**
  * Exact depth order of faces p and q whose projections overlap, from the sides of one face's
@@ -43,14 +52,14 @@ struct ScreenFace
  * its plane), so q is in front of p inside the overlap; -1 when they all lie on the far side;
  * 0 when q straddles p's plane or lies in it.
  */
-int SideOrder(const ScreenFace& p, const ScreenFace& q, std::int64_t& fallbacks)
+int SideOrder(const glm::dvec3 pw[3], int pEyeSide, const glm::dvec3 qw[3], std::int64_t& fallbacks)
 {
   bool eyeSide = false, farSide = false;
   for (int k = 0; k < 3; ++k)
   {
-    const int s = visibility::Orient3DFiltered(p.w[0], p.w[1], p.w[2], q.w[k], fallbacks);
-    eyeSide = eyeSide || s == p.eyeSide;
-    farSide = farSide || s == -p.eyeSide;
+    const int s = visibility::Orient3DFiltered(pw[0], pw[1], pw[2], qw[k], fallbacks);
+    eyeSide = eyeSide || s == pEyeSide;
+    farSide = farSide || s == -pEyeSide;
   }
   return eyeSide == farSide ? 0 : (eyeSide ? 1 : -1);
 }
@@ -126,11 +135,11 @@ Vec2 Centroid(const Vec2* p, int n, double area)
   return { cx / (6.0 * area), cy / (6.0 * area) };
 }
 
-/// Depth of the face's plane on the ray through screen point s; false when the ray is parallel.
-bool Depth(const ScreenFace& f, const Vec2& s, bool parallel, double& z)
+/// Depth of the plane through q0 with normal n (camera coordinates) on the ray through screen
+/// point s; false when the ray is parallel.
+bool Depth(const glm::dvec3& q0, const glm::dvec3& n, const Vec2& s, bool parallel, double& z)
 {
-  const glm::dvec3& n = f.normal;
-  const double d = glm::dot(n, f.q0);
+  const double d = glm::dot(n, q0);
   if (parallel)
   {
     if (n.z == 0.0)
@@ -202,15 +211,37 @@ struct CameraFrame
   }
 };
 
-/**
- * Step 1a: the boundary faces that face the viewer or away from it (faceSides +2 / -2), in
- * camera coordinates, with their exact eye side; faces seen exactly edge-on are dropped (no ray
- * crosses them). Returns the largest camera depth of their vertices.
- */
-double CollectBoundaryFaces(const TetMesh& mesh, const std::vector<std::int8_t>& faceSides,
-  const CameraFrame& frame, std::vector<ScreenFace>& faces, OcclusionStatistics& statistics)
+/// Step 1a: the largest camera depth of the vertices of the boundary faces that face the
+/// viewer or away from it (faceSides +2 / -2): the scale of the near plane and depth margins.
+double BoundaryDepthScale(
+  const TetMesh& mesh, const std::vector<std::int8_t>& faceSides, const CameraFrame& frame)
 {
   double depthScale = 0.0;
+  for (const FaceRef& b : mesh.BoundaryFaces())
+  {
+    const std::int8_t side = faceSides[4 * b.cell + b.face];
+    if (side == 2 || side == -2)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const glm::dvec3 q = frame.ToCamera(mesh.Point(mesh.FacePoint(b.cell, b.face, k)));
+        depthScale = std::max(depthScale, std::fabs(q.z));
+      }
+    }
+  }
+  return depthScale;
+}
+
+void ProjectFace(ScreenFace& f, const double z[3], bool ortho, double zNear);
+
+/**
+ * Step 1b: those faces with their exact eye side, projected (ProjectFace); faces seen exactly
+ * edge-on or projecting to less than a triangle are dropped (no ray crosses them).
+ */
+void CollectBoundaryFaces(const TetMesh& mesh, const std::vector<std::int8_t>& faceSides,
+  const CameraFrame& frame, double zNear, std::vector<ScreenFace>& faces,
+  OcclusionStatistics& statistics)
+{
   for (const FaceRef& b : mesh.BoundaryFaces())
   {
     const std::int8_t side = faceSides[4 * b.cell + b.face];
@@ -220,48 +251,47 @@ double CollectBoundaryFaces(const TetMesh& mesh, const std::vector<std::int8_t>&
     }
     ScreenFace f;
     f.cell = std::uint32_t(b.cell);
+    f.face = std::int8_t(b.face);
     f.front = side == 2;
-    glm::dvec3 q[3];
+    glm::dvec3 w[3], q[3];
+    WorldTriangle(mesh, f, w);
     for (int k = 0; k < 3; ++k)
     {
-      f.w[k] = mesh.Point(mesh.FacePoint(b.cell, b.face, k));
-      q[k] = frame.ToCamera(f.w[k]);
-      depthScale = std::max(depthScale, std::fabs(q[k].z));
+      q[k] = frame.ToCamera(w[k]);
     }
     std::int64_t unused = 0;
-    f.eyeSide = frame.ortho
-      ? -visibility::OrientDirectionFiltered(f.w[0], f.w[1], f.w[2], frame.forward, unused)
-      : visibility::Orient3DFiltered(f.w[0], f.w[1], f.w[2], frame.origin, unused);
+    f.eyeSide = std::int8_t(frame.ortho
+        ? -visibility::OrientDirectionFiltered(w[0], w[1], w[2], frame.forward, unused)
+        : visibility::Orient3DFiltered(w[0], w[1], w[2], frame.origin, unused));
     if (f.eyeSide == 0)
     {
       continue; // seen exactly edge-on: no ray crosses it
     }
-    f.q0 = q[0];
-    f.normal = glm::cross(q[1] - q[0], q[2] - q[0]);
-    // the camera-space triangle: (x, y) in p, depths in z, projected below
-    f.count = 3;
+    // the camera-space triangle: (x, y) in p, depths in z, projected here
+    const double z[3] = { q[0].z, q[1].z, q[2].z };
     for (int k = 0; k < 3; ++k)
     {
       f.p[k] = { q[k].x, q[k].y };
-      f.z[k] = q[k].z;
     }
-    f.zMin = std::min({ q[0].z, q[1].z, q[2].z });
-    f.zMax = std::max({ q[0].z, q[1].z, q[2].z });
-    faces.push_back(f);
+    f.zMin = std::min({ z[0], z[1], z[2] });
+    f.zMax = std::max({ z[0], z[1], z[2] });
     statistics.frontFaces += f.front;
     statistics.backFaces += !f.front;
+    ProjectFace(f, z, frame.ortho, zNear);
+    if (f.count > 0)
+    {
+      faces.push_back(f);
+    }
   }
-  return depthScale;
 }
 
 /**
- * Step 1b: projects one face onto the screen (perspective: clipped to z >= zNear, then divided
+ * Step 1c: projects one face onto the screen (perspective: clipped to z >= zNear, then divided
  * by depth), counter-clockwise, with its area and bounding box; f.count = 0 when it projects
  * to less than a triangle or to a segment (no ray crosses it).
  */
-void ProjectFace(ScreenFace& f, bool ortho, double zNear)
+void ProjectFace(ScreenFace& f, const double z[3], bool ortho, double zNear)
 {
-  const double* z = f.z;
   Vec2 polygon[4];
   int count = 0;
   if (ortho)
@@ -307,7 +337,7 @@ void ProjectFace(ScreenFace& f, bool ortho, double zNear)
     std::reverse(polygon, polygon + count);
     area = -area;
   }
-  f.count = count;
+  f.count = std::int8_t(count);
   f.area = area;
   std::copy(polygon, polygon + count, f.p);
   f.minX = f.maxX = polygon[0].x;
@@ -456,10 +486,11 @@ inline bool OverlapBoxes(const ScreenFace& f, const ScreenFace& g)
  * Step 3, one candidate pair: tests faces i and j; appends an edge when they overlap at
  * different depths and the back-facing face is nearer; counts the clipped pairs and the ties.
  */
-GUM_ALWAYS_INLINE inline void TestPair(const std::vector<ScreenFace>& faces, bool ortho,
-  double depthMargin, std::uint32_t i, std::uint32_t j, std::vector<OcclusionEdge>& out,
-  Index& pairs, Index& ties)
+GUM_ALWAYS_INLINE inline void TestPair(const TetMesh& mesh, const CameraFrame& frame,
+  const std::vector<ScreenFace>& faces, double depthMargin, std::uint32_t i, std::uint32_t j,
+  std::vector<OcclusionEdge>& out, Index& pairs, Index& ties)
 {
+  const bool ortho = frame.ortho;
   const ScreenFace& f = faces[i];
   const ScreenFace& g = faces[j];
   if (f.front == g.front || f.cell == g.cell)
@@ -477,10 +508,14 @@ GUM_ALWAYS_INLINE inline void TestPair(const std::vector<ScreenFace>& faces, boo
     return; // the front-facing face is nearer everywhere (camera depth along the view axis)
   }
   std::int64_t fallbacks = 0;
-  int order = SideOrder(back, front, fallbacks); // +1: the front-facing face is nearer
+  glm::dvec3 wBack[3], wFront[3];
+  WorldTriangle(mesh, back, wBack);
+  WorldTriangle(mesh, front, wFront);
+  // +1: the front-facing face is nearer
+  int order = SideOrder(wBack, back.eyeSide, wFront, fallbacks);
   if (order == 0)
   {
-    order = -SideOrder(front, back, fallbacks);
+    order = -SideOrder(wFront, front.eyeSide, wBack, fallbacks);
   }
   if (order > 0)
   {
@@ -503,8 +538,17 @@ GUM_ALWAYS_INLINE inline void TestPair(const std::vector<ScreenFace>& faces, boo
     // the faces straddle each other's planes (or are coplanar): compare the depths of both
     // planes on the ray through the overlap's centroid
     const Vec2 c = Centroid(overlap, m, area);
+    // the planes in camera coordinates (recomputed: not stored per face)
+    glm::dvec3 qBack[3], qFront[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      qBack[k] = frame.ToCamera(wBack[k]);
+      qFront[k] = frame.ToCamera(wFront[k]);
+    }
+    const glm::dvec3 nBack = glm::cross(qBack[1] - qBack[0], qBack[2] - qBack[0]);
+    const glm::dvec3 nFront = glm::cross(qFront[1] - qFront[0], qFront[2] - qFront[0]);
     double zBack, zFront;
-    if (!Depth(back, c, ortho, zBack) || !Depth(front, c, ortho, zFront) ||
+    if (!Depth(qBack[0], nBack, c, ortho, zBack) || !Depth(qFront[0], nFront, c, ortho, zFront) ||
       std::fabs(zBack - zFront) <= RelativeDepthTolerance * (std::fabs(zBack) + std::fabs(zFront)))
     {
       ++ties;
@@ -523,9 +567,9 @@ GUM_ALWAYS_INLINE inline void TestPair(const std::vector<ScreenFace>& faces, boo
  * corner of the two boxes' intersection; in parallel when asked), then the big faces against
  * every other face. Appends the edges unsorted; returns the pair and tie counts.
  */
-void TestCandidatePairs(const std::vector<ScreenFace>& faces, const ScreenBins& s, bool ortho,
-  double depthMargin, bool parallel, std::vector<OcclusionEdge>& edges, Index& totalPairs,
-  Index& totalTies)
+void TestCandidatePairs(const TetMesh& mesh, const CameraFrame& frame,
+  const std::vector<ScreenFace>& faces, const ScreenBins& s, double depthMargin, bool parallel,
+  std::vector<OcclusionEdge>& edges, Index& totalPairs, Index& totalTies)
 {
   const Index nf = Index(faces.size());
   const Grid& grid = s.grid;
@@ -555,7 +599,8 @@ void TestCandidatePairs(const std::vector<ScreenFace>& faces, const ScreenBins& 
             {
               continue;
             }
-            TestPair(faces, ortho, depthMargin, s.binFaces[u], s.binFaces[v], local, pairs, ties);
+            TestPair(
+              mesh, frame, faces, depthMargin, s.binFaces[u], s.binFaces[v], local, pairs, ties);
           }
         }
       }
@@ -578,7 +623,7 @@ void TestCandidatePairs(const std::vector<ScreenFace>& faces, const ScreenBins& 
       }
       if (OverlapBoxes(faces[i], faces[j]))
       {
-        TestPair(faces, ortho, depthMargin, i, std::uint32_t(j), local, pairs, ties);
+        TestPair(mesh, frame, faces, depthMargin, i, std::uint32_t(j), local, pairs, ties);
       }
     }
   }
@@ -606,17 +651,11 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
   const CameraFrame frame(camera);
 
   // 1. project the boundary faces that face the viewer or away from it
-  std::vector<ScreenFace> faces;
-  const double depthScale = CollectBoundaryFaces(mesh, faceSides, frame, faces, statistics);
+  const double depthScale = BoundaryDepthScale(mesh, faceSides, frame);
   const double zNear = 1e-7 * depthScale;
   const double depthMargin = 1e-9 * depthScale; // far above the rounding of the depths
-  for (ScreenFace& f : faces)
-  {
-    ProjectFace(f, frame.ortho, zNear);
-  }
-  faces.erase(
-    std::remove_if(faces.begin(), faces.end(), [](const ScreenFace& f) { return f.count == 0; }),
-    faces.end());
+  std::vector<ScreenFace> faces;
+  CollectBoundaryFaces(mesh, faceSides, frame, zNear, faces, statistics);
   if (Index(faces.size()) < 2)
   {
     return Status::Ok();
@@ -629,7 +668,7 @@ Status ComputeOcclusionConstraints(const TetMesh& mesh, const Camera& camera,
 
   // 3. test the candidate pairs
   Index totalPairs = 0, totalTies = 0;
-  TestCandidatePairs(faces, bins, frame.ortho, depthMargin, parallel, edges, totalPairs, totalTies);
+  TestCandidatePairs(mesh, frame, faces, bins, depthMargin, parallel, edges, totalPairs, totalTies);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   statistics.pairs = totalPairs;

@@ -5,30 +5,12 @@ Messages are caught through the mapper's ErrorEvent / WarningEvent observers."""
 import math
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray
-
 import pt_scenes as S  # also puts Testing/Python on the path
-from gum_test_grids import observe
+from gum_test_grids import observe, with_vector_scalars
 
 
 def sphere(cells=1500):
     return S.mesh(0, cells)
-
-
-def three_components(grid):
-    """`grid` with its scalars s replaced by the 3-component array (s, 5 - 3 s, 40 s): the
-    magnitude differs from component 0 everywhere."""
-    s = grid.GetPointData().GetScalars()
-    v = vtkDoubleArray()
-    v.SetName("vector")
-    v.SetNumberOfComponents(3)
-    for i in range(s.GetNumberOfTuples()):
-        x = s.GetValue(i)
-        v.InsertNextTuple3(x, 5.0 - 3.0 * x, 40.0 * x)
-    out = grid.NewInstance()
-    out.DeepCopy(grid)
-    out.GetPointData().SetScalars(v)
-    return out
 
 
 def scene(grid, size=(64, 64)):
@@ -54,7 +36,7 @@ class TestFindingsBadInput(unittest.TestCase):
         grid = sphere()
         sc1, m1 = scene(grid)
         one = sc1.render()
-        sc3, m3 = scene(three_components(grid))
+        sc3, m3 = scene(with_vector_scalars(grid))
         three = sc3.render()
         self.assertEqual(m1.errors + m3.errors, [])
         self.assertIsNotNone(one)
@@ -75,7 +57,7 @@ class TestFindingsBadInput(unittest.TestCase):
         # and the reference renderer takes the vector array too (component 0)
         ref1 = S.reference(grid, sc1.volume.GetProperty(), sc1.renderer.GetActiveCamera(),
                            (64, 64))
-        ref3 = S.reference(three_components(grid), sc1.volume.GetProperty(),
+        ref3 = S.reference(with_vector_scalars(grid), sc1.volume.GetProperty(),
                            sc1.renderer.GetActiveCamera(), (64, 64))
         self.assertLess(S.errors(ref1, ref3)[0], 1e-6)
 
