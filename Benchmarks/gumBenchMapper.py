@@ -21,9 +21,10 @@ projection (orthographic, perspective) x transfer function (smooth ramp, sharp p
 Opacity model. VTK's scalar opacity o with unit distance u can mean the transmittance
 1 - (1 - o)^(l / u) (VTK's ray casters of image data) or an attenuation coefficient o / u.
 VTK's unstructured-grid mappers (projected tetrahedra, measured: 0.9/255 RMS against an exact
-o / u image, 6.1/255 against the other; Bunyk and Z sweep, documented) use o / u; gum's mapper
-(so far) the transmittance. Each renderer is measured against the exact image of its own
-model (column `opacity_model`), so that a convention is not counted as an error.
+o / u image, 6.1/255 against the other; Bunyk and Z sweep, documented) use o / u, and so do
+gum's mappers by default (their OpacityMapping, LINEAR_ATTENUATION). Each renderer is measured
+against the exact image of its own model (column `opacity_model`, read from gum's mappers), so
+that a convention is not counted as an error.
 
 The image is the framebuffer (8 bits, black background) against the reference composited over
 black; an exact renderer still shows up to 0.5/255 from rounding (RMS about 0.3/255).
@@ -146,6 +147,12 @@ def make_property(kind, scalar_range, diagonal):
     return prop
 
 
+def opacity_model(mapper):
+    """The opacity model of a gum mapper (its OpacityMapping property)."""
+    return ATTENUATION if mapper.GetOpacityMapping() == mapper.LINEAR_ATTENUATION \
+        else TRANSMITTANCE
+
+
 def make_mapper(name):
     """(mapper, mode string, opacity model) for a renderer name; None where unavailable."""
     for gname, mode in GUM_MODES:
@@ -155,14 +162,14 @@ def make_mapper(name):
                 return None
             m = cls()
             m.SetMode(mode)
-            return m, m.GetModeAsString(), TRANSMITTANCE
+            return m, m.GetModeAsString(), opacity_model(m)
     if name == GUM_RAY_CAST:
         cls = getattr(gum, "gumTetrahedralRayCastMapper", None)
         if cls is None:
             return None
         m = cls()
         m.ComputeStatisticsOff()  # no read-back of the rays' counters in timed frames
-        return m, "RayCast", TRANSMITTANCE
+        return m, "RayCast", opacity_model(m)
     if name == "vtk-projected-tetra":
         return vtkProjectedTetrahedraMapper(), "-", ATTENUATION
     if name == "vtk-bunyk":

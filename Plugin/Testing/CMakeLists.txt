@@ -83,6 +83,12 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
   if (GUM_PVBATCH)
+    # gumOpacityMapping against ParaView's own Volume representation; no warning on a
+    # ParaView-like render
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.OpacityConvention
+      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
+      SCRIPT TestOpacityConvention.py ARGS "${_gum_plugin}" "${_gum_volume_out}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
     # the representation's mapper choice "gum ray cast" (gumTetrahedralRayCastMapper)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.RayCast
       RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering

@@ -32,7 +32,7 @@ def check(cond, msg):
 
 from paraview import servermanager as sm  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
-from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream  # noqa: E402
+from pv_test_support import call_on as call_on_proxy  # noqa: E402
 from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
 
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -76,15 +76,7 @@ sub = disp.SMProxy.GetProperty("gumTableSize").GetParent()
 
 
 def call_on(method):
-    text = ("Invoke stream(\nInvoke stream(\nInvoke id(1) GetSIObject uint32(%d)\n)"
-            " GetVTKObject\n) %s\n" % (sub.GetGlobalID(), method))
-    stream = vtkClientServerStream()
-    assert stream.StreamFromString(text)
-    session = sub.GetSession()
-    session.ExecuteStream(vtkPVSession.RENDER_SERVER, stream, False)
-    reply = session.GetLastResult(vtkPVSession.RENDER_SERVER).StreamToString().split()
-    v = reply[1]
-    return float(v[len("int32("):-1]) if v.startswith("int32(") else v
+    return call_on_proxy(sub, vtkPVSession.RENDER_SERVER, method)
 
 
 def shot(name):

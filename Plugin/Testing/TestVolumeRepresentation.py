@@ -24,7 +24,7 @@ import subprocess
 import sys
 import time
 
-from pv_test_support import listening  # noqa: E402
+from pv_test_support import call_on as call_on_proxy, listening  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("plugin")
@@ -61,7 +61,6 @@ try:
     import numpy as np
     from paraview import servermanager as sm
     from paraview.simple import *  # noqa: F401,F403
-    from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream
     from paraview.modules.vtkRemotingCore import vtkPVSession
 
     if remote:
@@ -154,19 +153,7 @@ try:
     gum_sub = disp.SMProxy.GetProperty("gumTableSize").GetParent()
 
     def call_on(location, method):
-        text = ("Invoke stream(\nInvoke stream(\nInvoke id(1) GetSIObject uint32(%d)\n)"
-                " GetVTKObject\n) %s\n" % (gum_sub.GetGlobalID(), method))
-        stream = vtkClientServerStream()
-        assert stream.StreamFromString(text)
-        session = gum_sub.GetSession()
-        session.ExecuteStream(location, stream, False)
-        reply = session.GetLastResult(location).StreamToString().split()
-        assert reply[0] == "Reply", reply
-        v = reply[1]
-        for prefix in ("int32(", "float64(", "bool("):
-            if v.startswith(prefix):
-                return float(v[len(prefix):-1])
-        return v
+        return call_on_proxy(gum_sub, location, method)
 
     RS = vtkPVSession.RENDER_SERVER
     cls = call_on(RS, "GetClassName")

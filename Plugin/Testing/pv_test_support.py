@@ -33,3 +33,14 @@ def call_on(proxy, location, method):
         if v.startswith(prefix):
             return float(v[len(prefix):-1])
     return v
+
+
+def capture_vtk_output():
+    """Routes VTK's output window (warnings, errors, and pvbatch's own Python prints) into a
+    string; returns (window, restore): window.GetOutput() is the text so far, restore() puts
+    the previous output window back. Print nothing while it is active."""
+    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+    previous = vtkOutputWindow.GetInstance()
+    window = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(window)
+    return window, lambda: vtkOutputWindow.SetInstance(previous)

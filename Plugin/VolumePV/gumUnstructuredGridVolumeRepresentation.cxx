@@ -48,6 +48,17 @@ int gumUnstructuredGridVolumeRepresentation::GetMode()
   return this->GumMapper->GetMode();
 }
 
+void gumUnstructuredGridVolumeRepresentation::SetOpacityMapping(int mapping)
+{
+  this->GumMapper->SetOpacityMapping(mapping);
+  this->GumRayCastMapper->SetOpacityMapping(mapping);
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetOpacityMapping()
+{
+  return this->GumMapper->GetOpacityMapping();
+}
+
 void gumUnstructuredGridVolumeRepresentation::SetTableSize(int size)
 {
   this->GumMapper->SetTableSize(size);
@@ -149,6 +160,21 @@ int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfTableBuilds()
 int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfSorts()
 {
   return this->GumMapper->GetNumberOfSorts();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumLastAddedControlPoints()
+{
+  return this->GumMapper->GetLastAddedControlPoints();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumMapperOpacityMapping()
+{
+  return this->GumMapper->GetOpacityMapping();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumRayCastMapperOpacityMapping()
+{
+  return this->GumRayCastMapper->GetOpacityMapping();
 }
 
 void gumUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)

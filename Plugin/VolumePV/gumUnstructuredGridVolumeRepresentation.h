@@ -54,6 +54,9 @@ public:
   /// Forwarded to gumPreIntegratedProjectedTetrahedraMapper.
   void SetMode(int mode);
   int GetMode();
+  /// Also forwarded to the ray caster (both mappers read the opacity the same way).
+  void SetOpacityMapping(int mapping);
+  int GetOpacityMapping();
   void SetTableSize(int size);
   int GetTableSize();
   void SetLengthTableSize(int size);
@@ -77,6 +80,11 @@ public:
   int GetGumLastDrawnCells();
   int GetGumNumberOfTableBuilds();
   int GetGumNumberOfSorts();
+  /// Control points the transfer-function conversion added (e.g. for a diverging colour map).
+  int GetGumLastAddedControlPoints();
+  /// The opacity mapping each gum mapper of this process uses (tests).
+  int GetGumMapperOpacityMapping();
+  int GetGumRayCastMapperOpacityMapping();
   ///@}
 
 protected:

@@ -58,6 +58,23 @@
         Eq. 3.1). Fast 2D: the 2D table with the opacity linear in the length (Eq. 3.2), for
         slow hardware or tight budgets.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="gumOpacityMapping"
+                         label="gum Opacity Mapping"
+                         command="SetOpacityMapping"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Linear attenuation" />
+          <Entry value="0" text="Transmittance" />
+        </EnumerationDomain>
+        <Documentation>How the opacity transfer function o and the Scalar Opacity Unit Distance
+        u become the extinction tau of the volume (both gum mappers). Linear attenuation
+        (default): tau = o / u, o is an attenuation per unit distance, as in ParaView's own
+        Volume representation of an unstructured grid, so gum Volume shows the same volume for
+        the same colour map. Transmittance: tau = -ln(1 - o) / u, o is the opacity of a slab of
+        thickness u (what ParaView's ray casters of image data apply per sample): a denser
+        picture for the same map, the same for small opacities.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="gumTableSize"
                          label="gum Table Size"
                          command="SetTableSize"
@@ -185,6 +202,7 @@
             <!-- the gum representation's own mapper choice ("SelectMapper" of the display is
                  the stock Volume representation's) -->
             <Property name="SelectMapper" exposed_name="gumMapper" />
+            <Property name="gumOpacityMapping" />
             <Property name="gumTableSize" panel_visibility="advanced" />
             <Property name="gumLengthTableSize" panel_visibility="advanced" />
             <Property name="gumIsoValues" />

@@ -87,18 +87,18 @@ public:
   enum OpacityMappings
   {
     /// tau = -ln(1 - o) / u: o is the opacity of a slab of thickness u, as in VTK's ray
-    /// casters of image data (vtkGPUVolumeRayCastMapper, vtkFixedPointVolumeRayCastMapper), and
-    /// as gumPreIntegratedProjectedTetrahedraMapper does. Default.
+    /// casters of image data (vtkGPUVolumeRayCastMapper, vtkFixedPointVolumeRayCastMapper).
     TRANSMITTANCE = 0,
     /// tau = o / u: o is an attenuation coefficient, as in VTK's unstructured-grid mappers
     /// (vtkProjectedTetrahedraMapper, ParaView's Volume representation of an unstructured grid;
     /// vtkUnstructuredGridLinearRayIntegrator and its relatives): 0.9/255 RMS from
     /// vtkProjectedTetrahedraMapper on a smooth ramp, where TRANSMITTANCE is 6.1/255 away.
+    /// Default, as in gum's mappers.
     LINEAR_ATTENUATION = 1
   };
 
   ///@{
-  /// One of OpacityMappings (default TRANSMITTANCE); see gumTransferFunctionAdapter.
+  /// One of OpacityMappings (default LINEAR_ATTENUATION); see gumTransferFunctionAdapter.
   vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
   vtkGetMacro(OpacityMapping, int);
   void SetOpacityMappingToTransmittance() { this->SetOpacityMapping(TRANSMITTANCE); }
@@ -194,7 +194,7 @@ private:
   vtkCamera* Camera = nullptr;
   vtkVolumeProperty* VolumeProperty = nullptr;
   int Size[2] = { 256, 256 };
-  int OpacityMapping = TRANSMITTANCE;
+  int OpacityMapping = LINEAR_ATTENUATION;
   double PixelOffset[2] = { 0.5, 0.5 };
   bool IsoSurfacesOnly = false;
   char* ImaginaryArrayName = nullptr;

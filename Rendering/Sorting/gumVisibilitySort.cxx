@@ -156,10 +156,18 @@ void gumVisibilitySort::InitTraversal()
     this->SortFallback();
     return;
   }
-  if (st.code == gum::Status::Code::Warning && st.message != in.LastWarning)
+  // warn only where VTK's picture may be wrong (VTK's projected tetra cannot composite the
+  // clusters of a cycle); edge-on faces and components ordered by occlusion constraints are
+  // exact: statistics, Debug
+  const gum::Status picture = sorter.PictureWarnings(false);
+  if (picture.code == gum::Status::Code::Warning && picture.message != in.LastWarning)
   {
-    vtkWarningMacro(<< st.message);
-    in.LastWarning = st.message;
+    vtkWarningMacro(<< picture.message);
+    in.LastWarning = picture.message;
+  }
+  else if (st.code == gum::Status::Code::Warning)
+  {
+    vtkDebugMacro(<< st.message);
   }
   const gum::VisibilitySortResult& result = sorter.Result();
   const gum::VisibilitySortStatistics& s = result.statistics;

@@ -448,9 +448,16 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareSort(
   const gum::VisibilitySortResult& res = F.Sorter.Result();
   if (!res.statistics.reused)
   {
-    if (st.code == gum::Status::Code::Warning && once("sort:" + st.message))
+    // warn only where the picture may be wrong: cycles are composited (Eq. 4.1), edge-on faces
+    // and components ordered by occlusion constraints are exact (statistics, Debug)
+    const gum::Status picture = F.Sorter.PictureWarnings(true);
+    if (picture.code == gum::Status::Code::Warning && once("sort:" + picture.message))
     {
-      vtkWarningMacro("visibility sort: " << st.message);
+      vtkWarningMacro("visibility sort: " << picture.message);
+    }
+    else if (st.code == gum::Status::Code::Warning)
+    {
+      vtkDebugMacro("visibility sort: " << st.message);
     }
     F.Order.resize(res.order.size());
     std::transform(res.order.begin(), res.order.end(), F.Order.begin(),
@@ -489,6 +496,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
   key.scalarRange[0] = range[0];
   key.scalarRange[1] = range[1];
   key.mode = this->Mode;
+  key.conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
   key.scalarResolution = this->TableSize;
   key.volumeTable = !(hasIso && this->IsoSurfacesOnly);
   key.isosurfaceTable = hasIso;
@@ -525,6 +533,10 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
   F.VolumeIs2D = key.method == gum::PreIntegrationMethod::LinearLength2D;
 
   const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
+  if (r.propertyChecked)
+  {
+    this->LastAddedControlPoints = r.report.AddedPoints();
+  }
   if (!r.warning.empty() && F.Reported.insert("tf:" + r.warning).second)
   {
     vtkWarningMacro(<< r.warning);
@@ -576,6 +588,9 @@ void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << this->GetModeAsString() << "\n";
+  os << indent << "OpacityMapping: "
+     << (this->OpacityMapping == LINEAR_ATTENUATION ? "LinearAttenuation" : "Transmittance")
+     << "\n";
   os << indent << "TableSize: " << this->TableSize << "\n";
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";
   os << indent << "AdaptTableAxes: " << this->AdaptTableAxes << "\n";

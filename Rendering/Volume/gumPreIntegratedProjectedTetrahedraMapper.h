@@ -53,8 +53,10 @@
  * (empty mesh, NaN scalars: those cells are not drawn, zero-size viewport) and draws nothing.
  *
  * Lengths are world lengths: the volume's matrix (any affine one) is taken into account; the
- * scalar opacity unit distance of the property is in world units (gumTransferFunctionAdapter,
- * opacity o -> extinction -ln(1 - o) / unit distance).
+ * scalar opacity unit distance u of the property is in world units. The scalar opacity o becomes
+ * the extinction tau = o / u (OpacityMapping LINEAR_ATTENUATION, the default: the volume
+ * ParaView's Volume representation shows for the same colour map) or -ln(1 - o) / u
+ * (TRANSMITTANCE); see gumTransferFunctionAdapter.
  *
  * New() gives the OpenGL implementation (gumOpenGLPreIntegratedProjectedTetrahedraMapper,
  * module gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot
@@ -103,6 +105,26 @@ public:
   void SetModeToFast2D() { this->SetMode(FAST_2D); }
   /// "Exact", "ThesisPT" or "Fast2D".
   const char* GetModeAsString();
+  ///@}
+
+  /// How the scalar opacity o(s) with unit distance u becomes the extinction tau(s) (the values
+  /// of gumReferenceRenderer::OpacityMappings).
+  enum OpacityMappings
+  {
+    /// tau = -ln(1 - o) / u: o is the opacity of a slab of thickness u (VTK's ray casters of
+    /// image data).
+    TRANSMITTANCE = 0,
+    /// tau = o / u: o is an attenuation coefficient per unit distance, as in VTK's
+    /// unstructured-grid mappers (ParaView's Volume representation). Default.
+    LINEAR_ATTENUATION = 1
+  };
+  ///@{
+  /// One of OpacityMappings (default LINEAR_ATTENUATION); every mode and the isosurfaces follow
+  /// it (a change rebuilds the tables).
+  vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
+  vtkGetMacro(OpacityMapping, int);
+  void SetOpacityMappingToTransmittance() { this->SetOpacityMapping(TRANSMITTANCE); }
+  void SetOpacityMappingToLinearAttenuation() { this->SetOpacityMapping(LINEAR_ATTENUATION); }
   ///@}
 
   ///@{
@@ -223,6 +245,10 @@ public:
    */
   vtkGetMacro(LastTableMaximumError, double);
   vtkGetMacro(LastTableRMSError, double);
+  /// Control points the last conversion of the transfer function added to follow VTK's curves
+  /// (a colour space other than RGB, such as ParaView's default diverging map, midpoints,
+  /// sharpness, the TRANSMITTANCE logarithm): gumTransferFunctionAdapter::Report::AddedPoints.
+  vtkGetMacro(LastAddedControlPoints, int);
   ///@}
 
   ///@{
@@ -279,6 +305,7 @@ protected:
   ///@}
 
   int Mode = EXACT;
+  int OpacityMapping = LINEAR_ATTENUATION;
   int TableSize = 128;
   int LengthTableSize = 64;
   bool AdaptTableAxes = true;
@@ -301,6 +328,7 @@ protected:
   int LastLODFactor = 1;
   double LastTableMaximumError = -1.0;
   double LastTableRMSError = -1.0;
+  int LastAddedControlPoints = 0;
   bool CaptureImage = false;
   vtkFloatArray* CapturedImage = nullptr;
   int CapturedImageSize[2] = { 0, 0 };

@@ -182,9 +182,7 @@ bool gumPreIntegrationTable::Update()
   key.scalarRange[0] = this->ScalarRange[0];
   key.scalarRange[1] = this->ScalarRange[1];
   key.conversion.component = this->Component;
-  key.conversion.mapping = this->OpacityMapping == LINEAR_ATTENUATION
-    ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
-    : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
+  key.conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
   key.conversion.maximumOpacity = this->MaximumOpacity;
   key.method = ToMethod(this->Method);
   key.scalarResolution = this->ScalarResolution;

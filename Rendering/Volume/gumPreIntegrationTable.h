@@ -73,7 +73,7 @@ public:
   enum OpacityMappings
   {
     TRANSMITTANCE = 0,     ///< tau = -ln(1 - o) / u (VTK's ray casters)
-    LINEAR_ATTENUATION = 1 ///< tau = o / u (VTK's unstructured-grid integrators)
+    LINEAR_ATTENUATION = 1 ///< tau = o / u (VTK's unstructured-grid integrators; default)
   };
   enum Interpolations
   {
@@ -119,7 +119,7 @@ public:
   ///@}
 
   ///@{
-  /// How VTK's opacity maps to extinction (default TRANSMITTANCE; see
+  /// How VTK's opacity maps to extinction (default LINEAR_ATTENUATION, as gum's mappers; see
   /// gumTransferFunctionAdapter.h).
   vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
   vtkGetMacro(OpacityMapping, int);
@@ -217,7 +217,7 @@ private:
   int ScalarResolution = 128;
   int LengthResolution = 64;
   double Length = 1.0;
-  int OpacityMapping = TRANSMITTANCE;
+  int OpacityMapping = LINEAR_ATTENUATION;
   double MaximumOpacity = 1.0 - 1e-6;
   int Component = 0;
   bool LocalUpdates = true;

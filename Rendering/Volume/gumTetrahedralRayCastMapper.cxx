@@ -330,14 +330,17 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   tk.precision(17);
   const bool exact = this->IntegrationMode == EXACT;
   tk << range[0] << ' ' << range[1] << ' ' << exact << ' ' << this->TableSize << ' '
-     << this->LengthTableSize << ' ' << maxLength << ' ' << property->GetMTime();
+     << this->LengthTableSize << ' ' << maxLength << ' ' << property->GetMTime() << ' '
+     << this->OpacityMapping;
   if (tk.str() != F.TableKey)
   {
     F.TableKey.clear();
     std::string error, warning;
     gum::TransferFunction function;
+    gumTransferFunctionAdapter::Options conversion;
+    conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
     if (!gumTransferFunctionAdapter::Convert(
-          property, range, gumTransferFunctionAdapter::Options(), function, error, &warning))
+          property, range, conversion, function, error, &warning))
     {
       vtkErrorMacro("cannot use the volume property: " << error);
       return false;
@@ -432,6 +435,9 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IntegrationMode: " << (this->IntegrationMode == EXACT ? "EXACT" : "TABLE")
+     << "\n";
+  os << indent << "OpacityMapping: "
+     << (this->OpacityMapping == LINEAR_ATTENUATION ? "LinearAttenuation" : "Transmittance")
      << "\n";
   os << indent << "TableSize: " << this->TableSize << "\n";
   os << indent << "LengthTableSize: " << this->LengthTableSize << "\n";

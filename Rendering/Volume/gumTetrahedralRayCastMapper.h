@@ -75,6 +75,21 @@ public:
     TABLE = 1
   };
 
+  /// How the scalar opacity o(s) with unit distance u becomes the extinction tau(s) (the values
+  /// of gumPreIntegratedProjectedTetrahedraMapper::OpacityMappings).
+  enum OpacityMappings
+  {
+    TRANSMITTANCE = 0,     ///< tau = -ln(1 - o) / u (VTK's ray casters of image data)
+    LINEAR_ATTENUATION = 1 ///< tau = o / u (VTK's unstructured-grid mappers; default)
+  };
+  ///@{
+  /// One of OpacityMappings (default LINEAR_ATTENUATION; see gumTransferFunctionAdapter).
+  vtkSetClampMacro(OpacityMapping, int, TRANSMITTANCE, LINEAR_ATTENUATION);
+  vtkGetMacro(OpacityMapping, int);
+  void SetOpacityMappingToTransmittance() { this->SetOpacityMapping(TRANSMITTANCE); }
+  void SetOpacityMappingToLinearAttenuation() { this->SetOpacityMapping(LINEAR_ATTENUATION); }
+  ///@}
+
   ///@{
   /// EXACT (default) or TABLE.
   vtkSetClampMacro(IntegrationMode, int, EXACT, TABLE);
@@ -172,6 +187,7 @@ protected:
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
 
   int IntegrationMode = EXACT;
+  int OpacityMapping = LINEAR_ATTENUATION;
   int TableSize = 128;
   int LengthTableSize = 64;
   double EarlyTerminationOpacity = 0.998;

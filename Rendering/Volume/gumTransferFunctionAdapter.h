@@ -18,8 +18,8 @@
  * ParaView's *Volume* representation of an unstructured grid for the same colour map (measured
  * on a smooth opacity ramp against vtkProjectedTetrahedraMapper,
  * Documentation/algorithms/pre-integration.md: 0.9/255 RMS, against 6.1/255 for the other).
- * It is meant to become the default together with the mapper's OpacityMapping property (issue
- * 13); the default is still Transmittance, what gum's mapper has always used.
+ * It is the default of gum's mappers (their OpacityMapping property), gumReferenceRenderer,
+ * gumPreIntegrationTable and this adapter.
  *
  *   tau(s) = -ln(1 - o(s)) / u                           (OpacityMapping::Transmittance)
  *
@@ -27,7 +27,7 @@
  * a length l it keeps (1 - o)^(l / u) = exp(-tau l). This is what VTK's ray casters of image
  * data do per sample (opacity correction 1 - (1 - o)^(d / u)). Because o is clamped to at most
  * `maximumOpacity` (default 1 - 1e-6) before the logarithm, o = 1 gives
- * tau = -ln(1e-6) / u = 13.8155 / u. The default (see above).
+ * tau = -ln(1e-6) / u = 13.8155 / u.
  *
  * Piecewise linearity: gum's functions are piecewise linear in tau and in RGB. VTK's are
  * piecewise linear in o (and in RGB only for the RGB colour space, midpoint 0.5, sharpness 0).
@@ -60,11 +60,18 @@ class vtkVolumeProperty;
 class GUMRENDERINGVOLUME_EXPORT gumTransferFunctionAdapter
 {
 public:
+  /// The values are those of the classes' OpacityMappings enums (TRANSMITTANCE = 0,
+  /// LINEAR_ATTENUATION = 1), so an int property converts with FromInt.
   enum class OpacityMapping
   {
-    Transmittance,    ///< tau = -ln(1 - o) / u (VTK's ray casters of image data; default)
-    LinearAttenuation ///< tau = o / u (VTK's unstructured-grid mappers)
+    Transmittance = 0,    ///< tau = -ln(1 - o) / u (VTK's ray casters of image data)
+    LinearAttenuation = 1 ///< tau = o / u (VTK's unstructured-grid mappers; default)
   };
+  /// 1 (LINEAR_ATTENUATION) -> LinearAttenuation, anything else -> Transmittance.
+  static OpacityMapping FromInt(int mapping)
+  {
+    return mapping == 1 ? OpacityMapping::LinearAttenuation : OpacityMapping::Transmittance;
+  }
 
   /// What a conversion made of the VTK functions.
   struct Report
@@ -85,7 +92,7 @@ public:
   {
     /// Which component of the property; [0, 3], default 0.
     int component = 0;
-    OpacityMapping mapping = OpacityMapping::Transmittance;
+    OpacityMapping mapping = OpacityMapping::LinearAttenuation;
     /// Transmittance mapping: o is clamped to this before the logarithm; (0, 1), default 1 - 1e-6.
     double maximumOpacity = 1.0 - 1e-6;
     /// Largest deviation of the piecewise-linear result from VTK's curve (see above); > 0,

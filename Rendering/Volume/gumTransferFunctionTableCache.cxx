@@ -97,8 +97,8 @@ gumTransferFunctionTableCache::Result gumTransferFunctionTableCache::Update(
   this->Property = property;
   this->PropertyTime = property ? property->GetMTime() : 0;
   gum::TransferFunction function;
-  if (!gumTransferFunctionAdapter::Convert(
-        property, key.scalarRange, key.conversion, function, result.error, &result.warning))
+  if (!gumTransferFunctionAdapter::Convert(property, key.scalarRange, key.conversion, function,
+        result.error, &result.warning, &result.report))
   {
     result.ok = false;
     result.stage = Stage::Conversion;

@@ -106,6 +106,9 @@ public:
     Stage stage = Stage::None; ///< where it failed
     std::string error;         ///< the failure's message (without the stage)
     std::string warning;       ///< what the conversion ignored or approximated
+    /// The conversion's node counts (when propertyChecked): e.g. the points a colour space
+    /// other than RGB added (statistics, not a warning).
+    gumTransferFunctionAdapter::Report report;
     Change change = Change::None;
     bool propertyChecked = false; ///< the property was converted (it or the key changed)
     /// Updated: the entries recomputed over all entries of the tables; Rebuilt: 1.

@@ -33,6 +33,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkTextureUnitManager.h>
 #include <vtkVolume.h>
+#include <vtkWeakPointer.h>
 #include <vtk_glew.h>
 
 #include "gum/Parallel.h"
@@ -261,9 +262,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   GLResources& G = *this->GL;
-  if (G.Context && G.Context != renWin)
+  if (G.Context != renWin)
   {
-    G.Release();
+    G.Release(); // (a window that is gone: only forgets)
   }
   G.Context = renWin;
   G.Bound = true;

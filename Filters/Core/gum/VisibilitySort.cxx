@@ -185,17 +185,18 @@ Status AddOcclusionConstraints(sorting::Tables& d, const TetMesh& mesh, const Ca
   return oc;
 }
 
-/// The warnings of a graph sort (valid order, but see the message).
-void AddSortWarnings(
-  const VisibilitySortResult& out, SortMethod method, double tolerance, Status& status)
+/// The warnings of a graph sort (valid order, but see the message). With `all` false only those
+/// that mean the picture may be wrong (VisibilitySorter::PictureWarnings).
+void AddSortWarnings(const VisibilitySortResult& out, SortMethod method, double tolerance,
+  Status& status, bool all = true, bool clustersComposited = false)
 {
   const VisibilitySortStatistics& stats = out.statistics;
-  if (stats.edgeOnFaces > 0)
+  if (stats.edgeOnFaces > 0 && (all || tolerance > 0.0))
   {
     status.AddWarning(std::to_string(stats.edgeOnFaces) + " shared faces are seen edge-on" +
       (tolerance > 0.0 ? " (within the tolerance)" : "") + ": they give no constraint");
   }
-  if (stats.cycles > 0)
+  if (stats.cycles > 0 && (all || !clustersComposited))
   {
     status.AddWarning(std::to_string(stats.cycles) +
       (stats.cycles == 1 ? " visibility cycle" : " visibility cycles") +
@@ -213,7 +214,7 @@ void AddSortWarnings(
     status.AddWarning(std::to_string(stats.forcedCells) +
       " cells were emitted to break stalls of the breadth-first sort (visibility cycles)");
   }
-  if (stats.components > 1)
+  if (stats.components > 1 && (all || !stats.occlusionUsed))
   {
     status.AddWarning("the mesh has " + std::to_string(stats.components) +
       " face-connected components: " +
@@ -454,6 +455,25 @@ Status VisibilitySorter::Prepare(ProgressVisitor* progress)
   this->Prepared = true;
   this->OrderValid = false;
   return result;
+}
+
+Status VisibilitySorter::PictureWarnings(bool clustersComposited) const
+{
+  Status status;
+  if (!this->OrderValid || !this->LastSortStatus.HasResult())
+  {
+    return status;
+  }
+  if (this->Impl->preparedStatus.code == Status::Code::Warning)
+  {
+    status.AddWarning(this->Impl->preparedStatus.message);
+  }
+  if (this->LastResult.statistics.method != SortMethod::Centroid)
+  {
+    AddSortWarnings(this->LastResult, this->LastResult.statistics.method,
+      this->Options.edgeOnTolerance, status, false, clustersComposited);
+  }
+  return status;
 }
 
 bool VisibilitySorter::MeshIsConvex()

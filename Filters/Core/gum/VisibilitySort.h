@@ -226,6 +226,17 @@ public:
   const VisibilitySortResult& Result() const { return this->LastResult; }
   /// The status of the last Sort (returned again when the cached order is reused).
   const Status& LastStatus() const { return this->LastSortStatus; }
+  /**
+   * Of the last Sort's warnings, those that mean a picture composited in its order is or may
+   * be wrong (Ok when none): flat, non-finite or non-manifold cells and faces, faces edge-on
+   * only within a tolerance > 0, back edges (MPVO-DFS, MPVONC), forced cells (MPVO-BFS),
+   * components without occlusion constraints, occlusion ties, and visibility cycles unless
+   * `clustersComposited` (the caller composites the clusters, thesis §4.4 Eq. 4.1). Not: faces
+   * exactly edge-on (their cells' projections only touch, so their order changes no pixel),
+   * components ordered by occlusion constraints (exact). Those stay in Result().statistics and
+   * in LastStatus().
+   */
+  Status PictureWarnings(bool clustersComposited) const;
 
   /// Forgets the cached order (phase I is kept).
   void InvalidateOrder() { this->OrderValid = false; }

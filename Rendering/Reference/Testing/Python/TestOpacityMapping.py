@@ -3,7 +3,7 @@
 
 * OpacityMapping LINEAR_ATTENUATION (tau = o / u) shows the same volume as VTK's
   vtkProjectedTetrahedraMapper (ParaView's Volume representation of an unstructured grid) on a
-  smooth opacity ramp; TRANSMITTANCE (tau = -ln(1 - o) / u, still the default) is rejected by
+  smooth opacity ramp; TRANSMITTANCE (tau = -ln(1 - o) / u) is rejected by
   the same bound;
 * transfer functions a user may give: thousands of control points (converted in linear time),
   NaN control points, zero or negative unit distance, a scalar range of zero width, colour

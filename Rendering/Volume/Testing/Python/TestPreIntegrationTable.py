@@ -127,10 +127,12 @@ class TestPreIntegrationTable(unittest.TestCase):
         self.assertEqual(t.GetTable().GetNumberOfTuples(), 16 * 16 * 16)
 
     def test_opacity_mapping(self):
-        # constant opacity o per unit distance u: transmittance over l is (1 - o)^(l / u)
+        # TRANSMITTANCE, constant opacity o per unit distance u: the transmittance over l is
+        # (1 - o)^(l / u)
         o, u = 0.3, 0.5
         prop, _, _ = make_property([(0.0, o), (1.0, o)], [(0.0, 0.2, 0.4, 0.6)], unit=u)
-        t = self.build(prop, nl=5, length=2.0)
+        T = gum.gumPreIntegrationTable.TRANSMITTANCE
+        t = self.build(prop, nl=5, length=2.0, mapping=T)
         rgba = [0.0] * 4
         for k, l in enumerate([0.5, 1.0, 1.5, 2.0]):
             expected = 1.0 - (1.0 - o) ** (l / u)
@@ -139,14 +141,14 @@ class TestPreIntegrationTable(unittest.TestCase):
             self.assertAlmostEqual(rgba[2], 0.6 * expected, places=12)
             t.Lookup(0.1, 0.9, l, rgba)  # l is a table slice: exact to float precision
             self.assertAlmostEqual(rgba[3], expected, places=6)
-        # VTK's unstructured-grid integrators: tau = o / u
-        t = self.build(prop, nl=5, length=2.0,
-                       mapping=gum.gumPreIntegrationTable.LINEAR_ATTENUATION)
+        # VTK's unstructured-grid integrators: tau = o / u (the default)
+        t = self.build(prop, nl=5, length=2.0)
+        self.assertEqual(t.GetOpacityMapping(), gum.gumPreIntegrationTable.LINEAR_ATTENUATION)
         t.Integrate(0.1, 0.9, 1.0, rgba)
         self.assertAlmostEqual(rgba[3], 1.0 - math.exp(-o / u), places=12)
-        # o = 1 is clamped to 1 - 1e-6: tau = 13.8155 / u, no Inf or NaN in the table
+        # TRANSMITTANCE: o = 1 is clamped to 1 - 1e-6: tau = 13.8155 / u, no Inf or NaN in the table
         prop, _, _ = make_property([(0.0, 1.0), (1.0, 1.0)], [(0.0, 1, 1, 1)], unit=u)
-        t = self.build(prop, nl=5, length=2.0)
+        t = self.build(prop, nl=5, length=2.0, mapping=T)
         t.Integrate(0.5, 0.5, u, rgba)
         self.assertAlmostEqual(rgba[3], 1.0 - 1e-6, places=12)
         t.Integrate(0.5, 0.5, 0.1 * u, rgba)

@@ -159,6 +159,7 @@ struct Rendered
   double length = 1;
   int sorts = 0, builds = 0;
   vtkIdType clusters = 0;
+  int opacityMapping = gumPreIntegratedProjectedTetrahedraMapper::LINEAR_ATTENUATION;
 };
 
 const int Size = 128;
@@ -166,7 +167,8 @@ const int Size = 128;
 std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* prop,
   const std::vector<View>& views, int mode, int tableSize,
   const std::vector<double>& isovalues = {}, bool isoOnly = false, int maximumCluster = 64,
-  int isoShading = gumPreIntegratedProjectedTetrahedraMapper::FLAT)
+  int isoShading = gumPreIntegratedProjectedTetrahedraMapper::FLAT,
+  int opacityMapping = gumPreIntegratedProjectedTetrahedraMapper::LINEAR_ATTENUATION)
 {
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
@@ -178,6 +180,7 @@ std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* pr
     gumPreIntegratedProjectedTetrahedraMapper::New());
   mapper->SetInputData(grid);
   mapper->SetMode(mode);
+  mapper->SetOpacityMapping(opacityMapping);
   mapper->SetTableSize(tableSize);
   mapper->SetSortMethod(gumPreIntegratedProjectedTetrahedraMapper::SORT_MPVOC);
   mapper->SetNumberOfIsoValues(int(isovalues.size()));
@@ -210,6 +213,7 @@ std::vector<Rendered> RenderGum(vtkUnstructuredGrid* grid, vtkVolumeProperty* pr
     mapper->GetTableRange(r.range);
     r.length = mapper->GetTableLength();
     r.clusters = mapper->GetLastClusters();
+    r.opacityMapping = mapper->GetOpacityMapping();
     std::printf("  renderer: %s; %lld cells drawn, %lld culled, %lld clusters, sort %.4f s, "
                 "draw %.4f s, table builds %d\n",
       mapper->GetRendererString(), (long long)mapper->GetLastDrawnCells(),
@@ -234,7 +238,9 @@ std::vector<float> Reference(vtkUnstructuredGrid* grid, vtkVolumeProperty* prop,
   }
   gum::ScalarView scalars = adapter.Scalars(grid->GetPointData()->GetScalars());
   gum::TransferFunction tf;
-  if (!gumTransferFunctionAdapter::Convert(prop, r.range, tf, error))
+  gumTransferFunctionAdapter::Options conversion; // the mapper's opacity mapping
+  conversion.mapping = gumTransferFunctionAdapter::FromInt(r.opacityMapping);
+  if (!gumTransferFunctionAdapter::Convert(prop, r.range, conversion, tf, error))
   {
     std::printf("tf: %s\n", error.c_str());
     return {};
@@ -340,7 +346,10 @@ void CycleScene(
   cycle->GetPointData()->GetScalars()->GetRange(cr);
   double cb[6];
   cycle->GetBounds(cb);
-  cprop = Smooth(cr[0], cr[1], 0.3 * (cb[1] - cb[0]));
+  // unit distance 0.12 of the width (0.3 before LINEAR_ATTENUATION became the default: o / u
+  // is 2.5 times thinner than -ln(1 - o) / u at o = 0.9, and at 0.3 the image without Eq. 4.1
+  // came within the bounds, p99.9 1.86/255)
+  cprop = Smooth(cr[0], cr[1], 0.12 * (cb[1] - cb[0]));
   cv.focal[0] = 0.5 * (cb[0] + cb[1]);
   cv.focal[1] = 0.5 * (cb[2] + cb[3]);
   cv.focal[2] = 0.5 * (cb[4] + cb[5]);
@@ -422,6 +431,37 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
       Reference(trefoil, smooth, tv, gt[0], 0, M3, true), 2.0, 0.5, true);
     Compare("trefoil perspective vs exact reference", gt[1].rgba,
       Reference(trefoil, smooth, tp, gt[1], 0, M3, true), 2.0, 0.5, true);
+    // ---- the other opacity convention (OpacityMapping, issue 13): EXACT, THESIS_PT and
+    // FAST_2D follow it, each against the reference of the same convention (exact, or the
+    // same table), and each fails against the reference of the other convention
+    const int transmittance = gumPreIntegratedProjectedTetrahedraMapper::TRANSMITTANCE;
+    struct
+    {
+      const char* name;
+      int mode;
+      gum::PreIntegrationMethod method;
+      bool exactReference;
+    } conventionCases[] = { { "EXACT", exact, M3, true },
+      { "THESIS_PT", gumPreIntegratedProjectedTetrahedraMapper::THESIS_PT, M3, false },
+      { "FAST_2D", gumPreIntegratedProjectedTetrahedraMapper::FAST_2D,
+        gum::PreIntegrationMethod::LinearLength2D, false } };
+    for (const auto& c : conventionCases)
+    {
+      std::vector<Rendered> gT = RenderGum(trefoil, smooth, { tv }, c.mode, 128, {}, false, 64,
+        gumPreIntegratedProjectedTetrahedraMapper::FLAT, transmittance);
+      Check(gT[0].opacityMapping == transmittance, "the mapper keeps TRANSMITTANCE");
+      const std::string what = std::string("trefoil ") + c.name + " TRANSMITTANCE vs ";
+      Compare(what + "the TRANSMITTANCE reference", gT[0].rgba,
+        Reference(trefoil, smooth, tv, gT[0], 128, c.method, c.exactReference), 2.0, 0.5, true);
+      Rendered other = gT[0];
+      other.opacityMapping = gumPreIntegratedProjectedTetrahedraMapper::LINEAR_ATTENUATION;
+      Compare(what + "the LINEAR_ATTENUATION reference (must fail)", gT[0].rgba,
+        Reference(trefoil, smooth, tv, other, 128, c.method, c.exactReference), 2.0, 0.5, false);
+    }
+    Rendered other = gt[0];
+    other.opacityMapping = transmittance;
+    Compare("trefoil EXACT (default LINEAR_ATTENUATION) vs the TRANSMITTANCE reference (must fail)",
+      gt[0].rgba, Reference(trefoil, smooth, tv, other, 0, M3, true), 2.0, 0.5, false);
 
     // ---- cyclic cluster: three-tetrahedron cycle (Eq. 4.1) ----------------------------------
     vtkSmartPointer<vtkUnstructuredGrid> cycle;

@@ -71,7 +71,9 @@ def cycle_scene():
     grid = S.mesh(gum.gumMeshSource.THREE_TET_CYCLE, 3)
     b = grid.GetBounds()
     r = grid.GetPointData().GetScalars().GetRange()
-    prop = S.two_rings(unit=0.3 * (b[1] - b[0]), rings=())
+    # unit 0.12 of the width (0.3 before LINEAR_ATTENUATION, 2.5 times thinner at o = 0.9,
+    # became the default): the cycle stays as dense as it was
+    prop = S.two_rings(unit=0.12 * (b[1] - b[0]), rings=())
     prop.GetScalarOpacity().RemoveAllPoints()
     prop.GetScalarOpacity().AddPoint(r[0], 0.4)
     prop.GetScalarOpacity().AddPoint(r[1], 0.9)
