@@ -830,6 +830,45 @@ TEST(VisibilitySort, ViewDirectionInsideFacePlanes)
   }
 }
 
+TEST(VisibilitySort, PictureWarningsOnlyWhereTheOrderMayBeWrong)
+{
+  // what a renderer warns about (VisibilitySorter::PictureWarnings): not faces exactly edge-on
+  // (an axis-aligned view of a block), not components ordered by occlusion constraints, not a
+  // cycle whose clusters the caller composites (Eq. 4.1); the sort's own status reports them all
+  TetMeshData block = AxisBlock(4);
+  TetMesh blockMesh = block.View();
+  VisibilitySorter sorter;
+  sorter.SetMesh(&blockMesh);
+  const Camera axis = LookFrom(glm::dvec3(1.5, 1.5, 10), glm::dvec3(1.5, 1.5, 1.5), true);
+  ASSERT_EQ(sorter.Sort(axis).code, Status::Code::Warning);
+  EXPECT_GT(sorter.Result().statistics.edgeOnFaces, 0);
+  EXPECT_TRUE(sorter.PictureWarnings(false).IsOk()) << sorter.PictureWarnings(false).message;
+  // within a tolerance > 0 nearly edge-on faces overlap a little: that one is kept
+  VisibilitySortOptions tolerant;
+  tolerant.edgeOnTolerance = 1e-3;
+  sorter.SetOptions(tolerant);
+  ASSERT_TRUE(sorter.Sort(axis).HasResult());
+  EXPECT_EQ(sorter.PictureWarnings(true).code, Status::Code::Warning);
+
+  TetMeshData cycle;
+  ASSERT_TRUE(GenerateThreeTetCycle(cycle).IsOk());
+  TetMesh cycleMesh = cycle.View();
+  VisibilitySorter cycles;
+  cycles.SetMesh(&cycleMesh);
+  ASSERT_EQ(cycles.Sort(CycleCamera(true)).code, Status::Code::Warning);
+  EXPECT_EQ(cycles.Result().statistics.cycles, 1);
+  EXPECT_TRUE(cycles.PictureWarnings(true).IsOk()) << cycles.PictureWarnings(true).message;
+  const Status notComposited = cycles.PictureWarnings(false);
+  EXPECT_EQ(notComposited.code, Status::Code::Warning);
+  EXPECT_NE(notComposited.message.find("cycle"), std::string::npos) << notComposited.message;
+  // MPVO-DFS: back edges make the order inexact, whoever composites
+  VisibilitySortOptions dfs;
+  dfs.method = SortMethod::MpvoDfs;
+  cycles.SetOptions(dfs);
+  ASSERT_TRUE(cycles.Sort(CycleCamera(true)).HasResult());
+  EXPECT_NE(cycles.PictureWarnings(true).message.find("back edges"), std::string::npos);
+}
+
 TEST(VisibilitySort, EdgeOnToleranceDropsNearlyEdgeOnFaces)
 {
   TetMeshData data = AxisBlock(4);
