@@ -56,7 +56,7 @@ if (VTK_WRAP_PYTHON)
     factory_gives_opengl_mapper convex heat_sink_reentry trefoil_reentry convexified
     three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions
     narrow_bounds_reject_wrong_images bounds_reject_wrong_images
-    counters_and_limits caches)
+    counters_and_limits caches both_opacity_mappings)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu)

@@ -342,6 +342,27 @@ class TestTetrahedralRayCast(unittest.TestCase):
         sc.render()
         self.assertEqual(m.GetNumberOfGeometryUploads(), uploads + 1)
 
+    def test_both_opacity_mappings(self):
+        # OpacityMapping (issue 13): each convention against the reference of the same one
+        # (heat sink, both projections); the TRANSMITTANCE image fails against the default
+        # LINEAR_ATTENUATION reference, so the property reached the table
+        grid = mesh("HEAT_SINK")
+        prop = smooth(grid)
+        R = gum.gumReferenceRenderer
+        self.assertEqual(gum.gumTetrahedralRayCastMapper().GetOpacityMapping(),
+                         R.LINEAR_ATTENUATION)
+        for parallel in (True, False):
+            cam = view(grid, parallel)
+            m = gum.gumTetrahedralRayCastMapper()
+            m.SetOpacityMappingToTransmittance()
+            img, _ = ray_cast(grid, prop, cam, m)
+            same = criterion(img, S.reference(grid, prop, cam, SIZE, R.TRANSMITTANCE))
+            other = criterion(img, S.reference(grid, prop, cam, SIZE, R.LINEAR_ATTENUATION))
+            print("TRANSMITTANCE ray cast: RMS %.3f/255 against its reference, %.3f against "
+                  "LINEAR_ATTENUATION's" % (same[0], other[0]))
+            self.assertTrue(same[0] <= 0.5 and same[1] < 0.001, same)
+            self.assertGreater(other[0], 0.5, "the other convention must fail")
+
 
 def render_bad(grid, **settings):
     prop = S.two_rings(rings=((0.5, 0.5, 0.5),))

@@ -120,8 +120,12 @@ class Scene:
         return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, 3).astype(np.float64)
 
 
-def reference(grid, prop, cam, size=(160, 160)):
+def reference(grid, prop, cam, size=(160, 160), mapping=None):
+    """gum's exact reference image (float RGBA); `mapping`: an OpacityMapping, default the
+    renderer's (LINEAR_ATTENUATION)."""
     r = gum.gumReferenceRenderer()
+    if mapping is not None:
+        r.SetOpacityMapping(mapping)
     r.SetInputData(grid)
     r.SetVolumeProperty(prop)
     r.SetCamera(cam)
