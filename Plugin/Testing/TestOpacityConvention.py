@@ -255,8 +255,9 @@ print("gum pre-integrated against the reference: LA %.2f, T %.2f" % (
                 mine[("reference", "Transmittance")])), flush=True)
 
 # Measured (ParaView 5.11, llvmpipe): the default mapper (Projected tetra) against gum's
-# pre-integrated mapper 1.0 (LA) / 6.3 (T), ray caster 1.0 / 6.3, reference 0.9 / 6.2. BOUND
-# keeps a margin over LA and rejects T by a factor above 3.
+# pre-integrated mapper 0.29 (LA) / 6.29 (T), ray caster 0.29 / 6.29, reference 0.31 / 6.28;
+# Bunyk ray cast and Z sweep against gum LA 1.04 and 0.75. BOUND keeps a margin over every LA
+# figure and rejects T by a factor above 3.
 BOUND = 2.0
 for mapper in ("gum pre-integrated", "gum ray cast"):
     la = table[stock_mapper][(mapper, "Linear attenuation")]
