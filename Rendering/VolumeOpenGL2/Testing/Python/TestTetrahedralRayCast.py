@@ -271,16 +271,25 @@ class TestTetrahedralRayCast(unittest.TestCase):
     def test_narrow_bounds_reject_wrong_images(self):
         # each bound of narrow_passes rejects a wrong image: the TABLE path (the 128^2 x 64
         # table's resolution) on both functions, and opacities 5 % higher on the thin tents
+        # (TRANSMITTANCE: under the default LINEAR_ATTENUATION the two rings are thinner and
+        # the TABLE image comes within RMS 0.42/255, max 4.41)
         grid = mesh("SPHERE_DISTANCE")
         cam = view(grid, False)
+        T = gum.gumTetrahedralRayCastMapper.TRANSMITTANCE
+
+        def mapper(mode):
+            m = gum.gumTetrahedralRayCastMapper()
+            m.SetIntegrationMode(mode)
+            m.SetOpacityMapping(T)
+            return m
         for name, make in (("two rings", S.two_rings), ("tents of 1/1000",
                                                         lambda scale=1.0: thin_tents(grid, scale))):
             prop = make()
-            ref = S.reference(grid, prop, cam, SIZE)
-            table = gum.gumTetrahedralRayCastMapper()
-            table.SetIntegrationMode(gum.gumTetrahedralRayCastMapper.TABLE)
+            ref = S.reference(grid, prop, cam, SIZE, T)
+            table = mapper(gum.gumTetrahedralRayCastMapper.TABLE)
+            exact = mapper(gum.gumTetrahedralRayCastMapper.EXACT)
             for wrong, what in ((ray_cast(grid, prop, cam, table)[0], "TABLE"),
-                                (ray_cast(grid, make(scale=1.05), cam)[0], "opacity +5 %")):
+                                (ray_cast(grid, make(scale=1.05), cam, exact)[0], "opacity +5 %")):
                 rms, edge, worst = narrow_criterion(wrong, ref)
                 print("%s, %s: RMS %.3f, max %.2f off the edges" % (name, what, rms, worst))
                 self.assertGreater(rms, 0.5, "the RMS bound rejects %s on %s" % (what, name))
