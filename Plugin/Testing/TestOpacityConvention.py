@@ -88,7 +88,7 @@ def quiet_render(mesh_type, mapper, cameras):
             view.CameraViewUp = up
             view.ResetCamera()
             Render(view)
-        added = call_on(gum_proxy(disp), RS, "GetGumLastAddedControlPoints")
+        added = call_on(gum_proxy(disp), RS, "GetGumLastNumberOfAddedControlPoints")
         Hide(src, view)  # (kept: deleting a view whose mapper lives on crashes at exit)
     finally:
         restore()

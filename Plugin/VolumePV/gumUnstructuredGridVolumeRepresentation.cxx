@@ -162,9 +162,9 @@ int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfSorts()
   return this->GumMapper->GetNumberOfSorts();
 }
 
-int gumUnstructuredGridVolumeRepresentation::GetGumLastAddedControlPoints()
+int gumUnstructuredGridVolumeRepresentation::GetGumLastNumberOfAddedControlPoints()
 {
-  return this->GumMapper->GetLastAddedControlPoints();
+  return this->GumMapper->GetLastNumberOfAddedControlPoints();
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetGumMapperOpacityMapping()

@@ -81,7 +81,7 @@ public:
   int GetGumNumberOfTableBuilds();
   int GetGumNumberOfSorts();
   /// Control points the transfer-function conversion added (e.g. for a diverging colour map).
-  int GetGumLastAddedControlPoints();
+  int GetGumLastNumberOfAddedControlPoints();
   /// The opacity mapping each gum mapper of this process uses (tests).
   int GetGumMapperOpacityMapping();
   int GetGumRayCastMapperOpacityMapping();

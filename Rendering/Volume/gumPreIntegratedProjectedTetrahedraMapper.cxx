@@ -483,6 +483,11 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
   double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
   if (!(range[1] > range[0]))
   {
+    if (F.FirstTime("zero-range"))
+    {
+      vtkWarningMacro("the scalar range has zero width (every scalar is "
+        << range[0] << "): the volume is homogeneous, one colour and extinction");
+    }
     const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
     range[0] -= pad;
     range[1] += pad;
@@ -498,10 +503,20 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
   key.mode = this->Mode;
   key.conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
   key.scalarResolution = this->TableSize;
-  key.volumeTable = !(hasIso && this->IsoSurfacesOnly);
+  // EXACT (and FAST_2D with isovalues, whose exact mix has no 2D form, thesis §3.1.2)
+  // integrates the volume across the control points and isovalues per fragment: no volume table
+  F.HasVolume = !(hasIso && this->IsoSurfacesOnly);
+  F.ExactVolume = F.HasVolume && (this->Mode == EXACT || (this->Mode == FAST_2D && hasIso));
+  key.volumeTable = F.HasVolume && !F.ExactVolume;
   key.isosurfaceTable = hasIso;
   key.isosurfaces = F.IsoValues;
-  if (hasIso)
+  if (F.ExactVolume)
+  {
+    key.method = gum::PreIntegrationMethod::Exact3D; // not built; fixed so the key stays
+    key.lengthResolution = 1;
+    key.length = 1.0;
+  }
+  else if (hasIso)
   {
     // the exact mix of volume and isosurfaces (thesis §3.1.2) has no 2D form
     key.method = gum::PreIntegrationMethod::IsoStoppedVolume;
@@ -529,13 +544,13 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     key.errorSamples = 4096;
     key.errorLength = maxLength;
   }
-  F.HasVolume = key.volumeTable;
-  F.VolumeIs2D = key.method == gum::PreIntegrationMethod::LinearLength2D;
+  F.VolumeIs2D = key.volumeTable && key.method == gum::PreIntegrationMethod::LinearLength2D;
 
   const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
   if (r.propertyChecked)
   {
-    this->LastAddedControlPoints = r.report.AddedPoints();
+    this->LastNumberOfControlPoints = r.ok ? int(F.Tables.GetFunction().Breakpoints().size()) : 0;
+    this->LastNumberOfAddedControlPoints = r.ok ? r.report.AddedPoints() : 0;
   }
   if (!r.warning.empty() && F.Reported.insert("tf:" + r.warning).second)
   {
@@ -557,6 +572,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     case gumTransferFunctionTableCache::Stage::IsosurfaceTable:
       vtkErrorMacro("cannot build the isosurface table: " << r.error);
       return false;
+  }
+  if (F.ExactVolume && F.Tables.GetFunction().Breakpoints().size() > MAXIMUM_CONTROL_POINTS)
+  {
+    vtkErrorMacro("EXACT integrates across at most "
+      << int(MAXIMUM_CONTROL_POINTS) << " control points; the transfer function has "
+      << F.Tables.GetFunction().Breakpoints().size()
+      << ": nothing is drawn (use fewer points, or the THESIS_PT or FAST_2D mode)");
+    return false;
   }
   if (r.change != gumTransferFunctionTableCache::Change::None)
   {

@@ -14,16 +14,19 @@
  * Modes:
  *  - EXACT (default): each fragment computes its own ray (orthographic or perspective), its exit
  *    from the cell by ray-plane intersection with the cell's face planes (thesis §3.3), and s_f,
- *    s_b and l exactly from the cell's linear scalar function; the colour comes from the 3D
- *    table C~, alpha(s_f, s_b, l) (Eq. 3.1, trilinear lookup);
+ *    s_b and l exactly from the cell's linear scalar function; the segment is cut at the
+ *    transfer function's control points and at the isovalues inside [s_f, s_b], every piece
+ *    integrated in closed form (linear colour and extinction, Eq. 3.1, cancellation-free,
+ *    gum::linear) and composited front to back with the isosurfaces at their places: exact for
+ *    any feature width, with no table (at most MAXIMUM_CONTROL_POINTS control points);
  *  - THESIS_PT: Shirley-Tuchman classification and decomposition of each projected cell
  *    (computed on the CPU each frame) with (s_f, s_b, l) at the thick vertex, interpolated
  *    linearly in screen space, and the same 3D table (thesis §3.1, Fig. 3.2);
  *  - FAST_2D: exact s_f, s_b, l per fragment, but the 2D table at the average cell thickness
  *    l_bar, linear in l (Eq. 3.2, with the parenthesis of the printed blend result corrected to
  *    (1 - (l / l_bar) alpha) C~, and clamping).
- *    With isovalues set, the volume uses the iso-stopped 3D table as in EXACT (the exact mix of
- *    thesis §3.1.2 has no 2D form), so FAST_2D then renders as EXACT does.
+ *    With isovalues set, FAST_2D renders as EXACT does (the exact mix of thesis §3.1.2 has no
+ *    2D form).
  *  THESIS_PT and FAST_2D tabulate with nodes where the transfer function changes and lengths
  *  even in optical depth (AdaptTableAxes, default on; FAST_2D then scales the l_bar entry by
  *  alpha(l) / alpha(l_bar) with alpha exact, Eq. 3.2 for thin cells) and report the table's
@@ -32,8 +35,10 @@
  * Isosurfaces (SetNumberOfIsoValues / SetIsoValue): flat-shaded, any number at the same cost
  * (or smoothly shaded with vertex gradients, SetIsoSurfaceShading),
  * from a pre-integrated isosurface table (thesis §3.1.2, Fig. 3.6) with two-sided colours
- * (SetIsoColor / SetIsoBackColor) and opacities; mixed with the volume exactly through an
- * iso-stopped volume table (thesis §3.1.2) unless IsoSurfacesOnly.
+ * (SetIsoColor / SetIsoBackColor) and opacities; mixed with the volume exactly unless
+ * IsoSurfacesOnly: EXACT composites each crossing between the pieces of volume (FLAT, SMOOTH) or
+ * stops the volume at the first crossing (TABLE, more than 16 isovalues; thesis §3.1.2);
+ * THESIS_PT uses the iso-stopped volume table.
  *
  * Cyclic clusters of the sort (MPVOC / MPVONCC) are composited with Eq. 4.1 (attenuate, then
  * add each cell attenuated by the cells in front of it; thesis §4.4) in an extra float buffer,
@@ -245,11 +250,21 @@ public:
    */
   vtkGetMacro(LastTableMaximumError, double);
   vtkGetMacro(LastTableRMSError, double);
-  /// Control points the last conversion of the transfer function added to follow VTK's curves
-  /// (a colour space other than RGB, such as ParaView's default diverging map, midpoints,
-  /// sharpness, the TRANSMITTANCE logarithm): gumTransferFunctionAdapter::Report::AddedPoints.
-  vtkGetMacro(LastAddedControlPoints, int);
+  /// Control points (breakpoints of colour and extinction) the volume property became, and how
+  /// many of them the conversion added to VTK's nodes to follow curved intervals (colour spaces
+  /// other than RGB, midpoints, sharpness, the transmittance logarithm; within 1e-4, see
+  /// gumTransferFunctionAdapter); updated when the property is converted.
+  vtkGetMacro(LastNumberOfControlPoints, int);
+  vtkGetMacro(LastNumberOfAddedControlPoints, int);
   ///@}
+
+  /// The most control points EXACT integrates across (3 x 21845 texels fit the smallest buffer
+  /// texture OpenGL 3.1 allows); beyond it EXACT reports an error and draws nothing (THESIS_PT
+  /// and FAST_2D take any number).
+  enum
+  {
+    MAXIMUM_CONTROL_POINTS = 21845
+  };
 
   ///@{
   /// Keep a float copy of the volume's own image (premultiplied RGBA over transparent black,
@@ -328,7 +343,8 @@ protected:
   int LastLODFactor = 1;
   double LastTableMaximumError = -1.0;
   double LastTableRMSError = -1.0;
-  int LastAddedControlPoints = 0;
+  int LastNumberOfControlPoints = 0;
+  int LastNumberOfAddedControlPoints = 0;
   bool CaptureImage = false;
   vtkFloatArray* CapturedImage = nullptr;
   int CapturedImageSize[2] = { 0, 0 };

@@ -25,6 +25,9 @@ public:
   // ---- per-cell data (GeometryVersion) -------------------------------------------------------
   gum::ProjectedTetrahedraGeometry Geometry;
   double AverageThickness = 1.0; ///< l_bar in data units (FAST_2D)
+  /// The volume is integrated across the control points per fragment (EXACT; FAST_2D with
+  /// isovalues): no volume table is built
+  bool ExactVolume = false;
 
   // ---- gradient fields of the smooth isosurfaces (SMOOTH) ------------------------------------
   std::vector<float> GradientField; ///< gum::BuildVertexGradientFields (12 per cell)

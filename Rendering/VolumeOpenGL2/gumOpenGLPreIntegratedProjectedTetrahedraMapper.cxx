@@ -69,11 +69,14 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   bool Bound = false;
   gumOpenGLBufferTexture Order, Corners, Points, Planes, Functions, Gradients;
   /// EXACT: the transfer function's control points (3 texels each, gumLinearPieceIntegral.glsl)
-  gumOpenGLControlPoints ControlPoints; ///< count 0: none (over the bound or no volume)
+  gumOpenGLControlPoints ControlPoints; ///< count 0: none (no volume)
   /// THESIS_PT, FAST_2D: the knots (s, node index) of the volume table's scalar axis
   /// (gum::PreIntegrationTable::ScalarAxisKnots), one RGBA32F texel each; 0: uniform axis
   gumOpenGLBufferTexture ScalarKnots;
   int NumberOfScalarKnots = 0;
+  /// EXACT with the isosurface table: the isovalues ascending (R32F), where the volume stops
+  gumOpenGLBufferTexture IsoValues;
+  int NumberOfIsoValues = 0;
   GLuint SlotIndices = 0; ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
@@ -121,6 +124,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->Gradients.Release();
     this->ControlPoints.Release();
     this->ScalarKnots.Release();
+    this->IsoValues.Release();
     this->VolumeTable.Release();
     this->IsoTable.Release();
     this->Scene.Release();
@@ -438,19 +442,32 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
   }
 }
 
-/// EXACT: the transfer function's control points (gumOpenGLControlPoints); beyond what a
-/// buffer texture holds an error and the 3D table instead.
+/// EXACT: the transfer function's control points (gumOpenGLControlPoints; at most
+/// MAXIMUM_CONTROL_POINTS, checked by PrepareTables: 3 x 21845 texels fit the GL 3.1 minimum
+/// buffer texture); with the isosurface table (TABLE shading, more than 16 isovalues) also the
+/// isovalues ascending, where the volume stops.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::UploadControlPoints()
 {
   std::string error;
-  if (!F.HasVolume)
+  G.NumberOfIsoValues = 0;
+  if (!F.ExactVolume)
   {
     G.ControlPoints.Release();
   }
   else if (!G.ControlPoints.Upload(F.Tables.GetFunction(), error))
   {
-    vtkErrorWithObjectMacro(
-      Self, "EXACT: " << error << "; the 3D pre-integration table is used instead");
+    vtkErrorWithObjectMacro(Self, "EXACT: " << error << "; nothing is drawn");
+  }
+  std::vector<float> isovalues;
+  for (const gum::Isosurface& iso : F.Tables.GetIsosurfaces())
+  {
+    isovalues.push_back(float(iso.value));
+  }
+  std::sort(isovalues.begin(), isovalues.end());
+  if (F.ExactVolume && !isovalues.empty())
+  {
+    G.IsoValues.Upload(isovalues.data(), isovalues.size() * sizeof(float), GL_R32F);
+    G.NumberOfIsoValues = int(isovalues.size());
   }
 }
 
@@ -563,11 +580,9 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   const int isoKind =
     F.Tables.GetIsosurfaceTable().IsEmpty() ? 0 : (F.PerFragmentIsos ? (F.LightIsos ? 2 : 3) : 1);
   const int perspective = F.Parallel ? 0 : 1;
-  // 3: EXACT integrates across the control points (gumLinearPieceIntegralFS.glsl); with
-  // isovalues set EXACT still uses the 3D table in this step (the iso-stopped mix, FAST_2D's
-  // fallback to EXACT's table)
-  const bool exact = !thesis && Self->Mode == EXACT && F.HasVolume && !F.VolumeIs2D &&
-    G.ControlPoints.GetCount() > 0 && isoKind == 0;
+  // 3: EXACT (FAST_2D with isovalues) integrates across the control points and the isovalues
+  // (gumLinearPieceIntegralFS.glsl): no volume table
+  const bool exact = !thesis && F.ExactVolume && G.ControlPoints.GetCount() > 0;
   const int volumeMode = !F.HasVolume ? 0 : (exact ? 3 : (F.VolumeIs2D ? 2 : 1));
   const int associated = exact && G.ControlPoints.IsAssociated() ? 1 : 0;
   this->ExactVolume = exact;
@@ -641,6 +656,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
       program->SetUniformi(
         "controlPoints", this->Bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
       program->SetUniformi("numberOfControlPoints", G.ControlPoints.GetCount());
+      program->SetUniformi("allIsoValues", this->Bind(GL_TEXTURE_BUFFER, G.IsoValues.GetTexture()));
+      program->SetUniformi("numberOfAllIsoValues", G.NumberOfIsoValues);
     }
     this->SetIsosurfaceUniforms();
   }
@@ -664,8 +681,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
   program->SetUniform3f("eyeMC", eye);
   program->SetUniform3f("directionMC", dir);
   const gum::PreIntegrationTable& volume = F.Tables.GetVolumeTable();
-  const int n = std::max(
-    1, F.HasVolume ? volume.ScalarResolution() : F.Tables.GetIsosurfaceTable().ScalarResolution());
+  const int n = std::max(1,
+    !volume.IsEmpty() ? volume.ScalarResolution()
+                      : F.Tables.GetIsosurfaceTable().ScalarResolution());
   const double smin = Self->TableRange[0], smax = Self->TableRange[1];
   const double su = double(n - 1) / ((smax - smin) * double(n));
   const float s2t[2] = { float(su), float(0.5 / n - smin * su) };

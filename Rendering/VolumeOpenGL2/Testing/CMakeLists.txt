@@ -47,6 +47,13 @@ if (VTK_WRAP_PYTHON)
     thesis_pt_narrow_tent fast_2d_narrow_tent exact_has_no_table_estimate)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
     two_rings two_rings_perspective isosurfaces iso_mixed three_tet_cycle trefoil)
+  # EXACT on narrow transfer-function features against the reference (issue 13)
+  gum_pt_python_test(PreIntegratedPTNarrow TestNarrow
+    tent_1_200 tent_1_1000 tent_1_10000 non_convex unshared_points thick_cells three_tet_cycle
+    bounds_reject_wrong_images isovalues_split_exactly)
+  gum_pt_python_test(PreIntegratedPTNarrow TestNarrowBadInput
+    nan_control_point unit_distance_zero_or_negative zero_width_scalar_range
+    thousands_of_control_points added_points_in_statistics)
 endif ()
 
 # gum's tetrahedral ray caster (gumTetrahedralRayCastMapper): accuracy against the reference

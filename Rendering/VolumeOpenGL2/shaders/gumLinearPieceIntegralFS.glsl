@@ -10,6 +10,30 @@
 // (colour below, 0), (colour above, 0). GUM_ASSOCIATED (0/1) picks the colour convention.
 uniform samplerBuffer controlPoints;
 uniform int numberOfControlPoints; // >= 1
+uniform samplerBuffer allIsoValues; // R32F, ascending (with the isosurface table)
+uniform int numberOfAllIsoValues;   // 0: none
+
+// the first isovalue the segment sf -> sb crosses, counted as the isosurface table does
+// ((sf, sb] upward, [sb, sf) downward), or sb when it crosses none
+float gumFirstIsoCrossed(float sf, float sb)
+{
+  bool up = sb > sf;
+  int low = 0;
+  int high = numberOfAllIsoValues;
+  while (low < high) // first isovalue > sf (upward) or >= sf (downward)
+  {
+    int mid = (low + high) / 2;
+    float v = texelFetch(allIsoValues, mid).x;
+    bool below = up ? !(v > sf) : v < sf;
+    low = below ? mid + 1 : low;
+    high = below ? high : mid;
+  }
+  if (up)
+  {
+    return low < numberOfAllIsoValues ? min(texelFetch(allIsoValues, low).x, sb) : sb;
+  }
+  return low > 0 ? max(texelFetch(allIsoValues, low - 1).x, sb) : sb;
+}
 
 const float gumTruncationDepth = 20.0;
 const float gumPanelDepth = 2.0;

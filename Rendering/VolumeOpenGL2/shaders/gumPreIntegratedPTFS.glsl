@@ -5,10 +5,12 @@
 // nearest of the other faces' planes along the ray (thesis §3.3, Fig. 3.14); s_f, s_b come from
 // the cell's linear function, l is converted to world length, the ray is clipped at the depth of
 // the opaque geometry already drawn, and the segment's premultiplied colour and opacity are
+// integrated across the transfer function's control points (EXACT, GUM_VOLUME_MODE 3) or
 // looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
 // isosurfaces when isovalues are set (thesis §3.1.2): from the isosurface table (TABLE), or the
 // isovalues the segment crosses are found here (FLAT: unlit; SMOOTH: each lit at its crossing
-// with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight).
+// with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight);
+// EXACT composites each crossing at its place between the pieces of volume.
 // The mapper compiles one variant per scene kind, defining before this text GUM_PERSPECTIVE
 // (0/1), GUM_VOLUME_MODE (see gumPTTablesFS.glsl, inserted with them), GUM_ISO (0 none, 1 the
 // isosurface table, 2 crossings per fragment and lit, 3 the same unlit) and GUM_SCENE_DEPTH
@@ -85,8 +87,23 @@ void main()
   float sb = clamp(dot(linearFunction.xyz, p + l * r) + linearFunction.w, scalarRange.x,
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
+<<<<<<< HEAD
   vec2 uv = gumTableCoordinates(sf, sb);
 #if GUM_VOLUME_MODE == 3
+=======
+  vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
+#if GUM_VOLUME_MODE == 3 && (GUM_ISO == 2 || GUM_ISO == 3)
+  // EXACT with the crossings found here: the volume between them is integrated across the
+  // control points and composited with each isosurface at its place below
+  vec4 color = vec4(0.0);
+  float s0 = sf; // where the volume not yet composited starts
+#elif GUM_VOLUME_MODE == 3 && GUM_ISO == 1
+  // EXACT with the isosurface table: the volume in front of the first isovalue crossed, then
+  // the isosurfaces (the exact form of the iso-stopped table, thesis §3.1.2)
+  float stop = gumFirstIsoCrossed(sf, sb);
+  vec4 color = gumExactSegment(sf, stop, sb != sf ? lw * ((stop - sf) / (sb - sf)) : lw);
+#elif GUM_VOLUME_MODE == 3
+>>>>>>> 0de55b5 (PT EXACT without tables: isovalues composited between the pieces, no 3D table built; control-point bound and statistics; narrow-tent accuracy tests (issue 13))
   vec4 color = gumExactSegment(sf, sb, lw); // across the control points (EXACT)
 #else
   vec4 color = gumVolumeSegment(uv, lw);
@@ -122,10 +139,20 @@ void main()
 #else
         vec3 rgb = surface.rgb; // flat: unlit
 #endif
+#if GUM_VOLUME_MODE == 3
+        color += (1.0 - color.a) * gumExactSegment(s0, v, lw * ((v - s0) / ds));
+        color += (1.0 - color.a) * surface.a * vec4(rgb, 1.0);
+        s0 = v;
+#else
         iso += (1.0 - iso.a) * surface.a * vec4(rgb, 1.0);
+#endif
       }
     }
+#if GUM_VOLUME_MODE == 3
+    color += (1.0 - color.a) * gumExactSegment(s0, sb, ds != 0.0 ? lw * ((sb - s0) / ds) : lw);
+#else
     color = color + (1.0 - color.a) * iso;
+#endif
   }
 #elif GUM_ISO == 1
   {

@@ -103,7 +103,8 @@ class TestPreIntegratedPT(unittest.TestCase):
         # with an isovalue: both tables (the iso-stopped volume table and the isosurface one)
         for isos in ((0.3,),):
             prop = S.two_rings()
-            sc = S.Scene(self.sphere, prop, S.camera(), SIZE)
+            # THESIS_PT: EXACT builds no volume table (it integrates across the control points)
+            sc = S.Scene(self.sphere, prop, S.camera(), SIZE, mode=1)
             m = sc.mapper
             m.SetTableSize(48)
             m.SetLengthTableSize(16)
@@ -126,7 +127,7 @@ class TestPreIntegratedPT(unittest.TestCase):
             # entries with an end below the changed interval's low edge stay: a sub-range
             self.assertGreater(fraction, 0.0)
             self.assertLess(fraction, 1.0)
-            fresh = S.Scene(self.sphere, prop, S.camera(), SIZE)
+            fresh = S.Scene(self.sphere, prop, S.camera(), SIZE, mode=1)
             fresh.mapper.SetTableSize(48)
             fresh.mapper.SetLengthTableSize(16)
             for i, v in enumerate(isos):
