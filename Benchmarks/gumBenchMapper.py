@@ -136,6 +136,29 @@ def make_property(kind, scalar_range, diagonal):
         otf.AddPoint(c + w, 0.02)
         otf.AddPoint(hi, 0.02)
         unit = diagonal / 100.0
+    elif kind in ("tent200", "tent1000"):
+        # issue 13: one opacity tent, full width 1/200 or 1/1000 of the range, height 1
+        c = lo + 0.55 * d
+        hw = 0.5 * d / (200.0 if kind == "tent200" else 1000.0)
+        ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
+        ctf.AddRGBPoint(c, 1.0, 0.85, 0.3)
+        ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+        for s, o in ((lo, 0.0), (c - hw, 0.0), (c, 1.0), (c + hw, 0.0), (hi, 0.0)):
+            otf.AddPoint(s, o)
+        unit = diagonal / 100.0
+    elif kind == "rings":
+        # thesis Fig. 3.3: two narrow tents (1/16 of the range wide) on the colour ramp
+        ctf.AddRGBPoint(lo, 1.0, 0.9, 0.3)
+        ctf.AddRGBPoint(lo + 0.27 * d, 1.0, 0.3, 0.1)
+        ctf.AddRGBPoint(lo + 0.53 * d, 0.2, 0.4, 1.0)
+        ctf.AddRGBPoint(hi, 0.2, 0.8, 1.0)
+        otf.AddPoint(lo, 0.0)
+        for c, peak in ((0.18, 0.8), (0.40, 0.6)):
+            otf.AddPoint(lo + (c - 0.031) * d, 0.0)
+            otf.AddPoint(lo + c * d, peak)
+            otf.AddPoint(lo + (c + 0.031) * d, 0.0)
+        otf.AddPoint(hi, 0.0)
+        unit = diagonal / 20.0
     else:
         raise ValueError(kind)
     prop = vtkVolumeProperty()
@@ -323,6 +346,79 @@ def run_scene(mesh, prop, names, projection, repeats, size):
     return results
 
 
+def box_mesh(cells_per_axis):
+    """The box [0, 1]^3 tetrahedralised (5 tets per cube), scalar = x."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    n = cells_per_axis + 1
+    img = vtkImageData()
+    img.SetDimensions(n, n, n)
+    img.SetSpacing(1.0 / cells_per_axis, 1.0 / cells_per_axis, 1.0 / cells_per_axis)
+    a = vtkDoubleArray()
+    a.SetName("x")
+    a.SetNumberOfTuples(n ** 3)
+    for k in range(n ** 3):
+        a.SetValue(k, (k % n) / cells_per_axis)
+    img.GetPointData().SetScalars(a)
+    t = gum.gumTetrahedralize()
+    t.SetInputData(img)
+    t.Update()
+    return t.GetOutput()
+
+
+def control_point_cost(counts, size, repeats):
+    """EXACT's frame time with N control points crossed by every ray: a box with scalar x seen
+    orthographically along x (each ray crosses the range once, 16 cells), the opacity function
+    N evenly spaced nodes alternating 0.05 / 0.15 (linear in tau with LINEAR-like small o).
+    CSV: control_points, frame_median_s, us_per_ray, us_per_ray_per_point (the slope against
+    the smallest N), and the error against the reference."""
+    mesh = box_mesh(16)
+    out = csv.writer(sys.stdout, lineterminator="\n")
+    out.writerow(["control_points", "cells", "width", "frame_median_s", "us_per_ray",
+                  "us_per_ray_per_point", "rms_err_255", "max_err_255", "gl_renderer"])
+    base = None
+    for count in counts:
+        prop = make_property("smooth", (0.0, 1.0), math.sqrt(3.0))
+        otf = prop.GetScalarOpacity()
+        otf.RemoveAllPoints()
+        for k in range(count):
+            otf.AddPoint(k / max(1, count - 1), 0.05 if k % 2 == 0 else 0.15)
+        prop.SetScalarOpacityUnitDistance(1.0)
+        m = gum.gumPreIntegratedProjectedTetrahedraMapper()
+        m.SetMode(0)
+        win, ren = volume_window(m, mesh, prop, "ortho", size)
+        cam = ren.GetActiveCamera()
+        cam.SetFocalPoint(0.5, 0.5, 0.5)
+        cam.SetPosition(5.0, 0.5123, 0.5077)  # along x, off the grid lines
+        cam.SetViewUp(0.0, 0.0, 1.0)
+        cam.SetParallelScale(0.45)  # the box covers the image
+        ren.ResetCameraClippingRange(mesh.GetBounds())
+        render_timed(win)
+        image = grab(win)
+        times = []
+        for _ in range(repeats):
+            cam.Azimuth(0.0)
+            m.Modified()  # redraw, same view
+            times.append(render_timed(win))
+        med = statistics.median(times)
+        cam0 = vtkCamera()
+        cam0.DeepCopy(cam)
+        ref, _ = reference(mesh, prop, cam0, size, TRANSMITTANCE)
+        rms, mx, _, _ = metrics_of(image, ref)
+        points = m.GetLastNumberOfControlPoints()
+        per_ray = 1e6 * med / (size * size)
+        if base is None:
+            base = (points, per_ray)
+        slope = (per_ray - base[1]) / (points - base[0]) if points > base[0] else float("nan")
+        out.writerow([points, mesh.GetNumberOfCells(), size, "%.4f" % med, "%.3f" % per_ray,
+                      "%.4f" % slope, "%.3f" % rms, "%.1f" % mx, gl_renderer_string(win)])
+        sys.stdout.flush()
+        log("  %5d control points: median %.3f s, %.3f us per ray, RMS %.3f" % (
+            points, med, per_ray, rms))
+        close_window(win, ren, m)
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("repeats", nargs="?", type=int, default=5)
@@ -333,12 +429,20 @@ def main(argv=None):
                     help="image sizes at which Bunyk and Z sweep run (all with --large)")
     ap.add_argument("--projections", nargs="+", default=["ortho", "persp"],
                     choices=["ortho", "persp"])
-    ap.add_argument("--tfs", nargs="+", default=["smooth", "sharp"], choices=["smooth", "sharp"])
+    ap.add_argument("--tfs", nargs="+", default=["smooth", "sharp"],
+                    choices=["smooth", "sharp", "tent200", "tent1000", "rings"])
     ap.add_argument("--mesh", default="TrefoilTube", choices=sorted(MESHES))
     ap.add_argument("--renderers", nargs="+", default=ALL_RENDERERS, choices=ALL_RENDERERS)
     ap.add_argument("--large", action="store_true",
                     help="cells 100k .. 2M (ignores maxCells), every renderer at every size")
     ap.add_argument("--short", action="store_true", help="512x512 and the sharp TF only")
+    ap.add_argument("--narrow", action="store_true",
+                    help="issue 13: gum EXACT against VTK's projected tetra on the narrow "
+                    "transfer functions (tents 1/200 and 1/1000 of the range, two rings)")
+    ap.add_argument("--control-points", type=int, nargs="+", metavar="N",
+                    help="instead: the cost of EXACT's control-point loop, a box whose scalar "
+                    "is x seen along x, N control points evenly over the range (every ray "
+                    "crosses all N)")
     args = ap.parse_args(argv)
     repeats = max(5, args.repeats)  # the issue asks for the median of at least 5 frames
     if args.cells:
@@ -349,6 +453,12 @@ def main(argv=None):
         cells = [c for c in LADDER if c <= args.max_cells] or [args.max_cells]
     images = [512] if args.short else args.images
     tfs = ["sharp"] if args.short else args.tfs
+    if args.narrow:
+        tfs = ["tent200", "tent1000", "rings"]
+        if args.renderers == ALL_RENDERERS:
+            args.renderers = ["gum-exact", "vtk-projected-tetra"]
+    if args.control_points:
+        return control_point_cost(args.control_points, images[0], repeats)
     cpu_images = images if args.large else args.cpu_images
     if gum_mapper_class() is None:
         log("note: this build has no gumPreIntegratedProjectedTetrahedraMapper; gum rows are "

@@ -9,6 +9,12 @@ Where DIR also holds gumBenchMapper_scaling.csv (the same benchmark over a ladde
 see Documentation/benchmarks/README.md), gumBenchMapper_scaling.png shows frame time, sort and
 draw time against the number of tetrahedra (log-log, with a line of slope 1 for linear scaling).
 
+Where DIR holds gumBenchMapper_narrow.csv (`--narrow`: gum EXACT against VTK's projected tetra
+on the narrow transfer functions of issue 13) and gumBenchMapper_controlpoints.csv
+(`--control-points`: EXACT's frame time against the control points every ray crosses),
+gumBenchMapper_narrow.png shows time against error per transfer function and the cost per ray
+against the control points crossed.
+
     usage: plot_gumBenchMapper.py DIR
 """
 import math
@@ -146,9 +152,65 @@ def plot_scaling(directory):
     save(fig, directory, "gumBenchMapper_scaling.png", dpi=110)
 
 
+def plot_narrow(directory):
+    """Issue 13: EXACT against VTK PT on narrow transfer functions (time, RMS), and the cost of
+    EXACT's control-point loop per ray against the control points crossed."""
+    rows = read_rows(directory, "gumBenchMapper_narrow", optional=True) or []
+    cost = read_rows(directory, "gumBenchMapper_controlpoints", optional=True) or []
+    if not rows and not cost:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(12.0, 4.8))
+    ax = axes[0]
+    tfs = sorted({r["tf"] for r in rows})
+    shapes = {"ortho": "o", "persp": "s"}
+    tf_colour = dict(zip(tfs, ("#d62728", "#2ca02c", "#9467bd", "#8c564b")))
+    for r in rows:
+        t, e = float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-3)
+        filled = r["renderer"] == "gum-exact"
+        ax.loglog(t, e, linestyle="none", marker=shapes.get(r["projection"], "x"),
+                  markersize=7, color=tf_colour.get(r["tf"], "black"),
+                  markerfacecolor=tf_colour.get(r["tf"], "black") if filled else "none")
+    ax.axhline(0.5, color="grey", linewidth=0.8, linestyle="--")
+    handles = [plt.Line2D([], [], color=c, marker="o", linestyle="none", label=t)
+               for t, c in tf_colour.items()]
+    handles += [plt.Line2D([], [], color="black", marker="o", linestyle="none",
+                           label="gum EXACT (filled)"),
+                plt.Line2D([], [], color="black", marker="o", markerfacecolor="none",
+                           linestyle="none", label="VTK projected tetra (open)"),
+                plt.Line2D([], [], color="grey", linestyle="--", label="RMS 0.5/255")]
+    ax.legend(handles=handles, fontsize=7, loc="best")
+    if rows:
+        ax.set_title("narrow transfer functions (%s, %s tets, %s²; o: ortho, s: persp)" % (
+            rows[0]["mesh"], rows[0]["cells"], rows[0]["width"]), fontsize=8)
+    ax.set_xlabel("frame time, s (median, interleaved)")
+    ax.set_ylabel("RMS error vs exact reference, 1/255")
+    ax.grid(True, which="both", alpha=0.3)
+    ax = axes[1]
+    if cost:
+        n = [int(r["control_points"]) for r in cost]
+        us = [float(r["us_per_ray"]) for r in cost]
+        ax.plot(n, us, marker="o", color="#d62728")
+        ax.set_title("EXACT: cost per ray against control points crossed (box, %s tets, %s²)"
+                     % (cost[0]["cells"], cost[0]["width"]), fontsize=8)
+        for r in cost:
+            print("control points %s: %s us per ray, %s us per ray per point beyond the first "
+                  "row, RMS %s" % (r["control_points"], r["us_per_ray"],
+                                   r["us_per_ray_per_point"], r["rms_err_255"]))
+    ax.set_xlabel("control points crossed by every ray")
+    ax.set_ylabel("frame time / pixels, us")
+    ax.grid(True, alpha=0.3)
+    gl = (rows or cost)[0].get("gl_renderer", "")
+    fig.suptitle("gum EXACT on narrow transfer functions; GL_RENDERER: %s" % gl, fontsize=9)
+    fig.tight_layout()
+    save(fig, directory, "gumBenchMapper_narrow.png", dpi=110)
+    for line in ratios(rows):
+        print(line)
+
+
 def main(directory):
     plot_frames(directory)
     plot_scaling(directory)
+    plot_narrow(directory)
 
 
 if __name__ == "__main__":

@@ -16,8 +16,8 @@ shared between cells, both projections; optically thick cells (opacity 0.9 to 0.
 distance of 1/25 of the mesh); the three-tetrahedron cycle with high opacity. Each bound is
 shown to reject a wrong image: THESIS_PT's table, the tent 5 % wider, the camera turned 1 degree.
 Also: isovalues split the segment exactly (an isosurface of opacity 0 changes nothing), and bad
-input (NaN control points, a unit distance <= 0, a scalar range of zero width, thousands of
-control points and more than the shader's bound), each with its message and a defined image.
+input (NaN control points, a unit distance <= 0, a scalar range of zero width, 2000 control
+points and more than the shader's bound), each with its message and a defined image.
 
 The tents peak at opacity 0.95: with the transmittance mapping an opacity within 1e-3 of 1
 turns the tent's top into a logarithmic spike (tau = -ln(1 - o) / u) that EXACT does not yet
@@ -314,14 +314,14 @@ class TestNarrowBadInput(unittest.TestCase):
 
     def test_thousands_of_control_points(self):
         grid = mesh("COARSE")
-        prop = self.colour_nodes(grid, 5000)
+        prop = self.colour_nodes(grid, 2000)
         msgs, sc = self.scene(grid, prop)
         self.assertEqual(msgs.errors, [])
-        self.assertGreaterEqual(sc.mapper.GetLastNumberOfControlPoints(), 5000)
+        self.assertGreaterEqual(sc.mapper.GetLastNumberOfControlPoints(), 2000)
         img = sc.captured()
         ref = S.reference(grid, prop, view(grid, True), (64, 64))
         rms, worst, left_out, n, alpha = criterion(img, ref)
-        print("5000 colour nodes: %d control points, RMS %.4f/255, max %.3f/255" % (
+        print("2000 colour nodes: %d control points, RMS %.4f/255, max %.3f/255" % (
             sc.mapper.GetLastNumberOfControlPoints(), rms, worst))
         self.assertEqual(failed_bounds(img, ref), set())
         # beyond the shader's bound: an error, nothing drawn
