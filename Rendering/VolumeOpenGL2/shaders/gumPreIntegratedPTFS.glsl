@@ -87,11 +87,7 @@ void main()
   float sb = clamp(dot(linearFunction.xyz, p + l * r) + linearFunction.w, scalarRange.x,
     scalarRange.y);
   float lw = l * length(modelToWorld * r);
-<<<<<<< HEAD
   vec2 uv = gumTableCoordinates(sf, sb);
-#if GUM_VOLUME_MODE == 3
-=======
-  vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
 #if GUM_VOLUME_MODE == 3 && (GUM_ISO == 2 || GUM_ISO == 3)
   // EXACT with the crossings found here: the volume between them is integrated across the
   // control points and composited with each isosurface at its place below
@@ -103,7 +99,6 @@ void main()
   float stop = gumFirstIsoCrossed(sf, sb);
   vec4 color = gumExactSegment(sf, stop, sb != sf ? lw * ((stop - sf) / (sb - sf)) : lw);
 #elif GUM_VOLUME_MODE == 3
->>>>>>> 0de55b5 (PT EXACT without tables: isovalues composited between the pieces, no 3D table built; control-point bound and statistics; narrow-tent accuracy tests (issue 13))
   vec4 color = gumExactSegment(sf, sb, lw); // across the control points (EXACT)
 #else
   vec4 color = gumVolumeSegment(uv, lw);
