@@ -173,62 +173,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
 bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
   vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars)
 {
-  gumProjectedTetrahedraFrame& F = *this->Frame;
-  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
-  vtkUnstructuredGridBase* base = this->GetInput();
-  grid = vtkUnstructuredGrid::SafeDownCast(base);
-  if (!base)
-  {
-    vtkErrorMacro("no input");
-    return false;
-  }
-  if (!grid)
-  {
-    vtkErrorMacro(
-      "the input must be a vtkUnstructuredGrid of tetrahedra, not " << base->GetClassName());
-    return false;
-  }
-  if (!ren || !vol || !vol->GetProperty())
-  {
-    vtkErrorMacro("no renderer, volume or volume property");
-    return false;
-  }
-  const int* size = ren->GetSize();
-  if (size[0] <= 0 || size[1] <= 0)
-  {
-    if (once("zero-size"))
-    {
-      vtkWarningMacro(
-        "the viewport has zero size (" << size[0] << " x " << size[1] << "): nothing to draw");
-    }
-    return false;
-  }
-  if (grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0)
-  {
-    if (once("empty"))
-    {
-      vtkWarningMacro("the input mesh is empty: nothing to draw");
-    }
-    return false;
-  }
-  int cellFlag = 0;
-  scalars = vtkAbstractMapper::GetScalars(
-    grid, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars)
-  {
-    vtkErrorMacro("the input has no point scalars to render (set them active or select them "
-                  "with SelectScalarArray)");
-    return false;
-  }
-  if (cellFlag != 0)
-  {
-    vtkErrorMacro("cell scalars are not supported (\""
-      << (scalars->GetName() ? scalars->GetName() : "") << "\"): pre-integration needs point "
-      << "scalars interpolated linearly in each tetrahedron; convert them with "
-         "vtkCellDataToPointData");
-    return false;
-  }
-  return true;
+  return this->Frame->CheckUnstructuredInput(this, ren, vol, grid, scalars);
 }
 
 //------------------------------------------------------------------------------------------------

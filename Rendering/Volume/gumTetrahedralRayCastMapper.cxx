@@ -2,7 +2,6 @@
 #include "gumTetrahedralRayCastMapper.h"
 
 #include "gumTetrahedralRayCastFrame.h"
-#include "gumTransferFunctionAdapter.h"
 #include "gumVolumeRenderFrame.h"
 
 #include "gum/Parallel.h"
@@ -21,6 +20,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -144,63 +144,14 @@ void gumTetrahedralRayCastMapper::ReleaseGraphicsResources(vtkWindow*) {}
 bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
 {
   gumRayCastFrame& F = *this->Frame;
-  auto once = [&F](const std::string& m) { return F.Reported.insert(m).second; };
   this->LastRays = 0;
-  this->LastSteps = 0.0;
+  this->LastSteps = this->LastSkippedSteps = 0.0;
   this->LastPeels = 0;
   this->LastTruncatedRays = this->LastTerminatedRays = this->LastStuckWalks = 0;
-
-  vtkUnstructuredGridBase* base = this->GetInput();
-  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(base);
-  if (!base)
+  vtkUnstructuredGrid* grid = nullptr;
+  vtkDataArray* scalars = nullptr;
+  if (!F.CheckUnstructuredInput(this, ren, vol, grid, scalars))
   {
-    vtkErrorMacro("no input");
-    return false;
-  }
-  if (!grid)
-  {
-    vtkErrorMacro(
-      "the input must be a vtkUnstructuredGrid of tetrahedra, not " << base->GetClassName());
-    return false;
-  }
-  if (!ren || !vol || !vol->GetProperty())
-  {
-    vtkErrorMacro("no renderer, volume or volume property");
-    return false;
-  }
-  const int* size = ren->GetSize();
-  if (size[0] <= 0 || size[1] <= 0)
-  {
-    if (once("zero-size"))
-    {
-      vtkWarningMacro(
-        "the viewport has zero size (" << size[0] << " x " << size[1] << "): nothing to draw");
-    }
-    return false;
-  }
-  if (grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0)
-  {
-    if (once("empty"))
-    {
-      vtkWarningMacro("the input mesh is empty: nothing to draw");
-    }
-    return false;
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    grid, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars)
-  {
-    vtkErrorMacro("the input has no point scalars to render (set them active or select them "
-                  "with SelectScalarArray)");
-    return false;
-  }
-  if (cellFlag != 0)
-  {
-    vtkErrorMacro("cell scalars are not supported (\""
-      << (scalars->GetName() ? scalars->GetName() : "") << "\"): pre-integration needs point "
-      << "scalars interpolated linearly in each tetrahedron; convert them with "
-         "vtkCellDataToPointData");
     return false;
   }
   if (grid->GetNumberOfCells() >= (vtkIdType(1) << 29))
@@ -209,13 +160,78 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
                                   << " cells; the ray caster supports fewer than 2^29");
     return false;
   }
+  if (!this->PrepareGeometry(grid, scalars))
+  {
+    return false;
+  }
+  double eye[3], focal[3];
+  std::string error;
+  if (!F.UpdateCamera(
+        ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye, focal, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  this->LocateEye();
+  return this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid);
+}
 
-  // ---- per-cell layout ----------------------------------------------------------------------
-  if (grid != F.Grid || grid->GetMTime() != F.GridTime || scalars != F.Scalars ||
+/// Perspective: the cell that contains the eye (point location by the cells' face planes, in
+/// parallel; only when the camera moved or the mesh changed), so that a camera inside the mesh
+/// starts its rays there; -1 outside the mesh (rays enter through the boundary) and in
+/// orthographic views.
+void gumTetrahedralRayCastMapper::LocateEye()
+{
+  gumRayCastFrame& F = *this->Frame;
+  if (F.Parallel)
+  {
+    F.StartCell = -1;
+    return;
+  }
+  if (!F.CameraMoved && F.StartCellGeometry == F.GeometryVersion)
+  {
+    return;
+  }
+  F.StartCellGeometry = F.GeometryVersion;
+  F.StartCell = -1;
+  const double* b = F.Input->GetBounds();
+  const glm::dvec3 eye(F.Eye[0], F.Eye[1], F.Eye[2]);
+  const glm::dvec3 e = eye + F.Geometry.origin; // unshifted, against the bounds
+  if (e.x < b[0] || e.x > b[1] || e.y < b[2] || e.y > b[3] || e.z < b[4] || e.z > b[5])
+  {
+    return;
+  }
+  const double slack = 1e-7 * F.Geometry.maximumEdgeLength;
+  const std::int64_t n = std::int64_t(F.Geometry.valid.size());
+  std::atomic<std::int64_t> found(-1);
+  gum::ParallelFor(n, [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t t = first; t < last && found.load(std::memory_order_relaxed) < 0; ++t)
+    {
+      const float* p = F.Planes.data() + 16 * t;
+      bool inside = p[0] != 0.0f || p[1] != 0.0f || p[2] != 0.0f;
+      for (int i = 0; i < 4 && inside; ++i)
+      {
+        inside =
+          p[4 * i] * eye.x + p[4 * i + 1] * eye.y + p[4 * i + 2] * eye.z - p[4 * i + 3] <= slack;
+      }
+      if (inside)
+      {
+        found.store(t);
+      }
+    }
+  });
+  F.StartCell = found.load();
+}
+
+/// The per-cell layout and the boundary faces, rebuilt when the input or its scalars changed.
+bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+{
+  gumRayCastFrame& F = *this->Frame;
+  if (grid != F.Input || grid->GetMTime() != F.InputTime || scalars != F.Scalars ||
     scalars->GetMTime() != F.ScalarsTime)
   {
-    F.Grid = grid;
-    F.GridTime = grid->GetMTime();
+    F.Input = grid;
+    F.InputTime = grid->GetMTime();
     F.Scalars = scalars;
     F.ScalarsTime = scalars->GetMTime();
     F.LastInputError.clear();
@@ -225,7 +241,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     F.Functions.clear();
     F.Boundary.clear();
     ++F.GeometryVersion;
-    F.TableKey.clear();
+    F.Tables.Invalidate();
     F.StateKey.clear();
     std::string error;
     if (!F.Adapter.SetInput(grid, error))
@@ -270,53 +286,19 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (F.Geometry.valid.empty() || F.Geometry.invalidCells == gum::Index(F.Geometry.valid.size()))
   {
-    if (once("no-valid"))
+    if (F.FirstTime("no-valid"))
     {
       vtkWarningMacro("no cell can be drawn (all have NaN/Inf values or are flat)");
     }
     return false;
   }
+  return true;
+}
 
-  // ---- camera in the data's coordinates -----------------------------------------------------
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* m = vol->GetMatrix();
-  double M[16], Minv[16];
-  for (int k = 0; k < 16; ++k)
-  {
-    M[k] = m->GetElement(k / 4, k % 4);
-  }
-  vtkMatrix4x4::Invert(M, Minv);
-  std::copy(M, M + 16, F.ModelToWorld);
-  const double lengthScale = gumVolumeRenderFrame::SpectralNorm(M);
-  auto toModel = [&Minv](const double w[3], double out[3]) {
-    double v[4] = { w[0], w[1], w[2], 1.0 };
-    double r[4];
-    vtkMatrix4x4::MultiplyPoint(Minv, v, r);
-    for (int k = 0; k < 3; ++k)
-    {
-      out[k] = r[k] / r[3];
-    }
-  };
-  double eyeW[3], focalW[3], eye[3], focal[3];
-  cam->GetPosition(eyeW);
-  cam->GetFocalPoint(focalW);
-  toModel(eyeW, eye);
-  toModel(focalW, focal);
-  F.Parallel = cam->GetParallelProjection() != 0;
-  double dir[3] = { focal[0] - eye[0], focal[1] - eye[1], focal[2] - eye[2] };
-  const double dn = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  if (!(dn > 0.0) || !std::isfinite(dn))
-  {
-    vtkErrorMacro("the camera's position and focal point coincide or are not finite");
-    return false;
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    F.Direction[k] = dir[k] / dn;
-    F.Eye[k] = eye[k] - F.Geometry.origin[k];
-  }
-
-  // ---- transfer function and table ------------------------------------------------------------
+/// The transfer function (EXACT) or its 3D table (TABLE), through the shared cache.
+bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
+{
+  gumRayCastFrame& F = *this->Frame;
   double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
   if (!(range[1] > range[0]))
   {
@@ -324,72 +306,50 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     range[0] -= pad;
     range[1] += pad;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  const double maxLength = std::max(F.Geometry.maximumEdgeLength * lengthScale, 1e-30);
-  std::ostringstream tk;
-  tk.precision(17);
   const bool exact = this->IntegrationMode == EXACT;
-  tk << range[0] << ' ' << range[1] << ' ' << exact << ' ' << this->TableSize << ' '
-     << this->LengthTableSize << ' ' << maxLength << ' ' << property->GetMTime() << ' '
-     << this->OpacityMapping;
-  if (tk.str() != F.TableKey)
+  gumTransferFunctionTableCache::Key key;
+  key.scalarRange[0] = range[0];
+  key.scalarRange[1] = range[1];
+  key.mode = this->IntegrationMode;
+  key.conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
+  key.volumeTable = !exact; // EXACT needs the function only
+  key.method = gum::PreIntegrationMethod::Exact3D;
+  key.scalarResolution = this->TableSize;
+  key.lengthResolution = this->LengthTableSize;
+  key.length = std::max(F.Geometry.maximumEdgeLength * F.LengthScale, 1e-30);
+  const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
+  if (!r.warning.empty() && F.FirstTime("tf:" + r.warning))
   {
-    F.TableKey.clear();
-    std::string error, warning;
-    gum::TransferFunction function;
-    gumTransferFunctionAdapter::Options conversion;
-    conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
-    if (!gumTransferFunctionAdapter::Convert(
-          property, range, conversion, function, error, &warning))
-    {
-      vtkErrorMacro("cannot use the volume property: " << error);
-      return false;
-    }
-    if (!warning.empty() && once("tf:" + warning))
-    {
-      vtkWarningMacro(<< warning);
-    }
-    gum::PreIntegrationTableOptions vo;
-    vo.scalarMin = range[0];
-    vo.scalarMax = range[1];
-    vo.scalarResolution = this->TableSize;
-    vo.method = gum::PreIntegrationMethod::Exact3D;
-    vo.lengthResolution = this->LengthTableSize;
-    vo.length = maxLength;
-    gum::PreIntegrationTable table;
-    if (!exact)
-    {
-      gum::Status st = gum::BuildPreIntegrationTable(function, vo, table);
-      if (!st.HasResult())
-      {
-        vtkErrorMacro("cannot build the pre-integration table: " << st.message);
-        return false;
-      }
-    }
-    // an edit of the property that leaves the table (TABLE) or the function (EXACT) alone keeps
-    // the version
-    bool differ = true;
-    double low = 0.0, high = 0.0;
-    gum::ChangedScalarRange(function, F.Function, differ, low, high);
-    if (exact != F.Exact || F.TableVersion == 0 ||
-      (exact ? differ : F.Volume.IsEmpty() || table.GetData() != F.Volume.GetData()))
-    {
-      ++F.TableVersion;
-    }
-    F.Exact = exact;
-    F.Function = function;
-    F.Volume = std::move(table);
-    F.TableRange[0] = range[0];
-    F.TableRange[1] = range[1];
-    F.TableLength = maxLength;
-    ++this->NumberOfTableBuilds;
-    F.TableKey = tk.str();
+    vtkWarningMacro(<< r.warning);
   }
+  if (!r.ok)
+  {
+    vtkErrorMacro(<< (r.stage == gumTransferFunctionTableCache::Stage::Conversion
+                         ? "cannot use the volume property: "
+                         : "cannot build the pre-integration table: ")
+                  << r.error);
+    return false;
+  }
+  if (r.change != gumTransferFunctionTableCache::Change::None)
+  {
+    ++this->NumberOfTableBuilds;
+  }
+  F.Exact = exact;
+  F.HasVolume = true;
+  F.VolumeIs2D = false;
+  F.TableRange[0] = range[0];
+  F.TableRange[1] = range[1];
+  F.TableLength = key.length;
+  return true;
+}
 
-  // ---- state bytes: integrate, or only walk through ---------------------------------------------
+/// The state bytes: 1 integrate, 0 only walk through (transparent scalar range, imaginary).
+bool gumTetrahedralRayCastMapper::PrepareState(vtkUnstructuredGrid* grid)
+{
+  gumRayCastFrame& F = *this->Frame;
   std::ostringstream sk;
-  sk << F.GeometryVersion << ' ' << F.TableVersion << ' '
-     << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "");
+  sk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << this->SkipTransparentCells
+     << ' ' << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "");
   vtkDataArray* imag = (this->ImaginaryArrayName && *this->ImaginaryArrayName)
     ? grid->GetCellData()->GetArray(this->ImaginaryArrayName)
     : nullptr;
@@ -397,37 +357,46 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     sk << ' ' << imag->GetMTime();
   }
-  if (sk.str() != F.StateKey)
+  if (sk.str() == F.StateKey)
   {
-    gum::Index culled = 0;
-    std::vector<std::uint8_t> visible;
-    gum::Status st =
-      gum::ComputeTransparentCells(F.Geometry, F.Function, {}, true, visible, &culled);
-    if (!st.HasResult())
+    return true;
+  }
+  gum::Index culled = 0;
+  std::vector<std::uint8_t> visible;
+  gum::Status st =
+    gum::ComputeTransparentCells(F.Geometry, F.Tables.GetFunction(), {}, true, visible, &culled);
+  if (!st.HasResult())
+  {
+    vtkErrorMacro("cell culling failed: " << st.message);
+    return false;
+  }
+  this->LastCulledCells = vtkIdType(culled);
+  if (!this->SkipTransparentCells)
+  {
+    // integrate the transparent cells too: only the cells that cannot be drawn stay 0
+    for (std::size_t c = 0; c < visible.size(); ++c)
     {
-      vtkErrorMacro("cell culling failed: " << st.message);
-      return false;
+      visible[c] = F.Geometry.valid[c] ? 1 : 0;
     }
-    this->LastCulledCells = vtkIdType(culled);
-    this->LastImaginaryCells = 0;
-    if (imag && imag->GetNumberOfTuples() == grid->GetNumberOfCells())
+  }
+  this->LastImaginaryCells = 0;
+  if (imag && imag->GetNumberOfTuples() == grid->GetNumberOfCells())
+  {
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
     {
-      for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      if (imag->GetComponent(c, 0) != 0.0)
       {
-        if (imag->GetComponent(c, 0) != 0.0)
-        {
-          visible[std::size_t(c)] = 0;
-          ++this->LastImaginaryCells;
-        }
+        visible[std::size_t(c)] = 0;
+        ++this->LastImaginaryCells;
       }
     }
-    if (visible != F.State)
-    {
-      F.State.swap(visible);
-      ++F.StateVersion;
-    }
-    F.StateKey = sk.str();
   }
+  if (visible != F.State)
+  {
+    F.State.swap(visible);
+    ++F.StateVersion;
+  }
+  F.StateKey = sk.str();
   return true;
 }
 
@@ -448,5 +417,6 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "ImaginaryArrayName: " << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)")
      << "\n";
   os << indent << "ComputeStatistics: " << this->ComputeStatistics << "\n";
+  os << indent << "SkipTransparentCells: " << this->SkipTransparentCells << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

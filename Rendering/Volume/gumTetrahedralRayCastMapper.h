@@ -33,9 +33,10 @@
  *
  * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only; errors
  * and warnings as gumPreIntegratedProjectedTetrahedraMapper's, plus an error when the mesh does
- * not fit the GPU's buffer textures. Not done (see Documentation/algorithms/
- * tetrahedral-ray-casting.md): isosurfaces, clipping by opaque geometry, a camera inside the
- * mesh, progressive refinement.
+ * not fit the GPU's buffer textures. Rays stop at the scene's opaque geometry (its depth
+ * buffer); a perspective camera inside the mesh starts every ray in the eye's cell (located on
+ * the CPU). Not done (see Documentation/algorithms/tetrahedral-ray-casting.md): isosurfaces,
+ * an orthographic camera inside the mesh, progressive refinement.
  *
  * New() gives the OpenGL implementation (gumOpenGLTetrahedralRayCastMapper, module
  * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
@@ -50,9 +51,12 @@
 #include <memory>
 #include <string>
 
+class vtkDataArray;
 class vtkFloatArray;
 class vtkRenderer;
+class vtkUnstructuredGrid;
 class vtkVolume;
+class vtkVolumeProperty;
 class vtkWindow;
 struct gumRayCastFrame;
 
@@ -121,6 +125,16 @@ public:
   ///@}
 
   ///@{
+  /// Empty-space skipping (default on): cells whose scalar range the transfer function maps to
+  /// zero extinction (gum::ComputeTransparentCells, exact for piecewise-linear functions) are
+  /// walked through without reading their function or integrating (counted in
+  /// GetLastSkippedSteps). Off: they are integrated (to nothing) like every other cell.
+  vtkSetMacro(SkipTransparentCells, bool);
+  vtkGetMacro(SkipTransparentCells, bool);
+  vtkBooleanMacro(SkipTransparentCells, bool);
+  ///@}
+
+  ///@{
   /// Cell array flagging imaginary cells (nonzero), default "Imaginary": walked through, not
   /// integrated.
   vtkSetStringMacro(ImaginaryArrayName);
@@ -141,10 +155,15 @@ public:
   vtkGetMacro(LastPeels, int);                ///< entry passes drawn
   vtkGetMacro(LastRays, vtkIdType);           ///< rays that entered the mesh
   vtkGetMacro(LastSteps, double);             ///< cell visits, all rays
+  vtkGetMacro(LastSkippedSteps, double);      ///< visits of cells not integrated (state 0)
   vtkGetMacro(LastTruncatedRays, vtkIdType);  ///< rays stopped by MaximumStepsPerRay
   vtkGetMacro(LastTerminatedRays, vtkIdType); ///< rays stopped by EarlyTerminationOpacity
   vtkGetMacro(LastStuckWalks, vtkIdType);     ///< walks that found no exit face
   vtkGetMacro(LastCulledCells, vtkIdType);    ///< cells with a transparent scalar range
+  /// Perspective camera inside the mesh: the cell of the eye where every ray starts; -1 none.
+  vtkGetMacro(LastStartCell, vtkIdType);
+  /// The rays stopped at the depth of the scene's opaque geometry (copied this frame).
+  vtkGetMacro(LastFrameUsedSceneDepth, bool);
   vtkGetMacro(LastImaginaryCells, vtkIdType);
   vtkGetMacro(NumberOfGeometryUploads, int); ///< per-cell data uploads since creation
   /// Transfer-function preparations: table builds (TABLE) or control-point conversions (EXACT).
@@ -185,6 +204,14 @@ protected:
   /// layout, boundary faces, table, state bytes) and fills this->Frame. Returns false when there
   /// is nothing to draw (after reporting why).
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
+  ///@{
+  /// The steps of PrepareFrame (after the shared input checks; the camera between geometry and
+  /// tables): each false after reporting why.
+  bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  bool PrepareTables(vtkVolumeProperty* property);
+  bool PrepareState(vtkUnstructuredGrid* grid);
+  void LocateEye();
+  ///@}
 
   int IntegrationMode = EXACT;
   int OpacityMapping = LINEAR_ATTENUATION;
@@ -201,10 +228,14 @@ protected:
   int LastPeels = 0;
   vtkIdType LastRays = 0;
   double LastSteps = 0.0;
+  double LastSkippedSteps = 0.0;
+  bool SkipTransparentCells = true;
   vtkIdType LastTruncatedRays = 0;
   vtkIdType LastTerminatedRays = 0;
   vtkIdType LastStuckWalks = 0;
   vtkIdType LastCulledCells = 0;
+  vtkIdType LastStartCell = -1;
+  bool LastFrameUsedSceneDepth = false;
   vtkIdType LastImaginaryCells = 0;
   int NumberOfGeometryUploads = 0;
   int NumberOfTableBuilds = 0;

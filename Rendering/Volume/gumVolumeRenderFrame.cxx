@@ -2,7 +2,12 @@
 #include "gumVolumeRenderFrame.h"
 
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridVolumeMapper.h>
+#include <vtkVolume.h>
 
 #include <algorithm>
 #include <cmath>
@@ -101,5 +106,67 @@ bool gumVolumeRenderFrame::UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix,
     double(this->Parallel) };
   this->CameraMoved = !std::equal(key, key + 7, this->LastViewKey);
   std::copy(key, key + 7, this->LastViewKey);
+  return true;
+}
+
+bool gumVolumeRenderFrame::CheckUnstructuredInput(vtkUnstructuredGridVolumeMapper* mapper,
+  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars)
+{
+  auto once = [this](const std::string& m) { return this->FirstTime(m); };
+  vtkUnstructuredGridBase* base = mapper->GetInput();
+  grid = vtkUnstructuredGrid::SafeDownCast(base);
+  if (!base)
+  {
+    vtkErrorWithObjectMacro(mapper, "no input");
+    return false;
+  }
+  if (!grid)
+  {
+    vtkErrorWithObjectMacro(mapper,
+      "the input must be a vtkUnstructuredGrid of tetrahedra, not " << base->GetClassName());
+    return false;
+  }
+  if (!ren || !vol || !vol->GetProperty())
+  {
+    vtkErrorWithObjectMacro(mapper, "no renderer, volume or volume property");
+    return false;
+  }
+  const int* size = ren->GetSize();
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    if (once("zero-size"))
+    {
+      vtkWarningWithObjectMacro(mapper,
+        "the viewport has zero size (" << size[0] << " x " << size[1] << "): nothing to draw");
+    }
+    return false;
+  }
+  if (grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0)
+  {
+    if (once("empty"))
+    {
+      vtkWarningWithObjectMacro(mapper, "the input mesh is empty: nothing to draw");
+    }
+    return false;
+  }
+  int cellFlag = 0;
+  scalars = vtkAbstractMapper::GetScalars(grid, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (!scalars)
+  {
+    vtkErrorWithObjectMacro(mapper,
+      "the input has no point scalars to render (set them active or select them "
+      "with SelectScalarArray)");
+    return false;
+  }
+  if (cellFlag != 0)
+  {
+    vtkErrorWithObjectMacro(mapper,
+      "cell scalars are not supported (\""
+        << (scalars->GetName() ? scalars->GetName() : "") << "\"): pre-integration needs point "
+        << "scalars interpolated linearly in each tetrahedron; convert them with "
+           "vtkCellDataToPointData");
+    return false;
+  }
   return true;
 }

@@ -31,6 +31,10 @@ class vtkCamera;
 class vtkDataArray;
 class vtkDataSet;
 class vtkMatrix4x4;
+class vtkRenderer;
+class vtkUnstructuredGrid;
+class vtkUnstructuredGridVolumeMapper;
+class vtkVolume;
 
 class GUMRENDERINGVOLUME_EXPORT gumVolumeRenderFrame
 {
@@ -50,6 +54,15 @@ public:
    */
   bool UpdateCamera(vtkCamera* camera, vtkMatrix4x4* matrix, const double origin[3], double eye[3],
     double focal[3], std::string& error);
+
+  /**
+   * The input checks of an unstructured-grid mapper's frame, errors and warnings reported on
+   * `mapper`: an input that is a vtkUnstructuredGrid with points and cells, a renderer of
+   * non-zero size, a volume with a property, point scalars (the mapper's scalar selection).
+   * False (after the message; warnings once) when there is nothing to draw.
+   */
+  bool CheckUnstructuredInput(vtkUnstructuredGridVolumeMapper* mapper, vtkRenderer* ren,
+    vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars);
 
   /// Whether `message` is given for the first time (each warning is given once).
   bool FirstTime(const std::string& message) { return this->Reported.insert(message).second; }

@@ -495,16 +495,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ChooseLevelOfDetail(
 /// fragment would pay for it.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::CopySceneDepth()
 {
-  bool opaqueScene = false;
-  vtkPropCollection* props = this->Ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    opaqueScene = opaqueScene ||
-      (prop != this->Vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
-        !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
-  }
+  const bool opaqueScene = gumOpenGLRenderTarget::HasOpaqueGeometry(this->Ren, this->Vol);
   Self->LastFrameUsedSceneDepth = false;
   this->SceneDepth = false;
   if (opaqueScene)

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLRenderTarget.h"
 
+#include <vtkCollection.h>
+#include <vtkProp3D.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+
 #include <vtkOpenGLState.h>
 
 GLuint gumOpenGLRenderTarget::MakeTexture2D(
@@ -154,4 +160,20 @@ void gumOpenGLRenderTarget::Release()
     }
   }
   *this = gumOpenGLRenderTarget();
+}
+
+bool gumOpenGLRenderTarget::HasOpaqueGeometry(vtkRenderer* ren, vtkProp* self)
+{
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != self && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
+      !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
 }

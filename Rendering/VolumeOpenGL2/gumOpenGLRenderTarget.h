@@ -17,6 +17,8 @@
 #include <vtk_glew.h>
 
 class vtkOpenGLState;
+class vtkProp;
+class vtkRenderer;
 
 class gumOpenGLRenderTarget
 {
@@ -31,6 +33,10 @@ public:
   /// copy into; false when it has no depth buffer.
   static bool QueryDepthFormat(
     GLint readFramebuffer, GLenum& internal, GLenum& format, GLenum& type, GLenum& attachment);
+
+  /// Whether `ren` has visible opaque 3D geometry besides volumes and `self`: only then does its
+  /// depth buffer hold anything a volume could be clipped by (a depth copy is worth it).
+  static bool HasOpaqueGeometry(vtkRenderer* ren, vtkProp* self);
 
   /// (Re)creates a colour target of w x h (RGBA32F, linear filtering); with `depth` also a
   /// DEPTH_COMPONENT32F renderbuffer. Nothing happens when the size is already w x h.

@@ -2,6 +2,7 @@
 #include "gumOpenGLTetrahedralRayCastMapper.h"
 #include "gumOpenGLBufferTexture.h"
 #include "gumOpenGLControlPoints.h"
+#include "gumOpenGLRenderTarget.h"
 #include "gumOpenGLShaderUtilities.h"
 #include "gumOpenGLTableTexture.h"
 
@@ -42,20 +43,6 @@ vtkStandardNewMacro(gumOpenGLTetrahedralRayCastMapper);
 
 namespace
 {
-GLuint MakeTexture2D(GLenum internal, int w, int h, GLenum format, GLenum type)
-{
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  return t;
-}
-
 /// The shared GLSL (table lookups, the integration across the control points when `exact`, the
 /// pixel's ray) inserted after the first line of `source` (VTK's `//VTK::System::Dec`, which
 /// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table.
@@ -80,7 +67,7 @@ struct FrameUniforms
 /// The texture units the passes read.
 struct TextureUnits
 {
-  int Planes, Neighbors, Functions, State, Table, ControlPoints, Entry, RayState, Image;
+  int Planes, Neighbors, Functions, State, Table, ControlPoints, SceneDepth, Entry, RayState, Image;
 };
 
 FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
@@ -107,12 +94,12 @@ FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, in
   }
   const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
   std::copy_n(fragToNDC, 4, u.FragToNDC);
-  const int n = std::max(F.Volume.ScalarResolution(), 2); // TABLE only
+  const int n = std::max(F.Tables.GetVolumeTable().ScalarResolution(), 2); // TABLE only
   const double smin = F.TableRange[0], smax = F.TableRange[1];
   const double su = double(n - 1) / ((smax - smin) * double(n));
   u.ScalarToTexture[0] = float(su);
   u.ScalarToTexture[1] = float(0.5 / n - smin * su);
-  const int nl = std::max(F.Volume.LengthResolution(), 2);
+  const int nl = std::max(F.Tables.GetVolumeTable().LengthResolution(), 2);
   const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
   u.LengthToTexture[0] = float(lu);
   u.LengthToTexture[1] = float(0.5 / nl);
@@ -154,6 +141,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   gumOpenGLTableTexture VolumeTable;
   gumOpenGLControlPoints ControlPoints; ///< EXACT
+  gumOpenGLRenderTarget Scene;          ///< depth copy of the scene (opaque geometry)
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
   int Width = 0, Height = 0;
@@ -193,15 +181,18 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     this->ReleaseTargets();
     glGenFramebuffers(1, &this->EntryFramebuffer);
     glGenFramebuffers(1, &this->WalkFramebuffer);
-    this->EntryColor = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+    this->EntryColor =
+      gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
     glGenRenderbuffers(1, &this->EntryDepth);
     glBindRenderbuffer(GL_RENDERBUFFER, this->EntryDepth);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     for (int k = 0; k < 2; ++k)
     {
-      this->Image[k] = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
-      this->RayState[k] = MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+      this->Image[k] =
+        gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
+      this->RayState[k] =
+        gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
     }
     this->Width = w;
     this->Height = h;
@@ -210,7 +201,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   /// The peels (entry pass, walk pass) until no ray enters again or `maxEntries`; the number
   /// in `peels`, the index of the final image and ray state returned.
   int CastPeels(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* entry, const FrameUniforms& u,
-    const TextureUnits& t, int maxEntries, int maxSteps, float termination, int& peels)
+    const TextureUnits& t, int maxEntries, int maxSteps, float termination, int startCell,
+    bool sceneDepth, int& peels)
   {
     vtkOpenGLState* ostate = renWin->GetState();
     const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
@@ -262,9 +254,9 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glGetQueryObjectuiv(this->Query, GL_QUERY_RESULT, &passed);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       ostate->vtkglDepthMask(GL_FALSE);
-      if (passed == 0)
+      if (passed == 0 && !(peels == 0 && startCell >= 0))
       {
-        break;
+        break; // no ray enters again (a camera inside the mesh walks the first pass anyway)
       }
       // walk: every ray with an entry, from its entry cell to its exit from the mesh
       const int next = 1 - current;
@@ -281,6 +273,10 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       walk->SetUniformi("imageIn", t.Image);
       walk->SetUniformMatrix3x3("modelToWorld", const_cast<float*>(u.Linear));
       walk->SetUniformi("maximumSteps", maxSteps);
+      walk->SetUniformi("startCell", startCell);
+      walk->SetUniformi("firstPeel", peels == 0 ? 1 : 0);
+      walk->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
+      walk->SetUniformi("sceneDepth", t.SceneDepth);
       walk->SetUniformi("controlPoints", t.ControlPoints);
       walk->SetUniformi("numberOfControlPoints", this->ControlPoints.GetCount());
       walk->SetUniformf("terminationOpacity", termination);
@@ -305,6 +301,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         this->Planes = this->Neighbors = this->Functions = this->State = gumOpenGLBufferTexture();
         this->VolumeTable = gumOpenGLTableTexture();
         this->ControlPoints = gumOpenGLControlPoints();
+        this->Scene = gumOpenGLRenderTarget();
         this->BoundaryBuffer = this->Query = 0;
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
         this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
@@ -329,6 +326,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     }
     this->VolumeTable.Release();
     this->ControlPoints.Release();
+    this->Scene.Release();
     if (this->Query)
     {
       glDeleteQueries(1, &this->Query);
@@ -419,19 +417,19 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
     G.State.Upload(F.State.data(), F.State.size(), GL_R8UI);
     G.StateVersion = F.StateVersion;
   }
-  if (G.TableVersion != F.TableVersion)
+  if (G.TableVersion != F.Tables.GetVersion())
   {
     std::string error;
     if (!F.Exact)
     {
-      G.VolumeTable.Upload(F.Volume);
+      G.VolumeTable.Upload(F.Tables.GetVolumeTable());
     }
-    else if (!G.ControlPoints.Upload(F.Function, error))
+    else if (!G.ControlPoints.Upload(F.Tables.GetFunction(), error))
     {
       vtkErrorMacro("EXACT: " << error << "; set IntegrationMode to TABLE: nothing drawn");
       return false;
     }
-    G.TableVersion = F.TableVersion;
+    G.TableVersion = F.Tables.GetVersion();
   }
   return true;
 }
@@ -491,17 +489,20 @@ void gumOpenGLTetrahedralRayCastMapper::ReadBack(int W, int H)
     std::vector<float> state(std::size_t(W) * std::size_t(H) * 4);
     ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, state.data());
-    double steps = 0.0;
+    double steps = 0.0, skipped = 0.0;
     vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0;
     for (std::size_t k = 0; k < state.size(); k += 4)
     {
       steps += state[k + 1];
       rays += state[k + 1] > 0.0f ? 1 : 0;
-      terminated += state[k + 2] == 1.0f ? 1 : 0;
-      truncated += state[k + 2] == 2.0f ? 1 : 0;
-      stuck += vtkIdType(state[k + 3]);
+      const float done = std::fmod(state[k + 2], 4.0f); // done + 4 x stuck walks
+      terminated += done == 1.0f ? 1 : 0;
+      truncated += done == 2.0f ? 1 : 0;
+      stuck += vtkIdType(std::floor(state[k + 2] / 4.0f));
+      skipped += state[k + 3];
     }
     this->LastSteps = steps;
+    this->LastSkippedSteps = skipped;
     this->LastRays = rays;
     this->LastTruncatedRays = truncated;
     this->LastTerminatedRays = terminated;
@@ -585,6 +586,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLState::ScopedglDepthFunc sDepthFunc(ostate);
   vtkOpenGLState::ScopedglClearColor sClearColor(ostate);
   vtkOpenGLState::ScopedglColorMask sColorMask(ostate);
+  GLint source = 0; // the scene's framebuffer, for its depth
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
   ostate->PushFramebufferBindings();
   ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
@@ -593,6 +596,9 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   const int W = w, H = h;
   G.EnsureTargets(W, H);
+  // opaque geometry: the scene's depth, where the renderer has any besides volumes
+  this->LastFrameUsedSceneDepth = gumOpenGLRenderTarget::HasOpaqueGeometry(ren, vol) &&
+    G.Scene.CopyDepth(ostate, source, lx, ly, w, h, W, H);
   ostate->vtkglViewport(0, 0, W, H);
 
   const FrameUniforms uniforms = MakeUniforms(ren, F, W, H);
@@ -611,13 +617,15 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uState = bind(GL_TEXTURE_BUFFER, G.State.GetTexture());
   const int uTable = bind(GL_TEXTURE_3D, G.VolumeTable.GetTexture());
   const int uControlPoints = bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture());
+  const int uSceneDepth =
+    bind(GL_TEXTURE_2D, this->LastFrameUsedSceneDepth ? G.Scene.GetDepth() : 0);
   const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
-  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints, uEntry,
-    uRayState, uImage };
+  const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints,
+    uSceneDepth, uEntry, uRayState, uImage };
 
   // ---- 1. clear the image and the rays' state -----------------------------------------------
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
@@ -633,8 +641,10 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // ---- 2. peels: entry pass, walk pass ------------------------------------------------------
   int peels = 0;
-  const int current = G.CastPeels(renWin, entry, uniforms, tu, this->MaximumEntriesPerRay,
-    this->MaximumStepsPerRay, float(this->EarlyTerminationOpacity), peels);
+  const int current =
+    G.CastPeels(renWin, entry, uniforms, tu, this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
+      float(this->EarlyTerminationOpacity), int(F.StartCell), this->LastFrameUsedSceneDepth, peels);
+  this->LastStartCell = vtkIdType(F.StartCell);
   this->LastPeels = peels;
 
   // ---- 3. statistics and capture ------------------------------------------------------------

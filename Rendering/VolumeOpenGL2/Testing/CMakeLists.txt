@@ -61,9 +61,10 @@ endif ()
 if (VTK_WRAP_PYTHON)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCast
     factory_gives_opengl_mapper convex heat_sink_reentry trefoil_reentry convexified
-    three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions
+    three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions narrow_heat_sink
     narrow_bounds_reject_wrong_images bounds_reject_wrong_images
-    counters_and_limits caches both_opacity_mappings)
+    counters_and_limits empty_space_skipping_changes_no_pixel camera_inside_the_mesh
+    opaque_geometry caches both_opacity_mappings)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu)

@@ -11,9 +11,9 @@ flat in int faceRef;
 void main()
 {
   vec4 state = texelFetch(rayState, ivec2(gl_FragCoord.xy), 0);
-  if (state.z != 0.0)
+  if (mod(state.z, 4.0) != 0.0)
   {
-    discard;
+    discard; // done (opaque, step limit)
   }
   vec3 o, r;
   gumPixelRay(gl_FragCoord.xy, o, r);

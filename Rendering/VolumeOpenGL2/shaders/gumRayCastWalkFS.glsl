@@ -10,13 +10,18 @@
 // from the 3D pre-integration table (GUM_VOLUME_MODE 1, TABLE), composited front to back:
 // C += (1 - A) c, A += (1 - A) a. Cells whose state byte is 0 (imaginary, transparent, NaN,
 // flat) are walked through without integrating. Outputs: the image so far and
-// the ray's state (exit t, steps, done flag, stuck walks); the pass reads the previous ones.
+// the ray's state (exit t, steps, done flag + 4 x stuck walks, steps through cells not
+// integrated: empty-space skipping); the pass reads the previous ones.
 in vec2 texCoord;
 uniform sampler2D entry;     // from the entry pass; w < 0: no entry
 uniform sampler2D imageIn;   // premultiplied RGBA so far
 uniform mat3 modelToWorld;   // linear part of the volume's matrix (world lengths)
 uniform int maximumSteps;    // per ray, all walks together
 uniform float terminationOpacity;
+uniform int startCell;        // perspective, eye inside the mesh: its cell, else -1
+uniform int firstPeel;        // 1 in the first walk pass: rays from startCell start at the eye
+uniform int useSceneDepth;    // 1: stop at the opaque scene's depth
+uniform sampler2D sceneDepth; // the scene's depth buffer (window coordinates in [0, 1])
 //VTK::Output::Dec
 void main()
 {
@@ -28,23 +33,43 @@ void main()
   vec4 color = texelFetch(imageIn, pixel, 0);
   vec4 state = texelFetch(rayState, pixel, 0);
   vec4 e = texelFetch(entry, pixel, 0);
-  if (e.w < 0.0 || state.z != 0.0)
+  // a camera inside the mesh: in the first pass every ray starts in the eye's cell at t = 0
+  // (through no face) instead of at a boundary entry
+  bool fromEye = startCell >= 0 && firstPeel != 0;
+  if ((e.w < 0.0 && !fromEye) || mod(state.z, 4.0) != 0.0)
   {
     gl_FragData[0] = color;
     gl_FragData[1] = state;
     return;
   }
-  int cell = int(e.y) * 4096 + int(e.z);
+  if (fromEye)
+  {
+    e = vec4(0.0, 0.0, 0.0, -1.0);
+  }
+  int cell = fromEye ? startCell : int(e.y) * 4096 + int(e.z);
   int entryFace = int(e.w);
   vec3 o, r;
   gumPixelRay(gl_FragCoord.xy, o, r);
   o += e.x * r; // ray parameters from the entry point: small numbers inside the mesh
+  // opaque geometry: the ray stops at the scene's depth (the point unprojected from the depth
+  // buffer, its parameter along the unit direction r)
+  float tStop = 3.0e38;
+  if (useSceneDepth != 0)
+  {
+    float z = texelFetch(sceneDepth, pixel, 0).r;
+    if (z < 1.0)
+    {
+      vec4 q = DCMCMatrix * vec4(gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw, 2.0 * z - 1.0, 1.0);
+      tStop = dot(q.xyz / q.w - o, r);
+    }
+  }
   float lengthScale = length(modelToWorld * r);
   float slack = 1.0e-5 * abs(e.x) + 1.0e-30; // rounding of the plane crossings, relative
   float t = 0.0;
   int steps = int(state.y);
   float done = 0.0;
-  float stuck = state.w;
+  float stuck = floor(state.z / 4.0);
+  float skipped = state.w;
   for (;;)
   {
     if (steps >= maximumSteps)
@@ -90,7 +115,8 @@ void main()
       stuck += 1.0; // no face to leave through (a cell without planes): end this walk
       break;
     }
-    tExit = max(tExit, t);
+    bool atStop = tExit >= tStop;
+    tExit = max(atStop ? tStop : tExit, t);
     if (texelFetch(cellState, cell).r != 0u)
     {
       vec4 f = texelFetch(functions, cell);
@@ -105,7 +131,16 @@ void main()
 #endif
       color += (1.0 - color.a) * segment;
     }
+    else
+    {
+      skipped += 1.0; // transparent (or imaginary, NaN, flat): walked, not integrated
+    }
     t = tExit;
+    if (atStop)
+    {
+      done = 3.0; // reached the opaque scene
+      break;
+    }
     if (color.a >= terminationOpacity)
     {
       done = 1.0;
@@ -126,5 +161,6 @@ void main()
   // After a walk of (almost) zero length there is no slack, so a ray cannot take the same
   // entry again.
   float exitT = e.x + t;
-  gl_FragData[1] = vec4(t > 2.0 * slack ? exitT - slack : exitT, float(steps), done, stuck);
+  gl_FragData[1] =
+    vec4(t > 2.0 * slack ? exitT - slack : exitT, float(steps), done + 4.0 * stuck, skipped);
 }

@@ -248,25 +248,30 @@ class TestTetrahedralRayCast(unittest.TestCase):
     def test_narrow_transfer_functions(self):
         # EXACT integrates each segment across the transfer function's control points (the
         # shader PT EXACT uses): the two rings of thesis Fig. 3.3 (tents 7 % of the range wide)
-        # and tents of 1/1000 of the range, both projections, held to the issue's bounds. The
-        # tents on the heat sink are left out: in perspective its fins' silhouettes inside the
-        # image (not edge pixels by narrow_criterion) measured up to 5.06/255 (RMS 0.179/255).
-        for kind, functions in (("SPHERE_DISTANCE", ("two rings", "tents of 1/1000")),
-                                ("HEAT_SINK", ("two rings",))):
-            grid = mesh(kind)
-            for name in functions:
-                prop = S.two_rings() if name == "two rings" else thin_tents(grid)
-                for parallel in (True, False):
-                    cam = view(grid, parallel)
-                    img, sc = ray_cast(grid, prop, cam)
-                    ref = S.reference(grid, prop, cam, SIZE)
-                    rms, edge, worst = narrow_criterion(img, ref)
-                    report = "%s %s, %s: RMS %.3f/255, max %.2f/255 off the edges, %.4f %% " \
-                        "edge pixels above 4/255" % (kind, name, "orthographic" if parallel
-                                                     else "perspective", rms, worst, 100 * edge)
-                    print(report)
-                    self.assertTrue(narrow_passes(img, ref), report)
-                    self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
+        # and tents of 1/1000 of the range, both projections, held to the issue's bounds
+        self.narrow("SPHERE_DISTANCE", ("two rings", "tents of 1/1000"))
+
+    def test_narrow_heat_sink(self):
+        # the same on the non-convex heat sink (re-entry), the two rings only: with the tents,
+        # in perspective, its fins' silhouettes inside the image (not edge pixels by
+        # narrow_criterion) measured up to 5.06/255 (RMS 0.179/255)
+        self.narrow("HEAT_SINK", ("two rings",))
+
+    def narrow(self, kind, functions):
+        grid = mesh(kind)
+        for name in functions:
+            prop = S.two_rings() if name == "two rings" else thin_tents(grid)
+            for parallel in (True, False):
+                cam = view(grid, parallel)
+                img, sc = ray_cast(grid, prop, cam)
+                ref = S.reference(grid, prop, cam, SIZE)
+                rms, edge, worst = narrow_criterion(img, ref)
+                report = "%s %s, %s: RMS %.3f/255, max %.2f/255 off the edges, %.4f %% " \
+                    "edge pixels above 4/255" % (kind, name, "orthographic" if parallel
+                                                 else "perspective", rms, worst, 100 * edge)
+                print(report)
+                self.assertTrue(narrow_passes(img, ref), report)
+                self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
 
     def test_narrow_bounds_reject_wrong_images(self):
         # each bound of narrow_passes rejects a wrong image: the TABLE path (the 128^2 x 64
@@ -332,6 +337,95 @@ class TestTetrahedralRayCast(unittest.TestCase):
         sc.render()
         self.assertGreater(m.GetLastTerminatedRays(), 0)
         self.assertLess(m.GetLastSteps(), steps)
+
+    def test_empty_space_skipping_changes_no_pixel(self):
+        # the two rings leave most of the sphere transparent: those cells are walked without
+        # integrating (counted), and integrating them instead changes no pixel
+        grid = mesh("SPHERE_DISTANCE")
+        prop, cam = S.two_rings(), view(grid, False)
+        skipping, sc = ray_cast(grid, prop, cam)
+        m = sc.mapper
+        skipped, steps = m.GetLastSkippedSteps(), m.GetLastSteps()
+        print("skipping: %d of %d steps skipped, %d culled cells" % (
+            skipped, steps, m.GetLastCulledCells()))
+        self.assertGreater(skipped, 0.2 * steps)  # measured 54628 of 216508
+        m.SkipTransparentCellsOff()
+        integrating = sc.render()
+        self.assertEqual(m.GetLastSkippedSteps(), 0)
+        self.assertEqual(m.GetLastSteps(), steps, "the same walk")
+        self.assertTrue(np.array_equal(skipping, integrating), "skipping changed a pixel")
+        # the comparison sees a change: an opacity 1 % higher changes pixels
+        prop.GetScalarOpacity().AddPoint(0.2, 0.808)
+        self.assertFalse(np.array_equal(skipping, sc.render()))
+
+    def test_camera_inside_the_mesh(self):
+        # a perspective camera near the centre of the sphere-distance cube: every ray starts in
+        # the eye's cell (found on the CPU) and walks out; against the reference, which starts
+        # its rays at the eye too
+        grid = mesh("SPHERE_DISTANCE")
+        prop = smooth(grid)
+        b = grid.GetBounds()
+        size = b[1] - b[0]
+        centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
+
+        def inside(back=0.0):
+            from vtkmodules.vtkRenderingCore import vtkCamera
+            d = np.array([0.3, 0.2, -1.0]) / np.linalg.norm([0.3, 0.2, -1.0])
+            eye = centre + np.array([0.013, 0.011, 0.017]) * size - back * size * d
+            cam = vtkCamera()
+            cam.SetPosition(*eye)
+            cam.SetFocalPoint(*(eye + d))
+            cam.SetViewUp(0.0, 1.0, 0.0)
+            cam.SetViewAngle(60.0)
+            cam.SetClippingRange(1e-3 * size, 10.0 * size)
+            return cam
+
+        img, sc = ray_cast(grid, prop, inside())
+        self.assertGreaterEqual(sc.mapper.GetLastStartCell(), 0)
+        ref = S.reference(grid, prop, inside(), SIZE)
+        rms, above, worst = criterion(img, ref)
+        print("camera inside: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255, %d peels" % (
+            rms, 100 * above, worst, sc.mapper.GetLastPeels()))
+        self.assertTrue(passes(img, ref))
+        self.assertEqual(sc.mapper.GetLastStuckWalks(), 0)
+        # the bound sees a wrong start: rays from 2 % of the cube further back differ
+        wrong = S.reference(grid, prop, inside(back=0.02), SIZE)
+        rms, above, worst = criterion(img, wrong)
+        print("eye 2 %% of the cube further back: RMS %.3f/255, %.4f %% above 4/255" % (
+            rms, 100 * above))
+        self.assertFalse(passes(img, wrong))
+        # outside the mesh (and in orthographic views) there is no start cell
+        outside, sc = ray_cast(grid, prop, view(grid, False))
+        self.assertEqual(sc.mapper.GetLastStartCell(), -1)
+
+    def test_opaque_geometry(self):
+        # an opaque wall (vtkPlaneSource) at z = 0, the camera looking along -z: rays stop at
+        # the scene's depth. Against the reference of the mesh's front half (clipped at z = 0)
+        from TestPreIntegratedPT import front_half, wall
+        grid = mesh("SPHERE_DISTANCE")
+        prop = smooth(grid)
+        cam = S.camera(azimuth=0.0, elevation=0.0)
+        w = wall(0.0)
+        m = gum.gumTetrahedralRayCastMapper()
+        sc = S.Scene(grid, prop, cam, SIZE, mapper=m, props=[w])
+        m.CaptureImageOn()
+        w.VisibilityOff()
+        free = sc.render()
+        self.assertFalse(m.GetLastFrameUsedSceneDepth())
+        w.VisibilityOn()
+        middle = sc.render()
+        self.assertTrue(m.GetLastFrameUsedSceneDepth())
+        ref = S.reference(front_half(grid), prop, cam, SIZE)
+        rms, above, worst = criterion(middle, ref)
+        print("wall through the middle vs the front half's reference: RMS %.3f/255, %.4f %% "
+              "above 4/255, max %.2f/255" % (rms, 100 * above, worst))
+        self.assertTrue(passes(middle, ref))
+        self.assertFalse(passes(free, ref), "the unclipped image fails the same bound")
+        w.SetPosition(0.0, 0.0, 2.0)
+        self.assertEqual(sc.render().max(), 0.0, "a wall in front hides the whole volume")
+        w.SetPosition(0.0, 0.0, -2.0)
+        behind = sc.render()
+        self.assertLess(255 * np.abs(behind - free).max(), 0.01, "a wall behind changes nothing")
 
     def test_caches(self):
         grid = mesh("HEAT_SINK")
