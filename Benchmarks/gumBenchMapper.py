@@ -15,6 +15,11 @@ VTK's three unstructured-grid mappers
   (gumReferenceRenderer, same camera, same transfer function; metrics of gumImageMetrics, in
   1/255): RMS, max, 99.9th percentile, SSIM.
 
+For the ray caster (gum-ray-cast: EXACT integration across the control points; gum-ray-cast-table:
+the 3D table) one more frame reads its counters back: `rays` (rays that entered the mesh),
+`cell_steps` (cells visited, all rays) and both per second of the median draw time
+(`rays_per_s`, `cell_steps_per_s`); nan for the other renderers.
+
 Scenes: mesh (default TrefoilTube: non-convex, genus 1) x number of tetrahedra x image size x
 projection (orthographic, perspective) x transfer function (smooth ramp, sharp peak).
 
@@ -78,13 +83,15 @@ MESHES = {"TrefoilTube": gum.gumMeshSource.TREFOIL_TUBE,
 GUM_MODES = [("gum-exact", 0), ("gum-thesis-pt", 1), ("gum-fast-2d", 2)]
 VTK_RENDERERS = ["vtk-projected-tetra", "vtk-bunyk", "vtk-zsweep"]
 # gum's GPU ray casting in the tetrahedral mesh (thesis §3.3; gumTetrahedralRayCastMapper)
+# (EXACT: each segment integrated across the control points; -table: the 3D table)
 GUM_RAY_CAST = "gum-ray-cast"
-ALL_RENDERERS = [n for n, _ in GUM_MODES] + [GUM_RAY_CAST] + VTK_RENDERERS
+GUM_RAY_CAST_TABLE = "gum-ray-cast-table"
+ALL_RENDERERS = [n for n, _ in GUM_MODES] + [GUM_RAY_CAST, GUM_RAY_CAST_TABLE] + VTK_RENDERERS
 TRANSMITTANCE, ATTENUATION = "transmittance", "attenuation"
 COLUMNS = ["mesh", "cells", "width", "height", "projection", "tf", "renderer", "mode",
            "opacity_model", "first_frame_s", "frame_median_s", "frames", "rms_err_255",
            "max_err_255", "p999_err_255", "ssim", "sort_s", "draw_s", "reference_s", "lit_pixels",
-           "gl_renderer"]
+           "gl_renderer", "rays", "cell_steps", "rays_per_s", "cell_steps_per_s"]
 
 
 def log(*a):
@@ -186,12 +193,15 @@ def make_mapper(name):
             m = cls()
             m.SetMode(mode)
             return m, m.GetModeAsString(), opacity_model(m)
-    if name == GUM_RAY_CAST:
+    if name in (GUM_RAY_CAST, GUM_RAY_CAST_TABLE):
         cls = getattr(gum, "gumTetrahedralRayCastMapper", None)
         if cls is None:
             return None
         m = cls()
         m.ComputeStatisticsOff()  # no read-back of the rays' counters in timed frames
+        if name == GUM_RAY_CAST_TABLE:
+            m.SetIntegrationMode(cls.TABLE)
+            return m, "RayCastTable", opacity_model(m)
         return m, "RayCast", opacity_model(m)
     if name == "vtk-projected-tetra":
         return vtkProjectedTetrahedraMapper(), "-", ATTENUATION
@@ -333,6 +343,16 @@ def run_scene(mesh, prop, names, projection, repeats, size):
             elif hasattr(m, "GetLastDrawTime"):  # the ray caster: no sort
                 c["sorts"].append(0.0)
                 c["draws"].append(m.GetLastDrawTime())
+    for c in cases:
+        # the ray caster: one more frame with its counters read back (rays that entered, cell
+        # steps), for rays and steps per second of the median draw time
+        m = c["mapper"]
+        c["rays"] = c["steps"] = float("nan")
+        if hasattr(m, "GetLastSkippedSteps"):
+            m.ComputeStatisticsOn()
+            c["win"].Render()
+            c["rays"], c["steps"] = float(m.GetLastRays()), float(m.GetLastSteps())
+            m.ComputeStatisticsOff()
     results = {}
     med = statistics.median
     for c in cases:
@@ -342,7 +362,8 @@ def run_scene(mesh, prop, names, projection, repeats, size):
             "median": med(c["times"]) if c["times"] else float("nan"),
             "frames": len(c["times"]), "image": c["image"], "camera": c["camera"],
             "sort": med(c["sorts"]) if c["sorts"] else float("nan"),
-            "draw": med(c["draws"]) if c["draws"] else float("nan")}
+            "draw": med(c["draws"]) if c["draws"] else float("nan"),
+            "rays": c["rays"], "steps": c["steps"]}
     return results
 
 
@@ -403,7 +424,7 @@ def control_point_cost(counts, size, repeats):
         med = statistics.median(times)
         cam0 = vtkCamera()
         cam0.DeepCopy(cam)
-        ref, _ = reference(mesh, prop, cam0, size, TRANSMITTANCE)
+        ref, _ = reference(mesh, prop, cam0, size, opacity_model(m))
         rms, mx, _, _ = metrics_of(image, ref)
         points = m.GetLastNumberOfControlPoints()
         per_ray = 1e6 * med / (size * size)
@@ -502,7 +523,9 @@ def main(argv=None):
                                name, r["mode"], key, "%.4f" % r["first"],
                                "%.4f" % r["median"], r["frames"], "%.3f" % rms, "%.1f" % mx,
                                "%.2f" % p999, "%.4f" % ssim, "%.4f" % r["sort"], "%.4f" % r["draw"],
-                               "%.3f" % ref_s, lit, gl]
+                               "%.3f" % ref_s, lit, gl, "%.0f" % r["rays"], "%.0f" % r["steps"],
+                               "%.4g" % (r["rays"] / r["draw"]),
+                               "%.4g" % (r["steps"] / r["draw"])]
                         out.writerow(row)
                         sys.stdout.flush()
                         log("  %4d² %-5s %-6s %-20s first %7.3f s  median %7.3f s  RMS %6.2f"

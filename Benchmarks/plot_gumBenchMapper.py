@@ -5,6 +5,9 @@ per transfer function, one colour per renderer, one marker per image size and pr
 non-dominated points of each scene (nothing of the same scene both faster and more accurate)
 are joined by a dashed line.
 
+Where DIR also holds gumBenchMapper_raycast.csv (the tetrahedral ray caster's run), its Pareto
+plot goes to gumBenchMapper_raycast.png the same way.
+
 Where DIR also holds gumBenchMapper_scaling.csv (the same benchmark over a ladder of mesh sizes,
 see Documentation/benchmarks/README.md), gumBenchMapper_scaling.png shows frame time, sort and
 draw time against the number of tetrahedra (log-log, with a line of slope 1 for linear scaling).
@@ -22,9 +25,10 @@ import math
 from bench_plotting import plt, read_rows, run, save
 
 COLOURS = {"gum-exact": "#d62728", "gum-thesis-pt": "#ff7f0e", "gum-fast-2d": "#bcbd22",
+           "gum-ray-cast": "#8c564b", "gum-ray-cast-table": "#e377c2",
            "vtk-projected-tetra": "#1f77b4", "vtk-bunyk": "#2ca02c", "vtk-zsweep": "#9467bd"}
-MARKERS = {("ortho", 512): "o", ("persp", 512): "s", ("ortho", 1024): "^",
-           ("persp", 1024): "D"}
+MARKERS = {("ortho", 256): "<", ("persp", 256): "v", ("ortho", 512): "o", ("persp", 512): "s",
+           ("ortho", 1024): "^", ("persp", 1024): "D"}
 
 
 def pareto(points):
@@ -67,9 +71,11 @@ def ratios(rows):
     return lines
 
 
-def plot_frames(directory):
-    """The Pareto plot of gumBenchMapper.csv, and the ratios of the issue's targets printed."""
-    rows = read_rows(directory, "gumBenchMapper")
+def plot_frames(directory, name="gumBenchMapper", optional=False):
+    """The Pareto plot of NAME.csv into NAME.png, and the ratios of the issue's targets
+    printed; one panel per transfer function, one front per scene (cells, image size,
+    projection)."""
+    rows = read_rows(directory, name, optional=optional)
     if not rows:
         return
     tfs = [t for t in ("smooth", "sharp") if any(r["tf"] == t for r in rows)]
@@ -83,9 +89,10 @@ def plot_frames(directory):
                       markersize=6, alpha=0.85)
         # one front per scene (image size and projection): points of different scenes do
         # not compete
-        for scene in sorted({(r["projection"], int(r["width"])) for r in sel}):
+        for scene in sorted({(r["projection"], int(r["width"]), int(r["cells"])) for r in sel}):
             front = pareto([(float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-2))
-                            for r in sel if (r["projection"], int(r["width"])) == scene])
+                            for r in sel
+                            if (r["projection"], int(r["width"]), int(r["cells"])) == scene])
             ax.loglog([p[0] for p in front], [p[1] for p in front], color="grey",
                       linewidth=0.8, linestyle="--", zorder=0)
         cells = sorted({int(r["cells"]) for r in sel})
@@ -105,7 +112,7 @@ def plot_frames(directory):
     fig.suptitle("Unstructured-grid volume mappers: time against error\nGL_RENDERER: %s" % gl,
                  fontsize=9)
     fig.tight_layout()
-    save(fig, directory, "gumBenchMapper.png", dpi=110)
+    save(fig, directory, name + ".png", dpi=110)
     for line in ratios(rows):
         print(line)
 
@@ -209,6 +216,8 @@ def plot_narrow(directory):
 
 def main(directory):
     plot_frames(directory)
+    # the tetrahedral ray caster's run (gumBenchMapper_raycast.csv, its own mesh sizes)
+    plot_frames(directory, "gumBenchMapper_raycast", optional=True)
     plot_scaling(directory)
     plot_narrow(directory)
 
