@@ -452,11 +452,13 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
       Check(gT[0].opacityMapping == transmittance, "the mapper keeps TRANSMITTANCE");
       const std::string what = std::string("trefoil ") + c.name + " TRANSMITTANCE vs ";
       Compare(what + "the TRANSMITTANCE reference", gT[0].rgba,
-        Reference(trefoil, smooth, tv, gT[0], 128, c.method, c.exactReference), 2.0, 0.5, true);
+        Reference(trefoil, smooth, tv, gT[0], 128, c.method, c.exactReference, {}, !c.exactReference),
+        2.0, 0.5, true);
       Rendered other = gT[0];
       other.opacityMapping = gumPreIntegratedProjectedTetrahedraMapper::LINEAR_ATTENUATION;
       Compare(what + "the LINEAR_ATTENUATION reference (must fail)", gT[0].rgba,
-        Reference(trefoil, smooth, tv, other, 128, c.method, c.exactReference), 2.0, 0.5, false);
+        Reference(trefoil, smooth, tv, other, 128, c.method, c.exactReference, {}, !c.exactReference),
+        2.0, 0.5, false);
     }
     Rendered other = gt[0];
     other.opacityMapping = transmittance;
@@ -509,8 +511,10 @@ int TestPreIntegratedPTAccuracy(const std::string& part)
     Compare("FAST_2D vs reference with the uniform 2D table of Eq. 3.2 (must differ)", gf[0].rgba,
       Reference(sphere, rings, ortho, gf[0], 128, gum::PreIntegrationMethod::LinearLength2D, false),
       2.0, 0.5, false);
-    Compare("FAST_2D vs exact reference (approximation error, must differ)", gf[0].rgba,
-      Reference(sphere, rings, ortho, gf[0], 0, M3, true), 2.0, 0.5, false);
+    // with the adapted axes FAST_2D comes close to exact integration on the two rings (measured
+    // p99.9 0.80, RMS 0.10; the uniform Eq. 3.2 table: max 23, RMS 1.7), within the same bounds
+    Compare("FAST_2D vs exact reference (adapted axes)", gf[0].rgba,
+      Reference(sphere, rings, ortho, gf[0], 0, M3, true), 2.0, 0.5, true);
     // ---- isosurfaces only -------------------------------------------------------------------
     const std::vector<double> isos = { 0.15, 0.3, 0.5 };
     // TABLE: the thesis's isosurface table, against the reference with the same table

@@ -200,8 +200,11 @@ class TestNarrow(unittest.TestCase):
         ref = S.reference(grid, prop, cam, SIZE)
         exact, _ = render(grid, prop, cam)
         self.assertEqual(failed_bounds(exact, ref), set())
-        # THESIS_PT: the 3D table (128 x 128 x 64) cannot hold the tent
-        thesis, _ = render(grid, prop, cam, mode=M.THESIS_PT)
+        # THESIS_PT with the uniform 3D table (128 x 128 x 64, AdaptTableAxes off: the table
+        # EXACT used before) cannot hold the tent; with the adapted axes (the default) it has a
+        # node on every control point and comes within the bounds here (RMS 0.25, max 1.9)
+        thesis, _ = render(grid, prop, cam, mode=M.THESIS_PT,
+                           setup=lambda m: m.SetAdaptTableAxes(False))
         # the tent 5 % wider, and the camera turned by 1 degree, against the right reference
         wider = S.reference(grid, tent(grid, width, widen=1.05), cam, SIZE)
         turned = S.reference(grid, prop, view(grid, True, azimuth=31.0), SIZE)

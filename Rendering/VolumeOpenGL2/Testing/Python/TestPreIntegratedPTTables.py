@@ -18,6 +18,9 @@ import pt_scenes as S
 import gum
 
 SIZE = (128, 128)
+# the scenes were measured (and the bounds set) with tau = -ln(1 - o)/u, the denser of the two
+# conventions, where a tent of peak 1 is optically thickest; both mapper and reference use it
+TRANSMITTANCE = gum.gumPreIntegratedProjectedTetrahedraMapper.TRANSMITTANCE
 
 
 def tent(grid, width=1.0 / 200, centre=0.55, unit=0.25, peak=1.0):
@@ -75,13 +78,14 @@ class TestTableAxes(unittest.TestCase):
     def ref(self, scene):
         if scene not in self.refs:
             self.refs[scene] = S.reference(self.ball, tent(self.ball, **SCENES[scene]), self.cam,
-                                           SIZE)
+                                           SIZE, TRANSMITTANCE)
         return self.refs[scene]
 
     def render(self, mode, scene, adapt=True, width=1.0 / 200):
         prop = tent(self.ball, width=width, **SCENES[scene])
         sc = S.Scene(self.ball, prop, self.cam, SIZE, mode=mode)
         sc.mapper.SetAdaptTableAxes(adapt)
+        sc.mapper.SetOpacityMapping(TRANSMITTANCE)
         img = sc.render()
         return img, sc.mapper
 

@@ -11,7 +11,17 @@ from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumePrope
 from vtkmodules.util.numpy_support import numpy_to_vtk
 
 import gum
-from pt_scenes import OUT, Scene, camera, errors, reference  # noqa: F401
+from pt_scenes import OUT, Scene, camera, errors  # noqa: F401
+from pt_scenes import reference as _reference
+
+# the image-data mapper's default opacity convention (tau = -ln(1 - o)/u, what VTK's GPU ray
+# caster shows), while gumReferenceRenderer's default is the tetrahedral mappers'
+TRANSMITTANCE = gum.gumReferenceRenderer.TRANSMITTANCE
+
+
+def reference(data, prop, cam, size=(160, 160), mapping=TRANSMITTANCE):
+    """gum's exact reference image (float RGBA) under the image mapper's default convention."""
+    return _reference(data, prop, cam, size, mapping)
 
 
 def image(values, spacing=None, origin=None, name="s"):
