@@ -145,6 +145,14 @@ check(rms(image) <= 2.0, "the ray-cast screenshot matches the reference (RMS %.3
 check(rms(image[:, ::-1].copy()) > 2.0, "(negative control) mirrored it does not (RMS %.3f)"
       % rms(image[:, ::-1].copy()))
 
+# an isovalue (gumIsoValues) reaches the ray caster: a flat isosurface changes the screenshot
+disp.gumIsoValues = [0.5 * (OPACITY[0][0] + OPACITY[-1][0])]
+iso = shot("raycast-iso")
+change = float(np.sqrt(np.mean((iso - image) ** 2)))
+print("an isovalue in the ray caster changes the screenshot by RMS %.2f/255" % change, flush=True)
+check(change > 2.0, "the isovalue reaches the ray caster (RMS change %.2f)" % change)
+disp.gumIsoValues = []
+
 # back to the default mapper before the teardown: gumOpenGLPreIntegratedProjectedTetrahedraMapper
 # keeps a raw pointer to its window and crashes in its destructor when it is not the active
 # mapper at the window's end (it then misses ReleaseGraphicsResources); the ray caster holds its

@@ -84,6 +84,7 @@ int gumUnstructuredGridVolumeRepresentation::GetLengthTableSize()
 void gumUnstructuredGridVolumeRepresentation::SetNumberOfIsoValues(int n)
 {
   this->GumMapper->SetNumberOfIsoValues(n);
+  this->GumRayCastMapper->SetNumberOfIsoValues(n);
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetNumberOfIsoValues()
@@ -100,6 +101,7 @@ void gumUnstructuredGridVolumeRepresentation::SetIsoValue(int i, double value)
     this->GumMapper->SetNumberOfIsoValues(i + 1);
   }
   this->GumMapper->SetIsoValue(i, value);
+  this->GumRayCastMapper->SetIsoValue(i, value); // flat isosurfaces in the ray caster
 }
 
 double gumUnstructuredGridVolumeRepresentation::GetIsoValue(int i)
@@ -110,6 +112,7 @@ double gumUnstructuredGridVolumeRepresentation::GetIsoValue(int i)
 void gumUnstructuredGridVolumeRepresentation::SetIsoSurfacesOnly(bool only)
 {
   this->GumMapper->SetIsoSurfacesOnly(only);
+  this->GumRayCastMapper->SetIsoSurfacesOnly(only);
 }
 
 bool gumUnstructuredGridVolumeRepresentation::GetIsoSurfacesOnly()

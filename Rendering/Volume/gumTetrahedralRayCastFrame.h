@@ -38,13 +38,26 @@ struct gumRayCastFrame : public gumVolumeRenderFrame
   bool Exact = true; ///< EXACT: the device integrates across Tables.GetFunction()'s points
   double TableRange[2] = { 0.0, 1.0 };
   double TableLength = 1.0; ///< world units (TABLE)
+  /// The isosurfaces ascending, 12 floats each (3 RGBA texels): (v, 0, 0, 0), (colour running
+  /// up the scalar, opacity), (colour running down, opacity); empty: none (Tables.GetVersion())
+  std::vector<float> IsoTexels;
 
   // ---- camera inside the mesh ------------------------------------------------------------------
   /// Perspective: the cell containing the eye (all rays start there, t = 0), or -1.
   std::int64_t StartCell = -1;
   std::uint64_t StartCellGeometry = ~std::uint64_t(0); ///< GeometryVersion it was found for
 
-  // ---- state bytes (StateVersion): 1 integrate, 0 walk through --------------------------------
+  // ---- the near plane cutting the mesh ---------------------------------------------------------
+  /// Where no ray starts at the eye (orthographic views, or the eye outside the mesh): the
+  /// triangles of the near plane's cut through the cells it cuts (3 vertices each, face
+  /// -(cell + 1)), rasterised in the first entry pass so that each covered pixel's ray starts in
+  /// the cell its near-plane point lies in; empty when the near plane cuts no cell.
+  std::vector<gumRayCastBoundaryVertex> NearCut;
+  std::uint64_t NearCutVersion = 0;
+  std::vector<double> NearCutKey; ///< the plane and GeometryVersion it was cut for
+
+  // ---- state bytes (StateVersion): bit 1 integrate the volume, bit 2 the cell's scalar range
+  // holds an isovalue; 0 walk through -------------------------------------------------------
   std::vector<std::uint8_t> State;
   std::string StateKey;
   std::uint64_t StateVersion = 0;

@@ -20,6 +20,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -132,6 +133,91 @@ gumTetrahedralRayCastMapper::~gumTetrahedralRayCastMapper()
   }
 }
 
+//------------------------------------------------------------------------------------------------
+namespace
+{
+/// Isosurface i of `isos`, or null after an error of `self` naming `what`.
+gumTransferFunctionTableCache::Isosurface* IsoAt(vtkObject* self,
+  std::vector<gumTransferFunctionTableCache::Isosurface>& isos, int i, const char* what)
+{
+  if (i < 0 || i >= int(isos.size()))
+  {
+    vtkErrorWithObjectMacro(self, << what << ": no isovalue " << i);
+    return nullptr;
+  }
+  return &isos[std::size_t(i)];
+}
+} // namespace
+
+void gumTetrahedralRayCastMapper::SetNumberOfIsoValues(int n)
+{
+  n = std::max(0, std::min(n, 4096));
+  if (n != int(this->Frame->IsoValues.size()))
+  {
+    this->Frame->IsoValues.resize(std::size_t(n));
+    this->Modified();
+  }
+}
+
+int gumTetrahedralRayCastMapper::GetNumberOfIsoValues()
+{
+  return int(this->Frame->IsoValues.size());
+}
+
+void gumTetrahedralRayCastMapper::SetIsoValue(int i, double value)
+{
+  if (i >= 0 && i >= this->GetNumberOfIsoValues())
+  {
+    this->SetNumberOfIsoValues(i + 1);
+  }
+  gumTransferFunctionTableCache::Isosurface* iso =
+    IsoAt(this, this->Frame->IsoValues, i, "SetIsoValue");
+  if (iso && !(iso->value == value))
+  {
+    iso->value = value;
+    this->Modified();
+  }
+}
+
+double gumTetrahedralRayCastMapper::GetIsoValue(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfIsoValues()) ? this->Frame->IsoValues[i].value : 0.0;
+}
+
+void gumTetrahedralRayCastMapper::SetIsoColor(int i, double r, double g, double b)
+{
+  if (gumTransferFunctionTableCache::Isosurface* iso =
+        IsoAt(this, this->Frame->IsoValues, i, "SetIsoColor"))
+  {
+    iso->color[0] = r;
+    iso->color[1] = g;
+    iso->color[2] = b;
+    this->Modified();
+  }
+}
+
+void gumTetrahedralRayCastMapper::SetIsoBackColor(int i, double r, double g, double b)
+{
+  if (gumTransferFunctionTableCache::Isosurface* iso =
+        IsoAt(this, this->Frame->IsoValues, i, "SetIsoBackColor"))
+  {
+    iso->backColor[0] = r;
+    iso->backColor[1] = g;
+    iso->backColor[2] = b;
+    this->Modified();
+  }
+}
+
+void gumTetrahedralRayCastMapper::SetIsoOpacity(int i, double opacity)
+{
+  if (gumTransferFunctionTableCache::Isosurface* iso =
+        IsoAt(this, this->Frame->IsoValues, i, "SetIsoOpacity"))
+  {
+    iso->opacity = std::max(0.0, std::min(1.0, opacity));
+    this->Modified();
+  }
+}
+
 void gumTetrahedralRayCastMapper::Render(vtkRenderer*, vtkVolume*)
 {
   vtkErrorMacro("gumTetrahedralRayCastMapper has no device implementation here: link or "
@@ -173,6 +259,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
     return false;
   }
   this->LocateEye();
+  this->CutNearPlane(ren);
   return this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid);
 }
 
@@ -221,6 +308,165 @@ void gumTetrahedralRayCastMapper::LocateEye()
     }
   });
   F.StartCell = found.load();
+}
+
+/// Where no ray starts at the eye: the near plane's cut through the mesh, as triangles of the
+/// cells it cuts (gumRayCastFrame::NearCut), recomputed when the plane (camera, clipping range,
+/// volume matrix) or the mesh changed. The plane is the one the rays start on (window depth 0
+/// of the same projection, so the shaders' near points lie on it). Each cut edge's point is
+/// computed from its lower point id, so neighbouring cells' polygons share their vertices bit
+/// for bit and rasterise without gaps or overlaps.
+void gumTetrahedralRayCastMapper::CutNearPlane(vtkRenderer* ren)
+{
+  gumRayCastFrame& F = *this->Frame;
+  // the near plane in shifted data coordinates: clip z + w = 0, i.e. (row 2 + row 3) of the
+  // composite projection, through the volume's matrix and the shift
+  vtkMatrix4x4* wc = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    ren->GetTiledAspectRatio(), -1.0, 1.0);
+  double pw[4], pd[4] = { 0.0, 0.0, 0.0, 0.0 };
+  for (int k = 0; k < 4; ++k)
+  {
+    pw[k] = wc->GetElement(2, k) + wc->GetElement(3, k);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      pd[k] += pw[r] * F.ModelToWorld[4 * r + k];
+    }
+  }
+  const glm::dvec3& o = F.Geometry.origin;
+  pd[3] += pd[0] * o.x + pd[1] * o.y + pd[2] * o.z;
+  const double norm = std::sqrt(pd[0] * pd[0] + pd[1] * pd[1] + pd[2] * pd[2]);
+  std::vector<double> key;
+  if (F.StartCell < 0 && norm > 0.0 && std::isfinite(norm))
+  {
+    key = { pd[0] / norm, pd[1] / norm, pd[2] / norm, pd[3] / norm, double(F.GeometryVersion) };
+  }
+  if (key == F.NearCutKey)
+  {
+    return;
+  }
+  F.NearCutKey = key;
+  const bool hadCut = !F.NearCut.empty();
+  F.NearCut.clear();
+  this->LastNearPlaneCells = 0;
+  const gum::TetMesh& mesh = F.Adapter.Mesh();
+  const gum::Index np = mesh.NumberOfPoints();
+  bool below = false, above = false; // a quick test on the bounding box first
+  if (!key.empty())
+  {
+    const double* b = F.Input->GetBounds();
+    for (int c = 0; c < 8; ++c)
+    {
+      const glm::dvec3 x(b[c & 1] - o.x, b[2 + ((c >> 1) & 1)] - o.y, b[4 + ((c >> 2) & 1)] - o.z);
+      const double f = key[0] * x.x + key[1] * x.y + key[2] * x.z + key[3];
+      below = below || f < 0.0;
+      above = above || f >= 0.0;
+    }
+  }
+  if (!(below && above))
+  {
+    if (hadCut)
+    {
+      ++F.NearCutVersion;
+    }
+    return;
+  }
+  // the plane's value at every point (> 0: beyond the near plane, visible)
+  std::vector<double> f(static_cast<std::size_t>(np));
+  gum::ParallelFor(std::int64_t(np), [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t p = b; p < e; ++p)
+    {
+      const glm::dvec3 x = mesh.Point(p) - o;
+      f[std::size_t(p)] = key[0] * x.x + key[1] * x.y + key[2] * x.z + key[3];
+    }
+  });
+  const gum::Index n = mesh.NumberOfCells();
+  // per cell: the triangles of its cut (0, 1 or 2), then their vertices
+  std::vector<std::uint8_t> count(std::size_t(n), 0);
+  gum::ParallelFor(std::int64_t(n), [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
+    {
+      const float* pl = F.Planes.data() + 16 * t;
+      if (pl[0] == 0.0f && pl[1] == 0.0f && pl[2] == 0.0f)
+      {
+        continue; // a cell without planes (non-finite points) starts no walk
+      }
+      const std::array<gum::Index, 4> v = mesh.Tets()[t];
+      int negative = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        negative += f[std::size_t(v[k])] < 0.0 ? 1 : 0;
+      }
+      count[std::size_t(t)] = std::uint8_t(negative == 2 ? 2 : (negative == 1 || negative == 3));
+    }
+  });
+  std::vector<std::size_t> first(std::size_t(n) + 1, 0);
+  for (gum::Index t = 0; t < n; ++t)
+  {
+    first[std::size_t(t) + 1] = first[std::size_t(t)] + count[std::size_t(t)];
+    this->LastNearPlaneCells += count[std::size_t(t)] > 0 ? 1 : 0;
+  }
+  F.NearCut.resize(3 * first[std::size_t(n)]);
+  gum::ParallelFor(std::int64_t(n), [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
+    {
+      if (count[std::size_t(t)] == 0)
+      {
+        continue;
+      }
+      const std::array<gum::Index, 4> v = mesh.Tets()[t];
+      int neg[4], pos[4], nn = 0, npos = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (f[std::size_t(v[k])] < 0.0)
+        {
+          neg[nn++] = k;
+        }
+        else
+        {
+          pos[npos++] = k;
+        }
+      }
+      // the point where edge (a, b) crosses the plane, from its lower point id
+      const auto cut = [&](int a, int bb) {
+        gum::Index p = v[a], q = v[bb];
+        if (p > q)
+        {
+          std::swap(p, q);
+        }
+        const double fp = f[std::size_t(p)], fq = f[std::size_t(q)];
+        const glm::dvec3 x = mesh.Point(p) - o, y = mesh.Point(q) - o;
+        const glm::dvec3 c = x + (fp / (fp - fq)) * (y - x);
+        return gumRayCastBoundaryVertex{ float(c.x), float(c.y), float(c.z),
+          std::int32_t(-(t + 1)) };
+      };
+      gumRayCastBoundaryVertex* out = F.NearCut.data() + 3 * first[std::size_t(t)];
+      if (nn == 1 || nn == 3)
+      {
+        const int apex = nn == 1 ? neg[0] : pos[0];
+        const int* rest = nn == 1 ? pos : neg;
+        for (int k = 0; k < 3; ++k)
+        {
+          out[k] = cut(apex, rest[k]);
+        }
+      }
+      else
+      {
+        // two on each side: the quad (a c, a d, b d, b c) as two triangles
+        const gumRayCastBoundaryVertex ac = cut(neg[0], pos[0]), ad = cut(neg[0], pos[1]),
+                                       bd = cut(neg[1], pos[1]), bc = cut(neg[1], pos[0]);
+        out[0] = ac;
+        out[1] = ad;
+        out[2] = bd;
+        out[3] = ac;
+        out[4] = bd;
+        out[5] = bc;
+      }
+    }
+  });
+  ++F.NearCutVersion;
 }
 
 /// The per-cell layout and the boundary faces, rebuilt when the input or its scalars changed.
@@ -307,12 +553,17 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
     range[1] += pad;
   }
   const bool exact = this->IntegrationMode == EXACT;
+  const bool hasIso = !F.IsoValues.empty();
+  F.HasVolume = !(hasIso && this->IsoSurfacesOnly);
   gumTransferFunctionTableCache::Key key;
   key.scalarRange[0] = range[0];
   key.scalarRange[1] = range[1];
   key.mode = this->IntegrationMode;
   key.conversion.mapping = gumTransferFunctionAdapter::FromInt(this->OpacityMapping);
-  key.volumeTable = !exact; // EXACT needs the function only
+  key.volumeTable = !exact && F.HasVolume; // EXACT needs the function only
+  // the isosurfaces' colours are resolved by the cache (no isosurface table: the crossings are
+  // found per segment)
+  key.isosurfaces = F.IsoValues;
   key.method = gum::PreIntegrationMethod::Exact3D;
   key.scalarResolution = this->TableSize;
   key.lengthResolution = this->LengthTableSize;
@@ -333,9 +584,20 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
   if (r.change != gumTransferFunctionTableCache::Change::None)
   {
     ++this->NumberOfTableBuilds;
+    std::vector<gum::Isosurface> isos = F.Tables.GetIsosurfaces();
+    std::sort(isos.begin(), isos.end(),
+      [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
+    F.IsoTexels.clear();
+    for (const gum::Isosurface& iso : isos)
+    {
+      const float texels[12] = { float(iso.value), 0.0f, 0.0f, 0.0f,
+        float(iso.colorIncreasing[0]), float(iso.colorIncreasing[1]),
+        float(iso.colorIncreasing[2]), float(iso.opacity), float(iso.colorDecreasing[0]),
+        float(iso.colorDecreasing[1]), float(iso.colorDecreasing[2]), float(iso.opacity) };
+      F.IsoTexels.insert(F.IsoTexels.end(), texels, texels + 12);
+    }
   }
   F.Exact = exact;
-  F.HasVolume = true;
   F.VolumeIs2D = false;
   F.TableRange[0] = range[0];
   F.TableRange[1] = range[1];
@@ -349,7 +611,7 @@ bool gumTetrahedralRayCastMapper::PrepareState(vtkUnstructuredGrid* grid)
   gumRayCastFrame& F = *this->Frame;
   std::ostringstream sk;
   sk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << this->SkipTransparentCells
-     << ' ' << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "");
+     << ' ' << F.HasVolume << ' ' << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "");
   vtkDataArray* imag = (this->ImaginaryArrayName && *this->ImaginaryArrayName)
     ? grid->GetCellData()->GetArray(this->ImaginaryArrayName)
     : nullptr;
@@ -378,6 +640,32 @@ bool gumTetrahedralRayCastMapper::PrepareState(vtkUnstructuredGrid* grid)
     {
       visible[c] = F.Geometry.valid[c] ? 1 : 0;
     }
+  }
+  // bit 2: the cell's scalar range [min, max] holds an isovalue (its crossings are found per
+  // segment); isosurfaces only: no volume bit
+  this->LastIsoCells = 0;
+  const std::vector<float>& iso = F.IsoTexels;
+  for (std::size_t c = 0; c < visible.size(); ++c)
+  {
+    std::uint8_t bits = F.HasVolume ? visible[c] : std::uint8_t(0);
+    if (!iso.empty() && F.Geometry.valid[c])
+    {
+      const float lo = F.Geometry.functions[8 * c + 4], hi = F.Geometry.functions[8 * c + 5];
+      // the isovalues are ascending: the first one >= lo, then whether it is <= hi
+      std::size_t a = 0, b = iso.size() / 12;
+      while (a < b)
+      {
+        const std::size_t m = (a + b) / 2;
+        a = iso[12 * m] < lo ? m + 1 : a;
+        b = iso[12 * m] < lo ? b : m;
+      }
+      if (a < iso.size() / 12 && iso[12 * a] <= hi)
+      {
+        bits = std::uint8_t(bits | 2);
+        ++this->LastIsoCells;
+      }
+    }
+    visible[c] = bits;
   }
   this->LastImaginaryCells = 0;
   if (imag && imag->GetNumberOfTuples() == grid->GetNumberOfCells())
@@ -418,5 +706,7 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ComputeStatistics: " << this->ComputeStatistics << "\n";
   os << indent << "SkipTransparentCells: " << this->SkipTransparentCells << "\n";
+  os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
+  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

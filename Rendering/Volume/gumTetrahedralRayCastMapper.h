@@ -35,8 +35,11 @@
  * and warnings as gumPreIntegratedProjectedTetrahedraMapper's, plus an error when the mesh does
  * not fit the GPU's buffer textures. Rays stop at the scene's opaque geometry (its depth
  * buffer); a perspective camera inside the mesh starts every ray in the eye's cell (located on
- * the CPU). Not done (see Documentation/algorithms/tetrahedral-ray-casting.md): isosurfaces,
- * an orthographic camera inside the mesh, progressive refinement.
+ * the CPU); where the near plane cuts the mesh otherwise (an orthographic camera inside it),
+ * the cut's polygons are rasterised first, so each ray starts in its near-plane point's cell.
+ * Flat isosurfaces (SetIsoValue, thesis §3.1.2): each crossing composited at its place between
+ * the pieces of volume of its segment (EXACT and TABLE), as the PT mapper's EXACT mode does. Not done (see Documentation/algorithms/tetrahedral-ray-casting.md): smooth
+ * (lit) isosurfaces, progressive refinement.
  *
  * New() gives the OpenGL implementation (gumOpenGLTetrahedralRayCastMapper, module
  * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
@@ -135,6 +138,29 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Flat isosurfaces (thesis §3.1.2), the API of gumPreIntegratedProjectedTetrahedraMapper:
+   * isovalues in scalar units (NaN / Inf ignored with a warning), any number; colours default
+   * to the colour transfer function at the isovalue, the back colour (rays running down the
+   * scalar) to the front colour, opacity 1. Every segment composites the isovalues it crosses
+   * ((s_f, s_b] running up, [s_b, s_f) running down: each crossing once) at their places between
+   * the pieces of volume, unlit. Imaginary cells show none.
+   */
+  void SetNumberOfIsoValues(int n);
+  int GetNumberOfIsoValues();
+  void SetIsoValue(int i, double value);
+  double GetIsoValue(int i);
+  void SetIsoColor(int i, double r, double g, double b);
+  void SetIsoBackColor(int i, double r, double g, double b);
+  /// Opacity of isosurface i in [0, 1] (default 1).
+  void SetIsoOpacity(int i, double opacity);
+  /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  ///@{
   /// Cell array flagging imaginary cells (nonzero), default "Imaginary": walked through, not
   /// integrated.
   vtkSetStringMacro(ImaginaryArrayName);
@@ -160,8 +186,12 @@ public:
   vtkGetMacro(LastTerminatedRays, vtkIdType); ///< rays stopped by EarlyTerminationOpacity
   vtkGetMacro(LastStuckWalks, vtkIdType);     ///< walks that found no exit face
   vtkGetMacro(LastCulledCells, vtkIdType);    ///< cells with a transparent scalar range
+  vtkGetMacro(LastIsoCells, vtkIdType); ///< cells whose scalar range holds an isovalue
   /// Perspective camera inside the mesh: the cell of the eye where every ray starts; -1 none.
   vtkGetMacro(LastStartCell, vtkIdType);
+  /// Cells the near plane cuts, where rays start on the near plane (orthographic views, or a
+  /// perspective eye outside the mesh with the near plane inside it); 0 when it cuts none.
+  vtkGetMacro(LastNearPlaneCells, vtkIdType);
   /// The rays stopped at the depth of the scene's opaque geometry (copied this frame).
   vtkGetMacro(LastFrameUsedSceneDepth, bool);
   vtkGetMacro(LastImaginaryCells, vtkIdType);
@@ -211,6 +241,7 @@ protected:
   bool PrepareTables(vtkVolumeProperty* property);
   bool PrepareState(vtkUnstructuredGrid* grid);
   void LocateEye();
+  void CutNearPlane(vtkRenderer* ren);
   ///@}
 
   int IntegrationMode = EXACT;
@@ -222,6 +253,7 @@ protected:
   int MaximumEntriesPerRay = 256;
   char* ImaginaryArrayName = nullptr;
   bool ComputeStatistics = true;
+  bool IsoSurfacesOnly = false;
   vtkIdType MaximumBufferTexels = 0;
 
   double LastDrawTime = 0.0;
@@ -234,7 +266,9 @@ protected:
   vtkIdType LastTerminatedRays = 0;
   vtkIdType LastStuckWalks = 0;
   vtkIdType LastCulledCells = 0;
+  vtkIdType LastIsoCells = 0;
   vtkIdType LastStartCell = -1;
+  vtkIdType LastNearPlaneCells = 0;
   bool LastFrameUsedSceneDepth = false;
   vtkIdType LastImaginaryCells = 0;
   int NumberOfGeometryUploads = 0;

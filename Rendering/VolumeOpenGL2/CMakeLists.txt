@@ -39,6 +39,7 @@ set(shader_files
   shaders/gumRayCastEntryVS.glsl
   shaders/gumRayCastEntryFS.glsl
   shaders/gumRayCastWalkFS.glsl
+  shaders/gumIsoCrossingsFS.glsl
   shaders/gumPreIntegratedVolumeVS.glsl
   shaders/gumPreIntegratedVolumeFS.glsl)
 set(shader_sources)

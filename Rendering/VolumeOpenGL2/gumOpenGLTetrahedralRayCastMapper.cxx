@@ -8,6 +8,7 @@
 
 #include "gumTetrahedralRayCastFrame.h"
 
+#include "gumIsoCrossingsFS.h"
 #include "gumLinearPieceIntegralFS.h"
 #include "gumPTTablesFS.h"
 #include "gumPreIntegratedPTCompositeFS.h"
@@ -45,13 +46,16 @@ namespace
 {
 /// The shared GLSL (table lookups, the integration across the control points when `exact`, the
 /// pixel's ray) inserted after the first line of `source` (VTK's `//VTK::System::Dec`, which
-/// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table.
-std::string WithCommon(const char* source, bool exact = false, bool associated = false)
+/// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table; GUM_ISO 1: the
+/// flat isosurfaces crossed (gumIsoCrossingsFS.glsl).
+std::string WithCommon(
+  const char* source, bool exact = false, bool associated = false, bool iso = false)
 {
-  const std::string shared =
-    std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "") + gumRayCastCommonFS;
+  const std::string shared = std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "") +
+    gumRayCastCommonFS + (iso ? gumIsoCrossingsFS : "");
   return gumOpenGLShaderUtilities::Specialize(source,
-    { { "GUM_VOLUME_MODE", exact ? 3 : 1 }, { "GUM_ASSOCIATED", associated ? 1 : 0 } },
+    { { "GUM_VOLUME_MODE", exact ? 3 : 1 }, { "GUM_ASSOCIATED", associated ? 1 : 0 },
+      { "GUM_ISO", iso ? 1 : 0 } },
     shared.c_str());
 }
 
@@ -67,7 +71,8 @@ struct FrameUniforms
 /// The texture units the passes read.
 struct TextureUnits
 {
-  int Planes, Neighbors, Functions, State, Table, ControlPoints, SceneDepth, Entry, RayState, Image;
+  int Planes, Neighbors, Functions, State, Table, ControlPoints, SceneDepth, Entry, RayState, Image,
+    Isosurfaces;
 };
 
 FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
@@ -138,9 +143,14 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   gumOpenGLBufferTexture Planes, Neighbors, Functions, State;
   GLuint BoundaryBuffer = 0;
   GLsizei BoundaryVertices = 0;
+  GLuint NearBuffer = 0; ///< the near plane's cut (first entry pass only)
+  GLsizei NearVertices = 0;
+  std::uint64_t NearCutVersion = ~std::uint64_t(0);
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   gumOpenGLTableTexture VolumeTable;
   gumOpenGLControlPoints ControlPoints; ///< EXACT
+  gumOpenGLBufferTexture Isosurfaces;   ///< 3 RGBA32F texels per isovalue (GUM_ISO 1)
+  int NumberOfIsosurfaces = 0;
   gumOpenGLRenderTarget Scene;          ///< depth copy of the scene (opaque geometry)
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
@@ -151,7 +161,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   vtkOpenGLQuadHelper* Walk = nullptr;
   vtkOpenGLQuadHelper* Composite = nullptr;
   std::string EntrySource, WalkSource;
-  int WalkVariant = -1; ///< the walk program's: 2 exact + associated, -1 none
+  int WalkVariant = -1; ///< the walk program's: (exact + associated) + 3 iso, -1 none
   std::uint64_t GeometryVersion = ~std::uint64_t(0);
   std::uint64_t TableVersion = ~std::uint64_t(0);
   std::uint64_t StateVersion = ~std::uint64_t(0);
@@ -232,22 +242,31 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
       glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
       this->VAO->Bind();
-      glBindBuffer(GL_ARRAY_BUFFER, this->BoundaryBuffer);
       const GLint aPos = glGetAttribLocation(entry->GetHandle(), "vertexMC");
       const GLint aFace = glGetAttribLocation(entry->GetHandle(), "faceIn");
-      if (aPos >= 0)
-      {
-        glEnableVertexAttribArray(GLuint(aPos));
-        glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 16, nullptr);
-      }
-      if (aFace >= 0)
-      {
-        glEnableVertexAttribArray(GLuint(aFace));
-        glVertexAttribIPointer(GLuint(aFace), 1, GL_INT, 16, reinterpret_cast<const void*>(12));
-      }
-      glBindBuffer(GL_ARRAY_BUFFER, 0);
+      const auto draw = [&](GLuint buffer, GLsizei vertices) {
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        if (aPos >= 0)
+        {
+          glEnableVertexAttribArray(GLuint(aPos));
+          glVertexAttribPointer(GLuint(aPos), 3, GL_FLOAT, GL_FALSE, 16, nullptr);
+        }
+        if (aFace >= 0)
+        {
+          glEnableVertexAttribArray(GLuint(aFace));
+          glVertexAttribIPointer(GLuint(aFace), 1, GL_INT, 16, reinterpret_cast<const void*>(12));
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+      };
       glBeginQuery(GL_SAMPLES_PASSED, this->Query);
-      glDrawArrays(GL_TRIANGLES, 0, this->BoundaryVertices);
+      draw(this->BoundaryBuffer, this->BoundaryVertices);
+      if (peels == 0 && this->NearVertices > 0)
+      {
+        // the near plane's cut: rays whose near-plane point is inside the mesh start there
+        // (at window depth 0, in front of every boundary face)
+        draw(this->NearBuffer, this->NearVertices);
+      }
       glEndQuery(GL_SAMPLES_PASSED);
       this->VAO->Release();
       GLuint passed = 0;
@@ -279,6 +298,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       walk->SetUniformi("sceneDepth", t.SceneDepth);
       walk->SetUniformi("controlPoints", t.ControlPoints);
       walk->SetUniformi("numberOfControlPoints", this->ControlPoints.GetCount());
+      walk->SetUniformi("isosurfaces", t.Isosurfaces);
+      walk->SetUniformi("numberOfIsosurfaces", this->NumberOfIsosurfaces);
       walk->SetUniformf("terminationOpacity", termination);
       ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
       glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
@@ -301,8 +322,12 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         this->Planes = this->Neighbors = this->Functions = this->State = gumOpenGLBufferTexture();
         this->VolumeTable = gumOpenGLTableTexture();
         this->ControlPoints = gumOpenGLControlPoints();
+        this->Isosurfaces = gumOpenGLBufferTexture();
+        this->NumberOfIsosurfaces = 0;
         this->Scene = gumOpenGLRenderTarget();
-        this->BoundaryBuffer = this->Query = 0;
+        this->BoundaryBuffer = this->NearBuffer = this->Query = 0;
+        this->NearVertices = 0;
+        this->NearCutVersion = ~std::uint64_t(0);
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
         this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
         this->Width = this->Height = 0;
@@ -324,8 +349,17 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glDeleteBuffers(1, &this->BoundaryBuffer);
       this->BoundaryBuffer = 0;
     }
+    if (this->NearBuffer)
+    {
+      glDeleteBuffers(1, &this->NearBuffer);
+      this->NearBuffer = 0;
+    }
+    this->NearVertices = 0;
+    this->NearCutVersion = ~std::uint64_t(0);
     this->VolumeTable.Release();
     this->ControlPoints.Release();
+    this->Isosurfaces.Release();
+    this->NumberOfIsosurfaces = 0;
     this->Scene.Release();
     if (this->Query)
     {
@@ -412,6 +446,20 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
       return false;
     }
   }
+  if (G.NearCutVersion != F.NearCutVersion)
+  {
+    if (!G.NearBuffer)
+    {
+      glGenBuffers(1, &G.NearBuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, G.NearBuffer);
+    glBufferData(GL_ARRAY_BUFFER,
+      GLsizeiptr(std::max<std::size_t>(F.NearCut.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
+      F.NearCut.empty() ? nullptr : F.NearCut.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    G.NearVertices = GLsizei(F.NearCut.size());
+    G.NearCutVersion = F.NearCutVersion;
+  }
   if (G.StateVersion != F.StateVersion)
   {
     G.State.Upload(F.State.data(), F.State.size(), GL_R8UI);
@@ -429,6 +477,11 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
       vtkErrorMacro("EXACT: " << error << "; set IntegrationMode to TABLE: nothing drawn");
       return false;
     }
+    G.NumberOfIsosurfaces = int(F.IsoTexels.size() / 12);
+    if (G.NumberOfIsosurfaces > 0)
+    {
+      G.Isosurfaces.Upload(F.IsoTexels.data(), F.IsoTexels.size() * sizeof(float), GL_RGBA32F);
+    }
     G.TableVersion = F.Tables.GetVersion();
   }
   return true;
@@ -444,10 +497,11 @@ vtkShaderProgram* gumOpenGLTetrahedralRayCastMapper::ReadyPrograms(vtkOpenGLRend
     G.EntrySource = WithCommon(gumRayCastEntryFS);
   }
   const bool exact = this->Frame->Exact;
-  const int variant = exact ? (G.ControlPoints.IsAssociated() ? 2 : 1) : 0;
+  const bool iso = G.NumberOfIsosurfaces > 0;
+  const int variant = (exact ? (G.ControlPoints.IsAssociated() ? 2 : 1) : 0) + (iso ? 3 : 0);
   if (G.WalkVariant != variant)
   {
-    G.WalkSource = WithCommon(gumRayCastWalkFS, exact, variant == 2);
+    G.WalkSource = WithCommon(gumRayCastWalkFS, exact, variant % 3 == 2, iso);
     delete G.Walk;
     G.Walk = new vtkOpenGLQuadHelper(renWin, nullptr, G.WalkSource.c_str(), "");
     G.WalkVariant = variant;
@@ -620,12 +674,13 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uSceneDepth =
     bind(GL_TEXTURE_2D, this->LastFrameUsedSceneDepth ? G.Scene.GetDepth() : 0);
   const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
+  const int uIsosurfaces = bind(GL_TEXTURE_BUFFER, G.Isosurfaces.GetTexture());
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
   const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints,
-    uSceneDepth, uEntry, uRayState, uImage };
+    uSceneDepth, uEntry, uRayState, uImage, uIsosurfaces };
 
   // ---- 1. clear the image and the rays' state -----------------------------------------------
   ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);

@@ -64,7 +64,8 @@ if (VTK_WRAP_PYTHON)
     three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions narrow_heat_sink
     narrow_bounds_reject_wrong_images bounds_reject_wrong_images
     counters_and_limits empty_space_skipping_changes_no_pixel camera_inside_the_mesh
-    opaque_geometry caches both_opacity_mappings)
+    opaque_geometry caches both_opacity_mappings isosurfaces isosurfaces_only_table_and_split
+    orthographic_camera_inside_the_mesh)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu)

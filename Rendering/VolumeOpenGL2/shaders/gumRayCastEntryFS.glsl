@@ -5,6 +5,8 @@
 // that lie behind the ray's last exit, the depth test keeps the nearest; its ray parameter,
 // cell and face go to the entry target: (t, cell / 4096, cell % 4096, face) - two float parts
 // keep cell ids exact beyond 2^24. Rays already finished (opaque, step limit) take no entry.
+// Fragments of the near plane's cut (faceRef < 0) start their ray inside the cell they belong
+// to, at depth 0 (face 4: none).
 in vec3 positionMC;
 flat in int faceRef;
 //VTK::Output::Dec
@@ -17,6 +19,16 @@ void main()
   }
   vec3 o, r;
   gumPixelRay(gl_FragCoord.xy, o, r);
+  if (faceRef < 0)
+  {
+    // the near plane's cut through cell -(faceRef + 1): the ray starts inside that cell, on
+    // the near plane, through no face (4), in front of every boundary face
+    int inside = -(faceRef + 1);
+    gl_FragDepth = 0.0;
+    gl_FragData[0] = vec4(dot(positionMC - o, r), float(inside >> 12), float(inside & 4095), 4.0);
+    return;
+  }
+  gl_FragDepth = gl_FragCoord.z;
   int cell = faceRef >> 2;
   int face = faceRef & 3;
   vec4 plane = texelFetch(planes, 4 * cell + face);

@@ -1,7 +1,9 @@
 //VTK::System::Dec
 // SPDX-License-Identifier: BSD-3-Clause
 // gum tetrahedral ray casting, entry pass: the boundary faces of the mesh (three vertices per
-// face, each with the face's id 4 cell + face).
+// face, each with the face's id 4 cell + face) and, in the first pass, the near plane's cut
+// through the cells it cuts (id -(cell + 1)), nudged just behind the near clipping plane so
+// that it is not clipped.
 in vec3 vertexMC;
 in int faceIn;
 uniform mat4 MCDCMatrix; // shifted data coordinates -> clip
@@ -12,4 +14,8 @@ void main()
   positionMC = vertexMC;
   faceRef = faceIn;
   gl_Position = MCDCMatrix * vec4(vertexMC, 1.0);
+  if (faceIn < 0)
+  {
+    gl_Position.z = -0.99999 * gl_Position.w;
+  }
 }

@@ -9,9 +9,11 @@
 // points (GUM_VOLUME_MODE 3, EXACT, thesis §3.2 Eq. 3.1, the shared gumExactSegment) or read
 // from the 3D pre-integration table (GUM_VOLUME_MODE 1, TABLE), composited front to back:
 // C += (1 - A) c, A += (1 - A) a. Cells whose state byte is 0 (imaginary, transparent, NaN,
-// flat) are walked through without integrating. Outputs: the image so far and
-// the ray's state (exit t, steps, done flag + 4 x stuck walks, steps through cells not
-// integrated: empty-space skipping); the pass reads the previous ones.
+// flat) are walked through without integrating. With GUM_ISO 1 (isovalues set), cells whose
+// state has bit 2 composite the flat isosurfaces they cross between the pieces of volume.
+// A ray from the near plane's cut (entry face 4) starts inside its cell through no face.
+// Outputs: the image so far and the ray's state (exit t, steps, done flag + 4 x stuck walks,
+// steps through cells not integrated: empty-space skipping); the pass reads the previous ones.
 in vec2 texCoord;
 uniform sampler2D entry;     // from the entry pass; w < 0: no entry
 uniform sampler2D imageIn;   // premultiplied RGBA so far
@@ -23,6 +25,18 @@ uniform int firstPeel;        // 1 in the first walk pass: rays from startCell s
 uniform int useSceneDepth;    // 1: stop at the opaque scene's depth
 uniform sampler2D sceneDepth; // the scene's depth buffer (window coordinates in [0, 1])
 //VTK::Output::Dec
+
+// the volume of the segment sf -> sb of world length l: EXACT across the transfer function's
+// control points (gumLinearPieceIntegralFS.glsl), else from the 3D table
+vec4 gumIsoVolumeSegment(float sf, float sb, float l)
+{
+#if GUM_VOLUME_MODE == 3
+  return gumExactSegment(sf, sb, l);
+#else
+  return gumVolumeSegment(vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y, l);
+#endif
+}
+
 void main()
 {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -117,19 +131,24 @@ void main()
     }
     bool atStop = tExit >= tStop;
     tExit = max(atStop ? tStop : tExit, t);
-    if (texelFetch(cellState, cell).r != 0u)
+    uint cellBits = texelFetch(cellState, cell).r;
+    if (cellBits != 0u)
     {
       vec4 f = texelFetch(functions, cell);
       float sf = dot(f.xyz, o + t * r) + f.w;
       float sb = dot(f.xyz, o + tExit * r) + f.w;
-#if GUM_VOLUME_MODE == 3
-      // EXACT: across the transfer function's control points (gumLinearPieceIntegralFS.glsl)
-      vec4 segment = gumExactSegment(sf, sb, (tExit - t) * lengthScale);
-#else
-      vec2 uv = vec2(sf, sb) * scalarToTexture.x + scalarToTexture.y;
-      vec4 segment = gumVolumeSegment(uv, (tExit - t) * lengthScale);
+#if GUM_ISO
+      // bit 1: the volume is integrated; bit 2: the cell's scalar range holds an isovalue, whose
+      // crossings are composited between the pieces of volume (gumIsoCrossingsFS.glsl)
+      if ((cellBits & 2u) != 0u)
+      {
+        gumCompositeWithIsos(sf, sb, (tExit - t) * lengthScale, (cellBits & 1u) != 0u, color);
+      }
+      else
 #endif
-      color += (1.0 - color.a) * segment;
+      {
+        color += (1.0 - color.a) * gumIsoVolumeSegment(sf, sb, (tExit - t) * lengthScale);
+      }
     }
     else
     {

@@ -398,6 +398,52 @@ class TestTetrahedralRayCast(unittest.TestCase):
         outside, sc = ray_cast(grid, prop, view(grid, False))
         self.assertEqual(sc.mapper.GetLastStartCell(), -1)
 
+    def test_orthographic_camera_inside_the_mesh(self):
+        # an orthographic camera inside the sphere-distance cube, the near plane 1e-4 of the cube
+        # in front of it: the near plane's cut through the cells is rasterised first, so each
+        # pixel's ray starts in the cell its near-plane point lies in. The reference starts
+        # orthographic rays on the camera's plane (1e-4 of the cube behind: below the bound)
+        from vtkmodules.vtkRenderingCore import vtkCamera
+        grid = mesh("SPHERE_DISTANCE")
+        prop = smooth(grid)
+        b = grid.GetBounds()
+        size = b[1] - b[0]
+        centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
+
+        def inside(back=0.0):
+            d = np.array([0.3, 0.2, -1.0]) / np.linalg.norm([0.3, 0.2, -1.0])
+            eye = centre + np.array([0.013, 0.011, 0.017]) * size - back * size * d
+            cam = vtkCamera()
+            cam.SetPosition(*eye)
+            cam.SetFocalPoint(*(eye + d))
+            cam.SetViewUp(0.0, 1.0, 0.0)
+            cam.ParallelProjectionOn()
+            cam.SetParallelScale(0.35 * size)
+            cam.SetClippingRange(1e-4 * size, 10.0 * size)
+            return cam
+
+        img, sc = ray_cast(grid, prop, inside())
+        m = sc.mapper
+        self.assertEqual(m.GetLastStartCell(), -1)
+        self.assertGreater(m.GetLastNearPlaneCells(), 0)
+        ref = S.reference(grid, prop, inside(), SIZE)
+        rms, above, worst = criterion(img, ref)
+        print("orthographic camera inside: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255, "
+              "%d cells cut by the near plane, %d peels" % (
+                  rms, 100 * above, worst, m.GetLastNearPlaneCells(), m.GetLastPeels()))
+        self.assertTrue(passes(img, ref))
+        self.assertEqual(m.GetLastStuckWalks(), 0)
+        self.assertFalse(np.isnan(img).any())
+        # the bound sees a wrong start: the camera plane 5 % of the cube further back
+        wrong = S.reference(grid, prop, inside(back=0.05), SIZE)
+        rms, above, worst = criterion(img, wrong)
+        print("camera plane 5 %% of the cube further back: RMS %.3f/255, %.4f %% above 4/255" %
+              (rms, 100 * above))
+        self.assertFalse(passes(img, wrong))
+        # outside the mesh the near plane cuts nothing
+        ray_cast(grid, prop, view(grid, True), m)
+        self.assertEqual(m.GetLastNearPlaneCells(), 0)
+
     def test_opaque_geometry(self):
         # an opaque wall (vtkPlaneSource) at z = 0, the camera looking along -z: rays stop at
         # the scene's depth. Against the reference of the mesh's front half (clipped at z = 0)
@@ -465,6 +511,97 @@ class TestTetrahedralRayCast(unittest.TestCase):
                   "LINEAR_ATTENUATION's" % (same[0], other[0]))
             self.assertTrue(same[0] <= 0.5 and same[1] < 0.001, same)
             self.assertGreater(other[0], 0.5, "the other convention must fail")
+
+    def test_isosurfaces(self):
+        # flat isosurfaces composited between the pieces of volume of each segment (EXACT).
+        # gumReferenceRenderer draws isosurfaces for image data only, so the ground truth is the
+        # projected-tetrahedra mapper's EXACT mode with the same isovalues (FLAT: the crossings
+        # found per fragment and composited between the control-point pieces, exact as well):
+        # a semi-transparent two-coloured isosurface and an opaque one in the smooth volume,
+        # the sphere (both projections) and the heat sink (re-entry, perspective)
+        for kind, projections in (("SPHERE_DISTANCE", (True, False)), ("HEAT_SINK", (False,))):
+            grid = mesh(kind)
+            lo, hi = grid.GetPointData().GetScalars().GetRange()
+            values = (lo + 0.35 * (hi - lo), lo + 0.7 * (hi - lo))
+            for parallel in projections:
+                prop, cam = smooth(grid, 0.5), view(grid, parallel)
+                img, sc = ray_cast(grid, prop, cam, iso_mapper(values))
+                ref = pt_exact(grid, prop, cam, iso_mapper(values, pt=True))
+                rms, above, worst = criterion(img, ref)
+                report = "%s %s, isovalues: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255 " \
+                    "against PT EXACT; %d cells hold an isovalue" % (
+                        kind, "orthographic" if parallel else "perspective", rms, 100 * above,
+                        worst, sc.mapper.GetLastIsoCells())
+                print(report)
+                self.assertTrue(passes(img, ref), report)
+                self.assertGreater(sc.mapper.GetLastIsoCells(), 0)
+                self.assertEqual(sc.mapper.GetLastStuckWalks(), 0)
+                # the bound rejects a wrong isovalue: the first one 1 % of the range higher
+                wrong = pt_exact(grid, prop, cam, iso_mapper((values[0] + 0.01 * (hi - lo),
+                                                              values[1]), pt=True))
+                rms, above, worst = criterion(img, wrong)
+                print("  against an isovalue 1 %% of the range higher: RMS %.3f, %.3f %% above "
+                      "4/255, max %.2f" % (rms, 100 * above, worst))
+                self.assertFalse(passes(img, wrong), "a wrong isovalue must be rejected")
+
+    def test_isosurfaces_only_table_and_split(self):
+        grid = mesh("SPHERE_DISTANCE")
+        lo, hi = grid.GetPointData().GetScalars().GetRange()
+        values = (lo + 0.35 * (hi - lo), lo + 0.7 * (hi - lo))
+        prop, cam = smooth(grid, 0.5), view(grid, False)
+        # IsoSurfacesOnly against PT EXACT's
+        only, sc = ray_cast(grid, prop, cam, iso_mapper(values, only=True))
+        ref = pt_exact(grid, prop, cam, iso_mapper(values, pt=True, only=True))
+        rms, above, worst = criterion(only, ref)
+        print("isosurfaces only: RMS %.3f/255, max %.2f/255; %d steps skipped of %d" % (
+            rms, worst, sc.mapper.GetLastSkippedSteps(), sc.mapper.GetLastSteps()))
+        self.assertTrue(passes(only, ref))
+        self.assertGreater(sc.mapper.GetLastSkippedSteps(), 0)  # cells without an isovalue
+        # the TABLE path mixes the table's pieces with the same crossings
+        table = iso_mapper(values)
+        table.SetIntegrationMode(gum.gumTetrahedralRayCastMapper.TABLE)
+        timg, _ = ray_cast(grid, prop, cam, table)
+        mixed = pt_exact(grid, prop, cam, iso_mapper(values, pt=True))
+        rms, above, worst = criterion(timg, mixed)
+        print("TABLE with isovalues against PT EXACT: RMS %.3f/255, max %.2f/255" % (rms, worst))
+        self.assertTrue(passes(timg, mixed))
+        self.assertFalse(passes(only, mixed), "the volume is missing from the iso-only image")
+        # an isovalue of opacity 0 splits the segments it crosses and adds nothing: the image
+        # without isovalues to float rounding (the pieces on both sides integrated exactly)
+        plain, _ = ray_cast(grid, prop, cam)
+        clear = iso_mapper(values)
+        clear.SetIsoOpacity(0, 0.0)
+        clear.SetIsoOpacity(1, 0.0)
+        split, _ = ray_cast(grid, prop, cam, clear)
+        worst = 255 * np.abs(split - plain).max()
+        print("isovalues of opacity 0: max %.4f/255 from no isovalue" % worst)
+        self.assertLess(worst, 0.05)
+        self.assertGreater(255 * np.abs(mixed - plain).max(), 4.0)
+        # removing the isovalues gives the plain image again
+        clear.SetNumberOfIsoValues(0)
+        again, sc = ray_cast(grid, prop, cam, clear)
+        self.assertEqual(sc.mapper.GetLastIsoCells(), 0)
+        self.assertTrue(np.array_equal(again, plain))
+
+
+def iso_mapper(values, pt=False, only=False):
+    """A ray caster (or, pt, a PT mapper in EXACT mode) with isovalues: the first white running
+    up the scalar, green running down, opacity 0.5; the second in the transfer function's
+    colour, opaque."""
+    m = gum.gumPreIntegratedProjectedTetrahedraMapper() if pt \
+        else gum.gumTetrahedralRayCastMapper()
+    for i, v in enumerate(values):
+        m.SetIsoValue(i, v)
+    m.SetIsoColor(0, 1.0, 1.0, 1.0)
+    m.SetIsoBackColor(0, 0.2, 0.8, 0.2)
+    m.SetIsoOpacity(0, 0.5)
+    m.SetIsoSurfacesOnly(only)
+    return m
+
+
+def pt_exact(grid, prop, cam, mapper):
+    """The PT mapper's EXACT image (float capture) of the scene."""
+    return S.Scene(grid, prop, cam, SIZE, mode=0, mapper=mapper).render()
 
 
 def render_bad(grid, **settings):

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// gum: flat isosurfaces composited exactly between the pieces of volume of one segment (thesis
+// §3.1.2, the exact form of the iso-stopped mix): the segment s_f -> s_b of world length l
+// crosses the isovalues in (s_f, s_b] when it runs up the scalar, in [s_b, s_f) when it runs
+// down (so consecutive segments of a ray count each crossing once: no double blending); the
+// volume in front of each crossing is integrated (the includer's gumIsoVolumeSegment: across
+// the control points, or from the 3D table), then the isosurface is composited with its colour
+// for that direction and its opacity, front to back. The same mix as the projected-tetrahedra
+// mapper's EXACT fragments (gumPreIntegratedPTFS.glsl, GUM_ISO 3), with the isovalues in a
+// buffer texture (any number; found by binary search) instead of 16 uniforms.
+// isosurfaces: RGBA32F, 3 texels per isovalue, ascending: (v, 0, 0, 0), (colour running up,
+// opacity), (colour running down, opacity).
+uniform samplerBuffer isosurfaces;
+uniform int numberOfIsosurfaces;
+
+// premultiplied colour and opacity of the volume between sf and sb (length l): the includer's
+vec4 gumIsoVolumeSegment(float sf, float sb, float l);
+
+// first isovalue index with v > s (strictly) or v >= s
+int gumFirstIsoAbove(float s, bool strictly)
+{
+  int low = 0;
+  int high = numberOfIsosurfaces;
+  while (low < high)
+  {
+    int mid = (low + high) / 2;
+    float v = texelFetch(isosurfaces, 3 * mid).x;
+    bool below = strictly ? !(v > s) : v < s;
+    low = below ? mid + 1 : low;
+    high = below ? high : mid;
+  }
+  return low;
+}
+
+// composites the segment sf -> sb (world length l) onto `color`: the volume between the
+// crossings (when `volume`) and each isosurface crossed, front to back
+void gumCompositeWithIsos(float sf, float sb, float l, bool volume, inout vec4 color)
+{
+  float ds = sb - sf;
+  float s0 = sf; // where the volume not yet composited starts
+  if (ds != 0.0)
+  {
+    bool up = ds > 0.0;
+    int k = up ? gumFirstIsoAbove(sf, true) : gumFirstIsoAbove(sf, false) - 1;
+    for (int n = 0; n < numberOfIsosurfaces; ++n)
+    {
+      if (up ? k >= numberOfIsosurfaces : k < 0)
+      {
+        break;
+      }
+      float v = texelFetch(isosurfaces, 3 * k).x;
+      if (up ? v > sb : v < sb)
+      {
+        break;
+      }
+      vec4 surface = texelFetch(isosurfaces, 3 * k + (up ? 1 : 2));
+      if (volume)
+      {
+        color += (1.0 - color.a) * gumIsoVolumeSegment(s0, v, l * ((v - s0) / ds));
+      }
+      color += (1.0 - color.a) * surface.a * vec4(surface.rgb, 1.0);
+      s0 = v;
+      k += up ? 1 : -1;
+    }
+  }
+  if (volume)
+  {
+    color += (1.0 - color.a) * gumIsoVolumeSegment(s0, sb, ds != 0.0 ? l * ((sb - s0) / ds) : l);
+  }
+}
