@@ -59,8 +59,10 @@
         Maxima are not lowered and minima not raised, so the isosurfaces of coarse levels keep
         far more of their components than with averaging. Average and Subsample are the
         classic mip-map rules, for comparison. An axis of n points becomes ceil(n/2) points
-        (odd axes: the last group holds one layer); an axis of one point is kept. The output
-        carries the selected array only, with the input's type and name.
+        (odd axes: the last group holds one layer); an axis of one point is kept. The selected
+        array keeps its type and name; the other numeric point arrays are carried: each coarse
+        point takes the values of the point whose value was selected, or the group's average
+        where its value is the average.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

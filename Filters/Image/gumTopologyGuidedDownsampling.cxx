@@ -8,6 +8,7 @@
 
 #include "gum/TopologyGuidedDownsampling.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -22,6 +23,8 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <cstring>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(gumTopologyGuidedDownsampling);
 
@@ -77,6 +80,61 @@ gum::DownsamplingOptions Options(gumTopologyGuidedDownsampling* self)
   o.keepGlobalExtrema = self->GetKeepGlobalExtrema();
   o.numberOfThreads = self->GetNumberOfThreads();
   return o;
+}
+
+/// The point arrays carried to the coarse levels: every numeric array but the selected one,
+/// in standard (AOS) layout; `skipped` gets the names of the others (string, bit arrays).
+std::vector<vtkSmartPointer<vtkDataArray>> CarriedArrays(
+  vtkPointData* pd, vtkDataArray* selected, std::string& skipped)
+{
+  std::vector<vtkSmartPointer<vtkDataArray>> carried;
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* abstract = pd->GetAbstractArray(a);
+    vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    gum::ScalarType type;
+    if (array == selected)
+    {
+      continue;
+    }
+    if (!array || !gumImageDataAdapter::ToScalarType(array->GetDataType(), type))
+    {
+      skipped += std::string(skipped.empty() ? "" : ", ") +
+        (abstract->GetName() ? abstract->GetName() : "(unnamed)");
+      continue;
+    }
+    if (array->HasStandardMemoryLayout())
+    {
+      carried.emplace_back(array);
+      continue;
+    }
+    auto copy =
+      vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(array->GetDataType()));
+    copy->DeepCopy(array);
+    carried.push_back(copy);
+  }
+  return carried;
+}
+
+/// `fine` (a carried array on the level of geometry `fine`) on the next coarser level, through
+/// that level's selection (gum::CarryPointArray: the selected point's tuple, or the average).
+vtkSmartPointer<vtkDataArray> CarryArray(vtkDataArray* fine, const gum::ImageGeometry& geometry,
+  const std::vector<std::uint8_t>& selection)
+{
+  gum::ScalarType type;
+  gumImageDataAdapter::ToScalarType(fine->GetDataType(), type);
+  vtkSmartPointer<vtkDataArray> coarse = vtkSmartPointer<vtkDataArray>::Take(fine->NewInstance());
+  coarse->SetName(fine->GetName());
+  coarse->SetNumberOfComponents(fine->GetNumberOfComponents());
+  coarse->CopyComponentNames(fine);
+  coarse->SetNumberOfTuples(vtkIdType(selection.size()));
+  gum::DispatchScalarType(type, [&](auto tag) {
+    using T = decltype(tag);
+    gum::CarryPointArray(geometry, static_cast<const T*>(fine->GetVoidPointer(0)),
+      fine->GetNumberOfComponents(), selection.data(), static_cast<T*>(coarse->GetVoidPointer(0)));
+    return 0;
+  });
+  return coarse;
 }
 } // namespace
 
@@ -212,8 +270,20 @@ int gumTopologyGuidedDownsampling::RequestData(
   input->GetOrigin(origin);
   input->GetSpacing(spacing);
   const double* direction = input->GetDirectionMatrix()->GetData();
-  const gum::DownsamplingOptions options = Options(this);
   gumProgressAdapter progress(this);
+  std::string skipped;
+  const std::vector<vtkSmartPointer<vtkDataArray>> carried =
+    CarriedArrays(input->GetPointData(), array, skipped);
+  if (!skipped.empty())
+  {
+    vtkWarningMacro("point arrays not carried to the coarse levels (not numeric): " << skipped);
+  }
+  gum::DownsamplingOptions options = Options(this);
+  for (vtkDataArray* c : carried)
+  {
+    options.carriedBytesPerPoint +=
+      std::uint64_t(c->GetNumberOfComponents()) * c->GetDataTypeSize();
+  }
   const int vtkType = gumImageDataAdapter::ToVTKType(adapter.Type());
   const std::string name = array->GetName() ? array->GetName() : "Scalars";
 
@@ -224,13 +294,18 @@ int gumTopologyGuidedDownsampling::RequestData(
     gum::ImageGrid<T> view = adapter.View<T>();
     view.geometry = IndexGeometry(extent);
     std::vector<gum::ImageBuffer<T>> levels;
-    gum::Status s = gum::Downsample(view, options, levels, nullptr, &progress);
+    std::vector<std::vector<std::uint8_t>> selections;
+    gum::Status s = gum::Downsample(
+      view, options, levels, nullptr, &progress, carried.empty() ? nullptr : &selections);
     if (!s.HasResult())
     {
       return s;
     }
-    for (const auto& level : levels)
+    std::vector<vtkSmartPointer<vtkDataArray>> arrays = carried; // on the previous level
+    gum::ImageGeometry previous = view.geometry;
+    for (std::size_t l = 0; l < levels.size(); ++l)
     {
+      const auto& level = levels[l];
       auto img = vtkSmartPointer<vtkImageData>::New();
       const auto& d = level.geometry.dimensions;
       img->SetExtent(0, int(d[0]) - 1, 0, int(d[1]) - 1, 0, int(d[2]) - 1);
@@ -246,6 +321,23 @@ int gumTopologyGuidedDownsampling::RequestData(
       values->SetNumberOfTuples(vtkIdType(level.values.size()));
       std::memcpy(values->GetVoidPointer(0), level.values.data(), level.values.size() * sizeof(T));
       img->GetPointData()->SetScalars(values);
+      for (auto& a : arrays)
+      {
+        // an empty selection: the warning's copy of the input, the arrays as they are
+        a = selections[l].empty() ? a : CarryArray(a, previous, selections[l]);
+        img->GetPointData()->AddArray(a);
+      }
+      for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+      {
+        // the input's active vectors, normals, ... stay active (the scalars are the selected array)
+        vtkDataArray* active = input->GetPointData()->GetAttribute(t);
+        if (t != vtkDataSetAttributes::SCALARS && active && active != array && active->GetName() &&
+          img->GetPointData()->GetArray(active->GetName()))
+        {
+          img->GetPointData()->SetActiveAttribute(active->GetName(), t);
+        }
+      }
+      previous = level.geometry;
       images.push_back(img);
     }
     return s;

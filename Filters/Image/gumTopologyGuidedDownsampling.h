@@ -8,8 +8,11 @@
  * SetInputArrayToProcess(0, 0, 0, POINTS, name) (default: the active point scalars), any numeric
  * type; Component picks the component of a multi-component array. Cell data is an error.
  *
- * Output port 0: the coarsest level, one point array of the input's type and name (the selected
- * component only; other arrays are not carried). An axis of n > 1 points gets ceil(n / 2) points
+ * Output port 0: the coarsest level, the selected array under the input's type and name (the
+ * selected component only) as its scalars, and every other numeric point array carried: the
+ * tuple of the point whose value was selected (TOPOLOGY, SUBSAMPLE), or the component-wise
+ * average of the group's tuples where the value is the group's average (rule 2, AVERAGE; integer
+ * types rounded); non-numeric arrays are dropped with a warning. An axis of n > 1 points gets ceil(n / 2) points
  * (odd axes: the last group holds one layer), origin + spacing / 2 and 2 * spacing; an axis of
  * one point is kept. The direction matrix is copied.
  * Output port 1 (when GeneratePyramid is on): a vtkMultiBlockDataSet with every level, block 0

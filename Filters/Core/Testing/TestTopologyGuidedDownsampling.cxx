@@ -409,3 +409,92 @@ TEST(TopologyGuidedDownsampling, RuleStatisticsCountEveryGroup)
   const auto& c = stats[0].fineCounts;
   EXPECT_EQ(c.regular + c.minima + c.maxima + c.saddles, 32 * 32 * 32);
 }
+
+TEST(TopologyGuidedDownsampling, OtherPointArraysFollowTheSelection)
+{
+  // odd dimensions (one-layer boundary groups) and noise: every rule and group size occurs
+  gum::ImageBuffer<float> f;
+  ASSERT_TRUE(gum::GenerateImage(gum::ImageKind::NoisyBlobs, { { 17, 14, 11 } }, 3, f).IsOk());
+  const auto& d = f.geometry.dimensions;
+  // a carried array: the (i, j, k) of every fine point, three int32 components
+  std::vector<std::int32_t> ijk;
+  for (std::int64_t k = 0; k < d[2]; ++k)
+  {
+    for (std::int64_t j = 0; j < d[1]; ++j)
+    {
+      for (std::int64_t i = 0; i < d[0]; ++i)
+      {
+        ijk.insert(ijk.end(), { std::int32_t(i), std::int32_t(j), std::int32_t(k) });
+      }
+    }
+  }
+  for (auto method : { gum::DownsamplingMethod::Topology, gum::DownsamplingMethod::Subsample,
+         gum::DownsamplingMethod::Average })
+  {
+    gum::DownsamplingOptions o;
+    o.method = method;
+    o.numberOfLevels = 2;
+    std::vector<gum::ImageBuffer<float>> levels;
+    std::vector<std::vector<std::uint8_t>> selections;
+    ASSERT_TRUE(gum::Downsample(f.View(), o, levels, nullptr, nullptr, &selections).IsOk());
+    ASSERT_EQ(selections.size(), 2u);
+    // carrying the scalars themselves reproduces every level exactly
+    const gum::ImageBuffer<float>* fine = &f;
+    for (std::size_t l = 0; l < 2; ++l)
+    {
+      ASSERT_EQ(selections[l].size(), levels[l].values.size());
+      std::vector<float> carried(levels[l].values.size());
+      gum::CarryPointArray(
+        fine->geometry, fine->values.data(), 1, selections[l].data(), carried.data());
+      EXPECT_EQ(carried, levels[l].values) << "method " << int(method) << " level " << l;
+      // negative control: another choice of vertex (the group's first) differs somewhere
+      if (method == gum::DownsamplingMethod::Topology)
+      {
+        std::vector<std::uint8_t> first(selections[l].size(), 0);
+        gum::CarryPointArray(fine->geometry, fine->values.data(), 1, first.data(), carried.data());
+        EXPECT_NE(carried, levels[l].values) << "the check can fail";
+      }
+      fine = &levels[l];
+    }
+    // the first level: the carried (i, j, k) names a point of the group that holds the value
+    const auto& cd = levels[0].geometry.dimensions;
+    std::vector<std::int32_t> coarse(3 * levels[0].values.size());
+    gum::CarryPointArray(f.geometry, ijk.data(), 3, selections[0].data(), coarse.data());
+    std::int64_t picked = 0, averaged = 0;
+    for (std::int64_t c = 0; c < std::int64_t(levels[0].values.size()); ++c)
+    {
+      const std::int64_t ci = c % cd[0], cj = (c / cd[0]) % cd[1], ck = c / (cd[0] * cd[1]);
+      const std::int32_t* q = &coarse[std::size_t(3 * c)];
+      if (selections[0][std::size_t(c)] == gum::SelectedAverage)
+      {
+        ++averaged;
+        // the average of the group's indices, rounded: 2c + 0.5 -> 2c + 1 (halves away from
+        // zero), or 2c for a one-layer group
+        EXPECT_EQ(q[0], std::min<std::int64_t>(2 * ci + 1, d[0] - 1));
+        EXPECT_EQ(q[2], std::min<std::int64_t>(2 * ck + 1, d[2] - 1));
+        continue;
+      }
+      ++picked;
+      ASSERT_TRUE(q[0] / 2 == ci && q[1] / 2 == cj && q[2] / 2 == ck) << "inside the group";
+      EXPECT_EQ(
+        f.values[std::size_t(f.geometry.Index(q[0], q[1], q[2]))], levels[0].values[std::size_t(c)])
+        << "the carried point holds the selected value";
+    }
+    if (method == gum::DownsamplingMethod::Topology)
+    {
+      EXPECT_GT(picked, 0);
+      EXPECT_GT(averaged, 0);
+    }
+    else
+    {
+      EXPECT_EQ(method == gum::DownsamplingMethod::Average ? picked : averaged, 0);
+    }
+  }
+  // the memory check counts the carried bytes
+  gum::DownsamplingOptions o;
+  o.memoryLimitBytes = 9 * 7 * 6 * 4 + 100; // the first level's floats fit, with 12 more bytes not
+  std::vector<gum::ImageBuffer<float>> levels;
+  EXPECT_TRUE(gum::Downsample(f.View(), o, levels).IsOk());
+  o.carriedBytesPerPoint = 12;
+  EXPECT_EQ(gum::Downsample(f.View(), o, levels).code, gum::Status::Code::Error);
+}

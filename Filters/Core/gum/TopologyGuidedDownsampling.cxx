@@ -73,12 +73,21 @@ double GroupAverage(const T* values, int n)
 
 template <typename T>
 Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& options,
-  ImageBuffer<T>& coarse, DownsamplingLevelStatistics& stats, ProgressVisitor* progress)
+  ImageBuffer<T>& coarse, DownsamplingLevelStatistics& stats, ProgressVisitor* progress,
+  std::vector<std::uint8_t>* selection)
 {
   const auto& fd = fine.geometry.dimensions;
   coarse.geometry = CoarserGeometry(fine.geometry);
   const auto& cd = coarse.geometry.dimensions;
   coarse.values.assign(std::size_t(coarse.geometry.NumberOfPoints()), T(0));
+  if (selection)
+  {
+    selection->assign(coarse.values.size(), SelectedAverage);
+  }
+  // where each coarse vertex's value came from (a scratch byte when not recorded)
+  std::uint8_t scratch = 0;
+  std::uint8_t* const selected = selection ? selection->data() : nullptr;
+  const std::ptrdiff_t selectedStep = selection ? 1 : 0;
   const bool topology = options.method == DownsamplingMethod::Topology;
   // the global extrema of this level in the tie-break order (NaN skipped)
   std::int64_t argMax = -1, argMin = -1;
@@ -140,6 +149,7 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
       const std::int64_t cj = r % cd[1];
       const std::int64_t ck = r / cd[1];
       T* out = coarse.values.data() + r * cd[0];
+      std::uint8_t* sel = selected ? selected + r * cd[0] : &scratch;
       const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
       const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
       // the fine rows of this coarse row in group order (k outer, j inner)
@@ -166,7 +176,7 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
         }
       }
       const bool plainRow = m == 4 && rowOfMax < 0 && rowOfMin < 0;
-      for (std::int64_t ci = 0; ci < cd[0]; ++ci)
+      for (std::int64_t ci = 0; ci < cd[0]; ++ci, sel += selectedStep)
       {
         const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
         if (plainRow && i1 - i0 == 2)
@@ -185,11 +195,14 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
           if (!anyCritical) // rule 2 without the search
           {
             out[ci] = FromAverage<T>(GroupAverage(values, 8));
+            *sel = SelectedAverage;
             ++st.groupsByRule[2];
             continue;
           }
           int rule = 2;
-          out[ci] = SelectGroupValue(values, types, 8, &rule);
+          const int pick = SelectGroupVertex(values, types, 8, &rule);
+          out[ci] = pick < 0 ? FromAverage<T>(GroupAverage(values, 8)) : values[pick];
+          *sel = pick < 0 ? SelectedAverage : std::uint8_t(pick);
           ++st.groupsByRule[std::size_t(rule)];
           continue;
         }
@@ -206,23 +219,21 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
           }
         }
         int rule = 2;
-        out[ci] = SelectGroupValue(values, types, n, &rule);
+        int pick = SelectGroupVertex(values, types, n, &rule);
         ++st.groupsByRule[std::size_t(rule)];
         if (hasMax >= 0 && hasMin >= 0)
         {
           const double avg = GroupAverage(values, n);
-          out[ci] = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
-            ? values[hasMax]
-            : values[hasMin];
+          pick = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
+            ? hasMax
+            : hasMin;
         }
-        else if (hasMax >= 0)
+        else if (hasMax >= 0 || hasMin >= 0)
         {
-          out[ci] = values[hasMax];
+          pick = std::max(hasMax, hasMin);
         }
-        else if (hasMin >= 0)
-        {
-          out[ci] = values[hasMin];
-        }
+        out[ci] = pick < 0 ? FromAverage<T>(GroupAverage(values, n)) : values[pick];
+        *sel = pick < 0 ? SelectedAverage : std::uint8_t(pick);
       }
     }
     st.fineCounts.regular += typeCounts[int(CriticalType::Regular)];
@@ -232,23 +243,26 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
   };
   const bool done = topology
     ? ParallelDynamic(items, threads, progress, topologyItem)
-    : ParallelDynamic(items, threads, progress, [&](std::int64_t item, std::int64_t slot) {
-        DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
+    : ParallelDynamic(items, threads, progress, [&](std::int64_t item, std::int64_t) {
+        // the baselines: the group's first vertex (selection 0) or its average
+        const bool subsample = options.method == DownsamplingMethod::Subsample;
         T values[8];
-        CriticalType types[8];
-        std::int64_t ids[8];
         const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
         for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
         {
           const std::int64_t cj = r % cd[1];
           const std::int64_t ck = r / cd[1];
           T* out = coarse.values.data() + r * cd[0];
+          if (selected)
+          {
+            std::fill_n(selected + r * cd[0], cd[0], subsample ? std::uint8_t(0) : SelectedAverage);
+          }
           const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
           const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
           for (std::int64_t ci = 0; ci < cd[0]; ++ci)
           {
             const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
-            if (options.method == DownsamplingMethod::Subsample)
+            if (subsample)
             {
               out[ci] = fine.Value(fine.geometry.Index(i0, j0, k0));
               continue;
@@ -260,58 +274,21 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
               {
                 for (std::int64_t i = i0; i < i1; ++i)
                 {
-                  ids[n] = fine.geometry.Index(i, j, k);
-                  values[n] = fine.Value(ids[n]);
-                  if (topology)
-                  {
-                    types[n] = classify(i, j, k);
-                    st.fineCounts.Add(types[n]);
-                  }
-                  ++n;
+                  values[n++] = fine.Value(fine.geometry.Index(i, j, k));
                 }
               }
             }
-            if (topology)
-            {
-              int rule = 2;
-              out[ci] = SelectGroupValue(values, types, n, &rule);
-              ++st.groupsByRule[std::size_t(rule)];
-              if (argMax >= 0)
-              {
-                int hasMax = -1, hasMin = -1;
-                for (int a = 0; a < n; ++a)
-                {
-                  hasMax = ids[a] == argMax ? a : hasMax;
-                  hasMin = ids[a] == argMin ? a : hasMin;
-                }
-                if (hasMax >= 0 && hasMin >= 0)
-                {
-                  const double avg = GroupAverage(values, n);
-                  out[ci] =
-                    std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
-                    ? values[hasMax]
-                    : values[hasMin];
-                }
-                else if (hasMax >= 0)
-                {
-                  out[ci] = values[hasMax];
-                }
-                else if (hasMin >= 0)
-                {
-                  out[ci] = values[hasMin];
-                }
-              }
-            }
-            else
-            {
-              out[ci] = FromAverage<T>(GroupAverage(values, n));
-            }
+            out[ci] = FromAverage<T>(GroupAverage(values, n));
           }
         }
       });
   if (!done)
   {
     coarse.values.clear();
+    if (selection)
+    {
+      selection->clear();
+    }
     return Status::Aborted();
   }
   stats = DownsamplingLevelStatistics();
@@ -329,12 +306,16 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
 template <typename T>
 Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& options,
   std::vector<ImageBuffer<T>>& levels, std::vector<DownsamplingLevelStatistics>* statistics,
-  ProgressVisitor* progress)
+  ProgressVisitor* progress, std::vector<std::vector<std::uint8_t>>* selections)
 {
   levels.clear();
   if (statistics)
   {
     statistics->clear();
+  }
+  if (selections)
+  {
+    selections->clear();
   }
   Status st = input.Validate();
   if (!st.HasResult())
@@ -363,6 +344,10 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
     {
       statistics->emplace_back();
     }
+    if (selections)
+    {
+      selections->emplace_back();
+    }
     st.AddWarning(
       "nothing to downsample: the image has one point per axis or is at the target size");
     return st;
@@ -375,7 +360,8 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
   {
     work.push_back(double(geometry.NumberOfPoints()));
     geometry = CoarserGeometry(geometry);
-    bytes += std::uint64_t(geometry.NumberOfPoints()) * sizeof(T);
+    bytes += std::uint64_t(geometry.NumberOfPoints()) *
+      (sizeof(T) + options.carriedBytesPerPoint + (selections ? 1 : 0));
   }
   if (bytes > options.memoryLimitBytes)
   {
@@ -395,9 +381,12 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
     SubProgress sub(progress, begin, end);
     ImageBuffer<T> coarse;
     DownsamplingLevelStatistics stats;
+    std::vector<std::uint8_t> selection;
+    std::vector<std::uint8_t>* sel = selections ? &selection : nullptr;
     Status s = l == 0
-      ? DownsampleOneLevel(input, options, coarse, stats, progress ? &sub : nullptr)
-      : DownsampleOneLevel(levels.back().View(), options, coarse, stats, progress ? &sub : nullptr);
+      ? DownsampleOneLevel(input, options, coarse, stats, progress ? &sub : nullptr, sel)
+      : DownsampleOneLevel(
+          levels.back().View(), options, coarse, stats, progress ? &sub : nullptr, sel);
     if (!s.HasResult())
     {
       levels.clear();
@@ -405,12 +394,20 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
       {
         statistics->clear();
       }
+      if (selections)
+      {
+        selections->clear();
+      }
       return s;
     }
     levels.push_back(std::move(coarse));
     if (statistics)
     {
       statistics->push_back(stats);
+    }
+    if (selections)
+    {
+      selections->push_back(std::move(selection));
     }
     begin = end;
   }
@@ -420,7 +417,7 @@ Status DownsampleTyped(const ImageGrid<T>& input, const DownsamplingOptions& opt
 } // namespace
 
 template <typename T>
-T SelectGroupValue(const T* values, const CriticalType* types, int n, int* rule)
+int SelectGroupVertex(const T* values, const CriticalType* types, int n, int* rule)
 {
   int extrema = 0, saddles = 0, lastCritical = -1, lastExtremum = -1;
   for (int a = 0; a < n; ++a)
@@ -447,17 +444,17 @@ T SelectGroupValue(const T* values, const CriticalType* types, int n, int* rule)
   if (critical == 0) // rule 2
   {
     decide(2);
-    return FromAverage<T>(GroupAverage(values, n));
+    return -1;
   }
   if (critical == 1) // rule 3
   {
     decide(3);
-    return values[lastCritical];
+    return lastCritical;
   }
   if (extrema == 1) // rule 5 (saddles and exactly one extremum)
   {
     decide(5);
-    return values[lastExtremum];
+    return lastExtremum;
   }
   // rule 4 (saddles only) or 6 (two or more extrema): the farthest from the average
   const bool wantExtremum = extrema >= 2;
@@ -481,7 +478,81 @@ T SelectGroupValue(const T* values, const CriticalType* types, int n, int* rule)
       best = a;
     }
   }
-  return values[best];
+  return best;
+}
+
+template <typename T>
+T SelectGroupValue(const T* values, const CriticalType* types, int n, int* rule)
+{
+  const int pick = SelectGroupVertex(values, types, n, rule);
+  return pick < 0 ? FromAverage<T>(GroupAverage(values, n)) : values[pick];
+}
+
+template <typename T>
+T GroupAverageAs(const T* values, int n)
+{
+  return FromAverage<T>(GroupAverage(values, n));
+}
+
+template <typename T>
+void CarryPointArray(const ImageGeometry& fine, const T* fineTuples, int components,
+  const std::uint8_t* selection, T* coarseTuples)
+{
+  const auto& fd = fine.dimensions;
+  const ImageGeometry coarse = CoarserGeometry(fine);
+  const auto& cd = coarse.dimensions;
+  std::array<std::int64_t, 3> g{};
+  for (int a = 0; a < 3; ++a)
+  {
+    g[a] = fd[a] > 1 ? 2 : 1;
+  }
+  const std::int64_t nc = components;
+  ParallelFor(
+    cd[1] * cd[2],
+    [&](std::int64_t r0, std::int64_t r1) {
+      T values[8];
+      std::int64_t ids[8];
+      for (std::int64_t r = r0; r < r1; ++r)
+      {
+        const std::int64_t cj = r % cd[1], ck = r / cd[1];
+        const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
+        const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
+        for (std::int64_t ci = 0; ci < cd[0]; ++ci)
+        {
+          const std::int64_t c = ci + cd[0] * r;
+          const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
+          // the group's fine vertices in group order (x fastest, then y, then z)
+          int n = 0;
+          for (std::int64_t k = k0; k < k1; ++k)
+          {
+            for (std::int64_t j = j0; j < j1; ++j)
+            {
+              for (std::int64_t i = i0; i < i1; ++i)
+              {
+                ids[n++] = fine.Index(i, j, k);
+              }
+            }
+          }
+          T* out = coarseTuples + c * nc;
+          const std::uint8_t s = selection[c];
+          if (s != SelectedAverage)
+          {
+            const T* in = fineTuples + ids[std::min<int>(s, n - 1)] * nc;
+            std::copy(in, in + nc, out);
+            continue;
+          }
+          for (std::int64_t comp = 0; comp < nc; ++comp)
+          {
+            for (int a = 0; a < n; ++a)
+            {
+              values[a] = fineTuples[ids[a] * nc + comp];
+            }
+            out[comp] = GroupAverageAs(values, n);
+          }
+        }
+      }
+    },
+    64);
 }
 
 ImageGeometry CoarserGeometry(const ImageGeometry& fine)
@@ -523,15 +594,19 @@ int NumberOfLevelsFor(const ImageGeometry& geometry, const DownsamplingOptions& 
 template <typename T>
 Status Downsample(const ImageGrid<T>& input, const DownsamplingOptions& options,
   std::vector<ImageBuffer<T>>& levels, std::vector<DownsamplingLevelStatistics>* statistics,
-  ProgressVisitor* progress)
+  ProgressVisitor* progress, std::vector<std::vector<std::uint8_t>>* selections)
 {
-  return DownsampleTyped(input, options, levels, statistics, progress);
+  return DownsampleTyped(input, options, levels, statistics, progress, selections);
 }
 
 #define GUM_INSTANTIATE(T)                                                                         \
   template T SelectGroupValue<T>(const T*, const CriticalType*, int, int*);                        \
   template Status Downsample<T>(const ImageGrid<T>&, const DownsamplingOptions&,                   \
-    std::vector<ImageBuffer<T>>&, std::vector<DownsamplingLevelStatistics>*, ProgressVisitor*);
+    std::vector<ImageBuffer<T>>&, std::vector<DownsamplingLevelStatistics>*, ProgressVisitor*,     \
+    std::vector<std::vector<std::uint8_t>>*);                                                      \
+  template int SelectGroupVertex<T>(const T*, const CriticalType*, int, int*);                     \
+  template T GroupAverageAs<T>(const T*, int);                                                     \
+  template void CarryPointArray<T>(const ImageGeometry&, const T*, int, const std::uint8_t*, T*);
 GUM_INSTANTIATE(std::int8_t)
 GUM_INSTANTIATE(std::uint8_t)
 GUM_INSTANTIATE(std::int16_t)

@@ -38,6 +38,13 @@
  * **NaN** (float types): NaN vertices are regular (never selected); the average skips them; a
  * group of NaNs only gives NaN. Subsampling copies whatever the first vertex holds.
  *
+ * **Other point arrays** are carried through the *selection*: per coarse vertex, the position in
+ * its group (group order) of the fine vertex whose value it took, or SelectedAverage where it is
+ * the group's average (rule 2, Method::Average). CarryPointArray() then gives every coarse vertex
+ * the selected fine vertex's tuple, or the component-wise average of the group's tuples (the same
+ * rounding and NaN rule as the scalars), so a label or a second field stays with the value that
+ * was chosen: topology rules and subsampling copy a vertex, averaging averages.
+ *
  * Levels: a number of levels, or a target: stop when no axis has more points than the target
  * (and at most 30 levels); an axis of one point is never downsampled further. Every level is
  * computed from the previous one. Multithreaded (gum/Parallel.h), progress and abort through a
@@ -76,7 +83,12 @@ struct DownsamplingOptions
   int numberOfThreads = 0; ///< 0 = all hardware threads
   /// refuse (Error, before allocating) when all levels together would need more bytes
   std::uint64_t memoryLimitBytes = std::uint64_t(16) << 30;
+  /// bytes per coarse point the caller will add (carried arrays), counted in the memory check
+  std::uint64_t carriedBytesPerPoint = 0;
 };
+
+/// The selection of a coarse vertex that is its group's average (see CarryPointArray).
+constexpr std::uint8_t SelectedAverage = 0xFF;
 
 /// What one level did: how many groups each rule (2-6) decided, and the types of the fine level.
 struct DownsamplingLevelStatistics
@@ -92,6 +104,27 @@ struct DownsamplingLevelStatistics
 template <typename T>
 T SelectGroupValue(const T* values, const CriticalType* types, int n, int* rule = nullptr);
 
+/// The same decision as SelectGroupValue, as the position (0 .. n - 1) of the selected vertex in
+/// the group, or -1 when the group's value is its average (rule 2).
+template <typename T>
+int SelectGroupVertex(const T* values, const CriticalType* types, int n, int* rule = nullptr);
+
+/// The average of a group's values as the type T: NaN skipped, integers rounded to nearest
+/// (halves away from zero) and clamped to T's range; NaN when every value is NaN.
+template <typename T>
+T GroupAverageAs(const T* values, int n);
+
+/**
+ * Carries a point array of the fine level `fine` (tuples of `components` values, x fastest) to
+ * the next coarser level through that level's `selection` (one entry per coarse vertex, from
+ * Downsample): coarse[c] = the tuple of the selected fine vertex, or the component-wise
+ * GroupAverageAs of the group's tuples where selection[c] == SelectedAverage. `coarse` must hold
+ * CoarserGeometry(fine).NumberOfPoints() * components values. Defined for every ScalarType.
+ */
+template <typename T>
+void CarryPointArray(const ImageGeometry& fine, const T* fineTuples, int components,
+  const std::uint8_t* selection, T* coarseTuples);
+
 /// The geometry of the next coarser level (see the file comment).
 ImageGeometry CoarserGeometry(const ImageGeometry& fine);
 
@@ -103,13 +136,16 @@ int NumberOfLevelsFor(const ImageGeometry& geometry, const DownsamplingOptions& 
  * the coarsest. Errors: an invalid view, numberOfLevels < 1, output over memoryLimitBytes (checked
  * before allocating). Warning: nothing to downsample (every axis has one point): levels gets one
  * copy of the input. Aborted: the visitor asked to stop (levels cleared). `statistics`, when
- * given, gets one entry per level. Defined for every ScalarType.
+ * given, gets one entry per level. `selections`, when given, gets one entry per level: per coarse
+ * vertex, the position in its group of the fine vertex it took, or SelectedAverage (for
+ * CarryPointArray; empty for the warning's copy). Defined for every ScalarType.
  */
 template <typename T>
 Status Downsample(const ImageGrid<T>& input, const DownsamplingOptions& options,
   std::vector<ImageBuffer<T>>& levels,
   std::vector<DownsamplingLevelStatistics>* statistics = nullptr,
-  ProgressVisitor* progress = nullptr);
+  ProgressVisitor* progress = nullptr,
+  std::vector<std::vector<std::uint8_t>>* selections = nullptr);
 
 } // namespace gum
 

@@ -205,6 +205,57 @@ class TestDownsampling(unittest.TestCase):
                 a, _ = downsample(img, method=1, levels=4)
                 self.assertLess(values(a.GetOutput()).max(), v.max())
 
+    def test_other_point_arrays_are_carried(self):
+        # odd dimensions, float scalars plus a negated copy (float64) and the point ids (int64,
+        # three components: id, id + 1, id + 2) as further arrays, and a string array (not
+        # carried)
+        from vtkmodules.vtkCommonCore import vtkStringArray
+        img = source(0, (13, 10, 9), 2)
+        v = values(img).astype(np.float64)
+        neg = numpy_to_vtk(-v, deep=1)
+        neg.SetName("negated")
+        img.GetPointData().AddArray(neg)
+        ids = np.arange(v.size, dtype=np.int64)
+        idarr = numpy_to_vtk(np.stack([ids, ids + 1, ids + 2], axis=1), deep=1)
+        idarr.SetName("ids")
+        img.GetPointData().AddArray(idarr)
+        img.GetPointData().SetActiveVectors("ids")
+        names = vtkStringArray()
+        names.SetName("names")
+        names.SetNumberOfValues(v.size)
+        img.GetPointData().AddArray(names)
+        for method in (0, 1, 2):
+            d, msgs = downsample(img, method=method, levels=2, GeneratePyramid=True)
+            self.assertEqual(msgs.errors, [])
+            self.assertTrue(any("names" in w for w in msgs.warnings), msgs.warnings)
+            pyr = d.GetPyramidOutput()
+            for l in (1, 2):
+                pd = pyr.GetBlock(l).GetPointData()
+                s = vtk_to_numpy(pd.GetScalars())
+                self.assertIsNone(pd.GetAbstractArray("names"))
+                n = vtk_to_numpy(pd.GetArray("negated"))
+                # the negated copy follows the scalars: selected values exactly, averages as
+                # averages (float32 scalars against float64 averages)
+                self.assertLess(np.abs(n + s).max(), 1e-6 * np.abs(v).max(), (method, l))
+                self.assertEqual(pd.GetArray("ids").GetNumberOfComponents(), 3)
+                self.assertEqual(pd.GetVectors().GetName(), "ids", "the active vectors stay active")
+            pd = d.GetOutput().GetPointData()
+            self.assertIsNotNone(pd.GetArray("negated"), "the coarsest level carries them too")
+            got = vtk_to_numpy(pyr.GetBlock(1).GetPointData().GetArray("ids"))
+            self.assertTrue((got[:, 1] == got[:, 0] + 1).all(), "components stay together")
+            if method == 2:
+                # subsampling: the first point of each group
+                dims = img.GetDimensions()
+                i, j, k = np.meshgrid(np.arange(0, dims[0], 2), np.arange(0, dims[1], 2),
+                                      np.arange(0, dims[2], 2), indexing="ij")
+                first_ids = (i + dims[0] * (j + dims[1] * k)).transpose(2, 1, 0).ravel()
+                self.assertTrue(np.array_equal(got[:, 0], first_ids))
+        # the check can fail: the negated array of the averaged level does not match the
+        # topology-guided level's scalars
+        topo = values(downsample(img, method=0)[0].GetOutput())
+        avg = vtk_to_numpy(downsample(img, method=1)[0].GetOutput().GetPointData().GetArray("negated"))
+        self.assertGreater(np.abs(avg + topo).max(), 1e-2)
+
     def test_target_size(self):
         d, _ = downsample(source(1, (64, 40, 20), 0), TargetSize=10)
         self.assertEqual(d.GetOutput().GetDimensions(), (8, 5, 3))
