@@ -366,16 +366,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   // ---- the program of this scene kind -------------------------------------------------------
   GLint source = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
-  bool opaqueScene = false;
-  vtkPropCollection* props = ren->GetViewProps();
-  vtkCollectionSimpleIterator it;
-  props->InitTraversal(it);
-  while (vtkProp* prop = props->GetNextProp(it))
-  {
-    opaqueScene = opaqueScene ||
-      (prop != vol && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
-        !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry());
-  }
+  const bool opaqueScene = gumOpenGLRenderTarget::HasOpaqueGeometry(ren, vol);
 
   // ---- state we change, restored at the end -------------------------------------------------
   vtkOpenGLState::ScopedglEnableDisable sBlend(ostate, GL_BLEND);
@@ -413,7 +404,8 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   {
     fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
       { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
-        { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 } },
+        { "GUM_SKIP", skip ? 1 : 0 },
+        { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 } },
       exact ? gumLinearPieceIntegralFS : "");
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(

@@ -2,6 +2,7 @@
 #include "gumOpenGLRenderTarget.h"
 
 #include <vtkCollection.h>
+#include <vtkMath.h>
 #include <vtkProp3D.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
@@ -169,10 +170,20 @@ bool gumOpenGLRenderTarget::HasOpaqueGeometry(vtkRenderer* ren, vtkProp* self)
   props->InitTraversal(it);
   while (vtkProp* prop = props->GetNextProp(it))
   {
-    if (prop != self && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) &&
-      !vtkVolume::SafeDownCast(prop) && prop->HasOpaqueGeometry())
+    vtkProp3D* prop3d = vtkProp3D::SafeDownCast(prop);
+    if (prop != self && prop->GetVisibility() && prop3d && !vtkVolume::SafeDownCast(prop) &&
+      prop->HasOpaqueGeometry())
     {
-      return true;
+      // a prop without geometry (uninitialised bounds: ParaView keeps a visible actor of an
+      // empty data set in every view) draws no depth: copying the depth buffer for it would
+      // cost every frame and clip nothing
+      // (the returned pointer: vtkProp3D::GetBounds(double[6]) copies a member that
+      // vtkActor leaves at its initial unit box for an empty mapper)
+      const double* bounds = prop3d->GetBounds();
+      if (bounds && vtkMath::AreBoundsInitialized(bounds))
+      {
+        return true;
+      }
     }
   }
   return false;

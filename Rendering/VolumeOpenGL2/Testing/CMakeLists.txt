@@ -84,6 +84,12 @@ if (VTK_WRAP_PYTHON)
     texture_larger_than_the_gpu_allows)
 endif ()
 
+# the scene's depth is copied only for opaque geometry that draws something (an empty actor
+# does not, ParaView keeps one in every view)
+if (VTK_WRAP_PYTHON)
+  gum_pt_python_test(SceneDepth TestSceneDepth empty_actor_needs_no_depth)
+endif ()
+
 # the adaptive-texture lookup (thesis §5.3) compiles; its arithmetic is tested on the CPU mirror
 gum_add_python_test(NAME RenderingVolumeOpenGL2.AdaptiveTextureLookupGLSL
   SCRIPT Python/TestAdaptiveTextureLookupGLSL.py TIMEOUT 60)
