@@ -172,6 +172,50 @@ class TestReferenceRendererFindings(unittest.TestCase):
         self.assertLess(max(abs(x - y) for x, y in zip(one, three)), 1e-7)
 
 
+    def test_scalars_near_the_largest_double(self):
+        # point scalars x 1e307 with the transfer function left on the unit range gave a blank
+        # image without a message (each cell's gradient overflowed, the scalars came out NaN);
+        # the scalars all lie beyond the function's last (first) node, so the image is that of
+        # a constant field there
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        base = generated(0, 800)
+        lo, hi = base.GetPointData().GetScalars().GetRange()
+
+        def render(values):
+            g = base.NewInstance()
+            g.DeepCopy(base)
+            a = vtkDoubleArray()
+            a.SetName("s")
+            a.SetNumberOfTuples(len(values))
+            for i, v in enumerate(values):
+                a.SetValue(i, v)
+            g.GetPointData().SetScalars(a)
+            r = gum.gumReferenceRenderer()
+            r.SetVolumeProperty(volume_property(lo, hi))
+            cam = vtkCamera()
+            cam.SetPosition(0.3, 0.2, 4.0)
+            cam.SetFocalPoint(0.0, 0.0, 0.0)
+            r.SetCamera(cam)
+            r.SetSize(24, 24)
+            r.SetInputData(g)
+            msgs = observe(r)
+            r.Update()
+            out = r.GetOutput().GetPointData().GetScalars()
+            return msgs, [out.GetValue(i) for i in range(out.GetNumberOfValues())]
+
+        s = base.GetPointData().GetScalars()
+        unit = [s.GetValue(i) for i in range(s.GetNumberOfTuples())]
+        for factor in (1e307, -1e307):
+            msgs, image = render([factor * v for v in unit])
+            _, constant = render([2.0 * hi if factor > 0 else -2.0 * hi] * len(unit))
+            self.assertEqual(msgs.errors, [])
+            self.assertGreater(max(constant), 0.1, "the constant field is visible")
+            self.assertLess(max(abs(x - y) for x, y in zip(image, constant)), 1e-5, factor)
+        # and the comparison can fail: the unit scalars give another image
+        _, own = render(unit)
+        self.assertGreater(max(abs(x - y) for x, y in zip(own, constant)), 0.01)
+
+
 class TestSortFindings(unittest.TestCase):
     def test_missing_opacity_array_is_an_error(self):
         # a ScalarArrayName that names no array was ignored: nothing was culled, no message

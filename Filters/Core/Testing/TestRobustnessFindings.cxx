@@ -7,6 +7,7 @@
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
 #include "gum/ReferenceRenderer.h"
+#include "gum/SegmentIntegrator.h"
 #include "gum/TetGenRunner.h"
 
 #include <glm/geometric.hpp>
@@ -232,4 +233,99 @@ TEST(RobustnessFindings, InProcessTetGenIsNotRunOnACrossingBoundary)
   const Status st = Convexify(m, options, r);
   EXPECT_TRUE(st.HasResult()) << st.message;
   EXPECT_GT(r.NumberOfImaginaryCells(), 0);
+}
+
+// issue 14: gumReferenceRenderer gave a blank image without a message for point scalars
+// x 1e307 (transfer function left on the unit range): each cell's gradient g (and g . x) went
+// beyond DBL_MAX, the scalar at the ray's entry and exit came out NaN and every segment
+// transparent. Where the gradient form overflows the scalar now comes from the barycentric
+// coordinates, so it is the linear interpolant, finite and within the cell's vertex values.
+TEST(RobustnessFindings, ScalarsNearTheLargestDoubleStayFinite)
+{
+  const double big = 8e307; // the largest vertex scalar is 2 big = 1.6e308 < DBL_MAX
+  TetMeshData unit = test::TwoTets();
+  for (double& x : unit.points)
+  {
+    x *= 0.01; // cells of size 0.01: gradients 100 times the scalars
+  }
+  TetMeshData large = unit;
+  for (double& s : large.scalars)
+  {
+    s *= big;
+  }
+  TetMesh mUnit = unit.View();
+  TetMesh mLarge = large.View();
+  // the gradient form does overflow here (the test exercises the fallback)
+  TetMesh functions = large.View();
+  ASSERT_TRUE(
+    functions.BuildLinearFunctions(ScalarView(large.scalars.data(), large.NumberOfPoints()))
+      .HasResult());
+  const glm::dvec3 inside(0.003, 0.002, 0.004);
+  EXPECT_FALSE(
+    std::isfinite(glm::dot(functions.CellGradient(0), inside) + functions.CellOffset(0)));
+
+  ReferenceRenderer rUnit(mUnit, ScalarView(unit.scalars.data(), unit.NumberOfPoints()));
+  ReferenceRenderer rLarge(mLarge, ScalarView(large.scalars.data(), large.NumberOfPoints()));
+  ASSERT_TRUE(rUnit.Prepare().IsOk());
+  ASSERT_TRUE(rLarge.Prepare().IsOk());
+  const glm::dvec3 points[] = { inside, { 0.001, 0.001, 0.001 }, { 0.0, 0.0, 0.0 },
+    { 0.002, 0.002, 0.0049 } };
+  for (const glm::dvec3& x : points)
+  {
+    const double u = rUnit.ScalarAt(0, x);
+    const double l = rLarge.ScalarAt(0, x);
+    EXPECT_TRUE(std::isfinite(l)) << x.x << " " << x.y << " " << x.z;
+    EXPECT_NEAR(l / big, u, 1e-12) << x.x << " " << x.y << " " << x.z;
+  }
+  const glm::dvec3 far(0.007, 0.008, 0.009); // in cell 1 (beyond the plane x + y + z = 0.01)
+  EXPECT_NEAR(rLarge.ScalarAt(1, far) / big, rUnit.ScalarAt(1, far), 1e-12);
+
+  // a ray through both cells: every segment's scalars finite and the unit ones times `big`
+  struct Recorder : SegmentShader
+  {
+    mutable std::vector<double> values;
+    SegmentRGBA Shade(double sf, double sb, double) const override
+    {
+      this->values.push_back(sf);
+      this->values.push_back(sb);
+      return SegmentRGBA();
+    }
+  } recUnit, recLarge;
+  const glm::dvec3 origin(0.0041, 0.0043, -1.0), direction(0.0, 0.0, 1.0);
+  rUnit.IntegrateRay(origin, direction, 0.0, 10.0, recUnit);
+  rLarge.IntegrateRay(origin, direction, 0.0, 10.0, recLarge);
+  ASSERT_EQ(recUnit.values.size(), 4u) << "two cells crossed";
+  ASSERT_EQ(recLarge.values.size(), recUnit.values.size());
+  for (std::size_t k = 0; k < recUnit.values.size(); ++k)
+  {
+    EXPECT_TRUE(std::isfinite(recLarge.values[k])) << k;
+    EXPECT_NEAR(recLarge.values[k] / big, recUnit.values[k], 1e-12) << k;
+  }
+}
+
+// the same finding, second cause: SplitSegment refused segment scalars beyond 1e300 ("segment
+// scalar beyond 1e300"), which the renderer's shader turns into a transparent segment. Any
+// finite scalars are split now; a span beyond DBL_MAX is taken at half scale.
+TEST(RobustnessFindings, SegmentsOfAnyFiniteScalarAreSplit)
+{
+  TransferFunction tf;
+  ASSERT_TRUE(tf.Set({ { -1.0, glm::dvec3(1.0, 0.0, 0.0) }, { 1.0, glm::dvec3(0.0, 0.0, 1.0) } },
+                  { { -1.0, 0.5 }, { 1.0, 2.0 } }, ColorKind::NonAssociated)
+                .IsOk());
+  std::vector<SegmentPiece> pieces;
+  const double huge = 1.5e308; // sb - sf = 3e308 overflows
+  ASSERT_TRUE(SplitSegment(tf, -huge, huge, pieces).IsOk());
+  ASSERT_EQ(pieces.size(), 3u);
+  EXPECT_EQ(pieces[0].omega0, 0.0);
+  EXPECT_NEAR(pieces[0].omega1, 0.5, 1e-15) << "the nodes at +-1 sit in the middle";
+  EXPECT_NEAR(pieces[1].omega1, 0.5, 1e-15);
+  EXPECT_EQ(pieces[2].omega1, 1.0);
+  EXPECT_EQ(pieces[0].extinction0, 0.5);
+  EXPECT_EQ(pieces[2].extinction1, 2.0);
+  // a segment wholly beyond the last node integrates the constant end value
+  SegmentIntegrationResult r;
+  ASSERT_TRUE(IntegrateSegment(tf, 1e307, 1.7e308, 0.5, SegmentIntegrationOptions(), r).IsOk());
+  EXPECT_NEAR(r.rgba.alpha, -std::expm1(-2.0 * 0.5), 1e-12);
+  EXPECT_FALSE(SplitSegment(tf, 0.0, std::nan(""), pieces).IsOk());
+  EXPECT_FALSE(SplitSegment(tf, 0.0, HUGE_VAL, pieces).IsOk());
 }

@@ -330,7 +330,10 @@ TEST(SegmentIntegrator, InvalidInputsAreErrorsWithZeroOutput)
   }
   EXPECT_EQ(IntegrateSegment(tf, 0.0, 1.0, -1.0, o, r).code, Status::Code::Error);
   EXPECT_EQ(IntegrateSegment(TransferFunction(), 0.0, 1.0, 1.0, o, r).code, Status::Code::Error);
-  EXPECT_EQ(IntegrateSegment(tf, 0.0, 2e300, 1.0, o, r).code, Status::Code::Error);
+  // any finite scalar is a segment (issue 14: scalars x 1e307 rendered blank); beyond the last
+  // node the function is constant
+  EXPECT_TRUE(IntegrateSegment(tf, 0.0, 2e300, 1.0, o, r).IsOk());
+  EXPECT_GT(r.rgba.alpha, 0.0);
   SegmentIntegrationOptions badOptions;
   badOptions.panelDepth = 0.0;
   EXPECT_EQ(IntegrateSegment(tf, 0.0, 1.0, 1.0, badOptions, r).code, Status::Code::Error);

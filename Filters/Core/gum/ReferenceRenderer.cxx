@@ -116,9 +116,37 @@ double ReferenceRenderer::ScalarAt(Index cell, const glm::dvec3& x) const
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  const double s =
-    glm::dot(this->Functions.CellGradient(cell), x) + this->Functions.CellOffset(cell);
+  double s = glm::dot(this->Functions.CellGradient(cell), x) + this->Functions.CellOffset(cell);
+  if (!std::isfinite(s))
+  {
+    // the gradient form overflowed (scalars near 1e308 on small cells: g and g . x beyond
+    // DBL_MAX, the value NaN, and the ray transparent): the same linear function from the
+    // barycentric coordinates, sum lambda_k s_k, whose terms stay below max |s_k|
+    s = this->BarycentricScalar(cell, x);
+  }
   return std::min(std::max(s, lo), hi);
+}
+
+double ReferenceRenderer::BarycentricScalar(Index cell, const glm::dvec3& x) const
+{
+  const TetView& tets = this->Mesh.Tets();
+  glm::dvec3 p[4];
+  double v[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    p[k] = this->Functions.CellPoint(cell, k);
+    v[k] = this->Scalars[tets.Vertex(cell, k)];
+  }
+  const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0], d = x - p[0];
+  const double det = glm::dot(e1, glm::cross(e2, e3));
+  if (det == 0.0 || !std::isfinite(det))
+  {
+    return 0.25 * v[0] + 0.25 * v[1] + 0.25 * v[2] + 0.25 * v[3];
+  }
+  const double l1 = glm::dot(d, glm::cross(e2, e3)) / det;
+  const double l2 = glm::dot(d, glm::cross(e3, e1)) / det;
+  const double l3 = glm::dot(d, glm::cross(e1, e2)) / det;
+  return (1.0 - l1 - l2 - l3) * v[0] + l1 * v[1] + l2 * v[2] + l3 * v[3];
 }
 
 SegmentRGBA ReferenceRenderer::IntegrateRay(const glm::dvec3& origin, const glm::dvec3& direction,

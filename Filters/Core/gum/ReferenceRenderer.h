@@ -155,13 +155,19 @@ public:
    */
   void SetSkippedCells(const std::uint8_t* flags) { this->Skipped = flags; }
 
-  /// The scalar of cell `cell` at point x (its linear function, clamped to its vertex values).
+  /**
+   * The scalar of cell `cell` at point x (its linear function, clamped to its vertex values).
+   * Where g . x + ghat overflows (vertex scalars near 1e308 on small cells) it is evaluated from
+   * the barycentric coordinates of x instead, so any finite scalars give a finite value.
+   */
   double ScalarAt(Index cell, const glm::dvec3& x) const;
 
   const RayWalker& Walker() const { return this->Walk; }
   bool IsPrepared() const { return this->Prepared; }
 
 private:
+  double BarycentricScalar(Index cell, const glm::dvec3& x) const;
+
   const TetMesh& Mesh;
   ScalarView Scalars;
   TetMesh Functions; ///< views of the mesh + its linear functions

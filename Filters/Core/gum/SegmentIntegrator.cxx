@@ -18,8 +18,6 @@ using gk15::GaussWeight;
 using gk15::KronrodNode;
 using gk15::KronrodWeight;
 
-constexpr double ScalarLimit = 1e300;
-
 double MaxChannel(const glm::dvec3& v)
 {
   return std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
@@ -167,10 +165,9 @@ Status SplitSegment(
   {
     return Status::Error("segment scalar is NaN or Inf");
   }
-  if (std::abs(sf) > ScalarLimit || std::abs(sb) > ScalarLimit)
-  {
-    return Status::Error("segment scalar beyond 1e300");
-  }
+  // any finite sf, sb: the nodes lie within 1e300 (TransferFunction::Set), the end pieces are
+  // constant, and a span beyond DBL_MAX is taken at half scale (scalars x 1e307 gave an error
+  // here, which the reference renderer drew as a transparent segment: a blank image)
   using Piece = TransferFunction::Piece;
   if (sf == sb)
   {
@@ -183,7 +180,9 @@ Status SplitSegment(
     pieces.push_back(q);
     return Status::Ok();
   }
-  const double span = sb - sf;
+  const bool wide = !std::isfinite(sb - sf);
+  const double scale = wide ? 0.5 : 1.0; // exact
+  const double span = scale * sb - scale * sf;
   const bool up = sb > sf;
   std::size_t k = up ? tf.PieceIndex(sf) : tf.PieceIndexFromAbove(sf);
   double x0 = sf;
@@ -193,7 +192,7 @@ Status SplitSegment(
     const Piece& p = tf.GetPiece(k);
     const double x1 = up ? std::min(sb, p.high) : std::max(sb, p.low);
     const bool last = x1 == sb;
-    const double omega1 = last ? 1.0 : std::clamp((x1 - sf) / span, omega0, 1.0);
+    const double omega1 = last ? 1.0 : std::clamp((scale * x1 - scale * sf) / span, omega0, 1.0);
     SegmentPiece q;
     q.omega0 = omega0;
     q.omega1 = omega1;

@@ -100,7 +100,8 @@ struct SegmentPiece
 /**
  * Cuts the segment from sf to sb at the breakpoints of `tf` (front to back; independent of the
  * length). sf == sb gives one constant piece with the values at sf (right-continuous).
- * @return Error for NaN/Inf or |s| > 1e300, or an invalid `tf`; `pieces` is then empty.
+ * Any finite sf, sb (up to DBL_MAX; beyond the outermost node the function is constant).
+ * @return Error for NaN/Inf, or an invalid `tf`; `pieces` is then empty.
  */
 Status SplitSegment(
   const TransferFunction& tf, double sf, double sb, std::vector<SegmentPiece>& pieces);

@@ -517,7 +517,7 @@ Status TetMesh::BuildLinearFunctions(const ScalarView& scalars)
     if (!LinearGradient(p, s, g))
     {
       ++nDegenerate;
-      this->Offsets[t] = 0.25 * (s[0] + s[1] + s[2] + s[3]);
+      this->Offsets[t] = 0.25 * s[0] + 0.25 * s[1] + 0.25 * s[2] + 0.25 * s[3]; // no overflow
       continue;
     }
     this->Gradients[t] = g;
