@@ -5,6 +5,7 @@
 #include "SortTestSupport.h"
 #include "TestMeshes.h"
 
+#include "gum/MeshProperties.h"
 #include "gum/TetMesh.h"
 #include "gum/VisibilitySort.h"
 
@@ -61,4 +62,62 @@ TEST(UnsharedPoints, SortedLikeTheirMergedTwin)
     }
   }
   EXPECT_GT(differentById, 0) << "the comparison can fail: by id the orders differ";
+}
+
+TEST(UnsharedPoints, ConvexLikeTheirMergedTwin)
+{
+  // the boundary's edges are matched by position too: an unshared convex mesh is one convex
+  // surface, so the sort needs no occlusion constraints on it (issue 15: by id every boundary
+  // edge was open, the mesh counted as non-convex, and every frame computed constraints)
+  const TetMeshData merged = SphereMesh(2000);
+  const TetMeshData unshared = test::Unshared(merged);
+  MeshPropertiesOptions o;
+  o.gradients = false;
+  MeshPropertiesResult a, u, byId;
+  TetMesh ma = merged.View();
+  ASSERT_TRUE(ComputeMeshProperties(ma, ScalarView(), o, a).HasResult());
+  TetMesh mu = unshared.View();
+  mu.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  ASSERT_TRUE(ComputeMeshProperties(mu, ScalarView(), o, u).HasResult());
+  EXPECT_TRUE(a.isConvex);
+  EXPECT_TRUE(u.isConvex);
+  EXPECT_EQ(u.numberOfBoundarySurfaces, 1);
+  EXPECT_EQ(u.numberOfBoundaryEdges, a.numberOfBoundaryEdges);
+  EXPECT_EQ(u.numberOfNonManifoldBoundaryEdges, 0);
+  EXPECT_EQ(u.nonConvexEdges.size(), a.nonConvexEdges.size());
+  // negative control: matched by id, the same cells are a cloud, not convex
+  TetMesh mi = unshared.View();
+  ASSERT_TRUE(ComputeMeshProperties(mi, ScalarView(), o, byId).HasResult());
+  EXPECT_FALSE(byId.isConvex);
+
+  // and the sorter (occlusion Auto) adds no constraints on the unshared convex mesh
+  Random random(5);
+  const Camera camera = RandomCamera(random, BoundsOf(merged), false, 64);
+  VisibilitySortOptions so;
+  so.method = SortMethod::Mpvoc;
+  VisibilitySortResult r;
+  TetMesh s = unshared.View();
+  s.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  ASSERT_TRUE(SortCells(s, camera, so, r).HasResult());
+  EXPECT_FALSE(r.statistics.occlusionUsed);
+}
+
+TEST(UnsharedPoints, NonConvexStaysNonConvex)
+{
+  // the heat sink's reflex edges are found by position as by id
+  const TetMeshData merged = HeatSink(3000);
+  const TetMeshData unshared = test::Unshared(merged);
+  MeshPropertiesOptions o;
+  o.gradients = false;
+  MeshPropertiesResult a, u;
+  TetMesh ma = merged.View();
+  ASSERT_TRUE(ComputeMeshProperties(ma, ScalarView(), o, a).HasResult());
+  TetMesh mu = unshared.View();
+  mu.SetFaceMatching(TetMesh::FaceMatching::ByPosition);
+  ASSERT_TRUE(ComputeMeshProperties(mu, ScalarView(), o, u).HasResult());
+  EXPECT_FALSE(a.isConvex);
+  EXPECT_FALSE(u.isConvex);
+  EXPECT_EQ(u.nonConvexEdges.size(), a.nonConvexEdges.size());
+  EXPECT_EQ(u.numberOfBoundarySurfaces, a.numberOfBoundarySurfaces);
+  EXPECT_EQ(u.numberOfNonManifoldBoundaryEdges, a.numberOfNonManifoldBoundaryEdges);
 }

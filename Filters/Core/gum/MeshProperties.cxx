@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace gum
 {
@@ -139,14 +140,70 @@ void AnalyzeBoundaryEdges(const TetMesh& mesh, MeshPropertiesResult& out)
 {
   const std::vector<FaceRef>& boundary = mesh.BoundaryFaces();
   const Index nb = Index(boundary.size());
+  // the boundary's point ids; with FaceMatching::ByPosition the smallest id among the boundary
+  // points at the same coordinates stands for all of them, so that the boundary of a mesh whose
+  // cells share no points is one surface with manifold edges, as its merged twin's
+  std::vector<std::pair<Index, Index>> representative; // (id, representative), sorted by id
+  if (mesh.GetFaceMatching() == TetMesh::FaceMatching::ByPosition)
+  {
+    std::vector<Index> ids;
+    ids.reserve(std::size_t(3 * nb));
+    for (const FaceRef& f : boundary)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ids.push_back(mesh.FacePoint(f.cell, f.face, k));
+      }
+    }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    std::vector<Index> byPosition;
+    for (const Index p : ids)
+    {
+      const glm::dvec3 x = mesh.Point(p);
+      if (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))
+      {
+        byPosition.push_back(p); // (a non-finite point stands for itself)
+      }
+    }
+    std::sort(byPosition.begin(), byPosition.end(), [&mesh](Index p, Index q) {
+      const glm::dvec3 a = mesh.Point(p), b = mesh.Point(q);
+      return a.x < b.x ||
+        (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z || (a.z == b.z && p < q)))));
+    });
+    representative.reserve(ids.size());
+    for (std::size_t k = 0; k < byPosition.size();)
+    {
+      std::size_t e = k + 1;
+      while (e < byPosition.size() && mesh.Point(byPosition[e]) == mesh.Point(byPosition[k]))
+      {
+        ++e;
+      }
+      for (std::size_t q = k; q < e; ++q)
+      {
+        representative.emplace_back(byPosition[q], byPosition[k]);
+      }
+      k = e;
+    }
+    std::sort(representative.begin(), representative.end());
+  }
+  const auto id = [&representative](Index p) {
+    if (representative.empty())
+    {
+      return p;
+    }
+    const auto it =
+      std::lower_bound(representative.begin(), representative.end(), std::make_pair(p, Index(-1)));
+    return it != representative.end() && it->first == p ? it->second : p;
+  };
   std::vector<BoundaryEdge> edges;
   edges.reserve(std::size_t(3 * nb));
   for (Index f = 0; f < nb; ++f)
   {
     for (int e = 0; e < 3; ++e)
     {
-      Index a = mesh.FacePoint(boundary[f].cell, boundary[f].face, e);
-      Index b = mesh.FacePoint(boundary[f].cell, boundary[f].face, (e + 1) % 3);
+      Index a = id(mesh.FacePoint(boundary[f].cell, boundary[f].face, e));
+      Index b = id(mesh.FacePoint(boundary[f].cell, boundary[f].face, (e + 1) % 3));
       if (a > b)
       {
         std::swap(a, b);
@@ -162,7 +219,7 @@ void AnalyzeBoundaryEdges(const TetMesh& mesh, MeshPropertiesResult& out)
   auto farVertex = [&](Index f, Index a, Index b) {
     for (int k = 0; k < 3; ++k)
     {
-      const Index v = mesh.FacePoint(boundary[f].cell, boundary[f].face, k);
+      const Index v = id(mesh.FacePoint(boundary[f].cell, boundary[f].face, k));
       if (v != a && v != b)
       {
         return v;
@@ -235,7 +292,18 @@ Status ComputeMeshProperties(TetMesh& mesh, const ScalarView& scalars,
       " values but the mesh has " + std::to_string(np) + " points");
   }
   Status result;
-  Status adjacency = mesh.BuildAdjacency();
+  // the adjacency the mesh already holds (the sorter's, by position) is reused: a second build
+  // would cost as much as the first
+  Status adjacency;
+  if (!mesh.HasAdjacency())
+  {
+    adjacency = mesh.BuildAdjacency();
+  }
+  else if (mesh.NumberOfNonManifoldFaces() > 0)
+  {
+    adjacency = Status::Warn(std::to_string(mesh.NumberOfNonManifoldFaces()) +
+      " non-manifold faces (a triangle shared by more than two cells); they were left unpaired");
+  }
   if (!adjacency.HasResult())
   {
     return adjacency;

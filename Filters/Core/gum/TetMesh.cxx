@@ -8,8 +8,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace gum
@@ -224,6 +225,25 @@ void TetMesh::SetFaceMatching(FaceMatching matching)
   }
 }
 
+namespace
+{
+/// A hash of a point's exact coordinates (-0 counted as +0, so that equal coordinates hash alike).
+inline std::uint64_t PositionHash(const glm::dvec3& x)
+{
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double v = x[c] + 0.0; // -0.0 + 0.0 = +0.0
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+  }
+  return h;
+}
+} // namespace
+
 Index TetMesh::PairOpenFacesByPosition()
 {
   const Index n = this->NumberOfCells();
@@ -244,119 +264,141 @@ Index TetMesh::PairOpenFacesByPosition()
   }
 
   // representatives: the smallest id among the open faces' points at the same (finite)
-  // coordinates; exact equality, as gum::CleanTetrahedra merges points
-  struct Keyed
-  {
-    double x, y, z;
-    Index id;
-  };
+  // coordinates; exact equality, as gum::CleanTetrahedra merges points. The points are entered
+  // in increasing id into a hash table of their coordinates (open addressing, O(1) expected per
+  // point), so the first id found at a position is the smallest.
   std::vector<std::uint8_t> seen(std::size_t(np), 0);
-  std::vector<Keyed> points;
+  Index candidates = 0;
   for (const Index f : open)
   {
     for (int j = 0; j < 3; ++j)
     {
-      const Index p = this->FacePoint(f / 4, int(f % 4), j);
-      if (!seen[std::size_t(p)])
-      {
-        seen[std::size_t(p)] = 1;
-        const glm::dvec3 x = this->Point(p);
-        if (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))
-        {
-          points.push_back({ x.x, x.y, x.z, p });
-        }
-      }
+      std::uint8_t& s = seen[std::size_t(this->FacePoint(f / 4, int(f % 4), j))];
+      candidates += s == 0;
+      s = 1;
     }
   }
-  std::sort(points.begin(), points.end(), [](const Keyed& a, const Keyed& b) {
-    return a.x < b.x ||
-      (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z || (a.z == b.z && a.id < b.id)))));
-  });
-  std::vector<Index> representative;
-  bool anyShared = false;
-  for (std::size_t k = 0; k < points.size();)
+  std::size_t capacity = 16;
+  while (capacity < 2 * std::size_t(candidates))
   {
-    std::size_t e = k + 1;
-    while (e < points.size() && points[e].x == points[k].x && points[e].y == points[k].y &&
-      points[e].z == points[k].z)
+    capacity *= 2;
+  }
+  std::vector<Index> table(capacity, -1);
+  std::vector<Index> representative;
+  for (Index p = 0; p < np; ++p)
+  {
+    if (!seen[std::size_t(p)])
     {
-      ++e;
+      continue;
     }
-    if (e - k > 1)
+    const glm::dvec3 x = this->Point(p);
+    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)))
     {
-      if (!anyShared)
+      continue;
+    }
+    std::size_t slot = std::size_t(PositionHash(x)) & (capacity - 1);
+    while (table[slot] >= 0 && this->Point(table[slot]) != x)
+    {
+      slot = (slot + 1) & (capacity - 1);
+    }
+    if (table[slot] < 0)
+    {
+      table[slot] = p;
+    }
+    else
+    {
+      if (representative.empty())
       {
-        anyShared = true;
         representative.resize(std::size_t(np));
-        for (Index p = 0; p < np; ++p)
+        for (Index q = 0; q < np; ++q)
         {
-          representative[std::size_t(p)] = p;
+          representative[std::size_t(q)] = q;
         }
       }
-      for (std::size_t q = k + 1; q < e; ++q)
-      {
-        representative[std::size_t(points[q].id)] = points[k].id;
-      }
+      representative[std::size_t(p)] = table[slot];
     }
-    k = e;
   }
-  if (!anyShared)
+  if (representative.empty())
   {
     return 0; // no two open faces can coincide
   }
-  points = std::vector<Keyed>();
+  table = std::vector<Index>();
+  seen = std::vector<std::uint8_t>();
 
-  // pair open faces with the same three representatives, as step 2 pairs ids
+  // pair open faces with the same three representatives, as step 2 pairs ids: bucketed by the
+  // smallest representative (counting sort, O(b + np)), each bucket sorted by the other two
   struct OpenFace
   {
-    Index lo, mi, hi, face;
+    Index mi, hi, face;
   };
-  std::vector<OpenFace> faces;
-  faces.reserve(open.size());
-  for (const Index f : open)
-  {
-    OpenFace o;
-    o.face = f;
+  const auto triple = [this, &representative](Index f, Index& lo, Index& mi, Index& hi) {
     SortedTriple(representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 0))],
       representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 1))],
-      representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 2))], o.lo, o.mi, o.hi);
-    faces.push_back(o);
+      representative[std::size_t(this->FacePoint(f / 4, int(f % 4), 2))], lo, mi, hi);
+  };
+  std::vector<Index> offsets(std::size_t(np) + 1, 0);
+  for (const Index f : open)
+  {
+    Index lo, mi, hi;
+    triple(f, lo, mi, hi);
+    ++offsets[std::size_t(lo) + 1];
+  }
+  for (Index p = 0; p < np; ++p)
+  {
+    offsets[std::size_t(p) + 1] += offsets[std::size_t(p)];
+  }
+  std::vector<OpenFace> bucketed(open.size());
+  {
+    std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
+    for (const Index f : open)
+    {
+      Index lo, mi, hi;
+      triple(f, lo, mi, hi);
+      bucketed[std::size_t(cursor[std::size_t(lo)]++)] = { mi, hi, f };
+    }
   }
   open = std::vector<Index>();
-  std::sort(faces.begin(), faces.end(), [](const OpenFace& a, const OpenFace& b) {
-    return a.lo < b.lo ||
-      (a.lo == b.lo &&
-        (a.mi < b.mi || (a.mi == b.mi && (a.hi < b.hi || (a.hi == b.hi && a.face < b.face)))));
-  });
+  representative = std::vector<Index>();
   Index nonManifold = 0;
-  for (std::size_t r = 0; r < faces.size();)
+  for (Index p = 0; p < np; ++p)
   {
-    std::size_t e = r + 1;
-    while (e < faces.size() && faces[e].lo == faces[r].lo && faces[e].mi == faces[r].mi &&
-      faces[e].hi == faces[r].hi)
+    OpenFace* b = bucketed.data() + offsets[std::size_t(p)];
+    OpenFace* e = bucketed.data() + offsets[std::size_t(p) + 1];
+    if (e - b < 2)
     {
-      ++e;
+      continue;
     }
-    const std::size_t run = e - r;
-    if (run == 2 && faces[r].face / 4 != faces[r + 1].face / 4)
+    std::sort(b, e, [](const OpenFace& x, const OpenFace& y) {
+      return x.mi < y.mi || (x.mi == y.mi && (x.hi < y.hi || (x.hi == y.hi && x.face < y.face)));
+    });
+    for (OpenFace* r = b; r < e;)
     {
-      const Index a = faces[r].face, b = faces[r + 1].face;
-      nbr[a] = b / 4;
-      nbrFace[a] = std::int8_t(b % 4);
-      nbr[b] = a / 4;
-      nbrFace[b] = std::int8_t(a % 4);
-      this->PairedByPosition += 2;
-    }
-    else if (run >= 2)
-    {
-      // more than two coincident faces, or one cell with two: unpaired, not boundary (step 2)
-      ++nonManifold;
-      for (std::size_t q = r; q < e; ++q)
+      OpenFace* q = r + 1;
+      while (q < e && q->mi == r->mi && q->hi == r->hi)
       {
-        nbrFace[faces[q].face] = -2;
+        ++q;
       }
+      const Index run = Index(q - r);
+      if (run == 2 && r[0].face / 4 != r[1].face / 4)
+      {
+        const Index a = r[0].face, c = r[1].face;
+        nbr[a] = c / 4;
+        nbrFace[a] = std::int8_t(c % 4);
+        nbr[c] = a / 4;
+        nbrFace[c] = std::int8_t(a % 4);
+        this->PairedByPosition += 2;
+      }
+      else if (run >= 2)
+      {
+        // more than two coincident faces, or one cell with two: unpaired, not boundary (step 2)
+        ++nonManifold;
+        for (OpenFace* x = r; x < q; ++x)
+        {
+          nbrFace[x->face] = -2;
+        }
+      }
+      r = q;
     }
-    r = e;
   }
   return nonManifold;
 }
