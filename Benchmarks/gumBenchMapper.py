@@ -8,7 +8,10 @@ VTK's three unstructured-grid mappers
 
 * the first frame (a fresh mapper: data upload, tables, first sort, first draw), separately;
 * the median of `repeats` further frames while the camera turns by 0.5 degrees per frame (every
-  frame needs a new visibility order, as in interaction); every renderer of a scene has its own
+  frame needs a new visibility order, as in interaction), and the median processor time of
+  those frames (`frame_cpu_s`: all threads of the process, so llvmpipe's rasteriser threads and
+  the CPU mappers' threads count; less sensitive to other processes' load than the wall time;
+  on a real GPU it is the driver's CPU part only); every renderer of a scene has its own
   window and the timed frames are interleaved, one frame of each renderer per round, so that
   the load of a shared machine falls on all of them alike;
 * the error of the first frame's image against gum's exact reference renderer
@@ -42,7 +45,7 @@ with a GPU. scripts/benchmark.sh runs it as
     usage: gumBenchMapper.py [repeats=5] [maxCells=100000] [--cells N ...] [--images S ...]
                              [--cpu-images S ...] [--projections ortho persp]
                              [--tfs smooth sharp] [--mesh NAME] [--renderers NAME ...]
-                             [--large] [--short]
+                             [--frames N] [--large] [--short]
 
 Default (sized for about 10 minutes on 2 idle CPU cores, estimated from the frame times): 100k
 tetrahedra, 512² and 1024², both projections, both transfer functions; the CPU-only mappers
@@ -91,7 +94,8 @@ TRANSMITTANCE, ATTENUATION = "transmittance", "attenuation"
 COLUMNS = ["mesh", "cells", "width", "height", "projection", "tf", "renderer", "mode",
            "opacity_model", "first_frame_s", "frame_median_s", "frames", "rms_err_255",
            "max_err_255", "p999_err_255", "ssim", "sort_s", "draw_s", "reference_s", "lit_pixels",
-           "gl_renderer", "rays", "cell_steps", "rays_per_s", "cell_steps_per_s"]
+           "gl_renderer", "rays", "cell_steps", "rays_per_s", "cell_steps_per_s",
+           "frame_cpu_s"]
 
 
 def log(*a):
@@ -305,10 +309,14 @@ def close_window(win, ren, mapper):
     win.Finalize()
 
 
-def render_timed(win):
-    t = time.perf_counter()
+def render_timed(win, cpu=None):
+    """Wall seconds of one frame; with a list `cpu`, the frame's processor seconds (all
+    threads of this process: llvmpipe's and the CPU mappers' included) are appended to it."""
+    t, c = time.perf_counter(), time.process_time()
     win.Render()
     win.WaitForCompletion()
+    if cpu is not None:
+        cpu.append(time.process_time() - c)
     return time.perf_counter() - t
 
 
@@ -330,12 +338,12 @@ def run_scene(mesh, prop, names, projection, repeats, size):
         cam0.DeepCopy(cam)
         cases.append({"name": name, "mapper": mapper, "win": win, "ren": ren, "mode": mode,
                       "model": model, "first": first, "image": grab(win), "camera": cam0,
-                      "times": [], "sorts": [], "draws": []})
+                      "times": [], "cpu": [], "sorts": [], "draws": []})
     for _ in range(repeats):
         for c in cases:
             c["ren"].GetActiveCamera().Azimuth(0.5)
             c["ren"].ResetCameraClippingRange(mesh.GetBounds())
-            c["times"].append(render_timed(c["win"]))
+            c["times"].append(render_timed(c["win"], c["cpu"]))
             m = c["mapper"]
             if hasattr(m, "GetLastSortTime") and hasattr(m, "GetLastDrawTime"):
                 c["sorts"].append(m.GetLastSortTime())
@@ -361,6 +369,7 @@ def run_scene(mesh, prop, names, projection, repeats, size):
             "mode": c["mode"], "model": c["model"], "first": c["first"],
             "median": med(c["times"]) if c["times"] else float("nan"),
             "frames": len(c["times"]), "image": c["image"], "camera": c["camera"],
+            "cpu": med(c["cpu"]) if c["cpu"] else float("nan"),
             "sort": med(c["sorts"]) if c["sorts"] else float("nan"),
             "draw": med(c["draws"]) if c["draws"] else float("nan"),
             "rays": c["rays"], "steps": c["steps"]}
@@ -454,6 +463,8 @@ def main(argv=None):
                     choices=["smooth", "sharp", "tent200", "tent1000", "rings"])
     ap.add_argument("--mesh", default="TrefoilTube", choices=sorted(MESHES))
     ap.add_argument("--renderers", nargs="+", default=ALL_RENDERERS, choices=ALL_RENDERERS)
+    ap.add_argument("--frames", type=int, metavar="N",
+                    help="timed frames per renderer, fewer than 5 allowed (a loaded machine)")
     ap.add_argument("--large", action="store_true",
                     help="cells 100k .. 2M (ignores maxCells), every renderer at every size")
     ap.add_argument("--short", action="store_true", help="512x512 and the sharp TF only")
@@ -465,7 +476,9 @@ def main(argv=None):
                     "is x seen along x, N control points evenly over the range (every ray "
                     "crosses all N)")
     args = ap.parse_args(argv)
-    repeats = max(5, args.repeats)  # the issue asks for the median of at least 5 frames
+    # the issue asks for the median of at least 5 frames; --frames allows fewer on a loaded
+    # machine (then compare the interleaved ratios and the processor time per frame)
+    repeats = args.frames if args.frames else max(5, args.repeats)
     if args.cells:
         cells = args.cells
     elif args.large:
@@ -525,12 +538,12 @@ def main(argv=None):
                                "%.2f" % p999, "%.4f" % ssim, "%.4f" % r["sort"], "%.4f" % r["draw"],
                                "%.3f" % ref_s, lit, gl, "%.0f" % r["rays"], "%.0f" % r["steps"],
                                "%.4g" % (r["rays"] / r["draw"]),
-                               "%.4g" % (r["steps"] / r["draw"])]
+                               "%.4g" % (r["steps"] / r["draw"]), "%.4f" % r["cpu"]]
                         out.writerow(row)
                         sys.stdout.flush()
-                        log("  %4d² %-5s %-6s %-20s first %7.3f s  median %7.3f s  RMS %6.2f"
-                            "  max %5.1f" % (size, projection, tf, name, r["first"],
-                                             r["median"], rms, mx))
+                        log("  %4d² %-5s %-6s %-20s first %7.3f s  median %7.3f s  cpu %7.3f s"
+                            "  RMS %6.2f  max %5.1f" % (size, projection, tf, name, r["first"],
+                                                        r["median"], r["cpu"], rms, mx))
     win.Finalize()
     return 0
 

@@ -234,6 +234,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   this->LastSteps = this->LastSkippedSteps = 0.0;
   this->LastPeels = 0;
   this->LastTruncatedRays = this->LastTerminatedRays = this->LastStuckWalks = 0;
+  this->LastPausedRays = 0;
   vtkUnstructuredGrid* grid = nullptr;
   vtkDataArray* scalars = nullptr;
   if (!F.CheckUnstructuredInput(this, ren, vol, grid, scalars))
@@ -708,5 +709,6 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkipTransparentCells: " << this->SkipTransparentCells << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "InteractiveStepsPerRay: " << this->InteractiveStepsPerRay << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

@@ -39,7 +39,7 @@
  * the cut's polygons are rasterised first, so each ray starts in its near-plane point's cell.
  * Flat isosurfaces (SetIsoValue, thesis §3.1.2): each crossing composited at its place between
  * the pieces of volume of its segment (EXACT and TABLE), as the PT mapper's EXACT mode does. Not done (see Documentation/algorithms/tetrahedral-ray-casting.md): smooth
- * (lit) isosurfaces, progressive refinement.
+ * (lit) isosurfaces. Progressive refinement: InteractiveStepsPerRay.
  *
  * New() gives the OpenGL implementation (gumOpenGLTetrahedralRayCastMapper, module
  * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
@@ -125,6 +125,34 @@ public:
   /// rest (counted in GetLastPeels == MaximumEntriesPerRay).
   vtkSetClampMacro(MaximumEntriesPerRay, int, 1, 4096);
   vtkGetMacro(MaximumEntriesPerRay, int);
+  ///@}
+
+  ///@{
+  /**
+   * Progressive refinement (thesis §3.3, step 4: a bounded number of steps per frame,
+   * completed when still). 0 (default): off, every frame is complete. N > 0: in a *moving*
+   * frame (the camera, the volume, its property, this mapper's settings, the data or the
+   * viewport changed since the last frame) every ray walks at most N cells and pauses there:
+   * a partial image at a bounded cost. The next *still* frame (nothing changed) goes on from
+   * the paused rays to the complete image, the same as without the budget to float rounding;
+   * a still frame after a complete one reuses its image. Off where the scene has opaque
+   * geometry (its depth may change unseen). GetLastFrameKind, GetLastPausedRays,
+   * GetLastFrameComplete report it.
+   */
+  vtkSetClampMacro(InteractiveStepsPerRay, int, 0, 1 << 30);
+  vtkGetMacro(InteractiveStepsPerRay, int);
+  /// What the last frame was (GetLastFrameKind).
+  enum FrameKinds
+  {
+    FRAME_FULL = 0,      ///< rendered completely
+    FRAME_PARTIAL = 1,   ///< moving, with the step budget: rays paused
+    FRAME_COMPLETED = 2, ///< still: the paused rays of the last frame went on to the end
+    FRAME_REUSED = 3     ///< still after a complete frame: its image again
+  };
+  vtkGetMacro(LastFrameKind, int);
+  vtkGetMacro(LastPausedRays, vtkIdType); ///< rays paused by the budget (ComputeStatistics)
+  /// The image is complete (false after a partial frame that paused rays, or may have).
+  vtkGetMacro(LastFrameComplete, bool);
   ///@}
 
   ///@{
@@ -254,6 +282,10 @@ protected:
   char* ImaginaryArrayName = nullptr;
   bool ComputeStatistics = true;
   bool IsoSurfacesOnly = false;
+  int InteractiveStepsPerRay = 0;
+  int LastFrameKind = FRAME_FULL;
+  vtkIdType LastPausedRays = 0;
+  bool LastFrameComplete = true;
   vtkIdType MaximumBufferTexels = 0;
 
   double LastDrawTime = 0.0;

@@ -31,12 +31,14 @@
 #include <vtkShaderProgram.h>
 #include <vtkTextureUnitManager.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 #include <vtkWeakPointer.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -68,11 +70,19 @@ struct FrameUniforms
   int Perspective;
 };
 
+/// What a walk pass needs besides the uniforms and textures.
+struct WalkSettings
+{
+  int MaxEntries, MaxSteps, PauseSteps, StartCell;
+  float Termination;
+  bool SceneDepth;
+};
+
 /// The texture units the passes read.
 struct TextureUnits
 {
   int Planes, Neighbors, Functions, State, Table, ControlPoints, SceneDepth, Entry, RayState, Image,
-    Isosurfaces;
+    Isosurfaces, Resume;
 };
 
 FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
@@ -157,7 +167,12 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   int Width = 0, Height = 0;
   GLuint EntryFramebuffer = 0, WalkFramebuffer = 0;
   GLuint EntryColor = 0, EntryDepth = 0;
-  GLuint Image[2] = { 0, 0 }, RayState[2] = { 0, 0 };
+  GLuint Image[2] = { 0, 0 }, RayState[2] = { 0, 0 }, Resume[2] = { 0, 0 };
+  /// progressive refinement: the last frame left paused rays (or may have) in targets
+  /// `Current` after `Peels` peels, for the scene `SceneKey`; a still frame goes on from there
+  bool Incomplete = false;
+  int Current = 0, Peels = 0;
+  std::string SceneKey;
   vtkOpenGLQuadHelper* Walk = nullptr;
   vtkOpenGLQuadHelper* Composite = nullptr;
   std::string EntrySource, WalkSource;
@@ -176,9 +191,13 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glDeleteRenderbuffers(1, &this->EntryDepth);
       glDeleteTextures(2, this->Image);
       glDeleteTextures(2, this->RayState);
+      glDeleteTextures(2, this->Resume);
     }
     this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
     this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
+    this->Resume[0] = this->Resume[1] = 0;
+    this->Incomplete = false;
+    this->SceneKey.clear();
     this->Width = this->Height = 0;
   }
 
@@ -203,16 +222,66 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
       this->RayState[k] =
         gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
+      this->Resume[k] =
+        gumOpenGLRenderTarget::MakeTexture2D(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT, GL_NEAREST);
     }
     this->Width = w;
     this->Height = h;
   }
 
-  /// The peels (entry pass, walk pass) until no ray enters again or `maxEntries`; the number
-  /// in `peels`, the index of the final image and ray state returned.
+  /// Binds the walk framebuffer to the targets `k` (image, ray state, resume).
+  void BindWalkTargets(vtkOpenGLState* ostate, GLenum target, int k)
+  {
+    ostate->vtkglBindFramebuffer(target, this->WalkFramebuffer);
+    glFramebufferTexture2D(target, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, this->Image[k], 0);
+    glFramebufferTexture2D(target, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, this->RayState[k], 0);
+    glFramebufferTexture2D(target, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, this->Resume[k], 0);
+  }
+
+  /// One walk pass from targets `current` into the others (returned). `resume`: only the
+  /// paused rays walk, from their resume texels.
+  int WalkPass(vtkOpenGLRenderWindow* renWin, const FrameUniforms& u, const TextureUnits& t,
+    const WalkSettings& w, int current, bool firstPeel, bool resume)
+  {
+    vtkOpenGLState* ostate = renWin->GetState();
+    const GLenum three[3] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2 };
+    const int next = 1 - current;
+    this->BindWalkTargets(ostate, GL_DRAW_FRAMEBUFFER, next);
+    glDrawBuffers(3, three);
+    renWin->GetShaderCache()->ReadyShaderProgram(this->Walk->Program);
+    vtkShaderProgram* walk = this->Walk->Program;
+    SetCommonUniforms(walk, u, t);
+    walk->SetUniformi("entry", t.Entry);
+    walk->SetUniformi("imageIn", t.Image);
+    walk->SetUniformi("resumeIn", t.Resume);
+    walk->SetUniformMatrix3x3("modelToWorld", const_cast<float*>(u.Linear));
+    walk->SetUniformi("maximumSteps", w.MaxSteps);
+    walk->SetUniformi("pauseSteps", w.PauseSteps);
+    walk->SetUniformi("resume", resume ? 1 : 0);
+    walk->SetUniformi("startCell", w.StartCell);
+    walk->SetUniformi("firstPeel", firstPeel ? 1 : 0);
+    walk->SetUniformi("useSceneDepth", w.SceneDepth ? 1 : 0);
+    walk->SetUniformi("sceneDepth", t.SceneDepth);
+    walk->SetUniformi("controlPoints", t.ControlPoints);
+    walk->SetUniformi("numberOfControlPoints", this->ControlPoints.GetCount());
+    walk->SetUniformi("isosurfaces", t.Isosurfaces);
+    walk->SetUniformi("numberOfIsosurfaces", this->NumberOfIsosurfaces);
+    walk->SetUniformf("terminationOpacity", w.Termination);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
+    glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Image));
+    glBindTexture(GL_TEXTURE_2D, this->Image[current]);
+    ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Resume));
+    glBindTexture(GL_TEXTURE_2D, this->Resume[current]);
+    this->Walk->Render();
+    return next;
+  }
+
+  /// The peels (entry pass, walk pass) from targets `current` after `peels` peels, until no
+  /// ray enters again or `maxEntries`; the number in `peels`, the index of the final targets
+  /// returned.
   int CastPeels(vtkOpenGLRenderWindow* renWin, vtkShaderProgram* entry, const FrameUniforms& u,
-    const TextureUnits& t, int maxEntries, int maxSteps, float termination, int startCell,
-    bool sceneDepth, int& peels)
+    const TextureUnits& t, const WalkSettings& w, int current, int& peels)
   {
     vtkOpenGLState* ostate = renWin->GetState();
     const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
@@ -223,9 +292,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, this->EntryDepth);
     glDrawBuffers(1, two);
     const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    int current = 0;
-    peels = 0;
-    for (; complete && peels < maxEntries; ++peels)
+    for (; complete && peels < w.MaxEntries; ++peels)
     {
       // entry: nearest entering boundary face behind the last exit
       ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->EntryFramebuffer);
@@ -273,40 +340,12 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glGetQueryObjectuiv(this->Query, GL_QUERY_RESULT, &passed);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       ostate->vtkglDepthMask(GL_FALSE);
-      if (passed == 0 && !(peels == 0 && startCell >= 0))
+      if (passed == 0 && !(peels == 0 && w.StartCell >= 0))
       {
         break; // no ray enters again (a camera inside the mesh walks the first pass anyway)
       }
       // walk: every ray with an entry, from its entry cell to its exit from the mesh
-      const int next = 1 - current;
-      ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->WalkFramebuffer);
-      glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, this->Image[next], 0);
-      glFramebufferTexture2D(
-        GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, this->RayState[next], 0);
-      glDrawBuffers(2, two);
-      renWin->GetShaderCache()->ReadyShaderProgram(this->Walk->Program);
-      vtkShaderProgram* walk = this->Walk->Program;
-      SetCommonUniforms(walk, u, t);
-      walk->SetUniformi("entry", t.Entry);
-      walk->SetUniformi("imageIn", t.Image);
-      walk->SetUniformMatrix3x3("modelToWorld", const_cast<float*>(u.Linear));
-      walk->SetUniformi("maximumSteps", maxSteps);
-      walk->SetUniformi("startCell", startCell);
-      walk->SetUniformi("firstPeel", peels == 0 ? 1 : 0);
-      walk->SetUniformi("useSceneDepth", sceneDepth ? 1 : 0);
-      walk->SetUniformi("sceneDepth", t.SceneDepth);
-      walk->SetUniformi("controlPoints", t.ControlPoints);
-      walk->SetUniformi("numberOfControlPoints", this->ControlPoints.GetCount());
-      walk->SetUniformi("isosurfaces", t.Isosurfaces);
-      walk->SetUniformi("numberOfIsosurfaces", this->NumberOfIsosurfaces);
-      walk->SetUniformf("terminationOpacity", termination);
-      ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
-      glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
-      ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Image));
-      glBindTexture(GL_TEXTURE_2D, this->Image[current]);
-      this->Walk->Render();
-      current = next;
+      current = this->WalkPass(renWin, u, t, w, current, peels == 0, false);
     }
     return current;
   }
@@ -330,6 +369,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         this->NearCutVersion = ~std::uint64_t(0);
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
         this->Image[0] = this->Image[1] = this->RayState[0] = this->RayState[1] = 0;
+        this->Resume[0] = this->Resume[1] = 0;
+        this->Incomplete = false;
         this->Width = this->Height = 0;
         this->VAO = nullptr;
         this->Walk = this->Composite = nullptr;
@@ -544,15 +585,16 @@ void gumOpenGLTetrahedralRayCastMapper::ReadBack(int W, int H)
     ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT1);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, state.data());
     double steps = 0.0, skipped = 0.0;
-    vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0;
+    vtkIdType rays = 0, truncated = 0, terminated = 0, stuck = 0, paused = 0;
     for (std::size_t k = 0; k < state.size(); k += 4)
     {
       steps += state[k + 1];
       rays += state[k + 1] > 0.0f ? 1 : 0;
-      const float done = std::fmod(state[k + 2], 4.0f); // done + 4 x stuck walks
+      const float done = std::fmod(state[k + 2], 8.0f); // done + 8 x stuck walks
       terminated += done == 1.0f ? 1 : 0;
       truncated += done == 2.0f ? 1 : 0;
-      stuck += vtkIdType(std::floor(state[k + 2] / 4.0f));
+      paused += done == 4.0f ? 1 : 0;
+      stuck += vtkIdType(std::floor(state[k + 2] / 8.0f));
       skipped += state[k + 3];
     }
     this->LastSteps = steps;
@@ -561,6 +603,7 @@ void gumOpenGLTetrahedralRayCastMapper::ReadBack(int W, int H)
     this->LastTruncatedRays = truncated;
     this->LastTerminatedRays = terminated;
     this->LastStuckWalks = stuck;
+    this->LastPausedRays = paused;
   }
   if (this->CaptureImage)
   {
@@ -677,39 +720,75 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uIsosurfaces = bind(GL_TEXTURE_BUFFER, G.Isosurfaces.GetTexture());
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
+  const int uResume = units->Allocate();
   allocated.push_back(uRayState);
   allocated.push_back(uImage);
+  allocated.push_back(uResume);
   const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints,
-    uSceneDepth, uEntry, uRayState, uImage, uIsosurfaces };
+    uSceneDepth, uEntry, uRayState, uImage, uIsosurfaces, uResume };
 
-  // ---- 1. clear the image and the rays' state -----------------------------------------------
-  ostate->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, G.WalkFramebuffer);
-  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[0], 0);
-  glFramebufferTexture2D(
-    GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[0], 0);
-  const GLenum two[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
-  glDrawBuffers(2, two);
-  const float clearImage[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-  const float clearState[4] = { -3.0e38f, 0.0f, 0.0f, 0.0f };
-  glClearBufferfv(GL_COLOR, 0, clearImage);
-  glClearBufferfv(GL_COLOR, 1, clearState);
-
-  // ---- 2. peels: entry pass, walk pass ------------------------------------------------------
-  int peels = 0;
-  const int current =
-    G.CastPeels(renWin, entry, uniforms, tu, this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
-      float(this->EarlyTerminationOpacity), int(F.StartCell), this->LastFrameUsedSceneDepth, peels);
+  // ---- progressive refinement (thesis §3.3, step 4) -----------------------------------------
+  // A frame whose scene differs from the last one's (camera, volume, its matrix and property,
+  // this mapper's settings, the data, the tables, the viewport, the opaque scene) is a moving
+  // frame: with InteractiveStepsPerRay, every ray walks at most that many cells and pauses (a
+  // partial image). A still frame (the same scene) after a partial one goes on from the
+  // paused rays to the complete image; after a complete one it reuses its image.
+  std::ostringstream sceneKey;
+  vtkVolumeProperty* property = vol->GetProperty();
+  sceneKey << ren->GetActiveCamera() << ' ' << ren->GetActiveCamera()->GetMTime() << ' ' << vol
+           << ' ' << vol->GetMTime() << ' ' << vol->GetMatrix()->GetMTime() << ' ' << property
+           << ' ' << property->GetMTime() << ' ' << this->GetMTime() << ' ' << F.GeometryVersion
+           << ' ' << F.Tables.GetVersion() << ' ' << F.StateVersion << ' ' << F.NearCutVersion
+           << ' ' << W << 'x' << H << ' ' << this->LastFrameUsedSceneDepth;
+  const bool still = sceneKey.str() == G.SceneKey && !this->LastFrameUsedSceneDepth;
+  G.SceneKey = sceneKey.str();
+  const bool budget = !still && this->InteractiveStepsPerRay > 0;
+  WalkSettings ws = { this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
+    budget ? std::min(this->InteractiveStepsPerRay, this->MaximumStepsPerRay) : (1 << 30),
+    int(F.StartCell), float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth };
+  int current = 0, peels = 0;
+  if (still && G.Incomplete)
+  {
+    // ---- the paused rays go on (no budget), then the peels after them ------------------------
+    this->LastFrameKind = FRAME_COMPLETED;
+    peels = G.Peels;
+    current = G.WalkPass(renWin, uniforms, tu, ws, G.Current, false, true);
+    current = G.CastPeels(renWin, entry, uniforms, tu, ws, current, peels);
+  }
+  else if (still)
+  {
+    this->LastFrameKind = FRAME_REUSED; // the complete image of the same scene
+    current = G.Current;
+    peels = G.Peels;
+  }
+  else
+  {
+    this->LastFrameKind = budget ? FRAME_PARTIAL : FRAME_FULL;
+    // ---- 1. clear the image, the rays' state and the resume target ----------------------------
+    G.BindWalkTargets(ostate, GL_DRAW_FRAMEBUFFER, 0);
+    const GLenum three[3] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2 };
+    glDrawBuffers(3, three);
+    const float clearImage[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const float clearState[4] = { -3.0e38f, 0.0f, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 0, clearImage);
+    glClearBufferfv(GL_COLOR, 1, clearState);
+    glClearBufferfv(GL_COLOR, 2, clearImage);
+    // ---- 2. peels: entry pass, walk pass ------------------------------------------------------
+    current = G.CastPeels(renWin, entry, uniforms, tu, ws, 0, peels);
+  }
   this->LastStartCell = vtkIdType(F.StartCell);
   this->LastPeels = peels;
+  G.Current = current;
+  G.Peels = peels;
 
   // ---- 3. statistics and capture ------------------------------------------------------------
-  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.WalkFramebuffer);
-  glFramebufferTexture2D(
-    GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, G.Image[current], 0);
-  glFramebufferTexture2D(
-    GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, G.RayState[current], 0);
+  G.BindWalkTargets(ostate, GL_READ_FRAMEBUFFER, current);
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
   this->ReadBack(W, H);
+  // a partial frame leaves paused rays (unless the counters saw none)
+  G.Incomplete = this->LastFrameKind == FRAME_PARTIAL &&
+    (!this->ComputeStatistics || this->LastPausedRays > 0);
+  this->LastFrameComplete = !G.Incomplete;
 
   // ---- 4. over the scene --------------------------------------------------------------------
   ostate->PopFramebufferBindings();

@@ -14,7 +14,8 @@ uniform isamplerBuffer neighbors; // RGBA32I, 1 texel per cell: 4 a_{t,i} + f_{t
 uniform samplerBuffer functions;  // RGBA32F, 1 texel per cell: (g_t, ghat_t)
 uniform usamplerBuffer cellState; // R8UI, 1 texel per cell: 1 integrate, 0 walk through
 uniform sampler2D rayState;       // per pixel: last exit t, steps, done (1 opaque, 2 step
-                                  // limit, 3 scene) + 4 x stuck walks, steps skipped (state 0)
+                                  // limit, 3 scene, 4 paused) + 8 x stuck walks, steps skipped
+                                  // (state 0)
 
 void gumPixelRay(vec2 frag, out vec3 origin, out vec3 direction)
 {

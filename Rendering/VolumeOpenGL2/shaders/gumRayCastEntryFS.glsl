@@ -13,9 +13,9 @@ flat in int faceRef;
 void main()
 {
   vec4 state = texelFetch(rayState, ivec2(gl_FragCoord.xy), 0);
-  if (mod(state.z, 4.0) != 0.0)
+  if (mod(state.z, 8.0) != 0.0)
   {
-    discard; // done (opaque, step limit)
+    discard; // done (opaque, step limit) or paused (progressive refinement)
   }
   vec3 o, r;
   gumPixelRay(gl_FragCoord.xy, o, r);

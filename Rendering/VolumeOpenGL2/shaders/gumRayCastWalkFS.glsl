@@ -12,8 +12,11 @@
 // flat) are walked through without integrating. With GUM_ISO 1 (isovalues set), cells whose
 // state has bit 2 composite the flat isosurfaces they cross between the pieces of volume.
 // A ray from the near plane's cut (entry face 4) starts inside its cell through no face.
-// Outputs: the image so far and the ray's state (exit t, steps, done flag + 4 x stuck walks,
-// steps through cells not integrated: empty-space skipping); the pass reads the previous ones.
+// Progressive refinement: a ray reaching pauseSteps (its steps, all walks) pauses (done 4) with
+// the cell it would walk next in the resume target; a pass with `resume` 1 goes on from there.
+// Outputs: the image so far, the ray's state (exit t, steps, done flag + 8 x stuck walks,
+// steps through cells not integrated: empty-space skipping) and the resume target (paused,
+// cell / 4096, cell % 4096, entry face); the pass reads the previous ones.
 in vec2 texCoord;
 uniform sampler2D entry;     // from the entry pass; w < 0: no entry
 uniform sampler2D imageIn;   // premultiplied RGBA so far
@@ -24,6 +27,9 @@ uniform int startCell;        // perspective, eye inside the mesh: its cell, els
 uniform int firstPeel;        // 1 in the first walk pass: rays from startCell start at the eye
 uniform int useSceneDepth;    // 1: stop at the opaque scene's depth
 uniform sampler2D sceneDepth; // the scene's depth buffer (window coordinates in [0, 1])
+uniform sampler2D resumeIn;   // paused rays: (1, cell / 4096, cell % 4096, entry face)
+uniform int resume;           // 1: only paused rays walk, from their resume texel
+uniform int pauseSteps;       // a ray pauses once its steps reach this (progressive frames)
 //VTK::Output::Dec
 
 // the volume of the segment sf -> sb of world length l: EXACT across the transfer function's
@@ -47,13 +53,22 @@ void main()
   vec4 color = texelFetch(imageIn, pixel, 0);
   vec4 state = texelFetch(rayState, pixel, 0);
   vec4 e = texelFetch(entry, pixel, 0);
+  vec4 paused = texelFetch(resumeIn, pixel, 0);
   // a camera inside the mesh: in the first pass every ray starts in the eye's cell at t = 0
   // (through no face) instead of at a boundary entry
-  bool fromEye = startCell >= 0 && firstPeel != 0;
-  if ((e.w < 0.0 && !fromEye) || mod(state.z, 4.0) != 0.0)
+  bool fromEye = startCell >= 0 && firstPeel != 0 && resume == 0;
+  bool resumed = resume != 0 && mod(state.z, 8.0) == 4.0;
+  if (resumed)
+  {
+    // a paused ray goes on at its last exit, in the cell it would have walked next
+    e = vec4(state.x, paused.y, paused.z, paused.w);
+    state.z -= 4.0;
+  }
+  if (!resumed && ((e.w < 0.0 && !fromEye) || mod(state.z, 8.0) != 0.0 || resume != 0))
   {
     gl_FragData[0] = color;
     gl_FragData[1] = state;
+    gl_FragData[2] = paused;
     return;
   }
   if (fromEye)
@@ -82,10 +97,15 @@ void main()
   float t = 0.0;
   int steps = int(state.y);
   float done = 0.0;
-  float stuck = floor(state.z / 4.0);
+  float stuck = floor(state.z / 8.0);
   float skipped = state.w;
   for (;;)
   {
+    if (steps >= pauseSteps && steps < maximumSteps)
+    {
+      done = 4.0; // paused: this frame's steps are spent; `cell` and `entryFace` are next
+      break;
+    }
     if (steps >= maximumSteps)
     {
       done = 2.0;
@@ -180,6 +200,9 @@ void main()
   // After a walk of (almost) zero length there is no slack, so a ray cannot take the same
   // entry again.
   float exitT = e.x + t;
-  gl_FragData[1] =
-    vec4(t > 2.0 * slack ? exitT - slack : exitT, float(steps), done + 4.0 * stuck, skipped);
+  // a paused ray keeps its exact exit: it goes on from there in its next cell
+  gl_FragData[1] = vec4(t > 2.0 * slack && done != 4.0 ? exitT - slack : exitT, float(steps),
+    done + 8.0 * stuck, skipped);
+  gl_FragData[2] = done == 4.0 ? vec4(1.0, float(cell >> 12), float(cell & 4095), float(entryFace))
+                               : vec4(0.0);
 }

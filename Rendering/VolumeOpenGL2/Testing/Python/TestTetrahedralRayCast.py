@@ -444,6 +444,54 @@ class TestTetrahedralRayCast(unittest.TestCase):
         ray_cast(grid, prop, view(grid, True), m)
         self.assertEqual(m.GetLastNearPlaneCells(), 0)
 
+    def test_progressive_refinement(self):
+        # InteractiveStepsPerRay: a moving frame walks at most that many cells per ray (rays
+        # pause, a partial image); the next still frame goes on from the paused rays to the
+        # complete image; a still frame after it reuses it. The heat sink in perspective
+        # (re-entry: rays pause and resume across peels)
+        K = gum.gumTetrahedralRayCastMapper
+        grid = mesh("HEAT_SINK")
+        prop, cam = smooth(grid), view(grid, False)
+        full, _ = ray_cast(grid, prop, cam)
+        m = K()
+        m.SetInteractiveStepsPerRay(4)
+        partial, sc = ray_cast(grid, prop, cam, m)
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_PARTIAL)
+        self.assertFalse(m.GetLastFrameComplete())
+        rays, paused = m.GetLastRays(), m.GetLastPausedRays()
+        print("partial frame: %d of %d rays paused, %d steps (<= 4 per ray), alpha %.1f of %.1f"
+              % (paused, rays, m.GetLastSteps(), partial[..., 3].sum(), full[..., 3].sum()))
+        self.assertGreater(paused, 0.5 * rays)
+        self.assertLessEqual(m.GetLastSteps(), 4 * rays)
+        self.assertLess(partial[..., 3].sum(), 0.8 * full[..., 3].sum())
+        self.assertFalse(passes(partial, full), "the partial image is not the complete one")
+        still = sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_COMPLETED)
+        self.assertTrue(m.GetLastFrameComplete())
+        self.assertEqual(m.GetLastPausedRays(), 0)
+        worst = 255 * np.abs(still - full).max()
+        print("completed when still: max %.4f/255 from the frame without a budget, %d peels"
+              % (worst, m.GetLastPeels()))
+        self.assertLess(worst, 0.05)
+        self.assertTrue(passes(still, S.reference(grid, prop, cam, SIZE)))
+        again = sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_REUSED)
+        self.assertTrue(np.array_equal(again, still))
+        # the camera moves: a partial frame again; an edit of the transfer function too
+        sc.renderer.GetActiveCamera().Azimuth(5.0)
+        sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_PARTIAL)
+        sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_COMPLETED)
+        prop.GetScalarOpacity().AddPoint(0.3, 0.5)
+        sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_PARTIAL)
+        # off (0): every moving frame is complete
+        m.SetInteractiveStepsPerRay(0)
+        sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_FULL)
+        self.assertTrue(m.GetLastFrameComplete())
+
     def test_opaque_geometry(self):
         # an opaque wall (vtkPlaneSource) at z = 0, the camera looking along -z: rays stop at
         # the scene's depth. Against the reference of the mesh's front half (clipped at z = 0)
