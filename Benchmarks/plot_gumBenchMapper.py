@@ -6,7 +6,9 @@ non-dominated points of each scene (nothing of the same scene both faster and mo
 are joined by a dashed line.
 
 Where DIR also holds gumBenchMapper_raycast.csv (the tetrahedral ray caster's run), its Pareto
-plot goes to gumBenchMapper_raycast.png the same way.
+plot goes to gumBenchMapper_raycast.png the same way; gumBenchMapper_raycast_large.csv (its run
+at 1 M and 2 M tets) to gumBenchMapper_raycast_large.png and, by processor time per frame,
+gumBenchMapper_raycast_large_cpu.png.
 
 Where DIR also holds gumBenchMapper_scaling.csv (the same benchmark over a ladder of mesh sizes,
 see Documentation/benchmarks/README.md), gumBenchMapper_scaling.png shows frame time, sort and
@@ -71,13 +73,19 @@ def ratios(rows):
     return lines
 
 
-def plot_frames(directory, name="gumBenchMapper", optional=False):
+def plot_frames(directory, name="gumBenchMapper", optional=False, column="frame_median_s"):
     """The Pareto plot of NAME.csv into NAME.png, and the ratios of the issue's targets
     printed; one panel per transfer function, one front per scene (cells, image size,
-    projection)."""
+    projection). column "frame_cpu_s": processor seconds per frame instead of wall seconds,
+    into NAME_cpu.png."""
     rows = read_rows(directory, name, optional=optional)
     if not rows:
         return
+    if column != "frame_median_s":
+        rows = [dict(r, frame_median_s=r[column]) for r in rows if r.get(column)]
+        name_png = name + "_cpu"
+    else:
+        name_png = name
     tfs = [t for t in ("smooth", "sharp") if any(r["tf"] == t for r in rows)]
     fig, axes = plt.subplots(1, len(tfs), figsize=(max(7.5, 6.0 * len(tfs)), 5.0), squeeze=False)
     for ax, tf in zip(axes[0], tfs):
@@ -98,7 +106,8 @@ def plot_frames(directory, name="gumBenchMapper", optional=False):
         cells = sorted({int(r["cells"]) for r in sel})
         ax.set_title("%s transfer function (%s, %s tets)"
                      % (tf, sel[0]["mesh"], ", ".join("%d k" % (c // 1000) for c in cells)))
-        ax.set_xlabel("frame time, s (median, camera turning)")
+        ax.set_xlabel("frame time, s (median, camera turning)" if name_png == name else
+                      "processor time per frame, s (median, all threads, camera turning)")
         ax.set_ylabel("RMS error vs exact reference, 1/255")
         ax.grid(True, which="both", alpha=0.3)
     handles = [plt.Line2D([], [], color=c, marker="o", linestyle="none", label=n)
@@ -112,7 +121,7 @@ def plot_frames(directory, name="gumBenchMapper", optional=False):
     fig.suptitle("Unstructured-grid volume mappers: time against error\nGL_RENDERER: %s" % gl,
                  fontsize=9)
     fig.tight_layout()
-    save(fig, directory, name + ".png", dpi=110)
+    save(fig, directory, name_png + ".png", dpi=110)
     for line in ratios(rows):
         print(line)
 
@@ -218,6 +227,9 @@ def main(directory):
     plot_frames(directory)
     # the tetrahedral ray caster's run (gumBenchMapper_raycast.csv, its own mesh sizes)
     plot_frames(directory, "gumBenchMapper_raycast", optional=True)
+    # its run at 1 M and 2 M tets (few frames on a loaded machine): wall and processor time
+    plot_frames(directory, "gumBenchMapper_raycast_large", optional=True)
+    plot_frames(directory, "gumBenchMapper_raycast_large", optional=True, column="frame_cpu_s")
     plot_scaling(directory)
     plot_narrow(directory)
 

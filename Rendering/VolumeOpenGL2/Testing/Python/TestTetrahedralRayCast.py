@@ -364,21 +364,9 @@ class TestTetrahedralRayCast(unittest.TestCase):
         # its rays at the eye too
         grid = mesh("SPHERE_DISTANCE")
         prop = smooth(grid)
-        b = grid.GetBounds()
-        size = b[1] - b[0]
-        centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
 
         def inside(back=0.0):
-            from vtkmodules.vtkRenderingCore import vtkCamera
-            d = np.array([0.3, 0.2, -1.0]) / np.linalg.norm([0.3, 0.2, -1.0])
-            eye = centre + np.array([0.013, 0.011, 0.017]) * size - back * size * d
-            cam = vtkCamera()
-            cam.SetPosition(*eye)
-            cam.SetFocalPoint(*(eye + d))
-            cam.SetViewUp(0.0, 1.0, 0.0)
-            cam.SetViewAngle(60.0)
-            cam.SetClippingRange(1e-3 * size, 10.0 * size)
-            return cam
+            return camera_inside(grid, False, back)
 
         img, sc = ray_cast(grid, prop, inside())
         self.assertGreaterEqual(sc.mapper.GetLastStartCell(), 0)
@@ -403,24 +391,11 @@ class TestTetrahedralRayCast(unittest.TestCase):
         # in front of it: the near plane's cut through the cells is rasterised first, so each
         # pixel's ray starts in the cell its near-plane point lies in. The reference starts
         # orthographic rays on the camera's plane (1e-4 of the cube behind: below the bound)
-        from vtkmodules.vtkRenderingCore import vtkCamera
         grid = mesh("SPHERE_DISTANCE")
         prop = smooth(grid)
-        b = grid.GetBounds()
-        size = b[1] - b[0]
-        centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
 
         def inside(back=0.0):
-            d = np.array([0.3, 0.2, -1.0]) / np.linalg.norm([0.3, 0.2, -1.0])
-            eye = centre + np.array([0.013, 0.011, 0.017]) * size - back * size * d
-            cam = vtkCamera()
-            cam.SetPosition(*eye)
-            cam.SetFocalPoint(*(eye + d))
-            cam.SetViewUp(0.0, 1.0, 0.0)
-            cam.ParallelProjectionOn()
-            cam.SetParallelScale(0.35 * size)
-            cam.SetClippingRange(1e-4 * size, 10.0 * size)
-            return cam
+            return camera_inside(grid, True, back)
 
         img, sc = ray_cast(grid, prop, inside())
         m = sc.mapper
@@ -630,6 +605,30 @@ class TestTetrahedralRayCast(unittest.TestCase):
         again, sc = ray_cast(grid, prop, cam, clear)
         self.assertEqual(sc.mapper.GetLastIsoCells(), 0)
         self.assertTrue(np.array_equal(again, plain))
+
+
+def camera_inside(grid, parallel, back=0.0):
+    """A camera near the centre of grid looking along (0.3, 0.2, -1), moved `back` (a fraction of
+    the grid's size) backwards: perspective 60 degrees with the near plane 1e-3 of the size in
+    front, or orthographic (parallel scale 0.35 of the size) with it 1e-4 in front."""
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    b = grid.GetBounds()
+    size = b[1] - b[0]
+    centre = np.array([(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2])
+    d = np.array([0.3, 0.2, -1.0]) / np.linalg.norm([0.3, 0.2, -1.0])
+    eye = centre + np.array([0.013, 0.011, 0.017]) * size - back * size * d
+    cam = vtkCamera()
+    cam.SetPosition(*eye)
+    cam.SetFocalPoint(*(eye + d))
+    cam.SetViewUp(0.0, 1.0, 0.0)
+    if parallel:
+        cam.ParallelProjectionOn()
+        cam.SetParallelScale(0.35 * size)
+        cam.SetClippingRange(1e-4 * size, 10.0 * size)
+    else:
+        cam.SetViewAngle(60.0)
+        cam.SetClippingRange(1e-3 * size, 10.0 * size)
+    return cam
 
 
 def iso_mapper(values, pt=False, only=False):
