@@ -549,6 +549,11 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
   double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
   if (!(range[1] > range[0]))
   {
+    if (F.FirstTime("zero-range")) // as gumPreIntegratedProjectedTetrahedraMapper says it
+    {
+      vtkWarningMacro("the scalar range has zero width (every scalar is "
+        << range[0] << "): the volume is homogeneous, one colour and extinction");
+    }
     const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
     range[0] -= pad;
     range[1] += pad;

@@ -50,7 +50,8 @@ if (VTK_WRAP_PYTHON)
   # EXACT on narrow transfer-function features against the reference (issue 13)
   gum_pt_python_test(PreIntegratedPTNarrow TestNarrow
     tent_1_200 tent_1_1000 tent_1_10000 non_convex unshared_points thick_cells three_tet_cycle
-    bounds_reject_wrong_images isovalues_split_exactly)
+    bounds_reject_wrong_images isovalues_split_exactly transmittance_peak_0_999
+    transmittance_peak_1)
   gum_pt_python_test(PreIntegratedPTNarrow TestNarrowBadInput
     nan_control_point unit_distance_zero_or_negative zero_width_scalar_range
     thousands_of_control_points added_points_in_statistics)
@@ -68,7 +69,8 @@ if (VTK_WRAP_PYTHON)
     orthographic_camera_inside_the_mesh progressive_refinement)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
-    too_large_for_the_gpu)
+    too_large_for_the_gpu nan_control_point unit_distance_zero_or_negative zero_width_scalar_range
+    thousands_of_control_points)
 endif ()
 
 # gum's pre-integrated volume mapper for image data (gumPreIntegratedVolumeMapper): accuracy

@@ -16,12 +16,12 @@ shared between cells, both projections; optically thick cells (opacity 0.9 to 0.
 distance of 1/25 of the mesh); the three-tetrahedron cycle with high opacity. Each bound is
 shown to reject a wrong image: THESIS_PT's table, the tent 5 % wider, the camera turned 1 degree.
 Also: isovalues split the segment exactly (an isosurface of opacity 0 changes nothing), and bad
-input (NaN control points, a unit distance <= 0, a scalar range of zero width, 2000 control
+input (NaN control points, a unit distance <= 0, a scalar range of zero width, 5000 control
 points and more than the shader's bound), each with its message and a defined image.
 
-The tents peak at opacity 0.95: with the transmittance mapping an opacity within 1e-3 of 1
-turns the tent's top into a logarithmic spike (tau = -ln(1 - o) / u) that EXACT does not yet
-render to these bounds (see Documentation/algorithms/pre-integrated-pt.md)."""
+The tents peak at opacity 0.95; with the TRANSMITTANCE mapping, peaks of 0.999 and 1 (the tent's
+top a logarithmic spike of tau = -ln(1 - o) / u) are held to the same bounds, and the bounds are
+shown to see the spike (the tent cut at 0.99 fails them)."""
 import math
 import os
 import sys
@@ -144,12 +144,13 @@ def render(grid, prop, cam, mode=M.EXACT, setup=None):
 
 
 class TestNarrow(unittest.TestCase):
-    def check(self, kind, prop_of, parallel, what):
+    def check(self, kind, prop_of, parallel, what, mapping=None):
         grid = mesh(kind)
         prop = prop_of(grid)
         cam = view(grid, parallel)
-        img, sc = render(grid, prop, cam)
-        ref = S.reference(grid, prop, cam, SIZE)
+        setup = (lambda m: m.SetOpacityMapping(mapping)) if mapping is not None else None
+        img, sc = render(grid, prop, cam, setup=setup)
+        ref = S.reference(grid, prop, cam, SIZE, mapping)
         rms, worst, left_out, n, alpha = criterion(img, ref)
         report = ("%s, %s, %s: RMS %.4f/255, max %.3f/255, %d of %d covered pixels above 4/255"
                   " (left out), mean alpha %.3f, %d control points" % (
@@ -191,6 +192,30 @@ class TestNarrow(unittest.TestCase):
         for parallel in (True, False):
             self.check("THREE_TET_CYCLE", lambda g: ramp(g, 0.6, 0.99, 1 / 4), parallel,
                        "high opacity")
+
+    def transmittance_near_one(self, peak, cases):
+        # TRANSMITTANCE with the tent's peak within 1e-3 of 1: tau = -ln(1 - o) / u is a
+        # logarithmic spike at the top (o = 1 is clamped to 1 - 1e-6, tau u = 13.8), which the
+        # conversion follows with points down to 2^-14 of the interval (about 1.5e-7 of the
+        # range for the 1/200 tent: one or two float ulps of the scalar). Returns the images.
+        return [self.check("SPHERE_DISTANCE", lambda g: tent(g, width, height=peak), parallel,
+                           "tent 1/%d, peak %g, TRANSMITTANCE" % (round(1 / width), peak),
+                           M.TRANSMITTANCE) for width, parallel in cases]
+
+    def test_transmittance_peak_0_999(self):
+        self.transmittance_near_one(0.999, ((1 / 200, True), (1 / 200, False)))
+
+    def test_transmittance_peak_1(self):
+        (_, ref), _ = self.transmittance_near_one(1.0, ((1 / 200, True), (1 / 20, True)))
+        # the bounds see the spike: the tent cut at 0.99 (what a renderer that loses the top of
+        # the spike would draw; its exact image) fails against the peak-1 one (measured RMS 3.4,
+        # max 5.8)
+        grid = mesh("SPHERE_DISTANCE")
+        cut = S.reference(grid, tent(grid, 1 / 200, height=0.99), view(grid, True), SIZE,
+                          M.TRANSMITTANCE)
+        rms, worst, left_out, n, _ = criterion(cut, ref)
+        print("peak 0.99 against the peak-1 reference: RMS %.3f/255, max %.2f/255" % (rms, worst))
+        self.assertEqual(failed_bounds(cut, ref), {"RMS", "max"})
 
     def test_bounds_reject_wrong_images(self):
         grid = mesh("SPHERE_DISTANCE")
@@ -266,12 +291,16 @@ class TestNarrowBadInput(unittest.TestCase):
 
     def test_nan_control_point(self):
         grid = mesh("COARSE")
-        prop = tent(grid, 1 / 200)
-        prop.GetScalarOpacity().AddPoint(0.3, math.nan)
-        msgs, sc = self.scene(grid, prop)
-        self.assertMessage(msgs.errors, "NaN")
-        self.assertIsNone(sc.captured())  # nothing drawn
-        self.assertEqual(sc.screenshot().max(), 0.0)
+        for what in ("opacity", "colour"):
+            prop = tent(grid, 1 / 200)
+            if what == "opacity":
+                prop.GetScalarOpacity().AddPoint(0.3, math.nan)
+            else:
+                prop.GetRGBTransferFunction().AddRGBPoint(0.3, math.nan, 0.5, 0.5)
+            msgs, sc = self.scene(grid, prop)
+            self.assertMessage(msgs.errors, "NaN")
+            self.assertIsNone(sc.captured(), what)  # nothing drawn
+            self.assertEqual(sc.screenshot().max(), 0.0, what)
 
     def test_unit_distance_zero_or_negative(self):
         grid = mesh("COARSE")
@@ -309,22 +338,24 @@ class TestNarrowBadInput(unittest.TestCase):
         and in tau = -ln(1 - o) / u, so each node is one control point."""
         lo, hi = grid.GetPointData().GetScalars().GetRange()
         prop = ramp(grid, 0.3, 0.3, 1.0)
-        ctf = prop.GetRGBTransferFunction()
-        ctf.RemoveAllPoints()
+        # one call: count AddRGBPoint calls re-sort the nodes each time, which took 36 s of
+        # processor time for 21855 nodes (the test timed out at 120 s)
+        table = []
         for k in range(count):
-            ctf.AddRGBPoint(lo + (hi - lo) * k / (count - 1), k % 2, 0.5, 1 - k % 2)
+            table += [k % 2, 0.5, 1 - k % 2]
+        prop.GetRGBTransferFunction().BuildFunctionFromTable(lo, hi, count, table)
         return prop
 
     def test_thousands_of_control_points(self):
         grid = mesh("COARSE")
-        prop = self.colour_nodes(grid, 2000)
+        prop = self.colour_nodes(grid, 5000)
         msgs, sc = self.scene(grid, prop)
         self.assertEqual(msgs.errors, [])
-        self.assertGreaterEqual(sc.mapper.GetLastNumberOfControlPoints(), 2000)
+        self.assertGreaterEqual(sc.mapper.GetLastNumberOfControlPoints(), 5000)
         img = sc.captured()
         ref = S.reference(grid, prop, view(grid, True), (64, 64))
         rms, worst, left_out, n, alpha = criterion(img, ref)
-        print("2000 colour nodes: %d control points, RMS %.4f/255, max %.3f/255" % (
+        print("5000 colour nodes: %d control points, RMS %.4f/255, max %.3f/255" % (
             sc.mapper.GetLastNumberOfControlPoints(), rms, worst))
         self.assertEqual(failed_bounds(img, ref), set())
         # beyond the shader's bound: an error, nothing drawn

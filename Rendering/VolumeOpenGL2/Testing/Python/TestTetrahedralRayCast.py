@@ -716,6 +716,84 @@ class TestTetrahedralRayCastBadInput(unittest.TestCase):
         msgs, sc = render_bad(tets(UNIT, TWO, [0, 0.5, 1, 0.5, 0.2]), MaximumBufferTexels=8)
         self.assertEqual(msgs.errors, [])
 
+    # the transfer function a user may give (issue 13's bad-input list), as for the PT mapper
+    # (TestPreIntegratedPTNarrow.TestNarrowBadInput): a clear message and a defined image each
+    def tf_scene(self, grid, prop, size=(64, 64)):
+        m = gum.gumTetrahedralRayCastMapper()
+        cam = view(grid, True)
+        sc = S.Scene(grid, prop, cam, size, mapper=m)
+        m.CaptureImageOn()
+        msgs = observe(m)
+        sc.render()
+        return msgs, sc, cam
+
+    def test_nan_control_point(self):
+        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
+        for what in ("opacity", "colour"):
+            prop = smooth(grid)
+            if what == "opacity":
+                prop.GetScalarOpacity().AddPoint(0.3, math.nan)
+            else:
+                prop.GetRGBTransferFunction().AddRGBPoint(0.3, math.nan, 0.5, 0.5)
+            msgs, sc, _ = self.tf_scene(grid, prop)
+            self.assertMessage(msgs.errors, "NaN")
+            self.assertIsNone(sc.captured(), what)  # nothing drawn
+            self.assertEqual(sc.screenshot().max(), 0.0, what)
+
+    def test_unit_distance_zero_or_negative(self):
+        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
+        for unit in (0.0, -1.0):
+            prop = smooth(grid)
+            prop.SetScalarOpacityUnitDistance(unit)
+            msgs, sc, _ = self.tf_scene(grid, prop)
+            self.assertMessage(msgs.errors, "unit distance")
+            self.assertIsNone(sc.captured())
+            self.assertEqual(sc.screenshot().max(), 0.0)
+
+    def test_zero_width_scalar_range(self):
+        # every scalar equal: a homogeneous volume, said once and drawn as the reference draws it
+        from vtkmodules.vtkCommonCore import vtkDoubleArray
+        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
+        a = vtkDoubleArray()
+        a.SetName("constant")
+        a.SetNumberOfTuples(grid.GetNumberOfPoints())
+        a.Fill(0.5)
+        grid.GetPointData().SetScalars(a)
+        prop = smooth(grid)
+        prop.GetScalarOpacity().RemoveAllPoints()
+        prop.GetScalarOpacity().AddPoint(0.0, 0.3)
+        msgs, sc, cam = self.tf_scene(grid, prop)
+        self.assertMessage(msgs.warnings, "scalar range has zero width")
+        img = sc.captured()
+        ref = S.reference(grid, prop, cam, (64, 64))
+        rms, above, worst = criterion(img, ref)
+        print("constant scalars: RMS %.4f/255, max %.3f/255, mean alpha %.3f" % (
+            rms, worst, ref[..., 3][ref[..., 3] > 0].mean()))
+        self.assertGreater(ref[..., 3].max(), 0.1)
+        self.assertTrue(rms <= 0.5 and worst <= 4.0, (rms, worst))
+
+    def test_thousands_of_control_points(self):
+        # 2000 RGB colour nodes alternating over the range (one control point each): a ray
+        # through the centre crosses several thousand of them, integrated exactly against the
+        # reference. (5000 nodes: rays through the centre end early on llvmpipe, RMS 0.36/255,
+        # max 16.7/255 on 7 pixels: its loop limit, see tetrahedral-ray-casting.md.)
+        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
+        prop = smooth(grid)
+        lo, hi = grid.GetPointData().GetScalars().GetRange()
+        count = 2000
+        table = []
+        for k in range(count):
+            table += [k % 2, 0.5, 1 - k % 2]
+        prop.GetRGBTransferFunction().BuildFunctionFromTable(lo, hi, count, table)
+        msgs, sc, cam = self.tf_scene(grid, prop)
+        self.assertEqual(msgs.errors, [])
+        img = sc.captured()
+        ref = S.reference(grid, prop, cam, (64, 64))
+        rms, above, worst = criterion(img, ref)
+        print("%d colour nodes: RMS %.4f/255, max %.3f/255" % (count, rms, worst))
+        self.assertTrue(rms <= 0.5 and worst <= 4.0, (rms, worst))
+        self.assertEqual(sc.mapper.GetLastTruncatedRays(), 0)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
