@@ -11,6 +11,7 @@
 
 #include "gumVolumeRenderFrame.h"
 
+#include "gum/AdaptiveVolumeTexture.h"
 #include "gum/VolumeBlocks.h"
 
 #include <cstdint>
@@ -33,7 +34,22 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   gum::VolumeBlockGrid Blocks;
   std::vector<std::uint8_t> BlockVisible; ///< 1: integrate, 0: skip
   std::uint64_t BlockVersion = 0;
+  bool BlockVisibleAdaptive = false; ///< BlockVisible is of the adaptive grid
   std::string BlockKey;
+
+  // ---- TextureMode ADAPTIVE (AdaptiveVersion): the texture and its blocks' min / max ------
+  bool Adaptive = false;               ///< this frame samples the adaptive texture
+  gum::AdaptiveTexture Texture;        ///< index + packed texels (thesis §5.3)
+  gum::VolumeBlockGrid AdaptiveBlocks; ///< the index grid, ranges of the blocks' packed texels
+  std::uint64_t AdaptiveVersion = 0;
+  std::string AdaptiveKey;   ///< what the texture was built from
+  std::string AdaptiveError; ///< why the last build failed ("" when it did not)
+
+  /// The grid empty-space skipping uses: the adaptive texture's blocks in ADAPTIVE.
+  const gum::VolumeBlockGrid& SkipGrid() const
+  {
+    return this->Adaptive ? this->AdaptiveBlocks : this->Blocks;
+  }
 
   // ---- the step -----------------------------------------------------------------------------
   double SampleDistance = 1.0; ///< Delta, world units

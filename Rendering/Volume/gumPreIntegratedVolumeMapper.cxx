@@ -200,7 +200,6 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
     }
     ++this->NumberOfBlockGridBuilds;
     this->NumberOfNonFiniteVoxels = vtkIdType(F.NonFinite);
-    this->NumberOfBlocks = vtkIdType(F.Blocks.NumberOfBlocks());
   }
   if (!F.LastInputError.empty())
   {
@@ -288,27 +287,43 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   F.UpdatedLow = tr.updatedLow;
   F.UpdatedHigh = tr.updatedHigh;
 
+  // ---- TextureMode: the adaptive texture (when its inputs change) ---------------------------
+  this->FullTextureMemoryBytes = 4.0 * double(F.Voxels.size());
+  F.Adaptive = this->TextureMode == ADAPTIVE;
+  if (F.Adaptive && !this->UpdateAdaptiveTexture())
+  {
+    return false;
+  }
+  this->TextureMemoryBytes = F.Adaptive ? double(F.Texture.packedBytes + F.Texture.indexBytes)
+                                        : this->FullTextureMemoryBytes;
+  this->NumberOfBlocks = vtkIdType(F.SkipGrid().NumberOfBlocks());
+
   // ---- blocks' visibility (when the data or the transfer function change) -------------------
-  const double widen = this->Mode == FAST_2D
-    ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
-    : 0.0;
+  // ADAPTIVE: the lookup may pick a block's neighbour at a shared face, where the two agree up to
+  // float rounding: the ranges are widened by that
+  const double widen =
+    (this->Mode == FAST_2D ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
+                           : 0.0) +
+    (F.Adaptive ? 1e-6 * (key.scalarRange[1] - key.scalarRange[0]) : 0.0);
   std::ostringstream bk;
   bk.precision(17);
-  bk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << widen;
+  bk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << widen << ' '
+     << (F.Adaptive ? F.AdaptiveVersion + 1 : 0);
   if (bk.str() != F.BlockKey)
   {
     std::vector<std::uint8_t> visible;
     std::int64_t transparent = 0;
-    gum::Status st = gum::ClassifyVolumeBlocks(
-      F.Blocks, gum::ZeroExtinctionIntervals(F.Tables.GetFunction()), widen, visible, &transparent);
+    gum::Status st = gum::ClassifyVolumeBlocks(F.SkipGrid(),
+      gum::ZeroExtinctionIntervals(F.Tables.GetFunction()), widen, visible, &transparent);
     if (!st.HasResult())
     {
       vtkErrorMacro("block classification failed: " << st.message);
       return false;
     }
     this->LastTransparentBlocks = vtkIdType(transparent);
-    if (visible != F.BlockVisible)
+    if (visible != F.BlockVisible || F.Adaptive != F.BlockVisibleAdaptive)
     {
+      F.BlockVisibleAdaptive = F.Adaptive;
       F.BlockVisible.swap(visible);
       ++F.BlockVersion;
     }
@@ -317,11 +332,174 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   return true;
 }
 
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
+{
+  gumPreIntegratedVolumeFrame& F = *this->Frame;
+  if (!(this->AdaptiveErrorBound >= 0.0) || !std::isfinite(this->AdaptiveErrorBound))
+  {
+    vtkErrorMacro("ADAPTIVE: AdaptiveErrorBound must be a finite fraction >= 0 of the scalar "
+                  "range (it is "
+      << this->AdaptiveErrorBound << "); nothing drawn");
+    return false;
+  }
+  if (this->UseAdaptiveEmptyRange && !(this->AdaptiveEmptyRange[0] <= this->AdaptiveEmptyRange[1]))
+  {
+    vtkErrorMacro("ADAPTIVE: AdaptiveEmptyRange [" << this->AdaptiveEmptyRange[0] << ", "
+                                                   << this->AdaptiveEmptyRange[1]
+                                                   << "] needs lo <= hi; nothing drawn");
+    return false;
+  }
+  if (F.NonFinite > 0)
+  {
+    vtkErrorMacro("ADAPTIVE: " << F.NonFinite
+                               << " voxels are NaN or Inf, which an adaptive texture cannot "
+                                  "bound; use TextureMode FULL (it draws them transparent); "
+                                  "nothing drawn");
+    return false;
+  }
+  // the block size: what the volume needs at most (the core refuses larger ones)
+  const std::int64_t longest = std::max({ F.Dimensions[0], F.Dimensions[1], F.Dimensions[2] }) - 1;
+  std::int64_t pow2 = 2;
+  while (pow2 < longest)
+  {
+    pow2 *= 2;
+  }
+  int b = this->AdaptiveBlockSize;
+  if (b - 1 > pow2 && b - 1 >= 2 && b - 1 <= 128 && ((b - 1) & (b - 2)) == 0)
+  {
+    b = int(pow2) + 1;
+  }
+  const double range = F.DataRange[1] - F.DataRange[0];
+  gum::AdaptiveTextureOptions o;
+  o.blockSize = b;
+  o.errorBound = this->AdaptiveErrorBound * range;
+  o.norm = this->AdaptiveNorm == L2 ? gum::AdaptiveNorm::L2 : gum::AdaptiveNorm::LInfinity;
+  o.nativeTexels = false; // R32F texels: shared faces agree exactly
+  if (this->UseAdaptiveEmptyRange)
+  {
+    o.emptyRanges.push_back({ { this->AdaptiveEmptyRange[0], this->AdaptiveEmptyRange[1] } });
+    o.emptyValue = this->AdaptiveEmptyRange[0];
+  }
+  if (this->AdaptiveEmptyFromTransferFunction)
+  {
+    const std::vector<std::array<double, 2>> zero =
+      gum::ZeroExtinctionIntervals(F.Tables.GetFunction());
+    for (const auto& z : zero)
+    {
+      // finite ends: the intervals may reach +-infinity
+      const double lo = std::max(z[0], F.DataRange[0] - 1.0 - std::abs(F.DataRange[0]));
+      const double hi = std::min(z[1], F.DataRange[1] + 1.0 + std::abs(F.DataRange[1]));
+      if (lo <= hi)
+      {
+        o.emptyRanges.push_back({ { lo, hi } });
+      }
+    }
+    if (!this->UseAdaptiveEmptyRange && !o.emptyRanges.empty())
+    {
+      // the empty block's value: transparent, inside the data's range where possible
+      const auto& z = o.emptyRanges.front();
+      o.emptyValue = std::min(std::max(F.DataRange[0], z[0]), z[1]);
+    }
+  }
+  std::ostringstream key;
+  key.precision(17);
+  key << F.GeometryVersion << ' ' << b << ' ' << o.errorBound << ' ' << int(o.norm) << ' '
+      << o.emptyValue;
+  for (const auto& r : o.emptyRanges)
+  {
+    key << ' ' << r[0] << ' ' << r[1];
+  }
+  if (key.str() != F.AdaptiveKey)
+  {
+    F.AdaptiveKey = key.str();
+    F.AdaptiveError.clear();
+    ++this->NumberOfAdaptiveBuilds;
+    ++F.AdaptiveVersion;
+    gum::ImageGrid<float> grid;
+    grid.geometry.dimensions = { F.Dimensions[0], F.Dimensions[1], F.Dimensions[2] };
+    grid.data = F.Voxels.data();
+    grid.numberOfTuples = std::int64_t(F.Voxels.size());
+    F.Texture = gum::AdaptiveTexture();
+    const gum::Status st = gum::BuildAdaptiveTexture(grid, o, F.Texture);
+    if (!st.HasResult())
+    {
+      F.AdaptiveError = st.message;
+      F.Texture = gum::AdaptiveTexture();
+    }
+    else
+    {
+      // bound 0 (or tiny): the float lookup's own rounding (about 1e-7 of the range) cannot
+      // settle below it; that is float noise, not worth a warning
+      if (st.code == gum::Status::Code::Warning &&
+        F.Texture.ErrorReached() > o.errorBound + 1e-6 * range)
+      {
+        vtkWarningMacro("ADAPTIVE: " << st.message);
+      }
+      // the skip grid: the index grid, each block's range that of its packed texels (the
+      // trilinear lookup is a convex combination of them)
+      const gum::AdaptiveTexture& T = F.Texture;
+      gum::VolumeBlockGrid& G = F.AdaptiveBlocks;
+      G.dimensions = grid.geometry.dimensions;
+      G.blockSize = b - 1;
+      G.blocks = { T.indexDimensions[0], T.indexDimensions[1], T.indexDimensions[2] };
+      const std::int64_t nb = G.NumberOfBlocks();
+      G.minimum.assign(std::size_t(nb), 0.0f);
+      G.maximum.assign(std::size_t(nb), 0.0f);
+      const std::int64_t px = T.packedDimensions[0], py = T.packedDimensions[1];
+      for (std::int64_t id = 0; id < nb; ++id)
+      {
+        const int ext = int(T.index[std::size_t(4 * id + 3)] * float(b - 1) + 0.5f);
+        const auto& org = T.packedOrigins[std::size_t(id)];
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (int z = 0; z <= ext; ++z)
+        {
+          for (int y = 0; y <= ext; ++y)
+          {
+            const float* row =
+              &T.packed[std::size_t(org[0] + px * ((org[1] + y) + py * std::int64_t(org[2] + z)))];
+            for (int x = 0; x <= ext; ++x)
+            {
+              lo = std::min(lo, row[x]);
+              hi = std::max(hi, row[x]);
+            }
+          }
+        }
+        G.minimum[std::size_t(id)] = lo;
+        G.maximum[std::size_t(id)] = hi;
+      }
+    }
+    this->LastAdaptiveBlockSize = b;
+    this->AdaptiveAbsoluteBound = o.errorBound;
+    this->AdaptiveErrorReached = F.Texture.ErrorReached();
+    this->AdaptiveMaxError = F.Texture.maxError;
+    this->AdaptiveEmptyError = F.Texture.emptyError;
+    this->AdaptiveEmptyBlocks = vtkIdType(F.Texture.emptyBlocks);
+    for (int a = 0; a < 3; ++a)
+    {
+      this->AdaptivePackedDimensions[a] = F.Texture.packedDimensions[std::size_t(a)];
+    }
+  }
+  if (!F.AdaptiveError.empty())
+  {
+    vtkErrorMacro("ADAPTIVE: " << F.AdaptiveError << "; nothing drawn");
+    return false;
+  }
+  return true;
+}
+
 void gumPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mode: " << (this->Mode == EXACT ? "EXACT" : "FAST_2D") << "\n";
-  os << indent << "TextureMode: FULL\n";
+  os << indent << "TextureMode: " << (this->TextureMode == ADAPTIVE ? "ADAPTIVE" : "FULL") << "\n";
+  os << indent << "AdaptiveErrorBound: " << this->AdaptiveErrorBound << " of the range ("
+     << (this->AdaptiveNorm == L2 ? "L2" : "LINF") << ")\n";
+  os << indent << "AdaptiveBlockSize: " << this->AdaptiveBlockSize << "\n";
+  os << indent << "UseAdaptiveEmptyRange: " << this->UseAdaptiveEmptyRange << " ["
+     << this->AdaptiveEmptyRange[0] << ", " << this->AdaptiveEmptyRange[1] << "]\n";
+  os << indent << "AdaptiveEmptyFromTransferFunction: " << this->AdaptiveEmptyFromTransferFunction
+     << "\n";
   os << indent << "SampleDistanceMode: " << this->SampleDistanceMode << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "OpacityMapping: " << this->OpacityMapping << "\n";

@@ -26,8 +26,21 @@
  * Texture: TextureMode FULL puts the whole volume (point scalars of any type, component 0 of
  * the selected array) into one R32F 3D texture: 4 bytes per voxel; the GPU's
  * GL_MAX_3D_TEXTURE_SIZE (or MaximumTextureSize) bounds each dimension, a larger volume is an
- * error (nothing drawn). Further modes (adaptive textures, thesis §5.3) are meant to be added
- * here.
+ * error (nothing drawn). TextureMode ADAPTIVE (thesis §5.3) builds an adaptive volume texture of
+ * the volume (gum::BuildAdaptiveTexture: blocks of AdaptiveBlockSize points, each at the coarsest
+ * level whose reconstruction stays within AdaptiveErrorBound x the finite scalar range, L∞ or
+ * per-block L2; blocks empty under AdaptiveEmptyRange or, with
+ * AdaptiveEmptyFromTransferFunction, under the zero-extinction intervals of the transfer
+ * function share one packed block) and uploads its RGBA32F index texture and R32F packed
+ * texture; the ray samples s through gumAdaptiveTextureLookup.glsl (Eqs. 5.1-5.3, trilinear and
+ * continuous across blocks). Only a change of the data, the bound, the norm, the block size or
+ * the empty settings (the transfer function's zero intervals when they define emptiness)
+ * rebuilds it (NumberOfAdaptiveBuilds). The scalar error at every point outside empty blocks is
+ * at most the bound (AdaptiveErrorReached), and since both fields are trilinear on every voxel
+ * cell, the sampled s differs from FULL's by at most that anywhere. Empty-space skipping then
+ * uses the adaptive texture's own blocks (b - 1 cells per edge, BlockSize is ignored), with each
+ * block's range taken from its packed texels, so skipping stays exact for what is rendered. NaN
+ * / Inf voxels are refused in ADAPTIVE (an error, nothing drawn; FULL draws them transparent).
  *
  * Skipping (thesis §5.1's empty space, §3.1.2's transparent cells): a min / max grid of blocks
  * of BlockSize cells (gum::BuildVolumeBlocks, rebuilt only when the data change) is classified
@@ -84,12 +97,49 @@ public:
 
   enum TextureModes
   {
-    FULL = 0 ///< the whole volume in one R32F 3D texture
+    FULL = 0,    ///< the whole volume in one R32F 3D texture (default)
+    ADAPTIVE = 1 ///< an adaptive volume texture: index + packed textures (thesis §5.3)
   };
   ///@{
-  vtkSetClampMacro(TextureMode, int, FULL, FULL);
+  vtkSetClampMacro(TextureMode, int, FULL, ADAPTIVE);
   vtkGetMacro(TextureMode, int);
   void SetTextureModeToFull() { this->SetTextureMode(FULL); }
+  void SetTextureModeToAdaptive() { this->SetTextureMode(ADAPTIVE); }
+  ///@}
+
+  ///@{
+  /// ADAPTIVE: the error bound as a fraction of the volume's finite scalar range (default 0.01:
+  /// 1 % L∞). A negative or NaN bound is kept and refused at render time (error, nothing drawn);
+  /// 0 keeps every non-constant block at full resolution.
+  vtkSetMacro(AdaptiveErrorBound, double);
+  vtkGetMacro(AdaptiveErrorBound, double);
+  /// ADAPTIVE: the norm of the per-block error: 0 L∞ (default), 1 L2 (RMS over a block's points).
+  enum AdaptiveNorms
+  {
+    LINF = 0,
+    L2 = 1
+  };
+  vtkSetClampMacro(AdaptiveNorm, int, LINF, L2);
+  vtkGetMacro(AdaptiveNorm, int);
+  /// ADAPTIVE: points per block edge, shared face included: 2^k + 1 in [3, 129], default 17
+  /// (other values are refused at render time); reduced to what the volume needs (the next power
+  /// of two >= its longest N - 1, plus 1) for small volumes.
+  vtkSetMacro(AdaptiveBlockSize, int);
+  vtkGetMacro(AdaptiveBlockSize, int);
+  /// ADAPTIVE: blocks whose points all lie in the closed AdaptiveEmptyRange (when
+  /// UseAdaptiveEmptyRange; default off) are empty; they hold AdaptiveEmptyRange[0].
+  vtkSetMacro(UseAdaptiveEmptyRange, bool);
+  vtkGetMacro(UseAdaptiveEmptyRange, bool);
+  vtkBooleanMacro(UseAdaptiveEmptyRange, bool);
+  vtkSetVector2Macro(AdaptiveEmptyRange, double);
+  vtkGetVector2Macro(AdaptiveEmptyRange, double);
+  /// ADAPTIVE: points whose value has zero extinction under the transfer function are empty too
+  /// (default off); the texture is then rebuilt when those zero intervals change. A block whose
+  /// points are all transparent but whose trilinear field crosses an opaque interval between them
+  /// is drawn empty (FULL draws that interval).
+  vtkSetMacro(AdaptiveEmptyFromTransferFunction, bool);
+  vtkGetMacro(AdaptiveEmptyFromTransferFunction, bool);
+  vtkBooleanMacro(AdaptiveEmptyFromTransferFunction, bool);
   ///@}
 
   enum SampleDistanceModes
@@ -181,6 +231,21 @@ public:
   vtkGetMacro(NumberOfNonFiniteVoxels, vtkIdType);   ///< NaN / Inf voxels of the input
   /// Bytes per voxel of the volume texture (4: R32F).
   int GetTextureBytesPerVoxel() { return 4; }
+  /// Bytes of the volume's textures in the last frame's TextureMode: FULL 4 per voxel; ADAPTIVE
+  /// the packed texture (4 per texel) + the index texture (16 per block).
+  vtkGetMacro(TextureMemoryBytes, double);
+  /// Bytes FULL uses for the same volume (4 per voxel), in either mode.
+  vtkGetMacro(FullTextureMemoryBytes, double);
+  vtkGetMacro(NumberOfAdaptiveBuilds, int); ///< adaptive textures built since creation
+  /// ADAPTIVE: the error the chosen norm reached outside empty blocks, in scalar units (L∞: the
+  /// largest |lookup - voxel| over those points) and the absolute bound it was held to.
+  vtkGetMacro(AdaptiveErrorReached, double);
+  vtkGetMacro(AdaptiveMaxError, double);      ///< L∞ outside empty blocks, scalar units
+  vtkGetMacro(AdaptiveEmptyError, double);    ///< largest |voxel - empty value| in empty blocks
+  vtkGetMacro(AdaptiveAbsoluteBound, double); ///< AdaptiveErrorBound x the scalar range
+  vtkGetMacro(AdaptiveEmptyBlocks, vtkIdType);
+  vtkGetVector3Macro(AdaptivePackedDimensions, int);
+  vtkGetMacro(LastAdaptiveBlockSize, int); ///< the block size the texture was built with
   /// Whether the last frame clipped the rays by the scene's depth buffer.
   vtkGetMacro(LastFrameUsedSceneDepth, bool);
   ///@}
@@ -209,6 +274,8 @@ protected:
   /// block grid, transfer function, block classification), the step and the camera. Returns
   /// false when there is nothing to draw (after reporting why).
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
+  /// ADAPTIVE: (re)builds the adaptive texture and its skip grid when its inputs changed.
+  bool UpdateAdaptiveTexture();
 
   int Mode = EXACT;
   int TextureMode = FULL;
@@ -222,7 +289,23 @@ protected:
   int MaximumSamplesPerRay = 100000;
   int MaximumTextureSize = 0;
   bool ComputeStatistics = true;
+  double AdaptiveErrorBound = 0.01;
+  int AdaptiveNorm = LINF;
+  int AdaptiveBlockSize = 17;
+  bool UseAdaptiveEmptyRange = false;
+  double AdaptiveEmptyRange[2] = { 0.0, 0.0 };
+  bool AdaptiveEmptyFromTransferFunction = false;
 
+  double TextureMemoryBytes = 0.0;
+  double FullTextureMemoryBytes = 0.0;
+  int NumberOfAdaptiveBuilds = 0;
+  double AdaptiveErrorReached = 0.0;
+  double AdaptiveMaxError = 0.0;
+  double AdaptiveEmptyError = 0.0;
+  double AdaptiveAbsoluteBound = 0.0;
+  vtkIdType AdaptiveEmptyBlocks = 0;
+  int AdaptivePackedDimensions[3] = { 0, 0, 0 };
+  int LastAdaptiveBlockSize = 0;
   double LastSampleDistance = 0.0;
   double LastDrawTime = 0.0;
   vtkIdType LastRays = 0;

@@ -41,7 +41,8 @@ set(shader_files
   shaders/gumRayCastWalkFS.glsl
   shaders/gumIsoCrossingsFS.glsl
   shaders/gumPreIntegratedVolumeVS.glsl
-  shaders/gumPreIntegratedVolumeFS.glsl)
+  shaders/gumPreIntegratedVolumeFS.glsl
+  shaders/gumAdaptiveTextureLookup.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

@@ -7,6 +7,7 @@
 #include "gumOpenGLTableTexture.h"
 #include "gumPreIntegratedVolumeFrame.h"
 
+#include "gumAdaptiveTextureLookup.h"
 #include "gumLinearPieceIntegralFS.h"
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumPreIntegratedVolumeFS.h"
@@ -85,7 +86,11 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
   /// weak: a window destroyed before the mapper takes its GL objects with it
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   bool HasResources = false;
-  GLuint Volume = 0; ///< R32F, FULL
+  GLuint Volume = 0;         ///< R32F, FULL
+  GLuint AdaptiveIndex = 0;  ///< RGBA32F, ADAPTIVE: origin and scale per block
+  GLuint AdaptivePacked = 0; ///< R32F, ADAPTIVE: the packed blocks
+  bool UploadedAdaptive = false;
+  std::uint64_t AdaptiveVersion = ~std::uint64_t(0);
   GLuint Blocks = 0; ///< R8UI, the blocks' visibility
   GLuint BoxBuffer = 0;
   vtkOpenGLVertexArrayObject* VAO = nullptr;
@@ -105,6 +110,8 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
   void Forget()
   {
     this->Volume = this->Blocks = this->BoxBuffer = this->Counters = 0;
+    this->AdaptiveIndex = this->AdaptivePacked = 0;
+    this->AdaptiveVersion = ~std::uint64_t(0);
     this->ControlPoints = gumOpenGLControlPoints();
     this->Table = gumOpenGLTableTexture();
     this->Scene = gumOpenGLRenderTarget();
@@ -127,10 +134,7 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
       return;
     }
     this->Context->MakeCurrent();
-    if (this->Volume)
-    {
-      glDeleteTextures(1, &this->Volume);
-    }
+    this->DeleteVolume();
     if (this->Blocks)
     {
       glDeleteTextures(1, &this->Blocks);
@@ -155,6 +159,19 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
     delete this->Composite;
     this->Forget();
     this->Context = nullptr;
+  }
+
+  /// Deletes the volume's textures (FULL's and ADAPTIVE's).
+  void DeleteVolume()
+  {
+    for (GLuint* t : { &this->Volume, &this->AdaptiveIndex, &this->AdaptivePacked })
+    {
+      if (*t)
+      {
+        glDeleteTextures(1, t);
+        *t = 0;
+      }
+    }
   }
 
   /// The colour and counter targets of W x H.
@@ -197,40 +214,57 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
 {
   GLResources& G = *this->GL;
   const gumPreIntegratedVolumeFrame& F = *this->Frame;
-  if (G.GeometryVersion != F.GeometryVersion)
+  const bool adaptive = F.Adaptive;
+  if (G.GeometryVersion != F.GeometryVersion || G.UploadedAdaptive != adaptive ||
+    (adaptive && G.AdaptiveVersion != F.AdaptiveVersion))
   {
-    if (G.Volume)
-    {
-      glDeleteTextures(1, &G.Volume);
-      G.Volume = 0;
-    }
+    G.DeleteVolume();
+    G.GeometryVersion = ~std::uint64_t(0);
     GLint limit = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limit);
     const int bound =
       this->MaximumTextureSize > 0 ? std::min<int>(limit, this->MaximumTextureSize) : int(limit);
     const int* n = F.Dimensions;
-    if (n[0] > bound || n[1] > bound || n[2] > bound)
+    // FULL: the volume; ADAPTIVE: the packed and index textures (thesis §5.3)
+    const gum::AdaptiveTexture& T = F.Texture;
+    const int* tex = adaptive ? T.packedDimensions.data() : n;
+    if (tex[0] > bound || tex[1] > bound || tex[2] > bound ||
+      (adaptive &&
+        (T.indexDimensions[0] > bound || T.indexDimensions[1] > bound ||
+          T.indexDimensions[2] > bound)))
     {
-      vtkErrorMacro("the volume (" << n[0] << " x " << n[1] << " x " << n[2]
-                                   << " points) is too large for one 3D texture: the limit is "
-                                   << bound << " per dimension (GL_MAX_3D_TEXTURE_SIZE of "
-                                   << this->RendererString << "); nothing drawn");
+      vtkErrorMacro(<< (adaptive ? "ADAPTIVE: the packed texture (" : "the volume (") << tex[0]
+                    << " x " << tex[1] << " x " << tex[2] << (adaptive ? " texels" : " points")
+                    << ") is too large for one 3D texture: the limit is " << bound
+                    << " per dimension (GL_MAX_3D_TEXTURE_SIZE of " << this->RendererString
+                    << "); nothing drawn");
       return false;
     }
     while (glGetError() != GL_NO_ERROR)
     {
     }
-    G.Volume =
-      Make3DTexture(GL_R32F, n[0], n[1], n[2], GL_RED, GL_FLOAT, F.Voxels.data(), GL_LINEAR);
+    if (adaptive)
+    {
+      G.AdaptiveIndex = Make3DTexture(GL_RGBA32F, T.indexDimensions[0], T.indexDimensions[1],
+        T.indexDimensions[2], GL_RGBA, GL_FLOAT, T.index.data(), GL_NEAREST);
+      G.AdaptivePacked = Make3DTexture(GL_R32F, T.packedDimensions[0], T.packedDimensions[1],
+        T.packedDimensions[2], GL_RED, GL_FLOAT, T.packed.data(), GL_NEAREST);
+    }
+    else
+    {
+      G.Volume =
+        Make3DTexture(GL_R32F, n[0], n[1], n[2], GL_RED, GL_FLOAT, F.Voxels.data(), GL_LINEAR);
+    }
     if (glGetError() != GL_NO_ERROR)
     {
-      vtkErrorMacro("the GPU could not hold the volume ("
-        << n[0] << " x " << n[1] << " x " << n[2] << " points, "
-        << double(F.Voxels.size()) * 4.0 / (1024.0 * 1024.0) << " MiB as R32F): nothing drawn");
-      glDeleteTextures(1, &G.Volume);
-      G.Volume = 0;
+      vtkErrorMacro("the GPU could not hold the volume's textures ("
+        << this->TextureMemoryBytes / (1024.0 * 1024.0) << " MiB, "
+        << (adaptive ? "ADAPTIVE" : "FULL") << "): nothing drawn");
+      G.DeleteVolume();
       return false;
     }
+    G.UploadedAdaptive = adaptive;
+    G.AdaptiveVersion = F.AdaptiveVersion;
     const float hi[3] = { float(n[0] - 1), float(n[1] - 1), float(n[2] - 1) };
     const std::vector<float> box = BoxTriangles(hi);
     if (!G.BoxBuffer)
@@ -251,7 +285,7 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
     {
       glDeleteTextures(1, &G.Blocks);
     }
-    const auto& b = F.Blocks.blocks;
+    const auto& b = F.SkipGrid().blocks;
     G.Blocks = Make3DTexture(GL_R8UI, int(b[0]), int(b[1]), int(b[2]), GL_RED_INTEGER,
       GL_UNSIGNED_BYTE, F.BlockVisible.data(), GL_NEAREST);
     G.BlockVersion = F.BlockVersion;
@@ -398,15 +432,24 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   this->LastFrameUsedSceneDepth = sceneDepth;
 
   const bool skip = this->EmptySpaceSkipping;
-  const int variant = ((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0);
+  const bool adaptive = F.Adaptive;
+  const int variant =
+    (((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 2 + (adaptive ? 1 : 0);
   std::string& fragmentSource = G.FragmentSources[variant];
   if (fragmentSource.empty())
   {
+    // ADAPTIVE: the lookup of thesis §5.3 (its first line, //VTK::System::Dec, left out)
+    std::string shared = exact ? gumLinearPieceIntegralFS : "";
+    if (adaptive)
+    {
+      const std::string lookup(gumAdaptiveTextureLookup);
+      shared += lookup.substr(lookup.find('\n') + 1);
+    }
     fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
       { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
-        { "GUM_SKIP", skip ? 1 : 0 },
-        { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 } },
-      exact ? gumLinearPieceIntegralFS : "");
+        { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 },
+        { "GUM_ADAPTIVE", adaptive ? 1 : 0 } },
+      shared.c_str());
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
     gumPreIntegratedVolumeVS, fragmentSource.c_str(), "");
@@ -475,6 +518,11 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     return u;
   };
   program->SetUniformi("volume", bind(GL_TEXTURE_3D, G.Volume));
+  if (adaptive)
+  {
+    program->SetUniformi("gumAdaptiveIndex", bind(GL_TEXTURE_3D, G.AdaptiveIndex));
+    program->SetUniformi("gumAdaptivePacked", bind(GL_TEXTURE_3D, G.AdaptivePacked));
+  }
   program->SetUniformi("blocks", bind(GL_TEXTURE_3D, G.Blocks));
   program->SetUniformi("sceneDepth", bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.GetDepth() : 0));
   program->SetUniformi("volumeTable", bind(GL_TEXTURE_3D, G.Table.GetTexture()));
@@ -490,10 +538,28 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   program->SetUniform4f("fragToNDC", fragToNDC);
   const float dims[3] = { float(F.Dimensions[0]), float(F.Dimensions[1]), float(F.Dimensions[2]) };
   program->SetUniform3f("dimensions", dims);
-  const float blockCounts[3] = { float(F.Blocks.blocks[0]), float(F.Blocks.blocks[1]),
-    float(F.Blocks.blocks[2]) };
+  const gum::VolumeBlockGrid& skipGrid = F.SkipGrid();
+  const float blockCounts[3] = { float(skipGrid.blocks[0]), float(skipGrid.blocks[1]),
+    float(skipGrid.blocks[2]) };
   program->SetUniform3f("blockCounts", blockCounts);
-  program->SetUniformf("blockSize", float(F.Blocks.blockSize));
+  program->SetUniformf("blockSize", float(skipGrid.blockSize));
+  if (adaptive)
+  {
+    // point index p -> texture coordinate s = p / (n_s (b - 1)) of Eqs. 5.1-5.3 (thesis §5.3)
+    const gum::AdaptiveTexture& T = F.Texture;
+    const float b1 = float(T.blockSize - 1);
+    const float toTexture[3] = { 1.0f / (float(T.indexDimensions[0]) * b1),
+      1.0f / (float(T.indexDimensions[1]) * b1), 1.0f / (float(T.indexDimensions[2]) * b1) };
+    program->SetUniform3f("adaptiveToTexture", toTexture);
+    const GLuint handle = GLuint(program->GetHandle());
+    glUniform3i(glGetUniformLocation(handle, "gumAdaptiveIndexSize"), T.indexDimensions[0],
+      T.indexDimensions[1], T.indexDimensions[2]);
+    glUniform3i(glGetUniformLocation(handle, "gumAdaptivePackedSize"), T.packedDimensions[0],
+      T.packedDimensions[1], T.packedDimensions[2]);
+    program->SetUniformi("gumAdaptiveBlockSize", T.blockSize);
+    program->SetUniformf("gumAdaptiveTexelScale", 1.0f); // R32F texels hold the values
+    program->SetUniformf("gumAdaptiveTexelShift", 0.0f);
+  }
   program->SetUniformf("sampleDistance", float(F.SampleDistance));
   program->SetUniformf("terminationOpacity", float(this->EarlyTerminationOpacity));
   program->SetUniformi("maximumSamples", this->MaximumSamplesPerRay);

@@ -84,6 +84,12 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows)
+  # TextureMode ADAPTIVE (thesis §5.3): within the image bound derived from the data bound
+  gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolume
+    half_empty_within_bound frog_within_bound bound_zero_is_full
+    rebuilt_only_when_data_or_bound_change skipping_uses_the_adaptive_blocks empty_range)
+  gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolumeBadInput
+    good_input_is_silent negative_bound nan_bound nan_voxels bad_block_size bad_empty_range)
 endif ()
 
 # the scene's depth is copied only for opaque geometry that draws something (an empty actor

@@ -17,7 +17,8 @@
 uniform mat4 DCMCMatrix;  // clip -> point-index coordinates
 uniform vec4 fragToNDC;   // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
 uniform mat3 indexToWorld; // linear part: world lengths
-uniform sampler3D volume;  // R32F, linear, clamped
+uniform sampler3D volume;  // R32F, linear, clamped (TextureMode FULL)
+uniform vec3 adaptiveToTexture; // GUM_ADAPTIVE: point index -> s of gumAdaptiveLookup
 uniform vec3 dimensions;   // points per axis
 uniform usampler3D blocks; // R8UI per block: 1 integrate, 0 transparent
 uniform vec3 blockCounts;
@@ -31,9 +32,15 @@ uniform vec2 scalarToTexture;  // GUM_MODE 1: u = s * x + y
 
 //VTK::Output::Dec
 
+// s at point-index position p: FULL's hardware-trilinear texture, or (GUM_ADAPTIVE) the adaptive
+// texture's lookup (thesis §5.3, Eqs. 5.1-5.3; gumAdaptiveTextureLookup.glsl)
 float gumSample(vec3 p)
 {
+#if GUM_ADAPTIVE
+  return gumAdaptiveLookup(p * adaptiveToTexture);
+#else
   return texture(volume, (p + 0.5) / dimensions).r;
+#endif
 }
 
 bool gumFinite(float s)
