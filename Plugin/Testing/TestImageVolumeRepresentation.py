@@ -12,7 +12,10 @@ Checks (each shown able to fail, on a wrong input, inside this test):
  3. the screenshot is gum's image: within RMS 1.5/255 of the same scene rendered by the mapper
     from Python (gum package, same camera, transfer function and size), while the mirrored
     screenshot and ParaView's stock "Volume" are farther away;
- 4. the image is not empty (a black image fails).
+ 4. the image is not empty (a black image fails);
+ 5. gum Texture Mode "Adaptive" reaches the server's mapper: one build, the error within the
+    bound, the memory statistics, the screenshot within RMS 1.5/255 of Full's, while a 30 %
+    bound rebuilds and is farther away.
 """
 import os
 import sys
@@ -177,5 +180,31 @@ disp.SetRepresentationType("Volume")  # ParaView's stock: vtkSmartVolumeMapper
 stock = shot("stock")
 print("stock Volume: RMS %.3f/255 from gum's" % rms(stock), flush=True)
 check(rms(stock) > e, "ParaView's stock Volume is a different image (%.2f)" % rms(stock))
+
+# --- gum Texture Mode "Adaptive" (thesis §5.3) ------------------------------------------
+disp.SetRepresentationType("gum Volume")
+disp.gumTextureMode = "Adaptive"
+disp.gumAdaptiveErrorBound = 0.01
+adaptive = shot("adaptive")
+builds = call_on(sub, RS, "GetGumNumberOfAdaptiveBuilds")
+reached = call_on(sub, RS, "GetGumAdaptiveErrorReached")
+mem, full = (call_on(sub, RS, "GetGumTextureMemoryBytes"),
+             call_on(sub, RS, "GetGumFullTextureMemoryBytes"))
+print("Adaptive: %s builds, error %.4g (bound %.4g), %d of %d bytes" % (
+    builds, reached, 0.01 * (hi - lo), mem, full), flush=True)
+check(builds == 1, "Adaptive: the server's mapper built one adaptive texture (%s)" % builds)
+check(0.0 < reached <= 0.01 * (hi - lo) * (1 + 1e-6),
+      "Adaptive: the error reached %.4g is within 1 %% of the range" % reached)
+check(full == 4 * 25 ** 3 and mem > 0 and mem != full,
+      "Adaptive: the memory statistics read back from the server's mapper (%d of %d)" % (
+          mem, full))
+ea = float(np.sqrt(np.mean((adaptive - gum_image) ** 2)))
+check(ea <= 1.5, "Adaptive: the screenshot is within RMS %.3f/255 of Full's" % ea)
+disp.gumAdaptiveErrorBound = 0.3
+coarse = shot("adaptive-coarse")
+ec = float(np.sqrt(np.mean((coarse - gum_image) ** 2)))
+check(ec > ea and call_on(sub, RS, "GetGumNumberOfAdaptiveBuilds") == 2,
+      "(negative control) a 30 %% bound rebuilds and is farther from Full (RMS %.3f)" % ec)
+disp.gumTextureMode = "Full"
 
 print("OK" if not failures else "FAILED: %s" % failures)

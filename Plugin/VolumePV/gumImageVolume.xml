@@ -94,6 +94,71 @@
         <Documentation>Skip blocks of 8 x 8 x 8 cells whose scalar range is transparent under
         the transfer function; the image is the same.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="gumTextureMode"
+                         label="gum Texture Mode"
+                         command="SetGumTextureMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Full" />
+          <Entry value="1" text="Adaptive" />
+        </EnumerationDomain>
+        <Documentation>Full (default): the whole volume in one float texture, 4 bytes per
+        voxel. Adaptive: an adaptive volume texture (Kraus 2003, section 5.3): every block at
+        the coarsest resolution that keeps gum Adaptive Error Bound, empty blocks shared, for
+        volumes that do not fit the GPU at full resolution. Built again only when the data or
+        its settings change; volumes with NaN voxels need Full.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="gumAdaptiveErrorBound"
+                            label="gum Adaptive Error Bound"
+                            command="SetGumAdaptiveErrorBound"
+                            number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Adaptive: the largest difference of the texture from the data at any
+        point, as a fraction of the scalar range (0.01 = 1 %); 0 keeps full resolution where
+        the data are not constant.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="gumAdaptiveBlockSize"
+                         label="gum Adaptive Block Size"
+                         command="SetGumAdaptiveBlockSize"
+                         number_of_elements="1"
+                         default_values="17">
+        <EnumerationDomain name="enum">
+          <Entry value="5" text="5" />
+          <Entry value="9" text="9" />
+          <Entry value="17" text="17" />
+          <Entry value="33" text="33" />
+          <Entry value="65" text="65" />
+        </EnumerationDomain>
+        <Documentation>Adaptive: points per block edge (shared face included). Smaller blocks
+        follow the data more closely, larger ones cost less index.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="gumUseAdaptiveEmptyRange"
+                         label="gum Use Adaptive Empty Range"
+                         command="SetGumUseAdaptiveEmptyRange"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Adaptive: blocks whose values all lie in gum Adaptive Empty Range
+        share one empty block.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="gumAdaptiveEmptyRange"
+                            label="gum Adaptive Empty Range"
+                            command="SetGumAdaptiveEmptyRange"
+                            number_of_elements="2"
+                            default_values="0 0">
+        <Documentation>Adaptive: the closed scalar range of empty voxels.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="gumAdaptiveEmptyFromTransferFunction"
+                         label="gum Adaptive Empty From Transfer Function"
+                         command="SetGumAdaptiveEmptyFromTransferFunction"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Adaptive: voxels transparent under the transfer function are empty too;
+        the texture is then rebuilt when the transparent ranges change.</Documentation>
+      </IntVectorProperty>
       <!-- read back from this process's C++ object (tests) -->
       <IntVectorProperty name="gumLastRays"
                          command="GetGumLastRays"
@@ -110,6 +175,26 @@
                             information_only="1"
                             number_of_elements="1"
                             default_values="0" />
+      <DoubleVectorProperty name="gumTextureMemoryBytes"
+                            command="GetGumTextureMemoryBytes"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0" />
+      <DoubleVectorProperty name="gumFullTextureMemoryBytes"
+                            command="GetGumFullTextureMemoryBytes"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0" />
+      <DoubleVectorProperty name="gumAdaptiveErrorReached"
+                            command="GetGumAdaptiveErrorReached"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0" />
+      <IntVectorProperty name="gumNumberOfAdaptiveBuilds"
+                         command="GetGumNumberOfAdaptiveBuilds"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0" />
       <!-- End of gumImageVolumeRepresentation -->
     </RepresentationProxy>
 
@@ -139,6 +224,16 @@
             <Property name="gumTableSize" panel_visibility="advanced" />
             <Property name="gumEarlyTerminationOpacity" panel_visibility="advanced" />
             <Property name="gumEmptySpaceSkipping" panel_visibility="advanced" />
+            <Property name="gumTextureMode" />
+            <Property name="gumAdaptiveErrorBound" />
+            <Property name="gumAdaptiveBlockSize" panel_visibility="advanced" />
+            <Property name="gumUseAdaptiveEmptyRange" panel_visibility="advanced" />
+            <Property name="gumAdaptiveEmptyRange" panel_visibility="advanced" />
+            <Property name="gumAdaptiveEmptyFromTransferFunction" panel_visibility="advanced" />
+            <Property name="gumTextureMemoryBytes" panel_visibility="never" />
+            <Property name="gumFullTextureMemoryBytes" panel_visibility="never" />
+            <Property name="gumAdaptiveErrorReached" panel_visibility="never" />
+            <Property name="gumNumberOfAdaptiveBuilds" panel_visibility="never" />
             <Property name="gumLastRays" panel_visibility="never" />
             <Property name="gumNumberOfTextureUploads" panel_visibility="never" />
             <Property name="gumLastSampleDistance" panel_visibility="never" />

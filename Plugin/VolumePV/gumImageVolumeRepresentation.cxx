@@ -59,6 +59,56 @@ void gumImageVolumeRepresentation::SetGumEmptySpaceSkipping(bool skipping)
   this->GumMapper->SetEmptySpaceSkipping(skipping);
 }
 
+void gumImageVolumeRepresentation::SetGumTextureMode(int mode)
+{
+  this->GumMapper->SetTextureMode(mode);
+}
+
+void gumImageVolumeRepresentation::SetGumAdaptiveErrorBound(double bound)
+{
+  this->GumMapper->SetAdaptiveErrorBound(bound);
+}
+
+void gumImageVolumeRepresentation::SetGumAdaptiveBlockSize(int size)
+{
+  this->GumMapper->SetAdaptiveBlockSize(size);
+}
+
+void gumImageVolumeRepresentation::SetGumUseAdaptiveEmptyRange(bool use)
+{
+  this->GumMapper->SetUseAdaptiveEmptyRange(use);
+}
+
+void gumImageVolumeRepresentation::SetGumAdaptiveEmptyRange(double lo, double hi)
+{
+  this->GumMapper->SetAdaptiveEmptyRange(lo, hi);
+}
+
+void gumImageVolumeRepresentation::SetGumAdaptiveEmptyFromTransferFunction(bool use)
+{
+  this->GumMapper->SetAdaptiveEmptyFromTransferFunction(use);
+}
+
+double gumImageVolumeRepresentation::GetGumTextureMemoryBytes()
+{
+  return this->GumMapper->GetTextureMemoryBytes();
+}
+
+double gumImageVolumeRepresentation::GetGumFullTextureMemoryBytes()
+{
+  return this->GumMapper->GetFullTextureMemoryBytes();
+}
+
+double gumImageVolumeRepresentation::GetGumAdaptiveErrorReached()
+{
+  return this->GumMapper->GetAdaptiveErrorReached();
+}
+
+int gumImageVolumeRepresentation::GetGumNumberOfAdaptiveBuilds()
+{
+  return this->GumMapper->GetNumberOfAdaptiveBuilds();
+}
+
 int gumImageVolumeRepresentation::GetGumLastRays()
 {
   return static_cast<int>(this->GumMapper->GetLastRays());

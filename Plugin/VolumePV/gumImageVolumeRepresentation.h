@@ -44,6 +44,12 @@ public:
   void SetGumTableSize(int size);
   void SetGumEarlyTerminationOpacity(double opacity);
   void SetGumEmptySpaceSkipping(bool skipping);
+  void SetGumTextureMode(int mode);
+  void SetGumAdaptiveErrorBound(double bound);
+  void SetGumAdaptiveBlockSize(int size);
+  void SetGumUseAdaptiveEmptyRange(bool use);
+  void SetGumAdaptiveEmptyRange(double lo, double hi);
+  void SetGumAdaptiveEmptyFromTransferFunction(bool use);
   ///@}
 
   ///@{
@@ -51,6 +57,10 @@ public:
   int GetGumLastRays();
   int GetGumNumberOfTextureUploads();
   double GetGumLastSampleDistance();
+  double GetGumTextureMemoryBytes();
+  double GetGumFullTextureMemoryBytes();
+  double GetGumAdaptiveErrorReached();
+  int GetGumNumberOfAdaptiveBuilds();
   ///@}
 
 protected:
