@@ -143,6 +143,7 @@ int gumUnstructuredGridVolumeRepresentation::GetSortMethod()
 void gumUnstructuredGridVolumeRepresentation::SetLODBudget(double milliseconds)
 {
   this->GumMapper->SetLODBudget(milliseconds);
+  this->GumRayCastMapper->SetLODBudget(milliseconds); // its steps per ray while moving
 }
 
 double gumUnstructuredGridVolumeRepresentation::GetLODBudget()

@@ -161,8 +161,9 @@
                             default_values="0">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Frame-time budget in milliseconds while the camera moves: above it the
-        mapper draws a cheaper frame (fewer cells or a smaller table) and refines once the
-        camera stops. 0 (default) always draws the full frame.</Documentation>
+        mapper draws a cheaper frame (fewer cells or a smaller table; the ray caster: fewer
+        cells per ray, the front of the volume) and refines once the camera stops. 0 (default)
+        always draws the full frame.</Documentation>
       </DoubleVectorProperty>
       <!-- read back from this process's C++ object (tests) -->
       <IntVectorProperty name="gumLastDrawnCells"

@@ -141,6 +141,17 @@ public:
    */
   vtkSetClampMacro(InteractiveStepsPerRay, int, 0, 1 << 30);
   vtkGetMacro(InteractiveStepsPerRay, int);
+  /**
+   * The same as a frame-time budget in ms while the camera moves (the PT mapper's property);
+   * 0 (default) = off. The steps per ray of a moving frame follow from it and the processor
+   * rate of the last full or partial frame (its draw time over its rays x steps; needs
+   * ComputeStatistics): N = budget / (seconds per step x rays), at least 1; with
+   * InteractiveStepsPerRay too, the smaller. The first frame (nothing measured) is full.
+   * GetLastStepBudget: the N of the last frame (0: none).
+   */
+  vtkSetClampMacro(LODBudget, double, 0.0, 1e6);
+  vtkGetMacro(LODBudget, double);
+  vtkGetMacro(LastStepBudget, int);
   /// What the last frame was (GetLastFrameKind).
   enum FrameKinds
   {
@@ -283,6 +294,8 @@ protected:
   bool ComputeStatistics = true;
   bool IsoSurfacesOnly = false;
   int InteractiveStepsPerRay = 0;
+  double LODBudget = 0.0;
+  int LastStepBudget = 0;
   int LastFrameKind = FRAME_FULL;
   vtkIdType LastPausedRays = 0;
   bool LastFrameComplete = true;

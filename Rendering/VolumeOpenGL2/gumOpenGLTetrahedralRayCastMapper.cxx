@@ -173,6 +173,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   bool Incomplete = false;
   int Current = 0, Peels = 0;
   std::string SceneKey;
+  double SecondsPerStep = 0.0; ///< of the last full or partial frame (LODBudget)
+  double RaysMeasured = 0.0;
   vtkOpenGLQuadHelper* Walk = nullptr;
   vtkOpenGLQuadHelper* Composite = nullptr;
   std::string EntrySource, WalkSource;
@@ -742,9 +744,22 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
            << ' ' << W << 'x' << H << ' ' << this->LastFrameUsedSceneDepth;
   const bool still = sceneKey.str() == G.SceneKey && !this->LastFrameUsedSceneDepth;
   G.SceneKey = sceneKey.str();
-  const bool budget = !still && this->InteractiveStepsPerRay > 0;
+  int stepBudget = 0; // steps per ray of a moving frame, 0: none
+  if (!still && this->InteractiveStepsPerRay > 0)
+  {
+    stepBudget = this->InteractiveStepsPerRay;
+  }
+  if (!still && this->LODBudget > 0.0 && G.SecondsPerStep > 0.0 && G.RaysMeasured > 0.0)
+  {
+    // the frame-time budget as steps per ray, from the last measured rate
+    const double n = 1e-3 * this->LODBudget / (G.SecondsPerStep * G.RaysMeasured);
+    const int fromTime = int(std::max(1.0, std::min(n, 1e9)));
+    stepBudget = stepBudget > 0 ? std::min(stepBudget, fromTime) : fromTime;
+  }
+  const bool budget = stepBudget > 0;
+  this->LastStepBudget = stepBudget;
   WalkSettings ws = { this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
-    budget ? std::min(this->InteractiveStepsPerRay, this->MaximumStepsPerRay) : (1 << 30),
+    budget ? std::min(stepBudget, this->MaximumStepsPerRay) : (1 << 30),
     int(F.StartCell), float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth };
   int current = 0, peels = 0;
   if (still && G.Incomplete)
@@ -814,6 +829,12 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   glFinish();
   vtkOpenGLCheckErrorMacro("failed after ray casting the tetrahedra");
   this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  if ((this->LastFrameKind == FRAME_FULL || this->LastFrameKind == FRAME_PARTIAL) &&
+    this->ComputeStatistics && this->LastSteps > 0.0 && this->LastRays > 0)
+  {
+    G.SecondsPerStep = this->LastDrawTime / this->LastSteps; // the rate LODBudget plans with
+    G.RaysMeasured = double(this->LastRays);
+  }
   vtkDebugMacro(<< "GL_RENDERER " << this->RendererString << ": " << peels << " peels, "
                 << this->LastRays << " rays, " << this->LastSteps << " steps, "
                 << this->LastTruncatedRays << " truncated, draw " << this->LastDrawTime << " s");

@@ -466,6 +466,25 @@ class TestTetrahedralRayCast(unittest.TestCase):
         sc.render()
         self.assertEqual(m.GetLastFrameKind(), K.FRAME_FULL)
         self.assertTrue(m.GetLastFrameComplete())
+        # LODBudget (ms, the PT mapper's property): the steps per ray from the measured rate.
+        # Nothing measured in the first frame (full); a budget far below one step per ray gives
+        # 1 step, a budget far above the frame's cost pauses no ray
+        m = K()
+        m.SetLODBudget(1e-6)
+        _, sc = ray_cast(grid, prop, cam, m)
+        self.assertEqual((m.GetLastFrameKind(), m.GetLastStepBudget()), (K.FRAME_FULL, 0))
+        sc.renderer.GetActiveCamera().Azimuth(2.0)
+        sc.render()
+        self.assertEqual((m.GetLastFrameKind(), m.GetLastStepBudget()), (K.FRAME_PARTIAL, 1))
+        self.assertGreater(m.GetLastPausedRays(), 0.5 * m.GetLastRays())
+        sc.render()
+        self.assertEqual(m.GetLastFrameKind(), K.FRAME_COMPLETED)
+        m.SetLODBudget(1e6)
+        sc.render()
+        print("LODBudget 1e6 ms: %d steps per ray" % m.GetLastStepBudget())
+        self.assertGreater(m.GetLastStepBudget(), 1000)
+        self.assertEqual(m.GetLastPausedRays(), 0)
+        self.assertTrue(m.GetLastFrameComplete())
 
     def test_opaque_geometry(self):
         # an opaque wall (vtkPlaneSource) at z = 0, the camera looking along -z: rays stop at
