@@ -227,36 +227,43 @@ class TestTransferFunctionInput(unittest.TestCase):
             self.assertTrue(np.isfinite(img).all())
 
     def test_colour_space_within_the_stated_tolerance(self):
-        # the converted RGB control points follow VTK's HSV curve within the adapter's tolerance
-        # (1e-4): the colour of a point-like segment (s, s, l -> 0) is C / alpha = c(s). A
-        # straight RGB line between the end colours (what ignoring the colour space gives) is
-        # off by far more, so the bound can fail.
-        prop = ramp_property(0.0, 1.0, 0.5, 1.0)
-        prop.GetScalarOpacity().RemoveAllPoints()
-        prop.GetScalarOpacity().AddPoint(0.0, 0.5)
-        ctf = prop.GetRGBTransferFunction()
-        ctf.SetColorSpaceToHSV()
-        t = gum.gumPreIntegrationTable()
-        t.SetVolumeProperty(prop)
-        t.SetScalarRange(0.0, 1.0)
-        t.SetScalarResolution(2)
-        t.SetLengthResolution(2)
-        t.SetOpacityMapping(gum.gumPreIntegrationTable.LINEAR_ATTENUATION)
-        self.assertTrue(t.Update())
-        rgba = [0.0] * 4
-        worst = worst_straight = 0.0
-        c0, c1 = np.array(ctf.GetColor(0.0)), np.array(ctf.GetColor(1.0))
-        for s in np.linspace(0.0, 1.0, 401):
-            t.Integrate(s, s, 1e-6, rgba)
-            mine = np.array(rgba[:3]) / rgba[3]
-            vtk = np.array(ctf.GetColor(s))
-            worst = max(worst, float(np.abs(mine - vtk).max()))
-            worst_straight = max(worst_straight, float(np.abs((1 - s) * c0 + s * c1 - vtk).max()))
-        print("HSV map: converted within %.2e of VTK's curve (a straight RGB line: %.2f)"
-              % (worst, worst_straight))
-        self.assertLessEqual(worst, 1.1e-4)
-        self.assertGreater(worst_straight, 1.1e-4)
-
+        # the converted RGB control points follow VTK's HSV, Diverging (ParaView's default) and
+        # Lab curves within the adapter's tolerance (1e-4, checked there at the quarter points of
+        # each chord; here at 2001 scalars, between those checks too): the colour of a
+        # point-like segment (s, s, l -> 0) is C / alpha = c(s). A straight RGB line between the
+        # end colours (what ignoring the colour space gives) is off by far more, so the bound
+        # can fail. The points added are counted (gumReferenceRenderer's statistics).
+        for space in ("HSV", "Diverging", "Lab"):
+            prop = ramp_property(0.0, 1.0, 0.5, 1.0)
+            prop.GetScalarOpacity().RemoveAllPoints()
+            prop.GetScalarOpacity().AddPoint(0.0, 0.5)
+            ctf = prop.GetRGBTransferFunction()
+            getattr(ctf, "SetColorSpaceTo" + space)()
+            t = gum.gumPreIntegrationTable()
+            t.SetVolumeProperty(prop)
+            t.SetScalarRange(0.0, 1.0)
+            t.SetScalarResolution(2)
+            t.SetLengthResolution(2)
+            t.SetOpacityMapping(gum.gumPreIntegrationTable.LINEAR_ATTENUATION)
+            self.assertTrue(t.Update())
+            rgba = [0.0] * 4
+            worst = worst_straight = 0.0
+            c0, c1 = np.array(ctf.GetColor(0.0)), np.array(ctf.GetColor(1.0))
+            for s in np.linspace(0.0, 1.0, 2001):
+                t.Integrate(s, s, 1e-6, rgba)
+                mine = np.array(rgba[:3]) / rgba[3]
+                vtk = np.array(ctf.GetColor(s))
+                worst = max(worst, float(np.abs(mine - vtk).max()))
+                worst_straight = max(worst_straight,
+                                     float(np.abs((1 - s) * c0 + s * c1 - vtk).max()))
+            r, _, m = self.render(prop)
+            added = r.GetNumberOfAddedControlPoints()
+            print("%s map: converted within %.2e of VTK's curve with %d added control points (a "
+                  "straight RGB line: %.2f)" % (space, worst, added, worst_straight))
+            self.assertLessEqual(worst, 1.1e-4, space)
+            self.assertGreater(worst_straight, 1.1e-4, space)
+            self.assertGreater(added, 0, space)
+            self.assertEqual(m.warnings, [], space)
 
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]] + sys.argv[1:], verbosity=2)
