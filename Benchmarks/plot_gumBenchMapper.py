@@ -17,8 +17,8 @@ draw time against the number of tetrahedra (log-log, with a line of slope 1 for 
 Where DIR holds gumBenchMapper_narrow.csv (`--narrow`: gum EXACT against VTK's projected tetra
 on the narrow transfer functions of issue 13) and gumBenchMapper_controlpoints.csv
 (`--control-points`: EXACT's frame time against the control points every ray crosses),
-gumBenchMapper_narrow.png shows time against error per transfer function and the cost per ray
-against the control points crossed.
+gumBenchMapper_narrow.png shows time (processor time per frame where the CSV has frame_cpu_s)
+against error per transfer function and the cost per ray against the control points crossed.
 
     usage: plot_gumBenchMapper.py DIR
 """
@@ -61,6 +61,9 @@ def ratios(rows):
                 "gum RMS %.1f" % (sc[0], sc[1], sc[2], sc[3], sc[4], gt, ge,
                                   gt / float(pt["frame_median_s"]),
                                   float(pt["rms_err_255"]) / max(ge, 1e-9)))
+        gc, pc = float(g.get("frame_cpu_s", "nan")), float(pt.get("frame_cpu_s", "nan"))
+        if math.isfinite(gc) and math.isfinite(pc) and pc > 0.0:
+            text += "; processor time / PT %.2f (%.3f / %.3f s)" % (gc / pc, gc, pc)
         for name in ("vtk-bunyk", "vtk-zsweep"):
             if name in by:
                 ct, ce = float(by[name]["frame_median_s"]), float(by[name]["rms_err_255"])
@@ -180,8 +183,12 @@ def plot_narrow(directory):
     tfs = sorted({r["tf"] for r in rows})
     shapes = {"ortho": "o", "persp": "s"}
     tf_colour = dict(zip(tfs, ("#d62728", "#2ca02c", "#9467bd", "#8c564b")))
+    # processor time per frame where the run recorded it (all threads: llvmpipe's rasteriser
+    # threads too), which a loaded machine disturbs far less than wall time
+    cpu = bool(rows) and all(math.isfinite(float(r.get("frame_cpu_s", "nan"))) for r in rows)
+    column = "frame_cpu_s" if cpu else "frame_median_s"
     for r in rows:
-        t, e = float(r["frame_median_s"]), max(float(r["rms_err_255"]), 1e-3)
+        t, e = float(r[column]), max(float(r["rms_err_255"]), 1e-3)
         filled = r["renderer"] == "gum-exact"
         ax.loglog(t, e, linestyle="none", marker=shapes.get(r["projection"], "x"),
                   markersize=7, color=tf_colour.get(r["tf"], "black"),
@@ -198,7 +205,8 @@ def plot_narrow(directory):
     if rows:
         ax.set_title("narrow transfer functions (%s, %s tets, %s²; o: ortho, s: persp)" % (
             rows[0]["mesh"], rows[0]["cells"], rows[0]["width"]), fontsize=8)
-    ax.set_xlabel("frame time, s (median, interleaved)")
+    ax.set_xlabel("processor time per frame, s (median, interleaved, all threads)" if cpu
+                  else "frame time, s (median, interleaved)")
     ax.set_ylabel("RMS error vs exact reference, 1/255")
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[1]
