@@ -123,7 +123,7 @@
                          label="gum Adaptive Block Size"
                          command="SetGumAdaptiveBlockSize"
                          number_of_elements="1"
-                         default_values="17">
+                         default_values="9">
         <EnumerationDomain name="enum">
           <Entry value="5" text="5" />
           <Entry value="9" text="9" />

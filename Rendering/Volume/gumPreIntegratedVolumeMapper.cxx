@@ -498,6 +498,7 @@ void gumPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdaptiveBlockSize: " << this->AdaptiveBlockSize << "\n";
   os << indent << "UseAdaptiveEmptyRange: " << this->UseAdaptiveEmptyRange << " ["
      << this->AdaptiveEmptyRange[0] << ", " << this->AdaptiveEmptyRange[1] << "]\n";
+  os << indent << "AdaptiveHardwareFiltering: " << this->AdaptiveHardwareFiltering << "\n";
   os << indent << "AdaptiveEmptyFromTransferFunction: " << this->AdaptiveEmptyFromTransferFunction
      << "\n";
   os << indent << "SampleDistanceMode: " << this->SampleDistanceMode << "\n";

@@ -121,7 +121,7 @@ public:
   };
   vtkSetClampMacro(AdaptiveNorm, int, LINF, L2);
   vtkGetMacro(AdaptiveNorm, int);
-  /// ADAPTIVE: points per block edge, shared face included: 2^k + 1 in [3, 129], default 17
+  /// ADAPTIVE: points per block edge, shared face included: 2^k + 1 in [3, 129], default 9
   /// (other values are refused at render time); reduced to what the volume needs (the next power
   /// of two >= its longest N - 1, plus 1) for small volumes.
   vtkSetMacro(AdaptiveBlockSize, int);
@@ -140,6 +140,13 @@ public:
   vtkSetMacro(AdaptiveEmptyFromTransferFunction, bool);
   vtkGetMacro(AdaptiveEmptyFromTransferFunction, bool);
   vtkBooleanMacro(AdaptiveEmptyFromTransferFunction, bool);
+  /// ADAPTIVE: sample the packed texture with the GPU's trilinear filter, the coordinate kept
+  /// inside the block (default on: one filtered fetch, the filter FULL's texture uses, with its
+  /// weights' precision: 8-bit fixed point on many GPUs); off: eight texel fetches interpolated
+  /// in float, exactly the CPU lookup the builder's error guarantee is measured with.
+  vtkSetMacro(AdaptiveHardwareFiltering, bool);
+  vtkGetMacro(AdaptiveHardwareFiltering, bool);
+  vtkBooleanMacro(AdaptiveHardwareFiltering, bool);
   ///@}
 
   enum SampleDistanceModes
@@ -291,10 +298,11 @@ protected:
   bool ComputeStatistics = true;
   double AdaptiveErrorBound = 0.01;
   int AdaptiveNorm = LINF;
-  int AdaptiveBlockSize = 17;
+  int AdaptiveBlockSize = 9;
   bool UseAdaptiveEmptyRange = false;
   double AdaptiveEmptyRange[2] = { 0.0, 0.0 };
   bool AdaptiveEmptyFromTransferFunction = false;
+  bool AdaptiveHardwareFiltering = true;
 
   double TextureMemoryBytes = 0.0;
   double FullTextureMemoryBytes = 0.0;

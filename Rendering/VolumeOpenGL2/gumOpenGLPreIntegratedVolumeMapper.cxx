@@ -248,7 +248,7 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
       G.AdaptiveIndex = Make3DTexture(GL_RGBA32F, T.indexDimensions[0], T.indexDimensions[1],
         T.indexDimensions[2], GL_RGBA, GL_FLOAT, T.index.data(), GL_NEAREST);
       G.AdaptivePacked = Make3DTexture(GL_R32F, T.packedDimensions[0], T.packedDimensions[1],
-        T.packedDimensions[2], GL_RED, GL_FLOAT, T.packed.data(), GL_NEAREST);
+        T.packedDimensions[2], GL_RED, GL_FLOAT, T.packed.data(), GL_LINEAR);
     }
     else
     {
@@ -433,8 +433,10 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
 
   const bool skip = this->EmptySpaceSkipping;
   const bool adaptive = F.Adaptive;
+  // 0 FULL, 1 ADAPTIVE by eight texel fetches, 2 ADAPTIVE by the hardware's filter
+  const int adaptiveLookup = adaptive ? (this->AdaptiveHardwareFiltering ? 2 : 1) : 0;
   const int variant =
-    (((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 2 + (adaptive ? 1 : 0);
+    (((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 3 + adaptiveLookup;
   std::string& fragmentSource = G.FragmentSources[variant];
   if (fragmentSource.empty())
   {
@@ -448,7 +450,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
       { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
         { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 },
-        { "GUM_ADAPTIVE", adaptive ? 1 : 0 } },
+        { "GUM_ADAPTIVE", adaptiveLookup } },
       shared.c_str());
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(

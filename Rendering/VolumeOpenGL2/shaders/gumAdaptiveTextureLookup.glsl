@@ -62,3 +62,24 @@ float gumAdaptiveLookup(vec3 s)
   vec3 k = vec3(gumAdaptiveIndexSize) * b1 / vec3(gumAdaptivePackedSize);
   return gumAdaptiveLookupWithFactors(s, k);
 }
+
+// The same lookup with the GPU's trilinear filter instead of eight fetches (the packed texture
+// is then sampled with GL_LINEAR): Eqs. 5.1-5.3 as above, the packed coordinate clamped to the
+// block's first and last texel centres, so the filter never reaches a neighbour's texels, and
+// one filtered fetch. As fast as a full texture's lookup plus one index fetch, and with the
+// hardware's filter weights, as a full texture has (8-bit fixed point on many GPUs, float on
+// llvmpipe); there is no CPU mirror of it (gumPreIntegratedVolumeMapper's
+// AdaptiveHardwareFiltering; off, the mapper uses gumAdaptiveLookup).
+float gumAdaptiveLookupFiltered(vec3 s)
+{
+  vec3 n = vec3(gumAdaptiveIndexSize);
+  vec3 np = vec3(gumAdaptivePackedSize);
+  ivec3 cell = clamp(ivec3(floor(s * n)), ivec3(0), gumAdaptiveIndexSize - 1);
+  vec3 so = vec3(cell) / n;
+  vec4 e = texelFetch(gumAdaptiveIndex, cell, 0);
+  float b1 = float(gumAdaptiveBlockSize - 1);
+  vec3 sp = e.rgb + (s - so) * e.a * (n * b1 / np) + 0.5 / np;
+  float ext = floor(e.a * b1 + 0.5);
+  sp = clamp(sp, e.rgb + 0.5 / np, e.rgb + (ext + 0.5) / np);
+  return texture(gumAdaptivePacked, sp).r * gumAdaptiveTexelScale + gumAdaptiveTexelShift;
+}

@@ -36,7 +36,9 @@ uniform vec2 scalarToTexture;  // GUM_MODE 1: u = s * x + y
 // texture's lookup (thesis §5.3, Eqs. 5.1-5.3; gumAdaptiveTextureLookup.glsl)
 float gumSample(vec3 p)
 {
-#if GUM_ADAPTIVE
+#if GUM_ADAPTIVE == 2
+  return gumAdaptiveLookupFiltered(p * adaptiveToTexture);
+#elif GUM_ADAPTIVE
   return gumAdaptiveLookup(p * adaptiveToTexture);
 #else
   return texture(volume, (p + 0.5) / dimensions).r;

@@ -125,7 +125,7 @@ class TestAdaptiveVolume(unittest.TestCase):
         img = half_empty()
         prop = V.ramp(unit=0.3, low=0.0, high=1.0, peak=0.6)
         cam = V.view_of(img, parallel=True)
-        # measured (llvmpipe, 96^2): max 0.45/255, RMS 0.07 (block size 17, empty range [0, 0])
+        # measured (llvmpipe, 96^2): max 0.89/255, RMS 0.14 (block size 9, empty range [0, 0])
         ratio, m = self.check_within_bound(
             "half-empty 64^3", img, prop, cam, 0.01, 1.5 / 255, 0.05,
             V.ramp(unit=0.1, low=0.0, high=1.0, peak=0.9), setup=empty_zero)
@@ -150,21 +150,28 @@ class TestAdaptiveVolume(unittest.TestCase):
 
     def test_bound_zero_is_full(self):
         # bound 0: every block that is not constant at full resolution, texels the voxels
-        # themselves; the images differ by the two trilinear filters' rounding only
+        # themselves; the images differ by the trilinear filters' rounding only, for both
+        # lookups (the hardware's filter, default, and eight fetches, the CPU mirror's)
         img = half_empty(48)
         prop = V.tents(0.05, centres=(0.3, 0.6), unit=0.1)
         cam = V.view_of(img, parallel=False)
         full, _ = render(img, prop, cam, adaptive=False)
-        msgs = []
-        ada, sa = render(img, prop, cam, bound=0.0, setup=lambda m: msgs.append(observe(m)))
-        self.assertEqual((msgs[0].errors, msgs[0].warnings), ([], []))
-        diff = float(np.abs(ada - full).max())
-        print("bound 0: max error %.3g, image max diff %.3g (%.4f/255)" % (
-            sa.mapper.GetAdaptiveMaxError(), diff, 255 * diff))
-        # the float lookup's rounding only (and no warning that it did not settle below 0)
-        self.assertLessEqual(sa.mapper.GetAdaptiveMaxError(), 1e-6)
-        self.assertLessEqual(diff, NOISE)
         self.assertGreater(full[..., 3].max(), 0.05)
+        for filtered in (True, False):
+            msgs = []
+            ada, sa = render(img, prop, cam, bound=0.0, setup=lambda m: (
+                msgs.append(observe(m)), m.SetAdaptiveHardwareFiltering(filtered)))
+            self.assertEqual((msgs[0].errors, msgs[0].warnings), ([], []))
+            diff = float(np.abs(ada - full).max())
+            print("bound 0, %s: max error %.3g, image max diff %.3g (%.4f/255)" % (
+                "hardware filter" if filtered else "8 fetches", sa.mapper.GetAdaptiveMaxError(),
+                diff, 255 * diff))
+            # the float lookup's rounding only (and no warning that it did not settle below 0)
+            self.assertLessEqual(sa.mapper.GetAdaptiveMaxError(), 1e-6)
+            self.assertLessEqual(diff, NOISE)
+        # the bound rejects a wrong image: the 1 % texture
+        ada, _ = render(img, prop, cam, bound=0.01)
+        self.assertGreater(float(np.abs(ada - full).max()), NOISE)
 
     def test_rebuilt_only_when_data_or_bound_change(self):
         img = half_empty(32)
