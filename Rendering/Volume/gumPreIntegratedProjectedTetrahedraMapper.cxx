@@ -149,10 +149,17 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
   this->LastDrawnCells = 0;
   this->LastClusters = 0;
   this->LastSortTime = 0.0;
+  F.ReportsProgress = false;
   vtkUnstructuredGrid* grid = nullptr;
   vtkDataArray* scalars = nullptr;
-  if (!this->CheckInput(ren, vol, grid, scalars) || !this->PrepareGeometry(grid, scalars))
+  if (!this->CheckInput(ren, vol, grid, scalars))
   {
+    return false;
+  }
+  const bool ready = this->PrepareGeometry(grid, scalars);
+  if (!ready)
+  {
+    F.EndProgress(this);
     return false;
   }
   // the camera in the data's coordinates
@@ -165,8 +172,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
     return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();
-  return this->PrepareTables(property) && this->PrepareIsosurfaces(property, scalars) &&
-    this->PrepareCull(grid) && this->PrepareSort(eye, focal);
+  if (this->PrepareTables(property) && this->PrepareIsosurfaces(property, scalars) &&
+    this->PrepareCull(grid) && this->PrepareSort(eye, focal))
+  {
+    F.ReportProgress(this, PROGRESS_SORTED);
+    return true; // the device implementation reports the upload and ends the progress
+  }
+  F.EndProgress(this);
+  return false;
 }
 
 //------------------------------------------------------------------------------------------------
@@ -194,6 +207,10 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
     ++F.GeometryVersion;
     F.Tables.Invalidate();
     F.FlagsKey.clear();
+    // a frame that rebuilds the per-cell data (the first, or after a data change) takes
+    // seconds on large meshes: it reports its progress (ProgressEvent) up to 1 at its end
+    F.ReportsProgress = true;
+    this->UpdateProgress(0.0);
     std::string error;
     if (!F.Adapter.SetInput(grid, error))
     {
@@ -203,8 +220,9 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
     {
       // cells without shared points sort as their merged twin; each keeps its own scalars
       F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
+      gumFrameProgress progress(this, 0.0, PROGRESS_GEOMETRY);
       gum::Status st = gum::BuildProjectedTetrahedraGeometry(
-        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry);
+        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry, &progress);
       if (!st.HasResult())
       {
         F.LastInputError = st.message;
@@ -384,7 +402,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareSort(
   gc.position = glm::dvec3(eye[0], eye[1], eye[2]);
   gc.focalPoint = glm::dvec3(focal[0], focal[1], focal[2]);
   gc.parallel = F.Parallel;
-  gum::Status st = F.Sorter.Sort(gc);
+  gumFrameProgress progress(this, PROGRESS_TABLES, PROGRESS_SORTED);
+  gum::Status st = F.Sorter.Sort(gc, F.ReportsProgress ? &progress : nullptr);
   if (!st.HasResult())
   {
     vtkErrorMacro("visibility sort failed: " << st.message);
@@ -491,7 +510,10 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
   }
   F.VolumeIs2D = key.volumeTable && key.method == gum::PreIntegrationMethod::LinearLength2D;
 
-  const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
+  gumFrameProgress progress(this, PROGRESS_GEOMETRY, PROGRESS_TABLES);
+  const gumTransferFunctionTableCache::Result r =
+    F.Tables.Update(property, key, F.ReportsProgress ? &progress : nullptr);
+  F.ReportProgress(this, PROGRESS_TABLES);
   if (r.propertyChecked)
   {
     this->LastNumberOfControlPoints = r.ok ? int(F.Tables.GetFunction().Breakpoints().size()) : 0;

@@ -53,6 +53,11 @@
  * changed. With LODBudget > 0 (ms) a frame predicted to take longer than the budget is drawn at
  * a reduced resolution while the camera moves and refined to full resolution when it stops.
  *
+ * Progress: a frame that builds the per-cell data (the first, and the first after the input
+ * or its scalars changed: adjacency, cell data, tables, first sort, upload; seconds at millions
+ * of cells) reports its progress as the mapper's vtkCommand::ProgressEvent, rising from 0 to 1
+ * (GetProgress), so ParaView's progress bar moves; frames that only sort again report nothing.
+ *
  * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only. Bad
  * input gets a vtkErrorMacro (no scalars, cell scalars only, non-tetrahedral cells) or a warning
  * (empty mesh, NaN scalars: those cells are not drawn, zero-size viewport) and draws nothing.
@@ -318,6 +323,14 @@ protected:
   /// nothing is left to draw.
   bool PrepareSort(const double eye[3], const double focal[3]);
   ///@}
+
+  /// The progress of a frame that rebuilds the per-cell data (gumVolumeRenderFrame::
+  /// ReportsProgress), at the end of each stage: per-cell data, tables, sort, the device's
+  /// uploads, then 1 after the draw.
+  static constexpr double PROGRESS_GEOMETRY = 0.3;
+  static constexpr double PROGRESS_TABLES = 0.4;
+  static constexpr double PROGRESS_SORTED = 0.85;
+  static constexpr double PROGRESS_UPLOADED = 0.95;
 
   int Mode = EXACT;
   int OpacityMapping = LINEAR_ATTENUATION;

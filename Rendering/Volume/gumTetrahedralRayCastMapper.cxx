@@ -235,6 +235,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   this->LastPeels = 0;
   this->LastTruncatedRays = this->LastTerminatedRays = this->LastStuckWalks = 0;
   this->LastPausedRays = 0;
+  F.ReportsProgress = false;
   vtkUnstructuredGrid* grid = nullptr;
   vtkDataArray* scalars = nullptr;
   if (!F.CheckUnstructuredInput(this, ren, vol, grid, scalars))
@@ -249,6 +250,7 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!this->PrepareGeometry(grid, scalars))
   {
+    F.EndProgress(this);
     return false;
   }
   double eye[3], focal[3];
@@ -257,11 +259,18 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
         ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye, focal, error))
   {
     vtkErrorMacro(<< error);
+    F.EndProgress(this);
     return false;
   }
   this->LocateEye();
   this->CutNearPlane(ren);
-  return this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid);
+  if (this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid))
+  {
+    F.ReportProgress(this, PROGRESS_TABLES);
+    return true; // the device implementation reports the upload and ends the progress
+  }
+  F.EndProgress(this);
+  return false;
 }
 
 /// Perspective: the cell that contains the eye (point location by the cells' face planes, in
@@ -490,6 +499,10 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
     ++F.GeometryVersion;
     F.Tables.Invalidate();
     F.StateKey.clear();
+    // a frame that rebuilds the per-cell data (the first, or after a data change) reports its
+    // progress (ProgressEvent) up to 1 at its end
+    F.ReportsProgress = true;
+    this->UpdateProgress(0.0);
     std::string error;
     if (!F.Adapter.SetInput(grid, error))
     {
@@ -500,16 +513,19 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
       // rays walk from a cell into its neighbour across coincident faces of cells that share no
       // points, as in the merged twin; each cell keeps its own scalars
       F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
+      gumFrameProgress geometry(this, 0.0, PROGRESS_GEOMETRY);
       gum::Status st = gum::BuildProjectedTetrahedraGeometry(
-        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry);
+        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry, &geometry);
       if (st.HasResult())
       {
         if (st.code == gum::Status::Code::Warning)
         {
           vtkWarningMacro(<< st.message);
         }
-        gum::Status as =
-          F.Adapter.Mesh().HasAdjacency() ? gum::Status() : F.Adapter.Mesh().BuildAdjacency();
+        gumFrameProgress adjacency(this, PROGRESS_GEOMETRY, PROGRESS_ADJACENCY);
+        gum::Status as = F.Adapter.Mesh().HasAdjacency()
+          ? gum::Status()
+          : F.Adapter.Mesh().BuildAdjacency(&adjacency);
         if (!as.HasResult())
         {
           st = as;
@@ -522,7 +538,9 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
       }
       else
       {
+        F.ReportProgress(this, PROGRESS_ADJACENCY);
         BuildLayout(F.Adapter.Mesh(), F);
+        F.ReportProgress(this, PROGRESS_LAYOUT);
       }
     }
   }
@@ -574,7 +592,9 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
   key.scalarResolution = this->TableSize;
   key.lengthResolution = this->LengthTableSize;
   key.length = std::max(F.Geometry.maximumEdgeLength * F.LengthScale, 1e-30);
-  const gumTransferFunctionTableCache::Result r = F.Tables.Update(property, key);
+  gumFrameProgress progress(this, PROGRESS_LAYOUT, PROGRESS_TABLES);
+  const gumTransferFunctionTableCache::Result r =
+    F.Tables.Update(property, key, F.ReportsProgress ? &progress : nullptr);
   if (!r.warning.empty() && F.FirstTime("tf:" + r.warning))
   {
     vtkWarningMacro(<< r.warning);
@@ -596,10 +616,10 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
     F.IsoTexels.clear();
     for (const gum::Isosurface& iso : isos)
     {
-      const float texels[12] = { float(iso.value), 0.0f, 0.0f, 0.0f,
-        float(iso.colorIncreasing[0]), float(iso.colorIncreasing[1]),
-        float(iso.colorIncreasing[2]), float(iso.opacity), float(iso.colorDecreasing[0]),
-        float(iso.colorDecreasing[1]), float(iso.colorDecreasing[2]), float(iso.opacity) };
+      const float texels[12] = { float(iso.value), 0.0f, 0.0f, 0.0f, float(iso.colorIncreasing[0]),
+        float(iso.colorIncreasing[1]), float(iso.colorIncreasing[2]), float(iso.opacity),
+        float(iso.colorDecreasing[0]), float(iso.colorDecreasing[1]), float(iso.colorDecreasing[2]),
+        float(iso.opacity) };
       F.IsoTexels.insert(F.IsoTexels.end(), texels, texels + 12);
     }
   }

@@ -31,6 +31,11 @@
  * gumConvexify), cells whose scalar range is fully transparent (thesis §3.1.2), cells with NaN
  * / Inf scalars and flat cells.
  *
+ * Progress: a frame that builds the per-cell data (the first, and the first after the input
+ * or its scalars changed) reports its progress as the mapper's vtkCommand::ProgressEvent,
+ * rising from 0 to 1 (GetProgress), so ParaView's progress bar moves; later frames report
+ * nothing.
+ *
  * Input: point scalars (SetScalarMode / SelectScalarArray, component 0), tetrahedra only; errors
  * and warnings as gumPreIntegratedProjectedTetrahedraMapper's, plus an error when the mesh does
  * not fit the GPU's buffer textures. Rays stop at the scene's opaque geometry (its depth
@@ -225,7 +230,7 @@ public:
   vtkGetMacro(LastTerminatedRays, vtkIdType); ///< rays stopped by EarlyTerminationOpacity
   vtkGetMacro(LastStuckWalks, vtkIdType);     ///< walks that found no exit face
   vtkGetMacro(LastCulledCells, vtkIdType);    ///< cells with a transparent scalar range
-  vtkGetMacro(LastIsoCells, vtkIdType); ///< cells whose scalar range holds an isovalue
+  vtkGetMacro(LastIsoCells, vtkIdType);       ///< cells whose scalar range holds an isovalue
   /// Perspective camera inside the mesh: the cell of the eye where every ray starts; -1 none.
   vtkGetMacro(LastStartCell, vtkIdType);
   /// Cells the near plane cuts, where rays start on the near plane (orthographic views, or a
@@ -282,6 +287,15 @@ protected:
   void LocateEye();
   void CutNearPlane(vtkRenderer* ren);
   ///@}
+
+  /// The progress of a frame that rebuilds the per-cell data (gumVolumeRenderFrame::
+  /// ReportsProgress), at the end of each stage: per-cell data, adjacency (by position), GPU
+  /// layout, table, the device's uploads, then 1 after the draw.
+  static constexpr double PROGRESS_GEOMETRY = 0.35;
+  static constexpr double PROGRESS_ADJACENCY = 0.65;
+  static constexpr double PROGRESS_LAYOUT = 0.75;
+  static constexpr double PROGRESS_TABLES = 0.8;
+  static constexpr double PROGRESS_UPLOADED = 0.95;
 
   int IntegrationMode = EXACT;
   int OpacityMapping = LINEAR_ATTENUATION;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumTransferFunctionTableCache.h"
 
+#include "gum/ProgressRange.h"
+
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
@@ -216,9 +218,12 @@ bool gumTransferFunctionTableCache::Rebuild(
   vo.errorLength = key.errorLength;
   this->Volume = gum::PreIntegrationTable();
   this->Iso = gum::PreIntegrationTable();
+  // one rising fraction over both tables: the volume table first, the isosurface table after
+  gum::ProgressRange volumePart(progress, 0.0, key.isosurfaceTable ? 0.8 : 1.0);
+  gum::ProgressRange isoPart(progress, key.volumeTable ? 0.8 : 0.0, 1.0);
   const auto build = [&](const gum::PreIntegrationTableOptions& options,
-                       gum::PreIntegrationTable& table, Stage stage) {
-    gum::Status st = gum::BuildPreIntegrationTable(this->Function, options, table, progress);
+                       gum::PreIntegrationTable& table, Stage stage, gum::ProgressRange& part) {
+    gum::Status st = gum::BuildPreIntegrationTable(this->Function, options, table, part.Get());
     if (!st.HasResult())
     {
       result.ok = false;
@@ -228,7 +233,7 @@ bool gumTransferFunctionTableCache::Rebuild(
     }
     return st.HasResult();
   };
-  if (key.volumeTable && !build(vo, this->Volume, Stage::VolumeTable))
+  if (key.volumeTable && !build(vo, this->Volume, Stage::VolumeTable, volumePart))
   {
     return false;
   }
@@ -239,7 +244,7 @@ bool gumTransferFunctionTableCache::Rebuild(
     io.lengthResolution = 1;
     io.lengthAxis = gum::LengthAxis::Uniform;
     io.errorSamples = 0;
-    if (!build(io, this->Iso, Stage::IsosurfaceTable))
+    if (!build(io, this->Iso, Stage::IsosurfaceTable, isoPart))
     {
       return false;
     }

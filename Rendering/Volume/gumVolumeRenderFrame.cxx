@@ -14,6 +14,29 @@
 #include <sstream>
 #include <string>
 
+bool gumFrameProgress::Progress(double fraction)
+{
+  this->Mapper->UpdateProgress(this->Begin + (this->End - this->Begin) * fraction);
+  return true;
+}
+
+void gumVolumeRenderFrame::ReportProgress(vtkAlgorithm* mapper, double fraction)
+{
+  if (this->ReportsProgress)
+  {
+    mapper->UpdateProgress(fraction);
+  }
+}
+
+void gumVolumeRenderFrame::EndProgress(vtkAlgorithm* mapper)
+{
+  if (this->ReportsProgress)
+  {
+    mapper->UpdateProgress(1.0);
+    this->ReportsProgress = false;
+  }
+}
+
 /// Largest singular value of the 3x3 part of m (power iteration on M^T M).
 double gumVolumeRenderFrame::SpectralNorm(const double m[16])
 {

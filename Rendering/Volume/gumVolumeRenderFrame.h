@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkCamera;
 class vtkDataArray;
 class vtkDataSet;
@@ -35,6 +36,27 @@ class vtkRenderer;
 class vtkUnstructuredGrid;
 class vtkUnstructuredGridVolumeMapper;
 class vtkVolume;
+
+/**
+ * The progress of one stage of a mapper's frame as the mapper's ProgressEvent
+ * (vtkAlgorithm::UpdateProgress of the mapper, the stage's [0, 1] onto [begin, end]), so that
+ * ParaView and other observers see a long first frame move (C++ only). Never answers "stop": a
+ * frame is prepared whole.
+ */
+class GUMRENDERINGVOLUME_EXPORT gumFrameProgress : public gum::ProgressVisitor
+{
+public:
+  gumFrameProgress(vtkAlgorithm* mapper, double begin, double end)
+    : Mapper(mapper), Begin(begin), End(end)
+  {
+  }
+  bool Progress(double fraction) override;
+
+private:
+  vtkAlgorithm* Mapper;
+  double Begin;
+  double End;
+};
 
 class GUMRENDERINGVOLUME_EXPORT gumVolumeRenderFrame
 {
@@ -105,6 +127,14 @@ public:
   double LastViewKey[7] = { 0, 0, 0, 0, 0, 0, 0 };
 
   std::set<std::string> Reported; ///< warnings already given (each is given once)
+
+  // ---- progress of a frame that rebuilds the per-cell data (the first, a data change) -------
+  /// This frame reports its progress: set where the per-cell data are rebuilt.
+  bool ReportsProgress = false;
+  /// UpdateProgress(fraction) on `mapper` where this frame reports progress.
+  void ReportProgress(vtkAlgorithm* mapper, double fraction);
+  /// UpdateProgress(1) where this frame reports progress, and the frame stops reporting.
+  void EndProgress(vtkAlgorithm* mapper);
 };
 
 #endif

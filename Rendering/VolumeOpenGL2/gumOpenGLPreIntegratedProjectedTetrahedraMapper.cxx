@@ -259,6 +259,12 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   const auto start = Clock::now();
+  // a frame that reports progress ends it at 1 however it ends
+  struct EndProgress
+  {
+    gumOpenGLPreIntegratedProjectedTetrahedraMapper* Self;
+    ~EndProgress() { this->Self->Frame->EndProgress(this->Self); }
+  } endProgress{ this };
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
   {
@@ -289,6 +295,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   P.Upload();
+  this->Frame->ReportProgress(this, PROGRESS_UPLOADED);
   P.ChooseLevelOfDetail();
 
   // ---- state we change, restored at the end -----------------------------------------------

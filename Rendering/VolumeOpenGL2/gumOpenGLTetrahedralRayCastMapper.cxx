@@ -161,7 +161,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   gumOpenGLControlPoints ControlPoints; ///< EXACT
   gumOpenGLBufferTexture Isosurfaces;   ///< 3 RGBA32F texels per isovalue (GUM_ISO 1)
   int NumberOfIsosurfaces = 0;
-  gumOpenGLRenderTarget Scene;          ///< depth copy of the scene (opaque geometry)
+  gumOpenGLRenderTarget Scene; ///< depth copy of the scene (opaque geometry)
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
   int Width = 0, Height = 0;
@@ -633,6 +633,12 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const auto start = Clock::now();
+  // a frame that reports progress ends it at 1 however it ends
+  struct EndProgress
+  {
+    gumOpenGLTetrahedralRayCastMapper* Self;
+    ~EndProgress() { this->Self->Frame->EndProgress(this->Self); }
+  } endProgress{ this };
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
   {
@@ -667,6 +673,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  F.ReportProgress(this, PROGRESS_UPLOADED);
 
   vtkShaderProgram* entry = this->ReadyPrograms(renWin);
   if (!entry)

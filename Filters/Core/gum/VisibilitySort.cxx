@@ -9,6 +9,7 @@
 #include "gum/OcclusionConstraints.h"
 #include "gum/Parallel.h"
 #include "gum/Predicates.h"
+#include "gum/ProgressRange.h"
 #include "gum/VisibilityPredicates.h"
 #include "gum/VisibilitySortInternal.h"
 
@@ -527,7 +528,10 @@ Status VisibilitySorter::Sort(const Camera& camera, ProgressVisitor* progress)
   this->OrderValid = false;
 
   const bool wasPrepared = this->Prepared;
-  Status status = this->Prepare(progress);
+  // phase I (the adjacency build reports up to 0.9 of its own range) in the first quarter, so
+  // that the fraction rises through the whole sort
+  ProgressRange phaseOne(progress, 0.0, 0.25);
+  Status status = this->Prepare(phaseOne.Get());
   if (!status.HasResult())
   {
     return this->LastSortStatus = status;

@@ -43,6 +43,9 @@ if (VTK_WRAP_PYTHON)
     tiny_scene)
   gum_pt_python_test(UnsharedPoints TestUnsharedPoints
     sorted_as_the_merged_twin rendered_as_the_merged_twin discontinuous_field_keeps_both_sides)
+  # progress events of a first frame (issue 15 item 4), both unstructured mappers
+  gum_pt_python_test(MapperProgress TestMapperProgress
+    projected_tetrahedra ray_caster check_rejects_wrong_progress)
   gum_pt_python_test(PreIntegratedPTTables TestTableAxes
     thesis_pt_narrow_tent fast_2d_narrow_tent exact_has_no_table_estimate)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Progress of a mapper's first frame (issue 15 item 4): the frame that builds the per-cell data
+(adjacency by position, cell data, tables, first sort, upload) takes seconds on large meshes, so
+gum's mappers report it as their vtkCommand::ProgressEvent, rising from 0 to 1, and ParaView's
+progress bar moves. Frames that only sort again report nothing; a data change reports again."""
+import os
+import sys
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import pt_scenes as S  # noqa: E402
+
+import gum  # noqa: E402
+
+CELLS = 100000
+
+
+def frame_events(values):
+    """The frame's own progress: the executive that brings the mapper's input up to date
+    reports 0 and 1 for that update first (vtkAlgorithm's execution), before the render."""
+    return values[2:] if values[:2] == [0.0, 1.0] else values
+
+
+def progress_problem(values):
+    """Why `values` is not a first frame's progress (None when it is): at least three reports,
+    from at most 0.05, never falling, ending at exactly 1, all in [0, 1]."""
+    if len(values) < 3:
+        return "%d progress events" % len(values)
+    if any(not (0.0 <= v <= 1.0) for v in values):
+        return "a value outside [0, 1]: %r" % values
+    if values[0] > 0.05:
+        return "starts at %.3f" % values[0]
+    for a, b in zip(values, values[1:]):
+        if b < a:
+            return "falls from %.4f to %.4f" % (a, b)
+    if values[-1] != 1.0:
+        return "ends at %.4f" % values[-1]
+    if len(set(values)) < 3:
+        return "only %d distinct values" % len(set(values))
+    return None
+
+
+class TestMapperProgress(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, CELLS, 0.1)
+
+    def check(self, mapper):
+        values = []
+        mapper.AddObserver("ProgressEvent", lambda o, e: values.append(o.GetProgress()))
+        scene = S.Scene(self.grid, S.two_rings(), S.camera(parallel=True), size=(64, 64),
+                        mode=0, mapper=mapper)
+        scene.render()
+        first = frame_events(values)
+        problem = progress_problem(first)
+        self.assertIsNone(problem, "first frame: %s (%r)" % (problem, values))
+        # a later frame from another viewpoint sorts again but builds nothing: no events
+        del values[:]
+        scene.renderer.GetActiveCamera().Azimuth(5.0)
+        scene.render()
+        self.assertEqual(frame_events(values), [], "a frame that only sorts reports no progress")
+        # a data change: the next frame reports again, from 0 to 1
+        self.grid.GetPointData().GetScalars().Modified()
+        scene.render()
+        self.assertIsNone(progress_problem(frame_events(values)),
+                          "after a data change: %r" % values)
+        return first
+
+    def test_projected_tetrahedra(self):
+        self.check(gum.gumPreIntegratedProjectedTetrahedraMapper())
+
+    def test_ray_caster(self):
+        self.check(gum.gumTetrahedralRayCastMapper())
+
+    def test_check_rejects_wrong_progress(self):
+        # negative controls: the check rejects what a broken report would look like
+        self.assertIsNone(progress_problem([0.0, 0.2, 0.5, 1.0]))
+        self.assertIsNotNone(progress_problem([0.0, 1.0, 0.0, 0.2, 0.5, 1.0]),
+                             "two runs in one (the executive's pair not taken off)")
+        self.assertIsNotNone(progress_problem([0.0, 0.5, 0.3, 1.0]), "falling")
+        self.assertIsNotNone(progress_problem([0.0, 0.5, 0.9]), "not ending at 1")
+        self.assertIsNotNone(progress_problem([0.0, 1.0]), "too few")
+        self.assertIsNotNone(progress_problem([0.4, 0.6, 1.0]), "not starting at 0")
+        self.assertIsNotNone(progress_problem([0.0, 0.0, 1.0, 1.0]), "no steps in between")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
