@@ -45,7 +45,8 @@ with a GPU. scripts/benchmark.sh runs it as
     usage: gumBenchMapper.py [repeats=5] [maxCells=100000] [--cells N ...] [--images S ...]
                              [--cpu-images S ...] [--projections ortho persp]
                              [--tfs smooth sharp] [--mesh NAME] [--renderers NAME ...]
-                             [--frames N] [--large] [--short]
+                             [--frames N] [--large] [--short] [--narrow]
+                             [--gum-opacity-mapping linear|transmittance]
 
 Default (sized for about 10 minutes on 2 idle CPU cores, estimated from the frame times): 100k
 tetrahedra, 512² and 1024², both projections, both transfer functions; the CPU-only mappers
@@ -187,6 +188,10 @@ def opacity_model(mapper):
         else TRANSMITTANCE
 
 
+# --gum-opacity-mapping: the OpacityMapping of gum's mappers (None: their default)
+GUM_OPACITY_MAPPING = None
+
+
 def make_mapper(name):
     """(mapper, mode string, opacity model) for a renderer name; None where unavailable."""
     for gname, mode in GUM_MODES:
@@ -196,6 +201,8 @@ def make_mapper(name):
                 return None
             m = cls()
             m.SetMode(mode)
+            if GUM_OPACITY_MAPPING is not None:
+                m.SetOpacityMapping(GUM_OPACITY_MAPPING)
             return m, m.GetModeAsString(), opacity_model(m)
     if name in (GUM_RAY_CAST, GUM_RAY_CAST_TABLE):
         cls = getattr(gum, "gumTetrahedralRayCastMapper", None)
@@ -203,6 +210,8 @@ def make_mapper(name):
             return None
         m = cls()
         m.ComputeStatisticsOff()  # no read-back of the rays' counters in timed frames
+        if GUM_OPACITY_MAPPING is not None:
+            m.SetOpacityMapping(GUM_OPACITY_MAPPING)
         if name == GUM_RAY_CAST_TABLE:
             m.SetIntegrationMode(cls.TABLE)
             return m, "RayCastTable", opacity_model(m)
@@ -471,11 +480,19 @@ def main(argv=None):
     ap.add_argument("--narrow", action="store_true",
                     help="issue 13: gum EXACT against VTK's projected tetra on the narrow "
                     "transfer functions (tents 1/200 and 1/1000 of the range, two rings)")
+    ap.add_argument("--gum-opacity-mapping", choices=["linear", "transmittance"],
+                    help="the OpacityMapping of gum's mappers (default theirs, linear); each "
+                    "renderer is measured against the reference of its own model")
     ap.add_argument("--control-points", type=int, nargs="+", metavar="N",
                     help="instead: the cost of EXACT's control-point loop, a box whose scalar "
                     "is x seen along x, N control points evenly over the range (every ray "
                     "crosses all N)")
     args = ap.parse_args(argv)
+    global GUM_OPACITY_MAPPING
+    if args.gum_opacity_mapping == "transmittance":
+        GUM_OPACITY_MAPPING = gum.gumPreIntegratedProjectedTetrahedraMapper.TRANSMITTANCE
+    elif args.gum_opacity_mapping == "linear":
+        GUM_OPACITY_MAPPING = gum.gumPreIntegratedProjectedTetrahedraMapper.LINEAR_ATTENUATION
     # the issue asks for the median of at least 5 frames; --frames allows fewer on a loaded
     # machine (then compare the interleaved ratios and the processor time per frame)
     repeats = args.frames if args.frames else max(5, args.repeats)
