@@ -7,20 +7,28 @@
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
 #include "gum/ReferenceRenderer.h"
+#include "gum/PreIntegrationTable.h"
 #include "gum/SegmentIntegrator.h"
 #include "gum/TetGenRunner.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 using namespace gum;
 
 namespace
 {
+double MaxChannel(const glm::dvec3& v)
+{
+  return std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
+}
+
 bool IsUnit(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) &&
@@ -328,4 +336,46 @@ TEST(RobustnessFindings, SegmentsOfAnyFiniteScalarAreSplit)
   EXPECT_NEAR(r.rgba.alpha, -std::expm1(-2.0 * 0.5), 1e-12);
   EXPECT_FALSE(SplitSegment(tf, 0.0, std::nan(""), pieces).IsOk());
   EXPECT_FALSE(SplitSegment(tf, 0.0, HUGE_VAL, pieces).IsOk());
+}
+
+// issue 14: gumPreIntegrationTable with 4096 nodes (2D) and a huge length did not finish in
+// 120 s: every entry was integrated on panels of depth 1 up to the truncation depth 64. The
+// tables' panels are graded beyond depth 4 (SegmentIntegrationOptions::gradedPanels): a deep
+// segment costs about 17 Gauss panels instead of 64, at an error below 1e-11 of the largest
+// colour (not a timed test: the integrand evaluations are counted)
+TEST(RobustnessFindings, DeepTableSegmentsTakeGradedPanels)
+{
+  TransferFunction tf;
+  ASSERT_TRUE(
+    tf.Set({ { 0.0, glm::dvec3(0.2, 0.3, 0.8) }, { 0.5, glm::dvec3(0.9, 0.9, 0.9) },
+             { 1.0, glm::dvec3(0.7, 0.0, 0.1) } },
+        { { 0.0, 0.0 }, { 0.3, 0.5 }, { 0.6, 0.1 }, { 1.0, 0.9 } }, ColorKind::NonAssociated)
+      .IsOk());
+  const SegmentIntegrationOptions table = TableIntegrationOptions();
+  SegmentIntegrationOptions even = table;
+  even.gradedPanels = false;
+  for (double length : { 1.0, 8.0, 30.0, 300.0, 1e6, 1e12 })
+  {
+    for (const auto& [sf, sb] : { std::pair(0.0, 1.0), std::pair(1.0, 0.0), std::pair(0.45, 0.4) })
+    {
+      SegmentIntegrationResult exact, graded, uniform;
+      ASSERT_TRUE(IntegrateSegment(tf, sf, sb, length, SegmentIntegrationOptions(), exact).IsOk());
+      ASSERT_TRUE(IntegrateSegment(tf, sf, sb, length, table, graded).IsOk());
+      ASSERT_TRUE(IntegrateSegment(tf, sf, sb, length, even, uniform).IsOk());
+      const double error = MaxChannel(graded.rgba.color - exact.rgba.color);
+      EXPECT_LT(error, 1e-11) << length << " " << sf << " " << sb;
+      EXPECT_EQ(graded.rgba.alpha, exact.rgba.alpha);
+      if (exact.opticalDepth <= 4.0)
+      {
+        // shallow segments: the same panels, bit for bit
+        EXPECT_EQ(graded.rgba.color, uniform.rgba.color) << length << " " << sf << " " << sb;
+      }
+      if (exact.opticalDepth > 64.0)
+      {
+        // as deep as the truncation: 64 panels of 7 evaluations without grading
+        EXPECT_GE(uniform.evaluations, 7 * 64) << length;
+        EXPECT_LE(graded.evaluations, 7 * 20) << length << " " << sf << " " << sb;
+      }
+    }
+  }
 }

@@ -632,6 +632,7 @@ SegmentIntegrationOptions TableIntegrationOptions()
   SegmentIntegrationOptions o;
   o.adaptive = false;
   o.panelDepth = 1.0;
+  o.gradedPanels = true;
   return o;
 }
 
@@ -1178,9 +1179,9 @@ Status UpdatePreIntegrationTable(const TransferFunction& tf, PreIntegrationTable
   {
     // the nodes follow the function: where they move, every entry moves (a rebuild)
     bool holdsAll = true;
-    const std::vector<double> nodes =
-      TransferFunctionScalarNodes(tf, table.Options.isosurfaces, table.Options.scalarMin,
-        table.Options.scalarMax, table.Ns, table.Options.uniformShare, table.Options.tailWeight, holdsAll);
+    const std::vector<double> nodes = TransferFunctionScalarNodes(tf, table.Options.isosurfaces,
+      table.Options.scalarMin, table.Options.scalarMax, table.Ns, table.Options.uniformShare,
+      table.Options.tailWeight, holdsAll);
     if (nodes != table.Nodes)
     {
       const PreIntegrationTableOptions options = table.Options;

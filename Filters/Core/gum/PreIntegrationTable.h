@@ -161,7 +161,8 @@ struct TableErrorEstimate
   double worstFront = 0.0, worstBack = 0.0, worstLength = 0.0; ///< where the largest occurred
 };
 
-/// The options gum's tables integrate with: Gauss 7, panels of optical depth <= 1, no estimate.
+/// The options gum's tables integrate with: Gauss 7, panels of optical depth <= 1 (graded beyond
+/// depth 4, SegmentIntegrationOptions::gradedPanels), no estimate.
 SegmentIntegrationOptions TableIntegrationOptions();
 
 struct PreIntegrationTableOptions

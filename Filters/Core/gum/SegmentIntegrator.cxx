@@ -18,6 +18,9 @@ using gk15::GaussWeight;
 using gk15::KronrodNode;
 using gk15::KronrodWeight;
 
+/// Graded panels (SegmentIntegrationOptions::gradedPanels) widen beyond this optical depth.
+constexpr double GradedPanelsFrom = 4.0;
+
 double MaxChannel(const glm::dvec3& v)
 {
   return std::max(std::abs(v.x), std::max(std::abs(v.y), std::abs(v.z)));
@@ -245,16 +248,42 @@ void IntegratePieces(const SegmentPiece* pieces, std::size_t count, ColorKind ki
       const double budget = options.truncationDepth - opticalDepth;
       const bool cut = pieceDepth > budget;
       const double depth = cut ? budget : pieceDepth;
-      const double panels = std::ceil(depth / options.panelDepth);
-      const int n = int(std::clamp(panels, 1.0, 4096.0));
       double r0 = 0.0;
       double attenuation = std::exp(-opticalDepth);
-      for (int k = 1; k <= n; ++k)
+      if (options.gradedPanels && opticalDepth + depth > GradedPanelsFrom)
       {
-        const double r1 = (k == n && !cut) ? 1.0 : std::max(r0, f.Invert(depth * k / n));
-        IntegratePanel(f, r0, r1, attenuation, options, 0, acc);
-        attenuation = std::exp(-(opticalDepth + f.Depth(0.0, r1)));
-        r0 = r1;
+        // panels of depth panelDepth max(1, x / 4) at depth x from the segment's front: behind
+        // x the light is attenuated by e^-x, so a panel's larger relative error (Gauss 7 at
+        // depth 2: 2e-8, at 4: 3e-6) costs at most 7e-12 of the largest colour; a piece as deep
+        // as the truncation takes about 17 panels instead of 64
+        double x = 0.0; // depth reached inside the piece
+        for (int k = 1;; ++k)
+        {
+          const double next =
+            x + options.panelDepth * std::max(1.0, (opticalDepth + x) / GradedPanelsFrom);
+          const bool last = next >= depth || k >= 4096;
+          const double r1 = last ? (cut ? f.Invert(depth) : 1.0) : std::max(r0, f.Invert(next));
+          IntegratePanel(f, r0, r1, attenuation, options, 0, acc);
+          attenuation = std::exp(-(opticalDepth + f.Depth(0.0, r1)));
+          r0 = r1;
+          x = next;
+          if (last)
+          {
+            break;
+          }
+        }
+      }
+      else
+      {
+        const double panels = std::ceil(depth / options.panelDepth);
+        const int n = int(std::clamp(panels, 1.0, 4096.0));
+        for (int k = 1; k <= n; ++k)
+        {
+          const double r1 = (k == n && !cut) ? 1.0 : std::max(r0, f.Invert(depth * k / n));
+          IntegratePanel(f, r0, r1, attenuation, options, 0, acc);
+          attenuation = std::exp(-(opticalDepth + f.Depth(0.0, r1)));
+          r0 = r1;
+        }
       }
       truncated = cut;
       if (cut)

@@ -68,6 +68,15 @@ struct SegmentIntegrationOptions
   /// no estimate and no bisection (what the tables use, with panelDepth 1: relative error
   /// < 1e-10; panelDepth 2: 2e-8; 4: 3e-6, measured on random linear pieces).
   bool adaptive = true;
+  /**
+   * false (default): panels of equal depth panelDepth. true (the tables, with adaptive false):
+   * beyond optical depth 4 from the segment's front a panel starting at depth x is
+   * panelDepth x / 4 deep (what lies there is attenuated by e^-x, so the larger relative error
+   * of a deeper Gauss panel stays below 1e-11 of the largest colour); a segment as deep as the
+   * truncation costs about 17 panels instead of 64 (issue 14: 2D tables of 4096^2 entries with
+   * a huge length took minutes). Segments of depth <= 4 are integrated exactly as without.
+   */
+  bool gradedPanels = false;
   /// Deepest bisection of one panel; [0, 60], default 30.
   int maxBisections = 30;
   /// Integrand evaluations after which no panel is bisected any more (bounds the work when the
