@@ -61,6 +61,11 @@ struct gumRayCastFrame : public gumVolumeRenderFrame
   std::vector<std::uint8_t> State;
   std::string StateKey;
   std::uint64_t StateVersion = 0;
+  /// JumpTransparentCells: the entry faces of the region of nonzero state (JumpBoundaryVersion)
+  bool Jump = false;
+  std::vector<gumRayCastBoundaryVertex> JumpBoundary;
+  std::uint64_t JumpBoundaryState = ~std::uint64_t(0); ///< StateVersion it was built for
+  std::uint64_t JumpBoundaryVersion = 0;
 };
 
 #endif

@@ -33,6 +33,44 @@ namespace
 /// Cells the geometry flags invalid (NaN / Inf scalars, flat) still get face planes when their
 /// coordinates are finite, so rays walk through them; planes are outward for the cell's own
 /// orientation (inverted cells included).
+/// The faces rays enter through, as triangles (face 4 t + i): the boundary (and non-manifold)
+/// faces of the mesh, or with `state` those of the cells with a nonzero state byte whose
+/// neighbour is outside or has state 0 (the boundary of the region walked when transparent
+/// cells are jumped over).
+void BuildBoundary(const gum::TetMesh& mesh, const gumRayCastFrame& F,
+  const std::vector<std::uint8_t>* state, std::vector<gumRayCastBoundaryVertex>& out)
+{
+  out.clear();
+  const gum::Index n = mesh.NumberOfCells();
+  for (gum::Index t = 0; t < n; ++t)
+  {
+    if (state && (*state)[std::size_t(t)] == 0)
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const std::int32_t a = F.Neighbors[std::size_t(4 * t + i)];
+      if (a >= 0 && !(state && (*state)[std::size_t(a >> 2)] == 0))
+      {
+        continue;
+      }
+      gumRayCastBoundaryVertex v[3];
+      bool finite = true;
+      for (int j = 0; j < 3; ++j)
+      {
+        const glm::dvec3 p = mesh.Point(mesh.FacePoint(t, i, j)) - F.Geometry.origin;
+        v[j] = { float(p.x), float(p.y), float(p.z), std::int32_t(4 * t + i) };
+        finite = finite && std::isfinite(v[j].x) && std::isfinite(v[j].y) && std::isfinite(v[j].z);
+      }
+      if (finite)
+      {
+        out.insert(out.end(), v, v + 3);
+      }
+    }
+  }
+}
+
 void BuildLayout(const gum::TetMesh& mesh, gumRayCastFrame& F)
 {
   const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
@@ -92,29 +130,7 @@ void BuildLayout(const gum::TetMesh& mesh, gumRayCastFrame& F)
     }
   });
   // boundary (and non-manifold) faces: the faces rays enter the mesh through
-  F.Boundary.clear();
-  for (gum::Index t = 0; t < n; ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      if (F.Neighbors[std::size_t(4 * t + i)] >= 0)
-      {
-        continue;
-      }
-      gumRayCastBoundaryVertex v[3];
-      bool finite = true;
-      for (int j = 0; j < 3; ++j)
-      {
-        const glm::dvec3 p = mesh.Point(mesh.FacePoint(t, i, j)) - g.origin;
-        v[j] = { float(p.x), float(p.y), float(p.z), std::int32_t(4 * t + i) };
-        finite = finite && std::isfinite(v[j].x) && std::isfinite(v[j].y) && std::isfinite(v[j].z);
-      }
-      if (finite)
-      {
-        F.Boundary.insert(F.Boundary.end(), v, v + 3);
-      }
-    }
-  }
+  BuildBoundary(mesh, F, nullptr, F.Boundary);
 }
 } // namespace
 
@@ -711,6 +727,14 @@ bool gumTetrahedralRayCastMapper::PrepareState(vtkUnstructuredGrid* grid)
     ++F.StateVersion;
   }
   F.StateKey = sk.str();
+  // jumping over the cells not integrated: the entries are the faces of the region walked
+  F.Jump = this->JumpTransparentCells;
+  if (F.Jump && F.JumpBoundaryState != F.StateVersion)
+  {
+    BuildBoundary(F.Adapter.Mesh(), F, &F.State, F.JumpBoundary);
+    F.JumpBoundaryState = F.StateVersion;
+    ++F.JumpBoundaryVersion;
+  }
   return true;
 }
 
@@ -732,6 +756,7 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ComputeStatistics: " << this->ComputeStatistics << "\n";
   os << indent << "SkipTransparentCells: " << this->SkipTransparentCells << "\n";
+  os << indent << "JumpTransparentCells: " << this->JumpTransparentCells << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
   os << indent << "InteractiveStepsPerRay: " << this->InteractiveStepsPerRay << "\n";

@@ -179,6 +179,18 @@ public:
   vtkSetMacro(SkipTransparentCells, bool);
   vtkGetMacro(SkipTransparentCells, bool);
   vtkBooleanMacro(SkipTransparentCells, bool);
+  /**
+   * Jump over the cells not integrated instead of walking them (default off): the entry passes
+   * rasterise the faces of the region of cells that are integrated (or hold an isovalue)
+   * where it borders the outside or a cell not integrated, so a ray ends its walk where it
+   * would enter a transparent (or imaginary, NaN, flat) cell and the next peel takes its next
+   * entry into the region behind: no step through transparent space, at the cost of one
+   * boundary pass per region a ray crosses (more peels). Rebuilt on the CPU when the state
+   * bytes change (a transfer-function edit).
+   */
+  vtkSetMacro(JumpTransparentCells, bool);
+  vtkGetMacro(JumpTransparentCells, bool);
+  vtkBooleanMacro(JumpTransparentCells, bool);
   ///@}
 
   ///@{
@@ -321,6 +333,7 @@ protected:
   double LastSteps = 0.0;
   double LastSkippedSteps = 0.0;
   bool SkipTransparentCells = true;
+  bool JumpTransparentCells = false;
   vtkIdType LastTruncatedRays = 0;
   vtkIdType LastTerminatedRays = 0;
   vtkIdType LastStuckWalks = 0;

@@ -75,7 +75,7 @@ struct WalkSettings
 {
   int MaxEntries, MaxSteps, PauseSteps, StartCell;
   float Termination;
-  bool SceneDepth;
+  bool SceneDepth, Jump;
 };
 
 /// The texture units the passes read.
@@ -153,6 +153,9 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   gumOpenGLBufferTexture Planes, Neighbors, Functions, State;
   GLuint BoundaryBuffer = 0;
   GLsizei BoundaryVertices = 0;
+  GLuint JumpBuffer = 0; ///< JumpTransparentCells: the faces of the region walked
+  GLsizei JumpVertices = 0;
+  std::uint64_t JumpBoundaryVersion = ~std::uint64_t(0);
   GLuint NearBuffer = 0; ///< the near plane's cut (first entry pass only)
   GLsizei NearVertices = 0;
   std::uint64_t NearCutVersion = ~std::uint64_t(0);
@@ -269,6 +272,7 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     walk->SetUniformi("isosurfaces", t.Isosurfaces);
     walk->SetUniformi("numberOfIsosurfaces", this->NumberOfIsosurfaces);
     walk->SetUniformf("terminationOpacity", w.Termination);
+    walk->SetUniformi("jumpTransparent", w.Jump ? 1 : 0);
     ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
     glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
     ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Image));
@@ -329,7 +333,14 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         glDrawArrays(GL_TRIANGLES, 0, vertices);
       };
       glBeginQuery(GL_SAMPLES_PASSED, this->Query);
-      draw(this->BoundaryBuffer, this->BoundaryVertices);
+      if (w.Jump)
+      {
+        draw(this->JumpBuffer, this->JumpVertices);
+      }
+      else
+      {
+        draw(this->BoundaryBuffer, this->BoundaryVertices);
+      }
       if (peels == 0 && this->NearVertices > 0)
       {
         // the near plane's cut: rays whose near-plane point is inside the mesh start there
@@ -366,7 +377,9 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         this->Isosurfaces = gumOpenGLBufferTexture();
         this->NumberOfIsosurfaces = 0;
         this->Scene = gumOpenGLRenderTarget();
-        this->BoundaryBuffer = this->NearBuffer = this->Query = 0;
+        this->BoundaryBuffer = this->NearBuffer = this->JumpBuffer = this->Query = 0;
+        this->JumpVertices = 0;
+        this->JumpBoundaryVersion = ~std::uint64_t(0);
         this->NearVertices = 0;
         this->NearCutVersion = ~std::uint64_t(0);
         this->EntryFramebuffer = this->WalkFramebuffer = this->EntryColor = this->EntryDepth = 0;
@@ -397,6 +410,13 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
       glDeleteBuffers(1, &this->NearBuffer);
       this->NearBuffer = 0;
     }
+    if (this->JumpBuffer)
+    {
+      glDeleteBuffers(1, &this->JumpBuffer);
+      this->JumpBuffer = 0;
+    }
+    this->JumpVertices = 0;
+    this->JumpBoundaryVersion = ~std::uint64_t(0);
     this->NearVertices = 0;
     this->NearCutVersion = ~std::uint64_t(0);
     this->VolumeTable.Release();
@@ -488,6 +508,20 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
       G.GeometryVersion = ~std::uint64_t(0);
       return false;
     }
+  }
+  if (F.Jump && G.JumpBoundaryVersion != F.JumpBoundaryVersion)
+  {
+    if (!G.JumpBuffer)
+    {
+      glGenBuffers(1, &G.JumpBuffer);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, G.JumpBuffer);
+    glBufferData(GL_ARRAY_BUFFER,
+      GLsizeiptr(std::max<std::size_t>(F.JumpBoundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
+      F.JumpBoundary.empty() ? nullptr : F.JumpBoundary.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    G.JumpVertices = GLsizei(F.JumpBoundary.size());
+    G.JumpBoundaryVersion = F.JumpBoundaryVersion;
   }
   if (G.NearCutVersion != F.NearCutVersion)
   {
@@ -649,7 +683,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   gumRayCastFrame& F = *this->Frame;
   if (G.Context != renWin)
   {
-    G.Release();
+    G.Release(); // in the old window's context (made current there)
+    renWin->MakeCurrent(); // this window's again: the passes below draw in it
   }
   G.Context = renWin;
   G.HasResources = true;
@@ -767,7 +802,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastStepBudget = stepBudget;
   WalkSettings ws = { this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
     budget ? std::min(stepBudget, this->MaximumStepsPerRay) : (1 << 30),
-    int(F.StartCell), float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth };
+    int(F.StartCell), float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth, F.Jump };
   int current = 0, peels = 0;
   if (still && G.Incomplete)
   {

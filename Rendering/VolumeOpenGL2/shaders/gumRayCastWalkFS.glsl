@@ -30,7 +30,15 @@ uniform sampler2D sceneDepth; // the scene's depth buffer (window coordinates in
 uniform sampler2D resumeIn;   // paused rays: (1, cell / 4096, cell % 4096, entry face)
 uniform int resume;           // 1: only paused rays walk, from their resume texel
 uniform int pauseSteps;       // a ray pauses once its steps reach this (progressive frames)
+uniform int jumpTransparent;  // 1: a walk ends where it would enter a cell of state 0
 //VTK::Output::Dec
+
+// whether crossing into neighbour reference `a` (4 cell + face, or -1) leaves the mesh or,
+// jumping over transparent cells, the region of cells with a nonzero state
+bool gumLeavesRegion(int a)
+{
+  return a < 0 || (jumpTransparent != 0 && texelFetch(cellState, a >> 2).r == 0u);
+}
 
 // the volume of the segment sf -> sb of world length l: EXACT across the transfer function's
 // control points (gumLinearPieceIntegralFS.glsl), else from the 3D table
@@ -130,15 +138,15 @@ void main()
       }
     }
     ivec4 across = texelFetch(neighbors, cell);
-    if (exitFace >= 0 && across[exitFace] < 0)
+    if (exitFace >= 0 && gumLeavesRegion(across[exitFace]))
     {
       // tie rule at the boundary: where the ray passes (nearly) through an edge or vertex of
-      // the boundary, a face into a neighbour that the ray leaves through within the rounding
-      // slack is preferred to leaving the mesh (leaving would skip what lies behind, up to the
-      // next boundary entry)
+      // the boundary (of the mesh, or jumping, of the region integrated), a face into a
+      // neighbour of the region that the ray leaves through within the rounding slack is
+      // preferred to leaving (leaving would skip what lies behind, up to the next entry)
       for (int j = 0; j < 4; ++j)
       {
-        if (tj[j] <= tExit + slack && across[j] >= 0)
+        if (tj[j] <= tExit + slack && !gumLeavesRegion(across[j]))
         {
           exitFace = j;
         }
@@ -186,9 +194,10 @@ void main()
       break;
     }
     int next = across[exitFace];
-    if (next < 0)
+    if (gumLeavesRegion(next))
     {
-      break; // left the mesh: the next entry pass looks behind t
+      // left the mesh (or, jumping, the region integrated): the next entry pass looks behind t
+      break;
     }
     cell = next >> 2;
     entryFace = next & 3;

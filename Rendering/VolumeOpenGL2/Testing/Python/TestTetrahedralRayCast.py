@@ -358,6 +358,53 @@ class TestTetrahedralRayCast(unittest.TestCase):
         prop.GetScalarOpacity().AddPoint(0.2, 0.808)
         self.assertFalse(np.array_equal(skipping, sc.render()))
 
+    def test_jump_over_transparent_cells(self):
+        # JumpTransparentCells: the entry passes rasterise the faces of the region integrated, so
+        # rays end their walks where they would enter a transparent cell and re-enter behind:
+        # the two rings (two shells of the sphere) need no step through the transparent cells.
+        # Against the reference and the walking image, both projections, by the issue's
+        # criterion (RMS, pixels above 4/255): the region's boundary is rasterised, so a ray
+        # through one of its vertices or edges can lose its re-entry (orthographic: 1 pixel of
+        # about 10^4 at 16/255; walking does not rasterise there)
+        grid = mesh("SPHERE_DISTANCE")
+        prop = S.two_rings()
+        for parallel in (False, True):
+            cam = view(grid, parallel)
+            walking, sc = ray_cast(grid, prop, cam)
+            w = sc.mapper
+            m = gum.gumTetrahedralRayCastMapper()
+            m.JumpTransparentCellsOn()
+            jumping, sj = ray_cast(grid, prop, cam, m)
+            # second frames (programs compiled), for the draw times printed
+            w.Modified()
+            sc.render()
+            m.Modified()
+            sj.render()
+            ref = S.reference(grid, prop, cam, SIZE)
+            rms, above, worst = criterion(jumping, ref)
+            print("%s: walking %d steps (%d skipped), %d peels, %.3f s; jumping %d steps "
+                  "(%d skipped), %d peels, %.3f s; jumping vs reference RMS %.3f, %.3f %% "
+                  "above 4/255, max %.2f" % ("orthographic" if parallel else "perspective",
+                                             w.GetLastSteps(), w.GetLastSkippedSteps(),
+                                             w.GetLastPeels(), w.GetLastDrawTime(),
+                                             m.GetLastSteps(), m.GetLastSkippedSteps(),
+                                             m.GetLastPeels(), m.GetLastDrawTime(), rms,
+                                             100 * above, worst))
+            self.assertTrue(passes(jumping, ref))
+            self.assertTrue(passes(jumping, walking))
+            self.assertEqual(m.GetLastSkippedSteps(), 0)  # no ray starts in a transparent cell
+            self.assertLess(m.GetLastSteps(), w.GetLastSteps() - 0.9 * w.GetLastSkippedSteps())
+            self.assertGreater(m.GetLastPeels(), w.GetLastPeels())
+            self.assertEqual(m.GetLastStuckWalks(), 0)
+            self.assertEqual(m.GetLastTruncatedRays(), 0)
+        # a transfer-function edit that makes everything visible: one region, one peel
+        sj.volume.SetProperty(smooth(grid))
+        sj.renderer.SetActiveCamera(view(grid, False))
+        img = sj.render()
+        prop2 = sj.volume.GetProperty()
+        self.assertEqual(m.GetLastPeels(), 1)
+        self.assertTrue(passes(img, S.reference(grid, prop2, view(grid, False), SIZE)))
+
     def test_camera_inside_the_mesh(self):
         # a perspective camera near the centre of the sphere-distance cube: every ray starts in
         # the eye's cell (found on the CPU) and walks out; against the reference, which starts
