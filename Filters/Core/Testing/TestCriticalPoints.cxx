@@ -494,3 +494,75 @@ TEST(CriticalPoints, MultiComponentViewReadsItsComponent)
   EXPECT_EQ(types[std::size_t(2 + n * (2 + n * 2))], gum::CriticalType::Maximum);
   EXPECT_EQ(counts.maxima, 1);
 }
+
+namespace
+{
+/// The whole-grid classification (rows: VertexClassifier::ClassifyRow) against operator() per
+/// vertex; returns the number of vertices that differ.
+template <typename T>
+std::int64_t RowsAgainstVertices(const std::vector<T>& v, const std::array<std::int64_t, 3>& d,
+  gum::Neighbourhood nb, const std::vector<T>* other = nullptr)
+{
+  gum::ImageGrid<T> g;
+  g.geometry.dimensions = d;
+  g.data = v.data();
+  g.numberOfTuples = std::int64_t(v.size());
+  gum::CriticalPointOptions o;
+  o.neighbourhood = nb;
+  std::vector<gum::CriticalType> rows;
+  EXPECT_TRUE(gum::ClassifyCriticalPoints(g, o, rows).IsOk());
+  gum::ImageGrid<T> h = g;
+  h.data = other ? other->data() : v.data();
+  const gum::VertexClassifier<T> vertex(h, nb);
+  std::int64_t differ = 0;
+  for (std::int64_t k = 0; k < d[2]; ++k)
+  {
+    for (std::int64_t j = 0; j < d[1]; ++j)
+    {
+      for (std::int64_t i = 0; i < d[0]; ++i)
+      {
+        differ += rows[std::size_t(g.geometry.Index(i, j, k))] != vertex(i, j, k);
+      }
+    }
+  }
+  return differ;
+}
+} // namespace
+
+TEST(CriticalPoints, RowPathEqualsTheVertexPath)
+{
+  // rows shorter and longer than one run (256), not multiples of the 16-point blocks, ending at
+  // the array's end (the blocks past a run are only read inside the array); plateaus, NaN
+  std::uint32_t state = 12345u;
+  auto next = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  for (const std::array<std::int64_t, 3> d : { std::array<std::int64_t, 3>{ { 3, 4, 5 } },
+         { { 19, 7, 6 } }, { { 300, 5, 4 } }, { { 257, 3, 3 } }, { { 40, 33, 1 } } })
+  {
+    const std::size_t n = std::size_t(d[0] * d[1] * d[2]);
+    std::vector<std::uint8_t> u8(n);
+    std::vector<float> f(n);
+    std::vector<std::int16_t> i16(n);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      u8[p] = std::uint8_t(next() % 5); // plateaus: ties everywhere
+      f[p] = (next() % 13 == 0) ? std::numeric_limits<float>::quiet_NaN() : float(next() % 1000);
+      i16[p] = std::int16_t(int(next() % 2000) - 1000);
+    }
+    for (auto nb : { gum::Neighbourhood::Uniform, gum::Neighbourhood::Decomposition })
+    {
+      EXPECT_EQ(RowsAgainstVertices(u8, d, nb), 0) << d[0] << "x" << d[1] << "x" << d[2];
+      EXPECT_EQ(RowsAgainstVertices(f, d, nb), 0) << d[0] << "x" << d[1] << "x" << d[2];
+      EXPECT_EQ(RowsAgainstVertices(i16, d, nb), 0) << d[0] << "x" << d[1] << "x" << d[2];
+    }
+    // the comparison can fail: against the vertex path of other data
+    std::vector<std::int16_t> changed = i16;
+    for (auto& x : changed)
+    {
+      x = std::int16_t(-x);
+    }
+    EXPECT_GT(RowsAgainstVertices(i16, d, gum::Neighbourhood::Uniform, &changed), 0);
+  }
+}

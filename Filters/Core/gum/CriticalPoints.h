@@ -54,6 +54,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace gum
@@ -120,6 +121,12 @@ public:
     }
     return ((this->Bits[pattern >> 6] >> (pattern & 63)) & 1u) ? CriticalType::Saddle
                                                                : CriticalType::Regular;
+  }
+  /// 1 when the pattern is a saddle (3 or more components), 0 otherwise (the extremal patterns
+  /// 0 and all ones included).
+  std::uint32_t SaddleBit(std::uint32_t pattern) const
+  {
+    return std::uint32_t(this->Bits[pattern >> 6] >> (pattern & 63)) & 1u;
   }
   std::uint32_t NumberOfPatterns() const { return this->AllOnes + 1; }
   /// Table size in bytes (one bit per pattern, as in thesis §5.2.1).
@@ -238,8 +245,10 @@ public:
    * Types of the vertices (0 .. nx - 1, j, k) of one grid row into out[0 .. nx - 1]: the same
    * answers as operator(), faster. Inside the grid (no mirroring, one link kind, one component)
    * the row is done in runs of contiguous vertices, one neighbour offset at a time over the whole
-   * run (branch-free comparisons the compiler can vectorise), then one table look-up per vertex;
-   * the two row ends and the boundary rows go through operator().
+   * run (branch-free comparisons the compiler can vectorise, in whole 16-point blocks where the
+   * reads stay inside the array, so no scalar remainder loops), then one table look-up per
+   * vertex (the saddle bit) and a branch-free pass for the two extremal patterns; the two row
+   * ends and the boundary rows go through operator() (asserted equal in the tests).
    */
   void ClassifyRow(std::int64_t j, std::int64_t k, CriticalType* out) const;
 
@@ -261,6 +270,7 @@ private:
     // offsets) and their bits
     int numberOfBefore = 0;
     int numberOfAfter = 0;
+    std::int64_t maxAfter = 0; ///< the largest stride-scaled offset
     std::array<std::int64_t, 18> before{};
     std::array<std::int64_t, 18> after{};
     std::array<int, 18> beforeBit{};
@@ -346,29 +356,54 @@ void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalTy
   const Kind& kind = this->Kinds[0];
   const T* row = this->Grid.data + this->Grid.component + nx * (j + this->Dims[1] * k);
   constexpr int Run = 256;
-  std::uint8_t lanes[3][Run];
+  constexpr int Block = 16; // runs are marked in whole blocks where the data allows (see below)
+  alignas(16) std::uint8_t lanes[3][Run];
+  const std::uint32_t allOnes = kind.table->NumberOfPatterns() - 1u;
+  const std::uint8_t ones[3] = { std::uint8_t(allOnes & 0xFFu),
+    std::uint8_t((allOnes >> 8) & 0xFFu), std::uint8_t(allOnes >> 16) };
   for (std::int64_t i0 = 1; i0 <= nx - 2; i0 += Run)
   {
     const int m = int(std::min<std::int64_t>(Run, nx - 1 - i0));
     const T* c = row + i0;
+    // the marks of a run rounded up to whole blocks (no scalar remainder loops): the extra
+    // lanes read real grid values past the run and are never used; only where the last
+    // neighbour read stays inside the array
+    const int rounded = (m + Block - 1) / Block * Block;
+    const std::int64_t last = (c - this->Grid.data) + rounded - 1 + kind.maxAfter;
+    const int mm = last < this->Grid.numberOfTuples ? rounded : m;
     std::fill_n(&lanes[0][0], 3 * Run, std::uint8_t(0));
     for (int n = 0; n < kind.numberOfBefore; ++n)
     {
       const int bit = kind.beforeBit[n];
-      detail::MarkBefore(c + kind.before[n], c, lanes[bit >> 3], m, bit & 7);
+      detail::MarkBefore(c + kind.before[n], c, lanes[bit >> 3], mm, bit & 7);
     }
     for (int n = 0; n < kind.numberOfAfter; ++n)
     {
       const int bit = kind.afterBit[n];
-      detail::MarkAfter(c + kind.after[n], c, lanes[bit >> 3], m, bit & 7);
+      detail::MarkAfter(c + kind.after[n], c, lanes[bit >> 3], mm, bit & 7);
     }
+    // saddle or regular from the table (one bit per pattern), then the two extremal patterns
+    // (all marks 0: maximum, all 1: minimum) in a second, branch-free pass
     CriticalType* o = out + i0;
     for (int t = 0; t < m; ++t)
     {
-      const T vc = c[t];
       const std::uint32_t pattern = std::uint32_t(lanes[0][t]) | (std::uint32_t(lanes[1][t]) << 8) |
         (std::uint32_t(lanes[2][t]) << 16);
-      o[t] = vc != vc ? CriticalType::Regular : kind.table->Classify(pattern);
+      o[t] = CriticalType(kind.table->SaddleBit(pattern) * 3u);
+    }
+    for (int t = 0; t < m; ++t)
+    {
+      const std::uint8_t l0 = lanes[0][t], l1 = lanes[1][t], l2 = lanes[2][t];
+      const bool none = (l0 | l1 | l2) == 0;
+      const bool all = l0 == ones[0] && l1 == ones[1] && l2 == ones[2];
+      o[t] = none ? CriticalType::Maximum : all ? CriticalType::Minimum : o[t];
+    }
+    if constexpr (std::is_floating_point<T>::value)
+    {
+      for (int t = 0; t < m; ++t)
+      {
+        o[t] = c[t] != c[t] ? CriticalType::Regular : o[t]; // NaN centre (see the file comment)
+      }
     }
   }
 }
@@ -419,6 +454,7 @@ VertexClassifier<T>::VertexClassifier(const ImageGrid<T>& grid, Neighbourhood ne
       else
       {
         kind.after[std::size_t(kind.numberOfAfter)] = scaled;
+        kind.maxAfter = std::max(kind.maxAfter, scaled);
         kind.afterBit[std::size_t(kind.numberOfAfter++)] = n;
       }
     }
