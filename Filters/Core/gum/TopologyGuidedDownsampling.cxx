@@ -71,217 +71,644 @@ double GroupAverage(const T* values, int n)
   return count ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The sum of a full group's eight values in group order, as GroupAverage adds them.
+template <typename T>
+double GroupSum8(const T* r0, const T* r1, const T* r2, const T* r3, std::int64_t i)
+{
+  return double(r0[i]) + double(r0[i + 1]) + double(r1[i]) + double(r1[i + 1]) + double(r2[i]) +
+    double(r2[i + 1]) + double(r3[i]) + double(r3[i + 1]);
+}
+
+/**
+ * The averages of the full 2x2x2 groups along four fine rows (r0..r3 in group order, pairs of
+ * columns 2c, 2c + 1, c < n) into out: the same values as FromAverage(GroupAverage(...)) of each
+ * group (same summation order; 8- and 16-bit integers summed exactly and rounded half away
+ * from zero), in a loop the compiler can vectorise. A group with a NaN is averaged again with
+ * the NaNs skipped.
+ */
+template <typename T>
+void AverageFullGroups(
+  const T* r0, const T* r1, const T* r2, const T* r3, std::int64_t n, std::int64_t nc, T* out)
+{
+  if (nc != 1)
+  {
+    T v[8];
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      const std::int64_t i = 2 * c * nc;
+      const T* rows[4] = { r0, r1, r2, r3 };
+      for (int r = 0; r < 4; ++r)
+      {
+        v[2 * r] = rows[r][i];
+        v[2 * r + 1] = rows[r][i + nc];
+      }
+      out[c] = FromAverage<T>(GroupAverage(v, 8));
+    }
+    return;
+  }
+  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  {
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      const std::int64_t i = 2 * c;
+      const int s = int(r0[i]) + int(r0[i + 1]) + int(r1[i]) + int(r1[i + 1]) + int(r2[i]) +
+        int(r2[i + 1]) + int(r3[i]) + int(r3[i + 1]);
+      out[c] = T(s >= 0 ? (s + 4) >> 3 : -((4 - s) >> 3));
+    }
+  }
+  else
+  {
+    for (std::int64_t c = 0; c < n; ++c)
+    {
+      out[c] = FromAverage<T>(GroupSum8(r0, r1, r2, r3, 2 * c) / 8.0);
+    }
+    if constexpr (std::is_floating_point<T>::value)
+    {
+      for (std::int64_t c = 0; c < n; ++c)
+      {
+        if (out[c] != out[c])
+        {
+          const std::int64_t i = 2 * c;
+          const T v[8] = { r0[i], r0[i + 1], r1[i], r1[i + 1], r2[i], r2[i + 1], r3[i], r3[i + 1] };
+          out[c] = FromAverage<T>(GroupAverage(v, 8));
+        }
+      }
+    }
+  }
+}
+
+/// The extremum candidates a thread has seen, in the tie-break order of the classification
+/// (value, then index): the largest for the maximum, the smallest for the minimum.
+template <typename T>
+struct ExtremumCandidates
+{
+  std::int64_t maxIndex = -1;
+  std::int64_t minIndex = -1;
+  T maxValue = T(0);
+  T minValue = T(0);
+  void OfferMax(T v, std::int64_t p)
+  {
+    if (this->maxIndex < 0 || v > this->maxValue || (v == this->maxValue && p > this->maxIndex))
+    {
+      this->maxValue = v;
+      this->maxIndex = p;
+    }
+  }
+  void OfferMin(T v, std::int64_t p)
+  {
+    if (this->minIndex < 0 || v < this->minValue || (v == this->minValue && p < this->minIndex))
+    {
+      this->minValue = v;
+      this->minIndex = p;
+    }
+  }
+  void Merge(const ExtremumCandidates& o)
+  {
+    if (o.maxIndex >= 0)
+    {
+      this->OfferMax(o.maxValue, o.maxIndex);
+    }
+    if (o.minIndex >= 0)
+    {
+      this->OfferMin(o.minValue, o.minIndex);
+    }
+  }
+};
+
+/**
+ * Offers the largest and smallest non-NaN values of one fine row (first index `first`) to the
+ * candidates: the floating-point types' global-extremum search (a minimum next to a NaN is not
+ * classified Minimum, NaN neighbours counting as lower, so the classification cannot find it).
+ * One reduction pass the compiler vectorises; the row is searched for the index only when it
+ * can win.
+ */
+template <typename T>
+void OfferRowExtrema(const T* v, std::int64_t n, std::int64_t nc, std::int64_t first,
+  ExtremumCandidates<T>& candidates)
+{
+  T hi = -std::numeric_limits<T>::infinity(), lo = std::numeric_limits<T>::infinity();
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const T x = v[i * nc];
+    hi = x > hi ? x : hi; // NaN never compares greater or smaller
+    lo = x < lo ? x : lo;
+  }
+  if (candidates.maxIndex < 0 || !(hi < candidates.maxValue))
+  {
+    for (std::int64_t i = n - 1; i >= 0; --i)
+    {
+      if (v[i * nc] == hi)
+      {
+        candidates.OfferMax(hi, first + i);
+        break;
+      }
+    }
+  }
+  if (candidates.minIndex < 0 || !(lo > candidates.minValue))
+  {
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      if (v[i * nc] == lo)
+      {
+        candidates.OfferMin(lo, first + i);
+        break;
+      }
+    }
+  }
+}
+
+/// One level's pass (thesis §5.2.2): the fine grid, the coarse buffer, the group layout and the
+/// work items (runs of coarse rows).
+template <typename T>
+struct LevelPass
+{
+  LevelPass(const ImageGrid<T>& f, const DownsamplingOptions& o, ImageBuffer<T>& c, std::uint8_t* s)
+    : fine(f), options(o), coarse(c), selected(s), fd(f.geometry.dimensions),
+      cd(c.geometry.dimensions)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      // group extent per axis: 2 along axes with more than one point, 1 otherwise
+      this->g[a] = this->fd[a] > 1 ? 2 : 1;
+    }
+    this->rows = this->cd[1] * this->cd[2];
+    this->rowsPerItem = std::max<std::int64_t>(1, 8192 / std::max<std::int64_t>(this->cd[0], 1));
+    this->items = (this->rows + this->rowsPerItem - 1) / this->rowsPerItem;
+    this->threads = std::max<std::int64_t>(
+      1, o.numberOfThreads > 0 ? o.numberOfThreads : std::int64_t(NumberOfThreads()));
+    this->nc = f.numberOfComponents;
+    this->base = f.data + f.component;
+  }
+
+  /// The fine rows (j + fd1 k) of coarse row r in group order (k outer, j inner); their count.
+  int FineRows(std::int64_t r, std::int64_t jk[4]) const
+  {
+    const std::int64_t cj = r % this->cd[1], ck = r / this->cd[1];
+    const std::int64_t j0 = cj * this->g[1], j1 = std::min(this->fd[1], j0 + this->g[1]);
+    const std::int64_t k0 = ck * this->g[2], k1 = std::min(this->fd[2], k0 + this->g[2]);
+    int m = 0;
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      for (std::int64_t j = j0; j < j1; ++j)
+      {
+        jk[m++] = j + this->fd[1] * k;
+      }
+    }
+    return m;
+  }
+  const T* FineRow(std::int64_t jk) const { return this->base + jk * this->fd[0] * this->nc; }
+  /// The fine points of the group of coarse point c in group order; their number.
+  int Group(std::int64_t c, std::int64_t ids[8]) const
+  {
+    const std::int64_t ci = c % this->cd[0];
+    std::int64_t jk[4];
+    const int m = this->FineRows(c / this->cd[0], jk);
+    const std::int64_t i0 = ci * this->g[0], i1 = std::min(this->fd[0], i0 + this->g[0]);
+    int n = 0;
+    for (int row = 0; row < m; ++row)
+    {
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        ids[n++] = i + this->fd[0] * jk[row];
+      }
+    }
+    return n;
+  }
+
+  const ImageGrid<T>& fine;
+  const DownsamplingOptions& options;
+  ImageBuffer<T>& coarse;
+  std::uint8_t* selected; ///< the selection (one per coarse point), nullptr when not recorded
+  const std::array<std::int64_t, 3>& fd;
+  const std::array<std::int64_t, 3>& cd;
+  std::array<std::int64_t, 3> g{};
+  std::int64_t rows = 0, rowsPerItem = 0, items = 0, threads = 1, nc = 1;
+  const T* base = nullptr;
+};
+
+/// A worker's scratch and results in the topology pass.
+template <typename T>
+struct TopologyWorker
+{
+  explicit TopologyWorker(const LevelPass<T>& pass)
+    : types(std::size_t(4 * pass.fd[0])), average(std::size_t(pass.cd[0])),
+      selection(std::size_t(pass.cd[0]))
+  {
+  }
+  DownsamplingLevelStatistics stats; ///< fineCounts: the critical types only (see MergeWorkers)
+  ExtremumCandidates<T> candidates;
+  std::vector<CriticalType> types;     ///< the classified fine rows of one coarse row
+  std::vector<T> average;              ///< the full groups' averages of one coarse row
+  std::vector<std::uint8_t> selection; ///< the row's selection when none is recorded
+};
+
+/// Counts the critical types of n classified points (regular ones are derived from the total).
+inline void CountCritical(const CriticalType* t, int n, CriticalPointCounts& counts)
+{
+  for (int a = 0; a < n; ++a)
+  {
+    if (t[a] != CriticalType::Regular)
+    {
+      counts.Add(t[a]);
+    }
+  }
+}
+
+/// Bytes 0..7 of a word: the low bit of each (the types as bit masks, see FullGroupPick).
+constexpr std::uint64_t ByteOnes = 0x0101010101010101ull;
+
+/// Number of bytes set to 1 in a word of 0/1 bytes.
+inline int CountBytes(std::uint64_t x)
+{
+  return int((x * ByteOnes) >> 56);
+}
+
+/// Position of the lowest byte set in a word of 0/1 bytes (x != 0).
+inline int LowestByte(std::uint64_t x)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(x) >> 3;
+#else
+  int a = 0;
+  while (!(x & 0xFFu))
+  {
+    x >>= 8;
+    ++a;
+  }
+  return a;
+#endif
+}
+
+/**
+ * The six rules on a full 2x2x2 group whose eight types are the bytes of `word` (group order;
+ * the CriticalType values: bit 0 and bit 1 both set for a saddle, one of them for an extremum):
+ * the same decision as SelectGroupVertex, with the counts taken from bit masks. `sum` is the
+ * group's sum for the distances to the average: 8- and 16-bit integers compare |8 v - sum|
+ * exactly (the same order as |v - sum / 8|), other types use the double average.
+ */
+template <typename T>
+int FullGroupPick(const T* values, std::uint64_t word, int& rule)
+{
+  const std::uint64_t lo = word & ByteOnes, hi = (word >> 1) & ByteOnes;
+  const std::uint64_t saddles = lo & hi, extrema = lo ^ hi;
+  const int nExtrema = CountBytes(extrema);
+  const int nCritical = nExtrema + CountBytes(saddles);
+  if (nCritical == 1) // rule 3
+  {
+    rule = 3;
+    return LowestByte(lo | hi);
+  }
+  if (nExtrema == 1) // rule 5
+  {
+    rule = 5;
+    return LowestByte(extrema);
+  }
+  // rule 4 (saddles only) or 6 (two or more extrema): the farthest from the average, the first
+  // of equally far ones
+  std::uint64_t candidates = nExtrema >= 2 ? extrema : saddles;
+  rule = nExtrema >= 2 ? 6 : 4;
+  int best = LowestByte(candidates);
+  candidates &= candidates - 1;
+  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  {
+    int sum = 0;
+    for (int a = 0; a < 8; ++a)
+    {
+      sum += int(values[a]);
+    }
+    int bestDistance = std::abs(8 * int(values[best]) - sum);
+    while (candidates)
+    {
+      const int a = LowestByte(candidates);
+      candidates &= candidates - 1;
+      const int d = std::abs(8 * int(values[a]) - sum);
+      if (d > bestDistance)
+      {
+        bestDistance = d;
+        best = a;
+      }
+    }
+  }
+  else
+  {
+    const double avg = GroupAverage(values, 8);
+    double bestDistance = std::abs(double(values[best]) - avg);
+    while (candidates)
+    {
+      const int a = LowestByte(candidates);
+      candidates &= candidates - 1;
+      const double d = std::abs(double(values[a]) - avg);
+      if (d > bestDistance)
+      {
+        bestDistance = d;
+        best = a;
+      }
+    }
+  }
+  return best;
+}
+
+/// Adds the critical types of a full group's type word to the counts.
+inline void CountCritical(std::uint64_t word, CriticalPointCounts& counts)
+{
+  const std::uint64_t lo = word & ByteOnes, hi = (word >> 1) & ByteOnes;
+  counts.saddles += CountBytes(lo & hi);
+  counts.minima += CountBytes(lo & ~hi);
+  counts.maxima += CountBytes(hi & ~lo);
+}
+
+/**
+ * The topology pass over coarse row r: classifies its (up to 4) fine rows as whole rows
+ * (VertexClassifier::ClassifyRow, thesis §5.2.1), then decides every group by the six rules. A
+ * full 2x2x2 group whose eight points are regular (most of them) takes the precomputed average;
+ * the others go through SelectGroupVertex. Integer types offer the classified extrema as
+ * global-extremum candidates; floating types offer every row's extreme values.
+ */
+template <typename T>
+void TopologyRow(const LevelPass<T>& pass, const VertexClassifier<T>& classify, std::int64_t r,
+  TopologyWorker<T>& w)
+{
+  const auto& fd = pass.fd;
+  const std::int64_t nc = pass.nc;
+  std::int64_t jk[4];
+  const int m = pass.FineRows(r, jk);
+  const T* rowValues[4];
+  const CriticalType* rowType[4];
+  for (int row = 0; row < m; ++row)
+  {
+    CriticalType* t = w.types.data() + row * fd[0];
+    classify.ClassifyRow(jk[row] % fd[1], jk[row] / fd[1], t);
+    rowType[row] = t;
+    rowValues[row] = pass.FineRow(jk[row]);
+    if constexpr (std::is_floating_point<T>::value)
+    {
+      if (pass.options.keepGlobalExtrema)
+      {
+        OfferRowExtrema(rowValues[row], fd[0], nc, jk[row] * fd[0], w.candidates);
+      }
+    }
+  }
+  T* out = pass.coarse.values.data() + r * pass.cd[0];
+  std::uint8_t* sel = pass.selected ? pass.selected + r * pass.cd[0] : w.selection.data();
+  // full groups: pairs of columns of four rows
+  const std::int64_t full = m == 4 ? fd[0] / 2 : 0;
+  if (full > 0)
+  {
+    AverageFullGroups(
+      rowValues[0], rowValues[1], rowValues[2], rowValues[3], full, nc, w.average.data());
+  }
+  T values[8];
+  CriticalType types[8];
+  std::int64_t averaged = 0;
+  const auto* t0 = reinterpret_cast<const std::uint8_t*>(rowType[0]);
+  const auto* t1 = reinterpret_cast<const std::uint8_t*>(m == 4 ? rowType[1] : rowType[0]);
+  const auto* t2 = reinterpret_cast<const std::uint8_t*>(m == 4 ? rowType[2] : rowType[0]);
+  const auto* t3 = reinterpret_cast<const std::uint8_t*>(m == 4 ? rowType[3] : rowType[0]);
+  for (std::int64_t ci = 0; ci < full; ++ci)
+  {
+    const std::int64_t i0 = 2 * ci;
+    std::uint16_t pair[4];
+    std::memcpy(&pair[0], t0 + i0, 2);
+    std::memcpy(&pair[1], t1 + i0, 2);
+    std::memcpy(&pair[2], t2 + i0, 2);
+    std::memcpy(&pair[3], t3 + i0, 2);
+    const std::uint64_t word = std::uint64_t(pair[0]) | (std::uint64_t(pair[1]) << 16) |
+      (std::uint64_t(pair[2]) << 32) | (std::uint64_t(pair[3]) << 48);
+    if (!word) // rule 2 without the search
+    {
+      out[ci] = w.average[std::size_t(ci)];
+      sel[ci] = SelectedAverage;
+      ++averaged;
+      continue;
+    }
+    for (int row = 0; row < 4; ++row)
+    {
+      values[2 * row] = rowValues[row][i0 * nc];
+      values[2 * row + 1] = rowValues[row][(i0 + 1) * nc];
+    }
+    int rule = 2;
+    const int pick = FullGroupPick(values, word, rule);
+    out[ci] = values[pick];
+    sel[ci] = std::uint8_t(pick);
+    ++w.stats.groupsByRule[std::size_t(rule)];
+    CountCritical(word, w.stats.fineCounts);
+    if constexpr (!std::is_floating_point<T>::value)
+    {
+      // the extrema are global-extremum candidates
+      const std::uint64_t lo = word & ByteOnes, hi = (word >> 1) & ByteOnes;
+      for (std::uint64_t e = lo ^ hi; e; e &= e - 1)
+      {
+        const int a = LowestByte(e);
+        const std::int64_t p = i0 + (a & 1) + fd[0] * jk[a >> 1];
+        if ((hi >> (8 * a)) & 1u)
+        {
+          w.candidates.OfferMax(values[a], p);
+        }
+        else
+        {
+          w.candidates.OfferMin(values[a], p);
+        }
+      }
+    }
+  }
+  w.stats.groupsByRule[2] += averaged;
+  // the other groups (smaller boundary groups, 2D and 1D grids)
+  for (std::int64_t ci = full; ci < pass.cd[0]; ++ci)
+  {
+    const std::int64_t i0 = ci * pass.g[0], i1 = std::min(fd[0], i0 + pass.g[0]);
+    int n = 0;
+    for (int row = 0; row < m; ++row)
+    {
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        values[n] = rowValues[row][i * nc];
+        types[n] = rowType[row][i];
+        if constexpr (!std::is_floating_point<T>::value)
+        {
+          if (types[n] == CriticalType::Maximum)
+          {
+            w.candidates.OfferMax(values[n], i + fd[0] * jk[row]);
+          }
+          else if (types[n] == CriticalType::Minimum)
+          {
+            w.candidates.OfferMin(values[n], i + fd[0] * jk[row]);
+          }
+        }
+        ++n;
+      }
+    }
+    int rule = 2;
+    const int pick = SelectGroupVertex(values, types, n, &rule);
+    out[ci] = pick < 0 ? FromAverage<T>(GroupAverage(values, n)) : values[pick];
+    sel[ci] = pick < 0 ? SelectedAverage : std::uint8_t(pick);
+    ++w.stats.groupsByRule[std::size_t(rule)];
+    CountCritical(types, n, w.stats.fineCounts);
+  }
+}
+
+/// The baselines over coarse row r: the group's first point (selection 0) or its average.
+template <typename T>
+void BaselineRow(const LevelPass<T>& pass, std::int64_t r)
+{
+  const auto& fd = pass.fd;
+  const std::int64_t nc = pass.nc;
+  const bool subsample = pass.options.method == DownsamplingMethod::Subsample;
+  T* out = pass.coarse.values.data() + r * pass.cd[0];
+  if (pass.selected)
+  {
+    std::fill_n(
+      pass.selected + r * pass.cd[0], pass.cd[0], subsample ? std::uint8_t(0) : SelectedAverage);
+  }
+  std::int64_t jk[4];
+  const int m = pass.FineRows(r, jk);
+  const T* rowValues[4];
+  for (int row = 0; row < m; ++row)
+  {
+    rowValues[row] = pass.FineRow(jk[row]);
+  }
+  if (subsample)
+  {
+    for (std::int64_t ci = 0; ci < pass.cd[0]; ++ci)
+    {
+      out[ci] = rowValues[0][ci * pass.g[0] * nc];
+    }
+    return;
+  }
+  const std::int64_t full = m == 4 ? fd[0] / 2 : 0;
+  if (full > 0)
+  {
+    AverageFullGroups(rowValues[0], rowValues[1], rowValues[2], rowValues[3], full, nc, out);
+  }
+  T values[8];
+  for (std::int64_t ci = full; ci < pass.cd[0]; ++ci)
+  {
+    const std::int64_t i0 = ci * pass.g[0], i1 = std::min(fd[0], i0 + pass.g[0]);
+    int n = 0;
+    for (int row = 0; row < m; ++row)
+    {
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        values[n++ & 7] = rowValues[row][i * nc]; // n < 8: m <= 4 rows of <= 2 points
+      }
+    }
+    out[ci] = FromAverage<T>(GroupAverage(values, n));
+  }
+}
+
+/**
+ * KeepGlobalExtrema (see the header): the groups of the level's global maximum and minimum
+ * select them, both kept when in different groups, otherwise the one farther from the average.
+ * Runs after the pass, on the one or two groups concerned.
+ */
+template <typename T>
+void SelectGlobalExtrema(const LevelPass<T>& pass, std::int64_t argMax, std::int64_t argMin)
+{
+  for (const std::int64_t p : { argMax, argMin })
+  {
+    if (p < 0)
+    {
+      continue;
+    }
+    const std::int64_t i = p % pass.fd[0], j = (p / pass.fd[0]) % pass.fd[1],
+                       k = p / (pass.fd[0] * pass.fd[1]);
+    const std::int64_t c =
+      i / pass.g[0] + pass.cd[0] * (j / pass.g[1] + pass.cd[1] * (k / pass.g[2]));
+    std::int64_t ids[8];
+    T values[8];
+    const int n = pass.Group(c, ids);
+    int hasMax = -1, hasMin = -1;
+    for (int a = 0; a < n; ++a)
+    {
+      values[a] = pass.fine.Value(ids[a]);
+      hasMax = ids[a] == argMax ? a : hasMax;
+      hasMin = ids[a] == argMin ? a : hasMin;
+    }
+    int pick = std::max(hasMax, hasMin);
+    if (hasMax >= 0 && hasMin >= 0)
+    {
+      const double avg = GroupAverage(values, n);
+      pick = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
+        ? hasMax
+        : hasMin;
+    }
+    pass.coarse.values[std::size_t(c)] = values[pick];
+    if (pass.selected)
+    {
+      pass.selected[c] = std::uint8_t(pick);
+    }
+  }
+}
+
+/// The level's statistics from the workers' (regular points: the fine points not critical).
+template <typename T>
+DownsamplingLevelStatistics MergeWorkers(
+  const std::vector<TopologyWorker<T>>& workers, std::int64_t finePoints)
+{
+  DownsamplingLevelStatistics stats;
+  for (const auto& w : workers)
+  {
+    for (std::size_t r = 0; r < w.stats.groupsByRule.size(); ++r)
+    {
+      stats.groupsByRule[r] += w.stats.groupsByRule[r];
+    }
+    stats.fineCounts.Add(w.stats.fineCounts);
+  }
+  const auto& c = stats.fineCounts;
+  stats.fineCounts.regular = finePoints - c.minima - c.maxima - c.saddles;
+  return stats;
+}
+
 template <typename T>
 Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& options,
   ImageBuffer<T>& coarse, DownsamplingLevelStatistics& stats, ProgressVisitor* progress,
   std::vector<std::uint8_t>* selection)
 {
-  const auto& fd = fine.geometry.dimensions;
   coarse.geometry = CoarserGeometry(fine.geometry);
-  const auto& cd = coarse.geometry.dimensions;
   coarse.values.assign(std::size_t(coarse.geometry.NumberOfPoints()), T(0));
   if (selection)
   {
     selection->assign(coarse.values.size(), SelectedAverage);
   }
-  // where each coarse vertex's value came from (a scratch byte when not recorded)
-  std::uint8_t scratch = 0;
-  std::uint8_t* const selected = selection ? selection->data() : nullptr;
-  const std::ptrdiff_t selectedStep = selection ? 1 : 0;
-  const bool topology = options.method == DownsamplingMethod::Topology;
-  // the global extrema of this level in the tie-break order (NaN skipped)
-  std::int64_t argMax = -1, argMin = -1;
-  if (topology && options.keepGlobalExtrema)
+  const LevelPass<T> pass(fine, options, coarse, selection ? selection->data() : nullptr);
+  stats = DownsamplingLevelStatistics();
+  bool done = true;
+  if (options.method == DownsamplingMethod::Topology)
   {
-    const std::int64_t n = fine.geometry.NumberOfPoints();
-    T vMax = T(0), vMin = T(0);
-    for (std::int64_t p = 0; p < n; ++p)
-    {
-      const T v = fine.Value(p);
-      if (v != v)
-      {
-        continue;
-      }
-      if (argMax < 0 || !(v < vMax))
-      {
-        argMax = p;
-        vMax = v;
-      }
-      if (argMin < 0 || v < vMin)
-      {
-        argMin = p;
-        vMin = v;
-      }
-    }
-  }
-  const VertexClassifier<T> classify(fine, options.neighbourhood);
-  // group extent per axis: 2 along axes with more than one point, 1 otherwise
-  std::array<std::int64_t, 3> g{};
-  for (int a = 0; a < 3; ++a)
-  {
-    g[a] = fd[a] > 1 ? 2 : 1;
-  }
-  const std::int64_t rows = cd[1] * cd[2];
-  const std::int64_t rowsPerItem =
-    std::max<std::int64_t>(1, 8192 / std::max<std::int64_t>(cd[0], 1));
-  const std::int64_t items = (rows + rowsPerItem - 1) / rowsPerItem;
-  const std::int64_t threads =
-    options.numberOfThreads > 0 ? options.numberOfThreads : NumberOfThreads();
-  std::vector<DownsamplingLevelStatistics> perThread(
-    std::size_t(std::max<std::int64_t>(threads, 1)));
-  const std::int64_t nc = fine.numberOfComponents;
-  const T* base = fine.data + fine.component;
-  // Topology: per coarse row, the (up to 4) fine rows it covers are classified as whole rows
-  // (VertexClassifier::ClassifyRow), then every group reads its types from those rows
-  const auto topologyItem = [&](std::int64_t item, std::int64_t slot) {
-    DownsamplingLevelStatistics& st = perThread[std::size_t(slot)];
-    std::vector<CriticalType> rowTypes(std::size_t(4 * fd[0]));
-    std::int64_t typeCounts[4] = { 0, 0, 0, 0 };
-    const std::int64_t maxI = argMax >= 0 ? argMax % fd[0] : -1;
-    const std::int64_t maxJK = argMax >= 0 ? argMax / fd[0] : -1;
-    const std::int64_t minI = argMin >= 0 ? argMin % fd[0] : -1;
-    const std::int64_t minJK = argMin >= 0 ? argMin / fd[0] : -1;
-    T values[8];
-    CriticalType types[8];
-    const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
-    for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
-    {
-      const std::int64_t cj = r % cd[1];
-      const std::int64_t ck = r / cd[1];
-      T* out = coarse.values.data() + r * cd[0];
-      std::uint8_t* sel = selected ? selected + r * cd[0] : &scratch;
-      const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
-      const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
-      // the fine rows of this coarse row in group order (k outer, j inner)
-      const T* rowValues[4];
-      const CriticalType* rowType[4];
-      int m = 0;
-      int rowOfMax = -1, rowOfMin = -1;
-      for (std::int64_t k = k0; k < k1; ++k)
-      {
-        for (std::int64_t j = j0; j < j1; ++j)
+    const VertexClassifier<T> classify(fine, options.neighbourhood);
+    std::vector<TopologyWorker<T>> workers(std::size_t(pass.threads), TopologyWorker<T>(pass));
+    done = ParallelDynamic(
+      pass.items, pass.threads, progress, [&](std::int64_t item, std::int64_t slot) {
+        const std::int64_t r1 = std::min(pass.rows, (item + 1) * pass.rowsPerItem);
+        for (std::int64_t r = item * pass.rowsPerItem; r < r1; ++r)
         {
-          const std::int64_t jk = j + fd[1] * k;
-          rowValues[m] = base + jk * fd[0] * nc;
-          CriticalType* t = rowTypes.data() + m * fd[0];
-          classify.ClassifyRow(j, k, t);
-          for (std::int64_t i = 0; i < fd[0]; ++i)
-          {
-            ++typeCounts[int(t[i])];
-          }
-          rowType[m] = t;
-          rowOfMax = jk == maxJK ? m : rowOfMax;
-          rowOfMin = jk == minJK ? m : rowOfMin;
-          ++m;
-        }
-      }
-      const bool plainRow = m == 4 && rowOfMax < 0 && rowOfMin < 0;
-      for (std::int64_t ci = 0; ci < cd[0]; ++ci, sel += selectedStep)
-      {
-        const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
-        if (plainRow && i1 - i0 == 2)
-        {
-          // the common case: a full 2x2x2 group without the global extrema
-          for (int row = 0; row < 4; ++row)
-          {
-            values[2 * row] = rowValues[row][i0 * nc];
-            values[2 * row + 1] = rowValues[row][(i0 + 1) * nc];
-            types[2 * row] = rowType[row][i0];
-            types[2 * row + 1] = rowType[row][i0 + 1];
-          }
-          std::uint64_t anyCritical;
-          static_assert(sizeof(types) == sizeof(anyCritical), "8 one-byte types");
-          std::memcpy(&anyCritical, types, sizeof(anyCritical));
-          if (!anyCritical) // rule 2 without the search
-          {
-            out[ci] = FromAverage<T>(GroupAverage(values, 8));
-            *sel = SelectedAverage;
-            ++st.groupsByRule[2];
-            continue;
-          }
-          int rule = 2;
-          const int pick = SelectGroupVertex(values, types, 8, &rule);
-          out[ci] = pick < 0 ? FromAverage<T>(GroupAverage(values, 8)) : values[pick];
-          *sel = pick < 0 ? SelectedAverage : std::uint8_t(pick);
-          ++st.groupsByRule[std::size_t(rule)];
-          continue;
-        }
-        int n = 0, hasMax = -1, hasMin = -1;
-        for (int row = 0; row < m; ++row)
-        {
-          for (std::int64_t i = i0; i < i1; ++i)
-          {
-            values[n] = rowValues[row][i * nc];
-            types[n] = rowType[row][i];
-            hasMax = (row == rowOfMax && i == maxI) ? n : hasMax;
-            hasMin = (row == rowOfMin && i == minI) ? n : hasMin;
-            ++n;
-          }
-        }
-        int rule = 2;
-        int pick = SelectGroupVertex(values, types, n, &rule);
-        ++st.groupsByRule[std::size_t(rule)];
-        if (hasMax >= 0 && hasMin >= 0)
-        {
-          const double avg = GroupAverage(values, n);
-          pick = std::abs(double(values[hasMax]) - avg) >= std::abs(double(values[hasMin]) - avg)
-            ? hasMax
-            : hasMin;
-        }
-        else if (hasMax >= 0 || hasMin >= 0)
-        {
-          pick = std::max(hasMax, hasMin);
-        }
-        out[ci] = pick < 0 ? FromAverage<T>(GroupAverage(values, n)) : values[pick];
-        *sel = pick < 0 ? SelectedAverage : std::uint8_t(pick);
-      }
-    }
-    st.fineCounts.regular += typeCounts[int(CriticalType::Regular)];
-    st.fineCounts.minima += typeCounts[int(CriticalType::Minimum)];
-    st.fineCounts.maxima += typeCounts[int(CriticalType::Maximum)];
-    st.fineCounts.saddles += typeCounts[int(CriticalType::Saddle)];
-  };
-  const bool done = topology
-    ? ParallelDynamic(items, threads, progress, topologyItem)
-    : ParallelDynamic(items, threads, progress, [&](std::int64_t item, std::int64_t) {
-        // the baselines: the group's first vertex (selection 0) or its average
-        const bool subsample = options.method == DownsamplingMethod::Subsample;
-        T values[8];
-        const std::int64_t r1 = std::min(rows, (item + 1) * rowsPerItem);
-        for (std::int64_t r = item * rowsPerItem; r < r1; ++r)
-        {
-          const std::int64_t cj = r % cd[1];
-          const std::int64_t ck = r / cd[1];
-          T* out = coarse.values.data() + r * cd[0];
-          if (selected)
-          {
-            std::fill_n(selected + r * cd[0], cd[0], subsample ? std::uint8_t(0) : SelectedAverage);
-          }
-          const std::int64_t j0 = cj * g[1], j1 = std::min(fd[1], j0 + g[1]);
-          const std::int64_t k0 = ck * g[2], k1 = std::min(fd[2], k0 + g[2]);
-          for (std::int64_t ci = 0; ci < cd[0]; ++ci)
-          {
-            const std::int64_t i0 = ci * g[0], i1 = std::min(fd[0], i0 + g[0]);
-            if (subsample)
-            {
-              out[ci] = fine.Value(fine.geometry.Index(i0, j0, k0));
-              continue;
-            }
-            int n = 0;
-            for (std::int64_t k = k0; k < k1; ++k)
-            {
-              for (std::int64_t j = j0; j < j1; ++j)
-              {
-                for (std::int64_t i = i0; i < i1; ++i)
-                {
-                  values[n++] = fine.Value(fine.geometry.Index(i, j, k));
-                }
-              }
-            }
-            out[ci] = FromAverage<T>(GroupAverage(values, n));
-          }
+          TopologyRow(pass, classify, r, workers[std::size_t(slot)]);
         }
       });
+    if (done)
+    {
+      stats = MergeWorkers(workers, fine.geometry.NumberOfPoints());
+      if (options.keepGlobalExtrema)
+      {
+        ExtremumCandidates<T> all;
+        for (const auto& w : workers)
+        {
+          all.Merge(w.candidates);
+        }
+        SelectGlobalExtrema(pass, all.maxIndex, all.minIndex);
+      }
+    }
+  }
+  else
+  {
+    done =
+      ParallelDynamic(pass.items, pass.threads, progress, [&](std::int64_t item, std::int64_t) {
+        const std::int64_t r1 = std::min(pass.rows, (item + 1) * pass.rowsPerItem);
+        for (std::int64_t r = item * pass.rowsPerItem; r < r1; ++r)
+        {
+          BaselineRow(pass, r);
+        }
+      });
+  }
   if (!done)
   {
     coarse.values.clear();
@@ -290,15 +717,6 @@ Status DownsampleOneLevel(const ImageGrid<T>& fine, const DownsamplingOptions& o
       selection->clear();
     }
     return Status::Aborted();
-  }
-  stats = DownsamplingLevelStatistics();
-  for (const auto& s : perThread)
-  {
-    for (std::size_t r = 0; r < s.groupsByRule.size(); ++r)
-    {
-      stats.groupsByRule[r] += s.groupsByRule[r];
-    }
-    stats.fineCounts.Add(s.fineCounts);
   }
   return Status::Ok();
 }
