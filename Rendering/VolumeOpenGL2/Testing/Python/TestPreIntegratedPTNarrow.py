@@ -29,7 +29,6 @@ import unittest
 
 import numpy as np
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
 
@@ -316,12 +315,7 @@ class TestNarrowBadInput(unittest.TestCase):
 
     def test_zero_width_scalar_range(self):
         # every scalar equal: a homogeneous volume, rendered as the reference renders it
-        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
-        a = vtkDoubleArray()
-        a.SetName("constant")
-        a.SetNumberOfTuples(grid.GetNumberOfPoints())
-        a.Fill(0.5)
-        grid.GetPointData().SetScalars(a)
+        grid = S.constant_scalars(mesh("COARSE"))
         prop = ramp(mesh("COARSE"), 0.3, 0.3, 1.0)  # constant opacity over any range
         msgs, sc = self.scene(grid, prop)
         self.assertMessage(msgs.warnings, "scalar range has zero width")
@@ -337,14 +331,7 @@ class TestNarrowBadInput(unittest.TestCase):
         """`count` RGB colour nodes alternating over the scalar range, opacity 0.3: linear in RGB
         and in tau = -ln(1 - o) / u, so each node is one control point."""
         lo, hi = grid.GetPointData().GetScalars().GetRange()
-        prop = ramp(grid, 0.3, 0.3, 1.0)
-        # one call: count AddRGBPoint calls re-sort the nodes each time, which took 36 s of
-        # processor time for 21855 nodes (the test timed out at 120 s)
-        table = []
-        for k in range(count):
-            table += [k % 2, 0.5, 1 - k % 2]
-        prop.GetRGBTransferFunction().BuildFunctionFromTable(lo, hi, count, table)
-        return prop
+        return S.alternating_colour_nodes(ramp(grid, 0.3, 0.3, 1.0), lo, hi, count)
 
     def test_thousands_of_control_points(self):
         grid = mesh("COARSE")

@@ -818,13 +818,7 @@ class TestTetrahedralRayCastBadInput(unittest.TestCase):
 
     def test_zero_width_scalar_range(self):
         # every scalar equal: a homogeneous volume, said once and drawn as the reference draws it
-        from vtkmodules.vtkCommonCore import vtkDoubleArray
-        grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300)
-        a = vtkDoubleArray()
-        a.SetName("constant")
-        a.SetNumberOfTuples(grid.GetNumberOfPoints())
-        a.Fill(0.5)
-        grid.GetPointData().SetScalars(a)
+        grid = S.constant_scalars(S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 300))
         prop = smooth(grid)
         prop.GetScalarOpacity().RemoveAllPoints()
         prop.GetScalarOpacity().AddPoint(0.0, 0.3)
@@ -847,10 +841,7 @@ class TestTetrahedralRayCastBadInput(unittest.TestCase):
         prop = smooth(grid)
         lo, hi = grid.GetPointData().GetScalars().GetRange()
         count = 2000
-        table = []
-        for k in range(count):
-            table += [k % 2, 0.5, 1 - k % 2]
-        prop.GetRGBTransferFunction().BuildFunctionFromTable(lo, hi, count, table)
+        S.alternating_colour_nodes(prop, lo, hi, count)
         msgs, sc, cam = self.tf_scene(grid, prop)
         self.assertEqual(msgs.errors, [])
         img = sc.captured()

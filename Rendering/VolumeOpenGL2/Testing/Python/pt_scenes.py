@@ -137,6 +137,30 @@ def reference(grid, prop, cam, size=(160, 160), mapping=None):
         np.float64)
 
 
+def constant_scalars(grid, value=0.5):
+    """A copy of grid whose point scalars are all `value` (a scalar range of zero width)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    out = grid.NewInstance()
+    out.DeepCopy(grid)
+    a = vtkDoubleArray()
+    a.SetName("constant")
+    a.SetNumberOfTuples(out.GetNumberOfPoints())
+    a.Fill(value)
+    out.GetPointData().SetScalars(a)
+    return out
+
+
+def alternating_colour_nodes(prop, lo, hi, count):
+    """Replaces prop's colour function by `count` RGB nodes evenly over [lo, hi], alternating red
+    and blue (each node a control point), in one call: as many AddRGBPoint calls re-sort the
+    nodes each time (36 s of processor time for 21855 nodes)."""
+    table = []
+    for k in range(count):
+        table += [k % 2, 0.5, 1 - k % 2]
+    prop.GetRGBTransferFunction().BuildFunctionFromTable(lo, hi, count, table)
+    return prop
+
+
 def errors(a, b):
     """(max, RMS) of two float RGBA images in [0, 1], in 1/255."""
     return metrics.max_error(255.0 * a, 255.0 * b), metrics.rms_error(255.0 * a, 255.0 * b)
