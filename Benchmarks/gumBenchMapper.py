@@ -505,7 +505,9 @@ def main(argv=None):
     images = [512] if args.short else args.images
     tfs = ["sharp"] if args.short else args.tfs
     if args.narrow:
-        tfs = ["tent200", "tent1000", "rings"]
+        # the narrow functions, or those of --tfs where it names some of them
+        narrow = ["tent200", "tent1000", "rings"]
+        tfs = [t for t in args.tfs if t in narrow] or narrow
         if args.renderers == ALL_RENDERERS:
             args.renderers = ["gum-exact", "vtk-projected-tetra"]
     if args.control_points:
