@@ -12,6 +12,9 @@ FULL, and ADAPTIVE rows where the package's mapper has that texture mode), and m
 * the median of `repeats` further frames of the same view, **interleaved**: every round renders
   one frame of every renderer of the scene, so a change of the machine's load during the run
   falls on all renderers alike;
+* for gum, the volume texture's memory as a fraction of FULL's (texture_fraction) and, in
+  ADAPTIVE, the scalar error the adaptive texture reached (adaptive_error, a fraction of the
+  range; the bound is error_bound);
 * a GPU memory estimate (the textures each mapper allocates, from their formats; see
   `gpu_memory`): the volume texture (VTK: the scalar type's size, R8 for uint8; gum FULL: R32F,
   4 B per voxel; ADAPTIVE: what the mapper reports), gum's block grid and FAST_2D table, and the
@@ -86,12 +89,16 @@ VOLUMES = ["blobs", "frog"]
 # gum's image-data mapper: (renderer name, mode setter)
 GUM_MODES = [("gum-exact", "SetModeToExact"), ("gum-fast-2d", "SetModeToFast2D")]
 # ADAPTIVE texture mode (issue 18 item 3), where the mapper has it: error bounds (fractions of
-# the scalar range, L-infinity) of the rows
+# the scalar range, L-infinity; blocks empty where the transfer function has zero extinction
+# (AdaptiveEmptyFromTransferFunction) or all at the volume's minimum (AdaptiveEmptyRange [min,
+# min]: the background, transparent in every transfer function here), block size 17) of the
+# rows, each at the first sample distance only
 ADAPTIVE_BOUNDS = [0.01, 0.05]
 FIELDS = ["renderer", "mode", "texture_mode", "error_bound", "volume", "dims", "scalar_type",
           "tf", "width", "projection", "sample_distance", "sample_distance_world",
           "opacity_model", "first_frame_s", "median_frame_s", "frames", "gpu_volume_mib",
-          "gpu_total_mib", "rms_covered", "max_error", "covered_pixels", "reference_s",
+          "gpu_total_mib", "texture_fraction", "adaptive_error", "rms_covered", "max_error",
+          "covered_pixels", "reference_s",
           "reference_residual", "load_1min", "gl_renderer"]
 MIB = 1024.0 * 1024.0
 
@@ -308,7 +315,10 @@ def gum_renderers(distances):
             continue
         for texture, bound_setter, bound in textures:
             label = name if texture == "full" else "%s-adaptive-%g" % (name, bound)
-            for d in (distances or GUM_DISTANCES[name]):
+            steps = distances or GUM_DISTANCES[name]
+            if texture == "adaptive":
+                steps = steps[:1]  # ADAPTIVE at the first (VTK's default) distance only
+            for d in steps:
                 def factory(data, mode=mode, d=d, texture=texture, bound_setter=bound_setter,
                             bound=bound):
                     m = cls()
@@ -320,6 +330,10 @@ def gum_renderers(distances):
                     if texture == "adaptive":
                         m.SetTextureMode(cls.ADAPTIVE)
                         getattr(m, bound_setter)(bound)
+                        m.AdaptiveEmptyFromTransferFunctionOn()
+                        lo = data.GetPointData().GetScalars().GetRange()[0]
+                        m.UseAdaptiveEmptyRangeOn()  # the background value: transparent in
+                        m.SetAdaptiveEmptyRange(lo, lo)  # every transfer function here
                     return m
                 out.append((label, name[4:], texture, bound, d, factory))
     return out
@@ -360,6 +374,13 @@ def run_scene(args, writer, vol_name, dims, data, tf, size, projection, renderer
         gum_mapper = not name.startswith("vtk")
         world = (w.mapper.GetLastSampleDistance() if gum_mapper
                  else w.mapper.GetSampleDistance())
+        fraction, reached = "", ""
+        if gum_mapper and hasattr(w.mapper, "GetFullTextureMemoryBytes"):
+            if w.mapper.GetFullTextureMemoryBytes() > 0:
+                fraction = "%.4f" % (w.mapper.GetTextureMemoryBytes() /
+                                     w.mapper.GetFullTextureMemoryBytes())
+            if texture == "adaptive":
+                reached = "%.3g" % (w.mapper.GetAdaptiveMaxError() / max(hi - lo, 1e-300))
         row = dict(renderer=name, mode=mode, texture_mode=texture, error_bound=bound,
                    volume=vol_name, dims=dims,
                    scalar_type=data.GetPointData().GetScalars().GetDataTypeAsString(), tf=tf,
@@ -368,6 +389,7 @@ def run_scene(args, writer, vol_name, dims, data, tf, size, projection, renderer
                    first_frame_s="%.4f" % firsts[k],
                    median_frame_s="%.4f" % statistics.median(times[k]), frames=len(times[k]),
                    gpu_volume_mib="%.3f" % vol_mib, gpu_total_mib="%.3f" % total_mib,
+                   texture_fraction=fraction, adaptive_error=reached,
                    rms_covered="%.4f" % rms, max_error="%.2f" % worst, covered_pixels=covered,
                    reference_s="%.2f" % ref_s, reference_residual="%.2e" % residual,
                    load_1min="%.1f" % os.getloadavg()[0], gl_renderer=gl)

@@ -4,8 +4,8 @@
 * gumBenchImageMapper.png: median frame time against RMS error over the covered pixels (1/255,
   against gum's image-data reference renderer), one panel per volume and transfer function
   (rows: volume, image size, projection), one colour per renderer, each renderer's points (its
-  sample distances in voxels, labelled) joined in order of sample distance; the Pareto front of
-  each panel drawn in grey;
+  sample distances in voxels, labelled) joined in order of sample distance (ADAPTIVE rows:
+  triangles); the Pareto front of each panel drawn in grey;
 * gumBenchImageMapper_memory.png: the GPU memory estimate (MiB, all textures) against the same
   error.
 
@@ -69,8 +69,9 @@ def panels(rows, column, xlabel, filename, directory, front):
                 xs = [p[column] for p in pts]
                 ys = [max(p[2], 1e-3) for p in pts]
                 everything += list(zip(xs, ys))
-                ax.plot(xs, ys, "o-" if name.startswith("vtk") else "s-", color=palette[name],
-                        label=name, ms=4, lw=1)
+                style = ("o-" if name.startswith("vtk") else "^--" if "adaptive" in name
+                         else "s-")
+                ax.plot(xs, ys, style, color=palette[name], label=name, ms=4, lw=1)
                 for p, x, y in zip(pts, xs, ys):
                     ax.annotate("%g" % p[0], (x, y), textcoords="offset points", xytext=(3, 3),
                                 fontsize=6)
