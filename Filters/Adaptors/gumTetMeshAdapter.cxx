@@ -15,6 +15,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <cmath>
+#include <initializer_list>
 
 gum::PointView gumTetMeshAdapter::ViewPoints(vtkPoints* points, vtkSmartPointer<vtkDataArray>& keep)
 {
@@ -209,4 +210,18 @@ gum::ScalarView gumTetMeshAdapter::Scalars(vtkDataArray* array)
   }
   this->ScalarsKeep = copy;
   return gum::ScalarView(copy->GetPointer(0), n);
+}
+
+std::size_t gumTetMeshAdapter::MemoryInBytes() const
+{
+  std::size_t bytes =
+    this->TheMesh.MemoryInBytes() + this->Connectivity.capacity() * sizeof(std::int64_t);
+  for (vtkDataArray* copy : { this->PointsKeep.Get(), this->ScalarsKeep.Get() })
+  {
+    if (copy)
+    {
+      bytes += std::size_t(copy->GetNumberOfValues()) * std::size_t(copy->GetDataTypeSize());
+    }
+  }
+  return bytes;
 }

@@ -49,6 +49,10 @@ public:
    */
   gum::ScalarView Scalars(vtkDataArray* array);
 
+  /// Bytes the adapter holds beyond the grid's own arrays: the mesh's derived tables
+  /// (gum::TetMesh::MemoryInBytes) and the converted copies (points, connectivity, scalars).
+  std::size_t MemoryInBytes() const;
+
   /// Views of any vtkPoints (float and double zero-copy).
   static gum::PointView ViewPoints(vtkPoints* points, vtkSmartPointer<vtkDataArray>& keep);
 

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 vtkObjectFactoryNewMacro(gumPreIntegratedProjectedTetrahedraMapper);
 
@@ -572,6 +573,63 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     F.TableUpdateIsLocal = false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------------------------
+vtkIdType gumPreIntegratedProjectedTetrahedraMapper::GetMemoryInBytes(int category)
+{
+  const gumProjectedTetrahedraFrame& F = *this->Frame;
+  const auto bytes = [](const auto& v) {
+    return vtkIdType(v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type));
+  };
+  switch (category)
+  {
+    case MEMORY_MESH_MODEL:
+      return vtkIdType(F.Adapter.MemoryInBytes());
+    case MEMORY_CELL_DATA:
+      return bytes(F.Geometry.points) + bytes(F.Geometry.triangles) + bytes(F.Geometry.planes) +
+        bytes(F.Geometry.functions) + bytes(F.Geometry.valid) + bytes(F.GradientField);
+    case MEMORY_SORT:
+      return vtkIdType(F.Sorter.MemoryInBytes()) + bytes(F.Order) + bytes(F.Clusters) +
+        bytes(F.Visible) + bytes(F.Imaginary);
+    case MEMORY_TABLES:
+      return vtkIdType(
+        F.Tables.GetVolumeTable().MemoryInBytes() + F.Tables.GetIsosurfaceTable().MemoryInBytes());
+    case MEMORY_DEVICE_HOST_COPIES:
+    case MEMORY_GPU_CELL_DATA:
+    case MEMORY_GPU_TABLES:
+    case MEMORY_GPU_IMAGES:
+      return this->DeviceMemory[category - MEMORY_DEVICE_HOST_COPIES];
+    default:
+      return 0;
+  }
+}
+
+const char* gumPreIntegratedProjectedTetrahedraMapper::GetMemoryCategoryName(int category)
+{
+  static const char* const names[NUMBER_OF_MEMORY_CATEGORIES] = { "mesh model", "cell data", "sort",
+    "tables", "device host copies", "GPU cell data", "GPU tables", "GPU images" };
+  return (category >= 0 && category < NUMBER_OF_MEMORY_CATEGORIES) ? names[category] : "";
+}
+
+vtkIdType gumPreIntegratedProjectedTetrahedraMapper::GetHostMemoryInBytes()
+{
+  vtkIdType sum = 0;
+  for (int c = MEMORY_MESH_MODEL; c <= MEMORY_DEVICE_HOST_COPIES; ++c)
+  {
+    sum += this->GetMemoryInBytes(c);
+  }
+  return sum;
+}
+
+vtkIdType gumPreIntegratedProjectedTetrahedraMapper::GetGPUMemoryInBytes()
+{
+  vtkIdType sum = 0;
+  for (int c = MEMORY_GPU_CELL_DATA; c < NUMBER_OF_MEMORY_CATEGORIES; ++c)
+  {
+    sum += this->GetMemoryInBytes(c);
+  }
+  return sum;
 }
 
 void gumPreIntegratedProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -263,6 +263,44 @@ public:
   vtkGetMacro(LastNumberOfAddedControlPoints, int);
   ///@}
 
+  /// What the mapper holds, by category (GetMemoryInBytes; the bytes per tet of each are
+  /// measured in Documentation/algorithms/projected-tetrahedra.md). Host memory first, then GPU
+  /// memory (on Mesa llvmpipe the GPU's memory is this process's memory too).
+  enum MemoryCategories
+  {
+    /// host: the mesh model (gum::TetMesh's tables: adjacency with faces paired by position,
+    /// boundary list; the converted copies of the adapter, none for float / double points
+    /// and 64-bit cell arrays)
+    MEMORY_MESH_MODEL = 0,
+    /// host: the per-cell data of projection (gum::ProjectedTetrahedraGeometry: points with
+    /// their scalar, triangles, face planes, linear functions) and the smooth isosurfaces'
+    /// gradient fields
+    MEMORY_CELL_DATA = 1,
+    /// host: the visibility sorter's tables (phase I, per-view work, its result), the order
+    /// and clusters handed to the device, the cull and imaginary flags
+    MEMORY_SORT = 2,
+    /// host: the pre-integration tables (none in EXACT mode without isovalues)
+    MEMORY_TABLES = 3,
+    /// host: copies the device implementation keeps between frames (THESIS_PT's projected
+    /// vertices)
+    MEMORY_DEVICE_HOST_COPIES = 4,
+    /// GPU: per-point and per-cell buffers (points, corners, planes, functions, gradients),
+    /// the order and the index buffer
+    MEMORY_GPU_CELL_DATA = 5,
+    /// GPU: tables, control points, table knots, isovalues
+    MEMORY_GPU_TABLES = 6,
+    /// GPU: the float images (per pixel, not per cell)
+    MEMORY_GPU_IMAGES = 7,
+    NUMBER_OF_MEMORY_CATEGORIES = 8
+  };
+  /// Bytes held in `category` (MemoryCategories) after the last render; 0 for an unknown one.
+  vtkIdType GetMemoryInBytes(int category);
+  /// The name of a category ("mesh model", ...; "" for an unknown one).
+  static const char* GetMemoryCategoryName(int category);
+  /// The sums of the host (MEMORY_MESH_MODEL .. MEMORY_DEVICE_HOST_COPIES) and GPU categories.
+  vtkIdType GetHostMemoryInBytes();
+  vtkIdType GetGPUMemoryInBytes();
+
   /// The most control points EXACT integrates across (3 x 21845 texels fit the smallest buffer
   /// texture OpenGL 3.1 allows); beyond it EXACT reports an error and draws nothing (THESIS_PT
   /// and FAST_2D take any number).
@@ -366,6 +404,9 @@ protected:
   double TableLength = 1.0;
 
   std::unique_ptr<gumProjectedTetrahedraFrame> Frame;
+  /// Bytes the device implementation holds: MEMORY_DEVICE_HOST_COPIES and the GPU categories
+  /// (index category - MEMORY_DEVICE_HOST_COPIES), set after each render.
+  vtkIdType DeviceMemory[4] = { 0, 0, 0, 0 };
 
 private:
   gumPreIntegratedProjectedTetrahedraMapper(

@@ -12,8 +12,8 @@ void gumOpenGLBufferTexture::Upload(const void* data, std::size_t bytes, GLenum 
   }
   glBindBuffer(GL_TEXTURE_BUFFER, this->Buffer);
   // at least one texel so that the texture is complete
-  glBufferData(
-    GL_TEXTURE_BUFFER, GLsizeiptr(std::max<std::size_t>(bytes, 16)), nullptr, GL_STATIC_DRAW);
+  this->Bytes = std::max<std::size_t>(bytes, 16);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(this->Bytes), nullptr, GL_STATIC_DRAW);
   if (bytes)
   {
     glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(bytes), data);
@@ -32,4 +32,5 @@ void gumOpenGLBufferTexture::Release()
     glDeleteBuffers(1, &this->Buffer);
   }
   this->Buffer = this->Texture = 0;
+  this->Bytes = 0;
 }

@@ -27,8 +27,11 @@ public:
 
   /// The texture to bind to GL_TEXTURE_BUFFER (0 before the first Upload).
   GLuint GetTexture() const { return this->Texture; }
+  /// Bytes of the buffer's store (0 when there is none).
+  std::size_t GetBytes() const { return this->Bytes; }
 
 private:
+  std::size_t Bytes = 0;
   GLuint Buffer = 0;
   GLuint Texture = 0;
 };

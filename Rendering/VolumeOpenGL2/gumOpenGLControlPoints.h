@@ -37,6 +37,8 @@ public:
   int GetCount() const { return this->Count; }
   /// The colours are associated (opacity-weighted): the shader's GUM_ASSOCIATED.
   bool IsAssociated() const { return this->Associated; }
+  /// Bytes of the buffer texture.
+  std::size_t GetBytes() const { return this->Texture.GetBytes(); }
 
 private:
   gumOpenGLBufferTexture Texture;

@@ -191,6 +191,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::ReleaseGraphicsResources(v
   if (this->GL->Bound && (!window || !this->GL->Context || window == this->GL->Context))
   {
     this->GL->Release();
+    this->CountDeviceMemory();
   }
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -342,6 +343,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   vtkOpenGLCheckErrorMacro("failed after rendering the pre-integrated tetrahedra");
   this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  this->CountDeviceMemory();
   if (P.Lod == 1)
   {
     G.LastFullDrawSeconds = this->LastDrawTime;
@@ -350,6 +352,20 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
                 << " cells, " << this->LastCulledCells << " culled, " << this->LastClusters
                 << " clusters, sort " << this->LastSortTime << " s, draw " << this->LastDrawTime
                 << " s, LOD " << P.Lod);
+}
+
+/// DeviceMemory (GetMemoryInBytes' device categories) from what the resources hold now.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::CountDeviceMemory()
+{
+  const GLResources& G = *this->GL;
+  this->DeviceMemory[0] = vtkIdType(G.ThesisVertices.capacity() * sizeof(float));
+  this->DeviceMemory[1] = vtkIdType(G.Points.GetBytes() + G.Corners.GetBytes() +
+    G.Planes.GetBytes() + G.Functions.GetBytes() + G.Gradients.GetBytes() + G.Order.GetBytes() +
+    (G.SlotIndices ? std::size_t(G.IndexedSlots) * 12 * sizeof(std::uint32_t) : 0) +
+    (G.ThesisBuffer ? G.ThesisVertices.size() * sizeof(float) : 0));
+  this->DeviceMemory[2] = vtkIdType(G.VolumeTable.GetBytes() + G.IsoTable.GetBytes() +
+    G.ControlPoints.GetBytes() + G.ScalarKnots.GetBytes() + G.IsoValues.GetBytes());
+  this->DeviceMemory[3] = vtkIdType(G.Scene.GetBytes() + G.Accum.GetBytes() + G.Cluster.GetBytes());
 }
 
 /// The uploads of what changed: per-cell data, tables (whole or the boxes of a local update),

@@ -73,6 +73,8 @@ private:
   struct GLResources; ///< what lives on the GPU between frames
   struct Pass;        ///< one frame of Render, step by step
   std::unique_ptr<GLResources> GL;
+  /// The device categories of GetMemoryInBytes from what GL holds.
+  void CountDeviceMemory();
 };
 
 #endif

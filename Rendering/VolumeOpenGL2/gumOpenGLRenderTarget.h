@@ -16,6 +16,8 @@
 
 #include <vtk_glew.h>
 
+#include <cstddef>
+
 class vtkOpenGLState;
 class vtkProp;
 class vtkRenderer;
@@ -55,6 +57,12 @@ public:
   GLuint GetColor() const { return this->Color; }
   /// The depth texture (CopyDepth) or renderbuffer (EnsureColor with depth).
   GLuint GetDepth() const { return this->Depth; }
+  /// Bytes of the attachments (RGBA32F colour, 32-bit depth; 0 when there are none).
+  std::size_t GetBytes() const
+  {
+    return (this->Color ? 16u : 0u) * std::size_t(this->Width) * std::size_t(this->Height) +
+      (this->Depth ? 4u : 0u) * std::size_t(this->Width) * std::size_t(this->Height);
+  }
 
 private:
   GLuint Framebuffer = 0;

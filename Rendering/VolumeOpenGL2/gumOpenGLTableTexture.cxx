@@ -27,6 +27,7 @@ void gumOpenGLTableTexture::Upload(const gum::PreIntegrationTable& table)
   glBindTexture(GL_TEXTURE_3D, 0);
   this->ScalarResolution = table.ScalarResolution();
   this->LengthResolution = table.LengthResolution();
+  this->Bytes = table.IsEmpty() ? 16 : std::size_t(n) * std::size_t(n) * std::size_t(nl) * 16;
 }
 
 bool gumOpenGLTableTexture::CanUploadRegion(const gum::PreIntegrationTable& table) const
@@ -72,5 +73,6 @@ void gumOpenGLTableTexture::Release()
     glDeleteTextures(1, &this->Texture);
   }
   this->Texture = 0;
+  this->Bytes = 0;
   this->ScalarResolution = this->LengthResolution = 0;
 }

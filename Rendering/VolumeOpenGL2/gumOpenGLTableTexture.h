@@ -18,6 +18,8 @@
 
 #include <vtk_glew.h>
 
+#include <cstddef>
+
 namespace gum
 {
 class PreIntegrationTable;
@@ -37,8 +39,11 @@ public:
 
   /// The texture to bind to GL_TEXTURE_3D (0 before the first Upload).
   GLuint GetTexture() const { return this->Texture; }
+  /// Bytes of the texture (RGBA32F texels; 0 when there is none).
+  std::size_t GetBytes() const { return this->Bytes; }
 
 private:
+  std::size_t Bytes = 0;
   GLuint Texture = 0;
   int ScalarResolution = 0; ///< of the last whole upload
   int LengthResolution = 0;

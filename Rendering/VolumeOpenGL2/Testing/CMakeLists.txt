@@ -46,6 +46,8 @@ if (VTK_WRAP_PYTHON)
   # progress events of a first frame (issue 15 item 4), both unstructured mappers
   gum_pt_python_test(MapperProgress TestMapperProgress
     projected_tetrahedra ray_caster check_rejects_wrong_progress)
+  # the PT mapper's memory accounting at 1 M tets against VmRSS / VmHWM (issue 15 item 2)
+  gum_pt_python_test(MapperMemory TestMapperMemory reported_bytes_per_tet)
   gum_pt_python_test(PreIntegratedPTTables TestTableAxes
     thesis_pt_narrow_tent fast_2d_narrow_tent exact_has_no_table_estimate)
   gum_pt_python_test(PreIntegratedPTImage TestPreIntegratedPTImage
