@@ -10,9 +10,12 @@ llvmpipe's compiled shaders, about 90 MB that do not grow with the mesh, are hel
 1. every cell prepared and uploaded but culled (opacity zero below the top 0.001 of the range):
    the held bytes equal the reported host + GPU bytes (on Mesa llvmpipe the GPU's buffers are
    this process's memory) within 5 % + 10 MB: nothing per cell is left out of the report;
+   and the peak of that first frame (the adjacency build's face records, the upload's staging
+   copies on top of what it keeps) stays within its budget;
 2. a smooth ramp that draws every cell: what llvmpipe's rasterizer keeps per drawn triangle
-   (vertex and bin data; a GPU's own memory elsewhere) comes on top, so this frame checks the
-   budgets only: reported bytes per tet and the peak over both frames."""
+   (vertex and bin data; a GPU's own memory elsewhere, and different from run to run: the peak
+   over both frames is printed, 460-540 B/tet) comes on top, so this frame checks the reported
+   bytes per tet only."""
 import ctypes
 import os
 import sys
@@ -28,7 +31,7 @@ CELLS = int(os.environ.get("GUM_MEMORY_TEST_CELLS", "1000000"))
 # budgets in bytes per tet, measured at 976 k tets (Documentation/algorithms/
 # projected-tetrahedra.md, "Memory"): about 10 % above the figures
 REPORTED_BUDGET = 375.0  # measured 339.6
-PEAK_BUDGET = 560.0      # measured about 505 above the process before the frames
+PEAK_BUDGET = 455.0  # the first (culled) frame's peak above the process before it: 414.1
 AGREEMENT = 0.05
 SLACK_MB = 10.0
 
@@ -120,6 +123,7 @@ class TestMapperMemory(unittest.TestCase):
         rss0 = status_kb("VmRSS") * 1024.0
         can_reset = reset_peak()
         scene.render()
+        first_peak = (status_kb("VmHWM") * 1024.0 - rss0) / n
         held = held_bytes() - held0
         self.assertGreater(mapper.GetLastCulledCells(), 0.99 * n)
         cats = {mapper.GetMemoryCategoryName(c): mapper.GetMemoryInBytes(c)
@@ -129,6 +133,8 @@ class TestMapperMemory(unittest.TestCase):
               "held %.1f B/tet" % (n, grid.GetActualMemorySize() * 1024.0 / n, reported / n,
                                    ", ".join("%s %.1f" % (k, v / n) for k, v in cats.items()),
                                    held / n))
+        print("first frame's peak %.1f B/tet above the process before it%s" % (
+            first_peak, "" if can_reset else " (VmHWM not reset)"))
         self.assertEqual(reported, sum(cats.values()))
         for name in ("mesh model", "cell data", "sort", "GPU cell data"):
             self.assertGreater(cats[name], 0, name + " reported")
@@ -139,12 +145,12 @@ class TestMapperMemory(unittest.TestCase):
         self.assertGreater(mapper.GetLastDrawnCells(), 0.99 * n)
         reported = mapper.GetHostMemoryInBytes() + mapper.GetGPUMemoryInBytes()
         peak = (status_kb("VmHWM") * 1024.0 - rss0) / n
+        # (llvmpipe's rasterizer memory varies from run to run: printed, not held to a budget)
         print("drawn frame: reported %.1f B/tet, peak over both frames %.1f B/tet above the "
-              "process before them%s" % (reported / n, peak,
-                                         "" if can_reset else " (VmHWM not reset)"))
+              "process before them" % (reported / n, peak))
         self.assertIsNone(budget_problem(reported / n, REPORTED_BUDGET, "reported"))
         if can_reset:
-            self.assertIsNone(budget_problem(peak, PEAK_BUDGET, "peak"))
+            self.assertIsNone(budget_problem(first_peak, PEAK_BUDGET, "first frame's peak"))
         # negative controls: a report that missed the per-cell data, and a budget a few
         # bytes per tet too small, are rejected
         self.assertIsNotNone(accounting_problem(
