@@ -5,7 +5,10 @@ positions (seed 7) in a cube of side N^(1/3), perspective view from outside the 
 MPVOC with occlusion Auto. Each N runs in its own process, so the peak resident size is that
 one sort's (plus Python and VTK, measured before the sort as base_mb).
 
-    usage: gumBenchSortParticles.py [MAX_N]   (default 300000; CSV on stdout)
+    usage: gumBenchSortParticles.py [REPEATS] [MAX_N]   (default 300000; CSV on stdout)
+
+REPEATS is accepted for scripts/benchmark.sh's convention (`script repeats [maxCells]`) and not
+used: each size runs once, in its own process.
 
 Columns: n, constraints (occlusion edges), cpu_s (processor time of Update), peak_mb,
 base_mb, bytes_per_constraint ((peak - base) / constraints)."""
@@ -54,7 +57,7 @@ def main():
     if len(sys.argv) > 2 and sys.argv[1] == "--one":
         one(int(sys.argv[2]))
         return
-    max_n = int(sys.argv[1]) if len(sys.argv) > 1 else 300000
+    max_n = int(sys.argv[2]) if len(sys.argv) > 2 else 300000
     print(",".join(COLUMNS), flush=True)
     for n in (1000, 10000, 100000, 300000, 1000000):
         if n > max_n:

@@ -30,7 +30,7 @@ import gum  # noqa: E402
 CELLS = int(os.environ.get("GUM_MEMORY_TEST_CELLS", "1000000"))
 # budgets in bytes per tet, measured at 976 k tets (Documentation/algorithms/
 # projected-tetrahedra.md, "Memory"): about 10 % above the figures
-REPORTED_BUDGET = 375.0  # measured 339.6
+REPORTED_BUDGET = 375.0  # measured 345.1 (every cell drawn)
 PEAK_BUDGET = 455.0  # the first (culled) frame's peak above the process before it: 414.1
 AGREEMENT = 0.05
 SLACK_MB = 10.0
