@@ -123,6 +123,8 @@ bool gumUnstructuredGridVolumeRepresentation::GetIsoSurfacesOnly()
 void gumUnstructuredGridVolumeRepresentation::SetIsoSurfaceShading(int shading)
 {
   this->GumMapper->SetIsoSurfaceShading(shading);
+  // the ray caster shades FLAT or SMOOTH (the PT mapper's TABLE is flat there)
+  this->GumRayCastMapper->SetIsoSurfaceShading(shading == 1 ? 1 : 0);
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetIsoSurfaceShading()

@@ -4,6 +4,7 @@
 #include "gumTetrahedralRayCastFrame.h"
 #include "gumVolumeRenderFrame.h"
 
+#include "gum/MeshProperties.h"
 #include "gum/Parallel.h"
 
 #include <glm/geometric.hpp>
@@ -280,7 +281,8 @@ bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LocateEye();
   this->CutNearPlane(ren);
-  if (this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid))
+  if (this->PrepareTables(vol->GetProperty()) && this->PrepareState(grid) &&
+    this->PrepareGradients(vol->GetProperty(), scalars))
   {
     F.ReportProgress(this, PROGRESS_TABLES);
     return true; // the device implementation reports the upload and ends the progress
@@ -647,6 +649,45 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
   return true;
 }
 
+/// SMOOTH isosurfaces: the per-cell affine gradient fields (once per data change) and the
+/// lighting of the volume property.
+bool gumTetrahedralRayCastMapper::PrepareGradients(
+  vtkVolumeProperty* property, vtkDataArray* scalars)
+{
+  gumRayCastFrame& F = *this->Frame;
+  F.LitIsos = this->IsoSurfaceShading == SMOOTH && !F.IsoTexels.empty();
+  if (!F.LitIsos)
+  {
+    return true;
+  }
+  if (F.GradientGeometry != F.GeometryVersion)
+  {
+    gum::MeshPropertiesOptions po;
+    po.convexity = false;
+    po.components = false;
+    gum::MeshPropertiesResult pr;
+    gum::Status gs =
+      gum::ComputeMeshProperties(F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
+    if (gs.HasResult())
+    {
+      gs = gum::BuildVertexGradientFields(
+        F.Adapter.Mesh(), F.Geometry, pr.vertexGradients, F.GradientField);
+    }
+    if (!gs.HasResult())
+    {
+      vtkErrorMacro("cannot compute the vertex gradients: " << gs.message);
+      return false;
+    }
+    F.GradientGeometry = F.GeometryVersion;
+    ++F.GradientVersion;
+  }
+  F.Lighting[0] = property->GetAmbient();
+  F.Lighting[1] = property->GetDiffuse();
+  F.Lighting[2] = property->GetSpecular();
+  F.Lighting[3] = property->GetSpecularPower();
+  return true;
+}
+
 /// The state bytes: 1 integrate, 0 only walk through (transparent scalar range, imaginary).
 bool gumTetrahedralRayCastMapper::PrepareState(vtkUnstructuredGrid* grid)
 {
@@ -759,6 +800,8 @@ void gumTetrahedralRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "JumpTransparentCells: " << this->JumpTransparentCells << "\n";
   os << indent << "NumberOfIsoValues: " << this->GetNumberOfIsoValues() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "IsoSurfaceShading: " << (this->IsoSurfaceShading == SMOOTH ? "Smooth" : "Flat")
+     << "\n";
   os << indent << "InteractiveStepsPerRay: " << this->InteractiveStepsPerRay << "\n";
   os << indent << "Renderer: " << this->RendererString << "\n";
 }

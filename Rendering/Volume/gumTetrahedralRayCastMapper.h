@@ -42,9 +42,9 @@
  * buffer); a perspective camera inside the mesh starts every ray in the eye's cell (located on
  * the CPU); where the near plane cuts the mesh otherwise (an orthographic camera inside it),
  * the cut's polygons are rasterised first, so each ray starts in its near-plane point's cell.
- * Flat isosurfaces (SetIsoValue, thesis §3.1.2): each crossing composited at its place between
- * the pieces of volume of its segment (EXACT and TABLE), as the PT mapper's EXACT mode does. Not done (see Documentation/algorithms/tetrahedral-ray-casting.md): smooth
- * (lit) isosurfaces. Progressive refinement: InteractiveStepsPerRay.
+ * Isosurfaces (SetIsoValue, thesis §3.1.2): each crossing composited at its place between the
+ * pieces of volume of its segment (EXACT and TABLE), as the PT mapper's EXACT mode does, flat
+ * or lit (SetIsoSurfaceShading). Progressive refinement: InteractiveStepsPerRay, LODBudget.
  *
  * New() gives the OpenGL implementation (gumOpenGLTetrahedralRayCastMapper, module
  * gum::RenderingVolumeOpenGL2) through VTK's object factory; this class alone cannot draw.
@@ -210,6 +210,23 @@ public:
   void SetIsoBackColor(int i, double r, double g, double b);
   /// Opacity of isosurface i in [0, 1] (default 1).
   void SetIsoOpacity(int i, double opacity);
+  /// How the isosurfaces are shaded (the PT mapper's values FLAT and SMOOTH).
+  enum IsoSurfaceShadings
+  {
+    FLAT = 0,  ///< each in its colour, unlit (default)
+    SMOOTH = 1 ///< lit at each crossing with the interpolated vertex gradients, a headlight
+  };
+  /**
+   * FLAT (default) or SMOOTH: each crossing lit with the per-vertex gradients (average of the
+   * incident cells' gradients) interpolated there (gum::BuildVertexGradientFields: a per-cell
+   * affine field, 48 more bytes per cell on the GPU) and a headlight: colour x (ambient +
+   * diffuse |cos|) + specular |cos|^power, from the volume property (thesis §3.1.2), as the
+   * PT mapper's SMOOTH.
+   */
+  vtkSetClampMacro(IsoSurfaceShading, int, FLAT, SMOOTH);
+  vtkGetMacro(IsoSurfaceShading, int);
+  void SetIsoSurfaceShadingToFlat() { this->SetIsoSurfaceShading(FLAT); }
+  void SetIsoSurfaceShadingToSmooth() { this->SetIsoSurfaceShading(SMOOTH); }
   /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
   vtkSetMacro(IsoSurfacesOnly, bool);
   vtkGetMacro(IsoSurfacesOnly, bool);
@@ -296,6 +313,7 @@ protected:
   bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
   bool PrepareTables(vtkVolumeProperty* property);
   bool PrepareState(vtkUnstructuredGrid* grid);
+  bool PrepareGradients(vtkVolumeProperty* property, vtkDataArray* scalars);
   void LocateEye();
   void CutNearPlane(vtkRenderer* ren);
   ///@}
@@ -319,6 +337,7 @@ protected:
   char* ImaginaryArrayName = nullptr;
   bool ComputeStatistics = true;
   bool IsoSurfacesOnly = false;
+  int IsoSurfaceShading = FLAT;
   int InteractiveStepsPerRay = 0;
   double LODBudget = 0.0;
   int LastStepBudget = 0;

@@ -49,15 +49,15 @@ namespace
 /// The shared GLSL (table lookups, the integration across the control points when `exact`, the
 /// pixel's ray) inserted after the first line of `source` (VTK's `//VTK::System::Dec`, which
 /// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table; GUM_ISO 1: the
-/// flat isosurfaces crossed (gumIsoCrossingsFS.glsl).
+/// flat isosurfaces crossed (gumIsoCrossingsFS.glsl), 2: lit.
 std::string WithCommon(
-  const char* source, bool exact = false, bool associated = false, bool iso = false)
+  const char* source, bool exact = false, bool associated = false, int iso = 0)
 {
   const std::string shared = std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "") +
     gumRayCastCommonFS + (iso ? gumIsoCrossingsFS : "");
   return gumOpenGLShaderUtilities::Specialize(source,
     { { "GUM_VOLUME_MODE", exact ? 3 : 1 }, { "GUM_ASSOCIATED", associated ? 1 : 0 },
-      { "GUM_ISO", iso ? 1 : 0 } },
+      { "GUM_ISO", iso } },
     shared.c_str());
 }
 
@@ -82,7 +82,7 @@ struct WalkSettings
 struct TextureUnits
 {
   int Planes, Neighbors, Functions, State, Table, ControlPoints, SceneDepth, Entry, RayState, Image,
-    Isosurfaces, Resume;
+    Isosurfaces, Resume, Gradients;
 };
 
 FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, int H)
@@ -164,6 +164,10 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
   gumOpenGLControlPoints ControlPoints; ///< EXACT
   gumOpenGLBufferTexture Isosurfaces;   ///< 3 RGBA32F texels per isovalue (GUM_ISO 1)
   int NumberOfIsosurfaces = 0;
+  gumOpenGLBufferTexture Gradients; ///< SMOOTH: 3 RGBA32F texels per cell
+  std::uint64_t GradientVersion = ~std::uint64_t(0);
+  float Lighting[4] = { 0, 1, 0, 1 };
+  float NormalToWorld[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   gumOpenGLRenderTarget Scene; ///< depth copy of the scene (opaque geometry)
   GLuint Query = 0;
   // targets of W x H: entry (+ depth), image and ray state (two of each, ping-pong)
@@ -273,6 +277,9 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     walk->SetUniformi("numberOfIsosurfaces", this->NumberOfIsosurfaces);
     walk->SetUniformf("terminationOpacity", w.Termination);
     walk->SetUniformi("jumpTransparent", w.Jump ? 1 : 0);
+    walk->SetUniformi("gradients", t.Gradients);
+    walk->SetUniform4f("lighting", this->Lighting);
+    walk->SetUniformMatrix3x3("normalToWorld", this->NormalToWorld);
     ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.RayState));
     glBindTexture(GL_TEXTURE_2D, this->RayState[current]);
     ostate->vtkglActiveTexture(GLenum(GL_TEXTURE0 + t.Image));
@@ -374,7 +381,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
         this->Planes = this->Neighbors = this->Functions = this->State = gumOpenGLBufferTexture();
         this->VolumeTable = gumOpenGLTableTexture();
         this->ControlPoints = gumOpenGLControlPoints();
-        this->Isosurfaces = gumOpenGLBufferTexture();
+        this->Isosurfaces = this->Gradients = gumOpenGLBufferTexture();
+        this->GradientVersion = ~std::uint64_t(0);
         this->NumberOfIsosurfaces = 0;
         this->Scene = gumOpenGLRenderTarget();
         this->BoundaryBuffer = this->NearBuffer = this->JumpBuffer = this->Query = 0;
@@ -422,6 +430,8 @@ struct gumOpenGLTetrahedralRayCastMapper::GLResources
     this->VolumeTable.Release();
     this->ControlPoints.Release();
     this->Isosurfaces.Release();
+    this->Gradients.Release();
+    this->GradientVersion = ~std::uint64_t(0);
     this->NumberOfIsosurfaces = 0;
     this->Scene.Release();
     if (this->Query)
@@ -509,6 +519,24 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
       return false;
     }
   }
+  if (F.LitIsos && G.GradientVersion != F.GradientVersion)
+  {
+    G.Gradients.Upload(F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
+    G.GradientVersion = F.GradientVersion;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    G.Lighting[k] = float(F.Lighting[k]);
+  }
+  double inverse[16]; // normals: (M^-1)^T, column-major = M^-1 row-major read as columns
+  vtkMatrix4x4::Invert(F.ModelToWorld, inverse);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      G.NormalToWorld[3 * r + c] = float(inverse[4 * r + c]);
+    }
+  }
   if (F.Jump && G.JumpBoundaryVersion != F.JumpBoundaryVersion)
   {
     if (!G.JumpBuffer)
@@ -574,8 +602,8 @@ vtkShaderProgram* gumOpenGLTetrahedralRayCastMapper::ReadyPrograms(vtkOpenGLRend
     G.EntrySource = WithCommon(gumRayCastEntryFS);
   }
   const bool exact = this->Frame->Exact;
-  const bool iso = G.NumberOfIsosurfaces > 0;
-  const int variant = (exact ? (G.ControlPoints.IsAssociated() ? 2 : 1) : 0) + (iso ? 3 : 0);
+  const int iso = G.NumberOfIsosurfaces > 0 ? (this->Frame->LitIsos ? 2 : 1) : 0;
+  const int variant = (exact ? (G.ControlPoints.IsAssociated() ? 2 : 1) : 0) + 3 * iso;
   if (G.WalkVariant != variant)
   {
     G.WalkSource = WithCommon(gumRayCastWalkFS, exact, variant % 3 == 2, iso);
@@ -762,6 +790,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     bind(GL_TEXTURE_2D, this->LastFrameUsedSceneDepth ? G.Scene.GetDepth() : 0);
   const int uEntry = bind(GL_TEXTURE_2D, G.EntryColor);
   const int uIsosurfaces = bind(GL_TEXTURE_BUFFER, G.Isosurfaces.GetTexture());
+  const int uGradients = bind(GL_TEXTURE_BUFFER, G.Gradients.GetTexture());
   const int uRayState = units->Allocate(); // rebound each pass (ping-pong)
   const int uImage = units->Allocate();
   const int uResume = units->Allocate();
@@ -769,7 +798,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   allocated.push_back(uImage);
   allocated.push_back(uResume);
   const TextureUnits tu = { uPlanes, uNeighbors, uFunctions, uState, uTable, uControlPoints,
-    uSceneDepth, uEntry, uRayState, uImage, uIsosurfaces, uResume };
+    uSceneDepth, uEntry, uRayState, uImage, uIsosurfaces, uResume, uGradients };
 
   // ---- progressive refinement (thesis §3.3, step 4) -----------------------------------------
   // A frame whose scene differs from the last one's (camera, volume, its matrix and property,

@@ -70,7 +70,7 @@ if (VTK_WRAP_PYTHON)
     three_tet_cycle rays_through_vertices_and_edges slivers narrow_transfer_functions narrow_heat_sink
     narrow_bounds_reject_wrong_images bounds_reject_wrong_images
     counters_and_limits empty_space_skipping_changes_no_pixel camera_inside_the_mesh
-    opaque_geometry caches both_opacity_mappings isosurfaces isosurfaces_only_table_and_split
+    opaque_geometry caches both_opacity_mappings isosurfaces smooth_isosurfaces isosurfaces_only_table_and_split
     orthographic_camera_inside_the_mesh progressive_refinement jump_over_transparent_cells)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh

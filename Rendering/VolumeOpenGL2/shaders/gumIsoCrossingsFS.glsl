@@ -15,6 +15,8 @@ uniform int numberOfIsosurfaces;
 
 // premultiplied colour and opacity of the volume between sf and sb (length l): the includer's
 vec4 gumIsoVolumeSegment(float sf, float sb, float l);
+// the colour of a crossing at the fraction w of the segment (lit, or as it is): the includer's
+vec3 gumIsoShade(vec3 rgb, float w);
 
 // first isovalue index with v > s (strictly) or v >= s
 int gumFirstIsoAbove(float s, bool strictly)
@@ -58,7 +60,7 @@ void gumCompositeWithIsos(float sf, float sb, float l, bool volume, inout vec4 c
       {
         color += (1.0 - color.a) * gumIsoVolumeSegment(s0, v, l * ((v - s0) / ds));
       }
-      color += (1.0 - color.a) * surface.a * vec4(surface.rgb, 1.0);
+      color += (1.0 - color.a) * surface.a * vec4(gumIsoShade(surface.rgb, (v - sf) / ds), 1.0);
       s0 = v;
       k += up ? 1 : -1;
     }

@@ -633,6 +633,35 @@ class TestTetrahedralRayCast(unittest.TestCase):
                       "4/255, max %.2f" % (rms, 100 * above, worst))
                 self.assertFalse(passes(img, wrong), "a wrong isovalue must be rejected")
 
+    def test_smooth_isosurfaces(self):
+        # SMOOTH: each crossing lit with the interpolated vertex gradients and a headlight
+        # (ambient 0.1, diffuse 0.6, specular 0.5, power 20), against the PT mapper's EXACT
+        # SMOOTH image with the same isovalues; the FLAT image is rejected by the same bound
+        for kind in ("SPHERE_DISTANCE", "HEAT_SINK"):
+            grid = mesh(kind)
+            lo, hi = grid.GetPointData().GetScalars().GetRange()
+            values = (lo + 0.35 * (hi - lo), lo + 0.7 * (hi - lo))
+            prop, cam = smooth(grid, 0.5), view(grid, False)
+            prop.SetAmbient(0.1)
+            prop.SetDiffuse(0.6)
+            prop.SetSpecular(0.5)
+            prop.SetSpecularPower(20.0)
+            m = iso_mapper(values)
+            m.SetIsoSurfaceShadingToSmooth()
+            img, sc = ray_cast(grid, prop, cam, m)
+            pt = iso_mapper(values, pt=True)
+            pt.SetIsoSurfaceShadingToSmooth()
+            ref = pt_exact(grid, prop, cam, pt)
+            flat = pt_exact(grid, prop, cam, iso_mapper(values, pt=True))
+            rms, above, worst = criterion(img, ref)
+            frms, fabove, _ = criterion(img, flat)
+            print("%s SMOOTH isosurfaces: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255 "
+                  "against PT EXACT SMOOTH; against FLAT RMS %.2f, %.2f %% above 4/255" % (
+                      kind, rms, 100 * above, worst, frms, 100 * fabove))
+            self.assertTrue(passes(img, ref))
+            self.assertFalse(passes(img, flat), "the lighting must show")
+            self.assertEqual(sc.mapper.GetIsoSurfaceShading(), gum.gumTetrahedralRayCastMapper.SMOOTH)
+
     def test_isosurfaces_only_table_and_split(self):
         grid = mesh("SPHERE_DISTANCE")
         lo, hi = grid.GetPointData().GetScalars().GetRange()
