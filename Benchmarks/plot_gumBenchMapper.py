@@ -8,7 +8,8 @@ are joined by a dashed line.
 Where DIR also holds gumBenchMapper_raycast.csv (the tetrahedral ray caster's run), its Pareto
 plot goes to gumBenchMapper_raycast.png the same way; gumBenchMapper_raycast_large.csv (its run
 at 1 M and 2 M tets) to gumBenchMapper_raycast_large.png and, by processor time per frame,
-gumBenchMapper_raycast_large_cpu.png.
+gumBenchMapper_raycast_large_cpu.png; gumBenchMapper_raycast_table.csv (EXACT against TABLE at 1 M
+tets) to gumBenchMapper_raycast_table_cpu.png.
 
 Where DIR also holds gumBenchMapper_scaling.csv (the same benchmark over a ladder of mesh sizes,
 see Documentation/benchmarks/README.md), gumBenchMapper_scaling.png shows frame time, sort and
@@ -238,6 +239,8 @@ def main(directory):
     # its run at 1 M and 2 M tets (few frames on a loaded machine): wall and processor time
     plot_frames(directory, "gumBenchMapper_raycast_large", optional=True)
     plot_frames(directory, "gumBenchMapper_raycast_large", optional=True, column="frame_cpu_s")
+    # EXACT against TABLE at 1 M tets, both projections, with Bunyk (processor time)
+    plot_frames(directory, "gumBenchMapper_raycast_table", optional=True, column="frame_cpu_s")
     plot_scaling(directory)
     plot_narrow(directory)
 
