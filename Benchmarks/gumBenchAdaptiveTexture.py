@@ -28,6 +28,17 @@ the program cannot be built.
 Output: CSV on stdout, progress on stderr.
 
     usage: gumBenchAdaptiveTexture.py [repeats=1] [size=128] [volume-name-filter]
+
+`--mapper [size=128] [frames=3] [pixels=256]`: the mapper's TextureMode FULL against ADAPTIVE
+(gumPreIntegratedVolumeMapper, EXACT, one voxel per step, early termination at 0.998) in one
+run, frames interleaved (FULL, ADAPTIVE 1 % with the hardware filter, ADAPTIVE 1 % by eight
+texel fetches, ADAPTIVE 5 %, FULL, ...; empty range [0, 0]) after one untimed frame
+each (uploads, the build, shader compilation), camera turning 10 degrees per frame; on the
+half-empty synthetic volume above and the committed frog crop Data/frog_tissues_64.vti, with a
+smooth opacity ramp over the values above the empty range. Rows: texture bytes (what the mapper
+uploads: 4 per voxel, or packed texels x 4 + index x 16), the error reached, the build's
+processor seconds, the median frame time (LastDrawTime: uploads and rays, read-back of the
+counters off), the largest pixel difference from FULL's image, the GL renderer and the load.
 """
 import os
 import subprocess
@@ -197,5 +208,101 @@ def main():
             os.unlink(raw.name)
 
 
+def frog_crop():
+    r = vtkXMLImageDataReader()
+    r.SetFileName(os.path.join(SRC, "Data", "frog_tissues_64.vti"))
+    r.Update()
+    img = r.GetOutput()
+    img.GetPointData().SetActiveScalars("tissue")
+    return img
+
+
+def mapper_benchmark(size=128, frames=3, pixels=256):
+    """FULL against ADAPTIVE frame times, interleaved (see the module's usage)."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
+                                             vtkRenderWindow, vtkVolume, vtkVolumeProperty)
+    from vtkmodules.util.numpy_support import vtk_to_numpy as v2n
+    print("volume,dims,texture_mode,lookup,bound_rel,texture_bytes,ratio_to_full,max_error,"
+          "build_cpu_seconds,frame_ms_median,frame_ms_all,max_pixel_diff_255,renderer,load")
+    # (mode, bound, hardware filtering of the packed texture)
+    modes = [("FULL", 0.0, True), ("ADAPTIVE", 0.01, True), ("ADAPTIVE", 0.01, False),
+             ("ADAPTIVE", 0.05, True)]
+    for name, img in (("synthetic%d" % size, synthetic(size)[0]), ("frog64", frog_crop())):
+        lo, hi = img.GetPointData().GetScalars().GetRange()
+        b = img.GetBounds()
+        extent = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+        ctf = vtkColorTransferFunction()
+        ctf.AddRGBPoint(lo, 1.0, 0.3, 0.1)
+        ctf.AddRGBPoint(hi, 0.2, 0.4, 1.0)
+        otf = vtkPiecewiseFunction()
+        otf.AddPoint(lo, 0.0)
+        otf.AddPoint(lo + 1e-3 * (hi - lo), 0.0)
+        otf.AddPoint(hi, 0.5)
+        prop = vtkVolumeProperty()
+        prop.SetColor(ctf)
+        prop.SetScalarOpacity(otf)
+        prop.SetScalarOpacityUnitDistance(extent / 4.0)
+        prop.SetInterpolationTypeToLinear()
+        scenes = []
+        for mode, bound, filtered in modes:
+            m = gum.gumPreIntegratedVolumeMapper()
+            m.SetAdaptiveHardwareFiltering(filtered)
+            m.UseAdaptiveEmptyRangeOn()  # both volumes: 0 is empty
+            m.SetAdaptiveEmptyRange(0.0, 0.0)
+            m.SetInputData(img)
+            m.SetSampleDistanceToOneVoxel()
+            m.SetTextureMode(m.FULL if mode == "FULL" else m.ADAPTIVE)
+            m.SetAdaptiveErrorBound(bound)
+            m.ComputeStatisticsOff()
+            m.CaptureImageOn()
+            vol = vtkVolume()
+            vol.SetMapper(m)
+            vol.SetProperty(prop)
+            ren = vtkRenderer()
+            ren.AddVolume(vol)
+            win = vtkRenderWindow()
+            win.SetOffScreenRendering(1)
+            win.SetMultiSamples(0)
+            win.SetSize(pixels, pixels)
+            win.AddRenderer(ren)
+            ren.ResetCamera()
+            ren.GetActiveCamera().Elevation(20.0)
+            ren.ResetCameraClippingRange()
+            t0 = time.process_time()
+            win.Render()  # untimed: uploads, the build, shaders
+            scenes.append((mode, bound, filtered, m, ren, win, time.process_time() - t0, []))
+        images = {}
+        for k in range(frames):
+            for mode, bound, filtered, m, ren, win, _, times in scenes:
+                ren.GetActiveCamera().Azimuth(10.0)
+                ren.ResetCameraClippingRange()
+                win.Render()
+                times.append(1000.0 * m.GetLastDrawTime())
+                if k == frames - 1:
+                    w, h = m.GetCapturedImageSize()
+                    images[(mode, bound, filtered)] = v2n(m.GetCapturedImage()).reshape(h, w, 4).copy()
+        full_image = images[("FULL", 0.0, True)]
+        dims = "%dx%dx%d" % img.GetDimensions()
+        for mode, bound, filtered, m, ren, win, build, times in scenes:
+            diff = 255.0 * float(np.abs(images[(mode, bound, filtered)] - full_image).max())
+            lookup = "texture" if mode == "FULL" else ("filtered" if filtered else "8 fetches")
+            load = os.getloadavg()[0]
+            print("%s,%s,%s,%s,%g,%d,%.4f,%.6g,%.2f,%.1f,%s,%.3f,%s,%.1f" % (
+                name, dims, mode, lookup, bound, m.GetTextureMemoryBytes(),
+                m.GetTextureMemoryBytes() / m.GetFullTextureMemoryBytes(),
+                m.GetAdaptiveMaxError() if mode != "FULL" else 0.0,
+                build if mode != "FULL" else 0.0, sorted(times)[len(times) // 2],
+                " ".join("%.0f" % t for t in times), diff,
+                m.GetRendererString().split(" (")[0].replace(",", ";"), load))
+            sys.stdout.flush()
+            log("  %s %s %s %g: %.1f ms, %.3f of full, diff %.2f/255" % (
+                name, mode, lookup, bound, sorted(times)[len(times) // 2],
+                m.GetTextureMemoryBytes() / m.GetFullTextureMemoryBytes(), diff))
+
+
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) > 1 and sys.argv[1] == "--mapper":
+        mapper_benchmark(*[int(a) for a in sys.argv[2:5]])
+    else:
+        main()

@@ -33,7 +33,8 @@
  * AdaptiveEmptyFromTransferFunction, under the zero-extinction intervals of the transfer
  * function share one packed block) and uploads its RGBA32F index texture and R32F packed
  * texture; the ray samples s through gumAdaptiveTextureLookup.glsl (Eqs. 5.1-5.3, trilinear and
- * continuous across blocks). Only a change of the data, the bound, the norm, the block size or
+ * continuous across blocks; one hardware-filtered fetch, or eight fetches without
+ * AdaptiveHardwareFiltering). Only a change of the data, the bound, the norm, the block size or
  * the empty settings (the transfer function's zero intervals when they define emptiness)
  * rebuilds it (NumberOfAdaptiveBuilds). The scalar error at every point outside empty blocks is
  * at most the bound (AdaptiveErrorReached), and since both fields are trilinear on every voxel

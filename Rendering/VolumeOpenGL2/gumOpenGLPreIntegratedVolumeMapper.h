@@ -5,7 +5,9 @@
  * returns it for gumPreIntegratedVolumeMapper::New() once this module is loaded.
  *
  * Per data change it uploads the volume into an R32F 3D texture (TextureMode FULL; refused with
- * an error beyond GL_MAX_3D_TEXTURE_SIZE or MaximumTextureSize); per change of the blocks'
+ * an error beyond GL_MAX_3D_TEXTURE_SIZE or MaximumTextureSize), or, TextureMode ADAPTIVE, per
+ * build the adaptive texture's RGBA32F index and R32F packed textures (GL_LINEAR: the shader's
+ * filtered lookup; the eight-fetch lookup uses texelFetch); per change of the blocks'
  * visibility an R8UI 3D texture of the block grid; per transfer-function change the control
  * points (EXACT, a buffer texture for gumLinearPieceIntegralFS.glsl) or the 2D table
  * (FAST_2D, gumOpenGLTableTexture). A frame then, in float targets of the viewport's size:
