@@ -42,7 +42,8 @@ if (VTK_WRAP_PYTHON)
     vector_scalars_use_component_0 non_finite_isovalues_are_named volume_scaled_by_zero
     tiny_scene)
   gum_pt_python_test(UnsharedPoints TestUnsharedPoints
-    sorted_as_the_merged_twin rendered_as_the_merged_twin discontinuous_field_keeps_both_sides)
+    sorted_as_the_merged_twin rendered_as_the_merged_twin ray_cast_as_the_merged_twin
+    discontinuous_field_keeps_both_sides)
   # progress events of a first frame (issue 15 item 4), both unstructured mappers
   gum_pt_python_test(MapperProgress TestMapperProgress
     projected_tetrahedra ray_caster check_rejects_wrong_progress)

@@ -119,6 +119,34 @@ class TestUnsharedPoints(unittest.TestCase):
             self.assertLessEqual(rms, RMS_BOUND, "%s: reference RMS %.3f" % (name, rms))
             self.assertLessEqual(mx, MAX_BOUND, "%s: reference max %.3f" % (name, mx))
 
+    def ray_cast(self, grid, prop, cam, size=(96, 96)):
+        m = gum.gumTetrahedralRayCastMapper()
+        m.CaptureImageOn()
+        return S.Scene(grid, prop, cam, size=size, mapper=m).render()
+
+    def test_ray_cast_as_the_merged_twin(self):
+        # gum's ray caster walks from cell to cell across faces paired by position: the
+        # unshared mesh's picture equals the merged mesh's within the accuracy bounds
+        for name, (grid, cam) in self.meshes.items():
+            rng = grid.GetPointData().GetScalars().GetRange()
+            prop = S.two_rings() if "sphere" in name else ramp(rng)
+            a = self.ray_cast(grid, prop, cam)
+            b = self.ray_cast(unshared(grid), prop, cam)
+            self.assertIsNotNone(a, name)
+            self.assertGreater(float(a[..., 3].max()), 0.05, name + ": the picture is not empty")
+            mx, rms = covered_errors(a, b)
+            self.assertLessEqual(rms, RMS_BOUND, "%s: ray caster RMS %.3f" % (name, rms))
+            self.assertLessEqual(mx, MAX_BOUND, "%s: ray caster max %.3f" % (name, mx))
+        # negative control: the bounds reject the merged picture against one with the opacity
+        # halved
+        grid, cam = self.meshes["sphere (convex)"]
+        prop = S.two_rings()
+        a = self.ray_cast(grid, prop, cam)
+        half = S.two_rings(scale=0.5)
+        c = self.ray_cast(grid, half, cam)
+        mx, rms = covered_errors(a, c)
+        self.assertGreater(rms, RMS_BOUND, "a picture half as opaque is rejected (RMS %.3f)" % rms)
+
     def test_discontinuous_field_keeps_both_sides(self):
         # two cells sharing the face x + y + z = 1 through duplicated points; the scalar is 0.2
         # on one side and 0.8 on the other: both values must show, in the mapper as in the
