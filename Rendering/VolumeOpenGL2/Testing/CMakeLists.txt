@@ -93,7 +93,8 @@ if (VTK_WRAP_PYTHON)
   # TextureMode ADAPTIVE (thesis §5.3): within the image bound derived from the data bound
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolume
     half_empty_within_bound frog_within_bound bound_zero_is_full
-    rebuilt_only_when_data_or_bound_change skipping_uses_the_adaptive_blocks empty_range)
+    rebuilt_only_when_data_or_bound_change skipping_uses_the_adaptive_blocks empty_range
+    volume_too_large_for_full)
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolumeBadInput
     good_input_is_silent negative_bound nan_bound nan_voxels bad_block_size bad_empty_range)
 endif ()

@@ -248,6 +248,32 @@ class TestAdaptiveVolume(unittest.TestCase):
         self.assertLessEqual(float(np.abs(plain - empty).max()),
                              2 * image_bound(a.GetAdaptiveMaxError(), prop, img))
 
+    def test_volume_too_large_for_full(self):
+        # 64^3 points under a texture limit of 48: FULL refuses, ADAPTIVE's packed texture
+        # (35 x 35 x 45 texels at 1 %) fits and draws FULL's image within the stated bound
+        img = half_empty(64)
+        prop = V.ramp(unit=0.3)
+        cam = V.view_of(img, parallel=True)
+        full, _ = render(img, prop, cam, adaptive=False)
+        results = {}
+        for adaptive, limit in ((False, 48), (True, 48), (True, 40)):
+            msgs = []
+            img_, sc = render(img, prop, cam, adaptive=adaptive, setup=lambda m: (
+                msgs.append(observe(m)), empty_zero(m), m.SetMaximumTextureSize(limit)))
+            results[(adaptive, limit)] = (img_, msgs[0].errors, sc.mapper)
+        self.assertIsNone(results[(False, 48)][0])
+        self.assertTrue(any("too large for one 3D texture" in e for e in results[(False, 48)][1]))
+        ada, errors, m = results[(True, 48)]
+        self.assertEqual(errors, [])
+        self.assertLessEqual(max(m.GetAdaptivePackedDimensions()), 48)
+        diff = float(np.abs(ada - full).max())
+        print("limit 48: FULL refused, ADAPTIVE packed %s, max diff %.3f/255" % (
+            m.GetAdaptivePackedDimensions(), 255 * diff))
+        self.assertLessEqual(diff, 1.5 / 255)
+        # a limit below the packed texture: refused too (the check can fail)
+        self.assertIsNone(results[(True, 40)][0])
+        self.assertTrue(any("ADAPTIVE: the packed texture" in e for e in results[(True, 40)][1]))
+
 
 class TestAdaptiveVolumeBadInput(unittest.TestCase):
     def bad(self, setup, img=None):
