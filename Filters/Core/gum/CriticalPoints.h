@@ -270,7 +270,6 @@ private:
     // offsets) and their bits
     int numberOfBefore = 0;
     int numberOfAfter = 0;
-    std::int64_t maxAfter = 0; ///< the largest stride-scaled offset
     std::array<std::int64_t, 18> before{};
     std::array<std::int64_t, 18> after{};
     std::array<int, 18> beforeBit{};
@@ -341,8 +340,7 @@ void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalTy
 {
   const std::int64_t nx = this->Dims[0];
   const bool fast = !this->Mixed && this->Grid.numberOfComponents == 1 && nx >= 3 &&
-    this->Kinds[0].numberOfNodes > 0 && j >= this->Lo[1] && j <= this->Hi[1] && k >= this->Lo[2] &&
-    k <= this->Hi[2];
+    this->Kinds[0].numberOfNodes > 0;
   if (!fast)
   {
     for (std::int64_t i = 0; i < nx; ++i)
@@ -351,10 +349,48 @@ void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalTy
     }
     return;
   }
-  out[0] = (*this)(0, j, k);
-  out[nx - 1] = (*this)(nx - 1, j, k);
   const Kind& kind = this->Kinds[0];
-  const T* row = this->Grid.data + this->Grid.component + nx * (j + this->Dims[1] * k);
+  // each link node's neighbour run, its row mirrored across the boundary (rows on the boundary
+  // too: only x is never mirrored for 0 < i < nx - 1), and whether the vertex it reads comes
+  // before the centre in index order (strictly greater) or after it (greater or equal)
+  const std::int64_t jk = j + this->Dims[1] * k;
+  const bool interior =
+    j >= this->Lo[1] && j <= this->Hi[1] && k >= this->Lo[2] && k <= this->Hi[2];
+  const T* q[18];
+  const T* rows[18];
+  std::int64_t rowIndex[18];
+  bool before[18];
+  std::int64_t lastRead = 0;
+  for (int n = 0; n < kind.numberOfNodes; ++n)
+  {
+    const auto& o = kind.offsets[std::size_t(n)];
+    auto mirror = [](std::int64_t x, std::int64_t d) {
+      return x < 0 ? -x : x >= d ? 2 * (d - 1) - x : x;
+    };
+    const std::int64_t jn = mirror(j + o[1], this->Dims[1]), kn = mirror(k + o[2], this->Dims[2]);
+    rowIndex[n] = jn + this->Dims[1] * kn;
+    rows[n] = this->Grid.data + nx * rowIndex[n];
+    q[n] = rows[n] + o[0];
+    before[n] = rowIndex[n] < jk || (rowIndex[n] == jk && o[0] < 0);
+    lastRead = std::max(lastRead, nx * rowIndex[n] + o[0]);
+  }
+  // the two row ends: x mirrored too, the same order as operator()
+  for (const std::int64_t i : { std::int64_t(0), nx - 1 })
+  {
+    const T vc = this->Grid.data[nx * jk + i];
+    std::uint32_t pattern = 0;
+    for (int n = 0; n < kind.numberOfNodes; ++n)
+    {
+      std::int64_t x = i + kind.offsets[std::size_t(n)][0];
+      x = x < 0 ? -x : x >= nx ? 2 * (nx - 1) - x : x;
+      const T vn = rows[n][x];
+      const bool b = rowIndex[n] < jk || (rowIndex[n] == jk && x < i);
+      const bool greater = b ? vn > vc : (!(vn < vc) && vn == vn);
+      pattern |= std::uint32_t(greater) << n;
+    }
+    out[i] = vc != vc ? CriticalType::Regular : kind.table->Classify(pattern);
+  }
+  const T* row = this->Grid.data + nx * jk;
   constexpr int Run = 256;
   constexpr int Block = 16; // runs are marked in whole blocks where the data allows (see below)
   alignas(16) std::uint8_t lanes[3][Run];
@@ -369,18 +405,36 @@ void VertexClassifier<T>::ClassifyRow(std::int64_t j, std::int64_t k, CriticalTy
     // lanes read real grid values past the run and are never used; only where the last
     // neighbour read stays inside the array
     const int rounded = (m + Block - 1) / Block * Block;
-    const std::int64_t last = (c - this->Grid.data) + rounded - 1 + kind.maxAfter;
-    const int mm = last < this->Grid.numberOfTuples ? rounded : m;
+    const bool inside = lastRead + i0 + rounded - 1 < this->Grid.numberOfTuples &&
+      nx * jk + i0 + rounded - 1 < this->Grid.numberOfTuples;
+    const int mm = inside ? rounded : m;
     std::fill_n(&lanes[0][0], 3 * Run, std::uint8_t(0));
-    for (int n = 0; n < kind.numberOfBefore; ++n)
+    if (interior)
     {
-      const int bit = kind.beforeBit[n];
-      detail::MarkBefore(c + kind.before[n], c, lanes[bit >> 3], mm, bit & 7);
+      for (int n = 0; n < kind.numberOfBefore; ++n)
+      {
+        const int bit = kind.beforeBit[n];
+        detail::MarkBefore(c + kind.before[n], c, lanes[bit >> 3], mm, bit & 7);
+      }
+      for (int n = 0; n < kind.numberOfAfter; ++n)
+      {
+        const int bit = kind.afterBit[n];
+        detail::MarkAfter(c + kind.after[n], c, lanes[bit >> 3], mm, bit & 7);
+      }
     }
-    for (int n = 0; n < kind.numberOfAfter; ++n)
+    else
     {
-      const int bit = kind.afterBit[n];
-      detail::MarkAfter(c + kind.after[n], c, lanes[bit >> 3], mm, bit & 7);
+      for (int n = 0; n < kind.numberOfNodes; ++n)
+      {
+        if (before[n])
+        {
+          detail::MarkBefore(q[n] + i0, c, lanes[n >> 3], mm, n & 7);
+        }
+        else
+        {
+          detail::MarkAfter(q[n] + i0, c, lanes[n >> 3], mm, n & 7);
+        }
+      }
     }
     // saddle or regular from the table (one bit per pattern), then the two extremal patterns
     // (all marks 0: maximum, all 1: minimum) in a second, branch-free pass
@@ -454,7 +508,6 @@ VertexClassifier<T>::VertexClassifier(const ImageGrid<T>& grid, Neighbourhood ne
       else
       {
         kind.after[std::size_t(kind.numberOfAfter)] = scaled;
-        kind.maxAfter = std::max(kind.maxAfter, scaled);
         kind.afterBit[std::size_t(kind.numberOfAfter++)] = n;
       }
     }
