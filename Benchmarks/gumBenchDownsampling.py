@@ -5,9 +5,11 @@ Time rows (task=time): one level (2x2x2 -> 1) of a synthetic volume (gumImageSou
 tree) at 128^3 .. 512^3 in uint8, uint16 and float, 2 threads, the median of `repeats` runs,
 for gum's gumTopologyGuidedDownsampling (TOPOLOGY, AVERAGE, SUBSAMPLE) and, in the same run on
 the same data, VTK's vtkImageShrink3D (averaging, subsampling) and vtkImageResample (linear,
-magnification 0.5). Columns: seconds, input voxels per second, ratio to vtkImageShrink3D
-averaging of the same volume. The methods run interleaved, one run of each per round, so that
-the load of a shared machine falls on all of them alike.
+magnification 0.5). Columns: seconds (wall), input voxels per second, ratio to vtkImageShrink3D
+averaging of the same volume; and the same in processor time (time.process_time: all threads of
+the process), which a loaded shared machine distorts far less than wall time. The methods run
+interleaved, one run of each per round, so that the load of a shared machine falls on all of
+them alike.
 
 Quality rows (task=quality): the vessel tree and the three-material block at 64^3 (uint8),
 one and two levels down, per method, measured independently of gum's classification:
@@ -22,7 +24,7 @@ one and two levels down, per method, measured independently of gum's classificat
 
 Output: CSV on stdout, progress on stderr.
 
-    usage: gumBenchDownsampling.py [repeats=3] [maxSize=512]
+    usage: gumBenchDownsampling.py [repeats=3] [maxSize=512] [minSize=128] [time-only]
 """
 import statistics
 import sys
@@ -91,10 +93,10 @@ def methods(levels=1):
 def run_once(make, img):
     f = make()
     f.SetInputData(img)
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), time.perf_counter()
     f.Update()
-    t = time.perf_counter() - t0
-    return t, f.GetOutput()
+    t, c = time.perf_counter() - t0, time.process_time() - c0
+    return (t, c), f.GetOutput()
 
 
 def isosurface_stats(img, iso):
@@ -155,19 +157,28 @@ def time_rows(repeats, sizes, out):
             img = source(1, n, scalar)
             voxels = n ** 3
             times = {name: [] for name, _ in methods()}
+            cpus = {name: [] for name, _ in methods()}
             for _ in range(repeats):
                 for name, make in methods():
-                    t, _ = run_once(make, img)
+                    (t, c), _ = run_once(make, img)
                     times[name].append(t)
+                    cpus[name].append(c)
             ref = statistics.median(times["vtk_shrink_average"])
+            cref = statistics.median(cpus["vtk_shrink_average"])
             for name, _ in methods():
                 med = statistics.median(times[name])
+                cmed = max(statistics.median(cpus[name]), 1e-6)
                 out.append(dict(task="time", volume="VesselTree", size=n, dtype=tname, method=name,
                                 levels=1, seconds="%.4f" % med,
                                 mvoxels_per_s="%.1f" % (voxels / med / 1e6),
-                                ratio_vs_shrink_avg="%.2f" % (med / ref)))
-                print("time %d^3 %s %s: %.3f s (%.0f Mvox/s, %.2fx shrink-avg)"
-                      % (n, tname, name, med, voxels / med / 1e6, med / ref), file=sys.stderr)
+                                ratio_vs_shrink_avg="%.2f" % (med / ref),
+                                cpu_seconds="%.4f" % cmed,
+                                mvoxels_per_cpu_s="%.1f" % (voxels / cmed / 1e6),
+                                cpu_ratio_vs_shrink_avg="%.2f" % (cmed / max(cref, 1e-6))))
+                print("time %d^3 %s %s: %.3f s (%.0f Mvox/s, %.2fx shrink-avg), processor %.3f s "
+                      "(%.0f Mvox/processor-s, %.2fx)"
+                      % (n, tname, name, med, voxels / med / 1e6, med / ref, cmed,
+                         voxels / cmed / 1e6, cmed / max(cref, 1e-6)), file=sys.stderr)
             del img
 
 
@@ -208,16 +219,18 @@ def quality_rows(out, n=64):
 
 
 COLUMNS = ["task", "volume", "size", "dtype", "method", "levels", "seconds", "mvoxels_per_s",
-           "ratio_vs_shrink_avg", "mean_abs_dcomponents", "mean_abs_deuler", "closest_components",
+           "ratio_vs_shrink_avg", "cpu_seconds", "mvoxels_per_cpu_s", "cpu_ratio_vs_shrink_avg", "mean_abs_dcomponents", "mean_abs_deuler", "closest_components",
            "max_kept", "min_kept", "local_maxima_ratio", "rms_error", "max_error"]
 
 
 def main():
     repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 3
     max_size = int(sys.argv[2]) if len(sys.argv) > 2 else 512
-    sizes = [s for s in (128, 256, 512) if s <= max_size]
+    min_size = int(sys.argv[3]) if len(sys.argv) > 3 else 128
+    sizes = [s for s in (128, 256, 512) if min_size <= s <= max_size]
     rows = []
-    quality_rows(rows)
+    if "time-only" not in sys.argv[4:]:
+        quality_rows(rows)
     time_rows(repeats, sizes, rows)
     print(",".join(COLUMNS))
     for r in rows:

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots gumBenchDownsampling.csv (Benchmarks/gumBenchDownsampling.py) of DIR into
-DIR/gumBenchDownsampling.png: input voxels per second of one level per method, size and type
-(left), and how often each method's isosurface component count is the closest to the
+DIR/gumBenchDownsampling.png: input voxels per processor-second of one level per method, size
+and type (left; wall-time rates where the CSV has no processor-time column), and how often each method's isosurface component count is the closest to the
 original's, at 32 isovalues, one and two levels down (right). Does nothing when the CSV is
 missing.
 
@@ -23,15 +23,15 @@ def main(directory):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for mi, m in enumerate(methods):
         for dt in dtypes:
-            pts = sorted((int(r["size"]), float(r["mvoxels_per_s"])) for r in timing
-                         if r["method"] == m and r["dtype"] == dt)
+            pts = sorted((int(r["size"]), float(r.get("mvoxels_per_cpu_s") or r["mvoxels_per_s"]))
+                         for r in timing if r["method"] == m and r["dtype"] == dt)
             if pts:
                 ax.loglog([p[0] ** 3 for p in pts], [p[1] for p in pts], marker=markers[dt],
                           color=colours[mi % len(colours)], label="%s %s" % (m, dt) if dt == "uint8" else None)
     ax.axhline(100, color="grey", linestyle="--", linewidth=1)
     ax.text(ax.get_xlim()[0] * 1.1, 110, "target 100 M/s", fontsize=7, color="grey")
     ax.set_xlabel("input voxels (128^3 .. 512^3; o uint8, s uint16, ^ float)")
-    ax.set_ylabel("input M voxels / s (one level, 2 threads, median)")
+    ax.set_ylabel("input M voxels / processor-s (one level, 2 threads, median)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     ax.set_title("time per level")
