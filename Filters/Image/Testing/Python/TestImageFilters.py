@@ -188,6 +188,39 @@ class TestDownsampling(unittest.TestCase):
         d, _ = downsample(source(0, (9, 7, 110), 0), levels=2)
         self.assertEqual(d.GetOutput().GetDimensions(), (3, 2, 28))
 
+    def test_direction_matrix_and_extent_offset(self):
+        # a rotated image (90 degrees about z) whose extent starts at (2, 3, 4): the coarse
+        # origin is the first full group's centre in physical space, the direction is copied
+        img = source(0, (10, 8, 6), 2)
+        img.SetExtent(2, 11, 3, 10, 4, 9)
+        img.SetOrigin(1.0, 2.0, 3.0)
+        img.SetSpacing(0.5, 1.0, 2.0)
+        img.SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1)
+        d, msgs = downsample(img)
+        self.assertEqual(msgs.errors, [])
+        out = d.GetOutput()
+        self.assertEqual(out.GetDimensions(), (5, 4, 3))
+        self.assertEqual(out.GetSpacing(), (1.0, 2.0, 4.0))
+        m = out.GetDirectionMatrix()
+        self.assertEqual([m.GetElement(r, c) for r in range(3) for c in range(3)],
+                         [0, -1, 0, 1, 0, 0, 0, 0, 1])
+        def physical(image, i, j, k):
+            xyz = [0.0, 0.0, 0.0]
+            image.TransformIndexToPhysicalPoint(i, j, k, xyz)
+            return np.array(xyz)
+        # coarse point (1, 1, 1) against the mean position of its group's fine points, extent
+        # indices (4, 5) x (5, 6) x (6, 7)
+        fine = np.mean([physical(img, i, j, k) for i in (4, 5) for j in (5, 6) for k in (6, 7)],
+                       axis=0)
+        e = out.GetExtent()
+        coarse = physical(out, e[0] + 1, e[2] + 1, e[4] + 1)
+        self.assertLess(np.abs(coarse - fine).max(), 1e-12, (coarse, fine))
+        # the check can fail: without the direction the point is elsewhere
+        flat = vtkImageData()
+        flat.DeepCopy(out)
+        flat.SetDirectionMatrix(1, 0, 0, 0, 1, 0, 0, 0, 1)
+        self.assertGreater(np.abs(physical(flat, e[0] + 1, e[2] + 1, e[4] + 1) - fine).max(), 1.0)
+
     def test_extrema_kept_on_every_level(self):
         for kind in (0, 1, 2):
             for scalar in (0, 1, 2):
