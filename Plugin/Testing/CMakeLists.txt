@@ -68,16 +68,26 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       ARGS "${_gum_plugin}" "${_gum_volume_out}" --pvserver "${GUM_PVSERVER}" --port 11113
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180 RESOURCE_LOCK gum_pvserver)
   endif ()
-  # two MPI ranks of pvbatch against the serial image (run_mpi.sh; skipped without mpirun).
-  # DISABLED: ParaView 5.11's ordered compositing does not give the serial image yet (measured
-  # in Documentation/algorithms/projected-tetrahedra.md, "Parallel (MPI)"); run it with
-  # ctest -R Plugin.VolumeRepresentation.MPI --output-on-failure after enabling it here.
+  # two MPI ranks of pvbatch against the serial image (run_mpi.sh; skipped without mpirun)
   if (GUM_PVBATCH)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.MPI
       RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_mpi.sh" "${GUM_PVBATCH}"
       ARGS "${_gum_plugin}" "${_gum_volume_out}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
-    set_tests_properties(Plugin.VolumeRepresentation.MPI PROPERTIES DISABLED TRUE)
+    # it leaves the serial image that the client/server run below compares with
+    set_tests_properties(Plugin.VolumeRepresentation.MPI PROPERTIES
+      FIXTURES_SETUP gum_mpi_serial)
+  endif ()
+  # client/server: pvpython against mpirun -np 2 pvserver, the same scene and criterion
+  if (GUM_PVBATCH AND GUM_PVPYTHON AND GUM_PVSERVER)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.ClientServerMPI
+      RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_netns.sh" "${CMAKE_CURRENT_SOURCE_DIR}/run_mpi.sh"
+             "${GUM_PVBATCH}"
+      ARGS "${_gum_plugin}" "${_gum_volume_out}"
+           --client-server "${GUM_PVPYTHON}" "${GUM_PVSERVER}" 11114
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180 RESOURCE_LOCK gum_pvserver)
+    set_tests_properties(Plugin.VolumeRepresentation.ClientServerMPI PROPERTIES
+      FIXTURES_REQUIRED gum_mpi_serial)
   endif ()
   # the same checks inside the ParaView GUI (the Qt client; needs an X display, as every
   # rendering test here: the README's test command runs ctest under Xvfb)

@@ -5,12 +5,19 @@
                                                                 writes gumVolumeMPI-np2.png and
                                                                 compares it with the serial image
 
-run_mpi.sh runs both. The mesh comes from gumMeshSource (which produces the whole mesh as piece
+    pvpython TestVolumeMPI.py PLUGIN.so OUTDIR --pvserver PVSERVER --server-ranks 2 --port N
+                                                                starts mpirun -np 2 pvserver,
+                                                                connects to it as the client and
+                                                                compares gumVolumeMPI-cs-np2.png
+
+run_mpi.sh runs the serial one and then one of the others. The mesh comes from gumMeshSource (which produces the whole mesh as piece
 0) and goes through ParaView's RedistributeDataSet filter, so every rank holds a part; each
 rank's gum mapper renders its part and ParaView composites the images in visibility order
 (the view's ordered compositing, which vtkUnstructuredGridVolumeRepresentation requests).
 
-Checks on the parallel run (each shown able to fail inside this test):
+Checks on the parallel run (each shown able to fail inside this test; client/server: the server
+runs on two ranks, its rank 0 drew a part of the mesh, the parts hold the whole mesh, check 2,
+and mpirun pvserver ends cleanly once the client disconnects):
  1. every rank holds a non-empty part of the mesh and its gum mapper drew cells, and the parts
     add up to the whole mesh;
  2. the composited image equals the serial one: RMS <= 0.5/255 over the pixels covered in either
@@ -18,8 +25,12 @@ Checks on the parallel run (each shown able to fail inside this test):
     mirrored must fail the same criterion.
 
 Options for the measurements in Documentation/algorithms/projected-tetrahedra.md ("Parallel
-(MPI)"): --no-redistribute, --boundary MODE, --table N, --stock. Check 2 does not hold yet on
-ParaView 5.11 (RMS 1.84/255, max 44), so the ctest running this is registered DISABLED.
+(MPI)"): --no-redistribute, --boundary MODE, --table N, --stock, --fxaa. The view's FXAA is off:
+ParaView applies it to composited images only (with it, RMS 2.09/255, max 50).
+
+The script ends without sys.exit (a failure prints ERROR, ctest's failure rule): under pvbatch
+sys.exit crashes at exit (a segmentation fault in MPI_Finalize under mpirun, a GLX error
+serially), which was the exit crash of the earlier runs.
 """
 import argparse
 import os
@@ -33,14 +44,44 @@ ap.add_argument("--no-redistribute", action="store_true",
                 help="leave the mesh on rank 0 (the view's own redistribution only)")
 ap.add_argument("--boundary", default=None, help="RedistributeDataSet's BoundaryMode")
 ap.add_argument("--table", type=int, default=64, help="gumTableSize")
+ap.add_argument("--fxaa", action="store_true",
+                help="leave the view's FXAA on (ParaView's default), for the measurement")
 ap.add_argument("--stock", action="store_true",
                 help="ParaView's stock 'Volume' (VTK's projected tetra) instead, for comparison")
+ap.add_argument("--pvserver", help="client/server: the pvserver to start under mpirun")
+ap.add_argument("--server-ranks", type=int, default=2)
+ap.add_argument("--port", type=int, default=11114)
 args = ap.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 
+client = args.pvserver is not None
+server = None
+if client:
+    import subprocess
+    import time
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from pv_test_support import call_on, listening  # noqa: E402
+    root = ["--allow-run-as-root"] if os.getuid() == 0 else []
+    xvfb = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                        "with-xvfb.sh")
+    server_log = open(os.path.join(args.outdir, "gumVolumeMPI-pvserver.log"), "w")
+    server = subprocess.Popen(["mpirun"] + root + ["--oversubscribe", "-np",
+                              str(args.server_ranks), xvfb, args.pvserver,
+                              "--server-port=%d" % args.port, "--force-offscreen-rendering"],
+                              stdout=server_log, stderr=subprocess.STDOUT,
+                              # pvpython is an MPI singleton itself: its Open MPI variables
+                              # would make this mpirun exit at once
+                              env={k: v for k, v in os.environ.items()
+                                   if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))})
+    for _ in range(1200):  # connect only once the server listens
+        if listening(args.port) or server.poll() is not None:
+            break
+        time.sleep(0.1)
+
 import numpy as np  # noqa: E402
+from paraview import servermanager as sm  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
-from paraview.modules.vtkRemotingCore import vtkProcessModule  # noqa: E402
+from paraview.modules.vtkRemotingCore import vtkProcessModule, vtkPVSession  # noqa: E402
 
 from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray  # noqa: E402
@@ -57,6 +98,18 @@ def check(cond, msg):
         failures.append(msg)
 
 
+if client:
+    if not listening(args.port):
+        print("ERROR: pvserver does not listen on port %d" % args.port, flush=True)
+        server.kill()
+        sys.exit(1)
+    Connect("localhost", args.port)
+    LoadPlugin(args.plugin, remote=True, ns=globals())
+    # images from the server without lossy compression (ParaView's default reduces colours)
+    GetSettingsProxy("RenderViewSettings").CompressorConfig = "vtkLZ4Compressor 0 0"
+    nranks = sm.ActiveConnection.GetNumberOfDataPartitions()  # the server's ranks
+    check(nranks == args.server_ranks, "the server runs on %d ranks (%d)"
+          % (args.server_ranks, nranks))
 LoadPlugin(args.plugin, remote=False, ns=globals())
 SIZE = 200
 src = gumMeshSource(MeshType=0, TargetNumberOfCells=6000)  # sphere distance, [-1, 1]^3
@@ -69,7 +122,7 @@ if rank == 0:
     lo, hi = src.PointData[array].GetRange()
     for i, v in enumerate((lo, hi, src.GetDataInformation().GetNumberOfCells())):
         info.SetValue(i, v)
-if ctrl is not None and nranks > 1:
+if ctrl is not None and nranks > 1 and not client:
     ctrl.Broadcast(info, 0)
 lo, hi, total_cells = info.GetValue(0), info.GetValue(1), int(info.GetValue(2))
 data = src
@@ -87,6 +140,10 @@ try:
 except AttributeError:
     pass
 view.Background = [0.0, 0.0, 0.0]
+# ParaView 5.11 applies FXAA (the view's UseFXAA, on by default) to the composited image of a
+# parallel or client/server render but not to a builtin one: it smears the shell's silhouettes
+# by up to 50/255 (measured below with --fxaa). Off, the images agree.
+view.UseFXAA = 1 if args.fxaa else 0
 disp = Show(data, view)
 c, w = lo + 0.45 * (hi - lo), 0.02 * (hi - lo)
 COLOURS = [(lo, 0.25, 0.45, 1.0), (c - w, 0.25, 0.45, 1.0), (c, 1.0, 0.9, 0.35),
@@ -115,45 +172,63 @@ view.CameraParallelProjection = 0
 if args.stock:
     disp.SetRepresentationType("Volume")
 Render(view)
-name = ("stock-" if args.stock else "") + ("serial" if args.serial else "np%d" % nranks)
+name = (("stock-" if args.stock else "") + ("fxaa-" if args.fxaa else "")
+        + ("cs-" if client else "") + ("serial" if args.serial else "np%d" % nranks))
 path = os.path.join(args.outdir, "gumVolumeMPI-%s.png" % name)
 SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])  # collective; rank 0 writes
 
 # --- what each rank holds and drew ------------------------------------------------------
-from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream  # noqa: E402
-from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
 gum_sub = disp.SMProxy.GetProperty("gumTableSize").GetParent()
-stream = vtkClientServerStream()
-assert stream.StreamFromString("Invoke stream(\nInvoke stream(\nInvoke id(1) GetSIObject "
-                               "uint32(%d)\n) GetVTKObject\n) GetGumLastDrawnCells\n"
-                               % gum_sub.GetGlobalID())
-session = gum_sub.GetSession()
-session.ExecuteStream(vtkPVSession.CLIENT, stream, False)
-reply = session.GetLastResult(vtkPVSession.CLIENT).StreamToString().split()
-drawn = int(reply[1][len("int32("):-1]) if reply[1].startswith("int32(") else -1
-local_cells = data.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
-mine, everyone = vtkIntArray(), vtkIntArray()
-mine.SetNumberOfValues(2)
-mine.SetValue(0, local_cells)
-mine.SetValue(1, drawn)
-everyone.SetNumberOfValues(2 * max(nranks, 1))
-if ctrl is not None and nranks > 1:
-    ctrl.AllGather(mine, everyone)
+if client:
+    # the client sees the server's root rank only: it drew a part, not the whole mesh
+    drawn = int(call_on(gum_sub, vtkPVSession.RENDER_SERVER, "GetGumLastDrawnCells")) \
+        if not args.stock else 0
+    held = data.GetDataInformation().GetNumberOfCells()
+    print("client: the server's rank 0 drew %d cells; the ranks hold %d cells in all, the "
+          "whole mesh %d" % (drawn, held, total_cells), flush=True)
+    if not args.stock:
+        check(0 < drawn < total_cells, "the server's rank 0 drew a part of the mesh (%d of %d)"
+              % (drawn, total_cells))
+    check(held >= total_cells, "the parts hold the whole mesh (%d >= %d)" % (held, total_cells))
 else:
-    everyone.DeepCopy(mine)
-parts = [(everyone.GetValue(2 * r), everyone.GetValue(2 * r + 1)) for r in range(max(nranks, 1))]
-print("[rank %d] of %d: cells held / drawn per rank %s, whole mesh %d"
-      % (rank, nranks, parts, total_cells), flush=True)
+    from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream
+    stream = vtkClientServerStream()
+    assert stream.StreamFromString("Invoke stream(\nInvoke stream(\nInvoke id(1) GetSIObject "
+                                   "uint32(%d)\n) GetVTKObject\n) GetGumLastDrawnCells\n"
+                                   % gum_sub.GetGlobalID())
+    session = gum_sub.GetSession()
+    session.ExecuteStream(vtkPVSession.CLIENT, stream, False)
+    reply = session.GetLastResult(vtkPVSession.CLIENT).StreamToString().split()
+    drawn = int(reply[1][len("int32("):-1]) if reply[1].startswith("int32(") else -1
+    local_cells = data.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
+    mine, everyone = vtkIntArray(), vtkIntArray()
+    mine.SetNumberOfValues(2)
+    mine.SetValue(0, local_cells)
+    mine.SetValue(1, drawn)
+    everyone.SetNumberOfValues(2 * max(nranks, 1))
+    if ctrl is not None and nranks > 1:
+        ctrl.AllGather(mine, everyone)
+    else:
+        everyone.DeepCopy(mine)
+    parts = [(everyone.GetValue(2 * r), everyone.GetValue(2 * r + 1))
+             for r in range(max(nranks, 1))]
+    print("[rank %d] of %d: cells held / drawn per rank %s, whole mesh %d"
+          % (rank, nranks, parts, total_cells), flush=True)
 
 if not args.serial and rank == 0:
-    check(all(held > 0 and (d > 0 or args.stock) for held, d in parts),
-          "every rank holds a part of the mesh and its gum mapper drew cells")
-    check(sum(held for held, _ in parts) >= total_cells,
-          "the parts hold the whole mesh (%d >= %d)" % (sum(h for h, _ in parts), total_cells))
+    if not client:
+        check(all(held > 0 and (d > 0 or args.stock) for held, d in parts),
+              "every rank holds a part of the mesh and its gum mapper drew cells")
+        check(sum(held for held, _ in parts) >= total_cells, "the parts hold the whole mesh "
+              "(%d >= %d)" % (sum(h for h, _ in parts), total_cells))
     sys.path.insert(0, os.path.join(os.environ.get("GUM_SOURCE_DIR", "."), "Testing", "Python"))
     import gum_image_metrics as M  # noqa: E402
-    serial = M.read_png(os.path.join(args.outdir, "gumVolumeMPI-%sserial.png"
-                                    % ("stock-" if args.stock else "")))
+    serial_path = os.path.join(args.outdir, "gumVolumeMPI-%s%sserial.png"
+                               % ("stock-" if args.stock else "", "fxaa-" if args.fxaa else ""))
+    if not os.path.exists(serial_path):
+        print("FAIL: no serial image %s (run_mpi.sh without --client-server makes it)"
+              % serial_path, flush=True)
+    serial = M.read_png(serial_path)
     par = M.read_png(path)
 
     def measure(a, b):
@@ -176,8 +251,30 @@ if not args.serial and rank == 0:
           "fails (RMS %.2f, max %.0f)" % measure(shifted, serial)[:2])
     check(not equal(serial[:, ::-1].copy(), serial), "(negative control) mirrored fails")
 
+if client:  # tear down: drop every proxy, close the session, and the server's ranks end
+    import gc
+    Delete(disp)
+    Delete(view)
+    if data is not src:
+        Delete(data)
+    Delete(src)
+    del gum_sub, lut, pwf, disp, view, data, src
+    session = sm.ActiveConnection.Session
+    Disconnect()
+    session.CloseSession()
+    del session
+    gc.collect()
+    try:
+        server.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        server.kill()
+        server.wait()
+    check(server.returncode == 0, "mpirun pvserver ended cleanly after the client disconnected "
+          "(exit code %s)" % server.returncode)
 if failures:
-    print("ERROR: %d check(s) failed: %s" % (len(failures), failures))
-    sys.exit(1)
-if rank == 0:
-    print("OK")
+    print("ERROR: %d check(s) failed: %s" % (len(failures), failures), flush=True)
+elif rank == 0:
+    print("OK", flush=True)
+# no sys.exit: pvbatch turns SystemExit into an exit without its finalization, which crashes
+# (a GLX error serially, a segmentation fault in MPI_Finalize under mpirun)
+print("[rank %d] finished" % rank, flush=True)
