@@ -54,6 +54,15 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   // ---- the step -----------------------------------------------------------------------------
   double SampleDistance = 1.0; ///< Delta, world units
   double TableRange[2] = { 0.0, 1.0 };
+
+  // ---- mode of this frame -------------------------------------------------------------------
+  int EffectiveMode = 0;        ///< EXACT while isovalues are set, else the mapper's Mode
+  bool Cells = false;           ///< exact voxel cells (ExactCells or isovalues; EXACT only)
+  bool IsoSurfacesOnly = false; ///< no volume, the isosurfaces only
+  /// The user's nodes of the opacity and colour functions (ascending, float): where the
+  /// transfer function has its features. The adapter's own breakpoints (e.g. TRANSMITTANCE's
+  /// subdivision of -ln(1 - o)) lie where it is smooth and do not make a cell exact.
+  std::vector<float> FeaturePoints;
 };
 
 #endif

@@ -9,6 +9,8 @@
 #include "gum/VolumeBlocks.h"
 
 #include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -71,6 +73,82 @@ bool ConvertVolume(vtkImageData* image, vtkDataArray* scalars, int blockSize,
   return true;
 }
 
+/// The nodes of component 0's opacity and colour functions, ascending and unique (float).
+std::vector<float> FeaturePoints(vtkVolumeProperty* property)
+{
+  std::vector<float> points;
+  if (vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0))
+  {
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      double node[4];
+      opacity->GetNodeValue(i, node);
+      points.push_back(float(node[0]));
+    }
+  }
+  if (property->GetColorChannels(0) == 3)
+  {
+    if (vtkColorTransferFunction* color = property->GetRGBTransferFunction(0))
+    {
+      for (int i = 0; i < color->GetSize(); ++i)
+      {
+        double node[6];
+        color->GetNodeValue(i, node);
+        points.push_back(float(node[0]));
+      }
+    }
+  }
+  else if (vtkPiecewiseFunction* gray = property->GetGrayTransferFunction(0))
+  {
+    for (int i = 0; i < gray->GetSize(); ++i)
+    {
+      double node[4];
+      gray->GetNodeValue(i, node);
+      points.push_back(float(node[0]));
+    }
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  return points;
+}
+
+/// ExactCells: blocks whose range holds a feature point strictly inside (visible ones) or
+/// an isovalue (any block with finite values) become 2: the shader walks their voxel cells.
+/// isoOnly: every other block is 0 (transparent). Values in float, as the GPU has them.
+void MarkBlocksWithBreakpoints(const gum::VolumeBlockGrid& grid, const std::vector<float>& points,
+  const std::vector<gum::Isosurface>& isos, bool isoOnly, std::vector<std::uint8_t>& visible)
+{
+  std::vector<float> values;
+  for (const gum::Isosurface& iso : isos)
+  {
+    values.push_back(float(iso.value));
+  }
+  std::sort(values.begin(), values.end());
+  for (std::size_t i = 0; i < visible.size(); ++i)
+  {
+    const float lo = grid.minimum[i], hi = grid.maximum[i];
+    const auto iso = std::lower_bound(values.begin(), values.end(), lo);
+    if (lo <= hi && iso != values.end() && *iso <= hi)
+    {
+      visible[i] = 2;
+      continue;
+    }
+    if (isoOnly)
+    {
+      visible[i] = 0;
+      continue;
+    }
+    if (visible[i] == 1)
+    {
+      const auto it = std::upper_bound(points.begin(), points.end(), lo);
+      if (it != points.end() && *it < hi)
+      {
+        visible[i] = 2;
+      }
+    }
+  }
+}
+
 /// Continuous point index (relative to the extent's first point) -> model coordinates.
 void IndexToModelMatrix(vtkImageData* image, double out[16])
 {
@@ -94,6 +172,82 @@ gumPreIntegratedVolumeMapper::~gumPreIntegratedVolumeMapper()
   {
     this->CapturedImage->Delete();
   }
+}
+
+void gumPreIntegratedVolumeMapper::SetNumberOfIsoValues(int n)
+{
+  n = std::max(0, std::min(n, 4096));
+  if (n != int(this->Frame->IsoValues.size()))
+  {
+    this->Frame->IsoValues.resize(std::size_t(n));
+    this->Modified();
+  }
+}
+
+int gumPreIntegratedVolumeMapper::GetNumberOfIsoValues()
+{
+  return int(this->Frame->IsoValues.size());
+}
+
+void gumPreIntegratedVolumeMapper::SetIsoValue(int i, double value)
+{
+  if (i < 0)
+  {
+    return;
+  }
+  if (i >= this->GetNumberOfIsoValues())
+  {
+    this->SetNumberOfIsoValues(i + 1);
+  }
+  if (!(this->Frame->IsoValues[i].value == value))
+  {
+    this->Frame->IsoValues[i].value = value;
+    this->Modified();
+  }
+}
+
+double gumPreIntegratedVolumeMapper::GetIsoValue(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfIsoValues()) ? this->Frame->IsoValues[i].value : 0.0;
+}
+
+void gumPreIntegratedVolumeMapper::SetIsoColor(int i, double r, double g, double b)
+{
+  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  {
+    vtkErrorMacro("SetIsoColor: no isovalue " << i);
+    return;
+  }
+  double* c = this->Frame->IsoValues[i].color;
+  c[0] = r;
+  c[1] = g;
+  c[2] = b;
+  this->Modified();
+}
+
+void gumPreIntegratedVolumeMapper::SetIsoBackColor(int i, double r, double g, double b)
+{
+  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  {
+    vtkErrorMacro("SetIsoBackColor: no isovalue " << i);
+    return;
+  }
+  double* c = this->Frame->IsoValues[i].backColor;
+  c[0] = r;
+  c[1] = g;
+  c[2] = b;
+  this->Modified();
+}
+
+void gumPreIntegratedVolumeMapper::SetIsoOpacity(int i, double opacity)
+{
+  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  {
+    vtkErrorMacro("SetIsoOpacity: no isovalue " << i);
+    return;
+  }
+  this->Frame->IsoValues[i].opacity = std::max(0.0, std::min(1.0, opacity));
+  this->Modified();
 }
 
 void gumPreIntegratedVolumeMapper::Render(vtkRenderer*, vtkVolume*)
@@ -259,8 +413,12 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   key.conversion.mapping = this->OpacityMapping == LINEAR_ATTENUATION
     ? gumTransferFunctionAdapter::OpacityMapping::LinearAttenuation
     : gumTransferFunctionAdapter::OpacityMapping::Transmittance;
-  key.mode = this->Mode;
-  key.volumeTable = this->Mode == FAST_2D;
+  // isosurfaces take the exact cells: FAST_2D renders as EXACT while isovalues are set
+  const bool hasIso = !F.IsoValues.empty();
+  const int mode = hasIso ? EXACT : this->Mode;
+  key.mode = mode;
+  key.volumeTable = mode == FAST_2D;
+  key.isosurfaces = F.IsoValues;
   key.method = gum::PreIntegrationMethod::Exact2D;
   key.scalarResolution = this->TableSize;
   key.lengthResolution = 1;
@@ -279,6 +437,15 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   {
     ++this->NumberOfTransferFunctionUpdates;
   }
+  F.SortedIsos = F.Tables.GetIsosurfaces();
+  std::sort(F.SortedIsos.begin(), F.SortedIsos.end(),
+    [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
+  F.EffectiveMode = mode;
+  F.Cells = mode == EXACT && (this->ExactCells || !F.SortedIsos.empty());
+  F.IsoSurfacesOnly = this->IsoSurfacesOnly;
+  std::vector<float> features = FeaturePoints(vol->GetProperty());
+  const bool featuresChanged = features != F.FeaturePoints;
+  F.FeaturePoints.swap(features);
   F.TableRange[0] = key.scalarRange[0];
   F.TableRange[1] = key.scalarRange[1];
   F.VolumeIs2D = key.volumeTable;
@@ -302,14 +469,15 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   // ADAPTIVE: the lookup may pick a block's neighbour at a shared face, where the two agree up to
   // float rounding: the ranges are widened by that
   const double widen =
-    (this->Mode == FAST_2D ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
-                           : 0.0) +
+    (mode == FAST_2D ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
+                     : 0.0) +
     (F.Adaptive ? 1e-6 * (key.scalarRange[1] - key.scalarRange[0]) : 0.0);
   std::ostringstream bk;
   bk.precision(17);
+  const bool cells = F.Cells;
   bk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << widen << ' '
-     << (F.Adaptive ? F.AdaptiveVersion + 1 : 0);
-  if (bk.str() != F.BlockKey)
+     << (F.Adaptive ? F.AdaptiveVersion + 1 : 0) << ' ' << cells << ' ' << F.IsoSurfacesOnly;
+  if (bk.str() != F.BlockKey || featuresChanged)
   {
     std::vector<std::uint8_t> visible;
     std::int64_t transparent = 0;
@@ -321,6 +489,15 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
       return false;
     }
     this->LastTransparentBlocks = vtkIdType(transparent);
+    if (cells)
+    {
+      MarkBlocksWithBreakpoints(
+        F.SkipGrid(), F.FeaturePoints, F.SortedIsos, F.IsoSurfacesOnly, visible);
+      transparent = std::count(visible.begin(), visible.end(), std::uint8_t(0));
+      this->LastTransparentBlocks = vtkIdType(transparent);
+    }
+    this->LastExactCellBlocks =
+      vtkIdType(std::count(visible.begin(), visible.end(), std::uint8_t(2)));
     if (visible != F.BlockVisible || F.Adaptive != F.BlockVisibleAdaptive)
     {
       F.BlockVisibleAdaptive = F.Adaptive;
@@ -504,6 +681,10 @@ void gumPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleDistanceMode: " << this->SampleDistanceMode << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "OpacityMapping: " << this->OpacityMapping << "\n";
+  os << indent << "ExactCells: " << this->ExactCells << "\n";
+  os << indent << "NumberOfIsoValues: " << this->Frame->IsoValues.size() << "\n";
+  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "ChordTolerance: " << this->ChordTolerance << "\n";
   os << indent << "TableSize: " << this->TableSize << "\n";
   os << indent << "EarlyTerminationOpacity: " << this->EarlyTerminationOpacity << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";

@@ -11,7 +11,10 @@
  *
  * Modes: EXACT (default) integrates each pair exactly across the transfer function's control
  * points in the fragment shader (gumLinearPieceIntegralFS.glsl, the shader of the projected
- * tetrahedra mapper's EXACT mode: any feature width, no table); FAST_2D looks each pair up in
+ * tetrahedra mapper's EXACT mode: any feature width, no table) and, with ExactCells (default
+ * on), integrates the trilinear field's cubic exactly inside the voxel cells whose scalar range
+ * holds a control point (narrow tents on curved fields: RMS <= 0.5/255 at one voxel, see
+ * Documentation/algorithms/pre-integrated-volume.md); FAST_2D looks each pair up in
  * the exact 2D pre-integration table of the constant length Delta (gum::PreIntegrationMethod::
  * Exact2D, TableSize nodes per scalar axis; thesis §2.5.2 item 1), whose resolution limits
  * narrow features. The last, shorter step of a ray (to the box's exit or the opaque scene) is
@@ -187,6 +190,53 @@ public:
   ///@}
 
   ///@{
+  /**
+   * EXACT: integrate the trilinear field's exact cubic inside the voxel cells where it matters
+   * (default on). Pre-integration of a pair of samples takes s linear between them, while the
+   * trilinear field is a cubic along the ray inside each voxel cell; narrow transfer-function
+   * features then follow the chord's slope instead of the field's. With ExactCells a step that
+   * meets a block whose scalar range holds a control point strictly inside walks the voxel
+   * cells it crosses; a cell whose 8 corners' range holds one is cut at the cubic's extrema, at
+   * each control point it crosses and into chords within ChordTolerance of the cubic, every
+   * piece integrated exactly. Cells whose range holds no control point (the transfer function
+   * is linear over it) keep the pair: smooth regions cost nothing more. Off: every step is one
+   * pair (the chord), as before.
+   */
+  vtkSetMacro(ExactCells, bool);
+  vtkGetMacro(ExactCells, bool);
+  vtkBooleanMacro(ExactCells, bool);
+  /// ExactCells: the largest deviation of a chord from the cubic, as a fraction of the width of
+  /// the transfer function's interval it lies in; [1e-5, 1], default 0.01 (at most 16 chords per
+  /// part between two crossings).
+  vtkSetClampMacro(ChordTolerance, double, 1e-5, 1.0);
+  vtkGetMacro(ChordTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Flat isosurfaces through pre-integration (thesis §3.1.2, §5.1), the tet mappers' API: where
+   * the trilinear field crosses an isovalue the ray composites IsoColor (the scalar running up
+   * along the ray) or IsoBackColor (running down) times IsoOpacity, at the exact crossing of
+   * the cell's cubic and in order with the volume (so they take the ExactCells path; FAST_2D
+   * renders as EXACT while isovalues are set). A ray that touches an isovalue without crossing
+   * it does not count it; a crossing on a voxel face counts once. Colours default to the colour
+   * transfer function at the isovalue on both sides, opacity 1 (opaque: ends the ray there).
+   * Non-finite isovalues are ignored with a warning.
+   */
+  void SetNumberOfIsoValues(int n);
+  int GetNumberOfIsoValues();
+  void SetIsoValue(int i, double value);
+  double GetIsoValue(int i);
+  void SetIsoColor(int i, double r, double g, double b);
+  void SetIsoBackColor(int i, double r, double g, double b);
+  void SetIsoOpacity(int i, double opacity);
+  /// Draw the isosurfaces only (no volume). Default false: isosurfaces and volume mixed.
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  ///@{
   /// FAST_2D: table nodes per scalar axis; [2, 4096], default 256.
   vtkSetClampMacro(TableSize, int, 2, 4096);
   vtkGetMacro(TableSize, int);
@@ -232,6 +282,7 @@ public:
   vtkGetMacro(LastBlockSkips, double);               ///< jumps over transparent blocks, all rays
   vtkGetMacro(LastTerminatedRays, vtkIdType);        ///< rays stopped by EarlyTerminationOpacity
   vtkGetMacro(LastTransparentBlocks, vtkIdType);     ///< blocks classified transparent
+  vtkGetMacro(LastExactCellBlocks, vtkIdType);       ///< blocks whose cells are walked (ExactCells)
   vtkGetMacro(NumberOfBlocks, vtkIdType);            ///< blocks of the min / max grid
   vtkGetMacro(NumberOfTextureUploads, int);          ///< volume uploads since creation
   vtkGetMacro(NumberOfBlockGridBuilds, int);         ///< min / max grids built since creation
@@ -291,6 +342,9 @@ protected:
   double SampleDistance = 1.0;
   int OpacityMapping = TRANSMITTANCE;
   int TableSize = 256;
+  bool ExactCells = true;
+  bool IsoSurfacesOnly = false;
+  double ChordTolerance = 0.01;
   double EarlyTerminationOpacity = 0.998;
   bool EmptySpaceSkipping = true;
   int BlockSize = 8;
@@ -322,6 +376,7 @@ protected:
   double LastBlockSkips = 0.0;
   vtkIdType LastTerminatedRays = 0;
   vtkIdType LastTransparentBlocks = 0;
+  vtkIdType LastExactCellBlocks = 0;
   vtkIdType NumberOfBlocks = 0;
   int NumberOfTextureUploads = 0;
   int NumberOfBlockGridBuilds = 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLPreIntegratedVolumeMapper.h"
 
+#include "gumOpenGLBufferTexture.h"
 #include "gumOpenGLControlPoints.h"
 #include "gumOpenGLRenderTarget.h"
 #include "gumOpenGLShaderUtilities.h"
@@ -95,6 +96,12 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
   GLuint BoxBuffer = 0;
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   gumOpenGLControlPoints ControlPoints;
+  gumOpenGLBufferTexture IsoValues; ///< R32F, ascending
+  gumOpenGLBufferTexture IsoColors; ///< 2 RGBA32F per isovalue: (up colour, opacity), (down, 0)
+  int NumberOfIsoValues = 0;
+  gumOpenGLBufferTexture Features; ///< R32F: the transfer function's user nodes, ascending
+  std::vector<float> FeaturesUploaded;
+  bool HasFeatures = false;
   gumOpenGLTableTexture Table;
   gumOpenGLRenderTarget Scene; ///< depth copy of the scene
   gumOpenGLRenderTarget Image; ///< colour (attachment 0) + Counters (attachment 1)
@@ -113,6 +120,12 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
     this->AdaptiveIndex = this->AdaptivePacked = 0;
     this->AdaptiveVersion = ~std::uint64_t(0);
     this->ControlPoints = gumOpenGLControlPoints();
+    this->IsoValues = gumOpenGLBufferTexture();
+    this->IsoColors = gumOpenGLBufferTexture();
+    this->NumberOfIsoValues = 0;
+    this->Features = gumOpenGLBufferTexture();
+    this->FeaturesUploaded.clear();
+    this->HasFeatures = false;
     this->Table = gumOpenGLTableTexture();
     this->Scene = gumOpenGLRenderTarget();
     this->Image = gumOpenGLRenderTarget();
@@ -148,6 +161,9 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
       glDeleteBuffers(1, &this->BoxBuffer);
     }
     this->ControlPoints.Release();
+    this->IsoValues.Release();
+    this->IsoColors.Release();
+    this->Features.Release();
     this->Table.Release();
     this->Scene.Release();
     this->Image.Release();
@@ -302,7 +318,29 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
       vtkErrorMacro("EXACT: " << error << "; nothing drawn");
       return false;
     }
+    std::vector<float> values, colors;
+    for (const gum::Isosurface& iso : F.SortedIsos)
+    {
+      values.push_back(float(iso.value));
+      colors.insert(colors.end(),
+        { float(iso.colorIncreasing.x), float(iso.colorIncreasing.y), float(iso.colorIncreasing.z),
+          float(iso.opacity), float(iso.colorDecreasing.x), float(iso.colorDecreasing.y),
+          float(iso.colorDecreasing.z), 0.0f });
+    }
+    values.push_back(0.0f); // never empty
+    colors.insert(colors.end(), 8, 0.0f);
+    G.IsoValues.Upload(values.data(), values.size() * sizeof(float), GL_R32F);
+    G.IsoColors.Upload(colors.data(), colors.size() * sizeof(float), GL_RGBA32F);
+    G.NumberOfIsoValues = int(F.SortedIsos.size());
     G.TableVersion = F.Tables.GetVersion();
+  }
+  if (!G.HasFeatures || G.FeaturesUploaded != F.FeaturePoints)
+  {
+    std::vector<float> points = F.FeaturePoints;
+    points.push_back(0.0f); // never empty
+    G.Features.Upload(points.data(), points.size() * sizeof(float), GL_R32F);
+    G.FeaturesUploaded = F.FeaturePoints;
+    G.HasFeatures = true;
   }
   if (!G.VAO)
   {
@@ -391,10 +429,12 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   {
     return;
   }
-  const bool exact = this->Mode == EXACT;
-  if (exact && G.ControlPoints.GetCount() == 0)
+  const bool exact = F.EffectiveMode == EXACT;
+  const bool iso = G.NumberOfIsoValues > 0;
+  const bool isoOnly = F.IsoSurfacesOnly;
+  if ((exact && G.ControlPoints.GetCount() == 0) || (isoOnly && !iso))
   {
-    return; // a function without points: nothing to integrate
+    return; // a function without points, or only isosurfaces and none set: nothing to draw
   }
 
   // ---- the program of this scene kind -------------------------------------------------------
@@ -435,8 +475,15 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   const bool adaptive = F.Adaptive;
   // 0 FULL, 1 ADAPTIVE by eight texel fetches, 2 ADAPTIVE by the hardware's filter
   const int adaptiveLookup = adaptive ? (this->AdaptiveHardwareFiltering ? 2 : 1) : 0;
+  const bool cells = F.Cells;
   const int variant =
-    (((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 3 + adaptiveLookup;
+    ((((((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 3 + adaptiveLookup) *
+         2 +
+       (cells ? 1 : 0)) *
+        2 +
+      (G.ControlPoints.IsAssociated() ? 1 : 0)) *
+      3 +
+    (iso ? (isoOnly ? 2 : 1) : 0);
   std::string& fragmentSource = G.FragmentSources[variant];
   if (fragmentSource.empty())
   {
@@ -450,7 +497,8 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
       { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
         { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 },
-        { "GUM_ADAPTIVE", adaptiveLookup } },
+        { "GUM_ADAPTIVE", adaptiveLookup }, { "GUM_CELLS", cells ? 1 : 0 },
+        { "GUM_ISO", iso ? 1 : 0 }, { "GUM_ISO_ONLY", isoOnly ? 1 : 0 }, { "GUM_MAX_PIECES", 16 } },
       shared.c_str());
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
@@ -532,6 +580,12 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   {
     program->SetUniformi("controlPoints", bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
     program->SetUniformi("numberOfControlPoints", G.ControlPoints.GetCount());
+    program->SetUniformf("chordTolerance", float(this->ChordTolerance));
+    program->SetUniformi("numberOfIsoValues", G.NumberOfIsoValues);
+    program->SetUniformi("isoValues", bind(GL_TEXTURE_BUFFER, G.IsoValues.GetTexture()));
+    program->SetUniformi("isoColors", bind(GL_TEXTURE_BUFFER, G.IsoColors.GetTexture()));
+    program->SetUniformi("featurePoints", bind(GL_TEXTURE_BUFFER, G.Features.GetTexture()));
+    program->SetUniformi("numberOfFeaturePoints", int(G.FeaturesUploaded.size()));
   }
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
   program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);

@@ -86,7 +86,9 @@ if (VTK_WRAP_PYTHON)
     factory_gives_opengl_mapper linear_field_narrow_200_parallel
     linear_field_narrow_1000_perspective fast_2d_table empty_space_skipping_changes_no_pixel
     caches opaque_geometry opacity_mappings camera_inside_the_box sample_distance scalar_types
-    trilinear_smooth_ramp trilinear_narrow_tents)
+    trilinear_smooth_ramp narrow_blobs_200_parallel narrow_blobs_200_perspective
+    narrow_blobs_1000_parallel narrow_blobs_1000_perspective narrow_frog_200_parallel
+    narrow_frog_200_perspective narrow_frog_1000_parallel narrow_frog_1000_perspective)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows)

@@ -13,6 +13,20 @@
 // Empty-space skipping (GUM_SKIP): at a sample in a block whose scalar range is transparent the
 // ray jumps to its last sample position t_k inside that block (the same positions as without
 // skipping: those segments add nothing). The ray stops at terminationOpacity or maximumSamples.
+// Exact cells (GUM_CELLS, EXACT mode): the trilinear field is a cubic along the ray inside a
+// voxel cell, not the chord between two samples. A step whose blocks hold a control point
+// strictly inside their range (block value 2) walks the voxel cells it crosses (3D DDA); a cell
+// whose corner range holds one (or an isovalue) is integrated from its exact cubic s(w), built
+// from the 8 corner values (texelFetch): cut at the cubic's extrema (monotone parts), at every
+// control point / isovalue it crosses (safeguarded Newton), and each part between two crossings
+// into m equal pieces so that the chord's deviation h^2/8 max|s''| stays below chordTolerance
+// times the width of the transfer function's interval; every piece with the exact linear-piece
+// integration (as the reference does with its quartic, thesis §2.4). Cells without one keep the
+// chord (the transfer function is linear over their range), merged into one pair per step, so
+// a step that meets no such cell gives the plain pair's value.
+// Isosurfaces (GUM_ISO): composited at their exact crossings in such cells, IsoColor where s
+// runs up along the ray, IsoBackColor where it runs down, times their opacity (thesis §3.1.2,
+// the semantics of the reference's flat isosurfaces); GUM_ISO_ONLY leaves the volume out.
 // Outputs: premultiplied RGBA; the ray's counters (samples, block skips, terminated, 1).
 uniform mat4 DCMCMatrix;  // clip -> point-index coordinates
 uniform vec4 fragToNDC;   // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
@@ -29,6 +43,12 @@ uniform int maximumSamples;
 uniform sampler2D sceneDepth; // GUM_SCENE_DEPTH: the opaque scene's depth, this target's pixels
 uniform sampler3D volumeTable; // GUM_MODE 1: the 2D table of length Delta (one slice)
 uniform vec2 scalarToTexture;  // GUM_MODE 1: u = s * x + y
+uniform float chordTolerance;  // GUM_CELLS: chord deviation / transfer-function interval width
+uniform samplerBuffer isoValues; // GUM_ISO: R32F, ascending
+uniform samplerBuffer isoColors; // GUM_ISO: 2 RGBA32F per isovalue: (up rgb, opacity), (down rgb, 0)
+uniform int numberOfIsoValues;
+uniform samplerBuffer featurePoints; // GUM_CELLS: R32F, the transfer function's user nodes
+uniform int numberOfFeaturePoints;
 
 //VTK::Output::Dec
 
@@ -67,6 +87,303 @@ vec4 gumPair(float sf, float sb, float l)
 #endif
 }
 
+void gumOver(inout vec4 color, vec4 c)
+{
+  color += (1.0 - color.a) * c;
+}
+
+#if GUM_CELLS
+// the value at point c: FULL's texel; ADAPTIVE: the adaptive texture's reconstruction there
+float gumCorner(ivec3 c)
+{
+#if GUM_ADAPTIVE
+  return gumSample(vec3(c));
+#else
+  return texelFetch(volume, c, 0).r;
+#endif
+}
+
+// Binary searches written without a loop (llvmpipe's loop budget): 16 halvings, enough for
+// 65535 entries (more control points take the looped gumFirstAbove).
+#define GUM_HALVE(FETCH)                                                                         \
+  if (low < high)                                                                                \
+  {                                                                                              \
+    int mid = (low + high) / 2;                                                                  \
+    float v = FETCH;                                                                             \
+    bool below = strictly ? !(v > s) : v < s;                                                    \
+    low = below ? mid + 1 : low;                                                                 \
+    high = below ? high : mid;                                                               \
+  }
+#define GUM_HALVE16(FETCH)                                                                       \
+  GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH)           \
+  GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH)           \
+  GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH) GUM_HALVE(FETCH)           \
+  GUM_HALVE(FETCH)
+
+// first control point with scalar > s (strictly) or >= s
+int gumFirstPointAbove(float s, bool strictly)
+{
+  if (numberOfControlPoints > 65535)
+  {
+    return gumFirstAbove(s, strictly);
+  }
+  int low = 0;
+  int high = numberOfControlPoints;
+  GUM_HALVE16(texelFetch(controlPoints, 3 * mid).x)
+  return low;
+}
+
+// first feature point > s (strictly) or >= s (at most 65535 of them looked at)
+int gumFirstFeatureAbove(float s, bool strictly)
+{
+  int low = 0;
+  int high = min(numberOfFeaturePoints, 65535);
+  GUM_HALVE16(texelFetch(featurePoints, mid).x)
+  return low;
+}
+
+// first isovalue > s (strictly) or >= s (at most 4096 isovalues)
+int gumFirstIsoAbove(float s, bool strictly)
+{
+  int low = 0;
+  int high = numberOfIsoValues;
+  GUM_HALVE16(texelFetch(isoValues, mid).x)
+  return low;
+}
+
+// The trilinear field of cell c: s(f) = A.x + A.y f.x + A.z f.y + A.w f.z + B.x f.x f.y +
+// B.y f.x f.z + B.z f.y f.z + B.w f.x f.y f.z, f in [0, 1]^3. `hot` (all corners finite): a
+// feature point (a user node of the transfer function) strictly inside the corners' range, or
+// an isovalue in it.
+void gumLoadCell(ivec3 c, out vec4 A, out vec4 B, out bool hot)
+{
+  float c000 = gumCorner(c);
+  float c100 = gumCorner(c + ivec3(1, 0, 0));
+  float c010 = gumCorner(c + ivec3(0, 1, 0));
+  float c110 = gumCorner(c + ivec3(1, 1, 0));
+  float c001 = gumCorner(c + ivec3(0, 0, 1));
+  float c101 = gumCorner(c + ivec3(1, 0, 1));
+  float c011 = gumCorner(c + ivec3(0, 1, 1));
+  float c111 = gumCorner(c + ivec3(1, 1, 1));
+  A = vec4(c000, c100 - c000, c010 - c000, c001 - c000);
+  B = vec4(c110 - c100 - c010 + c000, c101 - c100 - c001 + c000, c011 - c010 - c001 + c000,
+    c111 - c110 - c101 - c011 + c100 + c010 + c001 - c000);
+  float lo = min(min(min(c000, c100), min(c010, c110)), min(min(c001, c101), min(c011, c111)));
+  float hi = max(max(max(c000, c100), max(c010, c110)), max(max(c001, c101), max(c011, c111)));
+  bool finite = gumFinite(c000 + c100 + c010 + c110 + c001 + c101 + c011 + c111);
+  hot = false;
+  if (finite)
+  {
+#if !GUM_ISO_ONLY
+    int k = gumFirstFeatureAbove(lo, true);
+    hot = k < numberOfFeaturePoints && texelFetch(featurePoints, k).x < hi;
+#endif
+#if GUM_ISO
+    int i = gumFirstIsoAbove(lo, false);
+    hot = hot || (i < numberOfIsoValues && texelFetch(isoValues, i).x <= hi);
+#endif
+  }
+}
+
+float gumTrilinear(vec4 A, vec4 B, vec3 f)
+{
+  return A.x + dot(A.yzw, f) + dot(B.xyz, vec3(f.x * f.y, f.x * f.z, f.y * f.z)) +
+    B.w * f.x * f.y * f.z;
+}
+
+// coefficients (1, w, w^2, w^3) of s(a + w e)
+vec4 gumCubic(vec4 A, vec4 B, vec3 a, vec3 e)
+{
+  vec3 xy = vec3(a.x * a.y, a.x * e.y + e.x * a.y, e.x * e.y);
+  vec3 xz = vec3(a.x * a.z, a.x * e.z + e.x * a.z, e.x * e.z);
+  vec3 yz = vec3(a.y * a.z, a.y * e.z + e.y * a.z, e.y * e.z);
+  vec4 xyz = vec4(xy.x * a.z, xy.x * e.z + xy.y * a.z, xy.y * e.z + xy.z * a.z, xy.z * e.z);
+  return vec4(A.x + dot(A.yzw, a), dot(A.yzw, e), 0.0, 0.0) + B.x * vec4(xy, 0.0) +
+    B.y * vec4(xz, 0.0) + B.z * vec4(yz, 0.0) + B.w * xyz;
+}
+
+float gumPoly(vec4 q, float w)
+{
+  return q.x + w * (q.y + w * (q.z + w * q.w));
+}
+
+float gumPolyDerivative(vec4 q, float w)
+{
+  return q.y + w * (2.0 * q.z + 3.0 * w * q.w);
+}
+
+// one safeguarded Newton step towards s(w) = c on the bracket [lo, hi] (flo: the sign side of
+// lo): the bracket shrinks to the side of w without the root; a step leaving it bisects
+float gumNewtonStep(vec4 q, float c, float flo, inout float lo, inout float hi, float w)
+{
+  float f = gumPoly(q, w) - c;
+  bool right = (f < 0.0) == (flo < 0.0); // the root lies beyond w
+  lo = right ? w : lo;
+  hi = right ? hi : w;
+  float wn = w - f / gumPolyDerivative(q, w);
+  wn = (wn > lo && wn < hi) ? wn : 0.5 * (lo + hi);
+  return f == 0.0 ? w : wn;
+}
+
+// w in [lo, hi] with s(w) = c, s monotone there, s(lo) = slo, s(hi) = shi on both sides of c.
+// Written without a loop (llvmpipe's loop budget, see gumLinearPieceIntegralFS.glsl): eight
+// safeguarded Newton steps from the chord's root.
+float gumSolve(vec4 q, float c, float lo, float hi, float slo, float shi)
+{
+  float flo = slo - c;
+  float fhi = shi - c;
+  if (flo == 0.0 || fhi == 0.0)
+  {
+    return flo == 0.0 ? lo : hi;
+  }
+  float w = lo + (hi - lo) * clamp(flo / (flo - fhi), 0.0, 1.0);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  w = gumNewtonStep(q, c, flo, lo, hi, w);
+  return w;
+}
+
+// no extinction over the control-point interval k (nothing to add; GUM_ASSOCIATED: never)
+bool gumTransparentInterval(int k)
+{
+#if GUM_ASSOCIATED
+  return false;
+#else
+  int count = numberOfControlPoints;
+  if (k <= 0)
+  {
+    return texelFetch(controlPoints, 0).y == 0.0;
+  }
+  if (k >= count)
+  {
+    return texelFetch(controlPoints, 3 * (count - 1)).z == 0.0;
+  }
+  return texelFetch(controlPoints, 3 * (k - 1)).z == 0.0 &&
+    texelFetch(controlPoints, 3 * k).y == 0.0;
+#endif
+}
+
+// premultiplied colour and opacity of a piece of length l along which s runs linearly from sa
+// to sb inside the control-point interval k ((points[k - 1], points[k]))
+vec4 gumIntervalPiece(int k, float sa, float sb, float l)
+{
+  vec4 v0 = gumValueInInterval(k, sa);
+  vec4 v1 = gumValueInInterval(k, sb);
+  float d;
+  vec4 r = gumIntegratePiece(v0.w * l, v1.w * l, d);
+#if GUM_ASSOCIATED
+  vec3 c = l * (v0.rgb * r.z + v1.rgb * r.w);
+#else
+  vec3 c = v0.rgb * r.x + v1.rgb * r.y;
+#endif
+  return vec4(c, gumOneMinusExp(d));
+}
+
+// the part [wa, wb] of the cubic q (world length L for w in [0, 1]) between two crossings, its
+// scalars sa -> sb inside interval k: m chords, each within chordTolerance of the cubic
+void gumCubicPart(vec4 q, int k, float wa, float wb, float sa, float sb, float L,
+  inout vec4 color)
+{
+#if !GUM_ISO_ONLY
+  if (!(wb > wa))
+  {
+    return;
+  }
+  if (gumTransparentInterval(k))
+  {
+    return;
+  }
+  int count = numberOfControlPoints;
+  int m = 1;
+  if (k > 0 && k < count)
+  {
+    vec4 pa = texelFetch(controlPoints, 3 * (k - 1));
+    vec4 pb = texelFetch(controlPoints, 3 * k);
+    float width = pb.x - pa.x;
+    float curvature = max(abs(2.0 * q.z + 6.0 * q.w * wa), abs(2.0 * q.z + 6.0 * q.w * wb));
+    float need = (wb - wa) * sqrt(curvature / (8.0 * chordTolerance * max(width, 1.0e-30)));
+    m = int(clamp(ceil(need), 1.0, float(GUM_MAX_PIECES)));
+  }
+  float w0 = wa;
+  float s0 = sa;
+  for (int i = 1; i <= m; ++i)
+  {
+    float w1 = i == m ? wb : wa + (wb - wa) * (float(i) / float(m));
+    float s1 = i == m ? sb : gumPoly(q, w1);
+    gumOver(color, gumIntervalPiece(k, s0, s1, L * (w1 - w0)));
+    w0 = w1;
+    s0 = s1;
+  }
+#endif
+}
+
+// extrema of the cubic q in (0, 1) (roots of its derivative), ascending; 1 where none
+vec2 gumExtrema(vec4 q)
+{
+  float c2 = 3.0 * q.w;
+  float c1 = 2.0 * q.z;
+  float c0 = q.y;
+  float r0 = 1.0;
+  float r1 = 1.0;
+  float scale = abs(c0) + abs(c1) + abs(c2);
+  if (abs(c2) > 1.0e-6 * scale)
+  {
+    float disc = c1 * c1 - 4.0 * c2 * c0;
+    if (disc > 0.0)
+    {
+      float h = -0.5 * (c1 + (c1 >= 0.0 ? sqrt(disc) : -sqrt(disc)));
+      float x0 = h / c2;
+      float x1 = h != 0.0 ? c0 / h : x0;
+      float lo = min(x0, x1);
+      float hi = max(x0, x1);
+      bool loIn = lo > 0.0 && lo < 1.0;
+      bool hiIn = hi > 0.0 && hi < 1.0;
+      r0 = loIn ? lo : (hiIn ? hi : 1.0);
+      r1 = (loIn && hiIn) ? hi : 1.0;
+    }
+  }
+  else if (abs(c1) > 1.0e-6 * scale)
+  {
+    float x = -c0 / c1;
+    r0 = (x > 0.0 && x < 1.0) ? x : 1.0;
+  }
+  return vec2(r0, r1);
+}
+
+// the start of a segment: the polynomial q of w in [0, 1] over the world length L (a voxel
+// cell's cubic, or a chord: q linear) and its first monotone part [0, r.x]
+void gumStartSegment(vec4 qq, float LL, out vec4 q, out float L, out vec2 r, out int part,
+  out float w0, out float sw0, out float wq, out float sq)
+{
+  q = qq;
+  L = LL;
+  r = gumExtrema(qq);
+  part = 0;
+  w0 = 0.0;
+  sw0 = qq.x;
+  wq = r.x;
+  sq = gumPoly(qq, wq);
+}
+
+// the start of a monotone part of the cubic with scalars sp -> sq: its direction, the
+// control-point interval just past sp (k: (points[k - 1], points[k])) and the first isovalue it
+// may cross (isovalues in (sp, sq] running up, [sq, sp) running down)
+void gumStartPart(float sp, float sq, out bool up, out int k, out int iso)
+{
+  up = sq > sp;
+  k = gumFirstPointAbove(sp, up);
+  iso = 0;
+#if GUM_ISO
+  iso = up ? gumFirstIsoAbove(sp, true) : gumFirstIsoAbove(sp, false) - 1;
+#endif
+}
+#endif
+
 // exit parameter of the ray o + t d (inverse direction inv) from the box [lo, hi]
 float gumExit(vec3 o, vec3 inv, vec3 lo, vec3 hi)
 {
@@ -74,6 +391,34 @@ float gumExit(vec3 o, vec3 inv, vec3 lo, vec3 hi)
   vec3 tb = (hi - o) * inv;
   vec3 t = max(ta, tb);
   return min(min(t.x, t.y), t.z);
+}
+
+// Empty-space skipping: at a sample t in a transparent block the ray jumps to its last sample
+// position inside that block (k, s0 and the counters follow; done: the ray ends there).
+float gumSkip(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, float dt, float t,
+  inout int k, inout int skips, inout int samples, inout float s0, inout bool done)
+{
+  vec3 p = o + t * d;
+  ivec3 block = clamp(ivec3(floor(p / blockSize)), ivec3(0), ivec3(blockCounts) - 1);
+  if (texelFetch(blocks, block, 0).r == 0u)
+  {
+    vec3 lo = vec3(block) * blockSize;
+    float tb = gumExit(o, inv, lo, min(lo + blockSize, boxMax));
+    int k2 = int(floor((tb - tIn) / dt));
+    if (k2 > k)
+    {
+      ++skips;
+      k = k2;
+      t = tIn + float(k2) * dt;
+      done = t >= tOut; // the rest of the ray lies in this block
+      if (!done)
+      {
+        s0 = gumSample(o + t * d);
+        ++samples;
+      }
+    }
+  }
+  return t;
 }
 
 void main()
@@ -117,31 +462,11 @@ void main()
   int skips = 0;
   float terminated = 0.0;
   bool done = false;
+#if !GUM_CELLS
   while (!done)
   {
 #if GUM_SKIP
-    {
-      vec3 p = o + t * d;
-      ivec3 block = clamp(ivec3(floor(p / blockSize)), ivec3(0), ivec3(blockCounts) - 1);
-      if (texelFetch(blocks, block, 0).r == 0u)
-      {
-        vec3 lo = vec3(block) * blockSize;
-        float tb = gumExit(o, inv, lo, min(lo + blockSize, boxMax));
-        int k2 = int(floor((tb - tIn) / dt));
-        if (k2 > k)
-        {
-          ++skips;
-          k = k2;
-          t = tIn + float(k2) * dt;
-          done = t >= tOut; // the rest of the ray lies in this block
-          if (!done)
-          {
-            s0 = gumSample(o + t * d);
-            ++samples;
-          }
-        }
-      }
-    }
+    t = gumSkip(o, d, inv, boxMax, tIn, tOut, dt, t, k, skips, samples, s0, done);
 #endif
     if (!done)
     {
@@ -153,8 +478,7 @@ void main()
       float l = (tn - t) * lengthPerT;
       if (l > 0.0 && gumFinite(s0) && gumFinite(s1))
       {
-        vec4 c = gumPair(s0, s1, l);
-        color += (1.0 - color.a) * c;
+        gumOver(color, gumPair(s0, s1, l));
       }
       terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
       done = last || terminated > 0.0 || samples >= maximumSamples;
@@ -163,6 +487,276 @@ void main()
       ++k;
     }
   }
+#else
+  // One flat loop, one event per iteration: a step (phase 0), one voxel cell of a step that
+  // meets a block with a control point inside (phase 1), or one crossing inside such a cell
+  // (phase 2). Rays of one SIMD group that are in different phases share the iterations
+  // (llvmpipe counts a shader's loop iterations against one budget of 65535: nested loops
+  // under divergent branches would add up).
+  ivec3 cellStep = ivec3(dd.x > 0.0 ? 1 : -1, dd.y > 0.0 ? 1 : -1, dd.z > 0.0 ? 1 : -1);
+  vec3 tDelta = abs(inv);
+  ivec3 cellMax = ivec3(dimensions) - 2;
+  ivec3 cell = ivec3(0);
+  vec3 tNext = vec3(0.0);
+  bool walking = false; // cell / tNext are the walk's state at ta
+  ivec3 loaded = ivec3(-1);
+  vec4 cellA = vec4(0.0);
+  vec4 cellB = vec4(0.0);
+  bool cellHot = false;
+  int phase = 0;
+  // the step [t, tn] (s0 -> s1)
+  float tn = t;
+  float s1 = s0;
+  bool last = false;
+  // phase 1: the walk's position ta in the step, the chord (tc, sc) -> through cells without
+  // a control point, whether the current cell ends the step
+  float ta = t;
+  float tc = t;
+  float sc = s0;
+  bool stepEnds = false;
+  // phase 2: the cell's cubic q over w in [0, 1] (world length L), its extrema r, the current
+  // part [w0, wq] (scalars sw0 -> sq), its direction, interval and next isovalue
+  vec4 q = vec4(0.0);
+  float L = 0.0;
+  vec2 r = vec2(1.0);
+  int part = 0;
+  float w0 = 0.0;
+  float sw0 = 0.0;
+  float wq = 0.0;
+  float sq = 0.0;
+  bool up = true;
+  int interval = 0;
+  int iso = 0;
+  int count = numberOfControlPoints;
+  // a cell waiting behind the chord in front of it; the step's last chord (then the next step)
+  bool cellQueued = false;
+  vec4 cellQ = vec4(0.0);
+  float cellL = 0.0;
+  bool finishAfter = false;
+  int events = 0;
+  while (!done)
+  {
+    bool finish = false;
+    bool endOfStep = false;
+    // a safety bound (every event advances the ray, a crossing or a part)
+    done = ++events > 64 * maximumSamples;
+    // the steps that meet no block with a control point, in a loop of their own (llvmpipe runs
+    // every branch of a loop body under a mask: the cells' code must not slow these down)
+    while (phase == 0 && !done)
+    {
+#if GUM_SKIP
+      float before = t;
+      t = gumSkip(o, d, inv, boxMax, tIn, tOut, dt, t, k, skips, samples, s0, done);
+      walking = walking && t == before;
+#endif
+      if (!done)
+      {
+        tn = tIn + float(k + 1) * dt;
+        last = tn >= tOut;
+        tn = last ? tOut : tn;
+        s1 = gumSample(o + tn * d);
+        ++samples;
+        // the blocks the step touches (at most two per axis for a step within a block's size)
+        vec3 p0 = o + t * d;
+        vec3 p1 = o + tn * d;
+        ivec3 b0 = clamp(ivec3(floor(min(p0, p1) / blockSize)), ivec3(0), ivec3(blockCounts) - 1);
+        ivec3 b1 = clamp(ivec3(floor(max(p0, p1) / blockSize)), ivec3(0), ivec3(blockCounts) - 1);
+        bool hotStep = any(greaterThan(b1 - b0, ivec3(1))) ||
+          texelFetch(blocks, b0, 0).r == 2u || texelFetch(blocks, b1, 0).r == 2u;
+        if (!hotStep && any(notEqual(b0, b1)))
+        {
+          hotStep = texelFetch(blocks, ivec3(b1.x, b0.y, b0.z), 0).r == 2u ||
+            texelFetch(blocks, ivec3(b0.x, b1.y, b0.z), 0).r == 2u ||
+            texelFetch(blocks, ivec3(b0.x, b0.y, b1.z), 0).r == 2u ||
+            texelFetch(blocks, ivec3(b1.x, b1.y, b0.z), 0).r == 2u ||
+            texelFetch(blocks, ivec3(b1.x, b0.y, b1.z), 0).r == 2u ||
+            texelFetch(blocks, ivec3(b0.x, b1.y, b1.z), 0).r == 2u;
+        }
+        if (hotStep)
+        {
+          if (!walking)
+          {
+            cell = clamp(ivec3(floor(p0)), ivec3(0), cellMax);
+            tNext = (vec3(cell) + vec3(greaterThan(cellStep, ivec3(0))) - o) * inv;
+            walking = true;
+          }
+          ta = t;
+          tc = t;
+          sc = s0;
+          phase = 1;
+        }
+        else
+        {
+          walking = false;
+#if !GUM_ISO_ONLY
+          float l = (tn - t) * lengthPerT;
+          if (l > 0.0 && gumFinite(s0) && gumFinite(s1))
+          {
+            gumOver(color, gumPair(s0, s1, l));
+          }
+#endif
+          terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+          done = last || terminated > 0.0 || samples >= maximumSamples;
+          s0 = s1;
+          t = tn;
+          ++k;
+        }
+      }
+    }
+    if (done)
+    {
+      break;
+    }
+    if (phase == 1)
+    {
+      // the current cell's part [ta, tb] of the step
+      float tExit = min(min(tNext.x, tNext.y), tNext.z);
+      float tb = min(tExit, tn);
+      stepEnds = tExit >= tn;
+      bool entered = false;
+      if (tb > ta)
+      {
+        if (any(notEqual(cell, loaded)))
+        {
+          gumLoadCell(cell, cellA, cellB, cellHot);
+          loaded = cell;
+        }
+        if (cellHot)
+        {
+          // the chord through the cells before this one (if any), then this cell's cubic
+          vec3 fa = o + ta * d - vec3(cell);
+          vec3 fb = o + tb * d - vec3(cell);
+          float sa = gumTrilinear(cellA, cellB, fa);
+          cellQ = gumCubic(cellA, cellB, fa, fb - fa);
+          cellL = (tb - ta) * lengthPerT;
+          cellQueued = ta > tc && gumFinite(sc) && gumFinite(sa);
+          gumStartSegment(cellQueued ? vec4(sc, sa - sc, 0.0, 0.0) : cellQ,
+            cellQueued ? (ta - tc) * lengthPerT : cellL, q, L, r, part, w0, sw0, wq, sq);
+          gumStartPart(sw0, sq, up, interval, iso);
+          tc = tb;
+          sc = gumTrilinear(cellA, cellB, fb);
+          entered = true;
+          phase = 2;
+        }
+      }
+      if (!stepEnds)
+      {
+        // the next cell along the axis whose face comes first
+        int axis = tNext.x <= tNext.y ? (tNext.x <= tNext.z ? 0 : 2) : (tNext.y <= tNext.z ? 1 : 2);
+        cell[axis] += cellStep[axis];
+        tNext[axis] += tDelta[axis];
+        cell = clamp(cell, ivec3(0), cellMax);
+        ta = max(ta, tb);
+      }
+      else if (!entered)
+      {
+        endOfStep = true;
+      }
+    }
+    else
+    {
+      // one event of the current monotone part: a control point or isovalue crossed, or its end
+      bool point = up ? (interval < count && gumPointScalar(interval) < sq)
+                      : (interval > 0 && gumPointScalar(interval - 1) > sq);
+      float target = point ? gumPointScalar(up ? interval : interval - 1) : sq;
+      bool isCrossing = false;
+#if GUM_ISO
+      if (up ? (iso < numberOfIsoValues && texelFetch(isoValues, iso).x <= sq)
+             : (iso >= 0 && texelFetch(isoValues, iso).x >= sq))
+      {
+        float v = texelFetch(isoValues, iso).x;
+        isCrossing = !point || (up ? v <= target : v >= target);
+        target = isCrossing ? v : target;
+      }
+#endif
+      bool partDone = false;
+      if (point && !isCrossing && gumTransparentInterval(interval) &&
+        gumTransparentInterval(up ? interval + 1 : interval - 1))
+      {
+        interval += up ? 1 : -1; // from one transparent interval into the next: no position
+      }
+      else
+      {
+        bool crossing = point || isCrossing;
+        float w1 = crossing ? gumSolve(q, target, w0, wq, sw0, sq) : wq;
+        gumCubicPart(q, interval, w0, w1, sw0, target, L, color);
+        w0 = w1;
+        sw0 = target;
+#if GUM_ISO
+        if (isCrossing)
+        {
+          vec4 front = texelFetch(isoColors, 2 * iso);
+          vec3 c = up ? front.rgb : texelFetch(isoColors, 2 * iso + 1).rgb;
+          gumOver(color, vec4(front.a * c, front.a));
+          iso += up ? 1 : -1;
+        }
+#endif
+        if (!isCrossing && point)
+        {
+          interval += up ? 1 : -1;
+        }
+        partDone = !crossing;
+      }
+      if (partDone)
+      {
+        float next = part == 0 ? r.y : 1.0;
+        if (wq < 1.0)
+        {
+          // the next monotone part [wq, next]
+          ++part;
+          w0 = wq;
+          sw0 = sq;
+          wq = next;
+          sq = gumPoly(q, wq);
+          gumStartPart(sw0, sq, up, interval, iso);
+        }
+        else if (cellQueued)
+        {
+          cellQueued = false; // the chord is done: the cell
+          gumStartSegment(cellQ, cellL, q, L, r, part, w0, sw0, wq, sq);
+          gumStartPart(sw0, sq, up, interval, iso);
+        }
+        else if (finishAfter)
+        {
+          finish = true; // the step's last chord is done
+        }
+        else
+        {
+          phase = 1;
+          endOfStep = stepEnds;
+        }
+      }
+      finish = finish || color.a >= terminationOpacity;
+    }
+    if (endOfStep)
+    {
+      // the chord from the last cell with a control point to the step's end
+      if (tn > tc && gumFinite(sc) && gumFinite(s1))
+      {
+        gumStartSegment(vec4(sc, s1 - sc, 0.0, 0.0), (tn - tc) * lengthPerT, q, L, r, part, w0,
+          sw0, wq, sq);
+        gumStartPart(sw0, sq, up, interval, iso);
+        finishAfter = true;
+        phase = 2;
+      }
+      else
+      {
+        finish = true;
+      }
+    }
+    if (finish)
+    {
+      phase = 0;
+      finishAfter = false;
+      cellQueued = false;
+      terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+      done = last || terminated > 0.0 || samples >= maximumSamples;
+      s0 = s1;
+      t = tn;
+      ++k;
+    }
+  }
+#endif
   gl_FragData[0] = color;
   gl_FragData[1] = vec4(float(samples), float(skips), terminated, 1.0);
 }

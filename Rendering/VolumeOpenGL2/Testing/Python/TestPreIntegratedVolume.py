@@ -80,33 +80,70 @@ class TestPreIntegratedVolume(unittest.TestCase):
                 name, "parallel" if parallel else "perspective", rms, mx))
             self.assertLessEqual(rms, 0.5)
 
-    def test_trilinear_narrow_tents(self):
-        # narrow tents on the true trilinear field: pre-integration takes s linear between two
-        # samples, the field is cubic along the ray, so the error is first order in Delta and
-        # far above the 0.5/255 target at one voxel (measured, 32^3 blobs, 96^2, parallel:
-        # tents 1/200 RMS 8.9 at 1 voxel, 4.8 at 1/2, 2.3 at 1/4). Held to the measurement and
-        # to falling with Delta.
-        img = V.blobs()
-        prop = V.tents(1.0 / 200.0, unit=2.0, low=0.0, high=255.0)
-        cam = V.view_of(img, parallel=True)
-        ref = V.reference(img, prop, cam, (96, 96))
-        errors = []
-        for voxels in (1.0, 0.5, 0.25):
-            a, _ = V.render(img, prop, cam, size=(96, 96), setup=lambda m: (
-                exact_setup(m), m.SetSampleDistanceMode(m.VOXELS), m.SetSampleDistance(voxels)))
-            errors.append(V.covered_errors(a, ref)[1])
-        print("trilinear tents 1/200: RMS %s /255 at 1, 1/2, 1/4 voxel" % (
-            ", ".join("%.3f" % e for e in errors)))
-        self.assertLess(errors[1], errors[0])
-        self.assertLess(errors[2], 0.7 * errors[1])
-        self.assertLessEqual(errors[0], 11.0)
-        self.assertLessEqual(errors[2], 3.0)
-        moved, _ = V.render(img, V.tents(1.0 / 200.0, centres=(0.37, 0.64), unit=2.0, low=0.0,
-                                         high=255.0), cam, size=(96, 96), setup=lambda m: (
-            exact_setup(m), m.SetSampleDistanceMode(m.VOXELS), m.SetSampleDistance(0.25)))
-        wrong = V.covered_errors(moved, ref)[1]
-        print("tents moved by 2/100 of the range, 1/4 voxel: RMS %.3f /255" % wrong)
-        self.assertGreater(wrong, 11.0)
+    def check_narrow(self, name, width, parallel):
+        """Narrow tents on the true trilinear field at one voxel (issue 18): EXACT's exact cells
+        (the cell's cubic cut at its extrema and crossings, thesis §2.4) against the reference.
+        The issue's bound, RMS <= 0.5/255, rejects the chord between two samples (ExactCells
+        off: 1.0 - 9.8/255 here). Parallel rays meet the reference to 0.005/255, so a bound of
+        0.05 there also rejects tents 5 % wider (0.08 - 0.76); in perspective the residual (up to
+        0.49, at silhouettes of the thin shells where the rays' float set-up matters) is above
+        that, and tents moved by one width are what the 0.5 bound is shown to reject."""
+        if name == "blobs":
+            img, lo, hi, unit = V.blobs(32), 0.0, 255.0, 2.0
+        else:
+            img = V.frog()
+            (lo, hi), unit = img.GetPointData().GetScalars().GetRange(), 4.0
+        size = (48, 48)
+        cam = V.view_of(img, parallel=parallel)
+        ref = V.reference(img, V.tents(width, unit=unit, low=lo, high=hi), cam, size)
+        self.assertGreater(ref[..., 3].max(), 0.04)
+
+        def rms(cells=True, scale=1.0, shift=0.0):
+            prop = V.tents(width * scale, centres=(0.35 + shift, 0.62 + shift), unit=unit, low=lo,
+                           high=hi)
+            a, _ = V.render(img, prop, cam, size=size, setup=lambda m: (
+                exact_setup(m), m.SetSampleDistanceToOneVoxel(), m.SetExactCells(cells)))
+            return V.covered_errors(a, ref)
+
+        mx, exact = rms()
+        chord = rms(cells=False)[1]
+        print("%s tents 1/%d %s: exact cells RMS %.3f max %.2f, chord RMS %.3f /255" % (
+            name, round(1.0 / width), "parallel" if parallel else "perspective", exact, mx, chord))
+        self.assertLessEqual(exact, 0.5)
+        self.assertGreater(chord, 0.5, "the bound rejects the chord")
+        if parallel:
+            wider = rms(scale=1.05)[1]
+            print("  tents 5 %% wider: RMS %.3f" % wider)
+            self.assertLessEqual(exact, 0.05)
+            self.assertGreater(wider, 0.05, "the parallel bound rejects tents 5 % wider")
+        else:
+            moved = rms(shift=width)[1]
+            print("  tents moved by one width: RMS %.3f" % moved)
+            self.assertGreater(moved, 0.5, "the bound rejects moved tents")
+
+    def test_narrow_blobs_200_parallel(self):
+        self.check_narrow("blobs", 1.0 / 200.0, True)
+
+    def test_narrow_blobs_200_perspective(self):
+        self.check_narrow("blobs", 1.0 / 200.0, False)
+
+    def test_narrow_blobs_1000_parallel(self):
+        self.check_narrow("blobs", 1.0 / 1000.0, True)
+
+    def test_narrow_blobs_1000_perspective(self):
+        self.check_narrow("blobs", 1.0 / 1000.0, False)
+
+    def test_narrow_frog_200_parallel(self):
+        self.check_narrow("frog", 1.0 / 200.0, True)
+
+    def test_narrow_frog_200_perspective(self):
+        self.check_narrow("frog", 1.0 / 200.0, False)
+
+    def test_narrow_frog_1000_parallel(self):
+        self.check_narrow("frog", 1.0 / 1000.0, True)
+
+    def test_narrow_frog_1000_perspective(self):
+        self.check_narrow("frog", 1.0 / 1000.0, False)
 
     def test_fast_2d_table(self):
         # FAST_2D: the 2D table of length Delta; its resolution limits narrow features, so it is
