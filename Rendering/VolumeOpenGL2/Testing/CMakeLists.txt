@@ -88,7 +88,8 @@ if (VTK_WRAP_PYTHON)
     caches opaque_geometry opacity_mappings camera_inside_the_box sample_distance scalar_types
     trilinear_smooth_ramp narrow_blobs_200_parallel narrow_blobs_200_perspective
     narrow_blobs_1000_parallel narrow_blobs_1000_perspective narrow_frog_200_parallel
-    narrow_frog_200_perspective narrow_frog_1000_parallel narrow_frog_1000_perspective)
+    narrow_frog_200_perspective narrow_frog_1000_parallel narrow_frog_1000_perspective
+    isosurfaces_mixed isosurfaces_only)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows)

@@ -145,6 +145,65 @@ class TestPreIntegratedVolume(unittest.TestCase):
     def test_narrow_frog_1000_perspective(self):
         self.check_narrow("frog", 1.0 / 1000.0, False)
 
+    def check_isosurfaces(self, name, parallel, only, bound, wrong):
+        """Flat isosurfaces through the exact cells against the image-data reference's (same
+        crossings, IsoColor running up, IsoBackColor down, opacity), a semi-transparent one with
+        two colours and an opaque one in the transfer function's colour; `wrong` (moved by 1 %
+        of the range, or the two sides swapped) must exceed the bound."""
+        img = V.blobs(32) if name == "blobs" else V.frog()
+        lo, hi = img.GetPointData().GetScalars().GetRange()
+        values = (lo + 0.45 * (hi - lo) + 0.0137, lo + 0.7 * (hi - lo) + 0.0137)
+        front, back = (1.0, 0.2, 0.1), (0.1, 0.3, 1.0)
+        prop = V.ramp(unit=max(img.GetBounds()[1::2]) / 4.0, low=lo, high=hi, peak=0.3)
+        size = (48, 48)
+        cam = V.view_of(img, parallel=parallel)
+
+        def setup(r, shift=0.0, swap=False):
+            r.SetNumberOfIsoValues(2)
+            r.SetIsoValue(0, values[0] + shift)
+            r.SetIsoValue(1, values[1] + shift)
+            r.SetIsoColor(0, *(back if swap else front))
+            r.SetIsoBackColor(0, *(front if swap else back))
+            r.SetIsoOpacity(0, 0.4)
+            r.SetIsoSurfacesOnly(only)
+
+        ref = gum.gumReferenceRenderer()
+        ref.SetOpacityMapping(ref.TRANSMITTANCE)
+        ref.SetInputData(img)
+        ref.SetVolumeProperty(prop)
+        ref.SetCamera(cam)
+        ref.SetSize(*size)
+        setup(ref)
+        ref.Update()
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        r = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA")).reshape(
+            size[1], size[0], 4).astype(np.float64)
+        self.assertGreater(r[..., 3].max(), 0.9)
+
+        def rms(**kw):
+            a, sc = V.render(img, prop, cam, size=size, setup=lambda m: (
+                exact_setup(m), m.SetSampleDistanceToOneVoxel(), setup(m, **kw)))
+            return V.covered_errors(a, r), sc
+
+        (mx, err), sc = rms()
+        bad = rms(**wrong)[0][1]
+        print("isosurfaces %s %s %s: RMS %.3f max %.2f, %s: %.3f /255, %d exact blocks" % (
+            name, "parallel" if parallel else "perspective", "only" if only else "mixed", err, mx,
+            wrong, bad, sc.mapper.GetLastExactCellBlocks()))
+        self.assertLessEqual(err, bound)
+        self.assertGreater(bad, bound, "the bound rejects it")
+
+    def test_isosurfaces_mixed(self):
+        # measured 0.044 (blobs) and 0.038 (frog); moved by 1 %: 9.1 and 5.8
+        for name in ("blobs", "frog"):
+            self.check_isosurfaces(name, True, False, 0.5, dict(shift=0.01 * (
+                255.0 if name == "blobs" else 29.0)))
+
+    def test_isosurfaces_only(self):
+        # measured 0.000 (the isosurfaces' colours exactly); sides swapped: 46 and 42
+        self.check_isosurfaces("blobs", False, True, 0.1, dict(swap=True))
+        self.check_isosurfaces("frog", True, True, 0.1, dict(swap=True))
+
     def test_fast_2d_table(self):
         # FAST_2D: the 2D table of length Delta; its resolution limits narrow features, so it is
         # held to a smooth tent here
