@@ -37,7 +37,7 @@ find_package(Threads REQUIRED)
 # components every ParaView module is required, Qt GUI ones included.
 find_package(ParaView 5.10 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 set(_gum_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc)
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc ParallelCore)
 set(_gum_vtk_optional
   Python WrappingPythonCore FiltersCore FiltersGeneral FiltersSources RenderingCore
   RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 IOImage IOLegacy IOXML

@@ -4,7 +4,10 @@
 #include "gumTetMeshAdapter.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkCommunicator.h>
 #include <vtkDataObject.h>
+#include <vtkDataSet.h>
+#include <vtkMultiProcessController.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <string>
@@ -24,6 +27,29 @@ gumOutcome gumPrepareTetrahedra(
     return gumOutcome::Fail;
   }
   return gumOutcome::Continue;
+}
+
+gumOutcome gumRequireWholeMesh(vtkAlgorithm* algorithm, vtkDataObject* input, const char* what)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return gumOutcome::Continue;
+  }
+  vtkDataSet* ds = vtkDataSet::SafeDownCast(input);
+  int mine = (ds && ds->GetNumberOfCells() > 0) ? 1 : 0;
+  int holding = 0;
+  controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
+  if (holding < 2)
+  {
+    return gumOutcome::Continue;
+  }
+  vtkErrorWithObjectMacro(algorithm, << what << " needs the whole mesh on one process, but its "
+                                     << "cells are spread over " << holding << " of "
+                                     << controller->GetNumberOfProcesses()
+                                     << " MPI ranks; the output is empty. Apply it before the "
+                                     << "data is distributed (or to data read on one rank).");
+  return gumOutcome::Fail;
 }
 
 gumOutcome gumCheckStatus(vtkAlgorithm* algorithm, const gum::Status& status, const char* what)

@@ -46,6 +46,14 @@ GUMFILTERSADAPTORS_EXPORT gumOutcome gumPrepareTetrahedra(
  * Reports a core status on `algorithm`: Error -> vtkErrorMacro "<what> failed: <message>" and
  * Fail; Warning -> vtkWarningMacro and Continue; Aborted -> Empty; Ok -> Continue.
  */
+/// For the filters that need the whole mesh (convexification's convex hull, thesis §4.1, and
+/// edge collapse, whose input must be that convexified mesh): under MPI with the cells spread
+/// over more than one rank, vtkErrorMacro on every rank (one rank's piece has its own hull, and
+/// the pieces' hulls overlap) and Fail; Continue with one process or all cells on one rank.
+/// Collective: every rank calls it, before anything that returns early on an empty piece.
+GUMFILTERSADAPTORS_EXPORT gumOutcome gumRequireWholeMesh(
+  vtkAlgorithm* algorithm, vtkDataObject* input, const char* what);
+
 GUMFILTERSADAPTORS_EXPORT gumOutcome gumCheckStatus(
   vtkAlgorithm* algorithm, const gum::Status& status, const char* what);
 

@@ -54,6 +54,11 @@ int gumConvexify::RequestData(
   this->Convexified = this->AlreadyConvex = false;
   this->NumberOfImaginaryCells = this->NumberOfNewPoints = this->NumberOfGapRegions = 0;
   this->ImaginaryVolume = 0.0;
+  const gumOutcome whole = gumRequireWholeMesh(this, input, "Convexification (thesis §4.1)");
+  if (whole != gumOutcome::Continue)
+  {
+    return gumRequestDataResult(whole);
+  }
   gumTetMeshAdapter adapter;
   const gumOutcome prepared = gumPrepareTetrahedra(this, input, adapter);
   if (prepared != gumOutcome::Continue)

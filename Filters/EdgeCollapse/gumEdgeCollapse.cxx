@@ -156,6 +156,11 @@ int gumEdgeCollapse::RequestData(
   vtkTable* steps = vtkTable::GetData(outputVector, 1);
   this->NumberOfCollapses = this->NumberOfRealCells = 0;
   this->MeasuredScalarError = -1.0;
+  const gumOutcome whole = gumRequireWholeMesh(this, input, "Edge-collapse simplification");
+  if (whole != gumOutcome::Continue)
+  {
+    return gumRequestDataResult(whole);
+  }
   gumTetMeshAdapter adapter;
   const gumOutcome prepared = gumPrepareTetrahedra(this, input, adapter);
   if (prepared != gumOutcome::Continue)

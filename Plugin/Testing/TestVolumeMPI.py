@@ -24,6 +24,10 @@ and mpirun pvserver ends cleanly once the client disconnects):
     image (edge pixels counted) and max <= 4/255; the serial image shifted by one pixel and
     mirrored must fail the same criterion.
 
+Under pvbatch the filters run on the parts too: gumCleanTetrahedra and gumMeshProperties per
+rank, gumConvexify and gumEdgeCollapse report that they need the whole mesh (and run on a mesh
+that rank 0 holds alone).
+
 Options for the measurements in Documentation/algorithms/projected-tetrahedra.md ("Parallel
 (MPI)"): --no-redistribute, --boundary MODE, --table N, --stock, --fxaa. The view's FXAA is off:
 ParaView applies it to composited images only (with it, RMS 2.09/255, max 50).
@@ -250,6 +254,45 @@ if not args.serial and rank == 0:
     check(not equal(shifted, serial), "(negative control) the serial image shifted by one pixel "
           "fails (RMS %.2f, max %.0f)" % measure(shifted, serial)[:2])
     check(not equal(serial[:, ::-1].copy(), serial), "(negative control) mirrored fails")
+
+# --- the filters on the ranks' parts (pvbatch only) ---------------------------------------
+# clean and properties run per rank on their part; convexification and edge collapse need the
+# whole mesh: on the distributed parts every rank reports an error and an empty output, on the
+# mesh held by rank 0 alone they run (so the error is not raised merely under MPI)
+if not args.serial and not client and nranks > 1 and not args.stock:
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from pv_test_support import capture_vtk_output  # noqa: E402
+
+    from vtkmodules.vtkCommonCore import vtkLogger  # noqa: E402
+
+    def run_filter(name, inp):
+        # the expected errors go to the captured text only: ParaView's logger would print them
+        # to stderr as well, where they read as a test failure
+        window, restore = capture_vtk_output()
+        cutoff = vtkLogger.GetCurrentVerbosityCutoff()
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+        f = globals()[name](Input=inp)
+        f.UpdatePipeline()
+        out = f.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
+        vtkLogger.SetStderrVerbosity(cutoff)
+        restore()
+        Delete(f)
+        return out, window.GetOutput()
+
+    for name in ("gumCleanTetrahedra", "gumMeshProperties"):
+        out, text = run_filter(name, data)
+        check(out == local_cells and "ERR" not in text, "%s runs on this rank's part (%d cells "
+              "in, %d out)" % (name, local_cells, out))
+    for name in ("gumConvexify", "gumEdgeCollapse"):
+        out, text = run_filter(name, data)
+        check(out == 0 and "needs the whole mesh on one process" in text,
+              "%s on the distributed parts: an error naming the cause and an empty output "
+              "(%d cells)" % (name, out))
+    out, text = run_filter("gumConvexify", src)
+    whole = src.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
+    check((out > 0) == (whole > 0) and "needs the whole mesh" not in text,
+          "gumConvexify on the mesh held by rank 0 alone runs (%d cells in, %d out)"
+          % (whole, out))
 
 if client:  # tear down: drop every proxy, close the session, and the server's ranks end
     import gc
