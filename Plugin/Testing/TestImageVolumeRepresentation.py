@@ -207,4 +207,20 @@ check(ec > ea and call_on(sub, RS, "GetGumNumberOfAdaptiveBuilds") == 2,
       "(negative control) a 30 %% bound rebuilds and is farther from Full (RMS %.3f)" % ec)
 disp.gumTextureMode = "Full"
 
+# --- gum Iso Values / Iso Surfaces Only / Exact Cells reach the server's mapper -------------
+disp.gumIsoValues = [lo + 0.5 * (hi - lo) + 0.0137]
+disp.gumIsoSurfacesOnly = 1
+iso = shot("iso")
+blocks = call_on(sub, RS, "GetGumLastExactCellBlocks")
+check(blocks > 0, "Iso Values: the server's mapper walks the cells of %d blocks" % blocks)
+check(lit(iso) > 0.05 * SIZE * SIZE and rms(iso) > 1.5,
+      "Iso Surfaces Only: an isosurface, not the volume (RMS %.2f from it)" % rms(iso))
+disp.gumIsoValues = []
+disp.gumIsoSurfacesOnly = 0
+disp.gumExactCells = 0
+chord = shot("chord")
+check(call_on(sub, RS, "GetGumLastExactCellBlocks") == 0 and lit(chord) > 0.05 * SIZE * SIZE,
+      "Exact Cells off: the chord everywhere, no exact block (RMS %.3f from exact)" % rms(chord))
+disp.gumExactCells = 1
+
 print("OK" if not failures else "FAILED: %s" % failures)

@@ -85,6 +85,40 @@
         <Documentation>A ray stops once its opacity reaches this (0.998: what is left adds at
         most 0.51/255 to a pixel); 1 never stops early.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="gumExactCells"
+                         label="gum Exact Cells"
+                         command="SetGumExactCells"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Exact: integrate the trilinear field's cubic inside the voxel cells whose
+        range holds a node of the transfer function (narrow features on curved fields within
+        0.5/255); off: one pair per step (faster, the chord's error).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="gumIsoValues"
+                            label="gum Iso Values"
+                            command="SetGumIsoValue"
+                            set_number_command="SetGumNumberOfIsoValues"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1"
+                            repeat_command="1"
+                            use_index="1">
+        <Documentation>Flat isosurfaces through pre-integration, in the colour transfer
+        function's colour at their value, opaque.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="gumIsoSurfacesOnly"
+                         label="gum Iso Surfaces Only"
+                         command="SetGumIsoSurfacesOnly"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Draw the isosurfaces only, without the volume.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="gumLastExactCellBlocks"
+                         command="GetGumLastExactCellBlocks"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0" />
       <IntVectorProperty name="gumEmptySpaceSkipping"
                          label="gum Empty Space Skipping"
                          command="SetGumEmptySpaceSkipping"
@@ -224,6 +258,10 @@
             <Property name="gumTableSize" panel_visibility="advanced" />
             <Property name="gumEarlyTerminationOpacity" panel_visibility="advanced" />
             <Property name="gumEmptySpaceSkipping" panel_visibility="advanced" />
+            <Property name="gumExactCells" panel_visibility="advanced" />
+            <Property name="gumIsoValues" />
+            <Property name="gumIsoSurfacesOnly" />
+            <Property name="gumLastExactCellBlocks" panel_visibility="never" />
             <Property name="gumTextureMode" />
             <Property name="gumAdaptiveErrorBound" />
             <Property name="gumAdaptiveBlockSize" panel_visibility="advanced" />

@@ -59,6 +59,31 @@ void gumImageVolumeRepresentation::SetGumEmptySpaceSkipping(bool skipping)
   this->GumMapper->SetEmptySpaceSkipping(skipping);
 }
 
+void gumImageVolumeRepresentation::SetGumExactCells(bool exact)
+{
+  this->GumMapper->SetExactCells(exact);
+}
+
+void gumImageVolumeRepresentation::SetGumNumberOfIsoValues(int n)
+{
+  this->GumMapper->SetNumberOfIsoValues(n);
+}
+
+void gumImageVolumeRepresentation::SetGumIsoValue(int i, double value)
+{
+  this->GumMapper->SetIsoValue(i, value);
+}
+
+void gumImageVolumeRepresentation::SetGumIsoSurfacesOnly(bool only)
+{
+  this->GumMapper->SetIsoSurfacesOnly(only);
+}
+
+int gumImageVolumeRepresentation::GetGumLastExactCellBlocks()
+{
+  return int(this->GumMapper->GetLastExactCellBlocks());
+}
+
 void gumImageVolumeRepresentation::SetGumTextureMode(int mode)
 {
   this->GumMapper->SetTextureMode(mode);

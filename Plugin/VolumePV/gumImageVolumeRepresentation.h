@@ -44,6 +44,10 @@ public:
   void SetGumTableSize(int size);
   void SetGumEarlyTerminationOpacity(double opacity);
   void SetGumEmptySpaceSkipping(bool skipping);
+  void SetGumExactCells(bool exact);
+  void SetGumNumberOfIsoValues(int n);
+  void SetGumIsoValue(int i, double value);
+  void SetGumIsoSurfacesOnly(bool only);
   void SetGumTextureMode(int mode);
   void SetGumAdaptiveErrorBound(double bound);
   void SetGumAdaptiveBlockSize(int size);
@@ -55,6 +59,7 @@ public:
   ///@{
   /// Statistics of the last frame drawn by the gum mapper of this process (0 before any).
   int GetGumLastRays();
+  int GetGumLastExactCellBlocks();
   int GetGumNumberOfTextureUploads();
   double GetGumLastSampleDistance();
   double GetGumTextureMemoryBytes();
