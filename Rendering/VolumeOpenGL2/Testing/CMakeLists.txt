@@ -92,7 +92,7 @@ if (VTK_WRAP_PYTHON)
     isosurfaces_mixed isosurfaces_only)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
-    texture_larger_than_the_gpu_allows)
+    texture_larger_than_the_gpu_allows bad_isovalues)
   # TextureMode ADAPTIVE (thesis §5.3): within the image bound derived from the data bound
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolume
     half_empty_within_bound frog_within_bound bound_zero_is_full

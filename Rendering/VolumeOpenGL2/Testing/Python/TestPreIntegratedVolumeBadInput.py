@@ -94,6 +94,27 @@ class TestPreIntegratedVolumeBadInput(unittest.TestCase):
         sc.render()
         self.assertGreater(sc.captured()[..., 3].max(), 0.1)
 
+    def test_bad_isovalues(self):
+        # a NaN isovalue is left out with a warning, the finite one still draws; a colour for
+        # an isovalue that does not exist is an error and changes nothing
+        def setup(m):
+            m.SetIsoValue(0, 0.5)
+            m.SetIsoValue(1, math.nan)
+            m.IsoSurfacesOnlyOn()
+        msgs, sc = render(V.image(ramp_values()), setup=setup)
+        self.assertEqual(msgs.errors, [])
+        sc.mapper.SetIsoColor(5, 1.0, 0.0, 0.0)
+        self.assertMessage(msgs.errors, "SetIsoColor: no isovalue 5")
+        self.assertMessage(msgs.warnings, "isovalue 1 (nan) is not finite and is ignored")
+        img = sc.captured()
+        self.assertTrue(np.isfinite(img).all())
+        self.assertGreater(img[..., 3].max(), 0.99, "the finite, opaque isosurface is drawn")
+        # only NaN isovalues: nothing to draw, no error
+        sc.mapper.SetIsoValue(0, math.nan)
+        sc.render()
+        img = sc.captured()
+        self.assertTrue(img is None or img.max() == 0.0)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
