@@ -53,13 +53,6 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       SCRIPT TestSwitchMappers.py ARGS "${_gum_plugin}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
-  # issue 15 item 4: the mapper's first-frame progress as the representation's ProgressEvent
-  if (GUM_PVBATCH)
-    gum_add_python_test(NAME Plugin.VolumeRepresentation.Progress
-      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
-      SCRIPT TestVolumeProgress.py ARGS "${_gum_plugin}"
-      LABELS gum ParaView REQUIRE_OK TIMEOUT 120)
-  endif ()
   if (GUM_PVPYTHON AND GUM_PVSERVER)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.ClientServer
       RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_netns.sh" "${GUM_PVPYTHON}"

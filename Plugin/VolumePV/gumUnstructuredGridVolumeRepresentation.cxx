@@ -4,7 +4,6 @@
 #include "gumPreIntegratedProjectedTetrahedraMapper.h"
 #include "gumTetrahedralRayCastMapper.h"
 
-#include <vtkCommand.h>
 #include <vtkObjectFactory.h>
 
 vtkStandardNewMacro(gumUnstructuredGridVolumeRepresentation);
@@ -18,26 +17,9 @@ gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation
   // (vtkSIUnstructuredGridVolumeRepresentationProxy); gum's is the default.
   this->AddVolumeMapper(GetGumMapperName(), this->GumMapper);
   this->SetActiveVolumeMapper(GetGumMapperName());
-  this->ProgressObservers[0] = this->GumMapper->AddObserver(vtkCommand::ProgressEvent, this,
-    &gumUnstructuredGridVolumeRepresentation::ForwardMapperProgress);
-  this->ProgressObservers[1] = this->GumRayCastMapper->AddObserver(vtkCommand::ProgressEvent, this,
-    &gumUnstructuredGridVolumeRepresentation::ForwardMapperProgress);
 }
 
-gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentation()
-{
-  this->GumMapper->RemoveObserver(this->ProgressObservers[0]);
-  this->GumRayCastMapper->RemoveObserver(this->ProgressObservers[1]);
-}
-
-void gumUnstructuredGridVolumeRepresentation::ForwardMapperProgress(
-  vtkObject* caller, unsigned long, void*)
-{
-  if (vtkAlgorithm* mapper = vtkAlgorithm::SafeDownCast(caller))
-  {
-    this->UpdateProgress(mapper->GetProgress());
-  }
-}
+gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentation() = default;
 
 gumPreIntegratedProjectedTetrahedraMapper* gumUnstructuredGridVolumeRepresentation::GetGumMapper()
 {

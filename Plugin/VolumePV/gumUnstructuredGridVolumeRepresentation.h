@@ -95,11 +95,6 @@ protected:
   vtkSmartPointer<gumTetrahedralRayCastMapper> GumRayCastMapper;
 
 private:
-  /// The gum mappers' first-frame progress (ProgressEvent) as this representation's, so
-  /// ParaView's progress handler, which observes the representation, shows it.
-  void ForwardMapperProgress(vtkObject* caller, unsigned long event, void* data);
-  unsigned long ProgressObservers[2] = { 0, 0 };
-
   gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) = delete;
   void operator=(const gumUnstructuredGridVolumeRepresentation&) = delete;
 };
