@@ -42,9 +42,12 @@ distance of 4 voxels), `tent200` and `tent1000` (a faint ramp plus one tent of 1
 features that post-classification at a fixed sample distance misses or rings on, and that
 pre-integration is for (thesis §5.1).
 
-Sizes. Default (what scripts/benchmark.sh runs; with 3 repeats about 5 minutes of processor
-time, 15 of wall clock at a load of 13, on the 2-core llvmpipe machine): blobs 64^3 and the frog
-crop, 512^2, parallel projection, the three transfer functions. `--large` (documented, not run here: the
+Sizes. Default (what scripts/benchmark.sh runs): blobs 64^3 and the frog crop, 512^2, parallel
+projection, the three transfer functions; with 3 repeats it took 318 s of processor time (19.5
+min of wall clock at a load of 13-18, 2-core llvmpipe machine) while EXACT integrated chords.
+Since EXACT's exact voxel cells (ExactCells, on by default) an EXACT frame on the tents takes
+about 23 s at 512^2 on llvmpipe (blobs), so the default run now takes several times longer
+there; `--renderers vtk-gpu gum-fast-2d` or `--gum-distances 1` keep it short. `--large` (documented, not run here: the
 reference alone needs hours at 512^3): blobs 128^3, 256^3, 512^3 and --frog if given, 512^2 and
 1024^2, parallel and perspective; on a real GPU pass --reference-cache to keep the references
 between runs.
