@@ -9,6 +9,8 @@
 #include <vtkPointData.h>
 #include <vtkType.h>
 
+#include <cmath>
+
 bool gumImageDataAdapter::ToScalarType(int vtkType, gum::ScalarType& type)
 {
   switch (vtkType)
@@ -161,6 +163,17 @@ bool gumImageDataAdapter::SetInput(
     this->TheGeometry.origin[std::size_t(a)] = origin[a] + extent[2 * a] * spacing[a];
     this->TheGeometry.spacing[std::size_t(a)] = spacing[a];
   }
+  const auto& dims = this->TheGeometry.dimensions;
+  if (dims[0] < 0 || dims[1] < 0 || dims[2] < 0)
+  {
+    // VTK counts such an image's points as a negative product (or a positive one, with two
+    // axes inverted) instead of 0
+    error = "the extent " + std::to_string(extent[0]) + " " + std::to_string(extent[1]) + " " +
+      std::to_string(extent[2]) + " " + std::to_string(extent[3]) + " " +
+      std::to_string(extent[4]) + " " + std::to_string(extent[5]) +
+      " is inverted (a maximum below its minimum minus 1)";
+    return false;
+  }
   const std::int64_t n = this->TheGeometry.NumberOfPoints();
   if (n < 0 || n != std::int64_t(array->GetNumberOfTuples()))
   {
@@ -173,9 +186,16 @@ bool gumImageDataAdapter::SetInput(
   }
   for (int a = 0; a < 3; ++a)
   {
-    if (!(spacing[a] > 0.0))
+    if (!(spacing[a] > 0.0) || !std::isfinite(spacing[a]))
     {
-      error = "the image spacing must be positive";
+      error = "the image spacing must be positive and finite, not " + std::to_string(spacing[0]) +
+        " " + std::to_string(spacing[1]) + " " + std::to_string(spacing[2]);
+      return false;
+    }
+    if (!std::isfinite(this->TheGeometry.origin[std::size_t(a)]))
+    {
+      error = "the image origin must be finite, not " + std::to_string(origin[0]) + " " +
+        std::to_string(origin[1]) + " " + std::to_string(origin[2]);
       return false;
     }
   }

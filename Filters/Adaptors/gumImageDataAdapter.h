@@ -6,7 +6,9 @@
  *
  * Views one component of a point-data array of any VTK numeric type without copying. Cell data
  * is rejected with a message that says what to do (vtkCellDataToPointData); the dimensions are
- * checked against the array's length. The core's origin is the position of the first point of
+ * checked against the array's length, the spacing must be positive and finite, the origin
+ * finite; an inverted extent (maximum below minimum - 1) is an error (VTK counts its points
+ * as a negative or, with two axes inverted, a positive product). The core's origin is the position of the first point of
  * the extent (origin + extent minimum * spacing); a direction matrix is not applied (the
  * filters copy it to their output).
  */
@@ -30,7 +32,8 @@ public:
   /**
    * Builds the view of `array` (a point array of `image`), component `component`. Returns false
    * with a message when the array is missing, is cell data, is not numeric, the component is
-   * out of range, or the dimensions do not match its length.
+   * out of range, the extent is inverted, the dimensions do not match its length, the spacing is not positive and
+   * finite, or the origin (of the extent's first point) is not finite.
    */
   bool SetInput(vtkImageData* image, vtkDataArray* array, int component, std::string& error);
 

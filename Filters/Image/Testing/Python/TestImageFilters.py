@@ -397,6 +397,70 @@ class TestBadInput(unittest.TestCase):
             self.assertIn("do not match", msgs.errors[0])
             self.assertEqual(f.GetOutput().GetNumberOfPoints(), 0)
 
+    def test_image_adapter_validation(self):
+        # issue 14 item 2, the image-data adapter (gumImageDataAdapter, every image filter's
+        # entry): dimensions against the array's length, spacing, origin, inverted extents (the
+        # last three were not checked: inf spacing, NaN origin and an extent of 8 x -8 x -8
+        # matching a 512-tuple array were accepted); each bad
+        # case one clear error and an empty output, never a read past the array
+        def image(n=512, extent=(0, 7, 0, 7, 0, 7), spacing=(1.0, 1.0, 1.0),
+                  origin=(0.0, 0.0, 0.0)):
+            img = vtkImageData()
+            img.SetExtent(*extent)
+            img.SetSpacing(*spacing)
+            img.SetOrigin(*origin)
+            a = numpy_to_vtk(np.random.default_rng(3).random(n).astype(np.float32), deep=1)
+            a.SetName("s")
+            img.GetPointData().SetScalars(a)
+            return img
+
+        inf, nan = float("inf"), float("nan")
+        cases = [
+            (image(n=500), "do not match the array 's' of 500 tuples"),
+            (image(n=600), "do not match the array 's' of 600 tuples"),
+            (image(spacing=(1.0, 0.0, 1.0)), "spacing must be positive and finite"),
+            (image(spacing=(1.0, 1.0, -2.0)), "spacing must be positive and finite"),
+            (image(spacing=(inf, 1.0, 1.0)), "spacing must be positive and finite"),
+            (image(spacing=(1.0, nan, 1.0)), "spacing must be positive and finite"),
+            (image(origin=(nan, 0.0, 0.0)), "origin must be finite"),
+            (image(origin=(0.0, 0.0, -inf)), "origin must be finite"),
+        ]
+        texture = gum.gumAdaptiveVolumeTexture()
+        texture.SetBlockSize(5)  # the default 17 is larger than an 8^3 image needs
+        filters = self.filters() + (texture,)
+        for img, message in cases:
+            for f in filters:
+                f.SetInputData(img)
+                msgs = observe(f)
+                f.Update()
+                name = f.GetClassName()
+                self.assertEqual(len(msgs.errors), 1, (name, message, msgs.errors))
+                self.assertIn(message, msgs.errors[0], name)
+                self.assertEqual(f.GetOutput().GetNumberOfPoints(), 0, (name, message))
+        # an inverted extent: VTK counts its points as a negative product (8 x 8 x -6), or with
+        # two axes inverted as a positive one that may even match the array (8 x -8 x -8 = 512)
+        for extent in ((0, 7, 0, 7, 7, 0), (0, 7, 7, 0, 7, 0)):
+            for f in filters:
+                f.SetInputData(image(extent=extent))
+                msgs = observe(f)
+                f.Update()
+                self.assertEqual(len(msgs.errors), 1, (f.GetClassName(), extent, msgs.errors))
+                self.assertIn("is inverted", msgs.errors[0])
+                self.assertEqual(f.GetOutput().GetNumberOfPoints(), 0)
+        # and the checks can pass: an extent that does not start at 0, any positive spacing and
+        # finite origin are accepted (the output lies where the input does)
+        good = image(extent=(2, 9, -3, 4, 0, 7), spacing=(0.5, 1.0, 2.0), origin=(1.0, 2.0, 3.0))
+        for f in filters:
+            f.SetInputData(good)
+            msgs = observe(f)
+            f.Update()
+            self.assertEqual(msgs.errors, [], f.GetClassName())
+            self.assertGreater(f.GetOutput().GetNumberOfPoints(), 0, f.GetClassName())
+            if not f.IsA("gumTopologyGuidedDownsampling"):  # (its points are group centres)
+                b = f.GetOutput().GetBounds()
+                self.assertAlmostEqual(b[0], 2.0, msg=f.GetClassName())  # 1 + 2 * 0.5
+                self.assertAlmostEqual(b[2], -1.0, msg=f.GetClassName())  # 2 - 3 * 1
+
     def test_cell_data_is_rejected(self):
         img = vtkImageData()
         img.SetDimensions(4, 4, 4)
