@@ -205,6 +205,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
     F.ScalarsTime = scalars->GetMTime();
     F.LastInputError.clear();
     F.Geometry = gum::ProjectedTetrahedraGeometry();
+    F.HostGeometryReleased = false;
     ++F.GeometryVersion;
     F.Tables.Invalidate();
     F.FlagsKey.clear();
@@ -572,6 +573,37 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     this->LastTableUpdateFraction = 1.0;
     F.TableUpdateIsLocal = false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------------------------
+void gumPreIntegratedProjectedTetrahedraMapper::ReleaseHostGeometry()
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  std::vector<float>().swap(F.Geometry.points);
+  std::vector<std::int32_t>().swap(F.Geometry.triangles);
+  std::vector<float>().swap(F.Geometry.planes);
+  F.HostGeometryReleased = true;
+}
+
+bool gumPreIntegratedProjectedTetrahedraMapper::RestoreHostGeometry()
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  if (!F.HostGeometryReleased)
+  {
+    return true;
+  }
+  // the same mesh model and scalars as the first build (PrepareGeometry), hence the same data
+  gum::ProjectedTetrahedraGeometry rebuilt;
+  gum::Status st =
+    gum::BuildProjectedTetrahedraGeometry(F.Adapter.Mesh(), F.Adapter.Scalars(F.Scalars), rebuilt);
+  if (!st.HasResult())
+  {
+    vtkErrorMacro(<< "cannot rebuild the per-cell data: " << st.message);
+    return false;
+  }
+  F.Geometry = std::move(rebuilt);
+  F.HostGeometryReleased = false;
   return true;
 }
 

@@ -274,7 +274,7 @@ public:
     MEMORY_MESH_MODEL = 0,
     /// host: the per-cell data of projection (gum::ProjectedTetrahedraGeometry: points with
     /// their scalar, triangles, face planes, linear functions) and the smooth isosurfaces'
-    /// gradient fields
+    /// gradient fields; after the upload (EXACT, FAST_2D) only the functions and valid flags
     MEMORY_CELL_DATA = 1,
     /// host: the visibility sorter's tables (phase I, per-view work, its result), the order
     /// and clusters handed to the device, the cull and imaginary flags
@@ -361,6 +361,14 @@ protected:
   /// nothing is left to draw.
   bool PrepareSort(const double eye[3], const double focal[3]);
   ///@}
+
+  /// Frees the per-cell points, triangles and planes once the device holds them (the
+  /// functions and valid flags stay for the cull and the gradient fields).
+  void ReleaseHostGeometry();
+  /// Rebuilds them from the mesh model and the frame's scalars (the same data: the version
+  /// stays, nothing is sorted again) when the device needs them again: an upload to a new
+  /// context, THESIS_PT's per-frame decomposition. No-op unless released; false on failure.
+  bool RestoreHostGeometry();
 
   /// The progress of a frame that rebuilds the per-cell data (gumVolumeRenderFrame::
   /// ReportsProgress), at the end of each stage: per-cell data, tables, sort, the device's

@@ -24,6 +24,11 @@ class GUMRENDERINGVOLUME_EXPORT gumProjectedTetrahedraFrame : public gumVolumeRe
 public:
   // ---- per-cell data (GeometryVersion) -------------------------------------------------------
   gum::ProjectedTetrahedraGeometry Geometry;
+  /// Geometry's points, triangles and planes were freed after their upload (only the
+  /// functions, which the cull and the gradient fields read, and the valid flags are kept);
+  /// gumPreIntegratedProjectedTetrahedraMapper::RestoreHostGeometry rebuilds them from the
+  /// mesh model when the device needs them again
+  bool HostGeometryReleased = false;
   double AverageThickness = 1.0; ///< l_bar in data units (FAST_2D)
   /// The volume is integrated across the control points per fragment (EXACT; FAST_2D with
   /// isovalues): no volume table is built

@@ -279,6 +279,13 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   G.Context = renWin;
   G.Bound = true;
+  // the host copies of the points, triangles and planes, freed after an upload, come back for
+  // an upload to a new context and for THESIS_PT's decomposition of each frame
+  if ((this->Mode == THESIS_PT || G.GeometryVersion != this->Frame->GeometryVersion) &&
+    !this->RestoreHostGeometry())
+  {
+    return;
+  }
   Pass P{ this, G, *this->Frame, ren, vol, renWin, renWin->GetState() };
   vtkOpenGLState* ostate = P.State;
   vtkOpenGLClearErrorMacro();
@@ -343,6 +350,12 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   }
   vtkOpenGLCheckErrorMacro("failed after rendering the pre-integrated tetrahedra");
   this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
+  if (!P.Thesis && G.GeometryVersion == this->Frame->GeometryVersion)
+  {
+    // the GPU holds the points, corners and planes: the host copies go (a new context or
+    // THESIS_PT rebuilds them, RestoreHostGeometry)
+    this->ReleaseHostGeometry();
+  }
   this->CountDeviceMemory();
   if (P.Lod == 1)
   {

@@ -30,7 +30,7 @@ endfunction ()
 
 if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPT TestPreIntegratedPT
-    factory_gives_opengl_mapper caches table_local_update smooth_isosurface
+    factory_gives_opengl_mapper caches host_copies_released table_local_update smooth_isosurface
     smooth_isosurface_fast_2d flat_isosurface_without_cracks
     semi_transparent_isosurface culling_counts_transparent_cells opaque_geometry
     imaginary_cells_never_drawn lod_budget modes_differ)

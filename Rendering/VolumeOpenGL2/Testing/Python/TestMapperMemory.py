@@ -11,7 +11,8 @@ llvmpipe's compiled shaders, about 90 MB that do not grow with the mesh, are hel
    the held bytes equal the reported host + GPU bytes (on Mesa llvmpipe the GPU's buffers are
    this process's memory) within 5 % + 10 MB: nothing per cell is left out of the report;
    and the peak of that first frame (the adjacency build's face records, the upload's staging
-   copies on top of what it keeps) stays within its budget;
+   copies on top of what it keeps) stays within its budget; the host's per-cell data is down
+   to the functions and valid flags (the points, triangles and planes freed once uploaded);
 2. a smooth ramp that draws every cell: what llvmpipe's rasterizer keeps per drawn triangle
    (vertex and bin data; a GPU's own memory elsewhere, and different from run to run: the peak
    over both frames is printed, 460-540 B/tet) comes on top, so this frame checks the reported
@@ -30,7 +31,10 @@ import gum  # noqa: E402
 CELLS = int(os.environ.get("GUM_MEMORY_TEST_CELLS", "1000000"))
 # budgets in bytes per tet, measured at 976 k tets (Documentation/algorithms/
 # projected-tetrahedra.md, "Memory"): about 10 % above the figures
-REPORTED_BUDGET = 375.0  # measured 345.1 (every cell drawn)
+REPORTED_BUDGET = 250.0  # measured 229.8 (every cell drawn; 345.1 before the host copies went)
+# the host's per-cell data after the upload: the functions (32) and valid flags (1); with the
+# host copies of the points, triangles and planes kept (before issue 15 item 2) it was 148.4
+CELL_DATA_BUDGET = 40.0
 PEAK_BUDGET = 455.0  # the first (culled) frame's peak above the process before it: 414.1
 AGREEMENT = 0.05
 SLACK_MB = 10.0
@@ -138,6 +142,9 @@ class TestMapperMemory(unittest.TestCase):
         self.assertEqual(reported, sum(cats.values()))
         for name in ("mesh model", "cell data", "sort", "GPU cell data"):
             self.assertGreater(cats[name], 0, name + " reported")
+        # the points, triangles and planes were freed once uploaded (EXACT)
+        self.assertIsNone(budget_problem(cats["cell data"] / n, CELL_DATA_BUDGET, "cell data"))
+        self.assertEqual(cats["device host copies"], 0)
         if "llvmpipe" in mapper.GetRendererString():
             self.assertIsNone(accounting_problem(reported, held, n))
         else:
@@ -157,12 +164,16 @@ class TestMapperMemory(unittest.TestCase):
         self.assertIsNone(budget_problem(reported / n, REPORTED_BUDGET, "reported"))
         if can_reset:
             self.assertIsNone(budget_problem(first_peak, PEAK_BUDGET, "first frame's peak"))
-        # negative controls: a report that missed the per-cell data, and a budget a few
-        # bytes per tet too small, are rejected
+        # negative controls: a report that missed the GPU's per-cell data, a budget a few
+        # bytes per tet too small, and the host copies kept after the upload (their 115.4
+        # B/tet on top of the cell data's 33.0, measured before they were freed) are rejected
         culled = sum(cats.values())
         measured = held if "llvmpipe" in mapper.GetRendererString() else culled
-        self.assertIsNotNone(accounting_problem(culled - cats["cell data"], measured, n))
+        self.assertIsNotNone(accounting_problem(culled - cats["GPU cell data"], measured, n))
         self.assertIsNotNone(budget_problem(reported / n, 0.95 * reported / n, "reported"))
+        self.assertIsNotNone(budget_problem(cats["cell data"] / n + 115.4, CELL_DATA_BUDGET,
+                                            "cell data"))
+        self.assertIsNotNone(budget_problem(reported / n + 115.4, REPORTED_BUDGET, "reported"))
 
 
 if __name__ == "__main__":

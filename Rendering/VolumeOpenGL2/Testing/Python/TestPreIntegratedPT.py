@@ -95,6 +95,46 @@ class TestPreIntegratedPT(unittest.TestCase):
         sc.render()
         self.assertEqual(m.GetNumberOfGeometryUploads(), 2)
 
+    def test_host_copies_released(self):
+        """After the upload (EXACT, FAST_2D) the host keeps of the per-cell data only the linear
+        functions (32 B per cell: the cull and the smooth isosurfaces read their ranges) and
+        the valid flags (1 B): the points, triangles and planes live on the GPU only. They come
+        back from the mesh model when needed, with the same values: THESIS_PT's per-frame
+        decomposition (after a switch from EXACT) and an upload to a new context draw exactly
+        what a fresh mapper draws."""
+        M = gum.gumPreIntegratedProjectedTetrahedraMapper
+        cells = self.sphere.GetNumberOfCells()
+        sc = S.Scene(self.sphere, self.rings, S.camera(), SIZE, mode=M.EXACT)
+        m = sc.mapper
+        exact = sc.render()
+        held = m.GetMemoryInBytes(M.MEMORY_CELL_DATA) / cells
+        print("cell data after the upload: %.1f B/tet" % held)
+        # 33 B/tet; with the points, triangles and planes still held it is above 140 B/tet
+        self.assertLessEqual(held, 34.0)
+        self.assertGreater(held, 32.0)
+        self.assertEqual(m.GetNumberOfGeometryUploads(), 1)
+        # THESIS_PT rebuilds the host copies (nothing uploaded, nothing sorted again) and keeps
+        # them while it draws
+        sorts = m.GetNumberOfSorts()
+        m.SetMode(M.THESIS_PT)
+        thesis = sc.render()
+        self.assertGreater(m.GetMemoryInBytes(M.MEMORY_CELL_DATA) / cells, 140.0)
+        self.assertEqual((m.GetNumberOfGeometryUploads(), m.GetNumberOfSorts()), (1, sorts))
+        fresh = S.Scene(self.sphere, self.rings, S.camera(), SIZE, mode=M.THESIS_PT)
+        self.assertEqual(S.errors(thesis, fresh.render())[0], 0.0)
+        # back to EXACT: released after the frame, same image
+        m.SetMode(M.EXACT)
+        self.assertEqual(S.errors(sc.render(), exact)[0], 0.0)
+        self.assertLessEqual(m.GetMemoryInBytes(M.MEMORY_CELL_DATA) / cells, 34.0)
+        # a new context: the GPU's copies are gone, the host's are rebuilt and uploaded again
+        m.ReleaseGraphicsResources(sc.window)
+        again = sc.render()
+        self.assertEqual(m.GetNumberOfGeometryUploads(), 2)
+        self.assertEqual(S.errors(again, exact)[0], 0.0)
+        self.assertLessEqual(m.GetMemoryInBytes(M.MEMORY_CELL_DATA) / cells, 34.0)
+        # the image check can fail: the THESIS_PT image is not the EXACT one
+        self.assertGreater(S.errors(thesis, exact)[0], 0.0)
+
     def test_table_local_update(self):
         """An edit of one ring of the transfer function updates the tables locally
         (gum::UpdatePreIntegrationTable) instead of rebuilding them, and the image is the one a
