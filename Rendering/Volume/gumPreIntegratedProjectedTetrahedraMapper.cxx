@@ -56,10 +56,8 @@ const char* gumPreIntegratedProjectedTetrahedraMapper::GetModeAsString()
 
 void gumPreIntegratedProjectedTetrahedraMapper::SetNumberOfIsoValues(int n)
 {
-  n = std::max(0, std::min(n, 4096));
-  if (n != int(this->Frame->IsoValues.size()))
+  if (this->Frame->SetNumberOfIsoValues(n))
   {
-    this->Frame->IsoValues.resize(std::size_t(n));
     this->Modified();
   }
 }
@@ -71,63 +69,39 @@ int gumPreIntegratedProjectedTetrahedraMapper::GetNumberOfIsoValues()
 
 void gumPreIntegratedProjectedTetrahedraMapper::SetIsoValue(int i, double value)
 {
-  if (i < 0)
+  if (this->Frame->SetIsoValue(i, value))
   {
-    return;
-  }
-  if (i >= this->GetNumberOfIsoValues())
-  {
-    this->SetNumberOfIsoValues(i + 1);
-  }
-  if (this->Frame->IsoValues[i].value != value)
-  {
-    this->Frame->IsoValues[i].value = value;
     this->Modified();
   }
 }
 
 double gumPreIntegratedProjectedTetrahedraMapper::GetIsoValue(int i)
 {
-  return (i >= 0 && i < this->GetNumberOfIsoValues()) ? this->Frame->IsoValues[i].value : 0.0;
+  return this->Frame->GetIsoValue(i);
 }
 
 void gumPreIntegratedProjectedTetrahedraMapper::SetIsoColor(int i, double r, double g, double b)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoColor(this, "SetIsoColor", i, r, g, b, false))
   {
-    vtkErrorMacro("SetIsoColor: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  double* c = this->Frame->IsoValues[i].color;
-  c[0] = r;
-  c[1] = g;
-  c[2] = b;
-  this->Modified();
 }
 
 void gumPreIntegratedProjectedTetrahedraMapper::SetIsoBackColor(int i, double r, double g, double b)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoColor(this, "SetIsoBackColor", i, r, g, b, true))
   {
-    vtkErrorMacro("SetIsoBackColor: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  double* c = this->Frame->IsoValues[i].backColor;
-  c[0] = r;
-  c[1] = g;
-  c[2] = b;
-  this->Modified();
 }
 
 void gumPreIntegratedProjectedTetrahedraMapper::SetIsoOpacity(int i, double opacity)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoOpacity(this, i, opacity))
   {
-    vtkErrorMacro("SetIsoOpacity: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  this->Frame->IsoValues[i].opacity = std::max(0.0, std::min(1.0, opacity));
-  this->Modified();
 }
 
 vtkFloatArray* gumPreIntegratedProjectedTetrahedraMapper::GetCapturedImage()

@@ -176,10 +176,8 @@ gumPreIntegratedVolumeMapper::~gumPreIntegratedVolumeMapper()
 
 void gumPreIntegratedVolumeMapper::SetNumberOfIsoValues(int n)
 {
-  n = std::max(0, std::min(n, 4096));
-  if (n != int(this->Frame->IsoValues.size()))
+  if (this->Frame->SetNumberOfIsoValues(n))
   {
-    this->Frame->IsoValues.resize(std::size_t(n));
     this->Modified();
   }
 }
@@ -191,63 +189,39 @@ int gumPreIntegratedVolumeMapper::GetNumberOfIsoValues()
 
 void gumPreIntegratedVolumeMapper::SetIsoValue(int i, double value)
 {
-  if (i < 0)
+  if (this->Frame->SetIsoValue(i, value))
   {
-    return;
-  }
-  if (i >= this->GetNumberOfIsoValues())
-  {
-    this->SetNumberOfIsoValues(i + 1);
-  }
-  if (!(this->Frame->IsoValues[i].value == value))
-  {
-    this->Frame->IsoValues[i].value = value;
     this->Modified();
   }
 }
 
 double gumPreIntegratedVolumeMapper::GetIsoValue(int i)
 {
-  return (i >= 0 && i < this->GetNumberOfIsoValues()) ? this->Frame->IsoValues[i].value : 0.0;
+  return this->Frame->GetIsoValue(i);
 }
 
 void gumPreIntegratedVolumeMapper::SetIsoColor(int i, double r, double g, double b)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoColor(this, "SetIsoColor", i, r, g, b, false))
   {
-    vtkErrorMacro("SetIsoColor: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  double* c = this->Frame->IsoValues[i].color;
-  c[0] = r;
-  c[1] = g;
-  c[2] = b;
-  this->Modified();
 }
 
 void gumPreIntegratedVolumeMapper::SetIsoBackColor(int i, double r, double g, double b)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoColor(this, "SetIsoBackColor", i, r, g, b, true))
   {
-    vtkErrorMacro("SetIsoBackColor: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  double* c = this->Frame->IsoValues[i].backColor;
-  c[0] = r;
-  c[1] = g;
-  c[2] = b;
-  this->Modified();
 }
 
 void gumPreIntegratedVolumeMapper::SetIsoOpacity(int i, double opacity)
 {
-  if (i < 0 || i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoOpacity(this, i, opacity))
   {
-    vtkErrorMacro("SetIsoOpacity: no isovalue " << i);
-    return;
+    this->Modified();
   }
-  this->Frame->IsoValues[i].opacity = std::max(0.0, std::min(1.0, opacity));
-  this->Modified();
 }
 
 void gumPreIntegratedVolumeMapper::Render(vtkRenderer*, vtkVolume*)

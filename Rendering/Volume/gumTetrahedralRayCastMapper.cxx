@@ -150,28 +150,10 @@ gumTetrahedralRayCastMapper::~gumTetrahedralRayCastMapper()
   }
 }
 
-//------------------------------------------------------------------------------------------------
-namespace
-{
-/// Isosurface i of `isos`, or null after an error of `self` naming `what`.
-gumTransferFunctionTableCache::Isosurface* IsoAt(vtkObject* self,
-  std::vector<gumTransferFunctionTableCache::Isosurface>& isos, int i, const char* what)
-{
-  if (i < 0 || i >= int(isos.size()))
-  {
-    vtkErrorWithObjectMacro(self, << what << ": no isovalue " << i);
-    return nullptr;
-  }
-  return &isos[std::size_t(i)];
-}
-} // namespace
-
 void gumTetrahedralRayCastMapper::SetNumberOfIsoValues(int n)
 {
-  n = std::max(0, std::min(n, 4096));
-  if (n != int(this->Frame->IsoValues.size()))
+  if (this->Frame->SetNumberOfIsoValues(n))
   {
-    this->Frame->IsoValues.resize(std::size_t(n));
     this->Modified();
   }
 }
@@ -183,54 +165,37 @@ int gumTetrahedralRayCastMapper::GetNumberOfIsoValues()
 
 void gumTetrahedralRayCastMapper::SetIsoValue(int i, double value)
 {
-  if (i >= 0 && i >= this->GetNumberOfIsoValues())
+  if (this->Frame->SetIsoValue(i, value))
   {
-    this->SetNumberOfIsoValues(i + 1);
-  }
-  gumTransferFunctionTableCache::Isosurface* iso =
-    IsoAt(this, this->Frame->IsoValues, i, "SetIsoValue");
-  if (iso && !(iso->value == value))
-  {
-    iso->value = value;
     this->Modified();
   }
 }
 
 double gumTetrahedralRayCastMapper::GetIsoValue(int i)
 {
-  return (i >= 0 && i < this->GetNumberOfIsoValues()) ? this->Frame->IsoValues[i].value : 0.0;
+  return this->Frame->GetIsoValue(i);
 }
 
 void gumTetrahedralRayCastMapper::SetIsoColor(int i, double r, double g, double b)
 {
-  if (gumTransferFunctionTableCache::Isosurface* iso =
-        IsoAt(this, this->Frame->IsoValues, i, "SetIsoColor"))
+  if (this->Frame->SetIsoColor(this, "SetIsoColor", i, r, g, b, false))
   {
-    iso->color[0] = r;
-    iso->color[1] = g;
-    iso->color[2] = b;
     this->Modified();
   }
 }
 
 void gumTetrahedralRayCastMapper::SetIsoBackColor(int i, double r, double g, double b)
 {
-  if (gumTransferFunctionTableCache::Isosurface* iso =
-        IsoAt(this, this->Frame->IsoValues, i, "SetIsoBackColor"))
+  if (this->Frame->SetIsoColor(this, "SetIsoBackColor", i, r, g, b, true))
   {
-    iso->backColor[0] = r;
-    iso->backColor[1] = g;
-    iso->backColor[2] = b;
     this->Modified();
   }
 }
 
 void gumTetrahedralRayCastMapper::SetIsoOpacity(int i, double opacity)
 {
-  if (gumTransferFunctionTableCache::Isosurface* iso =
-        IsoAt(this, this->Frame->IsoValues, i, "SetIsoOpacity"))
+  if (this->Frame->SetIsoOpacity(this, i, opacity))
   {
-    iso->opacity = std::max(0.0, std::min(1.0, opacity));
     this->Modified();
   }
 }

@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
+#include <vtkObject.h>
 #include <vtkRenderer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridVolumeMapper.h>
@@ -191,5 +192,68 @@ bool gumVolumeRenderFrame::CheckUnstructuredInput(vtkUnstructuredGridVolumeMappe
            "vtkCellDataToPointData");
     return false;
   }
+  return true;
+}
+
+bool gumVolumeRenderFrame::SetNumberOfIsoValues(int n)
+{
+  n = std::max(0, std::min(n, 4096));
+  if (n == int(this->IsoValues.size()))
+  {
+    return false;
+  }
+  this->IsoValues.resize(std::size_t(n));
+  return true;
+}
+
+bool gumVolumeRenderFrame::SetIsoValue(int i, double value)
+{
+  if (i < 0 || i >= 4096)
+  {
+    return false;
+  }
+  bool changed = false;
+  if (i >= int(this->IsoValues.size()))
+  {
+    changed = this->SetNumberOfIsoValues(i + 1);
+  }
+  double& v = this->IsoValues[std::size_t(i)].value;
+  if (!(v == value))
+  {
+    v = value;
+    changed = true;
+  }
+  return changed;
+}
+
+double gumVolumeRenderFrame::GetIsoValue(int i) const
+{
+  return i >= 0 && i < int(this->IsoValues.size()) ? this->IsoValues[std::size_t(i)].value : 0.0;
+}
+
+bool gumVolumeRenderFrame::SetIsoColor(
+  vtkObject* owner, const char* what, int i, double r, double g, double b, bool back)
+{
+  if (i < 0 || i >= int(this->IsoValues.size()))
+  {
+    vtkErrorWithObjectMacro(owner, << what << ": no isovalue " << i);
+    return false;
+  }
+  gumTransferFunctionTableCache::Isosurface& iso = this->IsoValues[std::size_t(i)];
+  double* c = back ? iso.backColor : iso.color;
+  c[0] = r;
+  c[1] = g;
+  c[2] = b;
+  return true;
+}
+
+bool gumVolumeRenderFrame::SetIsoOpacity(vtkObject* owner, int i, double opacity)
+{
+  if (i < 0 || i >= int(this->IsoValues.size()))
+  {
+    vtkErrorWithObjectMacro(owner, << "SetIsoOpacity: no isovalue " << i);
+    return false;
+  }
+  this->IsoValues[std::size_t(i)].opacity = std::max(0.0, std::min(1.0, opacity));
   return true;
 }

@@ -32,6 +32,7 @@ class vtkCamera;
 class vtkDataArray;
 class vtkDataSet;
 class vtkMatrix4x4;
+class vtkObject;
 class vtkRenderer;
 class vtkUnstructuredGrid;
 class vtkUnstructuredGridVolumeMapper;
@@ -110,6 +111,18 @@ public:
   int UpdatedLow = 0;
   int UpdatedHigh = -1;
   std::vector<gumTransferFunctionTableCache::Isosurface> IsoValues; ///< as the user set them
+  ///@{
+  /// The isovalue API every gum mapper exposes (SetNumberOfIsoValues, SetIsoValue, SetIsoColor,
+  /// SetIsoBackColor, SetIsoOpacity), on IsoValues: each setter returns whether IsoValues changed
+  /// (the mapper then calls Modified()); an index that names no isovalue is an error reported on
+  /// `owner`. At most 4096 isovalues; SetIsoValue grows the list, a negative index is ignored.
+  bool SetNumberOfIsoValues(int n);
+  bool SetIsoValue(int i, double value);
+  double GetIsoValue(int i) const;
+  bool SetIsoColor(
+    vtkObject* owner, const char* what, int i, double r, double g, double b, bool back);
+  bool SetIsoOpacity(vtkObject* owner, int i, double opacity);
+  ///@}
 
   // ---- isosurfaces crossed per fragment (FLAT, SMOOTH) ---------------------------------------
   bool PerFragmentIsos = false;            ///< crossings found per fragment (FLAT or SMOOTH)

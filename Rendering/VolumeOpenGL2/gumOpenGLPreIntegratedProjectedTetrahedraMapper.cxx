@@ -1042,19 +1042,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Capture()
   {
     return;
   }
-  if (!Self->CapturedImage)
-  {
-    Self->CapturedImage = vtkFloatArray::New();
-    Self->CapturedImage->SetName("gumRGBA");
-  }
-  Self->CapturedImage->SetNumberOfComponents(4);
-  Self->CapturedImage->SetNumberOfTuples(vtkIdType(this->W) * this->H);
   this->State->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, G.Accum.GetFramebuffer());
-  this->State->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-  this->State->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, this->W, this->H, GL_RGBA, GL_FLOAT, Self->CapturedImage->GetPointer(0));
-  Self->CapturedImageSize[0] = this->W;
-  Self->CapturedImageSize[1] = this->H;
+  gumOpenGLRenderTarget::ReadFloatImage(
+    this->State, this->W, this->H, Self->CapturedImage, Self->CapturedImageSize);
 }
 
 /// Step 4: the float image blended over the renderer's viewport.

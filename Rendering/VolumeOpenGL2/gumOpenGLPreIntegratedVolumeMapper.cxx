@@ -376,17 +376,8 @@ void gumOpenGLPreIntegratedVolumeMapper::ReadBack(int W, int H)
   }
   if (this->CaptureImage)
   {
-    if (!this->CapturedImage)
-    {
-      this->CapturedImage = vtkFloatArray::New();
-      this->CapturedImage->SetName("gumRGBA");
-    }
-    this->CapturedImage->SetNumberOfComponents(4);
-    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
-    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
-    this->CapturedImageSize[0] = W;
-    this->CapturedImageSize[1] = H;
+    gumOpenGLRenderTarget::ReadFloatImage(
+      ostate, W, H, this->CapturedImage, this->CapturedImageSize);
   }
 }
 

@@ -2,6 +2,7 @@
 #include "gumOpenGLRenderTarget.h"
 
 #include <vtkCollection.h>
+#include <vtkFloatArray.h>
 #include <vtkMath.h>
 #include <vtkProp3D.h>
 #include <vtkPropCollection.h>
@@ -187,4 +188,21 @@ bool gumOpenGLRenderTarget::HasOpaqueGeometry(vtkRenderer* ren, vtkProp* self)
     }
   }
   return false;
+}
+
+void gumOpenGLRenderTarget::ReadFloatImage(
+  vtkOpenGLState* state, int w, int h, vtkFloatArray*& image, int size[2])
+{
+  if (!image)
+  {
+    image = vtkFloatArray::New();
+    image->SetName("gumRGBA");
+  }
+  image->SetNumberOfComponents(4);
+  image->SetNumberOfTuples(vtkIdType(w) * h);
+  state->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image->GetPointer(0));
+  size[0] = w;
+  size[1] = h;
 }

@@ -20,6 +20,7 @@
 
 class vtkOpenGLState;
 class vtkProp;
+class vtkFloatArray;
 class vtkRenderer;
 
 class gumOpenGLRenderTarget
@@ -39,6 +40,12 @@ public:
   /// Whether `ren` has visible opaque 3D geometry besides volumes and `self`: only then does its
   /// depth buffer hold anything a volume could be clipped by (a depth copy is worth it).
   static bool HasOpaqueGeometry(vtkRenderer* ren, vtkProp* self);
+
+  /// The float RGBA image (w x h, row 0 at the bottom) of colour attachment 0 of the bound read
+  /// framebuffer into `image` (made on first use, named "gumRGBA"), and its size into `size`:
+  /// the mappers' CaptureImage.
+  static void ReadFloatImage(
+    vtkOpenGLState* state, int w, int h, vtkFloatArray*& image, int size[2]);
 
   /// (Re)creates a colour target of w x h (RGBA32F, linear filtering); with `depth` also a
   /// DEPTH_COMPONENT32F renderbuffer. Nothing happens when the size is already w x h.

@@ -50,8 +50,7 @@ namespace
 /// pixel's ray) inserted after the first line of `source` (VTK's `//VTK::System::Dec`, which
 /// becomes the `#version` line). GUM_VOLUME_MODE 3: EXACT, 1: the 3D table; GUM_ISO 1: the
 /// flat isosurfaces crossed (gumIsoCrossingsFS.glsl), 2: lit.
-std::string WithCommon(
-  const char* source, bool exact = false, bool associated = false, int iso = 0)
+std::string WithCommon(const char* source, bool exact = false, bool associated = false, int iso = 0)
 {
   const std::string shared = std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "") +
     gumRayCastCommonFS + (iso ? gumIsoCrossingsFS : "");
@@ -545,7 +544,8 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
     }
     glBindBuffer(GL_ARRAY_BUFFER, G.JumpBuffer);
     glBufferData(GL_ARRAY_BUFFER,
-      GLsizeiptr(std::max<std::size_t>(F.JumpBoundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
+      GLsizeiptr(
+        std::max<std::size_t>(F.JumpBoundary.size(), 1) * sizeof(gumRayCastBoundaryVertex)),
       F.JumpBoundary.empty() ? nullptr : F.JumpBoundary.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     G.JumpVertices = GLsizei(F.JumpBoundary.size());
@@ -671,17 +671,8 @@ void gumOpenGLTetrahedralRayCastMapper::ReadBack(int W, int H)
   }
   if (this->CaptureImage)
   {
-    if (!this->CapturedImage)
-    {
-      this->CapturedImage = vtkFloatArray::New();
-      this->CapturedImage->SetName("gumRGBA");
-    }
-    this->CapturedImage->SetNumberOfComponents(4);
-    this->CapturedImage->SetNumberOfTuples(vtkIdType(W) * H);
-    ostate->vtkglReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, this->CapturedImage->GetPointer(0));
-    this->CapturedImageSize[0] = W;
-    this->CapturedImageSize[1] = H;
+    gumOpenGLRenderTarget::ReadFloatImage(
+      ostate, W, H, this->CapturedImage, this->CapturedImageSize);
   }
 }
 
@@ -711,7 +702,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   gumRayCastFrame& F = *this->Frame;
   if (G.Context != renWin)
   {
-    G.Release(); // in the old window's context (made current there)
+    G.Release();           // in the old window's context (made current there)
     renWin->MakeCurrent(); // this window's again: the passes below draw in it
   }
   G.Context = renWin;
@@ -830,8 +821,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool budget = stepBudget > 0;
   this->LastStepBudget = stepBudget;
   WalkSettings ws = { this->MaximumEntriesPerRay, this->MaximumStepsPerRay,
-    budget ? std::min(stepBudget, this->MaximumStepsPerRay) : (1 << 30),
-    int(F.StartCell), float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth, F.Jump };
+    budget ? std::min(stepBudget, this->MaximumStepsPerRay) : (1 << 30), int(F.StartCell),
+    float(this->EarlyTerminationOpacity), this->LastFrameUsedSceneDepth, F.Jump };
   int current = 0, peels = 0;
   if (still && G.Incomplete)
   {
@@ -872,8 +863,8 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
   this->ReadBack(W, H);
   // a partial frame leaves paused rays (unless the counters saw none)
-  G.Incomplete = this->LastFrameKind == FRAME_PARTIAL &&
-    (!this->ComputeStatistics || this->LastPausedRays > 0);
+  G.Incomplete =
+    this->LastFrameKind == FRAME_PARTIAL && (!this->ComputeStatistics || this->LastPausedRays > 0);
   this->LastFrameComplete = !G.Incomplete;
 
   // ---- 4. over the scene --------------------------------------------------------------------
