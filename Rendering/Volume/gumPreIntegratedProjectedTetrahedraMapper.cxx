@@ -4,8 +4,6 @@
 #include "gumProjectedTetrahedraFrame.h"
 #include "gumTransferFunctionAdapter.h"
 
-#include "gum/MeshProperties.h"
-
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -264,34 +262,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareIsosurfaces(
     }
     else
     {
-      if (smooth && F.GradientGeometry != F.GeometryVersion)
+      if (smooth && !F.UpdateGradientField(this, scalars, F.Geometry))
       {
-        gum::MeshPropertiesOptions po;
-        po.convexity = false;
-        po.components = false;
-        gum::MeshPropertiesResult pr;
-        gum::Status gs =
-          gum::ComputeMeshProperties(F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
-        if (gs.HasResult())
-        {
-          gs = gum::BuildVertexGradientFields(
-            F.Adapter.Mesh(), F.Geometry, pr.vertexGradients, F.GradientField);
-        }
-        if (!gs.HasResult())
-        {
-          vtkErrorMacro("cannot compute the vertex gradients: " << gs.message);
-          return false;
-        }
-        F.GradientGeometry = F.GeometryVersion;
-        ++F.GradientVersion;
+        return false;
       }
       F.SortedIsos = F.Tables.GetIsosurfaces();
       std::sort(F.SortedIsos.begin(), F.SortedIsos.end(),
         [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
-      F.Lighting[0] = property->GetAmbient();
-      F.Lighting[1] = property->GetDiffuse();
-      F.Lighting[2] = property->GetSpecular();
-      F.Lighting[3] = property->GetSpecularPower();
+      F.SetLighting(property);
       F.PerFragmentIsos = true;
       F.LightIsos = smooth;
     }

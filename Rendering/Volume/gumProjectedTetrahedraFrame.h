@@ -34,11 +34,6 @@ public:
   /// isovalues): no volume table is built
   bool ExactVolume = false;
 
-  // ---- gradient fields of the smooth isosurfaces (SMOOTH) ------------------------------------
-  std::vector<float> GradientField; ///< gum::BuildVertexGradientFields (12 per cell)
-  std::uint64_t GradientGeometry = ~std::uint64_t(0); ///< GeometryVersion it was built for
-  std::uint64_t GradientVersion = 0;
-
   // ---- cull, imaginary flags and the sort (OrderVersion) ------------------------------------
   std::vector<std::uint8_t> Visible;
   std::vector<std::uint8_t> Imaginary;

@@ -41,12 +41,8 @@ struct gumRayCastFrame : public gumVolumeRenderFrame
   /// The isosurfaces ascending, 12 floats each (3 RGBA texels): (v, 0, 0, 0), (colour running
   /// up the scalar, opacity), (colour running down, opacity); empty: none (Tables.GetVersion())
   std::vector<float> IsoTexels;
-  /// SMOOTH isosurfaces: gum::BuildVertexGradientFields (12 floats per cell), the
-  /// GeometryVersion it was built for, and its changes; empty when FLAT
+  /// SMOOTH isosurfaces: lit with gumVolumeRenderFrame's GradientField
   bool LitIsos = false;
-  std::vector<float> GradientField;
-  std::uint64_t GradientGeometry = ~std::uint64_t(0);
-  std::uint64_t GradientVersion = 0;
 
   // ---- camera inside the mesh ------------------------------------------------------------------
   /// Perspective: the cell containing the eye (all rays start there, t = 0), or -1.

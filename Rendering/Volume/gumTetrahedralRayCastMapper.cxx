@@ -4,7 +4,6 @@
 #include "gumTetrahedralRayCastFrame.h"
 #include "gumVolumeRenderFrame.h"
 
-#include "gum/MeshProperties.h"
 #include "gum/Parallel.h"
 
 #include <glm/geometric.hpp>
@@ -625,31 +624,11 @@ bool gumTetrahedralRayCastMapper::PrepareGradients(
   {
     return true;
   }
-  if (F.GradientGeometry != F.GeometryVersion)
+  if (!F.UpdateGradientField(this, scalars, F.Geometry))
   {
-    gum::MeshPropertiesOptions po;
-    po.convexity = false;
-    po.components = false;
-    gum::MeshPropertiesResult pr;
-    gum::Status gs =
-      gum::ComputeMeshProperties(F.Adapter.Mesh(), F.Adapter.Scalars(scalars), po, pr);
-    if (gs.HasResult())
-    {
-      gs = gum::BuildVertexGradientFields(
-        F.Adapter.Mesh(), F.Geometry, pr.vertexGradients, F.GradientField);
-    }
-    if (!gs.HasResult())
-    {
-      vtkErrorMacro("cannot compute the vertex gradients: " << gs.message);
-      return false;
-    }
-    F.GradientGeometry = F.GeometryVersion;
-    ++F.GradientVersion;
+    return false;
   }
-  F.Lighting[0] = property->GetAmbient();
-  F.Lighting[1] = property->GetDiffuse();
-  F.Lighting[2] = property->GetSpecular();
-  F.Lighting[3] = property->GetSpecularPower();
+  F.SetLighting(property);
   return true;
 }
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumVolumeRenderFrame.h"
 
+#include "gum/MeshProperties.h"
+#include "gum/ProjectedTetrahedra.h"
+
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
@@ -9,6 +12,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridVolumeMapper.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 #include <cmath>
@@ -256,4 +260,40 @@ bool gumVolumeRenderFrame::SetIsoOpacity(vtkObject* owner, int i, double opacity
   }
   this->IsoValues[std::size_t(i)].opacity = std::max(0.0, std::min(1.0, opacity));
   return true;
+}
+
+bool gumVolumeRenderFrame::UpdateGradientField(
+  vtkObject* owner, vtkDataArray* scalars, const gum::ProjectedTetrahedraGeometry& geometry)
+{
+  if (this->GradientGeometry == this->GeometryVersion)
+  {
+    return true;
+  }
+  gum::MeshPropertiesOptions po;
+  po.convexity = false;
+  po.components = false;
+  gum::MeshPropertiesResult pr;
+  gum::Status gs =
+    gum::ComputeMeshProperties(this->Adapter.Mesh(), this->Adapter.Scalars(scalars), po, pr);
+  if (gs.HasResult())
+  {
+    gs = gum::BuildVertexGradientFields(
+      this->Adapter.Mesh(), geometry, pr.vertexGradients, this->GradientField);
+  }
+  if (!gs.HasResult())
+  {
+    vtkErrorWithObjectMacro(owner, "cannot compute the vertex gradients: " << gs.message);
+    return false;
+  }
+  this->GradientGeometry = this->GeometryVersion;
+  ++this->GradientVersion;
+  return true;
+}
+
+void gumVolumeRenderFrame::SetLighting(vtkVolumeProperty* property)
+{
+  this->Lighting[0] = property->GetAmbient();
+  this->Lighting[1] = property->GetDiffuse();
+  this->Lighting[2] = property->GetSpecular();
+  this->Lighting[3] = property->GetSpecularPower();
 }

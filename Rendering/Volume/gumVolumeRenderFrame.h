@@ -37,6 +37,12 @@ class vtkRenderer;
 class vtkUnstructuredGrid;
 class vtkUnstructuredGridVolumeMapper;
 class vtkVolume;
+class vtkVolumeProperty;
+
+namespace gum
+{
+struct ProjectedTetrahedraGeometry;
+}
 
 /**
  * The progress of one stage of a mapper's frame as the mapper's ProgressEvent
@@ -129,6 +135,22 @@ public:
   bool LightIsos = false;                  ///< ... and lit (SMOOTH; gradient fields needed)
   std::vector<gum::Isosurface> SortedIsos; ///< the tables' isosurfaces ascending
   double Lighting[4] = { 0, 1, 0, 1 };     ///< ambient, diffuse, specular, specular power
+  /// SMOOTH (the tetrahedral mappers): gum::BuildVertexGradientFields (12 floats per cell), the
+  /// GeometryVersion it was built for, and its changes
+  std::vector<float> GradientField;
+  std::uint64_t GradientGeometry = ~std::uint64_t(0);
+  std::uint64_t GradientVersion = 0;
+  /**
+   * The gradient fields of smooth isosurface shading (thesis §3.1.2): the per-vertex gradients
+   * of `scalars` on Adapter's mesh (gum::ComputeMeshProperties) as per-cell affine fields in
+   * the shifted coordinates of `geometry` (gum::BuildVertexGradientFields), rebuilt only when
+   * GeometryVersion changed since the last build (then GradientVersion steps). False after an
+   * error reported on `owner`.
+   */
+  bool UpdateGradientField(
+    vtkObject* owner, vtkDataArray* scalars, const gum::ProjectedTetrahedraGeometry& geometry);
+  /// Lighting from the volume property's ambient, diffuse, specular and specular power.
+  void SetLighting(vtkVolumeProperty* property);
 
   // ---- camera, in the data coordinates shifted by the device's origin ------------------------
   bool Parallel = false;
