@@ -38,8 +38,8 @@ struct gumRayCastFrame : public gumVolumeRenderFrame
   bool Exact = true; ///< EXACT: the device integrates across Tables.GetFunction()'s points
   double TableRange[2] = { 0.0, 1.0 };
   double TableLength = 1.0; ///< world units (TABLE)
-  /// The isosurfaces ascending, 12 floats each (3 RGBA texels): (v, 0, 0, 0), (colour running
-  /// up the scalar, opacity), (colour running down, opacity); empty: none (Tables.GetVersion())
+  /// The isosurfaces ascending, 12 floats each (gumVolumeRenderFrame::PackIsosurfaces); empty:
+  /// none (Tables.GetVersion())
   std::vector<float> IsoTexels;
   /// SMOOTH isosurfaces: lit with gumVolumeRenderFrame's GradientField
   bool LitIsos = false;

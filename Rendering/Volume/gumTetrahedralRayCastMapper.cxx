@@ -595,15 +595,7 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
     std::vector<gum::Isosurface> isos = F.Tables.GetIsosurfaces();
     std::sort(isos.begin(), isos.end(),
       [](const gum::Isosurface& a, const gum::Isosurface& b) { return a.value < b.value; });
-    F.IsoTexels.clear();
-    for (const gum::Isosurface& iso : isos)
-    {
-      const float texels[12] = { float(iso.value), 0.0f, 0.0f, 0.0f, float(iso.colorIncreasing[0]),
-        float(iso.colorIncreasing[1]), float(iso.colorIncreasing[2]), float(iso.opacity),
-        float(iso.colorDecreasing[0]), float(iso.colorDecreasing[1]), float(iso.colorDecreasing[2]),
-        float(iso.opacity) };
-      F.IsoTexels.insert(F.IsoTexels.end(), texels, texels + 12);
-    }
+    F.IsoTexels = gumVolumeRenderFrame::PackIsosurfaces(isos);
   }
   F.Exact = exact;
   F.VolumeIs2D = false;

@@ -297,3 +297,19 @@ void gumVolumeRenderFrame::SetLighting(vtkVolumeProperty* property)
   this->Lighting[2] = property->GetSpecular();
   this->Lighting[3] = property->GetSpecularPower();
 }
+
+std::vector<float> gumVolumeRenderFrame::PackIsosurfaces(
+  const std::vector<gum::Isosurface>& ascending)
+{
+  std::vector<float> texels;
+  texels.reserve(12 * ascending.size());
+  for (const gum::Isosurface& iso : ascending)
+  {
+    const float t[12] = { float(iso.value), 0.0f, 0.0f, 0.0f, float(iso.colorIncreasing[0]),
+      float(iso.colorIncreasing[1]), float(iso.colorIncreasing[2]), float(iso.opacity),
+      float(iso.colorDecreasing[0]), float(iso.colorDecreasing[1]), float(iso.colorDecreasing[2]),
+      float(iso.opacity) };
+    texels.insert(texels.end(), t, t + 12);
+  }
+  return texels;
+}

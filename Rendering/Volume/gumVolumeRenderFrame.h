@@ -135,6 +135,10 @@ public:
   bool LightIsos = false;                  ///< ... and lit (SMOOTH; gradient fields needed)
   std::vector<gum::Isosurface> SortedIsos; ///< the tables' isosurfaces ascending
   double Lighting[4] = { 0, 1, 0, 1 };     ///< ambient, diffuse, specular, specular power
+  /// The isosurfaces `ascending` as the shaders that find the crossings read them
+  /// (gumIsoCrossingsFS.glsl): 12 floats (3 RGBA texels) each, (v, 0, 0, 0), (colour running up
+  /// the scalar, opacity), (colour running down, opacity).
+  static std::vector<float> PackIsosurfaces(const std::vector<gum::Isosurface>& ascending);
   /// SMOOTH (the tetrahedral mappers): gum::BuildVertexGradientFields (12 floats per cell), the
   /// GeometryVersion it was built for, and its changes
   std::vector<float> GradientField;

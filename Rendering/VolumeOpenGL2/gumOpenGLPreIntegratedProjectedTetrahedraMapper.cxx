@@ -11,6 +11,7 @@
 #include "gumPreIntegratedPTCompositeFS.h"
 #include "gumPreIntegratedPTFS.h"
 #include "gumPreIntegratedPTVS.h"
+#include "gumIsoCrossingsFS.h"
 #include "gumLinearPieceIntegralFS.h"
 #include "gumPTTablesFS.h"
 #include "gumThesisPTFS.h"
@@ -77,6 +78,10 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   /// EXACT with the isosurface table: the isovalues ascending (R32F), where the volume stops
   gumOpenGLBufferTexture IsoValues;
   int NumberOfIsoValues = 0;
+  /// Crossings found per fragment (FLAT, SMOOTH): the isosurfaces ascending, 3 RGBA32F texels
+  /// each (gumVolumeRenderFrame::PackIsosurfaces, gumIsoCrossingsFS.glsl), and their texels
+  gumOpenGLBufferTexture Isosurfaces;
+  std::vector<float> IsosurfaceTexels;
   GLuint SlotIndices = 0; ///< element buffer: the 4 faces of IndexedSlots slots
   std::int64_t IndexedSlots = 0;
   gumOpenGLTableTexture VolumeTable, IsoTable;
@@ -125,6 +130,8 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->ControlPoints.Release();
     this->ScalarKnots.Release();
     this->IsoValues.Release();
+    this->Isosurfaces.Release();
+    this->IsosurfaceTexels.clear();
     this->VolumeTable.Release();
     this->IsoTable.Release();
     this->Scene.Release();
@@ -162,7 +169,8 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   void Forget()
   {
     this->Order = this->Corners = this->Points = this->Planes = gumOpenGLBufferTexture();
-    this->Functions = this->Gradients = gumOpenGLBufferTexture();
+    this->Functions = this->Gradients = this->Isosurfaces = gumOpenGLBufferTexture();
+    this->IsosurfaceTexels.clear();
     this->ControlPoints = gumOpenGLControlPoints();
     this->VolumeTable = this->IsoTable = gumOpenGLTableTexture();
     this->Scene = this->Accum = this->Cluster = gumOpenGLRenderTarget();
@@ -376,8 +384,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::CountDeviceMemory()
     G.Planes.GetBytes() + G.Functions.GetBytes() + G.Gradients.GetBytes() + G.Order.GetBytes() +
     (G.SlotIndices ? std::size_t(G.IndexedSlots) * 12 * sizeof(std::uint32_t) : 0) +
     (G.ThesisBuffer ? G.ThesisVertices.size() * sizeof(float) : 0));
-  this->DeviceMemory[2] = vtkIdType(G.VolumeTable.GetBytes() + G.IsoTable.GetBytes() +
-    G.ControlPoints.GetBytes() + G.ScalarKnots.GetBytes() + G.IsoValues.GetBytes());
+  this->DeviceMemory[2] =
+    vtkIdType(G.VolumeTable.GetBytes() + G.IsoTable.GetBytes() + G.ControlPoints.GetBytes() +
+      G.ScalarKnots.GetBytes() + G.IsoValues.GetBytes() + G.Isosurfaces.GetBytes());
   this->DeviceMemory[3] = vtkIdType(G.Scene.GetBytes() + G.Accum.GetBytes() + G.Cluster.GetBytes());
 }
 
@@ -466,6 +475,15 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
   {
     G.Gradients.Upload(F.GradientField.data(), F.GradientField.size() * sizeof(float), GL_RGBA32F);
     G.GradientVersion = F.GradientVersion;
+  }
+  if (F.PerFragmentIsos)
+  {
+    std::vector<float> texels = gumVolumeRenderFrame::PackIsosurfaces(F.SortedIsos);
+    if (texels != G.IsosurfaceTexels)
+    {
+      G.Isosurfaces.Upload(texels.data(), texels.size() * sizeof(float), GL_RGBA32F);
+      G.IsosurfaceTexels.swap(texels);
+    }
   }
   if (G.OrderVersion != F.OrderVersion)
   {
@@ -628,7 +646,8 @@ bool gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::ReadyProgram()
   std::string& fragmentSource = G.FragmentSources[variant]; // texts built once per variant
   if (fragmentSource.empty())
   {
-    const std::string shared = std::string(gumPTTablesFS) + (exact ? gumLinearPieceIntegralFS : "");
+    const std::string shared = std::string(gumPTTablesFS) +
+      (exact ? gumLinearPieceIntegralFS : "") + (isoKind >= 2 ? gumIsoCrossingsFS : "");
     fragmentSource =
       gumOpenGLShaderUtilities::Specialize(thesis ? gumThesisPTFS : gumPreIntegratedPTFS,
         { { "GUM_PERSPECTIVE", perspective }, { "GUM_VOLUME_MODE", volumeMode },
@@ -722,28 +741,17 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetUniforms()
   program->SetUniformf("inverseMeanLength", float(1.0 / std::max(Self->TableLength, 1e-30)));
 }
 
-/// Smooth isosurfaces (SetIsoSurfaceShading): isovalues ascending, colours, lighting, and the
-/// normals' matrix to world (the inverse transpose of the volume matrix's linear part).
+/// Isosurfaces crossed per fragment (FLAT, SMOOTH; gumIsoCrossingsFS.glsl): the isosurfaces
+/// ascending, lighting, and the normals' matrix to world (the inverse transpose of the volume
+/// matrix's linear part).
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetIsosurfaceUniforms()
 {
   vtkShaderProgram* program = this->Program;
-  const int ni = F.PerFragmentIsos ? int(F.SortedIsos.size()) : 0;
-  float values[16] = {}, front[64] = {}, back[64] = {};
-  for (int i = 0; i < ni; ++i)
+  if (F.PerFragmentIsos)
   {
-    const gum::Isosurface& iso = F.SortedIsos[std::size_t(i)];
-    values[i] = float(iso.value);
-    for (int k = 0; k < 3; ++k)
-    {
-      front[4 * i + k] = float(iso.colorIncreasing[k]);
-      back[4 * i + k] = float(iso.colorDecreasing[k]);
-    }
-    front[4 * i + 3] = back[4 * i + 3] = float(iso.opacity);
+    program->SetUniformi("isosurfaces", this->Bind(GL_TEXTURE_BUFFER, G.Isosurfaces.GetTexture()));
+    program->SetUniformi("numberOfIsosurfaces", int(F.SortedIsos.size()));
   }
-  program->SetUniformi("numberOfIsos", ni);
-  program->SetUniform1fv("isoValues", 16, values);
-  program->SetUniform4fv("isoFront", 16, reinterpret_cast<const float(*)[4]>(front));
-  program->SetUniform4fv("isoBack", 16, reinterpret_cast<const float(*)[4]>(back));
   const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]), float(F.Lighting[2]),
     float(F.Lighting[3]) };
   program->SetUniform4f("lighting", lighting);

@@ -8,9 +8,10 @@
 // integrated across the transfer function's control points (EXACT, GUM_VOLUME_MODE 3) or
 // looked up in the pre-integration table (Eq. 3.1 or the 2D table of Eq. 3.2), mixed with the
 // isosurfaces when isovalues are set (thesis §3.1.2): from the isosurface table (TABLE), or the
-// isovalues the segment crosses are found here (FLAT: unlit; SMOOTH: each lit at its crossing
-// with the per-vertex gradients interpolated there, a per-cell affine field, and a headlight);
-// EXACT composites each crossing at its place between the pieces of volume.
+// isovalues the segment crosses are found here (gumIsoCrossingsFS.glsl, inserted with the
+// tables; FLAT: unlit; SMOOTH: each lit at its crossing with the per-vertex gradients
+// interpolated there, a per-cell affine field, and a headlight); EXACT composites each crossing
+// at its place between the pieces of volume.
 // The mapper compiles one variant per scene kind, defining before this text GUM_PERSPECTIVE
 // (0/1), GUM_VOLUME_MODE (see gumPTTablesFS.glsl, inserted with them), GUM_ISO (0 none, 1 the
 // isosurface table, 2 crossings per fragment and lit, 3 the same unlit) and GUM_SCENE_DEPTH
@@ -32,15 +33,21 @@ uniform mat3 modelToWorld;     // linear part of the volume's matrix (world leng
 uniform sampler2D sceneDepth;  // depth of the opaque scene, same pixels as this framebuffer
 uniform mat4 DCMCMatrix;       // clip -> shifted data coordinates
 uniform vec4 fragToNDC;        // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
-uniform int numberOfIsos;  // GUM_ISO 2, 3: how many (at least 1)
-uniform float isoValues[16]; // ascending
-uniform vec4 isoFront[16]; // colour for rays running up the scalar, opacity
-uniform vec4 isoBack[16];  // running down
-uniform vec4 lighting;           // ambient, diffuse, specular, specular power
-uniform samplerBuffer gradients; // 3 texels per cell: rows (A_r, b_r) of G(x) = A x + b
-uniform mat3 normalToWorld;      // inverse transpose of modelToWorld
 
 //VTK::Output::Dec
+
+#if GUM_ISO == 2 || GUM_ISO == 3
+// the volume between two crossings (gumCompositeWithIsos): EXACT across the control points;
+// without EXACT the crossings are composited alone (never called)
+vec4 gumIsoVolumeSegment(float sf, float sb, float l)
+{
+#if GUM_VOLUME_MODE == 3
+  return gumExactSegment(sf, sb, l);
+#else
+  return vec4(0.0);
+#endif
+}
+#endif
 
 float exitDistance(vec4 plane, vec3 p, vec3 r, float best)
 {
@@ -92,7 +99,6 @@ void main()
   // EXACT with the crossings found here: the volume between them is integrated across the
   // control points and composited with each isosurface at its place below
   vec4 color = vec4(0.0);
-  float s0 = sf; // where the volume not yet composited starts
 #elif GUM_VOLUME_MODE == 3 && GUM_ISO == 1
   // EXACT with the isosurface table: the volume in front of the first isovalue crossed, then
   // the isosurfaces (the exact form of the iso-stopped table, thesis §3.1.2)
@@ -105,47 +111,18 @@ void main()
 #endif
 #if GUM_ISO == 2 || GUM_ISO == 3
   {
-    // crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
-    // counts them: consecutive segments of a ray count each crossing once (no double blending)
+    // the crossings in (s_f, s_b] (resp. [s_b, s_f)), front to back, as the isosurface table
+    // counts them (gumIsoCrossingsFS.glsl)
+    gumShadeCell = cellId;
+    gumShadeFrom = p;
+    gumShadeTo = p + l * r;
+    gumShadeView = normalize(modelToWorld * r);
+#if GUM_VOLUME_MODE == 3
+    gumCompositeWithIsos(sf, sb, lw, true, color); // the volume between them too
+#else
+    // without EXACT the isosurfaces are composited behind the whole segment's volume
     vec4 iso = vec4(0.0);
-    float ds = sb - sf;
-#if GUM_ISO == 2
-    vec4 a0 = texelFetch(gradients, 3 * cellId);
-    vec4 a1 = texelFetch(gradients, 3 * cellId + 1);
-    vec4 a2 = texelFetch(gradients, 3 * cellId + 2);
-    vec3 view = normalize(modelToWorld * r);
-#endif
-    for (int k = 0; k < numberOfIsos; ++k)
-    {
-      int i = ds > 0.0 ? k : numberOfIsos - 1 - k;
-      float v = isoValues[i];
-      bool crossed = ds > 0.0 ? (v > sf && v <= sb) : (ds < 0.0 && v >= sb && v < sf);
-      if (crossed)
-      {
-        vec4 surface = ds > 0.0 ? isoFront[i] : isoBack[i];
-#if GUM_ISO == 2
-        vec3 q = p + ((v - sf) / ds) * l * r;
-        vec3 g = normalToWorld * vec3(dot(a0.xyz, q) + a0.w, dot(a1.xyz, q) + a1.w,
-          dot(a2.xyz, q) + a2.w);
-        float glen = length(g);
-        float c = glen > 0.0 ? abs(dot(g / glen, view)) : 1.0; // headlight: light = view
-        vec3 rgb = surface.rgb * (lighting.x + lighting.y * c) +
-          vec3(lighting.z * pow(c, lighting.w));
-#else
-        vec3 rgb = surface.rgb; // flat: unlit
-#endif
-#if GUM_VOLUME_MODE == 3
-        color += (1.0 - color.a) * gumExactSegment(s0, v, lw * ((v - s0) / ds));
-        color += (1.0 - color.a) * surface.a * vec4(rgb, 1.0);
-        s0 = v;
-#else
-        iso += (1.0 - iso.a) * surface.a * vec4(rgb, 1.0);
-#endif
-      }
-    }
-#if GUM_VOLUME_MODE == 3
-    color += (1.0 - color.a) * gumExactSegment(s0, sb, ds != 0.0 ? lw * ((sb - s0) / ds) : lw);
-#else
+    gumCompositeWithIsos(sf, sb, lw, false, iso);
     color = color + (1.0 - color.a) * iso;
 #endif
   }

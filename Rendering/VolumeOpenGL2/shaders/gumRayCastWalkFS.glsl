@@ -31,9 +31,6 @@ uniform sampler2D resumeIn;   // paused rays: (1, cell / 4096, cell % 4096, entr
 uniform int resume;           // 1: only paused rays walk, from their resume texel
 uniform int pauseSteps;       // a ray pauses once its steps reach this (progressive frames)
 uniform int jumpTransparent;  // 1: a walk ends where it would enter a cell of state 0
-uniform samplerBuffer gradients; // GUM_ISO 2: 3 texels per cell, rows (A_r, b_r) of A x + b
-uniform mat3 normalToWorld;      // inverse transpose of modelToWorld
-uniform vec4 lighting;           // ambient, diffuse, specular, specular power
 //VTK::Output::Dec
 
 // whether crossing into neighbour reference `a` (4 cell + face, or -1) leaves the mesh or,
@@ -41,30 +38,6 @@ uniform vec4 lighting;           // ambient, diffuse, specular, specular power
 bool gumLeavesRegion(int a)
 {
   return a < 0 || (jumpTransparent != 0 && texelFetch(cellState, a >> 2).r == 0u);
-}
-
-// the segment being composited (its cell, ends, view direction), for lit crossings
-int gumShadeCell = 0;
-vec3 gumShadeFrom = vec3(0.0);
-vec3 gumShadeTo = vec3(0.0);
-vec3 gumShadeView = vec3(0.0, 0.0, 1.0);
-
-// GUM_ISO 2: a crossing lit with the cell's interpolated gradient field and a headlight
-vec3 gumIsoShade(vec3 rgb, float w)
-{
-#if GUM_ISO == 2
-  vec3 q = mix(gumShadeFrom, gumShadeTo, w);
-  vec4 a0 = texelFetch(gradients, 3 * gumShadeCell);
-  vec4 a1 = texelFetch(gradients, 3 * gumShadeCell + 1);
-  vec4 a2 = texelFetch(gradients, 3 * gumShadeCell + 2);
-  vec3 g = normalToWorld * vec3(dot(a0.xyz, q) + a0.w, dot(a1.xyz, q) + a1.w,
-    dot(a2.xyz, q) + a2.w);
-  float glen = length(g);
-  float c = glen > 0.0 ? abs(dot(g / glen, gumShadeView)) : 1.0; // headlight: light = view
-  return rgb * (lighting.x + lighting.y * c) + vec3(lighting.z * pow(c, lighting.w));
-#else
-  return rgb;
-#endif
 }
 
 // the volume of the segment sf -> sb of world length l: EXACT across the transfer function's
