@@ -755,32 +755,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::SetIsosurfaceUniform
   const float lighting[4] = { float(F.Lighting[0]), float(F.Lighting[1]), float(F.Lighting[2]),
     float(F.Lighting[3]) };
   program->SetUniform4f("lighting", lighting);
-  double lin[9], inv[9];
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      lin[3 * r + c] = F.ModelToWorld[4 * r + c];
-    }
-  }
-  const double d = lin[0] * (lin[4] * lin[8] - lin[5] * lin[7]) -
-    lin[1] * (lin[3] * lin[8] - lin[5] * lin[6]) + lin[2] * (lin[3] * lin[7] - lin[4] * lin[6]);
-  const double id = d != 0.0 ? 1.0 / d : 0.0;
-  inv[0] = (lin[4] * lin[8] - lin[5] * lin[7]) * id; // inverse, row-major
-  inv[1] = (lin[2] * lin[7] - lin[1] * lin[8]) * id;
-  inv[2] = (lin[1] * lin[5] - lin[2] * lin[4]) * id;
-  inv[3] = (lin[5] * lin[6] - lin[3] * lin[8]) * id;
-  inv[4] = (lin[0] * lin[8] - lin[2] * lin[6]) * id;
-  inv[5] = (lin[2] * lin[3] - lin[0] * lin[5]) * id;
-  inv[6] = (lin[3] * lin[7] - lin[4] * lin[6]) * id;
-  inv[7] = (lin[1] * lin[6] - lin[0] * lin[7]) * id;
-  inv[8] = (lin[0] * lin[4] - lin[1] * lin[3]) * id;
-  // (M^-1)^T as column-major = M^-1 row-major read as columns
   float normalMatrix[9];
-  for (int k = 0; k < 9; ++k)
-  {
-    normalMatrix[k] = float(inv[k]);
-  }
+  gumOpenGLShaderUtilities::NormalMatrix(F.ModelToWorld, normalMatrix);
   program->SetUniformMatrix3x3("normalToWorld", normalMatrix);
 }
 

@@ -25,6 +25,11 @@ public:
 
   /// A row-major double 4x4 matrix (VTK's) as the column-major float one GLSL expects.
   static void TransposeToFloat(const double m[16], float out[16]);
+
+  /// The normals' matrix of a row-major double 4x4 affine matrix (VTK's): the inverse transpose
+  /// of its linear 3x3 part, column-major as GLSL's mat3 expects; zeros when that part is
+  /// singular.
+  static void NormalMatrix(const double m[16], float out[9]);
 };
 
 #endif

@@ -527,15 +527,7 @@ bool gumOpenGLTetrahedralRayCastMapper::UploadChanges()
   {
     G.Lighting[k] = float(F.Lighting[k]);
   }
-  double inverse[16]; // normals: (M^-1)^T, column-major = M^-1 row-major read as columns
-  vtkMatrix4x4::Invert(F.ModelToWorld, inverse);
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      G.NormalToWorld[3 * r + c] = float(inverse[4 * r + c]);
-    }
-  }
+  gumOpenGLShaderUtilities::NormalMatrix(F.ModelToWorld, G.NormalToWorld);
   if (F.Jump && G.JumpBoundaryVersion != F.JumpBoundaryVersion)
   {
     if (!G.JumpBuffer)
