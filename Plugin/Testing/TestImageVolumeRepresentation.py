@@ -19,21 +19,13 @@ Checks (each shown able to fail, on a wrong input, inside this test):
 """
 import os
 import sys
-import time
 
-from pv_test_support import call_on
+from pv_test_support import (call_on, checker, new_view, screenshot, set_transfer_function,
+                             volume_property)
 
 plugin, outdir = sys.argv[1], sys.argv[2]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-T0 = time.time()
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
-    if not cond:
-        failures.append(msg)
-
+check, failures = checker()
 
 import numpy as np  # noqa: E402
 from paraview.simple import *  # noqa: F401,F403,E402
@@ -42,14 +34,7 @@ from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
 LoadPlugin(plugin, remote=False, ns=globals())
 SIZE = 160
 src = Wavelet(WholeExtent=[-12, 12, -12, 12, -12, 12])  # RTData on 25^3 points, spacing 1
-view = CreateView("RenderView")
-view.ViewSize = [SIZE, SIZE]
-view.OrientationAxesVisibility = 0
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-view.Background = [0.0, 0.0, 0.0]
+view = new_view(SIZE)
 disp = Show(src, view)
 avail = disp.GetProperty("Representation").Available
 print("representations:", avail, flush=True)
@@ -63,15 +48,7 @@ COLOURS = [(lo, 0.2, 0.4, 1.0), (c, 1.0, 0.9, 0.3), (hi, 1.0, 0.3, 0.1)]
 OPACITY = [(lo, 0.0), (c - w, 0.0), (c, 0.9), (c + w, 0.0), (hi, 0.0)]
 UNIT = 2.0
 disp.SetRepresentationType("gum Volume")
-ColorBy(disp, ("POINTS", array))
-lut = GetColorTransferFunction(array)
-lut.AutomaticRescaleRangeMode = "Never"
-lut.ColorSpace = "RGB"
-lut.Discretize = 0
-lut.RGBPoints = [v for p in COLOURS for v in p]
-pwf = GetOpacityTransferFunction(array)
-pwf.Points = [v for x, o in OPACITY for v in (x, o, 0.5, 0.0)]
-disp.ScalarOpacityUnitDistance = UNIT
+lut, pwf = set_transfer_function(disp, array, COLOURS, OPACITY, UNIT)
 disp.gumMode = "Exact"
 disp.gumSampleDistanceMode = "Automatic"
 
@@ -83,18 +60,7 @@ view.CameraParallelProjection = 0
 
 
 def shot(name):
-    Render(view)
-    path = os.path.join(outdir, "gumImageVolume-%s.png" % name)
-    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    nx, ny, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(ny, nx, -1)[:, :, :3].astype(
-        np.float64)
+    return screenshot(view, os.path.join(outdir, "gumImageVolume-%s.png" % name), SIZE)
 
 
 gum_image = shot("gum")
@@ -119,24 +85,13 @@ check(uploads == 1, "the volume was uploaded once for all these frames (%s)" % u
 
 # --- the same scene through the mapper from Python ---------------------------------------
 import gum  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,  # noqa: E402
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty)
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from paraview import servermanager as sm  # noqa: E402
 
 data = sm.Fetch(src)
 data.GetPointData().SetActiveScalars(array)
-ctf = vtkColorTransferFunction()
-for x, r, g, b in COLOURS:
-    ctf.AddRGBPoint(x, r, g, b)
-otf = vtkPiecewiseFunction()
-for x, o in OPACITY:
-    otf.AddPoint(x, o)
-prop = vtkVolumeProperty()
-prop.SetColor(ctf)
-prop.SetScalarOpacity(otf)
-prop.SetScalarOpacityUnitDistance(UNIT)
+prop = volume_property(COLOURS, OPACITY, UNIT)
 mapper = gum.gumPreIntegratedVolumeMapper()
 mapper.SetInputData(data)
 mapper.CaptureImageOn()

@@ -24,23 +24,15 @@ Checks (each shown able to fail inside this test):
 """
 import os
 import sys
-import time
 
 import numpy as np
 
-from pv_test_support import call_on, capture_vtk_output  # noqa: E402
+from pv_test_support import (call_on, capture_vtk_output, checker, new_view as bare_view,
+                             reference_image, screenshot, view_camera, volume_property)
 
 plugin, outdir = sys.argv[1], sys.argv[2]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-T0 = time.time()
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
-    if not cond:
-        failures.append(msg)
-
+check, failures = checker()
 
 from paraview import servermanager as sm  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
@@ -52,15 +44,7 @@ SIZE = 160
 
 
 def new_view():
-    view = CreateView("RenderView")
-    view.ViewSize = [SIZE, SIZE]
-    view.OrientationAxesVisibility = 0
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.Background = [0.0, 0.0, 0.0]
-    return view
+    return bare_view(SIZE)
 
 
 def gum_proxy(disp):
@@ -156,18 +140,8 @@ view.ResetCamera()
 
 
 def shot(name):
-    Render(view)
-    path = os.path.join(outdir, "gumOpacity-%s.png" % name.replace(" ", "_"))
-    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    nx, ny, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(ny, nx, -1)[:, :, :3] \
-        .astype(np.float64)
+    return screenshot(view, os.path.join(outdir, "gumOpacity-%s.png" % name.replace(" ", "_")),
+                      SIZE)
 
 
 stock = {}
@@ -198,39 +172,12 @@ disp.gumOpacityMapping = "Linear attenuation"
 disp.gumMapper = "gum pre-integrated"
 
 # gum's exact reference renderer, both conventions, on the fetched mesh and the view's camera
-import gum  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
-from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,  # noqa: E402
-                                         vtkVolumeProperty)
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 mesh = sm.Fetch(src)
 mesh.GetPointData().SetActiveScalars(array)
-ctf = vtkColorTransferFunction()
-ctf.AddRGBPoint(lo, 0.1, 0.3, 0.9)
-ctf.AddRGBPoint(hi, 0.9, 0.4, 0.1)
-otf = vtkPiecewiseFunction()
-otf.AddPoint(lo, 0.0)
-otf.AddPoint(hi, 0.9)
-prop = vtkVolumeProperty()
-prop.SetColor(ctf)
-prop.SetScalarOpacity(otf)
-prop.SetScalarOpacityUnitDistance(UNIT)
-cam = vtkCamera()
-cam.SetPosition(view.CameraPosition)
-cam.SetFocalPoint(view.CameraFocalPoint)
-cam.SetViewUp(view.CameraViewUp)
-cam.SetParallelProjection(1)
-cam.SetParallelScale(view.CameraParallelScale)
+prop = volume_property([(lo, 0.1, 0.3, 0.9), (hi, 0.9, 0.4, 0.1)], [(lo, 0.0), (hi, 0.9)], UNIT)
+cam = view_camera(view)  # parallel, as the view
 for text, value in MAPPINGS:
-    ref = gum.gumReferenceRenderer()
-    ref.SetInputData(mesh)
-    ref.SetCamera(cam)
-    ref.SetVolumeProperty(prop)
-    ref.SetSize(SIZE, SIZE)
-    ref.SetOpacityMapping(value)
-    ref.Update()
-    rgba = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA"))
-    mine[("reference", text)] = np.clip(rgba.reshape(SIZE, SIZE, 4)[:, :, :3], 0, 1) * 255.0
+    mine[("reference", text)] = reference_image(mesh, cam, prop, SIZE, opacity_mapping=value)
 
 
 def covered_rms(a, b):

@@ -14,38 +14,25 @@ Checks (each shown able to fail inside this test):
 """
 import os
 import sys
-import time
 
 import numpy as np
 
+from pv_test_support import (call_on as call_on_proxy, checker, new_view,
+                             reference_image, screenshot, set_transfer_function, view_camera,
+                             volume_property)
+
 plugin, outdir = sys.argv[1], sys.argv[2]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-T0 = time.time()
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
-    if not cond:
-        failures.append(msg)
-
+check, failures = checker()
 
 from paraview import servermanager as sm  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
-from pv_test_support import call_on as call_on_proxy  # noqa: E402
 from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
 
 LoadPlugin(plugin, remote=False, ns=globals())
 SIZE = 160
 src = gumMeshSource(MeshType=2, TargetNumberOfCells=5000)  # heat sink, [0,4]x[0,4]x[0,3]
-view = CreateView("RenderView")
-view.ViewSize = [SIZE, SIZE]
-view.OrientationAxesVisibility = 0
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-view.Background = [0.0, 0.0, 0.0]
+view = new_view(SIZE)
 disp = Show(src, view)
 src.UpdatePipeline()
 array = src.PointData.keys()[0]
@@ -54,15 +41,7 @@ COLOURS = [(lo, 0.2, 0.4, 1.0), (0.5 * (lo + hi), 1.0, 0.9, 0.3), (hi, 1.0, 0.3,
 OPACITY = [(lo, 0.0), (0.5 * (lo + hi), 0.3), (hi, 0.6)]
 UNIT = 2.0
 disp.SetRepresentationType("gum Volume")
-ColorBy(disp, ("POINTS", array))
-lut = GetColorTransferFunction(array)
-lut.AutomaticRescaleRangeMode = "Never"
-lut.ColorSpace = "RGB"
-lut.Discretize = 0
-lut.RGBPoints = [v for p in COLOURS for v in p]
-pwf = GetOpacityTransferFunction(array)
-pwf.Points = [v for x, o in OPACITY for v in (x, o, 0.5, 0.0)]
-disp.ScalarOpacityUnitDistance = UNIT
+lut, pwf = set_transfer_function(disp, array, COLOURS, OPACITY, UNIT)
 check("gum ray cast" in disp.GetProperty("gumMapper").Available,
       "'gum ray cast' is offered by the gum Volume mapper choice (%s)"
       % disp.GetProperty("gumMapper").Available)
@@ -80,18 +59,7 @@ def call_on(method):
 
 
 def shot(name):
-    Render(view)
-    path = os.path.join(outdir, "gumRayCast-%s.png" % name)
-    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    nx, ny, _ = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(ny, nx, -1)[:, :, :3].astype(
-        np.float64)
+    return screenshot(view, os.path.join(outdir, "gumRayCast-%s.png" % name), SIZE)
 
 
 shot("default")
@@ -103,36 +71,9 @@ image = shot("raycast")
 rays = call_on("GetGumRayCastLastRays")
 check(rays > 0.2 * SIZE * SIZE, "the server's ray caster cast the rays (%s)" % rays)
 
-import gum  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction  # noqa: E402
-from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,  # noqa: E402
-                                         vtkVolumeProperty)
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 mesh = sm.Fetch(src)
 mesh.GetPointData().SetActiveScalars(array)
-ctf = vtkColorTransferFunction()
-for x, r, g, b in COLOURS:
-    ctf.AddRGBPoint(x, r, g, b)
-otf = vtkPiecewiseFunction()
-for x, o in OPACITY:
-    otf.AddPoint(x, o)
-prop = vtkVolumeProperty()
-prop.SetColor(ctf)
-prop.SetScalarOpacity(otf)
-prop.SetScalarOpacityUnitDistance(UNIT)
-cam = vtkCamera()
-cam.SetPosition(view.CameraPosition)
-cam.SetFocalPoint(view.CameraFocalPoint)
-cam.SetViewUp(view.CameraViewUp)
-cam.SetViewAngle(view.CameraViewAngle)
-ref = gum.gumReferenceRenderer()
-ref.SetInputData(mesh)
-ref.SetCamera(cam)
-ref.SetVolumeProperty(prop)
-ref.SetSize(SIZE, SIZE)
-ref.Update()
-rgba = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA"))
-truth = np.clip(rgba.reshape(SIZE, SIZE, 4)[:, :, :3], 0, 1).astype(np.float64) * 255
+truth = reference_image(mesh, view_camera(view), volume_property(COLOURS, OPACITY, UNIT), SIZE)
 
 
 def rms(a):
@@ -160,7 +101,7 @@ disp.gumIsoValues = []
 disp.gumMapper = "gum pre-integrated"
 Render(view)
 check(call_on("GetGumLastDrawnCells") > 0, "the default mapper draws again")
-del mesh, ref, sub, lut, pwf
+del mesh, sub, lut, pwf
 Delete(disp)
 Delete(view)
 Delete(src)

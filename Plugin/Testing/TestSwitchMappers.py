@@ -13,26 +13,14 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
+from pv_test_support import checker, new_view
+
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
-failures = []
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + msg, flush=True)
-    if not cond:
-        failures.append(msg)
-
+check, failures = checker(timed=False)
 
 src = gumMeshSource(MeshType=0, TargetNumberOfCells=1500)
 for round_ in range(2):
-    view = CreateView("RenderView")
-    view.ViewSize = [96, 96]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.0, 0.0, 0.0]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = new_view(96)
     disp = Show(src, view)
     disp.SetRepresentationType("gum Volume")
     ColorBy(disp, ("POINTS", "SphereDistance"))

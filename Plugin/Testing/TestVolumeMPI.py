@@ -56,6 +56,8 @@ ap.add_argument("--pvserver", help="client/server: the pvserver to start under m
 ap.add_argument("--server-ranks", type=int, default=2)
 ap.add_argument("--port", type=int, default=11114)
 args = ap.parse_args()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # pv_test_support
+from pv_test_support import checker, new_view, set_transfer_function  # noqa: E402
 os.makedirs(args.outdir, exist_ok=True)
 
 client = args.pvserver is not None
@@ -63,7 +65,6 @@ server = None
 if client:
     import subprocess
     import time
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from pv_test_support import call_on, listening  # noqa: E402
     root = ["--allow-run-as-root"] if os.getuid() == 0 else []
     xvfb = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
@@ -93,13 +94,7 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray  # noqa: E402
 pm = vtkProcessModule.GetProcessModule()
 rank, nranks = pm.GetPartitionId(), pm.GetNumberOfLocalPartitions()
 ctrl = vtkMultiProcessController.GetGlobalController()
-failures = []
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + "[rank %d] " % rank + msg, flush=True)
-    if not cond:
-        failures.append(msg)
+check, failures = checker(prefix="[rank %d] " % rank, timed=False)
 
 
 if client:
@@ -136,14 +131,7 @@ if nranks > 1 and not args.no_redistribute:
         data.BoundaryMode = args.boundary
     data.UpdatePipeline()
 
-view = CreateView("RenderView")
-view.ViewSize = [SIZE, SIZE]
-view.OrientationAxesVisibility = 0
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-view.Background = [0.0, 0.0, 0.0]
+view = new_view(SIZE)
 # ParaView 5.11 applies FXAA (the view's UseFXAA, on by default) to the composited image of a
 # parallel or client/server render but not to a builtin one: it smears the shell's silhouettes
 # by up to 50/255 (measured below with --fxaa). Off, the images agree.
@@ -154,15 +142,7 @@ COLOURS = [(lo, 0.25, 0.45, 1.0), (c - w, 0.25, 0.45, 1.0), (c, 1.0, 0.9, 0.35),
            (c + w, 1.0, 0.35, 0.1), (hi, 1.0, 0.35, 0.1)]
 OPACITY = [(lo, 0.0), (c - w, 0.03), (c, 0.95), (c + w, 0.03), (hi, 0.03)]
 disp.SetRepresentationType("gum Volume")
-ColorBy(disp, ("POINTS", array))
-lut = GetColorTransferFunction(array)
-lut.AutomaticRescaleRangeMode = "Never"
-lut.ColorSpace = "RGB"
-lut.Discretize = 0
-lut.RGBPoints = [v for p in COLOURS for v in p]
-pwf = GetOpacityTransferFunction(array)
-pwf.Points = [v for x, o in OPACITY for v in (x, o, 0.5, 0.0)]
-disp.ScalarOpacityUnitDistance = 0.08
+lut, pwf = set_transfer_function(disp, array, COLOURS, OPACITY, 0.08)
 disp.gumMode = "Exact per-fragment"
 disp.gumTableSize = args.table
 disp.gumLengthTableSize = 16
@@ -260,7 +240,6 @@ if not args.serial and rank == 0:
 # whole mesh: on the distributed parts every rank reports an error and an empty output, on the
 # mesh held by rank 0 alone they run (so the error is not raised merely under MPI)
 if not args.serial and not client and nranks > 1 and not args.stock:
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from pv_test_support import capture_vtk_output  # noqa: E402
 
     from vtkmodules.vtkCommonCore import vtkLogger  # noqa: E402

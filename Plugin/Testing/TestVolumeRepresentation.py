@@ -24,7 +24,9 @@ import subprocess
 import sys
 import time
 
-from pv_test_support import call_on as call_on_proxy, listening  # noqa: E402
+from pv_test_support import (call_on as call_on_proxy, checker, listening, new_view,
+                             reference_image, screenshot, set_transfer_function, view_camera,
+                             volume_property)
 
 ap = argparse.ArgumentParser()
 ap.add_argument("plugin")
@@ -38,17 +40,7 @@ os.makedirs(args.outdir, exist_ok=True)
 remote = args.pvserver is not None
 tag = "cs" if remote else ("gui" if args.gui else "builtin")
 
-failures = []
-
-
-T0 = time.time()
-
-
-def check(cond, msg):
-    print(("PASS: " if cond else "FAIL: ") + msg + " [%.1f s]" % (time.time() - T0), flush=True)
-    if not cond:
-        failures.append(msg)
-
+check, failures = checker()
 
 server = None
 if remote:
@@ -81,17 +73,7 @@ try:
 
     SIZE = 200
     src = gumMeshSource(MeshType=0, TargetNumberOfCells=6000)  # sphere distance, [-1, 1]^3
-    view = CreateView("RenderView")
-    if args.gui:
-        # the GUI renders a view only once it has a place in a layout (a widget on screen)
-        AssignViewToLayout(view)
-    view.ViewSize = [SIZE, SIZE]
-    view.OrientationAxesVisibility = 0
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.Background = [0.0, 0.0, 0.0]
+    view = new_view(SIZE, gui=args.gui)
     try:
         view.EnableRenderOnInteraction = 0
     except AttributeError:
@@ -111,15 +93,7 @@ try:
     OPACITY = [(lo, 0.0), (c - w, 0.03), (c, 0.95), (c + w, 0.03), (hi, 0.03)]
     UNIT = 0.08
     disp.SetRepresentationType("gum Volume")
-    ColorBy(disp, ("POINTS", array))
-    lut = GetColorTransferFunction(array)
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.ColorSpace = "RGB"
-    lut.Discretize = 0
-    lut.RGBPoints = [v for p in COLOURS for v in p]
-    pwf = GetOpacityTransferFunction(array)
-    pwf.Points = [v for x, o in OPACITY for v in (x, o, 0.5, 0.0)]
-    disp.ScalarOpacityUnitDistance = UNIT
+    lut, pwf = set_transfer_function(disp, array, COLOURS, OPACITY, UNIT)
     disp.gumMode = "Exact per-fragment"
     disp.gumTableSize = 64
     disp.gumLengthTableSize = 16
@@ -133,19 +107,10 @@ try:
     view.CameraParallelProjection = 0
 
     def shot(name):
-        Render(view)
         path = os.path.join(args.outdir, "gumVolume-%s-%s.png" % (tag, name))
-        SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-        from vtkmodules.vtkIOImage import vtkPNGReader
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        img = r.GetOutput()
-        nx, ny, _ = img.GetDimensions()
-        a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(ny, nx, -1)[:, :, :3]
+        a = screenshot(view, path, SIZE)
         print("screenshot", path, flush=True)
-        return a.astype(np.float64)
+        return a
 
     gum_image = shot("gum")
 
@@ -198,37 +163,10 @@ try:
     stock_image = shot("stock")
     disp.SetRepresentationType("gum Volume")
 
-    import gum
-    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-    from vtkmodules.vtkRenderingCore import vtkCamera, vtkColorTransferFunction
-    from vtkmodules.vtkRenderingCore import vtkVolumeProperty
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     mesh = sm.Fetch(src)
     mesh.GetPointData().SetActiveScalars(array)
-    ctf = vtkColorTransferFunction()
-    for x, r, g, b in COLOURS:
-        ctf.AddRGBPoint(x, r, g, b)
-    otf = vtkPiecewiseFunction()
-    for x, o in OPACITY:
-        otf.AddPoint(x, o)
-    prop = vtkVolumeProperty()
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(UNIT)
-    cam = vtkCamera()
-    cam.SetPosition(view.CameraPosition)
-    cam.SetFocalPoint(view.CameraFocalPoint)
-    cam.SetViewUp(view.CameraViewUp)
-    cam.SetViewAngle(view.CameraViewAngle)
-    ref = gum.gumReferenceRenderer()
-    ref.SetInputData(mesh)
-    ref.SetCamera(cam)
-    ref.SetVolumeProperty(prop)
-    ref.SetSize(SIZE, SIZE)
-    ref.Update()
-    rgba = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA"))
-    # row 0 at the bottom, as the PNG reader gives the screenshot
-    truth = np.clip(rgba.reshape(SIZE, SIZE, 4)[:, :, :3], 0, 1).astype(np.float64) * 255
+    truth = reference_image(mesh, view_camera(view), volume_property(COLOURS, OPACITY, UNIT),
+                            SIZE)
 
     def rms(a):
         return float(np.sqrt(np.mean((a - truth) ** 2)))
@@ -250,7 +188,7 @@ try:
           "(negative control) the gum image mirrored fails the criterion")
 
     # tear down: drop every proxy and VTK reference, then close the connection
-    del mesh, ref, gum_sub, lut, pwf
+    del mesh, gum_sub, lut, pwf
     Delete(disp)
     Delete(view)
     Delete(src)
