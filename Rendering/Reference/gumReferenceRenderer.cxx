@@ -3,6 +3,7 @@
 
 #include "gumCellHelpers.h"
 #include "gumImageDataAdapter.h"
+#include "gumIsosurfaceLightingAdapter.h"
 #include "gumProgressAdapter.h"
 #include "gumStatusAdapter.h"
 #include "gumTetMeshAdapter.h"
@@ -25,6 +26,8 @@
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -68,6 +71,7 @@ struct gumReferenceRenderer::Internals
     double opacity = 1.0;
   };
   std::vector<Iso> isos;
+  vtkNew<vtkLightCollection> lights; ///< for shaded isosurfaces (empty: a headlight)
 
   bool IsCurrent(vtkUnstructuredGrid* g, vtkDataArray* a) const
   {
@@ -83,6 +87,29 @@ gumReferenceRenderer::gumReferenceRenderer() : Internal(new Internals)
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->SetImaginaryArrayName("Imaginary");
+}
+
+void gumReferenceRenderer::AddLight(vtkLight* light)
+{
+  if (light)
+  {
+    this->Internal->lights->AddItem(light);
+    this->Modified();
+  }
+}
+
+void gumReferenceRenderer::RemoveAllLights()
+{
+  if (this->Internal->lights->GetNumberOfItems() > 0)
+  {
+    this->Internal->lights->RemoveAllItems();
+    this->Modified();
+  }
+}
+
+vtkLightCollection* gumReferenceRenderer::GetLights()
+{
+  return this->Internal->lights;
 }
 
 void gumReferenceRenderer::SetNumberOfIsoValues(int n)
@@ -171,6 +198,7 @@ void gumReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfIsoValues: " << this->Internal->isos.size() << "\n";
   os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "Lights: " << this->Internal->lights->GetNumberOfItems() << "\n";
   os << indent
      << "ImaginaryArrayName: " << (this->ImaginaryArrayName ? this->ImaginaryArrayName : "(none)")
      << "\n";
@@ -194,6 +222,12 @@ vtkMTimeType gumReferenceRenderer::GetMTime()
   if (this->VolumeProperty)
   {
     t = std::max(t, this->VolumeProperty->GetMTime());
+  }
+  vtkLightCollection* lights = this->Internal->lights;
+  lights->InitTraversal();
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    t = std::max(t, light->GetMTime());
   }
   return t;
 }
@@ -491,6 +525,19 @@ int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
   const int height = std::max(this->Size[1], 1);
   gum::Camera camera = MakeCamera(this->Camera, width, height);
 
+  // shaded isosurfaces: the lights in world coordinates (moved into the image's frame below)
+  gum::ImageReferenceOptions options;
+  if (!this->Internal->isos.empty())
+  {
+    std::string notes;
+    gumMakeIsosurfaceLighting(
+      this->VolumeProperty, this->Camera, this->Internal->lights, 64, options.lighting, notes);
+    if (!notes.empty())
+    {
+      vtkWarningMacro("Shaded isosurfaces: " << notes);
+    }
+  }
+
   // a direction matrix D (world = origin + D (index * spacing)): a rotation is applied by taking
   // the camera into the image's own frame, x' = D^T (x - origin); anything else is refused
   vtkMatrix3x3* direction = input->GetDirectionMatrix();
@@ -531,6 +578,10 @@ int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
     camera.position = toFrame(camera.position, true);
     camera.focalPoint = toFrame(camera.focalPoint, true);
     camera.viewUp = toFrame(camera.viewUp, false);
+    for (gum::ShadingLight& light : options.lighting.lights)
+    {
+      light.direction = toFrame(light.direction, false);
+    }
     int extent[6];
     input->GetExtent(extent);
     const double* spacing = input->GetSpacing();
@@ -540,7 +591,6 @@ int gumReferenceRenderer::RenderImage(vtkImageData* input, vtkImageData* output)
     }
   }
 
-  gum::ImageReferenceOptions options;
   options.pixelOffset[0] = this->PixelOffset[0];
   options.pixelOffset[1] = this->PixelOffset[1];
   options.isosurfacesOnly = this->IsoSurfacesOnly;

@@ -58,6 +58,8 @@ class vtkCamera;
 class vtkDataArray;
 class vtkIdList;
 class vtkImageData;
+class vtkLight;
+class vtkLightCollection;
 class vtkVolumeProperty;
 namespace gum
 {
@@ -146,6 +148,22 @@ public:
   vtkSetMacro(IsoSurfacesOnly, bool);
   vtkGetMacro(IsoSurfacesOnly, bool);
   vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Shaded isosurfaces (image data): with the volume property's Shade on (component 0), every
+   * isosurface crossing is lit as gumPreIntegratedVolumeMapper lights it (thesis §5.1;
+   * gum::ShadeIsosurface: two-sided Blinn-Phong with the property's Ambient, Diffuse, Specular,
+   * SpecularPower), with the exact gradient of the voxel cell's trilinear field at the crossing.
+   * The lights: those added here that are switched on (gumIsosurfaceLightingAdapter.h: a
+   * headlight shines along the view direction, camera lights follow the camera), none: one
+   * headlight, as vtkRenderer's automatic light. Pass a renderer's lights with AddLight to
+   * compare with a mapper in that renderer. The volume itself is not shaded.
+   */
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  vtkLightCollection* GetLights();
   ///@}
 
   ///@{

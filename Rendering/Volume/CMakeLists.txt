@@ -9,6 +9,7 @@ set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
 vtk_module_add_module(gum::RenderingVolume
   CLASSES ${classes}
   SOURCES gumTransferFunctionAdapter.cxx gumTransferFunctionTableCache.cxx gumVolumeRenderFrame.cxx
+    gumIsosurfaceLightingAdapter.cxx
   # vtkVolumeProperty -> gum::TransferFunction, shared with the other gum modules, and the
   # table cache every gum renderer uses (property -> function -> tables); C++ only.
   # gumVolumeRenderFrame.h (what every mapper prepares for its device implementation) and
@@ -19,5 +20,6 @@ vtk_module_add_module(gum::RenderingVolume
     gumVolumeRenderFrame.h
     gumProjectedTetrahedraFrame.h
     gumTetrahedralRayCastFrame.h
-    gumPreIntegratedVolumeFrame.h)
+    gumPreIntegratedVolumeFrame.h
+    gumIsosurfaceLightingAdapter.h)
 vtk_module_link(gum::RenderingVolume PRIVATE gumCore)

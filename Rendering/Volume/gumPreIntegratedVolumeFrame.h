@@ -12,6 +12,7 @@
 #include "gumVolumeRenderFrame.h"
 
 #include "gum/AdaptiveVolumeTexture.h"
+#include "gum/IsosurfaceShading.h"
 #include "gum/VolumeBlocks.h"
 
 #include <cstdint>
@@ -59,6 +60,8 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   int EffectiveMode = 0;        ///< EXACT while isovalues are set, else the mapper's Mode
   bool Cells = false;           ///< exact voxel cells (ExactCells or isovalues; EXACT only)
   bool IsoSurfacesOnly = false; ///< no volume, the isosurfaces only
+  /// Shaded isosurfaces (the property's Shade; world-space directional lights, thesis §5.1)
+  gum::IsosurfaceLighting IsoLighting;
   /// The user's nodes of the opacity and colour functions (ascending, float): where the
   /// transfer function has its features. The adapter's own breakpoints (e.g. TRANSMITTANCE's
   /// subdivision of -ln(1 - o)) lie where it is smooth and do not make a cell exact.

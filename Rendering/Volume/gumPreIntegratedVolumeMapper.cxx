@@ -2,6 +2,7 @@
 #include "gumPreIntegratedVolumeMapper.h"
 
 #include "gumImageDataAdapter.h"
+#include "gumIsosurfaceLightingAdapter.h"
 #include "gumPreIntegratedVolumeFrame.h"
 #include "gumTransferFunctionAdapter.h"
 
@@ -417,6 +418,18 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   F.EffectiveMode = mode;
   F.Cells = mode == EXACT && (this->ExactCells || !F.SortedIsos.empty());
   F.IsoSurfacesOnly = this->IsoSurfacesOnly;
+  F.IsoLighting = gum::IsosurfaceLighting();
+  if (!F.SortedIsos.empty())
+  {
+    // shaded isosurfaces: the property's Shade, the renderer's lights (thesis §5.1)
+    std::string notes;
+    gumMakeIsosurfaceLighting(vol->GetProperty(), ren->GetActiveCamera(), ren->GetLights(),
+      MaximumIsoLights, F.IsoLighting, notes);
+    if (!notes.empty() && F.FirstTime("lights:" + notes))
+    {
+      vtkWarningMacro("shaded isosurfaces: " << notes);
+    }
+  }
   std::vector<float> features = FeaturePoints(vol->GetProperty());
   const bool featuresChanged = features != F.FeaturePoints;
   F.FeaturePoints.swap(features);

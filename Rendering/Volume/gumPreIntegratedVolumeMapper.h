@@ -222,7 +222,18 @@ public:
    * it does not count it; a crossing on a voxel face counts once. Colours default to the colour
    * transfer function at the isovalue on both sides, opacity 1 (opaque: ends the ray there).
    * Non-finite isovalues are ignored with a warning.
+   * Shaded isosurfaces (thesis §5.1): with the volume property's Shade on (component 0; in
+   * ParaView the representation's Shade) each crossing is lit with the analytic gradient of
+   * the voxel cell's trilinear field at the exact crossing, two-sided Blinn-Phong with the
+   * property's Ambient, Diffuse, Specular and SpecularPower and the renderer's lights switched
+   * on (directional; at most MaximumIsoLights, gumIsosurfaceLightingAdapter.h), the model of
+   * gum::ShadeIsosurface, which gumReferenceRenderer evaluates in double. The volume itself
+   * stays unshaded.
    */
+  enum IsoLightLimits
+  {
+    MaximumIsoLights = 8 ///< the most lights a shaded isosurface uses
+  };
   void SetNumberOfIsoValues(int n);
   int GetNumberOfIsoValues();
   void SetIsoValue(int i, double value);

@@ -423,6 +423,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   const bool exact = F.EffectiveMode == EXACT;
   const bool iso = G.NumberOfIsoValues > 0;
   const bool isoOnly = F.IsoSurfacesOnly;
+  const bool shade = iso && F.IsoLighting.enabled; // shaded isosurfaces (thesis §5.1)
   if ((exact && G.ControlPoints.GetCount() == 0) || (isoOnly && !iso))
   {
     return; // a function without points, or only isosurfaces and none set: nothing to draw
@@ -475,7 +476,8 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
       (G.ControlPoints.IsAssociated() ? 1 : 0)) *
       3 +
     (iso ? (isoOnly ? 2 : 1) : 0);
-  std::string& fragmentSource = G.FragmentSources[variant];
+  const int shadedVariant = variant * 2 + (shade ? 1 : 0);
+  std::string& fragmentSource = G.FragmentSources[shadedVariant];
   if (fragmentSource.empty())
   {
     // ADAPTIVE: the lookup of thesis §5.3 (its first line, //VTK::System::Dec, left out)
@@ -489,7 +491,8 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
       { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
         { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 },
         { "GUM_ADAPTIVE", adaptiveLookup }, { "GUM_CELLS", cells ? 1 : 0 },
-        { "GUM_ISO", iso ? 1 : 0 }, { "GUM_ISO_ONLY", isoOnly ? 1 : 0 }, { "GUM_MAX_PIECES", 16 } },
+        { "GUM_ISO", iso ? 1 : 0 }, { "GUM_ISO_ONLY", isoOnly ? 1 : 0 }, { "GUM_MAX_PIECES", 16 },
+        { "GUM_SHADE", shade ? 1 : 0 } },
       shared.c_str());
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
@@ -581,6 +584,33 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
   program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
   program->SetUniformMatrix3x3("indexToWorld", linear);
+  if (shade)
+  {
+    // gradients: index -> world by the inverse transpose of the linear part (in double)
+    float normal[9];
+    gumOpenGLShaderUtilities::NormalMatrix(indexToWorld, normal);
+    program->SetUniformMatrix3x3("normalToWorld", normal);
+    const gum::IsosurfaceLighting& L = F.IsoLighting;
+    const float coefficients[4] = { float(L.ambient), float(L.diffuse), float(L.specular),
+      float(L.specularPower) };
+    program->SetUniform4f("lighting", coefficients);
+    const int count = std::min<int>(int(L.lights.size()), MaximumIsoLights);
+    program->SetUniformi("numberOfLights", count);
+    float directions[3 * MaximumIsoLights] = {}, diffuse[3 * MaximumIsoLights] = {},
+                         specular[3 * MaximumIsoLights] = {};
+    for (int k = 0; k < count; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        directions[3 * k + c] = float(L.lights[std::size_t(k)].direction[c]);
+        diffuse[3 * k + c] = float(L.lights[std::size_t(k)].diffuse[c]);
+        specular[3 * k + c] = float(L.lights[std::size_t(k)].specular[c]);
+      }
+    }
+    program->SetUniform3fv("lightDirections", MaximumIsoLights, directions);
+    program->SetUniform3fv("lightDiffuse", MaximumIsoLights, diffuse);
+    program->SetUniform3fv("lightSpecular", MaximumIsoLights, specular);
+  }
   const float fragToNDC[4] = { 2.0f / float(W), 2.0f / float(H), -1.0f, -1.0f };
   program->SetUniform4f("fragToNDC", fragToNDC);
   const float dims[3] = { float(F.Dimensions[0]), float(F.Dimensions[1]), float(F.Dimensions[2]) };

@@ -473,6 +473,69 @@ TEST(ImageReferenceRenderer, IsosurfacesOnALinearField)
   EXPECT_EQ(r.Render(cam, tf, image, mixed).code, Status::Code::Error);
 }
 
+// Shaded isosurfaces (thesis §5.1, gum::ShadeIsosurface) on s = x y (bilinear: the trilinear
+// interpolant is exact), spacing (0.5, 1, 1): the crossing of s = 2.4 on the ray y = 1.5 along
+// +x lies at x = 1.6 with gradient (1.5, 1.6, 0); the colour against Blinn-Phong written out
+// here, two lights; a zero gradient faces the light; bad coefficients are an Error.
+TEST(ImageReferenceRenderer, ShadedIsosurfaceAtTheExactCrossing)
+{
+  const ImageBuffer<double> b = Grid({ 9, 4, 3 }, { 0.0, 0.0, 0.0 }, { 0.5, 1.0, 1.0 },
+    [](double x, double y, double) { return x * y; });
+  const ImageReferenceRenderer r(b.View());
+  const TransferFunction tf = test::Make({ { 0.0, glm::dvec3(1.0) } }, { { 0.0, 0.0 } });
+  Isosurface iso;
+  iso.value = 2.4;
+  iso.colorIncreasing = { 0.9, 0.5, 0.2 };
+  ImageReferenceOptions o;
+  o.isosurfaces = { iso };
+  o.isosurfacesOnly = true;
+  o.lighting.enabled = true;
+  o.lighting.ambient = 0.2;
+  o.lighting.diffuse = 0.7;
+  o.lighting.specular = 0.4;
+  o.lighting.specularPower = 12.0;
+  ShadingLight a, c;
+  a.direction = glm::normalize(glm::dvec3(-1.0, 0.5, 2.0));
+  a.diffuse = { 1.0, 0.9, 0.8 };
+  a.specular = { 0.5, 0.5, 0.5 };
+  c.direction = glm::normalize(glm::dvec3(0.3, -1.0, 0.2));
+  o.lighting.lights = { a, c };
+  const glm::dvec3 dir(1.0, 0.0, 0.0);
+  const SegmentRGBA lit = r.IntegrateRay(tf, { -1.0, 1.5, 0.5 }, dir, 0.0, Inf, o);
+  const glm::dvec3 n = glm::normalize(glm::dvec3(1.5, 1.6, 0.0));
+  const glm::dvec3 v = -dir;
+  glm::dvec3 expected = 0.2 * iso.colorIncreasing;
+  for (const ShadingLight& l : { a, c })
+  {
+    const glm::dvec3 h = glm::normalize(l.direction + v);
+    expected += 0.7 * std::abs(glm::dot(n, l.direction)) * iso.colorIncreasing * l.diffuse +
+      0.4 * std::pow(std::abs(glm::dot(n, h)), 12.0) * l.specular;
+  }
+  EXPECT_LT(glm::length(lit.color - expected), 1e-9);
+  EXPECT_EQ(lit.alpha, 1.0);
+  // lighting off: the flat colour
+  ImageReferenceOptions flat = o;
+  flat.lighting.enabled = false;
+  EXPECT_EQ(r.IntegrateRay(tf, { -1.0, 1.5, 0.5 }, dir, 0.0, Inf, flat).color, iso.colorIncreasing);
+  // a zero gradient counts as facing the light and the eye
+  EXPECT_EQ(ShadeIsosurface(o.lighting, iso.colorIncreasing, glm::dvec3(0.0), v),
+    0.2 * iso.colorIncreasing + 0.7 * iso.colorIncreasing * a.diffuse + 0.4 * a.specular +
+      0.7 * iso.colorIncreasing * c.diffuse + 0.4 * c.specular);
+  // invalid lighting is an Error
+  Camera cam;
+  cam.position = { 2.0, 1.5, 9.0 };
+  cam.focalPoint = { 2.0, 1.5, 1.0 };
+  cam.width = cam.height = 4;
+  ImageReferenceImage image;
+  EXPECT_TRUE(r.Render(cam, tf, image, o).HasResult());
+  ImageReferenceOptions bad = o;
+  bad.lighting.specularPower = -1.0;
+  EXPECT_EQ(r.Render(cam, tf, image, bad).code, Status::Code::Error);
+  bad = o;
+  bad.lighting.lights[0].direction = { 0.0, 0.0, 2.0 };
+  EXPECT_EQ(r.Render(cam, tf, image, bad).code, Status::Code::Error);
+}
+
 // An opaque isosurface of the smooth (cubic) field: a ray hits it exactly when 30000 samples
 // along it cross the isovalue, in the colour of the direction of the first crossing.
 TEST(ImageReferenceRenderer, IsosurfaceOfANonLinearFieldAgainstSampling)

@@ -150,11 +150,44 @@ struct RayState
   double truncatedAt = 0.0;
 };
 
-/// Composites isosurface `iso` met running up (or down) the scalar into the ray.
-void CompositeIsosurface(RayState& ray, const Isosurface& iso, bool up)
+/// The voxel cell a cell segment lies in, for the gradients of shaded isosurfaces: corner
+/// values v (bit 0: x, bit 1: y, bit 2: z), cell coordinates at the segment's ends, the spacing
+/// and the unit direction towards the eye.
+struct CellFrame
+{
+  const double* v = nullptr;
+  const double* f0 = nullptr;
+  const double* f1 = nullptr;
+  glm::dvec3 spacing{ 1.0 };
+  glm::dvec3 toEye{ 0.0, 0.0, 1.0 };
+
+  /// The gradient (world units) of the cell's trilinear field at the segment's fraction w.
+  glm::dvec3 Gradient(double w) const
+  {
+    const double x = this->f0[0] + w * (this->f1[0] - this->f0[0]);
+    const double y = this->f0[1] + w * (this->f1[1] - this->f0[1]);
+    const double z = this->f0[2] + w * (this->f1[2] - this->f0[2]);
+    const double* c = this->v;
+    const double dx = (1 - y) * (1 - z) * (c[1] - c[0]) + y * (1 - z) * (c[3] - c[2]) +
+      (1 - y) * z * (c[5] - c[4]) + y * z * (c[7] - c[6]);
+    const double dy = (1 - x) * (1 - z) * (c[2] - c[0]) + x * (1 - z) * (c[3] - c[1]) +
+      (1 - x) * z * (c[6] - c[4]) + x * z * (c[7] - c[5]);
+    const double dz = (1 - x) * (1 - y) * (c[4] - c[0]) + x * (1 - y) * (c[5] - c[1]) +
+      (1 - x) * y * (c[6] - c[2]) + x * y * (c[7] - c[3]);
+    return glm::dvec3(dx, dy, dz) / this->spacing;
+  }
+};
+
+/// Composites isosurface `iso` met running up (or down) the scalar into the ray, at the
+/// fraction w of the cell segment `cell` (lit when the options say so).
+void CompositeIsosurface(
+  RayState& ray, const Isosurface& iso, bool up, const CellFrame& cell, double w)
 {
   const double front = std::exp(-ray.depth);
-  ray.color += front * iso.opacity * (up ? iso.colorIncreasing : iso.colorDecreasing);
+  const glm::dvec3 rgb = up ? iso.colorIncreasing : iso.colorDecreasing;
+  const IsosurfaceLighting& lighting = ray.options.lighting;
+  ray.color += front * iso.opacity *
+    (lighting.enabled ? ShadeIsosurface(lighting, rgb, cell.Gradient(w), cell.toEye) : rgb);
   ray.stats.isoCrossings += 1;
   if (iso.opacity >= 1.0)
   {
@@ -324,7 +357,7 @@ void IntegratePiece(RayState& ray, const PieceIntegrand& f, bool constant)
 }
 
 /// Integrates one cell segment (field cubic s over w in [0, 1], world length `length`).
-void IntegrateCell(RayState& ray, const Cubic& s, double length)
+void IntegrateCell(RayState& ray, const Cubic& s, double length, const CellFrame& cell)
 {
   const TransferFunction& tf = ray.tf;
   const ImageReferenceOptions& o = ray.options;
@@ -455,7 +488,7 @@ void IntegrateCell(RayState& ray, const Cubic& s, double length)
         }
         else
         {
-          CompositeIsosurface(ray, isos[std::size_t(events[c].iso)], up);
+          CompositeIsosurface(ray, isos[std::size_t(events[c].iso)], up, cell, w1);
         }
       }
     }
@@ -504,6 +537,25 @@ Status ValidateImageReferenceOptions(const ImageReferenceOptions& o)
     if (k > 0 && o.isosurfaces[k - 1].value > iso.value)
     {
       return Status::Error("the isosurfaces must be sorted by value");
+    }
+  }
+  const IsosurfaceLighting& light = o.lighting;
+  if (light.enabled)
+  {
+    bool valid = std::isfinite(light.ambient + light.diffuse + light.specular) &&
+      light.ambient >= 0.0 && light.diffuse >= 0.0 && light.specular >= 0.0 &&
+      std::isfinite(light.specularPower) && light.specularPower >= 0.0;
+    for (const ShadingLight& l : light.lights)
+    {
+      const double n = glm::length(l.direction);
+      valid = valid && std::abs(n - 1.0) <= 1e-6 &&
+        std::isfinite(
+          l.diffuse.x + l.diffuse.y + l.diffuse.z + l.specular.x + l.specular.y + l.specular.z);
+    }
+    if (!valid)
+    {
+      return Status::Error("isosurface lighting: the coefficients must be finite and >= 0, the "
+                           "light directions unit vectors, their colours finite");
     }
   }
   if (o.maxPixels < 1 || !(o.maxCellVisits >= 1.0))
@@ -652,7 +704,13 @@ SegmentRGBA ImageReferenceRenderer::IntegrateRay(const TransferFunction& tf,
       }
       else
       {
-        IntegrateCell(ray, CellCubic(v, fIn, fOut), (tEnd - t) * speed);
+        CellFrame frame;
+        frame.v = v;
+        frame.f0 = fIn;
+        frame.f1 = fOut;
+        frame.spacing = glm::dvec3(g.spacing[0], g.spacing[1], g.spacing[2]);
+        frame.toEye = -direction / speed;
+        IntegrateCell(ray, CellCubic(v, fIn, fOut), (tEnd - t) * speed, frame);
         if (ray.opaque)
         {
           break;

@@ -30,7 +30,9 @@
  *     alpha = 1 - e^-depth at the end), stopping once the depth exceeds truncationDepth;
  *  6. flat isosurfaces (options.isosurfaces, the semantics of the tet mapper's flat isosurfaces
  *     and of gum::PreIntegrationMethod::Isosurfaces) are found as crossings like the
- *     breakpoints and composited at their exact position, in order with the volume.
+ *     breakpoints and composited at their exact position, in order with the volume; with
+ *     options.lighting enabled each crossing is lit (gum::ShadeIsosurface, thesis §5.1) with
+ *     the exact gradient of the cell's trilinear field at the crossing.
  * Where the cubic is linear within rounding (for instance a ray parallel to an axis, or a field
  * linear in space) the segment goes to gum::IntegrateSegment (the tet reference's exact linear
  * integrator, linearShortcut; off, the cubic path is used everywhere).
@@ -69,6 +71,7 @@
 #include "gum/Camera.h"
 #include "gum/PreIntegrationTable.h"
 #include "gum/ImageGrid.h"
+#include "gum/IsosurfaceShading.h"
 #include "gum/Segment.h"
 #include "gum/Status.h"
 #include "gum/TransferFunction.h"
@@ -115,6 +118,14 @@ struct ImageReferenceOptions
   std::vector<Isosurface> isosurfaces;
   /// Only the isosurfaces: the volume (the transfer function) is not integrated.
   bool isosurfacesOnly = false;
+  /**
+   * Shaded isosurfaces (enabled): each crossing's colour is lit by gum::ShadeIsosurface with
+   * the gradient of the trilinear field of the voxel cell it lies in, at the exact crossing
+   * (analytic, in double; world units: the cell gradient divided by the spacing), and the
+   * direction from the crossing to the eye (minus the ray's direction). The lights' directions
+   * are in the grid's frame (that of the camera). Off (default): flat isosurfaces.
+   */
+  IsosurfaceLighting lighting;
   /// Largest image (pixels) and largest pixels * (cells along x + y + z) accepted.
   std::int64_t maxPixels = std::int64_t(1) << 26;
   double maxCellVisits = 1e10;

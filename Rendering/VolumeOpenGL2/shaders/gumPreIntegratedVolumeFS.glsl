@@ -27,6 +27,10 @@
 // Isosurfaces (GUM_ISO): composited at their exact crossings in such cells, IsoColor where s
 // runs up along the ray, IsoBackColor where it runs down, times their opacity (thesis §3.1.2,
 // the semantics of the reference's flat isosurfaces); GUM_ISO_ONLY leaves the volume out.
+// GUM_SHADE (the property's Shade): each crossing lit (thesis §5.1) with the analytic gradient
+// of the voxel cell's trilinear field at the exact crossing (the gradient the cell's corner
+// values define there; no extra fetches, the reference's gradient) by two-sided Blinn-Phong
+// with up to 8 directional lights (gum::ShadeIsosurface, gum/IsosurfaceShading.h).
 // Outputs: premultiplied RGBA; the ray's counters (samples, block skips, terminated, 1).
 uniform mat4 DCMCMatrix;  // clip -> point-index coordinates
 uniform vec4 fragToNDC;   // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
@@ -49,6 +53,12 @@ uniform samplerBuffer isoColors; // GUM_ISO: 2 RGBA32F per isovalue: (up rgb, op
 uniform int numberOfIsoValues;
 uniform samplerBuffer featurePoints; // GUM_CELLS: R32F, the transfer function's user nodes
 uniform int numberOfFeaturePoints;
+uniform mat3 normalToWorld;  // GUM_SHADE: inverse transpose of indexToWorld (gradients)
+uniform vec4 lighting;       // GUM_SHADE: ambient, diffuse, specular, specular power
+uniform int numberOfLights;  // GUM_SHADE: at most 8
+uniform vec3 lightDirections[8]; // GUM_SHADE: world, unit, towards the light
+uniform vec3 lightDiffuse[8];
+uniform vec3 lightSpecular[8];
 
 //VTK::Output::Dec
 
@@ -384,6 +394,42 @@ void gumStartPart(float sp, float sq, out bool up, out int k, out int iso)
 }
 #endif
 
+#if GUM_SHADE
+// the gradient of the cell's trilinear field (gumLoadCell's A, B) at cell coordinates f
+vec3 gumCellGradient(vec4 A, vec4 B, vec3 f)
+{
+  return vec3(A.y + B.x * f.y + B.y * f.z + B.w * f.y * f.z,
+    A.z + B.x * f.x + B.z * f.z + B.w * f.x * f.z, A.w + B.y * f.x + B.z * f.y + B.w * f.x * f.y);
+}
+
+// one light of gumShade (written out: llvmpipe's loop budget)
+#define GUM_LIGHT(I)                                                                             \
+  if (I < numberOfLights)                                                                        \
+  {                                                                                              \
+    vec3 l = lightDirections[I];                                                                 \
+    vec3 hv = l + toEye;                                                                         \
+    float hl = length(hv);                                                                       \
+    vec3 h = hl > 0.0 ? hv / hl : l;                                                             \
+    float nl = still ? 1.0 : abs(dot(n, l));                                                     \
+    float nh = still ? 1.0 : abs(dot(n, h));                                                     \
+    c += lighting.y * nl * rgb * lightDiffuse[I];                                                \
+    c += lighting.z * pow(nh, lighting.w) * lightSpecular[I];                                    \
+  }
+
+// the lit colour of a crossing (gum::ShadeIsosurface): colour rgb, world gradient g, unit
+// direction towards the eye; a zero gradient counts as facing the light and the eye
+vec3 gumShade(vec3 rgb, vec3 g, vec3 toEye)
+{
+  float glen = length(g);
+  bool still = !(glen > 0.0) || isinf(glen);
+  vec3 n = still ? vec3(0.0) : g / glen;
+  vec3 c = lighting.x * rgb;
+  GUM_LIGHT(0) GUM_LIGHT(1) GUM_LIGHT(2) GUM_LIGHT(3)
+  GUM_LIGHT(4) GUM_LIGHT(5) GUM_LIGHT(6) GUM_LIGHT(7)
+  return c;
+}
+#endif
+
 // exit parameter of the ray o + t d (inverse direction inv) from the box [lo, hi]
 float gumExit(vec3 o, vec3 inv, vec3 lo, vec3 hi)
 {
@@ -534,6 +580,16 @@ void main()
   float cellL = 0.0;
   bool finishAfter = false;
   int events = 0;
+#if GUM_SHADE
+  // the ray interval of the current segment (w in [0, 1]) and whether it is a cell's cubic
+  // (its gradient: the loaded cell's) or a chord; the queued cell's interval
+  float shadeT0 = t;
+  float shadeT1 = t;
+  bool shadeCell = false;
+  float cellT0 = t;
+  float cellT1 = t;
+  vec3 toEye = -normalize(indexToWorld * d);
+#endif
   while (!done)
   {
     bool finish = false;
@@ -630,6 +686,13 @@ void main()
           cellQ = gumCubic(cellA, cellB, fa, fb - fa);
           cellL = (tb - ta) * lengthPerT;
           cellQueued = ta > tc && gumFinite(sc) && gumFinite(sa);
+#if GUM_SHADE
+          cellT0 = ta;
+          cellT1 = tb;
+          shadeT0 = cellQueued ? tc : ta;
+          shadeT1 = cellQueued ? ta : tb;
+          shadeCell = !cellQueued;
+#endif
           gumStartSegment(cellQueued ? vec4(sc, sa - sc, 0.0, 0.0) : cellQ,
             cellQueued ? (ta - tc) * lengthPerT : cellL, q, L, r, part, w0, sw0, wq, sq);
           gumStartPart(sw0, sq, up, interval, iso);
@@ -687,6 +750,22 @@ void main()
         {
           vec4 front = texelFetch(isoColors, 2 * iso);
           vec3 c = up ? front.rgb : texelFetch(isoColors, 2 * iso + 1).rgb;
+#if GUM_SHADE
+          {
+            // the gradient at the crossing: the loaded cell's (a chord: the cell it lies in)
+            vec3 p = o + mix(shadeT0, shadeT1, w1) * d;
+            ivec3 gc = shadeCell ? loaded : clamp(ivec3(floor(p)), ivec3(0), cellMax);
+            vec4 gA = cellA;
+            vec4 gB = cellB;
+            if (any(notEqual(gc, loaded)))
+            {
+              bool unused;
+              gumLoadCell(gc, gA, gB, unused);
+            }
+            vec3 g = gumCellGradient(gA, gB, clamp(p - vec3(gc), 0.0, 1.0));
+            c = gumShade(c, normalToWorld * g, toEye);
+          }
+#endif
           gumOver(color, vec4(front.a * c, front.a));
           iso += up ? 1 : -1;
         }
@@ -713,6 +792,11 @@ void main()
         else if (cellQueued)
         {
           cellQueued = false; // the chord is done: the cell
+#if GUM_SHADE
+          shadeT0 = cellT0;
+          shadeT1 = cellT1;
+          shadeCell = true;
+#endif
           gumStartSegment(cellQ, cellL, q, L, r, part, w0, sw0, wq, sq);
           gumStartPart(sw0, sq, up, interval, iso);
         }
@@ -736,6 +820,11 @@ void main()
         gumStartSegment(vec4(sc, s1 - sc, 0.0, 0.0), (tn - tc) * lengthPerT, q, L, r, part, w0,
           sw0, wq, sq);
         gumStartPart(sw0, sq, up, interval, iso);
+#if GUM_SHADE
+        shadeT0 = tc;
+        shadeT1 = tn;
+        shadeCell = false;
+#endif
         finishAfter = true;
         phase = 2;
       }
