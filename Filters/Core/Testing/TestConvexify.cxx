@@ -15,6 +15,8 @@
 #include <cmath>
 #include <set>
 
+#include <sys/resource.h>
+
 using namespace gum;
 
 namespace
@@ -24,6 +26,21 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+/// Processor seconds (user + system) used so far by this process and its reaped children (the
+/// TetGen child processes): unlike wall time, barely changed by the load of a shared machine.
+double ProcessorSeconds()
+{
+  double seconds = 0.0;
+  for (const int who : { RUSAGE_SELF, RUSAGE_CHILDREN })
+  {
+    struct rusage usage;
+    getrusage(who, &usage);
+    seconds += double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+      1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  }
+  return seconds;
 }
 
 /// Options for the tests: generous limits that still stop a hang long before ctest's timeout.
@@ -644,8 +661,23 @@ TEST(ConvexifyBadInput, MemoryLimitStopsTetGen)
   const TetMeshData d = test::Generated(GenerateTrefoilTube, 20000);
   ConvexifyOptions o = TestOptions();
   o.memoryLimitMiB = 1.0;
-  const ConvexifyRun run = RunConvexify(d, o);
-  ExpectError(run, "memory", 10.0);
+  double cpu = ProcessorSeconds();
+  const ConvexifyRun limited = RunConvexify(d, o);
+  const double limitedCpu = ProcessorSeconds() - cpu;
+  // the message tells the memory limit from the time limit (20 s); wall time is not checked: at
+  // load 15 it missed a 10 s bound once although the run costs milliseconds of processor time
+  ExpectError(limited, "memory", o.timeLimitSeconds);
+  // Negative control: without the limit TetGen finishes, so the error above is the limit's, and
+  // the limited run must cost far less processor time (parent and TetGen child) than a full one.
+  cpu = ProcessorSeconds();
+  const ConvexifyRun full = RunConvexify(d);
+  const double fullCpu = ProcessorSeconds() - cpu;
+  EXPECT_EQ(full.status.code, Status::Code::Ok) << full.status.message;
+  EXPECT_GT(full.result.NumberOfImaginaryCells(), 0);
+  RecordProperty("limited_cpu_ms", int(1000 * limitedCpu));
+  RecordProperty("full_cpu_ms", int(1000 * fullCpu));
+  EXPECT_LT(limitedCpu, 0.5 * fullCpu)
+    << "limited " << limitedCpu << " s, full " << fullCpu << " s";
 }
 
 TEST(ConvexifyBadInput, AbortStopsQuickly)
