@@ -463,6 +463,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     key.errorLength = maxLength;
   }
   F.VolumeIs2D = key.volumeTable && key.method == gum::PreIntegrationMethod::LinearLength2D;
+  key.maximumTableWork = MAXIMUM_TABLE_WORK; // 3D tables only (lengthResolution > 1)
 
   gumFrameProgress progress(this, PROGRESS_GEOMETRY, PROGRESS_TABLES);
   const gumTransferFunctionTableCache::Result r =

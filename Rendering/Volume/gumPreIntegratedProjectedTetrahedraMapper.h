@@ -302,12 +302,17 @@ public:
   vtkIdType GetGPUMemoryInBytes();
 
   /// The most control points EXACT integrates across (3 x 21845 texels fit the smallest buffer
-  /// texture OpenGL 3.1 allows); beyond it EXACT reports an error and draws nothing (THESIS_PT
-  /// and FAST_2D take any number).
+  /// texture OpenGL 3.1 allows); beyond it EXACT reports an error and draws nothing. FAST_2D
+  /// takes any number; THESIS_PT (and any mode's 3D table with isovalues) at most
+  /// MAXIMUM_TABLE_WORK / (TableSize^2 x LengthTableSize), at least 64: 4096 at the default
+  /// 128 x 128 x 64, whose table then takes about 8 s (each entry integrates across the points
+  /// it crosses: about 1.9 ns per entry and point; issue 14: 100 k points took minutes). Beyond
+  /// it the table is not built: an error, nothing drawn.
   enum
   {
     MAXIMUM_CONTROL_POINTS = 21845
   };
+  static constexpr double MAXIMUM_TABLE_WORK = 4096.0 * 128.0 * 128.0 * 64.0;
 
   ///@{
   /// Keep a float copy of the volume's own image (premultiplied RGBA over transparent black,

@@ -76,7 +76,8 @@ bool gumTransferFunctionTableCache::Key::operator==(const Key& o) const
     this->length == o.length && this->isosurfaceTable == o.isosurfaceTable &&
     this->isosurfaces == o.isosurfaces && this->localUpdates == o.localUpdates &&
     this->scalarAxis == o.scalarAxis && this->lengthAxis == o.lengthAxis &&
-    this->errorSamples == o.errorSamples && this->errorLength == o.errorLength;
+    this->errorSamples == o.errorSamples && this->errorLength == o.errorLength &&
+    this->maximumTableWork == o.maximumTableWork;
 }
 
 void gumTransferFunctionTableCache::Invalidate()
@@ -105,6 +106,26 @@ gumTransferFunctionTableCache::Result gumTransferFunctionTableCache::Update(
     result.ok = false;
     result.stage = Stage::Conversion;
     return result;
+  }
+  if (key.volumeTable && key.lengthResolution > 1 && key.maximumTableWork > 0.0)
+  {
+    // issue 14 item 5: refused before any entry is computed (100 k points took minutes)
+    const double entries =
+      double(key.scalarResolution) * double(key.scalarResolution) * double(key.lengthResolution);
+    const double most = std::max(64.0, std::floor(key.maximumTableWork / entries));
+    const std::size_t points = function.Breakpoints().size();
+    if (double(points) > most)
+    {
+      result.ok = false;
+      result.stage = Stage::VolumeTable;
+      result.error = "the transfer function has " + std::to_string(points) +
+        " control points; a 3D table of " + std::to_string(key.scalarResolution) + " x " +
+        std::to_string(key.scalarResolution) + " x " + std::to_string(key.lengthResolution) +
+        " entries integrates each across the points it crosses and takes at most " +
+        std::to_string(std::int64_t(most)) +
+        " (about 8 s to build); use fewer points, a smaller table, or the EXACT mode";
+      return result;
+    }
   }
   const std::vector<gum::Isosurface> isos = ResolveIsosurfaces(key.isosurfaces, function);
   for (std::size_t k = 0; k < key.isosurfaces.size(); ++k)

@@ -81,6 +81,12 @@ public:
     gum::LengthAxis lengthAxis = gum::LengthAxis::Uniform;
     int errorSamples = 0;
     double errorLength = 0.0;
+    /// Bound on a 3D volume table's cost (issue 14 item 5): each of its scalarResolution^2 x
+    /// lengthResolution entries integrates across the control points its segment crosses, so
+    /// the build takes about 1.9 ns x entries x control points (THESIS_PT, 128^2 x 64: 2 ms per
+    /// point). A function with more points than maximumTableWork / entries (at least 64) is an
+    /// error (Stage::VolumeTable) before anything is built; 0: no bound.
+    double maximumTableWork = 0.0;
     bool operator==(const Key& o) const;
     bool operator!=(const Key& o) const { return !(*this == o); }
   };

@@ -37,10 +37,11 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedPTBadInput TestBadInput
     good_input_is_silent no_scalars cell_scalars_only non_tetrahedral_cells nan_scalars
     empty_mesh zero_size_window flat_cell)
-  # issue 14's findings in the mapper (vector scalars, NaN isovalues, a volume scaled by 0)
+  # issue 14's findings in the mapper (vector scalars, NaN isovalues, a volume scaled by 0,
+  # THESIS_PT's table cost bounded)
   gum_pt_python_test(PreIntegratedPTFindings TestFindingsBadInput
     vector_scalars_use_component_0 non_finite_isovalues_are_named volume_scaled_by_zero
-    tiny_scene)
+    tiny_scene thesis_pt_table_of_many_points_is_refused)
   gum_pt_python_test(UnsharedPoints TestUnsharedPoints
     sorted_as_the_merged_twin rendered_as_the_merged_twin ray_cast_as_the_merged_twin
     discontinuous_field_keeps_both_sides)

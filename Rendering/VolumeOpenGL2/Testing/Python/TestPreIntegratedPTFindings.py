@@ -87,6 +87,35 @@ class TestFindingsBadInput(unittest.TestCase):
         self.assertFalse(any("camera" in e for e in msgs.errors), msgs.errors)
         self.assertEqual(sc.mapper.GetLastDrawnCells(), 0)
 
+    def test_thesis_pt_table_of_many_points_is_refused(self):
+        # an opacity function of n points took THESIS_PT's first frame about 2 ms per point
+        # (100 k: minutes): each of the 128 x 128 x 64 table entries integrates across the
+        # points it crosses. Beyond 4096 points at that size the table is not built: an error
+        import numpy as np
+        import gum
+        sc, msgs = scene(sphere(300))
+        lo, hi = sc.mapper.GetInput().GetPointData().GetScalars().GetRange()
+        n = 5000
+        nodes = np.empty(2 * n)
+        nodes[0::2] = np.linspace(lo, hi, n)
+        nodes[1::2] = np.where(np.arange(n) % 2 == 0, 0.05, 0.3)
+        opacity = sc.volume.GetProperty().GetScalarOpacity()
+        opacity.FillFromDataPointer(n, nodes)  # AddPoint one by one is quadratic in VTK 9.2
+        sc.mapper.SetMode(gum.gumPreIntegratedProjectedTetrahedraMapper.THESIS_PT)
+        sc.render()
+        self.assertTrue(any("control points; a 3D table of 128 x 128 x 64 entries" in e and
+                            "at most 4096" in e for e in msgs.errors), msgs.errors)
+        self.assertEqual(sc.mapper.GetNumberOfTableBuilds(), 0, "nothing was built")
+        # the bound scales with the table: the same function is drawn from a 32 x 32 x 8 table
+        # (at most 524288 points there), so the error above is the bound's, not the function's
+        del msgs.errors[:]
+        sc.mapper.SetTableSize(32)
+        sc.mapper.SetLengthTableSize(8)
+        img = sc.render()
+        self.assertEqual(msgs.errors, [])
+        self.assertEqual(sc.mapper.GetNumberOfTableBuilds(), 1)
+        self.assertIsNotNone(img)
+        self.assertGreater(img[..., 3].max(), 0.05)
 
     def test_tiny_scene(self):
         # the scene scaled by 1e-30 rendered a wrong image with only an edge-on warning:
