@@ -167,70 +167,20 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
   vtkUnstructuredGrid* grid, vtkDataArray* scalars)
 {
   gumProjectedTetrahedraFrame& F = *this->Frame;
-  auto once = [&F](const std::string& m) { return F.FirstTime(m); };
-  if (grid != F.Input || grid->GetMTime() != F.InputTime || scalars != F.Scalars ||
-    scalars->GetMTime() != F.ScalarsTime)
+  if (F.InputChanged(this, grid, scalars))
   {
-    F.Input = grid;
-    F.InputTime = grid->GetMTime();
-    F.Scalars = scalars;
-    F.ScalarsTime = scalars->GetMTime();
-    F.LastInputError.clear();
-    F.Geometry = gum::ProjectedTetrahedraGeometry();
     F.HostGeometryReleased = false;
-    ++F.GeometryVersion;
-    F.Tables.Invalidate();
     F.FlagsKey.clear();
-    // a frame that rebuilds the per-cell data (the first, or after a data change) takes
-    // seconds on large meshes: it reports its progress (ProgressEvent) up to 1 at its end
-    F.ReportsProgress = true;
-    this->UpdateProgress(0.0);
-    std::string error;
-    if (!F.Adapter.SetInput(grid, error))
+    if (F.BuildGeometry(this, grid, scalars, F.Geometry, PROGRESS_GEOMETRY))
     {
-      F.LastInputError = error;
-    }
-    else
-    {
-      // cells without shared points sort as their merged twin; each keeps its own scalars
-      F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
-      gumFrameProgress progress(this, 0.0, PROGRESS_GEOMETRY);
-      gum::Status st = gum::BuildProjectedTetrahedraGeometry(
-        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry, &progress);
-      if (!st.HasResult())
-      {
-        F.LastInputError = st.message;
-        F.Geometry = gum::ProjectedTetrahedraGeometry();
-      }
-      else
-      {
-        if (st.code == gum::Status::Code::Warning)
-        {
-          vtkWarningMacro(<< st.message);
-        }
-        double thick = 0.0;
-        gum::Status tt = gum::AverageCellThickness(F.Adapter.Mesh(), thick);
-        F.AverageThickness =
-          (tt.HasResult() && thick > 0.0) ? thick : 0.5 * F.Geometry.maximumEdgeLength;
-        F.Sorter.SetMesh(&F.Adapter.Mesh(), F.GeometryVersion);
-      }
+      double thick = 0.0;
+      gum::Status tt = gum::AverageCellThickness(F.Adapter.Mesh(), thick);
+      F.AverageThickness =
+        (tt.HasResult() && thick > 0.0) ? thick : 0.5 * F.Geometry.maximumEdgeLength;
+      F.Sorter.SetMesh(&F.Adapter.Mesh(), F.GeometryVersion);
     }
   }
-  if (!F.LastInputError.empty())
-  {
-    vtkErrorMacro(<< F.LastInputError);
-    return false;
-  }
-  if (F.Geometry.valid.size() == 0 ||
-    F.Geometry.invalidCells == gum::Index(F.Geometry.valid.size()))
-  {
-    if (once("no-valid"))
-    {
-      vtkWarningMacro("no cell can be drawn (all have NaN/Inf values or are flat)");
-    }
-    return false;
-  }
-  return true;
+  return F.CheckGeometry(this, F.Geometry);
 }
 
 //------------------------------------------------------------------------------------------------
@@ -398,18 +348,8 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareSort(
 bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty* property)
 {
   gumProjectedTetrahedraFrame& F = *this->Frame;
-  double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
-  if (!(range[1] > range[0]))
-  {
-    if (F.FirstTime("zero-range"))
-    {
-      vtkWarningMacro("the scalar range has zero width (every scalar is "
-        << range[0] << "): the volume is homogeneous, one colour and extinction");
-    }
-    const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
-    range[0] -= pad;
-    range[1] += pad;
-  }
+  double range[2];
+  F.TableScalarRange(this, F.Geometry, range);
   const bool hasIso = !F.IsoValues.empty();
   const double maxLength = std::max(F.Geometry.maximumEdgeLength * F.LengthScale, 1e-30);
   const double lbar = std::max(F.AverageThickness * F.LengthScale, 1e-30);

@@ -465,57 +465,24 @@ void gumTetrahedralRayCastMapper::CutNearPlane(vtkRenderer* ren)
 bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars)
 {
   gumRayCastFrame& F = *this->Frame;
-  if (grid != F.Input || grid->GetMTime() != F.InputTime || scalars != F.Scalars ||
-    scalars->GetMTime() != F.ScalarsTime)
+  if (F.InputChanged(this, grid, scalars))
   {
-    F.Input = grid;
-    F.InputTime = grid->GetMTime();
-    F.Scalars = scalars;
-    F.ScalarsTime = scalars->GetMTime();
-    F.LastInputError.clear();
-    F.Geometry = gum::ProjectedTetrahedraGeometry();
     F.Planes.clear();
     F.Neighbors.clear();
     F.Functions.clear();
     F.Boundary.clear();
-    ++F.GeometryVersion;
-    F.Tables.Invalidate();
     F.StateKey.clear();
-    // a frame that rebuilds the per-cell data (the first, or after a data change) reports its
-    // progress (ProgressEvent) up to 1 at its end
-    F.ReportsProgress = true;
-    this->UpdateProgress(0.0);
-    std::string error;
-    if (!F.Adapter.SetInput(grid, error))
+    // rays walk from a cell into its neighbour across coincident faces of cells that share no
+    // points (BuildGeometry matches faces by position), as in the merged twin
+    if (F.BuildGeometry(this, grid, scalars, F.Geometry, PROGRESS_GEOMETRY))
     {
-      F.LastInputError = error;
-    }
-    else
-    {
-      // rays walk from a cell into its neighbour across coincident faces of cells that share no
-      // points, as in the merged twin; each cell keeps its own scalars
-      F.Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
-      gumFrameProgress geometry(this, 0.0, PROGRESS_GEOMETRY);
-      gum::Status st = gum::BuildProjectedTetrahedraGeometry(
-        F.Adapter.Mesh(), F.Adapter.Scalars(scalars), F.Geometry, &geometry);
-      if (st.HasResult())
+      gumFrameProgress adjacency(this, PROGRESS_GEOMETRY, PROGRESS_ADJACENCY);
+      const gum::Status as = F.Adapter.Mesh().HasAdjacency()
+        ? gum::Status()
+        : F.Adapter.Mesh().BuildAdjacency(&adjacency);
+      if (!as.HasResult())
       {
-        if (st.code == gum::Status::Code::Warning)
-        {
-          vtkWarningMacro(<< st.message);
-        }
-        gumFrameProgress adjacency(this, PROGRESS_GEOMETRY, PROGRESS_ADJACENCY);
-        gum::Status as = F.Adapter.Mesh().HasAdjacency()
-          ? gum::Status()
-          : F.Adapter.Mesh().BuildAdjacency(&adjacency);
-        if (!as.HasResult())
-        {
-          st = as;
-        }
-      }
-      if (!st.HasResult())
-      {
-        F.LastInputError = st.message;
+        F.LastInputError = as.message;
         F.Geometry = gum::ProjectedTetrahedraGeometry();
       }
       else
@@ -526,38 +493,15 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
       }
     }
   }
-  if (!F.LastInputError.empty())
-  {
-    vtkErrorMacro(<< F.LastInputError);
-    return false;
-  }
-  if (F.Geometry.valid.empty() || F.Geometry.invalidCells == gum::Index(F.Geometry.valid.size()))
-  {
-    if (F.FirstTime("no-valid"))
-    {
-      vtkWarningMacro("no cell can be drawn (all have NaN/Inf values or are flat)");
-    }
-    return false;
-  }
-  return true;
+  return F.CheckGeometry(this, F.Geometry);
 }
 
 /// The transfer function (EXACT) or its 3D table (TABLE), through the shared cache.
 bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
 {
   gumRayCastFrame& F = *this->Frame;
-  double range[2] = { F.Geometry.scalarRange[0], F.Geometry.scalarRange[1] };
-  if (!(range[1] > range[0]))
-  {
-    if (F.FirstTime("zero-range")) // as gumPreIntegratedProjectedTetrahedraMapper says it
-    {
-      vtkWarningMacro("the scalar range has zero width (every scalar is "
-        << range[0] << "): the volume is homogeneous, one colour and extinction");
-    }
-    const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
-    range[0] -= pad;
-    range[1] += pad;
-  }
+  double range[2];
+  F.TableScalarRange(this, F.Geometry, range);
   const bool exact = this->IntegrationMode == EXACT;
   const bool hasIso = !F.IsoValues.empty();
   F.HasVolume = !(hasIso && this->IsoSurfacesOnly);

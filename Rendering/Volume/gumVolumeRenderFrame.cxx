@@ -4,6 +4,7 @@
 #include "gum/MeshProperties.h"
 #include "gum/ProjectedTetrahedra.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
@@ -312,4 +313,92 @@ std::vector<float> gumVolumeRenderFrame::PackIsosurfaces(
     texels.insert(texels.end(), t, t + 12);
   }
   return texels;
+}
+
+bool gumVolumeRenderFrame::InputChanged(
+  vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+{
+  if (grid == this->Input && grid->GetMTime() == this->InputTime && scalars == this->Scalars &&
+    scalars->GetMTime() == this->ScalarsTime)
+  {
+    return false;
+  }
+  this->Input = grid;
+  this->InputTime = grid->GetMTime();
+  this->Scalars = scalars;
+  this->ScalarsTime = scalars->GetMTime();
+  this->LastInputError.clear();
+  ++this->GeometryVersion;
+  this->Tables.Invalidate();
+  // a frame that rebuilds the per-cell data (the first, or after a data change) reports its
+  // progress (ProgressEvent) up to 1 at its end
+  this->ReportsProgress = true;
+  mapper->UpdateProgress(0.0);
+  return true;
+}
+
+bool gumVolumeRenderFrame::BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid,
+  vtkDataArray* scalars, gum::ProjectedTetrahedraGeometry& geometry, double progressEnd)
+{
+  geometry = gum::ProjectedTetrahedraGeometry();
+  std::string error;
+  if (!this->Adapter.SetInput(grid, error))
+  {
+    this->LastInputError = error;
+    return false;
+  }
+  this->Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
+  gumFrameProgress progress(mapper, 0.0, progressEnd);
+  const gum::Status st = gum::BuildProjectedTetrahedraGeometry(
+    this->Adapter.Mesh(), this->Adapter.Scalars(scalars), geometry, &progress);
+  if (!st.HasResult())
+  {
+    this->LastInputError = st.message;
+    geometry = gum::ProjectedTetrahedraGeometry();
+    return false;
+  }
+  if (st.code == gum::Status::Code::Warning)
+  {
+    vtkWarningWithObjectMacro(mapper, << st.message);
+  }
+  return true;
+}
+
+bool gumVolumeRenderFrame::CheckGeometry(
+  vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry)
+{
+  if (!this->LastInputError.empty())
+  {
+    vtkErrorWithObjectMacro(mapper, << this->LastInputError);
+    return false;
+  }
+  if (geometry.valid.empty() || geometry.invalidCells == gum::Index(geometry.valid.size()))
+  {
+    if (this->FirstTime("no-valid"))
+    {
+      vtkWarningWithObjectMacro(
+        mapper, "no cell can be drawn (all have NaN/Inf values or are flat)");
+    }
+    return false;
+  }
+  return true;
+}
+
+void gumVolumeRenderFrame::TableScalarRange(
+  vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry, double range[2])
+{
+  range[0] = geometry.scalarRange[0];
+  range[1] = geometry.scalarRange[1];
+  if (!(range[1] > range[0]))
+  {
+    if (this->FirstTime("zero-range"))
+    {
+      vtkWarningWithObjectMacro(mapper,
+        "the scalar range has zero width (every scalar is "
+          << range[0] << "): the volume is homogeneous, one colour and extinction");
+    }
+    const double pad = std::max(0.5, 1e-6 * std::abs(range[0]));
+    range[0] -= pad;
+    range[1] += pad;
+  }
 }

@@ -105,6 +105,31 @@ public:
   vtkMTimeType ScalarsTime = 0;
   std::string LastInputError; ///< reported once per input state
 
+  ///@{
+  /**
+   * The per-cell data step of the tetrahedral mappers (gumPreIntegratedProjectedTetrahedraMapper,
+   * gumTetrahedralRayCastMapper), errors and warnings reported on `mapper`.
+   * InputChanged: whether `grid` or `scalars` changed (pointer or MTime) since the last call;
+   * then it records them, clears LastInputError, steps GeometryVersion, invalidates the tables
+   * and starts reporting progress on `mapper` (a rebuild takes seconds on a large mesh).
+   * BuildGeometry: `geometry` of the changed input: the Adapter on `grid` with faces matched by
+   * position (cells that share no points sort and are walked as their merged twin, each with
+   * its own scalars), then gum::BuildProjectedTetrahedraGeometry with progress [0,
+   * progressEnd]; its warning (some invalid cells) is reported; false with LastInputError set
+   * and `geometry` empty.
+   * CheckGeometry: false after reporting LastInputError, or (a warning, once) when no cell of
+   * `geometry` can be drawn.
+   * TableScalarRange: the scalar range of the tables, `geometry`'s; a range of zero width is
+   * padded (a warning, once: the volume is homogeneous).
+   */
+  bool InputChanged(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  bool BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars,
+    gum::ProjectedTetrahedraGeometry& geometry, double progressEnd);
+  bool CheckGeometry(vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry);
+  void TableScalarRange(
+    vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry, double range[2]);
+  ///@}
+
   // ---- transfer function and tables (Tables.GetVersion()) ----------------------------------
   gumTransferFunctionTableCache Tables; ///< Volume: Exact3D, LinearLength2D or IsoStoppedVolume
   bool VolumeIs2D = false;              ///< LinearLength2D
