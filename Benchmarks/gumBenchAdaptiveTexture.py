@@ -35,8 +35,10 @@ run, frames interleaved (FULL, ADAPTIVE 1 % with the hardware filter, ADAPTIVE 1
 texel fetches, ADAPTIVE 5 %, FULL, ...; empty range [0, 0]) after one untimed frame
 each (uploads, the build, shader compilation), camera turning 10 degrees per frame; on the
 half-empty synthetic volume above and the committed frog crop Data/frog_tissues_64.vti, with a
-smooth opacity ramp over the values above the empty range. Rows: texture bytes (what the mapper
-uploads: 4 per voxel, or packed texels x 4 + index x 16), the error reached, the build's
+smooth opacity ramp over the values above the empty range, and the synthetic volume as uint16
+(scaled to 0 - 65535: R16 texels, NativeTextures). Rows: texture bytes (what the mapper
+uploads: 1, 2 or 4 per voxel (R8 for the uint8 frog, R16, R32F), or packed texels at that size
++ index x 16), the error reached, the build's
 processor seconds, the median frame time (LastDrawTime: uploads and rays, read-back of the
 counters off), the largest pixel difference from FULL's image, the GL renderer and the load.
 """
@@ -223,12 +225,18 @@ def mapper_benchmark(size=128, frames=3, pixels=256):
     from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer,
                                              vtkRenderWindow, vtkVolume, vtkVolumeProperty)
     from vtkmodules.util.numpy_support import vtk_to_numpy as v2n
-    print("volume,dims,texture_mode,lookup,bound_rel,texture_bytes,ratio_to_full,max_error,"
-          "build_cpu_seconds,frame_ms_median,frame_ms_all,max_pixel_diff_255,renderer,load")
+    print("volume,dims,scalar_type,texture_mode,lookup,bound_rel,texture_bytes,bytes_per_texel,"
+          "ratio_to_full,max_error,build_cpu_seconds,frame_ms_median,frame_ms_all,"
+          "max_pixel_diff_255,renderer,load")
     # (mode, bound, hardware filtering of the packed texture)
     modes = [("FULL", 0.0, True), ("ADAPTIVE", 0.01, True), ("ADAPTIVE", 0.01, False),
              ("ADAPTIVE", 0.05, True)]
-    for name, img in (("synthetic%d" % size, synthetic(size)[0]), ("frog64", frog_crop())):
+    syn = synthetic(size)[0]
+    v = vtk_to_numpy(syn.GetPointData().GetScalars())
+    # the same volume as uint16 (a CT's type): R16 texels in FULL and ADAPTIVE (NativeTextures)
+    u16 = image_from(np.round(v * (65535.0 / v.max())).astype(np.uint16), syn.GetDimensions())
+    for name, img in (("synthetic%d" % size, syn), ("synthetic%d-uint16" % size, u16),
+                      ("frog64", frog_crop())):
         lo, hi = img.GetPointData().GetScalars().GetRange()
         b = img.GetBounds()
         extent = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
@@ -288,8 +296,9 @@ def mapper_benchmark(size=128, frames=3, pixels=256):
             diff = 255.0 * float(np.abs(images[(mode, bound, filtered)] - full_image).max())
             lookup = "texture" if mode == "FULL" else ("filtered" if filtered else "8 fetches")
             load = os.getloadavg()[0]
-            print("%s,%s,%s,%s,%g,%d,%.4f,%.6g,%.2f,%.1f,%s,%.3f,%s,%.1f" % (
-                name, dims, mode, lookup, bound, m.GetTextureMemoryBytes(),
+            print("%s,%s,%s,%s,%s,%g,%d,%d,%.4f,%.6g,%.2f,%.1f,%s,%.3f,%s,%.1f" % (
+                name, dims, img.GetPointData().GetScalars().GetDataTypeAsString(), mode,
+                lookup, bound, m.GetTextureMemoryBytes(), m.GetTextureBytesPerVoxel(),
                 m.GetTextureMemoryBytes() / m.GetFullTextureMemoryBytes(),
                 m.GetAdaptiveMaxError() if mode != "FULL" else 0.0,
                 build if mode != "FULL" else 0.0, sorted(times)[len(times) // 2],

@@ -27,7 +27,7 @@ def plot(rows, directory):
         x = [k + (i - (len(volumes) - 1) / 2) * width for k in range(len(ada))]
         mem = [100 * float(r["ratio_to_full"]) for r in ada]
         time = [float(r["frame_ms_median"]) / float(full["frame_ms_median"]) for r in ada]
-        name = "%s %s" % (v, full["dims"])
+        name = "%s %s %s" % (v, full["dims"], full.get("scalar_type", ""))
         axes[0].bar(x, mem, width, color=c[i % len(c)], label=name)
         axes[1].bar(x, time, width, color=c[i % len(c)], label=name)
     for ax in axes:

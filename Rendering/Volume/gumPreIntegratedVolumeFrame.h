@@ -30,6 +30,14 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   double DataRange[2] = { 0.0, 1.0 }; ///< finite range of the voxels
   std::int64_t NonFinite = 0;         ///< NaN / Inf voxels
   int Component = 0;
+  gum::ScalarType ScalarType = gum::ScalarType::Float32; ///< the input's type
+  /// the texels' format: 0 R32F (the float voxels), 1 R8, 2 R16 (normalized; NativeTextures);
+  /// the shader's value is texel x TexelScale + TexelShift, the texel (value - TexelShift) /
+  /// TexelScale
+  int TexelFormat = 0;
+  double TexelScale = 1.0;
+  double TexelShift = 0.0;
+  int BytesPerTexel() const { return this->TexelFormat == 0 ? 4 : this->TexelFormat; }
 
   // ---- block grid (GeometryVersion) and visibility (BlockVersion) ---------------------------
   gum::VolumeBlockGrid Blocks;
@@ -45,6 +53,9 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   std::uint64_t AdaptiveVersion = 0;
   std::string AdaptiveKey;   ///< what the texture was built from
   std::string AdaptiveError; ///< why the last build failed ("" when it did not)
+  std::string FallbackKey;   ///< what FULL's fallback was decided for
+  int FallbackStep = 0;      ///< its decision: 0 none, 1 lossless, 2 at the bound, -1 none fits
+  std::string FallbackText;  ///< its message (or error)
 
   /// The grid empty-space skipping uses: the adaptive texture's blocks in ADAPTIVE.
   const gum::VolumeBlockGrid& SkipGrid() const

@@ -17,6 +17,7 @@
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 vtkObjectFactoryNewMacro(gumPreIntegratedVolumeMapper);
 
@@ -39,6 +41,7 @@ bool ConvertVolume(vtkImageData* image, vtkDataArray* scalars, int blockSize,
   {
     return false;
   }
+  F.ScalarType = adapter.Type();
   gum::Status st = gum::DispatchScalarType(adapter.Type(), [&](auto tag) {
     using T = decltype(tag);
     return gum::ConvertImageToFloat(adapter.View<T>(), F.Voxels, F.NonFinite);
@@ -335,6 +338,39 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
     vtkErrorMacro(<< F.LastInputError);
     return false;
   }
+  // ---- the texels' format: 8- and 16-bit integers native (NativeTextures) -------------------
+  {
+    int format = 0;
+    double scale = 1.0, shift = 0.0;
+    if (this->NativeTextures)
+    {
+      switch (F.ScalarType)
+      {
+        case gum::ScalarType::UInt8:
+          format = 1, scale = 255.0;
+          break;
+        case gum::ScalarType::Int8: // stored as value + 128: -128 is kept (SNORM would clamp it)
+          format = 1, scale = 255.0, shift = -128.0;
+          break;
+        case gum::ScalarType::UInt16:
+          format = 2, scale = 65535.0;
+          break;
+        case gum::ScalarType::Int16:
+          format = 2, scale = 65535.0, shift = -32768.0;
+          break;
+        default:
+          break;
+      }
+    }
+    if (format != F.TexelFormat || shift != F.TexelShift)
+    {
+      F.TexelFormat = format;
+      F.TexelScale = scale;
+      F.TexelShift = shift;
+      ++F.GeometryVersion; // uploaded again, the adaptive texture rebuilt
+      F.BlockKey.clear();
+    }
+  }
   if (F.NonFinite > 0 && F.FirstTime("nan:" + std::to_string(F.GeometryVersion)))
   {
     vtkWarningMacro(<< F.NonFinite
@@ -442,14 +478,30 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   F.UpdatedHigh = tr.updatedHigh;
 
   // ---- TextureMode: the adaptive texture (when its inputs change) ---------------------------
-  this->FullTextureMemoryBytes = 4.0 * double(F.Voxels.size());
+  this->FullTextureMemoryBytes = double(F.BytesPerTexel()) * double(F.Voxels.size());
   F.Adaptive = this->TextureMode == ADAPTIVE;
+  this->LastTextureFallback = NO_FALLBACK;
+  this->TextureFallbackMessage.clear();
   if (F.Adaptive && !this->UpdateAdaptiveTexture())
   {
     return false;
   }
+  if (!F.Adaptive && !this->FallBackToAdaptive())
+  {
+    return false;
+  }
+  this->LastTextureMode = F.Adaptive ? ADAPTIVE : FULL;
+  this->TextureBytesPerVoxel = F.Adaptive ? F.Texture.bytesPerTexel : F.BytesPerTexel();
   this->TextureMemoryBytes = F.Adaptive ? double(F.Texture.packedBytes + F.Texture.indexBytes)
                                         : this->FullTextureMemoryBytes;
+  if (F.Adaptive && this->MaximumTextureBytes > 0.0 &&
+    this->TextureMemoryBytes > this->MaximumTextureBytes)
+  {
+    vtkErrorMacro("ADAPTIVE: the packed and index textures ("
+      << this->TextureMemoryBytes / 1048576.0 << " MiB) exceed MaximumTextureBytes ("
+      << this->MaximumTextureBytes / 1048576.0 << " MiB); nothing drawn");
+    return false;
+  }
   this->NumberOfBlocks = vtkIdType(F.SkipGrid().NumberOfBlocks());
 
   // ---- blocks' visibility (when the data or the transfer function change) -------------------
@@ -497,17 +549,136 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
 }
 
 //------------------------------------------------------------------------------------------------
-bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
+bool gumPreIntegratedVolumeMapper::FallBackToAdaptive()
 {
   gumPreIntegratedVolumeFrame& F = *this->Frame;
-  if (!(this->AdaptiveErrorBound >= 0.0) || !std::isfinite(this->AdaptiveErrorBound))
+  const int device = this->DeviceMaximumTextureSize;
+  const int limit = this->MaximumTextureSize > 0
+    ? (device > 0 ? std::min(device, this->MaximumTextureSize) : this->MaximumTextureSize)
+    : device;
+  const double maxBytes = this->MaximumTextureBytes;
+  auto fits = [&](const int* dims, double bytes) {
+    const bool size = limit <= 0 || (dims[0] <= limit && dims[1] <= limit && dims[2] <= limit);
+    return size && (maxBytes <= 0.0 || bytes <= maxBytes);
+  };
+  if (fits(F.Dimensions, this->FullTextureMemoryBytes) || !this->AutomaticAdaptiveFallback)
+  {
+    F.FallbackKey.clear();
+    if (maxBytes > 0.0 && this->FullTextureMemoryBytes > maxBytes)
+    {
+      vtkErrorMacro("FULL: the volume's texture ("
+        << this->FullTextureMemoryBytes / 1048576.0 << " MiB) exceeds MaximumTextureBytes ("
+        << maxBytes / 1048576.0 << " MiB); nothing drawn");
+      return false;
+    }
+    return true; // fits, or the device part refuses it with its error
+  }
+  auto describe = [](const int* d, double bytes) {
+    std::ostringstream os;
+    os << d[0] << " x " << d[1] << " x " << d[2] << ", " << bytes / 1048576.0 << " MiB";
+    return os.str();
+  };
+  std::ostringstream limits;
+  limits << "the limit is " << limit << " per dimension";
+  if (maxBytes > 0.0)
+  {
+    limits << " and " << maxBytes / 1048576.0 << " MiB";
+  }
+  std::ostringstream key;
+  key.precision(17);
+  key << F.GeometryVersion << ' ' << limit << ' ' << maxBytes << ' ' << this->AdaptiveErrorBound
+      << ' ' << this->AdaptiveNorm << ' ' << this->AdaptiveBlockSize << ' '
+      << this->UseAdaptiveEmptyRange << ' ' << this->AdaptiveEmptyRange[0] << ' '
+      << this->AdaptiveEmptyRange[1] << ' ' << this->AdaptiveEmptyFromTransferFunction;
+  const std::string full = "the volume (" + describe(F.Dimensions, this->FullTextureMemoryBytes) +
+    ") is too large for one 3D texture (" + limits.str() + ")";
+  F.Adaptive = true; // the builds below are those of ADAPTIVE
+  if (key.str() != F.FallbackKey)
+  {
+    F.FallbackKey = key.str();
+    F.FallbackStep = -1;
+    std::string tried;
+    for (int step = 1; step <= 2 && F.FallbackStep < 0; ++step)
+    {
+      if (step == 2 && !(this->AdaptiveErrorBound > 0.0))
+      {
+        break;
+      }
+      if (!this->UpdateAdaptiveTexture(step == 1))
+      {
+        F.FallbackKey.clear();
+        F.Adaptive = false;
+        return false;
+      }
+      const double bytes = double(F.Texture.packedBytes + F.Texture.indexBytes);
+      const int* packed = F.Texture.packedDimensions.data();
+      const int* index = F.Texture.indexDimensions.data();
+      const std::string what = "packed " + describe(packed, bytes);
+      if (fits(packed, bytes) && fits(index, 0.0))
+      {
+        F.FallbackStep = step;
+        std::ostringstream os;
+        if (step == 1)
+        {
+          os << "FULL: " << full << "; drawn with TextureMode ADAPTIVE at bound 0 (lossless: "
+             << "only constant blocks coarsened, FULL's image up to float rounding; " << what
+             << ")";
+        }
+        else
+        {
+          os << "FULL: " << full << " and so is its lossless adaptive texture (" << tried
+             << "); drawn with TextureMode ADAPTIVE at AdaptiveErrorBound "
+             << this->AdaptiveErrorBound << " of the range (" << what
+             << "): the image may differ from FULL's within that bound";
+        }
+        F.FallbackText = os.str();
+      }
+      tried +=
+        (tried.empty() ? "" : "; ") + std::string(step == 1 ? "lossless " : "at the bound ") + what;
+    }
+    if (F.FallbackStep < 0)
+    {
+      F.FallbackText = full + ", and so is its adaptive texture (" + tried +
+        "): raise AdaptiveErrorBound, set adaptive empty ranges, crop or downsample the volume; "
+        "nothing drawn";
+    }
+    if (F.FallbackStep == 1)
+    {
+      vtkOutputWindow::GetInstance()->DisplayText((F.FallbackText + "\n").c_str());
+    }
+    else if (F.FallbackStep == 2)
+    {
+      vtkWarningMacro(<< F.FallbackText);
+    }
+  }
+  else if (F.FallbackStep > 0 && !this->UpdateAdaptiveTexture(F.FallbackStep == 1))
+  {
+    F.Adaptive = false;
+    return false;
+  }
+  if (F.FallbackStep < 0)
+  {
+    vtkErrorMacro(<< F.FallbackText);
+    F.Adaptive = false;
+    return false;
+  }
+  this->LastTextureFallback = F.FallbackStep;
+  this->TextureFallbackMessage = F.FallbackText;
+  return true;
+}
+
+bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture(bool lossless)
+{
+  gumPreIntegratedVolumeFrame& F = *this->Frame;
+  if (!lossless && (!(this->AdaptiveErrorBound >= 0.0) || !std::isfinite(this->AdaptiveErrorBound)))
   {
     vtkErrorMacro("ADAPTIVE: AdaptiveErrorBound must be a finite fraction >= 0 of the scalar "
                   "range (it is "
       << this->AdaptiveErrorBound << "); nothing drawn");
     return false;
   }
-  if (this->UseAdaptiveEmptyRange && !(this->AdaptiveEmptyRange[0] <= this->AdaptiveEmptyRange[1]))
+  if (!lossless && this->UseAdaptiveEmptyRange &&
+    !(this->AdaptiveEmptyRange[0] <= this->AdaptiveEmptyRange[1]))
   {
     vtkErrorMacro("ADAPTIVE: AdaptiveEmptyRange [" << this->AdaptiveEmptyRange[0] << ", "
                                                    << this->AdaptiveEmptyRange[1]
@@ -537,15 +708,18 @@ bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
   const double range = F.DataRange[1] - F.DataRange[0];
   gum::AdaptiveTextureOptions o;
   o.blockSize = b;
-  o.errorBound = this->AdaptiveErrorBound * range;
+  o.errorBound = lossless ? 0.0 : this->AdaptiveErrorBound * range;
   o.norm = this->AdaptiveNorm == L2 ? gum::AdaptiveNorm::L2 : gum::AdaptiveNorm::LInfinity;
-  o.nativeTexels = false; // R32F texels: shared faces agree exactly
-  if (this->UseAdaptiveEmptyRange)
+  // R8 / R16 texels for 8- and 16-bit integers (NativeTextures): texels rounded to the type's
+  // integers (faces of blocks at different levels agree up to half a unit, the bound is checked
+  // with the rounded texels); R32F texels otherwise: shared faces agree exactly
+  o.nativeTexels = F.TexelFormat != 0;
+  if (this->UseAdaptiveEmptyRange && !lossless)
   {
     o.emptyRanges.push_back({ { this->AdaptiveEmptyRange[0], this->AdaptiveEmptyRange[1] } });
     o.emptyValue = this->AdaptiveEmptyRange[0];
   }
-  if (this->AdaptiveEmptyFromTransferFunction)
+  if (this->AdaptiveEmptyFromTransferFunction && !lossless)
   {
     const std::vector<std::array<double, 2>> zero =
       gum::ZeroExtinctionIntervals(F.Tables.GetFunction());
@@ -568,8 +742,8 @@ bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
   }
   std::ostringstream key;
   key.precision(17);
-  key << F.GeometryVersion << ' ' << b << ' ' << o.errorBound << ' ' << int(o.norm) << ' '
-      << o.emptyValue;
+  key << F.GeometryVersion << ' ' << b << ' ' << lossless << ' ' << o.errorBound << ' '
+      << int(o.norm) << ' ' << o.emptyValue;
   for (const auto& r : o.emptyRanges)
   {
     key << ' ' << r[0] << ' ' << r[1];
@@ -580,12 +754,47 @@ bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
     F.AdaptiveError.clear();
     ++this->NumberOfAdaptiveBuilds;
     ++F.AdaptiveVersion;
-    gum::ImageGrid<float> grid;
-    grid.geometry.dimensions = { F.Dimensions[0], F.Dimensions[1], F.Dimensions[2] };
-    grid.data = F.Voxels.data();
-    grid.numberOfTuples = std::int64_t(F.Voxels.size());
+    gum::ImageGeometry geometry;
+    geometry.dimensions = { F.Dimensions[0], F.Dimensions[1], F.Dimensions[2] };
     F.Texture = gum::AdaptiveTexture();
-    const gum::Status st = gum::BuildAdaptiveTexture(grid, o, F.Texture);
+    // native texels: built from the input's integer type (the float voxels hold its values
+    // exactly), so the core rounds the packed texels to it
+    auto build = [&](auto tag) {
+      using T = decltype(tag);
+      std::vector<T> native;
+      gum::ImageGrid<T> grid;
+      grid.geometry = geometry;
+      grid.numberOfTuples = std::int64_t(F.Voxels.size());
+      if constexpr (std::is_same<T, float>::value)
+      {
+        grid.data = F.Voxels.data();
+      }
+      else
+      {
+        native.assign(F.Voxels.begin(), F.Voxels.end());
+        grid.data = native.data();
+      }
+      return gum::BuildAdaptiveTexture(grid, o, F.Texture);
+    };
+    gum::Status st;
+    switch (o.nativeTexels ? F.ScalarType : gum::ScalarType::Float32)
+    {
+      case gum::ScalarType::UInt8:
+        st = build(std::uint8_t());
+        break;
+      case gum::ScalarType::Int8:
+        st = build(std::int8_t());
+        break;
+      case gum::ScalarType::UInt16:
+        st = build(std::uint16_t());
+        break;
+      case gum::ScalarType::Int16:
+        st = build(std::int16_t());
+        break;
+      default:
+        st = build(float());
+        break;
+    }
     if (!st.HasResult())
     {
       F.AdaptiveError = st.message;
@@ -604,7 +813,7 @@ bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture()
       // trilinear lookup is a convex combination of them)
       const gum::AdaptiveTexture& T = F.Texture;
       gum::VolumeBlockGrid& G = F.AdaptiveBlocks;
-      G.dimensions = grid.geometry.dimensions;
+      G.dimensions = geometry.dimensions;
       G.blockSize = b - 1;
       G.blocks = { T.indexDimensions[0], T.indexDimensions[1], T.indexDimensions[2] };
       const std::int64_t nb = G.NumberOfBlocks();

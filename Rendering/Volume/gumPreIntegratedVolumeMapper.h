@@ -27,9 +27,11 @@
  * axis (1 = one voxel, SetSampleDistanceToOneVoxel()); WORLD takes it in world units.
  *
  * Texture: TextureMode FULL puts the whole volume (point scalars of any type, component 0 of
- * the selected array) into one R32F 3D texture: 4 bytes per voxel; the GPU's
- * GL_MAX_3D_TEXTURE_SIZE (or MaximumTextureSize) bounds each dimension, a larger volume is an
- * error (nothing drawn). TextureMode ADAPTIVE (thesis §5.3) builds an adaptive volume texture of
+ * the selected array) into one 3D texture: 8- and 16-bit integers native (R8 / R16 normalized,
+ * 1 or 2 bytes per voxel, NativeTextures), all other types as R32F (4 bytes); the GPU's
+ * GL_MAX_3D_TEXTURE_SIZE (or MaximumTextureSize) bounds each dimension and MaximumTextureBytes
+ * the size: a larger volume falls back to an adaptive texture (AutomaticAdaptiveFallback,
+ * lossless first) or, when none fits, is an error (nothing drawn). TextureMode ADAPTIVE (thesis §5.3) builds an adaptive volume texture of
  * the volume (gum::BuildAdaptiveTexture: blocks of AdaptiveBlockSize points, each at the coarsest
  * level whose reconstruction stays within AdaptiveErrorBound x the finite scalar range, L∞ or
  * per-block L2; blocks empty under AdaptiveEmptyRange or, with
@@ -271,10 +273,49 @@ public:
   ///@}
 
   ///@{
+  /// Keep 8- and 16-bit integer scalars native on the GPU (default on): uint8 / int8 as R8,
+  /// uint16 / int16 as R16 (normalized, hardware trilinear filtering; signed types stored with
+  /// the offset 128 / 32768, so every value, -128 and -32768 included, is kept), mapped back to
+  /// data values in the shader by a scale and shift; 1 or 2 bytes per voxel instead of 4, in
+  /// FULL and in ADAPTIVE's packed texture. float32 is always R32F; float64, 32- and 64-bit
+  /// integers are converted to float32 (R32F; float64 rounds to float, integers above 2^24 lose
+  /// their last bits). Off: every type as R32F.
+  vtkSetMacro(NativeTextures, bool);
+  vtkGetMacro(NativeTextures, bool);
+  vtkBooleanMacro(NativeTextures, bool);
+  ///@}
+
+  ///@{
   /// Largest texture dimension: 0 (default) = the GL's GL_MAX_3D_TEXTURE_SIZE; a smaller value
-  /// makes the mapper treat smaller volumes as too large (for tests of that error).
+  /// makes the mapper treat smaller volumes as too large (for tests of that limit).
   vtkSetClampMacro(MaximumTextureSize, int, 0, 1 << 30);
   vtkGetMacro(MaximumTextureSize, int);
+  /// Largest number of bytes of the volume's textures (FULL: the volume; ADAPTIVE: packed +
+  /// index); 0 (default) = no limit but the GPU's. A GPU memory budget, or a smaller GPU
+  /// simulated in tests.
+  vtkSetClampMacro(MaximumTextureBytes, double, 0.0, 1e18);
+  vtkGetMacro(MaximumTextureBytes, double);
+  /// TextureMode FULL with a volume over MaximumTextureSize / GL_MAX_3D_TEXTURE_SIZE or
+  /// MaximumTextureBytes (default on): draw it with an adaptive texture instead — first at bound
+  /// 0 (lossless: only constant blocks are coarsened, the image is FULL's up to float rounding;
+  /// one message, no warning), else at AdaptiveErrorBound with the adaptive empty settings (a
+  /// warning: the image may differ from FULL's within that bound); when neither fits, an error
+  /// and nothing drawn. Off: the error at once. GetLastTextureFallback tells which.
+  vtkSetMacro(AutomaticAdaptiveFallback, bool);
+  vtkGetMacro(AutomaticAdaptiveFallback, bool);
+  vtkBooleanMacro(AutomaticAdaptiveFallback, bool);
+  enum TextureFallbacks
+  {
+    NO_FALLBACK = 0,       ///< the TextureMode asked for
+    LOSSLESS_ADAPTIVE = 1, ///< FULL too large: ADAPTIVE at bound 0
+    BOUNDED_ADAPTIVE = 2   ///< FULL too large: ADAPTIVE at AdaptiveErrorBound
+  };
+  /// What the last frame did about a FULL texture that did not fit (NO_FALLBACK otherwise).
+  vtkGetMacro(LastTextureFallback, int);
+  /// The TextureMode the last frame rendered with (ADAPTIVE after a fallback).
+  vtkGetMacro(LastTextureMode, int);
+  /// The fallback's message ("" without a fallback).
+  const char* GetTextureFallbackMessage() { return this->TextureFallbackMessage.c_str(); }
   ///@}
 
   ///@{
@@ -299,12 +340,14 @@ public:
   vtkGetMacro(NumberOfBlockGridBuilds, int);         ///< min / max grids built since creation
   vtkGetMacro(NumberOfTransferFunctionUpdates, int); ///< table / control-point changes
   vtkGetMacro(NumberOfNonFiniteVoxels, vtkIdType);   ///< NaN / Inf voxels of the input
-  /// Bytes per voxel of the volume texture (4: R32F).
-  int GetTextureBytesPerVoxel() { return 4; }
-  /// Bytes of the volume's textures in the last frame's TextureMode: FULL 4 per voxel; ADAPTIVE
-  /// the packed texture (4 per texel) + the index texture (16 per block).
+  /// Bytes per voxel (FULL) or packed texel (ADAPTIVE) of the last frame's volume texture: 1
+  /// (R8), 2 (R16) or 4 (R32F); 4 before the first frame.
+  vtkGetMacro(TextureBytesPerVoxel, int);
+  /// Bytes of the volume's textures in the last frame's TextureMode: FULL TextureBytesPerVoxel
+  /// per voxel; ADAPTIVE the packed texture (as many per texel) + the index texture (16 per
+  /// block).
   vtkGetMacro(TextureMemoryBytes, double);
-  /// Bytes FULL uses for the same volume (4 per voxel), in either mode.
+  /// Bytes FULL uses for the same volume (TextureBytesPerVoxel per voxel), in either mode.
   vtkGetMacro(FullTextureMemoryBytes, double);
   vtkGetMacro(NumberOfAdaptiveBuilds, int); ///< adaptive textures built since creation
   /// ADAPTIVE: the error the chosen norm reached outside empty blocks, in scalar units (L∞: the
@@ -344,8 +387,15 @@ protected:
   /// block grid, transfer function, block classification), the step and the camera. Returns
   /// false when there is nothing to draw (after reporting why).
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol);
-  /// ADAPTIVE: (re)builds the adaptive texture and its skip grid when its inputs changed.
-  bool UpdateAdaptiveTexture();
+  /// ADAPTIVE: (re)builds the adaptive texture and its skip grid when its inputs changed;
+  /// lossless: at bound 0 without empty blocks (FULL's fallback).
+  bool UpdateAdaptiveTexture(bool lossless = false);
+  /// TextureMode FULL over the limits: switches the frame to a fitting adaptive texture (see
+  /// AutomaticAdaptiveFallback); false (after an error) when none fits.
+  bool FallBackToAdaptive();
+
+  /// GL_MAX_3D_TEXTURE_SIZE of the device (set by the device implementation; 0: unknown).
+  int DeviceMaximumTextureSize = 0;
 
   int Mode = EXACT;
   int TextureMode = FULL;
@@ -361,6 +411,13 @@ protected:
   int BlockSize = 8;
   int MaximumSamplesPerRay = 100000;
   int MaximumTextureSize = 0;
+  double MaximumTextureBytes = 0.0;
+  bool AutomaticAdaptiveFallback = true;
+  bool NativeTextures = true;
+  int LastTextureFallback = NO_FALLBACK;
+  int LastTextureMode = FULL;
+  std::string TextureFallbackMessage;
+  int TextureBytesPerVoxel = 4;
   bool ComputeStatistics = true;
   double AdaptiveErrorBound = 0.01;
   int AdaptiveNorm = LINF;

@@ -80,6 +80,33 @@ GLuint Make3DTexture(GLenum internal, int nx, int ny, int nz, GLenum format, GLe
   glBindTexture(GL_TEXTURE_3D, 0);
   return t;
 }
+/// A 3D texture of float values in the frame's texel format: R32F, or (NativeTextures) R8 / R16
+/// normalized holding value - shift (the shader maps a texel back by scale and shift); the
+/// native copy exists only during the upload.
+GLuint MakeVolumeTexture(const gumPreIntegratedVolumeFrame& F, const int* n,
+  const std::vector<float>& values, GLenum filter)
+{
+  if (F.TexelFormat == 0)
+  {
+    return Make3DTexture(GL_R32F, n[0], n[1], n[2], GL_RED, GL_FLOAT, values.data(), filter);
+  }
+  auto native = [&](auto tag) {
+    using U = decltype(tag);
+    std::vector<U> texels(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      texels[i] = U(std::lround(double(values[i]) - F.TexelShift));
+    }
+    return texels;
+  };
+  if (F.TexelFormat == 1)
+  {
+    const std::vector<std::uint8_t> t = native(std::uint8_t());
+    return Make3DTexture(GL_R8, n[0], n[1], n[2], GL_RED, GL_UNSIGNED_BYTE, t.data(), filter);
+  }
+  const std::vector<std::uint16_t> t = native(std::uint16_t());
+  return Make3DTexture(GL_R16, n[0], n[1], n[2], GL_RED, GL_UNSIGNED_SHORT, t.data(), filter);
+}
 } // namespace
 
 struct gumOpenGLPreIntegratedVolumeMapper::GLResources
@@ -263,13 +290,11 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
     {
       G.AdaptiveIndex = Make3DTexture(GL_RGBA32F, T.indexDimensions[0], T.indexDimensions[1],
         T.indexDimensions[2], GL_RGBA, GL_FLOAT, T.index.data(), GL_NEAREST);
-      G.AdaptivePacked = Make3DTexture(GL_R32F, T.packedDimensions[0], T.packedDimensions[1],
-        T.packedDimensions[2], GL_RED, GL_FLOAT, T.packed.data(), GL_LINEAR);
+      G.AdaptivePacked = MakeVolumeTexture(F, T.packedDimensions.data(), T.packed, GL_LINEAR);
     }
     else
     {
-      G.Volume =
-        Make3DTexture(GL_R32F, n[0], n[1], n[2], GL_RED, GL_FLOAT, F.Voxels.data(), GL_LINEAR);
+      G.Volume = MakeVolumeTexture(F, n, F.Voxels, GL_LINEAR);
     }
     if (glGetError() != GL_NO_ERROR)
     {
@@ -386,6 +411,13 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
 {
   using Clock = std::chrono::steady_clock;
   this->CapturedImageSize[0] = this->CapturedImageSize[1] = 0;
+  if (this->DeviceMaximumTextureSize <= 0 &&
+    vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr))
+  {
+    GLint limit = 0; // the context is current while the renderer renders
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &limit);
+    this->DeviceMaximumTextureSize = int(limit);
+  }
   if (!this->PrepareFrame(ren, vol))
   {
     return;
@@ -634,8 +666,15 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     glUniform3i(glGetUniformLocation(handle, "gumAdaptivePackedSize"), T.packedDimensions[0],
       T.packedDimensions[1], T.packedDimensions[2]);
     program->SetUniformi("gumAdaptiveBlockSize", T.blockSize);
-    program->SetUniformf("gumAdaptiveTexelScale", 1.0f); // R32F texels hold the values
-    program->SetUniformf("gumAdaptiveTexelShift", 0.0f);
+    // R32F texels hold the values; R8 / R16: value = texel x scale + shift (NativeTextures)
+    program->SetUniformf("gumAdaptiveTexelScale", float(F.TexelScale));
+    program->SetUniformf("gumAdaptiveTexelShift", float(F.TexelShift));
+  }
+  else
+  {
+    program->SetUniformf("volumeScale", float(F.TexelScale));
+    program->SetUniformf("volumeShift", float(F.TexelShift));
+    program->SetUniformi("volumeIntegral", F.TexelFormat != 0 ? 1 : 0);
   }
   program->SetUniformf("sampleDistance", float(F.SampleDistance));
   program->SetUniformf("terminationOpacity", float(this->EarlyTerminationOpacity));

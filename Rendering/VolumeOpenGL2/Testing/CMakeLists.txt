@@ -97,13 +97,15 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows bad_isovalues)
+  gum_pt_python_test(PreIntegratedVolume TestNativeTextures uint8_and_uint16_within_bounds)
   # TextureMode ADAPTIVE (thesis §5.3): within the image bound derived from the data bound
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolume
     half_empty_within_bound frog_within_bound bound_zero_is_full
     rebuilt_only_when_data_or_bound_change skipping_uses_the_adaptive_blocks empty_range
-    volume_too_large_for_full)
+    volume_too_large_for_full full_falls_back_to_adaptive native_texels)
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolumeBadInput
-    good_input_is_silent negative_bound nan_bound nan_voxels bad_block_size bad_empty_range)
+    good_input_is_silent negative_bound nan_bound nan_voxels bad_block_size bad_empty_range
+    nothing_fits)
 endif ()
 
 # the scene's depth is copied only for opaque geometry that draws something (an empty actor

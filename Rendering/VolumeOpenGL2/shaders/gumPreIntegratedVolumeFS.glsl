@@ -35,7 +35,10 @@
 uniform mat4 DCMCMatrix;  // clip -> point-index coordinates
 uniform vec4 fragToNDC;   // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
 uniform mat3 indexToWorld; // linear part: world lengths
-uniform sampler3D volume;  // R32F, linear, clamped (TextureMode FULL)
+uniform sampler3D volume;  // R32F, or R8 / R16 normalized; linear, clamped (TextureMode FULL)
+uniform float volumeScale; // FULL: value = texel * volumeScale + volumeShift (1, 0 for R32F)
+uniform float volumeShift;
+uniform int volumeIntegral; // FULL: R8 / R16 texels, whose unfiltered values are integers
 uniform vec3 adaptiveToTexture; // GUM_ADAPTIVE: point index -> s of gumAdaptiveLookup
 uniform vec3 dimensions;   // points per axis
 uniform usampler3D blocks; // R8UI per block: 1 integrate, 0 transparent
@@ -71,7 +74,7 @@ float gumSample(vec3 p)
 #elif GUM_ADAPTIVE
   return gumAdaptiveLookup(p * adaptiveToTexture);
 #else
-  return texture(volume, (p + 0.5) / dimensions).r;
+  return texture(volume, (p + 0.5) / dimensions).r * volumeScale + volumeShift;
 #endif
 }
 
@@ -109,7 +112,9 @@ float gumCorner(ivec3 c)
 #if GUM_ADAPTIVE
   return gumSample(vec3(c));
 #else
-  return texelFetch(volume, c, 0).r;
+  // R8 / R16: the texel is an integer of the input, rounded so the corners are exact
+  float v = texelFetch(volume, c, 0).r * volumeScale;
+  return (volumeIntegral != 0 ? floor(v + 0.5) : v) + volumeShift;
 #endif
 }
 

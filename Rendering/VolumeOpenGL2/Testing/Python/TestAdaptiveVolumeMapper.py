@@ -83,12 +83,17 @@ def empty_zero(m):
 
 class TestAdaptiveVolume(unittest.TestCase):
     def check_within_bound(self, name, img, prop, cam, bound, stated, coarse, denser,
-                           setup=None):
+                           setup=None, native=True):
         """ADAPTIVE at `bound` against FULL: within the derived image bound (a guarantee, far
         above what is reached) and within `stated`, the image bound this scene is held to
         (measured, with a margin); a FULL image of a `denser` transfer function exceeds the
         derived bound and ADAPTIVE at the `coarse` bound exceeds the stated one."""
-        full, sf = render(img, prop, cam, adaptive=False)
+        if not native:
+            # R32F texels: llvmpipe filters R8 texels to 8 bits (half a data unit), which the
+            # derived bound (exact filtering) does not include
+            user = setup
+            setup = lambda m: ((user(m) if user else None), m.NativeTexturesOff())
+        full, sf = render(img, prop, cam, adaptive=False, setup=setup)
         ada, sa = render(img, prop, cam, bound=bound, setup=setup)
         m = sa.mapper
         delta = max(m.GetAdaptiveMaxError(), m.GetAdaptiveEmptyError())
@@ -110,7 +115,7 @@ class TestAdaptiveVolume(unittest.TestCase):
         self.assertLessEqual(diff, stated)
         self.assertEqual(sf.mapper.GetTextureMemoryBytes(), sf.mapper.GetFullTextureMemoryBytes())
         # negative controls: each bound rejects a wrong image
-        wrong, _ = render(img, denser, cam, adaptive=False)
+        wrong, _ = render(img, denser, cam, adaptive=False, setup=setup)
         wdiff = float(np.abs(wrong - full).max())
         worse, _ = render(img, prop, cam, bound=coarse, setup=setup)
         cdiff = float(np.abs(worse - full).max())
@@ -145,7 +150,7 @@ class TestAdaptiveVolume(unittest.TestCase):
         ratio, m = self.check_within_bound(
             "frog 64^3", img, prop, cam, 0.01, 1.5 / 255, 0.1,
             V.ramp(unit=size / 12.0, low=lo, high=hi, peak=0.9),
-            setup=lambda m: (empty_zero(m), m.SetAdaptiveBlockSize(9)))
+            setup=lambda m: (empty_zero(m), m.SetAdaptiveBlockSize(9)), native=False)
         self.assertGreater(m.GetAdaptiveMaxError(), 0.05, "not trivially exact")
 
     def test_bound_zero_is_full(self):
@@ -248,9 +253,89 @@ class TestAdaptiveVolume(unittest.TestCase):
         self.assertLessEqual(float(np.abs(plain - empty).max()),
                              2 * image_bound(a.GetAdaptiveMaxError(), prop, img))
 
+    def fallback(self, img, prop, cam, setup):
+        """FULL under a limit (setup): the image, the messages, the mapper."""
+        msgs = []
+        a, sc = render(img, prop, cam, adaptive=False, setup=lambda m: (
+            msgs.append(observe(m)), empty_zero(m), setup(m)))
+        return a, msgs[0], sc.mapper
+
+    def test_full_falls_back_to_adaptive(self):
+        # TextureMode FULL with a volume over the texture limits (issue 18's bad input "a texture
+        # larger than the GPU allows"): drawn adaptively, lossless (bound 0) where that fits,
+        # with one message and no warning; else at AdaptiveErrorBound with one warning
+        prop = V.ramp(unit=0.3)
+        nbytes = 4 * 64 ** 3
+        # a small bump in a constant volume: its lossless texture is small (constant blocks at
+        # the coarsest level); the half-empty volume's is larger than FULL's (replicated faces)
+        z, y, x = np.meshgrid(*(np.linspace(0.0, 1.0, 64),) * 3, indexing="ij")
+        r2 = ((x - 0.3) ** 2 + (y - 0.3) ** 2 + (z - 0.3) ** 2) / 0.2 ** 2
+        sparse = V.image(np.where(r2 < 1.0, (1.0 - np.minimum(r2, 1.0)) ** 2, 0.0).astype(
+            np.float32))
+        cases = (("sparse, bytes 60 %", sparse, lambda m: m.SetMaximumTextureBytes(0.6 * nbytes), 1),
+                 ("sparse, 48 per dimension", sparse, lambda m: m.SetMaximumTextureSize(48), 1),
+                 ("half-empty, bytes 60 %", half_empty(64),
+                  lambda m: m.SetMaximumTextureBytes(0.6 * nbytes), 2),
+                 ("half-empty, 48 per dimension", half_empty(64),
+                  lambda m: m.SetMaximumTextureSize(48), 2))
+        for name, img, setup, step in cases:
+            cam = V.view_of(img, parallel=True)
+            full, sf = render(img, prop, cam, adaptive=False)
+            self.assertEqual(sf.mapper.GetLastTextureFallback(), sf.mapper.NO_FALLBACK)
+            self.assertGreater(full[..., 3].max(), 0.05)
+            a, msgs, m = self.fallback(img, prop, cam, setup)
+            diff = float(np.abs(a - full).max())
+            print("FULL under %s: fallback %d, %s, %.0f bytes (%.1f %% of FULL's), max diff "
+                  "%.4f/255; %r" % (name, m.GetLastTextureFallback(),
+                                     m.GetAdaptivePackedDimensions(), m.GetTextureMemoryBytes(),
+                                     100 * m.GetTextureMemoryBytes() / nbytes, 255 * diff,
+                                     m.GetTextureFallbackMessage()))
+            self.assertEqual(msgs.errors, [])
+            self.assertEqual(m.GetLastTextureFallback(), step, name)
+            self.assertEqual(m.GetLastTextureMode(), m.ADAPTIVE)
+            self.assertEqual(m.GetTextureMode(), m.FULL, "the user's mode is kept")
+            self.assertIn("too large for one 3D texture", m.GetTextureFallbackMessage())
+            if step == 1:
+                # lossless: FULL's image up to float rounding, no warning
+                self.assertEqual(msgs.warnings, [])
+                self.assertIn("lossless", m.GetTextureFallbackMessage())
+                self.assertLessEqual(diff, NOISE)
+            else:
+                self.assertEqual(len(msgs.warnings), 1, msgs.warnings)
+                self.assertIn("may differ from FULL's", msgs.warnings[0])
+                # at 1 %: within the bound half_empty_within_bound states; the lossless bound
+                # rejects it (the two cases are told apart)
+                self.assertLessEqual(diff, 1.5 / 255)
+                self.assertGreater(diff, NOISE)
+            self.assertLessEqual(max(m.GetAdaptivePackedDimensions()),
+                                 m.GetMaximumTextureSize() or 1 << 30)
+            if m.GetMaximumTextureBytes() > 0:
+                self.assertLessEqual(m.GetTextureMemoryBytes(), m.GetMaximumTextureBytes())
+        # decided once: another frame builds nothing and warns no more; lifted, FULL again
+        img = half_empty(64)
+        cam = V.view_of(img, parallel=True)
+        m = V.mapper()
+        m.SetEarlyTerminationOpacity(1.0)
+        m.SetMaximumTextureSize(48)
+        msgs = observe(m)
+        sc = V.Scene(img, prop, cam, size=(96, 96), mapper=m)
+        sc.render()
+        builds = m.GetNumberOfAdaptiveBuilds()
+        sc.renderer.GetActiveCamera().Azimuth(10.0)
+        sc.render()
+        self.assertEqual(m.GetNumberOfAdaptiveBuilds(), builds)
+        self.assertEqual(len(msgs.warnings), 1)
+        # the limit lifted: FULL again, no fallback
+        m.SetMaximumTextureSize(0)
+        sc.render()
+        self.assertEqual(m.GetLastTextureFallback(), m.NO_FALLBACK)
+        self.assertEqual(m.GetLastTextureMode(), m.FULL)
+        self.assertEqual(m.GetTextureMemoryBytes(), nbytes)
+
     def test_volume_too_large_for_full(self):
-        # 64^3 points under a texture limit of 48: FULL refuses, ADAPTIVE's packed texture
-        # (35 x 35 x 45 texels at 1 %) fits and draws FULL's image within the stated bound
+        # 64^3 points under a texture limit of 48 with the fallback off: FULL refuses; ADAPTIVE's
+        # packed texture (35 x 35 x 45 texels at 1 %) fits and draws FULL's image within the
+        # stated bound
         img = half_empty(64)
         prop = V.ramp(unit=0.3)
         cam = V.view_of(img, parallel=True)
@@ -259,7 +344,8 @@ class TestAdaptiveVolume(unittest.TestCase):
         for adaptive, limit in ((False, 48), (True, 48), (True, 40)):
             msgs = []
             img_, sc = render(img, prop, cam, adaptive=adaptive, setup=lambda m: (
-                msgs.append(observe(m)), empty_zero(m), m.SetMaximumTextureSize(limit)))
+                msgs.append(observe(m)), empty_zero(m), m.SetMaximumTextureSize(limit),
+                m.AutomaticAdaptiveFallbackOff()))
             results[(adaptive, limit)] = (img_, msgs[0].errors, sc.mapper)
         self.assertIsNone(results[(False, 48)][0])
         self.assertTrue(any("too large for one 3D texture" in e for e in results[(False, 48)][1]))
@@ -273,6 +359,32 @@ class TestAdaptiveVolume(unittest.TestCase):
         # a limit below the packed texture: refused too (the check can fail)
         self.assertIsNone(results[(True, 40)][0])
         self.assertTrue(any("ADAPTIVE: the packed texture" in e for e in results[(True, 40)][1]))
+
+    def test_native_texels(self):
+        # NativeTextures: a uint16 volume keeps 2-byte texels in the packed texture too (rounded
+        # to integers; the bound is checked with the rounded texels) and stays within the derived
+        # bound of FULL's (R16) image; R16's filter interpolates in float (llvmpipe, GPUs)
+        src = half_empty()
+        v = src.GetPointData().GetScalars()
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        n = src.GetDimensions()
+        vals = np.round(vtk_to_numpy(v).reshape(n[::-1]) * 65535.0).astype(np.uint16)
+        img = V.image(vals)
+        prop = V.ramp(unit=0.3, low=0.0, high=65535.0, peak=0.6)
+        cam = V.view_of(img, parallel=True)
+        ratio, m = self.check_within_bound(
+            "half-empty 64^3 uint16", img, prop, cam, 0.01, 1.5 / 255, 0.05,
+            V.ramp(unit=0.1, low=0.0, high=65535.0, peak=0.9), setup=empty_zero)
+        self.assertEqual(m.GetTextureBytesPerVoxel(), 2)
+        self.assertEqual(m.GetFullTextureMemoryBytes(), 2 * 64 ** 3)
+        packed = m.GetAdaptivePackedDimensions()
+        index = 16 * m.GetNumberOfBlocks()
+        self.assertEqual(m.GetTextureMemoryBytes(), 2 * packed[0] * packed[1] * packed[2] + index)
+        self.assertLessEqual(ratio, 0.25)
+        # negative control: R32F texels (NativeTextures off) count 4 bytes
+        _, so = render(img, prop, cam, setup=lambda m: (empty_zero(m), m.NativeTexturesOff()))
+        self.assertEqual(so.mapper.GetTextureBytesPerVoxel(), 4)
+        self.assertGreater(so.mapper.GetTextureMemoryBytes(), 1.5 * m.GetTextureMemoryBytes())
 
 
 class TestAdaptiveVolumeBadInput(unittest.TestCase):
@@ -320,6 +432,30 @@ class TestAdaptiveVolumeBadInput(unittest.TestCase):
     def test_bad_block_size(self):
         msgs, sc = self.bad(lambda m: m.SetAdaptiveBlockSize(10))
         self.assertRefused(msgs, sc, "is not 2^k + 1")
+
+    def test_nothing_fits(self):
+        # FULL over the limit and its adaptive textures too (lossless and at 1 %): one clear
+        # error, nothing drawn; with the fallback off the error at once
+        img = half_empty(64)
+        for setup, texts in (
+                (lambda m: (m.SetTextureModeToFull(), m.SetMaximumTextureBytes(0.05 * 4 * 64 ** 3)),
+                 ("too large for one 3D texture", "and so is its adaptive texture",
+                  "raise AdaptiveErrorBound")),
+                (lambda m: (m.SetTextureModeToFull(), m.SetMaximumTextureSize(16)),
+                 ("the limit is 16 per dimension", "and so is its adaptive texture")),
+                (lambda m: (m.SetTextureModeToFull(), m.AutomaticAdaptiveFallbackOff(),
+                            m.SetMaximumTextureBytes(0.5 * 4 * 64 ** 3)),
+                 ("FULL: the volume's texture (1 MiB) exceeds MaximumTextureBytes",))):
+            msgs, sc = self.bad(setup, img=img)
+            print(msgs.errors)
+            self.assertEqual(len(msgs.errors), 1, msgs.errors)
+            for t in texts:
+                self.assertRefused(msgs, sc, t)
+            self.assertEqual(msgs.warnings, [])
+        # the check can fail: within the limit the same mapper draws
+        sc.mapper.SetMaximumTextureBytes(0)
+        sc.render()
+        self.assertGreater(sc.captured()[..., 3].max(), 0.05)
 
     def test_bad_empty_range(self):
         msgs, sc = self.bad(lambda m: (m.UseAdaptiveEmptyRangeOn(),

@@ -348,17 +348,83 @@ class TestPreIntegratedVolume(unittest.TestCase):
         self.assertAlmostEqual(m.GetLastSampleDistance(), 0.07, places=12)
 
     def test_scalar_types(self):
-        # point scalars of any type go into the same float texture
-        ref = None
-        for dtype in (np.uint8, np.int16, np.float64):
-            z, y, x = np.meshgrid(*(np.arange(16),) * 3, indexing="ij")
-            img = V.image((x * 8 + y * 4 + z * 2).astype(dtype))
-            prop = V.ramp(low=0.0, high=210.0, unit=0.3)
+        # point scalars of any type: 8- and 16-bit integers in native R8 / R16 texels
+        # (NativeTextures), the others converted to R32F; the same image up to the filter's
+        # precision: R16 and R32F filter in float (int16's offset 32768 leaves 65535 x 2^-24 =
+        # 0.004 data units: measured 0.0018/255), llvmpipe filters R8 to 8 bits (half a data
+        # unit: measured 0.37/255 here)
+        z, y, x = np.meshgrid(*(np.arange(16),) * 3, indexing="ij")
+        vals = x * 8 + y * 4 + z * 2
+        images = {}
+        for dtype, bpv, bound in ((np.float32, 4, 0.0), (np.float64, 4, 1e-6), (np.int32, 4, 1e-6),
+                                  (np.uint16, 2, 1e-6), (np.int16, 2, 2e-5),
+                                  (np.uint8, 1, 1.0 / 255), (np.int8, 1, 1.0 / 255)):
+            shift = -100 if dtype == np.int8 else 0
+            img = V.image((vals + shift).astype(dtype))
+            prop = V.ramp(low=0.0 + shift, high=210.0 + shift, unit=0.3)
             a, sc = V.render(img, prop, V.camera(distance=3.0), size=(64, 64))
-            if ref is None:
-                ref = a
-            self.assertLess(float(np.abs(a - ref).max()), 1e-6, str(dtype))
-        self.assertGreater(ref[..., 3].max(), 0.1)
+            images[dtype] = a
+            d = float(np.abs(a - images[np.float32]).max())
+            print("%s: %d bytes per voxel, max diff to float32 %.5f/255" % (
+                dtype.__name__, sc.mapper.GetTextureBytesPerVoxel(), 255 * d))
+            self.assertEqual(sc.mapper.GetTextureBytesPerVoxel(), bpv, str(dtype))
+            self.assertEqual(sc.mapper.GetTextureMemoryBytes(), bpv * 16 ** 3)
+            self.assertLessEqual(d, bound, str(dtype))
+        self.assertGreater(images[np.float32][..., 3].max(), 0.1)
+        # the bound of the 8-bit types rejects a wrong image (the ramp shifted by 3 units)
+        a, _ = V.render(V.image(vals.astype(np.uint8)), V.ramp(low=3.0, high=213.0, unit=0.3),
+                        V.camera(distance=3.0), size=(64, 64))
+        self.assertGreater(float(np.abs(a - images[np.float32]).max()), 1.0 / 255)
+
+
+class TestNativeTextures(unittest.TestCase):
+    """NativeTextures (default on): uint8 / uint16 volumes in R8 / R16 texels, 1 / 2 bytes per
+    voxel instead of R32F's 4, held to the accuracy tests' bounds against the reference."""
+
+    def test_uint8_and_uint16_within_bounds(self):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        src = V.blobs(32)
+        n = src.GetDimensions()
+        f = vtk_to_numpy(src.GetPointData().GetScalars()).reshape(n[::-1])  # float, 0 - 255
+        width, unit, size = 1.0 / 200.0, 2.0, (48, 48)
+        for dtype, scale, bpv in ((np.uint8, 1.0, 1), (np.uint16, 257.0, 2)):
+            img = V.image(np.round(f * scale).astype(dtype), spacing=src.GetSpacing(),
+                          origin=src.GetOrigin())
+            cam = V.view_of(img, parallel=True)
+            hi = 255.0 * scale
+            tents = V.tents(width, unit=unit, low=0.0, high=hi)
+            extent = max(img.GetBounds()[1::2])
+            ramp = V.ramp(unit=extent / 4.0, low=0.0, high=hi, peak=0.5)  # trilinear_smooth_ramp's
+
+            def go(prop, native=True):
+                a, sc = V.render(img, prop, cam, size=size, setup=lambda m: (
+                    exact_setup(m), m.SetSampleDistanceToOneVoxel(), m.SetNativeTextures(native)))
+                return a, sc.mapper
+
+            rows = []
+            for name, prop, bound in (("tents 1/200", tents, 0.05), ("smooth ramp", ramp, 0.5)):
+                ref = V.reference(img, prop, cam, size)
+                self.assertGreater(ref[..., 3].max(), 0.04)
+                a, m = go(prop)
+                mx, rms = V.covered_errors(a, ref)
+                b, m32 = go(prop, native=False)
+                rms32 = V.covered_errors(b, ref)[1]
+                rows.append("%s RMS %.3f max %.2f (R32F %.3f)" % (name, rms, mx, rms32))
+                self.assertLessEqual(rms, bound, name)
+                # the memory accounting: native size; the negative control, R32F, is 4 bytes
+                self.assertEqual(m.GetTextureBytesPerVoxel(), bpv)
+                self.assertEqual(m.GetTextureMemoryBytes(), bpv * 32 ** 3)
+                self.assertEqual(m.GetFullTextureMemoryBytes(), bpv * 32 ** 3)
+                self.assertEqual(m32.GetTextureMemoryBytes(), 4 * 32 ** 3)
+                # the bound rejects a wrong image: the features moved by one tent width / the ramp
+                # 10 % denser
+                wrong = (V.tents(width, centres=(0.35 + width, 0.62 + width), unit=unit, low=0.0,
+                                 high=hi) if prop is tents else
+                         V.ramp(unit=extent / 4.4, low=0.0, high=hi, peak=0.5))
+                w, _ = go(wrong)
+                self.assertGreater(V.covered_errors(w, ref)[1], bound, name + " rejects")
+            print("%s blobs 32^3, parallel, %d bytes per voxel: %s" % (
+                dtype.__name__, bpv, "; ".join(rows)))
 
 
 if __name__ == "__main__":
