@@ -374,6 +374,63 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
   return true;
 }
 
+/// The pixel rays in point-index coordinates, in double (gumPreIntegratedVolumeFS.glsl's
+/// rayOrigin / rayDirection uniforms): the near-plane point of fragment (x, y) is affine in x
+/// and y, so three of them give it exactly; perspective rays run from the eye to it (the
+/// direction is taken as that difference in double, not in float), parallel rays along the
+/// view direction (near to far plane).
+static void SetRayUniforms(vtkShaderProgram* program, vtkCamera* cam, const double indexToWorld[16],
+  const double dcmc[16], int W, int H)
+{
+  auto unproject = [&](double fx, double fy, double z, double out[3]) {
+    const double in[4] = { 2.0 * fx / W - 1.0, 2.0 * fy / H - 1.0, z, 1.0 };
+    double r[4];
+    vtkMatrix4x4::MultiplyPoint(dcmc, in, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = r[k] / r[3];
+    }
+  };
+  double n00[3], n10[3], n01[3], f00[3];
+  unproject(0.0, 0.0, -1.0, n00);
+  unproject(1.0, 0.0, -1.0, n10);
+  unproject(0.0, 1.0, -1.0, n01);
+  unproject(0.0, 0.0, 1.0, f00);
+  float origin[3], originDx[3], originDy[3], direction[3], directionDx[3], directionDy[3];
+  const bool perspective = !cam->GetParallelProjection();
+  double eye[3] = { 0.0, 0.0, 0.0 };
+  if (perspective)
+  {
+    double worldToIndex[16];
+    vtkMatrix4x4::Invert(indexToWorld, worldToIndex);
+    const double* p = cam->GetPosition();
+    const double in[4] = { p[0], p[1], p[2], 1.0 };
+    double r[4];
+    vtkMatrix4x4::MultiplyPoint(worldToIndex, in, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      eye[k] = r[k] / r[3];
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const double du = n10[k] - n00[k], dv = n01[k] - n00[k];
+    origin[k] = float(perspective ? eye[k] : n00[k]);
+    originDx[k] = perspective ? 0.0f : float(du);
+    originDy[k] = perspective ? 0.0f : float(dv);
+    direction[k] = float(perspective ? n00[k] - eye[k] : f00[k] - n00[k]);
+    directionDx[k] = perspective ? float(du) : 0.0f;
+    directionDy[k] = perspective ? float(dv) : 0.0f;
+  }
+  program->SetUniform3f("rayOrigin", origin);
+  program->SetUniform3f("rayOriginDx", originDx);
+  program->SetUniform3f("rayOriginDy", originDy);
+  program->SetUniformf("rayFromEye", perspective ? 1.0f : 0.0f);
+  program->SetUniform3f("rayDirection", direction);
+  program->SetUniform3f("rayDirectionDx", directionDx);
+  program->SetUniform3f("rayDirectionDy", directionDy);
+}
+
 /// Reads the rays' counters (ComputeStatistics) and the image (CaptureImage) from the image
 /// framebuffer bound for reading (attachments 1 and 0).
 void gumOpenGLPreIntegratedVolumeMapper::ReadBack(int W, int H)
@@ -613,6 +670,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     program->SetUniformi("featurePoints", bind(GL_TEXTURE_BUFFER, G.Features.GetTexture()));
     program->SetUniformi("numberOfFeaturePoints", int(G.FeaturesUploaded.size()));
   }
+  SetRayUniforms(program, cam, indexToWorld, dcmc, W, H);
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);
   program->SetUniformMatrix4x4("DCMCMatrix", dcmcF);
   program->SetUniformMatrix3x3("indexToWorld", linear);

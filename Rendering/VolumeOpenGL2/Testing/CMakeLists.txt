@@ -90,10 +90,11 @@ if (VTK_WRAP_PYTHON)
     trilinear_smooth_ramp narrow_blobs_200_parallel narrow_blobs_200_perspective
     narrow_blobs_1000_parallel narrow_blobs_1000_perspective narrow_frog_200_parallel
     narrow_frog_200_perspective narrow_frog_1000_parallel narrow_frog_1000_perspective
-    isosurfaces_mixed isosurfaces_only)
+    isosurfaces_mixed isosurfaces_only isosurfaces_frog_perspective)
   # shaded isosurfaces (thesis §5.1) against the reference's exact gradients and lights
   gum_pt_python_test(PreIntegratedVolumeShading TestPreIntegratedVolumeShading
-    headlight_parallel scene_lights_perspective fast_2d_shades_as_exact shade_off_is_flat)
+    headlight_parallel scene_lights_perspective frog_perspective fast_2d_shades_as_exact
+    shade_off_is_flat)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows bad_isovalues)

@@ -32,7 +32,19 @@
 // values define there; no extra fetches, the reference's gradient) by two-sided Blinn-Phong
 // with up to 8 directional lights (gum::ShadeIsosurface, gum/IsosurfaceShading.h).
 // Outputs: premultiplied RGBA; the ray's counters (samples, block skips, terminated, 1).
-uniform mat4 DCMCMatrix;  // clip -> point-index coordinates
+uniform mat4 DCMCMatrix;  // clip -> point-index coordinates (the scene's depth)
+// The pixel's ray, set up on the host in double (the near-plane point is affine in the fragment
+// coordinates): d = rayDirection + x rayDirectionDx + y rayDirectionDy (the eye to the near
+// plane, or the parallel view direction), o = rayOrigin + x rayOriginDx + y rayOriginDy +
+// rayFromEye d (perspective: the eye plus d; parallel: the near-plane point), at
+// (x, y) = gl_FragCoord.xy; no inverse projection in float (its far-plane w cancels).
+uniform vec3 rayOrigin;
+uniform vec3 rayOriginDx;
+uniform vec3 rayOriginDy;
+uniform float rayFromEye;
+uniform vec3 rayDirection;
+uniform vec3 rayDirectionDx;
+uniform vec3 rayDirectionDy;
 uniform vec4 fragToNDC;   // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
 uniform mat3 indexToWorld; // linear part: world lengths
 uniform sampler3D volume;  // R32F, or R8 / R16 normalized; linear, clamped (TextureMode FULL)
@@ -475,10 +487,9 @@ float gumSkip(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, floa
 void main()
 {
   vec2 ndc = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw;
-  vec4 a = DCMCMatrix * vec4(ndc, -1.0, 1.0);
-  vec4 b = DCMCMatrix * vec4(ndc, 1.0, 1.0);
-  vec3 o = a.xyz / a.w;
-  vec3 d = b.xyz / b.w - o; // t in [0, 1]: near to far plane
+  vec2 frag = gl_FragCoord.xy;
+  vec3 d = rayDirection + frag.x * rayDirectionDx + frag.y * rayDirectionDy;
+  vec3 o = rayOrigin + frag.x * rayOriginDx + frag.y * rayOriginDy + rayFromEye * d; // t = 0: near
   vec3 dd = vec3(abs(d.x) < 1.0e-30 ? 1.0e-30 : d.x, abs(d.y) < 1.0e-30 ? 1.0e-30 : d.y,
     abs(d.z) < 1.0e-30 ? 1.0e-30 : d.z);
   vec3 inv = 1.0 / dd;

@@ -84,10 +84,10 @@ class TestPreIntegratedVolume(unittest.TestCase):
         """Narrow tents on the true trilinear field at one voxel (issue 18): EXACT's exact cells
         (the cell's cubic cut at its extrema and crossings, thesis §2.4) against the reference.
         The issue's bound, RMS <= 0.5/255, rejects the chord between two samples (ExactCells
-        off: 1.0 - 9.8/255 here). Parallel rays meet the reference to 0.005/255, so a bound of
-        0.05 there also rejects tents 5 % wider (0.08 - 0.76); in perspective the residual (up to
-        0.49, at silhouettes of the thin shells where the rays' float set-up matters) is above
-        that, and tents moved by one width are what the 0.5 bound is shown to reject."""
+        off: 1.0 - 9.8/255 here). Rays meet the reference to 0.005/255 in both projections (the
+        perspective rays' set-up in double on the host: 0.027 - 0.177 with the old float inverse
+        projection), so a bound of 0.05 also rejects tents 5 % wider (0.08 - 0.76); in
+        perspective tents moved by one width are rejected too."""
         if name == "blobs":
             img, lo, hi, unit = V.blobs(32), 0.0, 255.0, 2.0
         else:
@@ -111,12 +111,11 @@ class TestPreIntegratedVolume(unittest.TestCase):
             name, round(1.0 / width), "parallel" if parallel else "perspective", exact, mx, chord))
         self.assertLessEqual(exact, 0.5)
         self.assertGreater(chord, 0.5, "the bound rejects the chord")
-        if parallel:
-            wider = rms(scale=1.05)[1]
-            print("  tents 5 %% wider: RMS %.3f" % wider)
-            self.assertLessEqual(exact, 0.05)
-            self.assertGreater(wider, 0.05, "the parallel bound rejects tents 5 % wider")
-        else:
+        wider = rms(scale=1.05)[1]
+        print("  tents 5 %% wider: RMS %.3f" % wider)
+        self.assertLessEqual(exact, 0.05)
+        self.assertGreater(wider, 0.05, "the bound rejects tents 5 % wider")
+        if not parallel:
             moved = rms(shift=width)[1]
             print("  tents moved by one width: RMS %.3f" % moved)
             self.assertGreater(moved, 0.5, "the bound rejects moved tents")
@@ -198,6 +197,13 @@ class TestPreIntegratedVolume(unittest.TestCase):
         for name in ("blobs", "frog"):
             self.check_isosurfaces(name, True, False, 0.5, dict(shift=0.01 * (
                 255.0 if name == "blobs" else 29.0)))
+
+    def test_isosurfaces_frog_perspective(self):
+        # the perspective rays set up in double (host): measured 0.034 mixed, 0.000 only (the
+        # float inverse projection gave 2.8 / 3.7: grazing rays that met the surface in the
+        # reference and missed it here); moved by 1 % of the range: 6.2, sides swapped: 43
+        self.check_isosurfaces("frog", False, False, 0.1, dict(shift=0.29))
+        self.check_isosurfaces("frog", False, True, 0.1, dict(swap=True))
 
     def test_isosurfaces_only(self):
         # measured 0.000 (the isosurfaces' colours exactly); sides swapped: 46 and 42

@@ -126,6 +126,18 @@ class TestPreIntegratedVolumeShading(unittest.TestCase):
         self.check("blobs", False, True, 0.2, lights, moved)
         self.check("blobs", False, False, 0.2, lights, moved)
 
+    def test_frog_perspective(self):
+        # the real volume in perspective, headlight (the rays set up in double on the host);
+        # measured 0.004 only, 0.033 mixed; negative controls: shading off 26-36, a light 40
+        # degrees off the view 16-21
+        _, _, cam, _ = self.scene("frog", False, True)
+        p, f = np.array(cam.GetPosition()), np.array(cam.GetFocalPoint())
+        d = (p - f) / np.linalg.norm(p - f)
+        side = np.cross(d, np.array(cam.GetViewUp()))
+        moved = [scene_light(tuple(np.cos(0.7) * d + np.sin(0.7) * side))]
+        self.check("frog", False, True, 0.2, moved=moved)
+        self.check("frog", False, False, 0.2, moved=moved)
+
     def test_fast_2d_shades_as_exact(self):
         # FAST_2D renders isosurfaces through the exact cells (as EXACT), shading included
         img, prop, cam, isos = self.scene("blobs", True, False)
