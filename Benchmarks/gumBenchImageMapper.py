@@ -16,8 +16,9 @@ FULL, and ADAPTIVE rows where the package's mapper has that texture mode), and m
   ADAPTIVE, the scalar error the adaptive texture reached (adaptive_error, a fraction of the
   range; the bound is error_bound);
 * a GPU memory estimate (the textures each mapper allocates, from their formats; see
-  `gpu_memory`): the volume texture (VTK: the scalar type's size, R8 for uint8; gum FULL: R32F,
-  4 B per voxel; ADAPTIVE: what the mapper reports), gum's block grid and FAST_2D table, and the
+  `gpu_memory`): the volume texture (VTK: the scalar type's size, R8 for uint8; gum FULL: the
+  same for 8/16-bit integers since native texels (R32F, 4 B per voxel, before), R32F for the
+  other types; ADAPTIVE: what the mapper reports), gum's block grid and FAST_2D table, and the
   per-viewport buffers (VTK: its depth texture; gum: its RGBA32F image, depth and counter
   targets). Transfer-function tables of a few KiB are not counted;
 * the error of the first frame's 8-bit image against gum's image-data reference
@@ -270,7 +271,8 @@ def gpu_memory(name, mapper, data, width):
 
     VTK 9.2 (vtkVolumeTexture): one component in the scalar type's size (uint8 -> R8, 16-bit ->
     R16, float -> R32F; double becomes float), plus a depth texture of the viewport (4 B per
-    pixel). gum FULL: R32F (GetTextureBytesPerVoxel), one byte per block, FAST_2D's RGBA32F
+    pixel). gum FULL: the scalar type's native texels for 8/16-bit integers (R8 / R16,
+    NativeTextures), R32F otherwise (GetTextureBytesPerVoxel), one byte per block, FAST_2D's RGBA32F
     table (TableSize^2 x 16 B), and per viewport RGBA32F image + 32-bit depth + RGBA32F counters
     (36 B per pixel). The volume's textures: the mapper's own figure (GetTextureMemoryBytes: FULL's
     texture, ADAPTIVE's packed and index textures) where it has one."""
