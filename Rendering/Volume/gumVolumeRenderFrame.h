@@ -201,4 +201,25 @@ public:
   void EndProgress(vtkAlgorithm* mapper);
 };
 
+/**
+ * Ends a frame's progress when it goes out of scope (gumVolumeRenderFrame::EndProgress on
+ * `mapper`): a device implementation's Render that reports progress ends it at 1 however it
+ * returns (C++ only).
+ */
+class gumEndProgressAtExit
+{
+public:
+  gumEndProgressAtExit(gumVolumeRenderFrame& frame, vtkAlgorithm* mapper)
+    : Frame(frame), Mapper(mapper)
+  {
+  }
+  ~gumEndProgressAtExit() { this->Frame.EndProgress(this->Mapper); }
+  gumEndProgressAtExit(const gumEndProgressAtExit&) = delete;
+  gumEndProgressAtExit& operator=(const gumEndProgressAtExit&) = delete;
+
+private:
+  gumVolumeRenderFrame& Frame;
+  vtkAlgorithm* Mapper;
+};
+
 #endif

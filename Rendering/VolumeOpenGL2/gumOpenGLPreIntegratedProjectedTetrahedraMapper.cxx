@@ -268,12 +268,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
     return;
   }
   const auto start = Clock::now();
-  // a frame that reports progress ends it at 1 however it ends
-  struct EndProgress
-  {
-    gumOpenGLPreIntegratedProjectedTetrahedraMapper* Self;
-    ~EndProgress() { this->Self->Frame->EndProgress(this->Self); }
-  } endProgress{ this };
+  const gumEndProgressAtExit endProgress(*this->Frame, this); // at 1 however it ends
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
   {
@@ -299,10 +294,7 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   vtkOpenGLClearErrorMacro();
   if (this->RendererString.empty())
   {
-    const GLubyte* r = glGetString(GL_RENDERER);
-    const GLubyte* v = glGetString(GL_VERSION);
-    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
-      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+    this->RendererString = gumOpenGLShaderUtilities::RendererString();
   }
   ren->GetTiledSizeAndOrigin(&P.w, &P.h, &P.lx, &P.ly);
   if (P.w <= 0 || P.h <= 0)

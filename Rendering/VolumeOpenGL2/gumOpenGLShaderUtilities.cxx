@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "gumOpenGLShaderUtilities.h"
 
+#include <vtk_glew.h>
+
 std::string gumOpenGLShaderUtilities::Specialize(const char* source,
   std::initializer_list<std::pair<const char*, int>> defines, const char* shared)
 {
@@ -57,4 +59,12 @@ void gumOpenGLShaderUtilities::NormalMatrix(const double m[16], float out[9])
   {
     out[k] = float(inv[k]);
   }
+}
+
+std::string gumOpenGLShaderUtilities::RendererString()
+{
+  const GLubyte* r = glGetString(GL_RENDERER);
+  const GLubyte* v = glGetString(GL_VERSION);
+  return std::string(r ? reinterpret_cast<const char*>(r) : "unknown") + " (OpenGL " +
+    (v ? reinterpret_cast<const char*>(v) : "?") + ")";
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class gumOpenGLShaderUtilities
- * @brief Shader-text and uniform helpers of gum's GL mappers (C++ only, private to
- * gum::RenderingVolumeOpenGL2; static functions, no GL context needed).
+ * @brief Shader-text, uniform and context helpers of gum's GL mappers (C++ only, private to
+ * gum::RenderingVolumeOpenGL2; static functions, no GL context needed but by RendererString).
  *
  * Specialize() makes one compiled variant of a shader per scene kind: `#define NAME VALUE`
  * lines and shared GLSL text (e.g. the table lookups of gumPTTablesFS.glsl) inserted after the
@@ -30,6 +30,10 @@ public:
   /// of its linear 3x3 part, column-major as GLSL's mat3 expects; zeros when that part is
   /// singular.
   static void NormalMatrix(const double m[16], float out[9]);
+
+  /// GL_RENDERER and GL_VERSION of the current context, "RENDERER (OpenGL VERSION)" (needs a
+  /// current context).
+  static std::string RendererString();
 };
 
 #endif

@@ -678,12 +678,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const auto start = Clock::now();
-  // a frame that reports progress ends it at 1 however it ends
-  struct EndProgress
-  {
-    gumOpenGLTetrahedralRayCastMapper* Self;
-    ~EndProgress() { this->Self->Frame->EndProgress(this->Self); }
-  } endProgress{ this };
+  const gumEndProgressAtExit endProgress(*this->Frame, this); // at 1 however it ends
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
   {
@@ -703,10 +698,7 @@ void gumOpenGLTetrahedralRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLClearErrorMacro();
   if (this->RendererString.empty())
   {
-    const GLubyte* r = glGetString(GL_RENDERER);
-    const GLubyte* v = glGetString(GL_VERSION);
-    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
-      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+    this->RendererString = gumOpenGLShaderUtilities::RendererString();
   }
   int w = 0, h = 0, lx = 0, ly = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
