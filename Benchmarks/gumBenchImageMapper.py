@@ -87,11 +87,12 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 DISTANCES = [1.0, 0.5, 0.25, 0.125]
 # gum's: EXACT (the slow one on llvmpipe: ~10x VTK's frame at one voxel) at 1 and 1/2, FAST_2D
 # also at 1/4 (--gum-distances sets one list for all modes)
-GUM_DISTANCES = {"gum-exact": [1.0, 0.5], "gum-fast-2d": [1.0, 0.5, 0.25]}
+GUM_DISTANCES = {"gum-exact": [1.0, 0.5], "gum-fast-2d": [1.0, 0.5, 0.25], "gum-hybrid": [1.0, 0.5]}
 TFS = ["smooth", "tent200", "tent1000"]
 VOLUMES = ["blobs", "frog"]
 # gum's image-data mapper: (renderer name, mode setter)
-GUM_MODES = [("gum-exact", "SetModeToExact"), ("gum-fast-2d", "SetModeToFast2D")]
+GUM_MODES = [("gum-exact", "SetModeToExact"), ("gum-fast-2d", "SetModeToFast2D"),
+             ("gum-hybrid", "SetModeToHybrid")]
 # ADAPTIVE texture mode (issue 18 item 3), where the mapper has it: error bounds (fractions of
 # the scalar range, L-infinity; blocks empty where the transfer function has zero extinction
 # (AdaptiveEmptyFromTransferFunction) or all at the volume's minimum (AdaptiveEmptyRange [min,
@@ -273,7 +274,8 @@ def gpu_memory(name, mapper, data, width):
     R16, float -> R32F; double becomes float), plus a depth texture of the viewport (4 B per
     pixel). gum FULL: the scalar type's native texels for 8/16-bit integers (R8 / R16,
     NativeTextures), R32F otherwise (GetTextureBytesPerVoxel), one byte per block, FAST_2D's RGBA32F
-    table (TableSize^2 x 16 B), and per viewport RGBA32F image + 32-bit depth + RGBA32F counters
+    table (TableSize^2 x 16 B), HYBRID's two RGBA32F node tables (2 MiB) and cell flags (one
+    byte per voxel cell, counted with the volume), and per viewport RGBA32F image + 32-bit depth + RGBA32F counters
     (36 B per pixel). The volume's textures: the mapper's own figure (GetTextureMemoryBytes: FULL's
     texture, ADAPTIVE's packed and index textures) where it has one."""
     pixels = float(width) * width
@@ -287,6 +289,11 @@ def gpu_memory(name, mapper, data, width):
         vol = voxel_count(data) * mapper.GetTextureBytesPerVoxel()
     vol += float(mapper.GetNumberOfBlocks())
     table = 16.0 * mapper.GetTableSize() ** 2 if mapper.GetMode() == mapper.FAST_2D else 0.0
+    if getattr(mapper, "HYBRID", None) is not None and mapper.GetMode() == mapper.HYBRID:
+        # the integral-function and point tables (2 x 1024 x 64 RGBA32F), one byte per cell
+        n = data.GetDimensions()
+        vol += float(max(1, n[0] - 1) * max(1, n[1] - 1) * max(1, n[2] - 1))
+        table = 2.0 * 1024 * 64 * 16
     return vol / MIB, (vol + table + 36.0 * pixels) / MIB
 
 

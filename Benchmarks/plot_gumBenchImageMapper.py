@@ -118,7 +118,7 @@ def targets(rows):
         for tf in ("tent200", "tent1000"):
             vtk = series(rows, scene, tf, "vtk-gpu")
             v1 = [p for p in vtk if p[0] == 1.0]
-            for name in ("gum-exact", "gum-fast-2d"):
+            for name in ("gum-exact", "gum-fast-2d", "gum-hybrid"):
                 g1 = [p for p in series(rows, scene, tf, name) if p[0] == 1.0]
                 if not v1 or not g1:
                     continue

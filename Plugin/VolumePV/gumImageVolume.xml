@@ -26,12 +26,15 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Exact" />
           <Entry value="1" text="Fast 2D" />
+          <Entry value="2" text="Hybrid" />
         </EnumerationDomain>
         <Documentation>How each pair of samples is integrated. Exact (default): across the
         transfer function's control points in the shader, any feature width. Fast 2D: from a
         2D pre-integration table of the sample distance (gum Table Size entries per scalar
         axis): faster for transfer functions with many control points, limited by the table's
-        resolution.</Documentation>
+        resolution. Hybrid: every step from the transfer function's integral functions and the
+        trilinear field's exact cubic only in the voxel cells that hold a node of the transfer
+        function: Exact's accuracy on narrow features at a fraction of its cost.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="gumSampleDistanceMode"
                          label="gum Sample Distance Mode"

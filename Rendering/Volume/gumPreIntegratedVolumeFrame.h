@@ -77,6 +77,26 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   /// transfer function has its features. The adapter's own breakpoints (e.g. TRANSMITTANCE's
   /// subdivision of -ln(1 - o)) lie where it is smooth and do not make a cell exact.
   std::vector<float> FeaturePoints;
+
+  // ---- HYBRID: integral functions and the cells' flags ---------------------------------------
+  /// The integral functions (K.rgb, T) of the transfer function at IntegralNodes() nodes over
+  /// TableRange, in rows of IntegralWidth texels that overlap by one node (so a row's hardware
+  /// linear filter never interpolates across a row's end): node i of row r at texel i - r (W - 1).
+  static constexpr int IntegralWidth = 1024;
+  static constexpr int IntegralRows = 64;
+  static constexpr int IntegralNodes() { return IntegralRows * (IntegralWidth - 1) + 1; }
+  std::vector<float> IntegralTable;
+  std::vector<float> PointTable; ///< (emission rgb, tau) at the same nodes and texels
+  std::uint64_t IntegralVersion = 0;
+  std::uint64_t IntegralTableOf = ~std::uint64_t(0); ///< the table cache's version it was built of
+  /// Per voxel cell (x fastest, (n - 1) per axis): bit 0 a feature point strictly inside the
+  /// corners' range ("hot": the exact cubic), bit 1 a hot cell within `CellFlagsRadius` cells
+  /// (a step starting in this cell may meet one).
+  std::vector<std::uint8_t> CellFlags;
+  std::uint64_t CellFlagsVersion = 0;
+  std::string CellFlagsKey;
+  std::int64_t HotCells = 0;
+  std::int64_t NearHotCells = 0;
 };
 
 #endif

@@ -7,6 +7,7 @@
 #include "gumTransferFunctionAdapter.h"
 
 #include "gum/ProjectedTetrahedra.h"
+#include "gum/TransferFunction.h"
 #include "gum/VolumeBlocks.h"
 
 #include <vtkCamera.h>
@@ -161,6 +162,114 @@ void IndexToModelMatrix(vtkImageData* image, double out[16])
   double shift[16] = { 1, 0, 0, double(extent[0]), 0, 1, 0, double(extent[2]), 0, 0, 1,
     double(extent[4]), 0, 0, 0, 1 };
   vtkMatrix4x4::Multiply4x4(&physical->Element[0][0], shift, out);
+}
+
+/// HYBRID's integral functions (thesis Eqs. 2.10-2.12: T(s) = int tau, K(s) = int c~ or
+/// int tau c, exact for the piecewise-linear function) at the nodes of the range [lo, hi].
+void BuildIntegralTable(const gum::TransferFunction& tf, double lo, double hi,
+  std::vector<float>& out, std::vector<float>& points)
+{
+  const int W = gumPreIntegratedVolumeFrame::IntegralWidth;
+  const int R = gumPreIntegratedVolumeFrame::IntegralRows;
+  const int n = gumPreIntegratedVolumeFrame::IntegralNodes();
+  out.assign(std::size_t(W) * std::size_t(R) * 4, 0.0f);
+  points.assign(out.size(), 0.0f);
+  for (int r = 0; r < R; ++r)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const int i = r * (W - 1) + x;
+      const double s = lo + (hi - lo) * double(i) / double(n - 1);
+      const glm::dvec3 k = tf.EmissionIntegral(s);
+      float* texel = &out[4 * (std::size_t(r) * std::size_t(W) + std::size_t(x))];
+      texel[0] = float(k.x);
+      texel[1] = float(k.y);
+      texel[2] = float(k.z);
+      texel[3] = float(tf.ExtinctionIntegral(s));
+      const glm::dvec3 e = tf.Emission(s);
+      float* point = &points[4 * (std::size_t(r) * std::size_t(W) + std::size_t(x))];
+      point[0] = float(e.x);
+      point[1] = float(e.y);
+      point[2] = float(e.z);
+      point[3] = float(tf.Extinction(s));
+    }
+  }
+}
+
+/// HYBRID's cell flags (see gumPreIntegratedVolumeFrame::CellFlags): a cell is hot when a
+/// feature point lies strictly inside its corners' range widened by `widen` (all corners
+/// finite; float, as the GPU compares); bit 1 dilates bit 0 by `radius` cells per axis.
+void BuildCellFlags(const std::vector<float>& v, const int dims[3],
+  const std::vector<float>& features, float widen, int radius, std::vector<std::uint8_t>& flags,
+  std::int64_t& hot, std::int64_t& nearHot)
+{
+  const std::int64_t nx = std::max(1, dims[0] - 1), ny = std::max(1, dims[1] - 1),
+                     nz = std::max(1, dims[2] - 1);
+  const std::int64_t px = dims[0], pxy = std::int64_t(dims[0]) * dims[1];
+  flags.assign(std::size_t(nx * ny * nz), 0);
+  hot = 0;
+  nearHot = 0;
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2 || features.empty())
+  {
+    return;
+  }
+  for (std::int64_t z = 0; z < nz; ++z)
+  {
+    for (std::int64_t y = 0; y < ny; ++y)
+    {
+      const float* c = &v[std::size_t(z * pxy + y * px)];
+      for (std::int64_t x = 0; x < nx; ++x, ++c)
+      {
+        const float a[8] = { c[0], c[1], c[px], c[px + 1], c[pxy], c[pxy + 1], c[pxy + px],
+          c[pxy + px + 1] };
+        float lo = a[0], hi = a[0];
+        bool finite = true;
+        for (float f : a)
+        {
+          lo = std::min(lo, f);
+          hi = std::max(hi, f);
+          finite = finite && std::isfinite(f);
+        }
+        if (!finite)
+        {
+          continue;
+        }
+        const auto k = std::upper_bound(features.begin(), features.end(), lo - widen);
+        if (k != features.end() && *k < hi + widen)
+        {
+          flags[std::size_t((z * ny + y) * nx + x)] = 1;
+          ++hot;
+        }
+      }
+    }
+  }
+  // bit 1: the hot cells dilated by `radius` along x, then y, then z (a separable maximum)
+  std::vector<std::uint8_t> a(flags), b(flags.size());
+  const std::int64_t n[3] = { nx, ny, nz };
+  const std::int64_t stride[3] = { 1, nx, nx * ny };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+      const std::int64_t c = (std::int64_t(i) / stride[axis]) % n[axis];
+      std::uint8_t m = 0;
+      for (std::int64_t d = std::max<std::int64_t>(0, c - radius);
+           d <= std::min<std::int64_t>(n[axis] - 1, c + radius) && !m; ++d)
+      {
+        m = a[std::size_t(std::int64_t(i) + (d - c) * stride[axis])];
+      }
+      b[i] = m;
+    }
+    a.swap(b);
+  }
+  for (std::size_t i = 0; i < flags.size(); ++i)
+  {
+    if (a[i])
+    {
+      flags[i] |= 2;
+      ++nearHot;
+    }
+  }
 }
 } // namespace
 
@@ -409,6 +518,9 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   F.SampleDistance = this->SampleDistanceMode == WORLD
     ? this->SampleDistance
     : (this->SampleDistanceMode == VOXELS ? this->SampleDistance * finest : finest);
+  // HYBRID: a step reaches at most this many cells from its first one along each axis
+  const int hybridRadius =
+    int(std::max(1.0, std::ceil(F.SampleDistance / std::max(finest, 1e-300) - 1e-9)));
   this->LastSampleDistance = F.SampleDistance;
 
   // ---- transfer function: control points (EXACT) or the 2D table of Delta (FAST_2D) ----------
@@ -510,6 +622,9 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   const double widen =
     (mode == FAST_2D ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
                      : 0.0) +
+    (mode == HYBRID ? (key.scalarRange[1] - key.scalarRange[0]) /
+          double(gumPreIntegratedVolumeFrame::IntegralNodes() - 1)
+                    : 0.0) +
     (F.Adaptive ? 1e-6 * (key.scalarRange[1] - key.scalarRange[0]) : 0.0);
   std::ostringstream bk;
   bk.precision(17);
@@ -544,6 +659,36 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
       ++F.BlockVersion;
     }
     F.BlockKey = bk.str();
+  }
+
+  // ---- HYBRID: integral functions (transfer function) and cell flags (data, features, step) --
+  this->LastHotCells = 0;
+  if (mode == HYBRID)
+  {
+    if (F.IntegralTableOf != F.Tables.GetVersion())
+    {
+      BuildIntegralTable(
+        F.Tables.GetFunction(), F.TableRange[0], F.TableRange[1], F.IntegralTable, F.PointTable);
+      F.IntegralTableOf = F.Tables.GetVersion();
+      ++F.IntegralVersion;
+    }
+    // ADAPTIVE samples its reconstruction, within AdaptiveMaxError of the voxels
+    const float hotWiden = F.Adaptive ? float(this->AdaptiveMaxError) : 0.0f;
+    std::ostringstream ck;
+    ck.precision(9);
+    ck << F.GeometryVersion << ' ' << hybridRadius << ' ' << hotWiden;
+    for (float f : F.FeaturePoints)
+    {
+      ck << ' ' << f;
+    }
+    if (ck.str() != F.CellFlagsKey)
+    {
+      BuildCellFlags(F.Voxels, F.Dimensions, F.FeaturePoints, hotWiden, hybridRadius, F.CellFlags,
+        F.HotCells, F.NearHotCells);
+      F.CellFlagsKey = ck.str();
+      ++F.CellFlagsVersion;
+    }
+    this->LastHotCells = vtkIdType(F.HotCells);
   }
   return true;
 }
@@ -864,7 +1009,9 @@ bool gumPreIntegratedVolumeMapper::UpdateAdaptiveTexture(bool lossless)
 void gumPreIntegratedVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == EXACT ? "EXACT" : "FAST_2D") << "\n";
+  os << indent
+     << "Mode: " << (this->Mode == EXACT ? "EXACT" : (this->Mode == FAST_2D ? "FAST_2D" : "HYBRID"))
+     << "\n";
   os << indent << "TextureMode: " << (this->TextureMode == ADAPTIVE ? "ADAPTIVE" : "FULL") << "\n";
   os << indent << "AdaptiveErrorBound: " << this->AdaptiveErrorBound << " of the range ("
      << (this->AdaptiveNorm == L2 ? "L2" : "LINF") << ")\n";

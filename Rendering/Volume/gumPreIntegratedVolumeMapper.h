@@ -17,7 +17,9 @@
  * Documentation/algorithms/pre-integrated-volume.md); FAST_2D looks each pair up in
  * the exact 2D pre-integration table of the constant length Delta (gum::PreIntegrationMethod::
  * Exact2D, TableSize nodes per scalar axis; thesis §2.5.2 item 1), whose resolution limits
- * narrow features. The last, shorter step of a ray (to the box's exit or the opaque scene) is
+ * narrow features; HYBRID takes FAST_2D's table for every step whose blocks hold no feature point
+ * and EXACT's exact cells (below, whatever ExactCells says) where they do: the cheap path of
+ * FAST_2D with the exact cells' accuracy on narrow features. The last, shorter step of a ray (to the box's exit or the opaque scene) is
  * integrated at its own length (EXACT) or by opacity correction of the table's entry (FAST_2D).
  *
  * Sampling: SampleDistanceMode AUTOMATIC (default) is what vtkOpenGLGPUVolumeRayCastMapper uses
@@ -91,14 +93,16 @@ public:
 
   enum Modes
   {
-    EXACT = 0,  ///< each pair integrated across the control points (default)
-    FAST_2D = 1 ///< each pair from the 2D table of length Delta
+    EXACT = 0,   ///< each pair integrated across the control points (default)
+    FAST_2D = 1, ///< each pair from the 2D table of length Delta
+    HYBRID = 2   ///< the 2D table, and the exact cubic in the voxel cells holding a feature
   };
   ///@{
-  vtkSetClampMacro(Mode, int, EXACT, FAST_2D);
+  vtkSetClampMacro(Mode, int, EXACT, HYBRID);
   vtkGetMacro(Mode, int);
   void SetModeToExact() { this->SetMode(EXACT); }
   void SetModeToFast2D() { this->SetMode(FAST_2D); }
+  void SetModeToHybrid() { this->SetMode(HYBRID); }
   ///@}
 
   enum TextureModes
@@ -328,16 +332,17 @@ public:
 
   ///@{
   /// Statistics of the last frame (the ray counters only with ComputeStatistics).
-  vtkGetMacro(LastDrawTime, double);                 ///< seconds of the GPU part (uploads, rays)
-  vtkGetMacro(LastRays, vtkIdType);                  ///< rays that met the volume
-  vtkGetMacro(LastSamples, double);                  ///< samples taken, all rays
-  vtkGetMacro(LastBlockSkips, double);               ///< jumps over transparent blocks, all rays
-  vtkGetMacro(LastTerminatedRays, vtkIdType);        ///< rays stopped by EarlyTerminationOpacity
-  vtkGetMacro(LastTransparentBlocks, vtkIdType);     ///< blocks classified transparent
-  vtkGetMacro(LastExactCellBlocks, vtkIdType);       ///< blocks whose cells are walked (ExactCells)
-  vtkGetMacro(NumberOfBlocks, vtkIdType);            ///< blocks of the min / max grid
-  vtkGetMacro(NumberOfTextureUploads, int);          ///< volume uploads since creation
-  vtkGetMacro(NumberOfBlockGridBuilds, int);         ///< min / max grids built since creation
+  vtkGetMacro(LastDrawTime, double);             ///< seconds of the GPU part (uploads, rays)
+  vtkGetMacro(LastRays, vtkIdType);              ///< rays that met the volume
+  vtkGetMacro(LastSamples, double);              ///< samples taken, all rays
+  vtkGetMacro(LastBlockSkips, double);           ///< jumps over transparent blocks, all rays
+  vtkGetMacro(LastTerminatedRays, vtkIdType);    ///< rays stopped by EarlyTerminationOpacity
+  vtkGetMacro(LastTransparentBlocks, vtkIdType); ///< blocks classified transparent
+  vtkGetMacro(LastHotCells, vtkIdType);          ///< HYBRID: voxel cells integrated on their cubic
+  vtkGetMacro(LastExactCellBlocks, vtkIdType);   ///< blocks whose cells are walked (ExactCells)
+  vtkGetMacro(NumberOfBlocks, vtkIdType);        ///< blocks of the min / max grid
+  vtkGetMacro(NumberOfTextureUploads, int);      ///< volume uploads since creation
+  vtkGetMacro(NumberOfBlockGridBuilds, int);     ///< min / max grids built since creation
   vtkGetMacro(NumberOfTransferFunctionUpdates, int); ///< table / control-point changes
   vtkGetMacro(NumberOfNonFiniteVoxels, vtkIdType);   ///< NaN / Inf voxels of the input
   /// Bytes per voxel (FULL) or packed texel (ADAPTIVE) of the last frame's volume texture: 1
@@ -445,6 +450,7 @@ protected:
   vtkIdType LastTerminatedRays = 0;
   vtkIdType LastTransparentBlocks = 0;
   vtkIdType LastExactCellBlocks = 0;
+  vtkIdType LastHotCells = 0;
   vtkIdType NumberOfBlocks = 0;
   int NumberOfTextureUploads = 0;
   int NumberOfBlockGridBuilds = 0;

@@ -119,7 +119,12 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
   GLuint AdaptivePacked = 0; ///< R32F, ADAPTIVE: the packed blocks
   bool UploadedAdaptive = false;
   std::uint64_t AdaptiveVersion = ~std::uint64_t(0);
-  GLuint Blocks = 0; ///< R8UI, the blocks' visibility
+  GLuint Blocks = 0;     ///< R8UI, the blocks' visibility
+  GLuint Integral = 0;   ///< HYBRID: RGBA32F integral functions (K.rgb, T), rows of nodes
+  GLuint PointTable = 0; ///< HYBRID: RGBA32F (emission, tau) at the same nodes
+  GLuint CellFlags = 0;  ///< HYBRID: R8UI per voxel cell (bit 0 hot, bit 1 a hot cell near)
+  std::uint64_t IntegralVersion = ~std::uint64_t(0);
+  std::uint64_t CellFlagsVersion = ~std::uint64_t(0);
   GLuint BoxBuffer = 0;
   vtkOpenGLVertexArrayObject* VAO = nullptr;
   gumOpenGLControlPoints ControlPoints;
@@ -144,6 +149,8 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
   void Forget()
   {
     this->Volume = this->Blocks = this->BoxBuffer = this->Counters = 0;
+    this->Integral = this->PointTable = this->CellFlags = 0;
+    this->IntegralVersion = this->CellFlagsVersion = ~std::uint64_t(0);
     this->AdaptiveIndex = this->AdaptivePacked = 0;
     this->AdaptiveVersion = ~std::uint64_t(0);
     this->ControlPoints = gumOpenGLControlPoints();
@@ -175,9 +182,12 @@ struct gumOpenGLPreIntegratedVolumeMapper::GLResources
     }
     this->Context->MakeCurrent();
     this->DeleteVolume();
-    if (this->Blocks)
+    for (GLuint t : { this->Blocks, this->Integral, this->PointTable, this->CellFlags })
     {
-      glDeleteTextures(1, &this->Blocks);
+      if (t)
+      {
+        glDeleteTextures(1, &t);
+      }
     }
     if (this->Counters)
     {
@@ -330,6 +340,37 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
     G.Blocks = Make3DTexture(GL_R8UI, int(b[0]), int(b[1]), int(b[2]), GL_RED_INTEGER,
       GL_UNSIGNED_BYTE, F.BlockVisible.data(), GL_NEAREST);
     G.BlockVersion = F.BlockVersion;
+  }
+  if (F.EffectiveMode == HYBRID && G.IntegralVersion != F.IntegralVersion)
+  {
+    for (GLuint* t : { &G.Integral, &G.PointTable })
+    {
+      if (!*t)
+      {
+        glGenTextures(1, t);
+      }
+      glBindTexture(GL_TEXTURE_2D, *t);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, gumPreIntegratedVolumeFrame::IntegralWidth,
+        gumPreIntegratedVolumeFrame::IntegralRows, 0, GL_RGBA, GL_FLOAT,
+        t == &G.Integral ? F.IntegralTable.data() : F.PointTable.data());
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    G.IntegralVersion = F.IntegralVersion;
+  }
+  if (F.EffectiveMode == HYBRID && G.CellFlagsVersion != F.CellFlagsVersion)
+  {
+    if (G.CellFlags)
+    {
+      glDeleteTextures(1, &G.CellFlags);
+    }
+    G.CellFlags = Make3DTexture(GL_R8UI, std::max(1, F.Dimensions[0] - 1),
+      std::max(1, F.Dimensions[1] - 1), std::max(1, F.Dimensions[2] - 1), GL_RED_INTEGER,
+      GL_UNSIGNED_BYTE, F.CellFlags.data(), GL_NEAREST);
+    G.CellFlagsVersion = F.CellFlagsVersion;
   }
   if (G.TableVersion != F.Tables.GetVersion())
   {
@@ -510,10 +551,13 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     return;
   }
   const bool exact = F.EffectiveMode == EXACT;
+  const bool hybrid = F.EffectiveMode == HYBRID;
   const bool iso = G.NumberOfIsoValues > 0;
   const bool isoOnly = F.IsoSurfacesOnly;
   const bool shade = iso && F.IsoLighting.enabled; // shaded isosurfaces (thesis §5.1)
-  if ((exact && G.ControlPoints.GetCount() == 0) || (isoOnly && !iso))
+  // the control points: EXACT's pairs, and the exact cells (EXACT, HYBRID)
+  const bool points = exact || F.Cells;
+  if ((points && G.ControlPoints.GetCount() == 0) || (isoOnly && !iso))
   {
     return; // a function without points, or only isosurfaces and none set: nothing to draw
   }
@@ -558,7 +602,8 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   const int adaptiveLookup = adaptive ? (this->AdaptiveHardwareFiltering ? 2 : 1) : 0;
   const bool cells = F.Cells;
   const int variant =
-    ((((((exact ? 0 : 1) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 3 + adaptiveLookup) *
+    ((((((exact ? 0 : (hybrid ? 2 : 1)) * 2 + (sceneDepth ? 1 : 0)) * 2 + (skip ? 1 : 0)) * 3 +
+        adaptiveLookup) *
          2 +
        (cells ? 1 : 0)) *
         2 +
@@ -570,18 +615,20 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   if (fragmentSource.empty())
   {
     // ADAPTIVE: the lookup of thesis §5.3 (its first line, //VTK::System::Dec, left out)
-    std::string shared = exact ? gumLinearPieceIntegralFS : "";
+    std::string shared = points ? gumLinearPieceIntegralFS : "";
     if (adaptive)
     {
       const std::string lookup(gumAdaptiveTextureLookup);
       shared += lookup.substr(lookup.find('\n') + 1);
     }
     fragmentSource = gumOpenGLShaderUtilities::Specialize(gumPreIntegratedVolumeFS,
-      { { "GUM_MODE", exact ? 0 : 1 }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
+      { { "GUM_MODE", exact ? 0 : (hybrid ? 2 : 1) }, { "GUM_SCENE_DEPTH", sceneDepth ? 1 : 0 },
         { "GUM_SKIP", skip ? 1 : 0 }, { "GUM_ASSOCIATED", G.ControlPoints.IsAssociated() ? 1 : 0 },
         { "GUM_ADAPTIVE", adaptiveLookup }, { "GUM_CELLS", cells ? 1 : 0 },
         { "GUM_ISO", iso ? 1 : 0 }, { "GUM_ISO_ONLY", isoOnly ? 1 : 0 }, { "GUM_MAX_PIECES", 16 },
-        { "GUM_SHADE", shade ? 1 : 0 } },
+        { "GUM_SHADE", shade ? 1 : 0 },
+        { "GUM_INTEGRAL_WIDTH", gumPreIntegratedVolumeFrame::IntegralWidth },
+        { "GUM_INTEGRAL_ROWS", gumPreIntegratedVolumeFrame::IntegralRows } },
       shared.c_str());
   }
   vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
@@ -659,7 +706,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   program->SetUniformi("blocks", bind(GL_TEXTURE_3D, G.Blocks));
   program->SetUniformi("sceneDepth", bind(GL_TEXTURE_2D, sceneDepth ? G.Scene.GetDepth() : 0));
   program->SetUniformi("volumeTable", bind(GL_TEXTURE_3D, G.Table.GetTexture()));
-  if (exact)
+  if (points)
   {
     program->SetUniformi("controlPoints", bind(GL_TEXTURE_BUFFER, G.ControlPoints.GetTexture()));
     program->SetUniformi("numberOfControlPoints", G.ControlPoints.GetCount());
@@ -669,6 +716,28 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     program->SetUniformi("isoColors", bind(GL_TEXTURE_BUFFER, G.IsoColors.GetTexture()));
     program->SetUniformi("featurePoints", bind(GL_TEXTURE_BUFFER, G.Features.GetTexture()));
     program->SetUniformi("numberOfFeaturePoints", int(G.FeaturesUploaded.size()));
+  }
+  if (hybrid)
+  {
+    program->SetUniformi("integralTable", bind(GL_TEXTURE_2D, G.Integral));
+    program->SetUniformi("pointTable", bind(GL_TEXTURE_2D, G.PointTable));
+    program->SetUniformi("cellFlags", bind(GL_TEXTURE_3D, G.CellFlags));
+    program->SetUniformi("featurePoints", bind(GL_TEXTURE_BUFFER, G.Features.GetTexture()));
+    const int features = int(G.FeaturesUploaded.size());
+    program->SetUniformi("numberOfFeaturePoints", features);
+    int steps = 0;
+    while ((1 << steps) < features + 1)
+    {
+      ++steps;
+    }
+    program->SetUniformi("featureSearchSteps", steps);
+    program->SetUniformf("chordTolerance", float(this->ChordTolerance));
+    const double nodes = double(gumPreIntegratedVolumeFrame::IntegralNodes() - 1);
+    const double range = F.TableRange[1] - F.TableRange[0];
+    // node coordinate u = s * x + y; the scalar width of one node
+    const float toNode[3] = { float(nodes / range), float(-F.TableRange[0] * nodes / range),
+      float(range / nodes) };
+    program->SetUniform3f("scalarToNode", toNode);
   }
   SetRayUniforms(program, cam, indexToWorld, dcmc, W, H);
   program->SetUniformMatrix4x4("MCDCMatrix", mcdcF);

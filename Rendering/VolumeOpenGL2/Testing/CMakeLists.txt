@@ -90,7 +90,8 @@ if (VTK_WRAP_PYTHON)
     trilinear_smooth_ramp narrow_blobs_200_parallel narrow_blobs_200_perspective
     narrow_blobs_1000_parallel narrow_blobs_1000_perspective narrow_frog_200_parallel
     narrow_frog_200_perspective narrow_frog_1000_parallel narrow_frog_1000_perspective
-    isosurfaces_mixed isosurfaces_only isosurfaces_frog_perspective)
+    isosurfaces_mixed isosurfaces_only isosurfaces_frog_perspective
+    hybrid_narrow_tents hybrid_skipping_changes_no_pixel)
   # shaded isosurfaces (thesis §5.1) against the reference's exact gradients and lights
   gum_pt_python_test(PreIntegratedVolumeShading TestPreIntegratedVolumeShading
     headlight_parallel scene_lights_perspective frog_perspective fast_2d_shades_as_exact

@@ -74,6 +74,11 @@ uniform int numberOfLights;  // GUM_SHADE: at most 8
 uniform vec3 lightDirections[8]; // GUM_SHADE: world, unit, towards the light
 uniform vec3 lightDiffuse[8];
 uniform vec3 lightSpecular[8];
+uniform int featureSearchSteps; // GUM_MODE 2: ceil(log2(numberOfFeaturePoints + 1))
+uniform sampler2D integralTable; // GUM_MODE 2: (K.rgb, T) at the nodes, rows overlapping by one
+uniform sampler2D pointTable;    // GUM_MODE 2: (emission rgb, tau) at the same nodes
+uniform usampler3D cellFlags;    // GUM_MODE 2: per cell, bit 0 hot, bit 1 a hot cell near
+uniform vec3 scalarToNode;       // GUM_MODE 2: node coordinate u = s x + y; z: a node's width
 
 //VTK::Output::Dec
 
@@ -117,7 +122,7 @@ void gumOver(inout vec4 color, vec4 c)
   color += (1.0 - color.a) * c;
 }
 
-#if GUM_CELLS
+#if GUM_CELLS || GUM_MODE == 2
 // the value at point c: FULL's texel; ADAPTIVE: the adaptive texture's reconstruction there
 float gumCorner(ivec3 c)
 {
@@ -129,6 +134,9 @@ float gumCorner(ivec3 c)
   return (volumeIntegral != 0 ? floor(v + 0.5) : v) + volumeShift;
 #endif
 }
+#endif
+
+#if GUM_CELLS
 
 // Binary searches written without a loop (llvmpipe's loop budget): 16 halvings, enough for
 // 65535 entries (more control points take the looped gumFirstAbove).
@@ -212,6 +220,9 @@ void gumLoadCell(ivec3 c, out vec4 A, out vec4 B, out bool hot)
   }
 }
 
+#endif
+
+#if GUM_CELLS || GUM_MODE == 2
 float gumTrilinear(vec4 A, vec4 B, vec3 f)
 {
   return A.x + dot(A.yzw, f) + dot(B.xyz, vec3(f.x * f.y, f.x * f.z, f.y * f.z)) +
@@ -275,6 +286,9 @@ float gumSolve(vec4 q, float c, float lo, float hi, float slo, float shi)
   return w;
 }
 
+#endif
+
+#if GUM_CELLS
 // no extinction over the control-point interval k (nothing to add; GUM_ASSOCIATED: never)
 bool gumTransparentInterval(int k)
 {
@@ -349,6 +363,9 @@ void gumCubicPart(vec4 q, int k, float wa, float wb, float sa, float sb, float L
 #endif
 }
 
+#endif
+
+#if GUM_CELLS || GUM_MODE == 2
 // extrema of the cubic q in (0, 1) (roots of its derivative), ascending; 1 where none
 vec2 gumExtrema(vec4 q)
 {
@@ -382,6 +399,9 @@ vec2 gumExtrema(vec4 q)
   return vec2(r0, r1);
 }
 
+#endif
+
+#if GUM_CELLS
 // the start of a segment: the polynomial q of w in [0, 1] over the world length L (a voxel
 // cell's cubic, or a chord: q linear) and its first monotone part [0, r.x]
 void gumStartSegment(vec4 qq, float LL, out vec4 q, out float L, out vec2 r, out int part,
@@ -447,6 +467,183 @@ vec3 gumShade(vec3 rgb, vec3 g, vec3 toEye)
 }
 #endif
 
+#if GUM_MODE == 2
+// HYBRID: the integral functions (thesis Eqs. 2.10-2.12) at node coordinate u = m(s), the
+// hardware's linear filter inside a row (rows overlap by one node)
+vec4 gumNodeLookup(sampler2D table, float s)
+{
+  const float W = float(GUM_INTEGRAL_WIDTH);
+  const float R = float(GUM_INTEGRAL_ROWS);
+  float u = clamp(s * scalarToNode.x + scalarToNode.y, 0.0, R * (W - 1.0));
+  float row = min(floor(u / (W - 1.0)), R - 1.0);
+  float x = u - row * (W - 1.0);
+  return texture(table, vec2((x + 0.5) / W, (row + 0.5) / R));
+}
+
+// premultiplied colour and opacity of a piece of world length l along which s runs linearly
+// from sa to sb: the mean extinction and emission over [sa, sb] from the integral functions
+// ((K(sb) - K(sa)) / (sb - sa)), or for a piece within two nodes' width the values at its
+// middle; opacity exact for that mean, colour as if the emission were in constant ratio to the
+// extinction along the piece (exact for a constant colour; thesis §2.5 with gum's
+// self-attenuation, PreIntegrationMethod::IntegralFunctionsAttenuated)
+vec4 gumIntegralPiece(float sa, float sb, float l)
+{
+  float h = scalarToNode.z;
+  float ds = sb - sa;
+  vec4 mean = (gumNodeLookup(integralTable, sb) - gumNodeLookup(integralTable, sa)) /
+    (abs(ds) > 0.0 ? ds : 1.0);
+  mean = abs(ds) < 2.0 * h ? gumNodeLookup(pointTable, 0.5 * (sa + sb)) : mean;
+  float depth = max(mean.w, 0.0) * l;
+  float alpha = depth < 1.0e-3 ? depth * (1.0 - 0.5 * depth) : 1.0 - exp(-depth);
+  float ratio = depth < 1.0e-3 ? 1.0 - 0.5 * depth : alpha / depth;
+  return vec4(max(mean.rgb, vec3(0.0)) * (l * ratio), alpha);
+}
+
+// first feature point > s (strictly) or >= s: featureSearchSteps halvings
+int gumFeatureAbove(float s, bool strictly)
+{
+  int low = 0;
+  int high = numberOfFeaturePoints;
+  for (int i = 0; i < featureSearchSteps; ++i)
+  {
+    int mid = (low + high) / 2;
+    float v = texelFetch(featurePoints, mid).x;
+    bool below = strictly ? !(v > s) : v < s;
+    low = (low < high && below) ? mid + 1 : low;
+    high = (low < high && !below) ? mid : high;
+  }
+  return low;
+}
+
+// the part [wa, wb] of the cubic q (world length L for w in [0, 1]) with scalars sa -> sb inside
+// the feature interval of width `width`: m chords within chordTolerance of the cubic (the
+// chord's deviation h^2/8 max|s''| against the width), each from the integral functions
+void gumHotPiece(vec4 q, float wa, float wb, float sa, float sb, float L, float width,
+  inout vec4 color)
+{
+  float curvature = max(abs(2.0 * q.z + 6.0 * q.w * wa), abs(2.0 * q.z + 6.0 * q.w * wb));
+  float need = (wb - wa) * sqrt(curvature / (8.0 * chordTolerance * max(width, 1.0e-30)));
+  int m = int(clamp(ceil(need), 1.0, float(GUM_MAX_PIECES)));
+  float w0 = wa;
+  float s0 = sa;
+  for (int i = 1; i <= m; ++i)
+  {
+    float w1 = i == m ? wb : wa + (wb - wa) * (float(i) / float(m));
+    float s1 = i == m ? sb : gumPoly(q, w1);
+    gumOver(color, gumIntegralPiece(s0, s1, L * (w1 - w0)));
+    w0 = w1;
+    s0 = s1;
+  }
+}
+
+// the width of the feature interval a piece lies in before crossing feature j (running up:
+// (f[j - 1], f[j]); down: (f[j], f[j + 1])); unbounded intervals: the scalar range
+float gumFeatureWidth(int j, bool up)
+{
+  int a = up ? j - 1 : j;
+  int b = a + 1;
+  bool bounded = a >= 0 && b < numberOfFeaturePoints;
+  float fa = texelFetch(featurePoints, clamp(a, 0, numberOfFeaturePoints - 1)).x;
+  float fb = texelFetch(featurePoints, clamp(b, 0, numberOfFeaturePoints - 1)).x;
+  return bounded ? fb - fa : 1.0e30;
+}
+
+// One hot cell: the cubic q of the cell's part of the ray (w in [0, 1], world length L), cut
+// at its extrema into monotone parts and each part at the feature points it crosses
+// (safeguarded Newton), every piece into chords within chordTolerance (gumHotPiece)
+void gumHotCell(vec4 q, float L, inout vec4 color)
+{
+  vec2 r = gumExtrema(q);
+  float w0 = 0.0;
+  float s0 = q.x;
+  for (int part = 0; part < 3; ++part)
+  {
+    float wEnd = part == 0 ? r.x : (part == 1 ? r.y : 1.0);
+    if (wEnd > w0)
+    {
+      float sEnd = gumPoly(q, wEnd);
+      bool up = sEnd > s0;
+      int j = up ? gumFeatureAbove(s0, true) : gumFeatureAbove(s0, false) - 1;
+      float wc = w0;
+      float sc = s0;
+      for (int c = 0; c < numberOfFeaturePoints; ++c)
+      {
+        float f = texelFetch(featurePoints, clamp(j, 0, numberOfFeaturePoints - 1)).x;
+        bool inside = up ? (j < numberOfFeaturePoints && f < sEnd) : (j >= 0 && f > sEnd);
+        if (!inside)
+        {
+          break;
+        }
+        float wf = gumSolve(q, f, wc, wEnd, sc, sEnd);
+        gumHotPiece(q, wc, wf, sc, f, L, gumFeatureWidth(j, up), color);
+        wc = wf;
+        sc = f;
+        j += up ? 1 : -1;
+      }
+      gumHotPiece(q, wc, wEnd, sc, sEnd, L, gumFeatureWidth(j, up), color);
+      w0 = wEnd;
+      s0 = sEnd;
+    }
+  }
+}
+
+// A step [t, tn] (s0 -> s1) that starts near a hot cell: its voxel cells (3D DDA); the hot
+// ones on their cubic, the others merged into chords between them
+void gumHotStep(vec3 o, vec3 d, vec3 inv, ivec3 cell, float t, float tn, float s0, float s1,
+  float lengthPerT, inout vec4 color)
+{
+  ivec3 cellStep = ivec3(d.x > 0.0 ? 1 : -1, d.y > 0.0 ? 1 : -1, d.z > 0.0 ? 1 : -1);
+  vec3 tDelta = abs(inv);
+  ivec3 cellMax = ivec3(dimensions) - 2;
+  vec3 tNext = (vec3(cell) + vec3(greaterThan(cellStep, ivec3(0))) - o) * inv;
+  float ta = t;
+  float tc = t;
+  float sc = s0;
+  for (int i = 0; i < 64; ++i)
+  {
+    float tExit = min(min(tNext.x, tNext.y), tNext.z);
+    float tb = min(tExit, tn);
+    if (tb > ta && (texelFetch(cellFlags, cell, 0).r & 1u) != 0u)
+    {
+      float c000 = gumCorner(cell);
+      float c100 = gumCorner(cell + ivec3(1, 0, 0));
+      float c010 = gumCorner(cell + ivec3(0, 1, 0));
+      float c110 = gumCorner(cell + ivec3(1, 1, 0));
+      float c001 = gumCorner(cell + ivec3(0, 0, 1));
+      float c101 = gumCorner(cell + ivec3(1, 0, 1));
+      float c011 = gumCorner(cell + ivec3(0, 1, 1));
+      float c111 = gumCorner(cell + ivec3(1, 1, 1));
+      vec4 A = vec4(c000, c100 - c000, c010 - c000, c001 - c000);
+      vec4 B = vec4(c110 - c100 - c010 + c000, c101 - c100 - c001 + c000,
+        c011 - c010 - c001 + c000, c111 - c110 - c101 - c011 + c100 + c010 + c001 - c000);
+      vec3 fa = o + ta * d - vec3(cell);
+      vec3 fb = o + tb * d - vec3(cell);
+      float sa = gumTrilinear(A, B, fa);
+      if (ta > tc && gumFinite(sc) && gumFinite(sa))
+      {
+        gumOver(color, gumIntegralPiece(sc, sa, (ta - tc) * lengthPerT));
+      }
+      gumHotCell(gumCubic(A, B, fa, fb - fa), (tb - ta) * lengthPerT, color);
+      tc = tb;
+      sc = gumTrilinear(A, B, fb);
+    }
+    if (tExit >= tn)
+    {
+      break;
+    }
+    int axis = tNext.x <= tNext.y ? (tNext.x <= tNext.z ? 0 : 2) : (tNext.y <= tNext.z ? 1 : 2);
+    cell[axis] += cellStep[axis];
+    tNext[axis] += tDelta[axis];
+    cell = clamp(cell, ivec3(0), cellMax);
+    ta = max(ta, tb);
+  }
+  if (tn > tc && gumFinite(sc) && gumFinite(s1))
+  {
+    gumOver(color, gumIntegralPiece(sc, s1, (tn - tc) * lengthPerT));
+  }
+}
+#endif
+
 // exit parameter of the ray o + t d (inverse direction inv) from the box [lo, hi]
 float gumExit(vec3 o, vec3 inv, vec3 lo, vec3 hi)
 {
@@ -456,9 +653,51 @@ float gumExit(vec3 o, vec3 inv, vec3 lo, vec3 hi)
   return min(min(t.x, t.y), t.z);
 }
 
+// The block of the sample at t, kept while the ray is inside it (t < tBlockExit): its value
+// (0 transparent, 1 integrate, 2 exact cells) is fetched once per block, not once per step.
+void gumEnterBlock(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float t, inout float tBlockExit,
+  inout uint blockValue)
+{
+  if (t >= tBlockExit)
+  {
+    vec3 p = o + t * d;
+    ivec3 block = clamp(ivec3(floor(p / blockSize)), ivec3(0), ivec3(blockCounts) - 1);
+    blockValue = texelFetch(blocks, block, 0).r;
+    vec3 lo = vec3(block) * blockSize;
+    tBlockExit = gumExit(o, inv, lo, min(lo + blockSize, boxMax));
+  }
+}
+
 // Empty-space skipping: at a sample t in a transparent block the ray jumps to its last sample
 // position inside that block (k, s0 and the counters follow; done: the ray ends there).
 float gumSkip(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, float dt, float t,
+  inout int k, inout int skips, inout int samples, inout float s0, inout bool done,
+  inout float tBlockExit, inout uint blockValue)
+{
+  gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
+  if (blockValue == 0u)
+  {
+    int k2 = int(floor((tBlockExit - tIn) / dt));
+    if (k2 > k)
+    {
+      ++skips;
+      k = k2;
+      t = tIn + float(k2) * dt;
+      done = t >= tOut; // the rest of the ray lies in this block
+      if (!done)
+      {
+        s0 = gumSample(o + t * d);
+        ++samples;
+      }
+    }
+  }
+  return t;
+}
+
+// Empty-space skipping of the exact cells' loop: at a sample t in a transparent block the ray
+// jumps to its last sample position inside that block (k, s0 and the counters follow; done:
+// the ray ends there); the block is looked up at every step.
+float gumSkipHere(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, float dt, float t,
   inout int k, inout int skips, inout int samples, inout float s0, inout bool done)
 {
   vec3 p = o + t * d;
@@ -524,30 +763,77 @@ void main()
   int skips = 0;
   float terminated = 0.0;
   bool done = false;
-#if !GUM_CELLS
+  float tBlockExit = -1.0; // the current block: p(t) lies in it while t < tBlockExit
+  uint blockValue = 1u;
+#if GUM_MODE == 2
+  // HYBRID: one sample per iteration (or a jump over a transparent block, as below); a step
+  // that starts in a cell near a hot one walks its cells (gumHotStep), every other step is one
+  // chord from the integral functions
+  ivec3 cellMax = ivec3(dimensions) - 2;
   while (!done)
   {
+    float tn = tIn + float(k + 1) * dt;
+    bool jump = false;
+    int k2 = k + 1;
 #if GUM_SKIP
-    t = gumSkip(o, d, inv, boxMax, tIn, tOut, dt, t, k, skips, samples, s0, done);
+    gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
+    k2 = int(floor((tBlockExit - tIn) / dt));
+    jump = blockValue == 0u && k2 > k;
+    tn = jump ? tIn + float(k2) * dt : tn;
+    skips += jump ? 1 : 0;
 #endif
-    if (!done)
+    bool last = tn >= tOut;
+    tn = last ? tOut : tn;
+    float s1 = gumSample(o + tn * d);
+    ++samples;
+    float l = (tn - t) * lengthPerT;
+    ivec3 cell = clamp(ivec3(floor(o + t * d)), ivec3(0), cellMax);
+    bool near = !jump && l > 0.0 && (texelFetch(cellFlags, cell, 0).r & 2u) != 0u;
+    if (!jump && !near && l > 0.0 && gumFinite(s0) && gumFinite(s1))
     {
-      float tn = tIn + float(k + 1) * dt;
-      bool last = tn >= tOut;
-      tn = last ? tOut : tn;
-      float s1 = gumSample(o + tn * d);
-      ++samples;
-      float l = (tn - t) * lengthPerT;
-      if (l > 0.0 && gumFinite(s0) && gumFinite(s1))
-      {
-        gumOver(color, gumPair(s0, s1, l));
-      }
-      terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
-      done = last || terminated > 0.0 || samples >= maximumSamples;
-      s0 = s1;
-      t = tn;
-      ++k;
+      gumOver(color, gumIntegralPiece(s0, s1, l));
     }
+    if (near)
+    {
+      gumHotStep(o, dd, inv, cell, t, tn, s0, s1, lengthPerT, color);
+    }
+    terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+    done = last || terminated > 0.0 || samples >= maximumSamples;
+    s0 = s1;
+    t = tn;
+    k = jump ? k2 : k + 1;
+  }
+#elif !GUM_CELLS
+  // One sample per iteration: the next step's far end, or (GUM_SKIP) at a sample in a
+  // transparent block the block's last sample position, with no pair (every segment before it
+  // lies inside the block). The block's value is fetched once per block (gumEnterBlock).
+  while (!done)
+  {
+    float tn = tIn + float(k + 1) * dt;
+    bool jump = false;
+    int k2 = k + 1;
+#if GUM_SKIP
+    gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
+    k2 = int(floor((tBlockExit - tIn) / dt));
+    jump = blockValue == 0u && k2 > k;
+    tn = jump ? tIn + float(k2) * dt : tn;
+    skips += jump ? 1 : 0;
+#endif
+    bool last = tn >= tOut;
+    tn = last ? tOut : tn;
+    float s1 = gumSample(o + tn * d);
+    ++samples;
+    float l = (tn - t) * lengthPerT;
+    if (!jump && l > 0.0 && gumFinite(s0) && gumFinite(s1))
+    {
+      gumOver(color, gumPair(s0, s1, l));
+    }
+    terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+    // a jump to the box's exit ends the ray: the rest lies in the transparent block
+    done = last || terminated > 0.0 || samples >= maximumSamples;
+    s0 = s1;
+    t = tn;
+    k = jump ? k2 : k + 1;
   }
 #else
   // One flat loop, one event per iteration: a step (phase 0), one voxel cell of a step that
@@ -618,7 +904,7 @@ void main()
     {
 #if GUM_SKIP
       float before = t;
-      t = gumSkip(o, d, inv, boxMax, tIn, tOut, dt, t, k, skips, samples, s0, done);
+      t = gumSkipHere(o, d, inv, boxMax, tIn, tOut, dt, t, k, skips, samples, s0, done);
       walking = walking && t == before;
 #endif
       if (!done)

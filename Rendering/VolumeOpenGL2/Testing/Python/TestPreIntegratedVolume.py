@@ -144,6 +144,82 @@ class TestPreIntegratedVolume(unittest.TestCase):
     def test_narrow_frog_1000_perspective(self):
         self.check_narrow("frog", 1.0 / 1000.0, False)
 
+    def test_hybrid_narrow_tents(self):
+        """HYBRID: every step one chord from the integral functions, the exact cubic only in the
+        voxel cells whose range holds a feature point. The issue's bound, RMS <= 0.5/255 at one
+        voxel, on narrow tents (synthetic and real volume) and a smooth ramp; it rejects the
+        chord (FAST_2D: 1-9/255) and tents moved by one width. The ramp's nodes lie at the
+        data's ends: no cell is hot there."""
+        cases = (("blobs", 1.0 / 200.0, True), ("frog", 1.0 / 1000.0, True),
+                 ("blobs", 1.0 / 1000.0, False))
+        for name, width, parallel in cases:
+            if name == "blobs":
+                img, lo, hi, unit = V.blobs(32), 0.0, 255.0, 2.0
+            else:
+                img = V.frog()
+                (lo, hi), unit = img.GetPointData().GetScalars().GetRange(), 4.0
+            size = (48, 48)
+            cam = V.view_of(img, parallel=parallel)
+            ref = V.reference(img, V.tents(width, unit=unit, low=lo, high=hi), cam, size)
+            self.assertGreater(ref[..., 3].max(), 0.04)
+            hot = []
+
+            def rms(mode, shift=0.0):
+                prop = V.tents(width, centres=(0.35 + shift, 0.62 + shift), unit=unit, low=lo,
+                               high=hi)
+                used = []
+                a, _ = V.render(img, prop, cam, size=size, mode=mode, setup=lambda m: (
+                    exact_setup(m), m.SetSampleDistanceToOneVoxel(), used.append(m)))
+                hot.append(used[0].GetLastHotCells())
+                return V.covered_errors(a, ref)
+
+            mx, hybrid = rms(2)
+            self.assertGreater(hot[0], 0, "the tents make cells hot")
+            fast = rms(1)[1]
+            moved = rms(2, shift=width)[1]
+            print("HYBRID %s tents 1/%d %s: RMS %.3f max %.2f (%d hot cells); FAST_2D %.3f, "
+                  "moved tents %.3f /255" % (name, round(1.0 / width),
+                                            "parallel" if parallel else "perspective", hybrid,
+                                            mx, hot[0], fast, moved))
+            self.assertLessEqual(hybrid, 0.5)
+            self.assertGreater(fast, 0.5, "the bound rejects FAST_2D's chord")
+            self.assertGreater(moved, 0.5, "the bound rejects moved tents")
+        img = V.blobs()
+        lo, hi = img.GetPointData().GetScalars().GetRange()
+        size = max(img.GetBounds()[1::2])
+        cam = V.view_of(img, parallel=False)
+        prop = V.ramp(unit=size / 4.0, low=lo, high=hi, peak=0.5)
+        ref = V.reference(img, prop, cam, (64, 64))
+        used = []
+        a, _ = V.render(img, prop, cam, size=(64, 64), mode=2, setup=lambda m: (
+            exact_setup(m), m.SetSampleDistanceToOneVoxel(), used.append(m)))
+        m = used[0]
+        mx, rms_ramp = V.covered_errors(a, ref)
+        print("HYBRID smooth ramp, perspective: RMS %.3f max %.2f, %d hot cells" % (
+            rms_ramp, mx, m.GetLastHotCells()))
+        self.assertLessEqual(rms_ramp, 0.5)
+        self.assertEqual(m.GetLastHotCells(), 0)
+
+    def test_hybrid_skipping_changes_no_pixel(self):
+        """HYBRID with empty-space skipping: the same image as without (the frog's background
+        is transparent under tents that start above it)."""
+        img = V.frog()
+        lo, hi = img.GetPointData().GetScalars().GetRange()
+        prop = V.tents(1.0 / 200.0, unit=4.0, low=lo + 0.02 * (hi - lo), high=hi)
+        cam = V.view_of(img, parallel=False)
+        images, skips = [], []
+        for skipping in (True, False):
+            used = []
+            a, _ = V.render(img, prop, cam, size=(64, 64), mode=2, skipping=skipping,
+                            setup=lambda m: (exact_setup(m), used.append(m)))
+            images.append(a)
+            skips.append(used[0].GetLastBlockSkips())
+        print("HYBRID skipping: %d block skips, max difference %.3g" % (
+            skips[0], np.abs(images[0] - images[1]).max()))
+        self.assertGreater(skips[0], 0)
+        self.assertEqual(skips[1], 0)
+        self.assertEqual(np.abs(images[0] - images[1]).max(), 0.0)
+
     def check_isosurfaces(self, name, parallel, only, bound, wrong):
         """Flat isosurfaces through the exact cells against the image-data reference's (same
         crossings, IsoColor running up, IsoBackColor down, opacity), a semi-transparent one with
