@@ -587,61 +587,6 @@ void gumHotCell(vec4 q, float L, inout vec4 color)
   }
 }
 
-// A step [t, tn] (s0 -> s1) that starts near a hot cell: its voxel cells (3D DDA); the hot
-// ones on their cubic, the others merged into chords between them
-void gumHotStep(vec3 o, vec3 d, vec3 inv, ivec3 cell, float t, float tn, float s0, float s1,
-  float lengthPerT, inout vec4 color)
-{
-  ivec3 cellStep = ivec3(d.x > 0.0 ? 1 : -1, d.y > 0.0 ? 1 : -1, d.z > 0.0 ? 1 : -1);
-  vec3 tDelta = abs(inv);
-  ivec3 cellMax = ivec3(dimensions) - 2;
-  vec3 tNext = (vec3(cell) + vec3(greaterThan(cellStep, ivec3(0))) - o) * inv;
-  float ta = t;
-  float tc = t;
-  float sc = s0;
-  for (int i = 0; i < 64; ++i)
-  {
-    float tExit = min(min(tNext.x, tNext.y), tNext.z);
-    float tb = min(tExit, tn);
-    if (tb > ta && (texelFetch(cellFlags, cell, 0).r & 1u) != 0u)
-    {
-      float c000 = gumCorner(cell);
-      float c100 = gumCorner(cell + ivec3(1, 0, 0));
-      float c010 = gumCorner(cell + ivec3(0, 1, 0));
-      float c110 = gumCorner(cell + ivec3(1, 1, 0));
-      float c001 = gumCorner(cell + ivec3(0, 0, 1));
-      float c101 = gumCorner(cell + ivec3(1, 0, 1));
-      float c011 = gumCorner(cell + ivec3(0, 1, 1));
-      float c111 = gumCorner(cell + ivec3(1, 1, 1));
-      vec4 A = vec4(c000, c100 - c000, c010 - c000, c001 - c000);
-      vec4 B = vec4(c110 - c100 - c010 + c000, c101 - c100 - c001 + c000,
-        c011 - c010 - c001 + c000, c111 - c110 - c101 - c011 + c100 + c010 + c001 - c000);
-      vec3 fa = o + ta * d - vec3(cell);
-      vec3 fb = o + tb * d - vec3(cell);
-      float sa = gumTrilinear(A, B, fa);
-      if (ta > tc && gumFinite(sc) && gumFinite(sa))
-      {
-        gumOver(color, gumIntegralPiece(sc, sa, (ta - tc) * lengthPerT));
-      }
-      gumHotCell(gumCubic(A, B, fa, fb - fa), (tb - ta) * lengthPerT, color);
-      tc = tb;
-      sc = gumTrilinear(A, B, fb);
-    }
-    if (tExit >= tn)
-    {
-      break;
-    }
-    int axis = tNext.x <= tNext.y ? (tNext.x <= tNext.z ? 0 : 2) : (tNext.y <= tNext.z ? 1 : 2);
-    cell[axis] += cellStep[axis];
-    tNext[axis] += tDelta[axis];
-    cell = clamp(cell, ivec3(0), cellMax);
-    ta = max(ta, tb);
-  }
-  if (tn > tc && gumFinite(sc) && gumFinite(s1))
-  {
-    gumOver(color, gumIntegralPiece(sc, s1, (tn - tc) * lengthPerT));
-  }
-}
 #endif
 
 // exit parameter of the ray o + t d (inverse direction inv) from the box [lo, hi]
@@ -766,42 +711,122 @@ void main()
   float tBlockExit = -1.0; // the current block: p(t) lies in it while t < tBlockExit
   uint blockValue = 1u;
 #if GUM_MODE == 2
-  // HYBRID: one sample per iteration (or a jump over a transparent block, as below); a step
-  // that starts in a cell near a hot one walks its cells (gumHotStep), every other step is one
-  // chord from the integral functions
+  // HYBRID: one flat loop. The plain steps run in a loop of their own (one sample, or a jump
+  // over a transparent block as below, and one chord from the integral functions); a step that
+  // starts in a cell near a hot one leaves it, and each iteration of the outer loop walks one
+  // voxel cell of that step (3D DDA; the hot ones on their cubic, gumHotCell, the others merged
+  // into chords between them). llvmpipe executes a loop body under a mask for all lanes of a
+  // SIMD group, a nested loop at least once per iteration: a walk nested in every step cost
+  // 3x the plain steps even with 0.3 % of the cells hot
+  ivec3 cellStep = ivec3(dd.x > 0.0 ? 1 : -1, dd.y > 0.0 ? 1 : -1, dd.z > 0.0 ? 1 : -1);
+  vec3 tDelta = abs(inv);
   ivec3 cellMax = ivec3(dimensions) - 2;
+  bool walking = false; // the step [t, tn] (s0 -> s1) is walked cell by cell
+  float tn = t;
+  float s1 = s0;
+  bool last = false;
+  ivec3 cell = ivec3(0);
+  vec3 tNext = vec3(0.0);
+  float ta = t; // the walk's position; (tc, sc): the end of the last hot cell (chord start)
+  float tc = t;
+  float sc = s0;
+  int events = 0;
   while (!done)
   {
-    float tn = tIn + float(k + 1) * dt;
-    bool jump = false;
-    int k2 = k + 1;
+    done = ++events > 8 * maximumSamples; // a safety bound: every event advances the ray
+    while (!walking && !done)
+    {
+      tn = tIn + float(k + 1) * dt;
+      bool jump = false;
+      int k2 = k + 1;
 #if GUM_SKIP
-    gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
-    k2 = int(floor((tBlockExit - tIn) / dt));
-    jump = blockValue == 0u && k2 > k;
-    tn = jump ? tIn + float(k2) * dt : tn;
-    skips += jump ? 1 : 0;
+      gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
+      k2 = int(floor((tBlockExit - tIn) / dt));
+      jump = blockValue == 0u && k2 > k;
+      tn = jump ? tIn + float(k2) * dt : tn;
+      skips += jump ? 1 : 0;
 #endif
-    bool last = tn >= tOut;
-    tn = last ? tOut : tn;
-    float s1 = gumSample(o + tn * d);
-    ++samples;
-    float l = (tn - t) * lengthPerT;
-    ivec3 cell = clamp(ivec3(floor(o + t * d)), ivec3(0), cellMax);
-    bool near = !jump && l > 0.0 && (texelFetch(cellFlags, cell, 0).r & 2u) != 0u;
-    if (!jump && !near && l > 0.0 && gumFinite(s0) && gumFinite(s1))
-    {
-      gumOver(color, gumIntegralPiece(s0, s1, l));
+      last = tn >= tOut;
+      tn = last ? tOut : tn;
+      s1 = gumSample(o + tn * d);
+      ++samples;
+      float l = (tn - t) * lengthPerT;
+      ivec3 c0 = clamp(ivec3(floor(o + t * d)), ivec3(0), cellMax);
+      walking = !jump && l > 0.0 && (texelFetch(cellFlags, c0, 0).r & 2u) != 0u;
+      if (walking)
+      {
+        cell = c0;
+        tNext = (vec3(c0) + vec3(greaterThan(cellStep, ivec3(0))) - o) * inv;
+        ta = t;
+        tc = t;
+        sc = s0;
+      }
+      else
+      {
+        if (!jump && l > 0.0 && gumFinite(s0) && gumFinite(s1))
+        {
+          gumOver(color, gumIntegralPiece(s0, s1, l));
+        }
+        terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+        done = last || terminated > 0.0 || samples >= maximumSamples;
+        s0 = s1;
+        t = tn;
+        k = jump ? k2 : k + 1;
+      }
     }
-    if (near)
+    if (walking && !done)
     {
-      gumHotStep(o, dd, inv, cell, t, tn, s0, s1, lengthPerT, color);
+      // one cell of the walked step: its part [ta, tb]
+      float tExit = min(min(tNext.x, tNext.y), tNext.z);
+      float tb = min(tExit, tn);
+      if (tb > ta && (texelFetch(cellFlags, cell, 0).r & 1u) != 0u)
+      {
+        float c000 = gumCorner(cell);
+        float c100 = gumCorner(cell + ivec3(1, 0, 0));
+        float c010 = gumCorner(cell + ivec3(0, 1, 0));
+        float c110 = gumCorner(cell + ivec3(1, 1, 0));
+        float c001 = gumCorner(cell + ivec3(0, 0, 1));
+        float c101 = gumCorner(cell + ivec3(1, 0, 1));
+        float c011 = gumCorner(cell + ivec3(0, 1, 1));
+        float c111 = gumCorner(cell + ivec3(1, 1, 1));
+        vec4 A = vec4(c000, c100 - c000, c010 - c000, c001 - c000);
+        vec4 B = vec4(c110 - c100 - c010 + c000, c101 - c100 - c001 + c000,
+          c011 - c010 - c001 + c000, c111 - c110 - c101 - c011 + c100 + c010 + c001 - c000);
+        vec3 fa = o + ta * dd - vec3(cell);
+        vec3 fb = o + tb * dd - vec3(cell);
+        float sa = gumTrilinear(A, B, fa);
+        if (ta > tc && gumFinite(sc) && gumFinite(sa))
+        {
+          gumOver(color, gumIntegralPiece(sc, sa, (ta - tc) * lengthPerT));
+        }
+        gumHotCell(gumCubic(A, B, fa, fb - fa), (tb - ta) * lengthPerT, color);
+        tc = tb;
+        sc = gumTrilinear(A, B, fb);
+      }
+      if (tExit < tn)
+      {
+        int axis =
+          tNext.x <= tNext.y ? (tNext.x <= tNext.z ? 0 : 2) : (tNext.y <= tNext.z ? 1 : 2);
+        cell[axis] += cellStep[axis];
+        tNext[axis] += tDelta[axis];
+        cell = clamp(cell, ivec3(0), cellMax);
+        ta = max(ta, tb);
+      }
+      else
+      {
+        // the chord from the last hot cell to the step's end; the step is done
+        if (tn > tc && gumFinite(sc) && gumFinite(s1))
+        {
+          gumOver(color, gumIntegralPiece(sc, s1, (tn - tc) * lengthPerT));
+        }
+        walking = false;
+        terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
+        done = last || terminated > 0.0 || samples >= maximumSamples;
+        s0 = s1;
+        t = tn;
+        ++k;
+      }
     }
-    terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
-    done = last || terminated > 0.0 || samples >= maximumSamples;
-    s0 = s1;
-    t = tn;
-    k = jump ? k2 : k + 1;
   }
 #elif !GUM_CELLS
   // One sample per iteration: the next step's far end, or (GUM_SKIP) at a sample in a
