@@ -53,6 +53,14 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       SCRIPT TestSwitchMappers.py ARGS "${_gum_plugin}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
+  # issue 15 item 4: the first frame's preparation as the representation's progress in its
+  # RequestData, none during a render
+  if (GUM_PVBATCH)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.Progress
+      RUNNER "${GUM_PVBATCH}" --force-offscreen-rendering
+      SCRIPT TestVolumeProgress.py ARGS "${_gum_plugin}"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 120)
+  endif ()
   if (GUM_PVPYTHON AND GUM_PVSERVER)
     gum_add_python_test(NAME Plugin.VolumeRepresentation.ClientServer
       RUNNER "${CMAKE_CURRENT_SOURCE_DIR}/run_netns.sh" "${GUM_PVPYTHON}"

@@ -4,7 +4,13 @@
 #include "gumPreIntegratedProjectedTetrahedraMapper.h"
 #include "gumTetrahedralRayCastMapper.h"
 
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkInformation.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkVolumeRepresentationPreprocessor.h>
 
 vtkStandardNewMacro(gumUnstructuredGridVolumeRepresentation);
 
@@ -20,6 +26,78 @@ gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation
 }
 
 gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentation() = default;
+
+int gumUnstructuredGridVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  this->PrepareGumMapper();
+  return 1;
+}
+
+void gumUnstructuredGridVolumeRepresentation::PrepareGumMapper()
+{
+  vtkAbstractVolumeMapper* active = this->GetActiveVolumeMapper();
+  const bool pt = active == this->GumMapper.Get();
+  if (!pt && active != this->GumRayCastMapper.Get())
+  {
+    return;
+  }
+  // the grid the render's piece is a shallow copy of (vtkPVDataDeliveryManager), on the
+  // processes that have data; the mapper reports what is wrong with it at its render
+  vtkUnstructuredGrid* grid =
+    vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0));
+  if (!grid || grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  // the scalars UpdateMapperParameters will select (point scalars only: gum renders no others)
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  if (!info || !info->Has(vtkDataObject::FIELD_NAME()) ||
+    !info->Has(vtkDataObject::FIELD_ASSOCIATION()) ||
+    info->Get(vtkDataObject::FIELD_ASSOCIATION()) != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return;
+  }
+  std::string name = info->Get(vtkDataObject::FIELD_NAME());
+  if (this->UseSeparateOpacityArray)
+  {
+    name += "_and_opacity"; // vtkVolumeRepresentation::AppendOpacityComponent
+  }
+  vtkDataArray* scalars = grid->GetPointData()->GetArray(name.c_str());
+  if (!scalars)
+  {
+    return;
+  }
+  // only while preparing: a ProgressEvent of this representation during a render is what
+  // must not happen (see the class documentation)
+  const unsigned long tag = active->AddObserver(vtkCommand::ProgressEvent, this,
+    &gumUnstructuredGridVolumeRepresentation::ForwardPrepareProgress);
+  this->SetProgressText(
+    pt ? "gum Volume: mesh model and sort tables" : "gum Volume: mesh model and cell layout");
+  if (pt)
+  {
+    this->GumMapper->PrepareData(grid, scalars);
+  }
+  else
+  {
+    this->GumRayCastMapper->PrepareData(grid, scalars);
+  }
+  this->SetProgressText(nullptr);
+  active->RemoveObserver(tag);
+}
+
+void gumUnstructuredGridVolumeRepresentation::ForwardPrepareProgress(
+  vtkObject* caller, unsigned long, void*)
+{
+  if (vtkAlgorithm* mapper = vtkAlgorithm::SafeDownCast(caller))
+  {
+    this->UpdateProgress(mapper->GetProgress());
+  }
+}
 
 gumPreIntegratedProjectedTetrahedraMapper* gumUnstructuredGridVolumeRepresentation::GetGumMapper()
 {
@@ -166,6 +244,16 @@ int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfTableBuilds()
 int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfSorts()
 {
   return this->GumMapper->GetNumberOfSorts();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumNumberOfDataBuilds()
+{
+  return this->GumMapper->GetNumberOfDataBuilds();
+}
+
+int gumUnstructuredGridVolumeRepresentation::GetGumRayCastNumberOfDataBuilds()
+{
+  return this->GumRayCastMapper->GetNumberOfDataBuilds();
 }
 
 int gumUnstructuredGridVolumeRepresentation::GetGumLastNumberOfAddedControlPoints()

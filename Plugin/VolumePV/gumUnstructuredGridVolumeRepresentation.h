@@ -16,6 +16,16 @@
  * meaning and ranges); the getters of the last frame's statistics let tests read back what the
  * mapper of this process did.
  *
+ * Progress: RequestData, after the superclass's preprocessing, has the active gum mapper build
+ * what its frames need without OpenGL (PrepareData: mesh model, face adjacency, per-cell data,
+ * the sort's phase I; seconds at millions of cells) and reports that as this representation's
+ * ProgressEvent (UpdateProgress), in the data-pipeline phase where ParaView's progress handler
+ * shows an algorithm's progress (the progress bar, servermanager.SetProgressPrintingEnabled in
+ * pvpython). The render then only sorts and uploads, and this representation reports nothing
+ * during it: a progress event inside a render lets the GUI repaint while the frame's OpenGL
+ * state is half set (issue 15: 'Error in cache state for GL_BLEND', a crash). The mapper's own
+ * ProgressEvent still covers its first frame.
+ *
  * @sa gumPreIntegratedProjectedTetrahedraMapper, vtkUnstructuredGridVolumeRepresentation
  */
 #ifndef gumUnstructuredGridVolumeRepresentation_h
@@ -80,6 +90,10 @@ public:
   int GetGumLastDrawnCells();
   int GetGumNumberOfTableBuilds();
   int GetGumNumberOfSorts();
+  /// Per-cell data each gum mapper of this process built from an input (PrepareData in
+  /// RequestData, or a render that found them out of date).
+  int GetGumNumberOfDataBuilds();
+  int GetGumRayCastNumberOfDataBuilds();
   /// Control points the transfer-function conversion added (e.g. for a diverging colour map).
   int GetGumLastNumberOfAddedControlPoints();
   /// The opacity mapping each gum mapper of this process uses (tests).
@@ -91,10 +105,19 @@ protected:
   gumUnstructuredGridVolumeRepresentation();
   ~gumUnstructuredGridVolumeRepresentation() override;
 
+  /// The superclass's RequestData, then PrepareGumMapper.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// PrepareData of the active gum mapper (none: nothing) on the preprocessed grid with the
+  /// scalars the render will select, its progress as this representation's.
+  void PrepareGumMapper();
+
   vtkSmartPointer<gumPreIntegratedProjectedTetrahedraMapper> GumMapper;
   vtkSmartPointer<gumTetrahedralRayCastMapper> GumRayCastMapper;
 
 private:
+  /// The mapper's ProgressEvent during PrepareGumMapper as this representation's.
+  void ForwardPrepareProgress(vtkObject* caller, unsigned long event, void* data);
+
   gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) = delete;
   void operator=(const gumUnstructuredGridVolumeRepresentation&) = delete;
 };

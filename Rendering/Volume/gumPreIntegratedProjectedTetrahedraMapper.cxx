@@ -164,14 +164,14 @@ bool gumPreIntegratedProjectedTetrahedraMapper::CheckInput(
 
 //------------------------------------------------------------------------------------------------
 bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
-  vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+  vtkUnstructuredGrid* grid, vtkDataArray* scalars, double geometryEnd)
 {
   gumProjectedTetrahedraFrame& F = *this->Frame;
   if (F.InputChanged(this, grid, scalars))
   {
     F.HostGeometryReleased = false;
     F.FlagsKey.clear();
-    if (F.BuildGeometry(this, grid, scalars, F.Geometry, PROGRESS_GEOMETRY))
+    if (F.BuildGeometry(this, grid, scalars, F.Geometry, geometryEnd))
     {
       double thick = 0.0;
       gum::Status tt = gum::AverageCellThickness(F.Adapter.Mesh(), thick);
@@ -180,7 +180,48 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
       F.Sorter.SetMesh(&F.Adapter.Mesh(), F.GeometryVersion);
     }
   }
+  else if (geometryEnd == PROGRESS_GEOMETRY)
+  {
+    F.BeginFrameAfterPrepare(this); // a frame on data PrepareData built
+  }
   return F.CheckGeometry(this, F.Geometry);
+}
+
+int gumPreIntegratedProjectedTetrahedraMapper::GetNumberOfDataBuilds()
+{
+  return this->Frame->DataBuilds;
+}
+
+//------------------------------------------------------------------------------------------------
+bool gumPreIntegratedProjectedTetrahedraMapper::PrepareData(
+  vtkUnstructuredGrid* input, vtkDataArray* scalars)
+{
+  gumProjectedTetrahedraFrame& F = *this->Frame;
+  if (!F.CheckUnstructuredData(this, input, scalars))
+  {
+    return false;
+  }
+  if (F.IsBuiltInput(input, scalars))
+  {
+    // built already (here or by a frame): nothing to do, no progress
+    return F.LastInputError.empty();
+  }
+  F.ReportsProgress = false;
+  bool ok = this->PrepareGeometry(input, scalars, PREPARE_GEOMETRY);
+  if (ok)
+  {
+    // the sort's phase I: face adjacency (by position), orientations, components
+    gumFrameProgress progress(this, PREPARE_GEOMETRY, 1.0);
+    const gum::Status st = F.Sorter.Prepare(&progress);
+    if (!st.HasResult())
+    {
+      vtkErrorMacro("visibility sort: " << st.message);
+      ok = false;
+    }
+  }
+  F.EndProgress(this);
+  F.PreparedAhead = ok;
+  return ok;
 }
 
 //------------------------------------------------------------------------------------------------

@@ -334,6 +334,24 @@ public:
   vtkGetMacro(TableLength, double);
   ///@}
 
+  /**
+   * Builds ahead of the first Render what the frames of `input` need and no OpenGL context,
+   * camera or transfer function: the mesh model with its face adjacency (faces paired by
+   * position), the per-cell data of projection and the visibility sort's phase I (the seconds
+   * of a first frame at millions of cells). Reports its progress as this mapper's ProgressEvent
+   * from 0 to 1. `scalars`: the point scalars to render (one tuple per point of `input`; null:
+   * the mapper's scalar selection, as Render takes it). A later Render whose input has the same
+   * contents (the same vtkPoints, vtkCellArray, cell types and scalars, unmodified, e.g. a
+   * shallow copy of `input`) uses them: its own progress then covers the tables, the first sort
+   * and the upload. Without PrepareData the first Render builds them. Nothing is done, and no
+   * progress reported, when they are built for these contents already. A representation calls
+   * it in its RequestData, where ParaView shows an algorithm's progress (gum Volume does).
+   * Returns false after reporting why (the checks of Render).
+   */
+  bool PrepareData(vtkUnstructuredGrid* input, vtkDataArray* scalars = nullptr);
+  /// Per-cell data built from an input since creation (by PrepareData or a Render).
+  int GetNumberOfDataBuilds();
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -353,8 +371,11 @@ protected:
   /// The input: a vtkUnstructuredGrid with point scalars, a renderer with a non-empty viewport.
   bool CheckInput(
     vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars);
-  /// The per-cell data (gum::BuildProjectedTetrahedraGeometry) when the input changed.
-  bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  /// The per-cell data (gum::BuildProjectedTetrahedraGeometry) when the input changed, with
+  /// progress from 0 to `geometryEnd` (PROGRESS_GEOMETRY in a frame, PREPARE_GEOMETRY in
+  /// PrepareData).
+  bool PrepareGeometry(
+    vtkUnstructuredGrid* grid, vtkDataArray* scalars, double geometryEnd = PROGRESS_GEOMETRY);
   /// The tables of `property` for the frame's geometry through its
   /// gumTransferFunctionTableCache, with the statistics.
   bool PrepareTables(vtkVolumeProperty* property);
@@ -382,6 +403,8 @@ protected:
   static constexpr double PROGRESS_TABLES = 0.4;
   static constexpr double PROGRESS_SORTED = 0.85;
   static constexpr double PROGRESS_UPLOADED = 0.95;
+  /// PrepareData's progress at the end of the per-cell data (then the sort's phase I to 1).
+  static constexpr double PREPARE_GEOMETRY = 0.5;
 
   int Mode = EXACT;
   int OpacityMapping = LINEAR_ATTENUATION;

@@ -208,6 +208,32 @@ void gumTetrahedralRayCastMapper::Render(vtkRenderer*, vtkVolume*)
 void gumTetrahedralRayCastMapper::ReleaseGraphicsResources(vtkWindow*) {}
 
 //------------------------------------------------------------------------------------------------
+bool gumTetrahedralRayCastMapper::PrepareData(vtkUnstructuredGrid* input, vtkDataArray* scalars)
+{
+  gumRayCastFrame& F = *this->Frame;
+  if (!F.CheckUnstructuredData(this, input, scalars))
+  {
+    return false;
+  }
+  if (input->GetNumberOfCells() >= (vtkIdType(1) << 29))
+  {
+    vtkErrorMacro("the mesh has " << input->GetNumberOfCells()
+                                  << " cells; the ray caster supports fewer than 2^29");
+    return false;
+  }
+  if (F.IsBuiltInput(input, scalars))
+  {
+    return F.LastInputError.empty(); // built already: nothing to do, no progress
+  }
+  F.ReportsProgress = false;
+  // the frame's data stages (per-cell data, adjacency, layout) onto [0, 1]
+  const bool ok = this->PrepareGeometry(input, scalars, 1.0 / PROGRESS_LAYOUT);
+  F.EndProgress(this);
+  F.PreparedAhead = ok;
+  return ok;
+}
+
+//------------------------------------------------------------------------------------------------
 bool gumTetrahedralRayCastMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol)
 {
   gumRayCastFrame& F = *this->Frame;
@@ -462,7 +488,8 @@ void gumTetrahedralRayCastMapper::CutNearPlane(vtkRenderer* ren)
 }
 
 /// The per-cell layout and the boundary faces, rebuilt when the input or its scalars changed.
-bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+bool gumTetrahedralRayCastMapper::PrepareGeometry(
+  vtkUnstructuredGrid* grid, vtkDataArray* scalars, double progressScale)
 {
   gumRayCastFrame& F = *this->Frame;
   if (F.InputChanged(this, grid, scalars))
@@ -474,9 +501,10 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
     F.StateKey.clear();
     // rays walk from a cell into its neighbour across coincident faces of cells that share no
     // points (BuildGeometry matches faces by position), as in the merged twin
-    if (F.BuildGeometry(this, grid, scalars, F.Geometry, PROGRESS_GEOMETRY))
+    if (F.BuildGeometry(this, grid, scalars, F.Geometry, progressScale * PROGRESS_GEOMETRY))
     {
-      gumFrameProgress adjacency(this, PROGRESS_GEOMETRY, PROGRESS_ADJACENCY);
+      gumFrameProgress adjacency(
+        this, progressScale * PROGRESS_GEOMETRY, progressScale * PROGRESS_ADJACENCY);
       const gum::Status as = F.Adapter.Mesh().HasAdjacency()
         ? gum::Status()
         : F.Adapter.Mesh().BuildAdjacency(&adjacency);
@@ -487,13 +515,22 @@ bool gumTetrahedralRayCastMapper::PrepareGeometry(vtkUnstructuredGrid* grid, vtk
       }
       else
       {
-        F.ReportProgress(this, PROGRESS_ADJACENCY);
+        F.ReportProgress(this, progressScale * PROGRESS_ADJACENCY);
         BuildLayout(F.Adapter.Mesh(), F);
-        F.ReportProgress(this, PROGRESS_LAYOUT);
+        F.ReportProgress(this, progressScale * PROGRESS_LAYOUT);
       }
     }
   }
+  else if (progressScale == 1.0)
+  {
+    F.BeginFrameAfterPrepare(this); // a frame on data PrepareData built
+  }
   return F.CheckGeometry(this, F.Geometry);
+}
+
+int gumTetrahedralRayCastMapper::GetNumberOfDataBuilds()
+{
+  return this->Frame->DataBuilds;
 }
 
 /// The transfer function (EXACT) or its 3D table (TABLE), through the shared cache.

@@ -296,6 +296,17 @@ public:
   /// The GL_RENDERER string of the last render ("" before the first).
   const char* GetRendererString() { return this->RendererString.c_str(); }
 
+  /**
+   * Builds ahead of the first Render what the frames of `input` need and no OpenGL context,
+   * camera or transfer function (per-cell data, face adjacency by position, the per-cell
+   * layout), reporting this mapper's ProgressEvent from 0 to 1; as
+   * gumPreIntegratedProjectedTetrahedraMapper::PrepareData (see there: `scalars`, when a Render
+   * uses them, what it reports then). Returns false after reporting why.
+   */
+  bool PrepareData(vtkUnstructuredGrid* input, vtkDataArray* scalars = nullptr);
+  /// Per-cell data built from an input since creation (by PrepareData or a Render).
+  int GetNumberOfDataBuilds();
+
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -310,7 +321,10 @@ protected:
   ///@{
   /// The steps of PrepareFrame (after the shared input checks; the camera between geometry and
   /// tables): each false after reporting why.
-  bool PrepareGeometry(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  /// The per-cell data, when the input changed, with progress at `progressScale` times the
+  /// frame's (1 in a frame; PrepareData maps the data stages onto [0, 1]).
+  bool PrepareGeometry(
+    vtkUnstructuredGrid* grid, vtkDataArray* scalars, double progressScale = 1.0);
   bool PrepareTables(vtkVolumeProperty* property);
   bool PrepareState(vtkUnstructuredGrid* grid);
   bool PrepareGradients(vtkVolumeProperty* property, vtkDataArray* scalars);

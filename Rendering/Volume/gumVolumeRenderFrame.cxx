@@ -6,11 +6,14 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObject.h>
+#include <vtkPoints.h>
 #include <vtkRenderer.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGridVolumeMapper.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -31,6 +34,16 @@ void gumVolumeRenderFrame::ReportProgress(vtkAlgorithm* mapper, double fraction)
   if (this->ReportsProgress)
   {
     mapper->UpdateProgress(fraction);
+  }
+}
+
+void gumVolumeRenderFrame::BeginFrameAfterPrepare(vtkAlgorithm* mapper)
+{
+  if (this->PreparedAhead)
+  {
+    this->PreparedAhead = false;
+    this->ReportsProgress = true;
+    mapper->UpdateProgress(0.0);
   }
 }
 
@@ -170,6 +183,19 @@ bool gumVolumeRenderFrame::CheckUnstructuredInput(vtkUnstructuredGridVolumeMappe
     }
     return false;
   }
+  scalars = nullptr; // the mapper's selection
+  return this->CheckUnstructuredData(mapper, grid, scalars);
+}
+
+bool gumVolumeRenderFrame::CheckUnstructuredData(
+  vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, vtkDataArray*& scalars)
+{
+  auto once = [this](const std::string& m) { return this->FirstTime(m); };
+  if (!grid)
+  {
+    vtkErrorWithObjectMacro(mapper, "no input");
+    return false;
+  }
   if (grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0)
   {
     if (once("empty"))
@@ -177,6 +203,19 @@ bool gumVolumeRenderFrame::CheckUnstructuredInput(vtkUnstructuredGridVolumeMappe
       vtkWarningWithObjectMacro(mapper, "the input mesh is empty: nothing to draw");
     }
     return false;
+  }
+  if (scalars)
+  {
+    // given by the caller (PrepareData): it must be a field on the points of this grid
+    if (scalars->GetNumberOfTuples() != grid->GetNumberOfPoints())
+    {
+      vtkErrorWithObjectMacro(mapper,
+        "the scalars \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
+                         << scalars->GetNumberOfTuples() << " tuples, the mesh has "
+                         << grid->GetNumberOfPoints() << " points");
+      return false;
+    }
+    return true;
   }
   int cellFlag = 0;
   scalars = vtkAbstractMapper::GetScalars(grid, mapper->GetScalarMode(),
@@ -195,9 +234,60 @@ bool gumVolumeRenderFrame::CheckUnstructuredInput(vtkUnstructuredGridVolumeMappe
         << (scalars->GetName() ? scalars->GetName() : "") << "\"): pre-integration needs point "
         << "scalars interpolated linearly in each tetrahedron; convert them with "
            "vtkCellDataToPointData");
+    scalars = nullptr;
     return false;
   }
   return true;
+}
+
+namespace
+{
+/// The parts of an unstructured input that its per-cell data are built from, with their MTimes.
+void BuiltInputParts(
+  vtkUnstructuredGrid* grid, vtkDataArray* scalars, vtkObject* parts[4], vtkMTimeType times[4])
+{
+  parts[0] = grid->GetPoints();
+  parts[1] = grid->GetCells();
+  parts[2] = grid->GetCellTypesArray();
+  parts[3] = scalars;
+  for (int i = 0; i < 4; ++i)
+  {
+    times[i] = parts[i] ? parts[i]->GetMTime() : 0;
+  }
+}
+} // namespace
+
+bool gumVolumeRenderFrame::IsBuiltInput(vtkUnstructuredGrid* grid, vtkDataArray* scalars) const
+{
+  if (!grid || (grid == this->Input && grid->GetMTime() != this->InputTime))
+  {
+    return false; // the grid the data were built from, modified since
+  }
+  vtkObject* parts[4];
+  vtkMTimeType times[4];
+  BuiltInputParts(grid, scalars, parts, times);
+  for (int i = 0; i < 4; ++i)
+  {
+    if (parts[i] != this->BuiltParts[i].Get() || times[i] != this->BuiltTimes[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void gumVolumeRenderFrame::SetBuiltInput(vtkUnstructuredGrid* grid, vtkDataArray* scalars)
+{
+  vtkObject* parts[4];
+  BuiltInputParts(grid, scalars, parts, this->BuiltTimes);
+  for (int i = 0; i < 4; ++i)
+  {
+    this->BuiltParts[i] = parts[i];
+  }
+  this->Input = grid;
+  this->InputTime = grid->GetMTime();
+  this->Scalars = scalars;
+  this->ScalarsTime = scalars ? scalars->GetMTime() : 0;
 }
 
 bool gumVolumeRenderFrame::SetNumberOfIsoValues(int n)
@@ -318,15 +408,17 @@ std::vector<float> gumVolumeRenderFrame::PackIsosurfaces(
 bool gumVolumeRenderFrame::InputChanged(
   vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars)
 {
-  if (grid == this->Input && grid->GetMTime() == this->InputTime && scalars == this->Scalars &&
-    scalars->GetMTime() == this->ScalarsTime)
+  if (this->IsBuiltInput(grid, scalars))
   {
+    // the same contents (also a shallow copy of the grid PrepareData was given): the grid the
+    // device reads from now on
+    this->Input = grid;
+    this->InputTime = grid->GetMTime();
     return false;
   }
-  this->Input = grid;
-  this->InputTime = grid->GetMTime();
-  this->Scalars = scalars;
-  this->ScalarsTime = scalars->GetMTime();
+  this->SetBuiltInput(grid, scalars);
+  this->PreparedAhead = false;
+  ++this->DataBuilds;
   this->LastInputError.clear();
   ++this->GeometryVersion;
   this->Tables.Invalidate();

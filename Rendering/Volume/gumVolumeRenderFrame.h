@@ -20,6 +20,7 @@
 
 #include "gum/PreIntegrationTable.h"
 
+#include <vtkSmartPointer.h>
 #include <vtkType.h>
 
 #include <cstdint>
@@ -92,6 +93,25 @@ public:
    */
   bool CheckUnstructuredInput(vtkUnstructuredGridVolumeMapper* mapper, vtkRenderer* ren,
     vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars);
+  /**
+   * The data checks of CheckUnstructuredInput, without a renderer (a mapper's PrepareData):
+   * `grid` with points and cells, and point scalars: `scalars` where given (one tuple per point
+   * of `grid`), else the mapper's scalar selection. False after the message (warnings once).
+   */
+  bool CheckUnstructuredData(
+    vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, vtkDataArray*& scalars);
+
+  ///@{
+  /**
+   * The contents an unstructured mapper built its per-cell data from: the grid's vtkPoints,
+   * vtkCellArray and cell types and the scalars, each by object and MTime, so that a shallow
+   * copy of the grid (ParaView's delivered piece of the grid a representation prepared in its
+   * RequestData) counts as the same input, while the same grid object modified (a changed
+   * MTime) does not. The parts are held, so the adapter's views of them stay valid.
+   */
+  bool IsBuiltInput(vtkUnstructuredGrid* grid, vtkDataArray* scalars) const;
+  void SetBuiltInput(vtkUnstructuredGrid* grid, vtkDataArray* scalars);
+  ///@}
 
   /// Whether `message` is given for the first time (each warning is given once).
   bool FirstTime(const std::string& message) { return this->Reported.insert(message).second; }
@@ -103,14 +123,18 @@ public:
   vtkMTimeType InputTime = 0;
   vtkDataArray* Scalars = nullptr;
   vtkMTimeType ScalarsTime = 0;
-  std::string LastInputError; ///< reported once per input state
+  std::string LastInputError;                   ///< reported once per input state
+  vtkSmartPointer<vtkObjectBase> BuiltParts[4]; ///< SetBuiltInput: points, cells, types, scalars
+  vtkMTimeType BuiltTimes[4] = { 0, 0, 0, 0 };
+  int DataBuilds = 0; ///< inputs InputChanged found changed (the mappers' NumberOfDataBuilds)
 
   ///@{
   /**
    * The per-cell data step of the tetrahedral mappers (gumPreIntegratedProjectedTetrahedraMapper,
    * gumTetrahedralRayCastMapper), errors and warnings reported on `mapper`.
-   * InputChanged: whether `grid` or `scalars` changed (pointer or MTime) since the last call;
-   * then it records them, clears LastInputError, steps GeometryVersion, invalidates the tables
+   * InputChanged: whether `grid` or `scalars` changed since the last call (IsBuiltInput: a
+   * shallow copy of the same contents has not; DataBuilds counts the changes); then it records
+   * them, clears LastInputError, steps GeometryVersion, invalidates the tables
    * and starts reporting progress on `mapper` (a rebuild takes seconds on a large mesh).
    * BuildGeometry: `geometry` of the changed input: the Adapter on `grid` with faces matched by
    * position (cells that share no points sort and are walked as their merged twin, each with
@@ -199,6 +223,12 @@ public:
   void ReportProgress(vtkAlgorithm* mapper, double fraction);
   /// UpdateProgress(1) where this frame reports progress, and the frame stops reporting.
   void EndProgress(vtkAlgorithm* mapper);
+  /// The per-cell data were built by the mapper's PrepareData, outside a frame: the first
+  /// frame on them (tables, first sort, upload) still reports its progress, from 0.
+  bool PreparedAhead = false;
+  /// At a frame whose per-cell data are current: where they were PreparedAhead, this frame
+  /// reports its progress (UpdateProgress(0) now), once.
+  void BeginFrameAfterPrepare(vtkAlgorithm* mapper);
 };
 
 /**

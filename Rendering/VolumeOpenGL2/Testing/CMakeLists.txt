@@ -47,7 +47,8 @@ if (VTK_WRAP_PYTHON)
     discontinuous_field_keeps_both_sides)
   # progress events of a first frame (issue 15 item 4), both unstructured mappers
   gum_pt_python_test(MapperProgress TestMapperProgress
-    projected_tetrahedra ray_caster check_rejects_wrong_progress)
+    projected_tetrahedra ray_caster prepare_projected_tetrahedra prepare_ray_caster
+    check_rejects_wrong_progress)
   # the PT mapper's memory accounting at 1 M tets against VmRSS / VmHWM (issue 15 item 2)
   gum_pt_python_test(MapperMemory TestMapperMemory reported_bytes_per_tet)
   gum_pt_python_test(PreIntegratedPTTables TestTableAxes

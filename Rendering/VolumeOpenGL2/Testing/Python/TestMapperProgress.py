@@ -2,10 +2,17 @@
 """Progress of a mapper's first frame (issue 15 item 4): the frame that builds the per-cell data
 (adjacency by position, cell data, tables, first sort, upload) takes seconds on large meshes, so
 gum's mappers report it as their vtkCommand::ProgressEvent, rising from 0 to 1, and ParaView's
-progress bar moves. Frames that only sort again report nothing; a data change reports again."""
+progress bar moves. Frames that only sort again report nothing; a data change reports again.
+
+PrepareData builds the data stages ahead of the first frame (gum Volume calls it in its
+RequestData): it reports 0 to 1 itself, nothing when called again; a render of a shallow copy of
+the prepared grid reuses it (the same picture as a mapper that built in its frame), one of a deep
+copy builds again (negative control), and bad input gets an error and False."""
 import os
 import sys
 import unittest
+
+import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -41,6 +48,13 @@ def progress_problem(values):
     return None
 
 
+def _wrong_length_array():
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+    a = vtkFloatArray()
+    a.SetNumberOfTuples(3)  # not one tuple per point
+    return a
+
+
 class TestMapperProgress(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -72,6 +86,60 @@ class TestMapperProgress(unittest.TestCase):
 
     def test_ray_caster(self):
         self.check(gum.gumTetrahedralRayCastMapper())
+
+    def check_prepare(self, make):
+        from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+
+        prepared = make()
+        prepared.CaptureImageOn()
+        values = []
+        prepared.AddObserver("ProgressEvent", lambda o, e: values.append(o.GetProgress()))
+        self.assertTrue(prepared.PrepareData(self.grid))
+        problem = progress_problem(values)
+        self.assertIsNone(problem, "PrepareData: %s (%r)" % (problem, values))
+        self.assertEqual(prepared.GetNumberOfDataBuilds(), 1)
+        del values[:]
+        self.assertTrue(prepared.PrepareData(self.grid))
+        self.assertEqual(values, [], "PrepareData of prepared data reports nothing")
+        self.assertEqual(prepared.GetNumberOfDataBuilds(), 1)
+        # the render's piece in ParaView: a shallow copy of the prepared grid
+        copy = vtkUnstructuredGrid()
+        copy.ShallowCopy(self.grid)
+        scene = S.Scene(copy, S.two_rings(), S.camera(parallel=True), size=(64, 64),
+                        mode=0, mapper=prepared)
+        image = scene.render()
+        self.assertEqual(prepared.GetNumberOfDataBuilds(), 1, "the render reused the data")
+        # the frame's own stages (tables, first sort, upload) still report, once
+        run = frame_events(values)
+        self.assertIsNone(progress_problem(run), "the first frame after PrepareData: %r" % values)
+        lazy_mapper = make()
+        lazy_mapper.CaptureImageOn()
+        lazy = S.Scene(self.grid, S.two_rings(), S.camera(parallel=True), size=(64, 64),
+                       mode=0, mapper=lazy_mapper)
+        reference = lazy.render()
+        self.assertGreater(reference[..., 3].max(), 0.05, "the scene shows the volume")
+        self.assertEqual(np.abs(image - reference).max(), 0.0,
+                         "prepared and lazily built data draw the same picture")
+        # negative control: a deep copy has other arrays, so the data are built again
+        deep = vtkUnstructuredGrid()
+        deep.DeepCopy(self.grid)
+        prepared.SetInputData(deep)
+        scene.render()
+        self.assertEqual(prepared.GetNumberOfDataBuilds(), 2, "a deep copy is built again")
+        # bad input: an error, False, nothing built
+        bad = make()
+        errors = []
+        bad.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
+        self.assertFalse(bad.PrepareData(None))
+        self.assertFalse(bad.PrepareData(self.grid, _wrong_length_array()))
+        self.assertEqual(len(errors), 2, "an error for each bad call")
+        self.assertEqual(bad.GetNumberOfDataBuilds(), 0)
+
+    def test_prepare_projected_tetrahedra(self):
+        self.check_prepare(gum.gumPreIntegratedProjectedTetrahedraMapper)
+
+    def test_prepare_ray_caster(self):
+        self.check_prepare(gum.gumTetrahedralRayCastMapper)
 
     def test_check_rejects_wrong_progress(self):
         # negative controls: the check rejects what a broken report would look like
