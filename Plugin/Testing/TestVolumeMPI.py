@@ -235,6 +235,38 @@ if not args.serial and rank == 0:
           "fails (RMS %.2f, max %.0f)" % measure(shifted, serial)[:2])
     check(not equal(serial[:, ::-1].copy(), serial), "(negative control) mirrored fails")
 
+# --- FXAA on in a distributed render: gum Volume warns once (pvbatch only) ------------------
+# the warning is due where the picture is off the serial one: the FXAA render of the ranks is
+# compared with the serial image (which FXAA does not change) by the same criterion
+if not client and not args.stock and not args.fxaa:
+    from pv_test_support import capture_vtk_output  # noqa: E402
+    from vtkmodules.vtkCommonCore import vtkLogger  # noqa: E402
+
+    window, restore = capture_vtk_output()
+    cutoff = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    view.UseFXAA = 1
+    Render(view)
+    fxaa_path = os.path.join(args.outdir, "gumVolumeMPI-fxaa-warning-%s.png" % name)
+    SaveScreenshot(fxaa_path, view, ImageResolution=[SIZE, SIZE])
+    view.CameraPosition = [3.0, 2.4, 4.3]
+    Render(view)  # a second frame: no second warning
+    view.CameraPosition = [3.1, 2.3, 4.2]
+    view.UseFXAA = 0
+    vtkLogger.SetStderrVerbosity(cutoff)
+    restore()
+    warned = window.GetOutput().count("distributed render with the view's FXAA on")
+    if args.serial:
+        check(warned == 0, "a serial render with FXAA on gives no FXAA warning (%d)" % warned)
+    elif rank == 0 and nranks > 1:
+        check(warned == 1, "FXAA on in the %d-rank render: gum Volume warned once (%d)"
+              % (nranks, warned))
+        fx = M.read_png(fxaa_path)
+        check(not equal(fx, serial), "the warning is due: with FXAA on the %d-rank image is "
+              "off the serial one (RMS %.2f, max %.0f)" % ((nranks,) + measure(fx, serial)[:2]))
+    elif rank > 0 and warned:
+        check(False, "rank %d warned too (%d): only rank 0 should" % (rank, warned))
+
 # --- the filters on the ranks' parts (pvbatch only) ---------------------------------------
 # clean and properties run per rank on their part; convexification and edge collapse need the
 # whole mesh: on the distributed parts every rank reports an error and an empty output, on the

@@ -7,8 +7,11 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkInformation.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
+#include <vtkPVRenderView.h>
 #include <vtkPointData.h>
+#include <vtkProcessModule.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkVolumeRepresentationPreprocessor.h>
 
@@ -26,6 +29,49 @@ gumUnstructuredGridVolumeRepresentation::gumUnstructuredGridVolumeRepresentation
 }
 
 gumUnstructuredGridVolumeRepresentation::~gumUnstructuredGridVolumeRepresentation() = default;
+
+int gumUnstructuredGridVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    this->WarnAboutFXAA();
+  }
+  return 1;
+}
+
+void gumUnstructuredGridVolumeRepresentation::WarnAboutFXAA()
+{
+  vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  vtkAbstractVolumeMapper* active = this->GetActiveVolumeMapper();
+  if (this->WarnedAboutFXAA || !view || !view->GetUseFXAA() ||
+    !view->GetUseDistributedRenderingForRender() ||
+    (active != this->GumMapper.Get() && active != this->GumRayCastMapper.Get()))
+  {
+    return;
+  }
+  this->WarnedAboutFXAA = true;
+  // one message where the user reads it: the client (GUI, pvpython), or rank 0 of pvbatch;
+  // the servers' ranks stay silent
+  const int type = vtkProcessModule::GetProcessType();
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (type != vtkProcessModule::PROCESS_CLIENT &&
+    (type != vtkProcessModule::PROCESS_BATCH ||
+      (controller && controller->GetLocalProcessId() != 0)))
+  {
+    return;
+  }
+  vtkWarningMacro(
+    "gum Volume in a distributed render with the view's FXAA on: ParaView applies FXAA to the "
+    "composited image of a parallel or client/server render (not to a serial one), which "
+    "blurs the volume's silhouettes and sharp features away from the serial picture (up to "
+    "50/255 measured). Turn FXAA off for the serial picture: view.UseFXAA = 0, or the render "
+    "view's FXAA setting (Settings > Render View).");
+}
 
 int gumUnstructuredGridVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -105,6 +105,18 @@ protected:
   gumUnstructuredGridVolumeRepresentation();
   ~gumUnstructuredGridVolumeRepresentation() override;
 
+  /// The superclass's; at REQUEST_RENDER also WarnAboutFXAA.
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+  /**
+   * Once per representation, on the client (pvbatch: rank 0): a warning when a gum mapper
+   * draws in a distributed render (MPI ranks, client/server remote rendering) of a view with
+   * FXAA on. ParaView applies FXAA to the composited image of such a render and not to a
+   * builtin one, which moves the volume's silhouettes and sharp features off the serial
+   * picture (measured up to 50/255; Plugin.VolumeRepresentation.MPI).
+   */
+  void WarnAboutFXAA();
+
   /// The superclass's RequestData, then PrepareGumMapper.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// PrepareData of the active gum mapper (none: nothing) on the preprocessed grid with the
@@ -117,6 +129,7 @@ protected:
 private:
   /// The mapper's ProgressEvent during PrepareGumMapper as this representation's.
   void ForwardPrepareProgress(vtkObject* caller, unsigned long event, void* data);
+  bool WarnedAboutFXAA = false;
 
   gumUnstructuredGridVolumeRepresentation(const gumUnstructuredGridVolumeRepresentation&) = delete;
   void operator=(const gumUnstructuredGridVolumeRepresentation&) = delete;
