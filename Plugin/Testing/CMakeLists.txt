@@ -99,6 +99,14 @@ if (TARGET gum::RenderingVolumeOpenGL2)
       ENVIRONMENT "GUM_TEST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
                   "GUM_TEST_PLUGIN=${_gum_plugin}" "GUM_TEST_OUTDIR=${_gum_volume_out}"
       LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
+    # the first frame's progress in the GUI: the progress bar follows it during Update, nothing
+    # in the render (issue 15 item 4; b99a745's render-time progress broke the GUI's GL state)
+    gum_add_python_test(NAME Plugin.VolumeRepresentation.ProgressGUI
+      RUNNER "${GUM_PARAVIEW}" --dr
+      ARGS "--script=${CMAKE_CURRENT_SOURCE_DIR}/RunInParaViewGUI.py" --exit
+      ENVIRONMENT "GUM_TEST_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+                  "GUM_TEST_PLUGIN=${_gum_plugin}" "GUM_TEST_SCRIPT=TestVolumeProgress.py"
+      LABELS gum ParaView REQUIRE_OK TIMEOUT 180)
   endif ()
   if (GUM_PVBATCH)
     # gumOpacityMapping against ParaView's own Volume representation; no warning on a

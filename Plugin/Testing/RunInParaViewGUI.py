@@ -16,8 +16,14 @@ import sys
 
 _here = os.environ["GUM_TEST_SOURCE_DIR"]  # this folder (the GUI gives no __file__)
 sys.path.insert(0, _here)  # for the tests' shared helpers (pv_test_support)
-_test = os.path.join(_here, "TestVolumeRepresentation.py")
-sys.argv = [_test, os.environ["GUM_TEST_PLUGIN"], os.environ["GUM_TEST_OUTDIR"], "--gui"]
+# GUM_TEST_SCRIPT: another test of this folder to run in the GUI (TestVolumeProgress.py), with
+# the plugin and --gui as its arguments
+_script = os.environ.get("GUM_TEST_SCRIPT", "TestVolumeRepresentation.py")
+_test = os.path.join(_here, _script)
+if _script == "TestVolumeRepresentation.py":
+    sys.argv = [_test, os.environ["GUM_TEST_PLUGIN"], os.environ["GUM_TEST_OUTDIR"], "--gui"]
+else:
+    sys.argv = [_test, os.environ["GUM_TEST_PLUGIN"], "--gui"]
 try:
     runpy.run_path(_test, run_name="__main__")
 except SystemExit as e:

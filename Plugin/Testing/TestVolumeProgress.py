@@ -2,6 +2,10 @@
 progress in the data-pipeline phase, never during a render (issue 15 item 4).
 
     pvbatch TestVolumeProgress.py PLUGIN.so
+    paraview --script=RunInParaViewGUI.py  (GUM_TEST_SCRIPT=TestVolumeProgress.py: --gui)
+
+In the GUI the same checks hold while the Qt client's progress bar (pqProgressManager,
+pqProgressWidget, which repaints on each step) follows the representation's progress.
 
 gumUnstructuredGridVolumeRepresentation's RequestData has its active gum mapper build the mesh
 model, face adjacency, per-cell data (and for the pre-integrated mapper the sort's phase I) with
@@ -31,6 +35,7 @@ from paraview import servermanager  # noqa: E402
 from paraview.modules.vtkRemotingCore import vtkPVSession  # noqa: E402
 from pv_test_support import call_on, checker, new_view  # noqa: E402
 
+GUI = "--gui" in sys.argv[2:]
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 check, failures = checker(timed=False)
 
@@ -62,7 +67,7 @@ handler.AddObserver("ProgressEvent", lambda o, e: relayed.append(
 
 for mapper in ("gum pre-integrated", "gum ray cast"):
     src = gumMeshSource(MeshType=0, TargetNumberOfCells=60000)
-    view = new_view(64)
+    view = new_view(64, gui=GUI)
     disp = Show(src, view)
     disp.SetRepresentationType("gum Volume")
     ColorBy(disp, ("POINTS", "SphereDistance"))
@@ -137,4 +142,5 @@ for mapper in ("gum pre-integrated", "gum ray cast"):
     Delete(src)
 
 print("OK" if not failures else "FAILED: %d checks" % len(failures), flush=True)
-sys.exit(1 if failures else 0)
+if not GUI:  # the GUI's runner reads the last line; SystemExit would end its Python shell
+    sys.exit(1 if failures else 0)
