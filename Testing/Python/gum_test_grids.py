@@ -1,7 +1,9 @@
 """Small hand-made unstructured grids, gum's generated meshes, a message catcher and a filter
 runner, shared by the Python bad-input tests (Testing/Python/TestBadInput.py, the pre-integrated
 mapper's TestPreIntegratedPTBadInput.py), the visibility-sort test and the filter tests
-(tetrahedra, convexify, edge collapse)."""
+(tetrahedra, convexify, edge collapse); and, for the rendering tests (pt_scenes.py, the
+reference renderer's tests), a volume property from lists of points and gum's exact reference
+image."""
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
 
@@ -63,16 +65,60 @@ def observe(obj):
     return m
 
 
-def generated(kind, cells):
-    """gum's generated mesh `kind` of about `cells` tetrahedra (gumMeshSource, default seed and
-    jitter)."""
+def generated(kind, cells, jitter=0.0):
+    """gum's generated mesh `kind` of about `cells` tetrahedra (gumMeshSource, default seed),
+    its points jittered by `jitter` (gumMeshSource's default: 0)."""
     import gum  # (here: the hand-made grids above need only VTK)
 
     src = gum.gumMeshSource()
     src.SetMeshType(kind)
     src.SetTargetNumberOfCells(cells)
+    src.SetJitter(jitter)
     src.Update()
     return src.GetOutput()
+
+
+def volume_property(colours, opacities, unit, linear=False):
+    """A vtkVolumeProperty with the colours [(s, r, g, b)], the opacities [(s, o)] and the
+    opacity unit distance `unit`; `linear`: linear interpolation (else VTK's default)."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+
+    ctf = vtkColorTransferFunction()
+    for s, r, g, b in colours:
+        ctf.AddRGBPoint(s, r, g, b)
+    otf = vtkPiecewiseFunction()
+    for s, o in opacities:
+        otf.AddPoint(s, o)
+    prop = vtkVolumeProperty()
+    prop.SetColor(ctf)
+    prop.SetScalarOpacity(otf)
+    prop.SetScalarOpacityUnitDistance(unit)
+    if linear:
+        prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def reference_rgba(grid, prop, cam, size, mapping=None):
+    """gum's exact reference image of `grid` (gumReferenceRenderer) at `size` (w, h): float64
+    premultiplied RGBA, shape (h, w, 4); `mapping`: an OpacityMapping, default the
+    renderer's (LINEAR_ATTENUATION)."""
+    import gum
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    r = gum.gumReferenceRenderer()
+    if mapping is not None:
+        r.SetOpacityMapping(mapping)
+    r.SetInputData(grid)
+    r.SetVolumeProperty(prop)
+    r.SetCamera(cam)
+    r.SetSize(*size)
+    r.Update()
+    out = r.GetOutput()
+    w, h, _ = out.GetDimensions()
+    return vtk_to_numpy(out.GetPointData().GetArray("gumRGBA")).reshape(h, w, 4).astype(
+        np.float64)
 
 
 def run_filter(cls, grid, **settings):

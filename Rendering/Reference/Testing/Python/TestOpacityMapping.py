@@ -26,22 +26,13 @@ import gum
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.environ.get("GUM_SOURCE_DIR", os.path.join(HERE, "..", "..", "..", ".."))
 sys.path.insert(0, os.path.join(SRC, "Testing", "Python"))
-from gum_test_grids import generated, observe  # noqa: E402
+from gum_test_grids import generated, observe, reference_rgba, volume_property  # noqa: E402
 
 
 def ramp_property(lo, hi, opacity, unit):
     """Colour blue -> orange and opacity 0 -> `opacity`, both linear over [lo, hi]."""
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(lo, 0.1, 0.3, 0.9)
-    ctf.AddRGBPoint(hi, 0.9, 0.4, 0.1)
-    otf = vtkPiecewiseFunction()
-    otf.AddPoint(lo, 0.0)
-    otf.AddPoint(hi, opacity)
-    prop = vtkVolumeProperty()
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(unit)
-    return prop
+    return volume_property([(lo, 0.1, 0.3, 0.9), (hi, 0.9, 0.4, 0.1)], [(lo, 0.0), (hi, opacity)],
+                           unit)
 
 
 def rgba(renderer):
@@ -51,15 +42,7 @@ def rgba(renderer):
 
 
 def reference(grid, prop, cam, size, mapping=None):
-    r = gum.gumReferenceRenderer()
-    r.SetInputData(grid)
-    r.SetVolumeProperty(prop)
-    r.SetCamera(cam)
-    r.SetSize(size, size)
-    if mapping is not None:
-        r.SetOpacityMapping(mapping)
-    r.Update()
-    return rgba(r)
+    return reference_rgba(grid, prop, cam, (size, size), mapping)
 
 
 def projected_tetrahedra(grid, prop, size):

@@ -28,6 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.environ.get("GUM_SOURCE_DIR", os.path.join(HERE, "..", "..", "..", ".."))
 sys.path.insert(0, os.path.join(SRC, "Testing", "Python"))
 import gum_image_metrics  # noqa: E402
+from gum_test_grids import generated as mesh  # noqa: E402  (kind, cells, jitter)
 
 
 def image(a):
@@ -38,15 +39,6 @@ def image(a):
     im.SetDimensions(w, h, 1)
     im.GetPointData().SetScalars(numpy_to_vtk(a.reshape(h * w, c), deep=1))
     return im
-
-
-def mesh(kind, cells, jitter=0.0):
-    src = gum.gumMeshSource()
-    src.SetMeshType(kind)
-    src.SetTargetNumberOfCells(cells)
-    src.SetJitter(jitter)
-    src.Update()
-    return src.GetOutput()
 
 
 def rgba(renderer):

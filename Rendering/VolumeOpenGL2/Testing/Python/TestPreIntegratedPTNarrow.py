@@ -29,9 +29,6 @@ import unittest
 
 import numpy as np
 
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
-
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import pt_scenes as S  # noqa: E402  (also puts Testing/Python on the path)
@@ -69,37 +66,17 @@ def tent(grid, width, height=0.95, centre=0.5, widen=1.0):
     unit distance is width x the mesh size: the shell is about one optical depth thick."""
     lo, hi = grid.GetPointData().GetScalars().GetRange()
     c, hw = lo + centre * (hi - lo), 0.5 * width * widen * (hi - lo)
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
-    ctf.AddRGBPoint(c, 1.0, 0.9, 0.3)
-    ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
-    otf = vtkPiecewiseFunction()
-    for s, o in ((lo, 0.0), (c - hw, 0.0), (c, height), (c + hw, 0.0), (hi, 0.0)):
-        otf.AddPoint(s, o)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(width * size_of(grid))
-    prop.SetInterpolationTypeToLinear()
-    return prop
+    return S.volume_property([(lo, 0.2, 0.4, 1.0), (c, 1.0, 0.9, 0.3), (hi, 1.0, 0.3, 0.1)],
+                             [(lo, 0.0), (c - hw, 0.0), (c, height), (c + hw, 0.0), (hi, 0.0)],
+                             width * size_of(grid), linear=True)
 
 
 def ramp(grid, low, high, unit_fraction):
     """Opacity from `low` to `high` over the scalar range, unit distance a fraction of the mesh."""
     lo, hi = grid.GetPointData().GetScalars().GetRange()
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(lo, 0.1, 0.3, 1.0)
-    ctf.AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.2)
-    ctf.AddRGBPoint(hi, 1.0, 0.2, 0.1)
-    otf = vtkPiecewiseFunction()
-    otf.AddPoint(lo, low)
-    otf.AddPoint(hi, high)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(unit_fraction * size_of(grid))
-    prop.SetInterpolationTypeToLinear()
-    return prop
+    return S.volume_property(
+        [(lo, 0.1, 0.3, 1.0), (0.5 * (lo + hi), 0.9, 0.9, 0.2), (hi, 1.0, 0.2, 0.1)],
+        [(lo, low), (hi, high)], unit_fraction * size_of(grid), linear=True)
 
 
 def view(grid, parallel, azimuth=30.0):

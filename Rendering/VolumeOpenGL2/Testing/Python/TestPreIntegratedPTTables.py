@@ -10,9 +10,6 @@ import unittest
 
 import numpy as np
 
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
-
 import pt_scenes as S
 
 import gum
@@ -29,19 +26,9 @@ def tent(grid, width=1.0 / 200, centre=0.55, unit=0.25, peak=1.0):
     lo, hi = grid.GetPointData().GetScalars().GetRange()
     c = lo + centre * (hi - lo)
     hw = 0.5 * width * (hi - lo)
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
-    ctf.AddRGBPoint(0.5 * (lo + hi), 1.0, 0.9, 0.3)
-    ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
-    otf = vtkPiecewiseFunction()
-    for s, o in ((lo, 0.0), (c - hw, 0.0), (c, peak), (c + hw, 0.0), (hi, 0.0)):
-        otf.AddPoint(s, o)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(unit)
-    prop.SetInterpolationTypeToLinear()
-    return prop
+    return S.volume_property(
+        [(lo, 0.2, 0.4, 1.0), (0.5 * (lo + hi), 1.0, 0.9, 0.3), (hi, 1.0, 0.3, 0.1)],
+        [(lo, 0.0), (c - hw, 0.0), (c, peak), (c + hw, 0.0), (hi, 0.0)], unit, linear=True)
 
 
 # the scenes: the (peak opacity 1, i.e. 1 - 1e-6 after the clamp, unit distance 0.25:

@@ -16,8 +16,7 @@ import unittest
 
 import numpy as np
 
-from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkPiecewiseFunction, vtkUnstructuredGrid
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON, vtkUnstructuredGrid
 
 import pt_scenes as S  # also puts Testing/Python on the path
 from gum_test_grids import TWO, UNIT, observe, tets
@@ -46,20 +45,9 @@ def smooth(grid, scale=1.0):
     lo, hi = grid.GetPointData().GetScalars().GetRange()
     b = grid.GetBounds()
     size = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(lo, 0.2, 0.4, 1.0)
-    ctf.AddRGBPoint(0.5 * (lo + hi), 1.0, 0.9, 0.3)
-    ctf.AddRGBPoint(hi, 1.0, 0.3, 0.1)
-    otf = vtkPiecewiseFunction()
-    otf.AddPoint(lo, 0.0)
-    otf.AddPoint(0.5 * (lo + hi), 0.3 * scale)
-    otf.AddPoint(hi, 0.6 * scale)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(0.5 * size)
-    prop.SetInterpolationTypeToLinear()
-    return prop
+    return S.volume_property(
+        [(lo, 0.2, 0.4, 1.0), (0.5 * (lo + hi), 1.0, 0.9, 0.3), (hi, 1.0, 0.3, 0.1)],
+        [(lo, 0.0), (0.5 * (lo + hi), 0.3 * scale), (hi, 0.6 * scale)], 0.5 * size, linear=True)
 
 
 def view(grid, parallel, azimuth=30.0):

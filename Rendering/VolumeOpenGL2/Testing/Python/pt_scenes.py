@@ -8,9 +8,7 @@ import sys
 import numpy as np
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL render window)
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction, vtkRenderer,
-                                         vtkRenderWindow, vtkVolume, vtkVolumeProperty,
+from vtkmodules.vtkRenderingCore import (vtkCamera, vtkRenderer, vtkRenderWindow, vtkVolume,
                                          vtkWindowToImageFilter)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -20,40 +18,22 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.environ.get("GUM_SOURCE_DIR", os.path.join(HERE, "..", "..", "..", ".."))
 sys.path.insert(0, os.path.join(SRC, "Testing", "Python"))
 import gum_image_metrics as metrics  # noqa: E402,F401
+from gum_test_grids import generated as mesh  # noqa: E402,F401  (kind, cells, jitter)
+from gum_test_grids import reference_rgba, volume_property  # noqa: E402
 
 OUT = os.environ.get("GUM_TEST_OUTPUT", "/tmp")
-
-
-def mesh(kind, cells, jitter=0.0):
-    src = gum.gumMeshSource()
-    src.SetMeshType(kind)
-    src.SetTargetNumberOfCells(cells)
-    src.SetJitter(jitter)
-    src.Update()
-    return src.GetOutput()
 
 
 def two_rings(unit=0.25, scale=1.0, rings=((0.2, 0.035, 0.8), (0.45, 0.035, 0.6))):
     """Thesis Fig. 3.3: opacity zero except on two small intervals of the distance to the
     sphere; each ring a tent (centre, half width, peak opacity)."""
-    prop = vtkVolumeProperty()
-    ctf = vtkColorTransferFunction()
-    ctf.AddRGBPoint(0.0, 1.0, 0.9, 0.3)
-    ctf.AddRGBPoint(0.3, 1.0, 0.3, 0.1)
-    ctf.AddRGBPoint(0.6, 0.2, 0.4, 1.0)
-    ctf.AddRGBPoint(1.2, 0.2, 0.8, 1.0)
-    otf = vtkPiecewiseFunction()
-    otf.AddPoint(-1.0, 0.0)
+    colours = [(0.0, 1.0, 0.9, 0.3), (0.3, 1.0, 0.3, 0.1), (0.6, 0.2, 0.4, 1.0),
+               (1.2, 0.2, 0.8, 1.0)]
+    opacities = [(-1.0, 0.0)]
     for c, hw, peak in rings:
-        otf.AddPoint(c - hw, 0.0)
-        otf.AddPoint(c, min(peak * scale, 1.0))
-        otf.AddPoint(c + hw, 0.0)
-    otf.AddPoint(2.0, 0.0)
-    prop.SetColor(ctf)
-    prop.SetScalarOpacity(otf)
-    prop.SetScalarOpacityUnitDistance(unit)
-    prop.SetInterpolationTypeToLinear()
-    return prop
+        opacities += [(c - hw, 0.0), (c, min(peak * scale, 1.0)), (c + hw, 0.0)]
+    opacities.append((2.0, 0.0))
+    return volume_property(colours, opacities, unit, linear=True)
 
 
 def camera(parallel=True, azimuth=30.0, elevation=20.0, distance=5.0, angle=30.0,
@@ -123,18 +103,7 @@ class Scene:
 def reference(grid, prop, cam, size=(160, 160), mapping=None):
     """gum's exact reference image (float RGBA); `mapping`: an OpacityMapping, default the
     renderer's (LINEAR_ATTENUATION)."""
-    r = gum.gumReferenceRenderer()
-    if mapping is not None:
-        r.SetOpacityMapping(mapping)
-    r.SetInputData(grid)
-    r.SetVolumeProperty(prop)
-    r.SetCamera(cam)
-    r.SetSize(*size)
-    r.Update()
-    out = r.GetOutput()
-    w, h, _ = out.GetDimensions()
-    return vtk_to_numpy(out.GetPointData().GetArray("gumRGBA")).reshape(h, w, 4).astype(
-        np.float64)
+    return reference_rgba(grid, prop, cam, size, mapping)
 
 
 def constant_scalars(grid, value=0.5):
