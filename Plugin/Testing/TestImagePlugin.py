@@ -6,16 +6,11 @@ import sys
 from paraview import servermanager as sm
 from paraview.simple import *  # noqa: F401,F403
 
-LoadPlugin(sys.argv[1], remote=False, ns=globals())
-for name in ("gumImageSource", "gumCriticalPoints", "gumTopologyGuidedDownsampling",
-             "gumAdaptiveVolumeTexture"):
-    if name not in globals():
-        print("FAIL: %s is not available in paraview.simple" % name)
-        sys.exit(1)
+from pv_test_support import field, require_proxies
 
-def field(proxy, name, port=0):
-    return proxy.GetDataInformation(port).DataInformation.GetFieldDataInformation() \
-        .GetArrayInformation(name).GetComponentRange(0)[0]
+LoadPlugin(sys.argv[1], remote=False, ns=globals())
+require_proxies(("gumImageSource", "gumCriticalPoints", "gumTopologyGuidedDownsampling",
+                 "gumAdaptiveVolumeTexture"), globals())
 
 src = gumImageSource(ImageType=1, Dimensions=[48, 40, 30], Seed=2)
 src.UpdatePipeline()

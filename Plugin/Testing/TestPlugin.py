@@ -6,6 +6,8 @@ import sys
 from paraview import servermanager as sm
 from paraview.simple import *  # noqa: F401,F403
 
+from pv_test_support import field, require_proxies
+
 plugin = sys.argv[1]
 LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -14,15 +16,7 @@ pxm = sm.ProxyManager()
 listed = [n for n in expected
           if pxm.GetPrototypeProxy("sources", n) or pxm.GetPrototypeProxy("filters", n)]
 print("gum proxies:", ", ".join(listed))
-for name in expected:
-    if name not in globals():
-        print("FAIL: %s is not available in paraview.simple" % name)
-        sys.exit(1)
-
-
-def field(proxy, name, port=0):
-    return proxy.GetDataInformation(port).DataInformation.GetFieldDataInformation() \
-        .GetArrayInformation(name).GetComponentRange(0)[0]
+require_proxies(expected, globals())
 
 
 # a source, then tetrahedralize a structured Wavelet, clean and analyse it

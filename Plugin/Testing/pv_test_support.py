@@ -172,3 +172,20 @@ def reference_image(mesh, camera, prop, size, opacity_mapping=None):
     ref.Update()
     rgba = vtk_to_numpy(ref.GetOutput().GetPointData().GetArray("gumRGBA"))
     return np.clip(rgba.reshape(size, size, 4)[:, :, :3], 0, 1).astype(np.float64) * 255
+
+
+def require_proxies(names, ns):
+    """Exits (after a FAIL line) unless every proxy of `names` is in `ns` (the globals that
+    LoadPlugin(..., ns=globals()) filled)."""
+    import sys
+    for name in names:
+        if name not in ns:
+            print("FAIL: %s is not available in paraview.simple" % name)
+            sys.exit(1)
+
+
+def field(proxy, name, port=0):
+    """The first value of the field-data array `name` of `proxy`'s output `port` (from the
+    server's data information)."""
+    return proxy.GetDataInformation(port).DataInformation.GetFieldDataInformation() \
+        .GetArrayInformation(name).GetComponentRange(0)[0]
