@@ -15,7 +15,9 @@ Checks (each shown able to fail, on a wrong input, inside this test):
  4. the image is not empty (a black image fails);
  5. gum Texture Mode "Adaptive" reaches the server's mapper: one build, the error within the
     bound, the memory statistics, the screenshot within RMS 1.5/255 of Full's, while a 30 %
-    bound rebuilds and is farther away.
+    bound rebuilds and is farther away;
+ 6. gum Iso Values and Shade: the isosurface is lit by the view's lights (Ambient, Diffuse,
+    Specular, SpecularPower reach the mapper), Shade off gives the flat image back.
 """
 import os
 import sys
@@ -170,6 +172,21 @@ blocks = call_on(sub, RS, "GetGumLastExactCellBlocks")
 check(blocks > 0, "Iso Values: the server's mapper walks the cells of %d blocks" % blocks)
 check(lit(iso) > 0.05 * SIZE * SIZE and rms(iso) > 1.5,
       "Iso Surfaces Only: an isosurface, not the volume (RMS %.2f from it)" % rms(iso))
+# --- Shade: the isosurfaces lit (thesis §5.1) by the view's lights with the representation's
+# Ambient / Diffuse / Specular / SpecularPower; Shade off gives the flat image back exactly
+disp.Shade = 1
+disp.Ambient, disp.Diffuse, disp.Specular, disp.SpecularPower = 0.2, 0.7, 0.4, 20.0
+shaded = shot("iso-shaded")
+es = float(np.sqrt(np.mean((shaded - iso) ** 2)))
+check(es > 1.5 and lit(shaded) > 0.05 * SIZE * SIZE,
+      "Shade: the isosurface is lit (RMS %.2f from the flat one)" % es)
+disp.Specular = 0.0
+dull = shot("iso-dull")
+check(float(np.abs(dull - shaded).max()) > 0.0, "Shade: Specular reaches the server's mapper")
+disp.Shade = 0
+back = float(np.abs(shot("iso-flat") - iso).max())
+check(back == 0.0, "(negative control) Shade off: the flat image again (max difference %.1f)"
+      % back)
 disp.gumIsoValues = []
 disp.gumIsoSurfacesOnly = 0
 disp.gumExactCells = 0

@@ -106,8 +106,10 @@
                             number_of_elements_per_command="1"
                             repeat_command="1"
                             use_index="1">
-        <Documentation>Flat isosurfaces through pre-integration, in the colour transfer
-        function's colour at their value, opaque.</Documentation>
+        <Documentation>Isosurfaces through pre-integration, in the colour transfer
+        function's colour at their value, opaque; flat, or lit with Shade on (the view's lights,
+        the representation's Ambient, Diffuse, Specular and Specular Power; the gradient of
+        the trilinear field at the exact crossing).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="gumIsoSurfacesOnly"
                          label="gum Iso Surfaces Only"

@@ -136,7 +136,9 @@ void NoteIgnoredProperties(vtkVolumeProperty* property, int component, std::stri
   }
   if (property->GetShade(component))
   {
-    AddNote(notes, "shading is ignored");
+    AddNote(notes,
+      "shading of the volume is ignored (Shade lights only the isosurfaces of the image-data "
+      "mapper)");
   }
   if (!property->GetDisableGradientOpacity(component) && property->HasGradientOpacity(component))
   {
