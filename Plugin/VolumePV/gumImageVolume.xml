@@ -142,11 +142,14 @@
           <Entry value="0" text="Full" />
           <Entry value="1" text="Adaptive" />
         </EnumerationDomain>
-        <Documentation>Full (default): the whole volume in one float texture, 4 bytes per
-        voxel. Adaptive: an adaptive volume texture (Kraus 2003, section 5.3): every block at
-        the coarsest resolution that keeps gum Adaptive Error Bound, empty blocks shared, for
-        volumes that do not fit the GPU at full resolution. Built again only when the data or
-        its settings change; volumes with NaN voxels need Full.</Documentation>
+        <Documentation>Full (default): the whole volume in one texture, 8- and 16-bit
+        integers in their own size (1 or 2 bytes per voxel), other types as float (4 bytes); a
+        volume larger than the GPU's 3D texture limit is drawn adaptively instead (lossless
+        where that fits, else at gum Adaptive Error Bound, with a warning). Adaptive: an
+        adaptive volume texture (Kraus 2003, section 5.3): every block at the coarsest
+        resolution that keeps gum Adaptive Error Bound, empty blocks shared, for volumes that do
+        not fit the GPU at full resolution. Built again only when the data or its settings
+        change; volumes with NaN voxels need Full.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="gumAdaptiveErrorBound"
                             label="gum Adaptive Error Bound"

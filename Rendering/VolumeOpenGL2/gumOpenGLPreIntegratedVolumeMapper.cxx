@@ -310,7 +310,9 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
     {
       vtkErrorMacro("the GPU could not hold the volume's textures ("
         << this->TextureMemoryBytes / (1024.0 * 1024.0) << " MiB, "
-        << (adaptive ? "ADAPTIVE" : "FULL") << "): nothing drawn");
+        << (adaptive ? "ADAPTIVE" : "FULL")
+        << "): nothing drawn; set MaximumTextureBytes to what the GPU can hold, and FULL "
+           "falls back to an adaptive texture within it (AutomaticAdaptiveFallback)");
       G.DeleteVolume();
       return false;
     }
