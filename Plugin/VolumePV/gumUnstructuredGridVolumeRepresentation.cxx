@@ -92,6 +92,14 @@ void gumUnstructuredGridVolumeRepresentation::PrepareGumMapper()
   {
     return;
   }
+  // on several MPI ranks the view redistributes the data for ordered compositing (new arrays
+  // on every rank), so the render would build again what was prepared here: measured 3 builds
+  // per rank with the prepare step in Plugin.VolumeRepresentation.MPI's 2-rank run, 2 without
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    return;
+  }
   // the grid the render's piece is a shallow copy of (vtkPVDataDeliveryManager), on the
   // processes that have data; the mapper reports what is wrong with it at its render
   vtkUnstructuredGrid* grid =
