@@ -142,6 +142,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareFrame(vtkRenderer* ren, v
         ren->GetActiveCamera(), vol->GetMatrix(), &F.Geometry.origin[0], eye, focal, error))
   {
     vtkErrorMacro(<< error);
+    F.EndProgress(this); // a frame that rebuilt the data ends its progress at 1 here too
     return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();

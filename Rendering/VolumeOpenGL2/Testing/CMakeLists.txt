@@ -49,6 +49,8 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(MapperProgress TestMapperProgress
     projected_tetrahedra ray_caster prepare_projected_tetrahedra prepare_ray_caster
     check_rejects_wrong_progress)
+  gum_pt_python_test(MapperProgress TestMapperProgressBadInput
+    camera_error_projected_tetrahedra camera_error_ray_caster)
   # the PT mapper's memory accounting at 1 M tets against VmRSS / VmHWM (issue 15 item 2)
   gum_pt_python_test(MapperMemory TestMapperMemory reported_bytes_per_tet)
   gum_pt_python_test(PreIntegratedPTTables TestTableAxes

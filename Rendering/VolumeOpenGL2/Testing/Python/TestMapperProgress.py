@@ -153,5 +153,59 @@ class TestMapperProgress(unittest.TestCase):
         self.assertIsNotNone(progress_problem([0.0, 0.0, 1.0, 1.0]), "no steps in between")
 
 
+class TestMapperProgressBadInput(unittest.TestCase):
+    """A first frame that builds the data and then fails at the camera step (here a volume
+    scaled by 0 and a camera at a non-finite position: UpdateCamera's errors) still ends its
+    progress at 1, as after a normal frame, so that ParaView's progress bar does not hang. The
+    next, good frame draws the volume."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.grid = S.mesh(gum.gumMeshSource.SPHERE_DISTANCE, 3000, 0.1)
+
+    def check(self, mapper, spoil, restore, message):
+        from gum_test_grids import observe
+
+        mapper.CaptureImageOn()
+        values = []
+        mapper.AddObserver("ProgressEvent", lambda o, e: values.append(o.GetProgress()))
+        msgs = observe(mapper)
+        scene = S.Scene(self.grid, S.two_rings(), S.camera(parallel=True), size=(48, 48),
+                        mode=0, mapper=mapper)
+        spoil(scene)
+        scene.render()
+        self.assertTrue(any(message in e for e in msgs.errors), msgs.errors)
+        frame = frame_events(values)
+        self.assertGreaterEqual(len(frame), 2, "the frame that built the data reported: %r"
+                                % values)
+        self.assertLess(frame[0], 1.0, "the frame's progress started: %r" % values)
+        self.assertEqual(frame[-1], 1.0, "progress ends at 1 after the error: %r" % values)
+        self.assertIsNone(scene.captured(), "nothing is drawn")
+        # the scene put right: drawn, on the data already built (no progress to report)
+        restore(scene)
+        del values[:], msgs.errors[:]
+        image = scene.render()
+        self.assertEqual(msgs.errors, [])
+        self.assertIsNotNone(image)
+        self.assertGreater(image[..., 3].max(), 0.05)
+        self.assertEqual(mapper.GetNumberOfDataBuilds(), 1)
+
+    def check_both(self, make):
+        singular = "the volume's matrix is singular"
+        self.check(make(), lambda sc: sc.volume.SetScale(0.0),
+                   lambda sc: sc.volume.SetScale(1.0), singular)
+        camera = "the camera's focal point is nan from its position"
+        nan = float("nan")
+        self.check(make(),
+                   lambda sc: sc.renderer.GetActiveCamera().SetPosition(nan, nan, nan),
+                   lambda sc: sc.renderer.SetActiveCamera(S.camera(parallel=True)), camera)
+
+    def test_camera_error_projected_tetrahedra(self):
+        self.check_both(gum.gumPreIntegratedProjectedTetrahedraMapper)
+
+    def test_camera_error_ray_caster(self):
+        self.check_both(gum.gumTetrahedralRayCastMapper)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
