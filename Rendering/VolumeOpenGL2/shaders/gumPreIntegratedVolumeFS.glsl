@@ -486,17 +486,25 @@ vec4 gumNodeLookup(sampler2D table, float s)
 // middle; opacity exact for that mean, colour as if the emission were in constant ratio to the
 // extinction along the piece (exact for a constant colour; thesis §2.5 with gum's
 // self-attenuation, PreIntegrationMethod::IntegralFunctionsAttenuated)
-vec4 gumIntegralPiece(float sa, float sb, float l)
+vec4 gumIntegralChord(float sa, float sb, vec4 Ia, vec4 Ib, float l)
 {
   float h = scalarToNode.z;
   float ds = sb - sa;
-  vec4 mean = (gumNodeLookup(integralTable, sb) - gumNodeLookup(integralTable, sa)) /
-    (abs(ds) > 0.0 ? ds : 1.0);
-  mean = abs(ds) < 2.0 * h ? gumNodeLookup(pointTable, 0.5 * (sa + sb)) : mean;
+  vec4 mean = (Ib - Ia) / (abs(ds) > 0.0 ? ds : 1.0);
+  if (abs(ds) < 2.0 * h)
+  {
+    mean = gumNodeLookup(pointTable, 0.5 * (sa + sb));
+  }
   float depth = max(mean.w, 0.0) * l;
   float alpha = depth < 1.0e-3 ? depth * (1.0 - 0.5 * depth) : 1.0 - exp(-depth);
   float ratio = depth < 1.0e-3 ? 1.0 - 0.5 * depth : alpha / depth;
   return vec4(max(mean.rgb, vec3(0.0)) * (l * ratio), alpha);
+}
+
+vec4 gumIntegralPiece(float sa, float sb, float l)
+{
+  return gumIntegralChord(sa, sb, gumNodeLookup(integralTable, sa),
+    gumNodeLookup(integralTable, sb), l);
 }
 
 // first feature point > s (strictly) or >= s: featureSearchSteps halvings
@@ -730,6 +738,7 @@ void main()
   float ta = t; // the walk's position; (tc, sc): the end of the last hot cell (chord start)
   float tc = t;
   float sc = s0;
+  vec4 I0 = gumNodeLookup(integralTable, s0); // the integral functions at s0
   int events = 0;
   while (!done)
   {
@@ -761,11 +770,12 @@ void main()
         tc = t;
         sc = s0;
       }
-      else
+      vec4 I1 = gumNodeLookup(integralTable, s1);
+      if (!walking)
       {
         if (!jump && l > 0.0 && gumFinite(s0) && gumFinite(s1))
         {
-          gumOver(color, gumIntegralPiece(s0, s1, l));
+          gumOver(color, gumIntegralChord(s0, s1, I0, I1, l));
         }
         terminated = color.a >= terminationOpacity ? 1.0 : 0.0;
         done = last || terminated > 0.0 || samples >= maximumSamples;
@@ -773,6 +783,7 @@ void main()
         t = tn;
         k = jump ? k2 : k + 1;
       }
+      I0 = I1; // a walked step ends at s1 too
     }
     if (walking && !done)
     {
