@@ -24,6 +24,11 @@
 // integration (as the reference does with its quartic, thesis §2.4). Cells without one keep the
 // chord (the transfer function is linear over their range), merged into one pair per step, so
 // a step that meets no such cell gives the plain pair's value.
+// HYBRID (GUM_MODE 2): every step one chord from the integral functions (integralTable,
+// thesis Eqs. 2.10-2.12, self-attenuated colour); a step that starts in a cell flagged near a
+// hot one (cellFlags bit 1: a feature point inside a cell's corner range within the step's
+// reach, built on the CPU) walks its cells, the hot ones (bit 0) on their cubic cut at its
+// extrema and feature crossings, in chords within chordTolerance; one flat loop as EXACT's.
 // Isosurfaces (GUM_ISO): composited at their exact crossings in such cells, IsoColor where s
 // runs up along the ray, IsoBackColor where it runs down, times their opacity (thesis §3.1.2,
 // the semantics of the reference's flat isosurfaces); GUM_ISO_ONLY leaves the volume out.
