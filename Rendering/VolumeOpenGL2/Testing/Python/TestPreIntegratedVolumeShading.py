@@ -162,6 +162,30 @@ class TestPreIntegratedVolumeShading(unittest.TestCase):
         b = self.mapper_image(img, prop, cam, isos, shade=False)[0]
         self.assertEqual(float(np.abs(a - b).max()), 0.0)
 
+    def test_too_many_lights(self):
+        # at most MaximumIsoLights (8) lights: a 9th is left out with a warning (the image is
+        # that of the first eight), a positional light is used as a directional one (a note)
+        from gum_test_grids import observe
+        img, prop, cam, isos = self.scene("blobs", True, True)
+        lights = [scene_light((np.cos(k), np.sin(k), 2.0), intensity=0.12) for k in range(9)]
+        m = V.mapper()
+        m.SetEarlyTerminationOpacity(1.0)
+        isos(m)
+        msgs = observe(m)
+        s = V.Scene(img, prop, cam, size=SIZE, mapper=m)
+        for light in lights:
+            s.renderer.AddLight(light)
+        nine = s.render()
+        self.assertTrue(any("beyond the first 8" in w for w in msgs.warnings), msgs.warnings)
+        s.renderer.RemoveLight(lights[8])
+        eight = s.render()
+        self.assertEqual(float(np.abs(nine - eight).max()), 0.0)
+        s.renderer.RemoveLight(lights[7])
+        self.assertGreater(float(np.abs(s.render() - eight).max()), 0.0, "the 8th light is used")
+        lights[0].SetPositional(1)
+        s.render()
+        self.assertTrue(any("positional" in w for w in msgs.warnings), msgs.warnings)
+
 
 if __name__ == "__main__":
     unittest.main()
