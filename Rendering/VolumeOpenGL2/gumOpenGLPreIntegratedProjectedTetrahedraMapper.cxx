@@ -130,6 +130,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
     this->ControlPoints.Release();
     this->ScalarKnots.Release();
     this->IsoValues.Release();
+    this->NumberOfScalarKnots = this->NumberOfIsoValues = 0;
     this->Isosurfaces.Release();
     this->IsosurfaceTexels.clear();
     this->VolumeTable.Release();
@@ -170,6 +171,10 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::GLResources
   {
     this->Order = this->Corners = this->Points = this->Planes = gumOpenGLBufferTexture();
     this->Functions = this->Gradients = this->Isosurfaces = gumOpenGLBufferTexture();
+    // (a handle of the dead context kept here was bound in the next one: GL errors, and the
+    // knots or isovalues missing from the image)
+    this->ScalarKnots = this->IsoValues = gumOpenGLBufferTexture();
+    this->NumberOfScalarKnots = this->NumberOfIsoValues = 0;
     this->IsosurfaceTexels.clear();
     this->ControlPoints = gumOpenGLControlPoints();
     this->VolumeTable = this->IsoTable = gumOpenGLTableTexture();
