@@ -100,7 +100,7 @@ if (VTK_WRAP_PYTHON)
     hybrid_narrow_tents hybrid_skipping_changes_no_pixel)
   # shaded isosurfaces (thesis §5.1) against the reference's exact gradients and lights
   gum_pt_python_test(PreIntegratedVolumeShading TestPreIntegratedVolumeShading
-    headlight_parallel scene_lights_perspective frog_perspective fast_2d_shades_as_exact
+    headlight_parallel_blobs headlight_parallel_frog scene_lights_perspective frog_perspective fast_2d_shades_as_exact
     shade_off_is_flat too_many_lights)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick

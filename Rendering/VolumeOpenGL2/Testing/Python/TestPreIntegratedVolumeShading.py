@@ -104,17 +104,22 @@ class TestPreIntegratedVolumeShading(unittest.TestCase):
         self.assertGreater(wrong, bound, "the bound rejects the light moved")
         return a
 
-    def test_headlight_parallel(self):
+    def check_headlight_parallel(self, name):
         # the renderer's automatic headlight (measured RMS 0.000 / 0.043 blobs, 0.001 / 0.038 frog,
         # only / mixed); negative controls: shading off 16-40, a light 40 degrees off the view 10-26
-        for name in ("blobs", "frog"):
-            _, _, cam, _ = self.scene(name, True, True)
-            p, f = np.array(cam.GetPosition()), np.array(cam.GetFocalPoint())
-            d = (p - f) / np.linalg.norm(p - f)
-            side = np.cross(d, np.array(cam.GetViewUp()))
-            moved = scene_light(tuple(np.cos(0.7) * d + np.sin(0.7) * side))
-            self.check(name, True, True, 0.2, moved=[moved])
-            self.check(name, True, False, 0.2, moved=[moved])
+        _, _, cam, _ = self.scene(name, True, True)
+        p, f = np.array(cam.GetPosition()), np.array(cam.GetFocalPoint())
+        d = (p - f) / np.linalg.norm(p - f)
+        side = np.cross(d, np.array(cam.GetViewUp()))
+        moved = scene_light(tuple(np.cos(0.7) * d + np.sin(0.7) * side))
+        self.check(name, True, True, 0.2, moved=[moved])
+        self.check(name, True, False, 0.2, moved=[moved])
+
+    def test_headlight_parallel_blobs(self):
+        self.check_headlight_parallel("blobs")
+
+    def test_headlight_parallel_frog(self):
+        self.check_headlight_parallel("frog")
 
     def test_scene_lights_perspective(self):
         # two coloured scene lights and a camera light (measured 0.007 / 0.044); negative controls:
