@@ -701,7 +701,10 @@ bool gumPreIntegratedVolumeMapper::FallBackToAdaptive()
   const int limit = this->MaximumTextureSize > 0
     ? (device > 0 ? std::min(device, this->MaximumTextureSize) : this->MaximumTextureSize)
     : device;
-  const double maxBytes = this->MaximumTextureBytes;
+  const double refused = this->DeviceTextureBytesLimit; // after an out-of-memory upload
+  const double maxBytes = refused > 0.0
+    ? (this->MaximumTextureBytes > 0.0 ? std::min(this->MaximumTextureBytes, refused) : refused)
+    : this->MaximumTextureBytes;
   auto fits = [&](const int* dims, double bytes) {
     const bool size = limit <= 0 || (dims[0] <= limit && dims[1] <= limit && dims[2] <= limit);
     return size && (maxBytes <= 0.0 || bytes <= maxBytes);
@@ -727,7 +730,8 @@ bool gumPreIntegratedVolumeMapper::FallBackToAdaptive()
   limits << "the limit is " << limit << " per dimension";
   if (maxBytes > 0.0)
   {
-    limits << " and " << maxBytes / 1048576.0 << " MiB";
+    limits << " and " << maxBytes / 1048576.0 << " MiB"
+           << (maxBytes == refused ? ": the GPU could not hold FULL's texture" : "");
   }
   std::ostringstream key;
   key.precision(17);

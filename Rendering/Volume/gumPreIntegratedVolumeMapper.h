@@ -304,7 +304,9 @@ public:
   /// 0 (lossless: only constant blocks are coarsened, the image is FULL's up to float rounding;
   /// one message, no warning), else at AdaptiveErrorBound with the adaptive empty settings (a
   /// warning: the image may differ from FULL's within that bound); when neither fits, an error
-  /// and nothing drawn. Off: the error at once. GetLastTextureFallback tells which.
+  /// and nothing drawn. A FULL upload the GPU refuses (GL_OUT_OF_MEMORY) becomes a byte limit
+  /// just below its size and the frame falls back the same way. Off: the error at once.
+  /// GetLastTextureFallback tells which.
   vtkSetMacro(AutomaticAdaptiveFallback, bool);
   vtkGetMacro(AutomaticAdaptiveFallback, bool);
   vtkBooleanMacro(AutomaticAdaptiveFallback, bool);
@@ -314,6 +316,11 @@ public:
     LOSSLESS_ADAPTIVE = 1, ///< FULL too large: ADAPTIVE at bound 0
     BOUNDED_ADAPTIVE = 2   ///< FULL too large: ADAPTIVE at AdaptiveErrorBound
   };
+  /// Tests: an upload of more bytes than this fails as a GL_OUT_OF_MEMORY would (0, default:
+  /// off). A FULL upload that the GPU refuses (really or so simulated) falls back like a FULL
+  /// texture over MaximumTextureBytes, with the bytes it tried as the limit.
+  vtkSetClampMacro(SimulatedGPUMemoryBytes, double, 0.0, 1e18);
+  vtkGetMacro(SimulatedGPUMemoryBytes, double);
   /// What the last frame did about a FULL texture that did not fit (NO_FALLBACK otherwise).
   vtkGetMacro(LastTextureFallback, int);
   /// The TextureMode the last frame rendered with (ADAPTIVE after a fallback).
@@ -401,6 +408,8 @@ protected:
 
   /// GL_MAX_3D_TEXTURE_SIZE of the device (set by the device implementation; 0: unknown).
   int DeviceMaximumTextureSize = 0;
+  /// Bytes below those of a FULL texture the device could not hold (0: none refused yet).
+  double DeviceTextureBytesLimit = 0.0;
 
   int Mode = EXACT;
   int TextureMode = FULL;
@@ -417,6 +426,7 @@ protected:
   int MaximumSamplesPerRay = 100000;
   int MaximumTextureSize = 0;
   double MaximumTextureBytes = 0.0;
+  double SimulatedGPUMemoryBytes = 0.0;
   bool AutomaticAdaptiveFallback = true;
   bool NativeTextures = true;
   int LastTextureFallback = NO_FALLBACK;

@@ -306,7 +306,19 @@ bool gumOpenGLPreIntegratedVolumeMapper::UploadChanges()
     {
       G.Volume = MakeVolumeTexture(F, n, F.Voxels, GL_LINEAR);
     }
-    if (glGetError() != GL_NO_ERROR)
+    const bool refused = glGetError() != GL_NO_ERROR ||
+      (this->SimulatedGPUMemoryBytes > 0.0 &&
+        this->TextureMemoryBytes > this->SimulatedGPUMemoryBytes);
+    if (refused && !adaptive && this->AutomaticAdaptiveFallback)
+    {
+      // FULL's texture did not fit the GPU's memory: below its size from now on, and the frame
+      // prepared again (FallBackToAdaptive)
+      this->DeviceTextureBytesLimit = this->TextureMemoryBytes * (1.0 - 1e-9);
+      G.DeleteVolume();
+      this->RetryAfterRefusedUpload = true;
+      return false;
+    }
+    if (refused)
     {
       vtkErrorMacro("the GPU could not hold the volume's textures ("
         << this->TextureMemoryBytes / (1024.0 * 1024.0) << " MiB, "
@@ -548,9 +560,18 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   }
   int w = 0, h = 0, lx = 0, ly = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);
-  if (w <= 0 || h <= 0 || !this->UploadChanges())
+  if (w <= 0 || h <= 0)
   {
     return;
+  }
+  this->RetryAfterRefusedUpload = false;
+  if (!this->UploadChanges())
+  {
+    // FULL refused by the GPU: once more, with the adaptive fallback under the refused size
+    if (!this->RetryAfterRefusedUpload || !this->PrepareFrame(ren, vol) || !this->UploadChanges())
+    {
+      return;
+    }
   }
   const bool exact = F.EffectiveMode == EXACT;
   const bool hybrid = F.EffectiveMode == HYBRID;

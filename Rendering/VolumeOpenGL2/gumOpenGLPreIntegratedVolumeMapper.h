@@ -47,6 +47,8 @@ private:
 
   bool UploadChanges();
   void ReadBack(int W, int H);
+  /// UploadChanges found FULL's texture refused by the GPU and set DeviceTextureBytesLimit
+  bool RetryAfterRefusedUpload = false;
 
   struct GLResources;
   std::unique_ptr<GLResources> GL;

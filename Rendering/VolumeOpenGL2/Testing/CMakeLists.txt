@@ -110,7 +110,8 @@ if (VTK_WRAP_PYTHON)
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolume
     half_empty_within_bound frog_within_bound bound_zero_is_full
     rebuilt_only_when_data_or_bound_change skipping_uses_the_adaptive_blocks empty_range
-    volume_too_large_for_full full_falls_back_to_adaptive native_texels)
+    volume_too_large_for_full full_falls_back_to_adaptive full_falls_back_after_out_of_memory
+    native_texels)
   gum_pt_python_test(AdaptiveVolumeMapper TestAdaptiveVolumeBadInput
     good_input_is_silent negative_bound nan_bound nan_voxels bad_block_size bad_empty_range
     nothing_fits)

@@ -332,6 +332,33 @@ class TestAdaptiveVolume(unittest.TestCase):
         self.assertEqual(m.GetLastTextureMode(), m.FULL)
         self.assertEqual(m.GetTextureMemoryBytes(), nbytes)
 
+    def test_full_falls_back_after_out_of_memory(self):
+        # FULL's upload refused by the GPU (GL_OUT_OF_MEMORY, simulated by
+        # SimulatedGPUMemoryBytes): the same frame falls back below the refused size, with the
+        # fallback's one warning and no error; with the fallback off, the error
+        img = half_empty(64)
+        prop = V.ramp(unit=0.3)
+        cam = V.view_of(img, parallel=True)
+        full, _ = render(img, prop, cam, adaptive=False)
+        gpu = 0.6 * 4 * 64 ** 3
+        a, msgs, m = self.fallback(img, prop, cam, lambda m: m.SetSimulatedGPUMemoryBytes(gpu))
+        diff = float(np.abs(a - full).max())
+        print("FULL refused by the GPU (%.0f bytes): fallback %d, %.0f bytes, max diff %.3f/255; "
+              "%r" % (gpu, m.GetLastTextureFallback(), m.GetTextureMemoryBytes(), 255 * diff,
+                      m.GetTextureFallbackMessage()))
+        self.assertEqual(msgs.errors, [])
+        self.assertEqual(m.GetLastTextureFallback(), m.BOUNDED_ADAPTIVE)
+        self.assertIn("the GPU could not hold FULL's texture", m.GetTextureFallbackMessage())
+        self.assertEqual(len(msgs.warnings), 1)
+        self.assertLessEqual(m.GetTextureMemoryBytes(), gpu)
+        self.assertLessEqual(diff, 1.5 / 255)
+        # negative control: without the fallback the refusal is an error and nothing is drawn
+        a, msgs, m = self.fallback(img, prop, cam, lambda m: (
+            m.SetSimulatedGPUMemoryBytes(gpu), m.AutomaticAdaptiveFallbackOff()))
+        self.assertIsNone(a)
+        self.assertTrue(any("the GPU could not hold the volume's textures" in e
+                            for e in msgs.errors), msgs.errors)
+
     def test_volume_too_large_for_full(self):
         # 64^3 points under a texture limit of 48 with the fallback off: FULL refuses; ADAPTIVE's
         # packed texture (35 x 35 x 45 texels at 1 %) fits and draws FULL's image within the
