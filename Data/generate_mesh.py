@@ -24,7 +24,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("mesh", choices=sorted(TYPES))
     ap.add_argument("output")
-    ap.add_argument("--cells", type=int, default=20000, help="target number of tets (1 to 5e6)")
+    ap.add_argument("--cells", type=int, default=20000, help="target number of tets (1 to 2e7)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jitter", type=float, default=0.0, help="interior jitter, 0 to 0.25")
     args = ap.parse_args(argv)

@@ -22,8 +22,8 @@
       </IntVectorProperty>
       <IdTypeVectorProperty name="TargetNumberOfCells" command="SetTargetNumberOfCells"
                             number_of_elements="1" default_values="20000">
-        <IntRangeDomain name="range" min="1" max="5000000"/>
-        <Documentation>Approximate number of tetrahedra (1 to 5,000,000; from 1,000 on the result
+        <IntRangeDomain name="range" min="1" max="20000000"/>
+        <Documentation>Approximate number of tetrahedra (1 to 20,000,000; from 1,000 on the result
         is within a factor of about 1.5, below that each mesh has a minimum size of a few hundred
         cells). Ignored by the three-tetrahedron cycle.</Documentation>
       </IdTypeVectorProperty>

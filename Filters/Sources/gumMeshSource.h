@@ -44,8 +44,8 @@ public:
   ///@}
 
   ///@{
-  /// Approximate number of tetrahedra, [1, 5,000,000] (default 20,000; ignored by the cycle).
-  vtkSetClampMacro(TargetNumberOfCells, vtkIdType, 1, 5000000);
+  /// Approximate number of tetrahedra, [1, 20,000,000] (default 20,000; ignored by the cycle).
+  vtkSetClampMacro(TargetNumberOfCells, vtkIdType, 1, 20000000);
   vtkGetMacro(TargetNumberOfCells, vtkIdType);
   ///@}
 

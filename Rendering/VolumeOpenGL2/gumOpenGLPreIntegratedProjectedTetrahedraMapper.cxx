@@ -234,6 +234,10 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
   vtkTextureUnitManager* Units = nullptr;
   std::vector<int> Allocated;
   int uCluster = 0;
+  /// Throttle: the fence after the previous group of ThrottleCells drawn cells, the cells
+  /// drawn since it
+  GLsync PendingFence = nullptr;
+  std::int64_t CellsSinceFence = 0;
 
   /// Binds `texture` to a texture unit of its own; returns the unit.
   int Bind(GLenum target, GLuint texture)
@@ -257,6 +261,7 @@ struct gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass
   void PrepareThesisGeometry();
   void PrepareIndexedGeometry();
   void DrawSlots(std::int64_t begin, std::int64_t end);
+  void Throttle(std::int64_t drawn);
   void DrawClusters();
   void DrawCluster(std::int64_t begin, std::int64_t size);
   void Capture();
@@ -357,8 +362,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   this->LastDrawTime = std::chrono::duration<double>(Clock::now() - start).count();
   if (!P.Thesis && G.GeometryVersion == this->Frame->GeometryVersion)
   {
-    // the GPU holds the points, corners and planes: the host copies go (a new context or
-    // THESIS_PT rebuilds them, RestoreHostGeometry)
+    // the GPU holds the points, corners and planes: the host copies go (Upload frees them as
+    // it goes; this frees those THESIS_PT kept when the mode changed since)
     this->ReleaseHostGeometry();
   }
   this->CountDeviceMemory();
@@ -393,46 +398,73 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
 {
   if (G.GeometryVersion != F.GeometryVersion)
   {
-    const gum::ProjectedTetrahedraGeometry& g = F.Geometry;
+    gum::ProjectedTetrahedraGeometry& g = F.Geometry;
+    // EXACT and FAST_2D need the points, triangles and planes on the GPU only: each host copy
+    // goes as soon as it is uploaded (and the planes are reordered in place), so that the
+    // first frame's peak never holds a host copy, its GPU copy and a staging copy of the same
+    // data at once (at 10 M tets: 553 -> 400 B/tet above the mesh, see the memory section of
+    // Documentation/algorithms/projected-tetrahedra.md). THESIS_PT keeps them for its
+    // per-frame decomposition.
+    const bool keepHost = Self->Mode == THESIS_PT;
     G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
+    if (!keepHost)
+    {
+      std::vector<float>().swap(g.points);
+    }
     // each cell as 4 corners (face 0's three, then the fourth) and its planes in the order of
     // the static face pattern of SlotPattern: plane k belongs to the face whose provoking
     // (last) vertex is corner k, so that a vertex shader run per corner serves all its faces
     const std::size_t n = g.triangles.size() / 12;
-    std::vector<std::int32_t> corners(4 * n);
-    std::vector<float> planes(16 * n);
-    gum::ParallelFor(std::int64_t(n), [&](std::int64_t b, std::int64_t e) {
-      for (std::int64_t c = b; c < e; ++c)
-      {
-        const std::int32_t* t = g.triangles.data() + 12 * c;
-        std::int32_t v[4] = { t[0], t[1], t[2], t[3] };
-        for (int j = 3; j < 6; ++j)
+    std::vector<float> staging(keepHost ? 16 * n : 0);
+    float* planes = keepHost ? staging.data() : g.planes.data();
+    {
+      std::vector<std::int32_t> corners(4 * n);
+      gum::ParallelFor(std::int64_t(n), [&](std::int64_t b, std::int64_t e) {
+        for (std::int64_t c = b; c < e; ++c)
         {
-          if (t[j] != t[0] && t[j] != t[1] && t[j] != t[2])
+          const std::int32_t* t = g.triangles.data() + 12 * c;
+          std::int32_t v[4] = { t[0], t[1], t[2], t[3] };
+          for (int j = 3; j < 6; ++j)
           {
-            v[3] = t[j];
-          }
-        }
-        for (int f = 0; f < 4; ++f)
-        {
-          // the corner face f lacks; its plane goes to slot (opposite + 3) % 4
-          int opposite = 0;
-          for (int k = 0; k < 4; ++k)
-          {
-            if (v[k] != t[3 * f] && v[k] != t[3 * f + 1] && v[k] != t[3 * f + 2])
+            if (t[j] != t[0] && t[j] != t[1] && t[j] != t[2])
             {
-              opposite = k;
+              v[3] = t[j];
             }
           }
-          std::copy_n(
-            g.planes.data() + 16 * c + 4 * f, 4, planes.data() + 16 * c + 4 * ((opposite + 3) % 4));
+          // the cell's own 16 floats: a reorder in place touches no other cell's
+          float p[16];
+          std::copy_n(g.planes.data() + 16 * c, 16, p);
+          for (int f = 0; f < 4; ++f)
+          {
+            // the corner face f lacks; its plane goes to slot (opposite + 3) % 4
+            int opposite = 0;
+            for (int k = 0; k < 4; ++k)
+            {
+              if (v[k] != t[3 * f] && v[k] != t[3 * f + 1] && v[k] != t[3 * f + 2])
+              {
+                opposite = k;
+              }
+            }
+            std::copy_n(p + 4 * f, 4, planes + 16 * c + 4 * ((opposite + 3) % 4));
+          }
+          std::copy_n(v, 4, corners.data() + 4 * c);
         }
-        std::copy_n(v, 4, corners.data() + 4 * c);
+      });
+      if (!keepHost)
+      {
+        std::vector<std::int32_t>().swap(g.triangles);
       }
-    });
-    G.Corners.Upload(corners.data(), corners.size() * sizeof(std::int32_t), GL_RGBA32I);
-    G.Planes.Upload(planes.data(), planes.size() * sizeof(float), GL_RGBA32F);
+      G.Corners.Upload(corners.data(), corners.size() * sizeof(std::int32_t), GL_RGBA32I);
+    }
+    G.Planes.Upload(planes, 16 * n * sizeof(float), GL_RGBA32F);
+    std::vector<float>().swap(staging);
     G.Functions.Upload(g.functions.data(), g.functions.size() * sizeof(float), GL_RGBA32F);
+    if (!keepHost)
+    {
+      // the planes went to the GPU reordered: the host copies are gone for good (a new
+      // context or THESIS_PT rebuilds them, RestoreHostGeometry)
+      Self->ReleaseHostGeometry();
+    }
     G.GeometryVersion = F.GeometryVersion;
     ++Self->NumberOfGeometryUploads;
   }
@@ -907,6 +939,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::PrepareIndexedGeomet
   glProvokingVertex(GL_LAST_VERTEX_CONVENTION);         // the default, which the pattern needs
 }
 
+/// Cells per group of Throttle (and at most per draw call).
+constexpr std::int64_t ThrottleCells = 1 << 15;
+
 /// Draws the slots [begin, end) of the order.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawSlots(
   std::int64_t begin, std::int64_t end)
@@ -920,13 +955,43 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawSlots(
     glDrawArrays(GL_TRIANGLES, GLint(12 * begin), GLsizei(12 * (end - begin)));
     return;
   }
-  // indexed: 4 vertex shader runs per cell instead of 12, in batches of IndexedSlots
-  for (std::int64_t b = begin; b < end; b += G.IndexedSlots)
+  // indexed: 4 vertex shader runs per cell instead of 12, in batches of IndexedSlots (and of
+  // at most ThrottleCells, so that Throttle can bound what is in flight)
+  const std::int64_t step = std::min(G.IndexedSlots, ThrottleCells);
+  for (std::int64_t b = begin; b < end; b += step)
   {
-    const std::int64_t count = std::min(end - b, G.IndexedSlots);
+    const std::int64_t count = std::min(end - b, step);
     glDrawElementsBaseVertex(
       GL_TRIANGLES, GLsizei(12 * count), GL_UNSIGNED_INT, nullptr, GLint(4 * b));
+    this->Throttle(count);
   }
+}
+
+/// Bounds the work queued ahead of the rasteriser: after every ThrottleCells drawn cells a
+/// fence, and a wait for the one before it, so that at most two groups are in flight. Mesa
+/// llvmpipe bins a frame's triangles into scenes that its rasteriser threads work off behind
+/// the draw calls; unthrottled, the queued scenes of one 512² frame held about 490 B per tet
+/// at 1 M tets and 240 at 10 M (B/tet above the mapper's own memory). A GPU is far ahead of
+/// a wait two groups back, so it hardly ever waits.
+void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Throttle(std::int64_t drawn)
+{
+  this->CellsSinceFence += drawn;
+  if (this->CellsSinceFence < ThrottleCells)
+  {
+    return;
+  }
+  this->CellsSinceFence = 0;
+  GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  if (this->PendingFence)
+  {
+    GLenum r = GL_TIMEOUT_EXPIRED;
+    for (int tries = 0; tries < 600 && r == GL_TIMEOUT_EXPIRED; ++tries) // 1 s each
+    {
+      r = glClientWaitSync(this->PendingFence, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull);
+    }
+    glDeleteSync(this->PendingFence);
+  }
+  this->PendingFence = fence;
 }
 
 /// Steps 2 and 3: the order back to front, each cyclic cluster composited with Eq. 4.1
@@ -954,6 +1019,11 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawClusters()
     done = begin + size;
   }
   this->DrawSlots(done, cells);
+  if (this->PendingFence)
+  {
+    glDeleteSync(this->PendingFence); // (no wait: the frame's end is the driver's to order)
+    this->PendingFence = nullptr;
+  }
   if (this->Thesis)
   {
     G.ThesisVAO->Release();

@@ -19,7 +19,7 @@ namespace gum
 {
 namespace
 {
-constexpr Index MaximumCells = 5000000;
+constexpr Index MaximumCells = 20000000;
 constexpr double MaximumJitter = 0.25;
 constexpr double Pi = 3.14159265358979323846;
 
@@ -58,7 +58,7 @@ Settings Normalize(const GeneratorOptions& options, Status& status)
   {
     s.targetCells = std::clamp<Index>(s.targetCells, 1, MaximumCells);
     status.AddWarning("targetCells " + std::to_string(options.targetCells) +
-      " is outside [1, 5000000]; using " + std::to_string(s.targetCells));
+      " is outside [1, 20000000]; using " + std::to_string(s.targetCells));
   }
   if (!(s.jitter >= 0.0 && s.jitter <= MaximumJitter)) // also catches NaN
   {

@@ -3,7 +3,7 @@
  * @file Generators.h
  * @brief Reproducible synthetic tetrahedral meshes from the thesis (Figs. 3.3, 4.2, 4.3c, 4.21).
  *
- * Each generator is sized by a target number of tets (from 1 k to 5 M; the result is within a
+ * Each generator is sized by a target number of tets (from 1 k to 20 M; the result is within a
  * factor of about 1.5 of the target) and reproducible from a seed: the same (target, seed,
  * jitter) always gives the same mesh, bit for bit, with the same compiler and maths library (the
  * generators use their own integer random generator, never std:: distributions, and are compiled
@@ -47,7 +47,7 @@ struct TetMeshData
 struct GeneratorOptions
 {
   Index targetCells =
-    20000; ///< approximate number of tets, clamped to [1, 5e6] (three-tet cycle: ignored)
+    20000; ///< approximate number of tets, clamped to [1, 2e7] (three-tet cycle: ignored)
   std::uint64_t seed = 1; ///< drives the jitter
   double jitter = 0.0;    ///< interior point displacement, fraction of the local spacing, [0, 0.25]
 };

@@ -11,7 +11,8 @@ llvmpipe's compiled shaders, about 90 MB that do not grow with the mesh, are hel
    the held bytes equal the reported host + GPU bytes (on Mesa llvmpipe the GPU's buffers are
    this process's memory) within 5 % + 10 MB: nothing per cell is left out of the report;
    and the peak of that first frame (the adjacency build's face records, the upload's staging
-   copies on top of what it keeps) stays within its budget; the host's per-cell data is down
+   copy of the corners on top of what it keeps; each host copy is freed once on the GPU)
+   stays within its budget; the host's per-cell data is down
    to the functions and valid flags (the points, triangles and planes freed once uploaded);
 2. a smooth ramp that draws every cell: what llvmpipe's rasterizer keeps per drawn triangle
    (vertex and bin data; a GPU's own memory elsewhere, and different from run to run: the peak
@@ -35,7 +36,10 @@ REPORTED_BUDGET = 250.0  # measured 229.8 (every cell drawn; 345.1 before the ho
 # the host's per-cell data after the upload: the functions (32) and valid flags (1); with the
 # host copies of the points, triangles and planes kept (before issue 15 item 2) it was 148.4
 CELL_DATA_BUDGET = 40.0
-PEAK_BUDGET = 455.0  # the first (culled) frame's peak above the process before it: 414.1
+# the first (culled) frame's peak above the process before it: 301.8 since the upload frees
+# each host copy as soon as it is on the GPU and reorders the planes in place (414.1 before,
+# when the host copies, their GPU copies and a staging copy of the planes met at the upload)
+PEAK_BUDGET = 335.0
 AGREEMENT = 0.05
 SLACK_MB = 10.0
 
@@ -174,6 +178,9 @@ class TestMapperMemory(unittest.TestCase):
         self.assertIsNotNone(budget_problem(cats["cell data"] / n + 115.4, CELL_DATA_BUDGET,
                                             "cell data"))
         self.assertIsNotNone(budget_problem(reported / n + 115.4, REPORTED_BUDGET, "reported"))
+        # and the first frame's peak as it was before the upload freed the host copies one by
+        # one (414.1 B/tet) is over its budget
+        self.assertIsNotNone(budget_problem(414.1, PEAK_BUDGET, "first frame's peak"))
 
 
 if __name__ == "__main__":
