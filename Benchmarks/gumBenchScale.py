@@ -190,8 +190,8 @@ def child_render(args):
     import gumBenchUnshared as U
     row = {"stage": "render", "renderer": args.renderer, "twin": args.twin}
     t = time.perf_counter()
-    if args.from_vtu:
-        path = vtu_path(args.from_vtu, args.tets)
+    path = vtu_path(args.from_vtu, args.tets) if args.from_vtu else None
+    if path and os.path.exists(path):  # (no file of this size written: generated instead)
         mesh = read_vtu(path)
         row["read_s"] = time.perf_counter() - t
         row["source"] = path
@@ -227,12 +227,16 @@ def child_render(args):
     phases = []
     if hasattr(mapper, "GetLastSortTime"):
         def on_progress(obj, _event):
-            phases.append("%.2f:%.0f" % (obj.GetProgress(), stage_peak(rss0) / n))
+            entry = (obj.GetProgress(), stage_peak(rss0) / n)
+            if phases and round(phases[-1][1]) == round(entry[1]):
+                phases[-1] = entry  # the last progress at the same peak
+            else:
+                phases.append(entry)
         mapper.AddObserver("ProgressEvent", on_progress)
     t, c = time.perf_counter(), time.process_time()
     win.Render()
     win.WaitForCompletion()
-    row["first_phase_peaks"] = " ".join(phases)
+    row["first_phase_peaks"] = " ".join("%.2f:%.0f" % e for e in phases)
     mapper.RemoveAllObservers()
     row["first_wall_s"] = time.perf_counter() - t
     row["first_cpu_s"] = time.process_time() - c
@@ -471,7 +475,7 @@ def main(argv=None):
                     help="largest size of the convexify / edge-collapse stages")
     ap.add_argument("--from-vtu", metavar="DIR",
                     help="render rows of gum-exact, merged, read the mesh from the .vtu that "
-                    "the write stage left in DIR")
+                    "the write stage left in DIR (sizes without one: generated)")
     ap.add_argument("--vtu-dir", default="/tmp", help="where the write stage writes")
     ap.add_argument("--size", type=int, default=512)
     ap.add_argument("--reduction", type=float, default=0.5)

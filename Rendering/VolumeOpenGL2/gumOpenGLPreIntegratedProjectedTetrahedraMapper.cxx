@@ -402,9 +402,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
     // EXACT and FAST_2D need the points, triangles and planes on the GPU only: each host copy
     // goes as soon as it is uploaded (and the planes are reordered in place), so that the
     // first frame's peak never holds a host copy, its GPU copy and a staging copy of the same
-    // data at once (at 10 M tets: 553 -> 400 B/tet above the mesh, see the memory section of
-    // Documentation/algorithms/projected-tetrahedra.md). THESIS_PT keeps them for its
-    // per-frame decomposition.
+    // data at once (test MapperMemory's first frame: 414 -> 302 B/tet above the process before
+    // it; Documentation/algorithms/projected-tetrahedra.md, "Memory"). THESIS_PT keeps them
+    // for its per-frame decomposition.
     const bool keepHost = Self->Mode == THESIS_PT;
     G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
     if (!keepHost)
@@ -970,9 +970,9 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::DrawSlots(
 /// Bounds the work queued ahead of the rasteriser: after every ThrottleCells drawn cells a
 /// fence, and a wait for the one before it, so that at most two groups are in flight. Mesa
 /// llvmpipe bins a frame's triangles into scenes that its rasteriser threads work off behind
-/// the draw calls; unthrottled, the queued scenes of one 512² frame held about 490 B per tet
-/// at 1 M tets and 240 at 10 M (B/tet above the mapper's own memory). A GPU is far ahead of
-/// a wait two groups back, so it hardly ever waits.
+/// the draw calls; unthrottled, the queued scenes of 512² frames raised the peak at 1 M tets
+/// from 315 to 991 B/tet above the mesh (none of it the mapper's own memory). A GPU is far
+/// ahead of a wait two groups back, so it hardly ever waits.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Throttle(std::int64_t drawn)
 {
   this->CellsSinceFence += drawn;
