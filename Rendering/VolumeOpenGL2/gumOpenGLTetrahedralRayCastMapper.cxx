@@ -64,9 +64,11 @@ std::string WithCommon(const char* source, bool exact = false, bool associated =
 /// the pixel's ray, and the table's texture coordinates.
 struct FrameUniforms
 {
-  float MCDC[16], DCMC[16], Linear[9], FragToNDC[4], Eye[3], Direction[3];
+  float MCDC[16], DCMC[16], Linear[9], FragToNDC[4];
+  // the pixel's ray, affine in the fragment coordinates (x, y), set up in double:
+  // origin = Origin + x OriginDx + y OriginDy, direction = Direction + x DirectionDx + ...
+  float Origin[3], OriginDx[3], OriginDy[3], Direction[3], DirectionDx[3], DirectionDy[3];
   float ScalarToTexture[2], LengthToTexture[2];
-  int Perspective;
 };
 
 /// What a walk pass needs besides the uniforms and textures.
@@ -117,12 +119,37 @@ FrameUniforms MakeUniforms(vtkRenderer* ren, const gumRayCastFrame& F, int W, in
   const double lu = double(nl - 1) / (std::max(F.TableLength, 1e-30) * double(nl));
   u.LengthToTexture[0] = float(lu);
   u.LengthToTexture[1] = float(0.5 / nl);
+  // The pixel's ray in double (thesis §3.3 casts from the eye through the pixel): the near-plane
+  // point of fragment (x, y) is affine in x and y (the projection's w does not depend on them),
+  // so three points unprojected in double give it exactly. Perspective rays run from the eye
+  // along (near point - eye), that difference taken in double: in float the near point carries
+  // an absolute error of about eps |eye|, which relative to the eye-to-near distance is
+  // eps |eye| / near (far/near 1e6: RMS 0.60/255, 1e7: 5.6/255 on the sphere-distance cube).
+  // Orthographic rays start on the near plane and run along the view direction.
+  auto unproject = [&](double fx, double fy, double out[3]) {
+    const double in[4] = { 2.0 * fx / W - 1.0, 2.0 * fy / H - 1.0, -1.0, 1.0 };
+    double r[4];
+    vtkMatrix4x4::MultiplyPoint(dcmc, in, r);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = r[k] / r[3];
+    }
+  };
+  double n00[3], n10[3], n01[3];
+  unproject(0.0, 0.0, n00);
+  unproject(1.0, 0.0, n10);
+  unproject(0.0, 1.0, n01);
+  const bool perspective = !F.Parallel;
   for (int k = 0; k < 3; ++k)
   {
-    u.Eye[k] = float(F.Eye[k]);
-    u.Direction[k] = float(F.Direction[k]);
+    const double du = n10[k] - n00[k], dv = n01[k] - n00[k];
+    u.Origin[k] = float(perspective ? F.Eye[k] : n00[k]);
+    u.OriginDx[k] = perspective ? 0.0f : float(du);
+    u.OriginDy[k] = perspective ? 0.0f : float(dv);
+    u.Direction[k] = float(perspective ? n00[k] - F.Eye[k] : F.Direction[k]);
+    u.DirectionDx[k] = perspective ? float(du) : 0.0f;
+    u.DirectionDy[k] = perspective ? float(dv) : 0.0f;
   }
-  u.Perspective = F.Parallel ? 0 : 1;
   return u;
 }
 
@@ -130,9 +157,12 @@ void SetCommonUniforms(vtkShaderProgram* p, const FrameUniforms& u, const Textur
 {
   p->SetUniformMatrix4x4("DCMCMatrix", const_cast<float*>(u.DCMC));
   p->SetUniform4f("fragToNDC", u.FragToNDC);
-  p->SetUniformi("perspective", u.Perspective);
-  p->SetUniform3f("eyeMC", u.Eye);
-  p->SetUniform3f("directionMC", u.Direction);
+  p->SetUniform3f("rayOrigin", u.Origin);
+  p->SetUniform3f("rayOriginDx", u.OriginDx);
+  p->SetUniform3f("rayOriginDy", u.OriginDy);
+  p->SetUniform3f("rayDirection", u.Direction);
+  p->SetUniform3f("rayDirectionDx", u.DirectionDx);
+  p->SetUniform3f("rayDirectionDy", u.DirectionDy);
   p->SetUniformi("planes", t.Planes);
   p->SetUniformi("neighbors", t.Neighbors);
   p->SetUniformi("functions", t.Functions);

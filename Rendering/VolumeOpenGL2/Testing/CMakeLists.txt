@@ -79,7 +79,8 @@ if (VTK_WRAP_PYTHON)
     narrow_bounds_reject_wrong_images bounds_reject_wrong_images
     counters_and_limits empty_space_skipping_changes_no_pixel camera_inside_the_mesh
     opaque_geometry caches both_opacity_mappings isosurfaces smooth_isosurfaces isosurfaces_only_table_and_split
-    orthographic_camera_inside_the_mesh progressive_refinement jump_over_transparent_cells)
+    orthographic_camera_inside_the_mesh progressive_refinement jump_over_transparent_cells
+    perspective_far_near_1e7)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu nan_control_point unit_distance_zero_or_negative zero_width_scalar_range

@@ -3,12 +3,20 @@
 // inserts this text after the first line, with gumPTTablesFS.glsl). The ray of a pixel, in the
 // shifted data coordinates of the mesh buffers: orthographic rays start on the near plane and
 // run along the view direction, perspective rays start at the eye; both shaders compute it
-// from gl_FragCoord the same way, so the entry's ray parameter and the walk's agree.
-uniform mat4 DCMCMatrix;   // clip -> shifted data coordinates
+// from gl_FragCoord the same way, so the entry's ray parameter and the walk's agree. The ray is
+// set up on the host in double, affine in the fragment coordinates (x, y): origin = rayOrigin +
+// x rayOriginDx + y rayOriginDy (the eye, or the near-plane point), direction = rayDirection +
+// x rayDirectionDx + y rayDirectionDy (the eye to the near-plane point, or the view direction),
+// so no near point from a float inverse projection is subtracted from the eye (that lost
+// precision by about |eye| / near).
+uniform mat4 DCMCMatrix;   // clip -> shifted data coordinates (the scene's depth)
 uniform vec4 fragToNDC;    // ndc.xy = gl_FragCoord.xy * fragToNDC.xy + fragToNDC.zw
-uniform int perspective;   // 1: rays from eyeMC; 0: along directionMC
-uniform vec3 eyeMC;
-uniform vec3 directionMC;
+uniform vec3 rayOrigin;
+uniform vec3 rayOriginDx;
+uniform vec3 rayOriginDy;
+uniform vec3 rayDirection;
+uniform vec3 rayDirectionDx;
+uniform vec3 rayDirectionDy;
 uniform samplerBuffer planes;     // RGBA32F, 4 texels per cell: (outward unit n_i, d_i)
 uniform isamplerBuffer neighbors; // RGBA32I, 1 texel per cell: 4 a_{t,i} + f_{t,i}, or -1
 uniform samplerBuffer functions;  // RGBA32F, 1 texel per cell: (g_t, ghat_t)
@@ -19,17 +27,6 @@ uniform sampler2D rayState;       // per pixel: last exit t, steps, done (1 opaq
 
 void gumPixelRay(vec2 frag, out vec3 origin, out vec3 direction)
 {
-  vec2 ndc = frag * fragToNDC.xy + fragToNDC.zw;
-  vec4 a = DCMCMatrix * vec4(ndc, -1.0, 1.0);
-  vec3 nearPoint = a.xyz / a.w;
-  if (perspective != 0)
-  {
-    origin = eyeMC;
-    direction = normalize(nearPoint - eyeMC);
-  }
-  else
-  {
-    origin = nearPoint;
-    direction = directionMC;
-  }
+  origin = rayOrigin + frag.x * rayOriginDx + frag.y * rayOriginDy;
+  direction = normalize(rayDirection + frag.x * rayDirectionDx + frag.y * rayDirectionDy);
 }

@@ -303,6 +303,34 @@ class TestTetrahedralRayCast(unittest.TestCase):
             print("opacity 5 %% higher: RMS %.3f, %.3f %% above 4/255" % (rms, 100 * above))
             self.assertGreater(rms, 0.5, "the RMS bound must reject an opacity 5 % higher")
 
+    def test_perspective_far_near_1e7(self):
+        # perspective rays are set up on the host in double (the eye to the near-plane point):
+        # from a float inverse projection the near point is off by about eps |eye|, a factor
+        # |eye| / near on the ray direction; with the near plane at 1e-5 (far/near 1e7) the
+        # sphere-distance cube measured RMS 5.59/255 (57 % of the pixels above 4/255) before,
+        # 0.000 after (far/near 1e6: 0.603, 1e5: 0.084; at the usual 0.1 / 100: 0.001)
+        grid = mesh("SPHERE_DISTANCE")
+        prop = smooth(grid)
+
+        def cam(azimuth=30.0):
+            c = view(grid, False, azimuth)
+            c.SetClippingRange(1e-5, 100.0)
+            return c
+
+        img, sc = ray_cast(grid, prop, cam())
+        ref = S.reference(grid, prop, cam(), SIZE)
+        rms, above, worst = criterion(img, ref)
+        print("far/near 1e7: RMS %.3f/255, %.4f %% above 4/255, max %.2f/255" % (
+            rms, 100 * above, worst))
+        self.assertLessEqual(rms, 0.05)
+        self.assertTrue(passes(img, ref))
+        self.assertEqual(sc.mapper.GetLastStuckWalks(), 0)
+        # the bound rejects a camera turned by 0.1 degree
+        turned = S.reference(grid, prop, cam(30.1), SIZE)
+        rms, above, worst = criterion(img, turned)
+        print("camera turned by 0.1 degree: RMS %.3f/255" % rms)
+        self.assertGreater(rms, 0.05)
+
     def test_counters_and_limits(self):
         grid = mesh("SPHERE_DISTANCE")
         prop = smooth(grid)
