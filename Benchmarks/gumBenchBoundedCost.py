@@ -9,7 +9,8 @@ Cases (column `case`, parameter `n`):
                    function of n nodes (alternating 0.05 / 0.3 over the range; 3 colour nodes):
                    the trial's n^2 (1 k 6.4 s, 2 k 25 s, 4 k 99 s, 100 k unfinished)
   mapper_exact_tf  the same scene's first frame with gumPreIntegratedProjectedTetrahedraMapper,
-  mapper_pt_tf     EXACT (no table; at most 21845 control points) and THESIS_PT (3D table)
+  mapper_pt_tf     EXACT (no table; at most 21845 control points) and THESIS_PT (3D table; at
+                   most 4096 control points at its default 128^2 x 64: beyond, an error, ok 0)
   table2d          gumPreIntegrationTable EXACT_2D, n x n nodes, length 1 (`length` column) or
                    1e12 (a huge length: every entry as deep as the truncation)
   sort_particles   gumVisibilitySortFilter on n separate tets (gumBenchSortParticles.py's scene)
@@ -17,7 +18,8 @@ Cases (column `case`, parameter `n`):
 
     usage: gumBenchBoundedCost.py [--quick] [--only CASE ...] [--timeout S]
            (CSV on stdout, needs a display:
-           run under scripts/with-xvfb.sh; --quick leaves out 100 k nodes, 1 M particles and 2048^2 at 1e12)
+           run under scripts/with-xvfb.sh; --quick leaves out 100 k nodes, 1 M particles (sort and
+           mapper) and 2048^2 at 1e12)
 """
 import argparse
 import os
@@ -193,9 +195,9 @@ PLAN = [("reference_tf", n, 0) for n in (1000, 2000, 4000, 100000)] + \
        [("table2d", 1024, 1.0), ("table2d", 4096, 1.0), ("table2d", 1024, 1e12),
         ("table2d", 2048, 1e12)] + \
        [("sort_particles", n, 0) for n in (100000, 1000000)] + \
-       [("mapper_particles", n, 0) for n in (100000,)]
+       [("mapper_particles", n, 0) for n in (100000, 1000000)]
 LARGE = {("reference_tf", 100000), ("mapper_pt_tf", 100000), ("sort_particles", 1000000),
-         ("table2d", 2048)}
+         ("table2d", 2048), ("mapper_particles", 1000000)}
 
 
 def main():

@@ -14,16 +14,22 @@ add_test(NAME Core.NoVTKIncludes
 set_tests_properties(Core.NoVTKIncludes PROPERTIES LABELS "Core")
 
 # Sanitizers.Core (on by default; -DGUM_TEST_SANITIZERS=OFF to leave it out): the core (gumCore), its GoogleTest suite and
-# gumFuzz built with AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers and run
-# there; any finding fails. Built by the test, not by `cmake --build build`, so the normal build
-# stays as fast. Documentation/robustness.md: how to run it, and the whole suite by hand.
-# Measured on a fresh clone, quiet 2-core machine: 4 min 26 s wall, 531 processor-seconds.
+# gumFuzz, and the VTK filters with the driver gumSanitizeFilters (Sanitizers.Filters: the
+# bad-input corpus through every filter, and its negative controls), built with
+# AddressSanitizer + UndefinedBehaviorSanitizer in build/sanitizers (Testing/Sanitizers) and
+# run there; any finding fails. Built by the test, not by `cmake --build build`, so the normal
+# build stays as fast. Documentation/robustness.md: how to run it, and the whole suite by hand.
+# Measured on a fresh clone, quiet 2-core machine: 4 min 26 s wall, 531 processor-seconds for
+# the core part; the filters add about 300 processor-seconds (robustness.md).
 option(GUM_TEST_SANITIZERS "Test the core under ASan + UBSan (Sanitizers.Core)" ON)
 if (GUM_TEST_SANITIZERS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(_gum_san_args
-    "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}/Filters/Core"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Sanitizers"
     "-DBINARY_DIR=${CMAKE_BINARY_DIR}/sanitizers"
-    "-DGENERATOR=${CMAKE_GENERATOR}")
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    # the VTK filters too (Sanitizers.Filters), against this build's (uninstrumented) VTK
+    "-DVTK_DIR=${VTK_DIR}"
+    "-DGUM_VERSION=${PROJECT_VERSION}")
   if (CMAKE_CXX_COMPILER_LAUNCHER)
     list(APPEND _gum_san_args "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
   endif ()

@@ -14,7 +14,7 @@ iterations=100000 seed=1000 fuzz="$build/bin/gumFuzz" positional=0
 for a in "$@"; do
   case "$a" in
     --sanitizers)
-      fuzz="$build/sanitizers/Testing/gumFuzz"
+      fuzz="$build/sanitizers/bin/gumFuzz"
       export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
       ;;
     *)

@@ -147,9 +147,7 @@ bool gumTetMeshAdapter::SetInput(vtkUnstructuredGrid* grid, std::string& error)
     }
     return false;
   }
-  if (!CheckArrayLengths(
-        grid->GetPointData(), grid->GetNumberOfPoints(), "point", "points", error) ||
-    !CheckArrayLengths(grid->GetCellData(), n, "cell", "cells", error))
+  if (!CheckArrayLengths(grid, error))
   {
     return false;
   }
@@ -224,4 +222,12 @@ std::size_t gumTetMeshAdapter::MemoryInBytes() const
     }
   }
   return bytes;
+}
+
+bool gumTetMeshAdapter::CheckArrayLengths(vtkDataSet* data, std::string& error)
+{
+  return !data ||
+    (::CheckArrayLengths(
+       data->GetPointData(), data->GetNumberOfPoints(), "point", "points", error) &&
+      ::CheckArrayLengths(data->GetCellData(), data->GetNumberOfCells(), "cell", "cells", error));
 }

@@ -21,6 +21,7 @@
 #include <vector>
 
 class vtkDataArray;
+class vtkDataSet;
 class vtkPoints;
 class vtkUnstructuredGrid;
 
@@ -58,6 +59,12 @@ public:
 
   /// Number of cells of the grid that are not VTK_TETRA.
   static vtkIdType CountNonTetrahedra(vtkUnstructuredGrid* grid);
+
+  /// False, with the message SetInput gives ("point (cell) array 'name' has N tuples, but the
+  /// grid has M points (cells)"), when a point- or cell-data array of any data set has a tuple
+  /// count other than its number of points or cells (also for gumTetrahedralize, which takes
+  /// any vtkDataSet and passed such an array on).
+  static bool CheckArrayLengths(vtkDataSet* data, std::string& error);
 
 private:
   gum::TetMesh TheMesh;

@@ -28,6 +28,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(gumTetrahedralize);
@@ -60,6 +61,15 @@ int gumTetrahedralize::RequestData(
   {
     vtkWarningMacro("The input has no cells; the output is empty.");
     return 1;
+  }
+
+  // an array of the wrong length was passed on to the output (issue 14's sanitizer driver: a
+  // 3-tuple point array on 5 points came out as it was, a 1-tuple cell array came out empty)
+  std::string arrays;
+  if (!gumTetMeshAdapter::CheckArrayLengths(input, arrays))
+  {
+    vtkErrorMacro(<< arrays);
+    return 0;
   }
 
   // points shared by input and output (structured inputs get explicit points)

@@ -228,6 +228,29 @@ class TestMalformedCells(unittest.TestCase):
         ug.GetCellData().AddArray(flags)
         self.expect_error(ug, "cell array 'Imaginary' has 1 tuples, but the grid has 2 cells")
 
+    def test_tetrahedralize_checks_array_lengths(self):
+        # gumTetrahedralize (any vtkDataSet, not through gumTetMeshAdapter) passed a 3-tuple
+        # point array on 5 points on as it was, and a 1-tuple cell array on 2 cells came out
+        # with 0 tuples (issue 14's sanitizer driver, Testing/Sanitizers)
+        ug = with_scalars(tets(UNIT, TWO), n=3)
+        msgs, out = run(gum.gumTetrahedralize(), ug)
+        self.assertTrue(any("point array 's' has 3 tuples, but the grid has 5 points" in e
+                            for e in msgs.errors), msgs)
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        ug = with_scalars(tets(UNIT, TWO))
+        flags = vtkUnsignedCharArray()
+        flags.SetName("Imaginary")
+        flags.InsertNextValue(0)
+        ug.GetCellData().AddArray(flags)
+        msgs, out = run(gum.gumTetrahedralize(), ug)
+        self.assertTrue(any("cell array 'Imaginary' has 1 tuples" in e for e in msgs.errors), msgs)
+        self.assertEqual(out.GetNumberOfCells(), 0)
+        # arrays of the right length still pass (the check is what rejects the two above)
+        msgs, out = run(gum.gumTetrahedralize(), with_scalars(tets(UNIT, TWO)))
+        self.assertEqual(msgs.errors, [])
+        self.assertEqual(out.GetNumberOfCells(), 2)
+        self.assertEqual(out.GetPointData().GetScalars().GetNumberOfTuples(), 5)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -1,11 +1,15 @@
-# Sanitizers.Core (issue 14): configures, builds and tests the VTK-free core (Filters/Core, the
-# library gumCore, its GoogleTest program gumCoreTests and the fuzzer gumFuzz) with
-# AddressSanitizer + UndefinedBehaviorSanitizer, in a build tree of its own. Any finding fails
-# the test: -fno-sanitize-recover=all, halt_on_error, detect_leaks (ASAN_OPTIONS and
-# UBSAN_OPTIONS come from the test's ENVIRONMENT, see Testing/CMakeLists.txt).
-#   cmake -DSOURCE_DIR=<gum>/Filters/Core -DBINARY_DIR=<dir> -DGENERATOR=Ninja [-DLAUNCHER=ccache]
-#         [-DJOBS=2] -P RunSanitizers.cmake
-# Only gumCore and its tests are built (no VTK, no ParaView): about 55 compilations.
+# Sanitizers.Core (issue 14): configures, builds and tests, with AddressSanitizer +
+# UndefinedBehaviorSanitizer in a build tree of its own, the project Testing/Sanitizers: the
+# VTK-free core (Filters/Core, the library gumCore, its GoogleTest program gumCoreTests and the
+# fuzzer gumFuzz) and, with VTK_DIR, the VTK filter wrappers that need no OpenGL and the driver
+# gumSanitizeFilters (test Sanitizers.Filters: the bad-input corpus through every filter).
+# Any finding fails the test: -fno-sanitize-recover=all, halt_on_error, detect_leaks
+# (ASAN_OPTIONS, UBSAN_OPTIONS and LSAN_OPTIONS come from the test's ENVIRONMENT, see
+# Testing/CMakeLists.txt).
+#   cmake -DSOURCE_DIR=<gum>/Testing/Sanitizers -DBINARY_DIR=<dir> -DGENERATOR=Ninja
+#         [-DVTK_DIR=<VTK's CMake dir>] [-DLAUNCHER=ccache] [-DJOBS=2] -P RunSanitizers.cmake
+# Only gumCore, its tests, 8 gum modules and the driver are built (no Python, no mapper, no
+# ParaView): about 55 + 28 compilations.
 cmake_minimum_required(VERSION 3.16)
 foreach (var SOURCE_DIR BINARY_DIR GENERATOR)
   if (NOT DEFINED ${var})
@@ -29,6 +33,13 @@ set(configure_args
 if (LAUNCHER)
   list(APPEND configure_args "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
 endif ()
+if (VTK_DIR)
+  list(APPEND configure_args "-DVTK_DIR=${VTK_DIR}"
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
+endif ()
+if (GUM_VERSION)
+  list(APPEND configure_args "-DGUM_VERSION=${GUM_VERSION}")
+endif ()
 if (DEFINED FUZZ_ITERATIONS)
   list(APPEND configure_args "-DGUM_FUZZ_ITERATIONS=${FUZZ_ITERATIONS}")
 endif ()
@@ -42,10 +53,27 @@ function (run what)
 endfunction ()
 
 file(MAKE_DIRECTORY "${BINARY_DIR}")
+# a tree configured from another source (before the filters were added: Filters/Core) is
+# configured afresh; CMake refuses a second source for one cache
+if (EXISTS "${BINARY_DIR}/CMakeCache.txt")
+  file(STRINGS "${BINARY_DIR}/CMakeCache.txt" home REGEX "^CMAKE_HOME_DIRECTORY:INTERNAL=")
+  string(REGEX REPLACE "^CMAKE_HOME_DIRECTORY:INTERNAL=" "" home "${home}")
+  get_filename_component(wanted "${SOURCE_DIR}" REALPATH)
+  get_filename_component(home "${home}" REALPATH)
+  if (NOT home STREQUAL wanted)
+    message(STATUS "sanitizers: ${BINARY_DIR} was configured from ${home}: starting afresh")
+    file(REMOVE "${BINARY_DIR}/CMakeCache.txt")
+    file(REMOVE_RECURSE "${BINARY_DIR}/CMakeFiles")
+  endif ()
+endif ()
 string(TIMESTAMP t0 "%s")
 run("configure ${BINARY_DIR}" "${CMAKE_COMMAND}" ${configure_args})
-run("build gumCoreTests gumFuzz (-j ${JOBS})"
-  "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target gumCoreTests gumFuzz -j "${JOBS}")
+set(targets gumCoreTests gumFuzz)
+if (VTK_DIR)
+  list(APPEND targets gumSanitizeFilters)
+endif ()
+run("build ${targets} (-j ${JOBS})"
+  "${CMAKE_COMMAND}" --build "${BINARY_DIR}" --target ${targets} -j "${JOBS}")
 string(TIMESTAMP t1 "%s")
 math(EXPR build_seconds "${t1} - ${t0}")
 message(STATUS "sanitizers: built in ${build_seconds} s")

@@ -7,7 +7,9 @@
 #include "gum/ConvexHull.h"
 #include "gum/Convexify.h"
 #include "gum/ReferenceRenderer.h"
+#include "gum/MeshProperties.h"
 #include "gum/PreIntegrationTable.h"
+#include "gum/Predicates.h"
 #include "gum/SegmentIntegrator.h"
 #include "gum/TetGenRunner.h"
 
@@ -377,5 +379,27 @@ TEST(RobustnessFindings, DeepTableSegmentsTakeGradedPanels)
         EXPECT_LE(graded.evaluations, 7 * 20) << length << " " << sf << " " << sb;
       }
     }
+  }
+}
+
+TEST(RobustnessFindings, NonFiniteCoordinatesHaveNoOrientation)
+{
+  // gumMeshProperties on a mesh with a NaN point ended the process: CGAL's exact fallback of
+  // the orientation predicate asserts on NaN and Inf ("Creating an Mpzf from infinity or NaN",
+  // an exception through gum's no-throw core; found by the sanitizer driver of the VTK filters)
+  const glm::dvec3 o(0.0), x(1.0, 0.0, 0.0), y(0.0, 1.0, 0.0), z(0.0, 0.0, 1.0);
+  EXPECT_EQ(Orient3D(o, x, y, z), 1) << "the predicate itself still works";
+  for (const double bad : { std::nan(""), HUGE_VAL, -HUGE_VAL })
+  {
+    EXPECT_EQ(Orient3D(o, x, y, glm::dvec3(bad, 1.0, 1.0)), 0);
+    EXPECT_EQ(Orient3D(glm::dvec3(0.0, bad, 0.0), x, y, z), 0);
+    EXPECT_EQ(Orient2D(0.0, 0.0, 1.0, 0.0, 0.0, bad), 0);
+    TetMeshData d = test::TwoTets();
+    d.points[3 * 4] = bad;
+    TetMesh m = d.View();
+    MeshPropertiesResult r;
+    const Status st = ComputeMeshProperties(m, ScalarView(), {}, r);
+    EXPECT_TRUE(st.HasResult()) << st.message;
+    EXPECT_EQ(r.numberOfDegenerateCells, 1) << "the cell with the bad point counts as flat";
   }
 }

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
+
 namespace gum
 {
 namespace
@@ -17,10 +19,22 @@ int Sign(CGAL::Orientation o)
 {
   return o == CGAL::POSITIVE ? 1 : (o == CGAL::NEGATIVE ? -1 : 0);
 }
+
+bool Finite(const glm::dvec3& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 } // namespace
 
 int Orient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d)
 {
+  // CGAL's exact fallback asserts on NaN and Inf (an exception that ended the process:
+  // gumMeshProperties on a mesh with a NaN point, issue 14's sanitizer driver); such a cell has
+  // no orientation: 0, as a flat one
+  if (!Finite(a) || !Finite(b) || !Finite(c) || !Finite(d))
+  {
+    return 0;
+  }
   // CGAL::orientation(p, q, r, s) is POSITIVE when s lies on the positive side of the
   // oriented plane through p, q, r, i.e. det(q - p, r - p, s - p) > 0.
   return Sign(
@@ -29,6 +43,11 @@ int Orient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, cons
 
 int Orient2D(double ax, double ay, double bx, double by, double cx, double cy)
 {
+  if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(bx) || !std::isfinite(by) ||
+    !std::isfinite(cx) || !std::isfinite(cy))
+  {
+    return 0; // as Orient3D
+  }
   return Sign(CGAL::orientation(P2(ax, ay), P2(bx, by), P2(cx, cy)));
 }
 

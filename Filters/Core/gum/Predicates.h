@@ -17,10 +17,10 @@
 namespace gum
 {
 
-/// Exact sign of det(b - a, c - a, d - a): +1, 0 or -1.
+/// Exact sign of det(b - a, c - a, d - a): +1, 0 or -1; 0 when a coordinate is NaN or Inf.
 int Orient3D(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d);
 
-/// Exact sign of the 2D orientation of (a, b, c) in the plane: +1, 0 or -1.
+/// Exact sign of the 2D orientation of (a, b, c) in the plane: +1, 0 or -1; 0 when not finite.
 int Orient2D(double ax, double ay, double bx, double by, double cx, double cy);
 
 /// Floating-point signed volume det(b - a, c - a, d - a) / 6 (sign not guaranteed near 0).
