@@ -15,7 +15,11 @@
 #include "gum/IsosurfaceShading.h"
 #include "gum/VolumeBlocks.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -85,6 +89,41 @@ struct gumPreIntegratedVolumeFrame : public gumVolumeRenderFrame
   static constexpr int IntegralWidth = 1024;
   static constexpr int IntegralRows = 64;
   static constexpr int IntegralNodes() { return IntegralRows * (IntegralWidth - 1) + 1; }
+  /// The shader's node coordinate u = s x + y (float; z: one node's scalar width) over
+  /// TableRange, with x and y nudged by a few ulps so that the range's ends clamp exactly
+  /// (u(TableRange[0]) <= 0, u(TableRange[1]) >= the last node, fused or not): a sample at an
+  /// end of the range (a background at the data's minimum) then fetches that end's node alone,
+  /// which lets HYBRID's empty-space skipping treat it exactly.
+  std::array<float, 3> NodeMapping() const
+  {
+    const double nodes = double(IntegralNodes() - 1);
+    const double range = this->TableRange[1] - this->TableRange[0];
+    float x = float(nodes / range), y = float(-this->TableRange[0] * nodes / range);
+    const float s0 = float(this->TableRange[0]), s1 = float(this->TableRange[1]);
+    const float last = float(nodes);
+    auto lowest = [&](float s) {
+      volatile float p = s * x; // rounded, as an unfused multiply-add rounds it
+      return std::max(std::fma(s, x, y), float(p + y));
+    };
+    auto highest = [&](float s) {
+      volatile float p = s * x;
+      return std::min(std::fma(s, x, y), float(p + y));
+    };
+    for (int i = 0; i < 256 && std::isfinite(x) && std::isfinite(y) &&
+         (lowest(s0) > 0.0f || highest(s1) < last);
+         ++i)
+    {
+      if (lowest(s0) > 0.0f)
+      {
+        y = std::nextafter(y, -std::numeric_limits<float>::infinity());
+      }
+      else
+      {
+        x = std::nextafter(x, std::numeric_limits<float>::infinity());
+      }
+    }
+    return { { x, y, float(range / nodes) } };
+  }
   std::vector<float> IntegralTable;
   std::vector<float> PointTable; ///< (emission rgb, tau) at the same nodes and texels
   std::uint64_t IntegralVersion = 0;

@@ -196,6 +196,68 @@ void BuildIntegralTable(const gum::TransferFunction& tf, double lo, double hi,
   }
 }
 
+/// HYBRID's empty-space skipping: a skipped step's samples both lie in its block, so every
+/// scalar its chord (or a hot cell's pieces) looks up lies in the block's range [lo, hi]
+/// (trilinear interpolation is a convex combination), widened by `widen` (ADAPTIVE's faces).
+/// The shader's filtered fetch at node coordinate u touches nodes floor(u) and floor(u) + 1,
+/// so the step adds nothing exactly when every node from floor(u(lo)) to ceil(u(hi)) lies in
+/// one zero-extinction interval (there, T and K are constant and tau and the emission zero).
+/// A one-node widening of [lo, hi] is that test at its worst; this grid is the test itself:
+/// its ranges are those nodes' scalars (rounded outwards to float), with a margin for the
+/// float rounding of u inside the range and exactly the end node where u clamps
+/// (gumPreIntegratedVolumeFrame::NodeMapping): a background at the data's minimum fetches node
+/// 0 alone and is transparent when the transfer function is zero there, however steeply it
+/// rises after.
+gum::VolumeBlockGrid HybridSkipGrid(const gumPreIntegratedVolumeFrame& F, double widen)
+{
+  gum::VolumeBlockGrid out = F.SkipGrid();
+  const std::array<float, 3> m = F.NodeMapping();
+  const double last = double(gumPreIntegratedVolumeFrame::IntegralNodes() - 1);
+  const double r0 = F.TableRange[0], r1 = F.TableRange[1];
+  const float s0 = float(r0), s1 = float(r1);
+  // the float error of u = s x + y inside the range (a few ulps of its terms) and the texture
+  // coordinate's, in nodes
+  const double margin = 1.0 / 16.0 +
+    8.0 *
+      std::ldexp(std::max({ std::abs(double(s0) * m[0]), std::abs(double(s1) * m[0]),
+                   std::abs(double(m[1])), last }),
+        -23);
+  auto node = [&](double u) { return r0 + (r1 - r0) * u / last; }; // as BuildIntegralTable
+  auto down = [](double v) {
+    float f = float(v);
+    return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  auto up = [](double v) {
+    float f = float(v);
+    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  };
+  for (std::size_t b = 0; b < out.minimum.size(); ++b)
+  {
+    const float lo = out.minimum[b], hi = out.maximum[b];
+    if (!(lo <= hi))
+    {
+      continue; // no finite value: hidden by the classification as before
+    }
+    const double a = double(lo) - widen, z = double(hi) + widen;
+    auto coordinate = [&](double s, double side) {
+      if (s <= double(s0))
+      {
+        return 0.0; // clamped exactly
+      }
+      if (s >= double(s1))
+      {
+        return last;
+      }
+      return std::min(last, std::max(0.0, (s - r0) * last / (r1 - r0) + side * margin));
+    };
+    const double i0 = std::floor(coordinate(a, -1.0));
+    const double i1 = std::ceil(coordinate(z, 1.0));
+    out.minimum[b] = down(node(i0));
+    out.maximum[b] = up(node(i1));
+  }
+  return out;
+}
+
 /// HYBRID's cell flags (see gumPreIntegratedVolumeFrame::CellFlags): a cell is hot when a
 /// feature point lies strictly inside its corners' range widened by `widen` (all corners
 /// finite; float, as the GPU compares); bit 1 dilates bit 0 by `radius` cells per axis.
@@ -622,21 +684,24 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
   const double widen =
     (mode == FAST_2D ? (key.scalarRange[1] - key.scalarRange[0]) / double(this->TableSize - 1)
                      : 0.0) +
-    (mode == HYBRID ? (key.scalarRange[1] - key.scalarRange[0]) /
-          double(gumPreIntegratedVolumeFrame::IntegralNodes() - 1)
-                    : 0.0) +
     (F.Adaptive ? 1e-6 * (key.scalarRange[1] - key.scalarRange[0]) : 0.0);
   std::ostringstream bk;
   bk.precision(17);
   const bool cells = F.Cells;
-  bk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << widen << ' '
+  bk << F.GeometryVersion << ' ' << F.Tables.GetVersion() << ' ' << widen << ' ' << mode << ' '
+     << this->HybridSkipByNodes << ' ' << F.TableRange[0] << ' ' << F.TableRange[1] << ' '
      << (F.Adaptive ? F.AdaptiveVersion + 1 : 0) << ' ' << cells << ' ' << F.IsoSurfacesOnly;
   if (bk.str() != F.BlockKey || featuresChanged)
   {
     std::vector<std::uint8_t> visible;
     std::int64_t transparent = 0;
-    gum::Status st = gum::ClassifyVolumeBlocks(F.SkipGrid(),
-      gum::ZeroExtinctionIntervals(F.Tables.GetFunction()), widen, visible, &transparent);
+    // HYBRID: the nodes its fetches touch (HybridSkipGrid), ADAPTIVE's widening included
+    const bool nodes = mode == HYBRID && this->HybridSkipByNodes;
+    gum::Status st = nodes
+      ? gum::ClassifyVolumeBlocks(HybridSkipGrid(F, widen),
+          gum::ZeroExtinctionIntervals(F.Tables.GetFunction()), 0.0, visible, &transparent)
+      : gum::ClassifyVolumeBlocks(F.SkipGrid(),
+          gum::ZeroExtinctionIntervals(F.Tables.GetFunction()), widen, visible, &transparent);
     if (!st.HasResult())
     {
       vtkErrorMacro("block classification failed: " << st.message);

@@ -290,6 +290,16 @@ public:
   ///@}
 
   ///@{
+  /// HYBRID's empty-space skipping classifies a block by the integral functions' nodes its
+  /// fetches can touch (default on; the block is transparent where they lie in one
+  /// zero-extinction interval). Off, for tests only: by the block's own range, which is wrong
+  /// where a zero interval ends between a node and the block's range (the negative control of
+  /// hybrid_skipping_changes_no_pixel).
+  vtkSetMacro(HybridSkipByNodes, bool);
+  vtkGetMacro(HybridSkipByNodes, bool);
+  ///@}
+
+  ///@{
   /// Largest texture dimension: 0 (default) = the GL's GL_MAX_3D_TEXTURE_SIZE; a smaller value
   /// makes the mapper treat smaller volumes as too large (for tests of that limit).
   vtkSetClampMacro(MaximumTextureSize, int, 0, 1 << 30);
@@ -427,6 +437,7 @@ protected:
   int MaximumTextureSize = 0;
   double MaximumTextureBytes = 0.0;
   double SimulatedGPUMemoryBytes = 0.0;
+  bool HybridSkipByNodes = true;
   bool AutomaticAdaptiveFallback = true;
   bool NativeTextures = true;
   int LastTextureFallback = NO_FALLBACK;

@@ -755,11 +755,10 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
     }
     program->SetUniformi("featureSearchSteps", steps);
     program->SetUniformf("chordTolerance", float(this->ChordTolerance));
-    const double nodes = double(gumPreIntegratedVolumeFrame::IntegralNodes() - 1);
-    const double range = F.TableRange[1] - F.TableRange[0];
-    // node coordinate u = s * x + y; the scalar width of one node
-    const float toNode[3] = { float(nodes / range), float(-F.TableRange[0] * nodes / range),
-      float(range / nodes) };
+    // node coordinate u = s * x + y, the range's ends clamped exactly; the scalar width of one
+    // node
+    const std::array<float, 3> mapping = F.NodeMapping();
+    const float toNode[3] = { mapping[0], mapping[1], mapping[2] };
     program->SetUniform3f("scalarToNode", toNode);
   }
   SetRayUniforms(program, cam, indexToWorld, dcmc, W, H);

@@ -755,7 +755,10 @@ void main()
       int k2 = k + 1;
 #if GUM_SKIP
       gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
-      k2 = int(floor((tBlockExit - tIn) / dt));
+      // the last sample a thousandth of a step inside the block's exit: float rounding of t
+      // must not put it into the next block's cells (its scalar outside the block's range,
+      // whose nodes the classification checked); a jump one step shorter changes nothing
+      k2 = int(floor((tBlockExit - tIn) / dt - 1.0e-3));
       jump = blockValue == 0u && k2 > k;
       tn = jump ? tIn + float(k2) * dt : tn;
       skips += jump ? 1 : 0;

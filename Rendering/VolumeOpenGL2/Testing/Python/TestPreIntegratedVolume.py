@@ -201,24 +201,77 @@ class TestPreIntegratedVolume(unittest.TestCase):
         self.assertEqual(m.GetLastHotCells(), 0)
 
     def test_hybrid_skipping_changes_no_pixel(self):
-        """HYBRID with empty-space skipping: the same image as without (the frog's background
-        is transparent under tents that start above it)."""
+        """HYBRID with empty-space skipping: the same image as without. Three frog scenes: tents
+        that start above the background; the benchmark's, where the background (the data's
+        minimum) is the one zero-opacity value (its blocks are transparent: their fetches clamp
+        to node 0 alone); and a background inside the range (one voxel set to -1) with the zero
+        interval ending 0.3 of a node above it, where the node above is not transparent: the
+        mapper must not skip those blocks, and classifying them by their own range
+        (HybridSkipByNodes off, the negative control) must change pixels."""
         img = V.frog()
         lo, hi = img.GetPointData().GetScalars().GetRange()
-        prop = V.tents(1.0 / 200.0, unit=4.0, low=lo + 0.02 * (hi - lo), high=hi)
         cam = V.view_of(img, parallel=False)
-        images, skips = [], []
-        for skipping in (True, False):
+        nodes = 65472.0  # gumPreIntegratedVolumeFrame::IntegralNodes() - 1
+
+        def rising(low, high, start, steep):
+            """zero up to `start`, then (steep) 0.5 within 4 nodes or the benchmark's faint
+            ramp, a tent of 1/200 at 0.6 of the range"""
+            prop = V.tents(1.0 / 200.0, centres=(0.6,), peaks=(0.9,), unit=4.0, low=low,
+                           high=high)
+            otf = prop.GetScalarOpacity()
+            otf.RemoveAllPoints()
+            span, w = high - low, (high - low) / 200.0
+            if start > low:
+                otf.AddPoint(low, 0.0)
+            otf.AddPoint(start, 0.0)
+            if steep:
+                otf.AddPoint(start + 4.0 * span / nodes, 0.5)
+            otf.AddPoint(low + 0.6 * span - w / 2, 0.0002)
+            otf.AddPoint(low + 0.6 * span, 0.9)
+            otf.AddPoint(low + 0.6 * span + w / 2, 0.0002)
+            otf.AddPoint(high, 0.0005)
+            return prop
+
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+        from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+        values = vtk_to_numpy(img.GetPointData().GetScalars()).astype(np.float32)
+        values[0] = -1.0  # the range starts at -1
+        inner = vtkImageData()
+        inner.CopyStructure(img)
+        array = numpy_to_vtk(values, deep=1)
+        array.SetName("tissue")
+        inner.GetPointData().SetScalars(array)
+        span = hi + 1.0
+        scenes = [
+            ("above", img, V.tents(1.0 / 200.0, unit=4.0, low=lo + 0.02 * (hi - lo), high=hi)),
+            ("minimum", img, rising(lo, hi, lo, False)),
+            ("inside", inner, rising(-1.0, hi, 0.3 * span / nodes, True)),
+        ]
+
+        def draw(data, prop, skipping, by_nodes=True):
             used = []
-            a, _ = V.render(img, prop, cam, size=(64, 64), mode=2, skipping=skipping,
-                            setup=lambda m: (exact_setup(m), used.append(m)))
-            images.append(a)
-            skips.append(used[0].GetLastBlockSkips())
-        print("HYBRID skipping: %d block skips, max difference %.3g" % (
-            skips[0], np.abs(images[0] - images[1]).max()))
-        self.assertGreater(skips[0], 0)
-        self.assertEqual(skips[1], 0)
-        self.assertEqual(np.abs(images[0] - images[1]).max(), 0.0)
+            a, _ = V.render(data, prop, cam, size=(64, 64), mode=2, skipping=skipping,
+                            setup=lambda m: (exact_setup(m), m.SetHybridSkipByNodes(by_nodes),
+                                             used.append(m)))
+            return a, used[0].GetLastBlockSkips(), used[0].GetLastTransparentBlocks()
+
+        for name, data, prop in scenes:
+            a, skips, transparent = draw(data, prop, True)
+            b, none, _ = draw(data, prop, False)
+            print("HYBRID skipping, %s: %d transparent blocks, %d block skips, max difference "
+                  "%.3g" % (name, transparent, skips, np.abs(a - b).max()))
+            self.assertEqual(none, 0)
+            self.assertEqual(np.abs(a - b).max(), 0.0, name)
+            if name == "inside":
+                self.assertEqual(transparent, 0)  # the node above the background is not zero
+                wrong, wrong_skips, wrong_transparent = draw(data, prop, True, by_nodes=False)
+                print("  by the blocks' own ranges: %d transparent, %d skips, max difference "
+                      "%.3g" % (wrong_transparent, wrong_skips, np.abs(wrong - b).max()))
+                self.assertGreater(wrong_skips, 0)
+                self.assertGreater(255.0 * np.abs(wrong - b).max(), 1.0)
+            else:
+                self.assertGreater(transparent, 0, name)
+                self.assertGreater(skips, 0, name)
 
     def check_isosurfaces(self, name, parallel, only, bound, wrong):
         """Flat isosurfaces through the exact cells against the image-data reference's (same
