@@ -288,7 +288,8 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Render(vtkRenderer* ren, v
   GLResources& G = *this->GL;
   if (G.Context != renWin)
   {
-    G.Release(); // (a window that is gone: only forgets)
+    G.Release();           // in the old window's context (made current there; gone: forgets)
+    renWin->MakeCurrent(); // this window's again: the passes below draw in it
   }
   G.Context = renWin;
   G.Bound = true;

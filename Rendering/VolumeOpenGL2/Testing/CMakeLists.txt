@@ -36,7 +36,7 @@ if (VTK_WRAP_PYTHON)
     imaginary_cells_never_drawn lod_budget modes_differ)
   # one mapper in several windows: alternating, and after a window's context is lost
   gum_pt_python_test(PreIntegratedPTWindows TestPTWindows
-    lost_context_exact_isovalues lost_context_fast_2d_knots)
+    windows_alternate lost_context_exact_isovalues lost_context_fast_2d_knots)
   gum_pt_python_test(PreIntegratedPTBadInput TestBadInput
     good_input_is_silent no_scalars cell_scalars_only non_tetrahedral_cells nan_scalars
     empty_mesh zero_size_window flat_cell)

@@ -117,18 +117,26 @@ class TestPTWindows(unittest.TestCase):
         shared = configured(self.grid, PT.EXACT)
         msgs = observe(shared)
         a, b = Window(shared, prop, cam), Window(shared, prop, cam)
+        # both windows shown once before the mapper draws (as ParaView's views are): a
+        # window's very first render after the mapper drew elsewhere gets VTK's state-cache
+        # warnings at its Start, for the ray caster too, while the pictures are right; the
+        # check below is on the switches
+        for w in (a, b):
+            w.volume.SetVisibility(0)
+            w.render()
+            w.volume.SetVisibility(1)
         shots, complaints = [], []
         with gl_complaints(complaints):
             for turn in range(4):
                 w = (a, b)[turn % 2]
                 w.render()
                 shots.append(w.screenshot())
-        self.assertFalse(complaints, "no GL error, the window's context drawn in: %s"
-                         % complaints[:1])
         self.assertEqual(msgs.errors, [])
         for turn, shot in enumerate(shots):
             self.assertLess(worst(shot, ref), TOLERANCE, "turn %d (window %s): the shared "
                             "mapper's picture" % (turn, "ab"[turn % 2]))
+        self.assertFalse(complaints, "no GL error, the window's context drawn in: %s"
+                         % complaints[:1])
         # the other window still shows what it drew (nothing was drawn into it on the switch)
         self.assertLess(worst(a.screenshot(), ref), TOLERANCE)
 
