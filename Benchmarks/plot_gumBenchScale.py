@@ -32,7 +32,7 @@ def series(rows):
         if r["stage"] == "render":
             key = "%s, %s" % (r["renderer"], r["twin"])
         elif r["stage"] == "pvbatch":
-            key = "gum Volume, pvbatch -np %s" % r["ranks"]
+            key = "gum Volume, pvbatch -np %s (rank 0 cpu)" % r["ranks"]
         else:
             continue
         out.setdefault(key, []).append(r)
