@@ -325,8 +325,8 @@ def child_filters(args):
 
 def child_pvbatch(args):
     """Runs inside pvbatch (serial or one rank of mpirun -np N pvbatch --symmetric)."""
-    from paraview.simple import (LoadPlugin, RedistributeDataSet, CreateView, Show, Render,
-                                 ColorBy, GetColorTransferFunction, GetOpacityTransferFunction)
+    from paraview.simple import (LoadPlugin, RedistributeDataSet, Show, Render, ColorBy,
+                                 GetColorTransferFunction, GetOpacityTransferFunction)
     from paraview.modules.vtkRemotingCore import vtkProcessModule
     pm = vtkProcessModule.GetProcessModule()
     rank, nranks = pm.GetPartitionId(), pm.GetNumberOfLocalPartitions()
@@ -359,14 +359,9 @@ def child_pvbatch(args):
     bounds = [info.GetValue(3 + i) for i in range(6)]
     array = "TrefoilTube" if not array else array
     diagonal = sum((bounds[2 * k + 1] - bounds[2 * k]) ** 2 for k in range(3)) ** 0.5
-    view = CreateView("RenderView")
-    view.ViewSize = [args.size, args.size]
-    view.OrientationAxesVisibility = 0
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    view.Background = [0.0, 0.0, 0.0]
+    sys.path.insert(0, os.path.join(ROOT, "Plugin", "Testing"))
+    from pv_test_support import new_view  # black, no axes, no palette (the plugin tests' view)
+    view = new_view(args.size)
     view.UseFXAA = 0
     disp = Show(data, view)
     disp.SetRepresentationType("gum Volume")
