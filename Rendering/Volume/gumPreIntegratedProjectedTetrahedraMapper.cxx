@@ -456,7 +456,7 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareTables(vtkVolumeProperty*
     this->LastNumberOfControlPoints = r.ok ? int(F.Tables.GetFunction().Breakpoints().size()) : 0;
     this->LastNumberOfAddedControlPoints = r.ok ? r.report.AddedPoints() : 0;
   }
-  if (!r.warning.empty() && F.Reported.insert("tf:" + r.warning).second)
+  if (F.NewPropertyWarning(property, r.warning))
   {
     vtkWarningMacro(<< r.warning);
   }

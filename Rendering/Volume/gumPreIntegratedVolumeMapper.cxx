@@ -614,7 +614,7 @@ bool gumPreIntegratedVolumeMapper::PrepareFrame(vtkRenderer* ren, vtkVolume* vol
     vtkErrorMacro("cannot use the volume property: " << tr.error);
     return false;
   }
-  if (!tr.warning.empty() && F.FirstTime("tf:" + tr.warning))
+  if (F.NewPropertyWarning(vol->GetProperty(), tr.warning))
   {
     vtkWarningMacro(<< tr.warning);
   }

@@ -558,7 +558,7 @@ bool gumTetrahedralRayCastMapper::PrepareTables(vtkVolumeProperty* property)
   gumFrameProgress progress(this, PROGRESS_LAYOUT, PROGRESS_TABLES);
   const gumTransferFunctionTableCache::Result r =
     F.Tables.Update(property, key, F.ReportsProgress ? &progress : nullptr);
-  if (!r.warning.empty() && F.FirstTime("tf:" + r.warning))
+  if (F.NewPropertyWarning(property, r.warning))
   {
     vtkWarningMacro(<< r.warning);
   }

@@ -381,6 +381,25 @@ bool gumVolumeRenderFrame::UpdateGradientField(
   return true;
 }
 
+bool gumVolumeRenderFrame::NewPropertyWarning(
+  vtkVolumeProperty* property, const std::string& message)
+{
+  if (message.empty())
+  {
+    return false;
+  }
+  const vtkMTimeType t = property ? property->GetMTime() : 0;
+  if (property == this->WarnedProperty && t == this->WarnedPropertyTime &&
+    message == this->WarnedPropertyMessage)
+  {
+    return false;
+  }
+  this->WarnedProperty = property;
+  this->WarnedPropertyTime = t;
+  this->WarnedPropertyMessage = message;
+  return true;
+}
+
 void gumVolumeRenderFrame::SetLighting(vtkVolumeProperty* property)
 {
   this->Lighting[0] = property->GetAmbient();

@@ -115,6 +115,14 @@ public:
 
   /// Whether `message` is given for the first time (each warning is given once).
   bool FirstTime(const std::string& message) { return this->Reported.insert(message).second; }
+  /**
+   * Whether the transfer-function warning `message` of `property` (what the table cache reported
+   * when it re-read the property) is to be given: once per change of the property (its object
+   * and MTime) or of the message; a frame that re-reads the same property (a table setting
+   * changed) does not repeat it, a changed property (Shade switched off and on, an edited
+   * function) gives it again.
+   */
+  bool NewPropertyWarning(vtkVolumeProperty* property, const std::string& message);
 
   // ---- input (GeometryVersion counts its changes) -------------------------------------------
   gumTetMeshAdapter Adapter; ///< the unstructured mappers' mesh
@@ -214,7 +222,10 @@ public:
   bool CameraMoved = false; ///< the viewpoint differs from the previous frame's
   double LastViewKey[7] = { 0, 0, 0, 0, 0, 0, 0 };
 
-  std::set<std::string> Reported; ///< warnings already given (each is given once)
+  std::set<std::string> Reported;       ///< warnings already given (each is given once)
+  const void* WarnedProperty = nullptr; ///< NewPropertyWarning's last property (compared only)
+  vtkMTimeType WarnedPropertyTime = 0;  ///< its MTime then
+  std::string WarnedPropertyMessage;    ///< and the message given
 
   // ---- progress of a frame that rebuilds the per-cell data (the first, a data change) -------
   /// This frame reports its progress: set where the per-cell data are rebuilt.

@@ -80,7 +80,7 @@ if (VTK_WRAP_PYTHON)
     counters_and_limits empty_space_skipping_changes_no_pixel camera_inside_the_mesh
     opaque_geometry caches both_opacity_mappings isosurfaces smooth_isosurfaces isosurfaces_only_table_and_split
     orthographic_camera_inside_the_mesh progressive_refinement jump_over_transparent_cells
-    perspective_far_near_1e7)
+    perspective_far_near_1e7 shade_warning_once_per_property_change)
   gum_pt_python_test(TetrahedralRayCast TestTetrahedralRayCastBadInput
     good_input_is_silent no_scalars non_tetrahedral_cells nan_scalars flat_cell empty_mesh
     too_large_for_the_gpu nan_control_point unit_distance_zero_or_negative zero_width_scalar_range
@@ -102,7 +102,7 @@ if (VTK_WRAP_PYTHON)
   # shaded isosurfaces (thesis §5.1) against the reference's exact gradients and lights
   gum_pt_python_test(PreIntegratedVolumeShading TestPreIntegratedVolumeShading
     headlight_parallel_blobs headlight_parallel_frog scene_lights_perspective frog_perspective fast_2d_shades_as_exact
-    shade_off_is_flat too_many_lights)
+    shade_off_is_flat too_many_lights shade_warning_once_per_property_change)
   gum_pt_python_test(PreIntegratedVolumeBadInput TestPreIntegratedVolumeBadInput
     good_input_is_silent no_scalars cell_scalars nan_voxels empty_image one_voxel_thick
     texture_larger_than_the_gpu_allows bad_isovalues)

@@ -192,5 +192,41 @@ class TestPreIntegratedVolumeShading(unittest.TestCase):
         self.assertTrue(any("positional" in w for w in msgs.warnings), msgs.warnings)
 
 
+    def test_shade_warning_once_per_property_change(self):
+        # Shade on without isosurfaces: the property's note "shading of the volume is ignored"
+        # is given once per change of the property (object and MTime), not per frame; a table
+        # setting that re-reads the same property does not repeat it; a changed property (here
+        # Shade off and on again, then another coefficient) gives it again
+        from gum_test_grids import observe
+        img = V.blobs(16)
+        lo, hi = img.GetPointData().GetScalars().GetRange()
+        prop = lit(V.ramp(unit=4.0, low=lo, high=hi, peak=0.3))
+        m = V.mapper()
+        msgs = observe(m)
+        s = V.Scene(img, prop, V.view_of(img, parallel=True), size=(24, 24), mapper=m)
+
+        def shading_notes():
+            return sum("shading of the volume is ignored" in w for w in msgs.warnings)
+        s.render()
+        self.assertEqual(shading_notes(), 1, msgs.warnings)
+        s.render()
+        s.render()
+        self.assertEqual(shading_notes(), 1, "the same property again: no second note")
+        m.SetTableSize(m.GetTableSize() // 2)  # re-reads the unchanged property
+        s.render()
+        self.assertEqual(shading_notes(), 1, "a table setting: the same property, no note")
+        prop.SetShade(0)
+        s.render()
+        self.assertEqual(shading_notes(), 1, "Shade off: no note")
+        prop.SetShade(1)
+        s.render()
+        self.assertEqual(shading_notes(), 2, "Shade on again: the note again")
+        prop.SetAmbient(0.3)
+        s.render()
+        s.render()
+        self.assertEqual(shading_notes(), 3, "a changed property: the note once more")
+        self.assertEqual(msgs.errors, [])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -331,6 +331,29 @@ class TestTetrahedralRayCast(unittest.TestCase):
         print("camera turned by 0.1 degree: RMS %.3f/255" % rms)
         self.assertGreater(rms, 0.05)
 
+    def test_shade_warning_once_per_property_change(self):
+        # the unstructured mappers (this one and the projected tetrahedra) give the property's
+        # note "shading of the volume is ignored" once per change of the property (object and
+        # MTime), not per frame; a changed property gives it again
+        grid = mesh("SPHERE_DISTANCE")
+        for cls in (gum.gumTetrahedralRayCastMapper, gum.gumPreIntegratedProjectedTetrahedraMapper):
+            prop = smooth(grid)
+            prop.ShadeOn()
+            m = cls()
+            msgs = observe(m)
+            sc = S.Scene(grid, prop, view(grid, True), (24, 24), mapper=m)
+
+            def notes():
+                return sum("shading of the volume is ignored" in w for w in msgs.warnings)
+            for _ in range(3):
+                sc.render()
+            self.assertEqual(notes(), 1, "%s: once for three frames" % cls.__name__)
+            prop.SetAmbient(0.25)
+            sc.render()
+            sc.render()
+            self.assertEqual(notes(), 2, "%s: a changed property, once more" % cls.__name__)
+            self.assertEqual(msgs.errors, [])
+
     def test_counters_and_limits(self):
         grid = mesh("SPHERE_DISTANCE")
         prop = smooth(grid)
