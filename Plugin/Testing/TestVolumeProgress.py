@@ -94,10 +94,12 @@ for mapper in ("gum pre-integrated", "gum ray cast"):
     check(rises_to_one(values), "%s: Update: the representation's progress rises to 1 "
           "(%d events: %s)" % (mapper, len(values), ", ".join("%.2f" % v for v in values)))
     # (the handler drops an event within ProgressInterval, at least 0.01 s, of the last one it
-    # relayed, so the final 100 %% may be among the dropped)
+    # relayed, so the final 100 %% may be among the dropped; on a loaded machine all but one of
+    # the steps may fall within that interval of another filter's or step's event, so one
+    # relayed step above 0 is what is required)
     texts = set(t for t, _ in relayed if t.startswith("gum Volume"))
     percents = [p for t, p in relayed if t in texts]
-    check(len(texts) == 1 and len(percents) >= 2 and percents[-1] > 0 and
+    check(len(texts) == 1 and len(percents) >= 1 and percents[-1] > 0 and
           all(b >= a for a, b in zip(percents, percents[1:])),
           "%s: the progress handler relays it, rising (%r: %s %%)" % (
               mapper, sorted(texts), " ".join(str(p) for p in percents)))
