@@ -172,13 +172,26 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareGeometry(
   {
     F.HostGeometryReleased = false;
     F.FlagsKey.clear();
-    if (F.BuildGeometry(this, grid, scalars, F.Geometry, geometryEnd))
+    F.Geometry = gum::ProjectedTetrahedraGeometry();
+    if (F.SetMesh(grid))
     {
-      double thick = 0.0;
-      gum::Status tt = gum::AverageCellThickness(F.Adapter.Mesh(), thick);
-      F.AverageThickness =
-        (tt.HasResult() && thick > 0.0) ? thick : 0.5 * F.Geometry.maximumEdgeLength;
+      // the sort's phase I (face adjacency by position, orientations, components) before the
+      // per-cell data: its transient tables (the faces paired by position) are gone before the
+      // per-cell host data exist, so the first frame never holds both (10 M tets: peak 296 ->
+      // 245 B/tet above the mesh with the upload's early frees; projected-tetrahedra.md,
+      // "The first frame's peak"). A phase I that fails here fails again in the sort, which
+      // reports it.
       F.Sorter.SetMesh(&F.Adapter.Mesh(), F.GeometryVersion);
+      const double adjacencyEnd = 0.5 * geometryEnd;
+      gumFrameProgress adjacency(this, 0.0, adjacencyEnd);
+      F.Sorter.Prepare(&adjacency);
+      if (F.BuildCellData(this, scalars, F.Geometry, adjacencyEnd, geometryEnd))
+      {
+        double thick = 0.0;
+        gum::Status tt = gum::AverageCellThickness(F.Adapter.Mesh(), thick);
+        F.AverageThickness =
+          (tt.HasResult() && thick > 0.0) ? thick : 0.5 * F.Geometry.maximumEdgeLength;
+      }
     }
   }
   else if (geometryEnd == PROGRESS_GEOMETRY)
@@ -208,12 +221,12 @@ bool gumPreIntegratedProjectedTetrahedraMapper::PrepareData(
     return F.LastInputError.empty();
   }
   F.ReportsProgress = false;
-  bool ok = this->PrepareGeometry(input, scalars, PREPARE_GEOMETRY);
+  // the mesh model, the sort's phase I (face adjacency by position, orientations, components)
+  // and the per-cell data
+  bool ok = this->PrepareGeometry(input, scalars, 1.0);
   if (ok)
   {
-    // the sort's phase I: face adjacency (by position), orientations, components
-    gumFrameProgress progress(this, PREPARE_GEOMETRY, 1.0);
-    const gum::Status st = F.Sorter.Prepare(&progress);
+    const gum::Status st = F.Sorter.Prepare(); // done: its status (an error is reported here)
     if (!st.HasResult())
     {
       vtkErrorMacro("visibility sort: " << st.message);

@@ -371,9 +371,10 @@ protected:
   /// The input: a vtkUnstructuredGrid with point scalars, a renderer with a non-empty viewport.
   bool CheckInput(
     vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGrid*& grid, vtkDataArray*& scalars);
-  /// The per-cell data (gum::BuildProjectedTetrahedraGeometry) when the input changed, with
-  /// progress from 0 to `geometryEnd` (PROGRESS_GEOMETRY in a frame, PREPARE_GEOMETRY in
-  /// PrepareData).
+  /// When the input changed: the mesh model, the sort's phase I (progress 0 to half of
+  /// `geometryEnd`), then the per-cell data (gum::BuildProjectedTetrahedraGeometry, to
+  /// `geometryEnd`: PROGRESS_GEOMETRY in a frame, 1 in PrepareData). In this order the phase's
+  /// transient tables are freed before the per-cell host data exist (the first frame's peak).
   bool PrepareGeometry(
     vtkUnstructuredGrid* grid, vtkDataArray* scalars, double geometryEnd = PROGRESS_GEOMETRY);
   /// The tables of `property` for the frame's geometry through its
@@ -403,8 +404,6 @@ protected:
   static constexpr double PROGRESS_TABLES = 0.4;
   static constexpr double PROGRESS_SORTED = 0.85;
   static constexpr double PROGRESS_UPLOADED = 0.95;
-  /// PrepareData's progress at the end of the per-cell data (then the sort's phase I to 1).
-  static constexpr double PREPARE_GEOMETRY = 0.5;
 
   int Mode = EXACT;
   int OpacityMapping = LINEAR_ATTENUATION;

@@ -448,10 +448,8 @@ bool gumVolumeRenderFrame::InputChanged(
   return true;
 }
 
-bool gumVolumeRenderFrame::BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid,
-  vtkDataArray* scalars, gum::ProjectedTetrahedraGeometry& geometry, double progressEnd)
+bool gumVolumeRenderFrame::SetMesh(vtkUnstructuredGrid* grid)
 {
-  geometry = gum::ProjectedTetrahedraGeometry();
   std::string error;
   if (!this->Adapter.SetInput(grid, error))
   {
@@ -459,7 +457,14 @@ bool gumVolumeRenderFrame::BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGr
     return false;
   }
   this->Adapter.Mesh().SetFaceMatching(gum::TetMesh::FaceMatching::ByPosition);
-  gumFrameProgress progress(mapper, 0.0, progressEnd);
+  return true;
+}
+
+bool gumVolumeRenderFrame::BuildCellData(vtkAlgorithm* mapper, vtkDataArray* scalars,
+  gum::ProjectedTetrahedraGeometry& geometry, double progressBegin, double progressEnd)
+{
+  geometry = gum::ProjectedTetrahedraGeometry();
+  gumFrameProgress progress(mapper, progressBegin, progressEnd);
   const gum::Status st = gum::BuildProjectedTetrahedraGeometry(
     this->Adapter.Mesh(), this->Adapter.Scalars(scalars), geometry, &progress);
   if (!st.HasResult())
@@ -473,6 +478,13 @@ bool gumVolumeRenderFrame::BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGr
     vtkWarningWithObjectMacro(mapper, << st.message);
   }
   return true;
+}
+
+bool gumVolumeRenderFrame::BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid,
+  vtkDataArray* scalars, gum::ProjectedTetrahedraGeometry& geometry, double progressEnd)
+{
+  geometry = gum::ProjectedTetrahedraGeometry();
+  return this->SetMesh(grid) && this->BuildCellData(mapper, scalars, geometry, 0.0, progressEnd);
 }
 
 bool gumVolumeRenderFrame::CheckGeometry(

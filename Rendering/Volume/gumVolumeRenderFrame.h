@@ -157,6 +157,14 @@ public:
   bool InputChanged(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars);
   bool BuildGeometry(vtkAlgorithm* mapper, vtkUnstructuredGrid* grid, vtkDataArray* scalars,
     gum::ProjectedTetrahedraGeometry& geometry, double progressEnd);
+  /// The two steps of BuildGeometry, for a mapper that builds more on the mesh model in between
+  /// (the PT mapper: the sort's phase I before the per-cell data, so that the sort's transient
+  /// tables and the per-cell host data are never held at once): SetMesh puts the Adapter on
+  /// `grid` (faces matched by position; false with LastInputError set), BuildCellData builds
+  /// `geometry` on it with progress [progressBegin, progressEnd].
+  bool SetMesh(vtkUnstructuredGrid* grid);
+  bool BuildCellData(vtkAlgorithm* mapper, vtkDataArray* scalars,
+    gum::ProjectedTetrahedraGeometry& geometry, double progressBegin, double progressEnd);
   bool CheckGeometry(vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry);
   void TableScalarRange(
     vtkAlgorithm* mapper, const gum::ProjectedTetrahedraGeometry& geometry, double range[2]);

@@ -407,6 +407,13 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
     // it; Documentation/algorithms/projected-tetrahedra.md, "Memory"). THESIS_PT keeps them
     // for its per-frame decomposition.
     const bool keepHost = Self->Mode == THESIS_PT;
+    if (!keepHost)
+    {
+      // the sort's per-view work tables (behind records, side codes: ~40 B/tet) are not needed
+      // until the next sort, which rebuilds them after the host copies below are gone; the
+      // cached order stays (test MapperMemory, "Memory" in projected-tetrahedra.md)
+      F.Sorter.ReleaseWorkMemory();
+    }
     G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
     if (!keepHost)
     {
@@ -459,6 +466,10 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
     }
     G.Planes.Upload(planes, 16 * n * sizeof(float), GL_RGBA32F);
     std::vector<float>().swap(staging);
+    if (!keepHost)
+    {
+      std::vector<float>().swap(g.planes); // before the functions' GPU copy exists (32 B/tet)
+    }
     G.Functions.Upload(g.functions.data(), g.functions.size() * sizeof(float), GL_RGBA32F);
     if (!keepHost)
     {

@@ -10,8 +10,9 @@ llvmpipe's compiled shaders, about 90 MB that do not grow with the mesh, are hel
 1. every cell prepared and uploaded but culled (opacity zero below the top 0.001 of the range):
    the held bytes equal the reported host + GPU bytes (on Mesa llvmpipe the GPU's buffers are
    this process's memory) within 5 % + 10 MB: nothing per cell is left out of the report;
-   and the peak of that first frame (the adjacency build's face records, the upload's staging
-   copy of the corners on top of what it keeps; each host copy is freed once on the GPU)
+   and the peak of that first frame (the adjacency build's face records, freed before the
+   per-cell data are built; the upload's staging copy of the corners on top of what it keeps;
+   each host copy is freed once on the GPU)
    stays within its budget; the host's per-cell data is down
    to the functions and valid flags (the points, triangles and planes freed once uploaded);
 2. a smooth ramp that draws every cell: what llvmpipe's rasterizer keeps per drawn triangle
@@ -36,10 +37,11 @@ REPORTED_BUDGET = 250.0  # measured 229.8 (every cell drawn; 345.1 before the ho
 # the host's per-cell data after the upload: the functions (32) and valid flags (1); with the
 # host copies of the points, triangles and planes kept (before issue 15 item 2) it was 148.4
 CELL_DATA_BUDGET = 40.0
-# the first (culled) frame's peak above the process before it: 301.8 since the upload frees
-# each host copy as soon as it is on the GPU and reorders the planes in place (414.1 before,
-# when the host copies, their GPU copies and a staging copy of the planes met at the upload)
-PEAK_BUDGET = 335.0
+# the first (culled) frame's peak above the process before it: 252.4 since the sort's phase I
+# runs before the per-cell data are built and the upload frees the sort's work tables and the
+# planes before the functions' GPU copy (301.8 before, when the adjacency build's face records
+# met the per-cell host data; 414.1 before the upload freed each host copy once on the GPU)
+PEAK_BUDGET = 280.0
 AGREEMENT = 0.05
 SLACK_MB = 10.0
 
@@ -178,8 +180,9 @@ class TestMapperMemory(unittest.TestCase):
         self.assertIsNotNone(budget_problem(cats["cell data"] / n + 115.4, CELL_DATA_BUDGET,
                                             "cell data"))
         self.assertIsNotNone(budget_problem(reported / n + 115.4, REPORTED_BUDGET, "reported"))
-        # and the first frame's peak as it was before the upload freed the host copies one by
-        # one (414.1 B/tet) is over its budget
+        # and the first frame's peak as it was before the sort's phase I came first (301.8
+        # B/tet) and before the upload freed the host copies one by one (414.1) is over budget
+        self.assertIsNotNone(budget_problem(301.8, PEAK_BUDGET, "first frame's peak"))
         self.assertIsNotNone(budget_problem(414.1, PEAK_BUDGET, "first frame's peak"))
 
 
