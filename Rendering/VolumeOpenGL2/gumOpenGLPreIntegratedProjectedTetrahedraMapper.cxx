@@ -43,6 +43,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <map>
 #include <sstream>
@@ -393,6 +395,66 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::CountDeviceMemory()
   this->DeviceMemory[3] = vtkIdType(G.Scene.GetBytes() + G.Accum.GetBytes() + G.Cluster.GetBytes());
 }
 
+namespace
+{
+/**
+ * `merged` gets the distinct float positions of `points` (4 floats each: xyz, scalar; the
+ * scalar of the first point at a position is kept, EXACT and FAST_2D do not read it) and
+ * `corners` are renumbered to them: equal bit patterns are one point (an open-addressing hash
+ * table of about 1.5 ids per point, freed on return).
+ */
+void MergePointsByPosition(
+  const std::vector<float>& points, std::vector<std::int32_t>& corners, std::vector<float>& merged)
+{
+  const std::size_t n = points.size() / 4;
+  std::size_t capacity = 1;
+  while (capacity < n + n / 2 + 1)
+  {
+    capacity *= 2;
+  }
+  std::vector<std::int32_t> table(capacity, -1); // merged ids
+  std::vector<std::int32_t> first;               // the first original point of each merged id
+  const auto bits = [&points](std::size_t p, int k) {
+    std::uint32_t b;
+    std::memcpy(&b, &points[4 * p + std::size_t(k)], sizeof b);
+    return b;
+  };
+  for (std::int32_t& id : corners)
+  {
+    const std::size_t p = std::size_t(id);
+    std::uint64_t h = bits(p, 0) * 0x9E3779B97F4A7C15ull;
+    h ^= (h >> 29) + bits(p, 1) * 0xBF58476D1CE4E5B9ull;
+    h ^= (h >> 31) + bits(p, 2) * 0x94D049BB133111EBull;
+    h ^= h >> 32;
+    std::size_t slot = std::size_t(h) & (capacity - 1);
+    for (;;)
+    {
+      const std::int32_t m = table[slot];
+      if (m < 0)
+      {
+        table[slot] = std::int32_t(first.size());
+        id = std::int32_t(first.size());
+        first.push_back(std::int32_t(p));
+        break;
+      }
+      const std::size_t q = std::size_t(first[std::size_t(m)]);
+      if (bits(q, 0) == bits(p, 0) && bits(q, 1) == bits(p, 1) && bits(q, 2) == bits(p, 2))
+      {
+        id = m;
+        break;
+      }
+      slot = (slot + 1) & (capacity - 1);
+    }
+  }
+  std::vector<std::int32_t>().swap(table);
+  merged.resize(4 * first.size());
+  for (std::size_t m = 0; m < first.size(); ++m)
+  {
+    std::copy_n(points.data() + 4 * std::size_t(first[m]), 4, merged.data() + 4 * m);
+  }
+}
+} // namespace
+
 /// The uploads of what changed: per-cell data, tables (whole or the boxes of a local update),
 /// gradient fields, the order.
 void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
@@ -414,10 +476,20 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
       // cached order stays (test MapperMemory, "Memory" in projected-tetrahedra.md)
       F.Sorter.ReleaseWorkMemory();
     }
-    G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
-    if (!keepHost)
+    // EXACT and FAST_2D read only the points' positions (the scalars come from the per-cell
+    // functions): where the mesh has more points than cells (cells that share no points, as
+    // vtkShrinkFilter writes them), the GPU gets the points merged by their float position and
+    // the corners renumbered to them (64 -> about 3 B/tet on the GPU; the same coordinates, so
+    // the same image). Otherwise the points go up as they are, first.
+    const std::size_t numberOfPoints = g.points.size() / 4;
+    const bool mergePoints = !keepHost && numberOfPoints > g.triangles.size() / 12;
+    if (!mergePoints)
     {
-      std::vector<float>().swap(g.points);
+      G.Points.Upload(g.points.data(), g.points.size() * sizeof(float), GL_RGBA32F);
+      if (!keepHost)
+      {
+        std::vector<float>().swap(g.points);
+      }
     }
     // each cell as 4 corners (face 0's three, then the fourth) and its planes in the order of
     // the static face pattern of SlotPattern: plane k belongs to the face whose provoking
@@ -461,6 +533,13 @@ void gumOpenGLPreIntegratedProjectedTetrahedraMapper::Pass::Upload()
       if (!keepHost)
       {
         std::vector<std::int32_t>().swap(g.triangles);
+      }
+      if (mergePoints)
+      {
+        std::vector<float> merged;
+        MergePointsByPosition(g.points, corners, merged);
+        std::vector<float>().swap(g.points);
+        G.Points.Upload(merged.data(), merged.size() * sizeof(float), GL_RGBA32F);
       }
       G.Corners.Upload(corners.data(), corners.size() * sizeof(std::int32_t), GL_RGBA32I);
     }
