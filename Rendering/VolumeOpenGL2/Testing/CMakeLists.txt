@@ -47,7 +47,7 @@ if (VTK_WRAP_PYTHON)
     tiny_scene thesis_pt_table_of_many_points_is_refused)
   gum_pt_python_test(UnsharedPoints TestUnsharedPoints
     sorted_as_the_merged_twin rendered_as_the_merged_twin ray_cast_as_the_merged_twin
-    discontinuous_field_keeps_both_sides)
+    discontinuous_field_keeps_both_sides gpu_points_merged_on_upload)
   # progress events of a first frame (issue 15 item 4), both unstructured mappers
   gum_pt_python_test(MapperProgress TestMapperProgress
     projected_tetrahedra ray_caster prepare_projected_tetrahedra prepare_ray_caster

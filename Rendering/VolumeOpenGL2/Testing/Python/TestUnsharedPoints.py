@@ -119,6 +119,30 @@ class TestUnsharedPoints(unittest.TestCase):
             self.assertLessEqual(rms, RMS_BOUND, "%s: reference RMS %.3f" % (name, rms))
             self.assertLessEqual(mx, MAX_BOUND, "%s: reference max %.3f" % (name, mx))
 
+    def test_gpu_points_merged_on_upload(self):
+        # EXACT reads only the points' positions on the GPU: the unshared twin's points go up
+        # merged by position, so its GPU cell data take the merged mesh's bytes (before: every
+        # cell's own 4 points, 64 B per cell instead of 16 per merged point), and the same
+        # coordinates give the same picture bit for bit
+        grid, cam = self.meshes["trefoil (non-convex)"]
+        rng = grid.GetPointData().GetScalars().GetRange()
+        gpu = gum.gumPreIntegratedProjectedTetrahedraMapper.MEMORY_GPU_CELL_DATA
+        a_scene = S.Scene(grid, ramp(rng), cam, size=(96, 96), mode=EXACT)
+        b_scene = S.Scene(unshared(grid), ramp(rng), cam, size=(96, 96), mode=EXACT)
+        a, b = a_scene.render(), b_scene.render()
+        merged_bytes = a_scene.mapper.GetMemoryInBytes(gpu)
+        split_bytes = b_scene.mapper.GetMemoryInBytes(gpu)
+        cells, points = grid.GetNumberOfCells(), grid.GetNumberOfPoints()
+
+        def problem(split):
+            return None if split <= merged_bytes + 256 else "%d GPU bytes, merged %d" % (
+                split, merged_bytes)
+
+        self.assertIsNone(problem(split_bytes))
+        # negative control: the points as they were uploaded before (4 per cell) are rejected
+        self.assertIsNotNone(problem(merged_bytes - 16 * points + 64 * cells))
+        self.assertEqual(np.abs(a - b).max(), 0.0, "the same picture as the merged mesh")
+
     def ray_cast(self, grid, prop, cam, size=(96, 96)):
         m = gum.gumTetrahedralRayCastMapper()
         m.CaptureImageOn()
