@@ -553,10 +553,7 @@ void gumOpenGLPreIntegratedVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol
   vtkOpenGLClearErrorMacro();
   if (this->RendererString.empty())
   {
-    const GLubyte* r = glGetString(GL_RENDERER);
-    const GLubyte* v = glGetString(GL_VERSION);
-    this->RendererString = std::string(r ? reinterpret_cast<const char*>(r) : "unknown") +
-      " (OpenGL " + (v ? reinterpret_cast<const char*>(v) : "?") + ")";
+    this->RendererString = gumOpenGLShaderUtilities::RendererString();
   }
   int w = 0, h = 0, lx = 0, ly = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &lx, &ly);

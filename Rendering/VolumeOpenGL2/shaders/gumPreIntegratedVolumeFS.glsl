@@ -626,6 +626,27 @@ void gumEnterBlock(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float t, inout float t
   }
 }
 
+// Empty-space skipping: the jump from sample t to the ray's last sample position before tExit,
+// the exit of a transparent block (k, s0 and the counters follow; done: the ray ends there).
+float gumJumpTo(vec3 o, vec3 d, float tIn, float tOut, float dt, float t, float tExit,
+  inout int k, inout int skips, inout int samples, inout float s0, inout bool done)
+{
+  int k2 = int(floor((tExit - tIn) / dt));
+  if (k2 > k)
+  {
+    ++skips;
+    k = k2;
+    t = tIn + float(k2) * dt;
+    done = t >= tOut; // the rest of the ray lies in this block
+    if (!done)
+    {
+      s0 = gumSample(o + t * d);
+      ++samples;
+    }
+  }
+  return t;
+}
+
 // Empty-space skipping: at a sample t in a transparent block the ray jumps to its last sample
 // position inside that block (k, s0 and the counters follow; done: the ray ends there).
 float gumSkip(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, float dt, float t,
@@ -635,19 +656,7 @@ float gumSkip(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, floa
   gumEnterBlock(o, d, inv, boxMax, t, tBlockExit, blockValue);
   if (blockValue == 0u)
   {
-    int k2 = int(floor((tBlockExit - tIn) / dt));
-    if (k2 > k)
-    {
-      ++skips;
-      k = k2;
-      t = tIn + float(k2) * dt;
-      done = t >= tOut; // the rest of the ray lies in this block
-      if (!done)
-      {
-        s0 = gumSample(o + t * d);
-        ++samples;
-      }
-    }
+    t = gumJumpTo(o, d, tIn, tOut, dt, t, tBlockExit, k, skips, samples, s0, done);
   }
   return t;
 }
@@ -664,19 +673,7 @@ float gumSkipHere(vec3 o, vec3 d, vec3 inv, vec3 boxMax, float tIn, float tOut, 
   {
     vec3 lo = vec3(block) * blockSize;
     float tb = gumExit(o, inv, lo, min(lo + blockSize, boxMax));
-    int k2 = int(floor((tb - tIn) / dt));
-    if (k2 > k)
-    {
-      ++skips;
-      k = k2;
-      t = tIn + float(k2) * dt;
-      done = t >= tOut; // the rest of the ray lies in this block
-      if (!done)
-      {
-        s0 = gumSample(o + t * d);
-        ++samples;
-      }
-    }
+    t = gumJumpTo(o, d, tIn, tOut, dt, t, tb, k, skips, samples, s0, done);
   }
   return t;
 }
